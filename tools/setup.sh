@@ -1,0 +1,40 @@
+#!/usr/bin/env bash
+# Prepares a fresh machine for fxlab: system GL/Xvfb packages (when root and missing),
+# a virtual environment in .venv, and fxlab installed into it with its dev extra.
+# Safe to run again: each step is skipped when already done.
+set -euo pipefail
+root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+cd "$root"
+
+need_debs=()
+have_lib() { ldconfig -p 2>/dev/null | grep -q "$1"; }
+have_lib 'libEGL.so.1' || need_debs+=(libegl1)
+have_lib 'libEGL_mesa.so.0' || need_debs+=(libegl-mesa0)
+have_lib 'libGL.so.1' || need_debs+=(libgl1)
+[ -e /usr/lib/x86_64-linux-gnu/dri/swrast_dri.so ] || [ -e /usr/lib/aarch64-linux-gnu/dri/swrast_dri.so ] \
+  || ls /usr/lib/*/dri/swrast_dri.so >/dev/null 2>&1 || need_debs+=(libgl1-mesa-dri)
+command -v Xvfb >/dev/null 2>&1 || need_debs+=(xvfb)
+command -v xdotool >/dev/null 2>&1 || need_debs+=(xdotool)
+python3 -c 'import ensurepip' >/dev/null 2>&1 || need_debs+=(python3-venv)
+
+if [ "${#need_debs[@]}" -gt 0 ]; then
+  if [ "$(id -u)" = 0 ] && command -v apt-get >/dev/null 2>&1; then
+    echo "fxlab setup: installing Debian packages: ${need_debs[*]}"
+    export DEBIAN_FRONTEND=noninteractive
+    apt-get update -qq >/dev/null
+    apt-get install -y -qq --no-install-recommends "${need_debs[@]}" >/dev/null
+  else
+    echo "fxlab setup: missing system packages (install them with your package manager): ${need_debs[*]}" >&2
+  fi
+fi
+
+if [ ! -x .venv/bin/python ]; then
+  python3 -m venv .venv
+fi
+stamp=.venv/.fxlab-installed
+want="$(cat pyproject.toml | sha256sum | cut -c1-16)"
+if [ ! -f "$stamp" ] || [ "$(cat "$stamp")" != "$want" ]; then
+  .venv/bin/python -m pip install -q --upgrade pip >/dev/null 2>&1 || true
+  .venv/bin/python -m pip install -q -e ".[dev]"
+  echo "$want" > "$stamp"
+fi
