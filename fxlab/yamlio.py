@@ -10,6 +10,7 @@ Loaded mappings are `LinedDict` (a dict with `.line` and `.key_lines`), sequence
 
 from __future__ import annotations
 
+import re
 from pathlib import Path
 from typing import Any
 
@@ -58,22 +59,64 @@ class LinedList(list[Any]):
         return self.item_lines[index] if 0 <= index < len(self.item_lines) else self.line
 
 
+MAX_YAML_DEPTH = 64
+
+
 class _NoAliasLoader(yaml.SafeLoader):
-    """Composes nodes but refuses anchors and aliases outright."""
+    """Composes nodes but refuses anchors, aliases and absurd nesting outright."""
+
+    _depth = 0
 
     def compose_node(self, parent: Node | None, index: Any) -> Node | None:
-        if self.check_event(yaml.AliasEvent):
-            event = self.peek_event()
+        # PyYAML's composer recurses per level: cap it before Python's recursion limit does.
+        if self._depth >= MAX_YAML_DEPTH:
             raise yaml.MarkedYAMLError(
-                None, None, "YAML aliases (*name) are not allowed", event.start_mark
+                None,
+                None,
+                f"nested deeper than {MAX_YAML_DEPTH} levels",
+                self.peek_event().start_mark,  # type: ignore[no-untyped-call]
             )
-        event = self.peek_event()
+        self._depth += 1
+        try:
+            return self._compose_checked(parent, index)
+        finally:
+            self._depth -= 1
+
+    def _compose_checked(self, parent: Node | None, index: Any) -> Node | None:
+        if self.check_event(yaml.AliasEvent):
+            event = self.peek_event()  # type: ignore[no-untyped-call]
+            raise yaml.MarkedYAMLError(None, None, "YAML aliases (*name) are not allowed", event.start_mark)
+        event = self.peek_event()  # type: ignore[no-untyped-call]
         anchor = getattr(event, "anchor", None)
         if anchor is not None:
             raise yaml.MarkedYAMLError(
                 None, None, f"YAML anchors (&{anchor}) are not allowed", event.start_mark
             )
-        return super().compose_node(parent, index)  # type: ignore[no-any-return]
+        return super().compose_node(parent, index)
+
+
+# YAML 1.2 (and JSON) read `1e3` as a number; PyYAML's 1.1 rules need a dot. Presets and
+# effect files are written by people who expect the former, so accept it (this loader only).
+EXPONENT_FLOAT = re.compile(r"^[-+]?[0-9][0-9_]*(?:\.[0-9_]*)?[eE][-+]?[0-9]+$")
+_NoAliasLoader.add_implicit_resolver("tag:yaml.org,2002:float", EXPONENT_FLOAT, list("-+0123456789"))
+
+
+class Dumper(yaml.SafeDumper):
+    """A SafeDumper whose output this module's loader reads back as the same data.
+
+    It quotes text the loader would take for a number (`1e3`), and double-quotes (so
+    escapes) text with line breaks or control codes, which PyYAML would otherwise write
+    raw and read back folded (U+0085, U+2028).
+    """
+
+
+def _represent_str(dumper: yaml.SafeDumper, data: str) -> yaml.ScalarNode:
+    style = None if data.isprintable() else '"'
+    return dumper.represent_scalar("tag:yaml.org,2002:str", data, style=style)
+
+
+Dumper.add_implicit_resolver("tag:yaml.org,2002:float", EXPONENT_FLOAT, list("-+0123456789"))
+Dumper.add_representer(str, _represent_str)
 
 
 def _construct(node: Node, loader: _NoAliasLoader, path: str) -> Any:
@@ -82,7 +125,7 @@ def _construct(node: Node, loader: _NoAliasLoader, path: str) -> Any:
         out = LinedDict()
         out.line = line
         for key_node, value_node in node.value:
-            key = loader.construct_object(key_node, deep=True)  # type: ignore[no-untyped-call]
+            key = loader.construct_object(key_node, deep=True)
             if not isinstance(key, str | int | float | bool):
                 raise YamlError(path, key_node.start_mark.line + 1, "mapping keys must be plain scalars")
             skey = str(key)
@@ -102,16 +145,33 @@ def _construct(node: Node, loader: _NoAliasLoader, path: str) -> Any:
             seq.append(_construct(item, loader, path))
         return seq
     assert isinstance(node, ScalarNode)
-    return loader.construct_object(node, deep=True)  # type: ignore[no-untyped-call]
+    try:
+        return loader.construct_object(node, deep=True)
+    except (ValueError, TypeError, OverflowError) as exc:
+        # e.g. `2001-13-45` (a bad timestamp) or `!!int x`: PyYAML lets these escape raw.
+        raise YamlError(path, line, f"cannot read {node.value!r}: {exc}") from None
+
+
+def _line_at(text: str, position: int) -> int:
+    return text.count("\n", 0, max(position, 0)) + 1
+
+
+def _reader_message(exc: yaml.reader.ReaderError) -> str:
+    char = exc.character
+    code = ord(char) if isinstance(char, str) else char
+    return f"unacceptable character #x{code:04x}: control characters are not allowed in YAML"
 
 
 def loads(text: str, path: str = "<string>") -> Any:
     """Parse one YAML document safely; an empty document gives an empty LinedDict."""
     if len(text.encode("utf-8", errors="replace")) > MAX_YAML_BYTES:
         raise YamlError(path, None, f"file is larger than the {MAX_YAML_BYTES} byte limit for YAML")
-    loader = _NoAliasLoader(text)
     try:
-        node = loader.get_single_node()  # type: ignore[no-untyped-call]
+        loader = _NoAliasLoader(text)
+    except yaml.reader.ReaderError as exc:  # a control character, caught as the reader starts
+        raise YamlError(path, _line_at(text, exc.position), _reader_message(exc)) from None
+    try:
+        node = loader.get_single_node()
         if node is None:
             empty = LinedDict()
             empty.line = 1
@@ -121,10 +181,14 @@ def loads(text: str, path: str = "<string>") -> Any:
         mark = exc.problem_mark or exc.context_mark
         line = mark.line + 1 if mark is not None else None
         raise YamlError(path, line, str(exc.problem or exc.context or "invalid YAML")) from None
+    except yaml.reader.ReaderError as exc:
+        raise YamlError(path, _line_at(text, exc.position), _reader_message(exc)) from None
     except yaml.YAMLError as exc:
         raise YamlError(path, None, f"invalid YAML: {exc}") from None
+    except RecursionError:
+        raise YamlError(path, None, "nested too deeply") from None
     finally:
-        loader.dispose()  # type: ignore[no-untyped-call]
+        loader.dispose()
 
 
 def load(path: str | Path) -> Any:

@@ -1,0 +1,11 @@
+name: iris
+description: Ray-traced eye (Luna): refraction through the cornea onto an iris sphere, limbus blend (single pass)
+camera:
+  type: perspective
+  fov: 30
+  distance: 3.6
+  yaw: 0
+  pitch: 0
+passes:
+  - name: eye
+    fragment: eye.frag

@@ -1,0 +1,12 @@
+name: lookdev
+description: Ray-traced shader ball with Blinn-Phong, wrap lighting and a tuned Fresnel rim (single pass)
+camera:
+  type: perspective
+  fov: 35
+  distance: 4.2
+  yaw: 25
+  pitch: 12
+passes:
+  - name: main
+    fragment: lookdev.frag
+    writes: [output]

@@ -1,0 +1,91 @@
+"""Creating GL contexts: headless EGL for the CLI and tests, the window's for the workbench.
+
+Software rendering through Mesa llvmpipe is the reference (goldens are blessed on it), so
+the renderer string and Mesa version are exposed to callers that record them.
+"""
+
+from __future__ import annotations
+
+import os
+import re
+from dataclasses import dataclass
+
+import moderngl
+
+REQUIRED_GL = 330
+
+INSTALL_HINT = (
+    "fxlab needs OpenGL 3.3 through EGL. On Debian/Ubuntu install the Mesa EGL driver: "
+    "'apt-get install libegl1 libegl-mesa0 libgl1-mesa-dri' (tools/setup.sh does this when run as root)."
+)
+
+
+class GLUnavailable(RuntimeError):
+    """No usable GL context could be created; the message says what to install."""
+
+
+@dataclass(frozen=True)
+class RendererInfo:
+    renderer: str
+    version: str
+    vendor: str
+    glsl: str
+
+    @property
+    def mesa_version(self) -> str | None:
+        m = re.search(r"Mesa (\d+\.\d+(?:\.\d+)?)", self.version)
+        return m.group(1) if m else None
+
+    @property
+    def is_llvmpipe(self) -> bool:
+        return "llvmpipe" in self.renderer.lower()
+
+    @property
+    def is_software(self) -> bool:
+        low = self.renderer.lower()
+        return any(s in low for s in ("llvmpipe", "softpipe", "swrast", "lavapipe"))
+
+    def as_dict(self) -> dict[str, str | None]:
+        return {
+            "renderer": self.renderer,
+            "version": self.version,
+            "vendor": self.vendor,
+            "glsl": self.glsl,
+            "mesa": self.mesa_version,
+        }
+
+
+def renderer_info(ctx: moderngl.Context) -> RendererInfo:
+    info = ctx.info
+    return RendererInfo(
+        renderer=str(info.get("GL_RENDERER", "")),
+        version=str(info.get("GL_VERSION", "")),
+        vendor=str(info.get("GL_VENDOR", "")),
+        glsl=str(ctx.version_code),
+    )
+
+
+def create_headless_context(require: int = REQUIRED_GL) -> moderngl.Context:
+    """An offscreen context with no display: EGL first, then whatever moderngl finds."""
+    os.environ.setdefault("EGL_PLATFORM", "surfaceless")
+    errors: list[str] = []
+    for kwargs in ({"backend": "egl"}, {}):
+        try:
+            return moderngl.create_standalone_context(require=require, **kwargs)
+        except Exception as exc:  # moderngl/glcontext raise plain Exceptions with driver text
+            errors.append(f"{kwargs.get('backend', 'default')}: {exc}")
+    raise GLUnavailable(f"could not create an OpenGL {require // 100}.{require % 100 // 10} context "
+                        f"({'; '.join(errors)}). {INSTALL_HINT}")
+
+
+def wrap_current_context(require: int = REQUIRED_GL) -> moderngl.Context:
+    """Adopt the context a window made current (the workbench's glfw window)."""
+    return moderngl.create_context(require=require)
+
+
+def set_seamless_cube(ctx: moderngl.Context, on: bool) -> None:
+    """GL_TEXTURE_CUBE_MAP_SEAMLESS is context-global: blurred cubes want it, atlas indirection does not."""
+    if on:
+        ctx.enable_direct(0x884F)
+    else:
+        ctx.disable_direct(0x884F)

@@ -1,0 +1,125 @@
+"""The few raw GL calls moderngl 5.13 lacks, through ctypes.
+
+moderngl refuses a cube (or 3D) texture as a framebuffer attachment, and has no 32-bit
+float depth textures. Both need only a handful of entry points, taken from the glvnd
+dispatch library so they reach whichever context is current (EGL or the window's GLX).
+"""
+
+from __future__ import annotations
+
+import ctypes
+import ctypes.util
+from functools import cache
+
+GL_TEXTURE_2D = 0x0DE1
+GL_TEXTURE_3D = 0x806F
+GL_TEXTURE_CUBE_MAP = 0x8513
+GL_TEXTURE_CUBE_MAP_POSITIVE_X = 0x8515
+GL_TEXTURE_2D_ARRAY = 0x8C1A
+GL_FRAMEBUFFER = 0x8D40
+GL_COLOR_ATTACHMENT0 = 0x8CE0
+GL_DEPTH_ATTACHMENT = 0x8D00
+GL_FRAMEBUFFER_COMPLETE = 0x8CD5
+GL_DEPTH_COMPONENT = 0x1902
+GL_DEPTH_COMPONENT32F = 0x8CAC
+GL_FLOAT = 0x1406
+GL_TEXTURE_CUBE_MAP_SEAMLESS = 0x884F
+
+
+class _GL:
+    def __init__(self) -> None:
+        name = ctypes.util.find_library("OpenGL") or ctypes.util.find_library("GL") or "libGL.so.1"
+        lib = ctypes.CDLL(name)
+        u, i, vp = ctypes.c_uint, ctypes.c_int, ctypes.c_void_p
+        self.gen_framebuffers = lib.glGenFramebuffers
+        self.gen_framebuffers.argtypes = [i, ctypes.POINTER(u)]
+        self.delete_framebuffers = lib.glDeleteFramebuffers
+        self.delete_framebuffers.argtypes = [i, ctypes.POINTER(u)]
+        self.bind_framebuffer = lib.glBindFramebuffer
+        self.bind_framebuffer.argtypes = [u, u]
+        self.framebuffer_texture_2d = lib.glFramebufferTexture2D
+        self.framebuffer_texture_2d.argtypes = [u, u, u, u, i]
+        self.framebuffer_texture_layer = lib.glFramebufferTextureLayer
+        self.framebuffer_texture_layer.argtypes = [u, u, u, i, i]
+        self.framebuffer_texture = lib.glFramebufferTexture
+        self.framebuffer_texture.argtypes = [u, u, u, i]
+        self.draw_buffers = lib.glDrawBuffers
+        self.draw_buffers.argtypes = [i, ctypes.POINTER(u)]
+        self.check_status = lib.glCheckFramebufferStatus
+        self.check_status.argtypes = [u]
+        self.check_status.restype = u
+        self.bind_texture = lib.glBindTexture
+        self.bind_texture.argtypes = [u, u]
+        self.tex_image_2d = lib.glTexImage2D
+        self.tex_image_2d.argtypes = [u, i, i, i, i, i, u, u, vp]
+
+
+@cache
+def gl() -> _GL:
+    return _GL()
+
+
+Attachment = tuple[int, int, int | None]  # (texture glo, GL target kind, face-or-layer)
+
+
+def make_framebuffer(colors: list[tuple[int, str, int | None]], depth: tuple[int, str, int | None] | None) -> int:
+    """Build an FBO from (glo, kind, face/layer) attachments; returns its GL id.
+
+    kind is '2d', 'cube' (index = face), 'array' or '3d' (index = layer, None = layered).
+    """
+    g = gl()
+    fid = ctypes.c_uint(0)
+    g.gen_framebuffers(1, ctypes.byref(fid))
+    g.bind_framebuffer(GL_FRAMEBUFFER, fid.value)
+
+    def attach(point: int, glo: int, kind: str, index: int | None) -> None:
+        if kind == "2d":
+            g.framebuffer_texture_2d(GL_FRAMEBUFFER, point, GL_TEXTURE_2D, glo, 0)
+        elif kind == "cube" and index is not None:
+            g.framebuffer_texture_2d(GL_FRAMEBUFFER, point, GL_TEXTURE_CUBE_MAP_POSITIVE_X + index, glo, 0)
+        elif index is None:
+            g.framebuffer_texture(GL_FRAMEBUFFER, point, glo, 0)  # layered: pick with gl_Layer
+        else:
+            g.framebuffer_texture_layer(GL_FRAMEBUFFER, point, glo, 0, index)
+
+    for n, (glo, kind, index) in enumerate(colors):
+        attach(GL_COLOR_ATTACHMENT0 + n, glo, kind, index)
+    if depth is not None:
+        attach(GL_DEPTH_ATTACHMENT, *depth)
+    bufs = (ctypes.c_uint * max(1, len(colors)))(*[GL_COLOR_ATTACHMENT0 + n for n in range(len(colors))])
+    g.draw_buffers(len(colors), bufs)
+    status = g.check_status(GL_FRAMEBUFFER)
+    if status != GL_FRAMEBUFFER_COMPLETE:
+        g.delete_framebuffers(1, ctypes.byref(fid))
+        raise RuntimeError(f"framebuffer incomplete (status 0x{status:x})")
+    return int(fid.value)
+
+
+def delete_framebuffer(fbo_id: int) -> None:
+    fid = ctypes.c_uint(fbo_id)
+    gl().delete_framebuffers(1, ctypes.byref(fid))
+
+
+def make_depth32f_storage(glo: int, width: int, height: int) -> None:
+    """Re-specify a moderngl depth texture's storage as 32-bit float depth."""
+    g = gl()
+    g.bind_texture(GL_TEXTURE_2D, glo)
+    g.tex_image_2d(GL_TEXTURE_2D, 0, GL_DEPTH_COMPONENT32F, width, height, 0, GL_DEPTH_COMPONENT, GL_FLOAT, None)
+    g.bind_texture(GL_TEXTURE_2D, 0)
+
+
+GL_TEXTURE_WRAP_S = 0x2802
+GL_TEXTURE_WRAP_T = 0x2803
+GL_TEXTURE_WRAP_R = 0x8072
+GL_MIRRORED_REPEAT = 0x8370
+
+
+def set_mirrored_wrap(target: int, glo: int) -> None:
+    """moderngl only offers repeat or clamp; designers also ask for mirror."""
+    lib = ctypes.CDLL(ctypes.util.find_library("OpenGL") or "libGL.so.1")
+    lib.glBindTexture.argtypes = [ctypes.c_uint, ctypes.c_uint]
+    lib.glTexParameteri.argtypes = [ctypes.c_uint, ctypes.c_uint, ctypes.c_int]
+    lib.glBindTexture(target, glo)
+    for pname in (GL_TEXTURE_WRAP_S, GL_TEXTURE_WRAP_T, GL_TEXTURE_WRAP_R):
+        lib.glTexParameteri(target, pname, GL_MIRRORED_REPEAT)
+    lib.glBindTexture(target, 0)

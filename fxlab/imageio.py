@@ -1,0 +1,77 @@
+"""Image files at the boundary: PNG out, PNG/JPEG in, through Pillow.
+
+Inside fxlab images are numpy arrays in GL texel order (row 0 at the bottom). Files are
+top-down, so every read and write here flips rows; nothing else in fxlab should.
+"""
+
+from __future__ import annotations
+
+import os
+import tempfile
+from pathlib import Path
+
+import numpy as np
+from PIL import Image
+
+
+def to_uint8(image: np.ndarray) -> np.ndarray:
+    """Quantise 0..1 floats (or pass uint8 through) with round-to-nearest, as GL does for unorm8."""
+    if image.dtype == np.uint8:
+        return image
+    return np.clip(np.rint(np.nan_to_num(image.astype(np.float64)) * 255.0), 0, 255).astype(np.uint8)
+
+
+def save_png(path: str | Path, image_gl: np.ndarray) -> Path:
+    """Write [h][w][c] (c = 1..4, GL order) atomically; 2-channel data is padded to RGB."""
+    p = Path(path)
+    data = to_uint8(np.asarray(image_gl))
+    if data.ndim == 2:
+        data = data[:, :, None]
+    if data.shape[2] == 2:
+        data = np.concatenate([data, np.zeros_like(data[:, :, :1])], axis=2)
+    mode = {1: "L", 3: "RGB", 4: "RGBA"}[data.shape[2]]
+    img = Image.fromarray(np.ascontiguousarray(data[::-1, :, :] if mode != "L" else data[::-1, :, 0]), mode)
+    p.parent.mkdir(parents=True, exist_ok=True)
+    fd, tmp = tempfile.mkstemp(prefix=f".{p.name}.", suffix=".tmp", dir=p.parent)
+    try:
+        with os.fdopen(fd, "wb") as fh:
+            img.save(fh, format="PNG")
+            fh.flush()
+            os.fsync(fh.fileno())
+        os.replace(tmp, p)
+    except BaseException:
+        Path(tmp).unlink(missing_ok=True)
+        raise
+    return p
+
+
+def load_image(path: str | Path, components: int = 4) -> np.ndarray:
+    """Read an image as float32 0..1 [h][w][components] in GL order."""
+    with Image.open(path) as img:
+        img.load()
+        mode = {1: "L", 2: "LA", 3: "RGB", 4: "RGBA"}[components]
+        rgba = np.asarray(img.convert(mode), dtype=np.float32) / 255.0
+    if rgba.ndim == 2:
+        rgba = rgba[:, :, None]
+    return np.ascontiguousarray(rgba[::-1])
+
+
+def load_cube_face(path: str | Path, components: int = 4) -> np.ndarray:
+    """One cube face file as [n][n][c], top row first (t = 0 is the top of a face image)."""
+    return np.ascontiguousarray(load_image(path, components)[::-1])
+
+
+def load_cross(path: str | Path, components: int = 4) -> np.ndarray:
+    """A horizontal-cross cube image (4x3 faces) as [6][n][n][c] in +X, -X, +Y, -Y, +Z, -Z order.
+
+    Cube faces follow the RenderMan convention GL inherited: t = 0 is the top row of a face
+    image as seen in a file, so faces are sliced top-down and uploaded without a flip.
+    """
+    img = load_image(path, components)[::-1]  # back to top-down: file order is face order
+    h, w = img.shape[:2]
+    n = w // 4
+    if w != 4 * n or h != 3 * n:
+        raise ValueError(f"{path}: a horizontal cross must be 4n x 3n pixels, got {w}x{h}")
+    cells = {0: (1, 2), 1: (1, 0), 2: (0, 1), 3: (2, 1), 4: (1, 1), 5: (1, 3)}  # face -> (row, col)
+    faces = [img[r * n:(r + 1) * n, c * n:(c + 1) * n] for r, c in (cells[f] for f in range(6))]
+    return np.ascontiguousarray(np.stack(faces))

@@ -1,0 +1,310 @@
+"""The Preset: a named set of parameter values for one effect, and its YAML form.
+
+A preset holds values only; the effect's ParamSpecs decide what is valid. Loading
+collects every problem at once (a designer fixing a file wants the whole list), and
+each problem names the file, YAML line and key. Strict mode (`fxlab check`) makes any
+bad value an error; lenient mode (renderer, workbench) loads what still fits an effect
+that changed under the preset and turns each skipped value into a warning.
+File format and messages: docs/presets.md.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass, field
+from pathlib import Path
+from types import MappingProxyType
+
+import yaml
+
+from .. import yamlio
+from ..params.spec import ParamSpec, Value
+from ..params.values import (
+    ParamValueError,
+    check_range,
+    closest_name,
+    coerce_value,
+    plain_yaml,
+    to_yaml_value,
+)
+
+SCHEMA_VERSION = 1
+TOP_LEVEL_KEYS = ("effect", "version", "description", "values")
+SEVERITIES = ("error", "warning")
+
+
+@dataclass(frozen=True)
+class PresetIssue:
+    """One problem with a preset file; `severity` is "error" or "warning"."""
+
+    path: str
+    line: int | None
+    key: str | None
+    message: str
+    severity: str = "error"
+
+    def __post_init__(self) -> None:
+        if self.severity not in SEVERITIES:
+            raise ValueError(f"severity must be one of {SEVERITIES}, not {self.severity!r}")
+
+    def __str__(self) -> str:
+        where = f"{self.path}:{self.line}" if self.line else self.path
+        return f"{where}: {self.severity}: {self.message}"
+
+
+class PresetError(Exception):
+    """A preset that cannot be used; carries every issue found, errors and warnings."""
+
+    def __init__(self, issues: Sequence[PresetIssue]) -> None:
+        self.issues = list(issues)
+        super().__init__("\n".join(str(i) for i in self.issues) or "invalid preset")
+
+    @property
+    def errors(self) -> list[PresetIssue]:
+        return [i for i in self.issues if i.severity == "error"]
+
+
+def _frozen(values: Mapping[str, Value]) -> Mapping[str, Value]:
+    return MappingProxyType(dict(values))
+
+
+@dataclass(frozen=True)
+class Preset:
+    """Values for some parameters of one effect; unmentioned parameters keep their defaults."""
+
+    effect: str
+    name: str
+    values: Mapping[str, Value] = field(default_factory=dict, hash=False)
+    version: int = SCHEMA_VERSION
+    description: str = ""
+    path: Path | None = None
+
+    def __post_init__(self) -> None:
+        # A read-only copy: a caller's dict changing later must not change the preset.
+        object.__setattr__(self, "values", _frozen(self.values))
+
+    def with_values(self, changes: Mapping[str, Value]) -> Preset:
+        """A copy with `changes` set on top of the current values."""
+        merged = dict(self.values)
+        merged.update(changes)
+        return dataclasses.replace(self, values=merged)
+
+
+class _Collector:
+    """Gathers issues for one file so that validation never stops at the first one."""
+
+    def __init__(self, path: str) -> None:
+        self.path = path
+        self.issues: list[PresetIssue] = []
+
+    def error(self, line: int | None, key: str | None, message: str) -> None:
+        self.issues.append(PresetIssue(self.path, line, key, message, "error"))
+
+    def warning(self, line: int | None, key: str | None, message: str) -> None:
+        self.issues.append(PresetIssue(self.path, line, key, message, "warning"))
+
+    def raise_if_errors(self) -> None:
+        if any(i.severity == "error" for i in self.issues):
+            raise PresetError(self.issues)
+
+
+def _line(container: object, key: str | int) -> int | None:
+    if isinstance(container, yamlio.LinedDict) and isinstance(key, str):
+        return container.line_of(key) or None
+    if isinstance(container, yamlio.LinedList) and isinstance(key, int):
+        return container.line_of(key) or None
+    return None
+
+
+def _at(key: str, line: int | None) -> str:
+    return f"{key!r} (line {line})" if line else repr(key)
+
+
+def _header(doc: yamlio.LinedDict, out: _Collector, effect: str) -> tuple[int, str]:
+    for key in doc:
+        if key not in TOP_LEVEL_KEYS:
+            near = closest_name(key, TOP_LEVEL_KEYS)
+            hint = f"did you mean {near!r}?" if near else "valid keys: " + ", ".join(TOP_LEVEL_KEYS)
+            out.error(_line(doc, key), key, f"unknown key {key!r}; {hint}")
+
+    if "effect" not in doc:
+        out.error(doc.line or None, "effect", f"missing 'effect' (this preset is for {effect!r}?)")
+    elif doc["effect"] != effect:
+        got = doc["effect"]
+        shown = repr(got) if isinstance(got, str) else f"{got!r} (not text)"
+        out.error(_line(doc, "effect"), "effect", f"preset is for effect {shown}, not {effect!r}")
+
+    version = SCHEMA_VERSION
+    if "version" not in doc:
+        out.warning(doc.line or None, "version", f"no 'version'; assuming {SCHEMA_VERSION}")
+    else:
+        raw = doc["version"]
+        if isinstance(raw, bool) or not isinstance(raw, int) or raw < 1:
+            out.error(_line(doc, "version"), "version", f"'version' must be a whole number >= 1, not {raw!r}")
+        elif raw > SCHEMA_VERSION:
+            out.error(
+                _line(doc, "version"),
+                "version",
+                f"version {raw} is newer than this fxlab supports ({SCHEMA_VERSION}); update fxlab",
+            )
+        else:
+            version = raw
+
+    description = doc.get("description")
+    if description is None:
+        description = ""
+    elif not isinstance(description, str):
+        out.error(_line(doc, "description"), "description", "'description' must be text")
+        description = ""
+    return version, description
+
+
+def _value_problem(key: str, spec: ParamSpec, raw: object) -> tuple[str, int | None] | None:
+    """Why `raw` does not fit `spec` (and the list index at fault), or None if it fits."""
+    try:
+        value = coerce_value(spec, raw)
+    except ParamValueError as exc:
+        text = exc.message
+        if exc.expected not in text and not spec.choices:  # enum messages list the labels already
+            text += f" ({key} is {exc.expected})"
+        return text, exc.index
+    problem = check_range(spec, value)
+    return (problem, None) if problem else None
+
+
+def _values(
+    doc: yamlio.LinedDict, out: _Collector, params: Sequence[ParamSpec], strict: bool
+) -> dict[str, Value]:
+    if "values" not in doc or doc["values"] is None:
+        if "values" not in doc:
+            out.warning(doc.line or None, "values", "no 'values'; the preset changes nothing")
+        return {}
+    raw_values = doc["values"]
+    if not isinstance(raw_values, yamlio.LinedDict):
+        out.error(_line(doc, "values"), "values", "'values' must be a mapping of parameter name to value")
+        return {}
+
+    specs: dict[str, ParamSpec] = {}
+    for spec in params:
+        specs.setdefault(spec.name, spec)
+    values: dict[str, Value] = {}
+    for key, raw in raw_values.items():
+        line = _line(raw_values, key)
+        spec_or_none = specs.get(key)
+        if spec_or_none is None:
+            near = closest_name(key, specs)
+            if strict:
+                hint = f"did you mean {near!r}?" if near else "no similar parameter"
+                out.error(line, key, f"unknown parameter {key!r}; {hint}")
+            else:
+                hint = f"closest is {near!r}" if near else "no similar parameter"
+                out.warning(line, key, f"skipped {_at(key, line)}: no such parameter; {hint}")
+            continue
+        problem = _value_problem(key, spec_or_none, raw)
+        if problem is None:
+            values[key] = coerce_value(spec_or_none, raw)
+            continue
+        text, index = problem
+        if index is not None:
+            line = _line(raw, index) or line
+        if strict:
+            out.error(line, key, f"{key!r}: {text}")
+        else:
+            out.warning(line, key, f"skipped {_at(key, line)}: {text}")
+    return values
+
+
+def parse_preset(
+    text: str, path: str, params: Sequence[ParamSpec], effect: str, strict: bool = True
+) -> tuple[Preset, list[PresetIssue]]:
+    """Parse and validate preset text; returns the preset and its warnings.
+
+    Raises PresetError (with every issue) if anything is an error. The preset's name is
+    the file's stem.
+    """
+    out = _Collector(path)
+    try:
+        doc = yamlio.loads(text, path)
+    except yamlio.YamlError as exc:
+        out.error(exc.line, None, exc.message)
+        raise PresetError(out.issues) from None
+    if not isinstance(doc, yamlio.LinedDict):
+        out.error(1, None, "a preset must be a mapping with 'effect', 'version' and 'values'")
+        raise PresetError(out.issues)
+    version, description = _header(doc, out, effect)
+    values = _values(doc, out, params, strict)
+    out.raise_if_errors()
+    p = Path(path)
+    preset = Preset(effect, p.stem, values, version, description, p)
+    return preset, out.issues
+
+
+def load_preset(
+    path: Path, params: Sequence[ParamSpec], effect: str, strict: bool = True
+) -> tuple[Preset, list[PresetIssue]]:
+    """Read and validate a preset file (never modifies it); see parse_preset."""
+    try:
+        size = path.stat().st_size
+        if size > yamlio.MAX_YAML_BYTES:
+            raise yamlio.YamlError(
+                str(path), None, f"file is {size} bytes, over the {yamlio.MAX_YAML_BYTES} byte limit for YAML"
+            )
+        text = path.read_text(encoding="utf-8")
+    except yamlio.YamlError as exc:
+        raise PresetError([PresetIssue(str(path), None, None, exc.message)]) from None
+    except UnicodeDecodeError:
+        raise PresetError([PresetIssue(str(path), None, None, "file is not UTF-8 text")]) from None
+    except OSError as exc:
+        reason = exc.strerror or str(exc)
+        raise PresetError([PresetIssue(str(path), None, None, f"cannot read: {reason}")]) from None
+    preset, issues = parse_preset(text, str(path), params, effect, strict)
+    return dataclasses.replace(preset, path=path), issues
+
+
+def _yaml_line(key: str, data: object) -> str:
+    """`key: value` in PyYAML's quoting (so `on`, `null`, `#x` survive) and flow lists."""
+    flow = None if isinstance(data, list) else False  # None: innermost lists in flow style
+    return yaml.dump(
+        {key: data},
+        Dumper=yamlio.Dumper,
+        default_flow_style=flow,
+        sort_keys=False,
+        allow_unicode=True,
+        width=1 << 30,
+    )
+
+
+def dump_preset(preset: Preset, params: Sequence[ParamSpec]) -> str:
+    """The preset as YAML text: header, then values in parameter order, one comment per group.
+
+    Output is stable (same preset, same text) so that presets diff well in git. Values
+    for names that are not parameters go last under their own comment.
+    """
+    parts = [_yaml_line("effect", preset.effect), _yaml_line("version", preset.version)]
+    if preset.description:
+        parts.append(_yaml_line("description", preset.description))
+    if not preset.values:
+        parts.append("values: {}\n")
+        return "".join(parts)
+    parts.append("values:\n")
+
+    groups: dict[str, list[ParamSpec]] = {}
+    seen: set[str] = set()
+    for spec in params:
+        if spec.name in preset.values and spec.name not in seen:
+            seen.add(spec.name)
+            groups.setdefault(spec.group, []).append(spec)
+    extra = [name for name in preset.values if name not in seen]
+
+    def block(comment: str, lines: list[str]) -> None:
+        parts.append("  # " + " ".join(comment.split()) + "\n")
+        for chunk in lines:
+            # split on "\n" only: str.splitlines would also cut at U+2028 inside a quoted string
+            parts.extend("  " + ln + "\n" for ln in chunk.rstrip("\n").split("\n"))
+
+    for group, specs in groups.items():
+        block(group, [_yaml_line(s.name, to_yaml_value(s, preset.values[s.name])) for s in specs])
+    if extra:
+        block("not parameters of this effect", [_yaml_line(n, plain_yaml(preset.values[n])) for n in extra])
+    return "".join(parts)

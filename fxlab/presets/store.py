@@ -1,0 +1,160 @@
+"""Where an effect's presets live, and saving them without ever losing the previous file.
+
+Presets are searched in the effect's own `presets/` folder first, then in the repository's
+`presets/<effect>/` (docs/effect-format.md). Saves go through `atomic_write_text`: a crash,
+a full disk or a kill at any moment leaves either the old file or the new one, never a
+truncated mix.
+"""
+
+from __future__ import annotations
+
+import contextlib
+import os
+import secrets
+from collections.abc import Sequence
+from pathlib import Path
+
+from .. import yamlio
+from ..params.spec import ParamSpec
+from ..params.values import closest_name
+from .model import Preset, PresetError, PresetIssue, dump_preset, parse_preset
+
+PRESET_SUFFIXES = (".yaml", ".yml")
+
+
+def preset_dirs(effect_dir: Path, repo_presets: Path | None, effect_name: str | None = None) -> list[Path]:
+    """Folders searched for an effect's presets, in priority order (they need not exist).
+
+    `effect_name` defaults to the effect folder's name.
+    """
+    dirs = [effect_dir / "presets"]
+    if repo_presets is not None:
+        dirs.append(repo_presets / (effect_name or effect_dir.name))
+    unique: list[Path] = []
+    for d in dirs:
+        if not any(_same(d, u) for u in unique):
+            unique.append(d)
+    return unique
+
+
+def _same(a: Path, b: Path) -> bool:
+    try:
+        return a.resolve() == b.resolve()
+    except OSError:
+        return a == b
+
+
+def _is_preset_file(p: Path) -> bool:
+    # Dot-files are skipped: that is where an interrupted save's temp file would be.
+    return p.suffix in PRESET_SUFFIXES and not p.name.startswith(".") and p.is_file()
+
+
+def list_presets(effect_name: str, effect_dir: Path, repo_presets: Path | None) -> dict[str, Path]:
+    """Preset name -> file; the effect's own folder wins over the repository's on a clash."""
+    found: dict[str, Path] = {}
+    for d in preset_dirs(effect_dir, repo_presets, effect_name):
+        try:
+            entries = sorted(d.iterdir())
+        except OSError:  # missing or unreadable folder: nothing to list there
+            continue
+        for p in entries:
+            if _is_preset_file(p):
+                found.setdefault(p.stem, p)
+    return found
+
+
+def _looks_like_path(ref: str) -> bool:
+    seps = [os.sep] + ([os.altsep] if os.altsep else [])
+    return any(s in ref for s in seps) or ref.endswith(PRESET_SUFFIXES)
+
+
+def resolve_preset(ref: str, effect_name: str, effect_dir: Path, repo_presets: Path | None) -> Path:
+    """A preset name of the effect, or a path to a preset file -> the file to load."""
+    if _looks_like_path(ref):
+        candidate = Path(ref)
+        if candidate.is_file():
+            return candidate
+        if os.sep in ref or (os.altsep and os.altsep in ref):
+            raise PresetError([PresetIssue(ref, None, None, "no such preset file")])
+        ref = candidate.stem  # "sunset.yaml" with no such file here: try it as a name
+    available = list_presets(effect_name, effect_dir, repo_presets)
+    if ref in available:
+        return available[ref]
+    if available:
+        near = closest_name(ref, available)
+        hint = f"did you mean {near!r}? " if near else ""
+        listing = f"{hint}available: {', '.join(sorted(available))}"
+    else:
+        where = " or ".join(str(d) for d in preset_dirs(effect_dir, repo_presets, effect_name))
+        listing = f"the effect has no presets (looked in {where})"
+    message = f"no preset {ref!r} for effect {effect_name!r}; {listing}"
+    raise PresetError([PresetIssue(ref, None, None, message)])
+
+
+def _fsync_dir(directory: Path) -> None:
+    """Make the rename itself durable; some file systems cannot fsync a folder, which is fine."""
+    try:
+        fd = os.open(directory, os.O_RDONLY | getattr(os, "O_DIRECTORY", 0))
+    except OSError:
+        return
+    try:
+        with contextlib.suppress(OSError):
+            os.fsync(fd)
+    finally:
+        os.close(fd)
+
+
+def _open_temp(target: Path) -> tuple[int, Path]:
+    """A new, exclusive temp file beside `target`; created 0o666 so the umask applies as usual."""
+    flags = os.O_WRONLY | os.O_CREAT | os.O_EXCL | getattr(os, "O_BINARY", 0)
+    while True:
+        tmp = target.with_name(f".{target.name}.{secrets.token_hex(6)}.tmp")
+        try:
+            return os.open(tmp, flags, 0o666), tmp
+        except FileExistsError:
+            continue
+
+
+def atomic_write_text(path: Path, text: str) -> None:
+    """Replace `path` with `text` (UTF-8) atomically, keeping an existing file's mode.
+
+    Writes a temp file in the same folder (same file system, so the rename is atomic),
+    flushes and fsyncs it, renames it over the target and fsyncs the folder. On any failure
+    the temp file is removed and the previous file is untouched. A symlink is followed, so
+    the link stays and its target is replaced.
+    """
+    target = Path(os.path.realpath(path)) if os.path.islink(path) else Path(path)
+    data = text.encode("utf-8")
+    try:
+        mode: int | None = os.stat(target).st_mode & 0o7777
+    except FileNotFoundError:
+        mode = None
+    fd, tmp = _open_temp(target)
+    try:
+        with os.fdopen(fd, "wb") as f:
+            f.write(data)
+            f.flush()
+            os.fsync(f.fileno())
+        if mode is not None:
+            os.chmod(tmp, mode)
+        os.replace(tmp, target)
+    except BaseException:
+        with contextlib.suppress(OSError):
+            os.unlink(tmp)
+        raise
+    _fsync_dir(target.parent)
+
+
+def save_preset(preset: Preset, params: Sequence[ParamSpec], path: Path) -> None:
+    """Write the preset atomically, refusing to write a file that `fxlab check` would reject.
+
+    Raises PresetError (nothing written) for values that do not fit `params`.
+    """
+    text = dump_preset(preset, params)
+    size = len(text.encode("utf-8"))
+    if size > yamlio.MAX_YAML_BYTES:
+        message = f"preset would be {size} bytes, over the {yamlio.MAX_YAML_BYTES} byte limit for YAML"
+        raise PresetError([PresetIssue(str(path), None, None, message)])
+    parse_preset(text, str(path), params, preset.effect, strict=True)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    atomic_write_text(path, text)

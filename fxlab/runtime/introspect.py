@@ -1,0 +1,38 @@
+"""Which parameters survive compilation: the GL half of the parameter list.
+
+The source text decides which parameters exist (sliders must not vanish when a branch is
+dead); the linked programs decide which are active, so the workbench can grey the rest.
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+from fxlab.effects import Effect
+from fxlab.gl.context import GLUnavailable
+from fxlab.gl.program import ShaderBuildError, build_program
+from fxlab.params.build import mark_active
+from fxlab.params.spec import ParamSpec
+
+
+def active_uniform_names(effect: Effect, ctx: Any) -> set[str]:
+    names: set[str] = set()
+    for ps in effect.sources.values():
+        prog = build_program(ctx, ps.vertex, ps.fragment, ps.geometry)
+        names |= set(prog.active_uniforms())
+        prog.release()
+    return names
+
+
+def mark_effect_active(effect: Effect, ctx: Any = None) -> tuple[list[ParamSpec], str]:
+    """Params with `active` set from the drivers' introspection; a note says when that was impossible."""
+    from fxlab.runtime.render import shared_context
+
+    try:
+        ctx = ctx or shared_context()
+        active = active_uniform_names(effect, ctx)
+    except GLUnavailable as exc:
+        return list(effect.params), f"no GL, active flags unknown: {exc}"
+    except ShaderBuildError as exc:
+        return list(effect.params), f"shaders do not build, active flags unknown:\n{exc}"
+    return mark_active(effect.params, active), ""

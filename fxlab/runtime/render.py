@@ -1,0 +1,83 @@
+"""One-shot headless renders: the path shared by `fxlab render`, snapshots and tests."""
+
+from __future__ import annotations
+
+from collections.abc import Mapping
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from fxlab.effects import Effect, load_effect, repo_presets_dir
+from fxlab.gl.context import create_headless_context, renderer_info
+from fxlab.params.spec import Value
+from fxlab.presets.model import Preset, load_preset
+from fxlab.presets.store import resolve_preset
+from fxlab.runtime.executor import FrameResult, Renderer
+from fxlab.runtime.frame import FrameInputs
+
+_CONTEXT: Any = None
+
+
+def shared_context() -> Any:
+    """One headless context per process: creating EGL contexts is slow and they are not freed promptly."""
+    global _CONTEXT
+    if _CONTEXT is None:
+        _CONTEXT = create_headless_context()
+    return _CONTEXT
+
+
+@dataclass
+class RenderOutcome:
+    image: np.ndarray  # the output (or captured pass) in GL order
+    result: FrameResult
+    warnings: list[str] = field(default_factory=list)
+    renderer: dict[str, str | None] = field(default_factory=dict)
+
+
+def load_values(effect: Effect, preset_ref: str | None, strict: bool = False) -> tuple[dict[str, Value], list[str]]:
+    """Preset values for an effect (lenient by default: what fits loads, the rest becomes warnings)."""
+    if not preset_ref:
+        return {}, []
+    path = resolve_preset(preset_ref, effect.name, effect.root, repo_presets_dir())
+    preset, issues = load_preset(path, effect.params, effect.name, strict=strict)
+    return dict(preset.values), [str(i) for i in issues]
+
+
+def load_preset_for(effect: Effect, preset_ref: str) -> Preset:
+    path = resolve_preset(preset_ref, effect.name, effect.root, repo_presets_dir())
+    return load_preset(path, effect.params, effect.name, strict=False)[0]
+
+
+def render_effect(
+    effect: Effect | str | Path,
+    values: Mapping[str, Value] | None = None,
+    size: tuple[int, int] = (512, 512),
+    inputs: FrameInputs | None = None,
+    capture_pass: str | None = None,
+    frames: int = 1,
+    ctx: Any = None,
+) -> RenderOutcome:
+    """Render `frames` frames (persistent resources need more than one) and return the last image."""
+    eff = effect if isinstance(effect, Effect) else load_effect(effect)
+    ctx = ctx or shared_context()
+    keep = (capture_pass,) if capture_pass else ()
+    renderer = Renderer(ctx, eff, size, keep=keep)
+    try:
+        inputs = inputs or FrameInputs()
+        result = FrameResult()
+        for n in range(max(1, frames)):
+            frame_inputs = FrameInputs(
+                time=inputs.time + n * inputs.time_delta,
+                time_delta=inputs.time_delta,
+                frame=inputs.frame + n,
+                mouse=inputs.mouse,
+                camera=inputs.camera,
+            )
+            result = renderer.render(values, frame_inputs, capture=keep)
+        image = result.captures[capture_pass] if capture_pass else renderer.output_image()
+        return RenderOutcome(image, result, list(eff.warnings) + renderer.warnings,
+                             renderer_info(ctx).as_dict())
+    finally:
+        renderer.release()

@@ -1,0 +1,456 @@
+"""GLSL source expansion: ``#include``, ``#pragma once``, injected defines and ``#line`` bookkeeping.
+
+GL drivers know nothing of files, so fxlab splices includes into one string before compiling
+and must still report errors at the user's own file:line. That needs care, because what the
+drivers do with ``#line`` differs from what the spec suggests (measured on Mesa 22.3 llvmpipe):
+
+* ``#line N "file"`` is rejected by Mesa without ARB_shading_language_include, so only the
+  integer form ``#line N S`` is emitted, and ``ExpandedSource.files`` maps S back to a path.
+* For ``#version 330`` and later (and any ES version) the line after ``#line N`` is line N; for
+  desktop versions below 330 the compiler numbers it N + 1 (the old spec wording), while Mesa's
+  preprocessor still says N. The emitted numbers are adjusted to the root's version.
+* Mesa drops the source number S from most semantic errors (an undeclared identifier inside a
+  function body is reported as ``0:LINE``); only syntax and preprocessor errors keep it. So the
+  source number is also encoded into the line number: a line n of source S >= 1 is emitted as
+  ``S * line_stride + n`` (``#line 100012 1`` is line 12 of source 1). ``locate`` decodes either
+  way, so the mapping is right whether or not the driver kept S. The root (source 0) keeps its
+  natural numbers, so a raw log about the root file reads as usual.
+* ``#line`` directives inside a skipped ``#if`` region are ignored by the driver, so every
+  ``#else``/``#elif``/``#endif`` that follows an include in a conditional is followed by a fresh
+  ``#line`` to put the numbering back.
+
+Policy decisions: a ``#version`` in an included file is dropped (replaced by a blank line) with a
+note in ``ExpandedSource.notes``, so include files can carry one for editors and linters. A missing
+include inside a conditional block becomes an ``#error`` directive in place, because the driver's
+preprocessor may skip that branch; an unconditional missing include raises ShaderSourceError.
+"""
+
+from __future__ import annotations
+
+import os
+import re
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass, field
+from math import isfinite
+from pathlib import Path
+
+from fxlab.params.spec import SourceLocation
+
+__all__ = [
+    "DEFAULT_LINE_STRIDE",
+    "ExpandedSource",
+    "ShaderSourceError",
+    "expand",
+    "expand_text",
+    "format_define",
+]
+
+DEFAULT_LINE_STRIDE = 100_000
+"""Smallest line-number stride used to encode source numbers (grows for longer files)."""
+
+
+class ShaderSourceError(Exception):
+    """A shader cannot be assembled: missing or unreadable include, or an include cycle.
+
+    ``location`` is where the offending ``#include`` is (None for the root file itself);
+    ``chain`` lists the files of a cycle, first and last being the same file.
+    """
+
+    def __init__(
+        self, message: str, location: SourceLocation | None = None, chain: tuple[str, ...] = ()
+    ) -> None:
+        self.message = message
+        self.location = location
+        self.chain = chain
+        super().__init__(f"{location}: {message}" if location is not None else message)
+
+
+@dataclass(frozen=True)
+class ExpandedSource:
+    """One compile-ready GLSL string plus what is needed to map driver lines back to files."""
+
+    text: str
+    files: tuple[str, ...]
+    dependencies: frozenset[Path]
+    line_stride: int = DEFAULT_LINE_STRIDE
+    legacy_line_numbers: bool = False  # '#version' < 330: the compiler counts '#line N' as N + 1
+    notes: tuple[tuple[SourceLocation, str], ...] = ()
+    origins: tuple[tuple[int, int] | None, ...] = field(default=(), repr=False, compare=False)
+
+    def locate(self, source: int, line: int) -> SourceLocation:
+        """Map a driver's (source-string number, line) to the original file:line.
+
+        The line number is trusted over the source number because Mesa often reports 0.
+        """
+        if line >= self.line_stride:
+            encoded, local = divmod(line, self.line_stride)
+            if 0 < encoded < len(self.files):
+                return SourceLocation(self.files[encoded], local)
+        if 0 <= source < len(self.files):
+            return SourceLocation(self.files[source], line)
+        return SourceLocation(f"<source {source}>", line)
+
+    def location_of(self, output_line: int) -> SourceLocation | None:
+        """Original file:line of a 1-based line of ``text``; None for lines fxlab generated."""
+        if not 1 <= output_line <= len(self.origins):
+            return None
+        origin = self.origins[output_line - 1]
+        if origin is None:
+            return None
+        return SourceLocation(self.files[origin[0]], origin[1])
+
+
+# --- lexical helpers -------------------------------------------------------------------------
+
+_DIRECTIVE_RE = re.compile(r"^\s*#\s*(\w+)\s*(.*?)\s*$")
+_INCLUDE_ARG_RE = re.compile(r'^(?:"([^"]+)"|<([^>]+)>)$')
+_IDENT_RE = re.compile(r"^[A-Za-z_]\w*$")
+_VERSION_RE = re.compile(r"^(\d+)\s*(\w+)?$")
+_CONDITIONAL_OPEN = frozenset({"if", "ifdef", "ifndef"})
+_CONDITIONAL_SWITCH = frozenset({"else", "elif"})
+
+
+def _strip_comments(line: str, in_block: bool) -> tuple[str, bool]:
+    """Return the line with comments replaced by spaces, and whether a block comment is open."""
+    out: list[str] = []
+    i, n = 0, len(line)
+    in_quote = False
+    while i < n:
+        if in_block:
+            end = line.find("*/", i)
+            if end < 0:
+                return "".join(out), True
+            out.append(" ")
+            i = end + 2
+            in_block = False
+            continue
+        ch = line[i]
+        if ch == '"':  # only #include has strings; keep '//' inside them
+            in_quote = not in_quote
+        elif not in_quote and line.startswith("//", i):
+            break
+        elif not in_quote and line.startswith("/*", i):
+            in_block = True
+            i += 2
+            continue
+        out.append(ch)
+        i += 1
+    return "".join(out), in_block
+
+
+def _split_lines(text: str) -> list[str]:
+    """Split like a GLSL preprocessor does: \\r\\n, \\r and \\n end a line, nothing else."""
+    text = text.replace("\r\n", "\n").replace("\r", "\n")
+    lines = text.split("\n")
+    if lines and lines[-1] == "":
+        lines.pop()
+    return lines
+
+
+@dataclass(frozen=True)
+class _Line:
+    text: str
+    code: str  # comments stripped
+    directive: str  # '' when not a preprocessor directive
+    argument: str
+
+
+def _lex(text: str) -> list[_Line]:
+    lines: list[_Line] = []
+    in_block = False
+    for raw in _split_lines(text):
+        code, in_block_after = _strip_comments(raw, in_block)
+        match = _DIRECTIVE_RE.match(code)
+        if match:
+            lines.append(_Line(raw, code, match.group(1), match.group(2)))
+        else:
+            lines.append(_Line(raw, code, "", ""))
+        in_block = in_block_after
+    return lines
+
+
+def _guard_span(lines: Sequence[_Line]) -> tuple[int, int] | None:
+    """Indices of the '#ifndef X' and its '#endif' if they wrap the whole file, else None."""
+    significant = [i for i, ln in enumerate(lines) if ln.code.strip()]
+    if len(significant) < 3:
+        return None
+    first, second, last = significant[0], significant[1], significant[-1]
+    head, define = lines[first], lines[second]
+    if head.directive != "ifndef" or define.directive != "define":
+        return None
+    macro = head.argument.strip()
+    if not _IDENT_RE.match(macro) or define.argument.split(None, 1)[:1] != [macro]:
+        return None
+    depth = 0
+    for i in significant:
+        d = lines[i].directive
+        if d in _CONDITIONAL_OPEN:
+            depth += 1
+        elif d == "endif":
+            depth -= 1
+            if depth == 0:
+                return (first, i) if i == last else None
+    return None
+
+
+def _parse_version(argument: str) -> tuple[int, bool]:
+    """Version number and whether it is GLSL ES (ES 1.00 is written '#version 100')."""
+    match = _VERSION_RE.match(argument)
+    if not match:
+        return 330, False
+    number = int(match.group(1))
+    return number, match.group(2) == "es" or number == 100
+
+
+def format_define(name: str, value: object) -> str:
+    """The '#define' line for one injected define: bools become 1/0, None a bare define."""
+    if not _IDENT_RE.match(name) or name.startswith("GL_"):
+        raise ValueError(f"invalid define name {name!r} (identifiers only, GL_ is reserved)")
+    if value is None:
+        return f"#define {name}"
+    if isinstance(value, bool):
+        text = "1" if value else "0"
+    elif isinstance(value, int):
+        text = str(value)
+    elif isinstance(value, float):
+        if not isfinite(value):
+            raise ValueError(f"define {name}: GLSL has no literal for {value!r}")
+        text = repr(value)
+    elif isinstance(value, str):
+        if "\n" in value or "\r" in value:
+            raise ValueError(f"define {name}: value must be a single line")
+        text = value.strip()
+    else:
+        raise TypeError(f"define {name}: unsupported value type {type(value).__name__}")
+    return f"#define {name} {text}".rstrip()
+
+
+# --- expansion -------------------------------------------------------------------------------
+
+
+@dataclass
+class _Item:
+    text: str
+    origin: tuple[int, int] | None  # (source number, original line) or None for generated lines
+    sync: bool = False  # force a '#line' before this line
+
+
+@dataclass
+class _File:
+    number: int
+    display: str
+    lines: list[_Line]
+    guarded: bool
+    once: bool
+
+
+class _Expander:
+    """State of one expansion: one per root, so '#pragma once' means once per root."""
+
+    def __init__(self, include_paths: Sequence[Path]) -> None:
+        self.include_paths = [Path(p) for p in include_paths]
+        self.files: list[_File] = []
+        self.by_path: dict[Path, _File] = {}
+        self.dependencies: set[Path] = set()
+        self.done: set[Path] = set()  # guarded/once files already expanded unconditionally
+        self.maybe_skipped: set[Path] = set()  # once files expanded where the driver may skip them
+        self.stack: list[Path] = []
+        self.items: list[_Item] = []
+        self.notes: list[tuple[SourceLocation, str]] = []
+
+    def register(self, resolved: Path | None, display: str, text: str) -> _File:
+        lines = _lex(text)
+        once = any(ln.directive == "pragma" and ln.argument.split()[:1] == ["once"] for ln in lines)
+        info = _File(len(self.files), display, lines, _guard_span(lines) is not None, once)
+        self.files.append(info)
+        if resolved is not None:
+            self.by_path[resolved] = info
+            self.dependencies.add(resolved)
+        return info
+
+    def load(self, path: Path, display: str, where: SourceLocation | None) -> tuple[Path, _File]:
+        resolved = path.resolve()
+        known = self.by_path.get(resolved)
+        if known is not None:
+            return resolved, known
+        try:
+            text = path.read_text(encoding="utf-8")
+        except (OSError, UnicodeDecodeError) as exc:
+            raise ShaderSourceError(f"cannot read {display}: {exc}", where) from exc
+        return resolved, self.register(resolved, display, text)
+
+    def find(self, name: str, base_dir: Path) -> tuple[Path | None, list[Path]]:
+        searched = [base_dir, *self.include_paths]
+        for folder in searched:
+            candidate = folder / name
+            if candidate.is_file():
+                return candidate, searched
+        return None, searched
+
+    def emit_file(self, info: _File, base_dir: Path, start: int, unconditional: bool) -> None:
+        """Append the lines of one file from index ``start``, expanding its includes."""
+        span = _guard_span(info.lines) if info.guarded else None
+        depth = 0
+        needs_sync = False
+        sync_next = False
+        for index in range(start, len(info.lines)):
+            line = info.lines[index]
+            number = index + 1
+            here = SourceLocation(info.display, number)
+            d = line.directive
+            in_guard = span is not None and span[0] < index < span[1]
+            effective_depth = depth - (1 if in_guard else 0)
+            text = line.text
+            if d in _CONDITIONAL_OPEN:
+                depth += 1
+            elif d == "endif":
+                depth = max(depth - 1, 0)
+            if d == "include":
+                self.include(line, here, info.number, base_dir, unconditional and effective_depth == 0)
+                if depth > 0:
+                    needs_sync = True
+                sync_next = True
+                continue
+            if d == "pragma" and line.argument.split()[:1] == ["once"]:
+                text = ""
+            elif d == "version" and info.number != 0:
+                self.notes.append((here, f"'#version {line.argument}' in an included file was dropped"))
+                text = ""
+            self.items.append(_Item(text, (info.number, number), sync_next))
+            sync_next = needs_sync and (d == "endif" or d in _CONDITIONAL_SWITCH)
+
+    def include(
+        self, line: _Line, here: SourceLocation, number: int, base_dir: Path, unconditional: bool
+    ) -> None:
+        match = _INCLUDE_ARG_RE.match(line.argument)
+        if not match:
+            raise ShaderSourceError(f'malformed #include {line.argument!r}: expected "file" or <file>', here)
+        name = match.group(1) or match.group(2)
+        found, searched = self.find(name, base_dir)
+        if found is None:
+            folders = ", ".join(str(f) for f in searched)
+            message = f'cannot find include "{name}" (searched: {folders})'
+            if unconditional:
+                raise ShaderSourceError(message, here)
+            # The driver may skip this branch; let it complain only if the branch is live.
+            self.items.append(_Item(f"#error fxlab: {message}", (number, here.line), True))
+            return
+        display = os.path.normpath(found)
+        resolved, info = self.load(found, display, here)
+        if resolved in self.stack:
+            if info.guarded or info.once:
+                return  # the driver's preprocessor would skip it: its guard is already defined
+            chain = [self.by_path[p].display for p in self.stack[self.stack.index(resolved) :]]
+            chain.append(info.display)
+            raise ShaderSourceError("include cycle: " + " -> ".join(chain), here, tuple(chain))
+        if resolved in self.done:
+            return
+        if unconditional and (info.guarded or info.once):
+            self.done.add(resolved)
+        self.stack.append(resolved)
+        guard = f"FXLAB_ONCE_{info.number}"
+        # '#pragma once' is not GLSL. Where fxlab cannot tell whether the driver will skip an
+        # earlier copy, it hands the driver a real guard instead.
+        wrap = info.once and (not unconditional or resolved in self.maybe_skipped)
+        if info.once and not unconditional:
+            self.maybe_skipped.add(resolved)
+        if wrap:
+            self.items.append(_Item(f"#ifndef {guard}", None))
+            self.items.append(_Item(f"#define {guard}", None))
+        self.emit_file(info, found.parent, 0, unconditional)
+        if wrap:
+            self.items.append(_Item("#endif", None))
+        self.stack.pop()
+
+
+def _render(
+    items: Sequence[_Item], stride: int, legacy: bool
+) -> tuple[str, tuple[tuple[int, int] | None, ...]]:
+    """Join items into text, inserting '#line N S' wherever the driver's count would drift."""
+    out: list[str] = []
+    origins: list[tuple[int, int] | None] = []
+    current = (0, 1)  # what the driver thinks the next line is
+    for index, item in enumerate(items):
+        # Nothing may precede '#version', so line 1 never gets a '#line' in front of it.
+        if index and item.origin is not None and (item.sync or item.origin != current):
+            source, line = item.origin
+            value = line + (source * stride if source else 0) - (1 if legacy else 0)
+            out.append(f"#line {value} {source}")
+            origins.append(None)
+            current = item.origin
+        out.append(item.text)
+        origins.append(item.origin)
+        current = (current[0], current[1] + 1)
+    return "\n".join(out) + "\n", tuple(origins)
+
+
+def _assemble(
+    root: _File,
+    root_path: Path | None,
+    expander: _Expander,
+    base_dir: Path,
+    defines: Mapping[str, object],
+    default_version: str,
+) -> ExpandedSource:
+    lines = root.lines
+    version_index = next((i for i, ln in enumerate(lines) if ln.code.strip()), None)
+    if version_index is not None and lines[version_index].directive == "version":
+        version_arg = lines[version_index].argument
+        expander.items.append(_Item(lines[version_index].text.strip(), (0, version_index + 1)))
+        start = version_index + 1
+    else:
+        version_line = default_version.strip()
+        match = _DIRECTIVE_RE.match(version_line)
+        if not match or match.group(1) != "version":
+            raise ValueError(f"default_version must be a '#version' line, got {default_version!r}")
+        version_arg = match.group(2)
+        expander.items.append(_Item(version_line, None))
+        start = 0
+    number, es = _parse_version(version_arg)
+    legacy = not es and number < 330
+    expander.items.extend(_Item(format_define(k, v), None) for k, v in defines.items())
+    if root_path is not None:
+        expander.stack.append(root_path)
+    expander.emit_file(root, base_dir, start, True)
+    longest = max(len(f.lines) for f in expander.files) + 2
+    stride = DEFAULT_LINE_STRIDE
+    while stride <= longest:
+        stride *= 10
+    text, origins = _render(expander.items, stride, legacy)
+    return ExpandedSource(
+        text=text,
+        files=tuple(f.display for f in expander.files),
+        dependencies=frozenset(expander.dependencies),
+        line_stride=stride,
+        legacy_line_numbers=legacy,
+        notes=tuple(expander.notes),
+        origins=origins,
+    )
+
+
+def expand(
+    path: Path,
+    include_paths: Sequence[Path] = (),
+    defines: Mapping[str, object] = {},  # noqa: B006 - read only
+    default_version: str = "#version 330 core",
+) -> ExpandedSource:
+    """Expand a shader file into one compile-ready string (see the module docstring)."""
+    path = Path(path)
+    expander = _Expander(include_paths)
+    display = os.path.normpath(path)
+    resolved, root = expander.load(path, display, None)
+    return _assemble(root, resolved, expander, path.parent, defines, default_version)
+
+
+def expand_text(
+    text: str,
+    name: str,
+    base_dir: Path,
+    include_paths: Sequence[Path] = (),
+    defines: Mapping[str, object] = {},  # noqa: B006 - read only
+    default_version: str = "#version 330 core",
+) -> ExpandedSource:
+    """Expand shader source held as a string (built-ins); ``name`` labels it in messages."""
+    expander = _Expander(include_paths)
+    root = expander.register(None, name, text)
+    return _assemble(root, None, expander, Path(base_dir), defines, default_version)

@@ -1,0 +1,1 @@
+// fixture: only its existence matters to the graph tests
