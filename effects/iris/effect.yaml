@@ -1,9 +1,9 @@
 name: iris
-description: Ray-traced eye (Luna): refraction through the cornea onto an iris sphere, limbus blend (single pass)
+description: "Ray-traced eye (Luna): refraction through the cornea onto an iris sphere, limbus blend (single pass)"
 camera:
   type: perspective
   fov: 30
-  distance: 3.6
+  distance: 4.6
   yaw: 0
   pitch: 0
 passes:

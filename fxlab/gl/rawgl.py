@@ -123,3 +123,24 @@ def set_mirrored_wrap(target: int, glo: int) -> None:
     for pname in (GL_TEXTURE_WRAP_S, GL_TEXTURE_WRAP_T, GL_TEXTURE_WRAP_R):
         lib.glTexParameteri(target, pname, GL_MIRRORED_REPEAT)
     lib.glBindTexture(target, 0)
+
+
+GL_COLOR = 0x1800
+GL_DEPTH = 0x1801
+
+
+@cache
+def _clear_buffer() -> ctypes._CFuncPtr:  # type: ignore[name-defined]
+    lib = ctypes.CDLL(ctypes.util.find_library("OpenGL") or "libGL.so.1")
+    fn = lib.glClearBufferfv
+    fn.argtypes = [ctypes.c_uint, ctypes.c_int, ctypes.POINTER(ctypes.c_float)]
+    return fn
+
+
+def clear_color_attachment(index: int, rgba: tuple[float, float, float, float]) -> None:
+    """Clear one colour attachment of the bound framebuffer (glClear would clear all of them)."""
+    _clear_buffer()(GL_COLOR, index, (ctypes.c_float * 4)(*rgba))
+
+
+def clear_depth_attachment(depth: float) -> None:
+    _clear_buffer()(GL_DEPTH, 0, (ctypes.c_float * 1)(depth))

@@ -51,3 +51,26 @@ def create_target(ctx: moderngl.Context, colors: list[Attachment], depth: Attach
     fbo = ctx.detect_framebuffer(raw)
     _ = ctx.error  # detect_framebuffer leaves a harmless GL_INVALID_OPERATION from its queries
     return RenderTarget(fbo, size, raw)
+
+
+def clear_attachments(
+    target: RenderTarget,
+    colors: dict[int, tuple[float, float, float, float]],
+    depth: float | None,
+    viewport: tuple[int, int, int, int] | None = None,
+) -> None:
+    """Clear chosen attachments only, inside the viewport, whatever the pass's write masks are."""
+    fbo = target.fbo
+    fbo.use()
+    masks = (fbo.color_mask, fbo.depth_mask)
+    fbo.color_mask = (True, True, True, True)
+    fbo.depth_mask = True
+    fbo.scissor = viewport
+    try:
+        for index, rgba in colors.items():
+            rawgl.clear_color_attachment(index, rgba)
+        if depth is not None:
+            rawgl.clear_depth_attachment(depth)
+    finally:
+        fbo.scissor = None
+        fbo.color_mask, fbo.depth_mask = masks

@@ -107,13 +107,14 @@ def _resource(r: Reader, name: str, m: LinedDict) -> s.ResourceSpec:
     kind = r.choice(m, "kind", w, s.KINDS, "2d")
     depth = kind in s.DEPTH_KINDS
     fmts, other = (s.DEPTH_FORMATS, s.COLOR_FORMATS) if depth else (s.COLOR_FORMATS, s.DEPTH_FORMATS)
-    fmt = m.get("format", "depth24" if depth else "rgba8")
-    if fmt in other:
+    default_fmt = "depth24" if depth else "rgba8"
+    fmt = m.get("format", default_fmt)
+    if isinstance(fmt, str) and fmt in other:
         fix = "kind: depth or depth_cube" if not depth else f"a depth format ({', '.join(s.DEPTH_FORMATS)})"
         r.err(m.line_of("format"), f"{w}: format '{fmt}' does not fit kind '{kind}'; use {fix}")
-        fmt = next(iter(fmts))
+        fmt = default_fmt
     else:
-        fmt = r.choice(m, "format", w, tuple(fmts), next(iter(fmts)))
+        fmt = r.choice(m, "format", w, tuple(fmts), default_fmt)
     size = _size(r, m, w, kind)
     layers = r.int_(m, "layers", w, None, 1, 2048)
     if layers is not None and kind not in ("2d_array", "3d"):
@@ -409,11 +410,14 @@ def load_effect(folder_or_yaml: Path) -> s.EffectSpec:
     if snap is not None:
         r.keys(snap, _SNAPSHOT_KEYS, "snapshot")
     name = r.str_(top, "name", "effect.yaml") or path.parent.resolve().name
+    description = top.get("description", "")
+    if not isinstance(description, str):
+        r.err(top.line_of("description"), f"'description' must be a string, not {describe(description)}")
     defines, camera = r.defines(top, "effect.yaml"), _camera(r, top)
     r.diags.raise_if_errors()
     return s.EffectSpec(
         name=name,
-        description=str(top.get("description", "") or ""),
+        description=description if isinstance(description, str) else "",
         root=path.parent, path=path, output=output, include_paths=tuple(includes),
         defines=defines, camera=camera,
         meshes=MappingProxyType(meshes), resources=MappingProxyType(resources), passes=tuple(passes),

@@ -25,7 +25,7 @@ from fxlab.gl.draw import (
     upload_geometry,
 )
 from fxlab.gl.program import Program, ShaderBuildError, build_program
-from fxlab.gl.targets import RenderTarget, create_target
+from fxlab.gl.targets import RenderTarget, clear_attachments, create_target
 from fxlab.gl.textures import GpuTexture, create_texture
 from fxlab.gl.timing import PassTimer, PassTiming
 from fxlab.graph.compile import compile_plan
@@ -136,6 +136,10 @@ class Renderer:
             self.meshes[name] = SceneMesh(name, data, model, geo)
 
     def _allocate(self) -> None:
+        try:
+            self.plan.check_size(self.output_size)  # refuse oversized targets before allocating any
+        except GraphError as exc:
+            raise RenderError([str(d) for d in exc.diagnostics]) from None
         errors: list[str] = []
         slot_textures: dict[int, GpuTexture] = {}
         pingpong = {r for p in self.plan.passes for r in p.pingpong}
@@ -158,7 +162,8 @@ class Renderer:
                 if name in pingpong:
                     self._spares[name] = allocate(self.ctx, res, size)
                 if res.persistent:
-                    self._clear_texture(tex)
+                    init = tuple(res.initial_clear())
+                    self._clear_texture(tex, (init * 4)[:4] if len(init) == 1 else init)  # type: ignore[arg-type]
             except (ResourceError, ValueError) as exc:
                 errors.append(str(exc))
         if errors:
@@ -283,12 +288,13 @@ class Renderer:
     def output_image(self) -> np.ndarray:
         return self.read(self.plan.effect.output)
 
-    def _clear_texture(self, tex: GpuTexture) -> None:
+    def _clear_texture(self, tex: GpuTexture, value: tuple[float, float, float, float] | None = None) -> None:
+        """Fill every face of a texture with its resource's initial value (colour 0, depth 1)."""
+        rgba = value or (0.0, 0.0, 0.0, 0.0)
         for face in range(tex.faces):
-            target = self._target([tex] if not tex.fmt.depth else [], tex if tex.fmt.depth else None,
-                                  face if tex.faces == 6 else None, None)
-            target.use()
-            target.fbo.clear(0.0, 0.0, 0.0, 0.0, depth=1.0)
+            colors = [] if tex.fmt.depth else [tex]
+            target = self._target(colors, tex if tex.fmt.depth else None, face if tex.faces == 6 else None, None)
+            clear_attachments(target, {} if tex.fmt.depth else {0: rgba}, rgba[0] if tex.fmt.depth else None)
 
     def _clear_disabled(self, planned: PlannedPass) -> None:
         """A disabled pass contributes nothing: targets it would start are cleared, later ones untouched."""
@@ -367,18 +373,16 @@ class Renderer:
     def _clear(
         self, target: RenderTarget, planned: PlannedPass, viewport: tuple[int, int, int, int] | None
     ) -> None:
+        """Apply the resolved clear to the attachments it targets (first writers by default)."""
         clear = planned.clear
-        if clear.color is None and clear.depth is None:
-            return
+        spec = planned.spec
+        chosen = set(planned.clear_targets)
+        colors: dict[int, tuple[float, float, float, float]] = {}
         if clear.color is not None:
-            r, g, b, a = clear.color
-            target.fbo.clear(r, g, b, a, depth=clear.depth if clear.depth is not None else 1.0, viewport=viewport)
-            return
-        # depth only: keep colour by masking it
-        mask = target.fbo.color_mask
-        target.fbo.color_mask = (False, False, False, False)
-        target.fbo.clear(depth=clear.depth, viewport=viewport)
-        target.fbo.color_mask = mask
+            colors = {i: clear.color for i, r in enumerate(spec.color_writes) if r in chosen}
+        depth = clear.depth if spec.depth_write and spec.depth_write in chosen else None
+        if colors or depth is not None:
+            clear_attachments(target, colors, depth, viewport)
 
     def _bind_inputs(
         self,

@@ -79,7 +79,7 @@ def load_input(ctx: Any, res: ResourceSpec, root: Path) -> GpuTexture:
 
 def _input_data(res: ResourceSpec, root: Path, components: int) -> np.ndarray:
     if res.generator:
-        return generate_texture(res.generator, res.args)
+        return generate_texture(res.generator, {**res.args, "channels": components})
     files = [root / f for f in (res.file or ())]
     if res.kind in ("cube", "depth_cube"):
         if len(files) == 6:

@@ -225,8 +225,8 @@ class OrbitCamera:
     far: float = 100.0
     target: tuple[float, float, float] = (0.0, 0.0, 0.0)
     distance: float = 3.0
-    yaw: float = 0.0
-    pitch: float = 0.0
+    yaw: float = 30.0  # defaults match fxlab.graph.spec.CameraSpec
+    pitch: float = 15.0
     up: tuple[float, float, float] = field(default=(0.0, 1.0, 0.0))
 
     def __post_init__(self) -> None:

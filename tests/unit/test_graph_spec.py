@@ -88,6 +88,7 @@ def test_every_pass_key_parses(tmp_path: Path) -> None:
           arr:   {kind: 2d_array, size: [32, 16], layers: 4}
           vol:   {kind: 3d, format: r32f, size: [8, 8, 4]}
           shadow: {kind: depth, format: depth32f, size: [300, 200], compare: less_equal}
+          plain_depth: {kind: depth}
           ramp:  {generator: ramp, args: {thin: [1, 0.75, 0.55]}}
           prev:  {format: rgba16f, persistent: true, clear: [0, 0, 0, 1]}
         passes:
@@ -120,7 +121,9 @@ def test_every_pass_key_parses(tmp_path: Path) -> None:
     env, arr, vol = spec.resources["env"], spec.resources["arr"], spec.resources["vol"]
     assert env.size == SizeSpec(None, (64, 64)) and env.mipmaps and env.is_cube
     assert arr.layers == 4 and vol.layers == 4 and vol.size.absolute == (8, 8, 4)
+    assert arr.format == "rgba8" and spec.resources["shadow"].format == "depth32f"
     assert spec.resources["shadow"].compare == "less_equal"
+    assert spec.resources["plain_depth"].format == "depth24"
     assert spec.resources["ramp"].is_input and spec.resources["ramp"].args == {"thin": (1, 0.75, 0.55)}
     assert spec.resources["prev"].initial_clear == (0, 0, 0, 1)
     sky, main, add, once = spec.passes

@@ -67,7 +67,9 @@ def test_sphere_winding_points_away_from_centre() -> None:
     m = P.sphere(1.0, 50, 50)
     p = m.positions.astype(np.float64)
     centroids = p[m.indices.astype(np.int64)].mean(axis=1)
-    assert np.all(np.einsum("ij,ij->i", m.face_normals(), centroids) > 0.99 * np.linalg.norm(centroids, axis=1))
+    assert np.all(
+        np.einsum("ij,ij->i", m.face_normals(), centroids) > 0.99 * np.linalg.norm(centroids, axis=1)
+    )
     assert m.triangle_count == 2 * 50 * 49  # pole fans lose their degenerate halves
 
 
@@ -318,7 +320,9 @@ def test_generate_errors_name_the_fix() -> None:
         P.generate("capsule", {"radius": "big"})
     with pytest.raises(SceneError, match="must be true or false"):
         P.generate("room", {"furniture": 1})
-    with pytest.raises(SceneError, match=r"'side' must be one of right, left, got 'lfet' \(did you mean 'left'\?\)"):
+    with pytest.raises(
+        SceneError, match=r"'side' must be one of right, left, got 'lfet' \(did you mean 'left'\?\)"
+    ):
         P.generate("hand", {"side": "lfet"})
     with pytest.raises(SceneError, match="minor < major"):
         P.generate("torus", {"major": 0.2, "minor": 0.3})
