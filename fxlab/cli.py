@@ -81,7 +81,7 @@ def cmd_params(args: argparse.Namespace) -> int:
         params, note = mark_effect_active(effect)
     rows = [_param_row(p) for p in params]
     if args.json:
-        print(json.dumps({"effect": effect.name, "params": rows, "warnings": effect.warnings}, indent=2))
+        print(json.dumps({"effect": effect.name, "params": rows, "warnings": effect.warnings, "note": note}, indent=2))
     else:
         for w in effect.warnings:
             print(f"warning: {w}", file=sys.stderr)
@@ -123,9 +123,20 @@ def _print_param_table(rows: list[dict[str, Any]]) -> None:
         rng = "" if r["min"] is None else f"{r['min']:g}..{r['max']:g}" + (" log" if r["log"] else "")
         if r["range_inferred"] and rng:
             rng += " (inferred)"
-        table.append((r["name"], r["type"], _short(r["default"]), rng, r["group"], r["widget"],
-                      "yes" if r["active"] else "no"))
-    widths = [max(len(h), *(len(str(t[i])) for t in table)) if table else len(h) for i, h in enumerate(header)]
+        table.append(
+            (
+                r["name"],
+                r["type"],
+                _short(r["default"]),
+                rng,
+                r["group"],
+                r["widget"],
+                "yes" if r["active"] else "no",
+            )
+        )
+    widths = [
+        max(len(h), *(len(str(t[i])) for t in table)) if table else len(h) for i, h in enumerate(header)
+    ]
     print("  ".join(h.ljust(w) for h, w in zip(header, widths, strict=True)))
     for t in table:
         print("  ".join(str(c).ljust(w) for c, w in zip(t, widths, strict=True)))
@@ -178,8 +189,10 @@ def cmd_render(args: argparse.Namespace) -> int:
     for w in effect.warnings + warnings:
         print(f"warning: {w}", file=sys.stderr)
     inputs = FrameInputs(time=args.time, frame=args.frame)
-    outcome = render_effect(effect, values, args.size, inputs, capture_pass=args.pass_name, frames=args.frames)
-    for w in outcome.warnings[len(effect.warnings):]:
+    outcome = render_effect(
+        effect, values, args.size, inputs, capture_pass=args.pass_name, frames=args.frames
+    )
+    for w in outcome.warnings[len(effect.warnings) :]:
         print(f"warning: {w}", file=sys.stderr)
     data = outcome.image
     if args.raw:
@@ -220,15 +233,26 @@ def cmd_start(args: argparse.Namespace) -> int:
             run_workbench = None
         if run_workbench is not None:
             return run_workbench(effect, preset=args.preset)
-    ns = argparse.Namespace(effect=effect, preset=args.preset, size=(960, 540), time=0.0, frame=0,
-                            out=args.out or f"out/{effect}.png", raw=None, pass_name=None, frames=1,
-                            normalize=False)
+    ns = argparse.Namespace(
+        effect=effect,
+        preset=args.preset,
+        size=(960, 540),
+        time=0.0,
+        frame=0,
+        out=args.out or f"out/{effect}.png",
+        raw=None,
+        pass_name=None,
+        frames=1,
+        normalize=False,
+    )
     print("no display: rendering headlessly instead of opening the workbench")
     return cmd_render(ns)
 
 
 def build_parser() -> argparse.ArgumentParser:
-    parser = argparse.ArgumentParser(prog="fxlab", description="Live shader workbench: effects, presets, renders.")
+    parser = argparse.ArgumentParser(
+        prog="fxlab", description="Live shader workbench: effects, presets, renders."
+    )
     sub = parser.add_subparsers(dest="command", metavar="COMMAND")
 
     def add(name: str, func: Callable[[argparse.Namespace], int], help: str) -> argparse.ArgumentParser:
@@ -236,7 +260,11 @@ def build_parser() -> argparse.ArgumentParser:
         p.set_defaults(func=func)
         return p
 
-    p = add("start", cmd_start, "open the workbench on the default effect, or render it to a PNG without a display")
+    p = add(
+        "start",
+        cmd_start,
+        "open the workbench on the default effect, or render it to a PNG without a display",
+    )
     p.add_argument("effect", nargs="?")
     p.add_argument("--preset")
     p.add_argument("--out")
@@ -277,8 +305,13 @@ def build_parser() -> argparse.ArgumentParser:
 def _extension_commands() -> list[Callable[[Any], None]]:
     """Commands that live with their feature (bench, snapshot, export, open...)."""
     found: list[Callable[[Any], None]] = []
-    for module in ("fxlab.runtime.bench", "fxlab.ui.commands", "fxlab.testing.commands", "fxlab.export.commands",
-                   "fxlab.lift"):
+    for module in (
+        "fxlab.runtime.bench",
+        "fxlab.ui.commands",
+        "fxlab.testing.commands",
+        "fxlab.export.commands",
+        "fxlab.lift",
+    ):
         try:
             mod = __import__(module, fromlist=["register"])
         except ModuleNotFoundError as exc:

@@ -130,7 +130,9 @@ class Effect:
         """Per pass: every sampler its shaders declare, and those bound by @texture instead of the graph."""
         out: dict[str, ShaderInterface] = {}
         for name, decls in self.uniforms.items():
-            samplers = {d.name: d.type for d in decls if d.type.startswith(("sampler", "isampler", "usampler"))}
+            samplers = {
+                d.name: d.type for d in decls if d.type.startswith(("sampler", "isampler", "usampler"))
+            }
             textured = frozenset(d.name for d in decls if any(a.name == "texture" for a in d.annotations))
             out[name] = ShaderInterface(samplers=samplers, file_bound=textured)
         return out

@@ -73,5 +73,5 @@ def load_cross(path: str | Path, components: int = 4) -> np.ndarray:
     if w != 4 * n or h != 3 * n:
         raise ValueError(f"{path}: a horizontal cross must be 4n x 3n pixels, got {w}x{h}")
     cells = {0: (1, 2), 1: (1, 0), 2: (0, 1), 3: (2, 1), 4: (1, 1), 5: (1, 3)}  # face -> (row, col)
-    faces = [img[r * n:(r + 1) * n, c * n:(c + 1) * n] for r, c in (cells[f] for f in range(6))]
+    faces = [img[r * n : (r + 1) * n, c * n : (c + 1) * n] for r, c in (cells[f] for f in range(6))]
     return np.ascontiguousarray(np.stack(faces))

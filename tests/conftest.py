@@ -27,7 +27,9 @@ _PROBE = (
 def gl_probe() -> tuple[bool, str]:
     env = dict(os.environ, EGL_PLATFORM=os.environ.get("EGL_PLATFORM", "surfaceless"))
     try:
-        out = subprocess.run([sys.executable, "-c", _PROBE], capture_output=True, text=True, timeout=60, env=env)
+        out = subprocess.run(
+            [sys.executable, "-c", _PROBE], capture_output=True, text=True, timeout=60, env=env
+        )
     except subprocess.TimeoutExpired:
         return False, "GL probe timed out"
     if out.returncode != 0:

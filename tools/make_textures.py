@@ -1,6 +1,6 @@
 """Regenerates the small texture files shipped with effects (deterministic: same bytes every run).
 
-    .venv/bin/python tools/make_textures.py
+.venv/bin/python tools/make_textures.py
 """
 
 from __future__ import annotations

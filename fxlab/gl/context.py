@@ -74,8 +74,10 @@ def create_headless_context(require: int = REQUIRED_GL) -> moderngl.Context:
             return moderngl.create_standalone_context(require=require, **kwargs)
         except Exception as exc:  # moderngl/glcontext raise plain Exceptions with driver text
             errors.append(f"{kwargs.get('backend', 'default')}: {exc}")
-    raise GLUnavailable(f"could not create an OpenGL {require // 100}.{require % 100 // 10} context "
-                        f"({'; '.join(errors)}). {INSTALL_HINT}")
+    raise GLUnavailable(
+        f"could not create an OpenGL {require // 100}.{require % 100 // 10} context "
+        f"({'; '.join(errors)}). {INSTALL_HINT}"
+    )
 
 
 def wrap_current_context(require: int = REQUIRED_GL) -> moderngl.Context:

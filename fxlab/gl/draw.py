@@ -31,7 +31,9 @@ class Geometry:
 
 def upload_geometry(ctx: moderngl.Context, interleaved: np.ndarray, indices: np.ndarray | None) -> Geometry:
     vbo = ctx.buffer(np.ascontiguousarray(interleaved, dtype=np.float32).tobytes())
-    ibo = ctx.buffer(np.ascontiguousarray(indices, dtype=np.uint32).tobytes()) if indices is not None else None
+    ibo = (
+        ctx.buffer(np.ascontiguousarray(indices, dtype=np.uint32).tobytes()) if indices is not None else None
+    )
     return Geometry(vbo, ibo, int(interleaved.shape[0]), int(indices.size) if indices is not None else 0)
 
 
@@ -57,19 +59,39 @@ def fullscreen_vertex_array(ctx: moderngl.Context, program: Program) -> Any:
 
 
 _FACTORS = {
-    "zero": moderngl.ZERO, "one": moderngl.ONE,
-    "src_color": moderngl.SRC_COLOR, "one_minus_src_color": moderngl.ONE_MINUS_SRC_COLOR,
-    "dst_color": moderngl.DST_COLOR, "one_minus_dst_color": moderngl.ONE_MINUS_DST_COLOR,
-    "src_alpha": moderngl.SRC_ALPHA, "one_minus_src_alpha": moderngl.ONE_MINUS_SRC_ALPHA,
-    "dst_alpha": moderngl.DST_ALPHA, "one_minus_dst_alpha": moderngl.ONE_MINUS_DST_ALPHA,
-    "constant_color": 0x8001, "one_minus_constant_color": 0x8002,
-    "constant_alpha": 0x8003, "one_minus_constant_alpha": 0x8004,
+    "zero": moderngl.ZERO,
+    "one": moderngl.ONE,
+    "src_color": moderngl.SRC_COLOR,
+    "one_minus_src_color": moderngl.ONE_MINUS_SRC_COLOR,
+    "dst_color": moderngl.DST_COLOR,
+    "one_minus_dst_color": moderngl.ONE_MINUS_DST_COLOR,
+    "src_alpha": moderngl.SRC_ALPHA,
+    "one_minus_src_alpha": moderngl.ONE_MINUS_SRC_ALPHA,
+    "dst_alpha": moderngl.DST_ALPHA,
+    "one_minus_dst_alpha": moderngl.ONE_MINUS_DST_ALPHA,
+    "constant_color": 0x8001,
+    "one_minus_constant_color": 0x8002,
+    "constant_alpha": 0x8003,
+    "one_minus_constant_alpha": 0x8004,
     "src_alpha_saturate": 0x0308,
 }
-_OPS = {"add": moderngl.FUNC_ADD, "subtract": moderngl.FUNC_SUBTRACT,
-        "reverse_subtract": moderngl.FUNC_REVERSE_SUBTRACT, "min": moderngl.MIN, "max": moderngl.MAX}
-_DEPTH_FUNCS = {"never": "0", "less": "<", "equal": "==", "less_equal": "<=", "greater": ">",
-                "not_equal": "!=", "greater_equal": ">=", "always": "1"}
+_OPS = {
+    "add": moderngl.FUNC_ADD,
+    "subtract": moderngl.FUNC_SUBTRACT,
+    "reverse_subtract": moderngl.FUNC_REVERSE_SUBTRACT,
+    "min": moderngl.MIN,
+    "max": moderngl.MAX,
+}
+_DEPTH_FUNCS = {
+    "never": "0",
+    "less": "<",
+    "equal": "==",
+    "less_equal": "<=",
+    "greater": ">",
+    "not_equal": "!=",
+    "greater_equal": ">=",
+    "always": "1",
+}
 
 
 @dataclass(frozen=True)

@@ -94,7 +94,7 @@ def _build_error(message: str, sources: dict[str, ExpandedSource]) -> ShaderBuil
         for n, m in enumerate(headers):
             end = headers[n + 1].start() if n + 1 < len(headers) else len(message)
             stage = m.group(1)
-            diags += parse_log(message[m.end():end], sources.get(stage), stage)
+            diags += parse_log(message[m.end() : end], sources.get(stage), stage)
     else:  # link errors carry no stage; map through the fragment source's table
         diags += parse_log(message, sources.get("fragment"), "link")
     return ShaderBuildError(diags, message)

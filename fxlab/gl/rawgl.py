@@ -62,7 +62,9 @@ def gl() -> _GL:
 Attachment = tuple[int, int, int | None]  # (texture glo, GL target kind, face-or-layer)
 
 
-def make_framebuffer(colors: list[tuple[int, str, int | None]], depth: tuple[int, str, int | None] | None) -> int:
+def make_framebuffer(
+    colors: list[tuple[int, str, int | None]], depth: tuple[int, str, int | None] | None
+) -> int:
     """Build an FBO from (glo, kind, face/layer) attachments; returns its GL id.
 
     kind is '2d', 'cube' (index = face), 'array' or '3d' (index = layer, None = layered).
@@ -104,7 +106,9 @@ def make_depth32f_storage(glo: int, width: int, height: int) -> None:
     """Re-specify a moderngl depth texture's storage as 32-bit float depth."""
     g = gl()
     g.bind_texture(GL_TEXTURE_2D, glo)
-    g.tex_image_2d(GL_TEXTURE_2D, 0, GL_DEPTH_COMPONENT32F, width, height, 0, GL_DEPTH_COMPONENT, GL_FLOAT, None)
+    g.tex_image_2d(
+        GL_TEXTURE_2D, 0, GL_DEPTH_COMPONENT32F, width, height, 0, GL_DEPTH_COMPONENT, GL_FLOAT, None
+    )
     g.bind_texture(GL_TEXTURE_2D, 0)
 
 

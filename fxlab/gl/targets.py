@@ -41,8 +41,10 @@ def create_target(ctx: moderngl.Context, colors: list[Attachment], depth: Attach
     size = (all_att[0][0].width, all_att[0][0].height)
     simple = all(t.attach_kind == "2d" for t, _ in all_att)
     if simple:
-        fbo = ctx.framebuffer(color_attachments=[t.handle for t, _ in colors],
-                              depth_attachment=depth[0].handle if depth else None)
+        fbo = ctx.framebuffer(
+            color_attachments=[t.handle for t, _ in colors],
+            depth_attachment=depth[0].handle if depth else None,
+        )
         return RenderTarget(fbo, size)
     raw = rawgl.make_framebuffer(
         [(t.glo, t.attach_kind, index) for t, index in colors],

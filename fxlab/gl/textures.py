@@ -16,8 +16,17 @@ from fxlab.gl import rawgl
 from fxlab.gl.formats import Format, get_format
 
 KINDS = ("2d", "cube", "3d", "depth", "depth_cube", "2d_array")
-_COMPARE = {"none": "", "less_equal": "<=", "less": "<", "greater": ">", "greater_equal": ">=",
-            "equal": "==", "not_equal": "!=", "always": "1", "never": "0"}
+_COMPARE = {
+    "none": "",
+    "less_equal": "<=",
+    "less": "<",
+    "greater": ">",
+    "greater_equal": ">=",
+    "equal": "==",
+    "not_equal": "!=",
+    "always": "1",
+    "never": "0",
+}
 
 
 @dataclass(eq=False)
@@ -47,8 +56,14 @@ class GpuTexture:
     @property
     def attach_kind(self) -> str:
         """How rawgl attaches this texture: 2d, cube, array or 3d."""
-        return {"2d": "2d", "depth": "2d", "cube": "cube", "depth_cube": "cube", "3d": "3d",
-                "2d_array": "array"}[self.kind]
+        return {
+            "2d": "2d",
+            "depth": "2d",
+            "cube": "cube",
+            "depth_cube": "cube",
+            "3d": "3d",
+            "2d_array": "array",
+        }[self.kind]
 
     @property
     def faces(self) -> int:
@@ -166,8 +181,10 @@ def configure_sampling(tex: GpuTexture, *, filter: str, wrap: str, compare: str 
         handle.compare_func = _COMPARE.get(compare, "")
     lin = filter == "linear"
     if tex.mipmaps and not tex.fmt.depth:
-        handle.filter = (moderngl.LINEAR_MIPMAP_LINEAR if lin else moderngl.NEAREST_MIPMAP_NEAREST,
-                         moderngl.LINEAR if lin else moderngl.NEAREST)
+        handle.filter = (
+            moderngl.LINEAR_MIPMAP_LINEAR if lin else moderngl.NEAREST_MIPMAP_NEAREST,
+            moderngl.LINEAR if lin else moderngl.NEAREST,
+        )
     else:
         handle.filter = (moderngl.LINEAR, moderngl.LINEAR) if lin else (moderngl.NEAREST, moderngl.NEAREST)
     if tex.kind in ("cube", "depth_cube"):

@@ -272,10 +272,7 @@ def check_range(spec: ParamSpec, value: Value) -> str | None:
     lo, hi = spec.minimum, spec.maximum
     if lo is None and hi is None:
         return None
-    if lo is not None and hi is not None:
-        declared = f"@range({_compact(lo)}, {_compact(hi)})"
-    else:
-        declared = "the declared range"
+    declared = f"@range({_compact(lo)}, {_compact(hi)})" if lo is not None and hi is not None else "the declared range"
     is_float = t.base == "float"
     bound = (lambda b: repr(float(b))) if is_float else _compact
     comps = _numbers(value)

@@ -6,6 +6,7 @@ dead); the linked programs decide which are active, so the workbench can grey th
 
 from __future__ import annotations
 
+from dataclasses import replace
 from typing import Any
 
 from fxlab.effects import Effect
@@ -13,12 +14,20 @@ from fxlab.gl.context import GLUnavailable
 from fxlab.gl.program import ShaderBuildError, build_program
 from fxlab.params.build import mark_active
 from fxlab.params.spec import ParamSpec
+from fxlab.shaders.initializers import strip_uniform_initializers
+from fxlab.shaders.source import ExpandedSource
+
+
+def _without_initializers(src: ExpandedSource) -> ExpandedSource:
+    return replace(src, text=strip_uniform_initializers(src.text))
 
 
 def active_uniform_names(effect: Effect, ctx: Any) -> set[str]:
+    """Uniforms some linked program reads (linked without initializers: Mesa keeps initialized ones)."""
     names: set[str] = set()
     for ps in effect.sources.values():
-        prog = build_program(ctx, ps.vertex, ps.fragment, ps.geometry)
+        geometry = _without_initializers(ps.geometry) if ps.geometry else None
+        prog = build_program(ctx, _without_initializers(ps.vertex), _without_initializers(ps.fragment), geometry)
         names |= set(prog.active_uniforms())
         prog.release()
     return names

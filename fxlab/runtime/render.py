@@ -36,7 +36,9 @@ class RenderOutcome:
     renderer: dict[str, str | None] = field(default_factory=dict)
 
 
-def load_values(effect: Effect, preset_ref: str | None, strict: bool = False) -> tuple[dict[str, Value], list[str]]:
+def load_values(
+    effect: Effect, preset_ref: str | None, strict: bool = False
+) -> tuple[dict[str, Value], list[str]]:
     """Preset values for an effect (lenient by default: what fits loads, the rest becomes warnings)."""
     if not preset_ref:
         return {}, []
@@ -77,7 +79,8 @@ def render_effect(
             )
             result = renderer.render(values, frame_inputs, capture=keep)
         image = result.captures[capture_pass] if capture_pass else renderer.output_image()
-        return RenderOutcome(image, result, list(eff.warnings) + renderer.warnings,
-                             renderer_info(ctx).as_dict())
+        return RenderOutcome(
+            image, result, list(eff.warnings) + renderer.warnings, renderer_info(ctx).as_dict()
+        )
     finally:
         renderer.release()

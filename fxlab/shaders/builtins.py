@@ -24,7 +24,9 @@ BUILTINS: tuple[Builtin, ...] = (
     Builtin("u_resolution", "vec2", "size in pixels of the target the pass draws into"),
     Builtin("u_outputResolution", "vec2", "size in pixels of the effect's output"),
     Builtin("u_texelSize", "vec2", "1 / u_resolution"),
-    Builtin("u_mouse", "vec4", "xy: pointer in output pixels, zw: position of the last press (ShaderToy style)"),
+    Builtin(
+        "u_mouse", "vec4", "xy: pointer in output pixels, zw: position of the last press (ShaderToy style)"
+    ),
     Builtin("u_iteration", "int", "index of the current repetition of a pass with repeat: N"),
     Builtin("u_model", "mat4", "object to world transform of the mesh being drawn"),
     Builtin("u_view", "mat4", "world to view transform of the camera (or of the cube face)"),

@@ -1,0 +1,66 @@
+"""Removing uniform initializers, for asking the driver which uniforms a shader really uses.
+
+Mesa keeps every uniform that has an initializer (`uniform float k = 2.0;`) in the linked
+program even when nothing reads it, so introspection alone would call it active. Linking a
+copy of the shader with the initializers removed gives the true set of live uniforms while
+the line structure (and so every error location) stays exactly as it was.
+"""
+
+from __future__ import annotations
+
+import re
+
+_COMMENT = re.compile(r"//[^\n]*|/\*.*?\*/", re.S)
+_UNIFORM = re.compile(r"\buniform\b")
+
+
+def _blank_comments(text: str) -> str:
+    return _COMMENT.sub(lambda m: re.sub(r"[^\n]", " ", m.group(0)), text)
+
+
+def strip_uniform_initializers(text: str) -> str:
+    """`uniform float a = 1.0, b, c = vec2(1, 2).x;` -> `uniform float a, b, c;` (newlines kept)."""
+    scan = _blank_comments(text)
+    out: list[str] = []
+    pos = 0
+    for m in _UNIFORM.finditer(scan):
+        if m.start() < pos:
+            continue
+        depth = 0
+        i = m.end()
+        cut_from: int | None = None
+        pieces: list[str] = [text[pos:m.end()]]
+        seg_start = m.end()
+        while i < len(scan):
+            ch = scan[i]
+            if ch in "([{":
+                depth += 1
+            elif ch in ")]}":
+                depth -= 1
+                if depth < 0:  # a block declaration `uniform Name { ... }`: leave it alone
+                    break
+            elif ch == "{" and depth == 0:
+                break
+            elif ch == "=" and depth == 0 and cut_from is None:
+                pieces.append(text[seg_start:i].rstrip(" \t"))
+                cut_from = i
+            elif ch in ",;" and depth == 0:
+                if cut_from is not None:
+                    # keep only the newlines of the removed initializer so lines stay aligned
+                    pieces.append("\n" * text.count("\n", cut_from, i))
+                    cut_from = None
+                else:
+                    pieces.append(text[seg_start:i])
+                pieces.append(ch)
+                seg_start = i + 1
+                if ch == ";":
+                    break
+            i += 1
+        else:
+            break
+        if scan[i:i + 1] != ";":
+            continue  # not a plain declaration: copy through untouched
+        out.extend(pieces)
+        pos = i + 1
+    out.append(text[pos:])
+    return "".join(out)
