@@ -35,6 +35,11 @@ stamp=.venv/.fxlab-installed
 want="$(cat pyproject.toml | sha256sum | cut -c1-16)"
 if [ ! -f "$stamp" ] || [ "$(cat "$stamp")" != "$want" ]; then
   .venv/bin/python -m pip install -q --upgrade pip >/dev/null 2>&1 || true
-  .venv/bin/python -m pip install -q -e ".[dev]"
+  echo "fxlab setup: installing fxlab and its dependencies into .venv"
+  if ! .venv/bin/python -m pip install -q -e ".[dev]" > .venv/pip.log 2>&1; then
+    cat .venv/pip.log >&2
+    echo "fxlab setup: pip install failed (log above, also in .venv/pip.log)" >&2
+    exit 1
+  fi
   echo "$want" > "$stamp"
 fi
