@@ -11,7 +11,7 @@ import os
 from dataclasses import dataclass, field
 from pathlib import Path
 
-from fxlab.graph.errors import GraphError
+from fxlab.graph.errors import GraphDiagnostic, GraphError, did_you_mean
 from fxlab.graph.plan import ShaderInterface
 from fxlab.graph.spec import EffectSpec, PassSpec, load_effect_spec
 from fxlab.params.build import build_params, merge_params
@@ -156,6 +156,20 @@ def _expand_pass(spec: EffectSpec, p: PassSpec) -> PassSources:
     )
 
 
+def _check_origin_params(spec: EffectSpec, params: list[ParamSpec]) -> list[str]:
+    """A pass's `cube_origin_param` must name a vec3 parameter: the executor reads the origin from it."""
+    vec3s = [p.name for p in params if p.type == "vec3"]
+    errors: list[str] = []
+    for p in spec.passes:
+        name = p.cube_origin_param
+        if name is not None and name not in vec3s:
+            listing = ", ".join(vec3s) or "none"
+            msg = (f"pass '{p.name}': cube_origin_param '{name}' is not a vec3 parameter of this effect"
+                   f"{did_you_mean(name, vec3s)} (vec3 parameters: {listing})")  # fmt: skip
+            errors.append(str(GraphDiagnostic(str(spec.path), p.line_of("cube_origin_param"), msg)))
+    return errors
+
+
 def load_effect(ref: str | Path) -> Effect:
     """Load spec, expand every pass's shaders and build the merged parameter list.
 
@@ -192,4 +206,7 @@ def load_effect(ref: str | Path) -> Effect:
     merge_warnings: list[ParseWarning] = []
     params = merge_params(per_pass, merge_warnings)
     warnings += [str(w) for w in merge_warnings]
+    origin_errors = _check_origin_params(spec, params)
+    if origin_errors:
+        raise EffectError(origin_errors)
     return Effect(spec, sources, uniforms, params, list(dict.fromkeys(warnings)))

@@ -24,6 +24,21 @@ class GLUnavailable(RuntimeError):
     """No usable GL context could be created; the message says what to install."""
 
 
+class GLError(RuntimeError):
+    """A GL call failed (driver refusal, incomplete framebuffer, GL error flag); the text is GL's."""
+
+
+# What a GL call made through fxlab.gl may raise: callers outside fxlab.gl catch these without
+# importing moderngl.
+GL_EXCEPTIONS: tuple[type[Exception], ...] = (moderngl.Error, GLError)
+
+
+def pending_error(ctx: moderngl.Context) -> str | None:
+    """The GL error flag (glGetError), or None when it is clear. Reading it clears it."""
+    err = str(ctx.error)
+    return None if err == "GL_NO_ERROR" else err
+
+
 @dataclass(frozen=True)
 class RendererInfo:
     renderer: str
@@ -91,3 +106,8 @@ def set_seamless_cube(ctx: moderngl.Context, on: bool) -> None:
         ctx.enable_direct(0x884F)
     else:
         ctx.disable_direct(0x884F)
+
+
+def finish(ctx: moderngl.Context) -> None:
+    """Block until the GL has executed everything submitted (glFinish): the end of a timed frame."""
+    ctx.finish()

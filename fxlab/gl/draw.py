@@ -8,6 +8,7 @@ from typing import Any
 import moderngl
 import numpy as np
 
+from fxlab.gl import rawgl
 from fxlab.gl.program import Program
 
 # Interleaved layout of fxlab.scene.mesh.MeshData.interleaved(): name, float count.
@@ -94,11 +95,16 @@ _DEPTH_FUNCS = {
 }
 
 
+_CONSTANT_FACTORS = frozenset(("constant_color", "one_minus_constant_color", "constant_alpha",
+                               "one_minus_constant_alpha"))  # fmt: skip
+
+
 @dataclass(frozen=True)
 class PassState:
     """Everything fixed-function a pass sets; applied in full before each pass."""
 
     blend: tuple[str, str, str, str, str, str] | None = None  # src, dst, op, src_a, dst_a, op_a
+    blend_constant: tuple[float, float, float, float] = (0.0, 0.0, 0.0, 0.0)
     depth_test: bool = False
     depth_func: str = "less"
     depth_write: bool = True
@@ -107,13 +113,32 @@ class PassState:
     color_mask: tuple[bool, bool, bool, bool] = (True, True, True, True)
 
 
-def apply_state(ctx: moderngl.Context, fbo: Any, state: PassState) -> None:
+def check_state(state: PassState) -> None:
+    """Refuse names GL does not know before anything is drawn (ValueError names the bad one)."""
+    if state.blend is not None:
+        src, dst, op, src_a, dst_a, op_a = state.blend
+        for f in (src, dst, src_a, dst_a):
+            if f not in _FACTORS:
+                raise ValueError(f"unknown blend factor '{f}'")
+        for o in (op, op_a):
+            if o not in _OPS:
+                raise ValueError(f"unknown blend equation '{o}'")
+    if state.depth_func not in _DEPTH_FUNCS:
+        raise ValueError(f"unknown depth function '{state.depth_func}'")
+    if state.cull not in ("none", "back", "front"):
+        raise ValueError(f"unknown cull mode '{state.cull}'")
+
+
+def apply_state(ctx: moderngl.Context, fbo: Any, state: PassState, color_attachments: int = 1) -> None:
+    """Set blend, depth, cull, polygon offset and write masks for the bound framebuffer."""
     flags = 0
     if state.blend is not None:
         flags |= moderngl.BLEND
         src, dst, op, src_a, dst_a, op_a = state.blend
-        ctx.blend_func = (_FACTORS[src], _FACTORS[dst], _FACTORS[src_a], _FACTORS[dst_a])
+        ctx.blend_func = (_FACTORS[src], _FACTORS[dst], _FACTORS[src_a], _FACTORS[dst_a])  # type: ignore[assignment]
         ctx.blend_equation = (_OPS[op], _OPS[op_a])
+        if _CONSTANT_FACTORS.intersection((src, dst, src_a, dst_a)):
+            rawgl.blend_color(state.blend_constant)
     if state.depth_test:
         flags |= moderngl.DEPTH_TEST
         ctx.depth_func = _DEPTH_FUNCS[state.depth_func]
@@ -123,4 +148,8 @@ def apply_state(ctx: moderngl.Context, fbo: Any, state: PassState) -> None:
     ctx.enable_only(flags)
     ctx.polygon_offset = state.polygon_offset or (0.0, 0.0)
     fbo.depth_mask = state.depth_write
-    fbo.color_mask = state.color_mask
+    if color_attachments == 1:
+        fbo.color_mask = state.color_mask
+    elif color_attachments > 1:  # moderngl wants one mask per attachment
+        fbo.color_mask = tuple(state.color_mask for _ in range(color_attachments))
+    fbo.use()  # moderngl 5.13 sends write masks to GL only when a framebuffer is bound, not when set

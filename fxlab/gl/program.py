@@ -24,12 +24,67 @@ class ShaderBuildError(Exception):
         super().__init__(format_diagnostics(diagnostics) if diagnostics else raw_log.strip())
 
 
+class UniformError(ValueError):
+    """A value that does not fit the uniform it is meant for (wrong count or type)."""
+
+
+_DTYPES = {"f": np.float32, "i": np.int32, "I": np.uint32, "d": np.float64}
+
+
+def _flatten(value: Any) -> list[Any]:
+    """Every number of a value: nested tuples/lists (vectors, arrays), bools as ints."""
+    if isinstance(value, tuple | list):
+        out: list[Any] = []
+        for v in value:
+            out.extend(_flatten(v))
+        return out
+    if isinstance(value, bool):
+        return [int(value)]
+    if isinstance(value, int | float | np.number):
+        return [value]
+    raise UniformError(f"a {type(value).__name__} is not a uniform value")
+
+
+def encode_uniform(name: str, fmt: str, array_length: int, value: Any) -> bytes:
+    """Bytes for glUniform*v: `fmt` is moderngl's per-element format ('1f', '9f', '2i', ...).
+
+    numpy 2-d arrays are matrices in math convention (row-major) and are transposed to GL's
+    column-major; tuples are already in GL order (fxlab stores matrix values column-major).
+    An array longer than the active part of a GLSL array (the compiler drops unused tail
+    elements) is cut to what the program has.
+    """
+    per, kind = int(fmt[:-1]), fmt[-1]
+    need = per * array_length
+    dtype = _DTYPES.get(kind, np.float32)
+    if isinstance(value, np.ndarray):
+        if value.ndim == 2:
+            flat = np.ascontiguousarray(value.T, dtype=dtype).reshape(-1)
+        elif value.ndim == 3:
+            flat = np.ascontiguousarray(value.transpose(0, 2, 1), dtype=dtype).reshape(-1)
+        else:
+            flat = np.ascontiguousarray(value, dtype=dtype).reshape(-1)
+    else:
+        if value is None:
+            raise UniformError(f"uniform '{name}' has no value")
+        try:
+            flat = np.asarray(_flatten(value), dtype=dtype)
+        except (OverflowError, ValueError) as exc:
+            raise UniformError(f"uniform '{name}': {exc}") from None
+    if flat.size > need and flat.size % per == 0 and array_length > 1:
+        flat = flat[:need]
+    if flat.size != need:
+        shape = f"{array_length} x {per}" if array_length > 1 else str(per)
+        raise UniformError(f"uniform '{name}' takes {shape} number(s), got {flat.size}")
+    return flat.tobytes()
+
+
 @dataclass(eq=False)
 class Program:
     handle: Any  # moderngl.Program
     sources: dict[str, ExpandedSource]
     uniforms: dict[str, Any] = field(default_factory=dict)  # base name -> moderngl.Uniform
     attributes: frozenset[str] = frozenset()
+    _written: dict[str, bytes] = field(default_factory=dict, repr=False)
 
     def active_uniforms(self) -> frozenset[str]:
         return frozenset(self.uniforms)
@@ -37,22 +92,23 @@ class Program:
     def has(self, name: str) -> bool:
         return name in self.uniforms
 
+    def uniform_type(self, name: str) -> tuple[str, int] | None:
+        """(moderngl element format, array length) of an active uniform, e.g. ('9f', 1) for a mat3."""
+        u = self.uniforms.get(name)
+        return None if u is None else (str(u.fmt), int(u.array_length))
+
     def set(self, name: str, value: Any) -> None:
-        """Set a uniform by base name from fxlab values or numpy matrices; unknown names are ignored."""
+        """Set a uniform by base name; unknown (inactive) names are ignored, bad values raise UniformError.
+
+        A program keeps its uniform values, so a value equal to the last one written is skipped.
+        """
         u = self.uniforms.get(name)
         if u is None:
             return
-        if isinstance(value, np.ndarray):
-            if value.ndim == 2:  # a math-convention matrix: GL wants column-major
-                u.write(np.ascontiguousarray(value.T, dtype=np.float32).tobytes())
-                return
-            if value.ndim == 3:  # an array of matrices
-                u.write(np.ascontiguousarray(value.transpose(0, 2, 1), dtype=np.float32).tobytes())
-                return
-            value = tuple(value.tolist())
-        if u.array_length > 1 and isinstance(value, tuple) and u.dimension > 1:
-            value = [tuple(v) if isinstance(v, tuple | list) else v for v in value]
-        u.value = value
+        data = encode_uniform(name, u.fmt, u.array_length, value)
+        if self._written.get(name) != data:
+            u.write(data)
+            self._written[name] = data
 
     def release(self) -> None:
         self.handle.release()

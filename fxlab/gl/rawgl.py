@@ -52,6 +52,13 @@ class _GL:
         self.bind_texture.argtypes = [u, u]
         self.tex_image_2d = lib.glTexImage2D
         self.tex_image_2d.argtypes = [u, i, i, i, i, i, u, u, vp]
+        self.tex_parameter_i = lib.glTexParameteri
+        self.tex_parameter_i.argtypes = [u, u, i]
+        f = ctypes.c_float
+        self.blend_color = lib.glBlendColor
+        self.blend_color.argtypes = [f, f, f, f]
+        self.clear_buffer_fv = lib.glClearBufferfv
+        self.clear_buffer_fv.argtypes = [u, i, ctypes.POINTER(f)]
 
 
 @cache
@@ -102,14 +109,15 @@ def delete_framebuffer(fbo_id: int) -> None:
     gl().delete_framebuffers(1, ctypes.byref(fid))
 
 
-def make_depth32f_storage(glo: int, width: int, height: int) -> None:
-    """Re-specify a moderngl depth texture's storage as 32-bit float depth."""
+def make_depth32f_storage(glo: int, width: int, height: int, cube: bool = False) -> None:
+    """Re-specify a moderngl depth texture's storage (2d, or all six cube faces) as 32-bit float depth."""
     g = gl()
-    g.bind_texture(GL_TEXTURE_2D, glo)
-    g.tex_image_2d(
-        GL_TEXTURE_2D, 0, GL_DEPTH_COMPONENT32F, width, height, 0, GL_DEPTH_COMPONENT, GL_FLOAT, None
-    )
-    g.bind_texture(GL_TEXTURE_2D, 0)
+    target = GL_TEXTURE_CUBE_MAP if cube else GL_TEXTURE_2D
+    g.bind_texture(target, glo)
+    images = [GL_TEXTURE_CUBE_MAP_POSITIVE_X + f for f in range(6)] if cube else [GL_TEXTURE_2D]
+    for image in images:
+        g.tex_image_2d(image, 0, GL_DEPTH_COMPONENT32F, width, height, 0, GL_DEPTH_COMPONENT, GL_FLOAT, None)
+    g.bind_texture(target, 0)
 
 
 GL_TEXTURE_WRAP_S = 0x2802
@@ -120,31 +128,26 @@ GL_MIRRORED_REPEAT = 0x8370
 
 def set_mirrored_wrap(target: int, glo: int) -> None:
     """moderngl only offers repeat or clamp; designers also ask for mirror."""
-    lib = ctypes.CDLL(ctypes.util.find_library("OpenGL") or "libGL.so.1")
-    lib.glBindTexture.argtypes = [ctypes.c_uint, ctypes.c_uint]
-    lib.glTexParameteri.argtypes = [ctypes.c_uint, ctypes.c_uint, ctypes.c_int]
-    lib.glBindTexture(target, glo)
+    g = gl()
+    g.bind_texture(target, glo)
     for pname in (GL_TEXTURE_WRAP_S, GL_TEXTURE_WRAP_T, GL_TEXTURE_WRAP_R):
-        lib.glTexParameteri(target, pname, GL_MIRRORED_REPEAT)
-    lib.glBindTexture(target, 0)
+        g.tex_parameter_i(target, pname, GL_MIRRORED_REPEAT)
+    g.bind_texture(target, 0)
 
 
 GL_COLOR = 0x1800
 GL_DEPTH = 0x1801
 
 
-@cache
-def _clear_buffer() -> ctypes._CFuncPtr:  # type: ignore[name-defined]
-    lib = ctypes.CDLL(ctypes.util.find_library("OpenGL") or "libGL.so.1")
-    fn = lib.glClearBufferfv
-    fn.argtypes = [ctypes.c_uint, ctypes.c_int, ctypes.POINTER(ctypes.c_float)]
-    return fn
-
-
 def clear_color_attachment(index: int, rgba: tuple[float, float, float, float]) -> None:
     """Clear one colour attachment of the bound framebuffer (glClear would clear all of them)."""
-    _clear_buffer()(GL_COLOR, index, (ctypes.c_float * 4)(*rgba))
+    gl().clear_buffer_fv(GL_COLOR, index, (ctypes.c_float * 4)(*rgba))
 
 
 def clear_depth_attachment(depth: float) -> None:
-    _clear_buffer()(GL_DEPTH, 0, (ctypes.c_float * 1)(depth))
+    gl().clear_buffer_fv(GL_DEPTH, 0, (ctypes.c_float * 1)(depth))
+
+
+def blend_color(rgba: tuple[float, float, float, float]) -> None:
+    """The constant colour of constant_* blend factors (moderngl has no setter for it)."""
+    gl().blend_color(*(float(x) for x in rgba))

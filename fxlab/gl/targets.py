@@ -1,4 +1,4 @@
-"""Framebuffers over fxlab textures, including single cube faces and array layers."""
+"""Framebuffers over fxlab textures, including single cube faces, array layers and layered targets."""
 
 from __future__ import annotations
 
@@ -8,9 +8,10 @@ from typing import Any
 import moderngl
 
 from fxlab.gl import rawgl
+from fxlab.gl.context import GLError
 from fxlab.gl.textures import GpuTexture
 
-# (texture, face or layer; None = whole texture / layered)
+# (texture, face or layer; None = the whole texture: a 2d texture, or layered for cube/array)
 Attachment = tuple[GpuTexture, int | None]
 
 
@@ -21,38 +22,61 @@ class RenderTarget:
     fbo: Any  # moderngl.Framebuffer
     size: tuple[int, int]
     raw_id: int | None = None  # set when fxlab built the FBO itself
+    colors: int = 1  # number of colour attachments (write masks are per attachment)
 
     def use(self, viewport: tuple[int, int, int, int] | None = None) -> None:
         self.fbo.use()
         self.fbo.viewport = viewport or (0, 0, self.size[0], self.size[1])
 
     def release(self) -> None:
+        # moderngl re-binds "the bound framebuffer" after creating the next one; were that the
+        # name deleted here, core GL would raise GL_INVALID_OPERATION. Park on a framebuffer
+        # that lives as long as the context first.
+        park(self.fbo.ctx)
         if self.raw_id is not None:
             rawgl.delete_framebuffer(self.raw_id)
         else:
             self.fbo.release()
 
 
+_PARKING: dict[int, Any] = {}  # id(context) -> a 1x1 framebuffer bound while targets are released
+
+
+def park(ctx: moderngl.Context) -> None:
+    """Bind a framebuffer fxlab never deletes (headless contexts have no default one to fall back to)."""
+    fbo = _PARKING.get(id(ctx))
+    if fbo is None:
+        fbo = _PARKING[id(ctx)] = ctx.framebuffer(color_attachments=[ctx.renderbuffer((1, 1))])
+    fbo.use()
+
+
 def create_target(ctx: moderngl.Context, colors: list[Attachment], depth: Attachment | None) -> RenderTarget:
-    """A framebuffer writing the given attachments (all must share one size)."""
+    """A framebuffer writing the given attachments (all must share one size); GLError if GL refuses it."""
     all_att = colors + ([depth] if depth else [])
     if not all_att:
-        raise ValueError("a render target needs at least one attachment")
+        raise GLError("a render target needs at least one attachment")
     size = (all_att[0][0].width, all_att[0][0].height)
+    if any((t.width, t.height) != size for t, _ in all_att):
+        listing = ", ".join(f"{t.label or t.kind} {t.width}x{t.height}" for t, _ in all_att)
+        raise GLError(f"attachments of different sizes: {listing}")
     simple = all(t.attach_kind == "2d" for t, _ in all_att)
     if simple:
-        fbo = ctx.framebuffer(
-            color_attachments=[t.handle for t, _ in colors],
-            depth_attachment=depth[0].handle if depth else None,
+        try:
+            fbo = ctx.framebuffer(color_attachments=[t.handle for t, _ in colors],
+                                  depth_attachment=depth[0].handle if depth else None)  # fmt: skip
+        except moderngl.Error as exc:
+            raise GLError(f"framebuffer refused: {exc}") from None
+        return RenderTarget(fbo, size, None, len(colors))
+    try:
+        raw = rawgl.make_framebuffer(
+            [(t.glo, t.attach_kind, index) for t, index in colors],
+            (depth[0].glo, depth[0].attach_kind, depth[1]) if depth else None,
         )
-        return RenderTarget(fbo, size)
-    raw = rawgl.make_framebuffer(
-        [(t.glo, t.attach_kind, index) for t, index in colors],
-        (depth[0].glo, depth[0].attach_kind, depth[1]) if depth else None,
-    )
+    except RuntimeError as exc:
+        raise GLError(str(exc)) from None
     fbo = ctx.detect_framebuffer(raw)
     _ = ctx.error  # detect_framebuffer leaves a harmless GL_INVALID_OPERATION from its queries
-    return RenderTarget(fbo, size, raw)
+    return RenderTarget(fbo, size, raw, len(colors))
 
 
 def clear_attachments(
@@ -65,7 +89,10 @@ def clear_attachments(
     fbo = target.fbo
     fbo.use()
     masks = (fbo.color_mask, fbo.depth_mask)
-    fbo.color_mask = (True, True, True, True)
+    if target.colors > 1:
+        fbo.color_mask = tuple((True, True, True, True) for _ in range(target.colors))
+    elif target.colors == 1:
+        fbo.color_mask = (True, True, True, True)
     fbo.depth_mask = True
     fbo.scissor = viewport
     try:
@@ -75,4 +102,6 @@ def clear_attachments(
             rawgl.clear_depth_attachment(depth)
     finally:
         fbo.scissor = None
-        fbo.color_mask, fbo.depth_mask = masks
+        if target.colors > 0:
+            fbo.color_mask = masks[0]
+        fbo.depth_mask = masks[1]

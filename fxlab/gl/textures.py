@@ -149,6 +149,9 @@ def create_texture(
     fmt = get_format(format_name)
     if fmt.depth != kind.startswith("depth"):
         raise ValueError(f"format '{format_name}' does not fit a '{kind}' texture")
+    want = 3 if kind in ("3d", "2d_array") else 2
+    if len(size) < want or any(int(v) < 1 for v in size[:want]):
+        raise ValueError(f"a {kind} texture needs {want} sides of at least 1 pixel, got {tuple(size)}")
     w, h = int(size[0]), int(size[1])
     target = rawgl.GL_TEXTURE_2D
     handle: Any
@@ -164,6 +167,8 @@ def create_texture(
     elif kind == "depth_cube":
         handle = ctx.depth_texture_cube((w, h))
         target = rawgl.GL_TEXTURE_CUBE_MAP
+        if fmt.gl_internal:
+            rawgl.make_depth32f_storage(handle.glo, w, h, cube=True)
     elif kind == "3d":
         handle = ctx.texture3d((w, h, int(size[2])), fmt.components, dtype=fmt.dtype)
         target = rawgl.GL_TEXTURE_3D

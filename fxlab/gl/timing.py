@@ -24,13 +24,15 @@ class PassTiming:
 
 
 class PassTimer:
+    """Times one pass at a time: `begin()`, run the pass, `end(name)`."""
+
     def __init__(self, ctx: moderngl.Context, method: str) -> None:
         if method not in ("timer-query", "finish"):
             raise ValueError(f"unknown timing method '{method}'")
         self.ctx = ctx
         self.method = method
         self._query: Any = ctx.query(time=True) if method == "timer-query" else None
-        self._t0 = 0.0
+        self._open = False
         self._cpu0 = 0.0
 
     def begin(self) -> None:
@@ -39,13 +41,28 @@ class PassTimer:
         self._cpu0 = time.perf_counter()
         if self._query is not None:
             self._query.__enter__()
+            self._open = True
 
     def end(self, name: str) -> PassTiming:
+        """CPU ms: Python and driver submission time; GPU ms: the query, or the time until finish() returns."""
         cpu_ms = (time.perf_counter() - self._cpu0) * 1000.0
         if self._query is not None:
             self._query.__exit__(None, None, None)
+            self._open = False
             gpu_ms = self._query.elapsed / 1e6
         else:
             self.ctx.finish()
             gpu_ms = (time.perf_counter() - self._cpu0) * 1000.0
         return PassTiming(name, gpu_ms, cpu_ms, self.method)
+
+    def cancel(self) -> None:
+        """Close a query left open by a pass that failed, so the next begin() is valid."""
+        if self._open:
+            self._query.__exit__(None, None, None)
+            self._open = False
+
+    def release(self) -> None:
+        self.cancel()
+        if self._query is not None:
+            self._query.release()
+            self._query = None

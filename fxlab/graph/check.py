@@ -11,7 +11,7 @@ from dataclasses import dataclass
 
 from fxlab.graph.errors import Diagnostics, did_you_mean
 from fxlab.graph.plan import ShaderInterface
-from fxlab.graph.spec import CUBE_FACES, EffectSpec, PassSpec, ResourceSpec, SizeSpec
+from fxlab.graph.spec import CUBE_FACES, EffectSpec, PassSpec, ResourceSpec, SizeSpec, condition_param
 
 # resource kind -> the kind of framebuffer a pass writing it draws into
 TARGET_KINDS = {"2d": "2d", "depth": "2d", "cube": "cube", "depth_cube": "cube", "2d_array": "array",
@@ -160,10 +160,22 @@ def check_pass(d: Diagnostics, spec: EffectSpec, p: PassSpec, iface: ShaderInter
     if both and p.repeat <= 1:
         d.error(p.line_of("reads"), f"{who}: reads and writes '{both[0]}' without 'repeat' > 1; add "
                                     "repeat: N for ping-pong or write another resource", ps)  # fmt: skip
-    if p.enabled_by is not None and bool_params is not None and p.enabled_by not in bool_params:
+    cond = condition_param(p.enabled_by) if p.enabled_by is not None else None
+    if cond is not None and bool_params is not None and cond not in bool_params:
         d.error(p.line_of("enabled_by"), f"{who}: enabled_by '{p.enabled_by}' is not a bool parameter"
-                                         f"{did_you_mean(p.enabled_by, bool_params)}", ps)  # fmt: skip
+                                         f"{did_you_mean(cond, bool_params)}", ps)  # fmt: skip
     targets = _check_targets(d, spec, p)
     if iface is not None:
         _check_shaders(d, spec, p, iface)
     return targets
+
+
+def check_mesh_conditions(d: Diagnostics, spec: EffectSpec, bool_params: Collection[str] | None) -> None:
+    """A mesh's `enabled_by` must name a bool parameter (with or without `!`)."""
+    if bool_params is None:
+        return
+    for m in spec.meshes.values():
+        cond = condition_param(m.enabled_by) if m.enabled_by is not None else None
+        if cond is not None and cond not in bool_params:
+            d.error(m.line, f"mesh '{m.name}': enabled_by '{m.enabled_by}' is not a bool parameter"
+                            f"{did_you_mean(cond, bool_params)}")  # fmt: skip

@@ -14,7 +14,7 @@ from dataclasses import dataclass
 from heapq import heappop, heappush
 from types import MappingProxyType
 
-from fxlab.graph.check import check_pass
+from fxlab.graph.check import check_mesh_conditions, check_pass
 from fxlab.graph.errors import Diagnostics, did_you_mean
 from fxlab.graph.plan import Lifetime, Plan, PlannedPass, ShaderInterface
 from fxlab.graph.spec import COLOR_FORMATS, DEPTH_FORMATS, KINDS, ClearSpec, EffectSpec, ResourceSpec
@@ -228,6 +228,7 @@ def compile_plan(spec: EffectSpec, shaders: Mapping[str, ShaderInterface] | None
         first_of.setdefault(p.name, i)
     targets = [check_pass(d, spec, p, None if shaders is None else shaders.get(p.name), bool_params)
                for p in passes]  # fmt: skip
+    check_mesh_conditions(d, spec, bool_params)
     g = _build_graph(spec, d)
     out = res.get(spec.output)
     if out is None:

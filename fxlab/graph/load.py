@@ -20,15 +20,17 @@ from fxlab.yamlio import load as load_yaml
 _TOP_KEYS = ("name", "description", "output", "include_paths", "defines", "camera", "meshes",
              "resources", "passes", "snapshot")  # fmt: skip
 _CAMERA_KEYS = ("type", "fov", "extent", "near", "far", "target", "distance", "yaw", "pitch", "up")
-_MESH_KEYS = ("generator", "file", "translate", "rotate", "scale")
+_MESH_KEYS = ("generator", "file", "translate", "rotate", "scale", "enabled_by")
 _RESOURCE_KEYS = ("kind", "format", "size", "layers", "filter", "wrap", "mipmaps", "compare",
                   "persistent", "file", "generator", "args", "clear")  # fmt: skip
 _PASS_KEYS = ("name", "vertex", "geometry", "fragment", "defines", "draw", "writes", "reads", "clear",
               "blend", "depth", "cull", "polygon_offset", "color_mask", "viewport", "faces", "layer",
-              "repeat", "enabled_by", "cube_origin", "cube_near", "cube_far")  # fmt: skip
+              "repeat", "enabled_by", "cube_origin", "cube_origin_param", "cube_near",
+              "cube_far")  # fmt: skip
 _BLEND_KEYS = ("src", "dst", "op", "src_alpha", "dst_alpha", "op_alpha", "constant")
 _SNAPSHOT_KEYS = ("size", "tolerance")
 _MESH_EXTS = (".obj", ".gltf", ".glb")
+_BUILTIN_SHADERS = Path(__file__).resolve().parent.parent / "shaders" / "lib"  # `fxlab/NAME` shaders
 
 
 def _camera(r: Reader, top: LinedDict) -> s.CameraSpec:
@@ -74,7 +76,18 @@ def _mesh(r: Reader, name: str, m: LinedDict) -> s.MeshSpec:
         r.file(file, m.line_of("file"), w)
     return s.MeshSpec(name, gen, file, MappingProxyType(args), r.vec3(m, "translate", w, (0.0, 0.0, 0.0)),
                       r.vec3(m, "rotate", w, (0.0, 0.0, 0.0)),
-                      r.vec3(m, "scale", w, (1.0, 1.0, 1.0), scalar_ok=True), m.line)  # fmt: skip
+                      r.vec3(m, "scale", w, (1.0, 1.0, 1.0), scalar_ok=True), m.line,
+                      enabled_by=_condition(r, m, w))  # fmt: skip
+
+
+def _condition(r: Reader, m: LinedDict, w: str) -> str | None:
+    """`enabled_by`: a bool parameter's name, or !name for "while it is false"."""
+    cond = r.str_(m, "enabled_by", w)
+    if cond is not None and not IDENT.match(s.condition_param(cond.strip())):
+        r.err(m.line_of("enabled_by"), f"{w}: 'enabled_by' must be a bool parameter's name or !name, "
+                                       f"not '{cond}'")  # fmt: skip
+        return None
+    return cond.strip() if cond is not None else None
 
 
 def _size(r: Reader, m: LinedDict, w: str, kind: str) -> s.SizeSpec:
@@ -341,7 +354,8 @@ def read_pass(r: Reader, item: object, line: int, index: int, output: str) -> s.
     r.keys(m, _PASS_KEYS, w)
     shaders = {k: r.str_(m, k, w, required=k == "fragment") for k in ("vertex", "geometry", "fragment")}
     for k, rel in shaders.items():
-        if rel is not None:
+        builtin = rel is not None and rel.startswith("fxlab/") and (_BUILTIN_SHADERS / rel[6:]).is_file()
+        if rel is not None and not builtin:
             r.file(rel, m.line_of(k), f"{w}: '{k}'")
     lines = {k: m.line_of(k) for k in m}
     color, depth_write = _writes(r, m, w, output, lines)
@@ -351,6 +365,13 @@ def read_pass(r: Reader, item: object, line: int, index: int, output: str) -> s.
         vp = None
     po = r.nums(m, "polygon_offset", w, 2)
     origin = r.nums(m, "cube_origin", w, 3)
+    origin_param = r.str_(m, "cube_origin_param", w)
+    if origin_param is not None and not IDENT.match(origin_param):
+        r.err(m.line_of("cube_origin_param"), f"{w}: 'cube_origin_param' must name a vec3 parameter, "
+                                              f"not '{origin_param}'")  # fmt: skip
+        origin_param = None
+    if origin is not None and origin_param is not None:
+        r.err(m.line_of("cube_origin_param"), f"{w}: give 'cube_origin' or 'cube_origin_param', not both")
     near = r.num(m, "cube_near", w, 0.05, 0.0, open_lo=True)
     far = r.num(m, "cube_far", w, 100.0, 0.0, open_lo=True)
     if far <= near:
@@ -363,8 +384,9 @@ def read_pass(r: Reader, item: object, line: int, index: int, output: str) -> s.
         polygon_offset=(po[0], po[1]) if po else None, color_mask=_bools(r, m, "color_mask", w),
         viewport=(int(vp[0]), int(vp[1]), int(vp[2]), int(vp[3])) if vp else None, faces=_faces(r, m, w),
         layer=r.int_(m, "layer", w, None, 0, 2047), repeat=r.int_(m, "repeat", w, 1, 1, s.MAX_REPEAT) or 1,
-        enabled_by=r.str_(m, "enabled_by", w),
-        cube_origin=(origin[0], origin[1], origin[2]) if origin else None, cube_near=near, cube_far=far,
+        enabled_by=_condition(r, m, w),
+        cube_origin=(origin[0], origin[1], origin[2]) if origin else None, cube_origin_param=origin_param,
+        cube_near=near, cube_far=far,
         line=line, lines=MappingProxyType(lines),
     )  # fmt: skip
 

@@ -36,7 +36,8 @@ BLEND_FACTORS = (
     "src_alpha_saturate",
 )  # fmt: skip
 BLEND_OPS = ("add", "subtract", "reverse_subtract", "min", "max")
-MESH_GENERATORS = ("sphere", "torus", "capsule", "box", "plane", "character")
+MESH_GENERATORS = ("sphere", "torus", "capsule", "box", "plane", "character", "hand", "hand_bones",
+                   "room", "toolbox", "shelf", "table")  # fxlab.scene.primitives.GENERATORS
 MAX_SIDE = 16384  # pixels per side of any target
 MAX_FACTOR = 8.0  # a size number up to this is a factor of the output size
 MAX_BYTES = 2 << 30  # 2 GiB of targets in total
@@ -231,6 +232,7 @@ class PassSpec:
     repeat: int = 1
     enabled_by: str | None = None
     cube_origin: tuple[float, float, float] | None = None
+    cube_origin_param: str | None = None  # a vec3 parameter holding the origin (checked by load_effect)
     cube_near: float = 0.05
     cube_far: float = 100.0
     line: int = 0
@@ -262,6 +264,7 @@ class MeshSpec:
     rotate: tuple[float, float, float] = (0.0, 0.0, 0.0)  # Euler degrees, XYZ
     scale: tuple[float, float, float] = (1.0, 1.0, 1.0)
     line: int = 0
+    enabled_by: str | None = None  # a condition (see condition_holds); off: passes skip this mesh
 
 
 @dataclass(frozen=True)
@@ -300,6 +303,24 @@ class EffectSpec:
 
     def pass_named(self, name: str) -> PassSpec | None:
         return next((p for p in self.passes if p.name == name), None)
+
+
+def condition_param(condition: str) -> str:
+    """The bool parameter an `enabled_by` condition names: `NAME` or `!NAME`."""
+    return condition[1:] if condition.startswith("!") else condition
+
+
+def condition_holds(condition: str | None, values: Mapping[str, object]) -> bool:
+    """`enabled_by`: NAME holds while the bool is true, !NAME while it is false; no condition always holds.
+
+    A parameter missing from `values` counts as holding, so nothing vanishes for want of a value.
+    """
+    if not condition:
+        return True
+    name = condition_param(condition)
+    if name not in values:
+        return True
+    return bool(values[name]) != condition.startswith("!")
 
 
 def implicit_output() -> ResourceSpec:

@@ -30,7 +30,7 @@ from ..params.values import (
 )
 
 SCHEMA_VERSION = 1
-TOP_LEVEL_KEYS = ("effect", "version", "description", "values")
+TOP_LEVEL_KEYS = ("effect", "version", "description", "values", "snapshot")
 SEVERITIES = ("error", "warning")
 
 
@@ -79,10 +79,14 @@ class Preset:
     version: int = SCHEMA_VERSION
     description: str = ""
     path: Path | None = None
+    # Golden-image settings (size, tolerance, times, frames; docs/testing.md), kept verbatim
+    # so that saving a preset never drops them; fxlab.testing validates their contents.
+    snapshot: Mapping[str, object] = field(default_factory=dict, hash=False)
 
     def __post_init__(self) -> None:
         # A read-only copy: a caller's dict changing later must not change the preset.
         object.__setattr__(self, "values", _frozen(self.values))
+        object.__setattr__(self, "snapshot", MappingProxyType(dict(self.snapshot)))
 
     def with_values(self, changes: Mapping[str, Value]) -> Preset:
         """A copy with `changes` set on top of the current values."""
@@ -215,6 +219,25 @@ def _values(
     return values
 
 
+def _plain_data(raw: object) -> object:
+    """YAML data without line bookkeeping (LinedDict/LinedList -> dict/list)."""
+    if isinstance(raw, Mapping):
+        return {str(k): _plain_data(v) for k, v in raw.items()}
+    if isinstance(raw, list | tuple):
+        return [_plain_data(v) for v in raw]
+    return raw
+
+
+def _snapshot(doc: yamlio.LinedDict, out: _Collector) -> dict[str, object]:
+    raw = doc.get("snapshot")
+    if raw is None:
+        return {}
+    if not isinstance(raw, yamlio.LinedDict):
+        out.error(_line(doc, "snapshot"), "snapshot", "'snapshot' must be a mapping of golden-image settings")
+        return {}
+    return {str(k): _plain_data(v) for k, v in raw.items()}
+
+
 def parse_preset(
     text: str, path: str, params: Sequence[ParamSpec], effect: str, strict: bool = True
 ) -> tuple[Preset, list[PresetIssue]]:
@@ -234,9 +257,10 @@ def parse_preset(
         raise PresetError(out.issues)
     version, description = _header(doc, out, effect)
     values = _values(doc, out, params, strict)
+    snapshot = _snapshot(doc, out)
     out.raise_if_errors()
     p = Path(path)
-    preset = Preset(effect, p.stem, values, version, description, p)
+    preset = Preset(effect, p.stem, values, version, description, p, snapshot)
     return preset, out.issues
 
 
@@ -284,6 +308,10 @@ def dump_preset(preset: Preset, params: Sequence[ParamSpec]) -> str:
     parts = [_yaml_line("effect", preset.effect), _yaml_line("version", preset.version)]
     if preset.description:
         parts.append(_yaml_line("description", preset.description))
+    if preset.snapshot:
+        snap = {"snapshot": _plain_data(preset.snapshot)}
+        parts.append(yaml.dump(snap, Dumper=yamlio.Dumper, default_flow_style=None, sort_keys=False,
+                               allow_unicode=True, width=1 << 30))
     if not preset.values:
         parts.append("values: {}\n")
         return "".join(parts)

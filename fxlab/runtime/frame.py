@@ -1,13 +1,20 @@
-"""Per-frame inputs and the built-in uniform values derived from them."""
+"""Per-frame inputs and the built-in uniform values derived from them (docs/builtins.md).
+
+Built-ins are computed only when a program declares them: the executor asks for the active
+names of each pass, so a pass that uses `u_time` alone never pays for matrix inverses.
+Matrices are float64 numpy arrays in math convention; fxlab.gl transposes them on upload.
+"""
 
 from __future__ import annotations
 
+from collections.abc import Callable, Iterable
 from dataclasses import dataclass, field
 from typing import Any
 
 import numpy as np
 
 from fxlab.scene.camera import OrbitCamera, cube_face_projection, cube_face_views
+from fxlab.shaders.builtins import BUILTIN_NAMES
 
 
 @dataclass
@@ -24,9 +31,13 @@ class FrameInputs:
     camera: OrbitCamera | None = None
 
 
+def _eye() -> np.ndarray:
+    return np.eye(4)
+
+
 @dataclass
 class DrawContext:
-    """Built-in values for one draw: camera, target and object."""
+    """Built-in values for one draw: camera (or cube face), target and object."""
 
     output_size: tuple[int, int]
     target_size: tuple[int, int]
@@ -35,50 +46,70 @@ class DrawContext:
     camera_position: np.ndarray
     near: float
     far: float
-    model: np.ndarray = field(default_factory=lambda: np.eye(4))
+    model: np.ndarray = field(default_factory=_eye)
     face: int = 0
-    face_views: np.ndarray | None = None
+    face_views: np.ndarray | None = None  # [6][4][4] in a cube pass
     layer: int = 0
     iteration: int = 0
+    mesh_index: int = 0  # position of the mesh being drawn in the pass's draw.meshes
 
-    def values(self, inputs: FrameInputs) -> dict[str, Any]:
-        m, v, p = self.model, self.view, self.projection
-        vp = p @ v
-        normal = np.linalg.inv(m[:3, :3]).T
-        w, h = self.target_size
-        out: dict[str, Any] = {
-            "u_time": float(inputs.time),
-            "u_timeDelta": float(inputs.time_delta),
-            "u_frame": int(inputs.frame),
-            "u_resolution": (float(w), float(h)),
-            "u_outputResolution": (float(self.output_size[0]), float(self.output_size[1])),
-            "u_texelSize": (1.0 / max(w, 1), 1.0 / max(h, 1)),
-            "u_mouse": tuple(float(x) for x in inputs.mouse),
-            "u_iteration": int(self.iteration),
-            "u_model": m,
-            "u_view": v,
-            "u_projection": p,
-            "u_modelView": v @ m,
-            "u_modelViewProjection": vp @ m,
-            "u_viewProjection": vp,
-            "u_normalMatrix": normal,
-            "u_modelInverse": np.linalg.inv(m),
-            "u_viewInverse": np.linalg.inv(v),
-            "u_projectionInverse": np.linalg.inv(p),
-            "u_cameraPosition": tuple(float(x) for x in self.camera_position),
-            "u_cameraNear": float(self.near),
-            "u_cameraFar": float(self.far),
-            "u_face": int(self.face),
-            "u_layer": int(self.layer),
-        }
-        if self.face_views is not None:
-            out["u_faceView"] = self.face_views[self.face]
-            out["u_faceViews"] = self.face_views
-            out["u_faceProjection"] = p
-        return out
+    def values(self, inputs: FrameInputs, names: Iterable[str] | None = None) -> dict[str, Any]:
+        """Values of the requested built-ins (all of them when `names` is None)."""
+        wanted = BUILTIN_NAMES if names is None else names
+        return {n: _GETTERS[n](self, inputs) for n in wanted if n in _GETTERS}
+
+    def for_face(self, face: int) -> DrawContext:
+        """The same context looking through cube face `face` (u_view becomes the face's view)."""
+        assert self.face_views is not None
+        return DrawContext(self.output_size, self.target_size, self.face_views[face], self.projection,
+                           self.camera_position, self.near, self.far, self.model, face, self.face_views,
+                           self.layer, self.iteration, self.mesh_index)  # fmt: skip
+
+
+def _face_views(d: DrawContext) -> np.ndarray:
+    return d.face_views if d.face_views is not None else np.stack([d.view] * 6)
+
+
+_Getter = Callable[[DrawContext, FrameInputs], Any]
+_GETTERS: dict[str, _Getter] = {
+    "u_time": lambda d, i: float(i.time),
+    "u_timeDelta": lambda d, i: float(i.time_delta),
+    "u_frame": lambda d, i: int(i.frame),
+    "u_resolution": lambda d, i: (float(d.target_size[0]), float(d.target_size[1])),
+    "u_outputResolution": lambda d, i: (float(d.output_size[0]), float(d.output_size[1])),
+    "u_texelSize": lambda d, i: (1.0 / max(d.target_size[0], 1), 1.0 / max(d.target_size[1], 1)),
+    "u_mouse": lambda d, i: tuple(float(x) for x in i.mouse),
+    "u_iteration": lambda d, i: int(d.iteration),
+    "u_model": lambda d, i: d.model,
+    "u_view": lambda d, i: d.view,
+    "u_projection": lambda d, i: d.projection,
+    "u_modelView": lambda d, i: d.view @ d.model,
+    "u_modelViewProjection": lambda d, i: d.projection @ d.view @ d.model,
+    "u_viewProjection": lambda d, i: d.projection @ d.view,
+    "u_normalMatrix": lambda d, i: np.linalg.inv(d.model[:3, :3]).T,
+    "u_modelInverse": lambda d, i: np.linalg.inv(d.model),
+    "u_viewInverse": lambda d, i: np.linalg.inv(d.view),
+    "u_projectionInverse": lambda d, i: np.linalg.inv(d.projection),
+    "u_cameraPosition": lambda d, i: tuple(float(x) for x in d.camera_position),
+    "u_cameraNear": lambda d, i: float(d.near),
+    "u_cameraFar": lambda d, i: float(d.far),
+    "u_face": lambda d, i: int(d.face),
+    "u_faceView": lambda d, i: _face_views(d)[d.face],
+    "u_faceViews": lambda d, i: _face_views(d),
+    "u_faceProjection": lambda d, i: d.projection,
+    "u_layer": lambda d, i: int(d.layer),
+    "u_meshIndex": lambda d, i: int(d.mesh_index),
+}
+# Built-ins that change with the mesh being drawn; the others are set once per pass draw.
+MODEL_BUILTINS = frozenset(("u_model", "u_modelView", "u_modelViewProjection", "u_normalMatrix",
+                            "u_modelInverse", "u_meshIndex"))  # fmt: skip
+# Built-ins that change from one cube face to the next.
+FACE_BUILTINS = frozenset(("u_face", "u_faceView", "u_view", "u_modelView", "u_modelViewProjection",
+                           "u_viewProjection", "u_viewInverse"))  # fmt: skip
 
 
 def camera_context(camera: OrbitCamera, output: tuple[int, int], target: tuple[int, int]) -> DrawContext:
+    """The effect camera seen through a target of the given size (its aspect ratio)."""
     aspect = target[0] / max(target[1], 1)
     return DrawContext(
         output_size=output,
@@ -94,6 +125,7 @@ def camera_context(camera: OrbitCamera, output: tuple[int, int], target: tuple[i
 def cube_context(
     origin: np.ndarray, near: float, far: float, output: tuple[int, int], target: tuple[int, int]
 ) -> DrawContext:
+    """The six 90-degree face cameras of a cube pass, looking out from `origin` (face 0 selected)."""
     views = np.stack(cube_face_views(origin))
     return DrawContext(
         output_size=output,

@@ -64,7 +64,7 @@ def render_effect(
     """Render `frames` frames (persistent resources need more than one) and return the last image."""
     eff = effect if isinstance(effect, Effect) else load_effect(effect)
     ctx = ctx or shared_context()
-    keep = (capture_pass,) if capture_pass else ()
+    keep = (capture_pass.partition(":")[0],) if capture_pass else ()  # "pass", "pass:resource" or "resource"
     renderer = Renderer(ctx, eff, size, keep=keep)
     try:
         inputs = inputs or FrameInputs()
@@ -78,7 +78,7 @@ def render_effect(
                 camera=inputs.camera,
             )
             result = renderer.render(values, frame_inputs, capture=keep)
-        image = result.captures[capture_pass] if capture_pass else renderer.output_image()
+        image = renderer.captured(result, capture_pass) if capture_pass else renderer.output_image()
         return RenderOutcome(
             image, result, list(eff.warnings) + renderer.warnings, renderer_info(ctx).as_dict()
         )

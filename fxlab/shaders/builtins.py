@@ -46,6 +46,7 @@ BUILTINS: tuple[Builtin, ...] = (
     Builtin("u_faceProjection", "mat4", "90 degree projection of the cube faces"),
     Builtin("u_faceViews", "mat4", "world to view transforms of all six cube faces", 6),
     Builtin("u_layer", "int", "array layer or 3d slice being drawn in a layered pass"),
+    Builtin("u_meshIndex", "int", "position of the mesh being drawn in the pass's draw.meshes list (0, 1, ...)"),
 )
 
 BUILTIN_NAMES: frozenset[str] = frozenset(b.name for b in BUILTINS)

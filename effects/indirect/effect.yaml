@@ -1,0 +1,89 @@
+name: indirect
+description: Indirect light from a blurred 96x96 radiance cube with a soft omnidirectional shadow in its alpha (Mad Mod Mike)
+include_paths: [glsl]
+camera:
+  fov: 50
+  target: [0.2, 0.9, 0]
+  distance: 3.1
+  yaw: 40
+  pitch: 8
+  near: 0.05
+  far: 40
+
+# The order [room, shelf, table, toolbox] matters: materials.glsl picks colours by u_meshIndex.
+meshes:
+  room: {generator: room, size: [5, 3, 5]}
+  shelf: {generator: shelf, width: 1.2, height: 1.8, depth: 0.35, translate: [-1.2, 0, -2.3]}
+  table: {generator: table, size: [1.2, 0.75, 0.7], translate: [1.5, 0, -1.1]}
+  toolbox: {generator: toolbox, size: [0.75, 0.55, 0.4], translate: [0.62, 0, -0.22], rotate: [0, 80, 0]}
+  character: {generator: character, height: 1.8, detail: 20}
+  lamp: {generator: sphere, radius: 1, segments: [12, 8]}
+
+resources:
+  diffuseTex: {kind: 2d, format: r8, generator: noise, args: {size: 128, frequency: 6}, wrap: repeat, mipmaps: true}
+  env: {kind: cube, format: rgba16f, size: 96}          # unblurred radiance (rgb) + soft shadow mask (a)
+  envDepth: {kind: depth_cube, size: 96}
+  blurX: {kind: cube, format: rgba16f, size: 96}        # pooled with blurY/env: two cubes ping-pong
+  blurY: {kind: cube, format: rgba16f, size: 96}
+  irradiance: {kind: cube, format: rgba16f, size: 96}   # blurred around X, Y and Z
+  depth: {kind: depth, size: 1.0}
+
+passes:
+  # 1. the room without the character, from the cube centre, simplified shader [talk]
+  - name: radiance
+    vertex: fxlab/mesh.vert
+    fragment: radiance.frag
+    draw: {meshes: [room, shelf, table, toolbox]}
+    reads: {diffuseMap: diffuseTex}
+    writes: {color: [env], depth: envDepth}
+    clear: {color: [0, 0, 0, 1], depth: 1.0}
+    cull: back
+    cube_origin_param: cubeCentre
+    cube_near: 0.02
+  # 2. the character seen from the carried light writes alpha 0 (no depth) [talk]
+  - name: shadow
+    vertex: fxlab/mesh.vert
+    fragment: shadow.frag
+    draw: {meshes: [character]}
+    writes: [env]
+    color_mask: [false, false, false, true]
+    cube_origin_param: carriedPos
+    cube_near: 0.01
+  # 3. three cylindrical blurs over all six faces (RGB and the shadow alpha alike)
+  - name: blur_x
+    fragment: blur.frag
+    defines: {AXIS: 0}
+    reads: {u_source: env}
+    writes: [blurX]
+  - name: blur_y
+    fragment: blur.frag
+    defines: {AXIS: 1}
+    reads: {u_source: blurX}
+    writes: [blurY]
+  - name: irradiance
+    fragment: blur.frag
+    defines: {AXIS: 2}
+    reads: {u_source: blurY}
+    writes: [irradiance]
+  # 4. the camera view: room with the soft shadow, the character with indirect light, lamps
+  - name: room
+    vertex: fxlab/mesh.vert
+    fragment: room.frag
+    draw: {meshes: [room, shelf, table, toolbox]}
+    reads: {diffuseMap: diffuseTex, u_irradiance: irradiance}
+    writes: {color: [output], depth: depth}
+    clear: {color: [0, 0, 0, 1], depth: 1.0}
+    cull: back
+  - name: character
+    vertex: fxlab/mesh.vert
+    fragment: character.frag
+    draw: {meshes: [character]}
+    reads: {u_irradiance: irradiance}
+    writes: {color: [output], depth: depth}
+    cull: back
+  - name: lamps
+    vertex: lamp.vert
+    geometry: lamp.geom
+    fragment: lamp.frag
+    draw: {meshes: [lamp]}
+    writes: {color: [output], depth: depth}

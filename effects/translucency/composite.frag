@@ -1,0 +1,56 @@
+// Final composite: the bright light seen behind the subject, the shaded surface over it and a
+// soft tone curve (colours are display values, as in the talk's demo). Debug views show one buffer or term instead.
+#include "common/scene.glsl"
+#include "common/look.glsl"
+#include "common/skin.glsl"
+
+in vec2 v_uv;
+out vec4 fragColor;
+
+uniform sampler2D shaded;        // rgb: linear colour; a: distance from the eye to the surface, 0 = none
+uniform sampler2D thicknessMap;  // raw thickness map (R body, G bones)
+uniform sampler2D blurred;       // the same after the 11x11 blur
+
+uniform vec3 backgroundColor = vec3(0.015, 0.014, 0.02);  // @color @group("Output") @label("Background")
+uniform float glowRadius = 0.5;  // @range(0.02, 2) @group("Light") @label("Glow radius") @tip("Size of the light's visible glow, in world units")
+uniform float glowStrength = 3.0;  // @range(0, 20) @group("Light") @label("Glow strength")
+uniform float exposure = 1.0;  // @range(0.1, 8) @log @group("Output")
+
+// Closest approach of the view ray to the light (point or pillar) and how far along the ray it is.
+vec2 rayToLight(vec3 o, vec3 d) {
+    if (lightPillar) {
+        vec2 dxz = d.xz;
+        float len2 = max(dot(dxz, dxz), 1e-8);
+        vec2 w = lightPosition.xz - o.xz;
+        float s = dot(w, dxz) / len2;
+        vec3 hit = o + s * d;
+        return vec2(length(hit.xz - lightPosition.xz), s);
+    }
+    vec3 w = lightPosition - o;
+    float s = dot(w, d);
+    return vec2(length(w - s * d), s);
+}
+
+void main() {
+    ivec2 px = ivec2(gl_FragCoord.xy);
+    vec4 surf = texelFetch(shaded, px, 0);
+    if (debugView == VIEW_THICKNESS || debugView == VIEW_BLURRED || debugView == VIEW_BONES) {
+        vec2 tb = debugView == VIEW_THICKNESS ? texelFetch(thicknessMap, px, 0).rg : texelFetch(blurred, px, 0).rg;
+        float v = debugView == VIEW_BONES ? saturate(tb.g / boneMax) : normalisedThickness(tb.r, thicknessMin, thicknessMax);
+        fragColor = vec4(vec3(v), 1.0);  // what the ramp and the bone term see
+        return;
+    }
+    if (debugView != VIEW_FINAL) {
+        fragColor = vec4(clamp(surf.rgb, 0.0, 1.0), 1.0);
+        return;
+    }
+    vec3 o, d;
+    sceneRay(v_uv * 2.0 - 1.0, o, d);
+    vec2 hit = rayToLight(o, d);
+    float glow = exp(-pow(hit.x / glowRadius, 2.0)) + 0.015 * exp(-hit.x / (2.0 * glowRadius));
+    vec3 light = hit.y > 0.0 ? glowStrength * glow * lightColor * lightIntensity : vec3(0.0);
+    bool covered = surf.a > 0.0;
+    vec3 colour = covered ? surf.rgb : backgroundColor;
+    if (!covered || hit.y < surf.a) colour += light;  // the light's glow unless the surface hides it
+    fragColor = vec4(1.0 - exp(-colour * exposure), 1.0);  // colours are authored as display values
+}

@@ -1,0 +1,168 @@
+"""`fxlab export` and `fxlab import`: presets to engines and back (docs/export.md).
+
+Every user mistake ends in one clear message and exit code 2: an unknown effect or preset,
+a preset value out of range or of the wrong type (named with its key and line), a file the
+importer cannot read. What a format cannot hold is listed by name as a warning (exit 1
+with --strict), never dropped silently.
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+from collections.abc import Callable
+from pathlib import Path
+
+from fxlab.export.common import FORMATS, ExportError, ExportJob, ExportResult, ImportResult, prepare
+
+SUFFIX = {"json": ".json", "header": ".h", "glsl": "", "unity": "", "godot": ""}
+IMPORTERS = {".json": "json", ".mat": "unity", ".tres": "godot"}
+
+
+def _writer(fmt: str) -> Callable[[ExportJob, Path], ExportResult]:
+    if fmt == "json":
+        from fxlab.export.json_format import export_json
+
+        return export_json
+    if fmt == "glsl":
+        from fxlab.export.glsl_bake import export_glsl
+
+        return export_glsl
+    if fmt == "unity":
+        from fxlab.export.unity import export_unity
+
+        return export_unity
+    if fmt == "godot":
+        from fxlab.export.godot import export_godot
+
+        return export_godot
+    from fxlab.export.header import export_header
+
+    return export_header
+
+
+def export_effect(effect_ref: str, preset_ref: str | None, fmt: str, out: Path | None) -> ExportResult:
+    """Load, validate (strictly: a bad preset value is refused by key) and write one export."""
+    from fxlab.effects import load_effect, repo_presets_dir
+    from fxlab.presets.model import load_preset
+    from fxlab.presets.store import resolve_preset
+
+    effect = load_effect(effect_ref)
+    values: dict[str, object] = {}
+    name, description = "defaults", ""
+    if preset_ref:
+        path = resolve_preset(preset_ref, effect.name, effect.root, repo_presets_dir())
+        preset, issues = load_preset(path, effect.params, effect.name, strict=True)
+        for issue in issues:
+            print(f"warning: {issue}", file=sys.stderr)
+        values, name, description = dict(preset.values), preset.name, preset.description
+    job = prepare(effect, values, name, description)
+    target = out or Path("exports") / fmt / f"{job.stem}{SUFFIX[fmt]}"
+    return _writer(fmt)(job, target)
+
+
+def cmd_export(args: argparse.Namespace) -> int:
+    if args.out == "-" and args.to in ("json", "header"):
+        return _to_stdout(args)
+    try:
+        result = export_effect(args.effect, args.preset, args.to, Path(args.out) if args.out else None)
+    except ExportError as exc:
+        for m in exc.messages:
+            print(f"fxlab export: {m}", file=sys.stderr)
+        return 2
+    for f in result.files:
+        print(f"wrote {f}")
+    for item in result.unsupported:
+        print(f"warning: not expressible in {args.to}, not exported: {item}", file=sys.stderr)
+    for note in result.notes:
+        print(f"note: {note}", file=sys.stderr)
+    return 1 if args.strict and result.unsupported else 0
+
+
+def _to_stdout(args: argparse.Namespace) -> int:
+    import tempfile
+
+    with tempfile.TemporaryDirectory() as tmp:
+        target = Path(tmp) / f"export{SUFFIX[args.to]}"
+        try:
+            export_effect(args.effect, args.preset, args.to, target)
+        except ExportError as exc:
+            for m in exc.messages:
+                print(f"fxlab export: {m}", file=sys.stderr)
+            return 2
+        sys.stdout.write(target.read_text(encoding="utf-8"))
+    return 0
+
+
+def import_file(path: Path, effect_ref: str, fmt: str | None = None) -> tuple[object, ImportResult]:
+    """Read an exported/engine file back into validated values for the effect."""
+    from fxlab.effects import load_effect
+
+    effect = load_effect(effect_ref)
+    kind = fmt or IMPORTERS.get(path.suffix.lower())
+    if kind is None:
+        known = ", ".join(f"{s} ({k})" for s, k in IMPORTERS.items())
+        raise ExportError([f"{path}: cannot tell the format from '{path.suffix}'; use one of {known} or --format"])
+    if not path.is_file():
+        raise ExportError([f"{path}: no such file"])
+    if kind == "json":
+        from fxlab.export.json_format import read_json
+
+        return effect, read_json(path, effect)
+    if kind == "unity":
+        from fxlab.export.unity_import import read_mat
+
+        return effect, read_mat(path, effect)
+    from fxlab.export.godot_import import read_tres
+
+    return effect, read_tres(path, effect)
+
+
+def cmd_import(args: argparse.Namespace) -> int:
+    from fxlab.effects import Effect
+    from fxlab.presets.model import Preset
+    from fxlab.presets.store import save_preset
+
+    path = Path(args.file)
+    try:
+        effect, result = import_file(path, args.effect, args.format)
+    except ExportError as exc:
+        for m in exc.messages:
+            print(f"fxlab import: {m}", file=sys.stderr)
+        return 2
+    assert isinstance(effect, Effect)
+    out = Path(args.out)
+    if out.suffix not in (".yaml", ".yml"):
+        print(f"fxlab import: --out must be a .yaml preset file, not '{out}'", file=sys.stderr)
+        return 2
+    if out.exists() and not args.force:
+        print(f"fxlab import: {out} exists; pass --force to replace it", file=sys.stderr)
+        return 2
+    for w in result.warnings:
+        print(f"warning: {w}", file=sys.stderr)
+    preset = Preset(effect.name, out.stem, result.values, description=result.description)
+    save_preset(preset, effect.params, out)
+    print(f"wrote {out} ({len(result.values)} values)")
+    return 0
+
+
+def register(subparsers: argparse._SubParsersAction) -> None:  # type: ignore[type-arg]
+    """Add `export` and `import` to the fxlab command line."""
+    p = subparsers.add_parser("export", help="export a preset to JSON, baked GLSL, Unity, Godot or a C header",
+                              description="Export an effect's preset for an engine (docs/export.md).")  # fmt: skip
+    p.add_argument("effect", help="effect name or folder")
+    p.add_argument("--preset", help="preset name or file (default: the effect's defaults)")
+    p.add_argument("--to", required=True, choices=FORMATS, help="output format")
+    p.add_argument("--out", help="file (json, header; '-' for stdout) or folder (glsl, unity, godot); "
+                                 "default exports/FORMAT/EFFECT_PRESET[.json|.h]")  # fmt: skip
+    p.add_argument("--strict", action="store_true", help="exit 1 if a value cannot be expressed in the format")
+    p.set_defaults(func=cmd_export)
+
+    q = subparsers.add_parser("import", help="read a JSON, Unity .mat or Godot .tres file back into a preset",
+                              description="Import values from an exported or engine file into a preset.")  # fmt: skip
+    q.add_argument("file", help="a .json, .mat or .tres file")
+    q.add_argument("--effect", required=True, help="the effect the values are for")
+    q.add_argument("--out", required=True, help="preset file to write, e.g. presets/EFFECT/NAME.yaml")
+    q.add_argument("--format", choices=("json", "unity", "godot"), help="override the format the suffix implies")
+    q.add_argument("--force", action="store_true", help="replace an existing preset file")
+    q.set_defaults(func=cmd_import)

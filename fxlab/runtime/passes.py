@@ -1,0 +1,227 @@
+"""Running one planned pass: clears, targets, fixed-function state, bindings, uniforms, draws, ping-pong.
+
+A `PassRunner` is built once per pass and program, so that a frame does no more Python work
+than it must: which built-ins and parameters the program uses, its vertex arrays and its
+state are decided here, not on every draw.
+"""
+
+from __future__ import annotations
+
+import re
+from collections.abc import Callable, Mapping
+from dataclasses import dataclass, field, replace
+from typing import Any
+
+import numpy as np
+
+from fxlab.gl.draw import PassState, apply_state, check_state, fullscreen_vertex_array, mesh_vertex_array
+from fxlab.gl.program import Program
+from fxlab.gl.targets import clear_attachments
+from fxlab.gl.textures import GpuTexture
+from fxlab.graph.plan import PlannedPass
+from fxlab.graph.spec import condition_holds
+from fxlab.params.spec import ParamSpec, Value
+from fxlab.runtime.frame import MODEL_BUILTINS, DrawContext, FrameInputs, camera_context, cube_context
+from fxlab.runtime.resources import ResourceSet, SceneMesh
+from fxlab.scene.camera import OrbitCamera
+from fxlab.shaders.builtins import BUILTIN_NAMES
+
+_SETS_LAYER = re.compile(r"\bgl_Layer\s*=")
+
+
+@dataclass
+class FrameEnv:
+    """What every pass of one frame shares."""
+
+    resources: ResourceSet
+    values: Mapping[str, Value]
+    inputs: FrameInputs
+    camera: OrbitCamera
+    output_size: tuple[int, int]
+    file_texture: Callable[[ParamSpec, Value], GpuTexture]
+    cameras: dict[tuple[int, int], DrawContext] = field(default_factory=dict)
+
+    def camera_context(self, size: tuple[int, int]) -> DrawContext:
+        """The camera seen through a target of `size`, computed once per frame and size (numpy is slow
+        for 4x4 matrices: recomputing the view per pass cost more than a whole blur pass)."""
+        base = self.cameras.get(size)
+        if base is None:
+            base = self.cameras[size] = camera_context(self.camera, self.output_size, size)
+        return replace(base)
+
+
+def pass_state(planned: PlannedPass) -> PassState:
+    """The fixed-function state of a pass, as GL needs it.
+
+    GL writes no depth while the depth test is off, so a pass that turns the test off but
+    still writes depth gets the test on with `always`: the depth is written unconditionally.
+    """
+    spec = planned.spec
+    b = spec.blend
+    test, func = planned.depth_test, spec.depth.func
+    if not test and spec.depth_write is not None and spec.depth.write:
+        test, func = True, "always"
+    return PassState(
+        blend=(b.src, b.dst, b.op, b.src_alpha, b.dst_alpha, b.op_alpha) if b else None,
+        blend_constant=b.constant if b else (0.0, 0.0, 0.0, 0.0),
+        depth_test=test,
+        depth_func=func,
+        depth_write=spec.depth.write,
+        cull=spec.cull,
+        polygon_offset=spec.polygon_offset,
+        color_mask=spec.color_mask,
+    )
+
+
+class PassRunner:
+    """One pass bound to its program: call `run` once per frame (or `skip` when it is disabled)."""
+
+    def __init__(self, ctx: Any, planned: PlannedPass, program: Program, params: Mapping[str, ParamSpec],
+                 meshes: Mapping[str, SceneMesh], geometry_text: str | None) -> None:  # fmt: skip
+        self.ctx = ctx
+        self.planned = planned
+        self.program = program
+        spec = planned.spec
+        self.state = pass_state(planned)
+        check_state(self.state)
+        self.layered = (geometry_text is not None and spec.layer is None and planned.target_kind in ("cube", "array")
+                        and _SETS_LAYER.search(geometry_text) is not None)  # fmt: skip
+        active = program.active_uniforms()
+        bound = {u for u, _ in spec.reads}
+        builtins = active & BUILTIN_NAMES
+        self.meshes = [meshes[m] for m in spec.draw.meshes] if spec.draw.kind == "meshes" else []
+        self.model_builtins = builtins & MODEL_BUILTINS if self.meshes else frozenset()
+        self.pass_builtins = builtins - self.model_builtins
+        self.params = [p for n, p in params.items() if n in active and not p.glsl.is_sampler and n not in builtins]
+        self.samplers = [p for n, p in params.items() if n in active and p.glsl.is_sampler and n not in bound]
+        self.reads = [(u, r) for u, r in spec.reads if u in active]
+        self._cube: tuple[tuple[Any, ...], DrawContext] | None = None
+        if self.meshes:
+            self.vaos = [mesh_vertex_array(ctx, program, m.geometry) for m in self.meshes]
+        else:
+            self.vaos = [fullscreen_vertex_array(ctx, program)]
+
+    @property
+    def name(self) -> str:
+        return self.planned.spec.name
+
+    def release(self) -> None:
+        for vao in self.vaos:
+            vao.release()
+        self.vaos = []
+
+    # -- a frame ----------------------------------------------------------------------------
+
+    def skip(self, env: FrameEnv) -> None:
+        """A disabled pass contributes nothing: targets it would start are cleared, later ones untouched."""
+        res = env.resources
+        for name in self.planned.first_writer_of:
+            if not res.plan.resources[name].persistent:
+                res.fill(res.textures[name], res.plan.resources[name].initial_clear)
+                res.written(name)
+
+    def run(self, env: FrameEnv) -> None:
+        spec = self.planned.spec
+        res = env.resources
+        pingpong = set(self.planned.pingpong)
+        for name, value in ((p.name, env.values.get(p.name, p.default)) for p in self.params):
+            self.program.set(name, value)
+        for iteration in range(max(1, spec.repeat)):
+            colors = [res.write_texture(r, r in pingpong) for r in spec.color_writes]
+            depth = res.write_texture(spec.depth_write, spec.depth_write in pingpong) if spec.depth_write else None
+            self._default_clear(res, colors, depth, iteration, pingpong)
+            lead = colors[0] if colors else depth
+            assert lead is not None
+            base = self._context(env, (lead.width, lead.height), iteration)
+            self._bind(env, res)
+            cube = self.planned.target_kind == "cube" and not self.layered
+            indices: list[int | None] = list(self.planned.faces) if cube else [spec.layer]
+            for index in indices:
+                target = res.target(colors, depth, index)
+                self._explicit_clear(target, iteration, pingpong)
+                target.use(spec.viewport)
+                apply_state(self.ctx, target.fbo, self.state, target.colors)
+                self._draw(base.for_face(index) if cube and index is not None else base, env)
+            for tex in colors:
+                tex.build_mipmaps()
+            for name in pingpong:
+                res.swap(name)
+        for name in spec.writes:
+            res.written(name)
+
+    def _context(self, env: FrameEnv, size: tuple[int, int], iteration: int) -> DrawContext:
+        spec = self.planned.spec
+        if self.planned.target_kind == "cube":
+            if spec.cube_origin_param is not None:  # load_effect checked it names a vec3 parameter
+                origin = np.asarray(env.values[spec.cube_origin_param], dtype=float).reshape(3)
+            else:
+                origin = np.asarray(spec.cube_origin if spec.cube_origin is not None else env.camera.eye(), dtype=float)
+            key = (tuple(origin.tolist()), spec.cube_near, spec.cube_far, env.output_size, size)
+            if self._cube is None or self._cube[0] != key:  # six look_at matrices: reuse while nothing moved
+                self._cube = (key, cube_context(origin, spec.cube_near, spec.cube_far, env.output_size, size))
+            dc = replace(self._cube[1])
+        else:
+            dc = env.camera_context(size)
+        dc.iteration = iteration
+        dc.layer = spec.layer or 0
+        return dc
+
+    def _chosen(self, iteration: int, pingpong: set[str]) -> tuple[str, ...]:
+        """Targets cleared in this iteration: all at the first, only fresh ping-pong textures after."""
+        chosen = self.planned.clear_targets
+        return chosen if iteration == 0 else tuple(x for x in chosen if x in pingpong)
+
+    def _default_clear(self, res: ResourceSet, colors: list[GpuTexture], depth: GpuTexture | None,
+                       iteration: int, pingpong: set[str]) -> None:  # fmt: skip
+        """The first-writer rule clears the whole texture (every face, layer and pixel), whatever the viewport."""
+        spec = self.planned.spec
+        if spec.clear is not None:
+            return
+        chosen = self._chosen(iteration, pingpong)
+        clear = self.planned.clear
+        for name, tex in zip(spec.color_writes, colors, strict=True):
+            if name in chosen and clear.color is not None:
+                res.fill(tex, clear.color)
+        if depth is not None and spec.depth_write in chosen and clear.depth is not None:
+            res.fill(depth, (clear.depth,))
+
+    def _explicit_clear(self, target: Any, iteration: int, pingpong: set[str]) -> None:
+        """A `clear:` written on the pass covers its viewport on the face or layer it draws."""
+        spec = self.planned.spec
+        if spec.clear is None:
+            return
+        chosen = self._chosen(iteration, pingpong)
+        clear = self.planned.clear
+        colors = {i: clear.color for i, r in enumerate(spec.color_writes) if r in chosen and clear.color is not None}
+        depth = clear.depth if spec.depth_write in chosen else None
+        if colors or depth is not None:
+            clear_attachments(target, colors, depth, spec.viewport)
+
+    def _bind(self, env: FrameEnv, res: ResourceSet) -> None:
+        unit = 0
+        for uniform, name in self.reads:
+            res.textures[name].use(unit)  # for ping-pong: the previous iteration's result
+            self.program.set(uniform, unit)
+            unit += 1
+        for p in self.samplers:
+            env.file_texture(p, env.values.get(p.name, p.default)).use(unit)
+            self.program.set(p.name, unit)
+            unit += 1
+
+    def _draw(self, dc: DrawContext, env: FrameEnv) -> None:
+        program, inputs = self.program, env.inputs
+        for name, value in dc.values(inputs, self.pass_builtins).items():
+            program.set(name, value)
+        if not self.meshes:
+            self.vaos[0].render(vertices=3)
+            return
+        meshes = env.resources.plan.effect.meshes
+        for index, (mesh, vao) in enumerate(zip(self.meshes, self.vaos, strict=True)):
+            if not condition_holds(meshes[mesh.name].enabled_by, env.values):
+                continue  # switched off by its bool parameter (`enabled_by` on the mesh)
+            if self.model_builtins:
+                dc.model = mesh.model
+                dc.mesh_index = index
+                for name, value in dc.values(inputs, self.model_builtins).items():
+                    program.set(name, value)
+            vao.render()

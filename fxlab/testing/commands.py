@@ -1,0 +1,175 @@
+"""`fxlab snapshot`: render every effect with every preset and compare with the goldens.
+
+On a terminal a progress line shows the case, the time spent and an estimate of the time left,
+and a table sums up the run; elsewhere (CI logs) only problems and one summary line are printed.
+This module is imported by every `fxlab` invocation, so it imports the heavy parts lazily.
+"""
+
+from __future__ import annotations
+
+import argparse
+import os
+import sys
+import time
+from pathlib import Path
+from typing import Any, TextIO
+
+
+def _jobs(text: str) -> int:
+    try:
+        n = int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"--jobs takes a whole number, got '{text}'") from None
+    if n < 0:
+        raise argparse.ArgumentTypeError("--jobs must be >= 0 (0: one per CPU core)")
+    return n or (os.cpu_count() or 1)
+
+
+def _size(text: str) -> tuple[int, int]:
+    from fxlab.cli import parse_size
+
+    return parse_size(text)
+
+
+def register(subparsers: Any) -> None:
+    help_text = "render every effect x preset headlessly and compare with the golden images"
+    p = subparsers.add_parser("snapshot", help=help_text, description=help_text + " (docs/testing.md)")
+    p.add_argument("effects", nargs="*", metavar="EFFECT", help="effects to test (default: all)")
+    p.add_argument("--update", action="store_true", help="bless failed and new renders as goldens, drop stale ones")
+    p.add_argument("--force", action="store_true", help="with --update: bless even on a non-reference renderer")
+    p.add_argument("--report", type=Path, metavar="DIR",
+                   help="folder for the HTML report and failure images (default out/snapshot-report on failure)")
+    p.add_argument("--jobs", type=_jobs, default=1, metavar="N", help="render in N processes (0: one per core)")
+    p.add_argument("--size", type=_size, metavar="WxH",
+                   help="size for effects and presets that set no snapshot size (default 128x128)")
+    p.add_argument("--golden-dir", type=Path, metavar="DIR", help="golden folder (default tests/golden)")
+    p.add_argument("--drift", type=int, metavar="N",
+                   help="measure run-to-run drift over N renders per case (and N more with --jobs) instead")
+    p.set_defaults(func=cmd_snapshot)
+
+
+class _Progress:
+    """One self-rewriting line on a terminal: case, elapsed, remaining."""
+
+    def __init__(self, total: int, stream: TextIO, jobs: int) -> None:
+        self.total, self.stream, self.jobs = total, stream, jobs
+        self.done = 0
+        self.start = time.perf_counter()
+        self.current = ""
+
+    def _draw(self) -> None:
+        elapsed = time.perf_counter() - self.start
+        left = f"~{elapsed / self.done * (self.total - self.done):.1f}s left" if self.done else "estimating"
+        line = f"[{self.done}/{self.total}] {self.current}  {elapsed:.1f}s elapsed  {left}"
+        self.stream.write("\r\033[K" + line[:200])
+        self.stream.flush()
+
+    def started(self, i: int, case: Any) -> None:
+        self.current = case.describe()
+        self._draw()
+
+    def finished(self, i: int, case: Any, rendered: Any) -> None:
+        self.done += 1
+        if self.jobs > 1:
+            self.current = case.describe()
+        self._draw()
+
+    def close(self) -> None:
+        self.stream.write("\r\033[K")
+        self.stream.flush()
+
+
+def cmd_snapshot(args: argparse.Namespace) -> int:
+    from fxlab.testing.compare import SnapshotSettingsError
+    from fxlab.testing.settings import DEFAULT_SIZE
+    from fxlab.testing.suite import SnapshotRefused, collect_cases, run_suite
+
+    size = args.size or DEFAULT_SIZE
+    if args.drift is not None:
+        return _drift(args, size)
+    tty = sys.stderr.isatty()
+    progress: _Progress | None = None
+    if tty:
+        total = len(collect_cases(args.effects, size)[0])
+        progress = _Progress(total, sys.stderr, args.jobs)
+    start = time.perf_counter()
+    try:
+        result = run_suite(
+            args.effects, golden_dir=args.golden_dir, update=args.update, force=args.force, jobs=args.jobs,
+            default_size=size, report_dir=args.report, always_report=args.report is not None,
+            on_start=progress.started if progress else None, on_done=progress.finished if progress else None,
+        )
+    except (SnapshotRefused, SnapshotSettingsError) as exc:
+        print(f"fxlab snapshot: {exc}", file=sys.stderr)
+        return 2
+    finally:
+        if progress:
+            progress.close()
+    _print_result(result, time.perf_counter() - start, sys.stdout, table=sys.stdout.isatty() or tty)
+    return 0 if result.ok else 1
+
+
+def _print_result(result: Any, seconds: float, out: TextIO, table: bool) -> None:
+    advisories = {o.advisory for o in result.outcomes if o.advisory}
+    for o in result.outcomes:
+        if o.status in ("failed", "new", "advisory"):
+            print(f"{o.status.upper()} {o.key}: " + "; ".join(o.reasons).replace("\n", "\n    "), file=out)
+        elif o.status == "updated":
+            print(f"updated {o.golden}", file=out)
+        for note in o.notes:
+            print(f"note: {o.key}: {note}", file=out)
+    for why in sorted(advisories):
+        print(f"note: comparisons were advisory: {why}", file=out)
+    if result.forced:
+        print(f"note: blessed with --force: {result.forced}", file=out)
+    for path in result.stale:
+        verb = "removed" if path in result.removed else "stale (no preset renders it; --update removes it)"
+        print(f"golden {verb}: {path}", file=out)
+    counts = result.counts()
+    if table:
+        _print_table(result, out)
+    line = ", ".join(f"{counts[s]} {s}" for s in ("passed", "failed", "new", "advisory"))
+    if counts.get("updated"):
+        line += f", {counts['updated']} updated"
+    print(f"snapshot: {line} ({seconds:.1f}s)", file=out)
+    if result.report is not None:
+        from fxlab.testing.report import relative_link
+
+        print(f"report: {relative_link(result.report)}", file=out)
+
+
+def _print_table(result: Any, out: TextIO) -> None:
+    cols = ("passed", "failed", "new", "advisory", "updated")
+    rows: dict[str, dict[str, int]] = {}
+    for o in result.outcomes:
+        effect = o.key.split("/", 1)[0]
+        rows.setdefault(effect, dict.fromkeys(cols, 0))[o.status] += 1
+    total = {c: sum(r[c] for r in rows.values()) for c in cols}
+    shown = [c for c in cols if c != "updated" or total["updated"]]
+    width = max([len("effect"), len("total"), *map(len, rows)])
+    print("effect".ljust(width) + "".join(c.rjust(10) for c in shown), file=out)
+    for name in sorted(rows):
+        print(name.ljust(width) + "".join(str(rows[name][c]).rjust(10) for c in shown), file=out)
+    print("total".ljust(width) + "".join(str(total[c]).rjust(10) for c in shown), file=out)
+
+
+def _drift(args: argparse.Namespace, size: tuple[int, int]) -> int:
+    from fxlab.testing.suite import collect_cases, measure_drift, suggested_tolerance
+
+    if args.drift < 2:
+        print("fxlab snapshot: --drift needs at least 2 renders per case", file=sys.stderr)
+        return 2
+    cases, _ = collect_cases(args.effects, size)
+    drifts = measure_drift(cases, args.drift, args.jobs)
+    width = max([len("case"), *(len(d.key) for d in drifts)])
+    print("case".ljust(width) + "  renders  max  differing   rms", file=sys.stdout)
+    for d in drifts:
+        if d.error:
+            print(f"{d.key.ljust(width)}  error: {d.error.splitlines()[0]}")
+            continue
+        print(f"{d.key.ljust(width)}  {d.renders:7d}  {d.max_diff:3d}  {100 * d.share_differing:8.4f}%  "
+              f"{d.rms:.4f}")
+    tol = suggested_tolerance(drifts)
+    print(f"suggested tolerance (about twice the drift, never below the defaults): "
+          f"{{channel: {tol.channel}, share: {tol.share:g}, max: {tol.max}, rms: {tol.rms:g}}}")
+    return 1 if any(d.error for d in drifts) else 0

@@ -1,0 +1,238 @@
+"""The workbench window: one frame loop that polls reloads, renders the effect and draws the panels.
+
+The renderer draws into its own textures at render resolution; this loop presents the
+chosen texture as an image inside the viewport panel, so the window size never changes
+what is rendered. When nothing animates and no input arrives the loop sleeps in
+glfw.wait_events_timeout; the file watcher wakes it with an empty event, so a save shows
+up at once without burning a core while the designer thinks.
+"""
+
+from __future__ import annotations
+
+import os
+import sys
+import time
+from pathlib import Path
+from typing import Any
+
+import glfw
+import numpy as np
+from imgui_bundle import imgui
+
+from fxlab.gl.present import UiDrawer, read_screen, wrap_window_context
+from fxlab.ui.backend import ImguiPlatform, open_window
+from fxlab.ui.hooks import Hook
+from fxlab.ui.panels import LogPanel, PassesPanel, PresetsPanel, ViewerState
+from fxlab.ui.params_panel import ParamsPanel
+from fxlab.ui.session import Session
+from fxlab.ui.viewport import Viewport
+
+LEFT, RIGHT, LOG_HEIGHT = 350, 300, 200
+FIXED = imgui.WindowFlags_.no_move | imgui.WindowFlags_.no_resize | imgui.WindowFlags_.no_collapse
+IDLE_WAIT_S = 0.25
+MAX_FPS = 60.0
+
+
+class Workbench:
+    def __init__(
+        self,
+        effect: str | Path,
+        preset: str | None = None,
+        *,
+        render_size: tuple[int, int] = (640, 360),
+        window_size: tuple[int, int] = (1280, 800),
+        paused: bool = False,
+        hook_dir: Path | None = None,
+        echo_log: bool = False,
+    ) -> None:
+        self.window = open_window("fxlab", window_size)
+        self.ctx = wrap_window_context()
+        self.drawer = UiDrawer(self.ctx)
+        self.platform = ImguiPlatform(self.window, self.drawer)
+        try:
+            self.session = Session(self.ctx, effect, preset=preset, size=render_size, wake=glfw.post_empty_event)
+        except BaseException:
+            self._close_window()
+            raise
+        self.session.playing = not paused
+        if echo_log:
+            self.session.log.echo = lambda e: print(f"[{e.level}] {e}", file=sys.stderr)
+            for e in self.session.log.entries:
+                print(f"[{e.level}] {e}", file=sys.stderr)
+        glfw.set_window_title(self.window, f"fxlab - {self.session.effect.name}")
+        self.viewer = ViewerState()
+        self.params = ParamsPanel(self.session, self.drawer)
+        self.presets = PresetsPanel(self.session)
+        self.passes = PassesPanel(self.session, self.viewer)
+        self.logs = LogPanel(self.session)
+        self.viewport = Viewport(self.session, self.drawer, self.viewer)
+        self.hook = Hook(hook_dir, self) if hook_dir else None
+        self.frames = 0
+        self.quit = False
+        self._last = time.monotonic()
+        self._idle = 0
+
+    # -- window facts (hooks and tests) ---------------------------------------------------
+
+    def window_pos(self) -> tuple[int, int]:
+        x, y = glfw.get_window_pos(self.window)
+        return int(x), int(y)
+
+    def window_size(self) -> tuple[int, int]:
+        w, h = glfw.get_framebuffer_size(self.window)
+        return int(w), int(h)
+
+    def read_window(self) -> np.ndarray:
+        return read_screen(self.ctx, self.window_size())
+
+    # -- the loop ---------------------------------------------------------------------------
+
+    def step(self) -> bool:
+        """One frame; False once the window should close."""
+        if self.quit or glfw.window_should_close(self.window):
+            return False
+        busy = self.session.animating or self._idle < 3 or imgui.is_any_item_active()
+        if busy:
+            glfw.poll_events()
+        else:
+            glfw.wait_events_timeout(IDLE_WAIT_S)
+        now = time.monotonic()
+        dt, self._last = now - self._last, now
+        plan = self.session.poll()
+        if plan is not None and plan.textures:
+            self.params.forget_thumbnails()
+        self.session.advance(dt)
+        t0 = time.perf_counter()
+        rendered = self.session.render()
+        if self.hook is not None:  # after the render: a reported state is what the output shows
+            self.hook.poll()
+        self.platform.new_frame()
+        self._shortcuts()
+        self._layout()
+        self.platform.render()
+        if self.params.view_resource is not None:
+            self.viewer.resource, self.params.view_resource = self.params.view_resource, None
+            self.viewer.auto_range, self.viewer._range_frame = True, -1
+        if self.hook is not None:
+            self.hook.after_draw()
+        glfw.swap_buffers(self.window)
+        self.session.presented()
+        self.viewport.frame_ms = (time.perf_counter() - t0) * 1000.0
+        if self.viewport.screenshot_requested:
+            self.viewport.screenshot_requested = False
+            self.session.screenshot()
+        self.frames += 1
+        io = imgui.get_io()
+        interacting = rendered or io.mouse_delta.x or io.mouse_delta.y or any(io.mouse_down) or plan is not None
+        self._idle = 0 if interacting else self._idle + 1
+        if busy:
+            spare = 1.0 / MAX_FPS - (time.monotonic() - now)
+            if spare > 0:
+                time.sleep(spare)
+        return True
+
+    def run(self, quit_after: float | None = None, screenshot_after: float | None = None,
+            screenshot_path: Path | None = None) -> int:
+        start = time.monotonic()
+        shot_done = screenshot_after is None
+        try:
+            while True:
+                elapsed = time.monotonic() - start
+                if not shot_done and screenshot_after is not None and elapsed >= screenshot_after:
+                    self._screenshot_window(screenshot_path or Path("out/workbench.png"))
+                    shot_done = True
+                if quit_after is not None and elapsed >= quit_after:
+                    break
+                if not self.step():
+                    break
+        except KeyboardInterrupt:
+            pass
+        finally:
+            self.close()
+        return 0
+
+    def _screenshot_window(self, path: Path) -> None:
+        """Draw one more frame and save the whole window as the user sees it."""
+        self._idle = 0
+        self.step()
+        from fxlab import imageio
+
+        self.platform.new_frame()
+        self._layout()
+        self.platform.render()
+        out = imageio.save_png(path, self.read_window())
+        glfw.swap_buffers(self.window)
+        self.session.log.add("info", f"window screenshot {out}")
+
+    # -- UI -----------------------------------------------------------------------------------
+
+    def _shortcuts(self) -> None:
+        """Ctrl+Z undo, Ctrl+Shift+Z / Ctrl+Y redo, Ctrl+S save, F12 screenshot, F5 reload."""
+        if imgui.get_io().want_text_input:  # the text field has the keys (its own undo included)
+            return
+        m = self.session.model
+        for key, mods in self.platform.key_presses:
+            ctrl = bool(mods & (glfw.MOD_CONTROL | glfw.MOD_SUPER))
+            shift = bool(mods & glfw.MOD_SHIFT)
+            if ctrl and (key == glfw.KEY_Y or (key == glfw.KEY_Z and shift)):
+                m.redo()
+            elif ctrl and key == glfw.KEY_Z:
+                m.undo()
+            elif ctrl and key == glfw.KEY_S and m.preset_name:
+                self.session.save_preset()
+            elif key == glfw.KEY_F12:
+                self.session.screenshot()
+            elif key == glfw.KEY_F5:
+                self.session.reload_effect(["F5"])
+
+    def _layout(self) -> None:
+        w, h = glfw.get_window_size(self.window)
+        centre = max(w - LEFT - RIGHT, 200)
+        split = int(h * 0.62)
+        self._panel("Parameters", (0, 0), (LEFT, split), self.params.draw)
+        self._panel("Presets", (0, split), (LEFT, h - split), self.presets.draw)
+        self._panel(f"Viewport - {self.session.effect.name}", (LEFT, 0), (centre, h - LOG_HEIGHT),
+                    self.viewport.draw, imgui.WindowFlags_.no_scrollbar | imgui.WindowFlags_.no_scroll_with_mouse)
+        self._panel("Log", (LEFT, h - LOG_HEIGHT), (centre, LOG_HEIGHT), self.logs.draw)
+        self._panel("Passes", (LEFT + centre, 0), (RIGHT, h), self.passes.draw)
+
+    def _panel(self, title: str, pos: tuple[float, float], size: tuple[float, float], body: Any,
+               flags: int = 0) -> None:
+        imgui.set_next_window_pos(pos)
+        imgui.set_next_window_size(size)
+        if imgui.begin(f"{title}###{title.split(' ')[0]}", None, FIXED | flags)[0]:
+            body()
+        imgui.end()
+
+    # -- shutdown -------------------------------------------------------------------------------
+
+    def close(self) -> None:
+        self.session.close()
+        self.viewport.release()
+        self.params.forget_thumbnails()
+        self.platform.shutdown()
+        self.drawer.release()
+        self._close_window()
+
+    def _close_window(self) -> None:
+        glfw.destroy_window(self.window)
+        glfw.terminate()
+
+
+def display_problem() -> str | None:
+    """Why no window can open here (None when a display is set)."""
+    if os.environ.get("DISPLAY") or os.environ.get("WAYLAND_DISPLAY"):
+        return None
+    return ("no display: DISPLAY is not set. Run under a desktop session, or headless with "
+            "'xvfb-run -a fxlab open EFFECT' (Debian package xvfb); 'fxlab render' needs no display.")
+
+
+def run_workbench(effect: str, preset: str | None = None, **options: Any) -> int:
+    """Open the workbench on an effect (fxlab start and fxlab open call this)."""
+    problem = display_problem()
+    if problem:
+        print(f"fxlab: {problem}", file=sys.stderr)
+        return 2
+    run_opts = {k: options.pop(k) for k in ("quit_after", "screenshot_after", "screenshot_path") if k in options}
+    bench = Workbench(effect, preset, **options)
+    return bench.run(**run_opts)

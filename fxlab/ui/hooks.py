@@ -1,0 +1,147 @@
+"""A file-based control channel into a running workbench, for tests and benchmarks.
+
+Enabled with `--hook DIR` (or FXLAB_UI_HOOK=DIR). A client drops `cmd-<id>.json` into DIR;
+at the start of each frame the workbench executes it through the same code paths the
+widgets use (the parameters panel's `edit`, the session's preset and screenshot calls) and
+answers with `reply-<id>.json`. `state` reports what a test needs to aim real mouse input
+(widget rectangles in window pixels) and to check results (values, log, reloads).
+"""
+
+from __future__ import annotations
+
+import json
+import os
+from pathlib import Path
+from typing import TYPE_CHECKING, Any
+
+from imgui_bundle import imgui
+
+from fxlab import imageio
+
+if TYPE_CHECKING:
+    from fxlab.ui.app import Workbench
+
+
+def _plain(v: Any) -> Any:
+    if isinstance(v, tuple | list):
+        return [_plain(x) for x in v]
+    if isinstance(v, dict):
+        return {str(k): _plain(x) for k, x in v.items()}
+    if isinstance(v, Path):
+        return str(v)
+    return v
+
+
+def _write_json(path: Path, data: Any) -> None:
+    tmp = path.with_name(f".{path.name}.tmp")
+    tmp.write_text(json.dumps(data, indent=1))
+    os.replace(tmp, path)
+
+
+class Hook:
+    def __init__(self, directory: Path, app: Workbench) -> None:
+        self.dir = Path(directory)
+        self.dir.mkdir(parents=True, exist_ok=True)
+        self.app = app
+        self._after_draw: list[tuple[str, dict[str, Any]]] = []
+
+    def poll(self) -> None:
+        """Run queued commands (called once per frame before the UI is built)."""
+        for f in sorted(self.dir.glob("cmd-*.json")):
+            ident = f.stem.removeprefix("cmd-")
+            try:
+                cmd = json.loads(f.read_text())
+            except (OSError, ValueError):
+                continue  # still being written: next frame
+            f.unlink(missing_ok=True)
+            if cmd.get("op") == "screenshot" and cmd.get("what", "window") == "window":
+                self._after_draw.append((ident, cmd))  # the window is read after it is drawn
+                continue
+            self._reply(ident, self._run(cmd))
+
+    def after_draw(self) -> None:
+        """Window screenshots: read the back buffer once the frame is drawn, before the swap."""
+        for ident, cmd in self._after_draw:
+            image = self.app.read_window()
+            out = imageio.save_png(Path(cmd["path"]), image)
+            self._reply(ident, {"ok": True, "path": str(out), "size": [image.shape[1], image.shape[0]]})
+        self._after_draw.clear()
+
+    def _reply(self, ident: str, data: dict[str, Any]) -> None:
+        _write_json(self.dir / f"reply-{ident}.json", data)
+
+    def _run(self, cmd: dict[str, Any]) -> dict[str, Any]:
+        app, s = self.app, self.app.session
+        op = cmd.get("op")
+        try:
+            if op == "state":
+                return {"ok": True, **self.state()}
+            if op == "set":
+                name, value = cmd["name"], cmd["value"]
+                spec = s.model.spec(name)
+                if spec is None:
+                    return {"ok": False, "error": f"no parameter {name!r}"}
+                from fxlab.params.values import coerce_value
+
+                changed = app.params.edit(name, coerce_value(spec, value))
+                s.model.end_gesture()
+                return {"ok": True, "changed": changed}
+            if op in ("undo", "redo"):
+                label = s.model.undo() if op == "undo" else s.model.redo()
+                return {"ok": True, "label": label}
+            if op == "screenshot":  # what == "viewport": the output at render resolution
+                out = s.screenshot(Path(cmd["path"]))
+                return {"ok": out is not None, "path": str(out)}
+            if op == "load_preset":
+                return {"ok": s.load_preset(cmd["name"])}
+            if op == "save_preset":
+                out = s.save_preset(cmd.get("name"))
+                return {"ok": out is not None, "path": str(out)}
+            if op == "view":  # what the passes panel's click does: show a resource in the viewport
+                v = app.viewer
+                res = cmd.get("resource")
+                if res is not None and (s.renderer is None or res not in s.renderer.textures):
+                    return {"ok": False, "error": f"no resource {res!r}"}
+                v.resource = res
+                v.settings.face = int(cmd.get("face", 0))
+                v.settings.slice = int(cmd.get("slice", 0))
+                v.auto_range = True
+                v._range_frame = -1
+                return {"ok": True}
+            if op == "pause":
+                s.playing = not cmd.get("value", True)
+                return {"ok": True}
+            if op == "quit":
+                app.quit = True
+                return {"ok": True}
+        except (KeyError, TypeError, ValueError) as exc:
+            return {"ok": False, "error": f"{type(exc).__name__}: {exc}"}
+        return {"ok": False, "error": f"unknown op {op!r}"}
+
+    def state(self) -> dict[str, Any]:
+        app, s = self.app, self.app.session
+        rec = s.last_reload
+        return _plain({
+            "frame": app.frames,
+            "rendered_frames": s.rendered_frames,
+            "values": dict(s.model.values),
+            "preset": s.model.preset_name,
+            "dirty": s.model.dirty,
+            "can_undo": s.model.can_undo,
+            "reloads": s.reloads,
+            "broken": s.broken,
+            "errors": [str(e) for e in s.errors],
+            "log": [e.as_dict() for e in s.log.entries[-80:]],
+            "last_reload": None if rec is None else {
+                "ok": rec.ok, "reasons": rec.reasons, "latency_ms": rec.latency_ms,
+                "first_event": rec.first_event, "presented": rec.presented},
+            "rects": {k: list(v) for k, v in app.params.rects.items()},
+            "widgets": dict(app.params.drawn),
+            "image_rect": list(app.viewport.image_rect),
+            "window_pos": list(app.window_pos()),
+            "window_size": list(app.window_size()),
+            "render_size": list(s.size),
+            "watch_mode": s.watcher.mode if s.watcher else None,
+            "want_text_input": bool(imgui.get_io().want_text_input),
+            "passes": [p.spec.name for p in s.renderer.plan.passes] if s.renderer else [],
+        })

@@ -1,0 +1,192 @@
+"""The presets, passes and log panels."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+from imgui_bundle import imgui
+
+from fxlab.gl.present import PreviewSettings
+from fxlab.ui.session import Session
+
+COLOURS = {
+    "error": (1.0, 0.42, 0.38, 1.0),
+    "warning": (1.0, 0.8, 0.35, 1.0),
+    "reload": (0.5, 0.9, 0.55, 1.0),
+    "info": (0.78, 0.78, 0.8, 1.0),
+}
+
+
+def _fmt(v: object) -> str:
+    if isinstance(v, tuple):
+        return "(" + ", ".join(_fmt(x) for x in v) + ")"
+    return f"{v:g}" if isinstance(v, float) else str(v)
+
+
+class PresetsPanel:
+    def __init__(self, session: Session) -> None:
+        self.session = session
+        self.new_name = ""
+
+    def draw(self) -> None:
+        s = self.session
+        m = s.model
+        name = m.preset_name or "(no preset: defaults)"
+        imgui.text(f"Preset: {name}{'  * unsaved changes' if m.dirty else ''}")
+        if imgui.button("Save") and m.preset_name:
+            s.save_preset()
+        if imgui.is_item_hovered():
+            imgui.set_tooltip("Ctrl+S: write the current values to the current preset")
+        imgui.same_line()
+        if imgui.button("Revert"):
+            s.revert()
+        imgui.same_line()
+        imgui.set_next_item_width(max(imgui.get_content_region_avail().x - 70, 60))
+        _, self.new_name = imgui.input_text_with_hint("##saveas", "new preset name", self.new_name)
+        imgui.same_line()
+        if imgui.button("Save as") and self.new_name.strip() and s.save_preset(self.new_name.strip()):
+            self.new_name = ""
+        imgui.separator()
+        presets = s.presets()
+        imgui.begin_child("##presetlist", (0, min(24 * max(len(presets), 1) + 8, 140)))
+        for pname in presets:
+            current = pname == m.preset_name
+            clicked, _ = imgui.selectable(f"{pname}##preset", current)
+            if clicked:
+                s.load_preset(pname)
+            if imgui.begin_popup_context_item():
+                for slot in ("A", "B"):
+                    if imgui.menu_item_simple(f"Put into slot {slot}"):
+                        values = s.preset_values(pname)
+                        if values is not None:
+                            m.store_slot(slot, values, label=pname)
+                imgui.end_popup()
+        imgui.end_child()
+        imgui.separator()
+        self._ab()
+        if imgui.collapsing_header("Difference from defaults"):
+            diff = m.diff_from_defaults()
+            if not diff:
+                imgui.text_disabled("every parameter is at its default")
+            for n, default, value in diff:
+                imgui.text(f"{n}: {_fmt(default)} -> {_fmt(value)}")
+
+    def _ab(self) -> None:
+        m = self.session.model
+        for slot in ("A", "B"):
+            active = m.active_slot == slot
+            if active:
+                imgui.push_style_color(imgui.Col_.button, (0.25, 0.45, 0.75, 1.0))
+            if imgui.button(f" {slot} ") and not active:
+                m.switch_slot()
+            if active:
+                imgui.pop_style_color()
+            imgui.same_line()
+        other = "B" if m.active_slot == "A" else "A"
+        label = m.slot_labels[other] or "empty"
+        imgui.text(f"A/B: {m.active_slot} on, {other} = {label}")
+        if imgui.is_item_hovered():
+            imgui.set_tooltip("Click the other letter to compare two looks. Each slot keeps its own edits;\n"
+                              "an empty slot starts as a copy. Right-click a preset to put it into a slot.")
+
+
+@dataclass
+class ViewerState:
+    """Which resource the viewport shows, and how (face, slice, value range)."""
+
+    resource: str | None = None  # None: the effect's output
+    settings: PreviewSettings = field(default_factory=PreviewSettings)
+    auto_range: bool = True
+    _range_frame: int = -1
+
+
+class PassesPanel:
+    def __init__(self, session: Session, viewer: ViewerState) -> None:
+        self.session = session
+        self.viewer = viewer
+
+    def draw(self) -> None:
+        s = self.session
+        r = s.renderer
+        if r is None:
+            imgui.text_disabled("no passes: the effect has not built yet")
+            return
+        timings = {t.name: t for t in s.timings}
+        total = sum(t.gpu_ms for t in s.timings)
+        method = s.timings[0].method if s.timings else ""
+        imgui.text(f"{len(r.plan.passes)} passes, {total:.1f} ms {f'({method})' if method else ''}")
+        for planned in r.plan.passes:
+            name = planned.spec.name
+            on = name not in s.disabled
+            changed, on = imgui.checkbox(f"##on:{name}", on)
+            if changed:
+                (s.disabled.discard if on else s.disabled.add)(name)
+            imgui.same_line()
+            t = timings.get(name)
+            imgui.text(f"{name}  {t.gpu_ms:.2f} ms" if t else f"{name}  -")
+            if imgui.is_item_hovered():
+                writes = ", ".join(planned.spec.writes) or "-"
+                reads = ", ".join(res for _, res in planned.spec.reads) or "-"
+                imgui.set_tooltip(f"reads {reads}\nwrites {writes}")
+        imgui.separator()
+        imgui.text("Resources (click to view)")
+        out = r.plan.effect.output
+        if imgui.selectable(f"{out} (output)##res", self.viewer.resource is None)[0]:
+            self.viewer.resource = None
+        for name, res in r.plan.resources.items():
+            if name == out:
+                continue
+            tex = r.textures.get(name)
+            size = "x".join(str(x) for x in tex.size) if tex is not None else "?"
+            if imgui.selectable(f"{name}  {res.kind} {res.format} {size}##res", self.viewer.resource == name)[0]:
+                self.viewer.resource = name
+                self.viewer.auto_range = True
+                self.viewer._range_frame = -1
+        self._viewer_settings()
+
+    def _viewer_settings(self) -> None:
+        s, v = self.session, self.viewer
+        if v.resource is None or s.renderer is None or v.resource not in s.renderer.textures:
+            return
+        tex = s.renderer.textures[v.resource]
+        st = v.settings
+        imgui.separator()
+        imgui.text(f"Viewing {v.resource}")
+        if tex.faces == 6:
+            _, st.face = imgui.combo("face", st.face, ["+X", "-X", "+Y", "-Y", "+Z", "-Z"])
+        if tex.layers > 1:
+            _, st.slice = imgui.slider_int("slice", st.slice, 0, tex.layers - 1)
+        _, st.alpha = imgui.checkbox("alpha", st.alpha)
+        _, v.auto_range = imgui.checkbox("auto range", v.auto_range)
+        if not v.auto_range:
+            _, st.lo = imgui.drag_float("black", st.lo, 0.01)
+            _, st.hi = imgui.drag_float("white", st.hi, 0.01)
+        else:
+            imgui.text(f"range {st.lo:.4g} .. {st.hi:.4g}")
+
+
+class LogPanel:
+    def __init__(self, session: Session) -> None:
+        self.session = session
+        self.show = {level: True for level in COLOURS}
+        self._seen = 0
+
+    def draw(self) -> None:
+        for level in COLOURS:
+            _, self.show[level] = imgui.checkbox(level, self.show[level])
+            imgui.same_line()
+        if imgui.button("Clear"):
+            self.session.log.clear()
+            self._seen = 0
+        imgui.begin_child("##log", (0, 0))
+        entries = self.session.log.entries
+        for e in entries:
+            if not self.show.get(e.level, True):
+                continue
+            imgui.push_style_color(imgui.Col_.text, COLOURS.get(e.level, COLOURS["info"]))
+            imgui.text_unformatted(str(e))
+            imgui.pop_style_color()
+        if len(entries) != self._seen:  # follow new entries
+            imgui.set_scroll_here_y(1.0)
+            self._seen = len(entries)
+        imgui.end_child()

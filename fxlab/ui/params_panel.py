@@ -1,0 +1,313 @@
+"""The parameters panel: one widget per parameter, built from its ParamSpec.
+
+Widgets follow the spec's `widget` (slider, drag, colour, checkbox, combo, texture, vector,
+matrix), its range, step and log scale; groups are collapsible headers with a reset; an
+inactive (optimised-out) parameter is drawn greyed with the reason in its tooltip. Every
+edit goes through `edit()` into the ParamModel: a drag is one undo step because the model
+merges edits until the widget is released.
+"""
+
+from __future__ import annotations
+
+import math
+from typing import Any
+
+from imgui_bundle import imgui
+
+from fxlab.gl.present import upload_image
+from fxlab.params.spec import ParamSpec, Value, Widget
+from fxlab.ui.files import FilePicker
+from fxlab.ui.session import Session
+
+_EDGE = 1e-6
+
+
+class ParamsPanel:
+    def __init__(self, session: Session, drawer: Any) -> None:
+        self.session = session
+        self.drawer = drawer
+        self.filter = ""
+        self.rects: dict[str, tuple[float, float, float, float]] = {}  # name -> visible widget rect (hooks)
+        self.drawn: dict[str, str] = {}  # name -> group of every widget built in the last frame
+        self.picker = FilePicker()
+        self._thumbs: dict[str, Any] = {}
+        self.view_resource: str | None = None  # set when a graph-bound sampler's "view" is clicked
+
+    # -- entry points -----------------------------------------------------------------------
+
+    def edit(self, name: str, value: Value, gesture: bool = False) -> bool:
+        """The one way values change from the UI (widgets and the test hook alike)."""
+        return self.session.model.set(name, value, gesture=gesture)
+
+    def draw(self) -> None:
+        model = self.session.model
+        imgui.set_next_item_width(-1)
+        _, self.filter = imgui.input_text_with_hint("##filter", "filter parameters", self.filter)
+        lo, hi = imgui.get_item_rect_min(), imgui.get_item_rect_max()
+        filter_rect = (lo.x, lo.y, hi.x, hi.y)
+        if imgui.button("Undo") and model.can_undo:
+            model.undo()
+        imgui.same_line()
+        if imgui.button("Redo") and model.can_redo:
+            model.redo()
+        imgui.same_line()
+        if imgui.button("Reset all"):
+            model.reset_all()
+        needle = self.filter.strip().lower()
+        imgui.begin_child("##params", (0, 0))
+        self.rects.clear()
+        self.drawn.clear()
+        self.rects["__filter__"] = filter_rect
+        for group, params in model.groups().items():
+            shown = [p for p in params if not needle or needle in p.name.lower()
+                     or needle in p.display_label.lower() or needle in group.lower()]
+            if not shown:
+                continue
+            if not imgui.collapsing_header(f"{group}##group", imgui.TreeNodeFlags_.default_open):
+                continue
+            imgui.push_id(f"group:{group}")
+            for p in shown:
+                self._param(p)
+                self.drawn[p.name] = group
+            if imgui.small_button(f"Reset {group}"):
+                model.reset_group(group)
+            imgui.pop_id()
+            imgui.spacing()
+        imgui.end_child()
+        self.picker.draw()
+        picked = self.picker.take()
+        if picked is not None:
+            self.edit(picked[0], picked[1])
+
+    # -- one parameter ----------------------------------------------------------------------
+
+    def _param(self, p: ParamSpec) -> None:
+        model = self.session.model
+        value = model.get(p.name)
+        imgui.push_id(p.name)
+        if not p.active:
+            imgui.push_style_var(imgui.StyleVar_.alpha, 0.45)
+        item_w = max(imgui.get_content_region_avail().x * 0.58, 80)
+        imgui.set_next_item_width(item_w)
+        label = p.display_label
+        if p.array_size:
+            new, gesture = self._array(p, label, value)
+        else:
+            new, gesture = self._element(p, label, value, p.name)
+        if new is not None:
+            self.edit(p.name, new, gesture)
+        if imgui.is_item_deactivated():
+            model.end_gesture()
+        if imgui.is_item_visible():  # scrolled-out widgets cannot be aimed at
+            lo, hi = imgui.get_item_rect_min(), imgui.get_item_rect_max()
+            self.rects[p.name] = (lo.x, lo.y, min(hi.x, lo.x + item_w), hi.y)  # the frame, label excluded
+        if imgui.is_item_hovered(imgui.HoveredFlags_.allow_when_disabled):
+            imgui.set_tooltip(_tooltip(p, value))
+        if value != p.default:
+            imgui.same_line()
+            if imgui.small_button("reset"):
+                model.reset(p.name)
+            if imgui.is_item_hovered():
+                imgui.set_tooltip(f"back to the default {_fmt(p.default)}")
+        if not p.active:
+            imgui.pop_style_var()
+        imgui.pop_id()
+
+    def _array(self, p: ParamSpec, label: str, value: Value) -> tuple[Value | None, bool]:
+        items = list(value) if isinstance(value, tuple) else []
+        changed, gesture = False, False
+        imgui.text(label)
+        for i, item in enumerate(items):
+            imgui.set_next_item_width(max(imgui.get_content_region_avail().x * 0.58, 80))
+            new, g = self._element(p, f"[{i}]", item, f"{p.name}[{i}]")
+            if new is not None:
+                items[i], changed, gesture = new, True, g
+        return (tuple(items) if changed else None), gesture
+
+    def _element(self, p: ParamSpec, label: str, value: Value, key: str) -> tuple[Value | None, bool]:
+        """Draw one widget; returns (new value or None, whether it is a continuous gesture)."""
+        t = p.glsl
+        w = p.widget
+        if w == Widget.CHECKBOX or (t.base == "bool" and t.components == 1):
+            changed, v = imgui.checkbox(label, bool(value))
+            return (v if changed else None), False
+        if w == Widget.COMBO and p.choices:
+            idx = int(value) if isinstance(value, int | float) else 0
+            changed, v = imgui.combo(label, idx, list(p.choices))
+            return (int(v) if changed else None), False
+        if w == Widget.COLOR and isinstance(value, tuple):
+            fn = imgui.color_edit3 if len(value) == 3 else imgui.color_edit4
+            changed, col = fn(label, [float(x) for x in value], imgui.ColorEditFlags_.float)
+            return (tuple(float(c) for c in col) if changed else None), True
+        if w == Widget.TEXTURE or t.is_sampler:
+            return self._texture(p, label, value, key), False
+        if t.is_matrix and isinstance(value, tuple):
+            return self._matrix(p, label, value), True
+        if t.components > 1 and isinstance(value, tuple):
+            return self._vector(p, label, value), True
+        return self._scalar(p, label, value), True
+
+    def _scalar(self, p: ParamSpec, label: str, value: Value) -> Value | None:
+        is_int = p.glsl.base in ("int", "uint")
+        has_range = p.minimum is not None and p.maximum is not None and p.widget == Widget.SLIDER
+        flags = imgui.SliderFlags_.logarithmic if p.log else 0
+        if is_int:
+            v = int(value) if isinstance(value, int | float) else 0
+            if has_range:
+                changed, nv = imgui.slider_int(label, v, int(p.minimum or 0), int(p.maximum or 0), "%d", flags)
+            else:
+                changed, nv = imgui.drag_int(label, v, max(float(p.step or 0.2), 0.05),
+                                             0 if p.glsl.base == "uint" else 0, 0)
+            if p.glsl.base == "uint":
+                nv = max(0, nv)
+            return int(nv) if changed else None
+        v = float(value) if isinstance(value, int | float) else 0.0
+        fmt = _format(p)
+        if has_range:
+            changed, nv = imgui.slider_float(label, v, float(p.minimum or 0), float(p.maximum or 0), fmt, flags)
+        else:
+            changed, nv = imgui.drag_float(label, v, _speed(p, v), 0.0, 0.0, fmt, flags)
+        return _snap(p, nv) if changed else None
+
+    def _vector(self, p: ParamSpec, label: str, value: tuple[Value, ...]) -> Value | None:
+        n = len(value)
+        base = p.glsl.base
+        if base == "bool":
+            out = list(value)
+            changed = False
+            for i in range(n):
+                if i:
+                    imgui.same_line()
+                c, out[i] = imgui.checkbox(f"##{i}", bool(out[i]))
+                changed |= c
+            imgui.same_line()
+            imgui.text(label)
+            return tuple(bool(x) for x in out) if changed else None
+        lo, hi = p.minimum, p.maximum
+        ranged = lo is not None and hi is not None and p.widget == Widget.SLIDER
+        if base in ("int", "uint"):
+            ints = [int(x) for x in value]  # type: ignore[arg-type]
+            fn_i = {2: imgui.drag_int2, 3: imgui.drag_int3, 4: imgui.drag_int4}[n]
+            changed, nv = fn_i(label, ints, 0.2, int(lo or 0) if ranged else 0, int(hi or 0) if ranged else 0)
+            return tuple(int(x) for x in nv) if changed else None
+        floats = [float(x) for x in value]  # type: ignore[arg-type]
+        if ranged:
+            fn_s = {2: imgui.slider_float2, 3: imgui.slider_float3, 4: imgui.slider_float4}[n]
+            changed, nv = fn_s(label, floats, float(lo or 0), float(hi or 0), _format(p),
+                               imgui.SliderFlags_.logarithmic if p.log else 0)
+        else:
+            fn_d = {2: imgui.drag_float2, 3: imgui.drag_float3, 4: imgui.drag_float4}[n]
+            changed, nv = fn_d(label, floats, _speed(p, max(abs(x) for x in floats)), 0.0, 0.0, _format(p))
+        return tuple(_snap(p, float(x)) for x in nv) if changed else None
+
+    def _matrix(self, p: ParamSpec, label: str, value: tuple[Value, ...]) -> Value | None:
+        cols = p.glsl.columns
+        rows = len(value) // cols
+        flat = [float(x) for x in value]  # type: ignore[arg-type]
+        fn = {2: imgui.drag_float2, 3: imgui.drag_float3, 4: imgui.drag_float4}[rows]
+        changed = False
+        imgui.text(f"{label} (columns)")
+        for c in range(cols):
+            imgui.set_next_item_width(max(imgui.get_content_region_avail().x * 0.58, 80))
+            ch, col = fn(f"col {c}", flat[c * rows:(c + 1) * rows], 0.01, 0.0, 0.0, "%.3f")
+            if ch:
+                flat[c * rows:(c + 1) * rows] = [float(x) for x in col]
+                changed = True
+        return tuple(flat) if changed else None
+
+    def _graph_bound(self) -> dict[str, str]:
+        """Sampler uniforms the render graph binds (pass `reads`): no file slot for those."""
+        r = self.session.renderer
+        if r is None:
+            return {}
+        return {u: res for planned in r.plan.passes for u, res in planned.spec.reads}
+
+    def _texture(self, p: ParamSpec, label: str, value: Value, key: str) -> Value | None:
+        bound = self._graph_bound().get(p.name)
+        if bound is not None and not p.texture:
+            if imgui.small_button(f"view {bound}##bound"):
+                self.view_resource = bound
+            imgui.same_line()
+            imgui.text_disabled(f"{label}: bound by the graph to '{bound}'")
+            return None
+        path = str(value or p.texture or "")
+        thumb = self._thumbnail(path)
+        if thumb is not None:
+            imgui.image(imgui.ImTextureRef(self.drawer.show(thumb)), (40, 40), (0, 1), (1, 0))
+            imgui.same_line()
+        if imgui.button(f"{path or '(none)'}##file"):
+            self.picker.open(p.name, self.session.effect.root, path)
+        imgui.same_line()
+        imgui.text(label)
+        return None
+
+    def _thumbnail(self, path: str) -> Any | None:
+        if not path:
+            return None
+        if path not in self._thumbs:
+            from fxlab import imageio
+
+            full = self.session.effect.root / path
+            try:
+                image = imageio.load_image(full)
+                step = max(1, max(image.shape[:2]) // 64)
+                self._thumbs[path] = upload_image(self.session.ctx, image[::step, ::step])
+            except (OSError, ValueError):
+                self._thumbs[path] = None
+        return self._thumbs[path]
+
+    def forget_thumbnails(self) -> None:
+        """Texture files changed on disk: reload thumbnails on the next frame."""
+        for t in self._thumbs.values():
+            if t is not None:
+                t.release()
+        self._thumbs.clear()
+
+
+def _format(p: ParamSpec) -> str:
+    step = p.step
+    if step and step > 0:
+        decimals = max(0, min(6, -math.floor(math.log10(step) + _EDGE)))
+        return f"%.{decimals}f"
+    return "%.3f"
+
+
+def _speed(p: ParamSpec, v: float) -> float:
+    if p.step:
+        return float(p.step)
+    return max(abs(v), 1.0) * 0.005
+
+
+def _snap(p: ParamSpec, v: float) -> float:
+    if p.step and p.step > 0:
+        base = p.minimum or 0.0
+        v = base + round((v - base) / p.step) * p.step
+        v = round(v, 10)
+    return float(v)
+
+
+def _fmt(v: Value) -> str:
+    if isinstance(v, tuple):
+        return "(" + ", ".join(_fmt(x) for x in v) + ")"
+    if isinstance(v, float):
+        return f"{v:g}"
+    return str(v)
+
+
+def _tooltip(p: ParamSpec, value: Value) -> str:
+    lines = [f"{p.name}: {p.type}{f'[{p.array_size}]' if p.array_size else ''}"]
+    if p.tip:
+        lines.insert(0, p.tip)
+    if p.minimum is not None and p.maximum is not None:
+        rng = f"range {p.minimum:g} .. {p.maximum:g}" + (" (log)" if p.log else "")
+        lines.append(rng + (" (inferred from the default)" if p.range_inferred else ""))
+    if p.step:
+        lines.append(f"step {p.step:g}")
+    if p.choices:
+        lines.append("choices: " + ", ".join(p.choices))
+    lines.append(f"default {_fmt(p.default)}, now {_fmt(value)}")
+    if p.location:
+        lines.append(f"declared at {p.location}")
+    if not p.active:
+        lines.append(f"inactive: {p.inactive_reason or 'the compiled shaders do not use it'}")
+    return "\n".join(lines)

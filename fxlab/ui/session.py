@@ -1,0 +1,390 @@
+"""One open effect in the workbench: renderer, parameter model, presets, watcher and log.
+
+Everything the window does that is not a widget lives here, so it runs (and is tested) the
+same with or without a window: the GL thread calls `poll()` once per frame to apply file
+changes the watcher queued, then `render()`, which re-renders only when something that
+affects the image changed. A failed load or build never replaces the last good programs;
+its errors go to the log and to `errors` (the viewport overlay) at the original file:line.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import time
+from collections.abc import Callable
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+from fxlab import imageio
+from fxlab.effects import REPO_ROOT, Effect, EffectError, load_effect, repo_presets_dir
+from fxlab.gl.present import bind_screen
+from fxlab.gl.timing import PassTiming
+from fxlab.live.deps import DependencyMap, effect_dependencies
+from fxlab.live.model import ParamModel
+from fxlab.live.policy import ReloadPlan, plan_reload
+from fxlab.live.watcher import FileChange, FileWatcher
+from fxlab.params.spec import ParamSpec
+from fxlab.presets.model import Preset, PresetError, dump_preset, load_preset
+from fxlab.presets.store import list_presets, resolve_preset, save_preset
+from fxlab.runtime.executor import Renderer, RenderError, default_timing
+from fxlab.runtime.frame import FrameInputs
+from fxlab.runtime.introspect import mark_effect_active
+from fxlab.scene.camera import OrbitCamera
+from fxlab.ui.logbook import LogBook, LogEntry, parse_messages
+
+TIME_UNIFORMS = frozenset({"u_time", "u_timeDelta", "u_frame"})
+
+
+@dataclass
+class ReloadRecord:
+    """When a reload's first file event happened, when it was applied and first presented."""
+
+    reasons: list[str]
+    first_event: float | None
+    applied: float
+    ok: bool
+    presented: float | None = None
+
+    @property
+    def latency_ms(self) -> float | None:
+        if self.presented is None or self.first_event is None:
+            return None
+        return (self.presented - self.first_event) * 1000.0
+
+
+class Session:
+    def __init__(
+        self,
+        ctx: Any,
+        effect_ref: str | Path,
+        *,
+        preset: str | None = None,
+        size: tuple[int, int] = (640, 360),
+        watch: bool = True,
+        wake: Callable[[], None] | None = None,
+    ) -> None:
+        self.ctx = ctx
+        self.log = LogBook()
+        self.size = size
+        self.effect: Effect = load_effect(effect_ref)
+        self.renderer: Renderer | None = None
+        self.errors: list[LogEntry] = []
+        self.broken = False
+        self.timings: list[PassTiming] = []
+        self.render_ms = 0.0
+        self.rendered_frames = 0
+        self.reloads = 0
+        self.last_reload: ReloadRecord | None = None
+        self.disabled: set[str] = set()
+        self.time = 0.0
+        self.frame = 0
+        self.playing = True
+        self._preset: Preset | None = None
+        self._last_key: tuple[Any, ...] | None = None
+        self._generation = 0  # bumps whenever the renderer's programs or textures change
+        self._pending_present: ReloadRecord | None = None
+        for w in self.effect.warnings:
+            self.log.add("warning", w)
+        values: dict[str, Any] = {}
+        preset_path: Path | None = None
+        if preset:
+            preset_path = resolve_preset(preset, self.effect.name, self.effect.root, repo_presets_dir())
+            self._preset, issues = load_preset(preset_path, self.effect.params, self.effect.name, strict=False)
+            values = dict(self._preset.values)
+            for issue in issues:
+                self.log.add("warning", str(issue))
+        self._build_renderer()
+        self.model = ParamModel(self._marked(self.effect), values,
+                                preset_name=self._preset.name if self._preset else None, preset_path=preset_path)
+        self.camera = OrbitCamera.from_spec(self.effect.spec.camera)
+        self._camera_spec = self.effect.spec.camera
+        self.deps: DependencyMap = effect_dependencies(self.effect, repo_presets_dir(), self.model.values)
+        self.watcher: FileWatcher | None = None
+        if watch:
+            self.watcher = FileWatcher(self.deps.directories(), on_change=(lambda _c: wake()) if wake else None)
+            self.watcher.track(self.deps.files())
+            self.watcher.track(list_presets(self.effect.name, self.effect.root, repo_presets_dir()).values())
+            self.watcher.start()
+            for note in self.watcher.notes:
+                self.log.add("warning", note)
+        self.log.add("info", f"opened {self.effect.name} ({self.effect.root}) at {size[0]}x{size[1]}")
+
+    # -- building ---------------------------------------------------------------------------
+
+    def _build_renderer(self) -> bool:
+        try:
+            self.renderer = Renderer(self.ctx, self.effect, self.size, timing=default_timing(self.ctx))
+        except RenderError as exc:
+            self._fail(exc.messages, "the effect does not build yet; fix it and save")
+            return False
+        self._generation += 1
+        return True
+
+    def _marked(self, effect: Effect) -> list[ParamSpec]:
+        params, note = mark_effect_active(effect, self.ctx)
+        if note and not self.broken:
+            self.log.add("info", note.splitlines()[0])
+        return params
+
+    def _fail(self, messages: list[str], what: str) -> None:
+        entries = parse_messages(messages, self._display)
+        self.errors = entries
+        self.broken = True
+        for e in entries:
+            self.log.add(e.level, e.text, e.location)
+        self.log.add("warning", what)
+
+    def _display(self, path: str) -> str:
+        return self.deps.display(Path(path)) if hasattr(self, "deps") else _short(path, self.effect.root)
+
+    @property
+    def uses_time(self) -> bool:
+        r = self.renderer
+        return r is not None and any(p.active_uniforms() & TIME_UNIFORMS for p in r.programs.values())
+
+    @property
+    def animating(self) -> bool:
+        return self.playing and self.uses_time
+
+    # -- file changes -----------------------------------------------------------------------
+
+    def poll(self) -> ReloadPlan | None:
+        """Apply what the watcher queued since the last frame (call on the GL thread)."""
+        if self.watcher is None:
+            return None
+        changes = self.watcher.drain()
+        return self.apply_changes(changes) if changes else None
+
+    def apply_changes(self, changes: list[FileChange]) -> ReloadPlan:
+        plan = plan_reload(changes, self.deps, broken=self.broken)
+        if plan.effect:
+            self.reload_effect(plan.reasons, plan.first_event)
+        elif plan.textures:
+            self.reload_effect(plan.reasons, plan.first_event, same_effect=True)
+        for path in plan.presets:
+            self._preset_changed(path)
+        return plan
+
+    def reload_effect(self, reasons: list[str], first_event: float | None = None, same_effect: bool = False) -> bool:
+        t0 = time.monotonic()
+        why = "; ".join(reasons) or "manual reload"
+        try:
+            effect = self.effect if same_effect else load_effect(self.effect.root)
+        except EffectError as exc:
+            self._fail(exc.messages, f"reload failed ({why}); still showing the last good image")
+            self._record(reasons, first_event, t0, ok=False)
+            return False
+        bind_screen(self.ctx)  # releasing the old build must not leave a deleted framebuffer bound
+        if self.renderer is None:
+            self.effect = effect
+            if not self._build_renderer():
+                self._record(reasons, first_event, t0, ok=False)
+                return False
+        else:
+            errors = self.renderer.reload(effect)
+            if errors:
+                self._fail(errors, f"reload failed ({why}); still showing the last good image")
+                self._record(reasons, first_event, t0, ok=False)
+                return False
+        self._generation += 1
+        self.effect = effect
+        self.broken, self.errors = False, []
+        added, removed = self.model.adopt(self._marked(effect))
+        if effect.spec.camera != self._camera_spec:
+            self.camera, self._camera_spec = OrbitCamera.from_spec(effect.spec.camera), effect.spec.camera
+        self._refresh_deps()
+        ms = (time.monotonic() - t0) * 1000.0
+        self.log.add("reload", f"reloaded: {why} ({ms:.0f} ms)")
+        for n in added:
+            self.log.add("info", f"new parameter {n}")
+        for n in removed:
+            self.log.add("info", f"parameter {n} is gone (its value comes back if the uniform does)")
+        self.reloads += 1
+        self._record(reasons, first_event, t0, ok=True)
+        return True
+
+    def _record(self, reasons: list[str], first_event: float | None, t0: float, ok: bool) -> None:
+        self.last_reload = ReloadRecord(list(reasons), first_event, t0, ok)
+        self._pending_present = self.last_reload if ok else None
+
+    def _refresh_deps(self) -> None:
+        old = set(self.deps.directories())
+        self.deps = effect_dependencies(self.effect, repo_presets_dir(), self.model.values)
+        if self.watcher is not None:
+            for d in self.deps.directories():
+                if d not in old:
+                    self.watcher.watch(d)
+            self.watcher.track(p for p in self.deps.files() if p not in self.watcher_known())
+
+    def watcher_known(self) -> set[Path]:
+        return set(self.watcher._known) if self.watcher is not None else set()  # noqa: SLF001
+
+    def _preset_changed(self, path: Path) -> None:
+        current = self.model.preset_path
+        name = self.deps.display(path)
+        if current is None or Path(current).resolve() != path:
+            self.log.add("info", f"{name} changed on disk")
+            return
+        if self.model.dirty:
+            self.log.add("warning", f"{name} changed on disk; your unsaved edits stay (Revert loads the file)")
+            return
+        if self.load_preset(str(path)):
+            self.log.add("reload", f"{name} changed on disk: reloaded")
+
+    # -- presets ----------------------------------------------------------------------------
+
+    def presets(self) -> dict[str, Path]:
+        return list_presets(self.effect.name, self.effect.root, repo_presets_dir())
+
+    def load_preset(self, ref: str) -> bool:
+        try:
+            path = resolve_preset(ref, self.effect.name, self.effect.root, repo_presets_dir())
+            preset, issues = load_preset(path, self.model.params, self.effect.name, strict=False)
+        except PresetError as exc:
+            for issue in exc.issues:
+                self.log.add(issue.severity, str(issue))
+            return False
+        for issue in issues:
+            self.log.add("warning", str(issue))
+        self._preset = preset
+        self.model.load_preset(preset.name, path, preset.values)
+        self.log.add("info", f"loaded preset {preset.name}")
+        return True
+
+    def preset_values(self, ref: str) -> dict[str, Any] | None:
+        """A preset's values without applying them (for the A/B slots)."""
+        try:
+            path = resolve_preset(ref, self.effect.name, self.effect.root, repo_presets_dir())
+            preset, _ = load_preset(path, self.model.params, self.effect.name, strict=False)
+        except PresetError as exc:
+            self.log.add("error", str(exc))
+            return None
+        return dict(preset.values)
+
+    def save_dir(self) -> Path:
+        """Where new presets go: beside the effect's current preset, the repo's presets/, or the effect's own."""
+        if self.model.preset_path is not None:
+            return Path(self.model.preset_path).parent
+        root = self.effect.root.resolve()
+        if root.is_relative_to((REPO_ROOT / "effects").resolve()):
+            return repo_presets_dir() / self.effect.name
+        return root / "presets"
+
+    def save_preset(self, name: str | None = None) -> Path | None:
+        """Save to the current preset (name None) or as a new one; fxlab's own write is not a reload."""
+        name = (name or self.model.preset_name or "").strip()
+        if not name or any(c in name for c in "/\\") or name.startswith("."):
+            self.log.add("error", f"cannot save: {name!r} is not a preset name (letters, digits, - and _)")
+            return None
+        same = name == self.model.preset_name and self.model.preset_path is not None
+        path = Path(self.model.preset_path) if same and self.model.preset_path else self.save_dir() / f"{name}.yaml"
+        base = self._preset if self._preset is not None else Preset(self.effect.name, name)
+        preset = dataclasses.replace(base, name=name, effect=self.effect.name, values=self.model.values_to_save(),
+                                     path=path)
+        try:
+            if self.watcher is not None:
+                self.watcher.note_own_write(path, dump_preset(preset, self.model.params))
+            save_preset(preset, self.model.params, path)
+        except (PresetError, OSError) as exc:
+            self.log.add("error", f"could not save preset {name}: {exc}")
+            return None
+        if self.watcher is not None and path.parent not in self.watcher.directories:
+            self.watcher.watch(path.parent)
+        self._preset = preset
+        self.model.mark_saved(name, path)
+        self.log.add("info", f"saved preset {name} to {_short(str(path), self.effect.root)}")
+        return path
+
+    def revert(self) -> bool:
+        if self.model.preset_path is not None and Path(self.model.preset_path).is_file():
+            return self.load_preset(str(self.model.preset_path))
+        return self.model.revert()
+
+    # -- frames -----------------------------------------------------------------------------
+
+    def advance(self, dt: float) -> None:
+        if self.playing:
+            self.time += dt
+            self.frame += 1
+
+    def inputs(self) -> FrameInputs:
+        return FrameInputs(time=self.time, frame=self.frame, camera=self.camera)
+
+    def _key(self) -> tuple[Any, ...]:
+        c = self.camera
+        cam = (c.yaw, c.pitch, c.distance, tuple(c.target), tuple(c.extent))
+        clock = (self.time, self.frame) if self.uses_time else ()
+        return (self.model.revision, cam, clock, self.size, frozenset(self.disabled), self._generation)
+
+    def render(self, force: bool = False) -> bool:
+        """Render a frame if anything that affects it changed; True when it did."""
+        if self.renderer is None:
+            return False
+        key = self._key()
+        if key == self._last_key and not force:
+            return False
+        t0 = time.perf_counter()
+        try:
+            result = self.renderer.render(self.model.values, self.inputs(), skip=frozenset(self.disabled))
+        except RenderError as exc:
+            if key[-1] != (self._last_key or (None,))[-1] or not self.errors:
+                self._fail(exc.messages, "rendering failed")
+            self._last_key = key
+            return False
+        self.render_ms = (time.perf_counter() - t0) * 1000.0
+        self.timings = result.timings
+        self.rendered_frames += 1
+        self._last_key = key
+        return True
+
+    def presented(self, now: float | None = None) -> None:
+        """The window showed the latest render: completes a pending reload's latency record."""
+        if self._pending_present is not None:
+            self._pending_present.presented = time.monotonic() if now is None else now
+            self._pending_present = None
+
+    def resize(self, size: tuple[int, int]) -> bool:
+        if size == self.size or self.renderer is None:
+            self.size = size if self.renderer is None else self.size
+            return False
+        try:
+            bind_screen(self.ctx)
+            self.renderer.resize(size)
+        except RenderError as exc:
+            self.log.add("error", f"cannot render at {size[0]}x{size[1]}: {'; '.join(exc.messages)}")
+            return False
+        self.size = size
+        self._generation += 1
+        self.log.add("info", f"render size {size[0]}x{size[1]}")
+        return True
+
+    def screenshot(self, path: Path | None = None) -> Path | None:
+        """The output at render resolution as PNG (default out/screenshots/EFFECT-TIME.png)."""
+        if self.renderer is None:
+            self.log.add("error", "nothing rendered yet: no screenshot")
+            return None
+        target = path or Path("out") / "screenshots" / f"{self.effect.name}-{time.strftime('%Y%m%d-%H%M%S')}.png"
+        image = self.renderer.output_image()
+        if image.ndim == 4:
+            image = image[0]
+        out = imageio.save_png(target, image)
+        self.log.add("info", f"screenshot {out} ({image.shape[1]}x{image.shape[0]})")
+        return out
+
+    def close(self) -> None:
+        if self.watcher is not None:
+            self.watcher.stop()
+        if self.renderer is not None:
+            self.renderer.release()
+            self.renderer = None
+
+
+def _short(path: str, root: Path) -> str:
+    p = Path(path)
+    for base in (root, Path.cwd()):
+        try:
+            return str(p.resolve().relative_to(base.resolve()))
+        except (ValueError, OSError):
+            continue
+    return str(p)

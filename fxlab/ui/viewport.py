@@ -1,0 +1,141 @@
+"""The viewport: the effect's output (or any resource) fitted into the panel, camera mouse control,
+frame time, and the error overlay that says the image is the last good one.
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+from imgui_bundle import imgui
+
+from fxlab.gl.present import ResourcePreview, value_range
+from fxlab.ui.panels import ViewerState
+from fxlab.ui.session import Session
+
+ORBIT_DEG_PER_PX = 0.35
+SIZES = ("320x180", "640x360", "960x540", "1280x720", "1920x1080", "512x512", "1024x1024")
+
+
+class Viewport:
+    def __init__(self, session: Session, drawer: Any, viewer: ViewerState) -> None:
+        self.session = session
+        self.drawer = drawer
+        self.viewer = viewer
+        self.preview = ResourcePreview(session.ctx)
+        self.image_rect: tuple[float, float, float, float] = (0, 0, 0, 0)
+        self.frame_ms = 0.0
+        self.screenshot_requested = False
+        self._size_text = "x".join(str(x) for x in session.size)
+
+    def draw(self) -> None:
+        s = self.session
+        self._toolbar()
+        avail = imgui.get_content_region_avail()
+        origin = imgui.get_cursor_screen_pos()
+        texture, (tw, th) = self._texture()
+        if texture is None or avail.x < 4 or avail.y < 4:
+            imgui.text_disabled("nothing to show yet: the effect has not built (see the log)")
+            self._overlay(origin.x, origin.y, max(avail.x, 1))
+            return
+        scale = min(avail.x / tw, avail.y / th)
+        w, h = tw * scale, th * scale
+        x0 = origin.x + (avail.x - w) / 2
+        y0 = origin.y + (avail.y - h) / 2
+        imgui.set_cursor_screen_pos((x0, y0))
+        imgui.image(imgui.ImTextureRef(self.drawer.show(texture)), (w, h), (0, 1), (1, 0))
+        self.image_rect = (x0, y0, x0 + w, y0 + h)
+        imgui.set_cursor_screen_pos((x0, y0))
+        imgui.invisible_button("##viewport", (w, h), imgui.ButtonFlags_.mouse_button_left
+                               | imgui.ButtonFlags_.mouse_button_right | imgui.ButtonFlags_.mouse_button_middle)
+        self._camera()
+        dl = imgui.get_window_draw_list()
+        info = f"frame {self.frame_ms:.1f} ms   render {s.render_ms:.1f} ms   {s.size[0]}x{s.size[1]}"
+        if self.viewer.resource:
+            info += f"   viewing {self.viewer.resource}"
+        dl.add_rect_filled((x0, y0), (x0 + 9 + 7.2 * len(info), y0 + 20), imgui.get_color_u32((0, 0, 0, 0.55)))
+        dl.add_text((x0 + 5, y0 + 3), imgui.get_color_u32((1, 1, 1, 0.95)), info)
+        self._overlay(x0, y0 + 22, w)
+
+    def _toolbar(self) -> None:
+        s = self.session
+        if imgui.button("Pause" if s.playing else "Play"):
+            s.playing = not s.playing
+        imgui.same_line()
+        imgui.text(f"t={s.time:6.2f}s")
+        imgui.same_line()
+        if imgui.button("Screenshot"):
+            self.screenshot_requested = True
+        if imgui.is_item_hovered():
+            imgui.set_tooltip("F12: save the output at render resolution to out/screenshots/")
+        imgui.same_line()
+        if imgui.button("Reset camera"):
+            from fxlab.scene.camera import OrbitCamera
+
+            s.camera = OrbitCamera.from_spec(s.effect.spec.camera)
+        imgui.same_line()
+        imgui.set_next_item_width(110)
+        if imgui.begin_combo("##size", self._size_text):
+            for text in SIZES:
+                if imgui.selectable(text, text == self._size_text)[0]:
+                    self.set_size_text(text)
+            imgui.end_combo()
+        if imgui.is_item_hovered():
+            imgui.set_tooltip("render resolution (independent of the window)")
+
+    def set_size_text(self, text: str) -> None:
+        w, _, h = text.partition("x")
+        if self.session.resize((int(w), int(h))):
+            self._size_text = text
+
+    def _texture(self) -> tuple[Any | None, tuple[int, int]]:
+        r = self.session.renderer
+        if r is None:
+            return None, (1, 1)
+        name = self.viewer.resource
+        if name is None or name not in r.textures:
+            self.viewer.resource = None
+            out = r.textures[r.plan.effect.output]
+            if out.kind == "2d" and not out.fmt.depth:
+                return out, (out.width, out.height)
+            name = r.plan.effect.output
+        tex = r.textures[name]
+        st = self.viewer.settings
+        if self.viewer.auto_range and self.viewer._range_frame != self.session.rendered_frames:
+            if tex.fmt.is_float or tex.fmt.depth:
+                st.lo, st.hi = value_range(tex, st)
+            else:
+                st.lo, st.hi = 0.0, 1.0
+            self.viewer._range_frame = self.session.rendered_frames
+        return self.preview.render(tex, st), self.preview.size_for(tex)
+
+    def _camera(self) -> None:
+        io = imgui.get_io()
+        cam = self.session.camera
+        dx, dy = io.mouse_delta.x, io.mouse_delta.y
+        if imgui.is_item_active() and (dx or dy):
+            if imgui.is_mouse_down(imgui.MouseButton_.left):
+                cam.orbit(-dx * ORBIT_DEG_PER_PX, dy * ORBIT_DEG_PER_PX)
+            elif imgui.is_mouse_down(imgui.MouseButton_.right) or imgui.is_mouse_down(imgui.MouseButton_.middle):
+                k = cam.distance * 0.0025
+                cam.pan(-dx * k, dy * k)
+        if imgui.is_item_hovered() and io.mouse_wheel:
+            cam.zoom(0.9 ** io.mouse_wheel)
+
+    def _overlay(self, x0: float, y0: float, w: float) -> None:
+        errors = self.session.errors
+        if not errors:
+            return
+        lines = [str(e) for e in errors[:8]]
+        if len(errors) > 8:
+            lines.append(f"... and {len(errors) - 8} more (see the log)")
+        good = self.session.renderer is not None
+        lines.append("showing the last good image" if good else "no image: the effect has never built")
+        dl = imgui.get_window_draw_list()
+        height = 8 + 17 * len(lines)
+        dl.add_rect_filled((x0, y0), (x0 + w, y0 + height), imgui.get_color_u32((0.35, 0.02, 0.02, 0.82)))
+        for i, line in enumerate(lines):
+            colour = (1.0, 0.85, 0.8, 1.0) if i < len(lines) - 1 else (1.0, 1.0, 1.0, 0.7)
+            dl.add_text((x0 + 6, y0 + 4 + 17 * i), imgui.get_color_u32(colour), line)
+
+    def release(self) -> None:
+        self.preview.release()

@@ -1,0 +1,194 @@
+"""`fxlab snapshot` end to end, on a copy of the shipped effects, presets and goldens.
+
+The copy lives in a temporary FXLAB_HOME, so editing a shader there is exactly what a designer
+does in a checkout: the run must fail for the affected presets only, with diff images that
+show where, and pass again after `--update`.
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import pty
+import shutil
+import subprocess
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from fxlab import imageio
+
+pytestmark = pytest.mark.gl
+
+REPO = Path(__file__).resolve().parents[2]
+EFFECTS = ("iris", "lookdev")
+VEIN = "vec3(0.7, 0.12, 0.1)"  # the vein colour in iris/eye.frag: only presets with showVeins see it
+
+
+@pytest.fixture
+def home(tmp_path: Path) -> Path:
+    for name in EFFECTS:
+        shutil.copytree(REPO / "effects" / name, tmp_path / "effects" / name)
+        shutil.copytree(REPO / "presets" / name, tmp_path / "presets" / name)
+        shutil.copytree(REPO / "tests" / "golden" / name, tmp_path / "tests" / "golden" / name)
+    shutil.copy(REPO / "tests" / "golden" / "manifest.json", tmp_path / "tests" / "golden" / "manifest.json")
+    return tmp_path
+
+
+def _env(home: Path, **extra: str) -> dict[str, str]:
+    env = dict(os.environ, FXLAB_HOME=str(home), EGL_PLATFORM="surfaceless", **extra)
+    env.pop("FXLAB_EFFECTS_PATH", None)
+    return env
+
+
+def snapshot(home: Path, *args: str, **env: str) -> subprocess.CompletedProcess[str]:
+    return subprocess.run([sys.executable, "-m", "fxlab.cli", "snapshot", *args], cwd=home, env=_env(home, **env),
+                          capture_output=True, text=True, timeout=120)
+
+
+def _manifest(home: Path) -> dict[str, dict[str, object]]:
+    data = json.loads((home / "tests" / "golden" / "manifest.json").read_text())
+    return dict(data["goldens"])
+
+
+def test_clean_copy_passes_quietly(home: Path) -> None:
+    run = snapshot(home)
+    assert run.returncode == 0, run.stdout + run.stderr
+    # not a terminal: no progress, no table, one summary line
+    assert run.stdout.splitlines()[-1].startswith("snapshot: 4 passed, 0 failed, 0 new, 0 advisory")
+    assert len(run.stdout.splitlines()) == 1 and run.stderr == ""
+    assert not (home / "out" / "snapshot-report").exists()
+
+
+def test_a_changed_constant_fails_exactly_the_presets_it_affects(home: Path) -> None:
+    frag = home / "effects" / "iris" / "eye.frag"
+    text = frag.read_text()
+    assert text.count(VEIN) == 1
+    frag.write_text(text.replace(VEIN, "vec3(0.7, 0.12, 0.6)"))
+    before = _manifest(home)
+
+    run = snapshot(home, "--report", "rep")
+    assert run.returncode == 1
+    assert "3 passed, 1 failed, 0 new, 0 advisory" in run.stdout
+    failed = [ln.split(":")[0] for ln in run.stdout.splitlines() if ln.startswith(("FAILED", "NEW", "ADVISORY"))]
+    assert failed == ["FAILED iris/default"]  # hazel has no veins; lookdev does not include eye.frag
+
+    rep = home / "rep"
+    index = (rep / "index.html").read_text()
+    assert "iris/default" in index and "iris/hazel" not in index and "lookdev" not in index
+    case = rep / "iris" / "default"
+    assert {p.name for p in case.iterdir()} == {"actual.png", "expected.png", "diff.png", "heat.png", "metrics.json"}
+    actual, expected = (np.rint(imageio.load_image(case / n) * 255).astype(int) for n in ("actual.png", "expected.png"))
+    changed = np.any(actual != expected, axis=2)
+    diff = imageio.load_image(case / "diff.png")
+    heat = np.rint(imageio.load_image(case / "heat.png") * 255).astype(int)
+    # the diff lights up exactly the pixels that changed, the heat map marks them in colour
+    assert np.array_equal(np.any(diff[..., :3] > 0, axis=2), changed)
+    coloured = (heat[..., 0] != heat[..., 1]) | (heat[..., 1] != heat[..., 2])
+    assert np.array_equal(coloured, changed)
+    # ...and they are veins on the white of the eye: none on the iris in the middle, none off the ball
+    h, w = changed.shape
+    yy, xx = np.mgrid[0:h, 0:w]
+    r = np.hypot(xx - (w - 1) / 2, yy - (h - 1) / 2) / (w / 2)
+    assert changed.sum() > 20 and not changed[r < 0.25].any() and not changed[r > 0.9].any()
+    # the red channel of the vein colour was unchanged: the difference is in green/blue only
+    assert not np.any(actual[..., 0] != expected[..., 0])
+    metrics = json.loads((case / "metrics.json").read_text())
+    assert metrics["status"] == "failed" and metrics["metrics"]["differing_pixels"] == int(changed.sum())
+    assert metrics["tolerance"] == {"channel": 2, "share": 0.9995, "max": 32, "rms": 1.0}
+
+    update = snapshot(home, "--update")
+    assert update.returncode == 0, update.stdout + update.stderr
+    assert "updated" in update.stdout and "iris/default.png" in update.stdout
+    after = _manifest(home)
+    assert [k for k in before if before[k]["sha256"] != after[k]["sha256"]] == ["iris/default"]
+    again = snapshot(home)
+    assert again.returncode == 0 and "4 passed" in again.stdout
+
+
+def test_missing_golden_fails_and_writes_the_candidate_stale_ones_are_pruned(home: Path) -> None:
+    golden = home / "tests" / "golden" / "lookdev" / "porcelain.png"
+    blessed = imageio.load_image(golden)
+    golden.unlink()
+    stale = home / "tests" / "golden" / "lookdev" / "renamed.png"
+    shutil.copy(home / "tests" / "golden" / "lookdev" / "default.png", stale)
+
+    run = snapshot(home)
+    assert run.returncode == 1
+    assert "NEW lookdev/porcelain" in run.stdout and "3 passed, 0 failed, 1 new" in run.stdout
+    assert f"golden stale (no preset renders it; --update removes it): {stale}" in run.stdout
+    candidate = home / "out" / "snapshot-report" / "lookdev" / "porcelain" / "actual.png"
+    assert np.array_equal(imageio.load_image(candidate), blessed)
+    assert "report: out/snapshot-report/index.html" in run.stdout
+
+    update = snapshot(home, "--update", "lookdev")
+    assert update.returncode == 0 and f"golden removed: {stale}" in update.stdout
+    assert golden.is_file() and not stale.exists()
+    assert np.array_equal(imageio.load_image(golden), blessed)
+    assert "lookdev/renamed" not in _manifest(home)
+
+
+def test_terminal_shows_progress_and_a_summary_table(home: Path) -> None:
+    main, child = pty.openpty()
+    proc = subprocess.Popen([sys.executable, "-m", "fxlab.cli", "snapshot", "--jobs", "2"], cwd=home,
+                            env=_env(home), stdin=child, stdout=child, stderr=child)
+    os.close(child)
+    chunks = []
+    while True:
+        try:
+            data = os.read(main, 4096)
+        except OSError:  # the child closed the terminal
+            break
+        if not data:
+            break
+        chunks.append(data)
+    os.close(main)
+    assert proc.wait(timeout=120) == 0
+    text = b"".join(chunks).decode()
+    assert "[4/4]" in text and "elapsed" in text and "left" in text and "\r" in text
+    table = [ln.split() for ln in text.replace("\r\x1b[K", "\n").splitlines() if ln.strip()]
+    assert ["effect", "passed", "failed", "new", "advisory"] in table
+    assert ["iris", "2", "0", "0", "0"] in table and ["total", "4", "0", "0", "0"] in table
+
+
+def _softpipe_available() -> bool:
+    code = "from fxlab.runtime.render import shared_context as s; print(s().info['GL_RENDERER'])"
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=60,
+                         env=dict(os.environ, GALLIUM_DRIVER="softpipe", EGL_PLATFORM="surfaceless"))
+    return out.returncode == 0 and "softpipe" in out.stdout
+
+
+def test_another_rasterizer_is_advisory_and_may_not_bless_without_force(home: Path) -> None:
+    if not _softpipe_available():
+        pytest.skip("Mesa softpipe is not installed here: no second rasterizer to compare with")
+    run = snapshot(home, GALLIUM_DRIVER="softpipe")
+    # softpipe filters the checker texture differently: lookdev/default is outside the gates there
+    assert run.returncode == 0, run.stdout + run.stderr
+    assert "ADVISORY lookdev/default" in run.stdout and "1 advisory" in run.stdout
+    assert "this run is on softpipe" in run.stdout
+
+    refused = snapshot(home, "--update", GALLIUM_DRIVER="softpipe")
+    assert refused.returncode == 2 and "refusing to update goldens" in refused.stderr
+    assert "--force" in refused.stderr
+
+    forced = snapshot(home, "--update", "--force", "lookdev", GALLIUM_DRIVER="softpipe")
+    assert forced.returncode == 0 and "blessed with --force" in forced.stdout
+    record = _manifest(home)["lookdev/default"]
+    assert record["renderer"] == "softpipe"
+    # back on llvmpipe the re-blessed golden is now the advisory one
+    back = snapshot(home)
+    assert back.returncode == 0 and "ADVISORY lookdev/default" in back.stdout
+    assert "golden blessed on softpipe" in back.stdout
+
+
+def test_usage_mistakes_end_in_a_message(home: Path) -> None:
+    run = snapshot(home, "irsi")
+    assert run.returncode == 2 and "unknown effect 'irsi'" in run.stderr and "Did you mean 'iris'" in run.stderr
+    assert "Traceback" not in run.stderr
+    bad = snapshot(home, "--jobs", "x")
+    assert bad.returncode == 2 and "--jobs takes a whole number" in bad.stderr
+    (home / "tests" / "golden" / "manifest.json").write_text("{ nope")
+    broken = snapshot(home)
+    assert broken.returncode == 2 and "manifest.json:1: not valid JSON" in broken.stderr

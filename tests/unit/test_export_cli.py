@@ -1,0 +1,91 @@
+"""`fxlab export` / `fxlab import` as a user runs them: the real console script, real files."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+from fxlab.effects import load_effect
+from fxlab.export.common import prepare
+from fxlab.presets.model import load_preset
+from tests.helpers import run_fxlab
+from tests.unit.test_export_common import every_kind_effect, shipped_job
+
+
+def _no_traceback(stderr: str) -> None:
+    assert "Traceback" not in stderr, stderr
+
+
+def test_export_json_then_import_gives_the_preset_back(tmp_path: Path) -> None:
+    out = tmp_path / "look.json"
+    done = run_fxlab("export", "lookdev", "--preset", "porcelain", "--to", "json", "--out", str(out))
+    assert done.returncode == 0, done.stderr
+    assert f"wrote {out}" in done.stdout
+    preset = tmp_path / "presets" / "lookdev" / "back.yaml"
+    back = run_fxlab("import", str(out), "--effect", "lookdev", "--out", str(preset))
+    assert back.returncode == 0, back.stderr
+    effect = load_effect("lookdev")
+    loaded, issues = load_preset(preset, effect.params, "lookdev", strict=True)
+    assert issues == [] and dict(loaded.values) == dict(shipped_job("lookdev", "porcelain").values)
+    again = run_fxlab("import", str(out), "--effect", "lookdev", "--out", str(preset))
+    assert again.returncode == 2 and "--force" in again.stderr
+    assert run_fxlab("import", str(out), "--effect", "lookdev", "--out", str(preset), "--force").returncode == 0
+
+
+def test_a_preset_out_of_range_or_of_the_wrong_type_is_refused_by_key(tmp_path: Path) -> None:
+    bad = tmp_path / "bad.yaml"
+    bad.write_text("effect: lookdev\nversion: 1\nvalues:\n  rimBias: 1.5\n  keyColor: warm\n")
+    done = run_fxlab("export", "lookdev", "--preset", str(bad), "--to", "unity", "--out", str(tmp_path / "u"))
+    assert done.returncode == 2
+    _no_traceback(done.stderr)
+    assert f"{bad}:4" in done.stderr and "'rimBias'" in done.stderr and "above the maximum 1.0" in done.stderr
+    assert f"{bad}:5" in done.stderr and "'keyColor'" in done.stderr and "vec3" in done.stderr
+    assert not (tmp_path / "u").exists()
+
+
+def test_what_a_format_cannot_hold_is_named_and_strict_fails(tmp_path: Path) -> None:
+    every_kind_effect(tmp_path / "kinds")
+    args = ("export", str(tmp_path / "kinds"), "--to", "unity", "--out", str(tmp_path / "u"))
+    done = run_fxlab(*args)
+    assert done.returncode == 0, done.stderr
+    for name in ("rot2", "rot3", "xform", "skew", "weights", "points", "ids"):
+        assert f"warning: not expressible in unity, not exported: {name} (" in done.stderr
+    assert run_fxlab(*args, "--strict").returncode == 1
+    godot = run_fxlab("export", str(tmp_path / "kinds"), "--to", "godot", "--out", str(tmp_path / "g"))
+    assert "not exported: flags (bvec2)" in godot.stderr and "not exported: skew (mat2x3)" in godot.stderr
+
+
+def test_every_format_from_the_command_line(tmp_path: Path) -> None:
+    for fmt in ("glsl", "unity", "godot", "header"):
+        done = run_fxlab("export", "iris", "--preset", "hazel", "--to", fmt, cwd=tmp_path)
+        assert done.returncode == 0, done.stderr
+    assert (tmp_path / "exports/glsl/iris_hazel/effect.yaml").is_file()
+    assert (tmp_path / "exports/unity/iris_hazel/iris_hazel.mat").is_file()
+    assert (tmp_path / "exports/godot/iris_hazel/iris_hazel.tres").is_file()
+    assert (tmp_path / "exports/header/iris_hazel.h").is_file()
+    stdout = run_fxlab("export", "iris", "--preset", "hazel", "--to", "json", "--out", "-")
+    assert json.loads(stdout.stdout)["preset"] == "hazel"
+    for mat, kind in (("exports/unity/iris_hazel/iris_hazel.mat", "unity"),
+                      ("exports/godot/iris_hazel/iris_hazel.tres", "godot")):  # fmt: skip
+        out = tmp_path / f"back_{kind}.yaml"
+        back = run_fxlab("import", mat, "--effect", "iris", "--out", str(out), cwd=tmp_path)
+        assert back.returncode == 0, back.stderr
+        effect = load_effect("iris")
+        loaded, _ = load_preset(out, effect.params, "iris", strict=True)
+        assert dict(loaded.values) == dict(prepare(effect, shipped_job("iris", "hazel").values).values)
+
+
+def test_user_mistakes_end_in_one_clear_line(tmp_path: Path) -> None:
+    cases = [
+        (("export", "lookdevv", "--to", "json"), "did you mean 'lookdev'"),
+        (("export", "lookdev", "--preset", "porcelian", "--to", "json"), "did you mean 'porcelain'"),
+        (("import", str(tmp_path / "x.txt"), "--effect", "lookdev", "--out", str(tmp_path / "p.yaml")),
+         "cannot tell the format"),
+        (("import", str(tmp_path / "none.json"), "--effect", "lookdev", "--out", str(tmp_path / "p.yaml")),
+         "no such file"),
+    ]  # fmt: skip
+    for args, words in cases:
+        done = run_fxlab(*args, cwd=tmp_path)
+        assert done.returncode == 2, (args, done.stderr)
+        _no_traceback(done.stderr)
+        assert words in done.stderr, done.stderr
