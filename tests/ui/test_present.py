@@ -1,0 +1,106 @@
+"""What the window puts on screen, checked headlessly on the real EGL context: UI geometry with
+scissor clips, and resource previews (cube faces, 3d slices, depth, float ranges, NaN)."""
+
+from __future__ import annotations
+
+import struct
+from typing import Any
+
+import numpy as np
+import pytest
+
+from fxlab.gl.present import DrawCommand, DrawList, PreviewSettings, ResourcePreview, UiDrawer, value_range
+from fxlab.gl.textures import create_texture
+
+pytestmark = [pytest.mark.ui, pytest.mark.gl]
+
+
+def _quad(x0: float, y0: float, x1: float, y1: float, rgba: tuple[int, int, int, int]) -> tuple[bytes, bytes]:
+    verts = b"".join(struct.pack("4f4B", x, y, 0.5, 0.5, *rgba) for x, y in ((x0, y0), (x1, y0), (x1, y1), (x0, y1)))
+    return verts, struct.pack("6I", 0, 1, 2, 0, 2, 3)
+
+
+def _target(ctx: Any, w: int, h: int) -> tuple[Any, Any]:
+    tex = ctx.texture((w, h), 4)
+    return tex, ctx.framebuffer(color_attachments=[tex])
+
+
+def _read(tex: Any) -> np.ndarray:
+    w, h = tex.size
+    return np.frombuffer(tex.read(), np.uint8).reshape(h, w, 4)[::-1]  # row 0 = top, as on screen
+
+
+def test_ui_geometry_lands_where_the_ui_put_it_and_clips(gl_ctx: Any) -> None:
+    drawer = UiDrawer(gl_ctx)
+    white = drawer.create_texture(1, 1, bytes([255, 255, 255, 255]))
+    out, fbo = _target(gl_ctx, 64, 48)
+    v, i = _quad(8, 4, 40, 20, (255, 0, 0, 255))  # display coordinates: y grows downwards
+    v2, i2 = _quad(0, 0, 64, 48, (0, 255, 0, 255))
+    lists = [DrawList(v, i, [DrawCommand(white, (0, 0, 64, 48), 6, 0)]),
+             DrawList(v2, i2, [DrawCommand(white, (50, 30, 60, 40), 6, 0)])]  # clipped to a 10x10 box
+    drawer.draw(lists, (0, 0), (64, 48), (64, 48), clear=(0, 0, 0, 1), framebuffer=fbo)
+    img = _read(out)
+    red = (img[..., 0] > 200) & (img[..., 1] < 50)
+    green = img[..., 1] > 200
+    ys, xs = np.nonzero(red)
+    assert (ys.min(), ys.max(), xs.min(), xs.max()) == (4, 19, 8, 39)
+    ys, xs = np.nonzero(green)
+    assert (ys.min(), ys.max(), xs.min(), xs.max()) == (30, 39, 50, 59)
+    drawer.release()
+
+
+def test_a_display_scaled_to_a_larger_framebuffer(gl_ctx: Any) -> None:
+    drawer = UiDrawer(gl_ctx)
+    white = drawer.create_texture(1, 1, bytes([255] * 4))
+    out, fbo = _target(gl_ctx, 128, 96)  # a HiDPI window: framebuffer twice the display size
+    v, i = _quad(8, 4, 40, 20, (0, 0, 255, 255))
+    drawer.draw([DrawList(v, i, [DrawCommand(white, (0, 0, 24, 48), 6, 0)])], (0, 0), (64, 48), (128, 96),
+                clear=(0, 0, 0, 1), framebuffer=fbo)
+    ys, xs = np.nonzero(_read(out)[..., 2] > 200)
+    assert (ys.min(), ys.max(), xs.min(), xs.max()) == (8, 39, 16, 47)
+    drawer.release()
+
+
+def _pixel(preview: ResourcePreview, tex: Any, **kw: Any) -> np.ndarray:
+    handle = preview.render(tex, PreviewSettings(**kw))
+    w, h = handle.size
+    img = np.frombuffer(handle.read(), np.uint8).reshape(h, w, 4)
+    return img[h // 2, w // 2, :3].astype(int)
+
+
+def test_each_cube_face_and_each_3d_slice_can_be_shown(gl_ctx: Any) -> None:
+    preview = ResourcePreview(gl_ctx)
+    cube = create_texture(gl_ctx, "cube", "rgba16f", (8, 8))
+    faces = np.zeros((6, 8, 8, 4), np.float32)
+    for f in range(6):
+        faces[f] = (f / 5.0, 1.0 - f / 5.0, 0.5, 1.0)
+    cube.write(faces)
+    for f in range(6):
+        expect = np.rint(np.array([f / 5.0, 1.0 - f / 5.0, 0.5]) * 255)
+        assert np.abs(_pixel(preview, cube, face=f) - expect).max() <= 1, f
+    vol = create_texture(gl_ctx, "3d", "r32f", (4, 4, 5), filter="nearest")
+    vol.write(np.arange(5, dtype=np.float32).reshape(5, 1, 1, 1) * np.ones((5, 4, 4, 1), np.float32))
+    for z in range(5):  # grey = slice index mapped 0..4 -> black..white
+        assert _pixel(preview, vol, slice=z, lo=0.0, hi=4.0).tolist() == [round(z / 4 * 255)] * 3
+    preview.release()
+
+
+def test_float_ranges_depth_and_nan(gl_ctx: Any) -> None:
+    preview = ResourcePreview(gl_ctx)
+    hdr = create_texture(gl_ctx, "2d", "rgba32f", (4, 4), filter="nearest")
+    data = np.full((4, 4, 4), 12.0, np.float32)
+    data[0, 0] = (-4.0, -4.0, -4.0, 1.0)
+    hdr.write(data)
+    st = PreviewSettings()
+    st.lo, st.hi = value_range(hdr, st)
+    assert (st.lo, st.hi) == (-4.0, 12.0)
+    assert _pixel(preview, hdr, lo=st.lo, hi=st.hi).tolist() == [255, 255, 255]
+    assert _pixel(preview, hdr, lo=-4.0, hi=20.0).tolist() == [round(16 / 24 * 255)] * 3
+    data[2, 2] = np.nan
+    hdr.write(data)
+    assert _pixel(preview, hdr).tolist() == [255, 0, 255]  # NaN stands out in magenta
+    depth = create_texture(gl_ctx, "depth", "depth32f", (4, 4), compare="less_equal")
+    depth.write(np.full((4, 4, 1), 0.75, np.float32))
+    assert _pixel(preview, depth, lo=0.5, hi=1.0).tolist() == [128] * 3  # values, not comparisons
+    assert depth.handle.compare_func == "<="  # the resource's own sampling is left as it was
+    preview.release()
