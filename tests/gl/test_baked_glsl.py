@@ -14,6 +14,7 @@ from typing import Any
 
 import numpy as np
 import pytest
+from PIL import Image
 
 from fxlab import imageio
 from fxlab.effects import load_effect
@@ -66,3 +67,16 @@ def test_every_kind_of_constant_bakes_to_the_same_pixels(tmp_path: Path, gl_ctx:
         images.append(baked.astype(np.int16))
     assert all(np.abs(a - b).max() > 8 for i, a in enumerate(images) for b in images[i + 1 :]), \
         "each look bakes to a visibly different image"
+
+
+def test_fxlab_render_on_the_exported_folder_reproduces_the_preset(tmp_path: Path, gl_ctx: Any) -> None:
+    """The user's path: `fxlab export --to glsl`, then `fxlab render` on the folder it wrote."""
+    from fxlab.cli import main
+
+    folder, live, baked = tmp_path / "baked", tmp_path / "live.png", tmp_path / "baked.png"
+    assert main(["export", "lookdev", "--preset", "porcelain", "--to", "glsl", "--out", str(folder)]) == 0
+    assert main(["render", str(folder), "--size", "64x64", "--out", str(baked)]) == 0
+    assert main(["render", "lookdev", "--preset", "porcelain", "--size", "64x64", "--out", str(live)]) == 0
+    a, b = (np.asarray(Image.open(p)).astype(np.int16) for p in (live, baked))
+    assert a.shape == b.shape and a.shape[:2] == (64, 64)
+    assert np.abs(a - b).max() <= 1

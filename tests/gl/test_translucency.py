@@ -66,16 +66,19 @@ def _variant(tmp: Path, *, fp32_layers: bool = False, second_sphere: bool = Fals
     folder = tmp / "translucency"
     shutil.copytree(EFFECT, folder)
     yaml = (folder / "effect.yaml").read_text()
+
+    def edit(old: str, new: str) -> None:
+        nonlocal yaml
+        assert old in yaml, f"effect.yaml no longer has {old!r}"
+        yaml = yaml.replace(old, new)
+
     if fp32_layers:
-        yaml = yaml.replace("{format: r16f, filter: nearest}", "{format: r32f, filter: nearest}")
+        edit("{format: r16f, filter: nearest}", "{format: r32f, filter: nearest}")
     if second_sphere:  # a half-size sphere behind the unit one, on the same view rays
-        yaml = yaml.replace(
-            "  ball:  {generator: sphere, segments: [50, 50], radius: 1.0, enabled_by: oracleSphere}\n",
-            "  ball:  {generator: sphere, segments: [50, 50], radius: 1.0, enabled_by: oracleSphere}\n"
-            "  ball2: {generator: sphere, segments: [50, 50], radius: 0.5, translate: [0, 0, -2],"
-            " enabled_by: oracleSphere}\n",
-        )
-        yaml = yaml.replace("draw: {meshes: [hand, ball]}", "draw: {meshes: [hand, ball, ball2]}")
+        ball = "  ball:  {generator: sphere, segments: [50, 50], radius: 1.0, enabled_by: oracleSphere}\n"
+        edit(ball, ball + "  ball2: {generator: sphere, segments: [50, 50], radius: 0.5, translate: [0, 0, -2],"
+                          " enabled_by: oracleSphere}\n")  # fmt: skip
+        edit("draw: {meshes: [hand, ball]}", "draw: {meshes: [hand, ball, ball2]}")
     (folder / "effect.yaml").write_text(yaml)
     return folder
 

@@ -66,7 +66,9 @@ def test_a_preset_out_of_range_or_of_the_wrong_type_is_refused_by_key(tmp_path: 
     assert not (tmp_path / "u").exists()
 
 
-def test_what_a_format_cannot_hold_is_named_and_strict_fails(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+def test_what_a_format_cannot_hold_is_named_and_strict_fails(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
     every_kind_effect(tmp_path / "kinds")
     args = ("export", str(tmp_path / "kinds"), "--to", "unity", "--out", str(tmp_path / "u"))
     done = fxlab(capsys, *args)

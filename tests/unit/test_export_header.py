@@ -34,7 +34,8 @@ def _program(header: Path) -> tuple[str, list[str]]:
         loops = "".join(f"for (int i{k} = 0; i{k} < {n}; ++i{k}) " for k, n in enumerate(sizes))
         cast = "(double)" if ctype == "float" else ""
         body.append(f'    {loops}printf("{fmt}\\n", {cast}{name}{index});')
-    text = f'#include <stdio.h>\n#include "{header.name}"\nint main(void) {{\n' + "\n".join(body) + "\n    return 0;\n}\n"
+    head = f'#include <stdio.h>\n#include "{header.name}"\nint main(void) {{\n'
+    text = head + "\n".join(body) + "\n    return 0;\n}\n"
     return text, names
 
 
