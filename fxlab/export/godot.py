@@ -197,6 +197,8 @@ def export_godot(job: ExportJob, out_dir: Path) -> ExportResult:
         entries.append(f"shader_parameter/{p.name} = {tres_value(p, value)}")
         if p.log:
             result.notes.append(f"'{p.name}': Godot's hint_range has no log scale; the slider is linear")
+        if p.hidden:
+            result.notes.append(f"'{p.name}': @hidden has no Godot form; the uniform shows in the inspector")
         if p.widget == Widget.COLOR and not is_source_colour(p, value):
             result.notes.append(f"'{p.name}': an HDR colour, exported as a plain vector (no source_color)")
     text = "\n".join([f'[gd_resource type="ShaderMaterial" load_steps={len(ext) + 1} format=3]', "", *ext, "",

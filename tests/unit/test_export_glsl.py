@@ -225,3 +225,29 @@ def test_export_never_clears_a_folder_it_did_not_write(tmp_path: Path) -> None:
     (out / "stale.frag").write_text("old")
     export_glsl(prepare(effect, {}, "p"), out)  # an earlier export is replaced whole
     assert not (out / "stale.frag").exists() and (out / MARKER).is_file()
+
+
+def test_mesh_files_and_the_files_they_name_come_along(tmp_path: Path) -> None:
+    gltf = '{"asset": {"version": "2.0"}, "buffers": [{"uri": "tri.bin", "byteLength": 36}], ' \
+           '"images": [{"uri": "data:image/png;base64,AAAA"}]}'
+    write_effect(tmp_path / "m", {
+        "effect.yaml": """
+            meshes:
+              tri: {file: meshes/tri.obj}
+              blob: {file: meshes/blob.gltf}
+            passes:
+              - {name: main, vertex: fxlab/mesh.vert, fragment: main.frag, draw: {meshes: [tri, blob]}}
+        """,
+        "main.frag": "#version 330 core\nout vec4 c;\nvoid main() { c = vec4(1.0); }\n",
+        "meshes/tri.obj": "mtllib tri.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n",
+        "meshes/tri.mtl": "newmtl a\nKd 1 1 1\n",
+        "meshes/blob.gltf": gltf,
+        "meshes/tri.bin": "x" * 36,
+    })  # fmt: skip
+    out = tmp_path / "baked"
+    export_glsl(prepare(load_effect(tmp_path / "m"), {}, "p"), out)
+    for rel in ("meshes/tri.obj", "meshes/tri.mtl", "meshes/blob.gltf", "meshes/tri.bin"):
+        assert (out / rel).read_bytes() == (tmp_path / "m" / rel).read_bytes(), rel
+    doc = yamlio.load(out / "effect.yaml")
+    assert doc["meshes"]["tri"]["file"] == "meshes/tri.obj"
+    assert load_effect(out).params == []

@@ -1,0 +1,154 @@
+"""Benchmark: time from a shader file being written to the first workbench frame that shows it.
+
+Opens the real workbench window (under a private Xvfb when DISPLAY is unset) on a copy of an
+effect, then saves the fragment shader N times with a different constant each time, cycling
+through the save patterns of plain writes, Vim, gedit and JetBrains. For each save it steps
+the frame loop until the reload has been presented and records
+
+    latency  = first frame presented with the change - end of the write
+    debounce = reload applied - first file event      (watcher quiet time)
+    rebuild  = effect reload (load + compile + link) in the frame loop
+    present  = render + UI + swap after the reload
+
+Usage: .venv/bin/python tools/bench_reload.py [EFFECT] [--edits 50] [--size 1280x720] [--out FILE.json]
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import shutil
+import statistics
+import subprocess
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+REPO = Path(__file__).resolve().parent.parent
+sys.path.insert(0, str(REPO))
+
+
+def start_xvfb() -> subprocess.Popen[bytes] | None:
+    if os.environ.get("DISPLAY"):
+        return None
+    exe = shutil.which("Xvfb")
+    if exe is None:
+        sys.exit("bench_reload: no DISPLAY and no Xvfb (apt-get install xvfb)")
+    n = next(n for n in range(120, 400) if not Path(f"/tmp/.X11-unix/X{n}").exists())
+    proc = subprocess.Popen([exe, f":{n}", "-screen", "0", "1280x800x24", "-nolisten", "tcp"],
+                            stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    for _ in range(200):
+        if Path(f"/tmp/.X11-unix/X{n}").exists():
+            break
+        time.sleep(0.05)
+    os.environ["DISPLAY"] = f":{n}"
+    return proc
+
+
+def save(path: Path, text: str, pattern: str) -> None:
+    if pattern == "vim":
+        backup = path.with_name(path.name + "~")
+        os.rename(path, backup)
+        path.write_text(text)
+        backup.unlink()
+    elif pattern == "gedit":
+        tmp = path.with_name(".goutputstream-BENCH1")
+        tmp.write_text(text)
+        os.replace(tmp, path)
+    elif pattern == "jetbrains":
+        tmp, old = path.with_name(path.name + "___jb_tmp___"), path.with_name(path.name + "___jb_old___")
+        tmp.write_text(text)
+        os.rename(path, old)
+        os.rename(tmp, path)
+        old.unlink()
+    else:
+        path.write_text(text)
+
+
+def pct(values: list[float], q: float) -> float:
+    s = sorted(values)
+    k = (len(s) - 1) * q
+    lo = int(k)
+    hi = min(lo + 1, len(s) - 1)
+    return s[lo] + (s[hi] - s[lo]) * (k - lo)
+
+
+def main() -> int:
+    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    ap.add_argument("effect", nargs="?", default="lookdev")
+    ap.add_argument("--edits", type=int, default=50)
+    ap.add_argument("--size", default="1280x720")
+    ap.add_argument("--out", type=Path)
+    args = ap.parse_args()
+    w, _, h = args.size.partition("x")
+    xvfb = start_xvfb()
+    from fxlab.effects import resolve_effect
+    from fxlab.gl.context import renderer_info
+    from fxlab.ui.app import Workbench
+
+    tmp = Path(tempfile.mkdtemp(prefix="fxlab-bench-"))
+    effect_dir = tmp / "effect"
+    shutil.copytree(resolve_effect(args.effect), effect_dir)
+    wb = Workbench(effect_dir, render_size=(int(w), int(h)), paused=True)
+    try:
+        for _ in range(5):
+            wb.step()
+        s = wb.session
+        assert s.renderer is not None
+        frag = effect_dir / s.effect.spec.passes[-1].fragment
+        original = frag.read_text()
+        marker = "void main()"
+        if marker not in original:
+            sys.exit(f"bench_reload: no '{marker}' in {frag}")
+        patterns = ("write", "vim", "gedit", "jetbrains")
+        rows: list[dict[str, float | str]] = []
+        for i in range(args.edits):
+            text = original.replace(marker, f"const float fxlabBench{i} = {i}.0;\n{marker}", 1)
+            pattern = patterns[i % len(patterns)]
+            before = s.reloads
+            save(frag, text, pattern)
+            written = time.monotonic()
+            deadline = written + 10.0
+            while time.monotonic() < deadline:
+                wb.step()
+                rec = s.last_reload
+                if s.reloads > before and rec is not None and rec.presented is not None:
+                    break
+            else:
+                print(f"edit {i}: no reload within 10 s", file=sys.stderr)
+                continue
+            assert rec is not None and rec.presented is not None and rec.first_event is not None
+            rows.append({
+                "pattern": pattern,
+                "latency_ms": (rec.presented - written) * 1000,
+                "debounce_ms": (rec.applied - rec.first_event) * 1000,
+                "present_ms": (rec.presented - rec.applied) * 1000,
+            })
+            for _ in range(3):  # settle
+                wb.step()
+        info = renderer_info(wb.ctx).as_dict()
+    finally:
+        wb.close()
+        shutil.rmtree(tmp, ignore_errors=True)
+        if xvfb is not None:
+            xvfb.terminate()
+    lat = [float(r["latency_ms"]) for r in rows]
+    summary = {
+        "effect": args.effect, "size": args.size, "edits": len(rows), "renderer": info,
+        "cpu_count": os.cpu_count(),
+        "latency_ms": {"median": statistics.median(lat), "p95": pct(lat, 0.95), "min": min(lat), "max": max(lat)},
+        "debounce_ms_median": statistics.median(float(r["debounce_ms"]) for r in rows),
+        "reload_and_present_ms_median": statistics.median(float(r["present_ms"]) for r in rows),
+        "by_pattern_median_ms": {p: statistics.median(float(r["latency_ms"]) for r in rows if r["pattern"] == p)
+                                 for p in sorted({str(r["pattern"]) for r in rows})},
+    }
+    print(json.dumps(summary, indent=2))
+    if args.out:
+        args.out.write_text(json.dumps({"summary": summary, "edits": rows}, indent=2))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
