@@ -221,6 +221,53 @@ def texture_values(job: ExportJob) -> dict[str, str | None]:
     return out
 
 
+def graph_textures(effect: Effect) -> dict[str, str]:
+    """Sampler -> file of the input resource a pass binds it to with `reads` (one-file resources).
+
+    Such a sampler's parameter value is None (the graph feeds it), but an engine material still
+    wants the file in its slot; importers map that file back to None.
+    """
+    out: dict[str, str] = {}
+    for p in effect.spec.passes:
+        for uniform, res in p.reads:
+            r = effect.spec.resources.get(res)
+            if r is not None and r.file is not None and len(r.file) == 1:
+                out.setdefault(uniform, r.file[0])
+    return out
+
+
+def generated_slots(effect: Effect) -> dict[str, str]:
+    """Sampler -> generated input resource (`generator:`) a pass binds it to: no file exists for it."""
+    out: dict[str, str] = {}
+    for p in effect.spec.passes:
+        for uniform, res in p.reads:
+            r = effect.spec.resources.get(res)
+            if r is not None and r.generator is not None:
+                out.setdefault(uniform, res)
+    return out
+
+
+def note_generated(effect: Effect, result: ExportResult) -> None:
+    for sampler, res in generated_slots(effect).items():
+        result.notes.append(f"texture '{sampler}' is made by the generator of resource '{res}' in fxlab; "
+                            "no file to put in its slot")  # fmt: skip
+
+
+def slot_file(effect: Effect, spec: ParamSpec, value: Value) -> str | None:
+    """The texture file an engine slot should hold: the value, else the graph-bound file."""
+    if isinstance(value, str):
+        return value
+    return graph_textures(effect).get(spec.name)
+
+
+def unslot_file(effect: Effect, raw: dict[str, object]) -> None:
+    """Inverse of slot_file on imported values: a graph-bound file means "fed by the graph"."""
+    bound = graph_textures(effect)
+    for p in effect.params:
+        if p.glsl.is_sampler and p.texture is None and p.name in bound and raw.get(p.name) == bound[p.name]:
+            raw[p.name] = None
+
+
 def prepare_folder(out_dir: Path) -> None:
     """Make `out_dir` an empty export folder, refusing to clear a folder fxlab did not write."""
     if out_dir.exists():

@@ -24,7 +24,9 @@ from fxlab.export.common import (
     copy_asset,
     flat,
     float_text,
+    note_generated,
     prepare_folder,
+    slot_file,
 )
 from fxlab.export.glsl_source import glsl_literal
 from fxlab.export.unity import grouped, is_hdr_colour
@@ -109,7 +111,7 @@ def _hints(spec: ParamSpec, value: Value) -> list[str]:
     t = spec.glsl
     if t.is_sampler:
         return ["repeat_enable", "filter_linear_mipmap"] if t.name == "sampler2D" else []
-    if spec.choices:
+    if spec.choices and spec.array_size is None:
         return ["hint_enum(" + ", ".join(_gd_string(c) for c in spec.choices) + ")"]
     if is_source_colour(spec, value):
         return ["source_color"]
@@ -178,10 +180,11 @@ def export_godot(job: ExportJob, out_dir: Path) -> ExportResult:
             result.unsupported.append(f"{p.name} ({p.type}{f'[{p.array_size}]' if p.array_size else ''}): {why}")
             continue
         if p.glsl.is_sampler:
-            if not isinstance(value, str):
+            path = slot_file(job.effect, p, value)
+            if path is None:
                 entries.append(f"shader_parameter/{p.name} = null")
                 continue
-            src, inside = asset_target(job.effect, value)
+            src, inside = asset_target(job.effect, path)
             copy_asset(src, out_dir, inside, result, f"texture '{p.name}'")
             rid = f"{len(ext) + 1}_{p.name}"
             kind = TEXTURE_TYPES.get(p.type, "Texture2D")
@@ -203,6 +206,7 @@ def export_godot(job: ExportJob, out_dir: Path) -> ExportResult:
             result.notes.append(f"'{p.name}': an HDR colour, exported as a plain vector (no source_color)")
     text = "\n".join([f'[gd_resource type="ShaderMaterial" load_steps={len(ext) + 1} format=3]', "", *ext, "",
                       "[resource]", *entries, ""])  # fmt: skip
+    note_generated(job.effect, result)
     tres_path = out_dir / f"{job.stem}.tres"
     atomic_write_text(tres_path, text)
     result.files[:0] = [tres_path, shader_path]

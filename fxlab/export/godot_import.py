@@ -15,7 +15,7 @@ from pathlib import Path
 from typing import Any
 
 from fxlab.effects import Effect
-from fxlab.export.common import ExportError, ImportResult, relative_inside, validate_imported
+from fxlab.export.common import ExportError, ImportResult, relative_inside, unslot_file, validate_imported
 from fxlab.export.godot import unsupported
 from fxlab.params.spec import ParamSpec
 
@@ -221,6 +221,7 @@ def read_tres(path: Path, effect: Effect) -> ImportResult:
         where = f"{source}:{resource.lines[key]}: '{name}'"
         spec = specs.get(name)
         raw[name] = to_fxlab(spec, value, ext, path.parent.name, where) if spec is not None else value
+    unslot_file(effect, raw)
     result.values = validate_imported(effect, raw, source, result.warnings)
     unheld = [p.name for p in effect.params if unsupported(p) is not None]
     missing = [p.name for p in effect.params if p.name not in result.values and p.name not in unheld]

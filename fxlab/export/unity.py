@@ -33,8 +33,10 @@ from fxlab.export.common import (
     ExportResult,
     asset_target,
     copy_asset,
+    note_generated,
     number_text,
     prepare_folder,
+    slot_file,
 )
 from fxlab.params.spec import ParamSpec, Value, Widget
 from fxlab.presets.store import atomic_write_text
@@ -247,6 +249,7 @@ def export_unity(job: ExportJob, out_dir: Path) -> ExportResult:
             lists[slot.store].append(f"    - {p.name}: {number_text(value)}")
             if "Toggle" in slot.attributes and value:
                 keywords.append(f"{p.name.upper()}_ON")
+    note_generated(job.effect, result)
     mat_path = out_dir / f"{job.stem}.mat"
     atomic_write_text(mat_path, _material_text(job, lists, keywords))
     result.files[:0] = [mat_path, shader_path]
@@ -255,8 +258,9 @@ def export_unity(job: ExportJob, out_dir: Path) -> ExportResult:
 
 def _texture_entry(job: ExportJob, spec: ParamSpec, value: Value, out_dir: Path, result: ExportResult) -> str:
     ref = "{fileID: 0}"
-    if isinstance(value, str):
-        src, inside = asset_target(job.effect, value)
+    path = slot_file(job.effect, spec, value)
+    if path is not None:
+        src, inside = asset_target(job.effect, path)
         if copy_asset(src, out_dir, inside, result, f"texture '{spec.name}'"):
             guid = guid_for("texture", inside)
             atomic_write_text(out_dir / f"{inside}.meta", _meta(guid))

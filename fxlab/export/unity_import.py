@@ -16,7 +16,7 @@ from typing import Any
 import yaml
 
 from fxlab.effects import Effect
-from fxlab.export.common import ExportError, ImportResult, validate_imported
+from fxlab.export.common import ExportError, ImportResult, unslot_file, validate_imported
 from fxlab.export.unity import Slot, slot_for
 from fxlab.params.spec import ParamSpec
 
@@ -180,6 +180,7 @@ def read_mat(path: Path, effect: Effect) -> ImportResult:
             missing.append(spec.name)
     result = ImportResult(description=f"imported from Unity material {path.name}")
     result.warnings += reader.warnings
+    unslot_file(effect, raw)
     result.values = validate_imported(effect, raw, source, result.warnings)
     known = {p.name for p in effect.params}
     stale = sorted({n for store in reader.stores.values() for n in store if n not in known})

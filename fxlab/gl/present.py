@@ -100,7 +100,7 @@ class UiDrawer:
     def __init__(self, ctx: moderngl.Context, index_size: int = 4) -> None:
         self.ctx = ctx
         self.index_size = index_size
-        self.program = ctx.program(vertex_shader=_UI_VERT, fragment_shader=_UI_FRAG)
+        self.program: Any = ctx.program(vertex_shader=_UI_VERT, fragment_shader=_UI_FRAG)
         self._vbo = ctx.buffer(reserve=1 << 16, dynamic=True)
         self._ibo = ctx.buffer(reserve=1 << 16, dynamic=True)
         self._vao = ctx.vertex_array(
@@ -158,8 +158,10 @@ class UiDrawer:
         if clear is not None:
             ctx.clear(*clear)
         ctx.enable_only(moderngl.BLEND)
-        ctx.blend_equation = moderngl.FUNC_ADD
-        ctx.blend_func = (moderngl.SRC_ALPHA, moderngl.ONE_MINUS_SRC_ALPHA, moderngl.ONE, moderngl.ONE_MINUS_SRC_ALPHA)
+        ctx.blend_equation = moderngl.FUNC_ADD  # type: ignore[assignment]  # moderngl takes one or two
+        # colour as the UI wants it; alpha accumulated so screenshots of translucent windows stay opaque
+        ctx.blend_func = (moderngl.SRC_ALPHA, moderngl.ONE_MINUS_SRC_ALPHA,  # type: ignore[assignment]
+                          moderngl.ONE, moderngl.ONE_MINUS_SRC_ALPHA)
         x0, y0 = display_pos
         w, h = display_size
         sx, sy = fb_w / max(w, 1.0), fb_h / max(h, 1.0)
@@ -327,9 +329,11 @@ class ResourcePreview:
         finally:
             if compare:
                 handle.compare_func = compare
+            bind_screen(self.ctx)  # never leave a private framebuffer bound (see bind_screen)
         return self._target
 
     def release(self) -> None:
+        bind_screen(self.ctx)
         for p in self._programs.values():
             p.release()
         if self._target is not None:

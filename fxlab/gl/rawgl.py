@@ -59,6 +59,12 @@ class _GL:
         self.blend_color.argtypes = [f, f, f, f]
         self.clear_buffer_fv = lib.glClearBufferfv
         self.clear_buffer_fv.argtypes = [u, i, ctypes.POINTER(f)]
+        self.clear_color = lib.glClearColor
+        self.clear_color.argtypes = [f, f, f, f]
+        self.clear_depth = lib.glClearDepthf
+        self.clear_depth.argtypes = [f]
+        self.clear = lib.glClear
+        self.clear.argtypes = [u]
 
 
 @cache
@@ -137,15 +143,39 @@ def set_mirrored_wrap(target: int, glo: int) -> None:
 
 GL_COLOR = 0x1800
 GL_DEPTH = 0x1801
+_FLOAT4 = ctypes.c_float * 4  # array types are costly to create: make them once
+_FLOAT1 = ctypes.c_float * 1
 
 
 def clear_color_attachment(index: int, rgba: tuple[float, float, float, float]) -> None:
     """Clear one colour attachment of the bound framebuffer (glClear would clear all of them)."""
-    gl().clear_buffer_fv(GL_COLOR, index, (ctypes.c_float * 4)(*rgba))
+    gl().clear_buffer_fv(GL_COLOR, index, _FLOAT4(*rgba))
 
 
 def clear_depth_attachment(depth: float) -> None:
-    gl().clear_buffer_fv(GL_DEPTH, 0, (ctypes.c_float * 1)(depth))
+    gl().clear_buffer_fv(GL_DEPTH, 0, _FLOAT1(depth))
+
+
+GL_COLOR_BUFFER_BIT = 0x4000
+GL_DEPTH_BUFFER_BIT = 0x0100
+
+
+def clear_all(rgba: tuple[float, float, float, float] | None, depth: float | None) -> None:
+    """glClear of every colour attachment (to one value) and/or the depth of the bound framebuffer.
+
+    llvmpipe defers glClear into its tiles but runs glClearBuffer at once, single-threaded: for
+    whole targets this is many times cheaper.
+    """
+    g = gl()
+    bits = 0
+    if rgba is not None:
+        g.clear_color(*(float(x) for x in rgba))
+        bits |= GL_COLOR_BUFFER_BIT
+    if depth is not None:
+        g.clear_depth(float(depth))
+        bits |= GL_DEPTH_BUFFER_BIT
+    if bits:
+        g.clear(bits)
 
 
 def blend_color(rgba: tuple[float, float, float, float]) -> None:

@@ -23,6 +23,7 @@ class RenderTarget:
     size: tuple[int, int]
     raw_id: int | None = None  # set when fxlab built the FBO itself
     colors: int = 1  # number of colour attachments (write masks are per attachment)
+    has_depth: bool = False
 
     def use(self, viewport: tuple[int, int, int, int] | None = None) -> None:
         self.fbo.use()
@@ -66,7 +67,7 @@ def create_target(ctx: moderngl.Context, colors: list[Attachment], depth: Attach
                                   depth_attachment=depth[0].handle if depth else None)  # fmt: skip
         except moderngl.Error as exc:
             raise GLError(f"framebuffer refused: {exc}") from None
-        return RenderTarget(fbo, size, None, len(colors))
+        return RenderTarget(fbo, size, None, len(colors), depth is not None)
     try:
         raw = rawgl.make_framebuffer(
             [(t.glo, t.attach_kind, index) for t, index in colors],
@@ -76,7 +77,7 @@ def create_target(ctx: moderngl.Context, colors: list[Attachment], depth: Attach
         raise GLError(str(exc)) from None
     fbo = ctx.detect_framebuffer(raw)
     _ = ctx.error  # detect_framebuffer leaves a harmless GL_INVALID_OPERATION from its queries
-    return RenderTarget(fbo, size, raw, len(colors))
+    return RenderTarget(fbo, size, raw, len(colors), depth is not None)
 
 
 def clear_attachments(
@@ -85,23 +86,38 @@ def clear_attachments(
     depth: float | None,
     viewport: tuple[int, int, int, int] | None = None,
 ) -> None:
-    """Clear chosen attachments only, inside the viewport, whatever the pass's write masks are."""
+    """Clear chosen attachments only, inside the viewport, whatever the pass's write masks are.
+
+    Masks are touched only when a pass left them narrowed: every mask change makes Mesa
+    revalidate its state on the next clear, which cost more than the clear itself.
+    """
     fbo = target.fbo
     fbo.use()
+    full = _FULL if target.colors == 1 else tuple(_FULL for _ in range(target.colors))
     masks = (fbo.color_mask, fbo.depth_mask)
-    if target.colors > 1:
-        fbo.color_mask = tuple((True, True, True, True) for _ in range(target.colors))
-    elif target.colors == 1:
-        fbo.color_mask = (True, True, True, True)
-    fbo.depth_mask = True
-    fbo.scissor = viewport
-    try:
-        for index, rgba in colors.items():
-            rawgl.clear_color_attachment(index, rgba)
-        if depth is not None:
-            rawgl.clear_depth_attachment(depth)
-    finally:
-        fbo.scissor = None
+    narrowed = (target.colors > 0 and masks[0] != full) or (depth is not None and not masks[1])
+    if narrowed:
         if target.colors > 0:
-            fbo.color_mask = masks[0]
-        fbo.depth_mask = masks[1]
+            fbo.color_mask = full
+        fbo.depth_mask = True
+    if viewport is not None:
+        fbo.scissor = viewport
+    try:
+        values = set(colors.values())
+        if len(colors) == target.colors and len(values) <= 1 and (depth is None or target.has_depth):
+            rawgl.clear_all(next(iter(values)) if values else None, depth)  # one glClear does it all
+        else:
+            for index, rgba in colors.items():
+                rawgl.clear_color_attachment(index, rgba)
+            if depth is not None:
+                rawgl.clear_depth_attachment(depth)
+    finally:
+        if viewport is not None:
+            fbo.scissor = None
+        if narrowed:
+            if target.colors > 0:
+                fbo.color_mask = masks[0]
+            fbo.depth_mask = masks[1]
+
+
+_FULL = (True, True, True, True)

@@ -27,7 +27,10 @@ from fxlab.ui.params_panel import ParamsPanel
 from fxlab.ui.session import Session
 from fxlab.ui.viewport import Viewport
 
-LEFT, RIGHT, LOG_HEIGHT = 350, 300, 200
+
+def _clamp(v: float, lo: float, hi: float) -> int:
+    return int(min(max(v, lo), hi))
+
 FIXED = imgui.WindowFlags_.no_move | imgui.WindowFlags_.no_resize | imgui.WindowFlags_.no_collapse
 IDLE_WAIT_S = 0.25
 MAX_FPS = 60.0
@@ -186,15 +189,18 @@ class Workbench:
                 self.session.reload_effect(["F5"])
 
     def _layout(self) -> None:
+        """Side panels scale with the window (within limits); the viewport takes the rest."""
         w, h = glfw.get_window_size(self.window)
-        centre = max(w - LEFT - RIGHT, 200)
+        left, right = _clamp(w * 0.27, 240, 380), _clamp(w * 0.22, 180, 320)
+        log_h = _clamp(h * 0.25, 110, 220)
+        centre = max(w - left - right, 160)
         split = int(h * 0.62)
-        self._panel("Parameters", (0, 0), (LEFT, split), self.params.draw)
-        self._panel("Presets", (0, split), (LEFT, h - split), self.presets.draw)
-        self._panel(f"Viewport - {self.session.effect.name}", (LEFT, 0), (centre, h - LOG_HEIGHT),
+        self._panel("Parameters", (0, 0), (left, split), self.params.draw)
+        self._panel("Presets", (0, split), (left, h - split), self.presets.draw)
+        self._panel(f"Viewport - {self.session.effect.name}", (left, 0), (centre, h - log_h),
                     self.viewport.draw, imgui.WindowFlags_.no_scrollbar | imgui.WindowFlags_.no_scroll_with_mouse)
-        self._panel("Log", (LEFT, h - LOG_HEIGHT), (centre, LOG_HEIGHT), self.logs.draw)
-        self._panel("Passes", (LEFT + centre, 0), (RIGHT, h), self.passes.draw)
+        self._panel("Log", (left, h - log_h), (centre, log_h), self.logs.draw)
+        self._panel("Passes", (left + centre, 0), (right, h), self.passes.draw)
 
     def _panel(self, title: str, pos: tuple[float, float], size: tuple[float, float], body: Any,
                flags: int = 0) -> None:
@@ -233,6 +239,9 @@ def run_workbench(effect: str, preset: str | None = None, **options: Any) -> int
     if problem:
         print(f"fxlab: {problem}", file=sys.stderr)
         return 2
+    from fxlab.effects import resolve_effect
+
+    resolve_effect(effect)  # an unknown name fails here, before a window flashes up
     run_opts = {k: options.pop(k) for k in ("quit_after", "screenshot_after", "screenshot_path") if k in options}
     bench = Workbench(effect, preset, **options)
     return bench.run(**run_opts)

@@ -121,7 +121,7 @@ class Hook:
     def state(self) -> dict[str, Any]:
         app, s = self.app, self.app.session
         rec = s.last_reload
-        return _plain({
+        out: dict[str, Any] = _plain({
             "frame": app.frames,
             "rendered_frames": s.rendered_frames,
             "values": dict(s.model.values),
@@ -141,7 +141,9 @@ class Hook:
             "window_pos": list(app.window_pos()),
             "window_size": list(app.window_size()),
             "render_size": list(s.size),
+            "camera": {"yaw": s.camera.yaw, "pitch": s.camera.pitch, "distance": s.camera.distance},
             "watch_mode": s.watcher.mode if s.watcher else None,
             "want_text_input": bool(imgui.get_io().want_text_input),
             "passes": [p.spec.name for p in s.renderer.plan.passes] if s.renderer else [],
         })
+        return out

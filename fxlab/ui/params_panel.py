@@ -129,15 +129,16 @@ class ParamsPanel:
         t = p.glsl
         w = p.widget
         if w == Widget.CHECKBOX or (t.base == "bool" and t.components == 1):
-            changed, v = imgui.checkbox(label, bool(value))
-            return (v if changed else None), False
+            changed, on = imgui.checkbox(label, bool(value))
+            return (on if changed else None), False
         if w == Widget.COMBO and p.choices:
             idx = int(value) if isinstance(value, int | float) else 0
-            changed, v = imgui.combo(label, idx, list(p.choices))
-            return (int(v) if changed else None), False
+            changed, chosen = imgui.combo(label, idx, list(p.choices))
+            return (int(chosen) if changed else None), False
         if w == Widget.COLOR and isinstance(value, tuple):
             fn = imgui.color_edit3 if len(value) == 3 else imgui.color_edit4
-            changed, col = fn(label, [float(x) for x in value], imgui.ColorEditFlags_.float)
+            changed, col = fn(label, [float(x) for x in value if isinstance(x, int | float)],
+                              imgui.ColorEditFlags_.float)
             return (tuple(float(c) for c in col) if changed else None), True
         if w == Widget.TEXTURE or t.is_sampler:
             return self._texture(p, label, value, key), False
@@ -152,22 +153,21 @@ class ParamsPanel:
         has_range = p.minimum is not None and p.maximum is not None and p.widget == Widget.SLIDER
         flags = imgui.SliderFlags_.logarithmic if p.log else 0
         if is_int:
-            v = int(value) if isinstance(value, int | float) else 0
+            iv = int(value) if isinstance(value, int | float) else 0
             if has_range:
-                changed, nv = imgui.slider_int(label, v, int(p.minimum or 0), int(p.maximum or 0), "%d", flags)
+                changed, ni = imgui.slider_int(label, iv, int(p.minimum or 0), int(p.maximum or 0), "%d", flags)
             else:
-                changed, nv = imgui.drag_int(label, v, max(float(p.step or 0.2), 0.05),
-                                             0 if p.glsl.base == "uint" else 0, 0)
+                changed, ni = imgui.drag_int(label, iv, max(float(p.step or 0.2), 0.05))
             if p.glsl.base == "uint":
-                nv = max(0, nv)
-            return int(nv) if changed else None
-        v = float(value) if isinstance(value, int | float) else 0.0
+                ni = max(0, ni)
+            return int(ni) if changed else None
+        fv = float(value) if isinstance(value, int | float) else 0.0
         fmt = _format(p)
         if has_range:
-            changed, nv = imgui.slider_float(label, v, float(p.minimum or 0), float(p.maximum or 0), fmt, flags)
+            changed, nf = imgui.slider_float(label, fv, float(p.minimum or 0), float(p.maximum or 0), fmt, flags)
         else:
-            changed, nv = imgui.drag_float(label, v, _speed(p, v), 0.0, 0.0, fmt, flags)
-        return _snap(p, nv) if changed else None
+            changed, nf = imgui.drag_float(label, fv, _speed(p, fv), 0.0, 0.0, fmt, flags)
+        return _snap(p, nf) if changed else None
 
     def _vector(self, p: ParamSpec, label: str, value: tuple[Value, ...]) -> Value | None:
         n = len(value)
@@ -188,17 +188,18 @@ class ParamsPanel:
         if base in ("int", "uint"):
             ints = [int(x) for x in value]  # type: ignore[arg-type]
             fn_i = {2: imgui.drag_int2, 3: imgui.drag_int3, 4: imgui.drag_int4}[n]
-            changed, nv = fn_i(label, ints, 0.2, int(lo or 0) if ranged else 0, int(hi or 0) if ranged else 0)
-            return tuple(int(x) for x in nv) if changed else None
+            changed, new_ints = fn_i(label, ints, 0.2, int(lo or 0) if ranged else 0, int(hi or 0) if ranged else 0)
+            return tuple(int(x) for x in new_ints) if changed else None
         floats = [float(x) for x in value]  # type: ignore[arg-type]
+        new_floats: list[float]
         if ranged:
             fn_s = {2: imgui.slider_float2, 3: imgui.slider_float3, 4: imgui.slider_float4}[n]
-            changed, nv = fn_s(label, floats, float(lo or 0), float(hi or 0), _format(p),
-                               imgui.SliderFlags_.logarithmic if p.log else 0)
+            changed, new_floats = fn_s(label, floats, float(lo or 0), float(hi or 0), _format(p),
+                                       imgui.SliderFlags_.logarithmic if p.log else 0)
         else:
             fn_d = {2: imgui.drag_float2, 3: imgui.drag_float3, 4: imgui.drag_float4}[n]
-            changed, nv = fn_d(label, floats, _speed(p, max(abs(x) for x in floats)), 0.0, 0.0, _format(p))
-        return tuple(_snap(p, float(x)) for x in nv) if changed else None
+            changed, new_floats = fn_d(label, floats, _speed(p, max(abs(x) for x in floats)), 0.0, 0.0, _format(p))
+        return tuple(_snap(p, float(x)) for x in new_floats) if changed else None
 
     def _matrix(self, p: ParamSpec, label: str, value: tuple[Value, ...]) -> Value | None:
         cols = p.glsl.columns

@@ -113,6 +113,7 @@ class Session:
     # -- building ---------------------------------------------------------------------------
 
     def _build_renderer(self) -> bool:
+        bind_screen(self.ctx)  # a framebuffer released by someone else must not stay bound
         try:
             self.renderer = Renderer(self.ctx, self.effect, self.size, timing=default_timing(self.ctx))
         except RenderError as exc:

@@ -326,10 +326,9 @@ def test_inputs_from_png_six_images_cross_npy_and_generator(gl_ctx: Any, tmp_pat
     faces[..., 3] = 255
     for f, name in enumerate(("px", "nx", "py", "ny", "pz", "nz")):
         imageio.save_png(root / f"{name}.png", faces[f][::-1])  # file row 0 = t = 0 (top of the face image)
-    cross_file = np.zeros((3 * n, 4 * n, 4), dtype=np.uint8)
-    cross_file[..., 3] = 255
-    cross_file[n:2 * n, :, :3] = rng.integers(0, 256, (n, 4 * n, 3), dtype=np.uint8)
-    cross_file[:, n:2 * n, :3] = rng.integers(0, 256, (3 * n, n, 3), dtype=np.uint8)
+    cross_file = np.zeros((3 * n, 4 * n, 4), dtype=np.uint8)  # the same faces as a horizontal cross:
+    for f, (r, c) in enumerate(((1, 2), (1, 0), (0, 1), (2, 1), (1, 1), (1, 3))):  # +Y on top, -Y below
+        cross_file[r * n:(r + 1) * n, c * n:(c + 1) * n] = faces[f]  # file order: top row first
     imageio.save_png(root / "cross.png", cross_file[::-1])
     vol = rng.random((5, 6, 7), dtype=np.float32)  # [d][h][w]
     np.save(root / "vol.npy", vol)
@@ -346,7 +345,7 @@ def test_inputs_from_png_six_images_cross_npy_and_generator(gl_ctx: Any, tmp_pat
         for k, (f, s, t) in enumerate(texels):  # a GL lookup of the direction lands on that texel
             np.testing.assert_allclose(cap["probe:sky_out"][0, k], faces[f, int(t * n), int(s * n)] / 255.0,
                                        atol=1e-6, err_msg=f"face {f} s {s} t {t}")  # fmt: skip
-        np.testing.assert_allclose(renderer.read("cross"), imageio.load_cross(root / "cross.png"), atol=1e-3)
+        np.testing.assert_allclose(renderer.read("cross"), faces / 255.0, atol=1e-3)  # = the six files
         xyz = vol.transpose(2, 1, 0)  # [x][y][z] for map_coordinates
         d, h, w = vol.shape
         coords = [points[:, 0] * w - 0.5, points[:, 1] * h - 0.5, points[:, 2] * d - 0.5]

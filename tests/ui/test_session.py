@@ -24,7 +24,7 @@ pytestmark = [pytest.mark.ui, pytest.mark.gl]
 @pytest.fixture
 def session(gl_ctx: Any, tmp_path: Path) -> Iterator[Session]:
     s = Session(gl_ctx, copy_effect(tmp_path / "fx"), size=(96, 64))
-    assert s.render()
+    assert s.render(), [str(e) for e in s.log.entries]
     yield s
     s.close()
 

@@ -221,6 +221,35 @@ def test_saving_a_preset_is_not_a_reload_but_an_outside_edit_is(workbench: Workb
     client.wait_for(lambda s: s["values"]["rimPower"] == 6.5)
 
 
+def test_orbiting_with_the_mouse_and_resizing_the_window(workbench: Workbench, xdo: Callable[..., None]) -> None:
+    client, _ = workbench
+    st = client.state()
+    before = client.viewport("08-before-orbit")
+    x0, y0, x1, y1 = st["image_rect"]
+    wx, wy = st["window_pos"]
+    cx, cy = int(wx + (x0 + x1) / 2), int(wy + (y0 + y1) / 2)
+    xdo("mousemove", str(cx), str(cy))
+    time.sleep(0.1)
+    xdo("mousedown", "1")
+    for k in range(1, 7):
+        time.sleep(0.04)
+        xdo("mousemove", str(cx + 25 * k), str(cy))
+    xdo("mouseup", "1")
+    yaw = st["camera"]["yaw"]
+    st = client.wait_for(lambda s: abs((s["camera"]["yaw"] - yaw + 180) % 360 - 180) > 30)  # 150 px at 0.35 deg/px
+    after = client.viewport("08-after-orbit")
+    assert changed_fraction(before, after) > 0.02  # the checker pattern and the highlight turned
+    xdo("search", "--name", "^fxlab - uitest$", "windowsize", "%@", "900", "620")
+    st = client.wait_for(lambda s: s["window_size"] == [900, 620])
+    assert st["render_size"] == [320, 180]  # the render resolution does not follow the window
+    x0, y0, x1, y1 = st["image_rect"]
+    assert x1 <= 900 and y1 <= 620 and (x1 - x0) / (y1 - y0) == pytest.approx(320 / 180, rel=0.01)
+    client.window("08-window-resized")
+    assert np.array_equal(client.viewport("08-after-resize"), after)
+    xdo("search", "--name", "^fxlab - uitest$", "windowsize", "%@", "1280", "800")
+    client.wait_for(lambda s: s["window_size"] == [1280, 800])
+
+
 def test_screenshot_flags_of_the_console_script(xvfb: str, tmp_path: Path) -> None:
     effect = copy_effect(tmp_path / "fx", "flagtest")
     shot = tmp_path / "window.png"

@@ -55,6 +55,7 @@ uniform int ids[2] = int[2](1, 2);
 uniform sampler2D ramp;   // @texture("textures/ramp.png") @group("Maps")
 uniform samplerCube env;  // @texture("textures/env.png") @group("Maps")
 uniform sampler2D noiseMap;  // bound to a resource by the graph: a slot with no file
+uniform sampler2D photoMap;  // bound by the graph to a resource read from a file
 uniform float hiddenScale = 1.0;  // @hidden
 
 void main() {
@@ -69,7 +70,8 @@ void main() {
     else if (mode == 2) c = 1.0 - c;
     if (!on) c *= 0.5;
     c *= texture(ramp, v_uv).rgb * 0.5 + 0.5;
-    c += texture(env, vec3(v_uv * 2.0 - 1.0, 1.0)).rgb * 0.05 + texture(noiseMap, v_uv).r * 0.05;
+    c += texture(env, vec3(v_uv * 2.0 - 1.0, 1.0)).rgb * 0.05 + texture(noiseMap, v_uv).r * 0.05
+         + texture(photoMap, v_uv.yx).rgb * 0.05;
     fragColor = vec4(clamp(c, 0.0, 1.0), 1.0);
 }
 """
@@ -82,8 +84,9 @@ def every_kind_effect(folder: Path) -> Effect:
             description: every kind of parameter
             resources:
               noise: {generator: noise, args: {size: 16, frequency: 2}}
+              photo: {file: textures/ramp.png}
             passes:
-              - {name: main, fragment: main.frag, reads: {noiseMap: noise}}
+              - {name: main, fragment: main.frag, reads: {noiseMap: noise, photoMap: photo}}
         """,
         "main.frag": EVERY_KIND_FRAG,
     })  # fmt: skip

@@ -117,7 +117,7 @@ def test_export_writes_a_valid_effect_with_no_tunable_parameters(tmp_path: Path)
     result = export_glsl(prepare(effect, {"gain": 0.75, "mode": 2}, "look"), out)
     assert {f.name for f in result.files} >= {"effect.yaml", "main.vert", "main.frag", "ramp.png"}
     baked = load_effect(out)
-    assert [p.name for p in baked.params] == ["ramp", "env", "noiseMap"]
+    assert [p.name for p in baked.params] == ["ramp", "env", "noiseMap", "photoMap"]
     assert baked.param("ramp").texture == "textures/ramp.png"  # type: ignore[union-attr]
     assert (out / "textures" / "ramp.png").read_bytes() == (effect.root / "textures" / "ramp.png").read_bytes()
     frag = (out / "main.frag").read_text()

@@ -13,7 +13,7 @@ from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
 from fxlab.effects import Effect
-from fxlab.export.common import ExportError, ExportJob, flat, prepare
+from fxlab.export.common import ExportError, ExportJob, flat, prepare, slot_file
 from fxlab.export.godot import export_godot
 from fxlab.export.godot_import import parse_tres, read_tres
 from tests.unit.test_export_common import (
@@ -73,12 +73,13 @@ def test_shipped_materials_load_in_godot_parser_with_the_preset_values(
         if p.name in reported:
             continue
         value, got = job.values[p.name], params[p.name]
-        if p.glsl.is_sampler:
-            if value is None:
+        if p.glsl.is_sampler:  # the value's file, or the file the graph binds to the sampler
+            path = slot_file(job.effect, p, value)
+            if path is None:
                 assert got is None
             else:
-                path = ext[got.args[0]]["path"]
-                assert path == f"res://{job.stem}/{value}" and (tmp_path / job.stem / value).is_file()
+                assert ext[got.args[0]]["path"] == f"res://{job.stem}/{path}"
+                assert (tmp_path / job.stem / path).is_file()
             continue
         expected = [float(x) for x in flat(value)]
         assert _numbers(got)[: len(expected)] == expected, p.name

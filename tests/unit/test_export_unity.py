@@ -14,7 +14,7 @@ from hypothesis import strategies as st
 from unityparser import UnityDocument
 
 from fxlab.effects import Effect
-from fxlab.export.common import ExportError, ExportJob, flat, prepare
+from fxlab.export.common import ExportError, ExportJob, flat, prepare, slot_file
 from fxlab.export.unity import export_unity, guid_for
 from fxlab.export.unity_import import read_mat
 from tests.unit.test_export_common import (
@@ -66,9 +66,12 @@ def test_shipped_materials_load_in_unityparser_with_the_preset_values(
         if p.name in reported:
             continue
         value = job.values[p.name]
-        if p.glsl.is_sampler:
-            tex = saved["m_TexEnvs"][p.name]["m_Texture"]
-            assert (str(tex["fileID"]) == "0") == (value is None)
+        if p.glsl.is_sampler:  # the value's file, or the file the graph binds to the sampler
+            tex, path = saved["m_TexEnvs"][p.name]["m_Texture"], slot_file(job.effect, p, value)
+            assert (str(tex["fileID"]) == "0") == (path is None)
+            if path is not None:
+                assert str(tex["guid"]) == guid_for("texture", path)
+                assert (mat.parent / f"{path}.meta").is_file() and (mat.parent / path).is_file()
             continue
         if p.name in saved["m_Colors"]:
             c = saved["m_Colors"][p.name]
@@ -145,6 +148,8 @@ def test_textures_travel_with_meta_files_and_come_back_by_guid(tmp_path: Path) -
     assert str(tex["ramp"]["m_Texture"]["guid"]) == guid_for("texture", "textures/ramp.png")
     assert str(tex["noiseMap"]["m_Texture"]["fileID"]) == "0"
     assert str(tex["env"]["m_Texture"]["guid"]) == guid_for("texture", "textures/env.png")
+    assert str(tex["photoMap"]["m_Texture"]["guid"]) == guid_for("texture", "textures/ramp.png")  # graph-bound
+    assert read_mat(mat, effect).values["photoMap"] is None  # ... and fed by the graph again on import
     assert read_mat(mat, effect).values["ramp"] == "textures/ramp.png"
     (tmp_path / "out" / "textures" / "ramp.png.meta").unlink()
     back = read_mat(mat, effect)
