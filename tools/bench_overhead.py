@@ -5,7 +5,8 @@
 The effect (a thickness pass over a UV sphere with additive blending into r16f, an 11-tap blur
 in two r32f passes, a composite into rgba8) is written to a temporary folder and rendered by
 fxlab; the hand-written path compiles the very same GLSL, allocates the same textures and sets
-the same state and uniforms with plain moderngl calls. Both run in one process on one
+the same state with plain moderngl calls, setting uniforms that do not change once (the leanest
+code one would write by hand). Both run in one process on one
 context, interleaved frame by frame (alternating which goes first), each frame finished with
 glFinish, so that both see the same machine state. The ratio is median(fxlab) / median(hand);
 the CPU figures are the time until each path's frame function returns (submission, before the
@@ -132,12 +133,14 @@ class HandWritten:
         if "u_normalMatrix" in self.p_thick:  # optimised away when no output uses the normal
             self.p_thick["u_normalMatrix"].write(np.eye(3, dtype=np.float32).tobytes())
 
-    def frame(self) -> None:
-        ctx = self.ctx
+        # The camera does not move: set its matrices once, as the leanest hand-written code would.
         view = self.camera.view()
         proj = self.camera.projection(self.size[0] / self.size[1])
         self.p_thick["u_view"].write(np.ascontiguousarray(view.T, dtype=np.float32).tobytes())
         self.p_thick["u_viewProjection"].write(np.ascontiguousarray((proj @ view).T, dtype=np.float32).tobytes())
+
+    def frame(self) -> None:
+        ctx = self.ctx
         self.f_thick.use()
         self.f_thick.clear(0.0, 0.0, 0.0, 0.0)
         ctx.enable_only(moderngl.BLEND)

@@ -146,10 +146,18 @@ def apply_state(ctx: moderngl.Context, fbo: Any, state: PassState, color_attachm
         flags |= moderngl.CULL_FACE
         ctx.cull_face = state.cull
     ctx.enable_only(flags)
-    ctx.polygon_offset = state.polygon_offset or (0.0, 0.0)
-    fbo.depth_mask = state.depth_write
+    # Each redundant set makes Mesa revalidate state at the next draw: set only what changed
+    # (moderngl keeps the polygon offset and each framebuffer's masks, so the getters are cheap).
+    offset = state.polygon_offset or (0.0, 0.0)
+    if tuple(ctx.polygon_offset) != offset:
+        ctx.polygon_offset = offset
+    if fbo.depth_mask != state.depth_write:
+        fbo.depth_mask = state.depth_write
     if color_attachments == 1:
-        fbo.color_mask = state.color_mask
+        if tuple(fbo.color_mask) != state.color_mask:
+            fbo.color_mask = state.color_mask
     elif color_attachments > 1:  # moderngl wants one mask per attachment
-        fbo.color_mask = tuple(state.color_mask for _ in range(color_attachments))
+        masks = tuple(state.color_mask for _ in range(color_attachments))
+        if tuple(fbo.color_mask) != masks:
+            fbo.color_mask = masks
     fbo.use()  # moderngl 5.13 sends write masks to GL only when a framebuffer is bound, not when set

@@ -85,6 +85,7 @@ class Program:
     uniforms: dict[str, Any] = field(default_factory=dict)  # base name -> moderngl.Uniform
     attributes: frozenset[str] = frozenset()
     _written: dict[str, bytes] = field(default_factory=dict, repr=False)
+    _objects: dict[str, Any] = field(default_factory=dict, repr=False)
 
     def active_uniforms(self) -> frozenset[str]:
         return frozenset(self.uniforms)
@@ -103,12 +104,16 @@ class Program:
         A program keeps its uniform values, so a value equal to the last one written is skipped.
         """
         u = self.uniforms.get(name)
-        if u is None:
+        if u is None or self._objects.get(name) is value:  # the very object written last time
             return
         data = encode_uniform(name, u.fmt, u.array_length, value)
         if self._written.get(name) != data:
             u.write(data)
             self._written[name] = data
+        # remember only what cannot change behind our back: scalars, tuples, read-only arrays
+        frozen = isinstance(value, tuple | int | float | bool) or (
+            isinstance(value, np.ndarray) and not value.flags.writeable)
+        self._objects[name] = value if frozen else None
 
     def release(self) -> None:
         self.handle.release()

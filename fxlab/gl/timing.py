@@ -63,6 +63,4 @@ class PassTimer:
 
     def release(self) -> None:
         self.cancel()
-        if self._query is not None:
-            self._query.release()
-            self._query = None
+        self._query = None  # moderngl 5.13 queries have no release(): dropping the object frees it

@@ -61,7 +61,7 @@ class Candidate:
     const_name: str | None = None  # a global const converted in place
 
 
-def _is_math_constant(v: float) -> bool:
+def is_math_constant(v: float) -> bool:
     return any(abs(abs(v) - c) < 1e-4 * c for c in _MATH_CONSTANTS)
 
 
@@ -231,7 +231,7 @@ class Scan:
             return True
         if all(v in _STRUCTURAL for v in values):
             return False
-        return not any(_is_math_constant(v) for v in values)
+        return not any(is_math_constant(v) for v in values)
 
     def vector(self, k: int, frame: _Frame, func: str, target: str | None, frames: list[_Frame]) -> None:
         assert frame.literals is not None and frame.callee is not None

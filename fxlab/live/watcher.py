@@ -152,6 +152,11 @@ class FileWatcher:
             rp = Path(p).resolve()
             self._known[rp] = file_digest(rp)
 
+    def tracked(self) -> frozenset[Path]:
+        """Files whose content the watcher knows (tracked, or seen changing)."""
+        with self._cond:
+            return frozenset(self._known)
+
     def note_own_write(self, path: Path, data: bytes | str) -> None:
         """Record what fxlab itself just wrote (preset saves): the resulting events are dropped."""
         raw = data.encode("utf-8") if isinstance(data, str) else data

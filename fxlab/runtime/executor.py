@@ -103,10 +103,11 @@ class Renderer:
         self.timing = timing
         self.warnings: list[str] = []
         self.camera = OrbitCamera.from_spec(effect.spec.camera)
-        self._timer = PassTimer(ctx, timing) if timing else None
         self._file_textures: dict[str, GpuTexture] = {}
+        self._cameras: dict[tuple[Any, ...], Any] = {}  # camera matrices by camera state and target size
         glcontext.set_seamless_cube(ctx, True)
         self._b = self._build(effect, output_size)
+        self._timer = PassTimer(ctx, timing) if timing else None  # after the build: nothing to leak if it fails
 
     # -- building ---------------------------------------------------------------------------
 
@@ -249,7 +250,7 @@ class Renderer:
         if values:
             vals.update({k: v for k, v in values.items() if k in params})
         env = FrameEnv(self.resources, vals, inputs, inputs.camera or self.camera, self.output_size,
-                       self._file_texture)  # fmt: skip
+                       self._file_texture, self._cameras)  # fmt: skip
         result = FrameResult()
         pending_error(self.ctx)  # an error left by someone else must not be blamed on the first pass
         for runner in self._b.runners:

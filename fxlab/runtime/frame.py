@@ -108,14 +108,22 @@ FACE_BUILTINS = frozenset(("u_face", "u_faceView", "u_view", "u_modelView", "u_m
                            "u_viewProjection", "u_viewInverse"))  # fmt: skip
 
 
+def frozen(m: np.ndarray) -> np.ndarray:
+    """A read-only float64 copy: the executor reuses these across frames, and a uniform that is
+    handed the same read-only array again is not re-uploaded."""
+    out = np.array(m, dtype=np.float64)
+    out.setflags(write=False)
+    return out
+
+
 def camera_context(camera: OrbitCamera, output: tuple[int, int], target: tuple[int, int]) -> DrawContext:
     """The effect camera seen through a target of the given size (its aspect ratio)."""
     aspect = target[0] / max(target[1], 1)
     return DrawContext(
         output_size=output,
         target_size=target,
-        view=camera.view(),
-        projection=camera.projection(aspect),
+        view=frozen(camera.view()),
+        projection=frozen(camera.projection(aspect)),
         camera_position=np.asarray(camera.eye(), dtype=np.float64),
         near=camera.near,
         far=camera.far,
@@ -126,12 +134,12 @@ def cube_context(
     origin: np.ndarray, near: float, far: float, output: tuple[int, int], target: tuple[int, int]
 ) -> DrawContext:
     """The six 90-degree face cameras of a cube pass, looking out from `origin` (face 0 selected)."""
-    views = np.stack(cube_face_views(origin))
+    views = frozen(np.stack(cube_face_views(origin)))
     return DrawContext(
         output_size=output,
         target_size=target,
         view=views[0],
-        projection=cube_face_projection(near, far),
+        projection=frozen(cube_face_projection(near, far)),
         camera_position=np.asarray(origin, dtype=np.float64),
         near=near,
         far=far,

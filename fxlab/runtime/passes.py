@@ -7,9 +7,10 @@ state are decided here, not on every draw.
 
 from __future__ import annotations
 
+import copy
 import re
 from collections.abc import Callable, Mapping
-from dataclasses import dataclass, field, replace
+from dataclasses import dataclass, field
 from typing import Any
 
 import numpy as np
@@ -39,15 +40,22 @@ class FrameEnv:
     camera: OrbitCamera
     output_size: tuple[int, int]
     file_texture: Callable[[ParamSpec, Value], GpuTexture]
-    cameras: dict[tuple[int, int], DrawContext] = field(default_factory=dict)
+    cameras: dict[tuple[Any, ...], DrawContext] = field(default_factory=dict)  # kept across frames
 
     def camera_context(self, size: tuple[int, int]) -> DrawContext:
-        """The camera seen through a target of `size`, computed once per frame and size (numpy is slow
-        for 4x4 matrices: recomputing the view per pass cost more than a whole blur pass)."""
-        base = self.cameras.get(size)
+        """The camera seen through a target of `size`, recomputed only when the camera moved.
+
+        numpy is slow for 4x4 matrices: recomputing the view per pass cost more than a blur pass.
+        """
+        c = self.camera
+        key = (c.type, c.fov, c.extent, c.near, c.far, c.target, c.distance, c.yaw, c.pitch, c.up, size,
+               self.output_size)  # fmt: skip
+        base = self.cameras.get(key)
         if base is None:
-            base = self.cameras[size] = camera_context(self.camera, self.output_size, size)
-        return replace(base)
+            if len(self.cameras) > 64:
+                self.cameras.clear()
+            base = self.cameras[key] = camera_context(c, self.output_size, size)
+        return copy.copy(base)  # a shallow copy: dataclasses.replace costs ten times more
 
 
 def pass_state(planned: PlannedPass) -> PassState:
@@ -159,7 +167,7 @@ class PassRunner:
             key = (tuple(origin.tolist()), spec.cube_near, spec.cube_far, env.output_size, size)
             if self._cube is None or self._cube[0] != key:  # six look_at matrices: reuse while nothing moved
                 self._cube = (key, cube_context(origin, spec.cube_near, spec.cube_far, env.output_size, size))
-            dc = replace(self._cube[1])
+            dc = copy.copy(self._cube[1])
         else:
             dc = env.camera_context(size)
         dc.iteration = iteration

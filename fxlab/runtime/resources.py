@@ -136,7 +136,9 @@ class SceneMesh:
 
 def build_mesh(spec: MeshSpec, root: Path) -> tuple[MeshData, np.ndarray]:
     data = load_mesh(root / spec.file) if spec.file else generate(spec.generator or "", spec.args)
-    return data, model_matrix(spec.translate, spec.rotate, spec.scale)
+    model = model_matrix(spec.translate, spec.rotate, spec.scale)
+    model.setflags(write=False)  # shared by every draw of the mesh, never changed
+    return data, model
 
 
 def plan_bytes(plan: Plan, output: tuple[int, int]) -> int:

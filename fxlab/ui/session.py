@@ -108,7 +108,9 @@ class Session:
             self.watcher.start()
             for note in self.watcher.notes:
                 self.log.add("warning", note)
-        self.log.add("info", f"opened {self.effect.name} ({self.effect.root}) at {size[0]}x{size[1]}")
+        where = _short(str(self.effect.root), Path.cwd())
+        self.log.add("info", f"opened {self.effect.name} ({where}) at {size[0]}x{size[1]}, watching "
+                             f"{len(self.deps.directories())} folders ({self.watcher.mode if self.watcher else 'off'})")
 
     # -- building ---------------------------------------------------------------------------
 
@@ -216,10 +218,8 @@ class Session:
             for d in self.deps.directories():
                 if d not in old:
                     self.watcher.watch(d)
-            self.watcher.track(p for p in self.deps.files() if p not in self.watcher_known())
-
-    def watcher_known(self) -> set[Path]:
-        return set(self.watcher._known) if self.watcher is not None else set()  # noqa: SLF001
+            known = self.watcher.tracked()
+            self.watcher.track(p for p in self.deps.files() if p not in known)
 
     def _preset_changed(self, path: Path) -> None:
         current = self.model.preset_path
@@ -382,10 +382,13 @@ class Session:
 
 
 def _short(path: str, root: Path) -> str:
+    """A path relative to `root` (or the working folder) when it lies inside, else as given."""
     p = Path(path)
     for base in (root, Path.cwd()):
         try:
-            return str(p.resolve().relative_to(base.resolve()))
+            rel = p.resolve().relative_to(base.resolve())
         except (ValueError, OSError):
             continue
+        if str(rel) != ".":
+            return str(rel)
     return str(p)

@@ -139,8 +139,8 @@ def test_bench_prints_per_pass_figures_and_the_method() -> None:
 
 
 def test_overhead_tool_runs_both_paths_and_prints_the_ratio() -> None:
-    out = subprocess.run([sys.executable, str(REPO / "tools" / "bench_overhead.py"), "--size", "64x64",
-                          "--frames", "3", "--json"], capture_output=True, text=True, timeout=120, cwd=REPO)  # fmt: skip
+    command = [sys.executable, str(REPO / "tools" / "bench_overhead.py"), "--size", "64x64", "--frames", "3", "--json"]
+    out = subprocess.run(command, capture_output=True, text=True, timeout=120, cwd=REPO)
     assert out.returncode == 0, out.stderr
     report = json.loads(out.stdout)
     assert report["image_max_difference"] == 0  # the same passes, the same pixels

@@ -690,7 +690,8 @@ def test_shader_and_uniform_errors_name_pass_and_file(gl_ctx: Any, tmp_path: Pat
         Renderer(gl_ctx, load_effect(root), (8, 8))
     assert "pass 'first': shader build failed" in str(info.value)
     assert f"{root / 'first.frag'}:2:" in str(info.value)
-    files = dict(SIMPLE_FILES, **{"first.frag": "out vec4 c;\nuniform vec2 u_time;\nvoid main() { c = vec4(u_time, 0, 1); }\n"})
+    wrong = "out vec4 c;\nuniform vec2 u_time;\nvoid main() { c = vec4(u_time, 0, 1); }\n"  # u_time is a float
+    files = dict(SIMPLE_FILES, **{"first.frag": wrong})
     root = write_effect(tmp_path / "badtype", SIMPLE_YAML, files)
     renderer = Renderer(gl_ctx, load_effect(root), (8, 8))
     try:
@@ -737,3 +738,19 @@ def test_reload_keeps_the_last_good_effect(gl_ctx: Any, tmp_path: Path) -> None:
         assert renderer.output_image()[0, 0, 0] == 1.0
     finally:
         renderer.release()
+
+
+def test_per_pass_timing_names_its_method(gl_ctx: Any, tmp_path: Path) -> None:
+    root = write_effect(tmp_path / "timed", SIMPLE_YAML, SIMPLE_FILES)
+    for method in ("finish", "timer-query"):  # timer queries run on llvmpipe too, they just miss raster time
+        renderer = Renderer(gl_ctx, load_effect(root), (8, 8), timing=method)
+        try:
+            for _ in range(2):
+                timings = renderer.render().timings
+            assert [t.name for t in timings] == ["first", "second"]
+            assert all(t.method == method and np.isfinite(t.gpu_ms) and t.gpu_ms >= 0 and t.cpu_ms >= 0
+                       for t in timings)  # fmt: skip
+        finally:
+            renderer.release()
+    with pytest.raises(RenderError, match="unknown timing method 'stopwatch'"):
+        Renderer(gl_ctx, load_effect(root), (8, 8), timing="stopwatch")

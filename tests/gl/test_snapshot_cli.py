@@ -67,7 +67,8 @@ def test_a_changed_constant_fails_exactly_the_presets_it_affects(home: Path) -> 
     text = frag.read_text()
     assert text.count(VEIN) == 1
     frag.write_text(text.replace(VEIN, "vec3(0.7, 0.12, 0.6)"))
-    before = _manifest(home)
+    # the copy holds only EFFECTS; --update drops manifest entries of effects that are gone
+    before = {k: v for k, v in _manifest(home).items() if k.split("/")[0] in EFFECTS}
 
     run = snapshot(home, "--report", "rep")
     assert run.returncode == 1

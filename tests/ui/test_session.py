@@ -138,3 +138,20 @@ def test_nothing_rerenders_when_nothing_changed(session: Session) -> None:
     assert session.render()
     session.model.set("wrap", 0.3)
     assert session.render() and session.rendered_frames == n + 2
+
+
+def test_build_errors_become_one_entry_per_diagnostic() -> None:
+    from fxlab.ui.logbook import parse_messages
+
+    root = "/work/fx"
+    msgs = ["pass 'main': shader build failed:\n/work/fx/main.frag:12: error: `x' undeclared\n"
+            "/work/fx/common/a.glsl:3: warning: unused\nerror: link failed",
+            "/work/fx/effect.yaml:7: unknown key 'pases'"]
+    entries = parse_messages(msgs, lambda p: p.removeprefix(root + "/"))
+    assert [(e.level, e.location, e.text) for e in entries] == [
+        ("error", None, "pass 'main': shader build failed"),
+        ("error", "main.frag:12", "`x' undeclared"),
+        ("warning", "common/a.glsl:3", "warning: unused"),
+        ("error", None, "error: link failed"),
+        ("error", "effect.yaml:7", "unknown key 'pases'"),
+    ]

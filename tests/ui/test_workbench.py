@@ -240,7 +240,7 @@ def test_orbiting_with_the_mouse_and_resizing_the_window(workbench: Workbench, x
     after = client.viewport("08-after-orbit")
     assert changed_fraction(before, after) > 0.02  # the checker pattern and the highlight turned
     xdo("search", "--name", "^fxlab - uitest$", "windowsize", "%@", "900", "620")
-    st = client.wait_for(lambda s: s["window_size"] == [900, 620])
+    st = client.wait_for(lambda s: s["window_size"] == [900, 620] and s["image_rect"][2] <= 900)
     assert st["render_size"] == [320, 180]  # the render resolution does not follow the window
     x0, y0, x1, y1 = st["image_rect"]
     assert x1 <= 900 and y1 <= 620 and (x1 - x0) / (y1 - y0) == pytest.approx(320 / 180, rel=0.01)

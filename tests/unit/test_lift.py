@@ -12,6 +12,7 @@ from hypothesis import strategies as st
 
 from fxlab.cli import main
 from fxlab.lift import LiftError, lift_file, lift_source
+from fxlab.lift.scan import is_math_constant
 from fxlab.lift.tokens import number_info, tokenize
 from fxlab.params.build import build_params
 from fxlab.shaders.uniforms import parse_uniforms
@@ -202,8 +203,8 @@ def test_any_float_literal_keeps_its_exact_value(value: float, fmt: str, negativ
     src = f"out vec4 c;\nvoid main() {{ float v = 2.5 * {'-' if negative else ''}{literal}; c = vec4(v); }}\n"
     result = lift_source(src)
     expected = float(literal) * (-1 if negative else 1)
-    if expected in (0.0, 1.0, -1.0) or any(abs(abs(expected) - c) < 1e-4 * c for c in (np.pi, np.e)):
-        return
+    if expected in (0.0, 1.0, -1.0) or is_math_constant(expected):
+        return  # structural and well-known constants are left in place by design
     assert len(result.lifted) == 2
     p = lifted_params(result.text)["k_main_v_2"]
     assert np.float32(p.default) == np.float32(expected)
