@@ -8,7 +8,8 @@ fxlab; the hand-written path compiles the very same GLSL, allocates the same tex
 the same state with plain moderngl calls, setting uniforms that do not change once (the leanest
 code one would write by hand). Both run in one process on one
 context, interleaved frame by frame (alternating which goes first), each frame finished with
-glFinish, so that both see the same machine state. The ratio is median(fxlab) / median(hand);
+glFinish, so that both see the same machine state. The ratio is the median over frame pairs of
+fxlab's time over the hand-written time next to it (the ratio of the medians is printed too);
 the CPU figures are the time until each path's frame function returns (submission, before the
 GPU finishes). The two images are compared, so the paths are known to do the same work.
 
@@ -122,6 +123,9 @@ class HandWritten:
         self.t_bx = ctx.texture(size, 1, dtype="f4")
         self.t_by = ctx.texture(size, 1, dtype="f4")
         self.t_out = ctx.texture(size, 4, dtype="f1")
+        for t in (self.t_thick, self.t_bx, self.t_by, self.t_out):  # fxlab's defaults: linear, clamp
+            t.filter = (moderngl.LINEAR, moderngl.LINEAR)
+            t.repeat_x = t.repeat_y = False
         self.f_thick, self.f_bx, self.f_by, self.f_out = (
             ctx.framebuffer([t]) for t in (self.t_thick, self.t_bx, self.t_by, self.t_out))
         w = weights.astype(np.float32).tobytes()
@@ -203,15 +207,20 @@ def measure(size: tuple[int, int], frames: int, warmup: int = 3) -> dict[str, An
         fx.release()
         hand.release()
     med = {k: statistics.median(v) for k, v in times.items()}
+    # Each fxlab frame is paired with the hand-written frame next to it in time, so load from other
+    # processes (a shared machine) mostly cancels in the pair's ratio; the median pair is reported.
+    ratio = statistics.median(a / b for a, b in zip(times["fxlab"], times["hand"], strict=True))
     return {
         "size": list(size), "frames": frames, "warmup": warmup,
         "renderer": ctx.info["GL_RENDERER"],
-        "fxlab_ms": med["fxlab"], "hand_ms": med["hand"], "ratio": med["fxlab"] / med["hand"],
-        "overhead_percent": (med["fxlab"] / med["hand"] - 1.0) * 100.0,
+        "fxlab_ms": med["fxlab"], "hand_ms": med["hand"], "ratio": ratio,
+        "overhead_percent": (ratio - 1.0) * 100.0,
+        "ratio_of_medians": med["fxlab"] / med["hand"],
         "fxlab_cpu_ms": med["fxlab_cpu"], "hand_cpu_ms": med["hand_cpu"],
         "cpu_overhead_ms": med["fxlab_cpu"] - med["hand_cpu"],
         "image_max_difference": diff,
-        "method": "median wall time per frame, glFinish after each, fxlab and hand-written interleaved",
+        "method": "wall time per frame, glFinish after each; fxlab and hand-written frames interleaved and "
+                  "paired; ratio = median of the per-pair ratios",
     }  # fmt: skip
 
 
@@ -232,7 +241,8 @@ def main(argv: list[str] | None = None) -> int:
         print(f"executor overhead at {r['size'][0]}x{r['size'][1]}, {r['frames']} frames each, on {r['renderer']}")
         print(f"  fxlab Renderer : {r['fxlab_ms']:8.3f} ms/frame  (cpu until return {r['fxlab_cpu_ms']:.3f} ms)")
         print(f"  hand-written   : {r['hand_ms']:8.3f} ms/frame  (cpu until return {r['hand_cpu_ms']:.3f} ms)")
-        print(f"  ratio {r['ratio']:.4f} = {r['overhead_percent']:+.2f}% overhead (target < 5%)")
+        print(f"  ratio {r['ratio']:.4f} = {r['overhead_percent']:+.2f}% overhead (target < 5%; "
+              f"ratio of the medians {r['ratio_of_medians']:.4f})")
         print(f"  fixed cost per frame (same passes at 16x16): {r['fixed_cost_ms']:+.3f} ms "
               f"({fixed['fxlab_ms']:.3f} vs {fixed['hand_ms']:.3f} ms)")
         print(f"  images differ by at most {r['image_max_difference']} (of 255)")

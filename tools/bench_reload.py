@@ -1,9 +1,11 @@
 """Benchmark: time from a shader file being written to the first workbench frame that shows it.
 
 Opens the real workbench window (under a private Xvfb when DISPLAY is unset) on a copy of an
-effect, then saves the fragment shader N times with a different constant each time, cycling
-through the save patterns of plain writes, Vim, gedit and JetBrains. For each save it steps
-the frame loop until the reload has been presented and records
+effect, then saves the last pass's fragment shader N times, cycling through the save patterns
+of plain writes, Vim, gedit and JetBrains. Each edit scales the output by a different constant,
+so every save compiles to new machine code (Mesa's shader cache cannot serve it, as it would an
+edit that only touches a comment or an unused constant). For each save it steps the frame loop
+until the reload has been presented and records
 
     latency  = first frame presented with the change - end of the write
     debounce = reload applied - first file event      (watcher quiet time)
@@ -18,6 +20,8 @@ from __future__ import annotations
 import argparse
 import json
 import os
+import random
+import re
 import shutil
 import statistics
 import subprocess
@@ -81,7 +85,10 @@ def main() -> int:
     ap.add_argument("--edits", type=int, default=50)
     ap.add_argument("--size", default="1280x720")
     ap.add_argument("--out", type=Path)
+    ap.add_argument("--no-shader-cache", action="store_true", help="set MESA_SHADER_CACHE_DISABLE (cold compiles)")
     args = ap.parse_args()
+    if args.no_shader_cache:
+        os.environ["MESA_SHADER_CACHE_DISABLE"] = "true"
     w, _, h = args.size.partition("x")
     xvfb = start_xvfb()
     from fxlab.effects import resolve_effect
@@ -99,13 +106,16 @@ def main() -> int:
         assert s.renderer is not None
         frag = effect_dir / s.effect.spec.passes[-1].fragment
         original = frag.read_text()
-        marker = "void main()"
-        if marker not in original:
-            sys.exit(f"bench_reload: no '{marker}' in {frag}")
+        out = re.search(r"^\s*(?:layout\s*\([^)]*\)\s*)?out\s+vec4\s+(\w+)\s*;", original, re.M)
+        if "void main()" not in original or out is None:
+            sys.exit(f"bench_reload: {frag} needs 'void main()' and an 'out vec4' colour")
+        renamed = original.replace("void main()", "void fxlabBenchMain()", 1)
         patterns = ("write", "vim", "gedit", "jetbrains")
+        salt = random.randrange(1, 999_999) * 1e-10
         rows: list[dict[str, float | str]] = []
         for i in range(args.edits):
-            text = original.replace(marker, f"const float fxlabBench{i} = {i}.0;\n{marker}", 1)
+            scale = 1.0 + (i + 1) * 1e-3 + salt  # new in every run too: the disk cache never has it
+            text = renamed + f"\nvoid main() {{ fxlabBenchMain(); {out[1]}.rgb *= {scale:.9f}; }}\n"
             pattern = patterns[i % len(patterns)]
             before = s.reloads
             save(frag, text, pattern)
@@ -137,7 +147,7 @@ def main() -> int:
     lat = [float(r["latency_ms"]) for r in rows]
     summary = {
         "effect": args.effect, "size": args.size, "edits": len(rows), "renderer": info,
-        "cpu_count": os.cpu_count(),
+        "cpu_count": os.cpu_count(), "shader_cache": not args.no_shader_cache,
         "latency_ms": {"median": statistics.median(lat), "p95": pct(lat, 0.95), "min": min(lat), "max": max(lat)},
         "debounce_ms_median": statistics.median(float(r["debounce_ms"]) for r in rows),
         "reload_and_present_ms_median": statistics.median(float(r["present_ms"]) for r in rows),

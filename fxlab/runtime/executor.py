@@ -107,6 +107,7 @@ class Renderer:
         self._cameras: dict[tuple[Any, ...], Any] = {}  # camera matrices by camera state and target size
         glcontext.set_seamless_cube(ctx, True)
         self._b = self._build(effect, output_size)
+        self._check_each_pass = True  # the first frame after any build checks GL after every pass
         self._timer = PassTimer(ctx, timing) if timing else None  # after the build: nothing to leak if it fails
 
     # -- building ---------------------------------------------------------------------------
@@ -205,6 +206,7 @@ class Renderer:
         self._b.release(keep_programs=True)
         self._b = new
         self.output_size = output_size
+        self._check_each_pass = True
 
     def reload(self, effect: Effect) -> list[str]:
         """Adopt an edited effect if everything builds; otherwise keep running the last good one.
@@ -218,6 +220,7 @@ class Renderer:
             return exc.messages
         self._b.release()
         self._b = new
+        self._check_each_pass = True
         self.effect = effect
         self.camera = OrbitCamera.from_spec(effect.spec.camera)
         self._release_file_textures()
@@ -253,6 +256,10 @@ class Renderer:
                        self._file_texture, self._cameras)  # fmt: skip
         result = FrameResult()
         pending_error(self.ctx)  # an error left by someone else must not be blamed on the first pass
+        # glGetError costs Mesa more than a small pass: after a clean first frame the flag is read
+        # once per frame, and a frame that raised it is run again checking after every pass, so
+        # that the error still names its pass.
+        each = self._check_each_pass or self._timer is not None
         for runner in self._b.runners:
             spec = runner.planned.spec
             try:
@@ -265,7 +272,7 @@ class Renderer:
                     runner.run(env)
                     if self._timer:
                         result.timings.append(self._timer.end(spec.name))
-                err = pending_error(self.ctx)
+                err = pending_error(self.ctx) if each else None
                 if err is not None:
                     raise glcontext.GLError(f"GL reported {err}")
                 if spec.name in capture:
@@ -273,7 +280,12 @@ class Renderer:
             except _PASS_FAILURES as exc:
                 if self._timer:
                     self._timer.cancel()
+                self._check_each_pass = True
                 raise RenderError([f"pass '{spec.name}' ({_where(self.effect, spec.line)}): {exc}"]) from None
+        if not each and pending_error(self.ctx) is not None:
+            self._check_each_pass = True
+            return self.render(values, inputs, capture, skip)  # again, naming the pass this time
+        self._check_each_pass = False
         return result
 
     def _capture(self, runner: PassRunner, result: FrameResult) -> None:

@@ -7,6 +7,7 @@ Matrices are float64 numpy arrays in math convention; fxlab.gl transposes them o
 
 from __future__ import annotations
 
+import copy
 from collections.abc import Callable, Iterable
 from dataclasses import dataclass, field
 from typing import Any
@@ -52,18 +53,41 @@ class DrawContext:
     layer: int = 0
     iteration: int = 0
     mesh_index: int = 0  # position of the mesh being drawn in the pass's draw.meshes
+    # Matrices derived from view and projection (and model), computed once: shallow copies of a
+    # cached context share this, so a camera that does not move costs no numpy work per frame.
+    memo: dict[Any, Any] = field(default_factory=dict, repr=False)
 
     def values(self, inputs: FrameInputs, names: Iterable[str] | None = None) -> dict[str, Any]:
         """Values of the requested built-ins (all of them when `names` is None)."""
-        wanted = BUILTIN_NAMES if names is None else names
-        return {n: _GETTERS[n](self, inputs) for n in wanted if n in _GETTERS}
+        out: dict[str, Any] = {}
+        for n in BUILTIN_NAMES if names is None else names:
+            get = _GETTERS.get(n)
+            if get is None:
+                continue
+            if n in _CAMERA_MATRICES:
+                key: Any = n
+            elif n in _MODEL_MATRICES:
+                key = (n, self.model.tobytes())
+            else:
+                out[n] = get(self, inputs)
+                continue
+            value = self.memo.get(key)
+            if value is None:
+                value = self.memo[key] = frozen(get(self, inputs))
+            out[n] = value
+        return out
 
     def for_face(self, face: int) -> DrawContext:
         """The same context looking through cube face `face` (u_view becomes the face's view)."""
         assert self.face_views is not None
-        return DrawContext(self.output_size, self.target_size, self.face_views[face], self.projection,
-                           self.camera_position, self.near, self.far, self.model, face, self.face_views,
-                           self.layer, self.iteration, self.mesh_index)  # fmt: skip
+        cached: DrawContext | None = self.memo.get(("face", face))
+        if cached is None:  # kept in the memo, so that its own memo lives as long as the cube's
+            cached = DrawContext(self.output_size, self.target_size, self.face_views[face], self.projection,
+                                 self.camera_position, self.near, self.far, face=face, face_views=self.face_views)
+            self.memo[("face", face)] = cached
+        dc = copy.copy(cached)
+        dc.model, dc.layer, dc.iteration, dc.mesh_index = self.model, self.layer, self.iteration, self.mesh_index
+        return dc
 
 
 def _face_views(d: DrawContext) -> np.ndarray:
@@ -100,6 +124,9 @@ _GETTERS: dict[str, _Getter] = {
     "u_layer": lambda d, i: int(d.layer),
     "u_meshIndex": lambda d, i: int(d.mesh_index),
 }
+_CAMERA_MATRICES = frozenset(("u_view", "u_projection", "u_viewProjection", "u_viewInverse", "u_projectionInverse",
+                              "u_faceView", "u_faceViews", "u_faceProjection"))  # fmt: skip
+_MODEL_MATRICES = frozenset(("u_model", "u_modelView", "u_modelViewProjection", "u_normalMatrix", "u_modelInverse"))
 # Built-ins that change with the mesh being drawn; the others are set once per pass draw.
 MODEL_BUILTINS = frozenset(("u_model", "u_modelView", "u_modelViewProjection", "u_normalMatrix",
                             "u_modelInverse", "u_meshIndex"))  # fmt: skip

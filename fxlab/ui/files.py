@@ -24,6 +24,7 @@ class FilePicker:
         self.folder = Path(".")
         self._open_now = False
         self._picked: tuple[str, str] | None = None
+        self.rects: dict[str, tuple[float, float, float, float]] = {}  # entry -> rect (test hook)
 
     def open(self, param: str, root: Path, current: str) -> None:
         self.param = param
@@ -43,12 +44,17 @@ class FilePicker:
         except ValueError:
             return str(path.resolve())
 
+    def _note(self, name: str) -> None:
+        lo, hi = imgui.get_item_rect_min(), imgui.get_item_rect_max()
+        self.rects[name] = (lo.x, lo.y, hi.x, hi.y)
+
     def draw(self) -> None:
         if self._open_now:
             imgui.open_popup(_POPUP)
             self._open_now = False
         imgui.set_next_window_size((420, 360), imgui.Cond_.appearing)
         opened, _ = imgui.begin_popup_modal(_POPUP, True)
+        self.rects.clear()
         if not opened:
             return
         imgui.text_wrapped(str(self.folder))
@@ -72,9 +78,12 @@ class FilePicker:
             if entry.is_dir():
                 if imgui.selectable(f"[{entry.name}]", False)[0]:
                     self.folder = Path(entry.path)
-            elif entry.name.lower().endswith(IMAGE_SUFFIXES) and imgui.selectable(entry.name, False)[0]:
-                if self.param is not None:
-                    self._picked = (self.param, self._relative(Path(entry.path)))
-                imgui.close_current_popup()
+                self._note(f"[{entry.name}]")
+            elif entry.name.lower().endswith(IMAGE_SUFFIXES):
+                if imgui.selectable(entry.name, False)[0]:
+                    if self.param is not None:
+                        self._picked = (self.param, self._relative(Path(entry.path)))
+                    imgui.close_current_popup()
+                self._note(entry.name)
         imgui.end_child()
         imgui.end_popup()

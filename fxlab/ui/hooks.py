@@ -137,6 +137,8 @@ class Hook:
                 "first_event": rec.first_event, "presented": rec.presented},
             "rects": {k: list(v) for k, v in app.params.rects.items()},
             "widgets": dict(app.params.drawn),
+            "inactive": [p.name for p in s.model.params if not p.active],
+            "picker": {k: list(v) for k, v in app.params.picker.rects.items()},
             "image_rect": list(app.viewport.image_rect),
             "window_pos": list(app.window_pos()),
             "window_size": list(app.window_size()),

@@ -31,6 +31,7 @@ class ParamsPanel:
         self.drawn: dict[str, str] = {}  # name -> group of every widget built in the last frame
         self.picker = FilePicker()
         self._thumbs: dict[str, Any] = {}
+        self._widget_rect: tuple[float, float, float, float] | None = None
         self.view_resource: str | None = None  # set when a graph-bound sampler's "view" is clicked
 
     # -- entry points -----------------------------------------------------------------------
@@ -100,7 +101,8 @@ class ParamsPanel:
             model.end_gesture()
         if imgui.is_item_visible():  # scrolled-out widgets cannot be aimed at
             lo, hi = imgui.get_item_rect_min(), imgui.get_item_rect_max()
-            self.rects[p.name] = (lo.x, lo.y, min(hi.x, lo.x + item_w), hi.y)  # the frame, label excluded
+            self.rects[p.name] = self._widget_rect or (lo.x, lo.y, min(hi.x, lo.x + item_w), hi.y)  # no label
+        self._widget_rect = None
         if imgui.is_item_hovered(imgui.HoveredFlags_.allow_when_disabled):
             imgui.set_tooltip(_tooltip(p, value))
         if value != p.default:
@@ -150,7 +152,7 @@ class ParamsPanel:
 
     def _scalar(self, p: ParamSpec, label: str, value: Value) -> Value | None:
         is_int = p.glsl.base in ("int", "uint")
-        has_range = p.minimum is not None and p.maximum is not None and p.widget == Widget.SLIDER
+        has_range = _slider(p)
         flags = imgui.SliderFlags_.logarithmic if p.log else 0
         if is_int:
             iv = int(value) if isinstance(value, int | float) else 0
@@ -184,7 +186,7 @@ class ParamsPanel:
             imgui.text(label)
             return tuple(bool(x) for x in out) if changed else None
         lo, hi = p.minimum, p.maximum
-        ranged = lo is not None and hi is not None and p.widget == Widget.SLIDER
+        ranged = _slider(p)
         if base in ("int", "uint"):
             ints = [int(x) for x in value]  # type: ignore[arg-type]
             fn_i = {2: imgui.drag_int2, 3: imgui.drag_int3, 4: imgui.drag_int4}[n]
@@ -238,6 +240,8 @@ class ParamsPanel:
             imgui.same_line()
         if imgui.button(f"{path or '(none)'}##file"):
             self.picker.open(p.name, self.session.effect.root, path)
+        lo, hi = imgui.get_item_rect_min(), imgui.get_item_rect_max()
+        self._widget_rect = (lo.x, lo.y, hi.x, hi.y)  # the button, not the label after it
         imgui.same_line()
         imgui.text(label)
         return None
@@ -263,6 +267,15 @@ class ParamsPanel:
             if t is not None:
                 t.release()
         self._thumbs.clear()
+
+
+def _slider(p: ParamSpec) -> bool:
+    """Sliders for scalars the spec says so, and for vectors and array items with a declared range."""
+    if p.minimum is None or p.maximum is None:
+        return False
+    if p.widget == Widget.SLIDER:
+        return True
+    return p.widget == Widget.VECTOR and not p.range_inferred
 
 
 def _format(p: ParamSpec) -> str:

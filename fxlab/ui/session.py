@@ -100,6 +100,7 @@ class Session:
         self.camera = OrbitCamera.from_spec(self.effect.spec.camera)
         self._camera_spec = self.effect.spec.camera
         self.deps: DependencyMap = effect_dependencies(self.effect, repo_presets_dir(), self.model.values)
+        self._watched_textures = self._texture_values()
         self.watcher: FileWatcher | None = None
         if watch:
             self.watcher = FileWatcher(self.deps.directories(), on_change=(lambda _c: wake()) if wake else None)
@@ -211,7 +212,11 @@ class Session:
         self.last_reload = ReloadRecord(list(reasons), first_event, t0, ok)
         self._pending_present = self.last_reload if ok else None
 
+    def _texture_values(self) -> tuple[object, ...]:
+        return tuple(self.model.values.get(p.name) for p in self.model.params if p.glsl.is_sampler)
+
     def _refresh_deps(self) -> None:
+        self._watched_textures = self._texture_values()
         old = set(self.deps.directories())
         self.deps = effect_dependencies(self.effect, repo_presets_dir(), self.model.values)
         if self.watcher is not None:
@@ -325,6 +330,8 @@ class Session:
         key = self._key()
         if key == self._last_key and not force:
             return False
+        if self._texture_values() != self._watched_textures:
+            self._refresh_deps()  # a texture slot now names another file: watch that one
         t0 = time.perf_counter()
         try:
             result = self.renderer.render(self.model.values, self.inputs(), skip=frozenset(self.disabled))

@@ -144,5 +144,6 @@ def test_overhead_tool_runs_both_paths_and_prints_the_ratio() -> None:
     assert out.returncode == 0, out.stderr
     report = json.loads(out.stdout)
     assert report["image_max_difference"] == 0  # the same passes, the same pixels
-    assert report["ratio"] == pytest.approx(report["fxlab_ms"] / report["hand_ms"])
+    assert report["ratio_of_medians"] == pytest.approx(report["fxlab_ms"] / report["hand_ms"])
+    assert report["overhead_percent"] == pytest.approx((report["ratio"] - 1) * 100)
     assert report["fxlab_ms"] > 0 and report["hand_ms"] > 0

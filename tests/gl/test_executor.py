@@ -7,6 +7,8 @@ rounds (unorm8, fp16, depth24) the tolerance is the format's own step.
 
 from __future__ import annotations
 
+import ctypes
+import ctypes.util
 from pathlib import Path
 from typing import Any
 
@@ -754,3 +756,21 @@ def test_per_pass_timing_names_its_method(gl_ctx: Any, tmp_path: Path) -> None:
             renderer.release()
     with pytest.raises(RenderError, match="unknown timing method 'stopwatch'"):
         Renderer(gl_ctx, load_effect(root), (8, 8), timing="stopwatch")
+
+
+def test_a_gl_error_in_a_later_frame_still_names_its_pass(gl_ctx: Any, tmp_path: Path) -> None:
+    # After a clean first frame the GL error flag is read once per frame; a frame that raised it
+    # runs again checking after every pass. Here a texture is deleted behind the renderer's back,
+    # so binding it for sampling is GL_INVALID_OPERATION in the pass that reads it.
+    root = write_effect(tmp_path / "late", SIMPLE_YAML, SIMPLE_FILES)
+    renderer = Renderer(gl_ctx, load_effect(root), (8, 8))
+    try:
+        renderer.render()
+        renderer.render()
+        lib = ctypes.CDLL(ctypes.util.find_library("OpenGL") or "libGL.so.1")
+        lib.glDeleteTextures.argtypes = [ctypes.c_int, ctypes.POINTER(ctypes.c_uint)]
+        lib.glDeleteTextures(1, ctypes.byref(ctypes.c_uint(renderer.textures["half"].glo)))
+        with pytest.raises(RenderError, match=r"pass 'second' \(.*effect.yaml:7\): GL reported GL_INVALID_OPERATION"):
+            renderer.render()
+    finally:
+        renderer.release()

@@ -221,6 +221,28 @@ def test_saving_a_preset_is_not_a_reload_but_an_outside_edit_is(workbench: Workb
     client.wait_for(lambda s: s["values"]["rimPower"] == 6.5)
 
 
+def test_a_texture_slot_picks_a_file_and_follows_it_on_disk(workbench: Workbench, xdo: Callable[..., None]) -> None:
+    client, effect = workbench
+    green = effect / "textures" / "green.png"
+    Image.new("RGB", (16, 16), (40, 220, 60)).save(green)
+    for name, value in (("mapAmount", 1.0), ("exposure", 1.0)):  # albedo = base colour x map, full brightness
+        assert client.call("set", name=name, value=value)["ok"]
+    st = client.state()
+    before = client.viewport("09-before-pick")
+    click(xdo, st, st["rects"]["albedoMap"])  # the path button opens the picker
+    st = client.wait_for(lambda s: "green.png" in s["picker"])
+    client.window("09-picker")
+    click(xdo, st, st["picker"]["green.png"])
+    client.wait_for(lambda s: s["values"]["albedoMap"] == "textures/green.png")
+    after = client.viewport("09-after-pick")
+    ball = (slice(70, 110), slice(130, 190))
+    assert changed_fraction(before[ball], after[ball], 20) > 0.5  # the checker is gone from the ball
+    assert after[ball].std(axis=(0, 1)).max() < before[ball].std(axis=(0, 1)).max()  # a flat map now
+    Image.new("RGB", (16, 16), (230, 40, 200)).save(green)  # repainted in another program
+    client.wait_for(lambda s: any("textures/green.png changed (texture)" in e["text"] for e in s["log"]))
+    assert changed_fraction(after[ball], client.viewport("09-after-repaint")[ball], 20) > 0.5
+
+
 def test_orbiting_with_the_mouse_and_resizing_the_window(workbench: Workbench, xdo: Callable[..., None]) -> None:
     client, _ = workbench
     st = client.state()

@@ -31,7 +31,7 @@ def folder(tmp_path: Path) -> Path:
 
 @pytest.fixture
 def watcher(folder: Path) -> Iterator[FileWatcher]:
-    w = FileWatcher([folder], quiet=QUIET, ceiling=0.5, missing_grace=0.3)
+    w = FileWatcher([folder], quiet=QUIET, settled=0.04, ceiling=0.5, missing_grace=0.3)
     w.track(folder.iterdir())
     w.start()
     time.sleep(0.05)  # let the observer's thread begin reading events
