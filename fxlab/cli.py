@@ -15,7 +15,7 @@ from collections.abc import Callable, Sequence
 from pathlib import Path
 from typing import Any
 
-DEFAULT_EFFECT = "lookdev"
+DEFAULT_EFFECT = "suit"
 
 
 class CliError(Exception):
@@ -227,12 +227,14 @@ def cmd_start(args: argparse.Namespace) -> int:
     """The README's main job: the workbench where there is a display, a PNG where there is none."""
     effect = args.effect or DEFAULT_EFFECT
     if os.environ.get("DISPLAY") or os.environ.get("WAYLAND_DISPLAY"):
-        try:
-            from fxlab.ui.app import run_workbench
-        except ImportError:
-            run_workbench = None
-        if run_workbench is not None:
+        from fxlab.ui.app import run_workbench, window_problem
+
+        problem = window_problem()
+        if problem is None:
             return run_workbench(effect, preset=args.preset)
+        print(f"{problem}: rendering headlessly instead of opening the workbench")
+    else:
+        print("no display: rendering headlessly instead of opening the workbench")
     ns = argparse.Namespace(
         effect=effect,
         preset=args.preset,
@@ -245,7 +247,6 @@ def cmd_start(args: argparse.Namespace) -> int:
         frames=1,
         normalize=False,
     )
-    print("no display: rendering headlessly instead of opening the workbench")
     return cmd_render(ns)
 
 

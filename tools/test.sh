@@ -10,7 +10,7 @@ export EGL_PLATFORM="${EGL_PLATFORM:-surfaceless}"
 if [ -n "${CI:-}" ]; then export FXLAB_REQUIRE_GL=1 FXLAB_REQUIRE_DISPLAY=1; fi
 echo "== ruff"
 .venv/bin/ruff check fxlab tests tools
-echo "== mypy (pure packages)"
-.venv/bin/mypy fxlab/params fxlab/shaders fxlab/graph fxlab/presets fxlab/scene fxlab/yamlio.py fxlab/effects.py
+echo "== mypy (strict, whole package)"
+.venv/bin/mypy fxlab
 echo "== pytest"
 .venv/bin/python -m pytest -q -p no:cacheprovider "$@"

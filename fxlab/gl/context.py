@@ -9,6 +9,7 @@ from __future__ import annotations
 import os
 import re
 from dataclasses import dataclass
+from typing import Any
 
 import moderngl
 
@@ -84,7 +85,8 @@ def create_headless_context(require: int = REQUIRED_GL) -> moderngl.Context:
     """An offscreen context with no display: EGL first, then whatever moderngl finds."""
     os.environ.setdefault("EGL_PLATFORM", "surfaceless")
     errors: list[str] = []
-    for kwargs in ({"backend": "egl"}, {}):
+    attempts: list[dict[str, Any]] = [{"backend": "egl"}, {}]
+    for kwargs in attempts:
         try:
             return moderngl.create_standalone_context(require=require, **kwargs)
         except Exception as exc:  # moderngl/glcontext raise plain Exceptions with driver text

@@ -104,6 +104,12 @@ class PassRunner:
         self.samplers = [p for n, p in params.items() if n in active and p.glsl.is_sampler and n not in bound]
         self.reads = [(u, r) for u, r in spec.reads if u in active]
         self._cube: tuple[tuple[Any, ...], DrawContext] | None = None
+        # decided once, not per frame: a frame of small passes is mostly this Python
+        self._pingpong = frozenset(planned.pingpong)
+        self._values = [(p.name, p.default) for p in self.params]
+        self._per_face = planned.target_kind == "cube" and not self.layered
+        self._indices: list[int | None] = list(planned.faces) if self._per_face else [spec.layer]
+        self._uses_builtins = bool(builtins)
         if self.meshes:
             self.vaos = [mesh_vertex_array(ctx, program, m.geometry) for m in self.meshes]
         else:
@@ -131,25 +137,25 @@ class PassRunner:
     def run(self, env: FrameEnv) -> None:
         spec = self.planned.spec
         res = env.resources
-        pingpong = set(self.planned.pingpong)
-        for name, value in ((p.name, env.values.get(p.name, p.default)) for p in self.params):
-            self.program.set(name, value)
+        pingpong = self._pingpong
+        values, program = env.values, self.program
+        for name, default in self._values:
+            program.set(name, values.get(name, default))
         for iteration in range(max(1, spec.repeat)):
             colors = [res.write_texture(r, r in pingpong) for r in spec.color_writes]
             depth = res.write_texture(spec.depth_write, spec.depth_write in pingpong) if spec.depth_write else None
             self._default_clear(res, colors, depth, iteration, pingpong)
             lead = colors[0] if colors else depth
             assert lead is not None
-            base = self._context(env, (lead.width, lead.height), iteration)
+            base = self._context(env, (lead.width, lead.height), iteration) if self._uses_builtins else None
             self._bind(env, res)
-            cube = self.planned.target_kind == "cube" and not self.layered
-            indices: list[int | None] = list(self.planned.faces) if cube else [spec.layer]
-            for index in indices:
+            for index in self._indices:
                 target = res.target(colors, depth, index)
                 self._explicit_clear(target, iteration, pingpong)
                 target.use(spec.viewport)
                 apply_state(self.ctx, target.fbo, self.state, target.colors)
-                self._draw(base.for_face(index) if cube and index is not None else base, env)
+                face = base.for_face(index) if base is not None and self._per_face and index is not None else base
+                self._draw(face, env)
             for tex in colors:
                 tex.build_mipmaps()
             for name in pingpong:
@@ -174,13 +180,13 @@ class PassRunner:
         dc.layer = spec.layer or 0
         return dc
 
-    def _chosen(self, iteration: int, pingpong: set[str]) -> tuple[str, ...]:
+    def _chosen(self, iteration: int, pingpong: frozenset[str]) -> tuple[str, ...]:
         """Targets cleared in this iteration: all at the first, only fresh ping-pong textures after."""
         chosen = self.planned.clear_targets
         return chosen if iteration == 0 else tuple(x for x in chosen if x in pingpong)
 
     def _default_clear(self, res: ResourceSet, colors: list[GpuTexture], depth: GpuTexture | None,
-                       iteration: int, pingpong: set[str]) -> None:  # fmt: skip
+                       iteration: int, pingpong: frozenset[str]) -> None:  # fmt: skip
         """The first-writer rule clears the whole texture (every face, layer and pixel), whatever the viewport."""
         spec = self.planned.spec
         if spec.clear is not None:
@@ -193,7 +199,7 @@ class PassRunner:
         if depth is not None and spec.depth_write in chosen and clear.depth is not None:
             res.fill(depth, (clear.depth,))
 
-    def _explicit_clear(self, target: Any, iteration: int, pingpong: set[str]) -> None:
+    def _explicit_clear(self, target: Any, iteration: int, pingpong: frozenset[str]) -> None:
         """A `clear:` written on the pass covers its viewport on the face or layer it draws."""
         spec = self.planned.spec
         if spec.clear is None:
@@ -216,10 +222,12 @@ class PassRunner:
             self.program.set(p.name, unit)
             unit += 1
 
-    def _draw(self, dc: DrawContext, env: FrameEnv) -> None:
+    def _draw(self, dc: DrawContext | None, env: FrameEnv) -> None:
+        """Set the built-ins (none when the program declares none: `dc` is None) and draw."""
         program, inputs = self.program, env.inputs
-        for name, value in dc.values(inputs, self.pass_builtins).items():
-            program.set(name, value)
+        if dc is not None:
+            for name, value in dc.values(inputs, self.pass_builtins).items():
+                program.set(name, value)
         if not self.meshes:
             self.vaos[0].render(vertices=3)
             return
@@ -227,7 +235,7 @@ class PassRunner:
         for index, (mesh, vao) in enumerate(zip(self.meshes, self.vaos, strict=True)):
             if not condition_holds(meshes[mesh.name].enabled_by, env.values):
                 continue  # switched off by its bool parameter (`enabled_by` on the mesh)
-            if self.model_builtins:
+            if self.model_builtins and dc is not None:
                 dc.model = mesh.model
                 dc.mesh_index = index
                 for name, value in dc.values(inputs, self.model_builtins).items():

@@ -12,6 +12,7 @@ from __future__ import annotations
 import os
 import sys
 import time
+import warnings
 from pathlib import Path
 from typing import Any
 
@@ -231,6 +232,20 @@ def display_problem() -> str | None:
         return None
     return ("no display: DISPLAY is not set. Run under a desktop session, or headless with "
             "'xvfb-run -a fxlab open EFFECT' (Debian package xvfb); 'fxlab render' needs no display.")
+
+
+def window_problem() -> str | None:
+    """Why the workbench cannot open a window here, or None: a display is set and glfw reaches it."""
+    problem = display_problem()
+    if problem:
+        return problem
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")  # glfw reports the failure as a warning; we return it instead
+        opened = glfw.init()
+    if not opened:
+        return f"glfw cannot open the display {os.environ.get('DISPLAY') or os.environ.get('WAYLAND_DISPLAY')}"
+    glfw.terminate()
+    return None
 
 
 def run_workbench(effect: str, preset: str | None = None, **options: Any) -> int:

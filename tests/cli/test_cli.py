@@ -144,3 +144,19 @@ def test_render_options_time_frame_and_preset_path(tmp_path: Path) -> None:
     assert Image.open(out).size == (48, 40)
     res = run_fxlab("render", "lookdev", "--size", "0x4")
     assert res.returncode == 2 and "size" in res.stderr
+
+
+def test_start_without_a_display_renders_the_default_effect(tmp_path: Path) -> None:
+    res = run_fxlab("start", env={"DISPLAY": "", "WAYLAND_DISPLAY": ""}, cwd=tmp_path)
+    assert res.returncode == 0, res.stderr
+    assert "no display" in res.stdout
+    written = tmp_path / "out" / "suit.png"
+    assert "wrote out/suit.png" in res.stdout and written.is_file()
+    assert np.asarray(Image.open(written))[..., :3].std() > 3
+
+
+def test_start_with_an_unreachable_display_falls_back_to_a_png(tmp_path: Path) -> None:
+    res = run_fxlab("start", "lookdev", "--out", str(tmp_path / "x.png"), env={"DISPLAY": ":987"})
+    assert res.returncode == 0, res.stderr
+    _no_traceback(res.stderr)
+    assert "rendering headlessly" in res.stdout and (tmp_path / "x.png").is_file()
