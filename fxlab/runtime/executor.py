@@ -255,11 +255,12 @@ class Renderer:
         env = FrameEnv(self.resources, vals, inputs, inputs.camera or self.camera, self.output_size,
                        self._file_texture, self._cameras)  # fmt: skip
         result = FrameResult()
-        pending_error(self.ctx)  # an error left by someone else must not be blamed on the first pass
         # glGetError costs Mesa more than a small pass: after a clean first frame the flag is read
         # once per frame, and a frame that raised it is run again checking after every pass, so
         # that the error still names its pass.
         each = self._check_each_pass or self._timer is not None
+        if each:
+            pending_error(self.ctx)  # an error left by someone else must not be blamed on the first pass
         for runner in self._b.runners:
             spec = runner.planned.spec
             try:
