@@ -188,6 +188,22 @@ def _order(g: _Graph, needed: set[int]) -> list[int]:
     return out
 
 
+def _not_cleared_by_first_writer(planned: list[PlannedPass]) -> set[str]:
+    """Targets whose first writer keeps old contents (`clear: false`): pooled, they would see another's pixels."""
+    seen: set[str] = set()
+    out: set[str] = set()
+    for p in planned:
+        for name in p.spec.writes:
+            if name in seen:
+                continue
+            seen.add(name)
+            is_depth = name == p.spec.depth_write
+            value = p.clear.depth if is_depth else p.clear.color
+            if name not in p.clear_targets or value is None:
+                out.add(name)
+    return out
+
+
 def _pool_key(r: ResourceSpec) -> tuple[object, ...]:
     return (r.kind, r.format, r.size, r.layers, r.filter, r.wrap, r.mipmaps, r.compare)
 
@@ -299,9 +315,10 @@ def compile_plan(spec: EffectSpec, shaders: Mapping[str, ShaderInterface] | None
         lifetimes[name] = Lifetime(lo, hi)
     pingpong = {x for p in planned for x in p.pingpong}
     gated = {x for i in order if passes[i].enabled_by for x in passes[i].writes}
+    uncleared = _not_cleared_by_first_writer(planned)
     transient = [name for name, r in resources.items()
                  if not (r.persistent or r.is_input or name == spec.output or name in pingpong
-                         or name in keep_res or name in gated)]  # fmt: skip
+                         or name in keep_res or name in gated or name in uncleared)]  # fmt: skip
     plan = Plan(
         effect=spec, passes=tuple(planned),
         culled=tuple(p.name for i, p in enumerate(passes) if i not in needed),

@@ -130,6 +130,19 @@ def test_two_transient_blurs_share_a_pool_slot() -> None:
     assert "5 transient targets in 2 slots" in plan.describe((100, 100))
 
 
+def test_a_target_its_first_writer_does_not_clear_is_never_pooled() -> None:
+    f16 = {"format": "rgba16f"}
+    keep_old = ClearSpec(None, None)
+    base = (P("a", writes=("x",)), P("b", {"u_x": "x"}, ("y",)), P("c", {"u_y": "y"}, ("z",)),
+            P("d", {"u_z": "z"}))  # fmt: skip
+    resources = (R("x", **f16), R("y", **f16), R("z", **f16))
+    pooled = compile_plan(fx(*base, resources=resources)).pool_slots
+    assert pooled["x"] == pooled["z"]  # x is dead when c starts: its texture can be reused
+    c_keeps = PassSpec(**{**base[2].__dict__, "clear": keep_old})
+    plan = compile_plan(fx(base[0], base[1], c_keeps, base[3], resources=resources))
+    assert "z" not in plan.pool_slots  # z would otherwise start with x's pixels
+
+
 def test_pool_never_shares_overlapping_or_different_targets() -> None:
     spec = fx(P("a", writes=("x",)), P("b", {"u_x": "x"}, ("y",)), P("c", {"u_x": "x", "u_y": "y"}, ("z",)),
               P("d", {"u_z": "z", "u_p": "p"}, ("p2",)), P("e", {"u": "p2"}),
