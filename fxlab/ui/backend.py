@@ -14,7 +14,7 @@ from typing import Any
 import glfw
 from imgui_bundle import imgui
 
-from fxlab.gl.context import GLUnavailable
+from fxlab.gl.context import GLUnavailable, prefer_fast_shader_compiles
 from fxlab.gl.present import DrawCommand, DrawList, UiDrawer
 
 _KEYS: dict[int, Any] = {}
@@ -57,6 +57,7 @@ _MODIFIERS = {
 
 def open_window(title: str, size: tuple[int, int], visible: bool = True) -> Any:
     """A glfw window with a current GL 3.3 core context, or GLUnavailable saying why not."""
+    prefer_fast_shader_compiles()  # before the driver loads: reloads compile much faster on llvmpipe
     if not glfw.init():
         raise GLUnavailable("glfw could not initialise: is DISPLAY set to a running X server?")
     glfw.window_hint(glfw.CONTEXT_VERSION_MAJOR, 3)
