@@ -32,14 +32,17 @@ uniform vec3 scleraColor = vec3(0.86, 0.80, 0.76);  // @color @group("Sclera")
 uniform bool showVeins = true;   // @group("Sclera")
 uniform float veinAmount = 0.5;  // @range(0, 1) @group("Sclera")
 
-uniform vec3 lightDirection = vec3(0.4, 0.6, 0.8);  // @group("Lights")
+uniform vec3 lightDirection = vec3(0.4, 0.6, 0.8);  // @range(-1, 1) @group("Lights") @tip("Towards the key light")
 uniform vec3 lightColor = vec3(1.0, 0.97, 0.92);    // @color @group("Lights")
 uniform float wrap = 0.2;  // @range(0, 0.5) @group("Lights") @tip("Wrap diffuse (N.L + w) / (1 + w)")
 uniform vec3 ambient = vec3(0.10, 0.11, 0.13);  // @color @group("Lights")
 
 uniform int debugView = 0;  // @enum(Final, "Refracted direction", "Iris uv", Fresnel, "Limbus blend") @group("Debug")
 
-const float IRIS_RIM = 0.593;  // rim radius of the cap at threshold 0.805 (sqrt(1 - 0.805^2))
+// Radius of the limbus ring, where the iris cap meets the unit eyeball: 0.593 at the talk's 0.805.
+float irisRim() {
+    return sqrt(max(1.0 - irisThreshold * irisThreshold, 1e-6));
+}
 
 mat3 gazeBasis() {
     // Columns map eye space (gaze = +Y) to world space; default gaze looks at +Z (the camera).
@@ -74,7 +77,7 @@ vec3 environment(vec3 d) {
 }
 
 vec3 irisAlbedo(vec2 q) {
-    float r = length(q) / IRIS_RIM;
+    float r = length(q) / irisRim();
     float a = atan(q.y, q.x);
     float fibres = valueNoise(vec2(a * fibreDetail / 6.2831853, r * 6.0)) * 0.6
                  + valueNoise(vec2(a * fibreDetail / 3.14159, r * 14.0)) * 0.4;
@@ -106,9 +109,11 @@ void main() {
 
     // Iris: refract into the eye and intersect the iris sphere through the limbus ring.
     vec3 T = refract(dir, N, eta);
-    // The iris is a sphere cap through the limbus ring whose apex sits irisDome above the ring.
+    // The iris is a sphere cap through the limbus ring whose apex sits irisDome above the ring:
+    // centre (0, yc, 0), r2^2 = rim^2 + (threshold - yc)^2.
+    float rim = irisRim();
     float dome = max(irisDome, 0.005);  // keeps r2^2 within float precision
-    float r2 = (IRIS_RIM * IRIS_RIM + dome * dome) / (2.0 * dome);
+    float r2 = (rim * rim + dome * dome) / (2.0 * dome);
     float yc = irisThreshold + dome - r2;
     vec3 c2 = vec3(0.0, yc, 0.0);
     float bb = dot(T, p - c2);
@@ -137,7 +142,7 @@ void main() {
 
     vec3 color = kd * (ambient + diffuse * lightColor) + spec * lightColor + refl;
     if (debugView == 1) color = T * 0.5 + 0.5;
-    else if (debugView == 2) color = vec3(0.5 + 0.5 * q.xz / IRIS_RIM, 0.0);
+    else if (debugView == 2) color = vec3(0.5 + 0.5 * q.xz / rim, 0.0);
     else if (debugView == 3) color = vec3(F);
     else if (debugView == 4) color = vec3(beta);
     fragColor = vec4(color, 1.0);

@@ -27,7 +27,7 @@ uniform float rimScale = 1.0;   // @range(0, 2) @group("Rim")
 uniform float rimPower = 5.0;   // @range(1, 8) @group("Rim")
 uniform vec3 rimColor = vec3(0.55, 0.7, 1.0);  // @color @group("Rim")
 
-/// @group("Lights") @label("Key direction")
+/// @group("Lights") @label("Key direction") @range(-1, 1) @tip("Towards the key light")
 uniform vec3 keyDirection = vec3(-0.5, 0.7, 0.6);
 uniform vec3 keyColor = vec3(1.0, 0.96, 0.9);  // @color @group("Lights")
 uniform float keyIntensity = 1.2;  // @range(0, 4) @group("Lights")

@@ -112,6 +112,16 @@ def _texture_default(spec: ParamSpec, value: Value) -> Value:
     return value
 
 
+def read_import_file(path: Path, limit: int) -> str:
+    """The UTF-8 text of a file to import; ExportError naming the file when it is too big or unreadable."""
+    try:
+        if path.stat().st_size > limit:
+            raise ExportError([f"{path}: over the {limit} byte limit"])
+        return path.read_text(encoding="utf-8")
+    except (OSError, UnicodeDecodeError) as exc:
+        raise ExportError([f"{path}: cannot read ({exc})"]) from None
+
+
 def validate_imported(
     effect: Effect, raw: Mapping[str, object], source: str, warnings: list[str]
 ) -> dict[str, Value]:

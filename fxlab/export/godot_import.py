@@ -15,7 +15,14 @@ from pathlib import Path
 from typing import Any
 
 from fxlab.effects import Effect
-from fxlab.export.common import ExportError, ImportResult, relative_inside, unslot_file, validate_imported
+from fxlab.export.common import (
+    ExportError,
+    ImportResult,
+    read_import_file,
+    relative_inside,
+    unslot_file,
+    validate_imported,
+)
 from fxlab.export.godot import unsupported
 from fxlab.params.spec import ParamSpec
 
@@ -198,12 +205,7 @@ def to_fxlab(spec: ParamSpec, value: Any, ext: dict[str, str], folder: str, wher
 def read_tres(path: Path, effect: Effect) -> ImportResult:
     """Values of a Godot ShaderMaterial for `effect`."""
     source = str(path)
-    try:
-        if path.stat().st_size > MAX_TRES_BYTES:
-            raise ExportError([f"{source}: over the {MAX_TRES_BYTES} byte limit"])
-        text = path.read_text(encoding="utf-8")
-    except (OSError, UnicodeDecodeError) as exc:
-        raise ExportError([f"{source}: cannot read ({exc})"]) from None
+    text = read_import_file(path, MAX_TRES_BYTES)
     sections = parse_tres(text, source)
     if not sections or sections[0].name != "gd_resource" or sections[0].attributes.get("type") != "ShaderMaterial":
         raise ExportError([f"{source}: not a Godot ShaderMaterial resource ([gd_resource type=\"ShaderMaterial\"])"])

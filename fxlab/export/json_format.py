@@ -13,7 +13,7 @@ from pathlib import Path
 from typing import Any
 
 from fxlab.effects import Effect
-from fxlab.export.common import ExportError, ExportJob, ExportResult, ImportResult, validate_imported
+from fxlab.export.common import ExportError, ExportJob, ExportResult, ImportResult, read_import_file, validate_imported
 from fxlab.params.spec import ParamSpec, Value
 from fxlab.params.values import plain_yaml, to_yaml_value
 from fxlab.presets.store import atomic_write_text
@@ -107,12 +107,7 @@ def parse_json(text: str, source: str) -> dict[str, Any]:
 def read_json(path: Path, effect: Effect) -> ImportResult:
     """Values of an exported JSON file, validated against `effect` (refusals name the key)."""
     source = str(path)
-    try:
-        if path.stat().st_size > MAX_JSON_BYTES:
-            raise ExportError([f"{source}: over the {MAX_JSON_BYTES} byte limit"])
-        text = path.read_text(encoding="utf-8")
-    except (OSError, UnicodeDecodeError) as exc:
-        raise ExportError([f"{source}: cannot read ({exc})"]) from None
+    text = read_import_file(path, MAX_JSON_BYTES)
     return import_document(parse_json(text, source), effect, source)
 
 

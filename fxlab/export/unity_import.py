@@ -16,7 +16,7 @@ from typing import Any
 import yaml
 
 from fxlab.effects import Effect
-from fxlab.export.common import ExportError, ImportResult, unslot_file, validate_imported
+from fxlab.export.common import ExportError, ImportResult, read_import_file, unslot_file, validate_imported
 from fxlab.export.unity import Slot, slot_for
 from fxlab.params.spec import ParamSpec
 
@@ -154,12 +154,7 @@ class _Reader:
 def read_mat(path: Path, effect: Effect) -> ImportResult:
     """Values of a Unity material for `effect`: every parameter a material can hold."""
     source = str(path)
-    try:
-        if path.stat().st_size > MAX_MAT_BYTES:
-            raise ExportError([f"{source}: over the {MAX_MAT_BYTES} byte limit"])
-        text = path.read_text(encoding="utf-8")
-    except (OSError, UnicodeDecodeError) as exc:
-        raise ExportError([f"{source}: cannot read ({exc})"]) from None
+    text = read_import_file(path, MAX_MAT_BYTES)
     material = load_material(text, source)
     props = material.get("m_SavedProperties")
     if not isinstance(props, dict):

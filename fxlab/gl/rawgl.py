@@ -65,6 +65,8 @@ class _GL:
         self.clear_depth.argtypes = [f]
         self.clear = lib.glClear
         self.clear.argtypes = [u]
+        self.blit_framebuffer = lib.glBlitFramebuffer
+        self.blit_framebuffer.argtypes = [i, i, i, i, i, i, i, i, u, u]
 
 
 @cache
@@ -181,3 +183,21 @@ def clear_all(rgba: tuple[float, float, float, float] | None, depth: float | Non
 def blend_color(rgba: tuple[float, float, float, float]) -> None:
     """The constant colour of constant_* blend factors (moderngl has no setter for it)."""
     gl().blend_color(*(float(x) for x in rgba))
+
+
+GL_READ_FRAMEBUFFER = 0x8CA8
+GL_DRAW_FRAMEBUFFER = 0x8CA9
+GL_NEAREST = 0x2600
+
+
+def blit(src_fbo: int, dst_fbo: int, width: int, height: int, depth: bool) -> None:
+    """Copy every texel of one framebuffer's first colour attachment (or its depth) into another's.
+
+    Leaves `dst_fbo` bound for both reading and drawing.
+    """
+    g = gl()
+    g.bind_framebuffer(GL_READ_FRAMEBUFFER, src_fbo)
+    g.bind_framebuffer(GL_DRAW_FRAMEBUFFER, dst_fbo)
+    bits = GL_DEPTH_BUFFER_BIT if depth else GL_COLOR_BUFFER_BIT
+    g.blit_framebuffer(0, 0, width, height, 0, 0, width, height, bits, GL_NEAREST)
+    g.bind_framebuffer(GL_FRAMEBUFFER, dst_fbo)

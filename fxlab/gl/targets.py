@@ -80,13 +80,8 @@ def create_target(ctx: moderngl.Context, colors: list[Attachment], depth: Attach
     return RenderTarget(fbo, size, raw, len(colors), depth is not None)
 
 
-def clear_attachments(
-    target: RenderTarget,
-    colors: dict[int, tuple[float, float, float, float]],
-    depth: float | None,
-    viewport: tuple[int, int, int, int] | None = None,
-) -> None:
-    """Clear chosen attachments only, inside the viewport, whatever the pass's write masks are.
+def _widen_masks(target: RenderTarget, depth: bool) -> tuple[Any, bool] | None:
+    """Bind `target` with full colour (and, with `depth`, depth) write masks; the masks to restore, if changed.
 
     Masks are touched only when a pass left them narrowed: every mask change makes Mesa
     revalidate its state on the next clear, which cost more than the clear itself.
@@ -95,11 +90,30 @@ def clear_attachments(
     fbo.use()
     full = _FULL if target.colors == 1 else tuple(_FULL for _ in range(target.colors))
     masks = (fbo.color_mask, fbo.depth_mask)
-    narrowed = (target.colors > 0 and masks[0] != full) or (depth is not None and not masks[1])
-    if narrowed:
+    if not ((target.colors > 0 and masks[0] != full) or (depth and not masks[1])):
+        return None
+    if target.colors > 0:
+        fbo.color_mask = full
+    fbo.depth_mask = True
+    return masks
+
+
+def _restore_masks(target: RenderTarget, masks: tuple[Any, bool] | None) -> None:
+    if masks is not None:
         if target.colors > 0:
-            fbo.color_mask = full
-        fbo.depth_mask = True
+            target.fbo.color_mask = masks[0]
+        target.fbo.depth_mask = masks[1]
+
+
+def clear_attachments(
+    target: RenderTarget,
+    colors: dict[int, tuple[float, float, float, float]],
+    depth: float | None,
+    viewport: tuple[int, int, int, int] | None = None,
+) -> None:
+    """Clear chosen attachments only, inside the viewport, whatever the pass's write masks are."""
+    fbo = target.fbo
+    masks = _widen_masks(target, depth is not None)
     if viewport is not None:
         fbo.scissor = viewport
     try:
@@ -114,10 +128,22 @@ def clear_attachments(
     finally:
         if viewport is not None:
             fbo.scissor = None
-        if narrowed:
-            if target.colors > 0:
-                fbo.color_mask = masks[0]
-            fbo.depth_mask = masks[1]
+        _restore_masks(target, masks)
+
+
+def copy_target(src: RenderTarget, dst: RenderTarget) -> None:
+    """Copy the single attachment of `src` (colour, or depth when it has no colour) into `dst`'s."""
+    depth = src.colors == 0
+    masks = _widen_masks(dst, depth)
+    try:
+        rawgl.blit(_fbo_id(src), _fbo_id(dst), src.size[0], src.size[1], depth)
+    finally:
+        _restore_masks(dst, masks)
+        dst.fbo.use()  # binds it the way moderngl believes it is bound
+
+
+def _fbo_id(target: RenderTarget) -> int:
+    return target.raw_id if target.raw_id is not None else int(target.fbo.glo)
 
 
 _FULL = (True, True, True, True)

@@ -26,7 +26,7 @@ _RESOURCE_KEYS = ("kind", "format", "size", "layers", "filter", "wrap", "mipmaps
 _PASS_KEYS = ("name", "vertex", "geometry", "fragment", "defines", "draw", "writes", "reads", "clear",
               "blend", "depth", "cull", "polygon_offset", "color_mask", "viewport", "faces", "layer",
               "repeat", "enabled_by", "cube_origin", "cube_origin_param", "cube_near",
-              "cube_far")  # fmt: skip
+              "cube_far", "seamless")  # fmt: skip
 _BLEND_KEYS = ("src", "dst", "op", "src_alpha", "dst_alpha", "op_alpha", "constant")
 _SNAPSHOT_KEYS = ("size", "tolerance")
 _MESH_EXTS = (".obj", ".gltf", ".glb")
@@ -386,7 +386,7 @@ def read_pass(r: Reader, item: object, line: int, index: int, output: str) -> s.
         layer=r.int_(m, "layer", w, None, 0, 2047), repeat=r.int_(m, "repeat", w, 1, 1, s.MAX_REPEAT) or 1,
         enabled_by=_condition(r, m, w),
         cube_origin=(origin[0], origin[1], origin[2]) if origin else None, cube_origin_param=origin_param,
-        cube_near=near, cube_far=far,
+        cube_near=near, cube_far=far, seamless=r.bool_(m, "seamless", w, True),
         line=line, lines=MappingProxyType(lines),
     )  # fmt: skip
 

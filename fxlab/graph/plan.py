@@ -191,6 +191,8 @@ def _describe_pass(p: PlannedPass) -> list[str]:
         state.append(f"cull {s.cull}")
     if s.enabled_by:
         state.append(f"enabled by {s.enabled_by}")
+    if not s.seamless:
+        state.append("seamless cube filtering off")
     out = [head, f"       draws   {draws}", f"       reads   {reads}", f"       writes  {writes}"]
     if p.pingpong:
         out.append(f"       ping-pong {', '.join(p.pingpong)}")

@@ -235,6 +235,7 @@ class PassSpec:
     cube_origin_param: str | None = None  # a vec3 parameter holding the origin (checked by load_effect)
     cube_near: float = 0.05
     cube_far: float = 100.0
+    seamless: bool = True  # seamless cube filtering while this pass samples (off: per-face, e.g. atlas lookups)
     line: int = 0
     lines: Mapping[str, int] = field(default_factory=_no_lines, compare=False, repr=False)
 

@@ -199,6 +199,10 @@ class ParamModel:
             snap.update({k: v for k, v in values.items() if k in snap})
         self.slots[slot] = snap
         self.slot_labels[slot] = label or "current values"
+        if slot == self.active_slot and values is not None:
+            # the active slot is what is on screen: a look put into it is applied (one undo
+            # step), or the next switch would overwrite the slot with the current values
+            self.apply(snap, f"put {label or 'values'} into slot {slot}")
 
     def switch_slot(self) -> str:
         """Compare A and B: the current values go into the active slot, the other slot's are applied."""

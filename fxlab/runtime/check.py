@@ -11,6 +11,7 @@ from fxlab.graph.compile import compile_plan
 from fxlab.graph.errors import GraphError
 from fxlab.presets.model import PresetError, load_preset
 from fxlab.presets.store import list_presets
+from fxlab.testing.settings import snapshot_problems
 
 
 def check_effects(refs: Sequence[str], gl: bool, out: TextIO) -> bool:
@@ -54,6 +55,7 @@ def check_one(ref: str, gl: bool) -> tuple[list[str], list[str]]:
                     problems.append(f"pass '{name}':\n{exc}")
         except GLUnavailable as exc:
             problems.append(str(exc))
+    problems += snapshot_problems(effect)
     presets = list_presets(effect.name, effect.root, repo_presets_dir())
     if not presets:
         notes.append("no presets")

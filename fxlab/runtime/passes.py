@@ -15,6 +15,7 @@ from typing import Any
 
 import numpy as np
 
+from fxlab.gl.context import set_seamless_cube
 from fxlab.gl.draw import PassState, apply_state, check_state, fullscreen_vertex_array, mesh_vertex_array
 from fxlab.gl.program import Program
 from fxlab.gl.targets import clear_attachments
@@ -110,6 +111,10 @@ class PassRunner:
         self._per_face = planned.target_kind == "cube" and not self.layered
         self._indices: list[int | None] = list(planned.faces) if self._per_face else [spec.layer]
         self._uses_builtins = bool(builtins)
+        # Ping-pong textures whose spare must first copy the resource: the pass leaves texels unwritten.
+        partial = (spec.viewport is not None or spec.draw.kind == "meshes" or spec.blend is not None
+                   or not all(spec.color_mask) or (self._per_face and len(planned.faces) < 6))  # fmt: skip
+        self._carry = tuple(planned.pingpong) if partial else ()
         if self.meshes:
             self.vaos = [mesh_vertex_array(ctx, program, m.geometry) for m in self.meshes]
         else:
@@ -135,6 +140,16 @@ class PassRunner:
                 res.written(name)
 
     def run(self, env: FrameEnv) -> None:
+        if self.planned.spec.seamless:
+            self._run(env)
+            return
+        set_seamless_cube(self.ctx, False)  # context state: only for this pass's draws
+        try:
+            self._run(env)
+        finally:
+            set_seamless_cube(self.ctx, True)
+
+    def _run(self, env: FrameEnv) -> None:
         spec = self.planned.spec
         res = env.resources
         pingpong = self._pingpong
@@ -142,6 +157,9 @@ class PassRunner:
         for name, default in self._values:
             program.set(name, values.get(name, default))
         for iteration in range(max(1, spec.repeat)):
+            for name in self._carry:
+                if not self._fully_cleared(name, iteration, pingpong):
+                    res.refresh_spare(name)
             colors = [res.write_texture(r, r in pingpong) for r in spec.color_writes]
             depth = res.write_texture(spec.depth_write, spec.depth_write in pingpong) if spec.depth_write else None
             self._default_clear(res, colors, depth, iteration, pingpong)
@@ -184,6 +202,13 @@ class PassRunner:
         """Targets cleared in this iteration: all at the first, only fresh ping-pong textures after."""
         chosen = self.planned.clear_targets
         return chosen if iteration == 0 else tuple(x for x in chosen if x in pingpong)
+
+    def _fully_cleared(self, name: str, iteration: int, pingpong: frozenset[str]) -> bool:
+        """Whether the default clear of this iteration sets every texel of `name`'s new texture."""
+        if self.planned.spec.clear is not None or name not in self._chosen(iteration, pingpong):
+            return False
+        clear = self.planned.clear
+        return (clear.depth if name == self.planned.spec.depth_write else clear.color) is not None
 
     def _default_clear(self, res: ResourceSet, colors: list[GpuTexture], depth: GpuTexture | None,
                        iteration: int, pingpong: frozenset[str]) -> None:  # fmt: skip

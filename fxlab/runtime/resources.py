@@ -17,7 +17,7 @@ import numpy as np
 from fxlab import imageio
 from fxlab.gl.context import GL_EXCEPTIONS
 from fxlab.gl.formats import get_format
-from fxlab.gl.targets import RenderTarget, clear_attachments, create_target
+from fxlab.gl.targets import RenderTarget, clear_attachments, copy_target, create_target
 from fxlab.gl.textures import GpuTexture, create_texture
 from fxlab.graph.plan import Plan
 from fxlab.graph.spec import MAX_SIDE, MeshSpec, ResourceSpec
@@ -225,6 +225,20 @@ class ResourceSet:
     def write_texture(self, name: str, pingpong: bool) -> GpuTexture:
         """The texture a pass draws `name` into: the spare of a ping-pong pair, else the resource's own."""
         return self.spares[name] if pingpong else self.textures[name]
+
+    def refresh_spare(self, name: str) -> None:
+        """Make the spare of a ping-pong pair a copy of the resource, every face and layer.
+
+        A pass that does not write every texel (a viewport, meshes, some faces, blending) must
+        leave the rest as the resource held it, not as the spare held it two iterations ago.
+        """
+        src, dst = self.textures[name], self.spares[name]
+        layered = src.faces == 6 or src.kind in ("3d", "2d_array")
+        for index in range(max(src.faces, src.layers)) if layered else (None,):
+            if src.fmt.depth:
+                copy_target(self.target([], src, index), self.target([], dst, index))
+            else:
+                copy_target(self.target([src], None, index), self.target([dst], None, index))
 
     def swap(self, name: str) -> None:
         """After a ping-pong iteration the texture just written becomes the resource."""

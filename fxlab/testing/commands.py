@@ -25,6 +25,16 @@ def _jobs(text: str) -> int:
     return n or (os.cpu_count() or 1)
 
 
+def _timeout(text: str) -> float:
+    try:
+        seconds = float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"--timeout takes seconds, got '{text}'") from None
+    if not seconds >= 0 or seconds == float("inf"):
+        raise argparse.ArgumentTypeError("--timeout must be a number of seconds >= 0 (0: no timeout)")
+    return seconds
+
+
 def _size(text: str) -> tuple[int, int]:
     from fxlab.cli import parse_size
 
@@ -40,6 +50,9 @@ def register(subparsers: Any) -> None:
     p.add_argument("--report", type=Path, metavar="DIR",
                    help="folder for the HTML report and failure images (default out/snapshot-report on failure)")
     p.add_argument("--jobs", type=_jobs, default=1, metavar="N", help="render in N processes (0: one per core)")
+    p.add_argument("--timeout", type=_timeout, default=None, metavar="S",
+                   help="fail a case that renders for longer than S seconds (default 120; 0: none, and "
+                   "render in this process when --jobs is 1)")
     p.add_argument("--size", type=_size, metavar="WxH",
                    help="size for effects and presets that set no snapshot size (default 128x128)")
     p.add_argument("--golden-dir", type=Path, metavar="DIR", help="golden folder (default tests/golden)")
@@ -81,6 +94,7 @@ class _Progress:
 
 def cmd_snapshot(args: argparse.Namespace) -> int:
     from fxlab.testing.compare import SnapshotSettingsError
+    from fxlab.testing.runner import DEFAULT_TIMEOUT
     from fxlab.testing.settings import DEFAULT_SIZE
     from fxlab.testing.suite import SnapshotRefused, collect_cases, run_suite
 
@@ -96,6 +110,7 @@ def cmd_snapshot(args: argparse.Namespace) -> int:
     try:
         result = run_suite(
             args.effects, golden_dir=args.golden_dir, update=args.update, force=args.force, jobs=args.jobs,
+            timeout=DEFAULT_TIMEOUT if args.timeout is None else args.timeout,
             default_size=size, report_dir=args.report, always_report=args.report is not None,
             on_start=progress.started if progress else None, on_done=progress.finished if progress else None,
         )

@@ -10,11 +10,19 @@ than the manifest's reference (or, for a new set, other than llvmpipe) unless fo
 
 from __future__ import annotations
 
+import contextlib
 import hashlib
 import json
+import os
+from collections.abc import Iterator
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
+
+try:
+    import fcntl
+except ImportError:  # Windows: updates from parallel processes are not serialised there
+    fcntl = None  # type: ignore[assignment]
 
 from fxlab.presets.store import atomic_write_text
 from fxlab.testing.compare import SnapshotSettingsError
@@ -90,6 +98,27 @@ class Manifest:
                                         f"fxlab reads ({FORMAT}); update fxlab")
         self.reference = Blessing.from_json(data.get("reference"))
         self.goldens = {str(k): v for k, v in data.get("goldens", {}).items() if isinstance(v, dict)}
+
+    @classmethod
+    @contextlib.contextmanager
+    def updating(cls, folder: Path) -> Iterator[Manifest]:
+        """The manifest of `folder`, read afresh under an exclusive lock and saved when the block ends.
+
+        Processes that bless into one folder at once (pytest-xdist workers) take turns, so none
+        overwrites the records another has just saved. The lock is on the folder itself (flock),
+        so no lock file is left beside the goldens.
+        """
+        folder = Path(folder)
+        folder.mkdir(parents=True, exist_ok=True)
+        fd = os.open(folder, os.O_RDONLY)
+        try:
+            if fcntl is not None:
+                fcntl.flock(fd, fcntl.LOCK_EX)
+            manifest = cls(folder)
+            yield manifest
+            manifest.save()
+        finally:
+            os.close(fd)  # closing releases the lock
 
     def blessing_for(self, key: str) -> Blessing | None:
         """The renderer that blessed one golden (the set's reference for a golden with no record)."""

@@ -214,8 +214,8 @@ class Snapshot:
             if not allowed and not self._state.force:
                 pytest.fail(f"refusing to update {outcome.golden}: {why}; pass --fxlab-force to bless anyway",
                             pytrace=False)
-            bless(outcome, manifest, {k: details[k] for k in ("size", "time", "frames") if k in details})
-            manifest.save()
+            with Manifest.updating(self.golden_dir) as fresh:  # other xdist workers may bless too
+                bless(outcome, fresh, {k: details[k] for k in ("size", "time", "frames") if k in details})
         elif outcome.status in REPORTED:
             Report(self._state.report_dir).add(outcome)
             self._state.reported += 1

@@ -2,20 +2,24 @@
 
 Every case goes through `fxlab.runtime.render.render_effect`, the path `fxlab render` uses, with
 a fixed clock and frame index and no multisampling, so a render depends only on the effect, the
-preset and the rasterizer. With `jobs > 1` cases are spread over spawned processes, each with its
-own EGL context (a GL context cannot cross a fork); results come back in case order and are
-identical to a serial run.
+preset and the rasterizer. With `jobs > 1`, or a per-case timeout, cases are spread over spawned
+processes, each with its own EGL context (a GL context cannot cross a fork); results come back in
+case order and are identical to a serial run. A case past its timeout, or whose worker crashes,
+fails alone: its worker is killed and replaced.
 """
 
 from __future__ import annotations
 
+import contextlib
+import math
 import multiprocessing
 import time
 import traceback
 from collections.abc import Callable, Sequence
-from concurrent.futures import Future, ProcessPoolExecutor, as_completed
-from concurrent.futures.process import BrokenProcessPool
 from dataclasses import dataclass, field
+from multiprocessing.connection import Connection
+from multiprocessing.connection import wait as connection_wait
+from multiprocessing.process import BaseProcess
 from pathlib import Path
 from typing import Any
 
@@ -81,23 +85,23 @@ def render_case(case: Case, ctx: Any = None, cache: dict[Path, Any] | None = Non
     return out
 
 
-_WORKER_CACHE: dict[Path, Any] = {}
-
-
-def _worker_render(case: Case) -> Rendered:
-    return render_case(case, cache=_WORKER_CACHE)
-
-
 Progress = Callable[[int, Case, Rendered], None]
+
+DEFAULT_TIMEOUT = 120.0  # seconds per case for `fxlab snapshot`: llvmpipe has no watchdog
 
 
 def render_cases(cases: Sequence[Case], jobs: int = 1, on_done: Progress | None = None,
-                 on_start: Callable[[int, Case], None] | None = None) -> list[Rendered]:
-    """Render every case (in `jobs` processes when > 1); results are in the order of `cases`.
+                 on_start: Callable[[int, Case], None] | None = None,
+                 timeout: float | None = None) -> list[Rendered]:
+    """Render every case; results are in the order of `cases`.
 
-    `on_start` is called before each case of a serial run; `on_done` after each case either way.
+    With `jobs > 1` or a `timeout` (seconds per case) cases render in `jobs` spawned worker
+    processes; a case that runs past the timeout (an endless loop in a shader hangs a software
+    rasterizer for good) or whose worker dies fails alone, and its worker is replaced. Without
+    either, cases render in this process. `on_start` is called as each case begins, `on_done`
+    as each ends.
     """
-    if jobs <= 1 or len(cases) <= 1:
+    if (jobs <= 1 or len(cases) <= 1) and not timeout:
         cache: dict[Path, Any] = {}
         results = []
         for i, case in enumerate(cases):
@@ -108,24 +112,104 @@ def render_cases(cases: Sequence[Case], jobs: int = 1, on_done: Progress | None 
             if on_done:
                 on_done(i, case, r)
         return results
-    return _render_parallel(cases, jobs, on_done)
+    return _render_in_workers(cases, max(1, jobs), timeout or None, on_done, on_start)
 
 
-def _render_parallel(cases: Sequence[Case], jobs: int, on_done: Progress | None) -> list[Rendered]:
+def _worker_main(conn: Connection) -> None:
+    """A worker process: render each case it is sent (None ends it) with its own GL context."""
+    cache: dict[Path, Any] = {}
+    while True:
+        try:
+            case = conn.recv()
+        except (EOFError, OSError):
+            return
+        if case is None:
+            return
+        r = render_case(case, cache=cache)
+        try:
+            conn.send(r)
+        except Exception as exc:  # an unpicklable result: this case fails, the worker goes on
+            conn.send(Rendered(case.key, error=f"{type(exc).__name__}: {exc}", seconds=r.seconds))
+
+
+@dataclass
+class _Worker:
+    process: BaseProcess
+    conn: Connection
+    index: int = -1  # the case it renders, -1 when idle
+    deadline: float = math.inf
+
+    @classmethod
+    def start(cls, context: Any) -> _Worker:
+        parent, child = context.Pipe()
+        process = context.Process(target=_worker_main, args=(child,), daemon=True, name="fxlab-snapshot")
+        process.start()
+        child.close()  # so that the worker's death reads as end-of-file here
+        return cls(process, parent)
+
+    def stop(self, kill: bool = False) -> None:
+        if not kill:
+            with contextlib.suppress(OSError, ValueError):
+                self.conn.send(None)
+            self.process.join(2.0)
+        if self.process.is_alive():
+            self.process.kill()
+            self.process.join(2.0)
+        self.conn.close()
+
+
+def _render_in_workers(cases: Sequence[Case], jobs: int, timeout: float | None, on_done: Progress | None,
+                       on_start: Callable[[int, Case], None] | None) -> list[Rendered]:
+    context = multiprocessing.get_context("spawn")  # a GL context cannot cross a fork
     found: list[Rendered | None] = [None] * len(cases)
-    context = multiprocessing.get_context("spawn")
-    with ProcessPoolExecutor(max_workers=min(jobs, len(cases)), mp_context=context) as pool:
-        futures: dict[Future[Rendered], int] = {pool.submit(_worker_render, c): i for i, c in enumerate(cases)}
-        for fut in as_completed(futures):
-            i = futures[fut]
-            try:
-                r = fut.result()
-            except BrokenProcessPool:
-                r = Rendered(cases[i].key, error="the worker process died while rendering "
-                             "(a crash in the GL driver?); run without --jobs to see it")
-            except Exception as exc:  # an unpicklable result or similar: this case fails, the rest go on
-                r = Rendered(cases[i].key, error=f"{type(exc).__name__}: {exc}")
-            found[i] = r
-            if on_done:
-                on_done(i, cases[i], r)
+    queue = list(range(len(cases)))[::-1]
+    workers = [_Worker.start(context) for _ in range(min(jobs, len(cases)))]
+
+    def finish(i: int, r: Rendered) -> None:
+        found[i] = r
+        if on_done:
+            on_done(i, cases[i], r)
+
+    try:
+        while queue or any(w.index >= 0 for w in workers):
+            for n, w in enumerate(workers):
+                if w.index < 0 and queue:
+                    if not w.process.is_alive():
+                        w.stop(kill=True)
+                        w = workers[n] = _Worker.start(context)
+                    w.index = queue.pop()
+                    w.deadline = time.monotonic() + timeout if timeout else math.inf
+                    if on_start:
+                        on_start(w.index, cases[w.index])
+                    with contextlib.suppress(OSError):  # a worker that just died reads as EOF below
+                        w.conn.send(cases[w.index])
+            busy = [w for w in workers if w.index >= 0]
+            wait_for = min(w.deadline for w in busy) - time.monotonic()
+            ready = connection_wait([w.conn for w in busy], None if math.isinf(wait_for) else max(0.0, wait_for))
+            for n, w in enumerate(workers):
+                if w.index < 0:
+                    continue
+                i, case = w.index, cases[w.index]
+                if w.conn in ready:
+                    try:
+                        r = w.conn.recv()
+                    except (EOFError, OSError):
+                        r = Rendered(case.key, error="the worker process died while rendering (a crash in the GL "
+                                     "driver?); run without --jobs and with --timeout 0 to see it")
+                        w.stop(kill=True)
+                        workers[n] = _Worker.start(context) if queue else w
+                elif time.monotonic() >= w.deadline:
+                    r = Rendered(case.key, error=f"timed out after {timeout:g} s (an endless loop in a shader? "
+                                 "a software rasterizer never stops one); raise --timeout if the render is "
+                                 "just slow", seconds=timeout or 0.0)
+                    w.stop(kill=True)
+                    workers[n] = _Worker.start(context) if queue else w
+                else:
+                    continue
+                w.index = -1
+                workers[n].index = -1
+                finish(i, r)
+    finally:
+        for w in workers:
+            w.stop(kill=not w.process.is_alive() or w.index >= 0)
     return [r if r is not None else Rendered(c.key, error="not rendered") for r, c in zip(found, cases, strict=True)]

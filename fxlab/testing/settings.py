@@ -188,3 +188,23 @@ def effect_cases(effect: Effect, default_size: tuple[int, int] = DEFAULT_SIZE) -
     for name in sorted(presets):
         cases += preset_cases(effect, name, presets[name], size, tol)
     return cases
+
+
+def snapshot_problems(effect: Effect) -> list[str]:
+    """Every error in the `snapshot:` blocks of an effect and its presets, each naming file:line.
+
+    For `fxlab check`: the same messages `fxlab snapshot` fails the cases with. A preset whose
+    YAML does not load at all is left to the preset validation.
+    """
+    try:
+        size, tol = effect_settings(effect, DEFAULT_SIZE)
+    except SnapshotSettingsError as exc:
+        return [str(exc)]
+    problems: list[str] = []
+    for name, path in sorted(effect_presets(effect).items()):
+        try:
+            yamlio.load(path)
+        except (yamlio.YamlError, OSError):
+            continue
+        problems += [c.problem for c in preset_cases(effect, name, path, size, tol) if c.problem]
+    return list(dict.fromkeys(problems))

@@ -98,6 +98,7 @@ def run_suite(
     update: bool = False,
     force: bool = False,
     jobs: int = 1,
+    timeout: float | None = None,
     default_size: tuple[int, int] = DEFAULT_SIZE,
     report_dir: Path | None = None,
     always_report: bool = False,
@@ -106,8 +107,9 @@ def run_suite(
 ) -> SuiteResult:
     """Render and judge every case; with `update`, bless failed, new and advisory ones.
 
-    The report (default out/snapshot-report) is written when something is reported, or always
-    with `always_report`.
+    `timeout` (seconds per case) renders in worker processes that are killed when a case runs
+    past it (see render_cases). The report (default out/snapshot-report) is written when
+    something is reported, or always with `always_report`.
     """
     from fxlab.gl.context import renderer_info
     from fxlab.runtime.render import shared_context
@@ -124,7 +126,7 @@ def run_suite(
                                   "rasterizer, or pass --force to bless on this one")
         forced = "" if allowed else why
 
-    rendered = render_cases(cases, jobs, on_done, on_start=on_start)
+    rendered = render_cases(cases, jobs, on_done, on_start=on_start, timeout=timeout)
     outcomes = []
     for case, r in zip(cases, rendered, strict=True):
         details = {"effect": case.effect, "preset": case.preset, "case": case.name, "time": case.time,
@@ -134,7 +136,8 @@ def run_suite(
     ok_effects = loaded - {c.effect for c in cases if c.problem}
     result.stale = _stale(golden_dir, cases, ok_effects)
     if update:
-        _apply_update(result, manifest, golden_dir)
+        with Manifest.updating(golden_dir) as fresh:  # another run may have blessed since we read it
+            _apply_update(result, fresh, golden_dir)
     reported = [o for o in outcomes if o.status in REPORTED]
     report = Report(Path(report_dir) if report_dir is not None else default_report_dir())
     report.reset()  # a report shows this run only
@@ -158,7 +161,6 @@ def _apply_update(result: SuiteResult, manifest: Manifest, golden_dir: Path) -> 
         result.removed.append(path)
     for key in [k for k in manifest.goldens if not golden_path(golden_dir, k).is_file()]:
         manifest.forget(key)
-    manifest.save()
 
 
 @dataclass

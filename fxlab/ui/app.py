@@ -114,6 +114,10 @@ class Workbench:
         self._shortcuts()
         self._layout()
         self.platform.render()
+        if not imgui.is_any_item_active():
+            # a drag is over once nothing is held; this also ends drags of array elements and
+            # matrix columns, where the widget asked about deactivation is only the last one
+            self.session.model.end_gesture()
         if self.params.view_resource is not None:
             self.viewer.resource, self.params.view_resource = self.params.view_resource, None
             self.viewer.auto_range, self.viewer._range_frame = True, -1
@@ -127,7 +131,8 @@ class Workbench:
             self.session.screenshot()
         self.frames += 1
         io = imgui.get_io()
-        interacting = rendered or io.mouse_delta.x or io.mouse_delta.y or any(io.mouse_down) or plan is not None
+        interacting = (rendered or io.mouse_delta.x or io.mouse_delta.y or any(io.mouse_down) or plan is not None
+                       or self.session.needs_render())  # a key or hook edit: draw it now, not after a wait
         self._idle = 0 if interacting else self._idle + 1
         if busy:
             spare = 1.0 / MAX_FPS - (time.monotonic() - now)
@@ -182,7 +187,7 @@ class Workbench:
                 m.redo()
             elif ctrl and key == glfw.KEY_Z:
                 m.undo()
-            elif ctrl and key == glfw.KEY_S and m.preset_name:
+            elif ctrl and key == glfw.KEY_S:
                 self.session.save_preset()
             elif key == glfw.KEY_F12:
                 self.session.screenshot()

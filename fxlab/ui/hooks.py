@@ -17,6 +17,7 @@ from typing import TYPE_CHECKING, Any
 from imgui_bundle import imgui
 
 from fxlab import imageio
+from fxlab.params.values import ParamValueError, coerce_value
 
 if TYPE_CHECKING:
     from fxlab.ui.app import Workbench
@@ -81,8 +82,6 @@ class Hook:
                 spec = s.model.spec(name)
                 if spec is None:
                     return {"ok": False, "error": f"no parameter {name!r}"}
-                from fxlab.params.values import coerce_value
-
                 changed = app.params.edit(name, coerce_value(spec, value))
                 s.model.end_gesture()
                 return {"ok": True, "changed": changed}
@@ -114,7 +113,7 @@ class Hook:
             if op == "quit":
                 app.quit = True
                 return {"ok": True}
-        except (KeyError, TypeError, ValueError) as exc:
+        except (KeyError, TypeError, ValueError, ParamValueError) as exc:
             return {"ok": False, "error": f"{type(exc).__name__}: {exc}"}
         return {"ok": False, "error": f"unknown op {op!r}"}
 

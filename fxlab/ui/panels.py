@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+from collections.abc import Mapping
 from dataclasses import dataclass, field
 
 from imgui_bundle import imgui
@@ -33,7 +34,7 @@ class PresetsPanel:
         m = s.model
         name = m.preset_name or "(no preset: defaults)"
         imgui.text(f"Preset: {name}{'  * unsaved changes' if m.dirty else ''}")
-        if imgui.button("Save") and m.preset_name:
+        if imgui.button("Save"):
             s.save_preset()
         if imgui.is_item_hovered():
             imgui.set_tooltip("Ctrl+S: write the current values to the current preset")
@@ -100,6 +101,12 @@ class ViewerState:
     _range_frame: int = -1
 
 
+def pooled_with(textures: Mapping[str, object], name: str) -> list[str]:
+    """Other resources the render graph's pool gave the same texture as `name`."""
+    tex = textures.get(name)
+    return [] if tex is None else [n for n, t in textures.items() if n != name and t is tex]
+
+
 class PassesPanel:
     def __init__(self, session: Session, viewer: ViewerState) -> None:
         self.session = session
@@ -123,7 +130,13 @@ class PassesPanel:
                 (s.disabled.discard if on else s.disabled.add)(name)
             imgui.same_line()
             t = timings.get(name)
-            imgui.text(f"{name}  {t.gpu_ms:.2f} ms" if t else f"{name}  -")
+            if t is not None:
+                imgui.text(f"{name}  {t.gpu_ms:.2f} ms")
+            elif name in s.skipped:
+                why = "switched off" if name in s.disabled else f"enabled_by {planned.spec.enabled_by}"
+                imgui.text_disabled(f"{name}  off ({why})")
+            else:
+                imgui.text(f"{name}  -")
             if imgui.is_item_hovered():
                 writes = ", ".join(planned.spec.writes) or "-"
                 reads = ", ".join(res for _, res in planned.spec.reads) or "-"
@@ -142,6 +155,10 @@ class PassesPanel:
                 self.viewer.resource = name
                 self.viewer.auto_range = True
                 self.viewer._range_frame = -1
+            shared = pooled_with(r.textures, name)
+            if shared and imgui.is_item_hovered():
+                imgui.set_tooltip(f"pooled: shares its texture with {', '.join(shared)}, so the viewer shows\n"
+                                  "what the last of them to be written holds at the end of the frame")
         self._viewer_settings()
 
     def _viewer_settings(self) -> None:
@@ -152,11 +169,14 @@ class PassesPanel:
         st = v.settings
         imgui.separator()
         imgui.text(f"Viewing {v.resource}")
+        shown = (st.face, st.slice, st.alpha)
         if tex.faces == 6:
             _, st.face = imgui.combo("face", st.face, ["+X", "-X", "+Y", "-Y", "+Z", "-Z"])
         if tex.layers > 1:
             _, st.slice = imgui.slider_int("slice", st.slice, 0, tex.layers - 1)
         _, st.alpha = imgui.checkbox("alpha", st.alpha)
+        if (st.face, st.slice, st.alpha) != shown:
+            v._range_frame = -1  # another face, slice or channel: its own auto range, even while paused
         _, v.auto_range = imgui.checkbox("auto range", v.auto_range)
         if not v.auto_range:
             _, st.lo = imgui.drag_float("black", st.lo, 0.01)

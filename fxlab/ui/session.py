@@ -72,6 +72,7 @@ class Session:
         self.errors: list[LogEntry] = []
         self.broken = False
         self.timings: list[PassTiming] = []
+        self.skipped: list[str] = []  # passes the last frame left out (switched off, enabled_by off)
         self.render_ms = 0.0
         self.rendered_frames = 0
         self.reloads = 0
@@ -279,6 +280,9 @@ class Session:
 
     def save_preset(self, name: str | None = None) -> Path | None:
         """Save to the current preset (name None) or as a new one; fxlab's own write is not a reload."""
+        if not (name or self.model.preset_name):
+            self.log.add("error", "cannot save: no preset is loaded; type a name and press Save as")
+            return None
         name = (name or self.model.preset_name or "").strip()
         if not name or any(c in name for c in "/\\") or name.startswith("."):
             self.log.add("error", f"cannot save: {name!r} is not a preset name (letters, digits, - and _)")
@@ -323,6 +327,10 @@ class Session:
         clock = (self.time, self.frame) if self.uses_time else ()
         return (self.model.revision, cam, clock, self.size, frozenset(self.disabled), self._generation)
 
+    def needs_render(self) -> bool:
+        """Something that affects the image changed since the last render (or its failure)."""
+        return self.renderer is not None and self._key() != self._last_key
+
     def render(self, force: bool = False) -> bool:
         """Render a frame if anything that affects it changed; True when it did."""
         if self.renderer is None:
@@ -342,6 +350,7 @@ class Session:
             return False
         self.render_ms = (time.perf_counter() - t0) * 1000.0
         self.timings = result.timings
+        self.skipped = list(result.skipped)
         self.rendered_frames += 1
         self._last_key = key
         return True

@@ -160,3 +160,14 @@ def test_start_with_an_unreachable_display_falls_back_to_a_png(tmp_path: Path) -
     assert res.returncode == 0, res.stderr
     _no_traceback(res.stderr)
     assert "rendering headlessly" in res.stdout and (tmp_path / "x.png").is_file()
+
+
+def test_check_reports_a_bad_snapshot_block_with_its_line(tmp_path: Path) -> None:
+    folder = tmp_path / "lookdev"
+    shutil.copytree(REPO / "effects" / "lookdev", folder)
+    yaml_path = folder / "effect.yaml"
+    yaml_path.write_text(yaml_path.read_text() + "snapshot:\n  size: lots\n")
+    res = run_fxlab("check", str(folder), "--no-gl")
+    assert res.returncode == 1
+    _no_traceback(res.stdout + res.stderr)
+    assert "effect.yaml:" in res.stdout and "size" in res.stdout

@@ -190,6 +190,9 @@ def test_usage_mistakes_end_in_a_message(home: Path) -> None:
     assert "Traceback" not in run.stderr
     bad = snapshot(home, "--jobs", "x")
     assert bad.returncode == 2 and "--jobs takes a whole number" in bad.stderr
+    for value in ("soon", "-1", "nan"):
+        bad = snapshot(home, "--timeout", value)
+        assert bad.returncode == 2 and "--timeout" in bad.stderr and "Traceback" not in bad.stderr, value
     (home / "tests" / "golden" / "manifest.json").write_text("{ nope")
     broken = snapshot(home)
     assert broken.returncode == 2 and "manifest.json:1: not valid JSON" in broken.stderr

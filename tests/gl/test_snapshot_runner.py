@@ -13,7 +13,7 @@ from fxlab.effects import load_effect
 from fxlab.testing.compare import Tolerance
 from fxlab.testing.finite import non_finite_targets
 from fxlab.testing.runner import render_cases
-from fxlab.testing.settings import effect_cases
+from fxlab.testing.settings import effect_cases, snapshot_problems
 from fxlab.testing.suite import collect_cases, measure_drift, run_suite, suggested_tolerance
 
 pytestmark = pytest.mark.gl
@@ -100,11 +100,14 @@ def test_bad_settings_fail_their_case_naming_file_and_line(tmp_path: Path) -> No
     assert cases["fine"].problem is None
     assert cases["typo"].problem == (f"{path}:4: unknown preset snapshot key 'tolerence'; did you mean 'tolerance'?")
     assert "snapshot 'size' must be a whole number or [width, height]" in (cases["sizes"].problem or "")
+    # what `fxlab check` reports: the same messages, the fine preset and the effect's defaults silent
+    assert snapshot_problems(load_effect(folder)) == [cases["sizes"].problem, cases["typo"].problem]
 
     bad_effect = _effect(tmp_path, "bad", yaml_extra="snapshot:\n  size: 64\n  tolerance: {share: 2}\n")
     _preset(bad_effect, "p")
     [case] = effect_cases(load_effect(bad_effect))
     assert case.problem is not None and case.problem.startswith(f"{bad_effect / 'effect.yaml'}:4: tolerance 'share'")
+    assert snapshot_problems(load_effect(bad_effect)) == [case.problem]
 
 
 def test_effect_and_preset_tolerances_override_the_defaults(tmp_path: Path) -> None:
@@ -172,3 +175,37 @@ def test_nan_and_inf_are_found_in_float_targets_and_in_the_output(tmp_path: Path
     assert problems[1].startswith("frame 0: pass 'b' wrote 160 non-finite values (0 NaN, 160 Inf)")
     # with the division switched off only the NaN in the intermediate target remains
     assert non_finite_targets(effect, {"divide": False}, (40, 40))[0] == problems[:1]
+
+
+
+# llvmpipe caps a shader's loop iterations (65535 in all), so a truly endless loop ends there; a
+# long loop on a big target is what hangs a software rasterizer for minutes (and a real endless
+# loop on a hardware driver). This one takes about a minute at 512x512 on llvmpipe with 2 cores.
+SLOW = """\
+in vec2 v_uv;
+out vec4 fragColor;
+uniform int count = 60000;  // @range(1, 65535)
+void main() {
+  float acc = v_uv.x;
+  for (int i = 0; i < count; i++) acc = sin(acc * 1.7 + v_uv.y);
+  fragColor = vec4(acc, 0.0, 0.0, 1.0);
+}
+"""
+
+
+def test_a_case_past_its_timeout_fails_alone_and_its_worker_is_replaced(tmp_path: Path) -> None:
+    good = _effect(tmp_path, "good")
+    _preset(good, "a")
+    _preset(good, "b")
+    slow = _effect(tmp_path, "slow", yaml_extra="snapshot: {size: 512}\n", frag=SLOW)
+    cases, _ = collect_cases([str(good), str(slow)])
+    cases = [cases[0], cases[2], cases[1]]  # good/a, slow/defaults, good/b: the slow one in the middle
+    started: list[str] = []
+    done: list[str] = []
+    results = render_cases(cases, jobs=1, timeout=1.5, on_start=lambda i, c: started.append(c.key),
+                           on_done=lambda i, c, r: done.append(c.key))
+    assert [r.key for r in results] == ["good/a", "slow/defaults", "good/b"] == started == done
+    assert results[0].error is None and results[2].error is None  # the case after it ran in a new worker
+    assert results[1].error is not None and "timed out after 1.5 s" in results[1].error
+    assert results[0].image is not None and results[2].image is not None
+    assert np.array_equal(results[0].image, render_cases(cases[:1])[0].image)  # same as in-process

@@ -262,14 +262,17 @@ def test_veins_fade_where_the_flesh_is_thick(renderer: Renderer) -> None:
 
 def test_every_preset_loads_strictly_and_renders(renderer: Renderer) -> None:
     effect = load_effect(EFFECT)
-    names = sorted(p.stem for p in (REPO / "presets" / "translucency").glob("*.yaml"))
-    assert {"default", "wax", "jade", "debug-thickness", "oracle-sphere"} <= set(names)
+    folder = REPO / "presets" / "translucency"
+    names = sorted(p.stem for p in folder.glob("*.yaml"))
+    assert {"default", "skin", "wax", "jade", "debug-thickness", "oracle-sphere"} <= set(names)
+    # the issue's `skin (default)`: one file under both names, so the two can never drift apart
+    assert (folder / "skin.yaml").resolve() == (folder / "default.yaml").resolve()
     for name in names:
         vals, issues = load_values(effect, name, strict=True)
         assert not issues, (name, issues)
         hand = renderer.render(vals, capture=["shade"]).captures["shade"][..., 3] > 0
         img = renderer.output_image()[..., :3].astype(np.float64)
         assert img.std() > 5 and hand.any(), f"{name}: blank render"
-        if name == "default":  # skin: the hand glows red against the light
+        if name in ("default", "skin"):  # the hand glows red against the light
             red, green, blue = img[hand].T
             assert np.median(red) > 100 and (red > green + 30).mean() > 0.9 and (green >= blue).mean() > 0.9

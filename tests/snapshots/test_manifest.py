@@ -81,3 +81,30 @@ def test_unreadable_manifests_are_clear_errors(tmp_path: Path) -> None:
     (tmp_path / "manifest.json").write_text('{"format": 9, "goldens": {}}')
     with pytest.raises(SnapshotSettingsError, match="format 9 is newer"):
         Manifest(tmp_path)
+
+
+def _bless_one(folder: str, key: str) -> None:
+    import time
+
+    with Manifest.updating(Path(folder)) as manifest:
+        png = Path(folder) / f"{key}.png"
+        png.parent.mkdir(parents=True, exist_ok=True)
+        imageio.save_png(png, _image(7))
+        time.sleep(0.05)  # widen the window between reading and saving the manifest
+        manifest.record(key, png, Blessing.from_info(LLVMPIPE), {})
+
+
+def test_parallel_blessings_into_one_folder_keep_every_record(tmp_path: Path) -> None:
+    # pytest-xdist workers bless goldens into one folder at the same time: none may lose another's record
+    import multiprocessing
+
+    keys = [f"fx/p{i}" for i in range(6)]
+    context = multiprocessing.get_context("spawn")
+    procs = [context.Process(target=_bless_one, args=(str(tmp_path), k)) for k in keys]
+    for p in procs:
+        p.start()
+    for p in procs:
+        p.join(30)
+    assert [p.exitcode for p in procs] == [0] * len(keys)
+    assert sorted(Manifest(tmp_path).goldens) == keys
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["fx", "manifest.json"]  # no lock file left

@@ -35,3 +35,11 @@ def test_a_snapshot_that_is_not_a_mapping_names_its_line() -> None:
     params = load_effect("iris").params
     with pytest.raises(PresetError, match=r"p.yaml:3: error: 'snapshot' must be a mapping"):
         parse_preset("effect: iris\nversion: 1\nsnapshot: [1, 2]\nvalues: {}\n", "p.yaml", params, "iris")
+
+
+def test_every_shipped_snapshot_block_is_valid() -> None:
+    from fxlab.effects import list_effects
+    from fxlab.testing.settings import snapshot_problems
+
+    for name in list_effects():
+        assert snapshot_problems(load_effect(name)) == [], name

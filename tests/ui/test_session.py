@@ -155,3 +155,25 @@ def test_build_errors_become_one_entry_per_diagnostic() -> None:
         ("error", None, "error: link failed"),
         ("error", "effect.yaml:7", "unknown key 'pases'"),
     ]
+
+
+def test_an_edit_without_a_render_yet_is_pending(session: Session) -> None:
+    assert not session.needs_render()
+    session.model.set("wrap", 0.35)  # what a key press or a hook command does between frames
+    assert session.needs_render()  # the frame loop must not sleep before drawing it
+    assert session.render() and not session.needs_render()
+
+
+def test_pooled_resources_are_named_together() -> None:
+    from fxlab.ui.panels import pooled_with
+
+    a, b = object(), object()
+    textures = {"env": a, "blurX": b, "blurY": a, "depth": object()}
+    assert pooled_with(textures, "env") == ["blurY"] and pooled_with(textures, "blurX") == []
+    assert pooled_with(textures, "missing") == []
+
+
+def test_save_without_a_preset_says_how(session: Session) -> None:
+    assert session.model.preset_name is None
+    assert session.save_preset() is None
+    assert "press Save as" in session.log.entries[-1].text

@@ -243,6 +243,22 @@ def test_a_texture_slot_picks_a_file_and_follows_it_on_disk(workbench: Workbench
     assert changed_fraction(after[ball], client.viewport("09-after-repaint")[ball], 20) > 0.5
 
 
+def test_f12_saves_the_output_at_render_resolution(workbench: Workbench, xdo: Callable[..., None]) -> None:
+    client, effect = workbench
+    st = client.state()
+    click(xdo, st, st["image_rect"])  # keys reach the shortcuts, not a text field
+    xdo("key", "F12")
+    st = client.wait_for(lambda s: any(e["text"].startswith("screenshot out/") for e in s["log"]))
+    line = next(e["text"] for e in reversed(st["log"]) if e["text"].startswith("screenshot out/"))
+    path = effect.parent / line.split()[1]  # the workbench runs in the folder above the effect
+    shot = np.asarray(Image.open(path).convert("RGB"), dtype=np.int16)
+    assert shot.shape == (180, 320, 3) and line.endswith("(320x180)")
+    assert np.array_equal(shot, client.viewport("11-after-f12"))
+    reply = client.call("set", name="wrap", value="not a number")  # a bad value is refused, not fatal
+    assert not reply["ok"] and "expected float" in reply["error"]
+    assert client.state()["values"]["wrap"] == st["values"]["wrap"]
+
+
 def test_orbiting_with_the_mouse_and_resizing_the_window(workbench: Workbench, xdo: Callable[..., None]) -> None:
     client, _ = workbench
     st = client.state()

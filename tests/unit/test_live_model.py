@@ -110,6 +110,15 @@ def test_a_b_switch_compares_two_looks(params: list[ParamSpec]) -> None:
         m.store_slot("C")
 
 
+def test_a_look_put_into_the_active_slot_is_applied_and_kept(params: list[ParamSpec]) -> None:
+    m = ParamModel(params)
+    m.store_slot("A", {"rimPower": 2.0}, label="preset x")  # A is the one on screen
+    assert m.get("rimPower") == 2.0 and m.can_undo
+    m.set("rimPower", 5.0)
+    assert m.switch_slot() == "B" and m.get("rimPower") == 5.0  # B starts as a copy of what was shown
+    assert m.switch_slot() == "A" and m.get("rimPower") == 5.0 and m.slot_labels["A"] == "preset x"
+
+
 def test_values_survive_a_reload_new_uniforms_arrive_and_removed_ones_return(params: list[ParamSpec]) -> None:
     m = ParamModel(params)
     m.set("rimPower", 7.0)

@@ -17,12 +17,4 @@ float rimFalloff(vec3 N, vec3 V, float bias, float scale, float power) {
     return clamp(bias + scale * pow(1.0 - max(dot(N, V), 0.0), power), 0.0, 1.0);
 }
 
-// Integer hash noise (deterministic across drivers, unlike fract(sin(x) * 43758.5)).
-float hash21(uvec2 p) {
-    p = p * uvec2(1597334673u, 3812015801u);
-    uint n = (p.x ^ p.y) * 1597334673u;
-    n ^= n >> 16;
-    return float(n) * (1.0 / 4294967295.0);
-}
-
 #endif
