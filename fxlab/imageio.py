@@ -6,12 +6,13 @@ top-down, so every read and write here flips rows; nothing else in fxlab should.
 
 from __future__ import annotations
 
-import os
-import tempfile
+import io
 from pathlib import Path
 
 import numpy as np
 from PIL import Image
+
+from fxlab.atomic import atomic_write_bytes
 
 
 def to_uint8(image: np.ndarray) -> np.ndarray:
@@ -31,17 +32,10 @@ def save_png(path: str | Path, image_gl: np.ndarray) -> Path:
         data = np.concatenate([data, np.zeros_like(data[:, :, :1])], axis=2)
     mode = {1: "L", 3: "RGB", 4: "RGBA"}[data.shape[2]]
     img = Image.fromarray(np.ascontiguousarray(data[::-1, :, :] if mode != "L" else data[::-1, :, 0]), mode)
+    buffer = io.BytesIO()
+    img.save(buffer, format="PNG")
     p.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(prefix=f".{p.name}.", suffix=".tmp", dir=p.parent)
-    try:
-        with os.fdopen(fd, "wb") as fh:
-            img.save(fh, format="PNG")
-            fh.flush()
-            os.fsync(fh.fileno())
-        os.replace(tmp, p)
-    except BaseException:
-        Path(tmp).unlink(missing_ok=True)
-        raise
+    atomic_write_bytes(p, buffer.getvalue())
     return p
 
 

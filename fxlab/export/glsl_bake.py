@@ -23,6 +23,7 @@ from typing import Any
 import yaml
 
 from fxlab import yamlio
+from fxlab.atomic import atomic_write_text
 from fxlab.effects import EffectError, load_effect
 from fxlab.export.common import (
     ExportError,
@@ -36,7 +37,6 @@ from fxlab.export.common import (
 )
 from fxlab.export.glsl_source import bake_text
 from fxlab.graph.spec import condition_holds
-from fxlab.presets.store import atomic_write_text
 from fxlab.shaders.source import ExpandedSource
 
 STAGE_SUFFIX = {"vertex": "vert", "fragment": "frag", "geometry": "geom"}

@@ -17,6 +17,7 @@ from __future__ import annotations
 import re
 from pathlib import Path
 
+from fxlab.atomic import atomic_write_text
 from fxlab.export.common import (
     ExportJob,
     ExportResult,
@@ -31,7 +32,6 @@ from fxlab.export.common import (
 from fxlab.export.glsl_source import glsl_literal
 from fxlab.export.unity import grouped, is_hdr_colour
 from fxlab.params.spec import ParamSpec, Value, Widget
-from fxlab.presets.store import atomic_write_text
 
 INT32_MAX = 2**31 - 1
 PACKED = {"float": "PackedFloat32Array", "int": "PackedInt32Array", "uint": "PackedInt32Array",

@@ -13,9 +13,9 @@ from __future__ import annotations
 import re
 from pathlib import Path
 
+from fxlab.atomic import atomic_write_text
 from fxlab.export.common import ExportJob, ExportResult, float32_text
 from fxlab.params.spec import ParamSpec, Value
-from fxlab.presets.store import atomic_write_text
 
 _WORD = re.compile(r"[A-Z]+(?=[A-Z][a-z])|[A-Z]?[a-z]+\d*|[A-Z]+\d*|\d+")
 _NOT_IDENT = re.compile(r"[^A-Za-z0-9_]")

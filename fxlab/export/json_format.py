@@ -12,11 +12,11 @@ import json
 from pathlib import Path
 from typing import Any
 
+from fxlab.atomic import atomic_write_text
 from fxlab.effects import Effect
 from fxlab.export.common import ExportError, ExportJob, ExportResult, ImportResult, read_import_file, validate_imported
 from fxlab.params.spec import ParamSpec, Value
 from fxlab.params.values import plain_yaml, to_yaml_value
-from fxlab.presets.store import atomic_write_text
 
 FORMAT = "fxlab-preset"
 FORMAT_VERSION = 1

@@ -28,6 +28,7 @@ import re
 from dataclasses import dataclass
 from pathlib import Path
 
+from fxlab.atomic import atomic_write_text
 from fxlab.export.common import (
     ExportJob,
     ExportResult,
@@ -39,7 +40,6 @@ from fxlab.export.common import (
     slot_file,
 )
 from fxlab.params.spec import ParamSpec, Value, Widget
-from fxlab.presets.store import atomic_write_text
 
 FLOAT_EXACT_INT = 2**24
 INT32_MAX = 2**31 - 1

@@ -51,7 +51,7 @@ def _cmd_lift(args: argparse.Namespace) -> int:
             raise LiftError(f"--prefix must be a GLSL identifier, got '{args.prefix}'")
         result = lift_file(args.shader, lift_all=args.all, prefix=args.prefix)
         if args.out:
-            from fxlab.presets.store import atomic_write_text
+            from fxlab.atomic import atomic_write_text
 
             out = Path(args.out)
             if out.parent and not out.parent.is_dir():

@@ -24,7 +24,7 @@ try:
 except ImportError:  # Windows: updates from parallel processes are not serialised there
     fcntl = None  # type: ignore[assignment]
 
-from fxlab.presets.store import atomic_write_text
+from fxlab.atomic import atomic_write_text
 from fxlab.testing.compare import SnapshotSettingsError
 
 MANIFEST_NAME = "manifest.json"

@@ -20,7 +20,7 @@ from typing import Any
 import numpy as np
 
 from fxlab import imageio
-from fxlab.presets.store import atomic_write_text
+from fxlab.atomic import atomic_write_text
 from fxlab.testing.compare import difference
 from fxlab.testing.golden import Outcome
 

@@ -14,9 +14,10 @@ from pathlib import Path
 
 import pytest
 
+from fxlab.atomic import atomic_write_text
+from fxlab.presets.store import list_presets, save_preset
 from fxlab.params.spec import ParamSpec, Widget
 from fxlab.presets.model import Preset, load_preset
-from fxlab.presets.store import atomic_write_text, list_presets, save_preset
 
 OLD = "effect: suit\nversion: 1\nvalues:\n  wrap: 0.25\n"
 PARAMS = [ParamSpec("wrap", "float", 0.2, Widget.SLIDER, minimum=0.0, maximum=1.0)]
@@ -131,15 +132,15 @@ CHILD = textwrap.dedent(
     """
     import os, sys, time
     from pathlib import Path
-    from fxlab.presets import store
+    from fxlab import atomic
 
     marker = Path(sys.argv[2])
     def stall(fd):
         # The temp file is fully written but not yet renamed: the worst moment to die.
         marker.write_text("writing")
         time.sleep(60)
-    store.os.fsync = stall
-    store.atomic_write_text(Path(sys.argv[1]), "effect: suit\\n" + "# padding\\n" * 500_000)
+    atomic.os.fsync = stall
+    atomic.atomic_write_text(Path(sys.argv[1]), "effect: suit\\n" + "# padding\\n" * 500_000)
     """
 )
 

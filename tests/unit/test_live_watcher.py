@@ -16,8 +16,8 @@ from pathlib import Path
 
 import pytest
 
+from fxlab.atomic import atomic_write_text
 from fxlab.live.watcher import FileChange, FileWatcher, digest_bytes
-from fxlab.presets.store import atomic_write_text
 
 QUIET = 0.06
 SETTLE = 0.45  # nothing more may arrive in this long after the last change
