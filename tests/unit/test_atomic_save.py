@@ -15,9 +15,9 @@ from pathlib import Path
 import pytest
 
 from fxlab.atomic import atomic_write_text
-from fxlab.presets.store import list_presets, save_preset
 from fxlab.params.spec import ParamSpec, Widget
 from fxlab.presets.model import Preset, load_preset
+from fxlab.presets.store import list_presets, save_preset
 
 OLD = "effect: suit\nversion: 1\nvalues:\n  wrap: 0.25\n"
 PARAMS = [ParamSpec("wrap", "float", 0.2, Widget.SLIDER, minimum=0.0, maximum=1.0)]

@@ -643,3 +643,10 @@ def test_never_raises(text: str) -> None:
 def test_deep_nesting_does_not_raise() -> None:
     found, warnings = parse_uniforms("uniform float x = " + "(" * 5000 + "1.0" + ")" * 5000 + ";")
     assert found[0].default in (None, 1.0)
+
+
+@pytest.mark.parametrize("literal", ["2.0u", "1.5eu", "1e", "09", "0x", "1.0.0"])
+def test_malformed_literals_are_warnings_not_crashes(literal: str) -> None:
+    decls, warnings = parse_uniforms(f"uniform float x = {literal};\n")
+    assert [d.name for d in decls] == ["x"] and decls[0].default is None
+    assert warnings and "x" in str(warnings[0])

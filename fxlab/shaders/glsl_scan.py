@@ -1,0 +1,199 @@
+"""The forgiving scanner under the uniform parser: GLSL text to tokens, comments and directives.
+
+fxlab.shaders.uniforms reads declarations from include-expanded source, so it needs more than
+tokens: the comments (annotations live there, `///` doc lines included), the object-like
+`#define`s (initializers and array sizes use them) and a map from each physical line back to
+the file and line it came from (`#line N S`, with fxlab.shaders.source's `S * stride + n`
+encoding). Preprocessor lines are skipped, never evaluated, so every `#if` branch is read.
+Unlike fxlab.lift.tokens this scanner drops whitespace and never raises; problems become
+warnings.
+"""
+
+from __future__ import annotations
+
+import bisect
+import re
+from collections.abc import Sequence
+from dataclasses import dataclass
+
+from fxlab.params.spec import SourceLocation
+from fxlab.shaders.annotations import ParseWarning
+
+__all__ = ["LINE_STRIDE_MIN", "Comment", "Scan", "Tok", "lex"]
+
+
+_TOKEN = re.compile(
+    r"""
+     (?P<nl>\n)
+    |(?P<ws>[ \t\r\f\v]+)
+    |(?P<lc>//[^\n]*)
+    |(?P<bc>/\*.*?\*/)
+    |(?P<bcu>/\*)
+    |(?P<num>0[xX][0-9a-fA-F]*[uU]?|(?:\d+\.\d*|\.\d+|\d+)(?:[eE][+-]?\d+)?(?:lf|LF|[fFuU])?)
+    |(?P<id>[A-Za-z_]\w*)
+    |(?P<p>.)
+    """,
+    re.VERBOSE | re.DOTALL,
+)
+
+
+@dataclass(frozen=True)
+class Tok:
+    text: str
+    kind: str  # "id", "num" or "p" (punctuation)
+    line: int  # physical line, 0-based
+    pos: int  # offset in the text
+    index: int = 0  # position in the token list
+
+
+@dataclass(frozen=True)
+class Comment:
+    text: str  # without the // or /* */ markers
+    line: int
+    pos: int
+    doc: bool  # a `///` line comment
+
+
+LINE_STRIDE_MIN = 100_000
+"""Smallest stride of the `#line S * stride + n S` encoding written by fxlab.shaders.source."""
+
+
+class Scan:
+    """Tokens, comments and directives of a text, plus the physical-line to file mapping."""
+
+    def __init__(self, text: str, files: Sequence[str], line_stride: int | None) -> None:
+        self.files = files
+        self.line_stride = line_stride
+        self.legacy = False  # '#version' below 330 (desktop): the line after '#line N' is N + 1
+        self.tokens: list[Tok] = []
+        self.comments: list[Comment] = []
+        self.code_lines: set[int] = set()
+        self.doc_lines: dict[int, Comment] = {}
+        self.defines: dict[str, list[Tok]] = {}
+        self.warnings: list[ParseWarning] = []
+        self._line_starts: list[int] = [0]  # physical lines where a #line mapping starts
+        self._line_map: list[tuple[int, int]] = [(1, 0)]  # (line number, source) at that start
+        self._run(text)
+        self.comment_pos = [c.pos for c in self.comments]
+
+    def locate(self, physical: int) -> SourceLocation:
+        k = bisect.bisect_right(self._line_starts, physical) - 1
+        line, source = self._line_map[k]
+        path = self.files[source] if 0 <= source < len(self.files) else f"<source {source}>"
+        return SourceLocation(path, line + physical - self._line_starts[k])
+
+    def _run(self, text: str) -> None:
+        line = 0
+        line_start = True
+        pos = 0
+        n = len(text)
+        while pos < n:
+            if line_start and text[pos] == "#":
+                pos, line = self._directive(text, pos, line)
+                continue
+            m = _TOKEN.match(text, pos)
+            assert m is not None  # the last alternative matches any character
+            kind = m.lastgroup
+            value = m.group()
+            if kind == "nl":
+                line += 1
+                line_start = True
+            elif kind == "ws":
+                pass
+            elif kind == "lc":
+                body = value[2:].rstrip("\r")
+                doc = value.startswith("///") and not value.startswith("////")
+                comment = Comment(body, line, pos, doc)
+                self.comments.append(comment)
+                if doc and line not in self.code_lines:
+                    self.doc_lines[line] = comment
+            elif kind in ("bc", "bcu"):
+                if kind == "bcu":
+                    value = text[pos:]
+                    self.warnings.append(ParseWarning(self.locate(line), "unterminated /* comment"))
+                    body = value[2:]
+                else:
+                    body = value[2:-2]
+                self.comments.append(Comment(body, line, pos, False))
+                line += value.count("\n")
+            else:
+                assert kind is not None
+                self.tokens.append(Tok(value, kind, line, pos, len(self.tokens)))
+                self.code_lines.add(line)
+                self.doc_lines.pop(line, None)
+                line_start = False
+            pos = m.end()
+
+    def _directive(self, text: str, pos: int, line: int) -> tuple[int, int]:
+        """Consume one preprocessor line (with `\\` continuations); note #line and #define."""
+        j = pos
+        n = len(text)
+        while j < n:
+            if text.startswith("/*", j):
+                k = text.find("*/", j + 2)
+                j = n if k < 0 else k + 2
+            elif text.startswith("//", j):
+                k = text.find("\n", j)
+                j = n if k < 0 else k
+            elif text[j] == "\n":
+                if text[pos:j].rstrip("\r").endswith("\\"):
+                    j += 1
+                else:
+                    break
+            else:
+                j += 1
+        raw = text[pos:j]
+        first = line
+        line += raw.count("\n")
+        for ln in range(first, line + 1):
+            self.code_lines.add(ln)
+            self.doc_lines.pop(ln, None)
+        body = re.sub(r"/\*.*?\*/|//[^\n]*", " ", raw, flags=re.DOTALL)
+        body = re.sub(r"\\\r?\n", " ", body)
+        m = re.match(r"#\s*(\w+)\s*(.*)", body, re.DOTALL)
+        if m is not None:
+            word, rest = m.group(1), m.group(2).strip()
+            if word == "line":
+                self._line(rest, first, line)
+            elif word == "define":
+                self._define(rest)
+            elif word == "version":
+                v = re.fullmatch(r"(\d+)\s*(\w*)", rest)
+                if v is not None:  # ES (and ES 1.00, written 100) always counts the modern way
+                    number = int(v.group(1))
+                    self.legacy = v.group(2) != "es" and number != 100 and number < 330
+        return j, line
+
+    def _line(self, rest: str, first: int, last: int) -> None:
+        m = re.fullmatch(r"(\d+)(?:\s+(\d+))?", rest)
+        if m is None:
+            self.warnings.append(ParseWarning(self.locate(first), f"cannot read '#line {rest}'; ignored"))
+            return
+        source = int(m.group(2)) if m.group(2) is not None else self._line_map[-1][1]
+        number = int(m.group(1)) + (1 if self.legacy else 0)
+        if source > 0:  # fxlab's expander also encodes S into N as S * stride + n
+            stride = self.line_stride or LINE_STRIDE_MIN
+            while self.line_stride is None and number // stride > source:
+                stride *= 10
+            if number // stride == source:
+                number %= stride
+        self._line_starts.append(last + 1)
+        self._line_map.append((number, source))
+
+    def _define(self, rest: str) -> None:
+        """Keep object-like macros so `float w[N]` and `= PI * 2.0` can be evaluated."""
+        m = re.match(r"([A-Za-z_]\w*)(\(?)(.*)", rest, re.DOTALL)
+        if m is None or m.group(2) or m.group(1) in self.defines:
+            return  # function-like, or already defined in an earlier #if branch: first wins
+        self.defines[m.group(1)] = lex(m.group(3))
+
+
+def lex(text: str) -> list[Tok]:
+    """Tokens of a comment-free snippet (a macro body)."""
+    out: list[Tok] = []
+    for m in _TOKEN.finditer(text):
+        kind = m.lastgroup
+        if kind in ("num", "id", "p"):
+            assert kind is not None
+            out.append(Tok(m.group(), kind, 0, m.start(), len(out)))
+    return out
