@@ -259,9 +259,18 @@ def run_workbench(effect: str, preset: str | None = None, **options: Any) -> int
     if problem:
         print(f"fxlab: {problem}", file=sys.stderr)
         return 2
-    from fxlab.effects import resolve_effect
+    from fxlab.effects import repo_presets_dir, resolve_effect
+    from fxlab.graph.errors import GraphError
+    from fxlab.graph.spec import load_effect_spec
+    from fxlab.presets.store import resolve_preset
 
-    resolve_effect(effect)  # an unknown name fails here, before a window flashes up
+    root = resolve_effect(effect)  # an unknown effect or preset fails here, before a window flashes up
+    if preset:
+        try:
+            name = load_effect_spec(root).name
+        except GraphError:
+            name = root.name  # a broken effect.yaml still opens: the log shows its errors
+        resolve_preset(preset, name, root, repo_presets_dir())
     run_opts = {k: options.pop(k) for k in ("quit_after", "screenshot_after", "screenshot_path") if k in options}
     bench = Workbench(effect, preset, **options)
     return bench.run(**run_opts)

@@ -171,3 +171,11 @@ def test_check_reports_a_bad_snapshot_block_with_its_line(tmp_path: Path) -> Non
     assert res.returncode == 1
     _no_traceback(res.stdout + res.stderr)
     assert "effect.yaml:" in res.stdout and "size" in res.stdout
+
+
+def test_open_with_an_unknown_preset_fails_before_any_window(tmp_path: Path) -> None:
+    # DISPLAY points nowhere: had fxlab tried to open a window first, the error would be about the display
+    res = run_fxlab("open", "lookdev", "--preset", "porcelian", env={"DISPLAY": ":987"})
+    assert res.returncode == 2
+    _no_traceback(res.stderr)
+    assert "porcelian" in res.stderr and "porcelain" in res.stderr and "display" not in res.stderr.lower()
