@@ -4,6 +4,6 @@ Entry points: `common.prepare(effect, values, preset)` validates values into an 
 `json_format.export_json`, `glsl_bake.export_glsl`, `unity.export_unity`, `godot.export_godot`
 and `header.export_header` write one format each and return an ExportResult (files, what the
 format could not hold, notes); `json_format.read_json`, `unity_import.read_mat` and
-`godot_import.read_tres` read values back (ImportResult). `commands.register` adds
-`fxlab export` and `fxlab import`.
+`godot_import.read_tres` read values back (ImportResult).
+`fxlab export` and `fxlab import` live in fxlab.commands.export.
 """

@@ -1,6 +1,6 @@
 """Live reload without GL or widgets: file watching, debouncing, editor save patterns, the
-include dependency graph, the reload policy, and the parameter model (values, undo, presets, A/B).
+include dependency graph and the reload policy.
 
 Everything here is pure Python (plus watchdog) and unit-tested on real files; the workbench
-(fxlab.ui) drives it from its frame loop.
+session (fxlab.app.session) drives it from its frame loop.
 """

@@ -1,4 +1,4 @@
-"""`fxlab bench EFFECT`: per-pass GPU and CPU milliseconds and frames per second.
+"""Benchmarking an effect (`fxlab bench`): per-pass GPU and CPU milliseconds and frames per second.
 
 Two loops run the same frames. The profiled loop times every pass with the renderer's
 PassTimer: GPU timer queries on real GPUs, or, on software renderers whose timer queries
@@ -10,10 +10,7 @@ says which method produced it.
 
 from __future__ import annotations
 
-import argparse
-import json
 import statistics
-import sys
 import time
 from collections.abc import Mapping
 from dataclasses import asdict, dataclass, field
@@ -22,7 +19,7 @@ from typing import Any
 from fxlab.effects import Effect
 from fxlab.gl.context import finish, renderer_info
 from fxlab.params.spec import Value
-from fxlab.runtime.executor import TIMING_METHODS, Renderer, default_timing
+from fxlab.runtime.executor import Renderer, default_timing
 from fxlab.runtime.frame import FrameInputs
 
 METHOD_NOTES = {
@@ -119,53 +116,3 @@ def format_report(r: BenchReport) -> str:
     lines += ["", f"frame: {r.frame_ms:.3f} ms median ({r.frame_ms_mean:.3f} mean) = {r.fps:.1f} fps "
                   f"[{r.frame_method}]"]  # fmt: skip
     return "\n".join(lines) + "\n"
-
-
-def cmd_bench(args: argparse.Namespace) -> int:
-    from fxlab.effects import load_effect
-    from fxlab.runtime.render import load_values, shared_context
-
-    effect = load_effect(args.effect)
-    values, warnings = load_values(effect, args.preset)
-    for w in [*effect.warnings, *warnings]:
-        print(f"warning: {w}", file=sys.stderr)
-    report = bench_effect(shared_context(), effect, values, args.size, args.frames, args.warmup, args.method)
-    if args.json:
-        print(json.dumps(report.as_dict(), indent=2))
-    else:
-        print(format_report(report), end="")
-    return 0
-
-
-def _count(text: str) -> int:
-    try:
-        n = int(text)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"expected a whole number, got '{text}'") from None
-    if n < 0 or n > 100000:
-        raise argparse.ArgumentTypeError(f"{n} is outside 0..100000")
-    return n
-
-
-def _frames(text: str) -> int:
-    n = _count(text)
-    if n < 1:
-        raise argparse.ArgumentTypeError("--frames must be at least 1")
-    return n
-
-
-def register(subparsers: Any) -> None:
-    """Add `fxlab bench` to the command line."""
-    from fxlab.cli import parse_size
-
-    text = "time an effect: per-pass GPU and CPU milliseconds and frames per second"
-    p = subparsers.add_parser("bench", help=text, description=text)
-    p.add_argument("effect")
-    p.add_argument("--preset", help="preset name of the effect or a path to a preset file")
-    p.add_argument("--size", type=parse_size, default=(512, 512), metavar="WxH")
-    p.add_argument("--frames", type=_frames, default=20, help="profiled frames (default 20)")
-    p.add_argument("--warmup", type=_count, default=2, help="untimed frames first (default 2)")
-    p.add_argument("--method", choices=("auto", *TIMING_METHODS), default="auto",
-                   help="per-pass timing: auto = finish on software GL, timer-query elsewhere")  # fmt: skip
-    p.add_argument("--json", action="store_true", help="machine-readable output")
-    p.set_defaults(func=cmd_bench)

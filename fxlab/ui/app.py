@@ -20,12 +20,12 @@ import glfw
 import numpy as np
 from imgui_bundle import imgui
 
+from fxlab.app.session import Session
 from fxlab.gl.present import UiDrawer, read_screen, wrap_window_context
 from fxlab.ui.backend import ImguiPlatform, open_window
 from fxlab.ui.hooks import Hook
 from fxlab.ui.panels import LogPanel, PassesPanel, PresetsPanel, ViewerState
 from fxlab.ui.params_panel import ParamsPanel
-from fxlab.ui.session import Session
 from fxlab.ui.viewport import Viewport
 
 

@@ -7,8 +7,8 @@ from dataclasses import dataclass, field
 
 from imgui_bundle import imgui
 
+from fxlab.app.session import Session
 from fxlab.gl.present import PreviewSettings
-from fxlab.ui.session import Session
 
 COLOURS = {
     "error": (1.0, 0.42, 0.38, 1.0),

@@ -14,10 +14,10 @@ from typing import Any
 
 from imgui_bundle import imgui
 
+from fxlab.app.session import Session
 from fxlab.gl.present import upload_image
 from fxlab.params.spec import ParamSpec, Value, Widget
 from fxlab.ui.files import FilePicker
-from fxlab.ui.session import Session
 
 _EDGE = 1e-6
 

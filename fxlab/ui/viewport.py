@@ -8,9 +8,9 @@ from typing import Any
 
 from imgui_bundle import imgui
 
+from fxlab.app.session import Session
 from fxlab.gl.present import ResourcePreview, value_range
 from fxlab.ui.panels import ViewerState
-from fxlab.ui.session import Session
 
 ORBIT_DEG_PER_PX = 0.35
 SIZES = ("320x180", "640x360", "960x540", "1280x720", "1920x1080", "512x512", "1024x1024")

@@ -14,8 +14,8 @@ import numpy as np
 import pytest
 from PIL import Image
 
+from fxlab.app.session import Session
 from fxlab.live.policy import ReloadPlan
-from fxlab.ui.session import Session
 from tests.ui.kit import copy_effect
 
 pytestmark = [pytest.mark.ui, pytest.mark.gl]
@@ -141,7 +141,7 @@ def test_nothing_rerenders_when_nothing_changed(session: Session) -> None:
 
 
 def test_build_errors_become_one_entry_per_diagnostic() -> None:
-    from fxlab.ui.logbook import parse_messages
+    from fxlab.app.logbook import parse_messages
 
     root = "/work/fx"
     msgs = ["pass 'main': shader build failed:\n/work/fx/main.frag:12: error: `x' undeclared\n"

@@ -7,8 +7,8 @@ from pathlib import Path
 
 import pytest
 
+from fxlab.app.params_model import ParamModel
 from fxlab.effects import load_effect
-from fxlab.live.model import ParamModel
 from fxlab.params.spec import ParamSpec
 
 

@@ -17,11 +17,12 @@ from pathlib import Path
 from typing import Any
 
 from fxlab import imageio
+from fxlab.app.logbook import LogBook, LogEntry, parse_messages
+from fxlab.app.params_model import ParamModel
 from fxlab.effects import REPO_ROOT, Effect, EffectError, load_effect, repo_presets_dir
 from fxlab.gl.present import bind_screen
 from fxlab.gl.timing import PassTiming
 from fxlab.live.deps import DependencyMap, effect_dependencies
-from fxlab.live.model import ParamModel
 from fxlab.live.policy import ReloadPlan, plan_reload
 from fxlab.live.watcher import FileChange, FileWatcher
 from fxlab.params.spec import ParamSpec
@@ -31,7 +32,6 @@ from fxlab.runtime.executor import Renderer, RenderError, default_timing
 from fxlab.runtime.frame import FrameInputs
 from fxlab.runtime.introspect import mark_effect_active
 from fxlab.scene.camera import OrbitCamera
-from fxlab.ui.logbook import LogBook, LogEntry, parse_messages
 
 TIME_UNIFORMS = frozenset({"u_time", "u_timeDelta", "u_frame"})
 

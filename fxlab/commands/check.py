@@ -2,8 +2,10 @@
 
 from __future__ import annotations
 
+import argparse
+import sys
 from collections.abc import Sequence
-from typing import TextIO
+from typing import Any, TextIO
 
 from fxlab.effects import EffectError, list_effects, load_effect, repo_presets_dir
 from fxlab.gl.context import GLUnavailable
@@ -67,3 +69,17 @@ def check_one(ref: str, gl: bool) -> tuple[list[str], list[str]]:
         except PresetError as exc:
             problems += [str(i) for i in exc.issues]
     return problems, notes
+
+
+def cmd_check(args: argparse.Namespace) -> int:
+    ok = check_effects(args.effects, gl=not args.no_gl, out=sys.stdout)
+    return 0 if ok else 1
+
+
+def register(sub: Any) -> None:
+    """Add `fxlab check`."""
+    text = "compile every shader and validate every preset"
+    p = sub.add_parser("check", help=text, description=text)
+    p.add_argument("effects", nargs="*", help="effects to check (default: all)")
+    p.add_argument("--no-gl", action="store_true", help="validate without compiling")
+    p.set_defaults(func=cmd_check)

@@ -9,7 +9,7 @@ from typing import Any
 
 
 def _size(text: str) -> tuple[int, int]:
-    from fxlab.cli import parse_size
+    from fxlab.app.usage import parse_size
 
     return parse_size(text)
 
@@ -41,7 +41,7 @@ def cmd_open(args: argparse.Namespace) -> int:
     for flag in ("screenshot_after", "quit_after"):
         value = getattr(args, flag)
         if value is not None and value < 0:
-            from fxlab.cli import CliError
+            from fxlab.app.usage import CliError
 
             raise CliError(f"--{flag.replace('_', '-')} must be >= 0, got {value}")
     hook = args.hook or (Path(os.environ["FXLAB_UI_HOOK"]) if os.environ.get("FXLAB_UI_HOOK") else None)

@@ -36,7 +36,7 @@ def _timeout(text: str) -> float:
 
 
 def _size(text: str) -> tuple[int, int]:
-    from fxlab.cli import parse_size
+    from fxlab.app.usage import parse_size
 
     return parse_size(text)
 

@@ -1,0 +1,41 @@
+"""Command-line helpers shared by the entry point and every command module.
+
+Every user mistake ends as a message and an exit code, never a traceback: `CliError` carries
+the code, `user_errors()` names the exceptions that are the user's input rather than a bug.
+"""
+
+from __future__ import annotations
+
+import argparse
+
+
+class CliError(Exception):
+    """A user-facing failure: printed as is, exit code attached."""
+
+    def __init__(self, message: str, code: int = 2) -> None:
+        super().__init__(message)
+        self.code = code
+
+
+def user_errors() -> tuple[type[BaseException], ...]:
+    """Exceptions caused by the user's files or arguments: printed as one message, exit code 2."""
+    from fxlab.effects import EffectError
+    from fxlab.gl.context import GLUnavailable
+    from fxlab.graph.errors import GraphError
+    from fxlab.presets.model import PresetError
+    from fxlab.runtime.executor import RenderError
+    from fxlab.yamlio import YamlError
+
+    return (EffectError, GLUnavailable, GraphError, PresetError, RenderError, YamlError, CliError)
+
+
+def parse_size(text: str) -> tuple[int, int]:
+    """'512x512' or '512' -> (512, 512); an argparse type."""
+    try:
+        w, _, h = text.lower().partition("x")
+        size = (int(w), int(h or w))
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"size must look like 512x512, got '{text}'") from None
+    if not (1 <= size[0] <= 16384 and 1 <= size[1] <= 16384):
+        raise argparse.ArgumentTypeError(f"size {text} is outside 1..16384")
+    return size

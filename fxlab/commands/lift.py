@@ -1,0 +1,48 @@
+"""`fxlab lift SHADER.glsl [--out FILE]`: a slider for every constant of a plain shader (fxlab.lift)."""
+
+from __future__ import annotations
+
+import argparse
+import sys
+from pathlib import Path
+from typing import Any
+
+from fxlab.lift import LiftError, lift_file, summary
+
+
+def _cmd_lift(args: argparse.Namespace) -> int:
+    try:
+        if not args.prefix.isidentifier() or args.prefix.startswith("gl_"):
+            raise LiftError(f"--prefix must be a GLSL identifier, got '{args.prefix}'")
+        result = lift_file(args.shader, lift_all=args.all, prefix=args.prefix)
+        if args.out:
+            from fxlab.atomic import atomic_write_text
+
+            out = Path(args.out)
+            if out.parent and not out.parent.is_dir():
+                raise LiftError(f"{out}: folder {out.parent} does not exist")
+            atomic_write_text(out, result.text)
+        else:
+            sys.stdout.write(result.text)
+    except LiftError as exc:
+        print(f"fxlab lift: {exc}", file=sys.stderr)
+        return 2
+    if args.verbose:
+        for item in result.lifted:
+            print(f"{args.shader}:{item.line}: {item.name} = {item.initializer}", file=sys.stderr)
+        for s in result.skipped:
+            print(f"{args.shader}:{s.line}: kept {s.text} ({s.reason})", file=sys.stderr)
+    print(summary(result) + (f"; wrote {args.out}" if args.out else ""), file=sys.stderr)
+    return 0
+
+
+def register(subparsers: Any) -> None:
+    """Add `fxlab lift` to the command line ."""
+    help_text = "rewrite the float constants of a shader as annotated uniforms (a slider each)"
+    p = subparsers.add_parser("lift", help=help_text, description=help_text)
+    p.add_argument("shader", metavar="SHADER.glsl")
+    p.add_argument("--out", metavar="FILE", help="write here instead of stdout")
+    p.add_argument("--all", action="store_true", help="also lift 0, 1 and mathematical constants such as pi")
+    p.add_argument("--prefix", default="k", help="first word of generated names (default k)")
+    p.add_argument("-v", "--verbose", action="store_true", help="list every literal lifted or kept")
+    p.set_defaults(func=_cmd_lift)
