@@ -31,9 +31,13 @@ def build_parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(
         prog="fxlab", description="Live shader workbench: effects, presets, renders."
     )
+    project_help = "the project folder (or fxlab.toml / pyproject.toml) to use instead of searching upward"
+    parser.add_argument("--project", metavar="DIR", help=project_help)
     sub = parser.add_subparsers(dest="command", metavar="COMMAND")
     for name in COMMAND_MODULES:
         importlib.import_module(name).register(sub)
+    for command in sub.choices.values():  # `fxlab render x --project DIR` works as well as before the command
+        command.add_argument("--project", metavar="DIR", default=argparse.SUPPRESS, help=project_help)
     return parser
 
 
@@ -44,6 +48,12 @@ def main(argv: Sequence[str] | None = None) -> int:
         parser.print_help()
         return 2
     try:
+        if args.project:
+            from pathlib import Path
+
+            from fxlab.project import open_project, use_project
+
+            use_project(open_project(Path(args.project)))
         return int(args.func(args))
     except user_errors() as exc:
         print(f"fxlab {args.command}: {exc}", file=sys.stderr)

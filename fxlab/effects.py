@@ -7,7 +7,7 @@ workbench all start here. GL work (compiling, introspection) happens in fxlab.ru
 from __future__ import annotations
 
 import difflib
-import os
+from collections.abc import Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -16,11 +16,11 @@ from fxlab.graph.plan import ShaderInterface
 from fxlab.graph.spec import EffectSpec, PassSpec, load_effect_spec
 from fxlab.params.build import build_params, merge_params
 from fxlab.params.spec import ParamSpec, Value
+from fxlab.project import Project, current_project
 from fxlab.shaders.source import ExpandedSource, ShaderSourceError, expand
 from fxlab.shaders.uniforms import ParseWarning, UniformDecl, parse_uniforms
 
 PACKAGE_DIR = Path(__file__).resolve().parent
-REPO_ROOT = Path(os.environ.get("FXLAB_HOME", PACKAGE_DIR.parent)).resolve()
 BUILTIN_SHADERS = PACKAGE_DIR / "shaders" / "lib"
 FULLSCREEN_VERTEX = "fxlab/fullscreen.vert"
 
@@ -33,36 +33,19 @@ class EffectError(Exception):
         super().__init__("\n".join(messages))
 
 
-def effect_search_dirs() -> list[Path]:
-    """Folders holding effect folders: $FXLAB_EFFECTS_PATH entries, then the repository's effects/."""
-    extra = [Path(p) for p in os.environ.get("FXLAB_EFFECTS_PATH", "").split(os.pathsep) if p]
-    return [*extra, REPO_ROOT / "effects"]
+def list_effects(project: Project | None = None) -> dict[str, Path]:
+    """Effect name -> folder: the project's own, then the shipped library's it does not shadow."""
+    return (project or current_project()).effects()
 
 
-def repo_presets_dir() -> Path:
-    return REPO_ROOT / "presets"
-
-
-def list_effects() -> dict[str, Path]:
-    """Effect name -> folder, first search dir wins."""
-    found: dict[str, Path] = {}
-    for base in effect_search_dirs():
-        if not base.is_dir():
-            continue
-        for child in sorted(base.iterdir()):
-            if (child / "effect.yaml").is_file() and child.name not in found:
-                found[child.name] = child
-    return found
-
-
-def resolve_effect(ref: str | Path) -> Path:
-    """A name of a folder under effects/ or a path to an effect folder (or its effect.yaml)."""
+def resolve_effect(ref: str | Path, project: Project | None = None) -> Path:
+    """A name of an effect in the project (or the library) or a path to an effect folder (or its effect.yaml)."""
     p = Path(ref)
     if p.name == "effect.yaml" and p.is_file():
         return p.parent.resolve()
     if (p / "effect.yaml").is_file():
         return p.resolve()
-    effects = list_effects()
+    effects = list_effects(project)
     if str(ref) in effects:
         return effects[str(ref)]
     names = sorted(effects)
@@ -104,6 +87,7 @@ class Effect:
     uniforms: dict[str, list[UniformDecl]]  # pass name -> declarations
     params: list[ParamSpec]
     warnings: list[str] = field(default_factory=list)
+    preset_roots: tuple[Path, ...] = ()  # folders holding <effect>/<name>.yaml, from the project it was loaded in
 
     @property
     def name(self) -> str:
@@ -141,10 +125,10 @@ class Effect:
         return frozenset(p.name for p in self.params if p.type == "bool")
 
 
-def _expand_pass(spec: EffectSpec, p: PassSpec) -> PassSources:
+def _expand_pass(spec: EffectSpec, p: PassSpec, project_includes: Sequence[Path] = ()) -> PassSources:
     defines: dict[str, object] = dict(spec.defines)
     defines.update(dict(p.defines))
-    paths = list(spec.include_paths) + [BUILTIN_SHADERS.parent]
+    paths = list(spec.include_paths) + list(project_includes) + [BUILTIN_SHADERS.parent]
 
     def one(name: str) -> ExpandedSource:
         return expand(resolve_shader_path(spec, name), paths, defines)
@@ -170,12 +154,15 @@ def _check_origin_params(spec: EffectSpec, params: list[ParamSpec]) -> list[str]
     return errors
 
 
-def load_effect(ref: str | Path) -> Effect:
+def load_effect(ref: str | Path, project: Project | None = None) -> Effect:
     """Load spec, expand every pass's shaders and build the merged parameter list.
 
-    Collects every problem before failing, so one `fxlab check` run shows them all.
+    `ref` is resolved in `project` (default: the current one), whose include folders and
+    preset folders the effect keeps. Collects every problem before failing, so one
+    `fxlab check` run shows them all.
     """
-    root = resolve_effect(ref)
+    project = project or current_project()
+    root = resolve_effect(ref, project)
     try:
         spec = load_effect_spec(root)
     except GraphError as exc:
@@ -187,7 +174,7 @@ def load_effect(ref: str | Path) -> Effect:
     per_pass: list[list[ParamSpec]] = []
     for p in spec.passes:
         try:
-            ps = _expand_pass(spec, p)
+            ps = _expand_pass(spec, p, project.include_paths)
         except (ShaderSourceError, OSError) as exc:
             errors.append(f"pass '{p.name}': {exc}")
             continue
@@ -209,4 +196,4 @@ def load_effect(ref: str | Path) -> Effect:
     origin_errors = _check_origin_params(spec, params)
     if origin_errors:
         raise EffectError(origin_errors)
-    return Effect(spec, sources, uniforms, params, list(dict.fromkeys(warnings)))
+    return Effect(spec, sources, uniforms, params, list(dict.fromkeys(warnings)), tuple(project.preset_roots(root)))

@@ -170,7 +170,7 @@ class ParamModel:
 
     # -- presets ----------------------------------------------------------------------------
 
-    def load_preset(self, name: str, path: Path | None, values: Mapping[str, Value]) -> None:
+    def apply_preset(self, name: str, path: Path | None, values: Mapping[str, Value]) -> None:
         """Apply a preset (unmentioned parameters go to their defaults) and make it the baseline."""
         full = {p.name: p.default for p in self.params}
         full.update({k: v for k, v in values.items() if k in full})

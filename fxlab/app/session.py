@@ -18,16 +18,17 @@ from typing import Any
 
 from fxlab import imageio
 from fxlab.app.logbook import LogBook, LogEntry, parse_messages
+from fxlab.app.opening import OpenedEffect, effect_presets, open_effect, read_preset
 from fxlab.app.params_model import ParamModel
-from fxlab.effects import REPO_ROOT, Effect, EffectError, load_effect, repo_presets_dir
+from fxlab.effects import Effect, EffectError, load_effect
 from fxlab.gl.present import bind_screen
 from fxlab.gl.timing import PassTiming
 from fxlab.live.deps import DependencyMap, effect_dependencies
 from fxlab.live.policy import ReloadPlan, plan_reload
 from fxlab.live.watcher import FileChange, FileWatcher
 from fxlab.params.spec import ParamSpec
-from fxlab.presets.model import Preset, PresetError, dump_preset, load_preset
-from fxlab.presets.store import list_presets, resolve_preset, save_preset
+from fxlab.presets.model import Preset, PresetError, dump_preset
+from fxlab.presets.store import save_preset
 from fxlab.runtime.executor import Renderer, RenderError, default_timing
 from fxlab.runtime.frame import FrameInputs
 from fxlab.runtime.introspect import mark_effect_active
@@ -57,7 +58,7 @@ class Session:
     def __init__(
         self,
         ctx: Any,
-        effect_ref: str | Path,
+        effect: str | Path | OpenedEffect,
         *,
         preset: str | None = None,
         size: tuple[int, int] = (640, 360),
@@ -67,7 +68,9 @@ class Session:
         self.ctx = ctx
         self.log = LogBook()
         self.size = size
-        self.effect: Effect = load_effect(effect_ref)
+        opened = effect if isinstance(effect, OpenedEffect) else open_effect(effect, preset)
+        self.project = opened.project
+        self.effect: Effect = opened.effect
         self.renderer: Renderer | None = None
         self.errors: list[LogEntry] = []
         self.broken = False
@@ -87,26 +90,23 @@ class Session:
         self._pending_present: ReloadRecord | None = None
         for w in self.effect.warnings:
             self.log.add("warning", w)
-        values: dict[str, Any] = {}
-        preset_path: Path | None = None
-        if preset:
-            preset_path = resolve_preset(preset, self.effect.name, self.effect.root, repo_presets_dir())
-            self._preset, issues = load_preset(preset_path, self.effect.params, self.effect.name, strict=False)
-            values = dict(self._preset.values)
-            for issue in issues:
-                self.log.add("warning", str(issue))
+        self._preset = opened.preset
+        values: dict[str, Any] = dict(opened.values)
+        preset_path = opened.preset_path
+        for w in opened.preset_warnings:
+            self.log.add("warning", w)
         self._build_renderer()
         self.model = ParamModel(self._marked(self.effect), values,
                                 preset_name=self._preset.name if self._preset else None, preset_path=preset_path)
         self.camera = OrbitCamera.from_spec(self.effect.spec.camera)
         self._camera_spec = self.effect.spec.camera
-        self.deps: DependencyMap = effect_dependencies(self.effect, repo_presets_dir(), self.model.values)
+        self.deps: DependencyMap = effect_dependencies(self.effect, self.effect.preset_roots, self.model.values)
         self._watched_textures = self._texture_values()
         self.watcher: FileWatcher | None = None
         if watch:
             self.watcher = FileWatcher(self.deps.directories(), on_change=(lambda _c: wake()) if wake else None)
             self.watcher.track(self.deps.files())
-            self.watcher.track(list_presets(self.effect.name, self.effect.root, repo_presets_dir()).values())
+            self.watcher.track(effect_presets(self.effect).values())
             self.watcher.start()
             for note in self.watcher.notes:
                 self.log.add("warning", note)
@@ -175,7 +175,7 @@ class Session:
         t0 = time.monotonic()
         why = "; ".join(reasons) or "manual reload"
         try:
-            effect = self.effect if same_effect else load_effect(self.effect.root)
+            effect = self.effect if same_effect else load_effect(self.effect.root, self.project)
         except EffectError as exc:
             self._fail(exc.messages, f"reload failed ({why}); still showing the last good image")
             self._record(reasons, first_event, t0, ok=False)
@@ -219,7 +219,7 @@ class Session:
     def _refresh_deps(self) -> None:
         self._watched_textures = self._texture_values()
         old = set(self.deps.directories())
-        self.deps = effect_dependencies(self.effect, repo_presets_dir(), self.model.values)
+        self.deps = effect_dependencies(self.effect, self.effect.preset_roots, self.model.values)
         if self.watcher is not None:
             for d in self.deps.directories():
                 if d not in old:
@@ -236,18 +236,18 @@ class Session:
         if self.model.dirty:
             self.log.add("warning", f"{name} changed on disk; your unsaved edits stay (Revert loads the file)")
             return
-        if self.load_preset(str(path)):
+        if self.switch_preset(str(path)):
             self.log.add("reload", f"{name} changed on disk: reloaded")
 
     # -- presets ----------------------------------------------------------------------------
 
     def presets(self) -> dict[str, Path]:
-        return list_presets(self.effect.name, self.effect.root, repo_presets_dir())
+        return effect_presets(self.effect)
 
-    def load_preset(self, ref: str) -> bool:
+    def switch_preset(self, ref: str) -> bool:
+        """Load a preset of the effect into the parameter model (one undo step); False with the issues logged."""
         try:
-            path = resolve_preset(ref, self.effect.name, self.effect.root, repo_presets_dir())
-            preset, issues = load_preset(path, self.model.params, self.effect.name, strict=False)
+            preset, path, issues = read_preset(self.effect, ref, params=self.model.params)
         except PresetError as exc:
             for issue in exc.issues:
                 self.log.add(issue.severity, str(issue))
@@ -255,28 +255,24 @@ class Session:
         for issue in issues:
             self.log.add("warning", str(issue))
         self._preset = preset
-        self.model.load_preset(preset.name, path, preset.values)
+        self.model.apply_preset(preset.name, path, preset.values)
         self.log.add("info", f"loaded preset {preset.name}")
         return True
 
     def preset_values(self, ref: str) -> dict[str, Any] | None:
         """A preset's values without applying them (for the A/B slots)."""
         try:
-            path = resolve_preset(ref, self.effect.name, self.effect.root, repo_presets_dir())
-            preset, _ = load_preset(path, self.model.params, self.effect.name, strict=False)
+            preset, _, _ = read_preset(self.effect, ref, params=self.model.params)
         except PresetError as exc:
             self.log.add("error", str(exc))
             return None
         return dict(preset.values)
 
     def save_dir(self) -> Path:
-        """Where new presets go: beside the effect's current preset, the repo's presets/, or the effect's own."""
+        """Where new presets go: beside the current preset, the project's presets folder, or the effect's own."""
         if self.model.preset_path is not None:
             return Path(self.model.preset_path).parent
-        root = self.effect.root.resolve()
-        if root.is_relative_to((REPO_ROOT / "effects").resolve()):
-            return repo_presets_dir() / self.effect.name
-        return root / "presets"
+        return self.project.save_dir(self.effect.root, self.effect.name)
 
     def save_preset(self, name: str | None = None) -> Path | None:
         """Save to the current preset (name None) or as a new one; fxlab's own write is not a reload."""
@@ -308,7 +304,7 @@ class Session:
 
     def revert(self) -> bool:
         if self.model.preset_path is not None and Path(self.model.preset_path).is_file():
-            return self.load_preset(str(self.model.preset_path))
+            return self.switch_preset(str(self.model.preset_path))
         return self.model.revert()
 
     # -- frames -----------------------------------------------------------------------------

@@ -23,10 +23,11 @@ def user_errors() -> tuple[type[BaseException], ...]:
     from fxlab.gl.context import GLUnavailable
     from fxlab.graph.errors import GraphError
     from fxlab.presets.model import PresetError
+    from fxlab.project import ProjectError
     from fxlab.runtime.executor import RenderError
     from fxlab.yamlio import YamlError
 
-    return (EffectError, GLUnavailable, GraphError, PresetError, RenderError, YamlError, CliError)
+    return (EffectError, GLUnavailable, GraphError, PresetError, ProjectError, RenderError, YamlError, CliError)
 
 
 def parse_size(text: str) -> tuple[int, int]:

@@ -13,14 +13,14 @@ from fxlab.runtime.executor import TIMING_METHODS
 
 
 def cmd_bench(args: argparse.Namespace) -> int:
-    from fxlab.effects import load_effect
-    from fxlab.runtime.render import load_values, shared_context
+    from fxlab.app.opening import open_effect
+    from fxlab.runtime.render import shared_context
 
-    effect = load_effect(args.effect)
-    values, warnings = load_values(effect, args.preset)
-    for w in [*effect.warnings, *warnings]:
+    opened = open_effect(args.effect, args.preset)
+    for w in opened.warnings:
         print(f"warning: {w}", file=sys.stderr)
-    report = bench_effect(shared_context(), effect, values, args.size, args.frames, args.warmup, args.method)
+    report = bench_effect(shared_context(), opened.effect, opened.values, args.size, args.frames, args.warmup,
+                          args.method)
     if args.json:
         print(json.dumps(report.as_dict(), indent=2))
     else:

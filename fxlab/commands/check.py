@@ -7,18 +7,19 @@ import sys
 from collections.abc import Sequence
 from typing import Any, TextIO
 
-from fxlab.effects import EffectError, list_effects, load_effect, repo_presets_dir
+from fxlab.app.opening import effect_presets, open_effect
+from fxlab.effects import EffectError
 from fxlab.gl.context import GLUnavailable
 from fxlab.graph.compile import compile_plan
 from fxlab.graph.errors import GraphError
 from fxlab.presets.model import PresetError, load_preset
-from fxlab.presets.store import list_presets
+from fxlab.project import current_project
 from fxlab.testing.settings import snapshot_problems
 
 
 def check_effects(refs: Sequence[str], gl: bool, out: TextIO) -> bool:
     """Report every problem of every effect; True when there were none."""
-    targets = list(refs) or list(list_effects())
+    targets = list(refs) or list(current_project().own_effects())
     ok = True
     for ref in targets:
         problems, notes = check_one(ref, gl)
@@ -36,7 +37,7 @@ def check_one(ref: str, gl: bool) -> tuple[list[str], list[str]]:
     problems: list[str] = []
     notes: list[str] = []
     try:
-        effect = load_effect(ref)
+        effect = open_effect(ref).effect
     except EffectError as exc:
         return exc.messages, notes
     notes += effect.warnings
@@ -58,7 +59,7 @@ def check_one(ref: str, gl: bool) -> tuple[list[str], list[str]]:
         except GLUnavailable as exc:
             problems.append(str(exc))
     problems += snapshot_problems(effect)
-    presets = list_presets(effect.name, effect.root, repo_presets_dir())
+    presets = effect_presets(effect)
     if not presets:
         notes.append("no presets")
     for path in presets.values():

@@ -35,10 +35,10 @@ def cmd_list(args: argparse.Namespace) -> int:
 
 
 def cmd_params(args: argparse.Namespace) -> int:
-    from fxlab.effects import load_effect
+    from fxlab.app.opening import open_effect
     from fxlab.runtime.introspect import mark_effect_active
 
-    effect = load_effect(args.effect)
+    effect = open_effect(args.effect).effect
     params = effect.params
     note = ""
     if not args.no_gl:
@@ -115,11 +115,11 @@ def _short(v: Any) -> str:
 
 
 def cmd_graph(args: argparse.Namespace) -> int:
-    from fxlab.effects import load_effect
+    from fxlab.app.opening import open_effect
     from fxlab.graph.compile import compile_plan
     from fxlab.graph.dot import plan_to_dot
 
-    effect = load_effect(args.effect)
+    effect = open_effect(args.effect).effect
     plan = compile_plan(effect.spec, effect.shader_interfaces(), effect.bool_params())
     if args.dot:
         text = plan_to_dot(plan)
@@ -137,13 +137,13 @@ def cmd_render(args: argparse.Namespace) -> int:
     import numpy as np
 
     from fxlab import imageio
-    from fxlab.effects import load_effect
+    from fxlab.app.opening import open_effect
     from fxlab.runtime.frame import FrameInputs
-    from fxlab.runtime.render import load_values, render_effect
+    from fxlab.runtime.render import render_effect
 
-    effect = load_effect(args.effect)
-    values, warnings = load_values(effect, args.preset)
-    for w in effect.warnings + warnings:
+    opened = open_effect(args.effect, args.preset)
+    effect, values = opened.effect, opened.values
+    for w in opened.warnings:
         print(f"warning: {w}", file=sys.stderr)
     inputs = FrameInputs(time=args.time, frame=args.frame)
     outcome = render_effect(

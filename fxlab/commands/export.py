@@ -43,21 +43,18 @@ def _writer(fmt: str) -> Callable[[ExportJob, Path], ExportResult]:
 
 def export_effect(effect_ref: str, preset_ref: str | None, fmt: str, out: Path | None) -> ExportResult:
     """Load, validate (strictly: a bad preset value is refused by key) and write one export."""
-    from fxlab.effects import load_effect, repo_presets_dir
-    from fxlab.presets.model import load_preset
-    from fxlab.presets.store import resolve_preset
+    from fxlab.app.opening import open_effect
 
-    effect = load_effect(effect_ref)
-    values: dict[str, object] = {}
+    opened = open_effect(effect_ref, preset_ref, strict=True)
+    for w in opened.preset_warnings:
+        print(f"warning: {w}", file=sys.stderr)
+    values: dict[str, object] = dict(opened.values)
     name, description = "defaults", ""
-    if preset_ref:
-        path = resolve_preset(preset_ref, effect.name, effect.root, repo_presets_dir())
-        preset, issues = load_preset(path, effect.params, effect.name, strict=True)
-        for issue in issues:
-            print(f"warning: {issue}", file=sys.stderr)
-        values, name, description = dict(preset.values), preset.name, preset.description
-    job = prepare(effect, values, name, description)
-    target = out or Path("exports") / fmt / f"{job.stem}{SUFFIX[fmt]}"
+    if opened.preset is not None:
+        name, description = opened.preset.name, opened.preset.description
+    job = prepare(opened.effect, values, name, description)
+    base = opened.project.export_dir or Path("exports")
+    target = out or base / fmt / f"{job.stem}{SUFFIX[fmt]}"
     return _writer(fmt)(job, target)
 
 
@@ -96,9 +93,9 @@ def _to_stdout(args: argparse.Namespace) -> int:
 
 def import_file(path: Path, effect_ref: str, fmt: str | None = None) -> tuple[object, ImportResult]:
     """Read an exported/engine file back into validated values for the effect."""
-    from fxlab.effects import load_effect
+    from fxlab.app.opening import open_effect
 
-    effect = load_effect(effect_ref)
+    effect = open_effect(effect_ref).effect
     kind = fmt or IMPORTERS.get(path.suffix.lower())
     if kind is None:
         known = ", ".join(f"{s} ({k})" for s, k in IMPORTERS.items())

@@ -49,7 +49,8 @@ def register(subparsers: Any) -> None:
     p.add_argument("--force", action="store_true", help="with --update: bless even on a non-reference renderer")
     p.add_argument("--report", type=Path, metavar="DIR",
                    help="folder for the HTML report and failure images (default out/snapshot-report on failure)")
-    p.add_argument("--jobs", type=_jobs, default=1, metavar="N", help="render in N processes (0: one per core)")
+    p.add_argument("--jobs", type=_jobs, default=None, metavar="N",
+                   help="render in N processes (0: one per core; default 1 or the project's snapshot.jobs)")
     p.add_argument("--timeout", type=_timeout, default=None, metavar="S",
                    help="fail a case that renders for longer than S seconds (default 120; 0: none, and "
                    "render in this process when --jobs is 1)")
@@ -93,12 +94,18 @@ class _Progress:
 
 
 def cmd_snapshot(args: argparse.Namespace) -> int:
+    from fxlab.project import current_project
     from fxlab.testing.compare import SnapshotSettingsError
     from fxlab.testing.runner import DEFAULT_TIMEOUT
     from fxlab.testing.settings import DEFAULT_SIZE
     from fxlab.testing.suite import SnapshotRefused, collect_cases, run_suite
 
-    size = args.size or DEFAULT_SIZE
+    defaults = current_project().snapshot
+    size = args.size or defaults.size or DEFAULT_SIZE
+    if args.jobs is None:
+        args.jobs = _jobs(str(defaults.jobs)) if defaults.jobs is not None else 1
+    if args.timeout is None and defaults.timeout is not None:
+        args.timeout = defaults.timeout
     if args.drift is not None:
         return _drift(args, size)
     tty = sys.stderr.isatty()

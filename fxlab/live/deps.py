@@ -16,7 +16,7 @@ from pathlib import Path
 
 from fxlab.effects import Effect
 from fxlab.params.spec import Value
-from fxlab.presets.store import PRESET_SUFFIXES, preset_dirs
+from fxlab.presets.store import PRESET_SUFFIXES, PresetRoots, preset_dirs
 
 SOURCE_SUFFIXES = (".glsl", ".frag", ".vert", ".geom", ".comp", ".h", ".inc", ".yaml", ".yml")
 
@@ -74,7 +74,7 @@ def _norm(path: Path) -> Path:
 
 def effect_dependencies(
     effect: Effect,
-    repo_presets: Path | None = None,
+    preset_roots: PresetRoots = None,
     values: Mapping[str, Value] | None = None,
 ) -> DependencyMap:
     """Build the map for a loaded effect (values: current parameter values, for texture paths)."""
@@ -103,7 +103,7 @@ def effect_dependencies(
             continue
         for candidate in _texture_paths(p.texture, (values or {}).get(p.name)):
             add(root / candidate, Role.TEXTURE)
-    dirs = tuple(_norm(d) for d in preset_dirs(root, repo_presets, effect.name))
+    dirs = tuple(_norm(d) for d in preset_dirs(root, preset_roots, effect.name))
     return DependencyMap(
         root=root,
         roles={k: frozenset(v) for k, v in roles.items()},

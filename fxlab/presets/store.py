@@ -1,7 +1,7 @@
 """Where an effect's presets live, and saving them without ever losing the previous file.
 
-Presets are searched in the effect's own `presets/` folder first, then in the repository's
-`presets/<effect>/` (docs/effect-format.md). Saves go through `atomic_write_text`: a crash,
+Presets are searched in the effect's own `presets/` folder first, then in `<root>/<effect>/`
+for each preset root the project names (docs/effect-format.md). Saves go through `atomic_write_text`: a crash,
 a full disk or a kill at any moment leaves either the old file or the new one, never a
 truncated mix.
 """
@@ -21,14 +21,22 @@ from .model import Preset, PresetError, PresetIssue, dump_preset, parse_preset
 PRESET_SUFFIXES = (".yaml", ".yml")
 
 
-def preset_dirs(effect_dir: Path, repo_presets: Path | None, effect_name: str | None = None) -> list[Path]:
+PresetRoots = Path | Sequence[Path] | None  # folders holding <effect>/<name>.yaml
+
+
+def _roots(preset_roots: PresetRoots) -> list[Path]:
+    if preset_roots is None:
+        return []
+    return [preset_roots] if isinstance(preset_roots, Path) else list(preset_roots)
+
+
+def preset_dirs(effect_dir: Path, preset_roots: PresetRoots, effect_name: str | None = None) -> list[Path]:
     """Folders searched for an effect's presets, in priority order (they need not exist).
 
     `effect_name` defaults to the effect folder's name.
     """
     dirs = [effect_dir / "presets"]
-    if repo_presets is not None:
-        dirs.append(repo_presets / (effect_name or effect_dir.name))
+    dirs += [root / (effect_name or effect_dir.name) for root in _roots(preset_roots)]
     unique: list[Path] = []
     for d in dirs:
         if not any(_same(d, u) for u in unique):
@@ -48,10 +56,10 @@ def _is_preset_file(p: Path) -> bool:
     return p.suffix in PRESET_SUFFIXES and not p.name.startswith(".") and p.is_file()
 
 
-def list_presets(effect_name: str, effect_dir: Path, repo_presets: Path | None) -> dict[str, Path]:
-    """Preset name -> file; the effect's own folder wins over the repository's on a clash."""
+def list_presets(effect_name: str, effect_dir: Path, preset_roots: PresetRoots) -> dict[str, Path]:
+    """Preset name -> file; the effect's own folder wins over the preset roots, earlier roots over later."""
     found: dict[str, Path] = {}
-    for d in preset_dirs(effect_dir, repo_presets, effect_name):
+    for d in preset_dirs(effect_dir, preset_roots, effect_name):
         try:
             entries = sorted(d.iterdir())
         except OSError:  # missing or unreadable folder: nothing to list there
@@ -67,7 +75,7 @@ def _looks_like_path(ref: str) -> bool:
     return any(s in ref for s in seps) or ref.endswith(PRESET_SUFFIXES)
 
 
-def resolve_preset(ref: str, effect_name: str, effect_dir: Path, repo_presets: Path | None) -> Path:
+def resolve_preset(ref: str, effect_name: str, effect_dir: Path, preset_roots: PresetRoots) -> Path:
     """A preset name of the effect, or a path to a preset file -> the file to load."""
     if _looks_like_path(ref):
         candidate = Path(ref)
@@ -76,7 +84,7 @@ def resolve_preset(ref: str, effect_name: str, effect_dir: Path, repo_presets: P
         if os.sep in ref or (os.altsep and os.altsep in ref):
             raise PresetError([PresetIssue(ref, None, None, "no such preset file")])
         ref = candidate.stem  # "sunset.yaml" with no such file here: try it as a name
-    available = list_presets(effect_name, effect_dir, repo_presets)
+    available = list_presets(effect_name, effect_dir, preset_roots)
     if ref in available:
         return available[ref]
     if available:
@@ -84,7 +92,7 @@ def resolve_preset(ref: str, effect_name: str, effect_dir: Path, repo_presets: P
         hint = f"did you mean {near!r}? " if near else ""
         listing = f"{hint}available: {', '.join(sorted(available))}"
     else:
-        where = " or ".join(str(d) for d in preset_dirs(effect_dir, repo_presets, effect_name))
+        where = " or ".join(str(d) for d in preset_dirs(effect_dir, preset_roots, effect_name))
         listing = f"the effect has no presets (looked in {where})"
     message = f"no preset {ref!r} for effect {effect_name!r}; {listing}"
     raise PresetError([PresetIssue(ref, None, None, message)])

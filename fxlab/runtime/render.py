@@ -1,4 +1,4 @@
-"""One-shot headless renders: the path shared by `fxlab render`, snapshots and tests."""
+"""One-shot headless renders of a loaded effect: the path shared by `fxlab render`, snapshots and tests."""
 
 from __future__ import annotations
 
@@ -9,11 +9,9 @@ from typing import Any
 
 import numpy as np
 
-from fxlab.effects import Effect, load_effect, repo_presets_dir
+from fxlab.effects import Effect, load_effect
 from fxlab.gl.context import create_headless_context, renderer_info
 from fxlab.params.spec import Value
-from fxlab.presets.model import Preset, load_preset
-from fxlab.presets.store import resolve_preset
 from fxlab.runtime.executor import FrameResult, Renderer
 from fxlab.runtime.frame import FrameInputs
 
@@ -34,22 +32,6 @@ class RenderOutcome:
     result: FrameResult
     warnings: list[str] = field(default_factory=list)
     renderer: dict[str, str | None] = field(default_factory=dict)
-
-
-def load_values(
-    effect: Effect, preset_ref: str | None, strict: bool = False
-) -> tuple[dict[str, Value], list[str]]:
-    """Preset values for an effect (lenient by default: what fits loads, the rest becomes warnings)."""
-    if not preset_ref:
-        return {}, []
-    path = resolve_preset(preset_ref, effect.name, effect.root, repo_presets_dir())
-    preset, issues = load_preset(path, effect.params, effect.name, strict=strict)
-    return dict(preset.values), [str(i) for i in issues]
-
-
-def load_preset_for(effect: Effect, preset_ref: str) -> Preset:
-    path = resolve_preset(preset_ref, effect.name, effect.root, repo_presets_dir())
-    return load_preset(path, effect.params, effect.name, strict=False)[0]
 
 
 def render_effect(

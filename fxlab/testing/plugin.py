@@ -24,6 +24,7 @@ import pytest
 if TYPE_CHECKING:
     import numpy as np
 
+    from fxlab.project import Project
     from fxlab.testing.golden import Outcome
     from fxlab.testing.settings import Case
 
@@ -102,6 +103,13 @@ def pytest_terminal_summary(terminalreporter: Any, exitstatus: int, config: pyte
         terminalreporter.write_line(f"fxlab snapshot report: {index} ({state.reported} image(s) reported)")
 
 
+def _project(config: pytest.Config) -> Project:
+    """The fxlab project of this run: $FXLAB_PROJECT, else the one found from pytest's rootdir upward."""
+    from fxlab.project import current_project, discover
+
+    return current_project() if os.environ.get("FXLAB_PROJECT") else discover(Path(config.rootpath))
+
+
 class Snapshot:
     """What the `fxlab_snapshot` fixture gives a test: render effects and compare them with goldens."""
 
@@ -110,8 +118,14 @@ class Snapshot:
         self._state = state
         _start_report(request.config, state)
         self.test_dir = Path(request.path).parent
-        self.golden_dir = (Path(request.config.rootpath) / state.golden_dir if state.golden_dir
-                           else self.test_dir / "golden")
+        self.project = _project(request.config)
+        if state.golden_dir:
+            self.golden_dir = Path(request.config.rootpath) / state.golden_dir
+        elif self.project.config is not None:  # a project file names the golden folder
+            self.golden_dir = self.project.golden_dir
+        else:
+            self.golden_dir = self.test_dir / "golden"
+        self._default_size = self.project.snapshot.size
 
     # -- rendering ---------------------------------------------------------------------------
 
@@ -135,17 +149,16 @@ class Snapshot:
         """The cases `fxlab snapshot` would render for this effect and preset (several if it lists times)."""
         from dataclasses import replace
 
-        from fxlab.effects import load_effect, repo_presets_dir
-        from fxlab.presets.store import resolve_preset
+        from fxlab.app.opening import find_preset, open_effect
         from fxlab.testing.settings import DEFAULT_SIZE, DEFAULTS_CASE, Case, effect_settings, preset_cases
 
-        eff = load_effect(self._effect_ref(effect))
-        base_size, tol = effect_settings(eff, DEFAULT_SIZE)
+        eff = open_effect(self._effect_ref(effect), project=self.project).effect
+        base_size, tol = effect_settings(eff, self._default_size or DEFAULT_SIZE)
         if preset is None:
             cases = [Case(eff.name, eff.root, None, None, DEFAULTS_CASE, base_size, tolerance=tol)]
         else:
             local = self.test_dir / preset
-            path = resolve_preset(str(local) if local.is_file() else preset, eff.name, eff.root, repo_presets_dir())
+            path = find_preset(eff, str(local) if local.is_file() else preset)
             cases = preset_cases(eff, path.stem, path, base_size, tol)
         if size is not None:
             cases = [replace(c, size=size) for c in cases]

@@ -54,10 +54,10 @@ def _known_errors() -> tuple[type[BaseException], ...]:
 
 def render_case(case: Case, ctx: Any = None, cache: dict[Path, Any] | None = None) -> Rendered:
     """Render one case; every failure (bad effect, preset, shader, driver crash text) becomes `error`."""
-    from fxlab.effects import load_effect
+    from fxlab.app.opening import load_values, open_effect
     from fxlab.gl.context import renderer_info
     from fxlab.runtime.frame import FrameInputs
-    from fxlab.runtime.render import load_values, render_effect, shared_context
+    from fxlab.runtime.render import render_effect, shared_context
 
     start = time.perf_counter()
     out = Rendered(case.key)
@@ -69,7 +69,7 @@ def render_case(case: Case, ctx: Any = None, cache: dict[Path, Any] | None = Non
         out.renderer = renderer_info(ctx).as_dict()
         effect = cache.get(case.effect_root) if cache is not None else None
         if effect is None:
-            effect = load_effect(case.effect_root)
+            effect = open_effect(case.effect_root).effect
             if cache is not None:
                 cache[case.effect_root] = effect
         values, warnings = load_values(effect, str(case.preset_path)) if case.preset_path else ({}, [])

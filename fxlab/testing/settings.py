@@ -19,7 +19,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 from fxlab import yamlio
-from fxlab.effects import Effect, repo_presets_dir
+from fxlab.effects import Effect
 from fxlab.params.values import closest_name
 from fxlab.presets.store import list_presets
 from fxlab.testing.compare import SnapshotSettingsError, Tolerance, real_number
@@ -172,7 +172,7 @@ def _failed(base: Case, problem: str) -> Case:
 
 
 def effect_presets(effect: Effect) -> dict[str, Path]:
-    return list_presets(effect.name, effect.root, repo_presets_dir())
+    return list_presets(effect.name, effect.root, effect.preset_roots)
 
 
 def effect_cases(effect: Effect, default_size: tuple[int, int] = DEFAULT_SIZE) -> list[Case]:

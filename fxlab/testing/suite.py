@@ -13,7 +13,9 @@ from typing import Any
 
 import numpy as np
 
-from fxlab.effects import REPO_ROOT, EffectError, list_effects, load_effect, resolve_effect
+from fxlab.app.opening import open_effect
+from fxlab.effects import EffectError, resolve_effect
+from fxlab.project import current_project
 from fxlab.testing.compare import Tolerance, difference
 from fxlab.testing.golden import REPORTED, Outcome, bless, golden_path, judge
 from fxlab.testing.manifest import Blessing, Manifest
@@ -25,11 +27,12 @@ STATUSES = ("passed", "failed", "new", "advisory", "updated")
 
 
 def default_golden_dir() -> Path:
-    return REPO_ROOT / "tests" / "golden"
+    """The project's golden folder (tests/golden/ without a project file)."""
+    return current_project().golden_dir
 
 
 def default_report_dir() -> Path:
-    return Path("out") / "snapshot-report"
+    return current_project().snapshot.report or Path("out") / "snapshot-report"
 
 
 class SnapshotRefused(Exception):
@@ -57,12 +60,12 @@ class SuiteResult:
 
 
 def collect_cases(refs: Sequence[str], default_size: tuple[int, int] = DEFAULT_SIZE) -> tuple[list[Case], set[str]]:
-    """Cases of the named effects (all shipped ones when none are named) and the effects that loaded.
+    """Cases of the named effects (the project's own when none are named) and the effects that loaded.
 
     An unknown effect name raises EffectError (a usage mistake); an effect that exists but
     does not load becomes one failing case carrying the loader's messages.
     """
-    folders = [resolve_effect(r) for r in refs] if refs else list(list_effects().values())
+    folders = [resolve_effect(r) for r in refs] if refs else list(current_project().own_effects().values())
     cases: list[Case] = []
     loaded: set[str] = set()
     seen: set[Path] = set()
@@ -71,7 +74,7 @@ def collect_cases(refs: Sequence[str], default_size: tuple[int, int] = DEFAULT_S
             continue
         seen.add(folder)
         try:
-            effect = load_effect(folder)
+            effect = open_effect(folder).effect
         except EffectError as exc:
             cases.append(Case(folder.name, folder, None, None, "(effect)", default_size, problem=str(exc)))
             continue

@@ -20,6 +20,7 @@ import glfw
 import numpy as np
 from imgui_bundle import imgui
 
+from fxlab.app.opening import OpenedEffect
 from fxlab.app.session import Session
 from fxlab.gl.present import UiDrawer, read_screen, wrap_window_context
 from fxlab.ui.backend import ImguiPlatform, open_window
@@ -40,7 +41,7 @@ MAX_FPS = 60.0
 class Workbench:
     def __init__(
         self,
-        effect: str | Path,
+        effect: str | Path | OpenedEffect,
         preset: str | None = None,
         *,
         render_size: tuple[int, int] = (640, 360),
@@ -259,18 +260,9 @@ def run_workbench(effect: str, preset: str | None = None, **options: Any) -> int
     if problem:
         print(f"fxlab: {problem}", file=sys.stderr)
         return 2
-    from fxlab.effects import repo_presets_dir, resolve_effect
-    from fxlab.graph.errors import GraphError
-    from fxlab.graph.spec import load_effect_spec
-    from fxlab.presets.store import resolve_preset
+    from fxlab.app.opening import open_effect
 
-    root = resolve_effect(effect)  # an unknown effect or preset fails here, before a window flashes up
-    if preset:
-        try:
-            name = load_effect_spec(root).name
-        except GraphError:
-            name = root.name  # a broken effect.yaml still opens: the log shows its errors
-        resolve_preset(preset, name, root, repo_presets_dir())
+    opened = open_effect(effect, preset)  # an unknown or broken effect or preset fails here, before a window opens
     run_opts = {k: options.pop(k) for k in ("quit_after", "screenshot_after", "screenshot_path") if k in options}
-    bench = Workbench(effect, preset, **options)
+    bench = Workbench(opened, **options)
     return bench.run(**run_opts)

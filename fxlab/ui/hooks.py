@@ -92,7 +92,7 @@ class Hook:
                 out = s.screenshot(Path(cmd["path"]))
                 return {"ok": out is not None, "path": str(out)}
             if op == "load_preset":
-                return {"ok": s.load_preset(cmd["name"])}
+                return {"ok": s.switch_preset(cmd["name"])}
             if op == "save_preset":
                 out = s.save_preset(cmd.get("name"))
                 return {"ok": out is not None, "path": str(out)}

@@ -54,7 +54,7 @@ class PresetsPanel:
             current = pname == m.preset_name
             clicked, _ = imgui.selectable(f"{pname}##preset", current)
             if clicked:
-                s.load_preset(pname)
+                s.switch_preset(pname)
             if imgui.begin_popup_context_item():
                 for slot in ("A", "B"):
                     if imgui.menu_item_simple(f"Put into slot {slot}"):

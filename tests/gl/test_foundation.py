@@ -8,10 +8,11 @@ from typing import Any
 import numpy as np
 import pytest
 
+from fxlab.app.opening import load_values
 from fxlab.effects import load_effect
 from fxlab.gl.context import renderer_info
 from fxlab.runtime.introspect import mark_effect_active
-from fxlab.runtime.render import load_values, render_effect
+from fxlab.runtime.render import render_effect
 from tests.helpers import write_effect
 
 pytestmark = pytest.mark.gl

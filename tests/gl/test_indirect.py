@@ -13,11 +13,11 @@ from typing import Any
 import numpy as np
 import pytest
 
+from fxlab.app.opening import load_values
 from fxlab.effects import Effect, load_effect
 from fxlab.gl.context import set_seamless_cube
 from fxlab.params.spec import Value
 from fxlab.runtime.executor import Renderer
-from fxlab.runtime.render import load_values
 from fxlab.scene.camera import cube_direction, cube_faces_for_directions, cube_texel_directions
 
 pytestmark = pytest.mark.gl

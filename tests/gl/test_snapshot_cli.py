@@ -1,7 +1,8 @@
 """`fxlab snapshot` end to end, on a copy of the shipped effects, presets and goldens.
 
-The copy lives in a temporary FXLAB_HOME, so editing a shader there is exactly what a designer
-does in a checkout: the run must fail for the affected presets only, with diff images that
+The copy is a temporary project folder (found from the working folder, without a project
+file), so editing a shader there is exactly what a designer does in their own repository: the
+run must fail for the affected presets only, with diff images that
 show where, and pass again after `--update`.
 """
 
@@ -38,8 +39,9 @@ def home(tmp_path: Path) -> Path:
 
 
 def _env(home: Path, **extra: str) -> dict[str, str]:
-    env = dict(os.environ, FXLAB_HOME=str(home), EGL_PLATFORM="surfaceless", **extra)
+    env = dict(os.environ, EGL_PLATFORM="surfaceless", **extra)
     env.pop("FXLAB_EFFECTS_PATH", None)
+    env.pop("FXLAB_PROJECT", None)
     return env
 
 

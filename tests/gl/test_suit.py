@@ -11,11 +11,12 @@ from typing import Any
 import numpy as np
 import pytest
 
+from fxlab.app.opening import load_values
 from fxlab.effects import Effect, load_effect
 from fxlab.params.spec import ParamSpec, Value
 from fxlab.runtime.executor import Renderer
 from fxlab.runtime.introspect import mark_effect_active
-from fxlab.runtime.render import load_values, render_effect
+from fxlab.runtime.render import render_effect
 from fxlab.scene.primitives import generate
 from fxlab.scene.transforms import model_matrix
 from tests.helpers import REPO, write_effect

@@ -16,10 +16,11 @@ import numpy as np
 import pytest
 from scipy.ndimage import convolve1d
 
+from fxlab.app.opening import load_values
 from fxlab.effects import load_effect
 from fxlab.params.values import coerce_value
 from fxlab.runtime.executor import Renderer
-from fxlab.runtime.render import load_values, render_effect
+from fxlab.runtime.render import render_effect
 from fxlab.scene.textures import ramp
 from tests.helpers import REPO, run_fxlab, write_effect
 

@@ -14,9 +14,10 @@ from pathlib import Path
 
 import pytest
 
-from fxlab.effects import REPO_ROOT, EffectError, load_effect
+from fxlab.effects import EffectError, load_effect
 from fxlab.testing.settings import Case, effect_cases, effect_presets
 
+REPO_ROOT = Path(__file__).resolve().parents[2]
 GOLDEN = REPO_ROOT / "tests" / "golden"
 REPORT = REPO_ROOT / "out" / "snapshot-report"
 
@@ -102,8 +103,8 @@ def test_render_matches_its_golden(case: Case, suite: dict[str, object]) -> None
 @pytest.mark.gl
 @pytest.mark.parametrize("case", CASES, ids=[c.key for c in CASES])
 def test_float_targets_hold_no_nan_or_inf(case: Case) -> None:
+    from fxlab.app.opening import load_values
     from fxlab.runtime.frame import FrameInputs
-    from fxlab.runtime.render import load_values
     from fxlab.testing.finite import non_finite_targets
 
     assert case.problem is None, case.problem

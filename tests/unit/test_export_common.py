@@ -19,11 +19,12 @@ from hypothesis import given
 from hypothesis import strategies as st
 from PIL import Image
 
-from fxlab.effects import Effect, list_effects, load_effect, repo_presets_dir
+from fxlab.effects import Effect, list_effects, load_effect
 from fxlab.export.common import ExportError, ExportJob, float32_text, prepare
 from fxlab.params.spec import ParamSpec, Value
 from fxlab.presets.model import load_preset
 from fxlab.presets.store import list_presets
+from fxlab.project import current_project
 from tests.helpers import write_effect
 
 EVERY_KIND_FRAG = """
@@ -114,7 +115,7 @@ def shipped_presets() -> list[tuple[str, str | None]]:
     out: list[tuple[str, str | None]] = []
     for name, folder in list_effects().items():
         out.append((name, None))
-        out += [(name, p) for p in list_presets(name, folder, repo_presets_dir())]
+        out += [(name, p) for p in list_presets(name, folder, current_project().preset_roots(folder))]
     return out
 
 
@@ -122,7 +123,7 @@ def shipped_job(effect_name: str, preset: str | None) -> ExportJob:
     effect = load_effect(effect_name)
     if preset is None:
         return prepare(effect, {}, "defaults")
-    path = list_presets(effect.name, effect.root, repo_presets_dir())[preset]
+    path = list_presets(effect.name, effect.root, effect.preset_roots)[preset]
     loaded, _ = load_preset(path, effect.params, effect.name, strict=True)
     return prepare(effect, loaded.values, preset, loaded.description)
 

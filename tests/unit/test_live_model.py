@@ -68,7 +68,7 @@ def test_dirty_follows_the_baseline_not_the_history(params: list[ParamSpec]) -> 
 def test_preset_load_save_and_revert(params: list[ParamSpec], tmp_path: Path) -> None:
     m = ParamModel(params)
     m.set("rimPower", 2.0)
-    m.load_preset("porcelain", tmp_path / "porcelain.yaml", {"specExponent": 900.0, "mapAmount": 0.0})
+    m.apply_preset("porcelain", tmp_path / "porcelain.yaml", {"specExponent": 900.0, "mapAmount": 0.0})
     assert m.get("rimPower") == 5.0  # unmentioned: back to default
     assert m.get("specExponent") == 900.0 and not m.dirty
     m.set("specExponent", 500.0)

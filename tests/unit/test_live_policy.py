@@ -7,10 +7,12 @@ from pathlib import Path
 
 import pytest
 
-from fxlab.effects import REPO_ROOT, load_effect
+from fxlab.effects import load_effect
 from fxlab.live.deps import Role, effect_dependencies
 from fxlab.live.policy import plan_reload
 from fxlab.live.watcher import FileChange
+
+REPO_ROOT = Path(__file__).resolve().parents[2]
 
 
 @pytest.fixture
