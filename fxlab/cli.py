@@ -18,6 +18,7 @@ from fxlab.app.usage import CliError, user_errors
 # One module per command group, in the order `fxlab --help` lists them; each has register(subparsers).
 COMMAND_MODULES = (
     "fxlab.commands.effects",
+    "fxlab.commands.project",
     "fxlab.commands.check",
     "fxlab.commands.bench",
     "fxlab.commands.workbench",
@@ -60,6 +61,11 @@ def main(argv: Sequence[str] | None = None) -> int:
         return exc.code if isinstance(exc, CliError) else 2
     except KeyboardInterrupt:
         return 130
+    except BrokenPipeError:  # `fxlab list | head`: the reader left; stop quietly
+        import os
+
+        os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
+        return 0
 
 
 if __name__ == "__main__":

@@ -16,22 +16,35 @@ DEFAULT_EFFECT = "suit"
 
 
 def cmd_list(args: argparse.Namespace) -> int:
-    from fxlab.effects import list_effects
+    from fxlab.project import current_project
+
+    project = current_project()
+    own, library = project.own_effects(), project.library_effects()
+    if not own and not library:
+        print(f"no effects found (looked in {', '.join(map(str, project.search_dirs())) or 'no folders'})")
+        return 0
+    width = max(len(n) for n in [*own, *library])
+    if own:
+        _list_block(own, width)
+    else:
+        print(f"no effects in this project (looked in {', '.join(map(str, project.search_dirs()))})")
+    if library:
+        print(f"\nlibrary: shipped with fxlab ({project.library.effects if project.library else ''}), "
+              "used where the project has no effect of the name")
+        _list_block(library, width)
+    return 0
+
+
+def _list_block(effects: dict[str, Path], width: int) -> None:
     from fxlab.graph.errors import GraphError
     from fxlab.graph.spec import load_effect_spec
 
-    effects = list_effects()
-    if not effects:
-        print("no effects found")
-        return 0
-    width = max(len(n) for n in effects)
     for name, folder in effects.items():
         try:
             desc = load_effect_spec(folder).description
         except GraphError:
             desc = "(effect.yaml has errors: run fxlab check)"
         print(f"{name.ljust(width)}  {desc}")
-    return 0
 
 
 def cmd_params(args: argparse.Namespace) -> int:
