@@ -127,7 +127,8 @@ class Session:
         return True
 
     def _marked(self, effect: Effect) -> list[ParamSpec]:
-        params, note = mark_effect_active(effect, self.ctx)
+        built = self.renderer.programs if self.renderer is not None and self.renderer.effect is effect else None
+        params, note = mark_effect_active(effect, self.ctx, built)  # reuses the renderer's programs: one compile
         if note and not self.broken:
             self.log.add("info", note.splitlines()[0])
         return params

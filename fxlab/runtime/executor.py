@@ -30,6 +30,7 @@ from fxlab.graph.plan import Plan
 from fxlab.graph.spec import condition_holds
 from fxlab.params.spec import ParamSpec, Value
 from fxlab.runtime.frame import FrameInputs
+from fxlab.runtime.introspect import without_initializers
 from fxlab.runtime.passes import FrameEnv, PassRunner
 from fxlab.runtime.resources import ResourceError, ResourceSet, SceneMesh, build_mesh
 from fxlab.scene.camera import OrbitCamera
@@ -142,9 +143,13 @@ class Renderer:
     def _programs(self, effect: Effect, plan: Plan) -> dict[str, Program]:
         errors: list[str] = []
         programs: dict[str, Program] = {}
+        params = frozenset(p.name for p in effect.params)
         for planned in plan.passes:
             name = planned.spec.name
-            src = effect.sources[name]
+            # Parameters' initializers go (every frame writes their values): Mesa keeps a uniform that
+            # has one in the linked program even when nothing reads it, so the programs' active
+            # uniforms are then the true set, and the workbench needs no second compile to find it.
+            src = without_initializers(effect.sources[name], params)
             try:
                 programs[name] = build_program(self.ctx, src.vertex, src.fragment, src.geometry)
             except ShaderBuildError as exc:
@@ -154,6 +159,10 @@ class Renderer:
                 p.release()
             raise RenderError(errors)
         return programs
+
+    def active_uniforms(self) -> frozenset[str]:
+        """Uniforms some built program reads (passes the plan culled are not built)."""
+        return frozenset().union(*(p.active_uniforms() for p in self.programs.values()))
 
     def _meshes(self, effect: Effect, plan: Plan) -> dict[str, SceneMesh]:
         meshes: dict[str, SceneMesh] = {}

@@ -9,17 +9,23 @@ the line structure (and so every error location) stays exactly as it was.
 from __future__ import annotations
 
 import re
+from collections.abc import Collection
 
 _COMMENT = re.compile(r"//[^\n]*|/\*.*?\*/", re.S)
 _UNIFORM = re.compile(r"\buniform\b")
+_DECLARATOR = re.compile(r"(\w+)\s*(?:\[[^\]]*\]\s*)?$")
 
 
 def _blank_comments(text: str) -> str:
     return _COMMENT.sub(lambda m: re.sub(r"[^\n]", " ", m.group(0)), text)
 
 
-def strip_uniform_initializers(text: str) -> str:
-    """`uniform float a = 1.0, b, c = vec2(1, 2).x;` -> `uniform float a, b, c;` (newlines kept)."""
+def strip_uniform_initializers(text: str, names: Collection[str] | None = None) -> str:
+    """`uniform float a = 1.0, b, c = vec2(1, 2).x;` -> `uniform float a, b, c;` (newlines kept).
+
+    With `names`, only those uniforms lose their initializers (the ones whose values the
+    renderer writes every frame anyway); the others keep them.
+    """
     scan = _blank_comments(text)
     out: list[str] = []
     pos = 0
@@ -41,7 +47,7 @@ def strip_uniform_initializers(text: str) -> str:
                     break
             elif ch == "{" and depth == 0:
                 break
-            elif ch == "=" and depth == 0 and cut_from is None:
+            elif ch == "=" and depth == 0 and cut_from is None and _wanted(scan[seg_start:i], names):
                 pieces.append(text[seg_start:i].rstrip(" \t"))
                 cut_from = i
             elif ch in ",;" and depth == 0:
@@ -64,3 +70,10 @@ def strip_uniform_initializers(text: str) -> str:
         pos = i + 1
     out.append(text[pos:])
     return "".join(out)
+
+
+def _wanted(declarator: str, names: Collection[str] | None) -> bool:
+    if names is None:
+        return True
+    m = _DECLARATOR.search(declarator.strip())
+    return m is not None and m.group(1) in names

@@ -177,3 +177,26 @@ def test_save_without_a_preset_says_how(session: Session) -> None:
     assert session.model.preset_name is None
     assert session.save_preset() is None
     assert "press Save as" in session.log.entries[-1].text
+
+
+def test_opening_compiles_each_pass_once(gl_ctx: Any, tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
+    """The active flags come from the renderer's own programs, not from a second compile."""
+    from fxlab.gl import program
+    from fxlab.runtime import executor, introspect
+
+    built: list[str] = []
+
+    def counting(ctx: Any, vertex: Any, fragment: Any, geometry: Any = None) -> Any:
+        built.append(fragment.files[0])
+        return program.build_program(ctx, vertex, fragment, geometry)
+
+    monkeypatch.setattr(executor, "build_program", counting)
+    monkeypatch.setattr(introspect, "build_program", counting)
+    s = Session(gl_ctx, copy_effect(tmp_path / "fx"), size=(32, 32), watch=False)
+    try:
+        assert len(built) == len(s.effect.spec.passes)
+        monkeypatch.undo()
+        separately, note = introspect.mark_effect_active(s.effect, gl_ctx)  # its own compile, for comparison
+        assert not note and [p.active for p in s.model.params] == [p.active for p in separately]
+    finally:
+        s.close()

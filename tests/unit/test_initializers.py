@@ -33,3 +33,10 @@ def test_initializers_go_and_declarations_stay() -> None:
 def test_never_raises_and_keeps_line_count(text: str) -> None:
     out = strip_uniform_initializers(text)
     assert out.count("\n") == text.count("\n")
+
+
+def test_only_the_named_uniforms_lose_their_initializers() -> None:
+    text = "uniform float a = 1.0, b = 2.0;\nuniform vec2 c[2] = vec2[2](vec2(1), vec2(2));\nuniform int d = 3;\n"
+    out = strip_uniform_initializers(text, names={"b", "c"})
+    assert out == "uniform float a = 1.0, b;\nuniform vec2 c[2];\nuniform int d = 3;\n"
+    assert strip_uniform_initializers(text, names=()) == text
