@@ -444,4 +444,5 @@ def load_effect(folder_or_yaml: Path) -> s.EffectSpec:
         defines=defines, camera=camera,
         meshes=MappingProxyType(meshes), resources=MappingProxyType(resources), passes=tuple(passes),
         snapshot=plain(snap or {}), warnings=r.diags.warnings,
+        snapshot_source=top.get("snapshot"), snapshot_line=top.line_of("snapshot") if snap is not None else 0,
     )  # fmt: skip

@@ -301,6 +301,10 @@ class EffectSpec:
     passes: tuple[PassSpec, ...] = ()
     snapshot: Mapping[str, object] = field(default_factory=_empty)
     warnings: tuple[GraphDiagnostic, ...] = ()
+    # the `snapshot:` block as parsed, with its lines (a yamlio.LinedDict), and the line of its key:
+    # snapshot settings name file:line in their messages without reading effect.yaml again
+    snapshot_source: object = field(default=None, compare=False)
+    snapshot_line: int = 0
 
     def pass_named(self, name: str) -> PassSpec | None:
         return next((p for p in self.passes if p.name == name), None)

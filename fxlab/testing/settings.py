@@ -112,16 +112,12 @@ def _numbers(raw: object, key: str, where: Where, whole: bool) -> list[float]:
 
 
 def effect_settings(effect: Effect, default_size: tuple[int, int]) -> tuple[tuple[int, int], Tolerance]:
-    """Size and tolerance from effect.yaml's `snapshot:` (lines re-read for messages)."""
+    """Size and tolerance from effect.yaml's `snapshot:` (its lines kept by the effect's spec, for messages)."""
     block = effect.spec.snapshot
     if not block:
         return default_size, Tolerance()
-    try:
-        doc = yamlio.load(effect.spec.path)
-    except (yamlio.YamlError, OSError):
-        doc = None
-    lined = doc.get("snapshot") if isinstance(doc, yamlio.LinedDict) else None
-    where = _where(effect.spec.path, lined, doc.line_of("snapshot") if isinstance(doc, yamlio.LinedDict) else 0)
+    lined = effect.spec.snapshot_source
+    where = _where(effect.spec.path, lined, effect.spec.snapshot_line)
     _check_keys(block, EFFECT_KEYS, where, "effect.yaml")
     size = parse_size(block["size"], where) if "size" in block else default_size
     tol_where = _tolerance_where(effect.spec.path, lined, where)
