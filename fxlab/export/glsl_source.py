@@ -18,12 +18,8 @@ from dataclasses import dataclass
 from fxlab.export.common import ExportError, float32_text
 from fxlab.params.spec import GLSL_TYPES, GlslType, ParamSpec, Value
 from fxlab.shaders.builtins import is_builtin
+from fxlab.shaders.glsl_scan import tokenize
 
-_TOKEN = re.compile(
-    r"""(?P<nl>\n)|(?P<ws>[ \t\r\f\v]+)|(?P<lc>//[^\n]*)|(?P<bc>/\*.*?(?:\*/|\Z))
-    |(?P<id>[A-Za-z_]\w*)|(?P<num>\.?\d(?:[\w.]|[eE][+-])*)|(?P<p>.)""",
-    re.VERBOSE | re.DOTALL,
-)
 _LINE_DIRECTIVE = re.compile(r"^[ \t]*#[ \t]*line[ \t]+(\d+)(?:[ \t]+(\d+))?[ \t]*$", re.MULTILINE)
 _TEXTURE_NOTE = re.compile(r"""@texture\s*\(\s*(?:"[^"\n]*"|'[^'\n]*'|[^)\n]*)\s*\)""")
 _PRECISION = ("highp", "mediump", "lowp")
@@ -51,35 +47,15 @@ class _Comment:
 
 
 def _scan(text: str) -> tuple[list[_Tok], list[_Comment]]:
-    """Code tokens (preprocessor lines skipped, with their continuations) and comments."""
+    """Code tokens (preprocessor lines skipped, with their continuations) and comments, lines 0-based."""
     tokens: list[_Tok] = []
     comments: list[_Comment] = []
-    pos, line, at_line_start = 0, 0, True
-    n = len(text)
-    while pos < n:
-        if at_line_start and text[pos] == "#":
-            while True:  # a directive runs to the end of its line, backslash continuations included
-                end = text.find("\n", pos)
-                end = n if end < 0 else end
-                if end > 0 and text[end - 1] == "\\" and end < n:
-                    pos, line = end + 1, line + 1
-                    continue
-                pos = end
-                break
-            continue
-        m = _TOKEN.match(text, pos)
-        assert m is not None
-        kind, value = m.lastgroup or "p", m.group()
-        if kind == "nl":
-            line += 1
-            at_line_start = True
-        elif kind in ("lc", "bc"):
-            comments.append(_Comment(value, m.start(), m.end(), line))
-            line += value.count("\n")
-        elif kind != "ws":
-            tokens.append(_Tok(value, kind, m.start(), m.end(), line))
-            at_line_start = False
-        pos = m.end()
+    for t in tokenize(text):
+        end = t.start + len(t.text)
+        if t.kind == "comment":
+            comments.append(_Comment(t.text, t.start, end, t.line - 1))
+        elif t.code:
+            tokens.append(_Tok(t.text, "p" if t.kind == "op" else t.kind, t.start, end, t.line - 1))
     return tokens, comments
 
 

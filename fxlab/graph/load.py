@@ -391,7 +391,7 @@ def read_pass(r: Reader, item: object, line: int, index: int, output: str) -> s.
     )  # fmt: skip
 
 
-def load_effect(folder_or_yaml: Path) -> s.EffectSpec:
+def read_effect_spec(folder_or_yaml: Path) -> s.EffectSpec:
     """Read effect.yaml (or the one in a folder); raise GraphError with every problem found."""
     path = folder_or_yaml / "effect.yaml" if folder_or_yaml.is_dir() else folder_or_yaml
     try:

@@ -335,6 +335,6 @@ def implicit_output() -> ResourceSpec:
 
 def load_effect_spec(folder_or_yaml: Path) -> EffectSpec:
     """Load an effect folder (or its effect.yaml); raises GraphError listing every problem."""
-    from fxlab.graph.load import load_effect
+    from fxlab.graph.load import read_effect_spec
 
-    return load_effect(Path(folder_or_yaml))
+    return read_effect_spec(Path(folder_or_yaml))

@@ -11,7 +11,6 @@ from __future__ import annotations
 
 from collections.abc import Collection, Mapping
 from dataclasses import dataclass, field
-from pathlib import Path
 from typing import Any
 
 import numpy as np
@@ -374,7 +373,3 @@ def _placeholder(ctx: Any, sampler_type: str) -> GpuTexture:
 def default_timing(ctx: Any) -> str:
     """'finish' on software renderers (their timer queries miss rasterisation), else 'timer-query'."""
     return "finish" if glcontext.renderer_info(ctx).is_software else "timer-query"
-
-
-def render_paths(effect: Effect) -> list[Path]:
-    return sorted(effect.dependencies())

@@ -141,10 +141,6 @@ def build_mesh(spec: MeshSpec, root: Path) -> tuple[MeshData, np.ndarray]:
     return data, model
 
 
-def plan_bytes(plan: Plan, output: tuple[int, int]) -> int:
-    return sum(r.byte_size(output) for r in plan.resources.values())
-
-
 Color = tuple[float, float, float, float]
 
 

@@ -18,7 +18,7 @@ that texture lookups use; in read-back arrays row = t*N, column = s*N.
 from __future__ import annotations
 
 import math
-from collections.abc import Mapping, Sequence
+from collections.abc import Mapping
 from dataclasses import dataclass, field
 from typing import Any, Literal
 
@@ -320,9 +320,3 @@ class OrbitCamera:
         v = self.view()
         right, up = v[0, :3], v[1, :3]
         self.target = _t3(np.asarray(self.target) + dx * right + dy * up, "camera target")
-
-
-def cube_origin_matrices(origin: Sequence[float], near: float, far: float) -> list[tuple[F64, F64]]:
-    """(view, projection) per face: the u_faceView / u_faceProjection pairs of a cube pass."""
-    proj = cube_face_projection(near, far)
-    return [(v, proj) for v in cube_face_views(origin)]

@@ -1,12 +1,23 @@
-"""The forgiving scanner under the uniform parser: GLSL text to tokens, comments and directives.
+"""fxlab's GLSL scanner: a lossless tokenizer for rewriting, and the uniform parser's forgiving scan.
+
+`tokenize` splits text into tokens that cover it exactly (whitespace, newlines, comments,
+whole preprocessor lines, numbers, names, operators): `fxlab lift`, the GLSL baker of
+`fxlab export` and the initializer stripper edit source through it byte for byte. Numbers
+follow the GLSL 4.x grammar with maximal munch, so `1e-3`, `.5`, `2.f`, `1.5lf`, `0x1Fu` and
+`017` are single tokens and a swizzle such as `v.xy` never starts a number. An unterminated
+`/*` becomes one comment token to the end, marked `unterminated`; the callers decide whether
+that is an error.
+
+`Scan` is the view the uniform parser needs:
 
 fxlab.shaders.uniforms reads declarations from include-expanded source, so it needs more than
 tokens: the comments (annotations live there, `///` doc lines included), the object-like
 `#define`s (initializers and array sizes use them) and a map from each physical line back to
 the file and line it came from (`#line N S`, with fxlab.shaders.source's `S * stride + n`
 encoding). Preprocessor lines are skipped, never evaluated, so every `#if` branch is read.
-Unlike fxlab.lift.tokens this scanner drops whitespace and never raises; problems become
-warnings.
+It drops whitespace, groups malformed numbers such as `1f` into one token (so the parser can
+warn about them by name) and never raises; problems become warnings. Preprocessor lines end
+where `directive_end` says, for both.
 """
 
 from __future__ import annotations
@@ -15,11 +26,14 @@ import bisect
 import re
 from collections.abc import Sequence
 from dataclasses import dataclass
+from typing import Literal
 
 from fxlab.params.spec import SourceLocation
 from fxlab.shaders.annotations import ParseWarning
 
-__all__ = ["LINE_STRIDE_MIN", "Comment", "Scan", "Tok", "lex"]
+__all__ = ["LINE_STRIDE_MIN", "Comment", "Scan", "Tok", "Token", "TokenKind", "directive_end", "lex", "tokenize"]
+
+TokenKind = Literal["ws", "nl", "comment", "directive", "num", "id", "op"]
 
 
 _TOKEN = re.compile(
@@ -35,6 +49,100 @@ _TOKEN = re.compile(
     """,
     re.VERBOSE | re.DOTALL,
 )
+
+
+@dataclass(frozen=True)
+class Token:
+    kind: TokenKind
+    text: str
+    start: int  # offset in the source
+    line: int  # 1-based line of the token's first character
+    unterminated: bool = False  # a /* comment that runs to the end of the text
+
+    @property
+    def code(self) -> bool:
+        """True for tokens the grammar sees (not whitespace, comments or preprocessor lines)."""
+        return self.kind in ("num", "id", "op")
+
+
+_NUMBER = re.compile(
+    r"""
+      0[xX][0-9a-fA-F]+[uU]?                          # hex integer
+    | (?:\d+\.\d*|\.\d+)(?:[eE][+-]?\d+)?(?:lf|LF|[fF])?  # fraction, optional exponent
+    | \d+[eE][+-]?\d+(?:lf|LF|[fF])?                  # integer mantissa with exponent
+    | \d+[uU]?                                        # decimal or octal integer
+    """,
+    re.VERBOSE,
+)
+_IDENT = re.compile(r"[A-Za-z_]\w*")
+_SPACE = re.compile(r"[ \t\r\f\v]+")
+_OPERATORS = ("<<=", ">>=", "++", "--", "<<", ">>", "<=", ">=", "==", "!=", "&&", "||", "^^",
+              "+=", "-=", "*=", "/=", "%=", "&=", "|=", "^=")  # fmt: skip
+
+
+def directive_end(text: str, pos: int) -> int:
+    """End of a preprocessor line starting at pos: up to a newline not escaped by `\\`.
+
+    A block comment opened on the line runs on to its end, as the preprocessor sees it; a
+    backslash ending a `//` comment splices the next line too (splicing comes first in GLSL's
+    preprocessor, as in C's).
+    """
+    n = len(text)
+    j = pos
+    while j < n:
+        if text.startswith("/*", j):
+            k = text.find("*/", j + 2)
+            j = n if k < 0 else k + 2
+        elif text.startswith("//", j):
+            k = text.find("\n", j)
+            j = n if k < 0 else k
+        elif text[j] == "\n":
+            if text[pos:j].rstrip("\r").endswith("\\"):
+                j += 1
+            else:
+                return j
+        else:
+            j += 1
+    return n
+
+
+def tokenize(text: str) -> list[Token]:
+    """Split GLSL source into tokens covering it exactly (see the module docstring)."""
+    tokens: list[Token] = []
+    pos, line, n = 0, 1, len(text)
+    line_start = True  # only whitespace since the last newline: a '#' starts a directive
+    while pos < n:
+        ch = text[pos]
+        kind: TokenKind
+        open_ = False
+        if ch == "\n":
+            end, kind = pos + 1, "nl"
+        elif m := _SPACE.match(text, pos):
+            end, kind = m.end(), "ws"
+        elif text.startswith("//", pos):
+            k = text.find("\n", pos)
+            end, kind = (n if k < 0 else k), "comment"
+        elif text.startswith("/*", pos):
+            k = text.find("*/", pos + 2)
+            end, kind, open_ = (n, "comment", True) if k < 0 else (k + 2, "comment", False)
+        elif ch == "#" and line_start:
+            end, kind = directive_end(text, pos), "directive"
+        elif m := _NUMBER.match(text, pos):  # needs a digit first, so `.xy` is an operator and a name
+            end, kind = m.end(), "num"
+        elif m := _IDENT.match(text, pos):
+            end, kind = m.end(), "id"
+        else:
+            op = next((o for o in _OPERATORS if text.startswith(o, pos)), ch)
+            end, kind = pos + len(op), "op"
+        tok = Token(kind, text[pos:end], pos, line, open_)
+        tokens.append(tok)
+        line += tok.text.count("\n")
+        if kind == "nl":
+            line_start = True
+        elif kind not in ("ws", "comment") or "\n" in tok.text:
+            line_start = False  # a comment is one space to the preprocessor, newlines inside it too
+        pos = end
+    return tokens
 
 
 @dataclass(frozen=True)
@@ -126,22 +234,7 @@ class Scan:
 
     def _directive(self, text: str, pos: int, line: int) -> tuple[int, int]:
         """Consume one preprocessor line (with `\\` continuations); note #line and #define."""
-        j = pos
-        n = len(text)
-        while j < n:
-            if text.startswith("/*", j):
-                k = text.find("*/", j + 2)
-                j = n if k < 0 else k + 2
-            elif text.startswith("//", j):
-                k = text.find("\n", j)
-                j = n if k < 0 else k
-            elif text[j] == "\n":
-                if text[pos:j].rstrip("\r").endswith("\\"):
-                    j += 1
-                else:
-                    break
-            else:
-                j += 1
+        j = directive_end(text, pos)
         raw = text[pos:j]
         first = line
         line += raw.count("\n")

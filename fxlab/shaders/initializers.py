@@ -11,13 +11,16 @@ from __future__ import annotations
 import re
 from collections.abc import Collection
 
-_COMMENT = re.compile(r"//[^\n]*|/\*.*?\*/", re.S)
+from fxlab.shaders.glsl_scan import tokenize
+
 _UNIFORM = re.compile(r"\buniform\b")
 _DECLARATOR = re.compile(r"(\w+)\s*(?:\[[^\]]*\]\s*)?$")
 
 
 def _blank_comments(text: str) -> str:
-    return _COMMENT.sub(lambda m: re.sub(r"[^\n]", " ", m.group(0)), text)
+    """Comments and preprocessor lines as spaces (newlines kept), so offsets match `text`."""
+    return "".join(re.sub(r"[^\n]", " ", t.text) if t.kind in ("comment", "directive") else t.text
+                   for t in tokenize(text))
 
 
 def strip_uniform_initializers(text: str, names: Collection[str] | None = None) -> str:
