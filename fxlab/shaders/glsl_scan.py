@@ -36,21 +36,6 @@ __all__ = ["LINE_STRIDE_MIN", "Comment", "Scan", "Tok", "Token", "TokenKind", "d
 TokenKind = Literal["ws", "nl", "comment", "directive", "num", "id", "op"]
 
 
-_TOKEN = re.compile(
-    r"""
-     (?P<nl>\n)
-    |(?P<ws>[ \t\r\f\v]+)
-    |(?P<lc>//[^\n]*)
-    |(?P<bc>/\*.*?\*/)
-    |(?P<bcu>/\*)
-    |(?P<num>0[xX][0-9a-fA-F]*[uU]?|(?:\d+\.\d*|\.\d+|\d+)(?:[eE][+-]?\d+)?(?:lf|LF|[fFuU])?)
-    |(?P<id>[A-Za-z_]\w*)
-    |(?P<p>.)
-    """,
-    re.VERBOSE | re.DOTALL,
-)
-
-
 @dataclass(frozen=True)
 class Token:
     kind: TokenKind
@@ -106,8 +91,19 @@ def directive_end(text: str, pos: int) -> int:
     return n
 
 
-def tokenize(text: str) -> list[Token]:
-    """Split GLSL source into tokens covering it exactly (see the module docstring)."""
+# The uniform parser's numbers: also `1f`, `0x`, `2.0u` as one token, so a malformed literal is
+# reported by name instead of read as a number and a stray identifier.
+_FORGIVING_NUMBER = re.compile(r"0[xX][0-9a-fA-F]*[uU]?|(?:\d+\.\d*|\.\d+|\d+)(?:[eE][+-]?\d+)?(?:lf|LF|[fFuU])?")
+
+
+def tokenize(text: str, *, forgiving: bool = False, directives: bool = True) -> list[Token]:
+    """Split GLSL source into tokens covering it exactly (see the module docstring).
+
+    `forgiving` is the uniform parser's mode: malformed numbers stay one token and every
+    operator is one character. Without `directives` a `#` is an operator (macro bodies).
+    """
+    number = _FORGIVING_NUMBER if forgiving else _NUMBER
+    operators = () if forgiving else _OPERATORS
     tokens: list[Token] = []
     pos, line, n = 0, 1, len(text)
     line_start = True  # only whitespace since the last newline: a '#' starts a directive
@@ -125,14 +121,14 @@ def tokenize(text: str) -> list[Token]:
         elif text.startswith("/*", pos):
             k = text.find("*/", pos + 2)
             end, kind, open_ = (n, "comment", True) if k < 0 else (k + 2, "comment", False)
-        elif ch == "#" and line_start:
+        elif ch == "#" and line_start and directives:
             end, kind = directive_end(text, pos), "directive"
-        elif m := _NUMBER.match(text, pos):  # needs a digit first, so `.xy` is an operator and a name
+        elif m := number.match(text, pos):  # needs a digit first, so `.xy` is an operator and a name
             end, kind = m.end(), "num"
         elif m := _IDENT.match(text, pos):
             end, kind = m.end(), "id"
         else:
-            op = next((o for o in _OPERATORS if text.startswith(o, pos)), ch)
+            op = next((o for o in operators if text.startswith(o, pos)), ch)
             end, kind = pos + len(op), "op"
         tok = Token(kind, text[pos:end], pos, line, open_)
         tokens.append(tok)
@@ -191,51 +187,34 @@ class Scan:
         return SourceLocation(path, line + physical - self._line_starts[k])
 
     def _run(self, text: str) -> None:
-        line = 0
-        line_start = True
-        pos = 0
-        n = len(text)
-        while pos < n:
-            if line_start and text[pos] == "#":
-                pos, line = self._directive(text, pos, line)
-                continue
-            m = _TOKEN.match(text, pos)
-            assert m is not None  # the last alternative matches any character
-            kind = m.lastgroup
-            value = m.group()
+        line = 0  # physical line, 0-based
+        for t in tokenize(text, forgiving=True):
+            kind, value, pos = t.kind, t.text, t.start
             if kind == "nl":
                 line += 1
-                line_start = True
             elif kind == "ws":
                 pass
-            elif kind == "lc":
+            elif kind == "directive":
+                line = self._directive(value, line)
+            elif kind == "comment" and value.startswith("//"):
                 body = value[2:].rstrip("\r")
                 doc = value.startswith("///") and not value.startswith("////")
                 comment = Comment(body, line, pos, doc)
                 self.comments.append(comment)
                 if doc and line not in self.code_lines:
                     self.doc_lines[line] = comment
-            elif kind in ("bc", "bcu"):
-                if kind == "bcu":
-                    value = text[pos:]
+            elif kind == "comment":
+                if t.unterminated:
                     self.warnings.append(ParseWarning(self.locate(line), "unterminated /* comment"))
-                    body = value[2:]
-                else:
-                    body = value[2:-2]
-                self.comments.append(Comment(body, line, pos, False))
+                self.comments.append(Comment(value[2:] if t.unterminated else value[2:-2], line, pos, False))
                 line += value.count("\n")
             else:
-                assert kind is not None
-                self.tokens.append(Tok(value, kind, line, pos, len(self.tokens)))
+                self.tokens.append(Tok(value, "p" if kind == "op" else kind, line, pos, len(self.tokens)))
                 self.code_lines.add(line)
                 self.doc_lines.pop(line, None)
-                line_start = False
-            pos = m.end()
 
-    def _directive(self, text: str, pos: int, line: int) -> tuple[int, int]:
-        """Consume one preprocessor line (with `\\` continuations); note #line and #define."""
-        j = directive_end(text, pos)
-        raw = text[pos:j]
+    def _directive(self, raw: str, line: int) -> int:
+        """One preprocessor line (with `\\` continuations) starting on `line`: note #line and #define."""
         first = line
         line += raw.count("\n")
         for ln in range(first, line + 1):
@@ -255,7 +234,7 @@ class Scan:
                 if v is not None:  # ES (and ES 1.00, written 100) always counts the modern way
                     number = int(v.group(1))
                     self.legacy = v.group(2) != "es" and number != 100 and number < 330
-        return j, line
+        return line
 
     def _line(self, rest: str, first: int, last: int) -> None:
         m = re.fullmatch(r"(\d+)(?:\s+(\d+))?", rest)
@@ -284,9 +263,7 @@ class Scan:
 def lex(text: str) -> list[Tok]:
     """Tokens of a comment-free snippet (a macro body)."""
     out: list[Tok] = []
-    for m in _TOKEN.finditer(text):
-        kind = m.lastgroup
-        if kind in ("num", "id", "p"):
-            assert kind is not None
-            out.append(Tok(m.group(), kind, 0, m.start(), len(out)))
+    for t in tokenize(text, forgiving=True, directives=False):
+        if t.code:
+            out.append(Tok(t.text, "p" if t.kind == "op" else t.kind, 0, t.start, len(out)))
     return out
