@@ -125,3 +125,19 @@ def test_a_broken_project_file_is_one_message(project: Path, capsys: pytest.Capt
     assert "fxlab.toml: 'goldne' is not a setting; did you mean 'golden'?" in err and "Traceback" not in err
     assert main(["--project", str(project / "nope"), "list"]) == 2
     assert "no such project folder" in capsys.readouterr().err
+
+
+@pytest.mark.gl
+def test_the_project_files_snapshot_and_export_defaults_apply(project: Path,
+                                                             capsys: pytest.CaptureFixture[str]) -> None:
+    (project / "fxlab.toml").write_text('golden = "ci/golden"\n[snapshot]\nsize = [40, 30]\ntimeout = 60\n'
+                                        '[export]\nout = "build/fx"\n')
+    assert main(["new", "glow"]) == 0
+    assert main(["snapshot", "--update"]) == 0, capsys.readouterr()
+    golden = project / "ci" / "golden" / "glow" / "default.png"
+    assert Image.open(golden).size == (40, 30)
+    assert not (project / "tests" / "golden" / "glow").exists()
+    assert main(["export", "glow", "--preset", "default", "--to", "json"]) == 0
+    [written] = (project / "build" / "fx" / "json").glob("*.json")
+    assert json.loads(written.read_text())["effect"] == "glow"
+    assert main(["export", "glow", "--to", "json", "--out", "x.json"]) == 0 and (project / "x.json").is_file()
