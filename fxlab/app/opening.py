@@ -11,9 +11,7 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 from pathlib import Path
 
-from fxlab.effects import Effect, load_effect, resolve_effect
-from fxlab.graph.errors import GraphError
-from fxlab.graph.spec import load_effect_spec
+from fxlab.effects import Effect, load_effect
 from fxlab.params.spec import ParamSpec, Value
 from fxlab.presets.model import Preset, PresetIssue, load_preset
 from fxlab.presets.store import list_presets, resolve_preset
@@ -84,20 +82,3 @@ def load_values(effect: Effect, preset_ref: str | Path | None, strict: bool = Fa
         return {}, []
     preset, _, issues = read_preset(effect, preset_ref, strict=strict)
     return dict(preset.values), [str(i) for i in issues]
-
-
-def locate(ref: str | Path, preset: str | None = None, project: Project | None = None) -> tuple[Path, Path | None]:
-    """The effect folder and preset file a later open will use, without loading shaders.
-
-    For the workbench: an unknown effect or preset fails before a window opens, while an
-    effect whose files have errors still opens (its log shows them).
-    """
-    project = project or current_project()
-    root = resolve_effect(ref, project)
-    if not preset:
-        return root, None
-    try:
-        name = load_effect_spec(root).name
-    except GraphError:
-        name = root.name
-    return root, resolve_preset(preset, name, root, project.preset_roots(root))

@@ -7,12 +7,12 @@ import sys
 from collections.abc import Sequence
 from typing import Any, TextIO
 
-from fxlab.app.opening import effect_presets, open_effect
+from fxlab.app.opening import effect_presets, open_effect, read_preset
 from fxlab.effects import EffectError
 from fxlab.gl.context import GLUnavailable
 from fxlab.graph.compile import compile_plan
 from fxlab.graph.errors import GraphError
-from fxlab.presets.model import PresetError, load_preset
+from fxlab.presets.model import PresetError
 from fxlab.project import current_project
 from fxlab.testing.settings import snapshot_problems
 
@@ -64,7 +64,7 @@ def check_one(ref: str, gl: bool) -> tuple[list[str], list[str]]:
         notes.append("no presets")
     for path in presets.values():
         try:
-            _, issues = load_preset(path, effect.params, effect.name, strict=True)
+            _, _, issues = read_preset(effect, path, strict=True)
             problems += [str(i) for i in issues if i.severity == "error"]
             notes += [str(i) for i in issues if i.severity != "error"]
         except PresetError as exc:
