@@ -149,8 +149,28 @@ def _effects_in(bases: Iterable[Path]) -> dict[str, Path]:
 # -- reading a project file -------------------------------------------------------------------
 
 
+_TABLES: dict[tuple[Path, int, int], Mapping[str, object] | None] = {}  # (file, mtime, size) -> settings
+
+
 def _table(path: Path) -> Mapping[str, object] | None:
-    """The fxlab settings in a project file, or None for a pyproject.toml without [tool.fxlab]."""
+    """The fxlab settings in a project file (None for a pyproject.toml without [tool.fxlab]).
+
+    Every effect lookup asks for the current project, so a file is parsed again only when its
+    modification time or size changed.
+    """
+    try:
+        st = path.stat()
+    except OSError as exc:
+        raise ProjectError(f"{path}: cannot read ({exc})") from None
+    key = (path, st.st_mtime_ns, st.st_size)
+    if key not in _TABLES:
+        if len(_TABLES) > 64:
+            _TABLES.clear()
+        _TABLES[key] = _parse_table(path)
+    return _TABLES[key]
+
+
+def _parse_table(path: Path) -> Mapping[str, object] | None:
     try:
         size = path.stat().st_size
         if size > MAX_PROJECT_BYTES:

@@ -26,7 +26,7 @@ import bisect
 import re
 from collections.abc import Sequence
 from dataclasses import dataclass
-from typing import Literal
+from typing import Literal, NamedTuple
 
 from fxlab.params.spec import SourceLocation
 from fxlab.shaders.annotations import ParseWarning
@@ -36,8 +36,7 @@ __all__ = ["LINE_STRIDE_MIN", "Comment", "Scan", "Tok", "Token", "TokenKind", "d
 TokenKind = Literal["ws", "nl", "comment", "directive", "num", "id", "op"]
 
 
-@dataclass(frozen=True)
-class Token:
+class Token(NamedTuple):
     kind: TokenKind
     text: str
     start: int  # offset in the source
@@ -50,19 +49,32 @@ class Token:
         return self.kind in ("num", "id", "op")
 
 
-_NUMBER = re.compile(
-    r"""
+_NUMBER = r"""
       0[xX][0-9a-fA-F]+[uU]?                          # hex integer
     | (?:\d+\.\d*|\.\d+)(?:[eE][+-]?\d+)?(?:lf|LF|[fF])?  # fraction, optional exponent
     | \d+[eE][+-]?\d+(?:lf|LF|[fF])?                  # integer mantissa with exponent
     | \d+[uU]?                                        # decimal or octal integer
-    """,
-    re.VERBOSE,
-)
-_IDENT = re.compile(r"[A-Za-z_]\w*")
-_SPACE = re.compile(r"[ \t\r\f\v]+")
-_OPERATORS = ("<<=", ">>=", "++", "--", "<<", ">>", "<=", ">=", "==", "!=", "&&", "||", "^^",
-              "+=", "-=", "*=", "/=", "%=", "&=", "|=", "^=")  # fmt: skip
+"""
+# The uniform parser's numbers: also `1f`, `0x`, `2.0u` as one token, so a malformed literal is
+# reported by name instead of read as a number and a stray identifier.
+_FORGIVING_NUMBER = r"0[xX][0-9a-fA-F]*[uU]?|(?:\d+\.\d*|\.\d+|\d+)(?:[eE][+-]?\d+)?(?:lf|LF|[fFuU])?"
+_OPERATORS = r"<<=|>>=|\+\+|--|<<|>>|<=|>=|==|!=|&&|\|\||\^\^|\+=|-=|\*=|/=|%=|&=|\|=|\^="
+
+
+def _master(number: str, operators: str | None) -> re.Pattern[str]:
+    """One pattern for every token kind but directives (which need the line-start rule)."""
+    ops = f"(?P<op>{operators})|" if operators else ""
+    return re.compile(
+        rf"""(?P<nl>\n)|(?P<ws>[ \t\r\f\v]+)|(?P<lc>//[^\n]*)|(?P<bc>/\*.*?\*/)|(?P<open>/\*.*)
+        |(?P<hash>\#)|(?P<num>{number})|(?P<id>[A-Za-z_]\w*)|{ops}(?P<ch>.)""",
+        re.VERBOSE | re.DOTALL,
+    )
+
+
+_STRICT = _master(_NUMBER, _OPERATORS)
+_FORGIVING = _master(_FORGIVING_NUMBER, None)
+_KIND: dict[str, TokenKind] = {"nl": "nl", "ws": "ws", "lc": "comment", "bc": "comment", "open": "comment",
+                               "num": "num", "id": "id", "op": "op", "ch": "op", "hash": "op"}
 
 
 def directive_end(text: str, pos: int) -> int:
@@ -91,52 +103,37 @@ def directive_end(text: str, pos: int) -> int:
     return n
 
 
-# The uniform parser's numbers: also `1f`, `0x`, `2.0u` as one token, so a malformed literal is
-# reported by name instead of read as a number and a stray identifier.
-_FORGIVING_NUMBER = re.compile(r"0[xX][0-9a-fA-F]*[uU]?|(?:\d+\.\d*|\.\d+|\d+)(?:[eE][+-]?\d+)?(?:lf|LF|[fFuU])?")
-
-
 def tokenize(text: str, *, forgiving: bool = False, directives: bool = True) -> list[Token]:
     """Split GLSL source into tokens covering it exactly (see the module docstring).
 
     `forgiving` is the uniform parser's mode: malformed numbers stay one token and every
     operator is one character. Without `directives` a `#` is an operator (macro bodies).
     """
-    number = _FORGIVING_NUMBER if forgiving else _NUMBER
-    operators = () if forgiving else _OPERATORS
+    pattern = _FORGIVING if forgiving else _STRICT
     tokens: list[Token] = []
+    append = tokens.append
     pos, line, n = 0, 1, len(text)
     line_start = True  # only whitespace since the last newline: a '#' starts a directive
     while pos < n:
-        ch = text[pos]
-        kind: TokenKind
-        open_ = False
-        if ch == "\n":
-            end, kind = pos + 1, "nl"
-        elif m := _SPACE.match(text, pos):
-            end, kind = m.end(), "ws"
-        elif text.startswith("//", pos):
-            k = text.find("\n", pos)
-            end, kind = (n if k < 0 else k), "comment"
-        elif text.startswith("/*", pos):
-            k = text.find("*/", pos + 2)
-            end, kind, open_ = (n, "comment", True) if k < 0 else (k + 2, "comment", False)
-        elif ch == "#" and line_start and directives:
-            end, kind = directive_end(text, pos), "directive"
-        elif m := number.match(text, pos):  # needs a digit first, so `.xy` is an operator and a name
-            end, kind = m.end(), "num"
-        elif m := _IDENT.match(text, pos):
-            end, kind = m.end(), "id"
+        m = pattern.match(text, pos)
+        assert m is not None  # the last alternative matches any character
+        group = m.lastgroup or "ch"
+        end = m.end()
+        if group == "hash" and line_start and directives:
+            end = directive_end(text, pos)
+            kind: TokenKind = "directive"
         else:
-            op = next((o for o in operators if text.startswith(o, pos)), ch)
-            end, kind = pos + len(op), "op"
-        tok = Token(kind, text[pos:end], pos, line, open_)
-        tokens.append(tok)
-        line += tok.text.count("\n")
+            kind = _KIND[group]
+        value = text[pos:end]
+        append(Token(kind, value, pos, line, group == "open"))
         if kind == "nl":
+            line += 1
             line_start = True
-        elif kind not in ("ws", "comment") or "\n" in tok.text:
-            line_start = False  # a comment is one space to the preprocessor, newlines inside it too
+        else:
+            newlines = value.count("\n") if kind in ("comment", "directive") else 0
+            line += newlines
+            if kind != "ws" and (kind != "comment" or newlines):
+                line_start = False  # a comment is one space to the preprocessor, newlines inside it too
         pos = end
     return tokens
 
