@@ -114,8 +114,9 @@ def tokenize(text: str, *, forgiving: bool = False, directives: bool = True) -> 
     append = tokens.append
     pos, line, n = 0, 1, len(text)
     line_start = True  # only whitespace since the last newline: a '#' starts a directive
+    match, kinds = pattern.match, _KIND
     while pos < n:
-        m = pattern.match(text, pos)
+        m = match(text, pos)
         assert m is not None  # the last alternative matches any character
         group = m.lastgroup or "ch"
         end = m.end()
@@ -123,17 +124,21 @@ def tokenize(text: str, *, forgiving: bool = False, directives: bool = True) -> 
             end = directive_end(text, pos)
             kind: TokenKind = "directive"
         else:
-            kind = _KIND[group]
-        value = text[pos:end]
+            kind = kinds[group]
+        value = m.group() if end == m.end() else text[pos:end]
         append(Token(kind, value, pos, line, group == "open"))
         if kind == "nl":
             line += 1
             line_start = True
-        else:
-            newlines = value.count("\n") if kind in ("comment", "directive") else 0
+        elif kind == "ws":
+            pass
+        elif kind == "comment" or kind == "directive":
+            newlines = value.count("\n")
             line += newlines
-            if kind != "ws" and (kind != "comment" or newlines):
+            if kind == "directive" or newlines:
                 line_start = False  # a comment is one space to the preprocessor, newlines inside it too
+        else:
+            line_start = False
         pos = end
     return tokens
 
@@ -185,8 +190,7 @@ class Scan:
 
     def _run(self, text: str) -> None:
         line = 0  # physical line, 0-based
-        for t in tokenize(text, forgiving=True):
-            kind, value, pos = t.kind, t.text, t.start
+        for kind, value, pos, _, unterminated in tokenize(text, forgiving=True):
             if kind == "nl":
                 line += 1
             elif kind == "ws":
@@ -201,9 +205,9 @@ class Scan:
                 if doc and line not in self.code_lines:
                     self.doc_lines[line] = comment
             elif kind == "comment":
-                if t.unterminated:
+                if unterminated:
                     self.warnings.append(ParseWarning(self.locate(line), "unterminated /* comment"))
-                self.comments.append(Comment(value[2:] if t.unterminated else value[2:-2], line, pos, False))
+                self.comments.append(Comment(value[2:] if unterminated else value[2:-2], line, pos, False))
                 line += value.count("\n")
             else:
                 self.tokens.append(Tok(value, "p" if kind == "op" else kind, line, pos, len(self.tokens)))
