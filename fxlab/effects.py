@@ -170,6 +170,23 @@ def _check_origin_params(spec: EffectSpec, params: list[ParamSpec]) -> list[str]
     return errors
 
 
+def _check_state_params(spec: EffectSpec, params: list[ParamSpec]) -> list[str]:
+    """`polygon_offset_params` must name float parameters and `seamless_param` a bool one."""
+    types = {p.name: p.type for p in params}
+    errors: list[str] = []
+    for p in spec.passes:
+        wanted = [(n, "float", "polygon_offset_params") for n in p.polygon_offset_params or ()]
+        if p.seamless_param is not None:
+            wanted.append((p.seamless_param, "bool", "seamless_param"))
+        for name, kind, key in wanted:
+            if types.get(name) != kind:
+                known = [n for n, t in types.items() if t == kind]
+                msg = (f"pass '{p.name}': {key} '{name}' is not a {kind} parameter of this effect"
+                       f"{did_you_mean(name, known)}")  # fmt: skip
+                errors.append(str(GraphDiagnostic(str(spec.path), p.line_of(key), msg)))
+    return errors
+
+
 def load_effect(ref: str | Path) -> Effect:
     """Load spec, expand every pass's shaders and build the merged parameter list.
 
@@ -206,7 +223,7 @@ def load_effect(ref: str | Path) -> Effect:
     merge_warnings: list[ParseWarning] = []
     params = merge_params(per_pass, merge_warnings)
     warnings += [str(w) for w in merge_warnings]
-    origin_errors = _check_origin_params(spec, params)
+    origin_errors = _check_origin_params(spec, params) + _check_state_params(spec, params)
     if origin_errors:
         raise EffectError(origin_errors)
     return Effect(spec, sources, uniforms, params, list(dict.fromkeys(warnings)))

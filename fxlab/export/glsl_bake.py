@@ -146,7 +146,8 @@ def _fold_conditions(job: ExportJob, doc: dict[str, Any], result: ExportResult) 
 
     `enabled_by` on a pass: the pass stays (condition dropped) or goes; a resource only the
     removed passes wrote becomes persistent, which reads as cleared, as the live skip leaves it.
-    On a mesh: see _fold_meshes. `cube_origin_param` becomes `cube_origin`.
+    On a mesh: see _fold_meshes. `cube_origin_param` becomes `cube_origin`, `polygon_offset_params`
+    `polygon_offset` and `seamless_param` `seamless`.
     """
     spec = job.effect.spec
     values = dict(job.values)
@@ -157,6 +158,12 @@ def _fold_conditions(job: ExportJob, doc: dict[str, Any], result: ExportResult) 
         origin = raw.pop("cube_origin_param", None)
         if isinstance(origin, str) and isinstance(values.get(origin), tuple):
             raw["cube_origin"] = list(values[origin])  # type: ignore[arg-type]
+        offsets = raw.pop("polygon_offset_params", None)
+        if isinstance(offsets, list):
+            raw["polygon_offset"] = [float(values.get(n, 0.0)) for n in offsets]  # type: ignore[arg-type]
+        seamless = raw.pop("seamless_param", None)
+        if isinstance(seamless, str):
+            raw["seamless"] = bool(values.get(seamless, True))
     removed.update({k: v for k, v in _fold_meshes(job, doc, result).items() if k not in removed})
     if not removed:
         return

@@ -9,6 +9,7 @@ from typing import Any
 import moderngl
 import numpy as np
 
+from fxlab.gl import rawgl
 from fxlab.shaders.errors import Diagnostic, format_diagnostics, parse_log
 from fxlab.shaders.source import ExpandedSource
 
@@ -108,7 +109,10 @@ class Program:
             return
         data = encode_uniform(name, u.fmt, u.array_length, value)
         if self._written.get(name) != data:
-            u.write(data)
+            if u.gl_type == rawgl.GL_SAMPLER_CUBE_SHADOW:
+                rawgl.set_sampler_unit(self.handle.glo, name, int(value))
+            else:
+                u.write(data)
             self._written[name] = data
         # remember only what cannot change behind our back: scalars, tuples, read-only arrays
         frozen = isinstance(value, tuple | int | float | bool) or (

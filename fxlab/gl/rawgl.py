@@ -24,6 +24,7 @@ GL_DEPTH_COMPONENT = 0x1902
 GL_DEPTH_COMPONENT32F = 0x8CAC
 GL_FLOAT = 0x1406
 GL_TEXTURE_CUBE_MAP_SEAMLESS = 0x884F
+GL_SAMPLER_CUBE_SHADOW = 0x8DC5  # moderngl 5.13 writes garbage into uniforms of this type
 
 
 class _GL:
@@ -67,6 +68,11 @@ class _GL:
         self.clear.argtypes = [u]
         self.blit_framebuffer = lib.glBlitFramebuffer
         self.blit_framebuffer.argtypes = [i, i, i, i, i, i, i, i, u, u]
+        self.get_uniform_location = lib.glGetUniformLocation
+        self.get_uniform_location.argtypes = [u, ctypes.c_char_p]
+        self.get_uniform_location.restype = i
+        self.program_uniform_1i = lib.glProgramUniform1i
+        self.program_uniform_1i.argtypes = [u, i, i]
 
 
 @cache
@@ -201,3 +207,11 @@ def blit(src_fbo: int, dst_fbo: int, width: int, height: int, depth: bool) -> No
     bits = GL_DEPTH_BUFFER_BIT if depth else GL_COLOR_BUFFER_BIT
     g.blit_framebuffer(0, 0, width, height, 0, 0, width, height, bits, GL_NEAREST)
     g.bind_framebuffer(GL_FRAMEBUFFER, dst_fbo)
+
+
+def set_sampler_unit(program_glo: int, name: str, unit: int) -> None:
+    """Point a sampler uniform at a texture unit, for the sampler types moderngl cannot write."""
+    g = gl()
+    location = g.get_uniform_location(program_glo, name.encode())
+    if location >= 0:
+        g.program_uniform_1i(program_glo, location, unit)

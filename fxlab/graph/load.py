@@ -26,7 +26,7 @@ _RESOURCE_KEYS = ("kind", "format", "size", "layers", "filter", "wrap", "mipmaps
 _PASS_KEYS = ("name", "vertex", "geometry", "fragment", "defines", "draw", "writes", "reads", "clear",
               "blend", "depth", "cull", "polygon_offset", "color_mask", "viewport", "faces", "layer",
               "repeat", "enabled_by", "cube_origin", "cube_origin_param", "cube_near",
-              "cube_far", "seamless")  # fmt: skip
+              "cube_far", "seamless", "polygon_offset_params", "seamless_param")  # fmt: skip
 _BLEND_KEYS = ("src", "dst", "op", "src_alpha", "dst_alpha", "op_alpha", "constant")
 _SNAPSHOT_KEYS = ("size", "tolerance")
 _MESH_EXTS = (".obj", ".gltf", ".glb")
@@ -342,6 +342,19 @@ def _bools(r: Reader, m: LinedDict, key: str, w: str) -> tuple[bool, bool, bool,
     return (True, True, True, True)
 
 
+def _param_names(r: Reader, m: LinedDict, key: str, w: str, n: int) -> tuple[str, ...] | None:
+    """`n` parameter names (one bare name when n is 1), checked as identifiers; types are load_effect's job."""
+    if key not in m:
+        return None
+    raw = m[key]
+    names = [raw] if n == 1 and isinstance(raw, str) else raw
+    if not isinstance(names, list) or len(names) != n or not all(isinstance(x, str) and IDENT.match(x) for x in names):
+        what = "a parameter name" if n == 1 else f"a list of {n} parameter names"
+        r.err(m.line_of(key), f"{w}: '{key}' must be {what}, not {describe(raw)}")
+        return None
+    return tuple(names)
+
+
 def read_pass(r: Reader, item: object, line: int, index: int, output: str) -> s.PassSpec | None:
     """One entry of `passes`, or None when it is not even a mapping."""
     m = r.mapping(item, line, f"passes[{index}]")
@@ -364,6 +377,10 @@ def read_pass(r: Reader, item: object, line: int, index: int, output: str) -> s.
         r.err(m.line_of("viewport"), f"{w}: 'viewport' must be whole pixels [x, y, width, height]")
         vp = None
     po = r.nums(m, "polygon_offset", w, 2)
+    po_params = _param_names(r, m, "polygon_offset_params", w, 2)
+    if po is not None and "polygon_offset_params" in m:
+        r.err(m.line_of("polygon_offset_params"), f"{w}: give 'polygon_offset' or 'polygon_offset_params', not both")
+    seamless_param = _param_names(r, m, "seamless_param", w, 1)
     origin = r.nums(m, "cube_origin", w, 3)
     origin_param = r.str_(m, "cube_origin_param", w)
     if origin_param is not None and not IDENT.match(origin_param):
@@ -387,6 +404,8 @@ def read_pass(r: Reader, item: object, line: int, index: int, output: str) -> s.
         enabled_by=_condition(r, m, w),
         cube_origin=(origin[0], origin[1], origin[2]) if origin else None, cube_origin_param=origin_param,
         cube_near=near, cube_far=far, seamless=r.bool_(m, "seamless", w, True),
+        polygon_offset_params=(po_params[0], po_params[1]) if po_params else None,
+        seamless_param=seamless_param[0] if seamless_param else None,
         line=line, lines=MappingProxyType(lines),
     )  # fmt: skip
 

@@ -191,8 +191,12 @@ def _describe_pass(p: PlannedPass) -> list[str]:
         state.append(f"cull {s.cull}")
     if s.enabled_by:
         state.append(f"enabled by {s.enabled_by}")
-    if not s.seamless:
+    if s.seamless_param:
+        state.append(f"seamless cube filtering from {s.seamless_param}")
+    elif not s.seamless:
         state.append("seamless cube filtering off")
+    if s.polygon_offset_params:
+        state.append(f"polygon offset from {', '.join(s.polygon_offset_params)}")
     out = [head, f"       draws   {draws}", f"       reads   {reads}", f"       writes  {writes}"]
     if p.pingpong:
         out.append(f"       ping-pong {', '.join(p.pingpong)}")

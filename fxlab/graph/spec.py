@@ -225,6 +225,7 @@ class PassSpec:
     depth: DepthSpec = field(default_factory=DepthSpec)
     cull: str = "none"
     polygon_offset: tuple[float, float] | None = None
+    polygon_offset_params: tuple[str, str] | None = None  # float parameters (factor, units), read every frame
     color_mask: tuple[bool, bool, bool, bool] = (True, True, True, True)
     viewport: tuple[int, int, int, int] | None = None
     faces: tuple[int, ...] | None = None  # None: not given (all faces of a cube target)
@@ -236,6 +237,7 @@ class PassSpec:
     cube_near: float = 0.05
     cube_far: float = 100.0
     seamless: bool = True  # seamless cube filtering while this pass samples (off: per-face, e.g. atlas lookups)
+    seamless_param: str | None = None  # a bool parameter that decides `seamless` every frame
     line: int = 0
     lines: Mapping[str, int] = field(default_factory=_no_lines, compare=False, repr=False)
 

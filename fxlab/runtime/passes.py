@@ -10,7 +10,7 @@ from __future__ import annotations
 import copy
 import re
 from collections.abc import Callable, Mapping
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from typing import Any
 
 import numpy as np
@@ -140,7 +140,13 @@ class PassRunner:
                 res.written(name)
 
     def run(self, env: FrameEnv) -> None:
-        if self.planned.spec.seamless:
+        spec = self.planned.spec
+        if spec.polygon_offset_params is not None:  # load_effect checked they are float parameters
+            offset = tuple(float(env.values.get(n, 0.0)) for n in spec.polygon_offset_params)  # type: ignore[arg-type]
+            if offset != self.state.polygon_offset:
+                self.state = replace(self.state, polygon_offset=(offset[0], offset[1]))
+        seamless = spec.seamless if spec.seamless_param is None else bool(env.values.get(spec.seamless_param, True))
+        if seamless:
             self._run(env)
             return
         set_seamless_cube(self.ctx, False)  # context state: only for this pass's draws
