@@ -25,7 +25,7 @@ resources:
   atlas: {kind: depth, size: [3072, 2048], filter: nearest}            # the virtual cube: six 1024² faces, raw depth
   ind32: {kind: cube, format: rg32f, size: 64}                          # indirection cube, direction -> atlas (u, v)
   ind16: {kind: cube, format: rg16f, size: 64}                          # the same in 16 bits [talk]
-  lightCube: {kind: depth_cube, size: 1024, compare: less_equal}        # the real depth cube (samplerCubeShadow)
+  lightCube: {kind: depth_cube, size: 1024, compare: less_equal, filter: nearest}        # the real depth cube (samplerCubeShadow)
   softMask: {kind: cube, format: rgba16f, size: 96}                     # character seen from the light: alpha 0
   softX: {kind: cube, format: rgba16f, size: 96}
   softY: {kind: cube, format: rgba16f, size: 96}

@@ -24,8 +24,8 @@ uniform float lightIntensity = 3.0;  // @range(0, 10) @group("Light") @label("In
 uniform float lightRange = 3.0;
 uniform vec3 ambient = vec3(0.06, 0.06, 0.07);  // @color @group("Room") @tip("Stand-in for bounce light")
 uniform vec3 characterColor = vec3(0.62, 0.60, 0.58);  // @color @group("Furniture") @label("Character colour")
-/// @enum(Lit, Shadow term, Atlas uv, Face, Virtual vs real) @group("Debug") @label("View")
-/// @tip("Virtual vs real: red where only the virtual cube shadows, green where only the real cube does")
+/// @enum(Lit, Shadow term, Atlas texel, Face, Virtual vs real) @group("Debug") @label("View")
+/// @tip("Atlas texel: where in its atlas texel the lookup lands (RG16F jitter shows as noise); virtual vs real: red where only the real cube lights, green where only the virtual one does")
 uniform int view = 0;
 /// @group("Atlas") @label("Seamless cube filtering")
 /// @tip("The pitfall [measured]: on, LINEAR indirection lookups mix atlas coordinates of two faces at face borders")
@@ -51,7 +51,7 @@ void main() {
     if (view == 1) {
         fragColor = vec4(vec3(shadow), 1.0);
     } else if (view == 2) {
-        fragColor = vec4(virtualUV(L), 0.0, 1.0);
+        fragColor = vec4(fract(virtualUV(L) * ATLAS_SIZE), 0.0, 1.0);
     } else if (view == 3) {
         fragColor = vec4(vec3(float(cubeFace(L)) / 5.0), 1.0);
     } else if (view == 4) {

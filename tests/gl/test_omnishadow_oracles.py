@@ -167,6 +167,7 @@ def test_virtual_cube_agrees_with_the_real_depth_cube(room_queries: dict[str, An
     tie = ((dref >= a_lo - eps) & (dref <= a_hi + eps)) | ((dref >= c_lo - eps) & (dref <= c_hi + eps))
     assert tie.mean() < 0.02, tie.mean()
     lit = q["lit_real"]
+    assert set(np.unique(np.concatenate([lit, q["lit_exact"], q["lit32"]])).tolist()) <= {0.0, 1.0}  # one compare
     assert 0.2 < lit.mean() < 0.8  # both answers are well represented
     keep = ~tie
     assert keep.sum() >= 10_000

@@ -16,7 +16,7 @@ resources:
   atlas: {kind: depth, size: [3072, 2048], filter: nearest}
   ind32: {kind: cube, format: rg32f, size: 64}
   ind16: {kind: cube, format: rg16f, size: 64}
-  lightCube: {kind: depth_cube, size: 1024, compare: less_equal}
+  lightCube: {kind: depth_cube, size: 1024, compare: less_equal, filter: nearest}
   qDir: {kind: 2d, format: rgba32f, size: [128, 128]}
   qUV: {kind: 2d, format: rgba32f, size: [128, 128]}
   qExact: {kind: 2d, format: rgba32f, size: [128, 128]}
