@@ -14,8 +14,8 @@ out vec4 fragColor;
 uniform int u_meshIndex;            // room, shelf, table, toolbox, character
 uniform samplerCube u_soft;         // @hidden bound by the graph: the blurred character mask (alpha)
 
-/// @enum(Virtual cube, Real depth cube, Soft (cube alpha), Combined) @group("Shadow") @label("Method")
-/// @tip("Combined: the virtual cube's hard shadow of everything times the character's soft shadow")
+/// @enum(Virtual cube, Real depth cube, Soft (cube alpha), Combined, None) @group("Shadow") @label("Method")
+/// @tip("Combined: the virtual cube's hard shadow of everything times the character's soft shadow; None: no lookup at all")
 uniform int method = 0;
 uniform float shadowAmount = 1.0;  // @range(0, 1) @group("Shadow") @label("Strength")
 uniform vec3 lightColor = vec3(1.0, 0.88, 0.72);  // @color @group("Light") @label("Colour")
@@ -32,6 +32,7 @@ uniform int view = 0;
 uniform bool seamlessLookup = false;
 
 float shadowTerm(vec3 L) {
+    if (method == 4) return 1.0;
     if (method == 1) return realShadow(L);
     float soft = texture(u_soft, L).a;
     if (method == 2) return soft;
