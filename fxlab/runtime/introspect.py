@@ -30,6 +30,16 @@ def active_uniform_names(effect: Effect, ctx: Any) -> set[str]:
         prog = build_program(ctx, _without_initializers(ps.vertex), _without_initializers(ps.fragment), geometry)
         names |= set(prog.active_uniforms())
         prog.release()
+    return names | graph_read_params(effect)
+
+
+def graph_read_params(effect: Effect) -> set[str]:
+    """Parameters the executor reads for pass state (origins, polygon offsets, seamless filtering):
+    active even when no shader uses them, so the workbench never greys a slider that works."""
+    names: set[str] = set()
+    for p in effect.spec.passes:
+        names.update(p.polygon_offset_params or ())
+        names.update(n for n in (p.cube_origin_param, p.seamless_param) if n is not None)
     return names
 
 

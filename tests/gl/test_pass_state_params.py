@@ -15,6 +15,7 @@ import pytest
 from fxlab.effects import EffectError, load_effect
 from fxlab.graph.compile import compile_plan
 from fxlab.runtime.executor import Renderer
+from fxlab.runtime.introspect import mark_effect_active
 from tests.gl.executor_kit import write_effect
 
 pytestmark = pytest.mark.gl
@@ -53,6 +54,15 @@ def test_polygon_offset_follows_its_parameters_every_frame(gl_ctx: Any, tmp_path
     step = (frames[1] - frames[0]) / 1000.0  # units * r, r the depth buffer's resolvable step
     assert np.all(step >= 0.9 * 2.0**-24) and np.all(step <= 1.1 * 2.0**-22)
     assert np.array_equal(frames[2], frames[0])  # and back: the state is not stuck at the last value
+
+
+def test_state_params_count_as_active_for_the_workbench(gl_ctx: Any, tmp_path: Path) -> None:
+    """No shader reads `factor` or `units`, but the graph does: their sliders must not be greyed."""
+    root = write_effect(tmp_path / "offset", OFFSET_YAML, {"none.frag": NONE})
+    params, note = mark_effect_active(load_effect(root), gl_ctx)
+    assert note == ""
+    active = {p.name: p.active for p in params}
+    assert active == {"factor": True, "units": True, "flag": False}
 
 
 def test_state_params_must_name_parameters_of_the_right_type(tmp_path: Path) -> None:
