@@ -16,7 +16,7 @@ uniform float atlasFov = 90.637;
 #endif
 
 void main() {
-    vec3 L = (u_model * vec4(a_position, 1.0)).xyz - lightPos;
+    vec3 L = (u_model * vec4(a_position, 1.0)).xyz - SHADOW_LIGHT_POS;
     vec3 c = faceCoords(FACE, L);
     float s = 1.0 / tan(radians(atlasFov) * 0.5);
     float n = SHADOW_NEAR, f = SHADOW_FAR;

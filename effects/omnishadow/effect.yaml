@@ -1,5 +1,5 @@
 name: omnishadow
-description: Hard omnidirectional shadows from a virtual cube map (depth atlas + indirection cube) against a real depth cube, in the indirect room
+description: Hard omnidirectional shadows of two point lights from virtual cube maps (depth atlas + indirection cube) against real depth cubes, in the indirect room
 include_paths: [glsl, ../indirect/glsl]
 camera:
   fov: 50
@@ -26,6 +26,8 @@ resources:
   ind32: {kind: cube, format: rg32f, size: 64}                          # indirection cube, direction -> atlas (u, v)
   ind16: {kind: cube, format: rg16f, size: 64}                          # the same in 16 bits [talk]
   lightCube: {kind: depth_cube, size: 1024, compare: less_equal, filter: nearest}        # the real depth cube (samplerCubeShadow)
+  fillAtlas: {kind: depth, size: [3072, 2048], filter: nearest}                         # the same two for the fill light
+  fillCube: {kind: depth_cube, size: 1024, compare: less_equal, filter: nearest}
   softMask: {kind: cube, format: rgba16f, size: 96}                     # character seen from the light: alpha 0
   softX: {kind: cube, format: rgba16f, size: 96}
   softY: {kind: cube, format: rgba16f, size: 96}
@@ -66,6 +68,34 @@ passes:
     cube_near: 0.05
     cube_far: 20
     polygon_offset_params: [offsetFactor, offsetUnits]
+  # 3b. the fill light: its own atlas and depth cube (the indirection cube serves every light)
+  - {name: fill_px, vertex: atlas_face.vert, fragment: depth.frag, defines: {FACE: 0, FILL_LIGHT: 1},
+     draw: {meshes: [room, shelf, table, toolbox, character]}, writes: {depth: fillAtlas}, viewport: [0, 0, 1024, 1024],
+     polygon_offset_params: [offsetFactor, offsetUnits]}
+  - {name: fill_nx, vertex: atlas_face.vert, fragment: depth.frag, defines: {FACE: 1, FILL_LIGHT: 1},
+     draw: {meshes: [room, shelf, table, toolbox, character]}, writes: {depth: fillAtlas}, viewport: [1024, 0, 1024, 1024],
+     polygon_offset_params: [offsetFactor, offsetUnits]}
+  - {name: fill_py, vertex: atlas_face.vert, fragment: depth.frag, defines: {FACE: 2, FILL_LIGHT: 1},
+     draw: {meshes: [room, shelf, table, toolbox, character]}, writes: {depth: fillAtlas}, viewport: [2048, 0, 1024, 1024],
+     polygon_offset_params: [offsetFactor, offsetUnits]}
+  - {name: fill_ny, vertex: atlas_face.vert, fragment: depth.frag, defines: {FACE: 3, FILL_LIGHT: 1},
+     draw: {meshes: [room, shelf, table, toolbox, character]}, writes: {depth: fillAtlas}, viewport: [0, 1024, 1024, 1024],
+     polygon_offset_params: [offsetFactor, offsetUnits]}
+  - {name: fill_pz, vertex: atlas_face.vert, fragment: depth.frag, defines: {FACE: 4, FILL_LIGHT: 1},
+     draw: {meshes: [room, shelf, table, toolbox, character]}, writes: {depth: fillAtlas}, viewport: [1024, 1024, 1024, 1024],
+     polygon_offset_params: [offsetFactor, offsetUnits]}
+  - {name: fill_nz, vertex: atlas_face.vert, fragment: depth.frag, defines: {FACE: 5, FILL_LIGHT: 1},
+     draw: {meshes: [room, shelf, table, toolbox, character]}, writes: {depth: fillAtlas}, viewport: [2048, 1024, 1024, 1024],
+     polygon_offset_params: [offsetFactor, offsetUnits]}
+  - name: fill_cube
+    vertex: fxlab/mesh.vert
+    fragment: depth.frag
+    draw: {meshes: [room, shelf, table, toolbox, character]}
+    writes: {depth: fillCube}
+    cube_origin_param: fillPos
+    cube_near: 0.05
+    cube_far: 20
+    polygon_offset_params: [offsetFactor, offsetUnits]
   # 4. the soft shadow [talk]: the character from the light into a cube's alpha, blurred around X, Y, Z
   - name: soft
     vertex: fxlab/mesh.vert
@@ -83,7 +113,8 @@ passes:
     vertex: fxlab/mesh.vert
     fragment: scene.frag
     draw: {meshes: [room, shelf, table, toolbox, character]}
-    reads: {diffuseMap: diffuseTex, u_atlas: atlas, u_ind16: ind16, u_ind32: ind32, u_cube: lightCube, u_soft: softBlur}
+    reads: {diffuseMap: diffuseTex, u_atlas: atlas, u_ind16: ind16, u_ind32: ind32, u_cube: lightCube, u_soft: softBlur,
+            u_fillAtlas: fillAtlas, u_fillCube: fillCube}
     writes: {color: [output], depth: depth}
     clear: {color: [0, 0, 0, 1], depth: 1.0}
     cull: back
@@ -91,6 +122,12 @@ passes:
   - name: lamp
     vertex: lamp.vert
     fragment: lamp.frag
+    draw: {meshes: [lamp]}
+    writes: {color: [output], depth: depth}
+  - name: lamp_fill
+    vertex: lamp.vert
+    fragment: lamp.frag
+    defines: {FILL_LIGHT: 1}
     draw: {meshes: [lamp]}
     writes: {color: [output], depth: depth}
   # 6. debug views of the atlas and the indirection cube over the image (mapView)

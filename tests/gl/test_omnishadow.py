@@ -66,8 +66,9 @@ def _changed(value: Value) -> Value:
 
 
 def test_every_parameter_moves_the_image(gl_ctx: Any, effect: Effect) -> None:
-    renderer = Renderer(gl_ctx, effect, (128, 96))
+    renderer = Renderer(gl_ctx, effect, (96, 72))
     still: list[str] = []
+    before: dict[tuple[str, bool], np.ndarray] = {}
     front = OrbitCamera.from_spec(effect.spec.camera)
     back = dataclasses.replace(front, yaw=front.yaw + 180.0)  # the +X and +Z walls are behind the camera
     try:
@@ -75,11 +76,14 @@ def test_every_parameter_moves_the_image(gl_ctx: Any, effect: Effect) -> None:
             if p.glsl.is_sampler or p.name.startswith("u_"):
                 continue
             context, new = CHANGES.get(p.name, ({}, _changed(p.default)))
-            inputs = FrameInputs(camera=back if p.name in ("wallRightColor", "wallFrontColor") else front)
-            renderer.render(dict(context), inputs)
-            before = renderer.output_image().copy()
+            turned = p.name in ("wallRightColor", "wallFrontColor")
+            inputs = FrameInputs(camera=back if turned else front)
+            key = (repr(sorted(context.items())), turned)
+            if key not in before:  # one reference image per context: most parameters share the default
+                renderer.render(dict(context), inputs)
+                before[key] = renderer.output_image().copy()
             renderer.render({**context, p.name: new}, inputs)
-            if np.array_equal(before, renderer.output_image()):
+            if np.array_equal(before[key], renderer.output_image()):
                 still.append(p.name)
     finally:
         renderer.release()

@@ -23,12 +23,12 @@ vec2 virtualUV(vec3 L) {
     return indirection == 1 ? texture(u_ind32, L).rg : texture(u_ind16, L).rg;
 }
 
-float virtualShadow(vec3 L) {
-    return atlasShadow(u_atlas, virtualUV(L), depthRef(L) - shadowBias, pcf);
+float virtualShadow(sampler2D atlas, vec3 L) {
+    return atlasShadow(atlas, virtualUV(L), depthRef(L) - shadowBias, pcf);
 }
 
-float realShadow(vec3 L) {
-    return cubeShadow(u_cube, L, depthRef(L) - shadowBias, pcf);
+float realShadow(samplerCubeShadow cube, vec3 L) {
+    return cubeShadow(cube, L, depthRef(L) - shadowBias, pcf);
 }
 
 #endif
