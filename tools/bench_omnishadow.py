@@ -5,7 +5,8 @@
 Renders effects/omnishadow (the hard_virtual preset's light) in every configuration, round
 after round, and reports per-pass figures (timer queries on a GPU, glFinish around each pass
 on llvmpipe, as `fxlab bench` does; the method is printed): the six `atlas_*` face passes together, the
-indirection cube, the real cube's six faces, and the camera pass `scene`. The lookup cost of a
+indirection cube, the real cube's six faces, the fill light's atlas and cube together, and the
+camera pass `scene` (which looks up both lights' maps). The lookup cost of a
 method is its scene pass minus the scene pass with method None (the same shading, no shadow
 lookup). The talk's figure [talk, GeForce 6/7]: about 6 instructions per virtual-cube lookup,
 16 for 4 taps.
@@ -40,6 +41,7 @@ CONFIGS: list[tuple[str, dict[str, Value]]] = [
     ("real cube, 16 taps", {"method": 1, "pcf": 2}),
 ]
 FACES = tuple(f"atlas_{n}" for n in ("px", "nx", "py", "ny", "pz", "nz"))
+FILL = tuple(f"fill_{n}" for n in ("px", "nx", "py", "ny", "pz", "nz")) + ("fill_cube",)
 
 
 def run(size: tuple[int, int], rounds: int) -> dict[str, Any]:
@@ -59,7 +61,8 @@ def run(size: tuple[int, int], rounds: int) -> dict[str, Any]:
                 ms = {t.name: t.gpu_ms for t in result.timings}
                 per_pass = samples[label]
                 for key, value in (("atlas_faces", sum(ms[f] for f in FACES)), ("indirection", ms["indirection"]),
-                                   ("real_cube", ms["real_cube"]), ("scene", ms["scene"])):  # fmt: skip
+                                   ("real_cube", ms["real_cube"]), ("fill_maps", sum(ms[f] for f in FILL)),
+                                   ("scene", ms["scene"])):  # fmt: skip
                     per_pass.setdefault(key, []).append(value)
     finally:
         renderer.release()
@@ -94,10 +97,11 @@ def main(argv: list[str] | None = None) -> int:
         return 0
     print(f"omnishadow at {w}x{h}, {result['rounds']} interleaved rounds, {result['renderer']}, "
           f"per-pass method: {result['method']} ({result['method_note']})")
-    print(f"{'config':24} {'6 atlas faces':>13} {'indirection':>11} {'real cube':>9} {'scene':>8} "
+    print(f"{'config':24} {'6 atlas faces':>13} {'indirection':>11} {'real cube':>9} {'fill maps':>9} {'scene':>8} "
           f"{'lookups':>8} {'scene median':>12}  (ms; minimum over rounds unless marked)")  # fmt: skip
     for r in result["rows"]:
         print(f"{r['config']:24} {r['atlas_faces_ms']:13.2f} {r['indirection_ms']:11.2f} {r['real_cube_ms']:9.2f} "
+              f"{r['fill_maps_ms']:9.2f} "
               f"{r['scene_ms']:8.2f} {r['lookup_ms']:8.2f} {r['scene_ms_median']:12.2f}")  # fmt: skip
     print("talk [GeForce 6/7]: about 6 instructions per virtual-cube lookup, 16 for 4 taps")
     return 0

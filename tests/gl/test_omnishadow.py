@@ -144,3 +144,14 @@ def test_map_views_show_the_atlas_faces_and_the_indirection_cube(gl_ctx: Any, ef
     s, t = np.meshgrid(c, c)
     want_uv = vc.atlas_uv(cube_direction(2, s, t))
     assert np.abs(shown - want_uv).max() <= 1.5 / 255.0
+
+
+def test_the_fill_light_maps_are_the_main_lights_maps_from_its_position(gl_ctx: Any, effect: Effect) -> None:
+    """With both lights in one place the fill light's atlas and cube equal the main light's, texel for texel."""
+    spot: dict[str, Value] = {"lightPos": (0.4, 1.6, 0.7), "fillPos": (0.4, 1.6, 0.7)}
+    passes = ("atlas_nz", "real_cube", "fill_nz", "fill_cube")
+    caps = _render(gl_ctx, effect, spot, passes, (32, 32))
+    assert np.array_equal(caps["fill_nz:fillAtlas"], caps["atlas_nz:atlas"])
+    assert np.array_equal(caps["fill_cube:fillCube"], caps["real_cube:lightCube"])
+    moved = _render(gl_ctx, effect, {**spot, "fillPos": (-1.5, 2.3, -1.9)}, ("fill_nz",), (32, 32))
+    assert not np.array_equal(moved["fill_nz:fillAtlas"], caps["atlas_nz:atlas"])
