@@ -8,8 +8,8 @@ in vec3 a_position;
 uniform mat4 u_model;
 
 /// @group("Atlas") @range(88, 100) @step(0.01) @label("Face FOV (degrees)")
-/// @tip("Matches k when tan(fov/2) = 1/k: 90.637° for k = 0.989")
-uniform float atlasFov = 90.637;
+/// @tip("Matches k when tan(fov/2) = 1/k: 90.634° for k = 0.989")
+uniform float atlasFov = 90.6337;
 
 #ifndef FACE
 #define FACE 0

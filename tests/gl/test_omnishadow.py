@@ -155,3 +155,10 @@ def test_the_fill_light_maps_are_the_main_lights_maps_from_its_position(gl_ctx: 
     assert np.array_equal(caps["fill_cube:fillCube"], caps["real_cube:lightCube"])
     moved = _render(gl_ctx, effect, {**spot, "fillPos": (-1.5, 2.3, -1.9)}, ("fill_nz",), (32, 32))
     assert not np.array_equal(moved["fill_nz:fillAtlas"], caps["atlas_nz:atlas"])
+
+
+def test_the_default_face_fov_matches_the_default_factor(effect: Effect) -> None:
+    """tan(fov/2) = 1/k: otherwise every lookup lands a little off the texel the face drew."""
+    defaults = {p.name: p.default for p in effect.params}
+    assert isinstance(defaults["atlasFov"], float) and isinstance(defaults["atlasFactor"], float)
+    assert abs(defaults["atlasFov"] - vc.guard_band_fov(defaults["atlasFactor"])) < 1e-3
