@@ -8,13 +8,13 @@ from __future__ import annotations
 
 import difflib
 import os
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from pathlib import Path
 
 from fxlab.graph.errors import GraphDiagnostic, GraphError, did_you_mean
 from fxlab.graph.plan import ShaderInterface
 from fxlab.graph.spec import EffectSpec, PassSpec, load_effect_spec
-from fxlab.params.build import build_params, merge_params
+from fxlab.params.build import DEFAULT_GROUP, build_params, merge_params
 from fxlab.params.spec import ParamSpec, Value
 from fxlab.shaders.source import ExpandedSource, ShaderSourceError, expand
 from fxlab.shaders.uniforms import ParseWarning, UniformDecl, parse_uniforms
@@ -120,7 +120,7 @@ class Effect:
         return {p.name: p.default for p in self.params}
 
     def dependencies(self) -> frozenset[Path]:
-        deps: set[Path] = {self.spec.path.resolve()}
+        deps: set[Path] = {self.spec.path.resolve()} | {sub.path.resolve() for sub in self.spec.subgraphs}
         for ps in self.sources.values():
             for src in ps.stages().values():
                 deps |= set(src.dependencies)
@@ -170,6 +170,47 @@ def _check_origin_params(spec: EffectSpec, params: list[ParamSpec]) -> list[str]
     return errors
 
 
+def _check_plane_params(spec: EffectSpec, params: list[ParamSpec]) -> list[str]:
+    """`camera_near`/`camera_far` naming a parameter needs a float one: the executor reads the plane from it."""
+    floats = [p.name for p in params if p.type == "float"]
+    origins = spec.origins()
+    errors: list[str] = []
+    for p in spec.passes:
+        for key in ("camera_near", "camera_far"):
+            name = getattr(p, key)
+            if isinstance(name, str) and name not in floats:
+                path, note = origins.get(p.name, (str(spec.path), ""))
+                msg = (f"pass '{p.name}': {key} '{name}' is not a float parameter{did_you_mean(name, floats)}"
+                       + (f" ({note})" if note else ""))  # fmt: skip
+                errors.append(str(GraphDiagnostic(path, p.line_of(key), msg)))
+    return errors
+
+
+def _subgraph_params(spec: EffectSpec, params: list[ParamSpec],
+                     uniforms: dict[str, list[UniformDecl]]) -> tuple[list[ParamSpec], list[str]]:  # fmt: skip
+    """A used chain's parameters go to the use's panel group; one name declared both by the chain's own
+    shaders and by shaders outside it is refused, naming both declarations (they would silently share a value)."""
+    errors: list[str] = []
+    out = list(params)
+    for sub in spec.subgraphs:
+        own = set(sub.own_passes)
+        for i, p in enumerate(out):
+            inside = [x for x in p.passes if x in own]
+            outside = [x for x in p.passes if x not in own]
+            if not inside:
+                continue
+            if outside:
+                def at(pass_name: str, name: str = p.name) -> str:
+                    decl = next((d for d in uniforms.get(pass_name, []) if d.name == name), None)
+                    return f"{decl.location}" if decl is not None else f"pass '{pass_name}'"
+                errors.append(f"{at(inside[0])}: error: parameter '{p.name}' of '{sub.prefix}' ({sub.path}, used at "
+                              f"{sub.used_at}) is also declared at {at(outside[0])}; rename one of them")
+                continue  # fmt: skip
+            group = sub.group if p.group == DEFAULT_GROUP else f"{sub.group} / {p.group}"
+            out[i] = replace(p, group=group)
+    return out, errors
+
+
 def load_effect(ref: str | Path) -> Effect:
     """Load spec, expand every pass's shaders and build the merged parameter list.
 
@@ -206,7 +247,8 @@ def load_effect(ref: str | Path) -> Effect:
     merge_warnings: list[ParseWarning] = []
     params = merge_params(per_pass, merge_warnings)
     warnings += [str(w) for w in merge_warnings]
-    origin_errors = _check_origin_params(spec, params)
+    params, sub_errors = _subgraph_params(spec, params, uniforms)
+    origin_errors = _check_origin_params(spec, params) + _check_plane_params(spec, params) + sub_errors
     if origin_errors:
         raise EffectError(origin_errors)
     return Effect(spec, sources, uniforms, params, list(dict.fromkeys(warnings)))

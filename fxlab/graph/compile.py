@@ -233,7 +233,7 @@ def compile_plan(spec: EffectSpec, shaders: Mapping[str, ShaderInterface] | None
     `shaders` (per pass name) enables the sampler checks, `bool_params` the enabled_by check,
     `output_size` the size limits for targets sized relative to the output.
     """
-    d = Diagnostics(str(spec.path))
+    d = Diagnostics(str(spec.path), spec.origins())
     d.items.extend(spec.warnings)
     passes, res = spec.passes, spec.resources
     first_of: dict[str, int] = {}

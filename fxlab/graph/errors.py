@@ -7,7 +7,7 @@ user fixing an effect sees every mistake at once, in file order.
 from __future__ import annotations
 
 import difflib
-from collections.abc import Iterable
+from collections.abc import Iterable, Mapping
 from dataclasses import dataclass
 
 
@@ -51,15 +51,25 @@ def did_you_mean(name: str, candidates: Iterable[str]) -> str:
 class Diagnostics:
     """Collects errors and warnings for one file, to be raised together."""
 
-    def __init__(self, path: str) -> None:
+    def __init__(self, path: str, origins: Mapping[str, tuple[str, str]] | None = None) -> None:
         self.path = path
+        self.origins = origins or {}  # pass -> (its file, where used): passes that came from a sub-graph
         self.items: list[GraphDiagnostic] = []
 
+    def _where(self, message: str, passes: tuple[str, ...]) -> tuple[str, str]:
+        """A problem of a sub-graph's pass is reported in the sub-graph's file, saying where it is used."""
+        origin = self.origins.get(passes[0]) if passes else None
+        if origin is None:
+            return self.path, message
+        return origin[0], f"{message} ({origin[1]})"
+
     def error(self, line: int | None, message: str, passes: tuple[str, ...] = ()) -> None:
-        self.items.append(GraphDiagnostic(self.path, line or None, message, passes))
+        path, message = self._where(message, passes)
+        self.items.append(GraphDiagnostic(path, line or None, message, passes))
 
     def warning(self, line: int | None, message: str, passes: tuple[str, ...] = ()) -> None:
-        self.items.append(GraphDiagnostic(self.path, line or None, message, passes, "warning"))
+        path, message = self._where(message, passes)
+        self.items.append(GraphDiagnostic(path, line or None, message, passes, "warning"))
 
     @property
     def errors(self) -> list[GraphDiagnostic]:

@@ -18,7 +18,7 @@ from fxlab.yamlio import LinedDict, LinedList, YamlError
 from fxlab.yamlio import load as load_yaml
 
 _TOP_KEYS = ("name", "description", "output", "include_paths", "defines", "camera", "meshes",
-             "resources", "passes", "snapshot")  # fmt: skip
+             "resources", "passes", "snapshot", "inputs", "uses")  # fmt: skip
 _CAMERA_KEYS = ("type", "fov", "extent", "near", "far", "target", "distance", "yaw", "pitch", "up")
 _MESH_KEYS = ("generator", "file", "translate", "rotate", "scale", "enabled_by")
 _RESOURCE_KEYS = ("kind", "format", "size", "layers", "filter", "wrap", "mipmaps", "compare",
@@ -26,7 +26,8 @@ _RESOURCE_KEYS = ("kind", "format", "size", "layers", "filter", "wrap", "mipmaps
 _PASS_KEYS = ("name", "vertex", "geometry", "fragment", "defines", "draw", "writes", "reads", "clear",
               "blend", "depth", "cull", "polygon_offset", "color_mask", "viewport", "faces", "layer",
               "repeat", "enabled_by", "cube_origin", "cube_origin_param", "cube_near",
-              "cube_far", "seamless")  # fmt: skip
+              "cube_far", "seamless", "scene", "camera_near", "camera_far")  # fmt: skip
+_USE_KEYS = ("chain", "group", "bind", "output")
 _BLEND_KEYS = ("src", "dst", "op", "src_alpha", "dst_alpha", "op_alpha", "constant")
 _SNAPSHOT_KEYS = ("size", "tolerance")
 _MESH_EXTS = (".obj", ".gltf", ".glb")
@@ -342,6 +343,54 @@ def _bools(r: Reader, m: LinedDict, key: str, w: str) -> tuple[bool, bool, bool,
     return (True, True, True, True)
 
 
+def _plane(r: Reader, m: LinedDict, key: str, w: str) -> float | str | None:
+    """`camera_near` / `camera_far`: a positive number, or the name of a float parameter."""
+    if key not in m:
+        return None
+    v = m[key]
+    if isinstance(v, str) and IDENT.match(v):
+        return v
+    if is_num(v) and v > 0:
+        return float(v)
+    r.err(m.line_of(key), f"{w}: '{key}' must be a positive number or a float parameter's name, not {describe(v)}")
+    return None
+
+
+def _inputs(r: Reader, top: LinedDict) -> dict[str, s.InputSpec]:
+    """`inputs:` of a chain: NAME: {kind: scene | 2d | depth | ...}."""
+    out: dict[str, s.InputSpec] = {}
+    for name, m in _named(r, top, "inputs"):
+        w = f"input '{name}'"
+        r.keys(m, ("kind",), w)
+        out[name] = s.InputSpec(name, r.choice(m, "kind", w, s.INPUT_KINDS, "2d"), m.line)
+    return out
+
+
+def _uses(r: Reader, top: LinedDict) -> tuple[s.UseSpec, ...]:
+    """`uses:` PREFIX: {chain: NAME_OR_FOLDER, group: .., bind: {input: host name}, output: host resource}."""
+    out: list[s.UseSpec] = []
+    for prefix, m in _named(r, top, "uses"):
+        w = f"use '{prefix}'"
+        r.keys(m, _USE_KEYS, w)
+        chain = r.str_(m, "chain", w, required=True)
+        bind: dict[str, str] = {}
+        lines = {k: m.line_of(k) for k in m}
+        b = r.mapping(m["bind"], m.line_of("bind"), f"{w}: 'bind'") if "bind" in m else None
+        for k, v in (b or {}).items():
+            if not isinstance(v, str) or not v:
+                r.err(b.line_of(k) if b is not None else m.line, f"{w}: 'bind.{k}' must name a host resource or "
+                                                                 f"pass, not {describe(v)}")  # fmt: skip
+                continue
+            bind[k] = v
+            lines[f"bind.{k}"] = b.line_of(k) if b is not None else m.line
+        if chain is not None:
+            block = top["uses"]
+            line = block.line_of(prefix) if isinstance(block, LinedDict) else m.line  # the `PREFIX:` line
+            out.append(s.UseSpec(prefix, chain, r.str_(m, "group", w), MappingProxyType(bind),
+                                 r.str_(m, "output", w), line, MappingProxyType(lines)))  # fmt: skip
+    return tuple(out)
+
+
 def read_pass(r: Reader, item: object, line: int, index: int, output: str) -> s.PassSpec | None:
     """One entry of `passes`, or None when it is not even a mapping."""
     m = r.mapping(item, line, f"passes[{index}]")
@@ -352,7 +401,13 @@ def read_pass(r: Reader, item: object, line: int, index: int, output: str) -> s.
         r.err(m.line_of("name"), f"pass name '{name}' must be letters, digits and _")
     w = f"pass '{name}'" if name else f"passes[{index}]"
     r.keys(m, _PASS_KEYS, w)
-    shaders = {k: r.str_(m, k, w, required=k == "fragment") for k in ("vertex", "geometry", "fragment")}
+    scene = r.str_(m, "scene", w)
+    if scene is not None:  # the shaders, draw list and reads come from the host pass bound to this input
+        for k in ("vertex", "geometry", "fragment", "draw"):
+            if k in m:
+                r.err(m.line_of(k), f"{w}: '{k}' comes from the host pass bound to 'scene: {scene}'; remove it")
+    shaders = {k: r.str_(m, k, w, required=k == "fragment" and scene is None)
+               for k in ("vertex", "geometry", "fragment")}  # fmt: skip
     for k, rel in shaders.items():
         builtin = rel is not None and rel.startswith("fxlab/") and (_BUILTIN_SHADERS / rel[6:]).is_file()
         if rel is not None and not builtin:
@@ -387,6 +442,7 @@ def read_pass(r: Reader, item: object, line: int, index: int, output: str) -> s.
         enabled_by=_condition(r, m, w),
         cube_origin=(origin[0], origin[1], origin[2]) if origin else None, cube_origin_param=origin_param,
         cube_near=near, cube_far=far, seamless=r.bool_(m, "seamless", w, True),
+        scene=scene, camera_near=_plane(r, m, "camera_near", w), camera_far=_plane(r, m, "camera_far", w),
         line=line, lines=MappingProxyType(lines),
     )  # fmt: skip
 
@@ -394,6 +450,8 @@ def read_pass(r: Reader, item: object, line: int, index: int, output: str) -> s.
 def load_effect(folder_or_yaml: Path) -> s.EffectSpec:
     """Read effect.yaml (or the one in a folder); raise GraphError with every problem found."""
     path = folder_or_yaml / "effect.yaml" if folder_or_yaml.is_dir() else folder_or_yaml
+    if not path.exists() and (path.parent / "chain.yaml").is_file():  # a post-chain folder
+        path = path.parent / "chain.yaml"
     try:
         doc = load_yaml(path)
     except YamlError as exc:
@@ -436,6 +494,12 @@ def load_effect(folder_or_yaml: Path) -> s.EffectSpec:
     if not isinstance(description, str):
         r.err(top.line_of("description"), f"'description' must be a string, not {describe(description)}")
     defines, camera = r.defines(top, "effect.yaml"), _camera(r, top)
+    inputs, uses = _inputs(r, top), _uses(r, top)
+    for p in passes:
+        if p.scene is not None and (inputs.get(p.scene) is None or inputs[p.scene].kind != "scene"):
+            scenes = [n for n, i in inputs.items() if i.kind == "scene"]
+            r.err(p.line_of("scene"), f"pass '{p.name}': 'scene: {p.scene}' must name an input of kind scene"
+                                      f"{did_you_mean(p.scene, scenes)}")  # fmt: skip
     r.diags.raise_if_errors()
     return s.EffectSpec(
         name=name,
@@ -444,4 +508,5 @@ def load_effect(folder_or_yaml: Path) -> s.EffectSpec:
         defines=defines, camera=camera,
         meshes=MappingProxyType(meshes), resources=MappingProxyType(resources), passes=tuple(passes),
         snapshot=plain(snap or {}), warnings=r.diags.warnings,
+        inputs=MappingProxyType(inputs), uses=uses,
     )  # fmt: skip

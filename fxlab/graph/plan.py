@@ -136,6 +136,11 @@ class Plan:
         for p in self.passes:
             lines += _describe_pass(p)
         lines.append(f"culled: {', '.join(self.culled) if self.culled else '-'}")
+        for sub in e.subgraphs:  # the clusters of `uses:`
+            binds = ", ".join(f"{k} = {v}" for k, v in sub.bindings.items())  # chain name = host name
+            lines += ["", f"sub-graph '{sub.prefix}': {sub.name} from {sub.path} (used at {sub.used_at})",
+                      f"  group   {sub.group}", f"  binds   {binds or '-'}",
+                      f"  passes  {', '.join(sub.passes)}"]  # fmt: skip
         lines += ["", "resources:"]
         rows = [("name", "kind", "format", "size", "bytes", "lifetime", "slot")]
         pp = self.pingpong

@@ -17,6 +17,7 @@ from typing import Any
 from fxlab.graph.errors import GraphDiagnostic
 
 KINDS = ("2d", "cube", "3d", "depth", "depth_cube", "2d_array")
+INPUT_KINDS = ("scene", *KINDS)  # what a chain's `inputs` may be: a host pass drawing the scene, or a resource
 DEPTH_KINDS = ("depth", "depth_cube")
 COLOR_FORMATS: dict[str, int] = {  # bytes per texel
     "r8": 1, "rg8": 2, "rgba8": 4,
@@ -236,6 +237,9 @@ class PassSpec:
     cube_near: float = 0.05
     cube_far: float = 100.0
     seamless: bool = True  # seamless cube filtering while this pass samples (off: per-face, e.g. atlas lookups)
+    scene: str | None = None  # a chain pass re-rendering the host pass bound to this `scene` input
+    camera_near: float | str | None = None  # the camera's near plane for this pass: a number or a float parameter
+    camera_far: float | str | None = None  # the camera's far plane for this pass (None: the camera's own)
     line: int = 0
     lines: Mapping[str, int] = field(default_factory=_no_lines, compare=False, repr=False)
 
@@ -285,6 +289,46 @@ class CameraSpec:
 
 
 @dataclass(frozen=True)
+class InputSpec:
+    """A chain's declared input (`inputs:`): a host resource of a kind, or a host pass drawing the scene."""
+
+    name: str
+    kind: str = "2d"  # "scene" or one of KINDS
+    line: int = 0
+
+
+@dataclass(frozen=True)
+class UseSpec:
+    """One entry of `uses:`: another effect or chain folder run as a sub-graph under `prefix`."""
+
+    prefix: str
+    chain: str  # a chain name (chains/, then effects/) or a folder path relative to the using file
+    group: str | None = None  # panel group of the chain's parameters (default: the chain's name)
+    bind: Mapping[str, str] = field(default_factory=_empty)  # chain input -> host resource or pass
+    output: str | None = None  # host resource the chain's output becomes (default: the host's output)
+    line: int = 0
+    lines: Mapping[str, int] = field(default_factory=_no_lines, compare=False, repr=False)
+
+    def line_of(self, key: str) -> int:
+        return self.lines.get(key, self.line)
+
+
+@dataclass(frozen=True)
+class SubgraphSpec:
+    """What one expanded use brought into the flat spec: for diagnostics, the panel and `fxlab graph`."""
+
+    prefix: str  # "dof", or "outer.inner" for a chain used by a chain
+    name: str  # the chain's name
+    path: Path  # the chain's yaml file
+    used_at: str  # "FILE:LINE" of the `uses` entry
+    group: str
+    passes: tuple[str, ...] = ()  # every pass it added (prefixed names)
+    own_passes: tuple[str, ...] = ()  # those running the chain's own shaders (not scene re-renders)
+    resources: tuple[str, ...] = ()  # resources it added (prefixed names)
+    bindings: Mapping[str, str] = field(default_factory=_empty)  # chain input or output -> host name
+
+
+@dataclass(frozen=True)
 class EffectSpec:
     """A whole effect as declared; compile_plan turns it into a Plan without changing it."""
 
@@ -301,6 +345,17 @@ class EffectSpec:
     passes: tuple[PassSpec, ...] = ()
     snapshot: Mapping[str, object] = field(default_factory=_empty)
     warnings: tuple[GraphDiagnostic, ...] = ()
+    inputs: Mapping[str, InputSpec] = field(default_factory=_empty)  # a chain's inputs (docs/effect-format.md)
+    uses: tuple[UseSpec, ...] = ()  # sub-graphs; load_effect_spec expands them into passes and resources
+    subgraphs: tuple[SubgraphSpec, ...] = ()  # what the expansion added, outermost first
+
+    def origins(self) -> dict[str, tuple[str, str]]:
+        """Pass name -> (file that declared it, where it is used) for passes that came from a sub-graph."""
+        out: dict[str, tuple[str, str]] = {}
+        for sub in reversed(self.subgraphs):  # innermost first: a nested pass names its own file
+            for name in sub.passes:
+                out.setdefault(name, (str(sub.path), f"in '{sub.prefix}', used at {sub.used_at}"))
+        return out
 
     def pass_named(self, name: str) -> PassSpec | None:
         return next((p for p in self.passes if p.name == name), None)
@@ -330,7 +385,9 @@ def implicit_output() -> ResourceSpec:
 
 
 def load_effect_spec(folder_or_yaml: Path) -> EffectSpec:
-    """Load an effect folder (or its effect.yaml); raises GraphError listing every problem."""
+    """Load an effect folder (or its effect.yaml) with its `uses` expanded; raises GraphError listing
+    every problem."""
+    from fxlab.graph.compose import expand_uses
     from fxlab.graph.load import load_effect
 
-    return load_effect(Path(folder_or_yaml))
+    return expand_uses(load_effect(Path(folder_or_yaml)))

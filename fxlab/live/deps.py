@@ -88,6 +88,8 @@ def effect_dependencies(
         return p
 
     add(effect.spec.path, Role.EFFECT)
+    for sub in effect.spec.subgraphs:  # a used chain's yaml: editing it reloads the host
+        add(sub.path, Role.EFFECT)
     for pass_name, ps in effect.sources.items():
         for src in ps.stages().values():
             for dep in src.dependencies:

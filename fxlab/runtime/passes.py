@@ -43,18 +43,24 @@ class FrameEnv:
     file_texture: Callable[[ParamSpec, Value], GpuTexture]
     cameras: dict[tuple[Any, ...], DrawContext] = field(default_factory=dict)  # kept across frames
 
-    def camera_context(self, size: tuple[int, int]) -> DrawContext:
+    def camera_context(self, size: tuple[int, int], planes: tuple[float, float] | None = None) -> DrawContext:
         """The camera seen through a target of `size`, recomputed only when the camera moved.
 
-        numpy is slow for 4x4 matrices: recomputing the view per pass cost more than a blur pass.
+        `planes` replaces the camera's near and far planes (a pass's `camera_near`/`camera_far`:
+        the depth-of-field layers split the view volume). numpy is slow for 4x4 matrices:
+        recomputing the view per pass cost more than a blur pass.
         """
         c = self.camera
-        key = (c.type, c.fov, c.extent, c.near, c.far, c.target, c.distance, c.yaw, c.pitch, c.up, size,
+        near, far = planes if planes is not None else (c.near, c.far)
+        key = (c.type, c.fov, c.extent, near, far, c.target, c.distance, c.yaw, c.pitch, c.up, size,
                self.output_size)  # fmt: skip
         base = self.cameras.get(key)
         if base is None:
             if len(self.cameras) > 64:
                 self.cameras.clear()
+            if planes is not None:
+                c = copy.copy(c)
+                c.near, c.far = near, far
             base = self.cameras[key] = camera_context(c, self.output_size, size)
         return copy.copy(base)  # a shallow copy: dataclasses.replace costs ten times more
 
@@ -193,10 +199,31 @@ class PassRunner:
                 self._cube = (key, cube_context(origin, spec.cube_near, spec.cube_far, env.output_size, size))
             dc = copy.copy(self._cube[1])
         else:
-            dc = env.camera_context(size)
+            dc = env.camera_context(size, self._planes(env))
         dc.iteration = iteration
         dc.layer = spec.layer or 0
         return dc
+
+    def _planes(self, env: FrameEnv) -> tuple[float, float] | None:
+        """This pass's near and far planes when it sets `camera_near`/`camera_far` (numbers or float parameters).
+
+        A near plane at or below zero means the camera's own; far is kept beyond near, so a slider
+        dragged past the other plane gives an empty layer, never a failed frame.
+        """
+        spec = self.planned.spec
+        if spec.camera_near is None and spec.camera_far is None:
+            return None
+
+        def value(v: float | str | None, default: float) -> float:
+            if v is None:
+                return default
+            x = env.values.get(v, default) if isinstance(v, str) else v
+            return float(x) if isinstance(x, int | float) else default
+
+        near = value(spec.camera_near, env.camera.near)
+        near = near if near > 0.0 else env.camera.near
+        far = value(spec.camera_far, env.camera.far)
+        return near, max(far, near * (1.0 + 1e-6))
 
     def _chosen(self, iteration: int, pingpong: frozenset[str]) -> tuple[str, ...]:
         """Targets cleared in this iteration: all at the first, only fresh ping-pong textures after."""
