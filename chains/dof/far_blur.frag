@@ -25,7 +25,7 @@ void main() {
     vec2 size = vec2(textureSize(u_far, 0));
     vec2 texel = 1.0 / size;
     vec2 uv = gl_FragCoord.xy * texel;
-    vec4 centre = texture(u_far, uv);
+    vec4 centre = texelFetch(u_far, ivec2(gl_FragCoord.xy), 0);  // exact, unlike a filtered fetch
     float d = texelFetch(u_farDepth, ivec2(gl_FragCoord.xy), 0).r;
     float r = dofBlurFactor(dofLinearDepth(d, zSplit, u_cameraFar));
     if (r <= 0.0) {  // radius 0: the layer itself, bit for bit

@@ -26,7 +26,7 @@ const vec2 NEAR_OUTER[4] = vec2[4](vec2(1.5, 0.0), vec2(-1.5, 0.0), vec2(0.0, 1.
 void main() {
     vec2 texel = 1.0 / vec2(textureSize(u_near, 0));
     vec2 uv = gl_FragCoord.xy * texel;
-    vec4 centre = texture(u_near, uv);
+    vec4 centre = texelFetch(u_near, ivec2(gl_FragCoord.xy), 0);  // exact, unlike a filtered fetch
     float d = texelFetch(u_nearDepth, ivec2(gl_FragCoord.xy), 0).r;
     vec4 colour = centre;
     if (d < 1.0) {
