@@ -5,18 +5,17 @@ camera:
   fov: 30
   near: 0.1
   far: 60
-  target: [0.4, 1.0, -5.0]
-  distance: 8.5
-  yaw: 24
-  pitch: 7
+  target: [0.0, 0.9, -5.0]
+  distance: 9.0
+  yaw: 12
+  pitch: 10
 meshes:
-  floor:  {generator: plane, size: [16, 40], translate: [0, 0, -8]}
-  m1: {generator: character, height: 1.8, arm_angle: 20, detail: 24, translate: [1.6, 0, 1.6], rotate: [0, 20, 0]}
-  m2: {generator: character, height: 1.8, arm_angle: 30, detail: 24, translate: [0.8, 0, -1.5], rotate: [0, 10, 0]}
-  m3: {generator: character, height: 1.8, arm_angle: 12, detail: 24, translate: [0.0, 0, -5.0], rotate: [0, -5, 0]}
-  m4: {generator: character, height: 1.8, arm_angle: 26, detail: 24, translate: [-0.8, 0, -9.0], rotate: [0, -15, 0]}
-  m5: {generator: character, height: 1.8, arm_angle: 18, detail: 24, translate: [-1.6, 0, -14.0], rotate: [0, -25, 0]}
-  ball: {generator: sphere, radius: 0.35, segments: [48, 32], translate: [2.3, 0.35, 3.2]}
+  floor: {generator: plane, size: [20, 44], translate: [0, 0, -10]}
+  m1: {generator: character, height: 1.8, arm_angle: 20, detail: 24, translate: [1.9, 0, -0.2], rotate: [0, 25, 0]}
+  m2: {generator: character, height: 1.8, arm_angle: 30, detail: 24, translate: [-0.5, 0, -1.6], rotate: [0, 10, 0]}
+  m3: {generator: character, height: 1.8, arm_angle: 12, detail: 24, translate: [1.1, 0, -4.8], rotate: [0, -5, 0]}
+  m4: {generator: character, height: 1.8, arm_angle: 26, detail: 24, translate: [-1.3, 0, -8.5], rotate: [0, -15, 0]}
+  m5: {generator: character, height: 1.8, arm_angle: 18, detail: 24, translate: [0.5, 0, -14.0], rotate: [0, -25, 0]}
 resources:
   sharp: {format: rgba16f}
   sharpDepth: {kind: depth}
@@ -36,7 +35,9 @@ passes:
   - name: scene
     vertex: fxlab/mesh.vert
     fragment: scene.frag
-    draw: {meshes: [floor, m1, m2, m3, m4, m5, ball]}
+    draw: {meshes: [floor, m1, m2, m3, m4, m5]}
     writes: {color: [sharp], depth: sharpDepth}
     clear: {color: [0.34, 0.4, 0.5, 1.0], depth: 1.0}
     cull: back
+snapshot:
+  size: [192, 108]

@@ -30,7 +30,7 @@ from ..params.values import (
 )
 
 SCHEMA_VERSION = 1
-TOP_LEVEL_KEYS = ("effect", "version", "description", "values", "snapshot")
+TOP_LEVEL_KEYS = ("effect", "version", "description", "uses", "values", "snapshot")
 SEVERITIES = ("error", "warning")
 
 
@@ -82,11 +82,18 @@ class Preset:
     # Golden-image settings (size, tolerance, times, frames; docs/testing.md), kept verbatim
     # so that saving a preset never drops them; fxlab.testing validates their contents.
     snapshot: Mapping[str, object] = field(default_factory=dict, hash=False)
+    # Presets of used chains this one builds on (`uses: {dof: portrait}`): chain -> preset name, and
+    # the values they gave. `values` holds the result (theirs, then this file's on top); saving
+    # writes `uses` and only the values that differ from what the included presets give.
+    uses: Mapping[str, str] = field(default_factory=dict, hash=False)
+    included: Mapping[str, Value] = field(default_factory=dict, hash=False)
 
     def __post_init__(self) -> None:
         # A read-only copy: a caller's dict changing later must not change the preset.
         object.__setattr__(self, "values", _frozen(self.values))
         object.__setattr__(self, "snapshot", MappingProxyType(dict(self.snapshot)))
+        object.__setattr__(self, "uses", MappingProxyType(dict(self.uses)))
+        object.__setattr__(self, "included", _frozen(self.included))
 
     def with_values(self, changes: Mapping[str, Value]) -> Preset:
         """A copy with `changes` set on top of the current values."""
@@ -238,8 +245,58 @@ def _snapshot(doc: yamlio.LinedDict, out: _Collector) -> dict[str, object]:
     return {str(k): _plain_data(v) for k, v in raw.items()}
 
 
+def _uses(
+    doc: yamlio.LinedDict, out: _Collector, params: Sequence[ParamSpec], strict: bool, nested: bool
+) -> tuple[dict[str, str], dict[str, Value]]:
+    """`uses: {CHAIN: PRESET}`: the values of a used chain's own preset (CHAIN/presets/PRESET.yaml)."""
+    from ..graph.compose import find_chain  # a chain is found as an effect's `uses:` finds it
+
+    raw = doc.get("uses")
+    if raw is None:
+        return {}, {}
+    if not isinstance(raw, yamlio.LinedDict):
+        out.error(_line(doc, "uses"), "uses", "'uses' must be a mapping of chain to one of its presets")
+        return {}, {}
+    if nested:
+        out.error(_line(doc, "uses"), "uses", "a preset included by another cannot include presets itself")
+        return {}, {}
+    uses: dict[str, str] = {}
+    values: dict[str, Value] = {}
+    for chain, name in raw.items():
+        line = _line(raw, chain)
+        if not isinstance(name, str) or not name or "/" in name:
+            out.error(line, chain, f"uses.{chain} must be the name of one of the chain's presets, not {name!r}")
+            continue
+        found = find_chain(chain, Path(out.path).parent)
+        if found is None:
+            out.error(line, chain, f"uses: no chain '{chain}' (a folder with chain.yaml or effect.yaml)")
+            continue
+        file = found.parent / "presets" / f"{name}.yaml"
+        if not file.is_file():
+            have = sorted(p.stem for p in (found.parent / "presets").glob("*.yaml"))
+            out.error(line, chain, f"uses: chain '{chain}' has no preset {name!r} ({file}); "
+                                   f"it has: {', '.join(have) or 'none'}")  # fmt: skip
+            continue
+        try:
+            sub, issues = _load(file, params, found.parent.name, strict, nested=True)
+        except PresetError as exc:
+            out.issues.extend(exc.issues)
+            continue
+        out.issues.extend(issues)
+        uses[chain] = name
+        values.update(sub.values)
+    return uses, values
+
+
 def parse_preset(
     text: str, path: str, params: Sequence[ParamSpec], effect: str, strict: bool = True
+) -> tuple[Preset, list[PresetIssue]]:
+    """Parse and validate preset text; returns the preset and its warnings (see _parse)."""
+    return _parse(text, path, params, effect, strict, nested=False)
+
+
+def _parse(
+    text: str, path: str, params: Sequence[ParamSpec], effect: str, strict: bool, nested: bool
 ) -> tuple[Preset, list[PresetIssue]]:
     """Parse and validate preset text; returns the preset and its warnings.
 
@@ -256,11 +313,12 @@ def parse_preset(
         out.error(1, None, "a preset must be a mapping with 'effect', 'version' and 'values'")
         raise PresetError(out.issues)
     version, description = _header(doc, out, effect)
-    values = _values(doc, out, params, strict)
+    uses, included = _uses(doc, out, params, strict, nested)
+    values = {**included, **_values(doc, out, params, strict)}
     snapshot = _snapshot(doc, out)
     out.raise_if_errors()
     p = Path(path)
-    preset = Preset(effect, p.stem, values, version, description, p, snapshot)
+    preset = Preset(effect, p.stem, values, version, description, p, snapshot, uses, included)
     return preset, out.issues
 
 
@@ -268,6 +326,12 @@ def load_preset(
     path: Path, params: Sequence[ParamSpec], effect: str, strict: bool = True
 ) -> tuple[Preset, list[PresetIssue]]:
     """Read and validate a preset file (never modifies it); see parse_preset."""
+    return _load(path, params, effect, strict, nested=False)
+
+
+def _load(
+    path: Path, params: Sequence[ParamSpec], effect: str, strict: bool, nested: bool
+) -> tuple[Preset, list[PresetIssue]]:
     try:
         size = path.stat().st_size
         if size > yamlio.MAX_YAML_BYTES:
@@ -282,7 +346,7 @@ def load_preset(
     except OSError as exc:
         reason = exc.strerror or str(exc)
         raise PresetError([PresetIssue(str(path), None, None, f"cannot read: {reason}")]) from None
-    preset, issues = parse_preset(text, str(path), params, effect, strict)
+    preset, issues = _parse(text, str(path), params, effect, strict, nested)
     return dataclasses.replace(preset, path=path), issues
 
 
@@ -312,6 +376,11 @@ def dump_preset(preset: Preset, params: Sequence[ParamSpec]) -> str:
         snap = {"snapshot": _plain_data(preset.snapshot)}
         parts.append(yaml.dump(snap, Dumper=yamlio.Dumper, default_flow_style=None, sort_keys=False,
                                allow_unicode=True, width=1 << 30))
+    if preset.uses:
+        parts.append(yaml.dump({"uses": dict(preset.uses)}, Dumper=yamlio.Dumper, default_flow_style=False,
+                               sort_keys=False, allow_unicode=True, width=1 << 30))
+        own = {k: v for k, v in preset.values.items() if k not in preset.included or preset.included[k] != v}
+        preset = dataclasses.replace(preset, values=own)  # what the included presets give is not repeated
     if not preset.values:
         parts.append("values: {}\n")
         return "".join(parts)
