@@ -16,6 +16,7 @@ from fxlab.graph.plan import ShaderInterface
 from fxlab.graph.spec import EffectSpec, PassSpec, load_effect_spec
 from fxlab.params.build import DEFAULT_GROUP, build_params, merge_params
 from fxlab.params.spec import ParamSpec, Value
+from fxlab.params.values import ParamValueError, coerce_value
 from fxlab.shaders.source import ExpandedSource, ShaderSourceError, expand
 from fxlab.shaders.uniforms import ParseWarning, UniformDecl, parse_uniforms
 
@@ -208,6 +209,17 @@ def _subgraph_params(spec: EffectSpec, params: list[ParamSpec],
                 continue  # fmt: skip
             group = sub.group if p.group == DEFAULT_GROUP else f"{sub.group} / {p.group}"
             out[i] = replace(p, group=group)
+            if p.name in sub.defaults:  # the host's own default for this chain parameter
+                try:
+                    out[i] = replace(out[i], default=coerce_value(p, sub.defaults[p.name]))
+                except ParamValueError as exc:
+                    errors.append(f"{sub.defaults_at[p.name]}: error: use '{sub.prefix}': values.{p.name}: "
+                                  f"{exc.message} ({p.name} is {exc.expected})")  # fmt: skip
+        names = {p.name for p in out if set(p.passes) & own}
+        for name in sub.defaults:
+            if name not in names:
+                errors.append(f"{sub.defaults_at[name]}: error: use '{sub.prefix}': values.{name}: not a parameter "
+                              f"of {sub.path}{did_you_mean(name, names)}")  # fmt: skip
     return out, errors
 
 

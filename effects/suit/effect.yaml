@@ -12,6 +12,7 @@ meshes:
   ball: {generator: sphere, radius: 0.4, segments: [64, 48], translate: [0.95, 0.62, -0.2]}
   ring: {generator: torus, major: 0.55, minor: 0.06, segments: [96, 24], translate: [0.95, 0.62, -0.2], rotate: [62, 0, 24]}
 resources:
+  hdr: {format: rgba16f}             # the suit in linear light: the studio cube is HDR
   depth: {kind: depth, format: depth24}
   # the eight textures of the suit pass: seven maps made by tools/make_suit_textures.py ...
   colorMap: {kind: 2d, file: textures/color.png, wrap: repeat, mipmaps: true}
@@ -38,11 +39,17 @@ resources:
         - {direction: [0.0, 0.16, -1.0], size: [100, 5], intensity: 2.0}                         # strip behind
         - {direction: [-1.0, 0.1, -0.5], size: [7, 70], intensity: 3.0}                          # side strip
         - {direction: [0.0, 1.0, 0.0], size: [40, 40], intensity: 2.0}                            # top
+uses:
+  tone:
+    chain: tonemap                 # chains/tonemap, shared with the focus effect
+    group: Tone map
+    bind: {hdr: hdr}
+    values: {toneOperator: 0}      # a pass-through until a designer turns it on (clamp, exposure 0)
 passes:
   - name: background
     fragment: background.frag
     reads: {envMap: env}
-    writes: [output]
+    writes: [hdr]
   - name: suit
     vertex: fxlab/mesh.vert
     fragment: suit.frag
@@ -56,7 +63,7 @@ passes:
       ratioMap: ratioMap
       reflectMaskMap: reflectMaskMap
       envMap: env
-    writes: {color: [output], depth: depth}
+    writes: {color: [hdr], depth: depth}
     cull: back
 snapshot:
   size: [192, 108]

@@ -217,7 +217,9 @@ class _Expansion:
         self.subgraphs.insert(len(self.subgraphs) - len(chain.subgraphs), SubgraphSpec(
             prefix=use.prefix, name=chain.name, path=chain.path, used_at=where, group=use.group or chain.name,
             passes=tuple(added), own_passes=tuple(own),
-            resources=tuple(rn.res(r.name) for r in copied), bindings=MappingProxyType(binding_names)))  # fmt: skip
+            resources=tuple(rn.res(r.name) for r in copied), bindings=MappingProxyType(binding_names),
+            defaults=use.values, defaults_at=MappingProxyType(
+                {k: f"{self.spec.path}:{use.line_of(f'values.{k}')}" for k in use.values})))  # fmt: skip
         self.warnings += [replace(w, message=f"{w.message} (used as '{use.prefix}' at {where})")
                           for w in chain.warnings]  # fmt: skip
 

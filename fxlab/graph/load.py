@@ -27,7 +27,7 @@ _PASS_KEYS = ("name", "vertex", "geometry", "fragment", "defines", "draw", "writ
               "blend", "depth", "cull", "polygon_offset", "color_mask", "viewport", "faces", "layer",
               "repeat", "enabled_by", "cube_origin", "cube_origin_param", "cube_near",
               "cube_far", "seamless", "scene", "camera_near", "camera_far")  # fmt: skip
-_USE_KEYS = ("chain", "group", "bind", "output")
+_USE_KEYS = ("chain", "group", "bind", "output", "values")
 _BLEND_KEYS = ("src", "dst", "op", "src_alpha", "dst_alpha", "op_alpha", "constant")
 _SNAPSHOT_KEYS = ("size", "tolerance")
 _MESH_EXTS = (".obj", ".gltf", ".glb")
@@ -383,11 +383,14 @@ def _uses(r: Reader, top: LinedDict) -> tuple[s.UseSpec, ...]:
                 continue
             bind[k] = v
             lines[f"bind.{k}"] = b.line_of(k) if b is not None else m.line
+        vals = r.mapping(m["values"], m.line_of("values"), f"{w}: 'values'") if "values" in m else None
+        for k in vals or {}:
+            lines[f"values.{k}"] = vals.line_of(k) if vals is not None else m.line
         if chain is not None:
             block = top["uses"]
             line = block.line_of(prefix) if isinstance(block, LinedDict) else m.line  # the `PREFIX:` line
             out.append(s.UseSpec(prefix, chain, r.str_(m, "group", w), MappingProxyType(bind),
-                                 r.str_(m, "output", w), line, MappingProxyType(lines)))  # fmt: skip
+                                 r.str_(m, "output", w), plain(vals or {}), line, MappingProxyType(lines)))  # fmt: skip
     return tuple(out)
 
 

@@ -306,6 +306,7 @@ class UseSpec:
     group: str | None = None  # panel group of the chain's parameters (default: the chain's name)
     bind: Mapping[str, str] = field(default_factory=_empty)  # chain input -> host resource or pass
     output: str | None = None  # host resource the chain's output becomes (default: the host's output)
+    values: Mapping[str, object] = field(default_factory=_empty)  # this host's defaults for chain parameters
     line: int = 0
     lines: Mapping[str, int] = field(default_factory=_no_lines, compare=False, repr=False)
 
@@ -326,6 +327,8 @@ class SubgraphSpec:
     own_passes: tuple[str, ...] = ()  # those running the chain's own shaders (not scene re-renders)
     resources: tuple[str, ...] = ()  # resources it added (prefixed names)
     bindings: Mapping[str, str] = field(default_factory=_empty)  # chain input or output -> host name
+    defaults: Mapping[str, object] = field(default_factory=_empty)  # the use's `values`: new parameter defaults
+    defaults_at: Mapping[str, str] = field(default_factory=_empty)  # "FILE:LINE" of each of them
 
 
 @dataclass(frozen=True)

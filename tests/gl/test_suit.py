@@ -310,5 +310,6 @@ def test_background_is_the_cube(suit: Effect, gl_ctx: Any) -> None:
     final = render_effect(suit, size=(96, 54), ctx=gl_ctx).image
     corners = [(0, 0), (0, -1), (-1, 0), (-1, -1)]
     for r, c in corners:
-        np.testing.assert_array_equal(final[r, c], background[r, c])
-    assert background[..., :3].std() > 5  # the studio gradient, not a flat fill
+        # the background pass writes linear HDR; the tone map (a pass-through by default) quantises it
+        np.testing.assert_array_equal(final[r, c], np.round(np.clip(background[r, c], 0, 1) * 255))
+    assert background[..., :3].std() > 5 / 255  # the studio gradient, not a flat fill (linear floats now)

@@ -201,3 +201,24 @@ def test_camera_planes_must_name_float_parameters(tmp_path: Path) -> None:
     with pytest.raises(EffectError, match=r"chain.yaml:11: error: pass 'glow.down': camera_far 'glowGainn' is not "
                                           r"a float parameter \(did you mean 'glowGain'\?\)"):  # fmt: skip
         load_effect(tmp_path / "host")
+
+
+def test_a_host_sets_its_own_defaults_for_chain_parameters(tmp_path: Path) -> None:
+    _setup(tmp_path)
+    yaml = tmp_path / "host" / "effect.yaml"
+    host = HOST.format(name="host")
+    yaml.write_text(host.replace("bind: {src: hdr}", "bind: {src: hdr}\n    values: {glowGain: 1.5}"))
+    assert load_effect(tmp_path / "host").param("glowGain").default == 1.5  # type: ignore[union-attr]
+    yaml.write_text(HOST.format(name="host").replace("bind: {src: hdr}", "bind: {src: hdr}\n    values:\n"
+                                                     "      glowGan: 1.5"))  # fmt: skip
+    with pytest.raises(EffectError, match=r"effect.yaml:10: error: use 'glow': values.glowGan: not a parameter of "
+                                          r".*glow/chain.yaml \(did you mean 'glowGain'\?\)"):  # fmt: skip
+        load_effect(tmp_path / "host")
+
+
+def test_shipped_effects_share_the_tone_map_chain() -> None:
+    suit, focus = load_effect("suit"), load_effect("focus")
+    for effect in (suit, focus):
+        assert any(s.name == "tonemap" for s in effect.spec.subgraphs)
+        assert effect.param("toneOperator").group == "Tone map"  # type: ignore[union-attr]
+    assert suit.param("toneOperator").default == 0 and focus.param("toneOperator").default == 1  # type: ignore[union-attr]
