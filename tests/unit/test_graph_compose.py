@@ -222,3 +222,13 @@ def test_shipped_effects_share_the_tone_map_chain() -> None:
         assert any(s.name == "tonemap" for s in effect.spec.subgraphs)
         assert effect.param("toneOperator").group == "Tone map"  # type: ignore[union-attr]
     assert suit.param("toneOperator").default == 0 and focus.param("toneOperator").default == 1  # type: ignore[union-attr]
+
+
+def test_live_reload_watches_the_used_folder(tmp_path: Path) -> None:
+    from fxlab.live.deps import Role, effect_dependencies
+
+    deps = effect_dependencies(load_effect(_setup(tmp_path)))
+    glow = (tmp_path / "glow").resolve()
+    assert Role.EFFECT in deps.roles_of(glow / "chain.yaml")
+    assert deps.passes_of(glow / "down.frag") == {"glow.down"}
+    assert glow in deps.directories()
