@@ -35,6 +35,7 @@ from fxlab.export.common import (
     prepare_folder,
     texture_values,
 )
+from fxlab.export.flatten import finish_flat, flatten_uses
 from fxlab.export.glsl_source import bake_text
 from fxlab.graph.spec import condition_holds
 from fxlab.shaders.source import ExpandedSource
@@ -190,6 +191,7 @@ def export_glsl(job: ExportJob, out_dir: Path) -> ExportResult:
     doc = _plain(yamlio.load(effect.spec.path))
     if not isinstance(doc, dict) or not isinstance(doc.get("passes"), list):
         raise ExportError([f"{effect.spec.path}: cannot read the passes to rewrite them"])
+    doc = flatten_uses(effect.spec, doc)  # used chains become passes of the baked folder
     raw_passes = {str(p.get("name")): p for p in doc["passes"] if isinstance(p, dict)}
     for p in effect.spec.passes:
         raw = raw_passes[p.name]
@@ -208,6 +210,7 @@ def export_glsl(job: ExportJob, out_dir: Path) -> ExportResult:
     doc["description"] = f"{effect.name} with preset '{job.preset}' baked in{described}"
     _fold_conditions(job, doc, result)
     _resources(job, doc, out_dir, result)
+    finish_flat(doc, job.values)
     header = (f"# Baked by fxlab export from effect '{effect.name}', preset '{job.preset}'.\n"
               "# No tunable parameters are left; render it with `fxlab render <this folder>`.\n")  # fmt: skip
     yaml_path = out_dir / "effect.yaml"
