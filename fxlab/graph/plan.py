@@ -8,6 +8,7 @@ from __future__ import annotations
 
 from collections.abc import Mapping
 from dataclasses import dataclass, field
+from pathlib import Path
 from types import MappingProxyType
 
 from fxlab.graph.errors import GraphDiagnostic, GraphError
@@ -133,8 +134,9 @@ class Plan:
         lines = [f"effect '{e.name}'" + (f": {e.description}" if e.description else ""),
                  f"file: {e.path}", f"output: '{e.output}' at {output[0]}x{output[1]}", "",
                  "passes, in execution order:"]  # fmt: skip
+        origins = e.origins()
         for p in self.passes:
-            lines += _describe_pass(p)
+            lines += _describe_pass(p, origins.get(p.spec.name, ("", ""))[0])
         lines.append(f"culled: {', '.join(self.culled) if self.culled else '-'}")
         for sub in e.subgraphs:  # the clusters of `uses:`
             binds = ", ".join(f"{k} = {v}" for k, v in sub.bindings.items())  # chain name = host name
@@ -172,10 +174,11 @@ class Plan:
         return "\n".join(lines) + "\n"
 
 
-def _describe_pass(p: PlannedPass) -> list[str]:
+def _describe_pass(p: PlannedPass, source: str = "") -> list[str]:
     s = p.spec
     head = f"  {p.order}. {s.name}" + (f" x{s.repeat}" if s.repeat > 1 else "")
-    head += f" (line {s.line})" if s.line else ""
+    if s.line:  # a pass of a used chain: its own file's line
+        head += f" ({'/'.join(Path(source).parts[-2:])}:{s.line})" if source else f" (line {s.line})"
     draws = "fullscreen" if s.draw.kind == "fullscreen" else "meshes " + ", ".join(s.draw.meshes)
     if p.target_kind == "cube":
         draws += f", cube faces {', '.join(map(str, p.faces))}"
