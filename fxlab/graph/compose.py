@@ -170,6 +170,8 @@ class _Expansion:
                                   f"but pass '{target}' ({host.path}:{host_pass.line}) draws no meshes")  # fmt: skip
                 else:
                     scenes[name] = host_pass
+            elif (outer := host.inputs.get(target)) is not None and outer.kind == inp.kind:
+                resources[name] = target  # a chain's own input, passed on to a chain it uses
             else:
                 r = self.resources.get(target)
                 if r is None:

@@ -232,3 +232,24 @@ def test_live_reload_watches_the_used_folder(tmp_path: Path) -> None:
     assert Role.EFFECT in deps.roles_of(glow / "chain.yaml")
     assert deps.passes_of(glow / "down.frag") == {"glow.down"}
     assert glow in deps.directories()
+
+
+def test_a_chain_uses_a_chain_passing_its_input_on(tmp_path: Path) -> None:
+    _setup(tmp_path)
+    outer = CHAIN.replace("name: glow", "name: double") + "uses:\n  inner:\n    chain: ../glow\n" \
+        "    bind: {src: src}\n    output: half\n"  # fmt: skip
+    outer = outer.replace("  - name: down\n    fragment: down.frag\n    reads: {u_src: src}\n    writes: [half]\n", "")
+    _write(tmp_path / "double", {"chain.yaml": outer, "down.frag": DOWN, "up.frag": UP})
+    yaml = tmp_path / "host" / "effect.yaml"
+    yaml.write_text(HOST.format(name="host").replace("chain: ../glow", "chain: ../double"))
+    spec = load_effect_spec(tmp_path / "host")
+    names = [p.name for p in spec.passes]
+    assert names == ["shade", "glow.up", "glow.inner.down", "glow.inner.up"]
+    inner_down = spec.pass_named("glow.inner.down")
+    assert inner_down is not None and inner_down.reads == (("u_src", "hdr"),)  # through both bindings
+    assert [s.prefix for s in spec.subgraphs] == ["glow", "glow.inner"]
+    plan = compile_plan(spec)
+    assert [p.spec.name for p in plan.passes] == ["shade", "glow.inner.down", "glow.inner.up", "glow.up"]
+    dot = plan_to_dot(plan)
+    outer_cluster = dot.split('subgraph "cluster_0" {', 1)[1]
+    assert outer_cluster.index('subgraph "cluster_1"') < outer_cluster.index('"pass:glow.inner.down"')
