@@ -172,3 +172,15 @@ def test_focus_pulls_change_the_focus_scene(gl_ctx: Any) -> None:
     far_focus = renderer.render({"focusDistance": 20.0}) and renderer.output_image().astype(np.float64)
     assert np.abs(near_focus - far_focus).mean() > 0.4  # 8-bit output
     assert (np.abs(near_focus - far_focus).max(axis=-1) > 2).mean() > 0.05
+
+
+def test_depth_is_linearised_per_layer_so_the_focused_depth_is_not_blurred(gl_ctx: Any, probe: Path) -> None:
+    """The quad is at view distance 3 in the far layer (planes 2..10): focused there, r = 0 exactly.
+
+    (An orthographic probe stores depth linearly; the perspective formula would put it at 2.22 and blur it.)
+    """
+    values = {"zSplit": 2.0, "probePattern": 2, "focusDistance": 3.0}
+    _, result = _frame(gl_ctx, probe, (64, 64), values)
+    assert np.array_equal(result.captures["dof.far"], result.captures["dof.far_blur"])
+    _, result = _frame(gl_ctx, probe, (64, 64), {**values, "focusDistance": 6.0})
+    assert not np.array_equal(result.captures["dof.far"], result.captures["dof.far_blur"])

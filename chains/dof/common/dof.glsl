@@ -17,8 +17,12 @@ uniform float blurOverride = -1.0;
 /// @group("Kernel") @label("Half-texel trick") @tip("Inner fetches half a texel off: each averages 2x2 texels [talk]")
 uniform bool bilinearTrick = true;
 
+uniform mat4 u_projection;  // the camera's: tells a perspective camera from an orthographic one
+
 // Depth is stored hyperbolically [talk]: back to view distance for a layer drawn with planes n, f.
+// An orthographic camera stores it linearly.
 float dofLinearDepth(float d, float n, float f) {
+    if (u_projection[3][3] == 1.0) return n + d * (f - n);
     return n * f / (f - d * (f - n));
 }
 
