@@ -184,3 +184,22 @@ def test_depth_is_linearised_per_layer_so_the_focused_depth_is_not_blurred(gl_ct
     assert np.array_equal(result.captures["dof.far"], result.captures["dof.far_blur"])
     _, result = _frame(gl_ctx, probe, (64, 64), {**values, "focusDistance": 6.0})
     assert not np.array_equal(result.captures["dof.far"], result.captures["dof.far_blur"])
+
+
+def test_the_blur_factor_follows_the_thin_lens_circle_of_confusion(gl_ctx: Any, probe: Path) -> None:
+    """Impulse on the quad at view distance 3: the far blur equals the numpy kernel at the thin-lens r."""
+    lens = {"focusDistance": 6.0, "fStop": 2.0, "focalLength": 85.0, "cocMax": 1.0}
+    _, result = _frame(gl_ctx, probe, (128, 128), {"zSplit": 2.0, "probePattern": 1, **lens})
+    f = lens["focalLength"] / 1000
+    coc = (f / lens["fStop"]) * f * abs(3.0 - lens["focusDistance"]) / (3.0 * (lens["focusDistance"] - f))
+    r = min(max(coc / (lens["cocMax"] / 1000), 0.0), 1.0)
+    assert 0.3 < r < 0.9  # a partial blur, so both the inner offsets and the outer weight depend on r
+    far = result.captures["dof.far"][..., 0].astype(np.float64)
+    out = result.captures["dof.far_blur"][..., 0].astype(np.float64)
+    jj, ii = np.meshgrid(np.arange(far.shape[0], dtype=float), np.arange(far.shape[1], dtype=float), indexing="ij")
+    want = np.zeros_like(far)
+    for offsets, weight, scale in ((INNER, 17.0, r), (OUTER, 48.0 * r, 1.0)):
+        for ox, oy in offsets:
+            want += weight * map_coordinates(far, (jj + oy * scale, ii + ox * scale), order=1, mode="nearest")
+    want /= 5 * 17.0 + 12 * 48.0 * r
+    assert np.abs(out - want).max() < 5e-4  # measured 3e-5; a 10 % error in r moves the peak by ~1e-2
