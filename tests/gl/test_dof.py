@@ -202,4 +202,4 @@ def test_the_blur_factor_follows_the_thin_lens_circle_of_confusion(gl_ctx: Any, 
         for ox, oy in offsets:
             want += weight * map_coordinates(far, (jj + oy * scale, ii + ox * scale), order=1, mode="nearest")
     want /= 5 * 17.0 + 12 * 48.0 * r
-    assert np.abs(out - want).max() < 5e-4  # measured 3e-5; a 10 % error in r moves the peak by ~1e-2
+    assert np.abs(out - want).max() < 5e-4  # measured 3e-5 (peak 0.114)
