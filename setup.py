@@ -1,6 +1,6 @@
 """Packaging hook: the shipped effects and presets travel in the wheel as fxlab/_shipped/.
 
-They live at the top of the repository (effects/, presets/) so the checkout is itself an fxlab
+They live at the top of the repository (effects/, presets/, chains/) so the checkout is itself an fxlab
 project; a wheel copies them into the package, where fxlab.project.shipped_library finds them.
 Editable installs skip the copy: there the checkout's own folders are the library.
 Everything else about the package is in pyproject.toml.
@@ -12,7 +12,7 @@ from setuptools import setup
 from setuptools.command.build_py import build_py
 
 ROOT = Path(__file__).resolve().parent
-SHIPPED = ("effects", "presets")
+SHIPPED = ("effects", "presets", "chains")
 
 
 class BuildPyWithShipped(build_py):

@@ -49,13 +49,14 @@ class Library:
 
     effects: Path
     presets: Path
+    chains: Path  # post chains (depth of field, tone map) that effects use as sub-graphs
 
 
 def shipped_library() -> Library | None:
     """The shipped effects and presets: `fxlab/_shipped/` in a wheel, the checkout's `effects/` in a clone."""
     for base in (PACKAGE_DIR / "_shipped", PACKAGE_DIR.parent):
         if (base / "effects").is_dir():
-            return Library(base / "effects", base / "presets")
+            return Library(base / "effects", base / "presets", base / "chains")
     return None
 
 
