@@ -1,11 +1,65 @@
 name: iris
-description: "Ray-traced eye (Luna): refraction through the cornea onto an iris sphere, limbus blend (single pass)"
+description: "Ray-traced eye (Luna): 50x50 sphere mesh traced through the cornea onto an iris sphere, traced 4x4 PCF spot shadows, cube reflections, HDR + tone map, in a face"
+include_paths: [glsl]
 camera:
   type: perspective
   fov: 30
   distance: 4.6
   yaw: 0
   pitch: 0
+  near: 0.5
+  far: 20
+meshes:
+  eyeball: {generator: sphere, segments: [50, 50], radius: 1.004}   # covers the traced unit ball
+  face: {generator: plane, size: [5, 5], segments: [64, 64], enabled_by: showFace}
+resources:
+  shadowMap: {kind: depth, format: depth24, size: 1024, compare: less_equal, filter: linear}
+  depth: {kind: depth, format: depth24}
+  hdr: {kind: 2d, format: rgba16f}
+  veinTex: {kind: 2d, format: r8, generator: veins, args: {size: 256, frequency: 4, width: 0.05, branches: 0.7}, wrap: repeat, mipmaps: true}
+  env:
+    kind: cube
+    format: rgba16f
+    generator: env_studio
+    mipmaps: true
+    args:
+      size: 64
+      top: [0.30, 0.32, 0.36]
+      horizon: [0.16, 0.15, 0.15]
+      bottom: [0.05, 0.045, 0.04]
+      boxes:
+        - {direction: [2.0, 3.2, 4.4], size: [26, 20], intensity: 5.0, color: [1.0, 0.96, 0.9]}   # the spot
+        - {direction: [-4.0, 0.8, 3.0], size: [30, 40], intensity: 1.2, color: [0.85, 0.92, 1.0]} # fill
+        - {direction: [0.0, 0.3, -1.0], size: [80, 12], intensity: 1.5}                         # behind
 passes:
+  # 1. spot-light shadow map of the face (the eyeball itself is traced, not rasterised, here)
+  - name: shadow
+    vertex: shadow.vert
+    fragment: shadow.frag
+    draw: {meshes: [face]}
+    writes: {depth: shadowMap}
+    clear: {depth: 1.0}
+    cull: none
+    polygon_offset: [1.5, 2.0]
+  # 2. the skin and lids around the eye, first so the eye's hidden fragments fail the depth test
+  - name: face
+    vertex: face.vert
+    fragment: skin.frag
+    draw: {meshes: [face]}
+    reads: {shadowMap: shadowMap}
+    writes: {color: [hdr], depth: depth}
+    clear: {color: [0.02, 0.015, 0.012, 1.0], depth: 1.0}
+    cull: none
+  # 3. the eye: a 50x50 sphere mesh, ray traced per fragment
   - name: eye
+    vertex: eye.vert
     fragment: eye.frag
+    draw: {meshes: [eyeball]}
+    reads: {shadowMap: shadowMap, envMap: env, veinMap: veinTex}
+    writes: {color: [hdr], depth: depth}
+    cull: back
+  # 4. HDR to the 8-bit output
+  - name: tonemap
+    fragment: tonemap.frag
+    reads: {hdrImage: hdr}
+    writes: [output]

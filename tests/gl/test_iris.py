@@ -1,13 +1,16 @@
 """The ray-traced eye (TECHNIQUES §3) against a float64 numpy ray tracer, on float read-backs.
 
-A test-only effect renders the shipped eye.frag into an rgba32f target under the iris effect's
-own camera; its debug views expose the refracted direction, the iris hit, the Fresnel weight
-and the limbus blend, which are compared with the same maths in numpy.
+Test-only effects render the shipped shaders (the shadow pass, the 50x50 eyeball mesh traced in
+eye.frag) into an rgba32f target under a known camera; the debug views expose the refracted
+direction, the traced hit q, the Fresnel weight, the limbus blend, the specular lobe and the spot
+shadow computed from p and from q, which are compared with the same maths in numpy. A square
+occluder with a straight edge stands between the spot and the eye for the shadow oracles.
 """
 
 from __future__ import annotations
 
 import os
+from pathlib import Path
 from typing import Any
 
 import numpy as np
@@ -17,34 +20,75 @@ from fxlab.effects import Effect, load_effect
 from fxlab.params.spec import Value
 from fxlab.runtime.render import render_effect
 from fxlab.scene.camera import OrbitCamera
+from fxlab.scene.transforms import model_matrix
 from tests.helpers import REPO, write_effect
 
 pytestmark = pytest.mark.gl
 
 IRIS = REPO / "effects" / "iris"
-SIZE = 64
-VIEWS = {"Refracted direction": 1, "Iris uv": 2, "Fresnel": 3, "Limbus blend": 4}
+SIZE = 96
+VIEWS = {"Final": 0, "Refracted direction": 1, "Iris uv": 2, "Fresnel": 3, "Limbus blend": 4, "Traced hit q": 5,
+         "Shadow from q": 6, "Shadow from p": 7, "Specular": 9, "Iris albedo": 10}  # fmt: skip
+TO_EYE = np.array([[1.0, 0.0, 0.0], [0.0, 0.0, 1.0], [0.0, -1.0, 0.0]])  # default gaze; rows: right, gaze, -up
+
+# The shadow scene: the spot above the camera, a 4x4 square perpendicular to its axis whose lower
+# edge crosses the light ray through the iris centre (so the edge lies across the iris).
+SPOT = np.array([0.0, 3.5, 3.5])
+SPOT_ANGLE = 22.0
+AXIS = -SPOT / np.linalg.norm(SPOT)
+OCC_ROTATE = (45.0, 25.0, 0.0)  # the XZ plane's +Y normal turned towards the spot, the edge askew
+_IRIS_CENTRE = np.array([0.0, 0.0, 0.85])
+_R = model_matrix((0, 0, 0), OCC_ROTATE, 1.0)[:3, :3]
+OCC_NORMAL, OCC_X, OCC_Z = _R @ [0.0, 1.0, 0.0], _R @ [1.0, 0.0, 0.0], _R @ [0.0, 0.0, 1.0]
+_PLANE_POINT = SPOT + 2.2 * AXIS
+_to_iris = _IRIS_CENTRE - SPOT
+_EDGE_POINT = SPOT + _to_iris * (np.dot(_PLANE_POINT - SPOT, OCC_NORMAL) / np.dot(_to_iris, OCC_NORMAL))
+OCC_CENTRE = _EDGE_POINT - 2.0 * OCC_Z * np.sign(np.dot(OCC_Z, [0.0, 1.0, 0.0]))  # the square lies above the edge
+SHADOW_VALUES: dict[str, Value] = {"spotPosition": tuple(SPOT), "spotTarget": (0.0, 0.0, 0.0), "spotAngle": SPOT_ANGLE}
 
 
-@pytest.fixture(scope="module")
-def probe(tmp_path_factory: pytest.TempPathFactory) -> Effect:
-    folder = tmp_path_factory.mktemp("iris_probe")
-    cam = load_effect(IRIS).spec.camera
+def _probe(folder: Path, fov: float = 30.0, distance: float = 4.6, filter_: str = "linear") -> Effect:
+    rel = os.path.relpath(IRIS, folder)
+    t = ", ".join(f"{v:.9f}" for v in OCC_CENTRE)
     yaml = f"""
 output: out
-camera: {{type: perspective, fov: {cam.fov}, distance: {cam.distance}, yaw: {cam.yaw}, pitch: {cam.pitch}}}
+camera: {{type: perspective, fov: {fov}, distance: {distance}, yaw: 0, pitch: 0, near: 0.5, far: 20}}
+meshes:
+  eyeball: {{generator: sphere, segments: [50, 50], radius: 1.004}}
+  occluder: {{generator: plane, size: [4, 4], translate: [{t}], rotate: {list(OCC_ROTATE)}}}
 resources:
-  out: {{kind: 2d, format: rgba32f, size: [{SIZE}, {SIZE}]}}
+  out: {{kind: 2d, format: rgba32f}}
+  depth: {{kind: depth}}
+  shadowMap: {{kind: depth, size: 1024, compare: less_equal, filter: {filter_}}}
+  veinTex: {{kind: 2d, format: r8, generator: veins, args: {{size: 64}}, wrap: repeat, mipmaps: true}}
+  env: {{kind: cube, format: rgba16f, generator: env_studio, args: {{size: 16}}}}
 passes:
+  - name: shadow
+    vertex: {rel}/shadow.vert
+    fragment: {rel}/shadow.frag
+    defines: {{OCCLUDER_MESH: 1}}
+    draw: {{meshes: [occluder]}}
+    writes: {{depth: shadowMap}}
+    cull: none
   - name: eye
-    fragment: {os.path.relpath(IRIS / "eye.frag", folder)}
-    writes: [out]
+    vertex: {rel}/eye.vert
+    fragment: {rel}/eye.frag
+    draw: {{meshes: [eyeball]}}
+    reads: {{shadowMap: shadowMap, envMap: env, veinMap: veinTex}}
+    writes: {{color: [out], depth: depth}}
+    clear: {{color: [0, 0, 0, 0], depth: 1.0}}
+    cull: back
 """
     return load_effect(write_effect(folder, {"effect.yaml": yaml}))
 
 
-def _view(effect: Effect, ctx: Any, view: str, **values: Value) -> np.ndarray:
-    img = render_effect(effect, {**values, "debugView": VIEWS[view]}, (SIZE, SIZE), ctx=ctx).image
+@pytest.fixture(scope="module")
+def probe(tmp_path_factory: pytest.TempPathFactory) -> Effect:
+    return _probe(tmp_path_factory.mktemp("iris_probe"))
+
+
+def _view(effect: Effect, ctx: Any, view: str, size: int = SIZE, **values: Value) -> np.ndarray:
+    img = render_effect(effect, {**values, "debugView": VIEWS[view]}, (size, size), ctx=ctx).image
     return np.asarray(img[..., :3], dtype=np.float64)
 
 
@@ -52,12 +96,12 @@ def _norm(v: np.ndarray) -> np.ndarray:
     return np.asarray(v / np.linalg.norm(v, axis=-1, keepdims=True))
 
 
-def trace(effect: Effect, threshold: float = 0.805, eta: float = 0.727, dome: float = 0.06,
+def trace(effect: Effect, size: int = SIZE, threshold: float = 0.805, eta: float = 0.727, dome: float = 0.06,
           delta: float = 0.01) -> dict[str, np.ndarray]:  # fmt: skip
     """float64 eye tracer, default gaze (eye +Y looks at the camera on +Z): per pixel, in eye space."""
     cam = OrbitCamera.from_spec(effect.spec.camera)
     inv = np.linalg.inv(cam.projection(1.0) @ cam.view())
-    c = (np.arange(SIZE) + 0.5) / SIZE * 2 - 1
+    c = (np.arange(size) + 0.5) / size * 2 - 1
     x, y = np.meshgrid(c, c)  # row 0 at the bottom, GL order
     far = np.stack([x, y, np.ones_like(x), np.ones_like(x)], -1) @ inv.T
     ro = cam.eye()
@@ -66,12 +110,10 @@ def trace(effect: Effect, threshold: float = 0.805, eta: float = 0.727, dome: fl
     disc = b * b - (ro @ ro - 1.0)
     hit = disc > 0
     world = ro + (-b - np.sqrt(np.clip(disc, 0, None)))[..., None] * rd
-    to_eye = np.array([[1.0, 0.0, 0.0], [0.0, 0.0, 1.0], [0.0, -1.0, 0.0]])  # rows: right, gaze, -up
-    p, d = world @ to_eye.T, rd @ to_eye.T
+    p, d = world @ TO_EYE.T, rd @ TO_EYE.T
     n = _norm(p)
     ndi = np.sum(n * d, -1, keepdims=True)
     k = 1 - eta**2 * (1 - ndi**2)
-    assert (k[hit] > 0).all()  # eta < 1: refraction never fails on a correct eye
     t_dir = eta * d - (eta * ndi + np.sqrt(np.clip(k, 0, None))) * n
     rim = np.sqrt(1 - threshold**2)
     r2 = (rim**2 + dome**2) / (2 * dome)
@@ -81,20 +123,30 @@ def trace(effect: Effect, threshold: float = 0.805, eta: float = 0.727, dome: fl
     q = p + (-bb - np.sqrt(np.clip(bb * bb - cc, 0, None)))[..., None] * t_dir
     s = np.clip((n[..., 1] - threshold + delta) / (2 * delta), 0, 1)
     cos_v = np.clip(-ndi[..., 0], 0, 1)
-    return {"hit": hit, "p": p, "n": n, "d": d, "T": t_dir, "q": q, "rim": np.asarray(rim), "beta": s * s * (3 - 2 * s),
-            "F": 0.025 + 0.975 * (1 - cos_v) ** 5}  # fmt: skip
+    return {"hit": hit, "p": p, "n": n, "d": d, "T": t_dir, "q": q, "rim": np.asarray(rim), "k": k[..., 0],
+            "beta": s * s * (3 - 2 * s), "F": 0.025 + 0.975 * (1 - cos_v) ** 5, "world": world, "rd": rd,
+            "q_world": q @ TO_EYE}  # fmt: skip
 
 
-def test_refraction_matches_numpy_and_obeys_snell(probe: Effect, gl_ctx: Any) -> None:
+def test_traced_hit_and_refraction_match_float64_and_obey_snell(probe: Effect, gl_ctx: Any) -> None:
     eta = 1 / 1.376
     want = trace(probe, eta=eta)
-    got = _view(probe, gl_ctx, "Refracted direction", eta=eta) * 2 - 1
     hit = want["hit"]
-    assert hit.mean() > 0.3
-    assert np.abs(got - want["T"])[hit].max() <= 2e-4
+    assert hit.mean() > 0.3 and (want["k"][hit] > 0).all()  # eta < 1: refraction never fails on a correct eye
+    got_t = _view(probe, gl_ctx, "Refracted direction", eta=eta) * 2 - 1
+    # float32 positions err by ~1e-7; refraction amplifies that by 1/cos(incidence), so 1e-5 holds
+    # wherever cos >= 0.2 (incidence up to 78 degrees, the iris cap and most of the sclera) and 1e-4
+    # at the silhouette
+    front = hit & (-np.sum(want["n"] * want["d"], -1) >= 0.2)
+    err = np.abs(got_t - want["T"]).max(-1)
+    assert err[front].max() <= 1e-5 and err[hit].max() <= 1e-4
     sin_i = np.linalg.norm(np.cross(want["n"], want["d"]), axis=-1)
-    sin_t = np.linalg.norm(np.cross(want["n"], got), axis=-1)
-    assert np.abs(sin_i - 1.376 * sin_t)[hit].max() <= 5e-4
+    sin_t = np.linalg.norm(np.cross(want["n"], got_t), axis=-1)
+    assert np.abs(sin_i - 1.376 * sin_t)[front].max() <= 1e-5
+    iris = hit & (want["n"][..., 1] > 0.805)
+    assert iris.sum() > 500
+    got_q = _view(probe, gl_ctx, "Traced hit q", eta=eta) * 2 - 1
+    assert np.abs(got_q - want["q"])[iris].max() <= 1e-4
 
 
 @pytest.mark.parametrize("threshold", [0.75, 0.805, 0.86])
@@ -106,7 +158,7 @@ def test_iris_sphere_passes_through_the_limbus_ring(probe: Effect, gl_ctx: Any, 
     iris = want["hit"] & (want["n"][..., 1] > threshold)
     assert iris.sum() > 100
     expected = 0.5 + 0.5 * want["q"][..., [0, 2]] / want["rim"]
-    assert np.abs(got - expected)[iris].max() <= 1e-3
+    assert np.abs(got - expected)[iris].max() <= 1e-4
     ring = iris & (want["n"][..., 1] < threshold + 0.02)
     assert ring.sum() > 8
     radius = np.linalg.norm(got[ring] * 2 - 1, axis=-1)
@@ -118,8 +170,129 @@ def test_fresnel_and_limbus_blend(probe: Effect, gl_ctx: Any) -> None:
     want = trace(probe)
     hit = want["hit"]
     fresnel = _view(probe, gl_ctx, "Fresnel")[..., 0]
-    assert np.abs(fresnel - want["F"])[hit].max() <= 3e-4
-    assert fresnel[SIZE // 2, SIZE // 2] == pytest.approx(0.025, abs=2e-4)  # F0 at normal incidence
+    front = hit & (-np.sum(want["n"] * want["d"], -1) >= 0.4)  # (1 - cos)^5 amplifies float error at grazing
+    assert np.abs(fresnel - want["F"])[front].max() <= 1e-5 and np.abs(fresnel - want["F"])[hit].max() <= 5e-4
+    assert fresnel[SIZE // 2, SIZE // 2] == pytest.approx(0.025, abs=1e-4)  # F0 at normal incidence
     beta = _view(probe, gl_ctx, "Limbus blend")[..., 0]
-    assert np.abs(beta - want["beta"])[hit].max() <= 1e-3
+    assert np.abs(beta - want["beta"])[hit].max() <= 1e-4
     assert {0.0, 1.0} <= set(np.unique(beta[hit]))
+    # beta(0.805) = 0.5, and along a meridian it rises smoothly: no step larger than the
+    # smoothstep's slope allows between neighbouring pixels
+    y_n = want["n"][..., 1]
+    on_ring = hit & (np.abs(y_n - 0.805) < 2e-3)
+    assert on_ring.sum() > 4
+    slope, at_ring = np.polyfit(y_n[on_ring] - 0.805, beta[on_ring], 1)
+    assert at_ring == pytest.approx(0.5, abs=2e-3) and slope == pytest.approx(75.0, rel=0.05)  # 1.5 / (2 delta)
+    meridian = beta[:, SIZE // 2][hit[:, SIZE // 2]]
+    dy = np.abs(np.diff(y_n[:, SIZE // 2][hit[:, SIZE // 2]]))
+    assert (np.abs(np.diff(meridian)) <= 1.5 * dy / 0.01 + 1e-6).all()
+
+
+def test_no_light_cannot_leave_pixels_and_the_check_is_live(probe: Effect, gl_ctx: Any) -> None:
+    """The talk's blue marks a failed refraction: never on a correct eye (eta < 1), but with eta
+    forced to 1.376 (inverted) it appears where the gaze turns the cornea to grazing angles."""
+
+    def blue(eta: float) -> int:
+        img = _view(probe, gl_ctx, "Final", eta=eta, gaze=(50.0, 0.0))
+        return int(np.all(img == [0.0, 0.0, 1.0], axis=-1).sum())
+
+    assert blue(0.727) == 0 and blue(1 / 1.376) == 0
+    assert blue(1.376) > 20
+
+
+def test_specular_is_six_times_pow_4000_and_half_at_1_07_degrees(tmp_path: Path, gl_ctx: Any) -> None:
+    narrow = _probe(tmp_path / "narrow", fov=8.0)  # about 2.6 pixels per degree of normal
+    spot = np.array([0.6, 0.5, 5.0])
+    got = _view(narrow, gl_ctx, "Specular", spotPosition=tuple(spot))[..., 0]
+    want = trace(narrow)
+    world_n = want["n"] @ TO_EYE
+    light = _norm(spot - want["world"])
+    half = _norm(light - want["rd"])
+    angle = np.degrees(np.arccos(np.clip(np.sum(world_n * half, -1), -1, 1)))
+    iris = want["hit"] & (want["beta"] == 1.0)
+    near = iris & (angle < 2.0)
+    assert near.sum() > 30
+    expected = 6.0 * np.cos(np.radians(angle)) ** 4000
+    assert np.abs(got[near] / expected[near] - 1).max() <= 0.01
+    assert 6.0 * np.cos(np.radians(1.07)) ** 4000 == pytest.approx(3.0, rel=0.01)
+    ring = near & (np.abs(angle - 1.07) < 0.1)
+    assert ring.sum() >= 3 and np.abs(got[ring] - 3.0).max() <= 3.0 * 0.15  # 0.1 degree moves it by 13%
+
+
+def _occluder_distance(points: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Signed distance (in shadow-map texels, positive inside) from where the ray point -> spot
+    crosses the occluder's plane to the square's boundary; and whether the crossing is between."""
+    to_spot = SPOT - points
+    t = np.sum((OCC_CENTRE - points) * OCC_NORMAL, -1) / np.sum(to_spot * OCC_NORMAL, -1)
+    cross = points + t[..., None] * to_spot
+    local = cross - OCC_CENTRE
+    lx, lz = np.abs(local @ OCC_X), np.abs(local @ OCC_Z)
+    inside = -np.maximum(lx - 2.0, lz - 2.0)
+    depth = np.sum((cross - SPOT) * AXIS, -1)
+    texel = 2 * depth * np.tan(np.radians(SPOT_ANGLE * 1.1)) / 1024
+    return inside / texel, (t > 0) & (t < 1)
+
+
+def test_pcf_is_sixteen_comparisons_on_a_straight_edge(tmp_path: Path, gl_ctx: Any) -> None:
+    nearest = _probe(tmp_path / "nearest", filter_="nearest")
+    shadow = _view(nearest, gl_ctx, "Shadow from q", **SHADOW_VALUES)[..., 0]
+    want = trace(nearest)
+    iris = want["hit"] & (want["n"][..., 1] > 0.815)
+    k = shadow[iris] * 16
+    assert np.abs(k - np.rint(k)).max() <= 1e-6  # every value is k/16
+    partial = (k > 0.5) & (k < 15.5)
+    assert partial.sum() >= 10 and len(np.unique(np.rint(k[partial]))) >= 5  # the edge shows the steps
+    assert (k < 0.5).sum() > 50 and (k > 15.5).sum() > 50
+
+
+def test_the_shadow_edge_lies_where_q_not_p_predicts(probe: Effect, gl_ctx: Any) -> None:
+    from_q = _view(probe, gl_ctx, "Shadow from q", **SHADOW_VALUES)[..., 0]
+    from_p = _view(probe, gl_ctx, "Shadow from p", **SHADOW_VALUES)[..., 0]
+    want = trace(probe)
+    iris = want["hit"] & (want["n"][..., 1] > 0.815)
+    dq, between_q = _occluder_distance(want["q_world"])
+    dp, between_p = _occluder_distance(want["world"])
+    assert between_q[iris].all() and between_p[iris].all()
+    margin = 3.5  # PCF reaches 2 texels plus the bilinear one, and the bias
+    lit_q, dark_q = iris & (dq < -margin), iris & (dq > margin)
+    assert lit_q.sum() > 50 and dark_q.sum() > 50
+    assert from_q[lit_q].min() >= 0.999 and from_q[dark_q].max() <= 0.001
+    lit_p, dark_p = iris & (dp < -margin), iris & (dp > margin)
+    assert from_p[lit_p].min() >= 0.999 and from_p[dark_p].max() <= 0.001
+    # where the two predictions disagree, the traced shadow follows q
+    disagree = (lit_q & dark_p) | (dark_q & lit_p)
+    assert disagree.sum() > 30
+    assert np.abs(from_q[disagree] - (dq[disagree] < 0)).max() <= 0.001
+
+
+def test_iris_pattern_has_no_seam_at_angle_zero(probe: Effect, gl_ctx: Any) -> None:
+    """Straight on, the pattern's angle wraps on the horizontal line left of the pupil. Coarse
+    fibres make neighbouring rows nearly equal everywhere, so a seam would stand out there."""
+    size = 192
+    albedo = _view(probe, gl_ctx, "Iris albedo", size=size, fibreDetail=8.0, limbalDarkening=0.0)
+    want = trace(probe, size=size)
+    r = np.linalg.norm(want["q"][..., [0, 2]], axis=-1) / want["rim"]
+    band = want["hit"] & (want["n"][..., 1] > 0.815) & (r > 0.45) & (r < 0.9)
+    mid = size // 2  # rows mid-1 and mid straddle y = 0
+    cols = np.arange(size)
+    left = band[mid] & band[mid - 1] & (cols < mid)
+    right = band[mid] & band[mid - 1] & (cols >= mid)
+    step = np.abs(albedo[mid] - albedo[mid - 1]).sum(-1)
+    assert left.sum() > 10 and right.sum() > 10
+    assert step[left].mean() <= 2.0 * step[right].mean() + 1e-3
+    # and the pattern is not flat: a row step elsewhere across the iris is comparable
+    assert step[right].mean() > 0
+
+
+def test_hdr_highlight_survives_to_the_tone_map(gl_ctx: Any) -> None:
+    """The eye writes RGBA16F: the x6 highlight stays above 1 until the tone map, which is
+    ACES (Narkowicz) then sRGB, per channel."""
+    eye = load_effect(IRIS)
+    size = (128, 128)
+    hdr = render_effect(eye, {}, size, capture_pass="eye:hdr", ctx=gl_ctx).image[..., :3].astype(np.float64)
+    out = render_effect(eye, {}, size, ctx=gl_ctx).image[..., :3].astype(np.float64) / 255.0
+    assert np.isfinite(hdr).all() and hdr.max() > 2.0
+    x = np.maximum(hdr, 0)
+    aces = np.clip(x * (2.51 * x + 0.03) / (x * (2.43 * x + 0.59) + 0.14), 0, 1)
+    srgb = np.where(aces <= 0.0031308, aces * 12.92, 1.055 * aces ** (1 / 2.4) - 0.055)
+    assert np.abs(out - srgb).max() <= 1.5 / 255

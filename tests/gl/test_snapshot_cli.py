@@ -25,6 +25,9 @@ pytestmark = pytest.mark.gl
 REPO = Path(__file__).resolve().parents[2]
 EFFECTS = ("iris", "lookdev")
 VEIN = "vec3(0.7, 0.12, 0.1)"  # the vein colour in iris/eye.frag: only presets with showVeins see it
+IRIS_PRESETS = sorted(p.stem for p in (REPO / "presets" / "iris").glob("*.yaml"))
+VEINED = [n for n in IRIS_PRESETS if "showVeins: false" not in (REPO / "presets" / "iris" / f"{n}.yaml").read_text()]
+CASES = len(IRIS_PRESETS) + len(list((REPO / "presets" / "lookdev").glob("*.yaml")))
 
 
 @pytest.fixture
@@ -57,7 +60,7 @@ def test_clean_copy_passes_quietly(home: Path) -> None:
     run = snapshot(home)
     assert run.returncode == 0, run.stdout + run.stderr
     # not a terminal: no progress, no table, one summary line
-    assert run.stdout.splitlines()[-1].startswith("snapshot: 4 passed, 0 failed, 0 new, 0 advisory")
+    assert run.stdout.splitlines()[-1].startswith(f"snapshot: {CASES} passed, 0 failed, 0 new, 0 advisory")
     assert len(run.stdout.splitlines()) == 1 and run.stderr == ""
     assert not (home / "out" / "snapshot-report").exists()
 
@@ -72,9 +75,10 @@ def test_a_changed_constant_fails_exactly_the_presets_it_affects(home: Path) -> 
 
     run = snapshot(home, "--report", "rep")
     assert run.returncode == 1
-    assert "3 passed, 1 failed, 0 new, 0 advisory" in run.stdout
+    assert f"{CASES - len(VEINED)} passed, {len(VEINED)} failed, 0 new, 0 advisory" in run.stdout
     failed = [ln.split(":")[0] for ln in run.stdout.splitlines() if ln.startswith(("FAILED", "NEW", "ADVISORY"))]
-    assert failed == ["FAILED iris/default"]  # hazel has no veins; lookdev does not include eye.frag
+    assert "hazel" not in VEINED and "default" in VEINED
+    assert failed == [f"FAILED iris/{n}" for n in VEINED]  # hazel has no veins; lookdev does not include eye.frag
 
     rep = home / "rep"
     index = (rep / "index.html").read_text()
@@ -104,9 +108,9 @@ def test_a_changed_constant_fails_exactly_the_presets_it_affects(home: Path) -> 
     assert update.returncode == 0, update.stdout + update.stderr
     assert "updated" in update.stdout and "iris/default.png" in update.stdout
     after = _manifest(home)
-    assert [k for k in before if before[k]["sha256"] != after[k]["sha256"]] == ["iris/default"]
+    assert [k for k in before if before[k]["sha256"] != after[k]["sha256"]] == [f"iris/{n}" for n in VEINED]
     again = snapshot(home)
-    assert again.returncode == 0 and "4 passed" in again.stdout
+    assert again.returncode == 0 and f"{CASES} passed" in again.stdout
 
 
 def test_missing_golden_fails_and_writes_the_candidate_stale_ones_are_pruned(home: Path) -> None:
@@ -118,7 +122,7 @@ def test_missing_golden_fails_and_writes_the_candidate_stale_ones_are_pruned(hom
 
     run = snapshot(home)
     assert run.returncode == 1
-    assert "NEW lookdev/porcelain" in run.stdout and "3 passed, 0 failed, 1 new" in run.stdout
+    assert "NEW lookdev/porcelain" in run.stdout and f"{CASES - 1} passed, 0 failed, 1 new" in run.stdout
     assert f"golden stale (no preset renders it; --update removes it): {stale}" in run.stdout
     candidate = home / "out" / "snapshot-report" / "lookdev" / "porcelain" / "actual.png"
     assert np.array_equal(imageio.load_image(candidate), blessed)
@@ -148,10 +152,10 @@ def test_terminal_shows_progress_and_a_summary_table(home: Path) -> None:
     os.close(main)
     assert proc.wait(timeout=120) == 0
     text = b"".join(chunks).decode()
-    assert "[4/4]" in text and "elapsed" in text and "left" in text and "\r" in text
+    assert f"[{CASES}/{CASES}]" in text and "elapsed" in text and "left" in text and "\r" in text
     table = [ln.split() for ln in text.replace("\r\x1b[K", "\n").splitlines() if ln.strip()]
     assert ["effect", "passed", "failed", "new", "advisory"] in table
-    assert ["iris", "2", "0", "0", "0"] in table and ["total", "4", "0", "0", "0"] in table
+    assert ["iris", str(len(IRIS_PRESETS)), "0", "0", "0"] in table and ["total", str(CASES), "0", "0", "0"] in table
 
 
 def _softpipe_available() -> bool:
@@ -165,9 +169,11 @@ def test_another_rasterizer_is_advisory_and_may_not_bless_without_force(home: Pa
     if not _softpipe_available():
         pytest.skip("Mesa softpipe is not installed here: no second rasterizer to compare with")
     run = snapshot(home, GALLIUM_DRIVER="softpipe")
-    # softpipe filters the checker texture differently: lookdev/default is outside the gates there
+    # softpipe filters textures differently (lookdev's checker; the eye's shadow map, cube and vein
+    # map): those cases are outside the gates there, which is advisory, never a failure
     assert run.returncode == 0, run.stdout + run.stderr
-    assert "ADVISORY lookdev/default" in run.stdout and "1 advisory" in run.stdout
+    assert "ADVISORY lookdev/default" in run.stdout and " 0 failed" in run.stdout
+    assert "ADVISORY lookdev/porcelain" not in run.stdout
     assert "this run is on softpipe" in run.stdout
 
     refused = snapshot(home, "--update", GALLIUM_DRIVER="softpipe")

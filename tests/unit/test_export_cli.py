@@ -97,7 +97,10 @@ def test_every_format_from_the_command_line(tmp_path: Path, capsys: pytest.Captu
         assert back.returncode == 0, back.stderr
         effect = load_effect("iris")
         loaded, _ = load_preset(out, effect.params, "iris", strict=True)
-        assert dict(loaded.values) == dict(prepare(effect, shipped_job("iris", "hazel").values).values)
+        expected = dict(prepare(effect, shipped_job("iris", "hazel").values).values)
+        if kind == "godot":  # Godot holds no shadow sampler; the export reports it by name
+            expected = {k: v for k, v in expected.items() if "Shadow" not in getattr(effect.param(k), "type", "")}
+        assert dict(loaded.values) == expected
 
 
 def test_user_mistakes_end_in_one_clear_line(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:

@@ -1,0 +1,13 @@
+// The face grid (a plane in XZ) bent into the height field of glsl/face.glsl, seen by the camera.
+#include "glsl/face.glsl"
+
+in vec3 a_position;
+uniform mat4 u_viewProjection;
+
+out vec3 v_worldPos;
+
+void main() {
+    vec2 xy = vec2(a_position.x, -a_position.z);
+    v_worldPos = vec3(xy, faceHeight(xy));
+    gl_Position = u_viewProjection * vec4(v_worldPos, 1.0);
+}
