@@ -243,10 +243,14 @@ def test_pcf_is_sixteen_comparisons_on_a_straight_edge(tmp_path: Path, gl_ctx: A
     partial = (k > 0.5) & (k < 15.5)
     assert partial.sum() >= 10 and len(np.unique(np.rint(k[partial]))) >= 5  # the edge shows the steps
     assert (k < 0.5).sum() > 50 and (k > 15.5).sum() > 50
+    # the early-out (4 corner taps first) is a speed switch: on a straight edge it changes nothing
+    exact = _view(nearest, gl_ctx, "Shadow from q", pcfEarlyOut=False, **SHADOW_VALUES)[..., 0]
+    assert np.array_equal(exact, shadow)
 
 
 def test_the_shadow_edge_lies_where_q_not_p_predicts(probe: Effect, gl_ctx: Any) -> None:
     from_q = _view(probe, gl_ctx, "Shadow from q", **SHADOW_VALUES)[..., 0]
+    assert np.array_equal(from_q, _view(probe, gl_ctx, "Shadow from q", pcfEarlyOut=False, **SHADOW_VALUES)[..., 0])
     from_p = _view(probe, gl_ctx, "Shadow from p", **SHADOW_VALUES)[..., 0]
     want = trace(probe)
     iris = want["hit"] & (want["n"][..., 1] > 0.815)

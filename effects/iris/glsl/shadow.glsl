@@ -7,12 +7,22 @@
 uniform sampler2DShadow shadowMap;
 uniform float shadowBias = 0.0015;  // @range(0.0005, 0.005) @step(0.0001) @group("Shadows") @tip("Subtracted from the depth compared")
 uniform float pcfScale = 1.0;       // @range(0.5, 3) @group("Shadows") @label("PCF tap spacing (texels)")
+uniform bool pcfEarlyOut = true;    // @group("Shadows") @tip("Skip the 12 inner taps where the 4 corner taps agree (speed)")
 
 float spotShadow(mat4 spotVP, vec3 world) {
     vec4 c = spotVP * vec4(world, 1.0);
     if (c.w <= 0.0) return 1.0;
     vec3 s = c.xyz / c.w * 0.5 + 0.5;
     vec2 texel = pcfScale / vec2(textureSize(shadowMap, 0));
+    if (pcfEarlyOut) {
+        // The four corner taps first: where they agree the footprint is (almost surely) uniform,
+        // and the other twelve would add nothing. Halves the cost away from shadow edges.
+        float corners = texture(shadowMap, vec3(s.xy + vec2(-1.5, -1.5) * texel, s.z - shadowBias))
+                      + texture(shadowMap, vec3(s.xy + vec2(1.5, -1.5) * texel, s.z - shadowBias))
+                      + texture(shadowMap, vec3(s.xy + vec2(-1.5, 1.5) * texel, s.z - shadowBias))
+                      + texture(shadowMap, vec3(s.xy + vec2(1.5, 1.5) * texel, s.z - shadowBias));
+        if (corners == 0.0 || corners == 4.0) return corners * 0.25;
+    }
     float sum = 0.0;
     for (int j = 0; j < 4; ++j) {
         for (int i = 0; i < 4; ++i) {
