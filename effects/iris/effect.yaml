@@ -11,7 +11,7 @@ camera:
   far: 20
 meshes:
   eyeball: {generator: sphere, segments: [50, 50], radius: 1.004}   # covers the traced unit ball
-  face: {generator: plane, size: [5, 5], segments: [64, 64], enabled_by: showFace}
+  face: {generator: plane, size: [5, 5], segments: [96, 96], enabled_by: showFace}
 resources:
   shadowMap: {kind: depth, format: depth24, size: 1024, compare: less_equal, filter: linear}
   depth: {kind: depth, format: depth24}

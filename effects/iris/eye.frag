@@ -124,7 +124,7 @@ float scleraVeins(vec3 n) {
     dx.x -= 3.0 * round(dx.x / 3.0);
     dy.x -= 3.0 * round(dy.x / 3.0);
     float v = textureGrad(veinMap, uv, dx, dy).r;
-    return v * smoothstep(irisThreshold - 0.08, irisThreshold - 0.3, n.y);
+    return v * smoothstep(irisThreshold - 0.04, irisThreshold - 0.22, n.y);
 }
 
 void main() {
