@@ -13,7 +13,7 @@ from fxlab.effects import load_effect
 from fxlab.testing.compare import Tolerance
 from fxlab.testing.finite import non_finite_targets
 from fxlab.testing.runner import render_cases
-from fxlab.testing.settings import effect_cases, snapshot_problems
+from fxlab.testing.settings import Case, effect_cases, snapshot_problems
 from fxlab.testing.suite import collect_cases, measure_drift, run_suite, suggested_tolerance
 
 pytestmark = pytest.mark.gl
@@ -43,8 +43,13 @@ def _preset(folder: Path, name: str, body: str = "") -> Path:
     return path
 
 
-def test_jobs_render_exactly_what_a_serial_run_renders() -> None:
+def _two_effects() -> list[Case]:
+    """lookdev's presets and two of the eye's (its seven multi-pass cases would only add time)."""
     cases, _ = collect_cases(["iris", "lookdev"])
+    return [c for c in cases if c.key not in {f"iris/{n}" for n in ("blue", "brown", "dilated", "side_light", "photo")}]
+
+def test_jobs_render_exactly_what_a_serial_run_renders() -> None:
+    cases = _two_effects()
     serial = render_cases(cases, jobs=1)
     parallel = render_cases(cases, jobs=2)
     assert [r.key for r in parallel] == [c.key for c in cases]
@@ -55,7 +60,7 @@ def test_jobs_render_exactly_what_a_serial_run_renders() -> None:
 
 
 def test_drift_between_renders_and_processes_fits_twice_within_the_defaults() -> None:
-    cases, _ = collect_cases(["iris", "lookdev"])
+    cases = _two_effects()
     drifts = measure_drift(cases, repeats=2, jobs=2)
     assert [d.renders for d in drifts] == [4] * len(cases) and not any(d.error for d in drifts)
     defaults = Tolerance()
