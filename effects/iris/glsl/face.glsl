@@ -11,20 +11,33 @@ uniform float lowerLid = 0.4;   // @range(0.1, 0.9) @group("Face") @tip("Depth o
 
 const float LID_RADIUS = 1.07;
 
-float faceHeight(vec2 xy) {
-    float shell = sqrt(max(LID_RADIUS * LID_RADIUS - dot(xy, xy), 0.0));
-    float brow = 0.16 * exp(-(xy.y - 1.25) * (xy.y - 1.25) / 0.12) * exp(-xy.x * xy.x / 2.5);
-    float base = 0.5 + brow - 0.04 * xy.x * xy.x / (1.0 + xy.x * xy.x);
+// Height and its gradient (z, dz/dx, dz/dy), analytic: the skin takes its normal per fragment,
+// because the blend from lid to face is steeper than the grid.
+vec3 faceHeightGrad(vec2 xy) {
+    float s2 = LID_RADIUS * LID_RADIUS - dot(xy, xy);
+    float shell = sqrt(max(s2, 0.0));
+    vec2 dShell = s2 > 1e-6 ? -xy / shell : vec2(0.0);
+    float dy = xy.y - 1.25;
+    float brow = 0.16 * exp(-dy * dy / 0.12) * exp(-xy.x * xy.x / 2.5);
+    float x2 = xy.x * xy.x;
+    float base = 0.5 + brow - 0.04 * x2 / (1.0 + x2);
+    vec2 dBase = vec2(brow * (-2.0 * xy.x / 2.5) - 0.08 * xy.x / ((1.0 + x2) * (1.0 + x2)), brow * (-2.0 * dy / 0.12));
     float k = 0.25;  // smooth maximum: the lids meet the face in a rounded socket, not a crease
-    float h = clamp(0.5 + 0.5 * (shell - base) / k, 0.0, 1.0);
-    return mix(base, shell, h) + k * h * (1.0 - h) * 0.5;
+    float hr = 0.5 + 0.5 * (shell - base) / k;
+    float h = clamp(hr, 0.0, 1.0);
+    vec2 dh = (hr > 0.0 && hr < 1.0) ? 0.5 / k * (dShell - dBase) : vec2(0.0);
+    float z = mix(base, shell, h) + k * h * (1.0 - h) * 0.5;
+    vec2 dz = mix(dBase, dShell, h) + (shell - base) * dh + 0.5 * k * (1.0 - 2.0 * h) * dh;
+    return vec3(z, dz);
+}
+
+float faceHeight(vec2 xy) {
+    return faceHeightGrad(xy).x;
 }
 
 vec3 faceNormal(vec2 xy) {
-    const float e = 0.004;
-    float dx = faceHeight(xy + vec2(e, 0.0)) - faceHeight(xy - vec2(e, 0.0));
-    float dy = faceHeight(xy + vec2(0.0, e)) - faceHeight(xy - vec2(0.0, e));
-    return normalize(vec3(-dx, -dy, 2.0 * e));
+    vec3 g = faceHeightGrad(xy);
+    return normalize(vec3(-g.y, -g.z, 1.0));
 }
 
 // Signed distance-like measure to the lid edges: positive inside the opening.
