@@ -157,7 +157,8 @@ void main() {
     if (t < 0.0) t = -bb + sqrt(max(hd, 0.0));
     vec3 q = p + t * T;
     vec3 irisN = normalize(q - c2);
-    float beta = smoothstep(irisThreshold - limbusWidth, irisThreshold + limbusWidth, N.y);
+    float delta = max(limbusWidth, 1e-4);  // smoothstep with equal edges is undefined
+    float beta = smoothstep(irisThreshold - delta, irisThreshold + delta, N.y);
 
     // Limbus blend of the four lighting parameters (normal, diffuse, specular colour, exponent).
     float veins = showVeins ? veinAmount * scleraVeins(N) : 0.0;

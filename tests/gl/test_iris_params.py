@@ -1,6 +1,7 @@
 """Every slider of the eye moves the image (TESTING.md: catches uniforms the compiler dropped or
 that were never wired). Each parameter is pushed to the far end of its range on one reused
-renderer and the HDR target and the tone-mapped output are compared with the defaults' render.
+renderer and the HDR target and the tone-mapped output are compared with the defaults' render;
+the HDR target must stay finite there.
 """
 
 from __future__ import annotations
@@ -56,6 +57,7 @@ def test_every_parameter_moves_the_image(gl_ctx: Any) -> None:
 
         still = []
         tried = []
+        broken = []  # NaN or Inf in the HDR target at the far end of a range
         for p in effect.params:
             if p.name in GRAPH_BOUND | SAME_IMAGE:
                 continue
@@ -67,9 +69,16 @@ def test_every_parameter_moves_the_image(gl_ctx: Any) -> None:
                 base = base_for(dict(extra))
                 moved = frame({**extra, p.name: _far(p)})
             tried.append(p.name)
+            if not np.isfinite(moved[0]).all():
+                broken.append(p.name)
+            if p.minimum is not None and p.maximum is not None and not p.choices and p.type != "bool":
+                for end in (p.minimum, p.maximum):  # both ends of every range stay finite
+                    value = tuple(float(end) for _ in p.default) if isinstance(p.default, tuple) else float(end)
+                    if not np.isfinite(frame({**NEEDS.get(p.name, {}), p.name: value})[0]).all():
+                        broken.append(f"{p.name}={end}")
             if all(np.array_equal(a, b) for a, b in zip(base, moved, strict=True)):
                 still.append(p.name)
         assert len(tried) >= 45
-        assert still == []
+        assert still == [] and broken == []
     finally:
         renderer.release()
