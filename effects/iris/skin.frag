@@ -17,7 +17,7 @@ uniform float skinWrap = 0.45;  // @range(0, 1) @group("Face") @tip("Wrap diffus
 void main() {
     vec2 xy = v_worldPos.xy;
     float inside = openingInside(xy);
-    if (inside > 0.0) discard;
+    if (inside > 0.0 || !showFace) discard;  // (showFace also gates the mesh: drawn only while on)
     vec3 N = faceNormal(xy);  // per fragment: the steep lid-to-face blend is finer than the grid
     vec3 V = normalize(u_cameraPosition - v_worldPos);
     float margin = smoothstep(-0.06, 0.0, inside);
