@@ -7,13 +7,14 @@ from pathlib import Path
 
 import pytest
 
-from fxlab.effects import REPO_ROOT, EffectError, load_effect
+from fxlab.effects import EffectError, load_effect
 from fxlab.graph.compile import compile_plan
 from fxlab.graph.dot import plan_to_dot
 from fxlab.graph.errors import GraphError
 from fxlab.graph.spec import load_effect_spec
 from fxlab.presets.model import Preset, load_preset
 from fxlab.presets.store import save_preset
+from tests.helpers import REPO as REPO_ROOT
 
 CHAIN = """\
 name: glow

@@ -6,9 +6,10 @@ from pathlib import Path
 
 import pytest
 
-from fxlab.effects import REPO_ROOT, load_effect
+from fxlab.effects import load_effect
 from fxlab.presets.model import PresetError, dump_preset, load_preset
 from fxlab.presets.store import save_preset
+from tests.helpers import REPO as REPO_ROOT
 
 LENS = REPO_ROOT / "chains" / "dof" / "presets" / "portrait-lens.yaml"
 
