@@ -102,6 +102,10 @@ def load_input(ctx: Any, res: ResourceSpec, root: Path) -> GpuTexture:
 
 def _input_data(res: ResourceSpec, root: Path, components: int) -> np.ndarray:
     """Texel data of an input in GL order (row 0 = v = 0); .npy files are taken as they are."""
+    if res.generator == "distmap" and res.kind == "3d":  # a distance volume, cached beside the effect
+        from fxlab.distmap.resource import distance_input
+
+        return distance_input(res.args, root, res.wrap)
     if res.generator:
         return generate_texture(res.generator, {**res.args, "channels": components})
     files = [root / f for f in (res.file or ())]

@@ -63,6 +63,7 @@ from fxlab.scene.environments import (
     room_radiance,
     studio_radiance,
 )
+from fxlab.scene.heightfields import generate_field
 from fxlab.scene.mesh import ArgReader, SceneError, unknown_name_message
 from fxlab.scene.noise_fields import (
     U32,
@@ -277,6 +278,10 @@ TEXTURE_GENERATORS: dict[str, Callable[[ArgReader], tuple[F32, int]]] = {
     "normal_from_height": _gen_normal_from_height,
     "env_studio": _gen_env_studio,
     "env_room": _gen_env_room,
+    # Height fields for displacement (fxlab.scene.heightfields): `output: height | color`.
+    "bricks": lambda r: generate_field("bricks", r),
+    "rivets": lambda r: generate_field("rivets", r),
+    "rock": lambda r: generate_field("rock", r),
 }
 _CUBE_GENERATORS = frozenset({"env_studio", "env_room"})
 

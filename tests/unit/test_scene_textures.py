@@ -30,6 +30,9 @@ SMALL: dict[str, dict[str, object]] = {
     "normal_from_height": {"height": {"generator": "noise", "args": {"size": 32}}},
     "env_studio": {"size": 16},
     "env_room": {"size": 16},
+    "bricks": {"size": 32},
+    "rivets": {"size": 32, "output": "color"},
+    "rock": {"size": 32},
 }
 
 
