@@ -44,6 +44,7 @@ uniform float ambient = 0.18;                     // @range(0, 1) @group("Light"
 uniform float specStrength = 0.35;                // @range(0, 2) @group("Light")
 uniform float specExponent = 40.0;                // @range(2, 512) @log @group("Light")
 uniform bool selfShadow = true;                   // @group("Light") @tip("Second trace towards the light")
+uniform float shadowBias = 1.0;                   // @range(0, 4) @group("Light") @tip("Voxels a light ray may land short of the hit and still light it")
 uniform float shadowSoftness = 1.5;               // @range(0.05, 6) @group("Light") @tip("Voxels over which a shadow fades")
 
 /// @enum(Shaded, "Steps to converge", "Final depth", "Difference to brute force", "Hit uv") @group("Debug") @label("View")
@@ -113,9 +114,9 @@ void main() {
     float shadow = 1.0;
     if (selfShadow && (method == 0 || method == 3)) {
         vec3 toLight = vec3(dot(L, T) * s, dot(L, B) * s, dot(L, N) * s / depth);
-        if (heightField == 0) shadow = traceShadow(distBricks, hit, toLight, iterations, shadowSoftness);
-        else if (heightField == 1) shadow = traceShadow(distRivets, hit, toLight, iterations, shadowSoftness);
-        else shadow = traceShadow(distRock, hit, toLight, iterations, shadowSoftness);
+        if (heightField == 0) shadow = traceShadow(distBricks, hit, toLight, iterations, shadowBias, shadowSoftness);
+        else if (heightField == 1) shadow = traceShadow(distRivets, hit, toLight, iterations, shadowBias, shadowSoftness);
+        else shadow = traceShadow(distRock, hit, toLight, iterations, shadowBias, shadowSoftness);
     }
     float diffuse = max(dot(n, L), 0.0) * shadow;
     vec3 H = normalize(L - V);

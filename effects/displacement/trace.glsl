@@ -58,13 +58,14 @@ vec3 traceBrute(sampler3D vol, vec3 start, vec3 offset, int count) {
 
 // Light visibility at a hit: trace from where the ray towards the light leaves the top of the
 // volume back down to the hit; landing short of it means something in between casts a shadow.
-float traceShadow(sampler3D vol, vec3 hit, vec3 toLightTex, int iterations, float softness) {
+// `bias` (voxels) keeps a hit that is still a little above the surface from shadowing itself.
+float traceShadow(sampler3D vol, vec3 hit, vec3 toLightTex, int iterations, float bias, float softness) {
     if (toLightTex.z <= 1e-4) return 0.0;
     vec3 offset = traceOffset(vol, -toLightTex);
     vec3 top = hit + toLightTex * ((1.0 - hit.z) / toLightTex.z);
     int steps;
     vec3 land = traceDistance(vol, top, offset, iterations, steps);
     float gap = (land.z - hit.z) * float(textureSize(vol, 0).z);  // in voxels
-    return 1.0 - smoothstep(0.5, 0.5 + max(softness, 1e-3), gap);
+    return 1.0 - smoothstep(bias, bias + max(softness, 1e-3), gap);
 }
 #endif
