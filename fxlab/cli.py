@@ -312,6 +312,7 @@ def _extension_commands() -> list[Callable[[Any], None]]:
         "fxlab.testing.commands",
         "fxlab.export.commands",
         "fxlab.lift",
+        "fxlab.distmap.command",
     ):
         try:
             mod = __import__(module, fromlist=["register"])
