@@ -219,3 +219,25 @@ def test_steps_view_shows_more_rays_running_out_at_grazing(shipped: Renderer) ->
 
     head_on, grazing = ran_out(0.0), ran_out(78.0)
     assert grazing > 2 * head_on, (head_on, grazing)  # head on, only rays along brick walls crawl
+
+
+def test_an_edited_heightmap_rebuilds_the_volume_on_reload(tmp_path: Path, gl_ctx: Any) -> None:
+    from fxlab.live.deps import Role, effect_dependencies
+    from fxlab.live.policy import plan_reload
+    from fxlab.live.watcher import FileChange
+
+    np.save(tmp_path / "h.npy", np.full((16, 16), 0.25, np.float32))
+    effect = _probe(tmp_path, "h.npy")
+    deps = effect_dependencies(effect)
+    heightmap = (tmp_path / "h.npy").resolve()
+    assert Role.TEXTURE in deps.roles_of(heightmap)
+    renderer = Renderer(gl_ctx, effect, (N, N))
+    before = _gpu(renderer, {})
+    np.save(tmp_path / "h.npy", np.full((16, 16), 0.75, np.float32))
+    plan = plan_reload([FileChange(heightmap, "new", 0.0)], deps)
+    assert plan.textures == [heightmap]
+    assert renderer.reload(effect) == []
+    after = _gpu(renderer, {})
+    assert np.abs(before[..., 2] - (3.5 / 16)).max() < 1e-4  # flat plane at w0 = (ceil(h*D) - 0.5) / D
+    assert np.abs(after[..., 2] - (11.5 / 16)).max() < 1e-4
+    assert len(list((tmp_path / ".fxlab-cache").glob("distmap-*.npy"))) == 2
