@@ -25,11 +25,13 @@ vec3 traceOffset(sampler3D vol, vec3 dirTex) {
 // `iterations` distance steps from `start`; `steps` counts those that still moved the ray by
 // more than 0.01 voxel (how many it took to converge).
 vec3 traceDistance(sampler3D vol, vec3 start, vec3 offset, int iterations, out int steps) {
-    float eps = 0.01 / float(textureSize(vol, 0).z);
+    float d = float(textureSize(vol, 0).z);
+    float eps = 0.01 / d;
+    vec2 zr = vec2(0.5 / d, 1.0 - 0.5 / d);  // distanceAt's clamp, hoisted out of the loop
     vec3 tc = start;
     steps = 0;
     for (int i = 0; i < iterations; ++i) {
-        float dist = distanceAt(vol, tc);
+        float dist = textureLod(vol, vec3(tc.xy, clamp(tc.z, zr.x, zr.y)), 0.0).r;
         if (dist > eps) steps = i + 1;
         tc += dist * offset;
     }

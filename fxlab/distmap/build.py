@@ -81,13 +81,12 @@ def _relax(vec: I32, length: I32, dst: tuple[slice | int, ...], src: tuple[slice
     delta points from this voxel to the neighbour's solid voxel: a candidate.
     """
     cand = vec[(slice(None), *src)] + np.array(delta, dtype=np.int32).reshape(3, 1, 1)  # src picks one slab
-    clen = cand[0] * cand[0] + cand[1] * cand[1] + cand[2] * cand[2]
-    cur = length[dst]
+    sq = cand * cand
+    clen = sq[0] + sq[1] + sq[2]
+    cur = length[dst]  # a view: updated in place below
     better = clen < cur
-    if better.any():
-        view = vec[(slice(None), *dst)]
-        view[:, better] = cand[:, better]
-        length[dst] = np.where(better, clen, cur)
+    np.copyto(vec[(slice(None), *dst)], cand, where=better[None])
+    np.copyto(cur, clen, where=better)
 
 
 def _span(shift: int) -> tuple[slice, slice]:
