@@ -73,31 +73,6 @@ def solid_voxels(height: np.ndarray, depth: int) -> NDArray[np.bool_]:
     return solid
 
 
-def _relax(vec: I32, length: I32, dst: tuple[slice | int, ...], src: tuple[slice | int, ...],
-           delta: tuple[int, int, int]) -> None:
-    """One propagation step: offsets at `src` (= `dst` + delta) improve those at `dst`.
-
-    The stored offset points from a voxel to its solid voxel, so a neighbour's offset plus
-    delta points from this voxel to the neighbour's solid voxel: a candidate.
-    """
-    cand = vec[(slice(None), *src)] + np.array(delta, dtype=np.int32).reshape(3, 1, 1)  # src picks one slab
-    sq = cand * cand
-    clen = sq[0] + sq[1] + sq[2]
-    cur = length[dst]  # a view: updated in place below
-    better = clen < cur
-    np.copyto(vec[(slice(None), *dst)], cand, where=better[None])
-    np.copyto(cur, clen, where=better)
-
-
-def _span(shift: int) -> tuple[slice, slice]:
-    """Destination and source ranges along an axis for a neighbour `shift` voxels away."""
-    if shift > 0:
-        return slice(0, -shift), slice(shift, None)
-    if shift < 0:
-        return slice(-shift, None), slice(0, shift)
-    return slice(None), slice(None)
-
-
 # Neighbours in the previous slab: straight behind, and one voxel aside along either other axis.
 _ASIDE = ((0, 0), (1, 0), (-1, 0), (0, 1), (0, -1))
 
@@ -106,22 +81,33 @@ def _sweep(vec: I32, length: I32, axis: int, forward: bool, tick: Callable[[], N
     """Propagate along one axis (0 = z, 1 = y, 2 = x) over whole slabs, one slab at a time.
 
     Each slab takes candidates from the slab before it: the voxel straight behind and its four
-    side neighbours (the other two axes ±1), so offsets can turn corners inside one sweep.
+    side neighbours (the other two axes ±1), so offsets can turn corners inside one sweep. The
+    stored offset points from a voxel to its solid voxel, so a neighbour's offset plus
+    (neighbour - voxel) points from this voxel to the neighbour's solid voxel: a candidate.
     """
     n = vec.shape[1 + axis]
     others = [a for a in range(3) if a != axis]
-    order = range(1, n) if forward else range(n - 2, -1, -1)
-    for i in order:
-        prev = i - 1 if forward else i + 1
-        for sa, sb in _ASIDE:
-            dst: list[slice | int] = [slice(None)] * 3
-            src: list[slice | int] = [slice(None)] * 3
-            dst[axis], src[axis] = i, prev
-            dst[others[0]], src[others[0]] = _span(sa)
-            dst[others[1]], src[others[1]] = _span(sb)
-            delta = [0, 0, 0]
-            delta[axis], delta[others[0]], delta[others[1]] = prev - i, sa, sb
-            _relax(vec, length, tuple(dst), tuple(src), (delta[0], delta[1], delta[2]))
+    slabs = np.moveaxis(vec, 1 + axis, 1)  # views: (3, n, A, B) and (n, A, B)
+    lengths = np.moveaxis(length, axis, 0)
+    rows, cols = slabs.shape[2], slabs.shape[3]
+    padded = np.full((3, rows + 2, cols + 2), _FAR, dtype=np.int32)  # FAR outside the volume
+    deltas = []
+    for sa, sb in _ASIDE:
+        d = np.zeros(3, dtype=np.int32)
+        d[others[0]], d[others[1]] = sa, sb
+        deltas.append((sa, sb, d))
+    step = -1 if forward else 1  # prev - i along the swept axis
+    for i in range(1, n) if forward else range(n - 2, -1, -1):
+        padded[:, 1:-1, 1:-1] = slabs[:, i + step]
+        best, best_len = slabs[:, i], lengths[i]  # views, improved in place
+        for sa, sb, d in deltas:
+            d[axis] = step
+            cand = padded[:, 1 + sa : 1 + sa + rows, 1 + sb : 1 + sb + cols] + d[:, None, None]
+            sq = cand * cand
+            clen = sq[0] + sq[1] + sq[2]
+            better = clen < best_len
+            np.copyto(best_len, clen, where=better)
+            np.copyto(best, cand, where=better[None])
         tick()
 
 
