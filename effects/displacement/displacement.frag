@@ -58,11 +58,19 @@ vec3 falseColor(float t) {
     return clamp(vec3(1.5 - abs(4.0 * t - 3.0), 1.5 - abs(4.0 * t - 2.0), 1.5 - abs(4.0 * t - 1.0)), 0.0, 1.0);
 }
 
-vec3 traceWith(sampler3D vol, vec3 start, vec3 dirTex, int mode, out int steps) {
+// Everything one field's volume answers, written once so the shader inlines it once per field:
+// the hit (distance or brute-force method), the brute-force reference when a view needs it,
+// and the light's visibility from the hit.
+void traceField(sampler3D vol, vec3 start, vec3 dirTex, vec3 toLight, bool wantBrute, bool shadowed,
+                inout vec3 hit, out vec3 brute, out int steps, out float shadow) {
     vec3 offset = traceOffset(vol, dirTex);
     steps = 0;
-    if (mode == 3) return traceBrute(vol, start, offset, bruteSteps);
-    return traceDistance(vol, start, offset, iterations, steps);
+    brute = start;
+    shadow = 1.0;
+    if (wantBrute) brute = traceBrute(vol, start, offset, bruteSteps);
+    if (method == 0) hit = traceDistance(vol, start, offset, iterations, steps);
+    else if (method == 3) hit = brute;
+    if (shadowed) shadow = traceShadow(vol, hit, toLight, iterations, shadowBias, shadowSoftness);
 }
 
 void main() {
@@ -76,26 +84,26 @@ void main() {
     vec2 uv = v_uv * tiling;
     vec3 start = vec3(uv, 1.0);
 
+    vec3 L = normalize(lightDirection);
+    vec3 toLight = vec3(dot(L, T) * s, dot(L, B) * s, dot(L, N) * s / depth);
     int steps = 0;
     vec3 hit = start;
     vec3 brute = start;
+    float shadow = 1.0;
+    bool traced = method == 0 || method == 3;
     bool wantBrute = debugView == 3 || method == 3;
-    if (method == 0 || method == 3) {
-        if (heightField == 0) hit = traceWith(distBricks, start, dirTex, method, steps);
-        else if (heightField == 1) hit = traceWith(distRivets, start, dirTex, method, steps);
-        else hit = traceWith(distRock, start, dirTex, method, steps);
-    } else if (method == 1) {
+    bool shadowed = selfShadow && traced;
+    if (traced || wantBrute) {
+        if (heightField == 0) traceField(distBricks, start, dirTex, toLight, wantBrute, shadowed, hit, brute, steps, shadow);
+        else if (heightField == 1) traceField(distRivets, start, dirTex, toLight, wantBrute, shadowed, hit, brute, steps, shadow);
+        else traceField(distRock, start, dirTex, toLight, wantBrute, shadowed, hit, brute, steps, shadow);
+    }
+    if (method == 1) {
         vec3 toEye = -vec3(dot(V, T), dot(V, B), dot(V, N));
         float h = heightField == 0 ? texture(normalBricks, uv).a
                 : heightField == 1 ? texture(normalRivets, uv).a : texture(normalRock, uv).a;
         vec2 shift = (h * parallaxScale + parallaxBias) * (offsetLimiting ? toEye.xy : toEye.xy / max(toEye.z, 0.05));
         hit = vec3(uv + shift, h);
-    }
-    if (wantBrute) {
-        int unused;
-        if (heightField == 0) brute = traceWith(distBricks, start, dirTex, 3, unused);
-        else if (heightField == 1) brute = traceWith(distRivets, start, dirTex, 3, unused);
-        else brute = traceWith(distRock, start, dirTex, 3, unused);
     }
 
     // Colour and normal maps at the hit, filtered with the derivatives of the unperturbed uv:
@@ -110,14 +118,6 @@ void main() {
     nt.xy *= normalStrength;
     vec3 n = normalize(T * nt.x + B * nt.y + N * nt.z);
 
-    vec3 L = normalize(lightDirection);
-    float shadow = 1.0;
-    if (selfShadow && (method == 0 || method == 3)) {
-        vec3 toLight = vec3(dot(L, T) * s, dot(L, B) * s, dot(L, N) * s / depth);
-        if (heightField == 0) shadow = traceShadow(distBricks, hit, toLight, iterations, shadowBias, shadowSoftness);
-        else if (heightField == 1) shadow = traceShadow(distRivets, hit, toLight, iterations, shadowBias, shadowSoftness);
-        else shadow = traceShadow(distRock, hit, toLight, iterations, shadowBias, shadowSoftness);
-    }
     float diffuse = max(dot(n, L), 0.0) * shadow;
     vec3 H = normalize(L - V);
     float spec = pow(max(dot(n, H), 0.0), specExponent) * specStrength * shadow;

@@ -4,9 +4,14 @@ Each field is a pure function of its arguments returning a [h][w] height in 0..1
 of the displaced layer) in GL texel order, and the colour map painted from the same layout,
 so that the distance volume, the normal map and the colour map of one surface always agree.
 As texture generators (`bricks`, `rivets`, `rock`) they take `output: height | color`.
+
+An effect asks for each field three times (its distance volume, its normal map, its colour
+map), so the layouts are memoised per process and returned read-only.
 """
 
 from __future__ import annotations
+
+from functools import lru_cache
 
 import numpy as np
 from numpy.typing import NDArray
@@ -20,6 +25,12 @@ F64 = NDArray[np.float64]
 FIELDS = ("bricks", "rivets", "rock")
 
 
+def _frozen(*arrays: F64) -> tuple[F64, ...]:
+    for a in arrays:
+        a.setflags(write=False)  # shared through the memo: nobody may change them
+    return arrays
+
+
 def _smooth(e0: float, e1: float, x: F64) -> F64:
     t = np.clip((x - e0) / (e1 - e0), 0.0, 1.0)
     return np.asarray(t * t * (3.0 - 2.0 * t))
@@ -29,6 +40,7 @@ def _cell_random(ix: NDArray[np.int64], iy: NDArray[np.int64], seed: int) -> F64
     return np.asarray(hash_u32(ix, iy, seed=seed).reshape(ix.shape) / 4294967296.0)
 
 
+@lru_cache(maxsize=8)
 def brick_layout(size: tuple[int, int], rows: int, columns: int, mortar: float, bevel: float,
                  seed: int) -> tuple[F64, F64, F64]:
     """(height, brick id in 0..1, mortar mask) of a running-bond wall; tiles when columns is whole."""
@@ -46,9 +58,11 @@ def brick_layout(size: tuple[int, int], rows: int, columns: int, mortar: float, 
     profile = _smooth(mortar, mortar + bevel, edge)
     mortar_h = 0.18 + 0.05 * fbm(uu, vv, frequency=32, octaves=2, seed=seed + 2)
     height = mortar_h + (top - mortar_h) * profile
-    return np.clip(height, 0.0, 1.0), rnd, 1.0 - profile
+    a, b, c = _frozen(np.clip(height, 0.0, 1.0), rnd, 1.0 - profile)
+    return a, b, c
 
 
+@lru_cache(maxsize=8)
 def rivet_layout(size: tuple[int, int], panels: int, seam: float, rivets: int, radius: float,
                  seed: int) -> tuple[F64, F64, F64]:
     """(height, panel id, rivet mask) of riveted metal panels with grooved seams."""
@@ -72,9 +86,11 @@ def rivet_layout(size: tuple[int, int], panels: int, seam: float, rivets: int, r
             dome = np.sqrt(np.clip(1.0 - r2, 0.0, 1.0))
             mask = np.maximum(mask, dome)
     height = np.where(mask > 0, np.maximum(height, plate + (0.98 - plate) * mask), height)
-    return np.clip(height, 0.0, 1.0), rnd, mask
+    a, b, c = _frozen(np.clip(height, 0.0, 1.0), rnd, mask)
+    return a, b, c
 
 
+@lru_cache(maxsize=8)
 def rock_layout(size: tuple[int, int], frequency: int, octaves: int, sharpness: float,
                 seed: int) -> tuple[F64, F64]:
     """(height, mineral tint) of ridged rock: fractal noise folded into crests and cracks."""
@@ -84,7 +100,8 @@ def rock_layout(size: tuple[int, int], frequency: int, octaves: int, sharpness: 
     h = ridged**sharpness
     h = (h - h.min()) / max(float(h.max() - h.min()), 1e-9)
     tint = fbm(uu, vv, frequency=4, octaves=2, seed=seed + 5)
-    return 0.05 + 0.93 * h, tint
+    h2, t2 = _frozen(0.05 + 0.93 * h, tint)
+    return h2, t2
 
 
 def _bricks(r: ArgReader) -> tuple[F64, F64]:
