@@ -241,3 +241,20 @@ def test_an_edited_heightmap_rebuilds_the_volume_on_reload(tmp_path: Path, gl_ct
     assert np.abs(before[..., 2] - (3.5 / 16)).max() < 1e-4  # flat plane at w0 = (ceil(h*D) - 0.5) / D
     assert np.abs(after[..., 2] - (11.5 / 16)).max() < 1e-4
     assert len(list((tmp_path / ".fxlab-cache").glob("distmap-*.npy"))) == 2
+
+
+def test_benchmark_tool_reports_every_case_and_the_talks_figures() -> None:
+    import json
+    import subprocess
+    import sys
+
+    command = [sys.executable, str(REPO / "tools" / "bench_displacement.py"), "--size", "48x32", "--frames", "1",
+               "--json"]  # fmt: skip
+    out = subprocess.run(command, capture_output=True, text=True, timeout=300, cwd=REPO)
+    assert out.returncode == 0, out.stderr
+    report = json.loads(out.stdout)
+    assert report["coverage"] == 1.0, "the surface must cover the screen for Mpixel/s to mean anything"
+    cases = [r["case"] for r in report["rows"]]
+    assert len(cases) == 7 and cases[-1].startswith("bare 16-step")
+    assert all(r["pass_ms"] > 0 and r["mpixel_s"] > 0 for r in report["rows"])
+    assert report["talk"] == {"GeForce 6800 GT": 90.0, "GeForce 7800 GTX": 180.0}
