@@ -33,7 +33,7 @@ Progress = Callable[[int, int], None]  # (slabs done, slabs in all)
 _FAR = 1 << 13  # offset component of "no solid voxel found yet": its square sum still fits in int32
 MIN_DEPTH, MAX_DEPTH = 2, 256
 MAX_SIDE = 4096
-MAX_VOXELS = 1 << 28  # 256 M voxels (1 GiB of float32): refuse before allocating
+MAX_VOXELS = 1 << 26  # 64 M voxels: the propagation holds 16 bytes a voxel (1 GiB); refuse before allocating
 
 
 class DistmapError(ValueError):
