@@ -74,7 +74,7 @@ def main(argv: list[str] | None = None) -> int:
         fields.append(np.concatenate([np.repeat(h[..., None], 3, -1), c, nm[..., :3]], axis=1))
     gap = np.full((4, fields[0].shape[1], 3), 1.0, np.float32)
     save_png(OUT / "displacement-fields.png", np.concatenate([fields[2], gap, fields[1], gap, fields[0]], axis=0))
-    vol = renderer.read("distBricks")[..., 0]  # uint8 R8 volume [d][h][w]
+    vol = renderer.read("distFields")[:16, ..., 0]  # layer 0 (bricks) of the uint8 R8 volumes [d][h][w]
     slices = [np.repeat(vol[z, :128, :128, None], 3, -1) for z in (3, 6, 9, 12, 15)]
     save_png(OUT / "displacement-slices.png", _row([np.clip(s.astype(np.int32) * 4, 0, 255).astype(np.uint8)
                                                     for s in slices]))  # fmt: skip

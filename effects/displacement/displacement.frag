@@ -11,15 +11,12 @@ out vec4 fragColor;
 
 uniform vec3 u_cameraPosition;
 
-uniform sampler3D distBricks;
-uniform sampler3D distRivets;
-uniform sampler3D distRock;
-uniform sampler2D normalBricks;
-uniform sampler2D normalRivets;
-uniform sampler2D normalRock;
-uniform sampler2D colorBricks;
-uniform sampler2D colorRivets;
-uniform sampler2D colorRock;
+// The three height fields, one layer each (bricks, rivets, rock): distance volumes stacked in
+// depth, normal maps (height in alpha) and colour maps as texture arrays.
+uniform sampler3D distFields;
+uniform sampler2DArray normalFields;
+uniform sampler2DArray colorFields;
+const int FIELDS = 3;
 
 /// @enum("Distance map", "Parallax (offset limiting)", "Normal mapping", "Brute-force march") @group("Method")
 uniform int method = 0;
@@ -58,21 +55,6 @@ vec3 falseColor(float t) {
     return clamp(vec3(1.5 - abs(4.0 * t - 3.0), 1.5 - abs(4.0 * t - 2.0), 1.5 - abs(4.0 * t - 1.0)), 0.0, 1.0);
 }
 
-// Everything one field's volume answers, written once so the shader inlines it once per field:
-// the hit (distance or brute-force method), the brute-force reference when a view needs it,
-// and the light's visibility from the hit.
-void traceField(sampler3D vol, vec3 start, vec3 dirTex, vec3 toLight, bool wantBrute, bool shadowed,
-                inout vec3 hit, out vec3 brute, out int steps, out float shadow) {
-    vec3 offset = traceOffset(vol, dirTex);
-    steps = 0;
-    brute = start;
-    shadow = 1.0;
-    if (wantBrute) brute = traceBrute(vol, start, offset, bruteSteps);
-    if (method == 0) hit = traceDistance(vol, start, offset, iterations, steps);
-    else if (method == 3) hit = brute;
-    if (shadowed) shadow = traceShadow(vol, hit, toLight, iterations, shadowBias, shadowSoftness);
-}
-
 void main() {
     vec3 N = normalize(v_normal);
     vec3 T = normalize(v_tangent.xyz);
@@ -90,30 +72,29 @@ void main() {
     vec3 hit = start;
     vec3 brute = start;
     float shadow = 1.0;
-    bool traced = method == 0 || method == 3;
-    bool wantBrute = debugView == 3 || method == 3;
-    bool shadowed = selfShadow && traced;
-    if (traced || wantBrute) {
-        if (heightField == 0) traceField(distBricks, start, dirTex, toLight, wantBrute, shadowed, hit, brute, steps, shadow);
-        else if (heightField == 1) traceField(distRivets, start, dirTex, toLight, wantBrute, shadowed, hit, brute, steps, shadow);
-        else traceField(distRock, start, dirTex, toLight, wantBrute, shadowed, hit, brute, steps, shadow);
-    }
-    if (method == 1) {
+    int field = clamp(heightField, 0, FIELDS - 1);
+    vec4 lay = volumeLayer(distFields, field, FIELDS);
+    vec3 offset = traceOffset(distFields, dirTex, lay);
+    if (debugView == 3 || method == 3) brute = traceBrute(distFields, start, offset, bruteSteps, lay);
+    if (method == 0) {
+        hit = traceDistance(distFields, start, offset, iterations, lay, steps);
+    } else if (method == 3) {
+        hit = brute;
+    } else if (method == 1) {
         vec3 toEye = -vec3(dot(V, T), dot(V, B), dot(V, N));
-        float h = heightField == 0 ? texture(normalBricks, uv).a
-                : heightField == 1 ? texture(normalRivets, uv).a : texture(normalRock, uv).a;
+        float h = texture(normalFields, vec3(uv, float(field))).a;
         vec2 shift = (h * parallaxScale + parallaxBias) * (offsetLimiting ? toEye.xy : toEye.xy / max(toEye.z, 0.05));
         hit = vec3(uv + shift, h);
     }
+    if (selfShadow && (method == 0 || method == 3))
+        shadow = traceShadow(distFields, hit, toLight, iterations, shadowBias, shadowSoftness, lay);
 
     // Colour and normal maps at the hit, filtered with the derivatives of the unperturbed uv:
     // the hit uv jumps at occlusion edges, its derivatives would pick a blurry mip level there.
     vec2 dx = dFdx(uv);
     vec2 dy = dFdy(uv);
-    vec4 nm, albedo;
-    if (heightField == 0) { nm = textureGrad(normalBricks, hit.xy, dx, dy); albedo = textureGrad(colorBricks, hit.xy, dx, dy); }
-    else if (heightField == 1) { nm = textureGrad(normalRivets, hit.xy, dx, dy); albedo = textureGrad(colorRivets, hit.xy, dx, dy); }
-    else { nm = textureGrad(normalRock, hit.xy, dx, dy); albedo = textureGrad(colorRock, hit.xy, dx, dy); }
+    vec4 nm = textureGrad(normalFields, vec3(hit.xy, float(field)), dx, dy);
+    vec4 albedo = textureGrad(colorFields, vec3(hit.xy, float(field)), dx, dy);
     vec3 nt = nm.rgb * 2.0 - 1.0;
     nt.xy *= normalStrength;
     vec3 n = normalize(T * nt.x + B * nt.y + N * nt.z);
@@ -123,7 +104,7 @@ void main() {
     float spec = pow(max(dot(n, H), 0.0), specExponent) * specStrength * shadow;
     vec3 color = albedo.rgb * tint * (ambient + diffuse * lightColor) + spec * lightColor;
 
-    vec3 size = vec3(textureSize(distBricks, 0));
+    vec3 size = vec3(textureSize(distFields, 0));
     if (debugView == 1) color = falseColor(float(steps) / float(max(iterations, 1)));
     else if (debugView == 2) color = vec3(1.0 - hit.z);
     else if (debugView == 3) color = falseColor(length((hit.xy - brute.xy) * size.xy) / diffScale);

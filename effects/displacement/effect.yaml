@@ -12,38 +12,46 @@ meshes:
   panel: {generator: plane, size: [6, 6], rotate: [90, 0, 0]}
 resources:
   depth: {kind: depth, format: depth24}
-  # Distance volumes W x H x D built from the height fields on first use, cached in .fxlab-cache/.
-  distBricks: {kind: 3d, format: r8, generator: distmap, wrap: repeat,
-               args: {height: {generator: bricks, args: {size: 256}}, depth: 16}}
-  distRivets: {kind: 3d, format: r8, generator: distmap, wrap: repeat,
-               args: {height: {generator: rivets, args: {size: 256}}, depth: 16}}
-  distRock: {kind: 3d, format: r8, generator: distmap, wrap: repeat,
-             args: {height: {generator: rock, args: {size: 256}}, depth: 16}}
+  # The three height fields, layer 0-2 = bricks, rivets, rock. Distance volumes 256x256x16 each,
+  # built from the fields on first use and cached in .fxlab-cache/, stacked along the depth.
+  distFields:
+    kind: 3d
+    format: r8
+    generator: distmap
+    wrap: repeat
+    args:
+      depth: 16
+      height:
+        - {generator: bricks, args: {size: 256}}
+        - {generator: rivets, args: {size: 256}}
+        - {generator: rock, args: {size: 256}}
   # Normal maps (rgb) with the height in alpha, and colour maps, from the same fields.
-  normalBricks: {kind: 2d, generator: normal_from_height, wrap: repeat, mipmaps: true,
-                 args: {height: {generator: bricks, args: {size: 256}}, depth: 0.06}}
-  normalRivets: {kind: 2d, generator: normal_from_height, wrap: repeat, mipmaps: true,
-                 args: {height: {generator: rivets, args: {size: 256}}, depth: 0.06}}
-  normalRock: {kind: 2d, generator: normal_from_height, wrap: repeat, mipmaps: true,
-               args: {height: {generator: rock, args: {size: 256}}, depth: 0.06}}
-  colorBricks: {kind: 2d, generator: bricks, wrap: repeat, mipmaps: true, args: {size: 256, output: color}}
-  colorRivets: {kind: 2d, generator: rivets, wrap: repeat, mipmaps: true, args: {size: 256, output: color}}
-  colorRock: {kind: 2d, generator: rock, wrap: repeat, mipmaps: true, args: {size: 256, output: color}}
+  normalFields:
+    kind: 2d_array
+    generator: stack
+    wrap: repeat
+    mipmaps: true
+    args:
+      layers:
+        - {generator: normal_from_height, args: {height: {generator: bricks, args: {size: 256}}, depth: 0.06}}
+        - {generator: normal_from_height, args: {height: {generator: rivets, args: {size: 256}}, depth: 0.06}}
+        - {generator: normal_from_height, args: {height: {generator: rock, args: {size: 256}}, depth: 0.06}}
+  colorFields:
+    kind: 2d_array
+    generator: stack
+    wrap: repeat
+    mipmaps: true
+    args:
+      layers:
+        - {generator: bricks, args: {size: 256, output: color}}
+        - {generator: rivets, args: {size: 256, output: color}}
+        - {generator: rock, args: {size: 256, output: color}}
 passes:
   - name: surface
     vertex: panel.vert
     fragment: displacement.frag
     draw: {mesh: panel}
-    reads:
-      distBricks: distBricks
-      distRivets: distRivets
-      distRock: distRock
-      normalBricks: normalBricks
-      normalRivets: normalRivets
-      normalRock: normalRock
-      colorBricks: colorBricks
-      colorRivets: colorRivets
-      colorRock: colorRock
+    reads: {distFields: distFields, normalFields: normalFields, colorFields: colorFields}
     writes: {color: [output], depth: depth}
     clear: {color: [0.09, 0.09, 0.1, 1.0], depth: 1.0}
 snapshot:

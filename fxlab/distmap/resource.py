@@ -8,7 +8,9 @@ resources:
 ```
 
 `height` is a heightmap file relative to the effect folder (PNG 8/16-bit or .npy) or a
-nested 2d texture generator (its first channel); `depth` is D (2-256, default 16); `tile`
+nested 2d texture generator (its first channel), or a list of those: their volumes are then
+stacked along the depth, layer 0 at the bottom (one sampler for several height fields, see
+trace.glsl's volumeLayer); `depth` is D of each (2-256, default 16); `tile`
 (default: true when the resource wraps with repeat) builds a volume that continues across
 the wrap; `exact` uses scipy's EDT. The volume is cached beside the effect (fxlab.distmap.cache).
 """
@@ -17,6 +19,7 @@ from __future__ import annotations
 
 from collections.abc import Mapping
 from dataclasses import dataclass
+from functools import partial
 from pathlib import Path
 
 import numpy as np
@@ -32,56 +35,65 @@ GENERATOR = "distmap"
 
 @dataclass(frozen=True)
 class VolumeRequest:
-    """What a `distmap` resource asks for, parsed and checked."""
+    """What a `distmap` resource asks for, parsed and checked: one heightmap per layer."""
 
-    height: NDArray[np.float64]
+    heights: tuple[NDArray[np.float64], ...]
     depth: int
     tile: bool
     exact: bool
-    source: str  # the file or generator, for messages
 
 
-def height_file(args: Mapping[str, object]) -> str | None:
-    """The heightmap file a distmap resource reads, if any (live reload watches it)."""
+def height_files(args: Mapping[str, object]) -> list[str]:
+    """The heightmap files a distmap resource reads (live reload watches them)."""
     h = args.get("height")
-    return h if isinstance(h, str) else None
+    items = h if isinstance(h, list | tuple) else [h]
+    return [x for x in items if isinstance(x, str)]
 
 
-def parse_request(args: Mapping[str, object], root: Path, wrap: str) -> VolumeRequest:
+def _height(r: ArgReader, src: object, root: Path) -> NDArray[np.float64]:
     from fxlab.scene.textures import generate_texture
 
-    r = ArgReader(f"texture generator '{GENERATOR}'", args, ignore=("channels",))
-    src = r.raw("height")
-    depth = r.integer("depth", 16, lo=2, hi=256)
-    tile = r.flag("tile", wrap == "repeat")
-    exact = r.flag("exact", False)
-    r.finish()
     if isinstance(src, str) and src:
-        height = load_heightmap(root / src)
-        source = src
-    elif isinstance(src, Mapping):
+        return load_heightmap(root / src)
+    if isinstance(src, Mapping):
         sub = ArgReader(f"texture generator '{GENERATOR}' height", src)
         name = sub.raw("generator")
         sub_args = sub.raw("args", {})
         sub.finish()
         if not isinstance(name, str) or not isinstance(sub_args, Mapping):
             raise r.error("height", "must be {generator: NAME, args: {...}}")
-        height = check_height(generate_texture(name, {**sub_args, "channels": 1}))
-        source = f"generator '{name}'"
-    else:
-        raise r.error("height", f"must be a heightmap file or {{generator: NAME, args: {{...}}}}, got {src!r}")
-    check_depth(depth, height.shape)
-    return VolumeRequest(height, depth, tile, exact, source)
+        return check_height(generate_texture(name, {**sub_args, "channels": 1}))
+    raise r.error("height", f"must be a heightmap file or {{generator: NAME, args: {{...}}}} (or a list), got {src!r}")
+
+
+def parse_request(args: Mapping[str, object], root: Path, wrap: str) -> VolumeRequest:
+    r = ArgReader(f"texture generator '{GENERATOR}'", args, ignore=("channels",))
+    src = r.raw("height")
+    depth = r.integer("depth", 16, lo=2, hi=256)
+    tile = r.flag("tile", wrap == "repeat")
+    exact = r.flag("exact", False)
+    r.finish()
+    sources = list(src) if isinstance(src, list | tuple) else [src]
+    if not 1 <= len(sources) <= 64:
+        raise r.error("height", f"a list of heightmaps must have 1-64 entries, got {len(sources)}")
+    heights = tuple(_height(r, s, root) for s in sources)
+    if len({h.shape for h in heights}) != 1:
+        raise r.error("height", f"stacked heightmaps must have one size, got {[h.shape[::-1] for h in heights]}")
+    check_depth(depth * len(heights), heights[0].shape)
+    return VolumeRequest(heights, depth, tile, exact)
 
 
 def distance_input(args: Mapping[str, object], root: Path, wrap: str) -> NDArray[np.float32]:
-    """[d][h][w][1] distance volume for a `distmap` resource, from the cache or freshly built."""
+    """[n·d][h][w][1] distance volume(s) for a `distmap` resource, each from the cache or built."""
     try:
         req = parse_request(args, root, wrap)
-        key = volume_key(req.height, req.depth, req.tile, req.exact)
-        shape = (req.depth, *req.height.shape)
-        vol, _ = cached_volume(root, key, (shape[0], shape[1], shape[2]),
-                               lambda: build_volume(req.height, req.depth, tile=req.tile, exact=req.exact))
+        layers = []
+        for height in req.heights:
+            key = volume_key(height, req.depth, req.tile, req.exact)
+            shape = (req.depth, height.shape[0], height.shape[1])
+            vol, _ = cached_volume(root, key, shape, partial(build_volume, height, req.depth, tile=req.tile,
+                                                             exact=req.exact))  # fmt: skip
+            layers.append(vol)
     except (DistmapError, SceneError) as exc:
         raise ValueError(str(exc)) from None
-    return vol[..., None]
+    return np.concatenate(layers, axis=0)[..., None]

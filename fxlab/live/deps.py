@@ -95,8 +95,11 @@ def effect_dependencies(
     for res in effect.spec.resources.values():
         for f in res.file or ():
             add(root / f, Role.TEXTURE)
-        if res.generator == "distmap" and isinstance(res.args.get("height"), str):  # a volume's heightmap
-            add(root / str(res.args["height"]), Role.TEXTURE)
+        if res.generator == "distmap":  # a distance volume's heightmaps
+            from fxlab.distmap.resource import height_files
+
+            for f in height_files(res.args):
+                add(root / f, Role.TEXTURE)
     for mesh in effect.spec.meshes.values():
         if mesh.file:
             add(root / mesh.file, Role.MESH)

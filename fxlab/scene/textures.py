@@ -269,6 +269,30 @@ def _gen_env_room(r: ArgReader) -> tuple[F32, int]:
     return env_room(size, **kw), 4
 
 
+def _gen_stack(r: ArgReader) -> tuple[F32, int]:
+    """Layers of a 2d_array: each a 2d generator of the same size, padded to the widest channel count."""
+    raw = r.raw("layers")
+    r.finish()
+    if not isinstance(raw, Sequence) or isinstance(raw, str) or not 1 <= len(raw) <= 256:
+        raise r.error("layers", f"must be a list of 1-256 {{generator: NAME, args: {{...}}}}, got {raw!r}")
+    images = []
+    for k, item in enumerate(raw):
+        if not isinstance(item, Mapping):
+            raise r.error("layers", f"item {k} must be {{generator: NAME, args: {{...}}}}, got {item!r}")
+        sub = ArgReader(f"{r.what} layer {k}", item)
+        name = sub.choice("generator", "constant", [n for n in TEXTURE_GENERATORS if n not in _CUBE_GENERATORS
+                                                    and n != "stack"])  # fmt: skip
+        args = sub.raw("args", {})
+        sub.finish()
+        if not isinstance(args, Mapping):
+            raise r.error("layers", f"item {k}: args must be a mapping, got {args!r}")
+        images.append(generate_texture(name, args))
+    if len({img.shape[:2] for img in images}) != 1:
+        raise r.error("layers", f"every layer must have one size, got {[img.shape[1::-1] for img in images]}")
+    channels = max(img.shape[2] for img in images)
+    return np.stack([to_channels(img, channels) for img in images]), channels
+
+
 TEXTURE_GENERATORS: dict[str, Callable[[ArgReader], tuple[F32, int]]] = {
     "constant": _gen_constant,
     "ramp": _gen_ramp,
@@ -282,6 +306,7 @@ TEXTURE_GENERATORS: dict[str, Callable[[ArgReader], tuple[F32, int]]] = {
     "bricks": lambda r: generate_field("bricks", r),
     "rivets": lambda r: generate_field("rivets", r),
     "rock": lambda r: generate_field("rock", r),
+    "stack": _gen_stack,  # [n][h][w][c] for a 2d_array: one 2d generator per layer
 }
 _CUBE_GENERATORS = frozenset({"env_studio", "env_room"})
 

@@ -34,11 +34,15 @@ uniform sampler3D vol;
 uniform vec3 dirTex = vec3(0.0, 0.0, -1.0);
 uniform int iterations = 16;
 uniform int mode = 0;
+uniform int layer = 0;
+uniform int layers = 1;
 void main() {
     vec3 start = vec3(v_uv * 2.0 - 0.5, 1.0);
-    vec3 offset = traceOffset(vol, dirTex);
+    vec4 lay = volumeLayer(vol, layer, layers);
+    vec3 offset = traceOffset(vol, dirTex, lay);
     int steps = 0;
-    vec3 hit = mode == 0 ? traceDistance(vol, start, offset, iterations, steps) : traceBrute(vol, start, offset, 1024);
+    vec3 hit = mode == 0 ? traceDistance(vol, start, offset, iterations, lay, steps)
+                         : traceBrute(vol, start, offset, 1024, lay);
     fragColor = vec4(hit, float(steps));
 }
 """
@@ -133,6 +137,25 @@ def test_gpu_flat_plane_converges_to_the_analytic_hit(tmp_path: Path, gl_ctx: An
         analytic = starts[..., :2] + offset[..., :2] * ((1.0 - w0) / -offset[..., 2:3])
         assert np.abs(gpu[..., :2] - analytic).max() <= 1e-4, theta
         assert np.abs(gpu[..., 2] - w0).max() <= 1e-4
+
+
+def test_a_stacked_layer_traces_like_its_own_volume(tmp_path: Path, gl_ctx: Any) -> None:
+    effect = _probe(tmp_path, "[{generator: rivets, args: {size: 64}}, " + ROCK + "]")
+    renderer = Renderer(gl_ctx, effect, (N, N))
+    renderer.render({})
+    stacked = renderer.read("vol")[..., 0].astype(np.float64)
+    height = generate_texture("rock", {"size": 64, "frequency": 2})[..., 0]
+    single = build_volume(height, 16, tile=True).astype(np.float64)
+    np.testing.assert_array_equal(stacked[16:], single)
+    dir_tex = direction_at_angle(50.0, 80.0, single.shape)
+    gpu = _gpu(renderer, {"dirTex": [float(x) for x in dir_tex], "layer": 1, "layers": 2})
+    starts = _starts()
+    offset = trace_offset(single.shape, np.broadcast_to(dir_tex, starts.shape))
+    hit, _ = trace_distance(single, starts, offset, 16)
+    assert np.abs(gpu[..., :2] - hit[..., :2]).max() * 64 <= 0.01  # never blends into the rivets below
+    twin, _ = trace_distance(stacked, starts, trace_offset(stacked.shape, np.broadcast_to(dir_tex, starts.shape), 2),
+                             16, layer=1, layers=2)  # fmt: skip
+    np.testing.assert_allclose(twin, hit, atol=1e-9)
 
 
 def test_rays_one_tile_apart_hit_one_tile_apart(rock: tuple[Renderer, np.ndarray]) -> None:

@@ -228,6 +228,31 @@ def test_cache_key_covers_every_parameter_and_a_bad_entry_is_rebuilt(tmp_path: P
     assert built and len(calls) == 2 and vol.shape == (8, 8, 8)
 
 
+def test_a_list_of_heightmaps_stacks_their_volumes_along_the_depth(tmp_path: Path) -> None:
+    np.save(tmp_path / "a.npy", sinusoid_noise(16, 1).astype(np.float32))
+    args = {"height": ["a.npy", {"generator": "rock", "args": {"size": 16}}], "depth": 8}
+    vol = distance_input(args, tmp_path, "repeat")[..., 0]
+    assert vol.shape == (16, 16, 16)
+    np.testing.assert_array_equal(vol[:8], build_volume(load_heightmap(tmp_path / "a.npy"), 8, tile=True))
+    np.testing.assert_array_equal(vol[8:], distance_input({"height": args["height"][1], "depth": 8}, tmp_path,
+                                                          "repeat")[..., 0])  # fmt: skip
+    with pytest.raises(ValueError, match="one size"):
+        distance_input({"height": ["a.npy", {"generator": "rock", "args": {"size": 32}}]}, tmp_path, "repeat")
+
+
+def test_stacked_layers_trace_like_single_volumes() -> None:
+    a, b = build_volume(sinusoid_noise(32, 1), 8, tile=True), build_volume(rough(32, 2), 8, tile=True)
+    stacked = np.concatenate([a, b]).astype(np.float64)
+    starts = _starts(256, 4)
+    dir_tex = direction_at_angle(40.0, 10.0, a.shape)
+    for k, single in enumerate((a, b)):
+        ref, _ = trace_distance(single.astype(np.float64), starts,
+                                trace_offset(single.shape, np.broadcast_to(dir_tex, starts.shape)), 16)  # fmt: skip
+        got, _ = trace_distance(stacked, starts, trace_offset(stacked.shape, np.broadcast_to(dir_tex, starts.shape), 2),
+                                16, layer=k, layers=2)  # fmt: skip
+        np.testing.assert_allclose(got, ref, atol=1e-9)
+
+
 def test_graph_input_errors_name_the_argument(tmp_path: Path) -> None:
     with pytest.raises(ValueError, match="unknown argument 'dpeth'.*depth"):
         distance_input({"height": {"generator": "bricks"}, "dpeth": 8}, tmp_path, "repeat")

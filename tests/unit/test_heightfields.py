@@ -44,3 +44,18 @@ def test_arguments_move_the_field_and_typos_are_named() -> None:
         generate_texture("bricks", {"rowz": 3})
     with pytest.raises(SceneError, match="output"):
         generate_texture("rock", {"output": "colour"})
+
+
+def test_stack_makes_array_layers_of_equal_size_and_names_mistakes() -> None:
+    layers = [{"generator": "bricks", "args": {"size": 32, "output": "color"}},
+              {"generator": "rock", "args": {"size": 32}}]  # fmt: skip
+    a = generate_texture("stack", {"layers": layers})
+    assert a.shape == (2, 32, 32, 3)
+    np.testing.assert_array_equal(a[0], generate_texture("bricks", {"size": 32, "output": "color"}))
+    np.testing.assert_array_equal(a[1], np.repeat(generate_texture("rock", {"size": 32}), 3, axis=-1))
+    with pytest.raises(SceneError, match="one size"):
+        generate_texture("stack", {"layers": [layers[0], {"generator": "rock", "args": {"size": 16}}]})
+    with pytest.raises(SceneError, match="did you mean 'rock'"):
+        generate_texture("stack", {"layers": [{"generator": "rok"}]})
+    with pytest.raises(SceneError, match="list"):
+        generate_texture("stack", {"layers": "rock"})

@@ -33,6 +33,7 @@ SMALL: dict[str, dict[str, object]] = {
     "bricks": {"size": 32},
     "rivets": {"size": 32, "output": "color"},
     "rock": {"size": 32},
+    "stack": {"layers": [{"generator": "noise", "args": {"size": 16}}, {"generator": "checker", "args": {"size": 16}}]},
 }
 
 
@@ -45,6 +46,8 @@ def test_every_generator_is_deterministic_float32(name: str) -> None:
     assert np.isfinite(a).all() and a.min() >= 0.0
     if is_cube_generator(name):
         assert a.shape[:3] == (6, 16, 16)
+    elif name == "stack":
+        assert a.shape == (2, 16, 16, 4) and a.max() <= 1.0
     else:
         assert a.ndim == 3 and a.max() <= 1.0
 
