@@ -50,8 +50,10 @@ def main(argv: list[str] | None = None) -> int:
         p, _ = load_preset(PRESETS / f"{name}.yaml", effect.params, "displacement")
         return dict(p.values)
 
-    names = ["bricks", "rivets", "rock", "grazing", "parallax-compare"]
-    save_png(OUT / "displacement-presets.png", _row([shot(preset(p)) for p in names]))
+    names = ["bricks", "rivets", "rock", "grazing", "parallax-compare", "floor-and-wall"]
+    shots = [shot(preset(p)) for p in names]
+    gap = np.full((4, 3 * n + 8, 3), 255, np.uint8)
+    save_png(OUT / "displacement-presets.png", np.concatenate([_row(shots[3:]), gap, _row(shots[:3])], axis=0))
     grazing, parallax = shot(preset("grazing")), shot(preset("parallax-compare"))
     brute = shot({**preset("grazing"), "method": 3})
     normal = shot({**preset("grazing"), "method": 2})

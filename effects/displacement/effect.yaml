@@ -10,6 +10,9 @@ camera:
 meshes:
   # A 6x6 plane stood up to face the camera; panel.vert tilts it back by viewAngle.
   panel: {generator: plane, size: [6, 6], rotate: [90, 0, 0]}
+  # With showWall: a second 6x6 plane along the panel's top edge, at right angles to it, so a
+  # floor (viewAngle near 90) meets a wall rising at its far edge; it tilts with the panel.
+  wall: {generator: plane, size: [6, 6], rotate: [180, 0, 0], translate: [0, 3, 3], enabled_by: showWall}
 resources:
   depth: {kind: depth, format: depth24}
   # The three height fields, layer 0-2 = bricks, rivets, rock. Distance volumes 256x256x16 each,
@@ -50,7 +53,7 @@ passes:
   - name: surface
     vertex: panel.vert
     fragment: displacement.frag
-    draw: {mesh: panel}
+    draw: {meshes: [panel, wall]}
     reads: {distFields: distFields, normalFields: normalFields, colorFields: colorFields}
     writes: {color: [output], depth: depth}
     clear: {color: [0.09, 0.09, 0.1, 1.0], depth: 1.0}

@@ -11,6 +11,8 @@ uniform mat4 u_viewProjection;
 
 /// @range(0, 85) @group("Scene") @label("View angle") @tip("Degrees between the panel normal and the view direction at the centre")
 uniform float viewAngle = 35.0;
+/// @group("Scene") @label("Wall") @tip("A wall along the panel's top edge, at right angles to it (a floor meeting a wall)")
+uniform bool showWall = false;
 
 out vec3 v_worldPos;
 out vec3 v_normal;

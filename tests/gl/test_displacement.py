@@ -202,6 +202,7 @@ MOVES: dict[str, tuple[Value, dict[str, Value]]] = {
     "debugView": (1, {}),
     "diffScale": (0.25, {"debugView": 3, "viewAngle": 75.0, "iterations": 8}),
     "viewAngle": (10.0, {}),
+    "showWall": (True, {"viewAngle": 78.0}),
 }
 
 
