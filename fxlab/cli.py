@@ -25,6 +25,7 @@ COMMAND_MODULES = (
     "fxlab.commands.snapshot",
     "fxlab.commands.export",
     "fxlab.commands.lift",
+    "fxlab.commands.distmap",
 )
 
 
