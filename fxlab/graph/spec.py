@@ -37,7 +37,7 @@ BLEND_FACTORS = (
 )  # fmt: skip
 BLEND_OPS = ("add", "subtract", "reverse_subtract", "min", "max")
 MESH_GENERATORS = ("sphere", "torus", "capsule", "box", "plane", "character", "hand", "hand_bones",
-                   "room", "toolbox", "shelf", "table")  # fxlab.scene.primitives.GENERATORS
+                   "room", "toolbox", "shelf", "table", "head", "hair_ribbons")  # fxlab.scene.primitives.GENERATORS
 MAX_SIDE = 16384  # pixels per side of any target
 MAX_FACTOR = 8.0  # a size number up to this is a factor of the output size
 MAX_BYTES = 2 << 30  # 2 GiB of targets in total

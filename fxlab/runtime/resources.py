@@ -103,7 +103,7 @@ def load_input(ctx: Any, res: ResourceSpec, root: Path) -> GpuTexture:
 def _input_data(res: ResourceSpec, root: Path, components: int) -> np.ndarray:
     """Texel data of an input in GL order (row 0 = v = 0); .npy files are taken as they are."""
     if res.generator:
-        return generate_texture(res.generator, {**res.args, "channels": components})
+        return generate_texture(res.generator, {**res.args, "channels": components}, root)
     files = [root / f for f in (res.file or ())]
     if res.is_cube:
         if len(files) == 6:

@@ -56,6 +56,7 @@ from fxlab.scene.figures import (
     parts_mesh,
 )
 from fxlab.scene.furniture import room, shelf, table, toolbox
+from fxlab.scene.hair_generators import gen_hair_ribbons, gen_head
 from fxlab.scene.mesh import ArgReader, MeshData, SceneError, unknown_name_message
 from fxlab.scene.shapes import F64, Vec3, box, capsule, plane, sphere, torus
 
@@ -214,6 +215,8 @@ GENERATORS: dict[str, Callable[[ArgReader], MeshData]] = {
     "toolbox": _gen_toolbox,
     "shelf": _gen_shelf,
     "table": _gen_table,
+    "head": gen_head,  # fxlab.scene.hair_generators
+    "hair_ribbons": gen_hair_ribbons,
 }
 
 

@@ -51,6 +51,7 @@ re-exports them all and holds the generator table that parses effect.yaml argume
 from __future__ import annotations
 
 from collections.abc import Callable, Mapping, Sequence
+from pathlib import Path
 
 import numpy as np
 from numpy.typing import NDArray
@@ -63,6 +64,7 @@ from fxlab.scene.environments import (
     room_radiance,
     studio_radiance,
 )
+from fxlab.scene.hair_generators import gen_hair_strands, gen_head_rig
 from fxlab.scene.mesh import ArgReader, SceneError, unknown_name_message
 from fxlab.scene.noise_fields import (
     U32,
@@ -278,6 +280,12 @@ TEXTURE_GENERATORS: dict[str, Callable[[ArgReader], tuple[F32, int]]] = {
     "env_studio": _gen_env_studio,
     "env_room": _gen_env_room,
 }
+# Generators of raw float data rather than colours (any range), called with the effect folder
+# for those that read files in it (a hairstyle); fxlab.scene.hair_generators documents them.
+DATA_TEXTURE_GENERATORS: dict[str, Callable[[ArgReader, Path], tuple[F32, int]]] = {
+    "head_rig": gen_head_rig,
+    "hair_strands": gen_hair_strands,
+}
 _CUBE_GENERATORS = frozenset({"env_studio", "env_room"})
 
 
@@ -286,10 +294,19 @@ def is_cube_generator(name: str) -> bool:
     return name in _CUBE_GENERATORS
 
 
-def generate_texture(name: str, args: Mapping[str, object] | None = None) -> F32:
-    """Run texture generator `name` with `args`: float32 [h][w][c] (2d) or [6][n][n][c] (cube)."""
+def generate_texture(name: str, args: Mapping[str, object] | None = None, root: Path | None = None) -> F32:
+    """Run texture generator `name` with `args`: float32 [h][w][c] (2d) or [6][n][n][c] (cube).
+
+    `root` is the effect folder, for the generators that read files in it.
+    """
+    if name in DATA_TEXTURE_GENERATORS:
+        data_reader = ArgReader(f"texture generator '{name}'", args)
+        data_reader.integer("channels", 4, lo=1, hi=4)
+        data, _ = DATA_TEXTURE_GENERATORS[name](data_reader, root or Path.cwd())
+        return data
     if name not in TEXTURE_GENERATORS:
-        raise SceneError(unknown_name_message("texture generator", str(name), TEXTURE_GENERATORS))
+        known = [*TEXTURE_GENERATORS, *DATA_TEXTURE_GENERATORS]
+        raise SceneError(unknown_name_message("texture generator", str(name), known))
     reader = ArgReader(f"texture generator '{name}'", args)
     # Read channels first so a bad value is reported before any work.
     channels_given = reader.has("channels")

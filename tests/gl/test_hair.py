@@ -1,0 +1,187 @@
+"""The hair effect (TECHNIQUES §8) against its oracles, on float targets read back from GL.
+
+Morph-then-skin on the GPU against the float64 reference in fxlab.scene.head; a rigid motion
+of the head moving every hair point by that motion; a pure blend shape leaving each guide's
+offset fixed in its root's frame; visible hair counts per scalp cell against the density map;
+cut = 0 hiding every interpolated hair; Kajiya-Kay on the reflection cone.
+"""
+
+from __future__ import annotations
+
+import shutil
+from collections.abc import Iterator, Mapping, Sequence
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import pytest
+
+from fxlab.effects import load_effect
+from fxlab.imageio import save_png
+from fxlab.params.values import coerce_value
+from fxlab.runtime.executor import Renderer
+from fxlab.scene.hair import HEADER_TEXELS
+from fxlab.scene.head import Pose, bone_matrices, build_head, deform, surface_frames
+from fxlab.scene.textures import generate_texture
+from tests.helpers import REPO
+
+pytestmark = pytest.mark.gl
+
+EFFECT = REPO / "effects" / "hair"
+PASSES = ("deform", "deform:skinNrm", "deform:skinTan", "strands_luna", "strands_mike")
+
+
+def _frame(r: Renderer, values: Mapping[str, object], passes: Sequence[str] = PASSES) -> dict[str, np.ndarray]:
+    specs = {p.name: p for p in r.effect.params}
+    result = r.render({k: coerce_value(specs[k], v) for k, v in values.items()}, capture=passes)
+    out = {p: np.asarray(result.captures[p], dtype=np.float64) for p in passes if p in result.captures}
+    for p, a in out.items():
+        assert np.isfinite(a).all(), f"non-finite values in {p}"
+    return out
+
+
+@pytest.fixture(scope="module")
+def renderer(gl_ctx: Any) -> Iterator[Renderer]:
+    r = Renderer(gl_ctx, load_effect(EFFECT), (128, 128), keep=("deform", "strands_luna", "strands_mike"))
+    yield r
+    r.release()
+
+
+def _strand_data(style: str, strands: int, region: Sequence[float]) -> np.ndarray:
+    args = {"style": f"styles/{style}.hair", "strands": strands, "region": list(region)}
+    return generate_texture("hair_strands", args, EFFECT).astype(np.float64)
+
+
+@pytest.fixture(scope="module")
+def luna_data() -> np.ndarray:
+    return _strand_data("luna", 8192, (0, 1, 0.5, 1))
+
+
+@pytest.fixture(scope="module")
+def mike_data() -> np.ndarray:
+    return _strand_data("mike", 4096, (0.25, 0.75, 0.075, 0.35))
+
+
+def _vertices(a: np.ndarray, n: int) -> np.ndarray:
+    return a.reshape(-1, 4)[:n]
+
+
+POSE = {"jawOpen": 0.7, "cheekPuff": 0.5, "smile": 0.8, "jawAngle": 12.0, "neckYaw": 35.0,
+        "neckPitch": -12.0, "neckRoll": 8.0, "headOffset": [0.1, -0.2, 0.05]}  # fmt: skip
+
+
+def test_morph_then_skin_matches_the_reference(renderer: Renderer) -> None:
+    head = build_head((48, 40))
+    caps = _frame(renderer, POSE)
+    p, n, t = deform(head, Pose.from_values(POSE))
+    nv = head.vertex_count
+    assert np.abs(_vertices(caps["deform"], nv)[:, :3] - p).max() < 1e-5
+    assert np.abs(_vertices(caps["deform:skinNrm"], nv)[:, :3] - n).max() < 1e-5
+    gpu_t = _vertices(caps["deform:skinTan"], nv)
+    assert np.abs(gpu_t[:, :3] - t).max() < 1e-5
+    assert np.array_equal(gpu_t[:, 3], head.mesh.tangents[:, 3])
+    rest, _, _ = deform(head, Pose())
+    assert np.abs(p - rest).max() > 0.1  # the pose really deforms the head
+
+
+@pytest.mark.parametrize("beard", [False, True])
+def test_rigid_motion_moves_every_hair_by_that_motion(renderer: Renderer, beard: bool) -> None:
+    face = {"jawOpen": 0.4, "smile": 0.6, "jawAngle": 8.0, "beard": beard}
+    moved = {**face, "neckYaw": 40.0, "neckPitch": 15.0, "neckRoll": -10.0, "headOffset": [0.3, -0.1, 0.2]}
+    key = "strands_mike" if beard else "strands_luna"
+    a, b = _frame(renderer, face)[key], _frame(renderer, moved)[key]
+    # The motion between the two poses is the neck bone's change: M_b M_a^-1.
+    na, _ = bone_matrices(Pose.from_values(face))
+    nb, _ = bone_matrices(Pose.from_values(moved))
+    m = nb @ np.linalg.inv(na)
+    used = a[:, 0, 3] >= 0  # every row the pass filled (hidden hairs are computed too)
+    pa = a[used, :, :3]
+    expected = pa @ m[:3, :3].T + m[:3, 3]
+    assert np.abs(b[used, :, :3] - expected).max() < 1e-5
+    assert np.abs(b[used, :, :3] - pa).max() > 0.3
+
+
+def test_a_pure_blend_shape_keeps_each_guide_offset_in_its_root_frame(
+    renderer: Renderer, mike_data: np.ndarray
+) -> None:
+    values = {"jawOpen": 1.0, "cheekPuff": 1.0, "smile": 1.0, "beard": True}
+    points = _frame(renderer, values)["strands_mike"]
+    head = build_head((48, 40))
+    guides = mike_data[:, 0, 3] == 0
+    verts = (mike_data[guides, 0, :3] + 0.5).astype(np.int64)
+    bary = mike_data[guides, 1, :3]
+    p, n, t = deform(head, Pose.from_values(values))
+    frames = surface_frames(head, n, t, verts, bary)
+    roots = np.einsum("kj,kjc->kc", bary, p[verts])
+    gpu = points[guides, :, :3]
+    offsets = np.einsum("gcr,gpc->gpr", frames, gpu - roots[:, None, :])
+    assert np.abs(offsets - mike_data[guides, HEADER_TEXELS:, :3]).max() < 1e-5
+    rest = _frame(renderer, {"beard": True})["strands_mike"][guides, :, :3]
+    assert np.abs(gpu - rest).max() > 0.05  # the beard moved with the skin
+
+
+def _copy(tmp: Path) -> Path:
+    folder = tmp / "hair"
+    shutil.copytree(EFFECT, folder)
+    return folder
+
+
+def _cell_counts(points: np.ndarray, data: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    interp = data[:, 0, 3] == 1
+    cells = data[interp, 3, 2].astype(np.int64)
+    shown = points[interp, 0, 3] > 0.5
+    return np.bincount(cells, weights=shown), cells
+
+
+def test_hair_count_per_cell_follows_density_times_area(gl_ctx: Any, tmp_path: Path, mike_data: np.ndarray) -> None:
+    folder = _copy(tmp_path)
+    u, v = np.meshgrid((np.arange(128) + 0.5) / 128, (np.arange(128) + 0.5) / 128)
+    density = np.round(np.clip(0.5 + 0.5 * np.sin(u * 37.0) * np.cos(v * 23.0), 0, 1) * 255) / 255
+    save_png(folder / "maps" / "mike_density.png", np.repeat(density[..., None], 3, -1))
+    save_png(folder / "maps" / "mike_cut.png", np.ones((8, 8, 3)))
+    r = Renderer(gl_ctx, load_effect(folder), (64, 64), keep=("strands_mike",))
+    try:
+        scale = 2500.0
+        points = _frame(r, {"beard": True, "densityScale": scale}, ("strands_mike",))["strands_mike"]
+    finally:
+        r.release()
+    counts, cells = _cell_counts(points, mike_data)
+    interp = mike_data[:, 0, 3] == 1
+    centre = mike_data[interp, 3, :2]
+    area = mike_data[interp, 2, 3]
+    col = np.clip((centre[:, 0] * 128).astype(np.int64), 0, 127)
+    row = np.clip((centre[:, 1] * 128).astype(np.int64), 0, 127)
+    wanted = np.round(density[row, col] * scale * area)
+    slots = np.bincount(cells)
+    per_cell = np.zeros(len(slots))
+    per_cell[cells] = wanted
+    expected = np.minimum(per_cell, slots)
+    assert np.abs(counts - expected).max() <= 1
+    assert (expected < slots).sum() > 0 and expected.sum() > 500  # not all full, not all empty
+
+
+def test_cut_zero_hides_every_interpolated_hair(gl_ctx: Any, tmp_path: Path) -> None:
+    folder = _copy(tmp_path)
+    save_png(folder / "maps" / "luna_cut.png", np.zeros((8, 8, 3)))
+    r = Renderer(gl_ctx, load_effect(folder), (96, 96), keep=("strands_luna",))
+    try:
+        hidden = _frame(r, {"showGuides": False}, ("strands_luna",))["strands_luna"]
+        picture = r.output_image().copy()
+        _frame(r, {"showGuides": False, "showInterpolated": False}, ())
+        bald = r.output_image().copy()
+        _frame(r, {"showGuides": False, "densityScale": 4000.0}, ())
+        still = r.output_image().copy()
+    finally:
+        r.release()
+    assert hidden[:, :, 3].max() == 0.0
+    assert hidden[hidden[:, 0, 3] >= 0][:, :, :3].std() > 0.1  # the hidden hairs were still computed
+    assert np.array_equal(picture, bald) and np.array_equal(still, bald)
+
+
+def test_the_shipped_hair_is_visible(renderer: Renderer) -> None:
+    caps = _frame(renderer, {})
+    shown = caps["strands_luna"][:, 0, 3] > 0.5
+    assert shown.sum() > 2000
+    img = renderer.output_image()
+    _frame(renderer, {"showGuides": False, "showInterpolated": False}, ())
+    assert np.abs(renderer.output_image().astype(np.int64) - img.astype(np.int64)).max() > 50
