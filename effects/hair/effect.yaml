@@ -44,6 +44,11 @@ resources:
   mikeLength:   {file: maps/mike_length.png, format: r8}
   mikeColour:   {file: maps/mike_colour.png}
   depth:        {kind: depth}
+  # opacity shadow map: 16 slices, four per target (common/osm.glsl)
+  osm0:         {format: rgba32f, size: 256}
+  osm1:         {format: rgba32f, size: 256}
+  osm2:         {format: rgba32f, size: 256}
+  osm3:         {format: rgba32f, size: 256}
 
 passes:
   - name: deform
@@ -62,12 +67,32 @@ passes:
             densityMap: mikeDensity, clumpMap: mikeClump, cutMap: mikeCut, lengthMap: mikeLength}
     writes: [mikePoints]
     enabled_by: beard
+  - name: shadow_luna
+    vertex: ribbon.vert
+    fragment: opacity.frag
+    defines: {LIGHT_VIEW: 1}
+    draw: {mesh: lunaRibbons}
+    reads: {strands: lunaPoints, strandData: lunaStrands, colourMap: lunaColour}
+    writes: [osm0, osm1, osm2, osm3]
+    clear: {color: [0, 0, 0, 0]}
+    blend: add
+    enabled_by: "!beard"
+  - name: shadow_mike
+    vertex: ribbon.vert
+    fragment: opacity.frag
+    defines: {LIGHT_VIEW: 1}
+    draw: {mesh: mikeRibbons}
+    reads: {strands: mikePoints, strandData: mikeStrands, colourMap: mikeColour}
+    writes: [osm0, osm1, osm2, osm3]
+    clear: {color: [0, 0, 0, 0]}
+    blend: add
+    enabled_by: beard
   - name: head
     vertex: head.vert
     fragment: head.frag
     draw: {mesh: head}
     reads: {skinPos: skinPos, skinNrm: skinNrm, lunaColour: lunaColour, lunaDensity: lunaDensity,
-            mikeColour: mikeColour, mikeDensity: mikeDensity}
+            mikeColour: mikeColour, mikeDensity: mikeDensity, osm0: osm0, osm1: osm1, osm2: osm2, osm3: osm3}
     writes: {color: [output], depth: depth}
     clear: {color: [0.11, 0.12, 0.14, 1.0], depth: 1.0}
     cull: back
@@ -75,14 +100,16 @@ passes:
     vertex: ribbon.vert
     fragment: ribbon.frag
     draw: {mesh: lunaRibbons}
-    reads: {strands: lunaPoints, strandData: lunaStrands, colourMap: lunaColour}
+    reads: {strands: lunaPoints, strandData: lunaStrands, colourMap: lunaColour,
+            osm0: osm0, osm1: osm1, osm2: osm2, osm3: osm3}
     writes: {color: [output], depth: depth}
     enabled_by: "!beard"
   - name: hair_mike
     vertex: ribbon.vert
     fragment: ribbon.frag
     draw: {mesh: mikeRibbons}
-    reads: {strands: mikePoints, strandData: mikeStrands, colourMap: mikeColour}
+    reads: {strands: mikePoints, strandData: mikeStrands, colourMap: mikeColour,
+            osm0: osm0, osm1: osm1, osm2: osm2, osm3: osm3}
     writes: {color: [output], depth: depth}
     enabled_by: beard
 

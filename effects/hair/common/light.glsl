@@ -10,3 +10,8 @@ vec2 kajiyaKay(vec3 T, vec3 L, vec3 V, float Kd, float Ks, float p) {
     float sl = sqrt(max(0.0, 1.0 - tl * tl)), sv = sqrt(max(0.0, 1.0 - tv * tv));
     return vec2(Kd * sl, Ks * pow(max(0.0, sl * sv - tl * tv), p));
 }
+
+// Light reaching a world point through the hair: exp(-kappa Omega) from the opacity shadow map,
+// looked up a little toward the light so a hair does not shadow itself.
+uniform float shadowDensity = 0.5;  // @range(0, 4) @group("Shadow") @label("Kappa (0: no hair shadows)")
+uniform float shadowBias = 0.03;    // @range(0, 0.2) @group("Shadow")
