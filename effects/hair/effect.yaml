@@ -44,6 +44,8 @@ resources:
   mikeLength:   {file: maps/mike_length.png, format: r8}
   mikeColour:   {file: maps/mike_colour.png}
   depth:        {kind: depth}
+  mTable:       {generator: marschner_m, format: rgba32f, args: {size: 256, alpha_r: -7.5, beta_r: 7.5}}
+  nTable:       {generator: marschner_n, format: rgba32f, args: {size: 64, eta: 1.55, absorption: 0.3}}
   # opacity shadow map: 16 slices, four per target (common/osm.glsl)
   osm0:         {format: rgba32f, size: 256}
   osm1:         {format: rgba32f, size: 256}
@@ -101,7 +103,7 @@ passes:
     fragment: ribbon.frag
     draw: {mesh: lunaRibbons}
     reads: {strands: lunaPoints, strandData: lunaStrands, colourMap: lunaColour,
-            osm0: osm0, osm1: osm1, osm2: osm2, osm3: osm3}
+            osm0: osm0, osm1: osm1, osm2: osm2, osm3: osm3, mTable: mTable, nTable: nTable}
     writes: {color: [output], depth: depth}
     enabled_by: "!beard"
   - name: hair_mike
@@ -109,7 +111,7 @@ passes:
     fragment: ribbon.frag
     draw: {mesh: mikeRibbons}
     reads: {strands: mikePoints, strandData: mikeStrands, colourMap: mikeColour,
-            osm0: osm0, osm1: osm1, osm2: osm2, osm3: osm3}
+            osm0: osm0, osm1: osm1, osm2: osm2, osm3: osm3, mTable: mTable, nTable: nTable}
     writes: {color: [output], depth: depth}
     enabled_by: beard
 

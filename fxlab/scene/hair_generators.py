@@ -10,6 +10,10 @@ hair_strands         style (a .hair file in the effect folder), segments 16, str
 (texture)            (rows: guides first, then interpolated slots), region [0, 1, 0.5, 1]
                      (u0 u1 v0 v1 of the scalp cells), cell 2 (quads per cell side),
                      detail [48, 40] (must match the head's)
+marschner_m          size 256, alpha_r -7.5, beta_r 7.5 (degrees): M_R, M_TT, M_TRT, cos theta_d
+(texture)            over (sin theta_i, sin theta_r) (fxlab.scene.marschner)
+marschner_n          size 64, eta 1.55, absorption 0.3: N_R, N_TT, N_TRT over (cos phi, cos theta_d)
+(texture)
 ==================== ===========================================================================
 """
 
@@ -23,6 +27,7 @@ from numpy.typing import NDArray
 from fxlab.scene.hair import MAX_STRANDS, build_hair_set, pack_hair, ribbon_mesh_arrays
 from fxlab.scene.hair_style import HairStyleError, load_style
 from fxlab.scene.head import build_head, rig_texture
+from fxlab.scene.marschner import m_table, n_table
 from fxlab.scene.mesh import ArgReader, MeshData, SceneError
 
 F32 = NDArray[np.float32]
@@ -79,3 +84,19 @@ def gen_hair_strands(r: ArgReader, root: Path) -> tuple[F32, int]:
     except ValueError as exc:
         raise SceneError(f"texture generator 'hair_strands': {exc}") from None
     return pack_hair(head, hs, total), 4
+
+
+def gen_marschner_m(r: ArgReader, root: Path) -> tuple[F32, int]:
+    size = r.integer("size", 256, lo=8, hi=2048)
+    alpha = r.number("alpha_r", -7.5, lo=-20.0, hi=20.0)
+    beta = r.number("beta_r", 7.5, lo=1.0, hi=30.0)
+    r.finish()
+    return m_table(size, alpha, beta), 4
+
+
+def gen_marschner_n(r: ArgReader, root: Path) -> tuple[F32, int]:
+    size = r.integer("size", 64, lo=8, hi=512)
+    eta = r.number("eta", 1.55, lo=1.01, hi=3.0)
+    sigma = r.number("absorption", 0.3, lo=0.0, hi=20.0)
+    r.finish()
+    return n_table(size, eta, sigma), 4

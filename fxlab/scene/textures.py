@@ -64,7 +64,7 @@ from fxlab.scene.environments import (
     room_radiance,
     studio_radiance,
 )
-from fxlab.scene.hair_generators import gen_hair_strands, gen_head_rig
+from fxlab.scene.hair_generators import gen_hair_strands, gen_head_rig, gen_marschner_m, gen_marschner_n
 from fxlab.scene.mesh import ArgReader, SceneError, unknown_name_message
 from fxlab.scene.noise_fields import (
     U32,
@@ -285,6 +285,8 @@ TEXTURE_GENERATORS: dict[str, Callable[[ArgReader], tuple[F32, int]]] = {
 DATA_TEXTURE_GENERATORS: dict[str, Callable[[ArgReader, Path], tuple[F32, int]]] = {
     "head_rig": gen_head_rig,
     "hair_strands": gen_hair_strands,
+    "marschner_m": gen_marschner_m,
+    "marschner_n": gen_marschner_n,
 }
 _CUBE_GENERATORS = frozenset({"env_studio", "env_room"})
 

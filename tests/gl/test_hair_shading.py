@@ -154,3 +154,44 @@ def test_opacity_shadow_map_slices_hold_j_times_alpha(gl_ctx: Any, tmp_path: Pat
     z = (np.arange(200) + 0.5) / 200
     ref = np.interp(z, np.concatenate([[0.0], bounds]), np.concatenate([[0.0], expected]))
     assert np.abs(omega - ref).max() < 1e-5
+
+
+@pytest.mark.parametrize("theta_d", [0.0, 0.35])
+def test_each_marschner_m_lobe_sampled_from_its_table_integrates_to_one(
+    gl_ctx: Any, tmp_path: Path, theta_d: float
+) -> None:
+    width = 4096
+    folder = tmp_path / "m"
+    write_effect(folder, {
+        "effect.yaml": f"""
+            resources:
+              mTable: {{generator: marschner_m, format: rgba32f, args: {{size: 256, alpha_r: -7.5, beta_r: 7.5}}}}
+              lobes: {{format: rgba32f, size: [{width}, 1], filter: nearest}}
+            output: lobes
+            passes:
+              - name: sample
+                fragment: sample.frag
+                reads: {{mTable: mTable}}
+                writes: [lobes]
+            """,
+        "sample.frag": f"""
+            uniform sampler2D mTable;
+            out vec4 fragColor;
+            void main() {{  // theta_h across the valid range, theta_d fixed
+                float d = {theta_d};
+                float th = -1.5707963 + d + (gl_FragCoord.x / {width}.0) * (3.1415927 - 2.0 * d);
+                vec2 s = vec2(sin(th - d), sin(th + d));
+                fragColor = texture(mTable, s * 0.5 + 0.5);
+            }}
+            """,
+    })  # fmt: skip
+    r = Renderer(gl_ctx, load_effect(folder), (8, 8))
+    try:
+        m = np.asarray(r.render({}, capture=("sample",)).captures["sample"], np.float64)[0]
+    finally:
+        r.release()
+    th = -np.pi / 2 + theta_d + (np.arange(width) + 0.5) / width * (np.pi - 2 * theta_d)
+    for k, name in enumerate(("R", "TT", "TRT")):
+        assert np.trapezoid(m[:, k], th) == pytest.approx(1.0, abs=1e-3), name
+    mid = np.abs(th) < 1.0  # a = cos theta_d (away from the poles, where sin is too flat to resolve)
+    assert np.abs(m[mid, 3] - np.cos(theta_d)).max() < 2e-3
