@@ -185,3 +185,55 @@ def test_the_shipped_hair_is_visible(renderer: Renderer) -> None:
     img = renderer.output_image()
     _frame(renderer, {"showGuides": False, "showInterpolated": False}, ())
     assert np.abs(renderer.output_image().astype(np.int64) - img.astype(np.int64)).max() > 50
+
+
+# Parameters whose effect needs another one set first (and the frame time for the animation).
+CONTEXT: dict[str, dict[str, object]] = {
+    "animSpeed": {"animate": True},
+    "marschnerGain": {"hairModel": 1},
+    "hairKd": {}, "hairKs": {}, "hairShine": {},
+}  # fmt: skip
+
+
+def _moved(p: Any) -> object:
+    """A value well away from the parameter's default."""
+    if p.type == "bool":
+        return not p.default
+    if p.choices:
+        return (int(p.default) + 1) % len(p.choices)
+    if p.type in ("vec3", "vec4"):
+        return tuple(0.9 - 0.8 * float(c) if p.widget == "color" else float(c) + 0.35 for c in p.default)
+    lo, hi = float(p.minimum), float(p.maximum)
+    d = float(p.default)
+    target = lo + 0.8 * (hi - lo) if d < lo + 0.5 * (hi - lo) else lo + 0.2 * (hi - lo)
+    return int(round(target)) if p.type == "int" else target
+
+
+def test_every_parameter_moves_the_image(gl_ctx: Any, tmp_path: Path) -> None:
+    from fxlab.runtime.frame import FrameInputs
+
+    folder = _copy(tmp_path)  # a quarter of Luna's strands keeps the test cheap
+    yaml = (folder / "effect.yaml").read_text()
+    for old, new in (("strands: 8192", "strands: 2048"), ("size: [17, 8192]", "size: [17, 2048]")):
+        assert old in yaml
+        yaml = yaml.replace(old, new)
+    (folder / "effect.yaml").write_text(yaml)
+    r = Renderer(gl_ctx, load_effect(folder), (80, 80))
+    inputs = FrameInputs(time=1.3)
+    baselines: dict[str, np.ndarray] = {}
+    still: list[str] = []
+    try:
+        for p in r.effect.params:
+            if p.widget in ("texture", "none"):
+                continue
+            base = dict(CONTEXT.get(p.name, {}))
+            key = repr(sorted(base.items()))
+            if key not in baselines:
+                r.render(base, inputs)
+                baselines[key] = r.output_image().copy()
+            r.render({**base, p.name: coerce_value(p, _moved(p))}, inputs)
+            if np.array_equal(r.output_image(), baselines[key]):
+                still.append(p.name)
+    finally:
+        r.release()
+    assert not still, f"parameters that do not change the image: {still}"
