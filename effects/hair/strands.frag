@@ -14,7 +14,7 @@ uniform sampler2D clumpMap;
 uniform sampler2D cutMap;
 uniform sampler2D lengthMap;
 
-uniform float densityScale = 1200.0;  // @range(0, 4000) @group("Scalp") @label("Density (hairs per unit area at 1)")
+uniform float densityScale = 2400.0;  // @range(0, 4000) @group("Scalp") @label("Density (hairs per unit area at 1)")
 uniform float lengthScale = 1.0;      // @range(0, 1) @group("Scalp") @label("Length")
 uniform float clumping = 1.0;         // @range(0, 1) @group("Scalp") @label("Clumping")
 uniform bool showGuides = true;       // @group("Scalp") @label("Draw guide hairs")
