@@ -72,6 +72,10 @@ def _norm(path: Path) -> Path:
         return Path(path).absolute()
 
 
+# Generator arguments that name a file of the effect folder (fxlab.scene.hair_generators).
+_GENERATOR_FILE_ARGS: dict[str, tuple[str, ...]] = {"hair_strands": ("style",)}
+
+
 def effect_dependencies(
     effect: Effect,
     repo_presets: Path | None = None,
@@ -95,6 +99,9 @@ def effect_dependencies(
     for res in effect.spec.resources.values():
         for f in res.file or ():
             add(root / f, Role.TEXTURE)
+        for key in _GENERATOR_FILE_ARGS.get(res.generator or "", ()):
+            if isinstance(res.args.get(key), str):
+                add(root / str(res.args[key]), Role.TEXTURE)  # regenerated when the file changes
     for mesh in effect.spec.meshes.values():
         if mesh.file:
             add(root / mesh.file, Role.MESH)

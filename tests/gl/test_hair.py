@@ -237,3 +237,38 @@ def test_every_parameter_moves_the_image(gl_ctx: Any, tmp_path: Path) -> None:
     finally:
         r.release()
     assert not still, f"parameters that do not change the image: {still}"
+
+
+def test_an_edited_style_or_scalp_map_reloads_and_a_broken_style_keeps_the_last_good_hair(
+    gl_ctx: Any, tmp_path: Path
+) -> None:
+    from fxlab.live.deps import Role, effect_dependencies
+    from fxlab.live.policy import plan_reload
+    from fxlab.live.watcher import FileChange
+
+    folder = _copy(tmp_path)
+    style = folder / "styles" / "luna.hair"
+    deps = effect_dependencies(load_effect(folder))
+    for path in (style, folder / "maps" / "luna_density.png", folder / "maps" / "luna_cut.png"):
+        assert Role.TEXTURE in deps.roles_of(path.resolve())
+    assert plan_reload([FileChange(style.resolve(), "d", 1.0)], deps).textures == [style.resolve()]
+    r = Renderer(gl_ctx, load_effect(folder), (64, 64), keep=("strands_luna",))
+    try:
+        before = _frame(r, {}, ("strands_luna",))["strands_luna"]
+        lines = style.read_text().splitlines()
+        first = next(i for i, line in enumerate(lines) if line and not line.startswith("#"))
+        words = lines[first].split()
+        words[-2] = f"{float(words[-2]) - 0.3:.5f}"  # drop the first strand's tip by 0.3
+        lines[first] = " ".join(words)
+        style.write_text("\n".join(lines) + "\n")
+        assert r.reload(load_effect(folder)) == []
+        after = _frame(r, {}, ("strands_luna",))["strands_luna"]
+        assert after[0, -1, 1] == pytest.approx(before[0, -1, 1] - 0.3, abs=0.02)
+        lines[first] = lines[first] + " 1.0"  # 3k + 1 points no more
+        style.write_text("\n".join(lines) + "\n")
+        errors = r.reload(load_effect(folder))
+        assert any(f"luna.hair:{first + 1}:" in e for e in errors), errors
+        kept = _frame(r, {}, ("strands_luna",))["strands_luna"]
+        assert np.array_equal(kept, after)
+    finally:
+        r.release()
