@@ -36,7 +36,7 @@ from fxlab.export.common import (
     texture_values,
 )
 from fxlab.export.glsl_source import bake_text
-from fxlab.graph.spec import condition_holds
+from fxlab.graph.spec import GENERATOR_FILE_ARGS, condition_holds
 from fxlab.shaders.source import ExpandedSource
 
 STAGE_SUFFIX = {"vertex": "vert", "fragment": "frag", "geometry": "geom"}
@@ -89,6 +89,12 @@ def _copy_mesh(job: ExportJob, rel: str, out_dir: Path, result: ExportResult, wh
 
 def _resources(job: ExportJob, doc: dict[str, Any], out_dir: Path, result: ExportResult) -> None:
     for name, res in (doc.get("resources") or {}).items():
+        if isinstance(res, dict) and isinstance(res.get("args"), dict):
+            for key in GENERATOR_FILE_ARGS.get(str(res.get("generator")), ()):
+                if isinstance(res["args"].get(key), str):
+                    src, inside = asset_target(job.effect, res["args"][key])
+                    copy_asset(src, out_dir, inside, result, f"resource '{name}' ({key})")
+                    res["args"][key] = inside
         if not isinstance(res, dict) or "file" not in res:
             continue
         files = res["file"] if isinstance(res["file"], list) else [res["file"]]

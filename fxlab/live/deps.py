@@ -15,6 +15,7 @@ from enum import StrEnum
 from pathlib import Path
 
 from fxlab.effects import Effect
+from fxlab.graph.spec import GENERATOR_FILE_ARGS
 from fxlab.params.spec import Value
 from fxlab.presets.store import PRESET_SUFFIXES, preset_dirs
 
@@ -72,10 +73,6 @@ def _norm(path: Path) -> Path:
         return Path(path).absolute()
 
 
-# Generator arguments that name a file of the effect folder (fxlab.scene.hair_generators).
-_GENERATOR_FILE_ARGS: dict[str, tuple[str, ...]] = {"hair_strands": ("style",)}
-
-
 def effect_dependencies(
     effect: Effect,
     repo_presets: Path | None = None,
@@ -99,7 +96,7 @@ def effect_dependencies(
     for res in effect.spec.resources.values():
         for f in res.file or ():
             add(root / f, Role.TEXTURE)
-        for key in _GENERATOR_FILE_ARGS.get(res.generator or "", ()):
+        for key in GENERATOR_FILE_ARGS.get(res.generator or "", ()):
             if isinstance(res.args.get(key), str):
                 add(root / str(res.args[key]), Role.TEXTURE)  # regenerated when the file changes
     for mesh in effect.spec.meshes.values():
