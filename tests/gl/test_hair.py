@@ -120,9 +120,16 @@ def test_a_pure_blend_shape_keeps_each_guide_offset_in_its_root_frame(
     assert np.abs(gpu - rest).max() > 0.05  # the beard moved with the skin
 
 
-def _copy(tmp: Path) -> Path:
+def _copy(tmp: Path, luna_strands: int = 8192) -> Path:
+    """A copy of the effect; fewer Luna strands (mesh, data and points target together) for cheap tests."""
     folder = tmp / "hair"
     shutil.copytree(EFFECT, folder)
+    if luna_strands != 8192:
+        yaml = (folder / "effect.yaml").read_text()
+        for old in ("strands: 8192", "size: [17, 8192]"):
+            assert yaml.count(old) >= 1, old
+            yaml = yaml.replace(old, old.replace("8192", str(luna_strands)))
+        (folder / "effect.yaml").write_text(yaml)
     return folder
 
 
@@ -212,12 +219,7 @@ def _moved(p: Any) -> object:
 def test_every_parameter_moves_the_image(gl_ctx: Any, tmp_path: Path) -> None:
     from fxlab.runtime.frame import FrameInputs
 
-    folder = _copy(tmp_path)  # a quarter of Luna's strands keeps the test cheap
-    yaml = (folder / "effect.yaml").read_text()
-    for old, new in (("strands: 8192", "strands: 2048"), ("size: [17, 8192]", "size: [17, 2048]")):
-        assert old in yaml
-        yaml = yaml.replace(old, new)
-    (folder / "effect.yaml").write_text(yaml)
+    folder = _copy(tmp_path, luna_strands=2048)  # a quarter of Luna's strands keeps the test cheap
     r = Renderer(gl_ctx, load_effect(folder), (80, 80))
     inputs = FrameInputs(time=1.3)
     baselines: dict[str, np.ndarray] = {}
@@ -246,7 +248,7 @@ def test_an_edited_style_or_scalp_map_reloads_and_a_broken_style_keeps_the_last_
     from fxlab.live.policy import plan_reload
     from fxlab.live.watcher import FileChange
 
-    folder = _copy(tmp_path)
+    folder = _copy(tmp_path, luna_strands=1024)
     style = folder / "styles" / "luna.hair"
     deps = effect_dependencies(load_effect(folder))
     for path in (style, folder / "maps" / "luna_density.png", folder / "maps" / "luna_cut.png"):
