@@ -104,7 +104,7 @@ def mike_maps() -> dict[str, np.ndarray]:
     density = beard * (0.6 + 0.4 * _smooth(0.3, 0.15, v))
     clump = np.full_like(u, 0.5)
     colour = np.stack([0.42 + 0 * u, 0.2 + 0 * u, 0.08 + 0 * u], -1)
-    mouth = ((u - 0.5) / 0.07) ** 2 + ((v - 0.285) / 0.035) ** 2 < 1.0
+    mouth = ((u - 0.5) / 0.075) ** 2 + ((v - 0.235) / 0.03) ** 2 < 1.0  # around the lips (y = -0.475)
     cut = np.where(mouth, 0.0, 1.0)
     length = 0.7 + 0.3 * _smooth(0.3, 0.12, v)
     return {"density": density, "clump": clump, "colour": colour, "cut": cut, "length": length}

@@ -98,8 +98,14 @@ def head_surface(u: F64, v: F64) -> F64:
     lower = _smoothstep(0.0, -0.8, y)
     p[..., 0] *= 1.0 - 0.22 * lower
     p[..., 2] *= 1.0 + 0.08 * lower * front
-    nose = 0.13 * np.exp(-((d[..., 0] / 0.12) ** 2) - ((y + 0.05) / 0.16) ** 2) * front
-    p[..., 2] += nose
+    x = d[..., 0]
+    nose = 0.13 * np.exp(-((x / 0.12) ** 2) - ((y + 0.05) / 0.16) ** 2) * front
+    eyes = -0.07 * np.exp(-(((np.abs(x) - 0.3) / 0.13) ** 2) - ((y - 0.12) / 0.09) ** 2) * front
+    brow = 0.035 * np.exp(-(((np.abs(x) - 0.28) / 0.2) ** 2) - ((y - 0.27) / 0.05) ** 2) * front
+    lips = 0.03 * np.exp(-((x / 0.2) ** 2) - ((y + 0.47) / 0.06) ** 2) * front
+    mouth = -0.025 * np.exp(-((x / 0.17) ** 4) - ((y + 0.475) / 0.012) ** 2) * front
+    chin = 0.05 * np.exp(-((x / 0.16) ** 2) - ((y + 0.72) / 0.1) ** 2) * front
+    p[..., 2] += nose + eyes + brow + lips + mouth + chin
     return np.asarray(p, np.float64)
 
 
