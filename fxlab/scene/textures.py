@@ -43,6 +43,10 @@ env_room             size 64, room [5, 3, 5] (floor at y = 0, centred on x and z
                      channels 4; cube
 ==================== ===========================================================================
 
+The hair effect's raw-data generators (head_rig, hair_strands, marschner_m, marschner_n: floats
+in any range, not colours; hair_strands reads a style file of the effect folder) are listed in
+fxlab.scene.hair_generators and dispatched through DATA_TEXTURE_GENERATORS below.
+
 The noise building blocks live in fxlab.scene.noise_fields, the 2d generators in
 fxlab.scene.patterns and the cube environments in fxlab.scene.environments; this module
 re-exports them all and holds the generator table that parses effect.yaml arguments.
