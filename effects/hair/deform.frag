@@ -2,7 +2,6 @@
 // deformed surface the head and the hair passes read: position, normal, tangent (w = handedness).
 #include "common/rig.glsl"
 
-uniform sampler2D rig;
 uniform float u_time;
 
 uniform float jawOpen = 0.0;    // @range(0, 1) @group("Face") @label("Jaw open (blend shape)")
@@ -15,6 +14,8 @@ uniform float neckRoll = 0.0;   // @range(-30, 30) @group("Bones") @label("Neck 
 uniform vec3 headOffset = vec3(0.0);  // @range(-1, 1) @group("Bones") @label("Head offset")
 uniform bool animate = false;   // @group("Animation") @tip("Loop the blend shapes and bones over time")
 uniform float animSpeed = 1.0;  // @range(0, 4) @group("Animation") @label("Loop speed")
+
+uniform sampler2D rig;  // @group("Bound textures")
 
 layout(location = 0) out vec4 outPos;
 layout(location = 1) out vec4 outNrm;

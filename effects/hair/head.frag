@@ -3,18 +3,18 @@
 #include "common/light.glsl"
 #include "common/osm.glsl"
 
-uniform sampler2D osm0;
-uniform sampler2D osm1;
-uniform sampler2D osm2;
-uniform sampler2D osm3;
+uniform sampler2D osm0;  // @group("Bound textures")
+uniform sampler2D osm1;  // @group("Bound textures")
+uniform sampler2D osm2;  // @group("Bound textures")
+uniform sampler2D osm3;  // @group("Bound textures")
 
 in vec3 v_worldPos;
 in vec3 v_normal;
 in vec2 v_uv;
-uniform sampler2D lunaColour;
-uniform sampler2D lunaDensity;
-uniform sampler2D mikeColour;
-uniform sampler2D mikeDensity;
+uniform sampler2D lunaColour;  // @group("Bound textures")
+uniform sampler2D lunaDensity;  // @group("Bound textures")
+uniform sampler2D mikeColour;  // @group("Bound textures")
+uniform sampler2D mikeDensity;  // @group("Bound textures")
 uniform bool beard = false;  // @group("Scene") @label("Mad Mod Mike's beard (off: Luna's hair)")
 uniform vec3 skinColor = vec3(0.85, 0.62, 0.5);  // @color @group("Skin")
 uniform float rootTint = 0.6;                   // @range(0, 1) @group("Skin") @label("Scalp tint under hair")

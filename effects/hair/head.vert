@@ -2,8 +2,8 @@
 #include "common/rig.glsl"
 
 in vec2 a_uv;
-uniform sampler2D skinPos;
-uniform sampler2D skinNrm;
+uniform sampler2D skinPos;  // @group("Bound textures")
+uniform sampler2D skinNrm;  // @group("Bound textures")
 uniform mat4 u_viewProjection;
 
 out vec3 v_worldPos;

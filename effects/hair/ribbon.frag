@@ -2,10 +2,10 @@
 #include "common/light.glsl"
 #include "common/osm.glsl"
 
-uniform sampler2D osm0;
-uniform sampler2D osm1;
-uniform sampler2D osm2;
-uniform sampler2D osm3;
+uniform sampler2D osm0;  // @group("Bound textures")
+uniform sampler2D osm1;  // @group("Bound textures")
+uniform sampler2D osm2;  // @group("Bound textures")
+uniform sampler2D osm3;  // @group("Bound textures")
 
 in vec3 v_tangent;
 in vec3 v_worldPos;
@@ -19,8 +19,8 @@ uniform vec3 hairTint = vec3(1.0); // @color @group("Hair")
 uniform float rootDarken = 0.5;    // @range(0, 1) @group("Hair") @label("Root darkening")
 uniform int hairModel = 0;         // @enum(KajiyaKay, Marschner) @group("Hair") @label("Shading model")
 uniform float marschnerGain = 1.0; // @range(0, 8) @group("Hair") @label("Marschner intensity")
-uniform sampler2D mTable;
-uniform sampler2D nTable;
+uniform sampler2D mTable;  // @group("Bound textures")
+uniform sampler2D nTable;  // @group("Bound textures")
 out vec4 fragColor;
 
 // Marschner: S = sum_p M_p(theta_h) N_p(theta_d, phi) / cos^2(theta_d), times cos(theta_i) for the

@@ -6,9 +6,9 @@
 #include "common/osm.glsl"
 
 in vec3 a_position;
-uniform sampler2D strands;
-uniform sampler2D strandData;
-uniform sampler2D colourMap;
+uniform sampler2D strands;  // @group("Bound textures")
+uniform sampler2D strandData;  // @group("Bound textures")
+uniform sampler2D colourMap;  // @group("Bound textures")
 uniform mat4 u_viewProjection;
 uniform vec3 u_cameraPosition;
 uniform vec2 u_resolution;

@@ -5,14 +5,14 @@
 // -1 for an unused row.
 #include "common/rig.glsl"
 
-uniform sampler2D strandData;
-uniform sampler2D skinPos;
-uniform sampler2D skinNrm;
-uniform sampler2D skinTan;
-uniform sampler2D densityMap;
-uniform sampler2D clumpMap;
-uniform sampler2D cutMap;
-uniform sampler2D lengthMap;
+uniform sampler2D strandData;  // @group("Bound textures")
+uniform sampler2D skinPos;  // @group("Bound textures")
+uniform sampler2D skinNrm;  // @group("Bound textures")
+uniform sampler2D skinTan;  // @group("Bound textures")
+uniform sampler2D densityMap;  // @group("Bound textures")
+uniform sampler2D clumpMap;  // @group("Bound textures")
+uniform sampler2D cutMap;  // @group("Bound textures")
+uniform sampler2D lengthMap;  // @group("Bound textures")
 
 uniform float densityScale = 2400.0;  // @range(0, 4000) @group("Scalp") @label("Density (hairs per unit area at 1)")
 uniform float lengthScale = 1.0;      // @range(0, 1) @group("Scalp") @label("Length")
