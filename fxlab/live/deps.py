@@ -15,6 +15,7 @@ from enum import StrEnum
 from pathlib import Path
 
 from fxlab.effects import Effect
+from fxlab.graph.spec import GENERATOR_FILE_ARGS
 from fxlab.params.spec import Value
 from fxlab.presets.store import PRESET_SUFFIXES, PresetRoots, preset_dirs
 
@@ -102,6 +103,9 @@ def effect_dependencies(
 
             for f in height_files(res.args):
                 add(root / f, Role.TEXTURE)
+        for key in GENERATOR_FILE_ARGS.get(res.generator or "", ()):
+            if isinstance(res.args.get(key), str):
+                add(root / str(res.args[key]), Role.TEXTURE)  # regenerated when the file changes
     for mesh in effect.spec.meshes.values():
         if mesh.file:
             add(root / mesh.file, Role.MESH)

@@ -107,7 +107,7 @@ def _input_data(res: ResourceSpec, root: Path, components: int) -> np.ndarray:
 
         return distance_input(res.args, root, res.wrap)
     if res.generator:
-        return generate_texture(res.generator, {**res.args, "channels": components})
+        return generate_texture(res.generator, {**res.args, "channels": components}, root)
     files = [root / f for f in (res.file or ())]
     if res.is_cube:
         if len(files) == 6:
