@@ -68,8 +68,8 @@ from fxlab.scene.environments import (
     room_radiance,
     studio_radiance,
 )
-from fxlab.scene.heightfields import generate_field
 from fxlab.scene.hair_generators import gen_hair_strands, gen_head_rig, gen_marschner_m, gen_marschner_n
+from fxlab.scene.heightfields import generate_field
 from fxlab.scene.mesh import ArgReader, SceneError, unknown_name_message
 from fxlab.scene.noise_fields import (
     U32,
