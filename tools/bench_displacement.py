@@ -24,12 +24,14 @@ from typing import Any
 
 import numpy as np
 
-from fxlab.effects import REPO_ROOT, load_effect
+from fxlab.effects import load_effect
 from fxlab.gl.context import renderer_info
 from fxlab.params.spec import Value
 from fxlab.runtime.bench import bench_effect
 from fxlab.runtime.executor import Renderer
 from fxlab.runtime.render import shared_context
+
+REPO_ROOT = Path(__file__).resolve().parent.parent
 
 EFFECT = REPO_ROOT / "effects" / "displacement"
 TALK = {"GeForce 6800 GT": 90.0, "GeForce 7800 GTX": 180.0}

@@ -26,12 +26,13 @@ from typing import Any
 os.environ.setdefault("EGL_PLATFORM", "surfaceless")
 sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
 
-from fxlab.cli import parse_size  # noqa: E402
+from fxlab.app.opening import load_values  # noqa: E402
+from fxlab.app.usage import parse_size  # noqa: E402
 from fxlab.effects import load_effect  # noqa: E402
 from fxlab.gl.context import renderer_info  # noqa: E402
 from fxlab.runtime.executor import Renderer, default_timing  # noqa: E402
 from fxlab.runtime.frame import FrameInputs  # noqa: E402
-from fxlab.runtime.render import load_values, shared_context  # noqa: E402
+from fxlab.runtime.render import shared_context  # noqa: E402
 
 SHARP = "scene"
 LAYERS = {"dof.far": "dof.farDepth", "dof.near": "dof.nearDepth", "dof.near_3": "dof.nearDepth",

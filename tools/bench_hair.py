@@ -21,11 +21,12 @@ from typing import Any
 
 import numpy as np
 
+from fxlab.app.opening import load_values
 from fxlab.effects import load_effect
 from fxlab.params.values import coerce_value
 from fxlab.runtime.bench import bench_effect
 from fxlab.runtime.executor import Renderer
-from fxlab.runtime.render import load_values, shared_context
+from fxlab.runtime.render import shared_context
 
 CASES = (("default", "luna", {}), ("luna-marschner", "luna", {}), ("mike", "mike", {}))
 

@@ -14,13 +14,15 @@ from pathlib import Path
 
 import numpy as np
 
-from fxlab.effects import REPO_ROOT, load_effect
+from fxlab.effects import load_effect
 from fxlab.imageio import save_png
 from fxlab.params.spec import Value
 from fxlab.presets.model import load_preset
 from fxlab.runtime.executor import Renderer
 from fxlab.runtime.render import shared_context
 from fxlab.scene.textures import generate_texture
+
+REPO_ROOT = Path(__file__).resolve().parent.parent
 
 OUT = REPO_ROOT / "docs" / "images"
 PRESETS = REPO_ROOT / "presets" / "displacement"

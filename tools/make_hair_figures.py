@@ -10,10 +10,11 @@ from pathlib import Path
 import numpy as np
 from PIL import Image
 
+from fxlab.app.opening import load_values
 from fxlab.effects import load_effect
 from fxlab.imageio import load_image, to_uint8
 from fxlab.runtime.executor import Renderer
-from fxlab.runtime.render import load_values, shared_context
+from fxlab.runtime.render import shared_context
 
 ROOT = Path(__file__).resolve().parent.parent
 OUT = ROOT / "docs" / "images"

@@ -24,7 +24,7 @@ import pytest
 pytestmark = pytest.mark.gl
 
 REPO = Path(__file__).resolve().parents[2]
-SOURCES = ("pyproject.toml", "setup.py", "MANIFEST.in", "README.md", "fxlab", "effects", "presets")
+SOURCES = ("pyproject.toml", "setup.py", "MANIFEST.in", "README.md", "fxlab", "effects", "presets", "chains")
 
 
 def _run(cmd: list[str], cwd: Path, timeout: float = 120, **env: str) -> subprocess.CompletedProcess[str]:
