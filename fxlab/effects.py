@@ -17,8 +17,11 @@ from fxlab.graph.spec import EffectSpec, PassSpec, load_effect_spec
 from fxlab.params.build import DEFAULT_GROUP, build_params, merge_params
 from fxlab.params.spec import ParamSpec, Value
 from fxlab.params.values import ParamValueError, coerce_value
+from fxlab.peer.common import GeneratedPass, PeerFormatError
+from fxlab.peer.detect import detect
+from fxlab.peer.translate import translate
 from fxlab.project import Project, current_project
-from fxlab.shaders.source import ExpandedSource, ShaderSourceError, expand
+from fxlab.shaders.source import ExpandedSource, ShaderSourceError, expand, expand_text
 from fxlab.shaders.uniforms import ParseWarning, UniformDecl, parse_uniforms
 
 PACKAGE_DIR = Path(__file__).resolve().parent
@@ -45,6 +48,8 @@ def resolve_effect(ref: str | Path, project: Project | None = None) -> Path:
     if p.name == "effect.yaml" and p.is_file():
         return p.parent.resolve()
     if (p / "effect.yaml").is_file():
+        return p.resolve()
+    if detect(p) is not None:  # an ISF, Shadertoy or glslViewer shader (docs/peer-formats.md)
         return p.resolve()
     effects = list_effects(project)
     if str(ref) in effects:
@@ -89,6 +94,9 @@ class Effect:
     params: list[ParamSpec]
     warnings: list[str] = field(default_factory=list)
     preset_roots: tuple[Path, ...] = ()  # folders holding <effect>/<name>.yaml, from the project it was loaded in
+    peer_format: str | None = None  # 'isf', 'shadertoy', 'glslviewer': translated from that file (docs/peer-formats.md)
+    categories: tuple[str, ...] = ()  # ISF CATEGORIES
+    credit: str = ""  # ISF CREDIT
 
     @property
     def name(self) -> str:
@@ -139,6 +147,18 @@ def _expand_pass(spec: EffectSpec, p: PassSpec, project_includes: Sequence[Path]
         fragment=one(p.fragment),
         geometry=one(p.geometry) if p.geometry else None,
     )
+
+
+def _expand_generated(spec: EffectSpec, gen: GeneratedPass, p: PassSpec,
+                      project_includes: Sequence[Path] = ()) -> PassSources:  # fmt: skip
+    """A translated pass: generated root texts that include the user's file (from memory where edited)."""
+    defines: dict[str, object] = dict(spec.defines)
+    defines.update(dict(p.defines))
+    paths = list(project_includes) + [BUILTIN_SHADERS.parent]
+    vertex = (expand_text(gen.vertex, gen.vertex_name, spec.root, paths, defines, virtual=gen.virtual)
+              if gen.vertex is not None else expand(BUILTIN_SHADERS / "fullscreen.vert", paths, defines))  # fmt: skip
+    fragment = expand_text(gen.fragment, gen.fragment_name, spec.root, paths, defines, virtual=gen.virtual)
+    return PassSources(vertex=vertex, fragment=fragment)
 
 
 def _check_origin_params(spec: EffectSpec, params: list[ParamSpec]) -> list[str]:
@@ -233,18 +253,29 @@ def load_effect(ref: str | Path, project: Project | None = None) -> Effect:
     """
     project = project or current_project()
     root = resolve_effect(ref, project)
-    try:
-        spec = load_effect_spec(root)
-    except GraphError as exc:
-        raise EffectError([str(d) for d in exc.diagnostics]) from None
+    generated: dict[str, GeneratedPass] = {}
+    peer = None
+    if detect(root) is not None:
+        try:
+            peer = translate(root)
+        except PeerFormatError as exc:
+            raise EffectError(exc.messages) from None
+        spec, generated = peer.spec, peer.passes
+    else:
+        try:
+            spec = load_effect_spec(root)
+        except GraphError as exc:
+            raise EffectError([str(d) for d in exc.diagnostics]) from None
     errors: list[str] = []
-    warnings: list[str] = []
+    warnings: list[str] = list(peer.warnings) if peer is not None else []
     sources: dict[str, PassSources] = {}
     uniforms: dict[str, list[UniformDecl]] = {}
     per_pass: list[list[ParamSpec]] = []
     for p in spec.passes:
         try:
-            ps = _expand_pass(spec, p, project.include_paths)
+            gen = generated.get(p.name)
+            ps = (_expand_generated(spec, gen, p, project.include_paths) if gen is not None
+                  else _expand_pass(spec, p, project.include_paths))  # fmt: skip
         except (ShaderSourceError, OSError) as exc:
             errors.append(f"pass '{p.name}': {exc}")
             continue
@@ -268,4 +299,9 @@ def load_effect(ref: str | Path, project: Project | None = None) -> Effect:
                      + _check_plane_params(spec, params) + sub_errors)
     if origin_errors:
         raise EffectError(origin_errors)
-    return Effect(spec, sources, uniforms, params, list(dict.fromkeys(warnings)), tuple(project.preset_roots(root)))
+    preset_roots = tuple(project.preset_roots(root))
+    if peer is None:
+        return Effect(spec, sources, uniforms, params, list(dict.fromkeys(warnings)), preset_roots)
+    own = root.parent / "presets" if root.is_file() else root / "presets"  # presets/<stem>/ beside the file
+    return Effect(spec, sources, uniforms, params, list(dict.fromkeys(warnings)), (*preset_roots, own),
+                  peer.format, peer.categories, peer.credit)

@@ -30,6 +30,8 @@ from collections.abc import Iterable, Mapping
 from dataclasses import dataclass, field
 from pathlib import Path
 
+from fxlab.peer.detect import detect
+
 PROJECT_FILE = "fxlab.toml"
 PYPROJECT = "pyproject.toml"
 MAX_PROJECT_BYTES = 256 * 1024  # a project file is a few lines; anything bigger is not one
@@ -144,6 +146,9 @@ def _effects_in(bases: Iterable[Path]) -> dict[str, Path]:
         for child in children:
             if (child / "effect.yaml").is_file() and child.name not in found:
                 found[child.name] = child
+        for child in children:  # ISF, Shadertoy and glslViewer shaders beside them (docs/peer-formats.md)
+            if child.stem not in found and detect(child) is not None:
+                found[child.stem] = child
     return found
 
 

@@ -24,6 +24,7 @@ INT_MIN_SPAN = 10
 """Inferred integer ranges reach at least this far from 0: small counts need room to grow."""
 
 _BUILTIN_TYPES = {b.name: (b.type, b.array_size) for b in BUILTINS}
+_BUILTIN_ALSO = {b.name: b.also for b in BUILTINS}
 
 _WORD = re.compile(r"[A-Z]+(?=[A-Z][a-z])|[A-Z]?[a-z]+\d*|[A-Z]+\d*|\d+")
 
@@ -117,7 +118,8 @@ class _Builder:
 
     def check_builtin(self, decl: UniformDecl) -> None:
         want = _BUILTIN_TYPES[decl.name]
-        if (decl.type, decl.array_size) != want:
+        also = decl.array_size is None and decl.type in _BUILTIN_ALSO[decl.name]  # u_mouse as a vec2
+        if (decl.type, decl.array_size) != want and not also:
             shape = want[0] + (f"[{want[1]}]" if want[1] is not None else "")
             self.warn(decl.location, f"built-in '{decl.name}' is a {shape}; the runtime may not feed it")
 

@@ -8,6 +8,7 @@ Matrices are float64 numpy arrays in math convention; fxlab.gl transposes them o
 from __future__ import annotations
 
 import copy
+import datetime
 from collections.abc import Callable, Iterable
 from dataclasses import dataclass, field
 from typing import Any
@@ -94,6 +95,13 @@ def _face_views(d: DrawContext) -> np.ndarray:
     return d.face_views if d.face_views is not None else np.stack([d.view] * 6)
 
 
+def _date() -> tuple[float, float, float, float]:
+    """Local date as ShaderToy's iDate: year, month, day, seconds since midnight."""
+    now = datetime.datetime.now()
+    midnight = now.replace(hour=0, minute=0, second=0, microsecond=0)
+    return (float(now.year), float(now.month), float(now.day), (now - midnight).total_seconds())
+
+
 _Getter = Callable[[DrawContext, FrameInputs], Any]
 _GETTERS: dict[str, _Getter] = {
     "u_time": lambda d, i: float(i.time),
@@ -103,6 +111,7 @@ _GETTERS: dict[str, _Getter] = {
     "u_outputResolution": lambda d, i: (float(d.output_size[0]), float(d.output_size[1])),
     "u_texelSize": lambda d, i: (1.0 / max(d.target_size[0], 1), 1.0 / max(d.target_size[1], 1)),
     "u_mouse": lambda d, i: tuple(float(x) for x in i.mouse),
+    "u_date": lambda d, i: _date(),
     "u_iteration": lambda d, i: int(d.iteration),
     "u_model": lambda d, i: d.model,
     "u_view": lambda d, i: d.view,

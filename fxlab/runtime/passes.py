@@ -117,6 +117,8 @@ class PassRunner:
         self._per_face = planned.target_kind == "cube" and not self.layered
         self._indices: list[int | None] = list(planned.faces) if self._per_face else [spec.layer]
         self._uses_builtins = bool(builtins)
+        # u_mouse may be declared vec2 (glslViewer): it then gets the pointer's xy
+        self._mouse_xy = program.uniform_type("u_mouse") == ("2f", 1)
         # Ping-pong textures whose spare must first copy the resource: the pass leaves texels unwritten.
         partial = (spec.viewport is not None or spec.draw.kind == "meshes" or spec.blend is not None
                    or not all(spec.color_mask) or (self._per_face and len(planned.faces) < 6))  # fmt: skip
@@ -285,7 +287,7 @@ class PassRunner:
         program, inputs = self.program, env.inputs
         if dc is not None:
             for name, value in dc.values(inputs, self.pass_builtins).items():
-                program.set(name, value)
+                program.set(name, value[:2] if name == "u_mouse" and self._mouse_xy else value)
         if not self.meshes:
             self.vaos[0].render(vertices=3)
             return

@@ -15,6 +15,7 @@ class Builtin:
     type: str
     meaning: str
     array_size: int | None = None
+    also: tuple[str, ...] = ()  # other types the runtime feeds it as (the first components)
 
 
 BUILTINS: tuple[Builtin, ...] = (
@@ -25,8 +26,10 @@ BUILTINS: tuple[Builtin, ...] = (
     Builtin("u_outputResolution", "vec2", "size in pixels of the effect's output"),
     Builtin("u_texelSize", "vec2", "1 / u_resolution"),
     Builtin(
-        "u_mouse", "vec4", "xy: pointer in output pixels, zw: position of the last press (ShaderToy style)"
+        "u_mouse", "vec4", "xy: pointer in output pixels, zw: position of the last press (ShaderToy style); "
+        "a vec2 declaration (glslViewer) gets xy", also=("vec2",),
     ),
+    Builtin("u_date", "vec4", "year, month (1-12), day (1-31), seconds since midnight, local time (ShaderToy iDate)"),
     Builtin("u_iteration", "int", "index of the current repetition of a pass with repeat: N"),
     Builtin("u_model", "mat4", "object to world transform of the mesh being drawn"),
     Builtin("u_view", "mat4", "world to view transform of the camera (or of the cube face)"),

@@ -106,6 +106,7 @@ _DIRECTIVE_RE = re.compile(r"^\s*#\s*(\w+)\s*(.*?)\s*$")
 _INCLUDE_ARG_RE = re.compile(r'^(?:"([^"]+)"|<([^>]+)>)$')
 _IDENT_RE = re.compile(r"^[A-Za-z_]\w*$")
 _VERSION_RE = re.compile(r"^(\d+)\s*(\w+)?$")
+_COMMENTED_INCLUDE_RE = re.compile(r"#\s*include")
 _CONDITIONAL_OPEN = frozenset({"if", "ifdef", "ifndef"})
 _CONDITIONAL_SWITCH = frozenset({"else", "elif"})
 
@@ -247,8 +248,9 @@ class _File:
 class _Expander:
     """State of one expansion: one per root, so '#pragma once' means once per root."""
 
-    def __init__(self, include_paths: Sequence[Path]) -> None:
+    def __init__(self, include_paths: Sequence[Path], virtual: Mapping[Path, str] | None = None) -> None:
         self.include_paths = [Path(p) for p in include_paths]
+        self.virtual = {Path(p).resolve(): t for p, t in (virtual or {}).items()}  # files served from memory
         self.files: list[_File] = []
         self.by_path: dict[Path, _File] = {}
         self.dependencies: set[Path] = set()
@@ -274,7 +276,7 @@ class _Expander:
         if known is not None:
             return resolved, known
         try:
-            text = path.read_text(encoding="utf-8")
+            text = self.virtual[resolved] if resolved in self.virtual else path.read_text(encoding="utf-8")
         except (OSError, UnicodeDecodeError) as exc:
             raise ShaderSourceError(f"cannot read {display}: {exc}", where) from exc
         return resolved, self.register(resolved, display, text)
@@ -283,7 +285,7 @@ class _Expander:
         searched = [base_dir, *self.include_paths]
         for folder in searched:
             candidate = folder / name
-            if candidate.is_file():
+            if candidate.is_file() or candidate.resolve() in self.virtual:
                 return candidate, searched
         return None, searched
 
@@ -316,6 +318,8 @@ class _Expander:
             elif d == "version" and info.number != 0:
                 self.notes.append((here, f"'#version {line.argument}' in an included file was dropped"))
                 text = ""
+            elif "include" in text and d != "include" and _COMMENTED_INCLUDE_RE.search(text):
+                text = line.code  # a commented-out '#include': moderngl's own resolver would still act on it
             self.items.append(_Item(text, (info.number, number), sync_next))
             sync_next = needs_sync and (d == "endif" or d in _CONDITIONAL_SWITCH)
 
@@ -449,8 +453,10 @@ def expand_text(
     include_paths: Sequence[Path] = (),
     defines: Mapping[str, object] = {},  # noqa: B006 - read only
     default_version: str = "#version 330 core",
+    virtual: Mapping[Path, str] | None = None,
 ) -> ExpandedSource:
-    """Expand shader source held as a string (built-ins); ``name`` labels it in messages."""
-    expander = _Expander(include_paths)
+    """Expand shader source held as a string (built-ins, translated peer formats); ``name`` labels it
+    in messages. ``virtual`` serves the given files' text from memory to ``#include``."""
+    expander = _Expander(include_paths, virtual)
     root = expander.register(None, name, text)
     return _assemble(root, None, expander, Path(base_dir), defines, default_version)
