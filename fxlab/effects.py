@@ -97,6 +97,7 @@ class Effect:
     peer_format: str | None = None  # 'isf', 'shadertoy', 'glslviewer': translated from that file (docs/peer-formats.md)
     categories: tuple[str, ...] = ()  # ISF CATEGORIES
     credit: str = ""  # ISF CREDIT
+    origin: Path | None = None  # the peer-format file or Shadertoy folder it was translated from
 
     @property
     def name(self) -> str:
@@ -105,6 +106,11 @@ class Effect:
     @property
     def root(self) -> Path:
         return self.spec.root
+
+    @property
+    def ref(self) -> Path:
+        """What opens this effect again: its folder, or the peer-format file (or tab folder) it came from."""
+        return self.origin or self.spec.root
 
     def param(self, name: str) -> ParamSpec | None:
         return next((p for p in self.params if p.name == name), None)
@@ -304,4 +310,4 @@ def load_effect(ref: str | Path, project: Project | None = None) -> Effect:
         return Effect(spec, sources, uniforms, params, list(dict.fromkeys(warnings)), preset_roots)
     own = root.parent / "presets" if root.is_file() else root / "presets"  # presets/<stem>/ beside the file
     return Effect(spec, sources, uniforms, params, list(dict.fromkeys(warnings)), (*preset_roots, own),
-                  peer.format, peer.categories, peer.credit)
+                  peer.format, peer.categories, peer.credit, root)

@@ -176,7 +176,7 @@ class Session:
         t0 = time.monotonic()
         why = "; ".join(reasons) or "manual reload"
         try:
-            effect = self.effect if same_effect else load_effect(self.effect.root, self.project)
+            effect = self.effect if same_effect else load_effect(self.effect.ref, self.project)
         except EffectError as exc:
             self._fail(exc.messages, f"reload failed ({why}); still showing the last good image")
             self._record(reasons, first_event, t0, ok=False)
@@ -273,7 +273,10 @@ class Session:
         """Where new presets go: beside the current preset, the project's presets folder, or the effect's own."""
         if self.model.preset_path is not None:
             return Path(self.model.preset_path).parent
-        return self.project.save_dir(self.effect.root, self.effect.name)
+        where = self.project.save_dir(self.effect.root, self.effect.name)
+        if self.effect.peer_format is not None and where == self.effect.root / "presets":
+            return where / self.effect.name  # shaders share a folder: each keeps presets/<its name>/
+        return where
 
     def save_preset(self, name: str | None = None) -> Path | None:
         """Save to the current preset (name None) or as a new one; fxlab's own write is not a reload."""

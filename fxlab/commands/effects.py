@@ -38,12 +38,24 @@ def cmd_list(args: argparse.Namespace) -> int:
 def _list_block(effects: dict[str, Path], width: int) -> None:
     from fxlab.graph.errors import GraphError
     from fxlab.graph.spec import load_effect_spec
+    from fxlab.peer.common import PeerFormatError
+    from fxlab.peer.detect import detect
+    from fxlab.peer.translate import translate
 
     for name, folder in effects.items():
+        kind = detect(folder)
         try:
-            desc = load_effect_spec(folder).description
+            if kind is None:
+                desc = load_effect_spec(folder).description
+            else:  # a peer-format shader: its format, ISF's CATEGORIES and CREDIT
+                peer = translate(folder)
+                extra = [f"[{kind}]", *([f"({', '.join(peer.categories)})"] if peer.categories else []),
+                         *([f"by {peer.credit}"] if peer.credit else [])]  # fmt: skip
+                desc = " ".join([peer.spec.description, *extra]).strip()
         except GraphError:
             desc = "(effect.yaml has errors: run fxlab check)"
+        except PeerFormatError:
+            desc = f"({kind} shader has errors: run fxlab check)"
         print(f"{name.ljust(width)}  {desc}")
 
 

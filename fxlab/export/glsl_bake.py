@@ -190,6 +190,9 @@ def _fold_conditions(job: ExportJob, doc: dict[str, Any], result: ExportResult) 
 def export_glsl(job: ExportJob, out_dir: Path) -> ExportResult:
     """Write the baked effect folder; raises ExportError if it would not be a valid effect."""
     effect = job.effect
+    if effect.peer_format is not None:
+        raise ExportError([f"{effect.spec.path}: a {effect.peer_format} shader has no effect.yaml to bake; "
+                           "export it --to json, unity, godot or header"])  # fmt: skip
     result = ExportResult()
     prepare_folder(out_dir)
     textures: dict[str, str | None] = {}

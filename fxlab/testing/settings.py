@@ -131,7 +131,7 @@ def _fmt(x: float) -> str:
 
 def preset_cases(effect: Effect, preset: str, path: Path, size: tuple[int, int], tol: Tolerance) -> list[Case]:
     """The cases one preset file declares (a single one unless it lists times or frames)."""
-    base = Case(effect.name, effect.root, preset, path, preset, size, tolerance=tol)
+    base = Case(effect.name, effect.ref, preset, path, preset, size, tolerance=tol)
     try:
         doc = yamlio.load(path)
     except (yamlio.YamlError, OSError) as exc:
@@ -158,7 +158,7 @@ def preset_cases(effect: Effect, preset: str, path: Path, size: tuple[int, int],
         for f in frames:
             parts = ([f"t{_fmt(t)}"] if len(times) > 1 else []) + ([f"f{int(f)}"] if len(frames) > 1 else [])
             name = preset + ("@" + "-".join(parts) if parts else "")
-            cases.append(Case(effect.name, effect.root, preset, path, name, size, t, int(f), tol))
+            cases.append(Case(effect.name, effect.ref, preset, path, name, size, t, int(f), tol))
     return cases
 
 
@@ -176,10 +176,10 @@ def effect_cases(effect: Effect, default_size: tuple[int, int] = DEFAULT_SIZE) -
     try:
         size, tol = effect_settings(effect, default_size)
     except SnapshotSettingsError as exc:
-        return [Case(effect.name, effect.root, None, None, DEFAULTS_CASE, default_size, problem=str(exc))]
+        return [Case(effect.name, effect.ref, None, None, DEFAULTS_CASE, default_size, problem=str(exc))]
     presets = effect_presets(effect)
     if not presets:
-        return [Case(effect.name, effect.root, None, None, DEFAULTS_CASE, size, tolerance=tol)]
+        return [Case(effect.name, effect.ref, None, None, DEFAULTS_CASE, size, tolerance=tol)]
     cases: list[Case] = []
     for name in sorted(presets):
         cases += preset_cases(effect, name, presets[name], size, tol)

@@ -97,6 +97,7 @@ def test_glslviewer_vec2_mouse_optional_sampler_and_renames(gl_ctx: Any) -> None
     assert eff.peer_format == "glslviewer"
     assert [p.name for p in eff.params] == ["u_tex0"]  # u_delta and u_tex0Resolution are fed, not sliders
     assert any("'u_tex0' has no binding" in w for w in eff.warnings)
+    assert not any("u_mouse" in w for w in eff.warnings)  # a vec2 u_mouse is fed its xy, not refused
     out = render_effect(eff, None, (128, 64), FrameInputs(time_delta=0.05, mouse=(30.0, 60.0, 1.0, 1.0)), ctx=gl_ctx)
     np.testing.assert_allclose(_px(out.image, 0.25, 0.5), [30 / 255, 60 / 255, 0.5, 8 / 255], atol=0.6 / 255)
     assert abs(_px(out.image, 0.75, 0.75)[3] - 0.75) < 2 / 255  # v_texcoord from the generated vertex stage
