@@ -283,6 +283,9 @@ def translate(path: Path) -> PeerEffect:
                                              line=line_of(target))  # fmt: skip
     if errors:
         raise PeerFormatError(errors)
+    if path.with_suffix(".vs").is_file():
+        warnings.append(f"{path.with_suffix('.vs')}: ISF vertex shaders are not translated; the pass draws with "
+                        "fxlab's fullscreen triangle")  # fmt: skip
     user = text
     extra = [f"uniform sampler2D {n};\n" for n in [*buffers, *imported]]
     stages: list[Stage] = []

@@ -109,3 +109,17 @@ def test_glslviewer_buffer_pass_accumulates(gl_ctx: Any) -> None:
     buf = render_effect(eff, None, (32, 16), FrameInputs(time=2.0), frames=3, capture_pass="buffer_0",
                         ctx=gl_ctx).image  # fmt: skip
     np.testing.assert_allclose(buf[8, 8], [3.0, 2.0 + 2 / 60, 32.0, 16.0], atol=1e-4)
+
+
+def test_glslviewer_es300_source_compiles_on_desktop_gl(gl_ctx: Any) -> None:
+    eff = open_effect(DATA / "viewer_es300.frag").effect
+    img = render_effect(eff, None, (32, 32), FrameInputs(mouse=(0.0, 0.0, 51.0, 0.0)), ctx=gl_ctx).image
+    np.testing.assert_allclose(_px(img, 0.75, 0.25)[:3], [0.75 + 1 / 64, 0.25 + 1 / 64, 0.2], atol=1 / 255)
+
+
+def test_a_compile_error_names_the_users_file_and_line(gl_ctx: Any, tmp_path: Path) -> None:
+    (tmp_path / "typo.glsl").write_text("// line 1\nvoid mainImage(out vec4 c, in vec2 p) {\n"
+                                        "    c = vec4(p, undefinedThing, 1.0);\n}\n")  # fmt: skip
+    with pytest.raises(Exception) as exc:
+        render_effect(open_effect(tmp_path / "typo.glsl").effect, None, (8, 8), ctx=gl_ctx)
+    assert f"{tmp_path / 'typo.glsl'}:3: error" in str(exc.value) and "undefinedThing" in str(exc.value)
