@@ -36,7 +36,7 @@ uniform vec3 u_cameraPosition;
 # glslViewer uniform -> what fxlab feeds instead (a whole-line declaration becomes this macro)
 RENAMES = {"u_delta": "u_timeDelta", "u_camera": "u_cameraPosition"}
 _DECL = re.compile(r"^\s*uniform\s+(?:(?:lowp|mediump|highp)\s+)?(\w+)\s+(\w+)\s*;\s*(//.*)?$")
-_SAMPLER = re.compile(r"^\s*uniform\s+(?:(?:lowp|mediump|highp)\s+)?sampler2D\s+(\w+)\s*;")
+_SAMPLER = re.compile(r"^\s*uniform\s+(?:(?:lowp|mediump|highp)\s+)?sampler(?:2D|Cube)\s+(\w+)\s*;")
 _TEX_RES = re.compile(r"^(u_\w+?)Resolution$")
 _BUFFER = re.compile(r"\b(DOUBLE_)?BUFFER_(\d+)\b")
 

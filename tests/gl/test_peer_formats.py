@@ -123,3 +123,18 @@ def test_a_compile_error_names_the_users_file_and_line(gl_ctx: Any, tmp_path: Pa
     with pytest.raises(Exception) as exc:
         render_effect(open_effect(tmp_path / "typo.glsl").effect, None, (8, 8), ctx=gl_ctx)
     assert f"{tmp_path / 'typo.glsl'}:3: error" in str(exc.value) and "undefinedThing" in str(exc.value)
+
+
+def test_shadertoy_tabs_date_time_delta_and_channel_resolution(gl_ctx: Any) -> None:
+    eff = open_effect(DATA / "toy_multi").effect
+    inputs = FrameInputs(time=1.0, time_delta=0.25)
+    b = render_effect(eff, None, (32, 16), inputs, frames=2, capture_pass="bufferB", ctx=gl_ctx).image
+    assert 2024 <= b[3, 3, 0] <= 2200  # this year, local time
+    np.testing.assert_allclose(b[3, 3, 1:], [0.25, 32.0, 2.0], atol=1e-5)  # Buffer A this frame: 2 steps
+
+
+def test_isf_imported_image_by_pixel_and_normalised_coordinate(gl_ctx: Any) -> None:
+    eff = open_effect(DATA / "isf_imported" / "isf_imported.fs").effect
+    assert eff.spec.resources["ramp"].file == ("ramp.png",)
+    img = render_effect(eff, None, (16, 16), ctx=gl_ctx).image
+    np.testing.assert_allclose(_px(img, 0.5, 0.5), [170 / 255, 255 / 255, 4 / 255, 1 / 255], atol=1 / 255)
