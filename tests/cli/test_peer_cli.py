@@ -70,3 +70,23 @@ def test_render_a_file_path_and_refuse_a_glsl_bake(project: Path, capsys: pytest
     assert main(["export", "viewer_mouse", "--to", "glsl", "--out", "baked"]) == 2
     assert "glslviewer shader has no effect.yaml to bake" in capsys.readouterr().err
     assert not (project / "baked").exists()
+
+
+def test_presets_beside_the_file_set_values_and_bind_textures(project: Path, tmp_path: Path) -> None:
+    import numpy as np
+
+    from fxlab.app.opening import effect_presets, open_effect
+    from fxlab.imageio import save_png
+
+    loose = tmp_path / "loose"
+    (loose / "presets" / "x").mkdir(parents=True)
+    shutil.copy(DATA / "isf_inputs.fs", loose / "x.fs")
+    shutil.copy(DATA / "toy_uniforms.glsl", loose / "other.glsl")  # a neighbour: its presets are its own
+    save_png(loose / "pic.png", np.full((4, 4, 4), 255, np.uint8))
+    (loose / "presets" / "x" / "loud.yaml").write_text("effect: x\nversion: 1\nvalues:\n  level: 1.5\n"
+                                                       "  inputImage: pic.png\n")  # fmt: skip
+    opened = open_effect(loose / "x.fs", "loud", strict=True)
+    assert opened.values == {"level": 1.5, "inputImage": "pic.png"}
+    assert set(effect_presets(opened.effect)) == {"loud"}
+    assert effect_presets(open_effect(loose / "other.glsl").effect) == {}
+    assert main(["render", str(loose / "x.fs"), "--preset", "loud", "--size", "16x8", "--out", "x.png"]) == 0
