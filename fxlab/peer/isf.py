@@ -299,6 +299,8 @@ def translate(path: Path) -> PeerEffect:
         stages.append(Stage(name, target if target else None, reads, gen, line_of(str(target)) if target else 1))
     # persistent targets keep their contents across frames
     pers = {str(p.get("TARGET")) for p in passes if p.get("TARGET") and p.get("PERSISTENT")}
+    old = header.get("PERSISTENT_BUFFERS", [])  # ISF v1 named them at the top level
+    pers |= {str(n) for n in (old if isinstance(old, list) else [old])}
     buffers = {n: (s.ResourceSpec(r.name, r.kind, r.format, r.size, persistent=True, line=r.line) if n in pers else r)
                for n, r in buffers.items()}  # fmt: skip
     spec_passes, resources, code = wire(stages, buffers, imported, path)
