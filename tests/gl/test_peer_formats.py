@@ -138,3 +138,17 @@ def test_isf_imported_image_by_pixel_and_normalised_coordinate(gl_ctx: Any) -> N
     assert eff.spec.resources["ramp"].file == ("ramp.png",)
     img = render_effect(eff, None, (16, 16), ctx=gl_ctx).image
     np.testing.assert_allclose(_px(img, 0.5, 0.5), [170 / 255, 255 / 255, 4 / 255, 1 / 255], atol=1 / 255)
+
+
+def test_a_lifted_shadertoy_shader_opens_with_sliders_and_renders_the_same(gl_ctx: Any, tmp_path: Path) -> None:
+    from fxlab.cli import main
+
+    lifted = tmp_path / "rings_lifted.glsl"
+    assert main(["lift", str(DATA / "toy_rings.glsl"), "--out", str(lifted)]) == 0
+    eff = open_effect(lifted).effect
+    sliders = [p.name for p in eff.params if not p.glsl.is_sampler]
+    assert len(sliders) >= 5
+    inputs = FrameInputs(time=1.0)
+    a = render_effect(open_effect(DATA / "toy_rings.glsl").effect, None, (64, 36), inputs, ctx=gl_ctx).image
+    b = render_effect(eff, None, (64, 36), inputs, ctx=gl_ctx).image
+    assert a.std() > 10 and np.array_equal(a, b)
