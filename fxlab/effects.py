@@ -15,7 +15,7 @@ from fxlab.graph.errors import GraphDiagnostic, GraphError, did_you_mean
 from fxlab.graph.plan import ShaderInterface
 from fxlab.graph.spec import EffectSpec, PassSpec, load_effect_spec
 from fxlab.params.build import DEFAULT_GROUP, build_params, merge_params
-from fxlab.params.spec import ParamSpec, Value
+from fxlab.params.spec import ParamSpec, SourceLocation, Value
 from fxlab.params.values import ParamValueError, coerce_value
 from fxlab.peer.common import GeneratedPass, PeerFormatError
 from fxlab.peer.detect import detect
@@ -289,6 +289,9 @@ def load_effect(ref: str | Path, project: Project | None = None) -> Effect:
         decls: list[UniformDecl] = []
         for src in ps.stages().values():
             found, parse_warnings = parse_uniforms(src.text, src.files)
+            if peer is not None and peer.locations:  # an ISF input is reported at its line in the JSON header
+                found = [replace(d, location=SourceLocation(str(peer.locations[d.name][0]), peer.locations[d.name][1]))
+                         if d.name in peer.locations else d for d in found]  # fmt: skip
             decls += found
             warnings += [str(w) for w in parse_warnings]
         uniforms[p.name] = decls

@@ -44,6 +44,8 @@ class PeerEffect:
     warnings: list[str] = field(default_factory=list)
     categories: tuple[str, ...] = ()
     credit: str = ""
+    # uniforms the translator declared for a line of the user's file (ISF INPUTS): name -> (file, line)
+    locations: dict[str, tuple[Path, int]] = field(default_factory=dict)
 
 
 # GLSL 1.x / ES names mapped onto #version 330 core, as macros so no line of the user's file moves.

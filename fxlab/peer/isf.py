@@ -227,6 +227,7 @@ def translate(path: Path) -> PeerEffect:
     decls: list[str] = []
     samplers: list[str] = []
     defaults: dict[str, float] = {}
+    locations: dict[str, tuple[Path, int]] = {}
     inputs = header.get("INPUTS", [])
     if not isinstance(inputs, list):
         errors.append(f"{path}:{line_of('INPUTS')}: error: INPUTS must be a list")
@@ -245,6 +246,9 @@ def translate(path: Path) -> PeerEffect:
             errors.append(f"{where}: error: input '{inp['NAME']}' is declared twice")
             continue
         seen.add(inp["NAME"])
+        locations[inp["NAME"]] = (path, line_of(inp["NAME"]))
+        if inp["TYPE"] == "long" and "VALUES" in inp:
+            locations[f"{inp['NAME']}_choice"] = locations[inp["NAME"]]
         decls.append(_uniform(inp, where, errors, warnings))
         if inp["TYPE"] in ("image", "audio", "audioFFT"):
             samplers.append(inp["NAME"])
@@ -310,4 +314,4 @@ def translate(path: Path) -> PeerEffect:
     spec = s.EffectSpec(name=path.stem, description=desc if isinstance(desc, str) else "", root=path.parent,
                         path=path, resources=MappingProxyType(resources), passes=spec_passes)  # fmt: skip
     return PeerEffect("isf", spec, code, warnings,
-                      tuple(str(c) for c in cats) if isinstance(cats, list) else (), str(credit or ""))
+                      tuple(str(c) for c in cats) if isinstance(cats, list) else (), str(credit or ""), locations)

@@ -80,3 +80,17 @@ def test_a_shadertoy_folder_needs_an_image_tab_with_main_image(tmp_path: Path) -
     (tmp_path / "image.glsl").write_text("void main() {}\n")
     with pytest.raises(PeerFormatError, match="image tab has no mainImage"):
         translate(tmp_path)
+
+
+def test_isf_inputs_are_located_and_warned_about_at_their_header_line(tmp_path: Path) -> None:
+    from fxlab.effects import load_effect
+
+    path = isf(tmp_path, """{
+        "INPUTS": [
+            {"NAME": "gain", "TYPE": "float", "DEFAULT": 5, "MIN": 0, "MAX": 1}
+        ]
+    }""", "void main() { gl_FragColor = vec4(gain); }\n")
+    eff = load_effect(path)
+    p = eff.param("gain")
+    assert p is not None and p.location is not None and (p.location.path, p.location.line) == (str(path), 3)
+    assert any(w.startswith(f"{path}:3:") and "outside @range" in w for w in eff.warnings), eff.warnings
