@@ -25,6 +25,7 @@ def test_an_edit_to_an_isf_file_reloads_it(gl_ctx: Any, tmp_path: Path) -> None:
     try:
         assert s.render(), [str(e) for e in s.log.entries]
         assert s.renderer is not None and s.renderer.output_image()[8, 8, 0] == 255
+        assert s.save_dir() == tmp_path / "presets" / "solid"  # shaders sharing a folder keep their own presets
         path.write_text(SHADER.replace("vec4(red, 0.0, 0.0, 1.0)", "vec4(0.0, red, 0.0, 1.0)"))
         deadline = time.monotonic() + 5.0
         while time.monotonic() < deadline:
