@@ -15,7 +15,7 @@ from pathlib import Path
 
 from fxlab.export.common import FORMATS, ExportError, ExportJob, ExportResult, ImportResult, prepare
 
-SUFFIX = {"json": ".json", "header": ".h", "glsl": "", "unity": "", "godot": ""}
+SUFFIX = {"json": ".json", "header": ".h", "glsl": "", "unity": "", "godot": "", "isf": ".fs"}
 IMPORTERS = {".json": "json", ".mat": "unity", ".tres": "godot"}
 
 
@@ -36,6 +36,10 @@ def _writer(fmt: str) -> Callable[[ExportJob, Path], ExportResult]:
         from fxlab.export.godot import export_godot
 
         return export_godot
+    if fmt == "isf":
+        from fxlab.export.isf_format import export_isf
+
+        return export_isf
     from fxlab.export.header import export_header
 
     return export_header

@@ -152,3 +152,34 @@ def test_a_lifted_shadertoy_shader_opens_with_sliders_and_renders_the_same(gl_ct
     a = render_effect(open_effect(DATA / "toy_rings.glsl").effect, None, (64, 36), inputs, ctx=gl_ctx).image
     b = render_effect(eff, None, (64, 36), inputs, ctx=gl_ctx).image
     assert a.std() > 10 and np.array_equal(a, b)
+
+
+def test_export_to_isf_round_trips_pixel_identical_with_the_presets_values(gl_ctx: Any, tmp_path: Path) -> None:
+    import json
+
+    from fxlab.cli import main
+
+    preset = tmp_path / "wide.yaml"
+    preset.write_text("effect: glow\nversion: 1\nvalues:\n  radius: 0.6\n  shape: Round\n"
+                      "  tint: [0.2, 0.9, 0.4, 1.0]\n")
+    out = tmp_path / "glow.fs"
+    assert main(["export", str(DATA / "glow"), "--preset", str(preset), "--to", "isf", "--out", str(out)]) == 0
+    header = json.loads(out.read_text().split("*/", 1)[0][2:])
+    types = {i["NAME"]: (i["TYPE"], i.get("DEFAULT")) for i in header["INPUTS"]}
+    assert types == {"radius": ("float", 0.6), "shape": ("long", 0), "pulse": ("bool", True),
+                     "tint": ("color", [0.2, 0.9, 0.4, 1.0]), "center": ("point2D", [0.5, 0.5])}  # fmt: skip
+    inputs = FrameInputs(time=1.0)
+    values = {"radius": 0.6, "shape": 0, "tint": (0.2, 0.9, 0.4, 1.0)}
+    a = render_effect(open_effect(DATA / "glow").effect, values, (48, 48), inputs, ctx=gl_ctx).image
+    b = render_effect(open_effect(out).effect, None, (48, 48), inputs, ctx=gl_ctx).image
+    assert a.std() > 10 and np.array_equal(a, b)
+
+
+def test_export_to_isf_refuses_what_isf_cannot_hold(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    from fxlab.cli import main
+
+    out = tmp_path / "lookdev.fs"
+    assert main(["export", "lookdev", "--to", "isf", "--out", str(out)]) == 2
+    err = capsys.readouterr().err
+    assert "built-in 'u_viewInverse' has no ISF counterpart" in err and "'baseColor' (vec3)" in err
+    assert not out.exists()
