@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import math
 import os
 import sys
 from collections.abc import Callable, Sequence
@@ -27,6 +28,7 @@ class CliError(Exception):
 
 
 def _user_errors() -> tuple[type[BaseException], ...]:
+    from fxlab.atomic import WriteError
     from fxlab.effects import EffectError
     from fxlab.gl.context import GLUnavailable
     from fxlab.graph.errors import GraphError
@@ -34,7 +36,18 @@ def _user_errors() -> tuple[type[BaseException], ...]:
     from fxlab.runtime.executor import RenderError
     from fxlab.yamlio import YamlError
 
-    return (EffectError, GLUnavailable, GraphError, PresetError, RenderError, YamlError)
+    return (EffectError, GLUnavailable, GraphError, PresetError, RenderError, YamlError, WriteError)
+
+
+def finite_float(text: str) -> float:
+    """A float that is a number: `nan` and `inf` have no place in a frame time."""
+    try:
+        value = float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected a number, got '{text}'") from None
+    if not math.isfinite(value):
+        raise argparse.ArgumentTypeError(f"expected a finite number, got '{text}'")
+    return value
 
 
 def parse_size(text: str) -> tuple[int, int]:
@@ -169,8 +182,10 @@ def cmd_graph(args: argparse.Namespace) -> int:
         if args.dot == "-":
             print(text)
         else:
-            Path(args.dot).write_text(text)
-            print(f"wrote {args.dot}")
+            from fxlab.atomic import atomic_write_text, is_stream
+
+            atomic_write_text(Path(args.dot), text + "\n")
+            print(f"wrote {args.dot}", file=sys.stderr if is_stream(args.dot) else sys.stdout)
         return 0
     print(plan.describe(args.size))
     return 0
@@ -196,14 +211,21 @@ def cmd_render(args: argparse.Namespace) -> int:
         print(f"warning: {w}", file=sys.stderr)
     data = outcome.image
     if args.raw:
-        np.save(args.raw, data.astype(np.float32) if data.dtype != np.uint8 else data)
-        print(f"wrote {args.raw} (shape {tuple(data.shape)}, {data.dtype})")
+        imageio.save_npy(args.raw, data.astype(np.float32) if data.dtype != np.uint8 else data)
+        print(f"wrote {args.raw} (shape {tuple(data.shape)}, {data.dtype})", file=_note_stream(args.raw))
     if args.out or not args.raw:
         out = Path(args.out or f"out/{effect.name}.png")
         image = _to_picture(data, normalize=args.normalize)
         imageio.save_png(out, image)
-        print(f"wrote {out} ({image.shape[1]}x{image.shape[0]})")
+        print(f"wrote {out} ({image.shape[1]}x{image.shape[0]})", file=_note_stream(out))
     return 0
+
+
+def _note_stream(out: str | Path) -> Any:
+    """Where to say 'wrote': stderr when the data itself went to stdout or a device."""
+    from fxlab.atomic import is_stream
+
+    return sys.stderr if is_stream(out) else sys.stdout
 
 
 def _to_picture(data: Any, normalize: bool) -> Any:
@@ -290,7 +312,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("effect")
     p.add_argument("--preset", help="preset name of the effect or a path to a preset file")
     p.add_argument("--size", type=parse_size, default=(512, 512), metavar="WxH")
-    p.add_argument("--time", type=float, default=0.0)
+    p.add_argument("--time", type=finite_float, default=0.0)
     p.add_argument("--frame", type=int, default=0)
     p.add_argument("--frames", type=int, default=1, help="frames to run (for persistent resources)")
     p.add_argument("--out", help="PNG path (default out/EFFECT.png)")

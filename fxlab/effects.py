@@ -145,9 +145,10 @@ def _expand_pass(spec: EffectSpec, p: PassSpec) -> PassSources:
     defines: dict[str, object] = dict(spec.defines)
     defines.update(dict(p.defines))
     paths = list(spec.include_paths) + [BUILTIN_SHADERS.parent]
+    folders = spec.readable_folders()
 
     def one(name: str) -> ExpandedSource:
-        return expand(resolve_shader_path(spec, name), paths, defines)
+        return expand(resolve_shader_path(spec, name), paths, defines, allowed=folders)
 
     return PassSources(
         vertex=one(p.vertex or FULLSCREEN_VERTEX),

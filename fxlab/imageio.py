@@ -7,11 +7,13 @@ top-down, so every read and write here flips rows; nothing else in fxlab should.
 from __future__ import annotations
 
 import io
+import warnings
 from pathlib import Path
 
 import numpy as np
-from PIL import Image
+from PIL import Image, UnidentifiedImageError
 
+from fxlab import limits
 from fxlab.atomic import atomic_write_bytes
 
 
@@ -34,15 +36,53 @@ def save_png(path: str | Path, image_gl: np.ndarray) -> Path:
     img = Image.fromarray(np.ascontiguousarray(data[::-1, :, :] if mode != "L" else data[::-1, :, 0]), mode)
     buffer = io.BytesIO()
     img.save(buffer, format="PNG")
-    p.parent.mkdir(parents=True, exist_ok=True)
-    atomic_write_bytes(p, buffer.getvalue())
+    atomic_write_bytes(p, buffer.getvalue(), make_parents=True)
     return p
 
 
+def save_npy(path: str | Path, data: np.ndarray) -> Path:
+    """Write an array as .npy atomically (as save_png does), creating the folder when needed."""
+    p = Path(path)
+    buffer = io.BytesIO()
+    np.save(buffer, data, allow_pickle=False)
+    atomic_write_bytes(p, buffer.getvalue(), make_parents=True)
+    return p
+
+
+def _open_checked(path: str | Path) -> Image.Image:
+    """Open an image, refusing one over fxlab's pixel limit (not Pillow's own, lower one).
+
+    Pillow's decompression-bomb guard stops at about 179M pixels with an exception fxlab does
+    not expect, below the 16384² that fxlab allows for any target; fxlab's limit replaces it.
+    """
+    limit = limits.IMAGE_PIXELS
+    Image.MAX_IMAGE_PIXELS = limit.value
+    try:
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore", Image.DecompressionBombWarning)
+            img = Image.open(path)
+    except Image.DecompressionBombError:
+        raise limits.LimitError(f"{path}: image is over the limit of {limit.value:,} pixels "
+                                f"(set {limit.env} to raise it)") from None  # fmt: skip
+    except UnidentifiedImageError:
+        raise ValueError(f"{path}: not an image Pillow can read") from None
+    w, h = img.size
+    if w * h > limit.value:
+        img.close()
+        raise limits.LimitError(f"{path}: image is {w}x{h} = {limit.message('', w * h)[4:]}")
+    return img
+
+
 def load_image(path: str | Path, components: int = 4) -> np.ndarray:
-    """Read an image as float32 0..1 [h][w][components] in GL order."""
-    with Image.open(path) as img:
-        img.load()
+    """Read an image as float32 0..1 [h][w][components] in GL order.
+
+    Raises ValueError for images fxlab refuses and OSError for files it cannot read.
+    """
+    with _open_checked(path) as img:
+        try:
+            img.load()
+        except Image.DecompressionBombError:  # pragma: no cover - _open_checked set the limit
+            raise limits.LimitError(f"{path}: image is over the pixel limit") from None
         mode = {1: "L", 2: "LA", 3: "RGB", 4: "RGBA"}[components]
         rgba = np.asarray(img.convert(mode), dtype=np.float32) / 255.0
     if rgba.ndim == 2:

@@ -41,8 +41,14 @@ def _writer(fmt: str) -> Callable[[ExportJob, Path], ExportResult]:
     return export_header
 
 
-def export_effect(effect_ref: str, preset_ref: str | None, fmt: str, out: Path | None) -> ExportResult:
-    """Load, validate (strictly: a bad preset value is refused by key) and write one export."""
+def export_effect(
+    effect_ref: str, preset_ref: str | None, fmt: str, out: Path | None, force: bool = False
+) -> ExportResult:
+    """Load, validate (strictly: a bad preset value is refused by key) and write one export.
+
+    An explicit `out` file that exists is replaced only with `force`; the effect's own files
+    (effect.yaml, shaders, includes) are never written, with or without it.
+    """
     from fxlab.effects import load_effect, repo_presets_dir
     from fxlab.presets.model import load_preset
     from fxlab.presets.store import resolve_preset
@@ -58,14 +64,32 @@ def export_effect(effect_ref: str, preset_ref: str | None, fmt: str, out: Path |
         values, name, description = dict(preset.values), preset.name, preset.description
     job = prepare(effect, values, name, description)
     target = out or Path("exports") / fmt / f"{job.stem}{SUFFIX[fmt]}"
+    _refuse_overwrite(effect.dependencies(), target, folder=not SUFFIX[fmt], explicit=out is not None,
+                      force=force)  # fmt: skip
     return _writer(fmt)(job, target)
+
+
+def _refuse_overwrite(sources: frozenset[Path], target: Path, folder: bool, explicit: bool, force: bool) -> None:
+    """No export lands on the effect's own files; an existing file needs --force."""
+    resolved = target.resolve()
+    if folder:
+        inside = sorted(str(p) for p in sources if p.is_relative_to(resolved))
+        if inside:
+            raise ExportError([f"{target}: the folder holds the effect's own files ({inside[0]}); "
+                               "choose another --out"])  # fmt: skip
+        return
+    if resolved in sources:
+        raise ExportError([f"{target}: is one of the effect's own source files; choose another --out"])
+    if explicit and target.exists() and not force:
+        raise ExportError([f"{target}: exists; pass --force to replace it"])
 
 
 def cmd_export(args: argparse.Namespace) -> int:
     if args.out == "-" and args.to in ("json", "header"):
         return _to_stdout(args)
     try:
-        result = export_effect(args.effect, args.preset, args.to, Path(args.out) if args.out else None)
+        out = Path(args.out) if args.out else None
+        result = export_effect(args.effect, args.preset, args.to, out, force=args.force)
     except ExportError as exc:
         for m in exc.messages:
             print(f"fxlab export: {m}", file=sys.stderr)
@@ -141,7 +165,7 @@ def cmd_import(args: argparse.Namespace) -> int:
     for w in result.warnings:
         print(f"warning: {w}", file=sys.stderr)
     preset = Preset(effect.name, out.stem, result.values, description=result.description)
-    save_preset(preset, effect.params, out)
+    save_preset(preset, effect.params, out, force=args.force)
     print(f"wrote {out} ({len(result.values)} values)")
     return 0
 
@@ -156,6 +180,7 @@ def register(subparsers: argparse._SubParsersAction) -> None:  # type: ignore[ty
     p.add_argument("--out", help="file (json, header; '-' for stdout) or folder (glsl, unity, godot); "
                                  "default exports/FORMAT/EFFECT_PRESET[.json|.h]")  # fmt: skip
     p.add_argument("--strict", action="store_true", help="exit 1 if a value cannot be expressed in the format")
+    p.add_argument("--force", action="store_true", help="replace an existing --out file (json, header)")
     p.set_defaults(func=cmd_export)
 
     q = subparsers.add_parser("import", help="read a JSON, Unity .mat or Godot .tres file back into a preset",

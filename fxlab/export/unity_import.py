@@ -22,6 +22,7 @@ from fxlab.params.spec import ParamSpec
 
 MAX_MAT_BYTES = 4_000_000
 MAX_META_FILES = 20_000
+_CLASS_NAME = re.compile(r"^[A-Za-z_]\w*$")
 _GUID_LINE = re.compile(r"^guid:\s*([0-9a-fA-F]{32})\s*$", re.MULTILINE)
 
 
@@ -52,6 +53,11 @@ def load_material(text: str, source: str) -> dict[str, Any]:
         mark = getattr(exc, "problem_mark", None)
         where = f"{source}:{mark.line + 1}" if mark is not None else source
         raise ExportError([f"{where}: not a Unity YAML file ({getattr(exc, 'problem', None) or exc})"]) from None
+    for number, doc in enumerate(docs, 1):
+        # Unity writes each object as a mapping of exactly one key, its class name
+        if not isinstance(doc, dict) or len(doc) != 1 or not all(_CLASS_NAME.match(str(k)) for k in doc):
+            raise ExportError([f"{source}: document {number} is not a Unity object (one class name, "
+                               "then its fields)"])  # fmt: skip
     for doc in docs:
         material = doc.get("Material") if isinstance(doc, dict) else None
         if isinstance(material, dict):

@@ -329,5 +329,5 @@ def compile_plan(spec: EffectSpec, shaders: Mapping[str, ShaderInterface] | None
         writers=MappingProxyType({x: tuple(passes[w].name for w in ws) for x, ws in writers.items() if ws}),
         keep=tuple(keep),
     )  # fmt: skip
-    plan.check_size(output_size or (1, 1))  # (1, 1): absolute sizes only
+    plan.check_size(output_size or (1, 1), relative=output_size is not None)  # (1, 1): absolute sizes only
     return plan

@@ -14,11 +14,12 @@ from typing import Any
 from fxlab.graph import spec as s
 from fxlab.graph.errors import GraphDiagnostic, GraphError, did_you_mean
 from fxlab.graph.reader import IDENT, Reader, describe, is_num, plain
+from fxlab.sandbox import effect_folders
 from fxlab.yamlio import LinedDict, LinedList, YamlError
 from fxlab.yamlio import load as load_yaml
 
-_TOP_KEYS = ("name", "description", "output", "include_paths", "defines", "camera", "meshes",
-             "resources", "passes", "snapshot")  # fmt: skip
+_TOP_KEYS = ("name", "description", "output", "include_paths", "allow_outside", "defines", "camera",
+             "meshes", "resources", "passes", "snapshot")  # fmt: skip
 _CAMERA_KEYS = ("type", "fov", "extent", "near", "far", "target", "distance", "yaw", "pitch", "up")
 _MESH_KEYS = ("generator", "file", "translate", "rotate", "scale", "enabled_by")
 _RESOURCE_KEYS = ("kind", "format", "size", "layers", "filter", "wrap", "mipmaps", "compare",
@@ -416,6 +417,8 @@ def load_effect(folder_or_yaml: Path) -> s.EffectSpec:
                 ln = inc.line_of(i) if isinstance(inc, LinedList) else None
                 r.err(ln, f"include path '{rel}' is not a folder")
             includes.append(p)
+    allow_outside = r.bool_(top, "allow_outside", "effect.yaml", False)
+    r.folders = effect_folders(path.parent, includes, allow_outside)
     meshes = {n: _mesh(r, n, m) for n, m in _named(r, top, "meshes")}
     resources = {n: _resource(r, n, m) for n, m in _named(r, top, "resources")}
     resources.setdefault("output", s.implicit_output())
@@ -441,6 +444,7 @@ def load_effect(folder_or_yaml: Path) -> s.EffectSpec:
         name=name,
         description=description if isinstance(description, str) else "",
         root=path.parent, path=path, output=output, include_paths=tuple(includes),
+        allow_outside=allow_outside,
         defines=defines, camera=camera,
         meshes=MappingProxyType(meshes), resources=MappingProxyType(resources), passes=tuple(passes),
         snapshot=plain(snap or {}), warnings=r.diags.warnings,

@@ -101,8 +101,11 @@ class Plan:
                 slots[slot] = max(slots.get(slot, 0), size)
         return naive, pooled + sum(slots.values())
 
-    def size_problems(self, output: tuple[int, int]) -> list[GraphDiagnostic]:
-        """Targets too large to allocate for this output size (checked before any allocation)."""
+    def size_problems(self, output: tuple[int, int], relative: bool = True) -> list[GraphDiagnostic]:
+        """Targets too large to allocate for this output size (checked before any allocation).
+
+        `relative=False` checks only what does not depend on the output size (no size known yet).
+        """
         path = str(self.effect.path)
         out: list[GraphDiagnostic] = []
         if not all(1 <= v <= MAX_SIDE for v in output):
@@ -114,6 +117,7 @@ class Plan:
             if not res.is_input and max(res.dims(output)) > MAX_SIDE:
                 out.append(GraphDiagnostic(path, res.line or None, f"resource '{name}' would be "
                            f"{'x'.join(map(str, dims))}, over {MAX_SIDE} pixels per side"))  # fmt: skip
+        out += self._viewport_problems(output, relative)
         total = self.memory(output)[1]
         if total > MAX_BYTES:
             at = f"{output[0]}x{output[1]}"
@@ -121,9 +125,26 @@ class Plan:
                                                    f"over the {_size(MAX_BYTES)} limit"))  # fmt: skip
         return out
 
-    def check_size(self, output: tuple[int, int]) -> None:
+    def _viewport_problems(self, output: tuple[int, int], relative: bool) -> list[GraphDiagnostic]:
+        """A viewport must fit its target at this output size (GL would clip it silently)."""
+        out: list[GraphDiagnostic] = []
+        for p in self.passes:
+            vp, spec = p.spec.viewport, p.spec
+            target = (spec.color_writes or (spec.depth_write,))[0] if vp is not None else None
+            res = self.resources.get(target) if target else None
+            if vp is None or res is None or (res.size.absolute is None and not relative):
+                continue
+            w, h = res.size.resolve(output)[:2]
+            if vp[0] + vp[2] > w or vp[1] + vp[3] > h:
+                out.append(GraphDiagnostic(str(self.effect.path), spec.line_of("viewport"),
+                           f"pass '{spec.name}': viewport {list(vp)} does not fit target '{target}' ({w}x{h} "
+                           f"at output {output[0]}x{output[1]}); shrink the viewport or enlarge the target",
+                           (spec.name,)))  # fmt: skip
+        return out
+
+    def check_size(self, output: tuple[int, int], relative: bool = True) -> None:
         """Raise GraphError if `size_problems` finds anything."""
-        problems = self.size_problems(output)
+        problems = self.size_problems(output, relative)
         if problems:
             raise GraphError(problems)
 

@@ -14,6 +14,7 @@ from types import MappingProxyType
 from typing import Any
 
 from fxlab.graph.errors import Diagnostics, did_you_mean
+from fxlab.sandbox import LIBRARY, outside_message
 from fxlab.yamlio import LinedDict
 
 IDENT = re.compile(r"[A-Za-z_][A-Za-z0-9_]*\Z")
@@ -50,6 +51,7 @@ class Reader:
     def __init__(self, path: Path) -> None:
         self.diags = Diagnostics(str(path))
         self.root = path.parent
+        self.folders: list[Path] | None = [path.parent.resolve(), LIBRARY]  # see fxlab.sandbox
 
     def err(self, line: int | None, message: str) -> None:
         self.diags.error(line, message)
@@ -159,5 +161,7 @@ class Reader:
         """Refuse absolute paths and report missing files now, with the line."""
         if Path(rel).is_absolute():
             self.err(line, f"{what}: '{rel}' must be relative to the effect folder")
+        elif (outside := outside_message(self.root / rel, self.folders, "file", rel)) is not None:
+            self.err(line, f"{what}: {outside}")
         elif not (self.root / rel).is_file():
             self.err(line, f"{what}: file '{rel}' not found in {self.root}")

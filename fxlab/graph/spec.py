@@ -15,6 +15,7 @@ from types import MappingProxyType
 from typing import Any
 
 from fxlab.graph.errors import GraphDiagnostic
+from fxlab.sandbox import effect_folders
 
 KINDS = ("2d", "cube", "3d", "depth", "depth_cube", "2d_array")
 DEPTH_KINDS = ("depth", "depth_cube")
@@ -294,6 +295,7 @@ class EffectSpec:
     path: Path = Path("effect.yaml")
     output: str = "output"
     include_paths: tuple[Path, ...] = ()
+    allow_outside: bool = False  # read files outside the effect's folders (fxlab.sandbox)
     defines: tuple[tuple[str, str], ...] = ()
     camera: CameraSpec = field(default_factory=CameraSpec)
     meshes: Mapping[str, MeshSpec] = field(default_factory=_empty)
@@ -301,6 +303,10 @@ class EffectSpec:
     passes: tuple[PassSpec, ...] = ()
     snapshot: Mapping[str, object] = field(default_factory=_empty)
     warnings: tuple[GraphDiagnostic, ...] = ()
+
+    def readable_folders(self) -> list[Path] | None:
+        """Folders the effect's files must resolve into (None: anywhere); see fxlab.sandbox."""
+        return effect_folders(self.root, self.include_paths, self.allow_outside)
 
     def pass_named(self, name: str) -> PassSpec | None:
         return next((p for p in self.passes if p.name == name), None)

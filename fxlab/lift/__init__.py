@@ -15,6 +15,7 @@ from collections import Counter
 from pathlib import Path
 from typing import Any
 
+from fxlab import limits
 from fxlab.lift.rewrite import Lifted, LiftResult, Skipped, lift_source
 from fxlab.lift.tokens import LiftError
 
@@ -24,10 +25,17 @@ __all__ = ["LiftError", "LiftResult", "Lifted", "Skipped", "lift_file", "lift_so
 def lift_file(path: str | Path, lift_all: bool = False, prefix: str = "k") -> LiftResult:
     """Read and lift one shader file; unreadable files raise LiftError naming the path."""
     p = Path(path)
+    limit = limits.TEXT_INPUT_BYTES
     try:
-        text = p.read_text(encoding="utf-8")
+        with open(p, "rb") as f:
+            data = f.read(limit.value + 1)  # bounded: /dev/zero or a huge file must not fill memory
+        if len(data) > limit.value:
+            raise LiftError(f"{p}: file is over the limit of {limit.value:,} bytes (set {limit.env} to raise it)")
+        text = data.decode("utf-8")
     except FileNotFoundError:
         raise LiftError(f"{p}: no such file") from None
+    except IsADirectoryError:
+        raise LiftError(f"{p}: is a folder, not a shader file") from None
     except (OSError, UnicodeDecodeError) as exc:
         raise LiftError(f"{p}: cannot read ({exc})") from None
     return lift_source(text, p.name, lift_all=lift_all, prefix=prefix)
@@ -51,11 +59,11 @@ def _cmd_lift(args: argparse.Namespace) -> int:
             raise LiftError(f"--prefix must be a GLSL identifier, got '{args.prefix}'")
         result = lift_file(args.shader, lift_all=args.all, prefix=args.prefix)
         if args.out:
-            from fxlab.atomic import atomic_write_text
+            from fxlab.atomic import atomic_write_text, is_stream
 
             out = Path(args.out)
-            if out.parent and not out.parent.is_dir():
-                raise LiftError(f"{out}: folder {out.parent} does not exist")
+            if not is_stream(out) and out.exists() and out.resolve() == Path(args.shader).resolve() and not args.force:
+                raise LiftError(f"{out}: is the shader being lifted; pass --force to replace it")
             atomic_write_text(out, result.text)
         else:
             sys.stdout.write(result.text)
@@ -77,6 +85,7 @@ def register(subparsers: Any) -> None:
     p = subparsers.add_parser("lift", help=help_text, description=help_text)
     p.add_argument("shader", metavar="SHADER.glsl")
     p.add_argument("--out", metavar="FILE", help="write here instead of stdout")
+    p.add_argument("--force", action="store_true", help="allow --out to replace the shader itself")
     p.add_argument("--all", action="store_true", help="also lift 0, 1 and mathematical constants such as pi")
     p.add_argument("--prefix", default="k", help="first word of generated names (default k)")
     p.add_argument("-v", "--verbose", action="store_true", help="list every literal lifted or kept")

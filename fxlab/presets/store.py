@@ -62,6 +62,29 @@ def list_presets(effect_name: str, effect_dir: Path, repo_presets: Path | None) 
     return found
 
 
+def shadowed_presets(effect_name: str, effect_dir: Path, repo_presets: Path | None) -> list[str]:
+    """One message per preset name that two files of one folder claim (`x.yaml` beside `x.yml`).
+
+    Only the first in name order is ever used, so the other is edited in vain; `fxlab check`
+    reports each such pair.
+    """
+    messages: list[str] = []
+    for d in preset_dirs(effect_dir, repo_presets, effect_name):
+        try:
+            entries = sorted(p for p in d.iterdir() if _is_preset_file(p))
+        except OSError:
+            continue
+        by_stem: dict[str, list[Path]] = {}
+        for p in entries:
+            by_stem.setdefault(p.stem, []).append(p)
+        for stem, files in by_stem.items():
+            if len(files) > 1:
+                others = ", ".join(f.name for f in files[1:])
+                messages.append(f"{files[0]}: preset '{stem}' is also defined by {others} in the same folder, "
+                                f"which is ignored; remove or rename one")  # fmt: skip
+    return messages
+
+
 def _looks_like_path(ref: str) -> bool:
     seps = [os.sep] + ([os.altsep] if os.altsep else [])
     return any(s in ref for s in seps) or ref.endswith(PRESET_SUFFIXES)
@@ -90,10 +113,11 @@ def resolve_preset(ref: str, effect_name: str, effect_dir: Path, repo_presets: P
     raise PresetError([PresetIssue(ref, None, None, message)])
 
 
-def save_preset(preset: Preset, params: Sequence[ParamSpec], path: Path) -> None:
+def save_preset(preset: Preset, params: Sequence[ParamSpec], path: Path, force: bool = False) -> None:
     """Write the preset atomically, refusing to write a file that `fxlab check` would reject.
 
-    Raises PresetError (nothing written) for values that do not fit `params`.
+    Raises PresetError (nothing written) for values that do not fit `params`, and
+    fxlab.atomic.WriteError for a read-only file (replaced only with `force`).
     """
     text = dump_preset(preset, params)
     size = len(text.encode("utf-8"))
@@ -101,5 +125,4 @@ def save_preset(preset: Preset, params: Sequence[ParamSpec], path: Path) -> None
         message = f"preset would be {size} bytes, over the {yamlio.MAX_YAML_BYTES} byte limit for YAML"
         raise PresetError([PresetIssue(str(path), None, None, message)])
     parse_preset(text, str(path), params, preset.effect, strict=True)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    atomic_write_text(path, text)
+    atomic_write_text(path, text, make_parents=True, force=force)

@@ -10,7 +10,7 @@ from fxlab.gl.context import GLUnavailable
 from fxlab.graph.compile import compile_plan
 from fxlab.graph.errors import GraphError
 from fxlab.presets.model import PresetError, load_preset
-from fxlab.presets.store import list_presets
+from fxlab.presets.store import list_presets, shadowed_presets
 from fxlab.testing.settings import snapshot_problems
 
 
@@ -57,6 +57,7 @@ def check_one(ref: str, gl: bool) -> tuple[list[str], list[str]]:
             problems.append(str(exc))
     problems += snapshot_problems(effect)
     presets = list_presets(effect.name, effect.root, repo_presets_dir())
+    problems += shadowed_presets(effect.name, effect.root, repo_presets_dir())
     if not presets:
         notes.append("no presets")
     for path in presets.values():

@@ -32,6 +32,7 @@ from fxlab.params.spec import ParamSpec, Value
 from fxlab.runtime.frame import FrameInputs
 from fxlab.runtime.passes import FrameEnv, PassRunner
 from fxlab.runtime.resources import ResourceError, ResourceSet, SceneMesh, build_mesh
+from fxlab.sandbox import outside_message
 from fxlab.scene.camera import OrbitCamera
 
 TIMING_METHODS = ("finish", "timer-query")
@@ -334,6 +335,9 @@ class Renderer:
         try:
             if full is None:
                 raise FileNotFoundError("no texture given")
+            outside = outside_message(full, self.effect.spec.readable_folders(), "texture")
+            if outside is not None:
+                raise ValueError(outside)
             if p.type == "samplerCube":
                 data = imageio.load_cross(full)
                 tex = create_texture(self.ctx, "cube", "rgba8", (data.shape[2], data.shape[1]))

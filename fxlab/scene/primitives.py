@@ -43,6 +43,7 @@ from __future__ import annotations
 
 from collections.abc import Callable, Mapping
 
+from fxlab import limits
 from fxlab.scene.figures import (
     Capsule,
     Ellipsoid,
@@ -101,7 +102,23 @@ def _segments2(
     if names is not None:
         a = r.integer(names[0], a, lo=minimum)
         b = r.integer(names[1], b, lo=minimum)
+    _check_vertices(r, "segments", f"{a}x{b}", (a + 1) * (b + 1))
     return a, b
+
+
+def _check_vertices(r: ArgReader, key: str, shown: str, vertices: int) -> None:
+    """Refuse a mesh before allocating it when its vertex count is over the limit."""
+    limit = limits.MESH_VERTICES
+    if vertices > limit.value:
+        raise r.error(key, f"{shown} needs about {vertices:,} vertices, over the limit of "
+                           f"{limit.value:,} (set {limit.env} to raise it)")  # fmt: skip
+
+
+def _detail(r: ArgReader) -> int:
+    """Slices per piece of a composite figure; each piece has about 2·detail² vertices."""
+    detail = r.integer("detail", 24, lo=6)
+    _check_vertices(r, "detail", str(detail), 2 * detail * detail)
+    return detail
 
 
 def _gen_sphere(r: ArgReader) -> MeshData:
@@ -156,7 +173,7 @@ def _hand_args(r: ArgReader) -> tuple[float, float, float, str, int]:
         r.number("spread", 8.0, lo=-10.0, hi=30.0),
         r.number("curl", 0.0, lo=-30.0, hi=90.0),
         r.choice("side", "right", ("right", "left")),
-        r.integer("detail", 24, lo=6),
+        _detail(r),
     )
 
 

@@ -34,7 +34,9 @@ from dataclasses import dataclass, field
 from math import isfinite
 from pathlib import Path
 
+from fxlab import limits
 from fxlab.params.spec import SourceLocation
+from fxlab.sandbox import outside_message
 
 __all__ = [
     "DEFAULT_LINE_STRIDE",
@@ -247,8 +249,11 @@ class _File:
 class _Expander:
     """State of one expansion: one per root, so '#pragma once' means once per root."""
 
-    def __init__(self, include_paths: Sequence[Path]) -> None:
+    def __init__(self, include_paths: Sequence[Path], allowed: Sequence[Path] | None) -> None:
         self.include_paths = [Path(p) for p in include_paths]
+        self.allowed = None if allowed is None else [Path(p).resolve() for p in allowed]
+        self.size = 0  # bytes emitted so far
+        self.includes = 0  # include directives expanded so far
         self.files: list[_File] = []
         self.by_path: dict[Path, _File] = {}
         self.dependencies: set[Path] = set()
@@ -274,10 +279,15 @@ class _Expander:
         if known is not None:
             return resolved, known
         try:
+            size = path.stat().st_size
+            limits.SHADER_BYTES.check(display, size)
             text = path.read_text(encoding="utf-8")
+        except limits.LimitError as exc:
+            raise ShaderSourceError(str(exc), where) from None
         except (OSError, UnicodeDecodeError) as exc:
-            raise ShaderSourceError(f"cannot read {display}: {exc}", where) from exc
+            raise ShaderSourceError(f"cannot read {display}: {exc}", where) from None
         return resolved, self.register(resolved, display, text)
+
 
     def find(self, name: str, base_dir: Path) -> tuple[Path | None, list[Path]]:
         searched = [base_dir, *self.include_paths]
@@ -316,6 +326,10 @@ class _Expander:
             elif d == "version" and info.number != 0:
                 self.notes.append((here, f"'#version {line.argument}' in an included file was dropped"))
                 text = ""
+            self.size += len(text) + 1
+            if self.size > limits.EXPANDED_SHADER_BYTES.value:
+                message = limits.EXPANDED_SHADER_BYTES.message("the expanded shader", self.size)
+                raise ShaderSourceError(message + " (is a file included many times without a guard?)", here)
             self.items.append(_Item(text, (info.number, number), sync_next))
             sync_next = needs_sync and (d == "endif" or d in _CONDITIONAL_SWITCH)
 
@@ -326,7 +340,16 @@ class _Expander:
         if not match:
             raise ShaderSourceError(f'malformed #include {line.argument!r}: expected "file" or <file>', here)
         name = match.group(1) or match.group(2)
+        self.includes += 1
+        if self.includes > limits.INCLUDES.value:
+            message = limits.INCLUDES.message("this shader", self.includes)
+            raise ShaderSourceError(message + " (is a file included many times without a guard?)", here)
+        if len(self.stack) >= limits.INCLUDE_DEPTH.value:
+            raise ShaderSourceError(limits.INCLUDE_DEPTH.message(f'#include "{name}"', len(self.stack) + 1), here)
         found, searched = self.find(name, base_dir)
+        outside = None if found is None else outside_message(found, self.allowed, "include", name)
+        if outside is not None:
+            raise ShaderSourceError(outside + " or add its folder to include_paths", here)
         if found is None:
             folders = ", ".join(str(f) for f in searched)
             message = f'cannot find include "{name}" (searched: {folders})'
@@ -433,10 +456,14 @@ def expand(
     include_paths: Sequence[Path] = (),
     defines: Mapping[str, object] = {},  # noqa: B006 - read only
     default_version: str = "#version 330 core",
+    allowed: Sequence[Path] | None = None,
 ) -> ExpandedSource:
-    """Expand a shader file into one compile-ready string (see the module docstring)."""
+    """Expand a shader file into one compile-ready string (see the module docstring).
+
+    With `allowed`, every include must resolve (symlinks followed) inside one of those folders.
+    """
     path = Path(path)
-    expander = _Expander(include_paths)
+    expander = _Expander(include_paths, allowed)
     display = os.path.normpath(path)
     resolved, root = expander.load(path, display, None)
     return _assemble(root, resolved, expander, path.parent, defines, default_version)
@@ -449,8 +476,9 @@ def expand_text(
     include_paths: Sequence[Path] = (),
     defines: Mapping[str, object] = {},  # noqa: B006 - read only
     default_version: str = "#version 330 core",
+    allowed: Sequence[Path] | None = None,
 ) -> ExpandedSource:
     """Expand shader source held as a string (built-ins); ``name`` labels it in messages."""
-    expander = _Expander(include_paths)
+    expander = _Expander(include_paths, allowed)
     root = expander.register(None, name, text)
     return _assemble(root, None, expander, Path(base_dir), defines, default_version)

@@ -55,6 +55,8 @@ def register(subparsers: Any) -> None:
                    "render in this process when --jobs is 1)")
     p.add_argument("--size", type=_size, metavar="WxH",
                    help="size for effects and presets that set no snapshot size (default 128x128)")
+    p.add_argument("--accept-renderer", action="store_true",
+                   help="let goldens blessed on another renderer be advisory on the reference rasterizer too")
     p.add_argument("--golden-dir", type=Path, metavar="DIR", help="golden folder (default tests/golden)")
     p.add_argument("--drift", type=int, metavar="N",
                    help="measure run-to-run drift over N renders per case (and N more with --jobs) instead")
@@ -113,6 +115,7 @@ def cmd_snapshot(args: argparse.Namespace) -> int:
             timeout=DEFAULT_TIMEOUT if args.timeout is None else args.timeout,
             default_size=size, report_dir=args.report, always_report=args.report is not None,
             on_start=progress.started if progress else None, on_done=progress.finished if progress else None,
+            accept_renderer=args.accept_renderer,
         )
     except (SnapshotRefused, SnapshotSettingsError) as exc:
         print(f"fxlab snapshot: {exc}", file=sys.stderr)
@@ -146,6 +149,9 @@ def _print_result(result: Any, seconds: float, out: TextIO, table: bool) -> None
     line = ", ".join(f"{counts[s]} {s}" for s in ("passed", "failed", "new", "advisory"))
     if counts.get("updated"):
         line += f", {counts['updated']} updated"
+    loose = sum(1 for o in result.outcomes if not o.binding)
+    if loose:
+        line += f"; {loose} of {len(result.outcomes)} not really compared (a difference could not fail the run)"
     print(f"snapshot: {line} ({seconds:.1f}s)", file=out)
     if result.report is not None:
         from fxlab.testing.report import relative_link

@@ -43,13 +43,20 @@ class Tolerance:
             raise SnapshotSettingsError(f"{where(None)}: 'tolerance' must be a mapping with keys "
                                         + ", ".join(TOLERANCE_KEYS))
         changes: dict[str, Any] = {}
+        problems: list[str] = []  # every bad key is reported, not just the first
         for key, value in raw.items():
             key = str(key)
             if key not in TOLERANCE_KEYS:
                 near = closest_name(key, TOLERANCE_KEYS)
                 hint = f"did you mean '{near}'?" if near else "valid keys: " + ", ".join(TOLERANCE_KEYS)
-                raise SnapshotSettingsError(f"{where(key)}: unknown tolerance key '{key}'; {hint}")
-            changes[key] = _tolerance_value(key, value, where)
+                problems.append(f"{where(key)}: unknown tolerance key '{key}'; {hint}")
+                continue
+            try:
+                changes[key] = _tolerance_value(key, value, where)
+            except SnapshotSettingsError as exc:
+                problems.append(str(exc))
+        if problems:
+            raise SnapshotSettingsError("\n".join(problems))
         return replace(self, **changes)
 
     def as_dict(self) -> dict[str, float]:

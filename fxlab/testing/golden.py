@@ -36,6 +36,7 @@ class Outcome:
     expected: np.ndarray | None = None
     reasons: list[str] = field(default_factory=list)
     advisory: str = ""  # why the comparison could not fail the run
+    binding: bool = True  # False: the comparison could not fail the run (whether it passed or not)
     notes: list[str] = field(default_factory=list)
     details: dict[str, Any] = field(default_factory=dict)  # effect, preset, time, frames for reports
 
@@ -76,6 +77,9 @@ def judge(key: str, rendered: Rendered, golden: Path, tol: Tolerance, manifest: 
         out.notes.append(f"{golden} differs from what the last update wrote (replaced by hand?)")
     current = Blessing.from_info(rendered.renderer)
     binding, why = manifest.binding(key, current)
+    out.binding = binding
+    if binding and why:
+        out.notes.append(why)
     out.comparison = compare_images(rendered.image, out.expected, tol)
     if out.comparison.passed:
         return out

@@ -3,8 +3,11 @@
 Goldens are blessed on the reference rasterizer, Mesa llvmpipe. The manifest records the
 renderer string (it names the LLVM version and SIMD width) and the GL version string (it names
 the Mesa version) for the set and for each golden. A comparison binds only on the renderer that
-blessed the golden; anywhere else it is advisory: renders still run, so crashes still fail, but
-a difference is reported instead of failing. `--update` refuses to bless on a renderer other
+blessed the golden. On another rasterizer (a GPU) a comparison is advisory: renders still run,
+so crashes still fail, but a difference is reported instead of failing. On the reference
+rasterizer itself a golden blessed elsewhere still binds: a manifest naming some other
+renderer must not turn every failure into an advisory, unless the run accepts that renderer
+(`--accept-renderer`, or FXLAB_ACCEPT_RENDERER=1). `--update` refuses to bless on a renderer other
 than the manifest's reference (or, for a new set, other than llvmpipe) unless forced.
 """
 
@@ -78,6 +81,7 @@ class Manifest:
         self.path = self.folder / MANIFEST_NAME
         self.reference: Blessing | None = None
         self.goldens: dict[str, dict[str, Any]] = {}
+        self.accept_renderer = os.environ.get("FXLAB_ACCEPT_RENDERER", "") not in ("", "0")
         self._load()
 
     def _load(self) -> None:
@@ -136,7 +140,10 @@ class Manifest:
                            f"reference rasterizer ({REFERENCE_RASTERIZER})")
         if current.same(blessed):
             return True, ""
-        return False, f"golden blessed on {blessed.label}; this run is on {current.label}"
+        why = f"golden blessed on {blessed.label}; this run is on {current.label}"
+        if current.is_reference_rasterizer and not self.accept_renderer:
+            return True, why + " (the reference rasterizer: compared strictly; --accept-renderer makes it advisory)"
+        return False, why
 
     def may_bless(self, current: Blessing) -> tuple[bool, str]:
         """Whether `--update` may write goldens on `current` without `--force`."""

@@ -53,6 +53,8 @@ def pytest_addoption(parser: pytest.Parser) -> None:
                     help="write renders that fail or have no golden as the new goldens")
     group.addoption("--fxlab-force", action="store_true", default=False,
                     help="with --fxlab-update-goldens: bless even on a renderer other than the reference")
+    group.addoption("--fxlab-accept-renderer", action="store_true", default=False,
+                    help="let goldens blessed on another renderer be advisory on the reference rasterizer too")
     group.addoption("--fxlab-report", metavar="DIR", default=None,
                     help=f"folder for the snapshot report and failure images (default: <rootdir>/{DEFAULT_REPORT})")
     parser.addini("fxlab_golden_dir", "golden image folder, relative to the rootdir "
@@ -208,6 +210,8 @@ class Snapshot:
         from fxlab.testing.report import Report
 
         manifest = Manifest(self.golden_dir)
+        manifest.accept_renderer = manifest.accept_renderer or bool(
+            self._request.config.getoption("--fxlab-accept-renderer"))
         outcome = judge(key, rendered, golden_path(self.golden_dir, key), tol, manifest, details)
         if self._state.update and outcome.status in REPORTED and rendered.error is None:
             allowed, why = manifest.may_bless(Blessing.from_info(rendered.renderer))

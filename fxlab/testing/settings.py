@@ -17,12 +17,15 @@ from __future__ import annotations
 from collections.abc import Callable, Mapping
 from dataclasses import dataclass, field
 from pathlib import Path
+from typing import TypeVar
 
 from fxlab import yamlio
 from fxlab.effects import Effect, repo_presets_dir
 from fxlab.params.values import closest_name
 from fxlab.presets.store import list_presets
 from fxlab.testing.compare import SnapshotSettingsError, Tolerance, real_number
+
+_T = TypeVar("_T")
 
 DEFAULT_SIZE = (128, 128)
 DEFAULTS_CASE = "defaults"  # the case name of an effect without presets (its parameter defaults)
@@ -79,11 +82,32 @@ def _tolerance_where(path: Path, block: object, where: Where) -> Where:
 
 
 def _check_keys(block: Mapping[str, object], allowed: tuple[str, ...], where: Where, place: str) -> None:
+    problems = []
     for key in block:
         if key not in allowed:
             near = closest_name(str(key), allowed)
             hint = f"did you mean '{near}'?" if near else "valid keys: " + ", ".join(allowed)
-            raise SnapshotSettingsError(f"{where(str(key))}: unknown {place} snapshot key '{key}'; {hint}")
+            problems.append(f"{where(str(key))}: unknown {place} snapshot key '{key}'; {hint}")
+    if problems:
+        raise SnapshotSettingsError("\n".join(problems))
+
+
+class _Problems:
+    """Runs each check of a `snapshot:` block and keeps going, so one run reports every problem."""
+
+    def __init__(self) -> None:
+        self.found: list[str] = []
+
+    def attempt(self, check: Callable[[], _T], fallback: _T) -> _T:
+        try:
+            return check()
+        except SnapshotSettingsError as exc:
+            self.found.append(str(exc))
+            return fallback
+
+    def raise_if_any(self) -> None:
+        if self.found:
+            raise SnapshotSettingsError("\n".join(self.found))
 
 
 def parse_size(raw: object, where: Where) -> tuple[int, int]:
@@ -122,10 +146,14 @@ def effect_settings(effect: Effect, default_size: tuple[int, int]) -> tuple[tupl
         doc = None
     lined = doc.get("snapshot") if isinstance(doc, yamlio.LinedDict) else None
     where = _where(effect.spec.path, lined, doc.line_of("snapshot") if isinstance(doc, yamlio.LinedDict) else 0)
-    _check_keys(block, EFFECT_KEYS, where, "effect.yaml")
-    size = parse_size(block["size"], where) if "size" in block else default_size
+    problems = _Problems()
+    problems.attempt(lambda: _check_keys(block, EFFECT_KEYS, where, "effect.yaml"), None)
+    size = problems.attempt(lambda: parse_size(block["size"], where), default_size) if "size" in block else default_size
     tol_where = _tolerance_where(effect.spec.path, lined, where)
-    tol = Tolerance().updated(block["tolerance"], tol_where) if "tolerance" in block else Tolerance()
+    tol = Tolerance()
+    if "tolerance" in block:
+        tol = problems.attempt(lambda: Tolerance().updated(block["tolerance"], tol_where), tol)
+    problems.raise_if_any()
     return size, tol
 
 
@@ -144,19 +172,22 @@ def preset_cases(effect: Effect, preset: str, path: Path, size: tuple[int, int],
     if block is None:
         return [base]
     where = _where(path, block, doc.line_of("snapshot") if isinstance(doc, yamlio.LinedDict) else 0)
-    try:
-        if not isinstance(block, Mapping):
-            raise SnapshotSettingsError(f"{where(None)}: 'snapshot' must be a mapping with keys "
-                                        + ", ".join(PRESET_KEYS))
-        _check_keys(block, PRESET_KEYS, where, "preset")
-        if "size" in block:
-            size = parse_size(block["size"], where)
-        if "tolerance" in block:
-            tol = tol.updated(block["tolerance"], _tolerance_where(path, block, where))
-        times = _numbers(block["times"], "times", where, whole=False) if "times" in block else [0.0]
-        frames = _numbers(block["frames"], "frames", where, whole=True) if "frames" in block else [1.0]
-    except SnapshotSettingsError as exc:
-        return [_failed(base, str(exc))]
+    if not isinstance(block, Mapping):
+        return [_failed(base, f"{where(None)}: 'snapshot' must be a mapping with keys " + ", ".join(PRESET_KEYS))]
+    problems = _Problems()
+    problems.attempt(lambda: _check_keys(block, PRESET_KEYS, where, "preset"), None)
+    if "size" in block:
+        size = problems.attempt(lambda: parse_size(block["size"], where), size)
+    if "tolerance" in block:
+        tol = problems.attempt(lambda: tol.updated(block["tolerance"], _tolerance_where(path, block, where)), tol)
+    times = [0.0]
+    if "times" in block:
+        times = problems.attempt(lambda: _numbers(block["times"], "times", where, whole=False), times)
+    frames = [1.0]
+    if "frames" in block:
+        frames = problems.attempt(lambda: _numbers(block["frames"], "frames", where, whole=True), frames)
+    if problems.found:
+        return [_failed(base, "\n".join(problems.found))]
     cases = []
     for t in times:
         for f in frames:
@@ -196,11 +227,12 @@ def snapshot_problems(effect: Effect) -> list[str]:
     For `fxlab check`: the same messages `fxlab snapshot` fails the cases with. A preset whose
     YAML does not load at all is left to the preset validation.
     """
+    problems: list[str] = []
     try:
         size, tol = effect_settings(effect, DEFAULT_SIZE)
-    except SnapshotSettingsError as exc:
-        return [str(exc)]
-    problems: list[str] = []
+    except SnapshotSettingsError as exc:  # reported, and the presets are still checked
+        problems.append(str(exc))
+        size, tol = DEFAULT_SIZE, Tolerance()
     for name, path in sorted(effect_presets(effect).items()):
         try:
             yamlio.load(path)

@@ -104,8 +104,12 @@ def run_suite(
     always_report: bool = False,
     on_start: Callable[[int, Case], None] | None = None,
     on_done: Progress | None = None,
+    accept_renderer: bool = False,
 ) -> SuiteResult:
     """Render and judge every case; with `update`, bless failed, new and advisory ones.
+
+    `accept_renderer` lets goldens blessed on another renderer be advisory even here on the
+    reference rasterizer (see fxlab.testing.manifest).
 
     `timeout` (seconds per case) renders in worker processes that are killed when a case runs
     past it (see render_cases). The report (default out/snapshot-report) is written when
@@ -117,6 +121,7 @@ def run_suite(
     golden_dir = Path(golden_dir or default_golden_dir())
     cases, loaded = collect_cases(refs, default_size)
     manifest = Manifest(golden_dir)
+    manifest.accept_renderer = manifest.accept_renderer or accept_renderer
     current = Blessing.from_info(renderer_info(shared_context()).as_dict())  # GLUnavailable surfaces here
     forced = ""
     if update:

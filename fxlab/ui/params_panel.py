@@ -251,9 +251,12 @@ class ParamsPanel:
             return None
         if path not in self._thumbs:
             from fxlab import imageio
+            from fxlab.sandbox import outside_message
 
             full = self.session.effect.root / path
             try:
+                if outside_message(full, self.session.effect.spec.readable_folders(), "texture"):
+                    raise ValueError("outside the effect's folders")
                 image = imageio.load_image(full)
                 step = max(1, max(image.shape[:2]) // 64)
                 self._thumbs[path] = upload_image(self.session.ctx, image[::step, ::step])

@@ -178,10 +178,14 @@ def test_another_rasterizer_is_advisory_and_may_not_bless_without_force(home: Pa
     assert forced.returncode == 0 and "blessed with --force" in forced.stdout
     record = _manifest(home)["lookdev/default"]
     assert record["renderer"] == "softpipe"
-    # back on llvmpipe the re-blessed golden is now the advisory one
+    # back on llvmpipe, the reference rasterizer, a golden blessed elsewhere still binds...
     back = snapshot(home)
-    assert back.returncode == 0 and "ADVISORY lookdev/default" in back.stdout
+    assert back.returncode == 1 and "FAILED lookdev/default" in back.stdout
     assert "golden blessed on softpipe" in back.stdout
+    # ...unless the run accepts that renderer, and then the summary says what was not compared
+    accepted = snapshot(home, "--accept-renderer")
+    assert accepted.returncode == 0 and "ADVISORY lookdev/default" in accepted.stdout
+    assert "not really compared" in accepted.stdout
 
 
 def test_usage_mistakes_end_in_a_message(home: Path) -> None:
@@ -196,3 +200,24 @@ def test_usage_mistakes_end_in_a_message(home: Path) -> None:
     (home / "tests" / "golden" / "manifest.json").write_text("{ nope")
     broken = snapshot(home)
     assert broken.returncode == 2 and "manifest.json:1: not valid JSON" in broken.stderr
+
+
+def test_a_manifest_naming_another_renderer_cannot_turn_failures_green(home: Path) -> None:
+    """Editing manifest.json to name a GPU must not make a broken golden pass on llvmpipe (#17.7)."""
+    path = home / "tests" / "golden" / "manifest.json"
+    data = json.loads(path.read_text())
+    gpu = {"renderer": "NVIDIA GeForce RTX 4090/PCIe/SSE2", "version": "4.6.0 NVIDIA 550.54", "mesa": None}
+    data["reference"] = gpu
+    for record in data["goldens"].values():
+        record.update(gpu)
+    path.write_text(json.dumps(data))
+    golden = home / "tests" / "golden" / "lookdev" / "default.png"
+    imageio.save_png(golden, 1.0 - imageio.load_image(golden))
+    run = snapshot(home, "lookdev")
+    assert run.returncode == 1, run.stdout + run.stderr
+    assert "FAILED lookdev/default" in run.stdout and "golden blessed on NVIDIA" in run.stdout
+    accepted = snapshot(home, "lookdev", "--accept-renderer")
+    assert accepted.returncode == 0, accepted.stdout + accepted.stderr
+    assert "ADVISORY lookdev/default" in accepted.stdout
+    summary = next(ln for ln in accepted.stdout.splitlines() if ln.startswith("snapshot:"))
+    assert "2 of 2 not really compared" in summary

@@ -46,9 +46,11 @@ def test_a_new_set_is_blessed_only_on_llvmpipe(tmp_path: Path) -> None:
 def test_comparisons_bind_only_on_the_blessing_renderer(tmp_path: Path) -> None:
     manifest = _blessed(tmp_path, LLVMPIPE)
     assert manifest.binding("fx/p", Blessing.from_info(LLVMPIPE)) == (True, "")
-    for other in (NEWER_MESA, GPU):
-        binding, why = manifest.binding("fx/p", Blessing.from_info(other))
-        assert not binding and "golden blessed on llvmpipe (LLVM 15.0.6, 256 bits), Mesa 22.3.6" in why
+    binding, why = manifest.binding("fx/p", Blessing.from_info(GPU))
+    assert not binding and "golden blessed on llvmpipe (LLVM 15.0.6, 256 bits), Mesa 22.3.6" in why
+    # another llvmpipe is the reference rasterizer: it binds, with a note, unless accepted
+    binding, why = manifest.binding("fx/p", Blessing.from_info(NEWER_MESA))
+    assert binding and "compared strictly" in why and "Mesa 24.0.1" in why
     assert not manifest.may_bless(Blessing.from_info(NEWER_MESA))[0]  # a Mesa upgrade needs --force
     record = json.loads((tmp_path / "manifest.json").read_text())["goldens"]["fx/p"]
     assert record["renderer"] == LLVMPIPE["renderer"] and record["mesa"] == "22.3.6" and record["size"] == [8, 8]
@@ -108,3 +110,20 @@ def test_parallel_blessings_into_one_folder_keep_every_record(tmp_path: Path) ->
     assert [p.exitcode for p in procs] == [0] * len(keys)
     assert sorted(Manifest(tmp_path).goldens) == keys
     assert sorted(p.name for p in tmp_path.iterdir()) == ["fx", "manifest.json"]  # no lock file left
+
+
+def test_a_foreign_manifest_fails_on_the_reference_rasterizer_unless_accepted(
+    tmp_path: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    """A manifest naming another renderer must not turn every failure into an advisory (#17.7)."""
+    monkeypatch.delenv("FXLAB_ACCEPT_RENDERER", raising=False)
+    manifest = _blessed(tmp_path, GPU)
+    golden = tmp_path / "fx" / "p.png"
+    here = judge("fx/p", Rendered("fx/p", _image(140), renderer=LLVMPIPE), golden, Tolerance(), manifest)
+    assert here.status == "failed" and here.failing and here.binding
+    assert any("golden blessed on NVIDIA" in n for n in here.notes)
+    manifest.accept_renderer = True
+    accepted = judge("fx/p", Rendered("fx/p", _image(140), renderer=LLVMPIPE), golden, Tolerance(), manifest)
+    assert accepted.status == "advisory" and not accepted.failing and not accepted.binding
+    monkeypatch.setenv("FXLAB_ACCEPT_RENDERER", "1")
+    assert Manifest(tmp_path).accept_renderer

@@ -164,7 +164,7 @@ def test_killed_mid_save_keeps_previous_file(target: Path, tmp_path: Path) -> No
             proc.wait()
     assert target.read_text() == OLD
     temps = [n for n in listing(tmp_path) if n.endswith(".tmp")]
-    assert len(temps) == 1 and temps[0].startswith(".chrome.yaml.")  # a kill cannot clean up...
+    assert len(temps) == 1 and temps[0].startswith(".fx-")  # a kill cannot clean up...
     assert (tmp_path / temps[0]).stat().st_size > 1_000_000
     found = list_presets(tmp_path.name, tmp_path / "effect", tmp_path.parent)  # ...lookups ignore it
     assert found == {"chrome": target}
