@@ -17,7 +17,7 @@ from typing import Any
 
 import numpy as np
 import pytest
-from PIL import Image
+from PIL import Image, ImageGrab
 
 from tests.ui.kit import FXLAB, SHOTS, HookClient, copy_effect
 
@@ -71,8 +71,14 @@ def test_opens_and_draws_the_effect(workbench: Workbench, xvfb: str) -> None:
     assert out.shape == (180, 320, 3)
     centre = out[80:100, 150:170].mean(axis=(0, 1))
     assert centre[0] > centre[2] + 40  # the terracotta ball sits in the middle
-    subprocess.run(["import", "-display", xvfb, "-window", "root", str(SHOTS / "01-root.png")], timeout=20,
-                   check=False)
+    # The whole X screen, grabbed through Pillow's XCB support (no ImageMagick needed): the
+    # window shows there at its position, as the workbench itself read it back.
+    root = np.asarray(ImageGrab.grab(xdisplay=xvfb).convert("RGB")).astype(np.int16)
+    Image.fromarray(root.astype(np.uint8)).save(SHOTS / "01-root.png")
+    assert root.shape == (800, 1280, 3)
+    wx, wy = (int(v) for v in st["window_pos"])
+    h, w = window.shape[:2]
+    assert changed_fraction(root[wy:wy + h, wx:wx + w], window.astype(np.int16)) < 0.2
 
 
 def click(xdo: Callable[..., None], st: dict[str, Any], rect: list[float], fx: float = 0.5) -> None:
