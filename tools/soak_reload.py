@@ -169,11 +169,13 @@ class Soak:
         since = time.monotonic()
         r, g, b = self.colour
         if kind in GOOD_KINDS:
+            # always a different value: a save that leaves the text as it was is not a reload
             if kind == "include":
-                b = rng.randrange(256)
+                b = rng.choice([v for v in range(256) if v != b])
                 self.write("common.glsl", common_glsl(b), "good")
             else:
-                r, g = rng.randrange(256), rng.randrange(256)
+                r = rng.choice([v for v in range(256) if v != r])
+                g = rng.randrange(256)
                 self.write("main.frag", main_frag(r, g), kind)
             self.wait(since, broken=False)
             want = (r, g, b)
