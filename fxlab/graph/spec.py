@@ -303,6 +303,10 @@ class EffectSpec:
     passes: tuple[PassSpec, ...] = ()
     snapshot: Mapping[str, object] = field(default_factory=_empty)
     warnings: tuple[GraphDiagnostic, ...] = ()
+    # the `snapshot:` block as parsed, with its lines (a yamlio.LinedDict), and the line of its key:
+    # snapshot settings name file:line in their messages without reading effect.yaml again
+    snapshot_source: object = field(default=None, compare=False)
+    snapshot_line: int = 0
 
     def readable_folders(self) -> list[Path] | None:
         """Folders the effect's files must resolve into (None: anywhere); see fxlab.sandbox."""

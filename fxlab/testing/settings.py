@@ -20,7 +20,7 @@ from pathlib import Path
 from typing import TypeVar
 
 from fxlab import yamlio
-from fxlab.effects import Effect, repo_presets_dir
+from fxlab.effects import Effect
 from fxlab.params.values import closest_name
 from fxlab.presets.store import list_presets
 from fxlab.testing.compare import SnapshotSettingsError, Tolerance, real_number
@@ -136,16 +136,12 @@ def _numbers(raw: object, key: str, where: Where, whole: bool) -> list[float]:
 
 
 def effect_settings(effect: Effect, default_size: tuple[int, int]) -> tuple[tuple[int, int], Tolerance]:
-    """Size and tolerance from effect.yaml's `snapshot:` (lines re-read for messages)."""
+    """Size and tolerance from effect.yaml's `snapshot:` (its lines kept by the effect's spec, for messages)."""
     block = effect.spec.snapshot
     if not block:
         return default_size, Tolerance()
-    try:
-        doc = yamlio.load(effect.spec.path)
-    except (yamlio.YamlError, OSError):
-        doc = None
-    lined = doc.get("snapshot") if isinstance(doc, yamlio.LinedDict) else None
-    where = _where(effect.spec.path, lined, doc.line_of("snapshot") if isinstance(doc, yamlio.LinedDict) else 0)
+    lined = effect.spec.snapshot_source
+    where = _where(effect.spec.path, lined, effect.spec.snapshot_line)
     problems = _Problems()
     problems.attempt(lambda: _check_keys(block, EFFECT_KEYS, where, "effect.yaml"), None)
     size = problems.attempt(lambda: parse_size(block["size"], where), default_size) if "size" in block else default_size
@@ -203,7 +199,7 @@ def _failed(base: Case, problem: str) -> Case:
 
 
 def effect_presets(effect: Effect) -> dict[str, Path]:
-    return list_presets(effect.name, effect.root, repo_presets_dir())
+    return list_presets(effect.name, effect.root, effect.preset_roots)
 
 
 def effect_cases(effect: Effect, default_size: tuple[int, int] = DEFAULT_SIZE) -> list[Case]:

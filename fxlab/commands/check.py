@@ -2,21 +2,25 @@
 
 from __future__ import annotations
 
+import argparse
+import sys
 from collections.abc import Sequence
-from typing import TextIO
+from typing import Any, TextIO
 
-from fxlab.effects import EffectError, list_effects, load_effect, repo_presets_dir
+from fxlab.app.opening import effect_presets, open_effect
+from fxlab.effects import EffectError
 from fxlab.gl.context import GLUnavailable
 from fxlab.graph.compile import compile_plan
 from fxlab.graph.errors import GraphError
 from fxlab.presets.model import PresetError, load_preset
-from fxlab.presets.store import list_presets, shadowed_presets
+from fxlab.presets.store import shadowed_presets
+from fxlab.project import current_project
 from fxlab.testing.settings import snapshot_problems
 
 
 def check_effects(refs: Sequence[str], gl: bool, out: TextIO) -> bool:
     """Report every problem of every effect; True when there were none."""
-    targets = list(refs) or list(list_effects())
+    targets = list(refs) or list(current_project().own_effects())
     ok = True
     for ref in targets:
         problems, notes = check_one(ref, gl)
@@ -34,7 +38,7 @@ def check_one(ref: str, gl: bool) -> tuple[list[str], list[str]]:
     problems: list[str] = []
     notes: list[str] = []
     try:
-        effect = load_effect(ref)
+        effect = open_effect(ref).effect
     except EffectError as exc:
         return exc.messages, notes
     notes += effect.warnings
@@ -56,8 +60,8 @@ def check_one(ref: str, gl: bool) -> tuple[list[str], list[str]]:
         except GLUnavailable as exc:
             problems.append(str(exc))
     problems += snapshot_problems(effect)
-    presets = list_presets(effect.name, effect.root, repo_presets_dir())
-    problems += shadowed_presets(effect.name, effect.root, repo_presets_dir())
+    presets = effect_presets(effect)
+    problems += shadowed_presets(effect.name, effect.root, effect.preset_roots)
     if not presets:
         notes.append("no presets")
     for path in presets.values():
@@ -68,3 +72,17 @@ def check_one(ref: str, gl: bool) -> tuple[list[str], list[str]]:
         except PresetError as exc:
             problems += [str(i) for i in exc.issues]
     return problems, notes
+
+
+def cmd_check(args: argparse.Namespace) -> int:
+    ok = check_effects(args.effects, gl=not args.no_gl, out=sys.stdout)
+    return 0 if ok else 1
+
+
+def register(sub: Any) -> None:
+    """Add `fxlab check`."""
+    text = "compile every shader and validate every preset"
+    p = sub.add_parser("check", help=text, description=text)
+    p.add_argument("effects", nargs="*", help="effects to check (default: all)")
+    p.add_argument("--no-gl", action="store_true", help="validate without compiling")
+    p.set_defaults(func=cmd_check)
