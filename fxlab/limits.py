@@ -59,6 +59,12 @@ INCLUDES = Limit("#include directives expanded", 10_000, "FXLAB_MAX_INCLUDES")
 MESH_VERTICES = Limit("vertices", 4_000_000, "FXLAB_MAX_MESH_VERTICES")
 """One generated or loaded mesh (4M vertices is about 130 MB of attributes)."""
 
+MESH_FILE_BYTES = Limit("bytes", 256_000_000, "FXLAB_MAX_MESH_FILE_BYTES")
+"""One OBJ/glTF/GLB file (trimesh reads it whole, several times its size in memory)."""
+
+ARRAY_VALUES = Limit("values", 4 * 16384 * 16384, "FXLAB_MAX_ARRAY_VALUES")
+"""One .npy texture: as many values as a 16384² RGBA image (a 3d volume is counted the same way)."""
+
 IMAGE_PIXELS = Limit("pixels", 16384 * 16384, "FXLAB_MAX_IMAGE_PIXELS")
 """One image file; 16384 per side is fxlab's limit on any target (graph.spec.MAX_SIDE)."""
 

@@ -14,7 +14,7 @@ from typing import Any
 
 import numpy as np
 
-from fxlab import imageio
+from fxlab import imageio, limits
 from fxlab.gl.context import GL_EXCEPTIONS
 from fxlab.gl.formats import get_format
 from fxlab.gl.targets import RenderTarget, clear_attachments, copy_target, create_target
@@ -114,6 +114,9 @@ def _input_data(res: ResourceSpec, root: Path, components: int) -> np.ndarray:
         return imageio.load_cross(files[0], components)
     path = files[0]
     if path.suffix == ".npy":
+        header = np.load(path, allow_pickle=False, mmap_mode="r")  # the shape first: refuse before reading
+        limits.ARRAY_VALUES.check(str(path), int(header.size))
+        del header  # no mapping may outlive this call: a file rewritten in place would fault it
         arr = np.load(path, allow_pickle=False)
         spatial = 3 if res.kind in ("3d", "2d_array") else 2
         if arr.ndim == spatial:

@@ -16,6 +16,7 @@ from typing import Any
 
 import numpy as np
 
+from fxlab import limits
 from fxlab.scene.mesh import MeshData, SceneError, merge_meshes
 
 SUPPORTED_SUFFIXES = (".obj", ".gltf", ".glb")
@@ -56,6 +57,9 @@ def load_mesh(path: Path | str) -> MeshData:
         raise SceneError(
             f"mesh file {p} does not exist" if not p.exists() else f"mesh file {p} is not a file"
         )
+    size = p.stat().st_size
+    if size > limits.MESH_FILE_BYTES.value:
+        raise SceneError(limits.MESH_FILE_BYTES.message(f"mesh file {p}", size))
     try:
         import trimesh
 

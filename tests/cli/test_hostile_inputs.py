@@ -358,3 +358,28 @@ def test_a_read_only_preset_is_replaced_only_when_forced(tmp_path: Path) -> None
     assert "0.25" in path.read_text() and sorted(os.listdir(tmp_path)) == ["p.yaml"]
     save_preset(Preset("fx", "p", {"wrap": 0.5}), params, path, force=True)
     assert "0.5" in path.read_text() and stat.S_IMODE(path.stat().st_mode) == 0o444
+
+
+@pytest.mark.gl
+def test_huge_npy_textures_and_mesh_files_are_refused_before_reading(tmp_path: Path,
+                                                                   monkeypatch: pytest.MonkeyPatch) -> None:
+    import numpy as np
+
+    folder = flat_effect(tmp_path / "fx", extra="    reads: {tex: vol}\nresources:\n  vol: {file: big.npy}\n",
+                         files={"main.frag": FLAT.replace("out vec4", "uniform sampler2D tex;\nout vec4")})
+    big = np.lib.format.open_memmap(folder / "big.npy", mode="w+", dtype=np.float32, shape=(4096, 4096, 4))
+    del big  # a sparse 256 MB file: cheap to make
+    res = run_fxlab("render", str(folder), "--size", "8x8", "--out", str(tmp_path / "o.png"),
+                    env={"FXLAB_MAX_ARRAY_VALUES": "1000000"})  # fmt: skip
+    refused(res, "big.npy", "67,108,864 values", "FXLAB_MAX_ARRAY_VALUES")
+    mesh = tmp_path / "m" / "mesh.obj"
+    mesh.parent.mkdir()
+    mesh.write_text("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n" + "# padding\n" * 1000)
+    from fxlab.scene.loaders import load_mesh
+    from fxlab.scene.mesh import SceneError
+
+    monkeypatch.setenv("FXLAB_MAX_MESH_FILE_BYTES", "1000")
+    with pytest.raises(SceneError, match="FXLAB_MAX_MESH_FILE_BYTES"):
+        load_mesh(mesh)
+    monkeypatch.delenv("FXLAB_MAX_MESH_FILE_BYTES")
+    assert len(load_mesh(mesh).positions) == 3
