@@ -58,6 +58,25 @@ def finite_float(text: str) -> float:
     return value
 
 
+MAX_FRAMES = 10_000
+"""Frames one render may run (as many as a snapshot case may ask for)."""
+
+
+def whole_number(lo: int, hi: int) -> Any:
+    """An argparse type: a whole number in lo..hi."""
+
+    def parse(text: str) -> int:
+        try:
+            value = int(text)
+        except ValueError:
+            raise argparse.ArgumentTypeError(f"expected a whole number, got '{text}'") from None
+        if not lo <= value <= hi:
+            raise argparse.ArgumentTypeError(f"must be {lo}..{hi}, got {value}")
+        return value
+
+    return parse
+
+
 def note_stream(out: str | Path) -> Any:
     """Where to say 'wrote': stderr when the data itself went to stdout or a device."""
     import sys

@@ -10,7 +10,7 @@ from collections.abc import Callable
 from pathlib import Path
 from typing import Any
 
-from fxlab.app.usage import finite_float, note_stream, parse_size
+from fxlab.app.usage import MAX_FRAMES, finite_float, note_stream, parse_size, whole_number
 
 DEFAULT_EFFECT = "suit"
 
@@ -256,8 +256,9 @@ def register(sub: Any) -> None:
     p.add_argument("--preset", help="preset name of the effect or a path to a preset file")
     p.add_argument("--size", type=parse_size, default=(512, 512), metavar="WxH")
     p.add_argument("--time", type=finite_float, default=0.0)
-    p.add_argument("--frame", type=int, default=0)
-    p.add_argument("--frames", type=int, default=1, help="frames to run (for persistent resources)")
+    p.add_argument("--frame", type=whole_number(0, 2**31 - 1), default=0)
+    p.add_argument("--frames", type=whole_number(1, MAX_FRAMES), default=1,
+                   help=f"frames to run (for persistent resources), 1..{MAX_FRAMES}")
     p.add_argument("--out", help="PNG path (default out/EFFECT.png)")
     p.add_argument("--pass", dest="pass_name", metavar="NAME", help="dump what this pass writes instead")
     p.add_argument("--raw", metavar="FILE.npy", help="write the data unquantised as .npy")

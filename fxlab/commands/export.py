@@ -13,6 +13,7 @@ import sys
 from collections.abc import Callable
 from pathlib import Path
 
+from fxlab.atomic import is_stream
 from fxlab.export.common import FORMATS, ExportError, ExportJob, ExportResult, ImportResult, prepare
 
 SUFFIX = {"json": ".json", "header": ".h", "glsl": "", "unity": "", "godot": ""}
@@ -77,7 +78,7 @@ def _refuse_overwrite(sources: frozenset[Path], target: Path, folder: bool, expl
         return
     if resolved in sources:
         raise ExportError([f"{target}: is one of the effect's own source files; choose another --out"])
-    if explicit and target.exists() and not force:
+    if explicit and target.exists() and not force and not is_stream(target):
         raise ExportError([f"{target}: exists; pass --force to replace it"])
 
 

@@ -20,7 +20,7 @@ from typing import Any
 import numpy as np
 
 from fxlab import imageio
-from fxlab.atomic import atomic_write_text
+from fxlab.atomic import WriteError, atomic_write_text
 from fxlab.testing.compare import difference
 from fxlab.testing.golden import Outcome
 
@@ -71,6 +71,8 @@ class Report:
     def __init__(self, root: Path, title: str = "fxlab snapshot report") -> None:
         self.root = Path(root)
         self.title = title
+        if self.root.exists() and not self.root.is_dir():
+            raise WriteError(self.root, "the report goes into a folder, and this is not one")
 
     @property
     def index(self) -> Path:

@@ -383,3 +383,26 @@ def test_huge_npy_textures_and_mesh_files_are_refused_before_reading(tmp_path: P
         load_mesh(mesh)
     monkeypatch.delenv("FXLAB_MAX_MESH_FILE_BYTES")
     assert len(load_mesh(mesh).positions) == 3
+
+
+# --- beyond the list ---------------------------------------------------------------------------------------
+
+
+@pytest.mark.parametrize(("flag", "value"), [("--frames", "-1"), ("--frames", "100000000"), ("--frame", "-5")])
+def test_frame_counts_are_bounded(tmp_path: Path, flag: str, value: str) -> None:
+    refused(run_fxlab("render", "lookdev", f"{flag}={value}", "--out", str(tmp_path / "o.png")), flag, "must be")
+    assert not (tmp_path / "o.png").exists()
+
+
+@pytest.mark.gl
+def test_a_snapshot_report_onto_a_file_is_refused(tmp_path: Path) -> None:
+    report = tmp_path / "report"
+    report.write_text("mine")
+    refused(run_fxlab("snapshot", "lookdev", "--report", str(report)), "the report goes into a folder")
+    assert report.read_text() == "mine"
+
+
+def test_export_to_a_device_needs_no_force() -> None:
+    res = run_fxlab("export", "lookdev", "--to", "json", "--out", "/dev/null")
+    assert res.returncode == 0, res.stderr
+    assert stat.S_ISCHR(os.stat("/dev/null").st_mode)
