@@ -32,6 +32,7 @@ def probe(tmp_path_factory: pytest.TempPathFactory) -> Effect:
     cam = load_effect(IRIS).spec.camera
     yaml = f"""
 output: out
+allow_outside: true  # the shipped effect's shader, from a test folder
 camera: {{type: perspective, fov: {cam.fov}, distance: {cam.distance}, yaw: {cam.yaw}, pitch: {cam.pitch}}}
 resources:
   out: {{kind: 2d, format: rgba32f, size: [{SIZE}, {SIZE}]}}

@@ -157,6 +157,7 @@ def quad_effect(folder: Path, tilt: np.ndarray) -> Effect:
     reads = ", ".join(f"{k}: {k}" for k in [*COLORS, *SCALARS, "normalMap"]) + ", envMap: env"
     yaml = f"""
 output: out
+allow_outside: true  # the shipped effect's shader, from a test folder
 camera: {{type: orthographic, extent: [-1, 1, -1, 1], distance: 3, yaw: 0, pitch: 0, near: 0.1, far: 10}}
 meshes:
   quad: {{generator: plane, size: [2, 2], rotate: [90, 0, 0]}}

@@ -1,6 +1,7 @@
 name: indirect_blur
 description: Test-only - a constant or linear field on a float cube through effects/indirect's three cylindrical blurs
 include_paths: [../../../../effects/indirect/glsl]
+allow_outside: true  # runs the shipped effect's own pass shaders from beside it
 resources:
   src: {kind: cube, format: rgba32f, size: 96}
   bx: {kind: cube, format: rgba32f, size: 96}

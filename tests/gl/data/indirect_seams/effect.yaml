@@ -1,6 +1,7 @@
 name: indirect_seams
 description: Test-only - the room's radiance cube blurred by effects/indirect's blur and by a plain per-face blur, probed across the twelve edges
 include_paths: [../../../../effects/indirect/glsl]
+allow_outside: true  # runs the shipped effect's own pass shaders from beside it
 output: probeReal
 meshes:
   room: {generator: room, size: [5, 3, 5]}

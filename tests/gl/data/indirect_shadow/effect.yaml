@@ -1,6 +1,7 @@
 name: indirect_shadow
 description: Test-only - a sphere drawn into a cube's alpha by effects/indirect's shadow pass, blurred, and looked up
 include_paths: [../../../../effects/indirect/glsl]
+allow_outside: true  # runs the shipped effect's own pass shaders from beside it
 output: probe
 meshes:
   ball: {generator: sphere, radius: 0.5, segments: [96, 48], translate: [1.2, 0.4, -0.7]}
