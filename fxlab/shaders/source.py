@@ -254,6 +254,9 @@ class _Expander:
         self.allowed = None if allowed is None else [Path(p).resolve() for p in allowed]
         self.size = 0  # bytes emitted so far
         self.includes = 0  # include directives expanded so far
+        self._found: dict[tuple[str, Path], tuple[Path | None, list[Path]]] = {}
+        self._resolved: dict[Path, Path] = {}
+        self._inside: set[Path] = set()  # includes already found inside the allowed folders
         self.files: list[_File] = []
         self.by_path: dict[Path, _File] = {}
         self.dependencies: set[Path] = set()
@@ -274,7 +277,7 @@ class _Expander:
         return info
 
     def load(self, path: Path, display: str, where: SourceLocation | None) -> tuple[Path, _File]:
-        resolved = path.resolve()
+        resolved = self._resolved.get(path) or self._resolved.setdefault(path, path.resolve())
         known = self.by_path.get(resolved)
         if known is not None:
             return resolved, known
@@ -290,12 +293,18 @@ class _Expander:
 
 
     def find(self, name: str, base_dir: Path) -> tuple[Path | None, list[Path]]:
+        key = (name, base_dir)  # a file included from many places is looked up once
+        if key in self._found:
+            return self._found[key]
         searched = [base_dir, *self.include_paths]
+        result: tuple[Path | None, list[Path]] = (None, searched)
         for folder in searched:
             candidate = folder / name
             if candidate.is_file():
-                return candidate, searched
-        return None, searched
+                result = (candidate, searched)
+                break
+        self._found[key] = result
+        return result
 
     def emit_file(self, info: _File, base_dir: Path, start: int, unconditional: bool) -> None:
         """Append the lines of one file from index ``start``, expanding its includes."""
@@ -347,7 +356,11 @@ class _Expander:
         if len(self.stack) >= limits.INCLUDE_DEPTH.value:
             raise ShaderSourceError(limits.INCLUDE_DEPTH.message(f'#include "{name}"', len(self.stack) + 1), here)
         found, searched = self.find(name, base_dir)
-        outside = None if found is None else outside_message(found, self.allowed, "include", name)
+        outside = None
+        if found is not None and found not in self._inside:
+            outside = outside_message(found, self.allowed, "include", name)
+            if outside is None:
+                self._inside.add(found)
         if outside is not None:
             raise ShaderSourceError(outside + " or add its folder to include_paths", here)
         if found is None:
