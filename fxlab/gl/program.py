@@ -9,6 +9,7 @@ from typing import Any
 import moderngl
 import numpy as np
 
+from fxlab.gl import rawgl
 from fxlab.shaders.errors import Diagnostic, format_diagnostics, parse_log
 from fxlab.shaders.source import ExpandedSource
 
@@ -128,6 +129,10 @@ def build_program(
     sources = {"vertex": vertex, "fragment": fragment}
     if geometry is not None:
         sources["geometry"] = geometry
+    failed = {stage: log for stage, src in sources.items() if (log := rawgl.compile_error(stage, src.text)) is not None}
+    if failed:  # never hand moderngl a stage that does not compile: it would leak the objects
+        message = "\n\n".join(f"{stage}_shader\n{'=' * 16}\n{log}" for stage, log in failed.items())
+        raise _build_error(message, sources)
     try:
         handle = ctx.program(
             vertex_shader=vertex.text,

@@ -67,6 +67,19 @@ class _GL:
         self.clear.argtypes = [u]
         self.blit_framebuffer = lib.glBlitFramebuffer
         self.blit_framebuffer.argtypes = [i, i, i, i, i, i, i, i, u, u]
+        self.create_shader = lib.glCreateShader
+        self.create_shader.argtypes = [u]
+        self.create_shader.restype = u
+        self.shader_source = lib.glShaderSource
+        self.shader_source.argtypes = [u, i, ctypes.POINTER(ctypes.c_char_p), vp]
+        self.compile_shader = lib.glCompileShader
+        self.compile_shader.argtypes = [u]
+        self.get_shader_iv = lib.glGetShaderiv
+        self.get_shader_iv.argtypes = [u, u, ctypes.POINTER(i)]
+        self.get_shader_info_log = lib.glGetShaderInfoLog
+        self.get_shader_info_log.argtypes = [u, i, ctypes.POINTER(i), ctypes.c_char_p]
+        self.delete_shader = lib.glDeleteShader
+        self.delete_shader.argtypes = [u]
 
 
 @cache
@@ -201,3 +214,36 @@ def blit(src_fbo: int, dst_fbo: int, width: int, height: int, depth: bool) -> No
     bits = GL_DEPTH_BUFFER_BIT if depth else GL_COLOR_BUFFER_BIT
     g.blit_framebuffer(0, 0, width, height, 0, 0, width, height, bits, GL_NEAREST)
     g.bind_framebuffer(GL_FRAMEBUFFER, dst_fbo)
+
+
+SHADER_TYPES = {"vertex": 0x8B31, "fragment": 0x8B30, "geometry": 0x8DD9}
+_COMPILE_STATUS, _INFO_LOG_LENGTH = 0x8B81, 0x8B84
+
+
+def compile_error(stage: str, text: str) -> str | None:
+    """Compile one stage on its own and delete it again: its info log if it fails, else None.
+
+    moderngl (5.13) does not delete the shader and program objects of a program whose stage
+    fails to compile: about 7 KB per failed build stays behind, which a live-reload session
+    full of half-typed shaders piles up. Compiling each stage here first, and deleting it,
+    keeps failed builds out of moderngl.
+    """
+    g = gl()
+    shader = g.create_shader(SHADER_TYPES[stage])
+    if not shader:
+        return None  # let moderngl report what is wrong with the context
+    try:
+        src = ctypes.c_char_p(text.encode("utf-8"))
+        g.shader_source(shader, 1, ctypes.byref(src), None)
+        g.compile_shader(shader)
+        ok = ctypes.c_int()
+        g.get_shader_iv(shader, _COMPILE_STATUS, ctypes.byref(ok))
+        if ok.value:
+            return None
+        size = ctypes.c_int()
+        g.get_shader_iv(shader, _INFO_LOG_LENGTH, ctypes.byref(size))
+        buf = ctypes.create_string_buffer(max(size.value, 1))
+        g.get_shader_info_log(shader, len(buf), None, buf)
+        return buf.value.decode("utf-8", errors="replace")
+    finally:
+        g.delete_shader(shader)
