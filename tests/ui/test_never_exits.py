@@ -9,7 +9,7 @@ import contextlib
 import os
 import signal
 import subprocess
-from collections.abc import Iterator
+from collections.abc import Callable, Iterator
 from pathlib import Path
 
 import pytest
@@ -51,7 +51,8 @@ def base(tmp_path: Path) -> Iterator[Path]:
     yield tmp_path
 
 
-def test_unexpected_errors_are_log_lines_and_the_window_stays(base: Path, xvfb: str) -> None:
+def test_unexpected_errors_are_log_lines_and_the_window_stays(base: Path, xvfb: str,
+                                                             xdo: Callable[..., None]) -> None:
     effect = copy_effect(base / "fx")
     # With the depth limit raised past what Python's recursion allows, a 600-file include chain
     # raises RecursionError, an exception no reload handler names.
@@ -66,10 +67,14 @@ def test_unexpected_errors_are_log_lines_and_the_window_stays(base: Path, xvfb: 
         st = client.wait_for(lambda s: s["broken"] and any("RecursionError" in e for e in s["errors"]), timeout=30)
         assert bench.proc.poll() is None and st["rendered_frames"] >= 1
 
-        # F12's screenshot (the session call F12 makes, to its default folder) with that folder
-        # blocked by a file: a log line, not an exit
+        # F12 with the screenshot folder blocked by a file: a log line, not an exit
         (base / "out").write_text("not a folder")
-        assert not client.call("screenshot", what="viewport")["ok"]
+        click_at = client.state()
+        wx, wy = click_at["window_pos"]
+        x0, y0, x1, y1 = click_at["image_rect"]
+        xdo("mousemove", str(int(wx + (x0 + x1) / 2)), str(int(wy + (y0 + y1) / 2)))
+        xdo("click", "1")
+        xdo("key", "F12")
         client.wait_for(lambda s: any(e["text"].startswith("screenshot failed") for e in s["log"]), timeout=15)
         assert any("is a file, not a folder" in e for e in bench.errors_logged())
 
