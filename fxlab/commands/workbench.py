@@ -31,8 +31,6 @@ def register(subparsers: Any) -> None:
                    "(default out/workbench.png)")
     p.add_argument("--quit-after", type=float, metavar="SECONDS", help="close the window after this long")
     p.add_argument("--log", action="store_true", help="echo the log panel to stderr")
-    p.add_argument("--recover", action="store_true",
-                   help="bring back the unsaved values of a session that crashed or was stopped")
     p.add_argument("--hook", type=Path, help=argparse.SUPPRESS)  # test/benchmark control channel
     p.set_defaults(func=cmd_open)
 
@@ -50,5 +48,5 @@ def cmd_open(args: argparse.Namespace) -> int:
     return run_workbench(
         args.effect, args.preset, render_size=args.size, window_size=args.window, paused=args.paused,
         hook_dir=hook, echo_log=args.log, quit_after=args.quit_after, screenshot_after=args.screenshot_after,
-        screenshot_path=args.screenshot_path, recover=args.recover,
+        screenshot_path=args.screenshot_path,
     )

@@ -9,9 +9,7 @@ up at once without burning a core while the designer thinks.
 
 from __future__ import annotations
 
-import contextlib
 import os
-import signal
 import sys
 import time
 import warnings
@@ -34,23 +32,6 @@ from fxlab.ui.viewport import Viewport
 
 def _clamp(v: float, lo: float, hi: float) -> int:
     return int(min(max(v, lo), hi))
-
-CRASH_FRAMES = 120  # the same unexpected error this many frames in a row ends the loop (edits kept)
-
-
-class _Stopped(Exception):  # noqa: N818 - not an error: the process was told to stop
-    """SIGTERM or SIGHUP: leave the loop through the same path as a crash, so edits are kept."""
-
-    def __init__(self, number: int) -> None:
-        super().__init__(signal.Signals(number).name)
-        self.number = number
-
-
-def _stop(number: int, _frame: object) -> None:
-    raise _Stopped(number)
-
-
-_STOP_SIGNALS = tuple(getattr(signal, n) for n in ("SIGTERM", "SIGHUP") if hasattr(signal, n))
 
 FIXED = imgui.WindowFlags_.no_move | imgui.WindowFlags_.no_resize | imgui.WindowFlags_.no_collapse
 IDLE_WAIT_S = 0.25
@@ -95,7 +76,6 @@ class Workbench:
         self.quit = False
         self._last = time.monotonic()
         self._idle = 0
-        self._failures, self._last_failure = 0, ""
 
     # -- window facts (hooks and tests) ---------------------------------------------------
 
@@ -123,17 +103,12 @@ class Workbench:
             glfw.wait_events_timeout(IDLE_WAIT_S)
         now = time.monotonic()
         dt, self._last = now - self._last, now
+        plan = self.session.poll()
+        if plan is not None and plan.textures:
+            self.params.forget_thumbnails()
+        self.session.advance(dt)
         t0 = time.perf_counter()
-        try:
-            plan = self.session.poll()
-            if plan is not None and plan.textures:
-                self.params.forget_thumbnails()
-            self.session.advance(dt)
-            t0 = time.perf_counter()
-            rendered = self.session.render()
-        except Exception as exc:  # noqa: BLE001 - the window stays; the log says what went wrong
-            plan, rendered = None, False
-            self._unexpected(exc)
+        rendered = self.session.render()
         if self.hook is not None:  # after the render: a reported state is what the output shows
             self.hook.poll()
         self.platform.new_frame()
@@ -166,33 +141,10 @@ class Workbench:
                 time.sleep(spare)
         return True
 
-    def _unexpected(self, exc: Exception) -> None:
-        """An error no handler foresaw, in the frame loop: logged; the same error every frame is a crash."""
-        text = f"{type(exc).__name__}: {exc}"
-        self._failures = self._failures + 1 if text == self._last_failure else 1
-        if self._failures == 1:
-            self.session.log.add("error", f"unexpected error (the window stays; please report it): {text}")
-        self._last_failure = text
-        if self._failures >= CRASH_FRAMES:
-            raise RuntimeError(f"the same error in {CRASH_FRAMES} frames in a row: {text}") from exc
-
-    def _keep_edits(self, why: str) -> None:
-        """Last resort: the current values to a recovery preset that the next `fxlab open` offers."""
-        from fxlab.app.recovery import write_recovery
-
-        s = self.session
-        if not s.model.dirty:
-            return
-        path = write_recovery(s.effect.root, s.effect.name, s.model.params, dict(s.model.values),
-                              s.model.preset_name)  # fmt: skip
-        where = f"kept in {path}; `fxlab open {s.effect.name} --recover` brings them back" if path else "lost"
-        print(f"fxlab open: {why}; the unsaved values were {where}", file=sys.stderr)
-
     def run(self, quit_after: float | None = None, screenshot_after: float | None = None,
             screenshot_path: Path | None = None) -> int:
         start = time.monotonic()
         shot_done = screenshot_after is None
-        previous = {sig: signal.signal(sig, _stop) for sig in _STOP_SIGNALS}
         try:
             while True:
                 elapsed = time.monotonic() - start
@@ -204,17 +156,8 @@ class Workbench:
                 if not self.step():
                     break
         except KeyboardInterrupt:
-            self._keep_edits("interrupted")
-            return 130
-        except _Stopped as stop:
-            self._keep_edits(f"stopped by {stop}")
-            return 128 + stop.number
-        except Exception as exc:  # noqa: BLE001 - reported, and the edits kept, instead of lost
-            self._keep_edits(f"the workbench stopped on an unexpected error ({type(exc).__name__}: {exc})")
-            return 1
+            pass
         finally:
-            for sig, handler in previous.items():
-                signal.signal(sig, handler)
             self.close()
         return 0
 
@@ -318,27 +261,8 @@ def run_workbench(effect: str, preset: str | None = None, **options: Any) -> int
         print(f"fxlab: {problem}", file=sys.stderr)
         return 2
     from fxlab.app.opening import open_effect
-    from fxlab.app.recovery import discard, read_recovery
 
-    recover = bool(options.pop("recover", False))
     opened = open_effect(effect, preset)  # an unknown or broken effect or preset fails here, before a window opens
-    found = read_recovery(opened.effect.root, opened.effect.name, opened.effect.params)
-    if found is not None and recover and preset is None and found.edits_of is not None:
-        with contextlib.suppress(Exception):  # the preset they were edits of, when it is still there
-            opened = open_effect(effect, found.edits_of)
     run_opts = {k: options.pop(k) for k in ("quit_after", "screenshot_after", "screenshot_path") if k in options}
     bench = Workbench(opened, **options)
-    log = bench.session.log
-    if found is not None and recover:
-        bench.session.model.apply(dict(found.preset.values), "values recovered from the last session")
-        discard(found.path)
-        log.add("warning", f"recovered the unsaved values of the last session ({found.preset.description}); "
-                           "save them, or undo to drop them")  # fmt: skip
-    elif found is not None:
-        offer = (f"the last session of {opened.effect.name} ended with unsaved values, kept in {found.path}; "
-                 f"`fxlab open {effect} --recover` brings them back")
-        print(f"fxlab open: {offer}", file=sys.stderr)
-        log.add("warning", offer)
-    elif recover:
-        log.add("info", "--recover: no unsaved values were waiting for this effect")
     return bench.run(**run_opts)
