@@ -204,4 +204,6 @@ def load(path: str | Path) -> Any:
         text = p.read_text(encoding="utf-8")
     except UnicodeDecodeError:
         raise YamlError(str(p), None, "file is not UTF-8 text") from None
+    except OSError as exc:  # a folder where the file was, a file that went away since the stat...
+        raise YamlError(str(p), None, f"cannot read: {exc.strerror or exc}") from None
     return loads(text, str(p))

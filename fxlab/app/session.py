@@ -173,8 +173,18 @@ class Session:
         return plan
 
     def reload_effect(self, reasons: list[str], first_event: float | None = None, same_effect: bool = False) -> bool:
+        """Load and build the edited effect; on any failure, whatever raised it, keep the last good one."""
         t0 = time.monotonic()
         why = "; ".join(reasons) or "manual reload"
+        try:
+            return self._reload(reasons, first_event, same_effect, t0, why)
+        except Exception as exc:  # noqa: BLE001 - no error of a reload may close the window
+            bind_screen(self.ctx)
+            self._fail([f"{type(exc).__name__}: {exc}"], f"reload failed ({why}); still showing the last good image")
+            self._record(reasons, first_event, t0, ok=False)
+            return False
+
+    def _reload(self, reasons: list[str], first_event: float | None, same_effect: bool, t0: float, why: str) -> bool:
         try:
             effect = self.effect if same_effect else load_effect(self.effect.root, self.project)
         except EffectError as exc:
@@ -253,6 +263,9 @@ class Session:
             for issue in exc.issues:
                 self.log.add(issue.severity, str(issue))
             return False
+        except Exception as exc:  # noqa: BLE001 - an unreadable preset file is a message, not an exit
+            self.log.add("error", f"could not load preset {ref}: {exc}")
+            return False
         for issue in issues:
             self.log.add("warning", str(issue))
         self._preset = preset
@@ -264,7 +277,7 @@ class Session:
         """A preset's values without applying them (for the A/B slots)."""
         try:
             preset, _, _ = read_preset(self.effect, ref, params=self.model.params)
-        except PresetError as exc:
+        except Exception as exc:  # noqa: BLE001 - PresetError and anything a broken file raises
             self.log.add("error", str(exc))
             return None
         return dict(preset.values)
@@ -293,7 +306,7 @@ class Session:
             if self.watcher is not None:
                 self.watcher.note_own_write(path, dump_preset(preset, self.model.params))
             save_preset(preset, self.model.params, path)
-        except (PresetError, OSError) as exc:
+        except Exception as exc:  # noqa: BLE001 - a failed save is a message; the edits stay in the window
             self.log.add("error", f"could not save preset {name}: {exc}")
             return None
         if self.watcher is not None and path.parent not in self.watcher.directories:
@@ -379,10 +392,14 @@ class Session:
             self.log.add("error", "nothing rendered yet: no screenshot")
             return None
         target = path or Path("out") / "screenshots" / f"{self.effect.name}-{time.strftime('%Y%m%d-%H%M%S')}.png"
-        image = self.renderer.output_image()
-        if image.ndim == 4:
-            image = image[0]
-        out = imageio.save_png(target, image)
+        try:
+            image = self.renderer.output_image()
+            if image.ndim == 4:
+                image = image[0]
+            out = imageio.save_png(target, image)
+        except Exception as exc:  # noqa: BLE001 - an unwritable folder must not close the window
+            self.log.add("error", f"screenshot failed: {exc}")
+            return None
         self.log.add("info", f"screenshot {out} ({image.shape[1]}x{image.shape[0]})")
         return out
 

@@ -88,8 +88,8 @@ class Hook:
             if op in ("undo", "redo"):
                 label = s.model.undo() if op == "undo" else s.model.redo()
                 return {"ok": True, "label": label}
-            if op == "screenshot":  # what == "viewport": the output at render resolution
-                out = s.screenshot(Path(cmd["path"]))
+            if op == "screenshot":  # what == "viewport": the output at render resolution (no path: as F12 does)
+                out = s.screenshot(Path(cmd["path"]) if cmd.get("path") else None)
                 return {"ok": out is not None, "path": str(out)}
             if op == "load_preset":
                 return {"ok": s.switch_preset(cmd["name"])}
