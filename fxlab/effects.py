@@ -144,9 +144,11 @@ def _expand_pass(spec: EffectSpec, p: PassSpec, project_includes: Sequence[Path]
     defines: dict[str, object] = dict(spec.defines)
     defines.update(dict(p.defines))
     paths = list(spec.include_paths) + list(project_includes) + [BUILTIN_SHADERS.parent]
+    readable = spec.readable_folders()  # the project's include folders are readable too
+    folders = None if readable is None else [*readable, *(Path(f).resolve() for f in project_includes)]
 
     def one(name: str) -> ExpandedSource:
-        return expand(resolve_shader_path(spec, name), paths, defines)
+        return expand(resolve_shader_path(spec, name), paths, defines, allowed=folders)
 
     return PassSources(
         vertex=one(p.vertex or FULLSCREEN_VERTEX),
@@ -161,9 +163,13 @@ def _expand_generated(spec: EffectSpec, gen: GeneratedPass, p: PassSpec,
     defines: dict[str, object] = dict(spec.defines)
     defines.update(dict(p.defines))
     paths = list(project_includes) + [BUILTIN_SHADERS.parent]
-    vertex = (expand_text(gen.vertex, gen.vertex_name, spec.root, paths, defines, virtual=gen.virtual)
+    readable = spec.readable_folders()  # the same folder rule as effect folders (fxlab.sandbox)
+    folders = None if readable is None else [*readable, *(Path(f).resolve() for f in project_includes)]
+    vertex = (expand_text(gen.vertex, gen.vertex_name, spec.root, paths, defines, allowed=folders,
+                          virtual=gen.virtual)
               if gen.vertex is not None else expand(BUILTIN_SHADERS / "fullscreen.vert", paths, defines))  # fmt: skip
-    fragment = expand_text(gen.fragment, gen.fragment_name, spec.root, paths, defines, virtual=gen.virtual)
+    fragment = expand_text(gen.fragment, gen.fragment_name, spec.root, paths, defines, allowed=folders,
+                           virtual=gen.virtual)
     return PassSources(vertex=vertex, fragment=fragment)
 
 

@@ -12,7 +12,8 @@ from fxlab.effects import EffectError
 from fxlab.gl.context import GLUnavailable
 from fxlab.graph.compile import compile_plan
 from fxlab.graph.errors import GraphError
-from fxlab.presets.model import PresetError
+from fxlab.presets.model import PresetError, load_preset
+from fxlab.presets.store import shadowed_presets
 from fxlab.project import current_project
 from fxlab.testing.settings import snapshot_problems
 
@@ -60,6 +61,7 @@ def check_one(ref: str, gl: bool) -> tuple[list[str], list[str]]:
             problems.append(str(exc))
     problems += snapshot_problems(effect)
     presets = effect_presets(effect)
+    problems += shadowed_presets(effect.name, effect.root, effect.preset_roots)
     if not presets:
         notes.append("no presets")
     for path in presets.values():

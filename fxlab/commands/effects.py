@@ -10,7 +10,7 @@ from collections.abc import Callable
 from pathlib import Path
 from typing import Any
 
-from fxlab.app.usage import parse_size
+from fxlab.app.usage import MAX_FRAMES, finite_float, note_stream, parse_size, whole_number
 
 DEFAULT_EFFECT = "suit"
 
@@ -151,8 +151,10 @@ def cmd_graph(args: argparse.Namespace) -> int:
         if args.dot == "-":
             print(text)
         else:
-            Path(args.dot).write_text(text)
-            print(f"wrote {args.dot}")
+            from fxlab.atomic import atomic_write_text
+
+            atomic_write_text(Path(args.dot), text + "\n")
+            print(f"wrote {args.dot}", file=note_stream(args.dot))
         return 0
     print(plan.describe(args.size))
     return 0
@@ -178,13 +180,13 @@ def cmd_render(args: argparse.Namespace) -> int:
         print(f"warning: {w}", file=sys.stderr)
     data = outcome.image
     if args.raw:
-        np.save(args.raw, data.astype(np.float32) if data.dtype != np.uint8 else data)
-        print(f"wrote {args.raw} (shape {tuple(data.shape)}, {data.dtype})")
+        imageio.save_npy(args.raw, data.astype(np.float32) if data.dtype != np.uint8 else data)
+        print(f"wrote {args.raw} (shape {tuple(data.shape)}, {data.dtype})", file=note_stream(args.raw))
     if args.out or not args.raw:
         out = Path(args.out or f"out/{effect.name}.png")
         image = _to_picture(data, normalize=args.normalize)
         imageio.save_png(out, image)
-        print(f"wrote {out} ({image.shape[1]}x{image.shape[0]})")
+        print(f"wrote {out} ({image.shape[1]}x{image.shape[0]})", file=note_stream(out))
     return 0
 
 
@@ -265,9 +267,10 @@ def register(sub: Any) -> None:
     p.add_argument("effect")
     p.add_argument("--preset", help="preset name of the effect or a path to a preset file")
     p.add_argument("--size", type=parse_size, default=(512, 512), metavar="WxH")
-    p.add_argument("--time", type=float, default=0.0)
-    p.add_argument("--frame", type=int, default=0)
-    p.add_argument("--frames", type=int, default=1, help="frames to run (for persistent resources)")
+    p.add_argument("--time", type=finite_float, default=0.0)
+    p.add_argument("--frame", type=whole_number(0, 2**31 - 1), default=0)
+    p.add_argument("--frames", type=whole_number(1, MAX_FRAMES), default=1,
+                   help=f"frames to run (for persistent resources), 1..{MAX_FRAMES}")
     p.add_argument("--out", help="PNG path (default out/EFFECT.png)")
     p.add_argument("--pass", dest="pass_name", metavar="NAME", help="dump what this pass writes instead")
     p.add_argument("--raw", metavar="FILE.npy", help="write the data unquantised as .npy")

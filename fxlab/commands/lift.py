@@ -16,11 +16,11 @@ def _cmd_lift(args: argparse.Namespace) -> int:
             raise LiftError(f"--prefix must be a GLSL identifier, got '{args.prefix}'")
         result = lift_file(args.shader, lift_all=args.all, prefix=args.prefix)
         if args.out:
-            from fxlab.atomic import atomic_write_text
+            from fxlab.atomic import atomic_write_text, is_stream
 
             out = Path(args.out)
-            if out.parent and not out.parent.is_dir():
-                raise LiftError(f"{out}: folder {out.parent} does not exist")
+            if not is_stream(out) and out.exists() and out.resolve() == Path(args.shader).resolve() and not args.force:
+                raise LiftError(f"{out}: is the shader being lifted; pass --force to replace it")
             atomic_write_text(out, result.text)
         else:
             sys.stdout.write(result.text)
@@ -42,6 +42,7 @@ def register(subparsers: Any) -> None:
     p = subparsers.add_parser("lift", help=help_text, description=help_text)
     p.add_argument("shader", metavar="SHADER.glsl")
     p.add_argument("--out", metavar="FILE", help="write here instead of stdout")
+    p.add_argument("--force", action="store_true", help="allow --out to replace the shader itself")
     p.add_argument("--all", action="store_true", help="also lift 0, 1 and mathematical constants such as pi")
     p.add_argument("--prefix", default="k", help="first word of generated names (default k)")
     p.add_argument("-v", "--verbose", action="store_true", help="list every literal lifted or kept")

@@ -12,6 +12,7 @@ from __future__ import annotations
 from collections import Counter
 from pathlib import Path
 
+from fxlab import limits
 from fxlab.lift.rewrite import Lifted, LiftResult, Skipped, lift_source
 from fxlab.lift.tokens import LiftError
 
@@ -21,10 +22,17 @@ __all__ = ["LiftError", "LiftResult", "Lifted", "Skipped", "lift_file", "lift_so
 def lift_file(path: str | Path, lift_all: bool = False, prefix: str = "k") -> LiftResult:
     """Read and lift one shader file; unreadable files raise LiftError naming the path."""
     p = Path(path)
+    limit = limits.TEXT_INPUT_BYTES
     try:
-        text = p.read_text(encoding="utf-8")
+        with open(p, "rb") as f:
+            data = f.read(limit.value + 1)  # bounded: /dev/zero or a huge file must not fill memory
+        if len(data) > limit.value:
+            raise LiftError(f"{p}: file is over the limit of {limit.value:,} bytes (set {limit.env} to raise it)")
+        text = data.decode("utf-8")
     except FileNotFoundError:
         raise LiftError(f"{p}: no such file") from None
+    except IsADirectoryError:
+        raise LiftError(f"{p}: is a folder, not a shader file") from None
     except (OSError, UnicodeDecodeError) as exc:
         raise LiftError(f"{p}: cannot read ({exc})") from None
     return lift_source(text, p.name, lift_all=lift_all, prefix=prefix)

@@ -34,7 +34,9 @@ from dataclasses import dataclass, field
 from math import isfinite
 from pathlib import Path
 
+from fxlab import limits
 from fxlab.params.spec import SourceLocation
+from fxlab.sandbox import outside_message
 
 __all__ = [
     "DEFAULT_LINE_STRIDE",
@@ -248,9 +250,16 @@ class _File:
 class _Expander:
     """State of one expansion: one per root, so '#pragma once' means once per root."""
 
-    def __init__(self, include_paths: Sequence[Path], virtual: Mapping[Path, str] | None = None) -> None:
+    def __init__(self, include_paths: Sequence[Path], allowed: Sequence[Path] | None,
+                 virtual: Mapping[Path, str] | None = None) -> None:
         self.include_paths = [Path(p) for p in include_paths]
+        self.allowed = None if allowed is None else [Path(p).resolve() for p in allowed]
         self.virtual = {Path(p).resolve(): t for p, t in (virtual or {}).items()}  # files served from memory
+        self.size = 0  # bytes emitted so far
+        self.includes = 0  # include directives expanded so far
+        self._found: dict[tuple[str, Path], tuple[Path | None, list[Path]]] = {}
+        self._resolved: dict[Path, Path] = {}
+        self._inside: set[Path] = set()  # includes already found inside the allowed folders
         self.files: list[_File] = []
         self.by_path: dict[Path, _File] = {}
         self.dependencies: set[Path] = set()
@@ -271,23 +280,37 @@ class _Expander:
         return info
 
     def load(self, path: Path, display: str, where: SourceLocation | None) -> tuple[Path, _File]:
-        resolved = path.resolve()
+        resolved = self._resolved.get(path) or self._resolved.setdefault(path, path.resolve())
         known = self.by_path.get(resolved)
         if known is not None:
             return resolved, known
         try:
-            text = self.virtual[resolved] if resolved in self.virtual else path.read_text(encoding="utf-8")
+            if resolved in self.virtual:
+                text = self.virtual[resolved]
+            else:
+                size = path.stat().st_size
+                limits.SHADER_BYTES.check(display, size)
+                text = path.read_text(encoding="utf-8")
+        except limits.LimitError as exc:
+            raise ShaderSourceError(str(exc), where) from None
         except (OSError, UnicodeDecodeError) as exc:
-            raise ShaderSourceError(f"cannot read {display}: {exc}", where) from exc
+            raise ShaderSourceError(f"cannot read {display}: {exc}", where) from None
         return resolved, self.register(resolved, display, text)
 
+
     def find(self, name: str, base_dir: Path) -> tuple[Path | None, list[Path]]:
+        key = (name, base_dir)  # a file included from many places is looked up once
+        if key in self._found:
+            return self._found[key]
         searched = [base_dir, *self.include_paths]
+        result: tuple[Path | None, list[Path]] = (None, searched)
         for folder in searched:
             candidate = folder / name
             if candidate.is_file() or candidate.resolve() in self.virtual:
-                return candidate, searched
-        return None, searched
+                result = (candidate, searched)
+                break
+        self._found[key] = result
+        return result
 
     def emit_file(self, info: _File, base_dir: Path, start: int, unconditional: bool) -> None:
         """Append the lines of one file from index ``start``, expanding its includes."""
@@ -320,6 +343,10 @@ class _Expander:
                 text = ""
             elif "include" in text and d != "include" and _COMMENTED_INCLUDE_RE.search(text):
                 text = line.code  # a commented-out '#include': moderngl's own resolver would still act on it
+            self.size += len(text) + 1
+            if self.size > limits.EXPANDED_SHADER_BYTES.value:
+                message = limits.EXPANDED_SHADER_BYTES.message("the expanded shader", self.size)
+                raise ShaderSourceError(message + " (is a file included many times without a guard?)", here)
             self.items.append(_Item(text, (info.number, number), sync_next))
             sync_next = needs_sync and (d == "endif" or d in _CONDITIONAL_SWITCH)
 
@@ -330,7 +357,20 @@ class _Expander:
         if not match:
             raise ShaderSourceError(f'malformed #include {line.argument!r}: expected "file" or <file>', here)
         name = match.group(1) or match.group(2)
+        self.includes += 1
+        if self.includes > limits.INCLUDES.value:
+            message = limits.INCLUDES.message("this shader", self.includes)
+            raise ShaderSourceError(message + " (is a file included many times without a guard?)", here)
+        if len(self.stack) >= limits.INCLUDE_DEPTH.value:
+            raise ShaderSourceError(limits.INCLUDE_DEPTH.message(f'#include "{name}"', len(self.stack) + 1), here)
         found, searched = self.find(name, base_dir)
+        outside = None
+        if found is not None and found not in self._inside:
+            outside = outside_message(found, self.allowed, "include", name)
+            if outside is None:
+                self._inside.add(found)
+        if outside is not None:
+            raise ShaderSourceError(outside + " or add its folder to include_paths", here)
         if found is None:
             folders = ", ".join(str(f) for f in searched)
             message = f'cannot find include "{name}" (searched: {folders})'
@@ -437,10 +477,14 @@ def expand(
     include_paths: Sequence[Path] = (),
     defines: Mapping[str, object] = {},  # noqa: B006 - read only
     default_version: str = "#version 330 core",
+    allowed: Sequence[Path] | None = None,
 ) -> ExpandedSource:
-    """Expand a shader file into one compile-ready string (see the module docstring)."""
+    """Expand a shader file into one compile-ready string (see the module docstring).
+
+    With `allowed`, every include must resolve (symlinks followed) inside one of those folders.
+    """
     path = Path(path)
-    expander = _Expander(include_paths)
+    expander = _Expander(include_paths, allowed)
     display = os.path.normpath(path)
     resolved, root = expander.load(path, display, None)
     return _assemble(root, resolved, expander, path.parent, defines, default_version)
@@ -453,10 +497,11 @@ def expand_text(
     include_paths: Sequence[Path] = (),
     defines: Mapping[str, object] = {},  # noqa: B006 - read only
     default_version: str = "#version 330 core",
+    allowed: Sequence[Path] | None = None,
     virtual: Mapping[Path, str] | None = None,
 ) -> ExpandedSource:
     """Expand shader source held as a string (built-ins, translated peer formats); ``name`` labels it
     in messages. ``virtual`` serves the given files' text from memory to ``#include``."""
-    expander = _Expander(include_paths, virtual)
+    expander = _Expander(include_paths, allowed, virtual)
     root = expander.register(None, name, text)
     return _assemble(root, None, expander, Path(base_dir), defines, default_version)

@@ -52,6 +52,7 @@ def _probe(folder: Path, fov: float = 30.0, distance: float = 4.6, filter_: str 
     t = ", ".join(f"{v:.9f}" for v in OCC_CENTRE)
     yaml = f"""
 output: out
+allow_outside: true  # the shipped effect's shaders, from a test folder
 camera: {{type: perspective, fov: {fov}, distance: {distance}, yaw: 0, pitch: 0, near: 0.5, far: 20}}
 meshes:
   eyeball: {{generator: sphere, segments: [50, 50], radius: 1.004}}
