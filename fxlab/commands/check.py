@@ -12,7 +12,7 @@ from fxlab.effects import EffectError
 from fxlab.gl.context import GLUnavailable
 from fxlab.graph.compile import compile_plan
 from fxlab.graph.errors import GraphError
-from fxlab.presets.model import PresetError, load_preset
+from fxlab.presets.model import PresetError
 from fxlab.presets.store import shadowed_presets
 from fxlab.project import current_project
 from fxlab.testing.settings import snapshot_problems
