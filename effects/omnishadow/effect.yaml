@@ -1,6 +1,6 @@
 name: omnishadow
 description: Hard omnidirectional shadows of two point lights from virtual cube maps (depth atlas + indirection cube) against real depth cubes, in the indirect room
-include_paths: [glsl, ../indirect/glsl]
+include_paths: [glsl, ../indirect/glsl, ../indirect]  # the room shares the indirect effect's shaders and meshes
 camera:
   fov: 50
   target: [0.2, 0.9, 0]

@@ -372,8 +372,13 @@ class EffectSpec:
         return out
 
     def readable_folders(self) -> list[Path] | None:
-        """Folders the effect's files must resolve into (None: anywhere); see fxlab.sandbox."""
-        return effect_folders(self.root, self.include_paths, self.allow_outside)
+        """Folders the effect's files must resolve into (None: anywhere); see fxlab.sandbox.
+
+        A chain or effect the effect `uses` is readable too: naming it is the permission."""
+        folders = effect_folders(self.root, self.include_paths, self.allow_outside)
+        if folders is None:
+            return None
+        return list(dict.fromkeys([*folders, *(Path(s.path).parent.resolve() for s in self.subgraphs)]))
 
     def pass_named(self, name: str) -> PassSpec | None:
         return next((p for p in self.passes if p.name == name), None)
