@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# Prepares a fresh machine for fxlab: system GL/Xvfb packages (when root and missing),
+# Prepares a fresh machine for fxlab: system GL/Xvfb packages and the Khronos shader tools
+# (glslang-tools, spirv-cross) when root and missing,
 # a virtual environment in .venv, and fxlab installed into it with its dev extra.
 # Safe to run again: each step is skipped when already done.
 set -euo pipefail
@@ -16,6 +17,9 @@ have_lib 'libGL.so.1' || need_debs+=(libgl1)
 command -v Xvfb >/dev/null 2>&1 || need_debs+=(xvfb)
 command -v xdotool >/dev/null 2>&1 || need_debs+=(xdotool)
 python3 -c 'import ensurepip' >/dev/null 2>&1 || need_debs+=(python3-venv)
+# the Khronos tools that cross-compile shaders for `fxlab export --to unity|godot` (docs/export.md)
+command -v glslangValidator >/dev/null 2>&1 || need_debs+=(glslang-tools)
+command -v spirv-cross >/dev/null 2>&1 || need_debs+=(spirv-cross)
 
 if [ "${#need_debs[@]}" -gt 0 ]; then
   if [ "$(id -u)" = 0 ] && command -v apt-get >/dev/null 2>&1; then
