@@ -64,14 +64,14 @@ def _run(args: list[str], where: str) -> str:
 
 
 @lru_cache(maxsize=256)
-def _spirv(text: str, stage: str, hlsl: bool, where: str) -> bytes:
+def _spirv(text: str, stage: str, hlsl: bool, where: str, entry: str = "main") -> bytes:
     with tempfile.TemporaryDirectory(prefix="fxlab-xc-") as tmp:
         src = Path(tmp) / f"shader.{'hlsl' if hlsl else STAGES[stage]}"
         out = Path(tmp) / "shader.spv"
         src.write_text(text, encoding="utf-8")
         args = [tool(GLSLANG), "--aml", "-S", STAGES[stage], "-o", str(out), str(src)]
         if hlsl:  # glslang's HLSL front end; Vulkan SPIR-V (bindings assigned), as HLSL has no GL semantics
-            args[1:1] = ["-D", "-V", "--amb", "-e", "main"]
+            args[1:1] = ["-D", "-V", "--amb", "-e", entry]
         else:  # OpenGL SPIR-V: loose uniforms (with their names and initialisers) are kept
             args[1:1] = ["-G"]
         _run(args, where)
@@ -90,9 +90,9 @@ def glsl_to_spirv(text: str, stage: str, where: str = "shader") -> bytes:
     return _spirv(text, stage, False, where)
 
 
-def hlsl_to_spirv(text: str, stage: str, where: str = "shader") -> bytes:
-    """SPIR-V of an HLSL stage with entry point `main`, by glslang's HLSL front end."""
-    return _spirv(text, stage, True, where)
+def hlsl_to_spirv(text: str, stage: str, where: str = "shader", entry: str = "main") -> bytes:
+    """SPIR-V of an HLSL stage (entry point `entry`), by glslang's HLSL front end."""
+    return _spirv(text, stage, True, where, entry)
 
 
 @lru_cache(maxsize=256)

@@ -60,7 +60,7 @@ def test_shipped_materials_load_in_unityparser_with_the_preset_values(
     mat, result = _export(job, tmp_path / job.stem)
     saved = _saved(_material(mat))
     held = {n for store in saved.values() for n in store}
-    reported = {u.split(" ", 1)[0] for u in result.unsupported}
+    reported = {u.split(" ", 1)[0] for u in result.unsupported if not u.startswith("pass '")}
     assert held | reported == {p.name for p in job.effect.params}, "every parameter is held or reported"
     for p in job.effect.params:
         if p.name in reported:
@@ -87,7 +87,7 @@ def test_shaderlab_properties_translate_every_annotation(tmp_path: Path) -> None
     job = prepare(effect, {"on": True, "tint": [0.5, 0.5, 0.5]}, "p")
     _, result = _export(job, tmp_path / "out")
     shader = (tmp_path / "out" / "k.shader").read_text()
-    block = shader.split("    Properties\n", 1)[1].split("    HLSLINCLUDE", 1)[0]
+    block = shader.split("    Properties\n", 1)[1].split("    // URP render pipeline", 1)[0]
     expected = [
         '[Header(Look)]',
         'gain ("Gain", Range(0.0, 1.0)) = 0.5',
@@ -119,8 +119,8 @@ def test_shaderlab_properties_translate_every_annotation(tmp_path: Path) -> None
             assert property_line.match(ln), ln
     for name in UNHELD:
         assert f"// not expressible in a Unity material: {name} (" in block
-    assert {u.split(" ", 1)[0] for u in result.unsupported} == UNHELD
-    assert all("Material.Set" in u for u in result.unsupported)
+    assert {u.split(" ", 1)[0] for u in result.unsupported if not u.startswith("pass '")} == UNHELD
+    assert all("Material.Set" in u for u in result.unsupported if not u.startswith("pass '"))
     entry = _material(tmp_path / "out" / "k_p.mat")
     assert list(entry.m_ValidKeywords) == ["ON_ON"]
     assert not UNHELD & {n for store in _saved(entry).values() for n in store}
@@ -161,7 +161,7 @@ def _round_trip(effect: Effect, values: dict[str, Any]) -> None:
     with tempfile.TemporaryDirectory() as tmp:
         mat, result = _export(job, Path(tmp) / "out")
         back = read_mat(mat, effect)
-    reported = {u.split(" ", 1)[0] for u in result.unsupported}
+    reported = {u.split(" ", 1)[0] for u in result.unsupported if not u.startswith("pass '")}
     expected = {k: v for k, v in job.values.items() if k not in reported}
     assert back.values == expected
 

@@ -1,0 +1,214 @@
+"""The SubShaders of an exported Unity shader: each pass's fragment code cross-compiled to HLSL.
+
+One SubShader for URP (tagged `RenderPipeline = UniversalPipeline`, including URP's Core.hlsl)
+and one for the Built-in pipeline (UnityCG.cginc), each with a `Pass` per fxlab pass, named
+after it, with its cull, depth, blend and colour-mask state from effect.yaml. The fragment stage
+is fxlab's own code through glslang and SPIRV-Cross (fxlab.export.crosscompile), so uniform names
+are the parameter names and the material's properties feed them. The vertex stage is written
+here: it provides the varyings fxlab's built-in vertex shaders give (`v_uv` for a full-screen
+pass; `v_worldPos`, `v_normal`, `v_tangent`, `v_uv` for a mesh pass) from Unity's mesh data and
+matrices. fxlab built-in uniforms that Unity has (time, camera, matrices) are defined from
+Unity's; the others stay uniforms for a script to set, and are reported.
+
+The pass the engine draws on its own (LightMode `UniversalForward` in URP, none in Built-in) is
+the last pass (of those that reach Unity) that draws meshes, else the last pass; the others get
+LightMode `fxlab_<pass>`, so a render feature or command buffer runs them by name (docs/export.md).
+"""
+
+from __future__ import annotations
+
+import re
+from dataclasses import dataclass, field
+
+from fxlab.export.common import ExportJob
+from fxlab.export.crosscompile import cross_compile
+from fxlab.graph.spec import PassSpec
+
+# GLSL `A * v` comes out of SPIRV-Cross as `mul(v, A)`, so a matrix Unity multiplies as
+# `mul(M, v)` goes in transposed.
+UNITY_BUILTINS = {
+    "u_time": "_Time.y",
+    "u_timeDelta": "unity_DeltaTime.x",
+    "u_resolution": "_ScreenParams.xy",
+    "u_outputResolution": "_ScreenParams.xy",
+    "u_texelSize": "(1.0 / _ScreenParams.xy)",
+    "u_cameraPosition": "_WorldSpaceCameraPos",
+    "u_cameraNear": "_ProjectionParams.y",
+    "u_cameraFar": "_ProjectionParams.z",
+    "u_model": "transpose(unity_ObjectToWorld)",
+    "u_modelInverse": "transpose(unity_WorldToObject)",
+    "u_view": "transpose(UNITY_MATRIX_V)",
+    "u_projection": "transpose(UNITY_MATRIX_P)",
+    "u_viewProjection": "transpose(UNITY_MATRIX_VP)",
+    "u_modelView": "transpose(mul(UNITY_MATRIX_V, unity_ObjectToWorld))",
+    "u_modelViewProjection": "transpose(mul(UNITY_MATRIX_VP, unity_ObjectToWorld))",
+    "u_viewInverse": "transpose(UNITY_MATRIX_I_V)",
+    "u_projectionInverse": "transpose(unity_CameraInvProjection)",
+    "u_normalMatrix": "((float3x3)unity_WorldToObject)",  # transpose of the inverse, transposed back
+}
+VARYINGS = {  # what the generated vertex stage writes for each varying of fxlab's vertex shaders
+    "v_uv": "v.uv",
+    "v_worldPos": "world.xyz",
+    "v_normal": "normalize(mul(v.normal, (float3x3)unity_WorldToObject))",
+    "v_tangent": "float4(normalize(mul((float3x3)unity_ObjectToWorld, v.tangent.xyz)), v.tangent.w)",
+}
+BUILTIN_VERTEX = ("fxlab/fullscreen.vert", "fxlab/mesh.vert")
+CULL = {"none": "Off", "back": "Back", "front": "Front"}
+ZTEST = {"less": "Less", "lequal": "LEqual", "less_equal": "LEqual", "equal": "Equal", "greater": "Greater",
+         "gequal": "GEqual", "greater_equal": "GEqual", "notequal": "NotEqual", "not_equal": "NotEqual",
+         "always": "Always", "never": "Never"}  # fmt: skip
+BLEND_FACTOR = {"zero": "Zero", "one": "One", "src_color": "SrcColor", "one_minus_src_color": "OneMinusSrcColor",
+                "dst_color": "DstColor", "one_minus_dst_color": "OneMinusDstColor", "src_alpha": "SrcAlpha",
+                "one_minus_src_alpha": "OneMinusSrcAlpha", "dst_alpha": "DstAlpha",
+                "one_minus_dst_alpha": "OneMinusDstAlpha"}  # fmt: skip
+BLEND_OP = {"add": "Add", "subtract": "Sub", "reverse_subtract": "RevSub", "min": "Min", "max": "Max"}
+PIPELINES = {
+    "URP": ('Tags { "RenderPipeline" = "UniversalPipeline" "RenderType" = "Opaque" "Queue" = "Geometry" }',
+            '#include "Packages/com.unity.render-pipelines.universal/ShaderLibrary/Core.hlsl"', "UniversalForward"),
+    "Built-in": ('Tags { "RenderType" = "Opaque" "Queue" = "Geometry" }', '#include "UnityCG.cginc"', ""),
+}  # fmt: skip
+_INPUT = re.compile(r"struct SPIRV_Cross_Input\s*\{([^}]*)\};")
+_MEMBER = re.compile(r"(\w+)\s+(\w+)\s*:\s*(\w+)\s*;")
+_ENTRY = re.compile(r"^(SPIRV_Cross_Output|void) main\(", re.M)
+_UNIFORM = re.compile(r"^uniform\s+(\w+)\s+(\w+)\s*(=[^;]*)?;", re.M)
+
+
+@dataclass
+class UnityPasses:
+    """The SubShader text, and what could not be carried across (by pass), and softer notes."""
+
+    text: str = ""
+    unsupported: list[str] = field(default_factory=list)
+    notes: list[str] = field(default_factory=list)
+
+
+def _fragment(hlsl: str, where: str, out: UnityPasses) -> tuple[str, list[tuple[str, str, str]]]:
+    """SPIRV-Cross HLSL made Unity's: entry `fxlab_frag`, built-ins defined, bools as floats."""
+    hlsl = _ENTRY.sub(lambda m: f"{m.group(1)} fxlab_frag(", hlsl, count=1)
+    left: list[str] = []
+
+    def uniform(m: re.Match[str]) -> str:
+        kind, name = m.group(1), m.group(2)
+        if name in UNITY_BUILTINS:
+            return f"#define {name} ({UNITY_BUILTINS[name]})"
+        if name.startswith("u_"):
+            left.append(name)
+        if kind == "bool":  # a [Toggle] property is a float; HLSL tests a float as a bool alike
+            return f"uniform float {name}{' = ' + ('1.0' if 'true' in (m.group(3) or '') else '0.0')};"
+        return m.group(0)
+
+    hlsl = _UNIFORM.sub(uniform, hlsl)
+    if left:
+        out.notes.append(f"{where} reads {', '.join(left)}, which Unity does not provide; a script sets them")
+    block = _INPUT.search(hlsl)
+    inputs = _MEMBER.findall(block.group(1)) if block else []
+    return hlsl, inputs
+
+
+def _vertex(inputs: list[tuple[str, str, str]], fullscreen: bool, where: str, out: UnityPasses) -> str:
+    fields = [f"    {t} {n} : {s};" for t, n, s in inputs if s.upper() != "SV_POSITION"]
+    writes = []
+    for _t, name, sem in inputs:
+        if sem.upper() == "SV_POSITION":
+            continue
+        if name not in VARYINGS:
+            out.unsupported.append(f"{where}: varying '{name}' comes from its own vertex shader; Unity's vertex "
+                                   "stage writes 0 to it")  # fmt: skip
+            writes.append(f"    o.{name} = ({_t})0;")
+            continue
+        writes.append(f"    o.{name} = {VARYINGS[name]};")
+    position = "mul(UNITY_MATRIX_VP, world)"
+    return "\n".join([
+        "struct fxlab_Attributes",
+        "{",
+        "    float4 vertex : POSITION;",
+        "    float3 normal : NORMAL;",
+        "    float4 tangent : TANGENT;",
+        "    float2 uv : TEXCOORD0;",
+        "};",
+        "struct fxlab_Varyings",
+        "{",
+        *fields,
+        "    float4 fxlab_position : SV_POSITION;",
+        "};",
+        f"// {'a full-screen pass: Graphics.Blit / Blitter draw a quad whose uv is fxlab v_uv' if fullscreen else 'a mesh pass: world-space varyings as fxlab/mesh.vert writes them'}",  # noqa: E501
+        "fxlab_Varyings fxlab_vert(fxlab_Attributes v)",
+        "{",
+        "    fxlab_Varyings o;",
+        "    float4 world = mul(unity_ObjectToWorld, float4(v.vertex.xyz, 1.0));",
+        f"    o.fxlab_position = {position};",
+        *writes,
+        "    return o;",
+        "}",
+    ])  # fmt: skip
+
+
+def _state(p: PassSpec) -> list[str]:
+    depth_on = p.depth.test if p.depth.test is not None else p.depth_write is not None
+    lines = [f"Cull {CULL.get(p.cull, 'Off')}"]
+    if depth_on:
+        lines.append(f"ZTest {ZTEST.get(p.depth.func, 'LEqual')}")
+    else:
+        lines.append("ZTest Always")
+    lines.append(f"ZWrite {'On' if depth_on and p.depth.write and p.depth_write is not None else 'Off'}")
+    if p.blend is not None:
+        b = p.blend
+        f = BLEND_FACTOR.get
+        lines.append(f"Blend {f(b.src, 'One')} {f(b.dst, 'Zero')}, {f(b.src_alpha, 'One')} {f(b.dst_alpha, 'Zero')}")
+        lines.append(f"BlendOp {BLEND_OP.get(b.op, 'Add')}, {BLEND_OP.get(b.op_alpha, 'Add')}")
+    if p.color_mask != (True, True, True, True):
+        mask = "".join(c for c, on in zip("RGBA", p.color_mask, strict=True) if on) or "0"
+        lines.append(f"ColorMask {mask}")
+    if p.polygon_offset is not None:
+        lines.append(f"Offset {p.polygon_offset[0]}, {p.polygon_offset[1]}")
+    return lines
+
+
+def _drawn_by_engine(passes: list[PassSpec]) -> str:
+    if not passes:
+        return ""
+    meshes = [p.name for p in passes if p.draw.kind == "meshes"]
+    return meshes[-1] if meshes else passes[-1].name
+
+
+def unity_passes(job: ExportJob) -> UnityPasses:
+    """Both SubShaders, each with one Pass per fxlab pass that cross-compiles."""
+    out = UnityPasses()
+    programs: list[tuple[PassSpec, str]] = []
+    for p in job.effect.spec.passes:
+        where = f"pass '{p.name}'"
+        stages = job.effect.sources[p.name].stages()
+        if "geometry" in stages:
+            out.unsupported.append(f"{where}: a geometry shader (SPIRV-Cross writes no HLSL geometry stage); "
+                                   "no Unity pass")  # fmt: skip
+            continue
+        if p.vertex is not None and p.vertex not in BUILTIN_VERTEX:
+            out.notes.append(f"{where}: its vertex shader '{p.vertex}' is not translated; Unity's vertex stage "
+                             "provides fxlab/mesh.vert's varyings")  # fmt: skip
+        hlsl, inputs = _fragment(cross_compile(stages["fragment"].text, "fragment", where).hlsl, where, out)
+        vertex = _vertex(inputs, p.draw.kind != "meshes", where, out)
+        programs.append((p, f"{vertex}\n\n{hlsl.strip()}"))
+    if len(job.effect.spec.passes) > 1:
+        out.notes.append("a multi-pass graph: each pass is a Pass of the shader, run in graph order with its "
+                         "targets by a render feature or command buffer (docs/export.md)")  # fmt: skip
+    auto = _drawn_by_engine([p for p, _ in programs])
+    blocks: list[str] = []
+    for pipeline, (tags, include, light_mode) in PIPELINES.items():
+        blocks += [f"    // {pipeline} render pipeline", "    SubShader", "    {", f"        {tags}"]
+        for p, program in programs:
+            mode = light_mode if p.name == auto else f"fxlab_{p.name}"
+            pass_tags = f'        Tags {{ "LightMode" = "{mode}" }}' if mode else ""
+            blocks += ["        Pass", "        {", f'            Name "{p.name}"']
+            blocks += [f"    {pass_tags}"] if pass_tags else []
+            blocks += [f"            {s}" for s in _state(p)]
+            blocks += ["            HLSLPROGRAM", "            #pragma vertex fxlab_vert",
+                       "            #pragma fragment fxlab_frag", "            #pragma target 3.5",
+                       f"            {include}"]  # fmt: skip
+            blocks += [f"            {ln}" if ln else "" for ln in program.splitlines()]
+            blocks += ["            ENDHLSL", "        }"]
+        blocks.append("    }")
+    out.text = "\n".join(blocks)
+    return out
+
+
+__all__ = ["UNITY_BUILTINS", "UnityPasses", "unity_passes"]

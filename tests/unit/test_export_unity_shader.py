@@ -1,0 +1,107 @@
+"""The Unity shader draws: every shipped effect's .shader has a URP and a Built-in SubShader with a
+Pass per fxlab pass (state from effect.yaml), and every Pass's HLSL, vertex and fragment entry,
+compiles with glslang's HLSL front end under a prelude declaring the Unity built-ins it uses.
+Texture .meta files are YAML with the importer settings fxlab samples by."""
+
+from __future__ import annotations
+
+import re
+from pathlib import Path
+
+import pytest
+import yaml
+
+from fxlab.effects import list_effects
+from fxlab.export.crosscompile import hlsl_to_spirv
+from fxlab.export.unity import export_unity
+from tests.unit.test_export_common import shipped_job
+
+UNITY_PRELUDE = """
+float4 _Time; float4 unity_DeltaTime; float4 _ScreenParams; float3 _WorldSpaceCameraPos;
+float4 _ProjectionParams; float4x4 unity_ObjectToWorld; float4x4 unity_WorldToObject;
+float4x4 UNITY_MATRIX_V; float4x4 UNITY_MATRIX_P; float4x4 UNITY_MATRIX_VP; float4x4 UNITY_MATRIX_I_V;
+float4x4 unity_CameraInvProjection;
+"""
+_PROGRAM = re.compile(r"HLSLPROGRAM\n(.*?)\n\s*ENDHLSL", re.S)
+
+
+def programs(shader: str) -> list[str]:
+    """Each Pass's HLSL with Unity's include and pragmas left out (the prelude stands in for them)."""
+    out = []
+    for body in _PROGRAM.findall(shader):
+        lines = [ln for ln in body.splitlines() if not ln.strip().startswith(("#pragma", "#include"))]
+        out.append(UNITY_PRELUDE + "\n".join(lines))
+    return out
+
+
+def _balanced(text: str) -> bool:
+    depth = 0
+    for ch in re.sub(r"//[^\n]*|\"[^\"\n]*\"", "", text):
+        depth += {"{": 1, "}": -1}.get(ch, 0)
+        if depth < 0:
+            return False
+    return depth == 0
+
+
+@pytest.mark.parametrize("name", sorted(list_effects()))
+def test_every_pass_is_a_unity_pass_whose_hlsl_compiles(tmp_path: Path, name: str) -> None:
+    job = shipped_job(name, None)
+    result = export_unity(job, tmp_path / name)
+    shader = (tmp_path / name / f"{name}.shader").read_text(encoding="utf-8")
+    assert _balanced(shader)
+    assert shader.count("    SubShader\n") == 2 and shader.count('"RenderPipeline" = "UniversalPipeline"') == 1
+    skipped = {u.split("'")[1] for u in result.unsupported if u.startswith("pass '") and "geometry" in u}
+    drawn = [p.name for p in job.effect.spec.passes if p.name not in skipped]
+    assert drawn, "at least one pass reaches Unity"
+    assert re.findall(r'Name "([^"]+)"', shader) == drawn * 2, "each SubShader has the passes in graph order"
+    assert shader.count('"LightMode" = "UniversalForward"') == 1
+    bodies = programs(shader)
+    assert len(bodies) == 2 * len(drawn)
+    for n, body in enumerate(bodies[: len(drawn)]):
+        where = f"{name} pass {drawn[n]}"
+        assert hlsl_to_spirv(body, "vertex", where, "fxlab_vert")[:4] == b"\x03\x02\x23\x07"  # SPIR-V magic
+        assert hlsl_to_spirv(body, "fragment", where, "fxlab_frag")[:4] == b"\x03\x02\x23\x07"
+    for p in job.effect.spec.passes:
+        if p.name in drawn and p.cull == "back":
+            block = shader.split(f'Name "{p.name}"', 1)[1].split("HLSLPROGRAM", 1)[0]
+            assert "Cull Back" in block
+
+
+def test_pass_state_comes_from_effect_yaml(tmp_path: Path) -> None:
+    job = shipped_job("suit", None)
+    export_unity(job, tmp_path / "s")
+    shader = (tmp_path / "s" / "suit.shader").read_text(encoding="utf-8")
+    bg = shader.split('Name "background"', 1)[1].split("HLSLPROGRAM", 1)[0]
+    suit = shader.split('Name "suit"', 1)[1].split("HLSLPROGRAM", 1)[0]
+    assert "ZTest Always" in bg and "ZWrite Off" in bg and "Cull Off" in bg
+    assert "Cull Back" in suit and "ZWrite On" in suit and "ZTest Less" in suit
+    assert '"LightMode" = "UniversalForward"' in suit and '"LightMode" = "fxlab_background"' in bg
+    body = shader.split('Name "suit"', 1)[1].split("ENDHLSL", 1)[0]
+    for varying in ("v_worldPos", "v_normal", "v_uv"):
+        assert re.search(rf"o\.{varying} = ", body), f"the vertex stage writes {varying}"
+    assert "#define u_cameraPosition (_WorldSpaceCameraPos)" in body
+
+
+def test_uniform_names_are_the_property_names(tmp_path: Path) -> None:
+    job = shipped_job("lookdev", None)
+    export_unity(job, tmp_path / "l")
+    shader = (tmp_path / "l" / "lookdev.shader").read_text(encoding="utf-8")
+    props = shader.split("    Properties\n", 1)[1].split("    // URP", 1)[0]
+    names = set(re.findall(r"^\s*(?:\[[^\]]*\]\s*)*(\w+) \(\"", props, re.M))
+    declared = set(re.findall(r"uniform \w+ (\w+)", shader)) | set(re.findall(r"Texture\w*<\w+> (\w+);", shader))
+    assert names and names <= declared, f"properties with no uniform: {names - declared}"
+    assert "uniform float spin = 0.0;" in shader, "a bool is a float, as its [Toggle] property"
+    assert "SamplerState sampler_albedoMap;" in shader, "Unity pairs sampler_<texture> with the texture"
+
+
+def test_texture_meta_files_carry_importer_settings(tmp_path: Path) -> None:
+    job = shipped_job("suit", None)
+    result = export_unity(job, tmp_path / "s")
+    metas = {m.name: yaml.safe_load(m.read_text(encoding="utf-8")) for m in (tmp_path / "s").rglob("*.png.meta")}
+    assert "normal.png.meta" in metas and "color.png.meta" in metas
+    for meta in metas.values():
+        imp = meta["TextureImporter"]
+        assert imp["mipmaps"]["sRGBTexture"] == 0 and imp["textureType"] == 0 and imp["textureShape"] == 1
+        assert imp["textureSettings"]["wrapU"] == 0, "suit's maps repeat (effect.yaml wrap: repeat)"
+        assert re.fullmatch(r"[0-9a-f]{32}", meta["guid"])
+    assert any("normalMap" in n and "Normal map" in n for n in result.notes)
