@@ -67,7 +67,7 @@ def test_shipped_materials_load_in_godot_parser_with_the_preset_values(
     job = shipped_job(effect, preset)
     tres, result = _export(job, tmp_path / job.stem)
     params, ext = _resource(tres)
-    reported = {u.split(" ", 1)[0] for u in result.unsupported}
+    reported = {u.split(" ", 1)[0] for u in result.unsupported if not u.startswith("pass '")}
     assert set(params) | reported == {p.name for p in job.effect.params}
     for p in job.effect.params:
         if p.name in reported:
@@ -109,7 +109,7 @@ def test_uniform_block_translates_every_annotation(tmp_path: Path) -> None:
     ]:
         assert any(ln.startswith(want) for ln in lines), want
     assert lines.count("group_uniforms Look;") == 1
-    assert {u.split(" ", 1)[0] for u in result.unsupported} == {"flags", "skew"}
+    assert {u.split(" ", 1)[0] for u in result.unsupported if not u.startswith("pass '")} == {"flags", "skew"}
     notes = "\n".join(result.notes)
     assert "'spec'" in notes and "log" in notes and "'glow'" in notes and "HDR" in notes
 
@@ -135,7 +135,7 @@ def _round_trip(effect: Effect, values: dict[str, Any]) -> None:
         tres, result = _export(job, Path(tmp) / "out")
         _resource(tres)  # godot-parser reads every generated file
         back = read_tres(tres, effect)
-    reported = {u.split(" ", 1)[0] for u in result.unsupported}
+    reported = {u.split(" ", 1)[0] for u in result.unsupported if not u.startswith("pass '")}
     assert back.values == {k: v for k, v in job.values.items() if k not in reported}
 
 
