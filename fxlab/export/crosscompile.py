@@ -51,6 +51,16 @@ def missing_tools() -> list[str]:
     return [name for name in PACKAGES if shutil.which(name) is None]
 
 
+def require_tools() -> None:
+    """ExportError naming every missing tool and its Debian package, before anything is written."""
+    missing = missing_tools()
+    if missing:
+        raise ExportError([
+            f"{name} not found on PATH (Debian package '{PACKAGES[name]}')" for name in missing
+        ] + ["the Unity and Godot exports cross-compile shaders with the Khronos tools: "
+             "apt-get install glslang-tools spirv-cross (tools/setup.sh does so when run as root)"])  # fmt: skip
+
+
 def _run(args: list[str], where: str) -> str:
     try:
         done = subprocess.run(args, capture_output=True, text=True, timeout=TIMEOUT_S, check=False)
@@ -158,6 +168,7 @@ __all__ = [
     "glsl_to_spirv",
     "hlsl_to_spirv",
     "missing_tools",
+    "require_tools",
     "spirv_to_glsl",
     "spirv_to_hlsl",
     "tool",

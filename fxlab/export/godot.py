@@ -30,6 +30,7 @@ from fxlab.export.common import (
     prepare_folder,
     slot_file,
 )
+from fxlab.export.crosscompile import require_tools
 from fxlab.export.glsl_source import glsl_literal
 from fxlab.export.godot_shader import GodotCode, godot_code
 from fxlab.export.unity import grouped, is_hdr_colour
@@ -183,6 +184,7 @@ def gdshader(job: ExportJob, result: ExportResult | None = None) -> str:
 def export_godot(job: ExportJob, out_dir: Path) -> ExportResult:
     """Write `<effect>.gdshader`, `<effect>_<preset>.tres` and the textures."""
     result = ExportResult()
+    require_tools()  # before the folder is touched
     prepare_folder(out_dir)
     folder = out_dir.name
     shader_path = out_dir / f"{job.effect.name}.gdshader"

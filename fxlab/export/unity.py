@@ -40,6 +40,7 @@ from fxlab.export.common import (
     prepare_folder,
     slot_file,
 )
+from fxlab.export.crosscompile import require_tools
 from fxlab.export.unity_meta import is_normal_map, plain_meta, texture_meta
 from fxlab.export.unity_shader import UnityPasses, unity_passes
 from fxlab.params.spec import ParamSpec, Value, Widget
@@ -204,6 +205,7 @@ def _colour_entry(spec: ParamSpec, slot: Slot, value: Value) -> str:
 def export_unity(job: ExportJob, out_dir: Path) -> ExportResult:
     """Write `<effect>.shader`, `<effect>_<preset>.mat`, .meta files and the textures."""
     result = ExportResult()
+    require_tools()  # before the folder is touched
     prepare_folder(out_dir)
     shader_text, passes, missing = shaderlab(job)
     result.unsupported += missing + passes.unsupported

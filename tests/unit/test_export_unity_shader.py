@@ -105,3 +105,17 @@ def test_texture_meta_files_carry_importer_settings(tmp_path: Path) -> None:
         assert imp["textureSettings"]["wrapU"] == 0, "suit's maps repeat (effect.yaml wrap: repeat)"
         assert re.fullmatch(r"[0-9a-f]{32}", meta["guid"])
     assert any("normalMap" in n and "Normal map" in n for n in result.notes)
+
+
+@pytest.mark.parametrize("fmt", ["unity", "godot"])
+def test_export_says_which_package_is_missing(tmp_path: Path, fmt: str) -> None:
+    """Without the Khronos tools on PATH the engine exports stop with exit 2, name the Debian
+    packages and write nothing."""
+    from tests.helpers import run_fxlab
+
+    out = tmp_path / "out"
+    done = run_fxlab("export", "lookdev", "--to", fmt, "--out", str(out), env={"PATH": str(tmp_path)})
+    assert done.returncode == 2, done.stderr
+    assert "glslang-tools" in done.stderr and "spirv-cross" in done.stderr and "tools/setup.sh" in done.stderr
+    assert "Traceback" not in done.stderr
+    assert not out.exists(), "nothing is written"
