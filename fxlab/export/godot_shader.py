@@ -115,6 +115,12 @@ def godot_code(job: ExportJob, uniform_line: Callable[[str], str | None]) -> God
         return m.group(0) if line is None else line
 
     glsl = _UNIFORM.sub(uniform, glsl)
+    if "gl_FragCoord" in glsl:
+        if "gl_FragCoord" in outside:
+            out.unsupported.append(f"{where}: a helper function reads gl_FragCoord; Godot's FRAGCOORD is only "
+                                   "visible in fragment()")  # fmt: skip
+        out.notes.append(f"{where}: gl_FragCoord is Godot's FRAGCOORD, whose y starts at the top of the view")
+        glsl = re.sub(r"\bgl_FragCoord\b", "FRAGCOORD", glsl)
     if left:
         out.notes.append(f"{where} reads {', '.join(left)}, which Godot does not give its {kind} shaders "
                          "here; a script sets them")  # fmt: skip

@@ -86,7 +86,7 @@ def _structure(gd: str) -> None:
     assert re.search(r"^render_mode [\w, ]+;$", code, re.M)
     assert code.count("void fragment()") == 1 and code.count("void vertex()") == 1
     assert not re.search(r"^\s*(#version|#extension|layout\(|in |out )", code, re.M), "no GLSL-only syntax"
-    assert "void main(" not in code and "gl_FragColor" not in code
+    assert "void main(" not in code and not re.search(r"\bgl_\w+", code), "no GLSL built-ins left"
     assert code.count("{") == code.count("}")
     a, b = _function(code, "vertex")
     written = set(re.findall(r"^\s*(\w+) = ", code[a:b], re.M))

@@ -168,7 +168,7 @@ void fragment()
     vec4 fragColor = vec4(0.0);
     vec3 N = normalize(v_normal);
     vec3 P = v_worldPos;
-    vec2 tb = texture(blurredThickness, gl_FragCoord.xy / vec2(textureSize(blurredThickness, 0))).xy;
+    vec2 tb = texture(blurredThickness, FRAGCOORD.xy / vec2(textureSize(blurredThickness, 0))).xy;
     float param = tb.x;
     float param_1 = thicknessMin;
     float param_2 = thicknessMax;
