@@ -26,6 +26,7 @@ COMMAND_MODULES = (
     "fxlab.commands.export",
     "fxlab.commands.lift",
     "fxlab.commands.distmap",
+    "fxlab.commands.sweep",
 )
 
 

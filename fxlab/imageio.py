@@ -69,3 +69,17 @@ def load_cross(path: str | Path, components: int = 4) -> np.ndarray:
     cells = {0: (1, 2), 1: (1, 0), 2: (0, 1), 3: (2, 1), 4: (1, 1), 5: (1, 3)}  # face -> (row, col)
     faces = [img[r * n : (r + 1) * n, c * n : (c + 1) * n] for r, c in (cells[f] for f in range(6))]
     return np.ascontiguousarray(np.stack(faces))
+
+
+def save_animated_png(path: str | Path, frames_gl: list[np.ndarray], frame_ms: int = 100) -> Path:
+    """Frames (GL order, same size) as one looping animated PNG, written atomically."""
+    if not frames_gl:
+        raise ValueError("an animation needs at least one frame")
+    images = [Image.fromarray(np.ascontiguousarray(to_uint8(np.asarray(f))[::-1]), "RGBA" if f.shape[2] == 4
+                              else "RGB") for f in frames_gl]
+    buffer = io.BytesIO()
+    images[0].save(buffer, format="PNG", save_all=True, append_images=images[1:], duration=frame_ms, loop=0)
+    p = Path(path)
+    p.parent.mkdir(parents=True, exist_ok=True)
+    atomic_write_bytes(p, buffer.getvalue())
+    return p

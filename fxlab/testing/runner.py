@@ -11,6 +11,7 @@ fails alone: its worker is killed and replaced.
 from __future__ import annotations
 
 import contextlib
+import dataclasses
 import math
 import multiprocessing
 import time
@@ -58,6 +59,7 @@ def render_case(case: Case, ctx: Any = None, cache: dict[Path, Any] | None = Non
     from fxlab.gl.context import renderer_info
     from fxlab.runtime.frame import FrameInputs
     from fxlab.runtime.render import render_effect, shared_context
+    from fxlab.scene.camera import OrbitCamera
 
     start = time.perf_counter()
     out = Rendered(case.key)
@@ -73,7 +75,11 @@ def render_case(case: Case, ctx: Any = None, cache: dict[Path, Any] | None = Non
             if cache is not None:
                 cache[case.effect_root] = effect
         values, warnings = load_values(effect, str(case.preset_path)) if case.preset_path else ({}, [])
-        inputs = FrameInputs(time=case.time, frame=0)
+        values.update(case.values)
+        camera = None
+        if case.camera:
+            camera = dataclasses.replace(OrbitCamera.from_spec(effect.spec.camera), **dict(case.camera))  # type: ignore[arg-type]
+        inputs = FrameInputs(time=case.time, frame=0, camera=camera)
         outcome = render_effect(effect, values, case.size, inputs, frames=case.frames, ctx=ctx)
         out.image = as_rgba8(outcome.image)
         out.warnings = list(dict.fromkeys(warnings + outcome.warnings))

@@ -20,6 +20,7 @@ from pathlib import Path
 
 from fxlab import yamlio
 from fxlab.effects import Effect
+from fxlab.params.spec import Value
 from fxlab.params.values import closest_name
 from fxlab.presets.store import list_presets
 from fxlab.testing.compare import SnapshotSettingsError, Tolerance, real_number
@@ -46,6 +47,10 @@ class Case:
     frames: int = 1
     tolerance: Tolerance = field(default_factory=Tolerance)
     problem: str | None = None  # a settings error: the case fails without rendering
+    # Set on top of the preset (a sweep's varied values): parameter name -> value, and orbit
+    # camera fields (yaw, pitch, distance, fov) -> value on top of the effect's camera.
+    values: tuple[tuple[str, Value], ...] = ()
+    camera: tuple[tuple[str, float], ...] = ()
 
     @property
     def key(self) -> str:

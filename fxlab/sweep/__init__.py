@@ -1,0 +1,1 @@
+"""Sweeps (wedges): an effect rendered over a grid of values into a contact sheet, a page and a manifest."""
