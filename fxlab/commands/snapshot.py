@@ -57,6 +57,9 @@ def register(subparsers: Any) -> None:
     p.add_argument("--size", type=_size, metavar="WxH",
                    help="size for effects and presets that set no snapshot size (default 128x128)")
     p.add_argument("--golden-dir", type=Path, metavar="DIR", help="golden folder (default tests/golden)")
+    p.add_argument("--sheet", nargs="?", const=True, default=None, metavar="PNG",
+                   help="draw golden, candidate and difference of every case on one contact sheet "
+                   "(default: sheet.png in the report folder)")
     p.add_argument("--drift", type=int, metavar="N",
                    help="measure run-to-run drift over N renders per case (and N more with --jobs) instead")
     p.set_defaults(func=cmd_snapshot)
@@ -128,6 +131,13 @@ def cmd_snapshot(args: argparse.Namespace) -> int:
         if progress:
             progress.close()
     _print_result(result, time.perf_counter() - start, sys.stdout, table=sys.stdout.isatty() or tty)
+    if args.sheet is not None:
+        from fxlab.testing.report import relative_link
+        from fxlab.testing.sheet import write_snapshot_sheet
+        from fxlab.testing.suite import default_report_dir
+
+        target = Path(args.sheet) if args.sheet is not True else (args.report or default_report_dir()) / "sheet.png"
+        print(f"sheet: {relative_link(write_snapshot_sheet(result.outcomes, target))}")
     return 0 if result.ok else 1
 
 
