@@ -35,6 +35,13 @@ def _timeout(text: str) -> float:
     return seconds
 
 
+def _cluster(text: str) -> int:
+    kind, _, n = text.partition(":")
+    if kind != "local" or not n.isdigit() or int(n) < 1:
+        raise argparse.ArgumentTypeError(f"--cluster takes local:N (N worker processes on this machine), got '{text}'")
+    return int(n)
+
+
 def _size(text: str) -> tuple[int, int]:
     from fxlab.app.usage import parse_size
 
@@ -54,6 +61,11 @@ def register(subparsers: Any) -> None:
     p.add_argument("--timeout", type=_timeout, default=None, metavar="S",
                    help="fail a case that renders for longer than S seconds (default 120; 0: none, and "
                    "render in this process when --jobs is 1)")
+    cluster = p.add_mutually_exclusive_group()
+    cluster.add_argument("--scheduler", metavar="ADDRESS",
+                         help="render on the Dask scheduler at ADDRESS instead of local processes (docs/sweep.md)")
+    cluster.add_argument("--cluster", type=_cluster, metavar="local:N",
+                         help="render on a Dask cluster of N worker processes started here")
     p.add_argument("--size", type=_size, metavar="WxH",
                    help="size for effects and presets that set no snapshot size (default 128x128)")
     p.add_argument("--golden-dir", type=Path, metavar="DIR", help="golden folder (default tests/golden)")
@@ -98,6 +110,7 @@ class _Progress:
 
 def cmd_snapshot(args: argparse.Namespace) -> int:
     from fxlab.project import current_project
+    from fxlab.testing.cluster import ClusterError
     from fxlab.testing.compare import SnapshotSettingsError
     from fxlab.testing.runner import DEFAULT_TIMEOUT
     from fxlab.testing.settings import DEFAULT_SIZE
@@ -116,6 +129,11 @@ def cmd_snapshot(args: argparse.Namespace) -> int:
     if tty:
         total = len(collect_cases(args.effects, size)[0])
         progress = _Progress(total, sys.stderr, args.jobs)
+    engine = None
+    if args.scheduler or args.cluster:
+        from fxlab.testing.cluster import dask_engine
+
+        engine = dask_engine(args.scheduler, args.cluster or 0)
     start = time.perf_counter()
     try:
         result = run_suite(
@@ -123,8 +141,9 @@ def cmd_snapshot(args: argparse.Namespace) -> int:
             timeout=DEFAULT_TIMEOUT if args.timeout is None else args.timeout,
             default_size=size, report_dir=args.report, always_report=args.report is not None,
             on_start=progress.started if progress else None, on_done=progress.finished if progress else None,
+            engine=engine,
         )
-    except (SnapshotRefused, SnapshotSettingsError) as exc:
+    except (SnapshotRefused, SnapshotSettingsError, ClusterError) as exc:
         print(f"fxlab snapshot: {exc}", file=sys.stderr)
         return 2
     finally:

@@ -12,14 +12,7 @@ from pathlib import Path
 from typing import Any
 
 from fxlab.app.usage import CliError, parse_size
-from fxlab.commands.snapshot import _jobs, _Progress, _timeout
-
-
-def _cluster(text: str) -> int:
-    kind, _, n = text.partition(":")
-    if kind != "local" or not n.isdigit() or int(n) < 1:
-        raise argparse.ArgumentTypeError(f"--cluster takes local:N (N worker processes on this machine), got '{text}'")
-    return int(n)
+from fxlab.commands.snapshot import _cluster, _jobs, _Progress, _timeout
 
 
 def register(subparsers: Any) -> None:

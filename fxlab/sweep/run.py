@@ -99,11 +99,9 @@ def local_engine(jobs: int, timeout: float | None = None) -> Engine:
 
 def dask_engine(address: str | None, local_workers: int = 0) -> Engine:
     """The scheduler at `address`, or a LocalCluster of `local_workers` single-thread processes."""
-    def run(cases: Sequence[Case], on_done: Progress | None) -> list[Rendered]:
-        from fxlab.testing.cluster import render_on_cluster
+    from fxlab.testing.cluster import dask_engine as engine
 
-        return render_on_cluster(cases, address, local_workers, on_done)
-    return run
+    return engine(address, local_workers)
 
 
 @dataclass

@@ -85,3 +85,11 @@ def render_on_cluster(cases: Sequence[Case], address: str | None = None, local_w
             if on_done:
                 on_done(i, cases[i], r)
     return [r if r is not None else Rendered(c.key, error="not rendered") for r, c in zip(found, cases, strict=True)]
+
+
+def dask_engine(address: str | None, local_workers: int = 0) -> Callable[[Sequence[Case], Progress | None],
+                                                                         list[Rendered]]:
+    """A renderer of cases for the snapshot suite and sweeps: the scheduler at `address`, or a LocalCluster."""
+    def run(cases: Sequence[Case], on_done: Progress | None) -> list[Rendered]:
+        return render_on_cluster(cases, address, local_workers, on_done)
+    return run

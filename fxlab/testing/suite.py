@@ -20,7 +20,7 @@ from fxlab.testing.compare import Tolerance, difference
 from fxlab.testing.golden import REPORTED, Outcome, bless, golden_path, judge
 from fxlab.testing.manifest import Blessing, Manifest
 from fxlab.testing.report import Report
-from fxlab.testing.runner import Progress, render_cases
+from fxlab.testing.runner import Progress, Rendered, render_cases
 from fxlab.testing.settings import DEFAULT_SIZE, Case, effect_cases
 
 STATUSES = ("passed", "failed", "new", "advisory", "updated")
@@ -107,11 +107,13 @@ def run_suite(
     always_report: bool = False,
     on_start: Callable[[int, Case], None] | None = None,
     on_done: Progress | None = None,
+    engine: Callable[[Sequence[Case], Progress | None], list[Rendered]] | None = None,
 ) -> SuiteResult:
     """Render and judge every case; with `update`, bless failed, new and advisory ones.
 
     `timeout` (seconds per case) renders in worker processes that are killed when a case runs
-    past it (see render_cases). The report (default out/snapshot-report) is written when
+    past it (see render_cases). `engine` renders the cases instead (a Dask cluster: see
+    fxlab.testing.cluster), calling `on_done` as each finishes. The report (default out/snapshot-report) is written when
     something is reported, or always with `always_report`.
     """
     from fxlab.gl.context import renderer_info
@@ -129,7 +131,10 @@ def run_suite(
                                   "rasterizer, or pass --force to bless on this one")
         forced = "" if allowed else why
 
-    rendered = render_cases(cases, jobs, on_done, on_start=on_start, timeout=timeout)
+    if engine is not None:
+        rendered = engine(cases, on_done)
+    else:
+        rendered = render_cases(cases, jobs, on_done, on_start=on_start, timeout=timeout)
     outcomes = []
     for case, r in zip(cases, rendered, strict=True):
         details = {"effect": case.effect, "preset": case.preset, "case": case.name, "time": case.time,

@@ -76,3 +76,16 @@ def test_a_worker_killed_mid_run_still_yields_every_result(cluster: Any, plan: S
     rendered = render_on_cluster(plan.cases, cluster.scheduler_address, on_client=kill_a_busy_worker)
     assert killed, "no worker was busy to be killed"
     _same(local, rendered)
+
+
+def test_the_snapshot_suite_on_the_cluster_passes_with_the_images_of_one_job(cluster: Any, tmp_path: Path) -> None:
+    from fxlab.testing.cluster import dask_engine as snapshot_engine
+    from fxlab.testing.runner import render_cases
+    from fxlab.testing.suite import collect_cases, run_suite
+    from tests.helpers import REPO
+
+    result = run_suite(["lookdev"], golden_dir=REPO / "tests" / "golden", report_dir=tmp_path,
+                       engine=snapshot_engine(cluster.scheduler_address))
+    assert result.ok and {o.status for o in result.outcomes} == {"passed"}
+    serial = render_cases(collect_cases(["lookdev"])[0], jobs=1)
+    _same(serial, [o.rendered for o in result.outcomes])
