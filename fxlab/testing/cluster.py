@@ -14,7 +14,9 @@ from __future__ import annotations
 import contextlib
 import logging
 import threading
+import uuid
 from collections.abc import Callable, Sequence
+from pathlib import Path
 from typing import Any
 
 from fxlab.testing.runner import Progress, Rendered, render_case
@@ -27,14 +29,22 @@ class ClusterError(Exception):
     """Dask is missing, or the scheduler cannot be reached."""
 
 
-def render_on_worker(case: Case) -> Rendered:
-    """The task: render one case with this worker thread's own context (no effect cache: files may change)."""
+def render_on_worker(case: Case, run: str = "") -> Rendered:
+    """The task: render one case with this worker thread's own context.
+
+    Loaded effects are kept for the tasks of one run (`run`, an id per call of
+    render_on_cluster) and dropped when the next run starts: a worker outlives runs, and the
+    effect's files may have changed in between.
+    """
     from fxlab.gl.context import create_headless_context
 
     ctx = getattr(_LOCAL, "ctx", None)
     if ctx is None:
         ctx = _LOCAL.ctx = create_headless_context()
-    return render_case(case, ctx=ctx)
+    if getattr(_LOCAL, "run", None) != run or not run:
+        _LOCAL.run, _LOCAL.cache = run, {}
+    cache: dict[Path, Any] = _LOCAL.cache
+    return render_case(case, ctx=ctx, cache=cache)
 
 
 def _client(address: str | None, local_workers: int, stack: contextlib.ExitStack) -> Any:
@@ -70,7 +80,8 @@ def render_on_cluster(cases: Sequence[Case], address: str | None = None, local_w
     found: list[Rendered | None] = [None] * len(cases)
     with contextlib.ExitStack() as stack:
         client = _client(address, local_workers, stack)
-        futures = [client.submit(render_on_worker, c, pure=False, key=f"fxlab-render-{i}-{c.key}")
+        run = uuid.uuid4().hex
+        futures = [client.submit(render_on_worker, c, run, pure=False, key=f"fxlab-render-{run[:8]}-{i}-{c.key}")
                    for i, c in enumerate(cases)]
         index = {f.key: i for i, f in enumerate(futures)}
         if on_client:
