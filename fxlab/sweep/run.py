@@ -132,7 +132,9 @@ def run_sweep(plan: SweepPlan, folder: Path, engine: Engine, on_done: Progress |
     for n, (cell, r) in enumerate(zip(plan.cells, rendered, strict=True)):
         name = f"images/{n:04d}.png"
         lines = tuple(f"{k}={format_value(v)}" for k, v in cell.items())
-        record: dict[str, Any] = {"image": name, "values": {k: _plain(v) for k, v in cell.items()}}
+        case = plan.cases[n]
+        record: dict[str, Any] = {"image": name, "values": {k: _plain(v) for k, v in cell.items()},
+                                  "time": case.time, "frames": case.frames, "camera": dict(case.camera)}
         if r.image is not None and not r.error:
             imageio.save_png(folder / name, r.image)
             record["sha256"] = hashlib.sha256(np.ascontiguousarray(r.image).tobytes()).hexdigest()

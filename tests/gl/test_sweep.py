@@ -14,6 +14,8 @@ from fxlab import imageio
 from fxlab.app.opening import open_effect
 from fxlab.cli import main
 from fxlab.presets.model import parse_preset
+from fxlab.runtime.frame import FrameInputs
+from fxlab.runtime.render import render_effect
 from fxlab.sweep.axes import Axis, parse_vary, turntable_axis
 from fxlab.sweep.run import SweepResult, local_engine, plan_sweep, run_sweep
 from fxlab.sweep.sheet import BACKGROUND
@@ -46,8 +48,12 @@ def test_every_cell_renders_its_values(swept: SweepResult) -> None:
     # the varied values change the picture: no two cells alike
     flat = {i.tobytes() for i in images if i is not None}
     assert len(flat) == 6
+    effect = plan.opened.effect
     for n, img in enumerate(images):
         assert img is not None and np.array_equal(_png(swept.folder / f"images/{n:04d}.png"), img)
+        # bit for bit what a render of the preset with the cell's values on top gives
+        alone = render_effect(effect, {**plan.opened.values, **plan.cells[n]}, SIZE, FrameInputs())
+        assert np.array_equal(as_rgba8(alone.image), img), n
 
 
 def test_the_contact_sheet_has_the_grid_and_a_label_under_every_image(swept: SweepResult) -> None:
@@ -158,7 +164,9 @@ def test_the_command_writes_the_folder_and_refuses_to_overwrite(tmp_path: Path,
     manifest = json.loads((out / "sweep.json").read_text())
     assert [c["values"] for c in manifest["cells"]] == [
         {"wrap": w, "cameras": v} for w in (0.0, 0.6) for v in ("yaw=0", "yaw=90 pitch=40")]
-    assert all(len(c["sha256"]) == 64 for c in manifest["cells"])
+    assert all(len(c["sha256"]) == 64 and c["time"] == 0.0 and c["frames"] == 1 for c in manifest["cells"])
+    assert manifest["cells"][1]["camera"] == {"yaw": 90.0, "pitch": 40.0}
+    assert manifest["renderer"]["renderer"]
     assert main(args) == 2
     assert "not empty" in capsys.readouterr().err
     assert main(["sweep", "lookdev", "--vary", "wrapp=0,1", "--out", str(tmp_path / "x")]) == 2
