@@ -172,3 +172,26 @@ def test_the_command_writes_the_folder_and_refuses_to_overwrite(tmp_path: Path,
     assert main(["sweep", "lookdev", "--vary", "wrapp=0,1", "--out", str(tmp_path / "x")]) == 2
     assert "did you mean 'wrap'" in capsys.readouterr().err
     assert not (tmp_path / "x").exists()
+
+
+def test_cells_that_fail_to_render_are_marked_and_the_command_exits_1(tmp_path: Path,
+                                                                       capsys: pytest.CaptureFixture[str]) -> None:
+    from tests.helpers import write_effect
+
+    broken = write_effect(tmp_path / "broken", {
+        "effect.yaml": "description: does not compile\npasses:\n  - name: main\n    fragment: main.frag\n",
+        "main.frag": """
+            out vec4 fragColor;
+            uniform float gain = 1.0;  // @range(0, 2)
+            void main() { fragColor = vec4(gain) * no_such_thing; }
+        """,
+    })
+    out = tmp_path / "out"
+    assert main(["sweep", str(broken), "--vary", "gain=0,2", "--size", "16", "--out", str(out)]) == 1
+    assert "FAILED 0000" in capsys.readouterr().err
+    manifest = json.loads((out / "sweep.json").read_text())
+    assert all("no_such_thing" in c["error"] for c in manifest["cells"])
+    assert not (out / "images").exists()
+    assert "no_such_thing" in (out / "index.html").read_text()
+    sheet = np.asarray(Image.open(out / "sheet.png").convert("RGB"))
+    assert (sheet[6:22, 6:22] == (160, 0, 0)).all()  # the error tile
