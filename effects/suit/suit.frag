@@ -27,7 +27,7 @@ uniform sampler2D ratioMap;        // @group("Layer 2") @label("Layer 2 ratio ma
 uniform sampler2D reflectMaskMap;  // @group("Layer 3") @label("Reflection mask")
 
 // ---- layer 1 -------------------------------------------------------------------------------
-/// @group("Layer 1") @range(0.5, 8) @tip("Tiling of every map over the mesh's uv")
+/// @group("Layer 1") @order(1) @range(0.5, 8) @tip("Tiling of every map over the mesh's uv")
 uniform float textureScale = 2.0;
 uniform vec3 baseColor = vec3(0.12, 0.17, 0.36);  // @color @group("Layer 1") @label("Diffuse colour")
 uniform float diffuseAmount = 0.9;   // @group("Layer 1") @range(0, 2)
@@ -41,7 +41,7 @@ uniform float noiseAmount = 0.8;     // @group("Layer 1") @range(0, 2) @tip("k_n
 uniform float noiseFrequency = 16.0;
 
 // ---- layer 2 -------------------------------------------------------------------------------
-uniform vec3 metalColor = vec3(0.85, 0.88, 0.95);  // @color @group("Layer 2")
+uniform vec3 metalColor = vec3(0.85, 0.88, 0.95);  // @color @group("Layer 2") @order(2)
 uniform float spec2Strength = 3.0;   // @group("Layer 2") @range(0, 4) @label("Metal strength")
 /// @group("Layer 2") @range(32, 1024) @log @label("Metal exponent") @tip("Fixed Blinn-Phong exponent of layer 2: sharp")
 uniform float spec2Exponent = 160.0;
@@ -50,7 +50,7 @@ uniform float layerRatio = 0.8;
 uniform float layer2Bump = 0.3;      // @group("Layer 2") @range(0, 3) @tip("Bump seen through the top coat")
 
 // ---- layer 3 -------------------------------------------------------------------------------
-uniform vec3 reflectColor = vec3(0.8, 0.85, 0.95);  // @color @group("Layer 3") @label("Reflection colour")
+uniform vec3 reflectColor = vec3(0.8, 0.85, 0.95);  // @color @group("Layer 3") @order(3) @label("Reflection colour")
 uniform float reflectBias = 0.15;    // @group("Layer 3") @range(0, 1) @tip("Reflection weight facing the camera (N.V = 1)")
 uniform float reflectScale = 0.9;    // @group("Layer 3") @range(0, 2)
 uniform float reflectPower = 3.0;    // @group("Layer 3") @range(1, 8) @tip("Falloff towards the rim")
@@ -61,7 +61,7 @@ uniform float maskStrength = 1.0;    // @group("Layer 3") @range(0, 1) @tip("How
 uniform int falloffMode = 0;
 
 // ---- lights: three for layer 1, three more for layer 2 (directions point towards the light) ---
-uniform vec3 light1Dir = vec3(0.8, 0.6, 0.9);     // @group("Lights") @range(-1, 1) @label("Light 1 direction (layer 1)")
+uniform vec3 light1Dir = vec3(0.8, 0.6, 0.9);     // @group("Lights") @order(4) @range(-1, 1) @label("Light 1 direction (layer 1)")
 uniform vec3 light1Color = vec3(1.0, 0.96, 0.9);  // @color @group("Lights")
 uniform float light1Power = 1.1;                  // @group("Lights") @range(0, 4)
 uniform vec3 light2Dir = vec3(-1.0, 0.3, 0.6);    // @group("Lights") @range(-1, 1) @label("Light 2 direction (layer 1)")

@@ -16,6 +16,7 @@ from fxlab.params.spec import ParamSpec, Value
 from fxlab.presets.model import Preset, PresetIssue, load_preset
 from fxlab.presets.store import list_presets, resolve_preset
 from fxlab.project import Project, current_project
+from fxlab.scene.camera import OrbitCamera
 
 
 @dataclass
@@ -82,3 +83,10 @@ def load_values(effect: Effect, preset_ref: str | Path | None, strict: bool = Fa
         return {}, []
     preset, _, issues = read_preset(effect, preset_ref, strict=strict)
     return dict(preset.values), [str(i) for i in issues]
+
+
+def preset_camera(effect: Effect, preset: Preset | None) -> OrbitCamera | None:
+    """The camera a preset was saved with (the effect's, with the preset's view on top), or None."""
+    if preset is None or not preset.camera:
+        return None
+    return OrbitCamera.from_spec(effect.spec.camera).with_view(preset.camera)

@@ -8,7 +8,10 @@ free of imgui and GL makes every rule testable on its own:
 * `dirty` compares against the values of the preset as last loaded or saved (the defaults
   when none is), so reverting by hand clears the marker;
 * `adopt` takes a reloaded effect's parameter list: values survive by name, a new uniform
-  starts at its default, a removed one is stashed and comes back if the uniform does.
+  starts at its default, a removed one is stashed and comes back if the uniform does;
+* a preset load over unsaved edits is undone as a whole: the values and which preset is
+  loaded come back, so a save after the undo goes to the preset the edits were made on;
+* an A/B slot holds a look and the preset it came from, so its label says what it holds.
 """
 
 from __future__ import annotations
@@ -24,11 +27,43 @@ SLOTS = ("A", "B")
 
 
 @dataclass(frozen=True)
+class PresetState:
+    """Which preset the values belong to: its name and file, the keys it sets, its values."""
+
+    name: str | None
+    path: Path | None
+    keys: frozenset[str]
+    baseline: Mapping[str, Value]
+
+
+@dataclass(frozen=True)
 class Edit:
-    """One undo step: (name, before, after) per parameter it touched."""
+    """One undo step: (name, before, after) per parameter it touched, and the preset before and after."""
 
     label: str
     changes: tuple[tuple[str, Value, Value], ...]
+    presets: tuple[PresetState, PresetState] | None = None
+
+
+def group_order(params: Sequence[ParamSpec]) -> list[str]:
+    """Groups in the order the panel shows them.
+
+    A group with an @order (on any of its parameters; the lowest wins) comes first, by that
+    number. The others follow in the order their first parameter of a single pass appears:
+    a uniform that several passes share (a common include, declared by the first pass that
+    happens to include it) does not decide where its group goes, so an effect whose first
+    pass is a background does not open on the group of the include's environment map.
+    Groups with shared parameters only come last, in declaration order.
+    """
+    explicit: dict[str, float] = {}
+    own: dict[str, int] = {}
+    shared: dict[str, int] = {}
+    for i, p in enumerate(params):
+        if p.order is not None:
+            explicit[p.group] = min(explicit.get(p.group, p.order), p.order)
+        (own if len(p.passes) <= 1 else shared).setdefault(p.group, i)
+    natural = list(own) + [g for g in shared if g not in own]
+    return sorted(natural, key=lambda g: (0, explicit[g], 0) if g in explicit else (1, 0.0, natural.index(g)))
 
 
 class ParamModel:
@@ -51,6 +86,7 @@ class ParamModel:
         self.revision = 0  # bumped on every change: the renderer re-renders when it moves
         self.slots: dict[str, dict[str, Value] | None] = {s: None for s in SLOTS}
         self.slot_labels: dict[str, str] = {s: "" for s in SLOTS}
+        self._slot_presets: dict[str, PresetState | None] = {s: None for s in SLOTS}
         self.active_slot = "A"
         self._undo: list[Edit] = []
         self._redo: list[Edit] = []
@@ -68,13 +104,17 @@ class ParamModel:
     def default(self, name: str) -> Value:
         return self._by_name[name].default
 
-    def groups(self) -> dict[str, list[ParamSpec]]:
-        """Visible parameters by @group, in declaration order."""
-        out: dict[str, list[ParamSpec]] = {}
-        for p in self.params:
-            if not p.hidden:
-                out.setdefault(p.group, []).append(p)
-        return out
+    def groups(self, leave_out: Iterable[str] = ()) -> dict[str, list[ParamSpec]]:
+        """Visible parameters by @group (see group_order), each group in declaration order.
+
+        `leave_out` names parameters the panel does not show (samplers the render graph binds).
+        """
+        skip = frozenset(leave_out)
+        shown = [p for p in self.params if not p.hidden and p.name not in skip]
+        by_group: dict[str, list[ParamSpec]] = {}
+        for p in shown:
+            by_group.setdefault(p.group, []).append(p)
+        return {g: by_group[g] for g in group_order(shown)}
 
     @property
     def dirty(self) -> bool:
@@ -119,13 +159,19 @@ class ParamModel:
     def end_gesture(self) -> None:
         self._gesture = None
 
-    def apply(self, changes: Mapping[str, Value], label: str) -> bool:
-        """Set several values as one undo step; names that are not parameters are skipped."""
+    def apply(self, changes: Mapping[str, Value], label: str, presets: tuple[PresetState, PresetState] | None = None
+              ) -> bool:
+        """Set several values as one undo step; names that are not parameters are skipped.
+
+        `presets` (before, after) makes the step also switch which preset is loaded.
+        """
         diff = tuple((n, self.values[n], v) for n, v in changes.items() if n in self.values and self.values[n] != v)
+        if presets is not None:
+            self._restore(presets[1])
         if not diff:
             return False
         self._gesture = None
-        self._undo.append(Edit(label, diff))
+        self._undo.append(Edit(label, diff, presets))
         self._redo.clear()
         for n, _, v in diff:
             self.values[n] = v
@@ -150,6 +196,8 @@ class ParamModel:
         for name, before, after in edit.changes:
             if name in self.values:  # a parameter removed by a reload since is skipped
                 self.values[name] = after if forward else before
+        if edit.presets is not None:
+            self._restore(edit.presets[1 if forward else 0])
         self.revision += 1
         return edit.label
 
@@ -170,14 +218,42 @@ class ParamModel:
 
     # -- presets ----------------------------------------------------------------------------
 
-    def apply_preset(self, name: str, path: Path | None, values: Mapping[str, Value]) -> None:
-        """Apply a preset (unmentioned parameters go to their defaults) and make it the baseline."""
+    def preset_state(self) -> PresetState:
+        return PresetState(self.preset_name, self.preset_path, self.preset_keys, dict(self.baseline))
+
+    def _restore(self, state: PresetState) -> None:
+        self.preset_name, self.preset_path, self.preset_keys = state.name, state.path, state.keys
+        self.baseline = {p.name: state.baseline.get(p.name, p.default) for p in self.params}
+
+    def _preset_target(self, name: str | None, path: Path | None, values: Mapping[str, Value]
+                       ) -> tuple[dict[str, Value], PresetState]:
         full = {p.name: p.default for p in self.params}
         full.update({k: v for k, v in values.items() if k in full})
-        self.apply(full, f"load preset {name}")
-        self.preset_name, self.preset_path = name, path
-        self.preset_keys = frozenset(k for k in values if k in full)
-        self.baseline = dict(full)
+        return full, PresetState(name, path, frozenset(k for k in values if k in full), dict(full))
+
+    def apply_preset(self, name: str, path: Path | None, values: Mapping[str, Value]
+                     ) -> list[tuple[str, Value, Value]]:
+        """Apply a preset (unmentioned parameters go to their defaults) and make it the baseline.
+
+        Returns the unsaved edits it replaced, (name, baseline, edited value): one undo brings
+        them back together with the preset they were made on.
+        """
+        dropped = self.diff_from_baseline()
+        full, state = self._preset_target(name, path, values)
+        self.apply(full, f"load preset {name}", (self.preset_state(), state))
+        return dropped
+
+    def look_label(self) -> str:
+        """What is on screen, in words: the preset (or the defaults) and whether it was edited."""
+        name = self.preset_name or "defaults"
+        return f"{name} (edited)" if self.dirty else name
+
+    def slot_label(self, slot: str) -> str:
+        """What slot A or B holds: the live look for the active slot, the stored one for the other."""
+        _check_slot(slot)
+        if slot == self.active_slot:
+            return self.look_label()
+        return self.slot_labels[slot] or "empty"
 
     def mark_saved(self, name: str, path: Path) -> None:
         self.preset_name, self.preset_path = name, path
@@ -190,32 +266,37 @@ class ParamModel:
 
     # -- A/B --------------------------------------------------------------------------------
 
-    def store_slot(self, slot: str, values: Mapping[str, Value] | None = None, label: str = "") -> None:
+    def store_slot(self, slot: str, values: Mapping[str, Value] | None = None, label: str = "",
+                   path: Path | None = None) -> None:
         """Put a look into slot A or B: the current values, or given ones (a preset's)."""
         _check_slot(slot)
-        snap = dict(self.values)
-        if values is not None:
-            snap = {p.name: p.default for p in self.params}
-            snap.update({k: v for k, v in values.items() if k in snap})
+        if values is None:
+            snap, state = dict(self.values), self.preset_state()
+            text = self.look_label()
+        else:  # a preset's values: the slot holds that preset, unedited
+            snap, state = self._preset_target(label or None, path, values)
+            text = label or "values"
         self.slots[slot] = snap
-        self.slot_labels[slot] = label or "current values"
+        self.slot_labels[slot] = text
+        self._slot_presets[slot] = state
         if slot == self.active_slot and values is not None:
             # the active slot is what is on screen: a look put into it is applied (one undo
             # step), or the next switch would overwrite the slot with the current values
-            self.apply(snap, f"put {label or 'values'} into slot {slot}")
+            self.apply(snap, f"put {text} into slot {slot}", (self.preset_state(), state))
 
     def switch_slot(self) -> str:
         """Compare A and B: the current values go into the active slot, the other slot's are applied."""
         other = "B" if self.active_slot == "A" else "A"
+        here = self.preset_state()
         self.slots[self.active_slot] = dict(self.values)
-        if not self.slot_labels[self.active_slot]:
-            self.slot_labels[self.active_slot] = "current values"
-        target = self.slots[other]
-        if target is None:  # first switch: B starts as a copy, ready to be changed
+        self.slot_labels[self.active_slot] = self.look_label()  # what it holds now, not when it was filled
+        self._slot_presets[self.active_slot] = here
+        target, state = self.slots[other], self._slot_presets[other]
+        if target is None:  # first switch: the other slot starts as a copy, ready to be changed
             self.slots[other] = dict(self.values)
-            self.slot_labels[other] = f"copy of {self.active_slot}"
+            self._slot_presets[other] = here
         else:
-            self.apply(target, f"switch to {other}")
+            self.apply(target, f"switch to {other}", (here, state) if state is not None else None)
         self.active_slot = other
         return other
 

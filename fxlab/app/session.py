@@ -18,7 +18,7 @@ from typing import Any
 
 from fxlab import imageio
 from fxlab.app.logbook import LogBook, LogEntry, parse_messages
-from fxlab.app.opening import OpenedEffect, effect_presets, open_effect, read_preset
+from fxlab.app.opening import OpenedEffect, effect_presets, open_effect, preset_camera, read_preset
 from fxlab.app.params_model import ParamModel
 from fxlab.effects import Effect, EffectError, load_effect
 from fxlab.gl.present import bind_screen
@@ -100,6 +100,8 @@ class Session:
                                 preset_name=self._preset.name if self._preset else None, preset_path=preset_path)
         self.camera = OrbitCamera.from_spec(self.effect.spec.camera)
         self._camera_spec = self.effect.spec.camera
+        self.save_camera = False  # a save writes the current view into the preset (`camera:`)
+        self._use_preset_camera(self._preset)
         self.deps: DependencyMap = effect_dependencies(self.effect, self.effect.preset_roots, self.model.values)
         self._watched_textures = self._texture_values()
         self.watcher: FileWatcher | None = None
@@ -240,6 +242,18 @@ class Session:
         if self.switch_preset(str(path)):
             self.log.add("reload", f"{name} changed on disk: reloaded")
 
+    def graph_bound(self) -> dict[str, str]:
+        """Sampler uniforms the render graph binds to its resources (pass `reads`) -> the resource.
+
+        These are wiring, not looks: the passes panel shows them, the parameters panel does not.
+        A sampler with a @texture file of its own stays a parameter.
+        """
+        r = self.renderer
+        if r is None:
+            return {}
+        bound = {u: res for planned in r.plan.passes for u, res in planned.spec.reads}
+        return {n: res for n, res in bound.items() if (spec := self.model.spec(n)) is None or not spec.texture}
+
     # -- presets ----------------------------------------------------------------------------
 
     def presets(self) -> dict[str, Path]:
@@ -255,10 +269,24 @@ class Session:
             return False
         for issue in issues:
             self.log.add("warning", str(issue))
+        before = self.model.preset_name or "the defaults"
         self._preset = preset
-        self.model.apply_preset(preset.name, path, preset.values)
+        dropped = self.model.apply_preset(preset.name, path, preset.values)
+        self._use_preset_camera(preset)
         self.log.add("info", f"loaded preset {preset.name}")
+        if dropped:
+            names = ", ".join(n for n, _, _ in dropped[:4]) + (" ..." if len(dropped) > 4 else "")
+            self.log.add("warning", f"loading {preset.name} replaced {len(dropped)} unsaved edit"
+                                    f"{'s' if len(dropped) > 1 else ''} of {before} ({names}); "
+                                    "Undo (Ctrl+Z) brings them back with that preset")
         return True
+
+    def _use_preset_camera(self, preset: Preset | None) -> None:
+        """A preset saved with a view shows it; saving it again keeps the view unless switched off."""
+        camera = preset_camera(self.effect, preset)
+        if camera is not None:
+            self.camera = camera
+        self.save_camera = bool(preset is not None and preset.camera)
 
     def preset_values(self, ref: str) -> dict[str, Any] | None:
         """A preset's values without applying them (for the A/B slots)."""
@@ -287,8 +315,9 @@ class Session:
         same = name == self.model.preset_name and self.model.preset_path is not None
         path = Path(self.model.preset_path) if same and self.model.preset_path else self.save_dir() / f"{name}.yaml"
         base = self._preset if self._preset is not None else Preset(self.effect.name, name)
+        camera = self.camera.view_state() if self.save_camera else {}
         preset = dataclasses.replace(base, name=name, effect=self.effect.name, values=self.model.values_to_save(),
-                                     path=path)
+                                     path=path, camera=camera)
         try:
             if self.watcher is not None:
                 self.watcher.note_own_write(path, dump_preset(preset, self.model.params))

@@ -150,7 +150,7 @@ def cmd_render(args: argparse.Namespace) -> int:
     import numpy as np
 
     from fxlab import imageio
-    from fxlab.app.opening import open_effect
+    from fxlab.app.opening import open_effect, preset_camera
     from fxlab.runtime.frame import FrameInputs
     from fxlab.runtime.render import render_effect
 
@@ -158,7 +158,7 @@ def cmd_render(args: argparse.Namespace) -> int:
     effect, values = opened.effect, opened.values
     for w in opened.warnings:
         print(f"warning: {w}", file=sys.stderr)
-    inputs = FrameInputs(time=args.time, frame=args.frame)
+    inputs = FrameInputs(time=args.time, frame=args.frame, camera=preset_camera(effect, opened.preset))
     outcome = render_effect(
         effect, values, args.size, inputs, capture_pass=args.pass_name, frames=args.frames
     )

@@ -19,7 +19,8 @@ import numpy as np
 from fxlab.gl.context import wrap_current_context
 from fxlab.gl.textures import GpuTexture
 
-__all__ = ["DrawCommand", "DrawList", "ResourcePreview", "UiDrawer", "read_screen", "wrap_window_context"]
+__all__ = ["DrawCommand", "DrawList", "ResourcePreview", "UiDrawer", "display_range", "read_screen",
+           "wrap_window_context"]
 
 _UI_VERT = """#version 330
 uniform mat4 u_proj;
@@ -353,7 +354,22 @@ def value_range(tex: GpuTexture, settings: PreviewSettings) -> tuple[float, floa
     else:
         data = data[..., :1]
     arr = data.astype(np.float32) / (255.0 if data.dtype == np.uint8 else 1.0)
+    return display_range(arr, depth=bool(tex.fmt.depth) and not settings.alpha)
+
+
+DEPTH_CLEAR = 1.0
+
+
+def display_range(arr: np.ndarray, depth: bool = False) -> tuple[float, float]:
+    """Finite min and max of an image, the range an 'auto' preview maps to black..white.
+
+    For depth the clear value (1.0, where nothing was drawn) is left out: with it the
+    range would end at the far plane and everything drawn would crush to black.
+    """
     finite = arr[np.isfinite(arr)]
+    if depth:
+        drawn = finite[finite < DEPTH_CLEAR]
+        finite = drawn if drawn.size else finite
     if finite.size == 0:
         return 0.0, 1.0
     lo, hi = float(finite.min()), float(finite.max())

@@ -215,6 +215,7 @@ class _Builder:
             hidden=hidden,
             location=decl.location,
             passes=self.passes,
+            order=float(o) if "order" in notes and isinstance(o := notes["order"].args[0], int | float) else None,
         )
 
     def clamp_enum(self, decl: UniformDecl, default: Value, n: int) -> Value:

@@ -133,6 +133,7 @@ class ParamSpec:
     inactive_reason: str = ""
     location: SourceLocation | None = None
     passes: tuple[str, ...] = field(default=())  # passes whose shaders declare it
+    order: float | None = None  # @order(n): where its group goes in the panel (lowest first)
 
     @property
     def glsl(self) -> GlslType:

@@ -30,7 +30,10 @@ from ..params.values import (
 )
 
 SCHEMA_VERSION = 1
-TOP_LEVEL_KEYS = ("effect", "version", "description", "uses", "values", "snapshot")
+TOP_LEVEL_KEYS = ("effect", "version", "description", "uses", "values", "snapshot", "camera")
+# What of the orbit camera a preset may pin (`camera:`); the effect's camera gives the rest.
+CAMERA_NUMBERS = ("yaw", "pitch", "distance", "fov")
+CAMERA_VECTORS = {"target": 3, "extent": 4}
 SEVERITIES = ("error", "warning")
 
 
@@ -87,6 +90,8 @@ class Preset:
     # writes `uses` and only the values that differ from what the included presets give.
     uses: Mapping[str, str] = field(default_factory=dict, hash=False)
     included: Mapping[str, Value] = field(default_factory=dict, hash=False)
+    # The view the look was judged from (yaw, pitch, distance, target, fov, extent), if saved with it.
+    camera: Mapping[str, object] = field(default_factory=dict, hash=False)
 
     def __post_init__(self) -> None:
         # A read-only copy: a caller's dict changing later must not change the preset.
@@ -94,6 +99,7 @@ class Preset:
         object.__setattr__(self, "snapshot", MappingProxyType(dict(self.snapshot)))
         object.__setattr__(self, "uses", MappingProxyType(dict(self.uses)))
         object.__setattr__(self, "included", _frozen(self.included))
+        object.__setattr__(self, "camera", MappingProxyType(dict(self.camera)))
 
     def with_values(self, changes: Mapping[str, Value]) -> Preset:
         """A copy with `changes` set on top of the current values."""
@@ -245,6 +251,41 @@ def _snapshot(doc: yamlio.LinedDict, out: _Collector) -> dict[str, object]:
     return {str(k): _plain_data(v) for k, v in raw.items()}
 
 
+def _camera(doc: yamlio.LinedDict, out: _Collector) -> dict[str, object]:
+    """`camera: {yaw: 30, pitch: 10, distance: 3, target: [0, 0.5, 0]}`: the view saved with the look."""
+    raw = doc.get("camera")
+    if raw is None:
+        return {}
+    if not isinstance(raw, yamlio.LinedDict):
+        out.error(_line(doc, "camera"), "camera", "'camera' must be a mapping such as {yaw: 30, pitch: 10}")
+        return {}
+    known = (*CAMERA_NUMBERS, *CAMERA_VECTORS)
+    camera: dict[str, object] = {}
+    for key, value in raw.items():
+        line = _line(raw, key)
+        if key not in known:
+            near = closest_name(str(key), known)
+            hint = f"did you mean {near!r}?" if near else "valid keys: " + ", ".join(known)
+            out.error(line, f"camera.{key}", f"camera: unknown key {key!r}; {hint}")
+            continue
+        if key in CAMERA_NUMBERS:
+            if isinstance(value, bool) or not isinstance(value, int | float) or value != value:
+                out.error(line, f"camera.{key}", f"camera.{key} must be a number, not {value!r}")
+                continue
+            if key in ("distance", "fov") and value <= 0:
+                out.error(line, f"camera.{key}", f"camera.{key} must be > 0, not {value!r}")
+                continue
+            camera[key] = float(value)
+            continue
+        n = CAMERA_VECTORS[key]
+        if (not isinstance(value, list) or len(value) != n
+                or any(isinstance(v, bool) or not isinstance(v, int | float) for v in value)):
+            out.error(line, f"camera.{key}", f"camera.{key} must be a list of {n} numbers, not {_plain_data(value)!r}")
+            continue
+        camera[key] = [float(v) for v in value]
+    return camera
+
+
 def _uses(
     doc: yamlio.LinedDict, out: _Collector, params: Sequence[ParamSpec], strict: bool, nested: bool
 ) -> tuple[dict[str, str], dict[str, Value]]:
@@ -316,9 +357,10 @@ def _parse(
     uses, included = _uses(doc, out, params, strict, nested)
     values = {**included, **_values(doc, out, params, strict)}
     snapshot = _snapshot(doc, out)
+    camera = _camera(doc, out)
     out.raise_if_errors()
     p = Path(path)
-    preset = Preset(effect, p.stem, values, version, description, p, snapshot, uses, included)
+    preset = Preset(effect, p.stem, values, version, description, p, snapshot, uses, included, camera)
     return preset, out.issues
 
 
@@ -376,6 +418,9 @@ def dump_preset(preset: Preset, params: Sequence[ParamSpec]) -> str:
         snap = {"snapshot": _plain_data(preset.snapshot)}
         parts.append(yaml.dump(snap, Dumper=yamlio.Dumper, default_flow_style=None, sort_keys=False,
                                allow_unicode=True, width=1 << 30))
+    if preset.camera:
+        parts.append(yaml.dump({"camera": _plain_data(preset.camera)}, Dumper=yamlio.Dumper, default_flow_style=None,
+                               sort_keys=False, allow_unicode=True, width=1 << 30))
     if preset.uses:
         parts.append(yaml.dump({"uses": dict(preset.uses)}, Dumper=yamlio.Dumper, default_flow_style=False,
                                sort_keys=False, allow_unicode=True, width=1 << 30))

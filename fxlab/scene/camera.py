@@ -260,6 +260,27 @@ class OrbitCamera:
             values[name] = value
         return cls(**values)
 
+    def view_state(self) -> dict[str, object]:
+        """What a preset saves of the view: orbit angles, distance and target (and fov or extent)."""
+        out: dict[str, object] = {"yaw": round(self.yaw, 4), "pitch": round(self.pitch, 4),
+                                  "distance": round(self.distance, 6),
+                                  "target": [round(float(v), 6) for v in self.target]}
+        if self.type == "perspective":
+            out["fov"] = round(self.fov, 4)
+        else:
+            out["extent"] = [round(float(v), 6) for v in self.extent]
+        return out
+
+    def with_view(self, view: Mapping[str, Any]) -> OrbitCamera:
+        """A copy with the keys of a saved view (view_state's) set; the other fields kept."""
+        fields = {k: getattr(self, k) for k in _CAMERA_FIELDS}
+        for key, value in view.items():
+            if key in ("target", "extent"):
+                fields[key] = tuple(float(v) for v in value)
+            elif key in ("yaw", "pitch", "distance", "fov"):
+                fields[key] = float(value)
+        return OrbitCamera(**fields)
+
     def _frame(self) -> F64:
         """Rotation taking the canonical +Y-up frame to this camera's up."""
         return np.asarray(rotation_between((0.0, 1.0, 0.0), self.up)[:3, :3])

@@ -178,6 +178,15 @@ def _text(raw: str | None) -> tuple[object, ...]:
     return (raw if value is None else value,)
 
 
+def _order(raw: str | None) -> tuple[object, ...]:
+    if raw is None:
+        raise _BadArgs("needs one number: @order(n)")
+    parts = _split_args(raw)
+    if len(parts) != 1:
+        raise _BadArgs(f"needs one number: @order(n), got {len(parts)} arguments")
+    return (_number(parts[0]),)
+
+
 _Checker = Callable[[str | None], tuple[object, ...]]
 
 KNOWN_ANNOTATIONS: dict[str, _Checker] = {
@@ -192,6 +201,7 @@ KNOWN_ANNOTATIONS: dict[str, _Checker] = {
     "label": _text,
     "tip": _text,
     "texture": _text,
+    "order": _order,
 }
 """The written vocabulary, each with the function that checks and converts its arguments."""
 

@@ -54,7 +54,7 @@ def _known_errors() -> tuple[type[BaseException], ...]:
 
 def render_case(case: Case, ctx: Any = None, cache: dict[Path, Any] | None = None) -> Rendered:
     """Render one case; every failure (bad effect, preset, shader, driver crash text) becomes `error`."""
-    from fxlab.app.opening import load_values, open_effect
+    from fxlab.app.opening import open_effect, preset_camera, read_preset
     from fxlab.gl.context import renderer_info
     from fxlab.runtime.frame import FrameInputs
     from fxlab.runtime.render import render_effect, shared_context
@@ -72,8 +72,13 @@ def render_case(case: Case, ctx: Any = None, cache: dict[Path, Any] | None = Non
             effect = open_effect(case.effect_root).effect
             if cache is not None:
                 cache[case.effect_root] = effect
-        values, warnings = load_values(effect, str(case.preset_path)) if case.preset_path else ({}, [])
-        inputs = FrameInputs(time=case.time, frame=0)
+        values: dict[str, Any] = {}
+        warnings: list[str] = []
+        camera = None
+        if case.preset_path:
+            preset, _, issues = read_preset(effect, str(case.preset_path))
+            values, warnings, camera = dict(preset.values), [str(i) for i in issues], preset_camera(effect, preset)
+        inputs = FrameInputs(time=case.time, frame=0, camera=camera)
         outcome = render_effect(effect, values, case.size, inputs, frames=case.frames, ctx=ctx)
         out.image = as_rgba8(outcome.image)
         out.warnings = list(dict.fromkeys(warnings + outcome.warnings))

@@ -119,9 +119,6 @@ class Workbench:
             # a drag is over once nothing is held; this also ends drags of array elements and
             # matrix columns, where the widget asked about deactivation is only the last one
             self.session.model.end_gesture()
-        if self.params.view_resource is not None:
-            self.viewer.resource, self.params.view_resource = self.params.view_resource, None
-            self.viewer.auto_range, self.viewer._range_frame = True, -1
         if self.hook is not None:
             self.hook.after_draw()
         glfw.swap_buffers(self.window)

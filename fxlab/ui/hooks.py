@@ -107,6 +107,21 @@ class Hook:
                 v.auto_range = True
                 v._range_frame = -1
                 return {"ok": True}
+            if op == "switch_slot":  # what the A/B buttons do
+                return {"ok": True, "active": s.model.switch_slot()}
+            if op == "store_slot":  # a preset's right-click "Put into slot"
+                values = s.preset_values(cmd["preset"])
+                if values is None:
+                    return {"ok": False, "error": f"no preset {cmd['preset']!r}"}
+                s.model.store_slot(cmd["slot"], values, label=cmd["preset"], path=s.presets().get(cmd["preset"]))
+                return {"ok": True}
+            if op == "camera":  # the viewport's mouse orbit and zoom, as numbers; save_camera: the checkbox
+                for key in ("yaw", "pitch", "distance"):
+                    if key in cmd:
+                        setattr(s.camera, key, float(cmd[key]))
+                if "save_camera" in cmd:
+                    s.save_camera = bool(cmd["save_camera"])
+                return {"ok": True}
             if op == "pause":
                 s.playing = not cmd.get("value", True)
                 return {"ok": True}
@@ -135,6 +150,7 @@ class Hook:
                 "ok": rec.ok, "reasons": rec.reasons, "latency_ms": rec.latency_ms,
                 "first_event": rec.first_event, "presented": rec.presented},
             "rects": {k: list(v) for k, v in app.params.rects.items()},
+            "preset_rects": {k: list(v) for k, v in app.presets.rects.items()},
             "widgets": dict(app.params.drawn),
             "inactive": [p.name for p in s.model.params if not p.active],
             "picker": {k: list(v) for k, v in app.params.picker.rects.items()},
@@ -143,6 +159,9 @@ class Hook:
             "window_size": list(app.window_size()),
             "render_size": list(s.size),
             "camera": {"yaw": s.camera.yaw, "pitch": s.camera.pitch, "distance": s.camera.distance},
+            "save_camera": s.save_camera,
+            "slots": {slot: s.model.slot_label(slot) for slot in ("A", "B")},
+            "active_slot": s.model.active_slot,
             "watch_mode": s.watcher.mode if s.watcher else None,
             "want_text_input": bool(imgui.get_io().want_text_input),
             "passes": [p.spec.name for p in s.renderer.plan.passes] if s.renderer else [],

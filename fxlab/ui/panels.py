@@ -28,10 +28,16 @@ class PresetsPanel:
     def __init__(self, session: Session) -> None:
         self.session = session
         self.new_name = ""
+        self.rects: dict[str, tuple[float, float, float, float]] = {}  # "preset:NAME", "slot:A", "camera" (hooks)
+
+    def _rect(self, key: str) -> None:
+        lo, hi = imgui.get_item_rect_min(), imgui.get_item_rect_max()
+        self.rects[key] = (lo.x, lo.y, hi.x, hi.y)
 
     def draw(self) -> None:
         s = self.session
         m = s.model
+        self.rects.clear()
         name = m.preset_name or "(no preset: defaults)"
         imgui.text(f"Preset: {name}{'  * unsaved changes' if m.dirty else ''}")
         if imgui.button("Save"):
@@ -47,12 +53,19 @@ class PresetsPanel:
         imgui.same_line()
         if imgui.button("Save as") and self.new_name.strip() and s.save_preset(self.new_name.strip()):
             self.new_name = ""
+        _, s.save_camera = imgui.checkbox("save the camera with the preset", s.save_camera)
+        self._rect("camera")
+        if imgui.is_item_hovered():
+            imgui.set_tooltip("Save writes the current view (orbit, distance, target) into the preset;\n"
+                              "loading the preset, fxlab render and the golden tests then use it")
         imgui.separator()
         presets = s.presets()
         imgui.begin_child("##presetlist", (0, min(24 * max(len(presets), 1) + 8, 140)))
         for pname in presets:
             current = pname == m.preset_name
             clicked, _ = imgui.selectable(f"{pname}##preset", current)
+            if imgui.is_item_visible():
+                self._rect(f"preset:{pname}")
             if clicked:
                 s.switch_preset(pname)
             if imgui.begin_popup_context_item():
@@ -60,7 +73,7 @@ class PresetsPanel:
                     if imgui.menu_item_simple(f"Put into slot {slot}"):
                         values = s.preset_values(pname)
                         if values is not None:
-                            m.store_slot(slot, values, label=pname)
+                            m.store_slot(slot, values, label=pname, path=presets[pname])
                 imgui.end_popup()
         imgui.end_child()
         imgui.separator()
@@ -80,12 +93,12 @@ class PresetsPanel:
                 imgui.push_style_color(imgui.Col_.button, (0.25, 0.45, 0.75, 1.0))
             if imgui.button(f" {slot} ") and not active:
                 m.switch_slot()
+            self._rect(f"slot:{slot}")
             if active:
                 imgui.pop_style_color()
             imgui.same_line()
-        other = "B" if m.active_slot == "A" else "A"
-        label = m.slot_labels[other] or "empty"
-        imgui.text(f"A/B: {m.active_slot} on, {other} = {label}")
+        imgui.text_wrapped("   ".join(f"{slot} = {m.slot_label(slot)}{' (on)' if slot == m.active_slot else ''}"
+                                       for slot in ("A", "B")))
         if imgui.is_item_hovered():
             imgui.set_tooltip("Click the other letter to compare two looks. Each slot keeps its own edits;\n"
                               "an empty slot starts as a copy. Right-click a preset to put it into a slot.")
@@ -139,7 +152,7 @@ class PassesPanel:
                 imgui.text(f"{name}  -")
             if imgui.is_item_hovered():
                 writes = ", ".join(planned.spec.writes) or "-"
-                reads = ", ".join(res for _, res in planned.spec.reads) or "-"
+                reads = ", ".join(f"{res} (as {u})" for u, res in planned.spec.reads) or "-"
                 imgui.set_tooltip(f"reads {reads}\nwrites {writes}")
         imgui.separator()
         imgui.text("Resources (click to view)")
@@ -151,7 +164,9 @@ class PassesPanel:
                 continue
             tex = r.textures.get(name)
             size = "x".join(str(x) for x in tex.size) if tex is not None else "?"
-            if imgui.selectable(f"{name}  {res.kind} {res.format} {size}##res", self.viewer.resource == name)[0]:
+            bound = sorted({u for p in r.plan.passes for u, read in p.spec.reads if read == name})
+            shown = f"{name}  {res.kind} {res.format} {size}" + (f"  -> {', '.join(bound)}" if bound else "")
+            if imgui.selectable(f"{shown}##res", self.viewer.resource == name)[0]:
                 self.viewer.resource = name
                 self.viewer.auto_range = True
                 self.viewer._range_frame = -1

@@ -32,7 +32,6 @@ class ParamsPanel:
         self.picker = FilePicker()
         self._thumbs: dict[str, Any] = {}
         self._widget_rect: tuple[float, float, float, float] | None = None
-        self.view_resource: str | None = None  # set when a graph-bound sampler's "view" is clicked
 
     # -- entry points -----------------------------------------------------------------------
 
@@ -59,7 +58,7 @@ class ParamsPanel:
         self.rects.clear()
         self.drawn.clear()
         self.rects["__filter__"] = filter_rect
-        for group, params in model.groups().items():
+        for group, params in model.groups(leave_out=self.session.graph_bound()).items():
             shown = [p for p in params if not needle or needle in p.name.lower()
                      or needle in p.display_label.lower() or needle in group.lower()]
             if not shown:
@@ -218,21 +217,7 @@ class ParamsPanel:
                 changed = True
         return tuple(flat) if changed else None
 
-    def _graph_bound(self) -> dict[str, str]:
-        """Sampler uniforms the render graph binds (pass `reads`): no file slot for those."""
-        r = self.session.renderer
-        if r is None:
-            return {}
-        return {u: res for planned in r.plan.passes for u, res in planned.spec.reads}
-
     def _texture(self, p: ParamSpec, label: str, value: Value, key: str) -> Value | None:
-        bound = self._graph_bound().get(p.name)
-        if bound is not None and not p.texture:
-            if imgui.small_button(f"view {bound}##bound"):
-                self.view_resource = bound
-            imgui.same_line()
-            imgui.text_disabled(f"{label}: bound by the graph to '{bound}'")
-            return None
         path = str(value or p.texture or "")
         thumb = self._thumbnail(path)
         if thumb is not None:

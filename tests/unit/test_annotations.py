@@ -43,6 +43,8 @@ def parse(text: str) -> dict[str, tuple[object, ...]]:
             {"range": (1, 8000), "log": (), "group": ("Cornea",), "label": ("Specular exponent",)},
         ),
         ("@range (0, 1)@step(0.5)", {"range": (0, 1), "step": (0.5,)}),
+        ("@order(2)", {"order": (2,)}),
+        ("@order(-1.5)", {"order": (-1.5,)}),
     ],
 )
 def test_vocabulary(text: str, expected: dict[str, tuple[object, ...]]) -> None:

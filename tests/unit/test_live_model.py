@@ -116,7 +116,7 @@ def test_a_look_put_into_the_active_slot_is_applied_and_kept(params: list[ParamS
     assert m.get("rimPower") == 2.0 and m.can_undo
     m.set("rimPower", 5.0)
     assert m.switch_slot() == "B" and m.get("rimPower") == 5.0  # B starts as a copy of what was shown
-    assert m.switch_slot() == "A" and m.get("rimPower") == 5.0 and m.slot_labels["A"] == "preset x"
+    assert m.switch_slot() == "A" and m.get("rimPower") == 5.0 and m.slot_labels["A"] == "preset x (edited)"
 
 
 def test_values_survive_a_reload_new_uniforms_arrive_and_removed_ones_return(params: list[ParamSpec]) -> None:
@@ -152,3 +152,70 @@ def test_revision_moves_on_every_change(params: list[ParamSpec]) -> None:
     assert m.revision == r + 3
     with pytest.raises(KeyError):
         m.set("nope", 1.0)
+
+
+def test_a_b_labels_say_what_each_slot_holds(params: list[ParamSpec]) -> None:
+    m = ParamModel(params)
+    assert m.slot_label("A") == "defaults" and m.slot_label("B") == "empty"
+    m.switch_slot()  # B starts as a copy of A
+    assert m.slot_label("B") == "defaults" and m.slot_label("A") == "defaults"
+    m.apply_preset("chrome", Path("chrome.yaml"), {"rimPower": 2.0})  # a preset loaded while B is on
+    assert m.slot_label("B") == "chrome"
+    m.switch_slot()
+    assert m.slot_label("B") == "chrome" and m.slot_label("A") == "defaults"  # not "copy of A"
+    assert m.preset_name is None and not m.dirty and m.get("rimPower") == 5.0
+    m.set("rimPower", 3.0)
+    assert m.slot_label("A") == "defaults (edited)"
+    m.switch_slot()  # back on B: chrome again, and Save would go to chrome's file
+    assert (m.preset_name, m.preset_path, m.get("rimPower"), m.dirty) == ("chrome", Path("chrome.yaml"), 2.0, False)
+    assert m.slot_label("A") == "defaults (edited)"
+    m.store_slot("A", {"rimPower": 7.0}, label="glossy", path=Path("glossy.yaml"))
+    assert m.slot_label("A") == "glossy"
+    m.switch_slot()
+    assert (m.preset_name, m.get("rimPower"), m.dirty) == ("glossy", 7.0, False)
+
+
+def test_a_preset_load_over_unsaved_edits_is_undone_with_the_preset(params: list[ParamSpec]) -> None:
+    m = ParamModel(params, {"rimPower": 4.0}, preset_name="mine", preset_path=Path("mine.yaml"))
+    m.set("rimPower", 6.5)
+    m.set("wrap", 0.4)
+    dropped = m.apply_preset("warm", Path("warm.yaml"), {"rimBias": 0.3})
+    assert sorted(n for n, _, _ in dropped) == ["rimPower", "wrap"]
+    assert m.preset_name == "warm" and not m.dirty and m.get("rimPower") == 5.0
+    assert m.undo() == "load preset warm"
+    assert (m.preset_name, m.preset_path) == ("mine", Path("mine.yaml"))
+    assert m.get("rimPower") == 6.5 and m.get("wrap") == 0.4 and m.dirty  # the edits, on the preset they were made on
+    assert m.values_to_save()["rimPower"] == 6.5
+    m.redo()
+    assert m.preset_name == "warm" and not m.dirty
+    assert m.apply_preset("warm", Path("warm.yaml"), {"rimBias": 0.3}) == []  # nothing unsaved: nothing dropped
+
+
+def _spec(name: str, group: str, passes: tuple[str, ...], order: float | None = None) -> ParamSpec:
+    from fxlab.params.spec import Widget
+
+    return ParamSpec(name=name, type="float", default=0.0, widget=Widget.SLIDER, group=group, passes=passes,
+                     order=order)
+
+
+def test_groups_follow_the_first_parameter_of_one_pass_and_order_wins() -> None:
+    from fxlab.app.params_model import group_order
+
+    # the first pass includes a shared header whose environment map sits in "Layer 3"
+    params = [_spec("envExposure", "Layer 3", ("background", "suit")), _spec("level", "View", ("background",)),
+              _spec("diffuse", "Layer 1", ("suit",)), _spec("reflect", "Layer 3", ("suit",)),
+              _spec("shared", "Shared", ("background", "suit"))]
+    assert group_order(params) == ["View", "Layer 1", "Layer 3", "Shared"]
+    params[2] = _spec("diffuse", "Layer 1", ("suit",), order=1)
+    params[3] = _spec("reflect", "Layer 3", ("suit",), order=2)
+    assert group_order(params) == ["Layer 1", "Layer 3", "View", "Shared"]
+    m = ParamModel(params)
+    assert list(m.groups()) == ["Layer 1", "Layer 3", "View", "Shared"]
+    assert [p.name for p in m.groups()["Layer 3"]] == ["envExposure", "reflect"]  # declaration order inside
+    assert "Shared" not in m.groups(leave_out={"shared"})
+
+
+def test_the_suit_opens_on_its_first_layer() -> None:
+    groups = list(ParamModel(load_effect("suit").params).groups())
+    assert groups[0] == "Layer 1", groups
+    assert groups.index("Layer 1") < groups.index("Layer 2") < groups.index("Layer 3")

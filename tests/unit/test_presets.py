@@ -401,3 +401,31 @@ def test_save_refuses_invalid(tmp_path: Path) -> None:
     assert {i.key for i in info.value.errors} == {"wrap", "nope"}
     assert target.read_text() == GOOD
     assert sorted(p.name for p in tmp_path.iterdir()) == ["p.yaml"]
+
+
+CAMERA = GOOD.replace("values:", "camera: {yaw: 40, pitch: -12.5, distance: 2.5, target: [0, 0.1, 0]}\nvalues:")
+
+
+def test_a_preset_keeps_the_camera_it_was_saved_with() -> None:
+    preset, issues = parse(CAMERA)
+    assert issues == []
+    assert dict(preset.camera) == {"yaw": 40.0, "pitch": -12.5, "distance": 2.5, "target": [0.0, 0.1, 0.0]}
+    again, _ = parse(dump_preset(preset, PARAMS))
+    assert dict(again.camera) == dict(preset.camera) and again.values == preset.values
+    assert "camera" not in dump_preset(parse(GOOD)[0], PARAMS)  # no camera saved: none written
+
+
+@pytest.mark.parametrize(
+    ("camera", "fragment"),
+    [
+        ("{yaw: left}", "camera.yaw must be a number"),
+        ("{distance: 0}", "camera.distance must be > 0"),
+        ("{target: [0, 1]}", "camera.target must be a list of 3 numbers"),
+        ("{yaww: 3}", "did you mean 'yaw'?"),
+        ("[1, 2]", "'camera' must be a mapping"),
+    ],
+)
+def test_a_bad_camera_is_an_error_with_its_line(camera: str, fragment: str) -> None:
+    text = GOOD.replace("values:", f"camera: {camera}\nvalues:")
+    (error,) = errors_of(text, strict=False)  # lenient loads refuse it too: a camera is not a value
+    assert fragment in error.message and error.line == 4, error

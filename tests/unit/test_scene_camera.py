@@ -227,3 +227,15 @@ def test_orbit_about_a_tilted_up_axis() -> None:
     cam.orbit(0, 89)
     assert cam.eye()[2] > 1.99
     assert np.isfinite(cam.view()).all()
+
+
+def test_a_saved_view_round_trips_and_keeps_the_rest_of_the_camera() -> None:
+    cam = OrbitCamera(fov=30.0, near=0.5, target=(0.5, 1.0, 0.0), distance=4.0, yaw=10.0, pitch=5.0)
+    cam.orbit(25.0, -8.0)
+    cam.zoom(0.5)
+    view = cam.view_state()
+    assert view == {"yaw": 35.0, "pitch": -3.0, "distance": 2.0, "target": [0.5, 1.0, 0.0], "fov": 30.0}
+    back = OrbitCamera(near=0.5).with_view(view)
+    assert np.allclose(back.view(), cam.view()) and back.near == 0.5
+    ortho = OrbitCamera(type="orthographic", extent=(-2.0, 2.0, -1.0, 1.0))
+    assert ortho.view_state()["extent"] == [-2.0, 2.0, -1.0, 1.0] and "fov" not in ortho.view_state()

@@ -1,0 +1,87 @@
+"""Comparing looks in the real window: a preset load over unsaved edits, A/B labels, the camera
+saved with a preset. Clicks are real X input (xdotool) on the widgets the window reports.
+
+The tests share one workbench process (on a copy of lookdev with the preset `warm`) and run in order.
+"""
+
+from __future__ import annotations
+
+import time
+from collections.abc import Callable
+from pathlib import Path
+from typing import Any
+
+import pytest
+
+from tests.ui.kit import HookClient
+
+pytestmark = pytest.mark.ui
+
+Workbench = tuple[HookClient, Path]
+
+
+def click(xdo: Callable[..., None], st: dict[str, Any], rect: list[float]) -> None:
+    wx, wy = st["window_pos"]
+    x0, y0, x1, y1 = rect
+    xdo("mousemove", str(int(wx + x0 + 0.3 * (x1 - x0))), str(int(wy + (y0 + y1) / 2)))
+    time.sleep(0.1)
+    xdo("click", "1")
+
+
+def test_a_preset_click_over_unsaved_edits_warns_and_undo_brings_them_back(
+        workbench: Workbench, xdo: Callable[..., None]) -> None:
+    client, _ = workbench
+    assert client.call("set", name="rimPower", value=2.5)["ok"]
+    st = client.wait_for(lambda s: "preset:warm" in s["preset_rects"] and s["dirty"])
+    click(xdo, st, st["preset_rects"]["preset:warm"])
+    st = client.wait_for(lambda s: s["preset"] == "warm")
+    assert st["values"]["rimPower"] == 5.0 and not st["dirty"]
+    warning = [e["text"] for e in st["log"] if e["level"] == "warning" and "unsaved edit" in e["text"]]
+    assert warning and "rimPower" in warning[-1] and "Undo" in warning[-1], st["log"][-5:]
+    click(xdo, st, st["image_rect"])  # keys go to the shortcuts, not a text field
+    xdo("key", "ctrl+z")
+    st = client.wait_for(lambda s: s["preset"] is None)
+    assert st["values"]["rimPower"] == 2.5 and st["dirty"]  # the edits, on the look they were made on
+
+
+def test_a_b_labels_name_the_look_each_slot_holds(workbench: Workbench, xdo: Callable[..., None]) -> None:
+    client, _ = workbench
+    st = client.state()
+    assert st["slots"] == {"A": "defaults (edited)", "B": "empty"} and st["active_slot"] == "A"
+    click(xdo, st, st["preset_rects"]["slot:B"])
+    st = client.wait_for(lambda s: s["active_slot"] == "B")
+    click(xdo, st, st["preset_rects"]["preset:warm"])  # B now holds warm, not a copy of A
+    st = client.wait_for(lambda s: s["preset"] == "warm")
+    assert st["slots"]["B"] == "warm"
+    warm = client.viewport("compare-b-warm")
+    click(xdo, st, st["preset_rects"]["slot:A"])
+    st = client.wait_for(lambda s: s["active_slot"] == "A")
+    assert st["slots"] == {"A": "defaults (edited)", "B": "warm"}
+    assert st["preset"] is None and st["values"]["rimPower"] == 2.5
+    mine = client.viewport("compare-a-mine")
+    client.window("compare-window")
+    assert abs(warm - mine).max(axis=2).mean() > 5  # two looks on screen, not one
+
+
+def test_the_camera_saved_with_a_preset_comes_back_with_it(workbench: Workbench, xdo: Callable[..., None]) -> None:
+    client, effect = workbench
+    assert client.call("camera", yaw=77.0, pitch=20.0, distance=2.5)["ok"]
+    st = client.wait_for(lambda s: s["camera"]["yaw"] == 77.0 and not s["save_camera"])
+    click(xdo, st, st["preset_rects"]["camera"])  # the checkbox
+    client.wait_for(lambda s: s["save_camera"])
+    saved = client.call("save_preset", name="closeup")
+    assert saved["ok"]
+    text = (effect / "presets" / "closeup.yaml").read_text()
+    assert "camera:" in text and "yaw: 77.0" in text and "distance: 2.5" in text
+    shot = client.viewport("camera-closeup")
+    assert client.call("camera", yaw=0.0, pitch=0.0, distance=5.0)["ok"]
+    client.wait_for(lambda s: s["camera"]["yaw"] == 0.0)
+    assert abs(client.viewport("camera-moved") - shot).max(axis=2).mean() > 2
+    assert client.call("load_preset", name="warm")["ok"]  # a preset without a view keeps the camera
+    st = client.wait_for(lambda s: s["preset"] == "warm")
+    assert st["camera"]["yaw"] == 0.0 and not st["save_camera"]
+    assert client.call("load_preset", name="closeup")["ok"]
+    st = client.wait_for(lambda s: s["preset"] == "closeup")
+    assert (st["camera"]["yaw"], st["camera"]["pitch"], st["camera"]["distance"]) == (77.0, 20.0, 2.5)
+    assert st["save_camera"]
+    assert abs(client.viewport("camera-back") - shot).max() == 0
