@@ -6,6 +6,9 @@ The tests share one workbench process (on a copy of lookdev with the preset `war
 
 from __future__ import annotations
 
+import contextlib
+import os
+import subprocess
 import time
 from collections.abc import Callable
 from pathlib import Path
@@ -13,7 +16,7 @@ from typing import Any
 
 import pytest
 
-from tests.ui.kit import HookClient
+from tests.ui.kit import FXLAB, HookClient
 
 pytestmark = pytest.mark.ui
 
@@ -85,3 +88,28 @@ def test_the_camera_saved_with_a_preset_comes_back_with_it(workbench: Workbench,
     assert (st["camera"]["yaw"], st["camera"]["pitch"], st["camera"]["distance"]) == (77.0, 20.0, 2.5)
     assert st["save_camera"]
     assert abs(client.viewport("camera-back") - shot).max() == 0
+
+
+def test_the_suit_opens_on_layer_1_with_the_graph_wiring_in_the_passes_panel(xvfb: str, tmp_path: Path) -> None:
+    env = dict(os.environ, DISPLAY=xvfb)
+    env.pop("WAYLAND_DISPLAY", None)
+    hook = tmp_path / "hook"
+    hook.mkdir()
+    with open(tmp_path / "stderr.txt", "wb") as log:
+        proc = subprocess.Popen([str(FXLAB), "open", "suit", "--size", "128x128", "--paused", "--hook", str(hook)],
+                                env=env, stdout=log, stderr=subprocess.STDOUT, cwd=tmp_path)
+        client = HookClient(hook, proc)
+        try:
+            st = client.wait_for(lambda s: s["rendered_frames"] >= 1 and s["widgets"], timeout=60)
+            groups = list(dict.fromkeys(st["widgets"].values()))  # in the order the panel drew them
+            assert groups[:4] == ["Layer 1", "Layer 2", "Layer 3", "Lights"], groups
+            drawn = set(st["widgets"])
+            assert not drawn & {"envMap", "colorMap", "reflectMaskMap", "u_hdr"}  # bound by the graph: no widget
+            assert {"envExposure", "baseColor", "reflectColor"} <= drawn
+        finally:
+            with contextlib.suppress(AssertionError):
+                client.call("quit", timeout=5)
+            try:
+                proc.wait(timeout=10)
+            except subprocess.TimeoutExpired:
+                proc.kill()
