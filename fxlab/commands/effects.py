@@ -153,14 +153,20 @@ def cmd_render(args: argparse.Namespace) -> int:
     from fxlab.app.opening import open_effect, preset_camera
     from fxlab.runtime.frame import FrameInputs
     from fxlab.runtime.render import render_effect
+    from fxlab.runtime.supersample import SupersampleError, supersampled_size
 
+    try:
+        supersampled_size(args.size, args.ss)
+    except SupersampleError as exc:
+        print(f"fxlab render: {exc}", file=sys.stderr)
+        return 2
     opened = open_effect(args.effect, args.preset)
     effect, values = opened.effect, opened.values
     for w in opened.warnings:
         print(f"warning: {w}", file=sys.stderr)
     inputs = FrameInputs(time=args.time, frame=args.frame, camera=preset_camera(effect, opened.preset))
     outcome = render_effect(
-        effect, values, args.size, inputs, capture_pass=args.pass_name, frames=args.frames
+        effect, values, args.size, inputs, capture_pass=args.pass_name, frames=args.frames, ss=args.ss
     )
     for w in outcome.warnings[len(effect.warnings) :]:
         print(f"warning: {w}", file=sys.stderr)
@@ -260,3 +266,5 @@ def register(sub: Any) -> None:
     p.add_argument("--pass", dest="pass_name", metavar="NAME", help="dump what this pass writes instead")
     p.add_argument("--raw", metavar="FILE.npy", help="write the data unquantised as .npy")
     p.add_argument("--normalize", action="store_true", help="map float data min..max to the PNG range")
+    p.add_argument("--ss", type=int, choices=(1, 2, 4), default=1, metavar="N",
+                   help="supersample: render at N times the size and average N x N blocks (1, 2 or 4)")

@@ -14,6 +14,7 @@ from fxlab.gl.context import create_headless_context, renderer_info
 from fxlab.params.spec import Value
 from fxlab.runtime.executor import FrameResult, Renderer
 from fxlab.runtime.frame import FrameInputs
+from fxlab.runtime.supersample import downsample, supersampled_size
 
 _CONTEXT: Any = None
 
@@ -42,12 +43,16 @@ def render_effect(
     capture_pass: str | None = None,
     frames: int = 1,
     ctx: Any = None,
+    ss: int = 1,
 ) -> RenderOutcome:
-    """Render `frames` frames (persistent resources need more than one) and return the last image."""
+    """Render `frames` frames (persistent resources need more than one) and return the last image.
+
+    `ss` 2 or 4 renders at that many times the size and averages the blocks (supersampling).
+    """
     eff = effect if isinstance(effect, Effect) else load_effect(effect)
     ctx = ctx or shared_context()
     keep = (capture_pass.partition(":")[0],) if capture_pass else ()  # "pass", "pass:resource" or "resource"
-    renderer = Renderer(ctx, eff, size, keep=keep)
+    renderer = Renderer(ctx, eff, supersampled_size(size, ss), keep=keep)
     try:
         inputs = inputs or FrameInputs()
         result = FrameResult()
@@ -61,6 +66,8 @@ def render_effect(
             )
             result = renderer.render(values, frame_inputs, capture=keep)
         image = renderer.captured(result, capture_pass) if capture_pass else renderer.output_image()
+        if ss > 1 and image.shape[-3:-1] == (size[1] * ss, size[0] * ss):  # a fixed-size target stays as it is
+            image = downsample(image, ss)
         return RenderOutcome(
             image, result, list(eff.warnings) + renderer.warnings, renderer_info(ctx).as_dict()
         )
