@@ -32,6 +32,7 @@ from fxlab.presets.store import save_preset
 from fxlab.runtime.executor import Renderer, RenderError, default_timing
 from fxlab.runtime.frame import FrameInputs
 from fxlab.runtime.introspect import mark_effect_active
+from fxlab.runtime.supersample import SupersampleError, downsample, supersampled_size
 from fxlab.scene.camera import OrbitCamera
 
 TIME_UNIFORMS = frozenset({"u_time", "u_timeDelta", "u_frame"})
@@ -64,10 +65,13 @@ class Session:
         size: tuple[int, int] = (640, 360),
         watch: bool = True,
         wake: Callable[[], None] | None = None,
+        ss: int = 1,
     ) -> None:
         self.ctx = ctx
         self.log = LogBook()
         self.size = size
+        self.ss = ss  # supersampling: the renderer draws at ss times `size`; screenshots average it down
+        supersampled_size(size, ss)
         opened = effect if isinstance(effect, OpenedEffect) else open_effect(effect, preset)
         self.project = opened.project
         self.effect: Effect = opened.effect
@@ -121,7 +125,8 @@ class Session:
     def _build_renderer(self) -> bool:
         bind_screen(self.ctx)  # a framebuffer released by someone else must not stay bound
         try:
-            self.renderer = Renderer(self.ctx, self.effect, self.size, timing=default_timing(self.ctx))
+            self.renderer = Renderer(self.ctx, self.effect, supersampled_size(self.size, self.ss),
+                                     timing=default_timing(self.ctx))
         except RenderError as exc:
             self._fail(exc.messages, "the effect does not build yet; fix it and save")
             return False
@@ -393,7 +398,10 @@ class Session:
             return False
         try:
             bind_screen(self.ctx)
-            self.renderer.resize(size)
+            self.renderer.resize(supersampled_size(size, self.ss))
+        except SupersampleError as exc:
+            self.log.add("error", f"cannot render at {size[0]}x{size[1]}: {exc}")
+            return False
         except RenderError as exc:
             self.log.add("error", f"cannot render at {size[0]}x{size[1]}: {'; '.join(exc.messages)}")
             return False
@@ -411,6 +419,8 @@ class Session:
         image = self.renderer.output_image()
         if image.ndim == 4:
             image = image[0]
+        if self.ss > 1 and image.shape[:2] == (self.size[1] * self.ss, self.size[0] * self.ss):
+            image = downsample(image, self.ss)
         out = imageio.save_png(target, image)
         self.log.add("info", f"screenshot {out} ({image.shape[1]}x{image.shape[0]})")
         return out

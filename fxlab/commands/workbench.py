@@ -25,6 +25,8 @@ def register(subparsers: Any) -> None:
                    help="render resolution, independent of the window (default 640x360)")
     p.add_argument("--window", type=_size, default=(1280, 800), metavar="WxH", help="window size (default 1280x800)")
     p.add_argument("--paused", action="store_true", help="start with the clock stopped")
+    p.add_argument("--ss", type=int, choices=(1, 2, 4), default=1, metavar="N",
+                   help="supersample: render at N times the render size (1, 2 or 4); screenshots are averaged down")
     p.add_argument("--screenshot-after", type=float, metavar="SECONDS",
                    help="save a screenshot of the whole window this long after opening")
     p.add_argument("--screenshot-path", type=Path, metavar="PNG", help="where --screenshot-after writes "
@@ -44,9 +46,16 @@ def cmd_open(args: argparse.Namespace) -> int:
             from fxlab.app.usage import CliError
 
             raise CliError(f"--{flag.replace('_', '-')} must be >= 0, got {value}")
+    from fxlab.app.usage import CliError
+    from fxlab.runtime.supersample import SupersampleError, supersampled_size
+
+    try:
+        supersampled_size(args.size, args.ss)
+    except SupersampleError as exc:
+        raise CliError(str(exc)) from None
     hook = args.hook or (Path(os.environ["FXLAB_UI_HOOK"]) if os.environ.get("FXLAB_UI_HOOK") else None)
     return run_workbench(
         args.effect, args.preset, render_size=args.size, window_size=args.window, paused=args.paused,
-        hook_dir=hook, echo_log=args.log, quit_after=args.quit_after, screenshot_after=args.screenshot_after,
-        screenshot_path=args.screenshot_path,
+        hook_dir=hook, echo_log=args.log, ss=args.ss, quit_after=args.quit_after,
+        screenshot_after=args.screenshot_after, screenshot_path=args.screenshot_path,
     )

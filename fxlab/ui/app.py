@@ -49,13 +49,15 @@ class Workbench:
         paused: bool = False,
         hook_dir: Path | None = None,
         echo_log: bool = False,
+        ss: int = 1,
     ) -> None:
         self.window = open_window("fxlab", window_size)
         self.ctx = wrap_window_context()
         self.drawer = UiDrawer(self.ctx)
         self.platform = ImguiPlatform(self.window, self.drawer)
         try:
-            self.session = Session(self.ctx, effect, preset=preset, size=render_size, wake=glfw.post_empty_event)
+            self.session = Session(self.ctx, effect, preset=preset, size=render_size, wake=glfw.post_empty_event,
+                                   ss=ss)
         except BaseException:
             self._close_window()
             raise

@@ -50,6 +50,8 @@ class Viewport:
         self._camera()
         dl = imgui.get_window_draw_list()
         info = f"frame {self.frame_ms:.1f} ms   render {s.render_ms:.1f} ms   {s.size[0]}x{s.size[1]}"
+        if s.ss > 1:
+            info += f" (ss {s.ss}x)"
         if self.viewer.resource:
             info += f"   viewing {self.viewer.resource}"
         dl.add_rect_filled((x0, y0), (x0 + 9 + 7.2 * len(info), y0 + 20), imgui.get_color_u32((0, 0, 0, 0.55)))

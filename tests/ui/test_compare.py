@@ -10,10 +10,11 @@ import contextlib
 import os
 import subprocess
 import time
-from collections.abc import Callable
+from collections.abc import Callable, Iterator
 from pathlib import Path
 from typing import Any
 
+import numpy as np
 import pytest
 
 from tests.ui.kit import FXLAB, HookClient
@@ -90,22 +91,19 @@ def test_the_camera_saved_with_a_preset_comes_back_with_it(workbench: Workbench,
     assert abs(client.viewport("camera-back") - shot).max() == 0
 
 
-def test_the_suit_opens_on_layer_1_with_the_graph_wiring_in_the_passes_panel(xvfb: str, tmp_path: Path) -> None:
+@contextlib.contextmanager
+def opened(xvfb: str, tmp_path: Path, *args: str) -> Iterator[HookClient]:
+    """`fxlab open ARGS --paused --hook` in its own window; quit on the way out."""
     env = dict(os.environ, DISPLAY=xvfb)
     env.pop("WAYLAND_DISPLAY", None)
     hook = tmp_path / "hook"
     hook.mkdir()
     with open(tmp_path / "stderr.txt", "wb") as log:
-        proc = subprocess.Popen([str(FXLAB), "open", "suit", "--size", "128x128", "--paused", "--hook", str(hook)],
+        proc = subprocess.Popen([str(FXLAB), "open", *args, "--paused", "--hook", str(hook)],
                                 env=env, stdout=log, stderr=subprocess.STDOUT, cwd=tmp_path)
         client = HookClient(hook, proc)
         try:
-            st = client.wait_for(lambda s: s["rendered_frames"] >= 1 and s["widgets"], timeout=60)
-            groups = list(dict.fromkeys(st["widgets"].values()))  # in the order the panel drew them
-            assert groups[:4] == ["Layer 1", "Layer 2", "Layer 3", "Lights"], groups
-            drawn = set(st["widgets"])
-            assert not drawn & {"envMap", "colorMap", "reflectMaskMap", "u_hdr"}  # bound by the graph: no widget
-            assert {"envExposure", "baseColor", "reflectColor"} <= drawn
+            yield client
         finally:
             with contextlib.suppress(AssertionError):
                 client.call("quit", timeout=5)
@@ -113,3 +111,29 @@ def test_the_suit_opens_on_layer_1_with_the_graph_wiring_in_the_passes_panel(xvf
                 proc.wait(timeout=10)
             except subprocess.TimeoutExpired:
                 proc.kill()
+
+
+def test_the_suit_opens_on_layer_1_with_the_graph_wiring_in_the_passes_panel(xvfb: str, tmp_path: Path) -> None:
+    with opened(xvfb, tmp_path, "suit", "--size", "128x128") as client:
+        st = client.wait_for(lambda s: s["rendered_frames"] >= 1 and s["widgets"], timeout=60)
+        groups = list(dict.fromkeys(st["widgets"].values()))  # in the order the panel drew them
+        assert groups[:4] == ["Layer 1", "Layer 2", "Layer 3", "Lights"], groups
+        drawn = set(st["widgets"])
+        assert not drawn & {"envMap", "colorMap", "reflectMaskMap", "u_hdr"}  # bound by the graph: no widget
+        assert {"envExposure", "baseColor", "reflectColor"} <= drawn
+
+
+@pytest.mark.gl
+def test_the_workbench_supersamples_with_ss(xvfb: str, tmp_path: Path, gl_ctx: Any) -> None:
+    from fxlab.runtime.render import render_effect
+    from fxlab.runtime.supersample import downsample
+
+    with opened(xvfb, tmp_path, "lookdev", "--size", "64x64", "--ss", "4") as client:
+        st = client.wait_for(lambda s: s["rendered_frames"] >= 1, timeout=60)
+        assert st["render_size"] == [64, 64]
+        shot = client.viewport("ss4-lookdev")
+    assert shot.shape == (64, 64, 3)
+    expected = np.flipud(downsample(render_effect("lookdev", size=(256, 256), ctx=gl_ctx).image, 4))[..., :3]
+    plain = np.flipud(render_effect("lookdev", size=(64, 64), ctx=gl_ctx).image)[..., :3].astype(np.int16)
+    assert np.abs(shot - expected.astype(np.int16)).max() <= 2  # the window's render, averaged down
+    assert np.abs(shot - plain).max() > 20  # and not the plain one: the silhouette is smoothed
