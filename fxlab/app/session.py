@@ -152,6 +152,11 @@ class Session:
         return self.deps.display(Path(path)) if hasattr(self, "deps") else _short(path, self.effect.root)
 
     @property
+    def generation(self) -> int:
+        """Bumps whenever the renderer's programs or textures change (a cached read-back is stale)."""
+        return self._generation
+
+    @property
     def uses_time(self) -> bool:
         r = self.renderer
         return r is not None and any(p.active_uniforms() & TIME_UNIFORMS for p in r.programs.values())

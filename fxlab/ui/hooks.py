@@ -9,6 +9,7 @@ answers with `reply-<id>.json`. `state` reports what a test needs to aim real mo
 
 from __future__ import annotations
 
+import dataclasses
 import json
 import os
 from pathlib import Path
@@ -160,6 +161,7 @@ class Hook:
             "render_size": list(s.size),
             "camera": {"yaw": s.camera.yaw, "pitch": s.camera.pitch, "distance": s.camera.distance},
             "save_camera": s.save_camera,
+            "probe": None if app.viewport.probe is None else dataclasses.asdict(app.viewport.probe),
             "slots": {slot: s.model.slot_label(slot) for slot in ("A", "B")},
             "active_slot": s.model.active_slot,
             "watch_mode": s.watcher.mode if s.watcher else None,

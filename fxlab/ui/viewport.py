@@ -4,8 +4,10 @@ frame time, and the error overlay that says the image is the last good one.
 
 from __future__ import annotations
 
+from dataclasses import dataclass
 from typing import Any
 
+import numpy as np
 from imgui_bundle import imgui
 
 from fxlab.app.session import Session
@@ -13,6 +15,36 @@ from fxlab.gl.present import ResourcePreview, value_range
 from fxlab.ui.panels import ViewerState
 
 ORBIT_DEG_PER_PX = 0.35
+
+
+@dataclass(frozen=True)
+class Probe:
+    """The texel under the mouse: resource, texel column and row (GL order: row 0 is the bottom),
+    face or slice, and its value (floats for float and depth formats, 0..255 for 8-bit ones)."""
+
+    resource: str
+    x: int
+    y: int
+    layer: int | None
+    value: tuple[float, ...]
+
+    def text(self) -> str:
+        where = f"{self.resource} [{self.x}, {self.y}]" + ("" if self.layer is None else f" layer {self.layer}")
+        shown = ", ".join(f"{v:.4g}" for v in self.value)
+        return f"{where} = ({shown})"
+
+
+def texel_under(rect: tuple[float, float, float, float], mouse: tuple[float, float],
+                size: tuple[int, int]) -> tuple[int, int] | None:
+    """The texel (column, GL row) of a `size` texture drawn flipped into `rect` under `mouse`, or None."""
+    x0, y0, x1, y1 = rect
+    mx, my = mouse
+    if not (x0 <= mx < x1 and y0 <= my < y1) or x1 <= x0 or y1 <= y0:
+        return None
+    w, h = size
+    col = min(int((mx - x0) / (x1 - x0) * w), w - 1)
+    row_from_top = min(int((my - y0) / (y1 - y0) * h), h - 1)
+    return col, h - 1 - row_from_top
 SIZES = ("320x180", "640x360", "960x540", "1280x720", "1920x1080", "512x512", "1024x1024")
 
 
@@ -26,6 +58,8 @@ class Viewport:
         self.frame_ms = 0.0
         self.screenshot_requested = False
         self._size_text = "x".join(str(x) for x in session.size)
+        self.probe: Probe | None = None  # the texel under the mouse, None when it is off the image
+        self._probe_data: tuple[tuple[Any, ...], np.ndarray] | None = None  # (what, texels) read once per frame
 
     def draw(self) -> None:
         s = self.session
@@ -48,6 +82,7 @@ class Viewport:
         imgui.invisible_button("##viewport", (w, h), imgui.ButtonFlags_.mouse_button_left
                                | imgui.ButtonFlags_.mouse_button_right | imgui.ButtonFlags_.mouse_button_middle)
         self._camera()
+        self._probe()
         dl = imgui.get_window_draw_list()
         info = f"frame {self.frame_ms:.1f} ms   render {s.render_ms:.1f} ms   {s.size[0]}x{s.size[1]}"
         if s.ss > 1:
@@ -56,6 +91,11 @@ class Viewport:
             info += f"   viewing {self.viewer.resource}"
         dl.add_rect_filled((x0, y0), (x0 + 9 + 7.2 * len(info), y0 + 20), imgui.get_color_u32((0, 0, 0, 0.55)))
         dl.add_text((x0 + 5, y0 + 3), imgui.get_color_u32((1, 1, 1, 0.95)), info)
+        if self.probe is not None:
+            text = self.probe.text()
+            dl.add_rect_filled((x0, y0 + h - 20), (x0 + 9 + 7.2 * len(text), y0 + h),
+                               imgui.get_color_u32((0, 0, 0, 0.55)))
+            dl.add_text((x0 + 5, y0 + h - 17), imgui.get_color_u32((1, 1, 1, 0.95)), text)
         self._overlay(x0, y0 + 22, w)
 
     def _toolbar(self) -> None:
@@ -109,6 +149,33 @@ class Viewport:
                 st.lo, st.hi = 0.0, 1.0
             self.viewer._range_frame = self.session.rendered_frames
         return self.preview.render(tex, st), self.preview.size_for(tex)
+
+    def _probe(self) -> None:
+        """Read the value under the mouse from the resource on screen (texels read once per render)."""
+        r = self.session.renderer
+        self.probe = None
+        if r is None or not imgui.is_item_hovered():
+            return
+        name = self.viewer.resource or r.plan.effect.output
+        tex = r.textures.get(name)
+        if tex is None:
+            return
+        mouse = imgui.get_mouse_pos()
+        texel = texel_under(self.image_rect, (mouse.x, mouse.y), (tex.width, tex.height))
+        if texel is None:
+            return
+        st = self.viewer.settings
+        layer = st.face if tex.faces == 6 else (st.slice if tex.layers > 1 else None)
+        what = (name, layer, self.session.rendered_frames, self.session.generation)
+        if self._probe_data is None or self._probe_data[0] != what:
+            data = tex.read(st.face if tex.faces == 6 else None)
+            if data.ndim == 4:
+                data = data[min(st.slice, data.shape[0] - 1)]
+            self._probe_data = (what, data)
+        data = self._probe_data[1]
+        x, y = texel
+        value = tuple(float(v) for v in data[y, x])
+        self.probe = Probe(name, x, y, layer, value)
 
     def _camera(self) -> None:
         io = imgui.get_io()

@@ -91,6 +91,25 @@ def test_the_camera_saved_with_a_preset_comes_back_with_it(workbench: Workbench,
     assert abs(client.viewport("camera-back") - shot).max() == 0
 
 
+def test_the_probe_reads_the_texel_under_the_mouse(workbench: Workbench, xdo: Callable[..., None]) -> None:
+    client, _ = workbench
+    st = client.state()
+    x0, y0, x1, y1 = st["image_rect"]
+    wx, wy = st["window_pos"]
+    for fx, fy in ((0.5, 0.5), (0.2, 0.8)):
+        xdo("mousemove", str(int(wx + x0 + fx * (x1 - x0))), str(int(wy + y0 + fy * (y1 - y0))))
+        st = client.wait_for(lambda s, fx=fx: s["probe"] is not None
+                             and abs(s["probe"]["x"] - fx * s["render_size"][0]) <= 2)
+        probe = st["probe"]
+        w, h = st["render_size"]
+        assert abs(probe["y"] - (1 - fy) * h) <= 2  # GL rows count from the bottom
+        shot = client.viewport(f"probe-{fx}")
+        client.window(f"probe-window-{fx}")
+        assert list(probe["value"][:3]) == shot[h - 1 - probe["y"], probe["x"]].tolist()
+    xdo("mousemove", str(int(wx + x0 - 40)), str(int(wy + y0 + 10)))  # off the image: no probe
+    client.wait_for(lambda s: s["probe"] is None)
+
+
 @contextlib.contextmanager
 def opened(xvfb: str, tmp_path: Path, *args: str) -> Iterator[HookClient]:
     """`fxlab open ARGS --paused --hook` in its own window; quit on the way out."""
