@@ -232,7 +232,8 @@ uniform int u_gray;   // 1: show the first channel as grey (depth, r-only format
 uniform int u_alpha;  // 1: show alpha as grey
 uniform int u_face;
 uniform float u_slice;
-SAMPLER_DECL
+uniform int u_cross;  // cube maps: 1 shows all six faces unfolded as a horizontal cross
+bool g_outside = false;  // a cell of the cross that holds no face
 vec3 cube_dir(int face, vec2 uv) {
     vec2 st = uv * 2.0 - 1.0;
     if (face == 0) return vec3(1.0, -st.y, -st.x);
@@ -242,19 +243,45 @@ vec3 cube_dir(int face, vec2 uv) {
     if (face == 4) return vec3(st.x, -st.y, 1.0);
     return vec3(-st.x, -st.y, -1.0);
 }
+// The cross, 4 x 3 cells:   . +Y  .  .
+//                          -X +Z +X -Z
+//                           . -Y  .  .
+// Each face is shown the way GL stores it (s to the right, t down), so neighbouring faces meet.
+int cross_face(out vec2 local) {
+    vec2 cell = vec2(v_uv.x * 4.0, (1.0 - v_uv.y) * 3.0);
+    ivec2 c = ivec2(min(floor(cell), vec2(3.0, 2.0)));
+    local = fract(cell);
+    if (c.y == 1) return c.x == 0 ? 1 : (c.x == 1 ? 4 : (c.x == 2 ? 0 : 5));
+    if (c.x == 1) return c.y == 0 ? 2 : 3;
+    return -1;
+}
+SAMPLER_DECL
 void main() {
     vec4 texel = FETCH;
+    if (g_outside) {
+        o_col = vec4(0.13, 0.13, 0.14, 1.0);
+        return;
+    }
     vec3 c = u_alpha == 1 ? vec3(texel.a) : (u_gray == 1 ? vec3(texel.r) : texel.rgb);
     c = (c - u_lo) / max(u_hi - u_lo, 1e-20);
     bool bad = any(isnan(texel)) || any(isinf(texel));
     o_col = bad ? vec4(1.0, 0.0, 1.0, 1.0) : vec4(clamp(c, 0.0, 1.0), 1.0);
 }
 """
+_CROSS_FETCH = """
+vec4 cross_texel() {
+    vec2 local;
+    int face = cross_face(local);
+    g_outside = face < 0;
+    return g_outside ? vec4(0.0) : texture(u_src, cube_dir(face, local));
+}
+"""
+_CUBE_FETCH = "(u_cross == 1 ? cross_texel() : texture(u_src, cube_dir(u_face, v_uv)))"
 _SAMPLERS = {
     "2d": ("uniform sampler2D u_src;", "texture(u_src, v_uv)"),
     "depth": ("uniform sampler2D u_src;", "texture(u_src, v_uv)"),
-    "cube": ("uniform samplerCube u_src;", "texture(u_src, cube_dir(u_face, v_uv))"),
-    "depth_cube": ("uniform samplerCube u_src;", "texture(u_src, cube_dir(u_face, v_uv))"),
+    "cube": ("uniform samplerCube u_src;" + _CROSS_FETCH, _CUBE_FETCH),
+    "depth_cube": ("uniform samplerCube u_src;" + _CROSS_FETCH, _CUBE_FETCH),
     "3d": ("uniform sampler3D u_src;", "texture(u_src, vec3(v_uv, u_slice))"),
     "2d_array": ("uniform sampler2DArray u_src;", "texture(u_src, vec3(v_uv, u_slice))"),
 }
@@ -267,6 +294,7 @@ class PreviewSettings:
     lo: float = 0.0
     hi: float = 1.0
     alpha: bool = False
+    cross: bool = False  # cube maps: every face at once, unfolded as a cross (else `face` alone)
 
 
 class ResourcePreview:
@@ -290,14 +318,16 @@ class ResourcePreview:
             self._vaos[kind] = self.ctx.vertex_array(prog, [])
         return self._programs[kind], self._vaos[kind]
 
-    def size_for(self, tex: GpuTexture) -> tuple[int, int]:
+    def size_for(self, tex: GpuTexture, settings: PreviewSettings | None = None) -> tuple[int, int]:
         w, h = tex.width, tex.height
+        if settings is not None and settings.cross and tex.faces == 6:
+            w, h = 4 * w, 3 * h
         scale = min(1.0, self.MAX_SIDE / max(w, h))
         return max(1, round(w * scale)), max(1, round(h * scale))
 
     def render(self, tex: GpuTexture, settings: PreviewSettings) -> Any:
         """The preview texture (moderngl, RGBA8), valid until the next call."""
-        size = self.size_for(tex)
+        size = self.size_for(tex, settings)
         if self._target is None or self._target.size != size:
             if self._target is not None:
                 self._fbo.release()
@@ -319,7 +349,9 @@ class ResourcePreview:
             values = {
                 "u_src": 0, "u_lo": float(settings.lo), "u_hi": float(settings.hi),
                 "u_gray": int(tex.fmt.depth or tex.fmt.components == 1), "u_alpha": int(settings.alpha),
-                "u_face": int(settings.face) % 6, "u_slice": (settings.slice + 0.5) / max(tex.layers, 1),
+                "u_face": int(settings.face) % 6,
+                "u_cross": int(settings.cross and tex.faces == 6),
+                "u_slice": (settings.slice + 0.5) / max(tex.layers, 1),
             }
             if tex.kind == "2d_array":
                 values["u_slice"] = float(settings.slice)
@@ -344,8 +376,8 @@ class ResourcePreview:
 
 def value_range(tex: GpuTexture, settings: PreviewSettings) -> tuple[float, float]:
     """Finite min and max of what the preview shows (for 'auto' float ranges)."""
-    data = tex.read(settings.face if tex.faces == 6 else None)
-    if data.ndim == 4:
+    data = tex.read(settings.face if tex.faces == 6 and not settings.cross else None)
+    if data.ndim == 4 and not (tex.faces == 6 and settings.cross):
         data = data[min(settings.slice, data.shape[0] - 1)]
     if settings.alpha and data.shape[-1] == 4:
         data = data[..., 3:]

@@ -109,7 +109,7 @@ class ViewerState:
     """Which resource the viewport shows, and how (face, slice, value range)."""
 
     resource: str | None = None  # None: the effect's output
-    settings: PreviewSettings = field(default_factory=PreviewSettings)
+    settings: PreviewSettings = field(default_factory=lambda: PreviewSettings(cross=True))
     auto_range: bool = True
     _range_frame: int = -1
 
@@ -184,13 +184,15 @@ class PassesPanel:
         st = v.settings
         imgui.separator()
         imgui.text(f"Viewing {v.resource}")
-        shown = (st.face, st.slice, st.alpha)
+        shown = (st.face, st.slice, st.alpha, st.cross)
         if tex.faces == 6:
-            _, st.face = imgui.combo("face", st.face, ["+X", "-X", "+Y", "-Y", "+Z", "-Z"])
+            _, st.cross = imgui.checkbox("unfolded (cross)", st.cross)
+            if not st.cross:
+                _, st.face = imgui.combo("face", st.face, ["+X", "-X", "+Y", "-Y", "+Z", "-Z"])
         if tex.layers > 1:
             _, st.slice = imgui.slider_int("slice", st.slice, 0, tex.layers - 1)
         _, st.alpha = imgui.checkbox("alpha", st.alpha)
-        if (st.face, st.slice, st.alpha) != shown:
+        if (st.face, st.slice, st.alpha, st.cross) != shown:
             v._range_frame = -1  # another face, slice or channel: its own auto range, even while paused
         _, v.auto_range = imgui.checkbox("auto range", v.auto_range)
         if not v.auto_range:

@@ -148,7 +148,7 @@ class Viewport:
             else:
                 st.lo, st.hi = 0.0, 1.0
             self.viewer._range_frame = self.session.rendered_frames
-        return self.preview.render(tex, st), self.preview.size_for(tex)
+        return self.preview.render(tex, st), self.preview.size_for(tex, st)
 
     def _probe(self) -> None:
         """Read the value under the mouse from the resource on screen (texels read once per render)."""

@@ -104,3 +104,48 @@ def test_float_ranges_depth_and_nan(gl_ctx: Any) -> None:
     assert _pixel(preview, depth, lo=0.5, hi=1.0).tolist() == [128] * 3  # values, not comparisons
     assert depth.handle.compare_func == "<="  # the resource's own sampling is left as it was
     preview.release()
+
+
+def test_a_cube_unfolds_as_a_cross_with_every_face_in_its_cell(gl_ctx: Any) -> None:
+    preview = ResourcePreview(gl_ctx)
+    cube = create_texture(gl_ctx, "cube", "rgba16f", (8, 8), filter="nearest")
+    faces = np.zeros((6, 8, 8, 4), np.float32)
+    for f in range(6):
+        faces[f] = (f / 5.0, 1.0 - f / 5.0, 0.5, 1.0)
+    cube.write(faces)
+    st = PreviewSettings(cross=True)
+    assert preview.size_for(cube, st) == (32, 24)
+    st.lo, st.hi = value_range(cube, st)  # the range of all six faces
+    assert (st.lo, st.hi) == (0.0, 1.0)
+    img = _read(preview.render(cube, st))[..., :3].astype(int)  # row 0 = top
+    cells = {(1, 0): 2, (0, 1): 1, (1, 1): 4, (2, 1): 0, (3, 1): 5, (1, 2): 3}  # (column, row) -> face
+    for (cx, cy), f in cells.items():
+        expect = np.rint(np.array([f / 5.0, 1.0 - f / 5.0, 0.5]) * 255)
+        assert np.abs(img[cy * 8 + 1:cy * 8 + 7, cx * 8 + 1:cx * 8 + 7] - expect).max() <= 1, (cx, cy, f)
+    for cx, cy in ((0, 0), (2, 0), (3, 0), (0, 2), (3, 2)):  # no face there: the panel's grey
+        assert img[cy * 8 + 4, cx * 8 + 4].tolist() == [33, 33, 36]
+    assert _pixel(preview, cube, face=4).tolist() == np.rint(np.array([0.8, 0.2, 0.5]) * 255).tolist()  # one face
+    preview.release()
+
+
+def test_the_cross_is_seamless_where_faces_meet(gl_ctx: Any) -> None:
+    """A cube holding its own direction per texel: neighbouring cells agree across every fold."""
+    n = 16
+    preview = ResourcePreview(gl_ctx)
+    cube = create_texture(gl_ctx, "cube", "rgba32f", (n, n), filter="nearest")
+    st_ = (np.arange(n) + 0.5) / n * 2 - 1
+    s, t = np.meshgrid(st_, st_)  # s across, t down each face image as GL stores it
+    one = np.ones_like(s)
+    dirs = [(one, -t, -s), (-one, -t, s), (s, one, t), (s, -one, -t), (s, -t, one), (-s, -t, -one)]
+    faces = np.zeros((6, n, n, 4), np.float32)
+    for f, (x, y, z) in enumerate(dirs):
+        d = np.stack([x, y, z], -1)
+        faces[f, ..., :3] = (d / np.linalg.norm(d, axis=-1, keepdims=True) + 1) / 2
+        faces[f, ..., 3] = 1
+    cube.write(faces)
+    img = _read(preview.render(cube, PreviewSettings(cross=True)))[..., :3].astype(int)
+    assert np.abs(img[n - 1, n:2 * n] - img[n, n:2 * n]).max() <= 12  # +Y over +Z
+    assert np.abs(img[2 * n - 1, n:2 * n] - img[2 * n, n:2 * n]).max() <= 12  # +Z over -Y
+    for c in (n, 2 * n, 3 * n):  # the middle row: -X|+Z, +Z|+X, +X|-Z
+        assert np.abs(img[n:2 * n, c - 1] - img[n:2 * n, c]).max() <= 12, c
+    preview.release()
