@@ -233,6 +233,8 @@ uniform int u_alpha;  // 1: show alpha as grey
 uniform int u_face;
 uniform float u_slice;
 uniform int u_cross;  // cube maps: 1 shows all six faces unfolded as a horizontal cross
+uniform float u_exposure;  // stops: the value is scaled by 2^exposure before the black..white map
+uniform int u_srgb;        // 1: encode the mapped value for display (linear data seen as a picture)
 bool g_outside = false;  // a cell of the cross that holds no face
 vec3 cube_dir(int face, vec2 uv) {
     vec2 st = uv * 2.0 - 1.0;
@@ -263,9 +265,11 @@ void main() {
         return;
     }
     vec3 c = u_alpha == 1 ? vec3(texel.a) : (u_gray == 1 ? vec3(texel.r) : texel.rgb);
-    c = (c - u_lo) / max(u_hi - u_lo, 1e-20);
+    c = (c * exp2(u_exposure) - u_lo) / max(u_hi - u_lo, 1e-20);
+    c = clamp(c, 0.0, 1.0);
+    if (u_srgb == 1) c = mix(c * 12.92, 1.055 * pow(c, vec3(1.0 / 2.4)) - 0.055, step(0.0031308, c));
     bool bad = any(isnan(texel)) || any(isinf(texel));
-    o_col = bad ? vec4(1.0, 0.0, 1.0, 1.0) : vec4(clamp(c, 0.0, 1.0), 1.0);
+    o_col = bad ? vec4(1.0, 0.0, 1.0, 1.0) : vec4(c, 1.0);
 }
 """
 _CROSS_FETCH = """
@@ -295,6 +299,8 @@ class PreviewSettings:
     hi: float = 1.0
     alpha: bool = False
     cross: bool = False  # cube maps: every face at once, unfolded as a cross (else `face` alone)
+    exposure: float = 0.0  # stops, applied before lo..hi
+    srgb: bool = False  # encode for display after the lo..hi map
 
 
 class ResourcePreview:
@@ -351,6 +357,7 @@ class ResourcePreview:
                 "u_gray": int(tex.fmt.depth or tex.fmt.components == 1), "u_alpha": int(settings.alpha),
                 "u_face": int(settings.face) % 6,
                 "u_cross": int(settings.cross and tex.faces == 6),
+                "u_exposure": float(settings.exposure), "u_srgb": int(settings.srgb),
                 "u_slice": (settings.slice + 0.5) / max(tex.layers, 1),
             }
             if tex.kind == "2d_array":
@@ -386,7 +393,9 @@ def value_range(tex: GpuTexture, settings: PreviewSettings) -> tuple[float, floa
     else:
         data = data[..., :1]
     arr = data.astype(np.float32) / (255.0 if data.dtype == np.uint8 else 1.0)
-    return display_range(arr, depth=bool(tex.fmt.depth) and not settings.alpha)
+    lo, hi = display_range(arr, depth=bool(tex.fmt.depth) and not settings.alpha)
+    gain = 2.0 ** settings.exposure  # the range is of the exposed values the shader maps
+    return lo * gain, hi * gain
 
 
 DEPTH_CLEAR = 1.0

@@ -112,6 +112,8 @@ class ViewerState:
     settings: PreviewSettings = field(default_factory=lambda: PreviewSettings(cross=True))
     auto_range: bool = True
     _range_frame: int = -1
+    # a float (HDR) output is shown as a picture: linear values 0..1 after the exposure, sRGB-encoded
+    output_settings: PreviewSettings = field(default_factory=lambda: PreviewSettings(srgb=True))
 
 
 def pooled_with(textures: Mapping[str, object], name: str) -> list[str]:
@@ -159,6 +161,10 @@ class PassesPanel:
         out = r.plan.effect.output
         if imgui.selectable(f"{out} (output)##res", self.viewer.resource is None)[0]:
             self.viewer.resource = None
+        out_tex = r.textures.get(out)
+        if out_tex is not None and out_tex.fmt.is_float and self.viewer.resource is None:
+            ost = self.viewer.output_settings
+            _, ost.exposure = imgui.slider_float("output exposure (stops)", ost.exposure, -10.0, 10.0, "%.1f")
         for name, res in r.plan.resources.items():
             if name == out:
                 continue
@@ -194,6 +200,9 @@ class PassesPanel:
         _, st.alpha = imgui.checkbox("alpha", st.alpha)
         if (st.face, st.slice, st.alpha, st.cross) != shown:
             v._range_frame = -1  # another face, slice or channel: its own auto range, even while paused
+        if tex.fmt.is_float:
+            _, st.exposure = imgui.slider_float("exposure (stops)", st.exposure, -10.0, 10.0, "%.1f")
+            _, st.srgb = imgui.checkbox("sRGB (show linear data as a picture)", st.srgb)
         _, v.auto_range = imgui.checkbox("auto range", v.auto_range)
         if not v.auto_range:
             _, st.lo = imgui.drag_float("black", st.lo, 0.01)

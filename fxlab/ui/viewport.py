@@ -137,9 +137,12 @@ class Viewport:
         if name is None or name not in r.textures:
             self.viewer.resource = None
             out = r.textures[r.plan.effect.output]
-            if out.kind == "2d" and not out.fmt.depth:
+            if out.kind == "2d" and not out.fmt.depth and not out.fmt.is_float:
                 return out, (out.width, out.height)
             name = r.plan.effect.output
+            if out.fmt.is_float and out.kind == "2d":  # HDR output: a picture, through exposure and sRGB
+                st = self.viewer.output_settings
+                return self.preview.render(out, st), self.preview.size_for(out, st)
         tex = r.textures[name]
         st = self.viewer.settings
         if self.viewer.auto_range and self.viewer._range_frame != self.session.rendered_frames:

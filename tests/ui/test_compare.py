@@ -156,3 +156,39 @@ def test_the_workbench_supersamples_with_ss(xvfb: str, tmp_path: Path, gl_ctx: A
     plain = np.flipud(render_effect("lookdev", size=(64, 64), ctx=gl_ctx).image)[..., :3].astype(np.int16)
     assert np.abs(shot - expected.astype(np.int16)).max() <= 2  # the window's render, averaged down
     assert np.abs(shot - plain).max() > 20  # and not the plain one: the silhouette is smoothed
+
+
+HDR_EFFECT = """name: hdr_out
+description: "test: a float output with known values"
+resources:
+  output: {format: rgba16f}
+passes:
+  - name: fill
+    fragment: fill.frag
+    writes: [output]
+"""
+HDR_FRAG = """out vec4 fragColor;
+uniform vec3 level = vec3(2.0, 0.5, 0.125);  // @range(0, 8)
+void main() { fragColor = vec4(level, 1.0); }
+"""
+
+
+def test_an_hdr_output_is_shown_through_exposure_and_srgb_and_probed_linear(
+        xvfb: str, tmp_path: Path, xdo: Callable[..., None]) -> None:
+    effect = tmp_path / "hdr_out"
+    effect.mkdir()
+    (effect / "effect.yaml").write_text(HDR_EFFECT)
+    (effect / "fill.frag").write_text(HDR_FRAG)
+    run = tmp_path / "run"
+    run.mkdir()
+    with opened(xvfb, run, str(effect), "--size", "64x64") as client:
+        st = client.wait_for(lambda s: s["rendered_frames"] >= 1 and s["image_rect"][2] > 0, timeout=60)
+        x0, y0, x1, y1 = st["image_rect"]
+        window = client.window("hdr-output")
+        shown = window[int((y0 + y1) / 2), int((x0 + x1) / 2)].tolist()
+        srgb = [round(255 * (1.055 * v ** (1 / 2.4) - 0.055)) for v in (0.5, 0.125)]
+        assert max(abs(a - b) for a, b in zip(shown, [255, *srgb], strict=True)) <= 2, shown  # 2.0 clips to white
+        wx, wy = st["window_pos"]
+        xdo("mousemove", str(int(wx + (x0 + x1) / 2)), str(int(wy + (y0 + y1) / 2)))
+        st = client.wait_for(lambda s: s["probe"] is not None)
+        assert st["probe"]["value"][:3] == [2.0, 0.5, 0.125]  # the linear value, not the picture

@@ -149,3 +149,16 @@ def test_the_cross_is_seamless_where_faces_meet(gl_ctx: Any) -> None:
     for c in (n, 2 * n, 3 * n):  # the middle row: -X|+Z, +Z|+X, +X|-Z
         assert np.abs(img[n:2 * n, c - 1] - img[n:2 * n, c]).max() <= 12, c
     preview.release()
+
+
+def test_exposure_in_stops_and_the_srgb_encoding_follow_their_formulas(gl_ctx: Any) -> None:
+    preview = ResourcePreview(gl_ctx)
+    hdr = create_texture(gl_ctx, "2d", "rgba32f", (4, 4), filter="nearest")
+    hdr.write(np.full((4, 4, 4), (0.25, 1.0, 4.0, 1.0), np.float32))
+    assert _pixel(preview, hdr).tolist() == [64, 255, 255]  # 0..1, clipped
+    assert _pixel(preview, hdr, exposure=-2.0).tolist() == [16, 64, 255]  # x 2^-2
+    srgb = [round(255 * (1.055 * v ** (1 / 2.4) - 0.055)) for v in (0.25 / 4, 1.0 / 4)]
+    assert _pixel(preview, hdr, exposure=-2.0, srgb=True).tolist() == [*srgb, 255]
+    st = PreviewSettings(exposure=-2.0)
+    assert value_range(hdr, st) == (0.0625, 1.0)  # the auto range of what the exposure gives
+    preview.release()
