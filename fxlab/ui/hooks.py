@@ -123,6 +123,9 @@ class Hook:
                 if "save_camera" in cmd:
                     s.save_camera = bool(cmd["save_camera"])
                 return {"ok": True}
+            if op == "histogram":  # the viewport's Histogram box
+                app.viewport.show_histogram = bool(cmd.get("value", True))
+                return {"ok": True}
             if op == "pause":
                 s.playing = not cmd.get("value", True)
                 return {"ok": True}
@@ -161,6 +164,7 @@ class Hook:
             "render_size": list(s.size),
             "camera": {"yaw": s.camera.yaw, "pitch": s.camera.pitch, "distance": s.camera.distance},
             "save_camera": s.save_camera,
+            "histogram": None if app.viewport.histogram is None else dataclasses.asdict(app.viewport.histogram),
             "probe": None if app.viewport.probe is None else dataclasses.asdict(app.viewport.probe),
             "slots": {slot: s.model.slot_label(slot) for slot in ("A", "B")},
             "active_slot": s.model.active_slot,

@@ -10,6 +10,7 @@ from typing import Any
 import numpy as np
 from imgui_bundle import imgui
 
+from fxlab.app.scopes import Histogram, histogram
 from fxlab.app.session import Session
 from fxlab.gl.present import ResourcePreview, value_range
 from fxlab.ui.panels import ViewerState
@@ -59,6 +60,8 @@ class Viewport:
         self.screenshot_requested = False
         self._size_text = "x".join(str(x) for x in session.size)
         self.probe: Probe | None = None  # the texel under the mouse, None when it is off the image
+        self.show_histogram = False
+        self.histogram: Histogram | None = None  # of the image on screen, while shown
         self._probe_data: tuple[tuple[Any, ...], np.ndarray] | None = None  # (what, texels) read once per frame
 
     def draw(self) -> None:
@@ -83,6 +86,7 @@ class Viewport:
                                | imgui.ButtonFlags_.mouse_button_right | imgui.ButtonFlags_.mouse_button_middle)
         self._camera()
         self._probe()
+        self._histogram(x0 + w, y0)
         dl = imgui.get_window_draw_list()
         info = f"frame {self.frame_ms:.1f} ms   render {s.render_ms:.1f} ms   {s.size[0]}x{s.size[1]}"
         if s.ss > 1:
@@ -109,6 +113,10 @@ class Viewport:
             self.screenshot_requested = True
         if imgui.is_item_hovered():
             imgui.set_tooltip("F12: save the output at render resolution to out/screenshots/")
+        imgui.same_line()
+        _, self.show_histogram = imgui.checkbox("Histogram", self.show_histogram)
+        if imgui.is_item_hovered():
+            imgui.set_tooltip("luminance of the resource on screen, log counts; float data over its whole range")
         imgui.same_line()
         if imgui.button("Reset camera"):
             from fxlab.scene.camera import OrbitCamera
@@ -153,6 +161,43 @@ class Viewport:
             self.viewer._range_frame = self.session.rendered_frames
         return self.preview.render(tex, st), self.preview.size_for(tex, st)
 
+    def _texels(self, name: str, tex: Any) -> np.ndarray:
+        """The texels of the face or slice on screen, read back once per render (probe and histogram)."""
+        st = self.viewer.settings
+        layer = st.face if tex.faces == 6 else (st.slice if tex.layers > 1 else None)
+        what = (name, layer, self.session.rendered_frames, self.session.generation)
+        if self._probe_data is None or self._probe_data[0] != what:
+            data = tex.read(st.face if tex.faces == 6 else None)
+            if data.ndim == 4:
+                data = data[min(st.slice, data.shape[0] - 1)]
+            self._probe_data = (what, data)
+        return self._probe_data[1]
+
+    def _histogram(self, x1: float, y0: float) -> None:
+        """Luminance histogram of what is on screen, drawn in the image's top right corner."""
+        r = self.session.renderer
+        self.histogram = None
+        if not self.show_histogram or r is None:
+            return
+        name = self.viewer.resource or r.plan.effect.output
+        tex = r.textures.get(name)
+        if tex is None:
+            return
+        h = histogram(self._texels(name, tex), bins=64)
+        self.histogram = h
+        dl = imgui.get_window_draw_list()
+        w, hh = 192.0, 72.0
+        left, top = x1 - w - 6, y0 + 26
+        dl.add_rect_filled((left, top), (left + w, top + hh + 16), imgui.get_color_u32((0, 0, 0, 0.6)))
+        peak = max(max(h.counts), 1)
+        bar = w / len(h.counts)
+        for i, n in enumerate(h.counts):
+            if n:
+                height = hh * (0.15 + 0.85 * np.log1p(n) / np.log1p(peak))
+                dl.add_rect_filled((left + i * bar, top + hh - height), (left + (i + 1) * bar, top + hh),
+                                   imgui.get_color_u32((0.85, 0.85, 0.85, 0.9)))
+        dl.add_text((left + 3, top + hh + 1), imgui.get_color_u32((1, 1, 1, 0.8)), f"{h.lo:.3g} .. {h.hi:.3g}")
+
     def _probe(self) -> None:
         """Read the value under the mouse from the resource on screen (texels read once per render)."""
         r = self.session.renderer
@@ -169,13 +214,7 @@ class Viewport:
             return
         st = self.viewer.settings
         layer = st.face if tex.faces == 6 else (st.slice if tex.layers > 1 else None)
-        what = (name, layer, self.session.rendered_frames, self.session.generation)
-        if self._probe_data is None or self._probe_data[0] != what:
-            data = tex.read(st.face if tex.faces == 6 else None)
-            if data.ndim == 4:
-                data = data[min(st.slice, data.shape[0] - 1)]
-            self._probe_data = (what, data)
-        data = self._probe_data[1]
+        data = self._texels(name, tex)
         x, y = texel
         value = tuple(float(v) for v in data[y, x])
         self.probe = Probe(name, x, y, layer, value)

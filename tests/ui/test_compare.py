@@ -110,6 +110,20 @@ def test_the_probe_reads_the_texel_under_the_mouse(workbench: Workbench, xdo: Ca
     client.wait_for(lambda s: s["probe"] is None)
 
 
+def test_the_histogram_counts_what_the_viewport_shows(workbench: Workbench) -> None:
+    from fxlab.app.scopes import histogram
+
+    client, _ = workbench
+    assert client.call("histogram", value=True)["ok"]
+    st = client.wait_for(lambda s: s["histogram"] is not None)
+    shot = client.viewport("histogram-output").astype(np.uint8)
+    assert tuple(st["histogram"]["counts"]) == histogram(shot, bins=64).counts
+    assert sum(st["histogram"]["counts"]) == st["render_size"][0] * st["render_size"][1]
+    client.window("histogram-window")
+    assert client.call("histogram", value=False)["ok"]
+    client.wait_for(lambda s: s["histogram"] is None)
+
+
 @contextlib.contextmanager
 def opened(xvfb: str, tmp_path: Path, *args: str) -> Iterator[HookClient]:
     """`fxlab open ARGS --paused --hook` in its own window; quit on the way out."""
