@@ -222,6 +222,7 @@ def cmd_start(args: argparse.Namespace) -> int:
         pass_name=None,
         frames=1,
         normalize=False,
+        ss=1,
     )
     return cmd_render(ns)
 
