@@ -18,7 +18,7 @@ from typing import Any
 
 from fxlab import imageio
 from fxlab.app.logbook import LogBook, LogEntry, parse_messages
-from fxlab.app.opening import OpenedEffect, effect_presets, open_effect, read_preset
+from fxlab.app.opening import OpenedEffect, effect_presets, open_effect, preset_camera, read_preset
 from fxlab.app.params_model import ParamModel
 from fxlab.effects import Effect, EffectError, load_effect
 from fxlab.gl.present import bind_screen
@@ -32,6 +32,7 @@ from fxlab.presets.store import save_preset
 from fxlab.runtime.executor import Renderer, RenderError, default_timing
 from fxlab.runtime.frame import FrameInputs
 from fxlab.runtime.introspect import mark_effect_active
+from fxlab.runtime.supersample import SupersampleError, downsample, supersampled_size
 from fxlab.scene.camera import OrbitCamera
 
 TIME_UNIFORMS = frozenset({"u_time", "u_timeDelta", "u_frame"})
@@ -64,10 +65,13 @@ class Session:
         size: tuple[int, int] = (640, 360),
         watch: bool = True,
         wake: Callable[[], None] | None = None,
+        ss: int = 1,
     ) -> None:
         self.ctx = ctx
         self.log = LogBook()
         self.size = size
+        self.ss = ss  # supersampling: the renderer draws at ss times `size`; screenshots average it down
+        supersampled_size(size, ss)
         opened = effect if isinstance(effect, OpenedEffect) else open_effect(effect, preset)
         self.project = opened.project
         self.effect: Effect = opened.effect
@@ -100,6 +104,8 @@ class Session:
                                 preset_name=self._preset.name if self._preset else None, preset_path=preset_path)
         self.camera = OrbitCamera.from_spec(self.effect.spec.camera)
         self._camera_spec = self.effect.spec.camera
+        self.save_camera = False  # a save writes the current view into the preset (`camera:`)
+        self._use_preset_camera(self._preset)
         self.deps: DependencyMap = effect_dependencies(self.effect, self.effect.preset_roots, self.model.values)
         self._watched_textures = self._texture_values()
         self.watcher: FileWatcher | None = None
@@ -119,7 +125,8 @@ class Session:
     def _build_renderer(self) -> bool:
         bind_screen(self.ctx)  # a framebuffer released by someone else must not stay bound
         try:
-            self.renderer = Renderer(self.ctx, self.effect, self.size, timing=default_timing(self.ctx))
+            self.renderer = Renderer(self.ctx, self.effect, supersampled_size(self.size, self.ss),
+                                     timing=default_timing(self.ctx))
         except RenderError as exc:
             self._fail(exc.messages, "the effect does not build yet; fix it and save")
             return False
@@ -143,6 +150,11 @@ class Session:
 
     def _display(self, path: str) -> str:
         return self.deps.display(Path(path)) if hasattr(self, "deps") else _short(path, self.effect.root)
+
+    @property
+    def generation(self) -> int:
+        """Bumps whenever the renderer's programs or textures change (a cached read-back is stale)."""
+        return self._generation
 
     @property
     def uses_time(self) -> bool:
@@ -250,6 +262,18 @@ class Session:
         if self.switch_preset(str(path)):
             self.log.add("reload", f"{name} changed on disk: reloaded")
 
+    def graph_bound(self) -> dict[str, str]:
+        """Sampler uniforms the render graph binds to its resources (pass `reads`) -> the resource.
+
+        These are wiring, not looks: the passes panel shows them, the parameters panel does not.
+        A sampler with a @texture file of its own stays a parameter.
+        """
+        r = self.renderer
+        if r is None:
+            return {}
+        bound = {u: res for planned in r.plan.passes for u, res in planned.spec.reads}
+        return {n: res for n, res in bound.items() if (spec := self.model.spec(n)) is None or not spec.texture}
+
     # -- presets ----------------------------------------------------------------------------
 
     def presets(self) -> dict[str, Path]:
@@ -268,10 +292,24 @@ class Session:
             return False
         for issue in issues:
             self.log.add("warning", str(issue))
+        before = self.model.preset_name or "the defaults"
         self._preset = preset
-        self.model.apply_preset(preset.name, path, preset.values)
+        dropped = self.model.apply_preset(preset.name, path, preset.values)
+        self._use_preset_camera(preset)
         self.log.add("info", f"loaded preset {preset.name}")
+        if dropped:
+            names = ", ".join(n for n, _, _ in dropped[:4]) + (" ..." if len(dropped) > 4 else "")
+            self.log.add("warning", f"loading {preset.name} replaced {len(dropped)} unsaved edit"
+                                    f"{'s' if len(dropped) > 1 else ''} of {before} ({names}); "
+                                    "Undo (Ctrl+Z) brings them back with that preset")
         return True
+
+    def _use_preset_camera(self, preset: Preset | None) -> None:
+        """A preset saved with a view shows it; saving it again keeps the view unless switched off."""
+        camera = preset_camera(self.effect, preset)
+        if camera is not None:
+            self.camera = camera
+        self.save_camera = bool(preset is not None and preset.camera)
 
     def preset_values(self, ref: str) -> dict[str, Any] | None:
         """A preset's values without applying them (for the A/B slots)."""
@@ -303,8 +341,9 @@ class Session:
         same = name == self.model.preset_name and self.model.preset_path is not None
         path = Path(self.model.preset_path) if same and self.model.preset_path else self.save_dir() / f"{name}.yaml"
         base = self._preset if self._preset is not None else Preset(self.effect.name, name)
+        camera = self.camera.view_state() if self.save_camera else {}
         preset = dataclasses.replace(base, name=name, effect=self.effect.name, values=self.model.values_to_save(),
-                                     path=path)
+                                     path=path, camera=camera)
         try:
             if self.watcher is not None:
                 self.watcher.note_own_write(path, dump_preset(preset, self.model.params))
@@ -380,7 +419,10 @@ class Session:
             return False
         try:
             bind_screen(self.ctx)
-            self.renderer.resize(size)
+            self.renderer.resize(supersampled_size(size, self.ss))
+        except SupersampleError as exc:
+            self.log.add("error", f"cannot render at {size[0]}x{size[1]}: {exc}")
+            return False
         except RenderError as exc:
             self.log.add("error", f"cannot render at {size[0]}x{size[1]}: {'; '.join(exc.messages)}")
             return False
@@ -399,6 +441,8 @@ class Session:
             image = self.renderer.output_image()
             if image.ndim == 4:
                 image = image[0]
+            if self.ss > 1 and image.shape[:2] == (self.size[1] * self.ss, self.size[0] * self.ss):
+                image = downsample(image, self.ss)
             out = imageio.save_png(target, image)
         except Exception as exc:  # noqa: BLE001 - an unwritable folder must not close the window
             self.log.add("error", f"screenshot failed: {exc}")

@@ -19,7 +19,8 @@ import numpy as np
 from fxlab.gl.context import wrap_current_context
 from fxlab.gl.textures import GpuTexture
 
-__all__ = ["DrawCommand", "DrawList", "ResourcePreview", "UiDrawer", "read_screen", "wrap_window_context"]
+__all__ = ["DrawCommand", "DrawList", "ResourcePreview", "UiDrawer", "display_range", "read_screen",
+           "wrap_window_context"]
 
 _UI_VERT = """#version 330
 uniform mat4 u_proj;
@@ -231,7 +232,10 @@ uniform int u_gray;   // 1: show the first channel as grey (depth, r-only format
 uniform int u_alpha;  // 1: show alpha as grey
 uniform int u_face;
 uniform float u_slice;
-SAMPLER_DECL
+uniform int u_cross;  // cube maps: 1 shows all six faces unfolded as a horizontal cross
+uniform float u_exposure;  // stops: the value is scaled by 2^exposure before the black..white map
+uniform int u_srgb;        // 1: encode the mapped value for display (linear data seen as a picture)
+bool g_outside = false;  // a cell of the cross that holds no face
 vec3 cube_dir(int face, vec2 uv) {
     vec2 st = uv * 2.0 - 1.0;
     if (face == 0) return vec3(1.0, -st.y, -st.x);
@@ -241,19 +245,47 @@ vec3 cube_dir(int face, vec2 uv) {
     if (face == 4) return vec3(st.x, -st.y, 1.0);
     return vec3(-st.x, -st.y, -1.0);
 }
+// The cross, 4 x 3 cells:   . +Y  .  .
+//                          -X +Z +X -Z
+//                           . -Y  .  .
+// Each face is shown the way GL stores it (s to the right, t down), so neighbouring faces meet.
+int cross_face(out vec2 local) {
+    vec2 cell = vec2(v_uv.x * 4.0, (1.0 - v_uv.y) * 3.0);
+    ivec2 c = ivec2(min(floor(cell), vec2(3.0, 2.0)));
+    local = fract(cell);
+    if (c.y == 1) return c.x == 0 ? 1 : (c.x == 1 ? 4 : (c.x == 2 ? 0 : 5));
+    if (c.x == 1) return c.y == 0 ? 2 : 3;
+    return -1;
+}
+SAMPLER_DECL
 void main() {
     vec4 texel = FETCH;
+    if (g_outside) {
+        o_col = vec4(0.13, 0.13, 0.14, 1.0);
+        return;
+    }
     vec3 c = u_alpha == 1 ? vec3(texel.a) : (u_gray == 1 ? vec3(texel.r) : texel.rgb);
-    c = (c - u_lo) / max(u_hi - u_lo, 1e-20);
+    c = (c * exp2(u_exposure) - u_lo) / max(u_hi - u_lo, 1e-20);
+    c = clamp(c, 0.0, 1.0);
+    if (u_srgb == 1) c = mix(c * 12.92, 1.055 * pow(c, vec3(1.0 / 2.4)) - 0.055, step(0.0031308, c));
     bool bad = any(isnan(texel)) || any(isinf(texel));
-    o_col = bad ? vec4(1.0, 0.0, 1.0, 1.0) : vec4(clamp(c, 0.0, 1.0), 1.0);
+    o_col = bad ? vec4(1.0, 0.0, 1.0, 1.0) : vec4(c, 1.0);
 }
 """
+_CROSS_FETCH = """
+vec4 cross_texel() {
+    vec2 local;
+    int face = cross_face(local);
+    g_outside = face < 0;
+    return g_outside ? vec4(0.0) : texture(u_src, cube_dir(face, local));
+}
+"""
+_CUBE_FETCH = "(u_cross == 1 ? cross_texel() : texture(u_src, cube_dir(u_face, v_uv)))"
 _SAMPLERS = {
     "2d": ("uniform sampler2D u_src;", "texture(u_src, v_uv)"),
     "depth": ("uniform sampler2D u_src;", "texture(u_src, v_uv)"),
-    "cube": ("uniform samplerCube u_src;", "texture(u_src, cube_dir(u_face, v_uv))"),
-    "depth_cube": ("uniform samplerCube u_src;", "texture(u_src, cube_dir(u_face, v_uv))"),
+    "cube": ("uniform samplerCube u_src;" + _CROSS_FETCH, _CUBE_FETCH),
+    "depth_cube": ("uniform samplerCube u_src;" + _CROSS_FETCH, _CUBE_FETCH),
     "3d": ("uniform sampler3D u_src;", "texture(u_src, vec3(v_uv, u_slice))"),
     "2d_array": ("uniform sampler2DArray u_src;", "texture(u_src, vec3(v_uv, u_slice))"),
 }
@@ -266,6 +298,9 @@ class PreviewSettings:
     lo: float = 0.0
     hi: float = 1.0
     alpha: bool = False
+    cross: bool = False  # cube maps: every face at once, unfolded as a cross (else `face` alone)
+    exposure: float = 0.0  # stops, applied before lo..hi
+    srgb: bool = False  # encode for display after the lo..hi map
 
 
 class ResourcePreview:
@@ -289,14 +324,16 @@ class ResourcePreview:
             self._vaos[kind] = self.ctx.vertex_array(prog, [])
         return self._programs[kind], self._vaos[kind]
 
-    def size_for(self, tex: GpuTexture) -> tuple[int, int]:
+    def size_for(self, tex: GpuTexture, settings: PreviewSettings | None = None) -> tuple[int, int]:
         w, h = tex.width, tex.height
+        if settings is not None and settings.cross and tex.faces == 6:
+            w, h = 4 * w, 3 * h
         scale = min(1.0, self.MAX_SIDE / max(w, h))
         return max(1, round(w * scale)), max(1, round(h * scale))
 
     def render(self, tex: GpuTexture, settings: PreviewSettings) -> Any:
         """The preview texture (moderngl, RGBA8), valid until the next call."""
-        size = self.size_for(tex)
+        size = self.size_for(tex, settings)
         if self._target is None or self._target.size != size:
             if self._target is not None:
                 self._fbo.release()
@@ -318,7 +355,10 @@ class ResourcePreview:
             values = {
                 "u_src": 0, "u_lo": float(settings.lo), "u_hi": float(settings.hi),
                 "u_gray": int(tex.fmt.depth or tex.fmt.components == 1), "u_alpha": int(settings.alpha),
-                "u_face": int(settings.face) % 6, "u_slice": (settings.slice + 0.5) / max(tex.layers, 1),
+                "u_face": int(settings.face) % 6,
+                "u_cross": int(settings.cross and tex.faces == 6),
+                "u_exposure": float(settings.exposure), "u_srgb": int(settings.srgb),
+                "u_slice": (settings.slice + 0.5) / max(tex.layers, 1),
             }
             if tex.kind == "2d_array":
                 values["u_slice"] = float(settings.slice)
@@ -343,8 +383,8 @@ class ResourcePreview:
 
 def value_range(tex: GpuTexture, settings: PreviewSettings) -> tuple[float, float]:
     """Finite min and max of what the preview shows (for 'auto' float ranges)."""
-    data = tex.read(settings.face if tex.faces == 6 else None)
-    if data.ndim == 4:
+    data = tex.read(settings.face if tex.faces == 6 and not settings.cross else None)
+    if data.ndim == 4 and not (tex.faces == 6 and settings.cross):
         data = data[min(settings.slice, data.shape[0] - 1)]
     if settings.alpha and data.shape[-1] == 4:
         data = data[..., 3:]
@@ -353,7 +393,24 @@ def value_range(tex: GpuTexture, settings: PreviewSettings) -> tuple[float, floa
     else:
         data = data[..., :1]
     arr = data.astype(np.float32) / (255.0 if data.dtype == np.uint8 else 1.0)
+    lo, hi = display_range(arr, depth=bool(tex.fmt.depth) and not settings.alpha)
+    gain = 2.0 ** settings.exposure  # the range is of the exposed values the shader maps
+    return lo * gain, hi * gain
+
+
+DEPTH_CLEAR = 1.0
+
+
+def display_range(arr: np.ndarray, depth: bool = False) -> tuple[float, float]:
+    """Finite min and max of an image, the range an 'auto' preview maps to black..white.
+
+    For depth the clear value (1.0, where nothing was drawn) is left out: with it the
+    range would end at the far plane and everything drawn would crush to black.
+    """
     finite = arr[np.isfinite(arr)]
+    if depth:
+        drawn = finite[finite < DEPTH_CLEAR]
+        finite = drawn if drawn.size else finite
     if finite.size == 0:
         return 0.0, 1.0
     lo, hi = float(finite.min()), float(finite.max())

@@ -49,13 +49,15 @@ class Workbench:
         paused: bool = False,
         hook_dir: Path | None = None,
         echo_log: bool = False,
+        ss: int = 1,
     ) -> None:
         self.window = open_window("fxlab", window_size)
         self.ctx = wrap_window_context()
         self.drawer = UiDrawer(self.ctx)
         self.platform = ImguiPlatform(self.window, self.drawer)
         try:
-            self.session = Session(self.ctx, effect, preset=preset, size=render_size, wake=glfw.post_empty_event)
+            self.session = Session(self.ctx, effect, preset=preset, size=render_size, wake=glfw.post_empty_event,
+                                   ss=ss)
         except BaseException:
             self._close_window()
             raise
@@ -119,9 +121,6 @@ class Workbench:
             # a drag is over once nothing is held; this also ends drags of array elements and
             # matrix columns, where the widget asked about deactivation is only the last one
             self.session.model.end_gesture()
-        if self.params.view_resource is not None:
-            self.viewer.resource, self.params.view_resource = self.params.view_resource, None
-            self.viewer.auto_range, self.viewer._range_frame = True, -1
         if self.hook is not None:
             self.hook.after_draw()
         glfw.swap_buffers(self.window)
