@@ -102,7 +102,7 @@ def register(subparsers: argparse._SubParsersAction) -> None:  # type: ignore[ty
                               description="Heightmap (PNG 8/16-bit or .npy floats, or a height-field "
                                           "generator) to a W x H x D distance volume for displacement "
                                           "(docs/displacement.md).")  # fmt: skip
-    p.add_argument("heightmap", nargs="?", help="PNG (8 or 16 bit) or .npy [h][w] heights in 0..1")
+    p.add_argument("heightmap", nargs="?", help="PNG (8 or 16 bit), float EXR or .npy [h][w] heights in 0..1")
     p.add_argument("--generator", choices=("bricks", "rivets", "rock"), help="use a height-field generator instead")
     p.add_argument("--size", type=int, default=256, help="generator size in texels (default 256)")
     p.add_argument("--depth", "-D", type=int, default=16, help="volume depth D (default 16)")

@@ -178,7 +178,7 @@ def _write_png16(path: Path, h: np.ndarray) -> None:
     Image.fromarray(np.rint(h[::-1] * 65535).astype(np.uint16)).save(path)
 
 
-def test_heightmaps_load_from_16_bit_png_8_bit_png_and_npy(tmp_path: Path) -> None:
+def test_heightmaps_load_from_16_bit_png_8_bit_png_exr_and_npy(tmp_path: Path) -> None:
     h = sinusoid_noise(16)
     _write_png16(tmp_path / "h16.png", h)
     Image.fromarray(np.rint(h[::-1] * 255).astype(np.uint8)).save(tmp_path / "h8.png")
@@ -186,9 +186,21 @@ def test_heightmaps_load_from_16_bit_png_8_bit_png_and_npy(tmp_path: Path) -> No
     np.testing.assert_allclose(load_heightmap(tmp_path / "h16.png"), h, atol=1 / 65535)
     np.testing.assert_allclose(load_heightmap(tmp_path / "h8.png"), h, atol=1 / 255)
     np.testing.assert_allclose(load_heightmap(tmp_path / "h.npy"), h, atol=1e-7)
-    (tmp_path / "h.exr").write_bytes(b"x")
-    with pytest.raises(DistmapError, match=r"h\.exr.*\.npy"):
-        load_heightmap(tmp_path / "h.exr")
+    import OpenEXR
+
+    header = {"compression": OpenEXR.ZIP_COMPRESSION, "type": OpenEXR.scanlineimage}
+    top_first = np.ascontiguousarray(h[::-1].astype(np.float32))
+    OpenEXR.File(header, {"Y": top_first}).write(str(tmp_path / "h.exr"))
+    np.testing.assert_allclose(load_heightmap(tmp_path / "h.exr"), h, atol=1e-7)
+    rgb = np.ascontiguousarray(np.stack([top_first, 1 - top_first, top_first * 0], axis=-1))
+    OpenEXR.File(header, {"RGB": rgb}).write(str(tmp_path / "rgb.exr"))
+    np.testing.assert_allclose(load_heightmap(tmp_path / "rgb.exr"), h, atol=1e-7)  # the red channel
+    (tmp_path / "bad.exr").write_bytes(b"x")
+    with pytest.raises(DistmapError, match=r"bad\.exr: cannot read it"):
+        load_heightmap(tmp_path / "bad.exr")
+    (tmp_path / "h.tif").write_bytes(b"x")
+    with pytest.raises(DistmapError, match=r"h\.tif.*EXR"):
+        load_heightmap(tmp_path / "h.tif")
     with pytest.raises(DistmapError, match="missing.png"):
         load_heightmap(tmp_path / "missing.png")
 
