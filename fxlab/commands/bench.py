@@ -8,12 +8,12 @@ import sys
 from typing import Any
 
 from fxlab.app.usage import parse_size
-from fxlab.runtime.bench import bench_effect, format_report
-from fxlab.runtime.executor import TIMING_METHODS
+from fxlab.runtime import TIMING_METHODS
 
 
 def cmd_bench(args: argparse.Namespace) -> int:
     from fxlab.app.opening import open_effect
+    from fxlab.runtime.bench import bench_effect, format_report
     from fxlab.runtime.render import shared_context
 
     opened = open_effect(args.effect, args.preset)

@@ -7,18 +7,11 @@ import sys
 from collections.abc import Sequence
 from typing import Any, TextIO
 
-from fxlab.app.opening import effect_presets, open_effect, read_preset
-from fxlab.effects import EffectError
-from fxlab.gl.context import GLUnavailable
-from fxlab.graph.compile import compile_plan
-from fxlab.graph.errors import GraphError
-from fxlab.presets.model import PresetError
-from fxlab.project import current_project
-from fxlab.testing.settings import snapshot_problems
-
 
 def check_effects(refs: Sequence[str], gl: bool, out: TextIO) -> bool:
     """Report every problem of every effect; True when there were none."""
+    from fxlab.project import current_project
+
     targets = list(refs) or list(current_project().own_effects())
     ok = True
     for ref in targets:
@@ -34,6 +27,14 @@ def check_effects(refs: Sequence[str], gl: bool, out: TextIO) -> bool:
 
 
 def check_one(ref: str, gl: bool) -> tuple[list[str], list[str]]:
+    # Imported here, not at the top: every `fxlab` run imports this module to build its parser.
+    from fxlab.app.opening import effect_presets, open_effect, read_preset
+    from fxlab.effects import EffectError
+    from fxlab.graph.compile import compile_plan
+    from fxlab.graph.errors import GraphError
+    from fxlab.presets.model import PresetError
+    from fxlab.testing.settings import snapshot_problems
+
     problems: list[str] = []
     notes: list[str] = []
     try:
@@ -46,6 +47,7 @@ def check_one(ref: str, gl: bool) -> tuple[list[str], list[str]]:
     except GraphError as exc:
         problems += [str(d) for d in exc.diagnostics]
     if gl:
+        from fxlab.gl.context import GLUnavailable
         from fxlab.gl.program import ShaderBuildError, build_program
         from fxlab.runtime.render import shared_context
 

@@ -13,14 +13,10 @@ import io
 import sys
 import time
 from pathlib import Path
-from typing import TextIO
+from typing import TYPE_CHECKING, TextIO
 
-import numpy as np
-
-from fxlab.atomic import atomic_write_bytes
-from fxlab.distmap.build import DistmapError, build_volume, danielsson, exact_distance, solid_voxels
-from fxlab.distmap.heightmap import load_heightmap
-from fxlab.scene.mesh import SceneError
+if TYPE_CHECKING:  # numpy and the builders load when the command runs, not for `fxlab --help`
+    import numpy as np
 
 
 class ProgressBar:
@@ -51,6 +47,11 @@ class ProgressBar:
 
 
 def _height(args: argparse.Namespace) -> np.ndarray:
+    import numpy as np
+
+    from fxlab.distmap.build import DistmapError
+    from fxlab.distmap.heightmap import load_heightmap
+
     if args.generator:
         from fxlab.scene.textures import generate_texture
 
@@ -61,6 +62,12 @@ def _height(args: argparse.Namespace) -> np.ndarray:
 
 
 def cmd_distmap(args: argparse.Namespace) -> int:
+    import numpy as np
+
+    from fxlab.atomic import atomic_write_bytes
+    from fxlab.distmap.build import DistmapError, build_volume, danielsson, exact_distance, solid_voxels
+    from fxlab.scene.mesh import SceneError
+
     out = Path(args.out)
     if out.suffix != ".npy":
         print(f"fxlab distmap: --out must name a .npy file, got '{out}'", file=sys.stderr)

@@ -12,8 +12,12 @@ import argparse
 import sys
 from collections.abc import Callable
 from pathlib import Path
+from typing import TYPE_CHECKING
 
-from fxlab.export.common import FORMATS, ExportError, ExportJob, ExportResult, ImportResult, prepare
+from fxlab.export import FORMATS
+
+if TYPE_CHECKING:  # the exporters load numpy: imported where a command runs, not by `fxlab --help`
+    from fxlab.export.common import ExportJob, ExportResult, ImportResult
 
 SUFFIX = {"json": ".json", "header": ".h", "glsl": "", "unity": "", "godot": ""}
 IMPORTERS = {".json": "json", ".mat": "unity", ".tres": "godot"}
@@ -44,6 +48,7 @@ def _writer(fmt: str) -> Callable[[ExportJob, Path], ExportResult]:
 def export_effect(effect_ref: str, preset_ref: str | None, fmt: str, out: Path | None) -> ExportResult:
     """Load, validate (strictly: a bad preset value is refused by key) and write one export."""
     from fxlab.app.opening import open_effect
+    from fxlab.export.common import prepare
 
     opened = open_effect(effect_ref, preset_ref, strict=True)
     for w in opened.preset_warnings:
@@ -59,6 +64,8 @@ def export_effect(effect_ref: str, preset_ref: str | None, fmt: str, out: Path |
 
 
 def cmd_export(args: argparse.Namespace) -> int:
+    from fxlab.export.common import ExportError
+
     if args.out == "-" and args.to in ("json", "header"):
         return _to_stdout(args)
     try:
@@ -79,6 +86,8 @@ def cmd_export(args: argparse.Namespace) -> int:
 def _to_stdout(args: argparse.Namespace) -> int:
     import tempfile
 
+    from fxlab.export.common import ExportError
+
     with tempfile.TemporaryDirectory() as tmp:
         target = Path(tmp) / f"export{SUFFIX[args.to]}"
         try:
@@ -94,6 +103,7 @@ def _to_stdout(args: argparse.Namespace) -> int:
 def import_file(path: Path, effect_ref: str, fmt: str | None = None) -> tuple[object, ImportResult]:
     """Read an exported/engine file back into validated values for the effect."""
     from fxlab.app.opening import open_effect
+    from fxlab.export.common import ExportError
 
     effect = open_effect(effect_ref).effect
     kind = fmt or IMPORTERS.get(path.suffix.lower())
@@ -117,6 +127,7 @@ def import_file(path: Path, effect_ref: str, fmt: str | None = None) -> tuple[ob
 
 def cmd_import(args: argparse.Namespace) -> int:
     from fxlab.effects import Effect
+    from fxlab.export.common import ExportError
     from fxlab.presets.model import Preset
     from fxlab.presets.store import save_preset
 

@@ -7,10 +7,10 @@ import sys
 from pathlib import Path
 from typing import Any
 
-from fxlab.lift import LiftError, lift_file, summary
-
 
 def _cmd_lift(args: argparse.Namespace) -> int:
+    from fxlab.lift import LiftError, lift_file, summary  # the GLSL scanner loads only when lift runs
+
     try:
         if not args.prefix.isidentifier() or args.prefix.startswith("gl_"):
             raise LiftError(f"--prefix must be a GLSL identifier, got '{args.prefix}'")

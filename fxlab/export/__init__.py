@@ -7,3 +7,6 @@ format could not hold, notes); `json_format.read_json`, `unity_import.read_mat` 
 `godot_import.read_tres` read values back (ImportResult).
 `fxlab export` and `fxlab import` live in fxlab.commands.export.
 """
+
+FORMATS = ("json", "glsl", "unity", "godot", "header")
+"""The formats `fxlab export --to` writes; kept here, free of imports, so the CLI parser loads nothing heavy."""

@@ -20,7 +20,6 @@ from fxlab.effects import BUILTIN_SHADERS, Effect
 from fxlab.params.spec import ParamSpec, Value
 from fxlab.params.values import ParamValueError, check_range, closest_name, coerce_value
 
-FORMATS = ("json", "glsl", "unity", "godot", "header")
 MARKER = ".fxlab-export"
 """File left in every exported folder, so a later export may replace the folder safely."""
 

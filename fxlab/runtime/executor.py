@@ -28,13 +28,13 @@ from fxlab.graph.errors import GraphError
 from fxlab.graph.plan import Plan
 from fxlab.graph.spec import condition_holds
 from fxlab.params.spec import ParamSpec, Value
+from fxlab.runtime import TIMING_METHODS
 from fxlab.runtime.frame import FrameInputs
 from fxlab.runtime.introspect import without_initializers
 from fxlab.runtime.passes import FrameEnv, PassRunner
 from fxlab.runtime.resources import ResourceError, ResourceSet, SceneMesh, build_mesh
 from fxlab.scene.camera import OrbitCamera
 
-TIMING_METHODS = ("finish", "timer-query")
 _FAILURES: tuple[type[Exception], ...] = (ValueError, *GL_EXCEPTIONS)
 _PASS_FAILURES: tuple[type[Exception], ...] = (UniformError, ResourceError, *_FAILURES)
 
