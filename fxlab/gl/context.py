@@ -82,22 +82,26 @@ def renderer_info(ctx: moderngl.Context) -> RendererInfo:
 
 
 def prefer_fast_shader_compiles() -> None:
-    """Ask llvmpipe to skip LLVM's optimisation passes when it JIT-compiles shaders.
+    """Ask llvmpipe to skip LLVM's optimisation passes when it JIT-compiles shaders: the workbench's choice.
 
     On llvmpipe the first draw of a new shader is dominated by LLVM: skipping its passes cut
-    lookdev's first 720p frame from 352 to 209 ms and suit's from 417 to 229 ms, while steady
-    frames stayed within noise and renders of every shipped effect stayed bit-identical
-    (measured with Mesa 22.3.6). A workbench reloads shaders constantly, so that is the right
-    trade. Must run before the driver loads; GPU drivers ignore the variable, and a value the
-    user set wins.
+    lookdev's first 720p frame from 352 to 209 ms and suit's from 417 to 229 ms (Mesa 22.3.6),
+    and a workbench reloads shaders constantly. The price is slower steady frames (1.1-1.6x,
+    docs/performance.md), so headless renders, benchmarks and snapshots keep LLVM's optimiser:
+    only the window calls this. Mesa reads the variable once, when the driver loads, for the
+    whole process, so there is no per-program switch. GPU drivers ignore it; a value the user
+    set wins.
     """
     os.environ.setdefault("GALLIVM_PERF", "nopt")
 
 
 def create_headless_context(require: int = REQUIRED_GL) -> moderngl.Context:
-    """An offscreen context with no display: EGL first, then whatever moderngl finds."""
+    """An offscreen context with no display: EGL first, then whatever moderngl finds.
+
+    Shaders are JIT-compiled with LLVM's optimiser (see prefer_fast_shader_compiles): `render`,
+    `bench` and `snapshot` draw each program many times or at large sizes.
+    """
     os.environ.setdefault("EGL_PLATFORM", "surfaceless")
-    prefer_fast_shader_compiles()
     errors: list[str] = []
     attempts: list[dict[str, Any]] = [{"backend": "egl"}, {}]
     for kwargs in attempts:
