@@ -50,7 +50,7 @@ def register(subparsers: Any) -> None:
     p.add_argument("--report", type=Path, metavar="DIR",
                    help="folder for the HTML report and failure images (default out/snapshot-report on failure)")
     p.add_argument("--jobs", type=_jobs, default=None, metavar="N",
-                   help="render in N processes (0: one per core; default 1 or the project's snapshot.jobs)")
+                   help="render in N processes (0 or unset: one per core, unless the project sets snapshot.jobs)")
     p.add_argument("--timeout", type=_timeout, default=None, metavar="S",
                    help="fail a case that renders for longer than S seconds (default 120; 0: none, and "
                    "render in this process when --jobs is 1)")
@@ -103,7 +103,7 @@ def cmd_snapshot(args: argparse.Namespace) -> int:
     defaults = current_project().snapshot
     size = args.size or defaults.size or DEFAULT_SIZE
     if args.jobs is None:
-        args.jobs = _jobs(str(defaults.jobs)) if defaults.jobs is not None else 1
+        args.jobs = _jobs(str(defaults.jobs if defaults.jobs is not None else 0))
     if args.timeout is None and defaults.timeout is not None:
         args.timeout = defaults.timeout
     if args.drift is not None:

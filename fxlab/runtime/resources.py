@@ -21,10 +21,11 @@ from fxlab.gl.targets import RenderTarget, clear_attachments, copy_target, creat
 from fxlab.gl.textures import GpuTexture, create_texture
 from fxlab.graph.plan import Plan
 from fxlab.graph.spec import MAX_SIDE, MeshSpec, ResourceSpec
+from fxlab.runtime.generated import generated_mesh, generated_texture
 from fxlab.scene.loaders import load_mesh
 from fxlab.scene.mesh import MeshData
 from fxlab.scene.primitives import generate
-from fxlab.scene.textures import generate_texture
+from fxlab.scene.textures import TEXTURE_GENERATORS, generate_texture
 from fxlab.scene.transforms import model_matrix
 
 MAX_TARGET_SIDE = MAX_SIDE
@@ -107,7 +108,10 @@ def _input_data(res: ResourceSpec, root: Path, components: int) -> np.ndarray:
 
         return distance_input(res.args, root, res.wrap)
     if res.generator:
-        return generate_texture(res.generator, {**res.args, "channels": components}, root)
+        args = {**res.args, "channels": components}
+        if res.generator in TEXTURE_GENERATORS:  # pure: built once per process (fxlab.runtime.generated)
+            return generated_texture(res.generator, args, lambda: generate_texture(res.generator or "", args, root))
+        return generate_texture(res.generator, args, root)
     files = [root / f for f in (res.file or ())]
     if res.is_cube:
         if len(files) == 6:
@@ -139,7 +143,11 @@ class SceneMesh:
 
 
 def build_mesh(spec: MeshSpec, root: Path) -> tuple[MeshData, np.ndarray]:
-    data = load_mesh(root / spec.file) if spec.file else generate(spec.generator or "", spec.args)
+    if spec.file:
+        data = load_mesh(root / spec.file)
+    else:
+        name = spec.generator or ""
+        data = generated_mesh(name, spec.args, lambda: generate(name, spec.args))
     model = model_matrix(spec.translate, spec.rotate, spec.scale)
     model.setflags(write=False)  # shared by every draw of the mesh, never changed
     return data, model

@@ -138,6 +138,7 @@ class _Worker:
     conn: Connection
     index: int = -1  # the case it renders, -1 when idle
     deadline: float = math.inf
+    effects: set[Path] = field(default_factory=set)  # effects it has rendered: their generated data is warm
 
     @classmethod
     def start(cls, context: Any) -> _Worker:
@@ -156,6 +157,22 @@ class _Worker:
             self.process.kill()
             self.process.join(2.0)
         self.conn.close()
+
+
+def _next_case(queue: list[int], cases: Sequence[Case], warm: set[Path], elsewhere: set[Path]) -> int:
+    """The next case (queue is reversed) of an effect this worker has rendered, else of an effect
+    no other worker has, else simply the next one.
+
+    A worker keeps each effect's generated textures and meshes (fxlab.runtime.generated), so
+    keeping an effect's presets on one worker builds them once instead of once per worker.
+    """
+    for at in range(len(queue) - 1, -1, -1):
+        if cases[queue[at]].effect_root in warm:
+            return queue.pop(at)
+    for at in range(len(queue) - 1, -1, -1):
+        if cases[queue[at]].effect_root not in elsewhere:
+            return queue.pop(at)
+    return queue.pop()
 
 
 def _render_in_workers(cases: Sequence[Case], jobs: int, timeout: float | None, on_done: Progress | None,
@@ -177,7 +194,12 @@ def _render_in_workers(cases: Sequence[Case], jobs: int, timeout: float | None, 
                     if not w.process.is_alive():
                         w.stop(kill=True)
                         w = workers[n] = _Worker.start(context)
-                    w.index = queue.pop()
+                    if len(workers) > 1:  # one worker takes the cases in order; it has every effect warm anyway
+                        elsewhere = set().union(*(o.effects for o in workers if o is not w))
+                        w.index = _next_case(queue, cases, w.effects, elsewhere)
+                    else:
+                        w.index = queue.pop()
+                    w.effects.add(cases[w.index].effect_root)
                     w.deadline = time.monotonic() + timeout if timeout else math.inf
                     if on_start:
                         on_start(w.index, cases[w.index])
