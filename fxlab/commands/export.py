@@ -12,9 +12,13 @@ import argparse
 import sys
 from collections.abc import Callable
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 from fxlab.atomic import is_stream
-from fxlab.export.common import FORMATS, ExportError, ExportJob, ExportResult, ImportResult, prepare
+from fxlab.export import FORMATS
+
+if TYPE_CHECKING:  # the exporters load numpy: imported where a command runs, not by `fxlab --help`
+    from fxlab.export.common import ExportJob, ExportResult, ImportResult
 
 SUFFIX = {"json": ".json", "header": ".h", "glsl": "", "unity": "", "godot": "", "isf": ".fs"}
 IMPORTERS = {".json": "json", ".mat": "unity", ".tres": "godot"}
@@ -55,6 +59,7 @@ def export_effect(
     (effect.yaml, shaders, includes) are never written, with or without it.
     """
     from fxlab.app.opening import open_effect
+    from fxlab.export.common import prepare
 
     opened = open_effect(effect_ref, preset_ref, strict=True)
     for w in opened.preset_warnings:
@@ -73,6 +78,8 @@ def export_effect(
 
 def _refuse_overwrite(sources: frozenset[Path], target: Path, folder: bool, explicit: bool, force: bool) -> None:
     """No export lands on the effect's own files; an existing file needs --force."""
+    from fxlab.export.common import ExportError
+
     resolved = target.resolve()
     if folder:
         inside = sorted(str(p) for p in sources if p.is_relative_to(resolved))
@@ -87,6 +94,8 @@ def _refuse_overwrite(sources: frozenset[Path], target: Path, folder: bool, expl
 
 
 def cmd_export(args: argparse.Namespace) -> int:
+    from fxlab.export.common import ExportError
+
     if args.out == "-" and args.to in ("json", "header"):
         return _to_stdout(args)
     try:
@@ -108,6 +117,8 @@ def cmd_export(args: argparse.Namespace) -> int:
 def _to_stdout(args: argparse.Namespace) -> int:
     import tempfile
 
+    from fxlab.export.common import ExportError
+
     with tempfile.TemporaryDirectory() as tmp:
         target = Path(tmp) / f"export{SUFFIX[args.to]}"
         try:
@@ -123,6 +134,7 @@ def _to_stdout(args: argparse.Namespace) -> int:
 def import_file(path: Path, effect_ref: str, fmt: str | None = None) -> tuple[object, ImportResult]:
     """Read an exported/engine file back into validated values for the effect."""
     from fxlab.app.opening import open_effect
+    from fxlab.export.common import ExportError
 
     effect = open_effect(effect_ref).effect
     kind = fmt or IMPORTERS.get(path.suffix.lower())
@@ -146,6 +158,7 @@ def import_file(path: Path, effect_ref: str, fmt: str | None = None) -> tuple[ob
 
 def cmd_import(args: argparse.Namespace) -> int:
     from fxlab.effects import Effect
+    from fxlab.export.common import ExportError
     from fxlab.presets.model import Preset
     from fxlab.presets.store import save_preset
 
