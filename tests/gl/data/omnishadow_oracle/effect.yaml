@@ -1,6 +1,7 @@
 name: omnishadow_oracle
 description: Test-only - effects/omnishadow's shadow maps around scenes with known answers, probed by random and conical queries
 include_paths: [../../../../effects/omnishadow/glsl, ../../../../effects/indirect/glsl]
+allow_outside: true  # runs the shipped effect's own pass shaders from beside it
 output: qShadow
 # The light sits at (0.3, 1.2, -0.2) in these tests (pass lightPos); walls and balls are placed around it.
 meshes:
