@@ -14,6 +14,7 @@ from types import MappingProxyType
 
 from fxlab.graph import spec as s
 from fxlab.peer.common import LEGACY_SHIMS, GeneratedPass, PeerEffect, Stage, fragcolor_shim, wire
+from fxlab.shaders.glsl_scan import blank_comments
 
 VERTEX = """#version 330 core
 // glslViewer's varyings for a fullscreen billboard
@@ -41,14 +42,10 @@ _TEX_RES = re.compile(r"^(u_\w+?)Resolution$")
 _BUFFER = re.compile(r"\b(DOUBLE_)?BUFFER_(\d+)\b")
 
 
-def _strip_comments(text: str) -> str:
-    return re.sub(r"/\*.*?\*/|//[^\n]*", lambda m: re.sub(r"[^\n]", " ", m.group(0)), text, flags=re.S)
-
-
 def translate(path: Path) -> PeerEffect:
     """The shader as an effect. Raises PeerFormatError (only for unreadable files)."""
     text = path.read_text(encoding="utf-8")
-    code_only = _strip_comments(text)
+    code_only = blank_comments(text)
     buffers: dict[str, str] = {}  # resource / sampler name -> define selecting its pass
     for m in _BUFFER.finditer(code_only):
         double, n = m.group(1), m.group(2)
@@ -58,7 +55,7 @@ def translate(path: Path) -> PeerEffect:
     samplers: list[str] = []
     warnings: list[str] = []
     for i, line in enumerate(lines):
-        if not _strip_comments(line).strip():
+        if not blank_comments(line).strip():
             continue
         d = _DECL.match(line)
         if d is not None and d.group(2) in RENAMES:

@@ -31,7 +31,10 @@ from typing import Literal, NamedTuple
 from fxlab.params.spec import SourceLocation
 from fxlab.shaders.annotations import ParseWarning
 
-__all__ = ["LINE_STRIDE_MIN", "Comment", "Scan", "Tok", "Token", "TokenKind", "directive_end", "lex", "tokenize"]
+__all__ = [
+    "LINE_STRIDE_MIN", "Comment", "Scan", "Tok", "Token", "TokenKind", "blank_comments", "directive_end", "lex",
+    "tokenize",
+]
 
 TokenKind = Literal["ws", "nl", "comment", "directive", "num", "id", "op"]
 
@@ -101,6 +104,23 @@ def directive_end(text: str, pos: int) -> int:
         else:
             j += 1
     return n
+
+
+# A quoted name (`#include "a//b.glsl"`) first, so a `//` inside it is not a comment; then the
+# tokenizer's own comment rules.
+_QUOTED_OR_COMMENT = re.compile(r'"[^"\n]*"|//[^\n]*|/\*.*?\*/|/\*.*', re.DOTALL)
+
+
+def blank_comments(text: str) -> str:
+    """The text with every comment replaced by spaces and its newlines kept, so lines and columns
+    still match the source: the include expander's view of a file (its directives, includes
+    inside comments) and the peer-format translators' (declarations outside comments)."""
+
+    def blank(m: re.Match[str]) -> str:
+        value = m.group()
+        return value if value.startswith('"') else re.sub(r"[^\n]", " ", value)
+
+    return _QUOTED_OR_COMMENT.sub(blank, text)
 
 
 def tokenize(text: str, *, forgiving: bool = False, directives: bool = True) -> list[Token]:

@@ -37,6 +37,7 @@ from pathlib import Path
 from fxlab import limits
 from fxlab.params.spec import SourceLocation
 from fxlab.sandbox import outside_message
+from fxlab.shaders.glsl_scan import blank_comments
 
 __all__ = [
     "DEFAULT_LINE_STRIDE",
@@ -113,34 +114,6 @@ _CONDITIONAL_OPEN = frozenset({"if", "ifdef", "ifndef"})
 _CONDITIONAL_SWITCH = frozenset({"else", "elif"})
 
 
-def _strip_comments(line: str, in_block: bool) -> tuple[str, bool]:
-    """Return the line with comments replaced by spaces, and whether a block comment is open."""
-    out: list[str] = []
-    i, n = 0, len(line)
-    in_quote = False
-    while i < n:
-        if in_block:
-            end = line.find("*/", i)
-            if end < 0:
-                return "".join(out), True
-            out.append(" ")
-            i = end + 2
-            in_block = False
-            continue
-        ch = line[i]
-        if ch == '"':  # only #include has strings; keep '//' inside them
-            in_quote = not in_quote
-        elif not in_quote and line.startswith("//", i):
-            break
-        elif not in_quote and line.startswith("/*", i):
-            in_block = True
-            i += 2
-            continue
-        out.append(ch)
-        i += 1
-    return "".join(out), in_block
-
-
 def _split_lines(text: str) -> list[str]:
     """Split like a GLSL preprocessor does: \\r\\n, \\r and \\n end a line, nothing else."""
     text = text.replace("\r\n", "\n").replace("\r", "\n")
@@ -159,16 +132,16 @@ class _Line:
 
 
 def _lex(text: str) -> list[_Line]:
+    raws = _split_lines(text)
+    codes = blank_comments("\n".join(raws)).split("\n") if raws else []  # comments blanked by the one GLSL scanner
     lines: list[_Line] = []
-    in_block = False
-    for raw in _split_lines(text):
-        code, in_block_after = _strip_comments(raw, in_block)
+    for raw, code in zip(raws, codes, strict=True):
+        code = code.rstrip()
         match = _DIRECTIVE_RE.match(code)
         if match:
             lines.append(_Line(raw, code, match.group(1), match.group(2)))
         else:
             lines.append(_Line(raw, code, "", ""))
-        in_block = in_block_after
     return lines
 
 

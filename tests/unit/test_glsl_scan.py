@@ -33,3 +33,15 @@ def test_a_backslash_after_a_line_comment_splices_the_directive_for_every_user()
 @given(st.text(alphabet="ab1.e-+/*#\\\n ;=u", max_size=60))
 def test_lossless_on_any_text(text: str) -> None:
     assert "".join(t.text for t in tokenize(text)) == text
+
+
+def test_blank_comments_keeps_lines_columns_and_quoted_names() -> None:
+    from fxlab.shaders.glsl_scan import blank_comments
+
+    text = '#include "a//b.glsl" // note\nfloat x; /* one\ntwo */ float y;\n// #include "gone.glsl"\n/* open'
+    out = blank_comments(text)
+    assert len(out) == len(text) and out.count("\n") == text.count("\n")
+    lines = out.split("\n")
+    assert lines[0].rstrip() == '#include "a//b.glsl"'
+    assert lines[1].rstrip() == "float x;" and lines[2].strip() == "float y;"
+    assert lines[3].strip() == "" and lines[4].strip() == ""  # a commented include and an unterminated /*
