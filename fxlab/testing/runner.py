@@ -126,8 +126,21 @@ def render_cases(cases: Sequence[Case], jobs: int = 1, on_done: Progress | None 
     return _render_in_workers(cases, max(1, jobs), timeout or None, on_done, on_start)
 
 
+_READY = "ready"  # a worker's first message: imports done and GL context made
+STARTUP_LIMIT = 120.0  # seconds a spawned worker may take to say it is ready
+
+
 def _worker_main(conn: Connection) -> None:
-    """A worker process: render each case it is sent (None ends it) with its own GL context."""
+    """A worker process: render each case it is sent (None ends it) with its own GL context.
+
+    It says `_READY` once its imports and GL context are done, so a case's timeout counts the
+    render, not the start of a process on a loaded machine."""
+    from fxlab.runtime.render import shared_context
+
+    with contextlib.suppress(Exception):  # no context: each case reports why when it renders
+        shared_context()
+    with contextlib.suppress(OSError):
+        conn.send(_READY)
     cache: dict[Path, Any] = {}
     while True:
         try:
@@ -150,6 +163,7 @@ class _Worker:
     index: int = -1  # the case it renders, -1 when idle
     deadline: float = math.inf
     effects: set[Path] = field(default_factory=set)  # effects it has rendered: their generated data is warm
+    started: bool = False  # it has said _READY
 
     @classmethod
     def start(cls, context: Any) -> _Worker:
@@ -211,7 +225,10 @@ def _render_in_workers(cases: Sequence[Case], jobs: int, timeout: float | None, 
                     else:
                         w.index = queue.pop()
                     w.effects.add(cases[w.index].effect_root)
-                    w.deadline = time.monotonic() + timeout if timeout else math.inf
+                    if not timeout:
+                        w.deadline = math.inf
+                    else:  # the case's clock starts when the worker is ready (see _worker_main)
+                        w.deadline = time.monotonic() + (timeout if w.started else STARTUP_LIMIT)
                     if on_start:
                         on_start(w.index, cases[w.index])
                     with contextlib.suppress(OSError):  # a worker that just died reads as EOF below
@@ -226,11 +243,20 @@ def _render_in_workers(cases: Sequence[Case], jobs: int, timeout: float | None, 
                 if w.conn in ready:
                     try:
                         r = w.conn.recv()
+                        if r == _READY:
+                            w.started = True
+                            w.deadline = time.monotonic() + timeout if timeout else math.inf
+                            continue
                     except (EOFError, OSError):
                         r = Rendered(case.key, error="the worker process died while rendering (a crash in the GL "
                                      "driver?); run without --jobs and with --timeout 0 to see it")
                         w.stop(kill=True)
                         workers[n] = _Worker.start(context) if queue else w
+                elif time.monotonic() >= w.deadline and not w.started:
+                    r = Rendered(case.key, error=f"the worker process did not start within {STARTUP_LIMIT:g} s "
+                                 "(no GL context?); run without --jobs and with --timeout 0 to see why")
+                    w.stop(kill=True)
+                    workers[n] = _Worker.start(context) if queue else w
                 elif time.monotonic() >= w.deadline:
                     r = Rendered(case.key, error=f"timed out after {timeout:g} s (an endless loop in a shader? "
                                  "a software rasterizer never stops one); raise --timeout if the render is "

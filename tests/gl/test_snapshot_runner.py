@@ -207,10 +207,10 @@ def test_a_case_past_its_timeout_fails_alone_and_its_worker_is_replaced(tmp_path
     cases = [cases[0], cases[2], cases[1]]  # good/a, slow/defaults, good/b: the slow one in the middle
     started: list[str] = []
     done: list[str] = []
-    results = render_cases(cases, jobs=1, timeout=5.0, on_start=lambda i, c: started.append(c.key),
+    results = render_cases(cases, jobs=1, timeout=1.5, on_start=lambda i, c: started.append(c.key),
                            on_done=lambda i, c, r: done.append(c.key))
     assert [r.key for r in results] == ["good/a", "slow/defaults", "good/b"] == started == done
     assert results[0].error is None and results[2].error is None  # the case after it ran in a new worker
-    assert results[1].error is not None and "timed out after 5 s" in results[1].error
+    assert results[1].error is not None and "timed out after 1.5 s" in results[1].error
     assert results[0].image is not None and results[2].image is not None
     assert np.array_equal(results[0].image, render_cases(cases[:1])[0].image)  # same as in-process
