@@ -49,6 +49,59 @@ def save_npy(path: str | Path, data: np.ndarray) -> Path:
     return p
 
 
+def save_exr(path: str | Path, image_gl: np.ndarray) -> Path:
+    """Write linear float data [h][w][c] (c = 1..4) as a 32-bit float OpenEXR file, atomically.
+
+    Channels are named Y (one), Y and A (two), R G B, or R G B A; the file is top-down as
+    EXR viewers expect. Through the reference OpenEXR bindings, which write to a path: the
+    file is made in a private folder and its bytes written into place.
+    """
+    import tempfile
+
+    import OpenEXR
+
+    data = np.asarray(image_gl)
+    if data.ndim == 2:
+        data = data[:, :, None]
+    data = data.astype(np.float32) / (255.0 if data.dtype == np.uint8 else 1.0)
+    top_down = np.ascontiguousarray(data[::-1])
+    names = {1: ("Y",), 2: ("Y", "A"), 3: ("R", "G", "B"), 4: ("R", "G", "B", "A")}[top_down.shape[2]]
+    channels = {n: np.ascontiguousarray(top_down[:, :, i]) for i, n in enumerate(names)}
+    header = {"compression": OpenEXR.ZIP_COMPRESSION, "type": OpenEXR.scanlineimage}
+    with tempfile.TemporaryDirectory(prefix="fxlab-exr-") as tmp:
+        scratch = Path(tmp) / "image.exr"
+        with OpenEXR.File(header, channels) as exr:
+            exr.write(str(scratch))
+        payload = scratch.read_bytes()
+    p = Path(path)
+    atomic_write_bytes(p, payload, make_parents=True)
+    return p
+
+
+def load_exr(path: str | Path) -> np.ndarray:
+    """An EXR written by save_exr (or any with R G B [A] or Y) as float32 [h][w][c] in GL order."""
+    import OpenEXR
+
+    with OpenEXR.File(str(path), separate_channels=True) as exr:
+        channels = exr.channels()
+        order = [n for n in ("R", "G", "B", "A") if n in channels] or [n for n in ("Y", "A") if n in channels]
+        if not order:
+            raise ValueError(f"{path}: no R, G, B, A or Y channel")
+        data = np.stack([np.asarray(channels[n].pixels, dtype=np.float32) for n in order], axis=-1)
+    return np.ascontiguousarray(data[::-1])
+
+
+def save_linear(path: str | Path, image_gl: np.ndarray) -> Path:
+    """The linear image unmapped: .exr (32-bit float) or .npy (the array as it is, floats as float32)."""
+    p = Path(path)
+    if p.suffix.lower() == ".exr":
+        return save_exr(p, image_gl)
+    if p.suffix.lower() == ".npy":
+        data = np.asarray(image_gl)
+        return save_npy(p, data if data.dtype == np.uint8 else data.astype(np.float32))
+    raise ValueError(f"{p}: a linear image is written as .exr or .npy")
+
+
 def _open_checked(path: str | Path) -> Image.Image:
     """Open an image, refusing one over fxlab's pixel limit (not Pillow's own, lower one).
 

@@ -16,6 +16,8 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
+import numpy as np
+
 from fxlab import imageio
 from fxlab.app.logbook import LogBook, LogEntry, parse_messages
 from fxlab.app.opening import OpenedEffect, effect_presets, open_effect, preset_camera, read_preset
@@ -34,7 +36,9 @@ from fxlab.runtime.frame import FrameInputs
 from fxlab.runtime.introspect import mark_effect_active
 from fxlab.runtime.supersample import SupersampleError, downsample, supersampled_size
 from fxlab.scene.camera import OrbitCamera
+from fxlab.viewtransform import View, apply_view
 
+LINEAR_SUFFIXES = (".exr", ".npy")
 TIME_UNIFORMS = frozenset({"u_time", "u_timeDelta", "u_frame"})
 
 
@@ -105,6 +109,7 @@ class Session:
         self.camera = OrbitCamera.from_spec(self.effect.spec.camera)
         self._camera_spec = self.effect.spec.camera
         self.save_camera = False  # a save writes the current view into the preset (`camera:`)
+        self.view = View()  # how a float (HDR) output becomes a picture: viewport and screenshots
         self._use_preset_camera(self._preset)
         self.deps: DependencyMap = effect_dependencies(self.effect, self.effect.preset_roots, self.model.values)
         self._watched_textures = self._texture_values()
@@ -432,7 +437,11 @@ class Session:
         return True
 
     def screenshot(self, path: Path | None = None) -> Path | None:
-        """The output at render resolution as PNG (default out/screenshots/EFFECT-TIME.png)."""
+        """The output at render resolution as PNG (default out/screenshots/EFFECT-TIME.png).
+
+        A float (HDR) output goes through the session's view transform, as in the viewport; a
+        path ending in .exr or .npy gets the linear values instead.
+        """
         if self.renderer is None:
             self.log.add("error", "nothing rendered yet: no screenshot")
             return None
@@ -443,7 +452,11 @@ class Session:
                 image = image[0]
             if self.ss > 1 and image.shape[:2] == (self.size[1] * self.ss, self.size[0] * self.ss):
                 image = downsample(image, self.ss)
-            out = imageio.save_png(target, image)
+            suffix = target.suffix.lower()
+            if suffix in LINEAR_SUFFIXES:
+                out = imageio.save_linear(target, image)
+            else:
+                out = imageio.save_png(target, apply_view(image, self.view) if image.dtype != np.uint8 else image)
         except Exception as exc:  # noqa: BLE001 - an unwritable folder must not close the window
             self.log.add("error", f"screenshot failed: {exc}")
             return None

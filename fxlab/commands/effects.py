@@ -13,6 +13,7 @@ from typing import Any
 from fxlab.app.usage import MAX_FRAMES, finite_float, note_stream, parse_size, whole_number
 
 DEFAULT_EFFECT = "suit"
+TONEMAPS = ("clamp", "reinhard", "filmic", "aces")  # fxlab.viewtransform.TONEMAPS (no numpy at start-up)
 
 
 def cmd_list(args: argparse.Namespace) -> int:
@@ -168,6 +169,7 @@ def cmd_render(args: argparse.Namespace) -> int:
     from fxlab.runtime.frame import FrameInputs
     from fxlab.runtime.render import render_effect
     from fxlab.runtime.supersample import SupersampleError, supersampled_size
+    from fxlab.viewtransform import apply_view
 
     try:
         supersampled_size(args.size, args.ss)
@@ -190,13 +192,33 @@ def cmd_render(args: argparse.Namespace) -> int:
         print(f"wrote {args.raw} (shape {tuple(data.shape)}, {data.dtype})", file=note_stream(args.raw))
     if args.out or not args.raw:
         out = Path(args.out or f"out/{effect.name}.png")
+        if out.suffix.lower() in (".exr", ".npy"):  # the linear image, unmapped
+            linear = _to_picture(data, normalize=False, grey_to_rgb=False)
+            imageio.save_linear(out, linear)
+            print(f"wrote {out} ({linear.shape[1]}x{linear.shape[0]}, linear {linear.dtype})", file=note_stream(out))
+            return 0
         image = _to_picture(data, normalize=args.normalize)
+        view = _view(args, data)
+        if view is not None:
+            image = apply_view(image, view)
         imageio.save_png(out, image)
         print(f"wrote {out} ({image.shape[1]}x{image.shape[0]})", file=note_stream(out))
     return 0
 
 
-def _to_picture(data: Any, normalize: bool) -> Any:
+def _view(args: argparse.Namespace, data: Any) -> Any:
+    """The view transform for the PNG: always for a float output, for a pass's data only when asked."""
+    from fxlab.viewtransform import View
+
+    asked = getattr(args, "tonemap", None) is not None or getattr(args, "exposure", None) is not None \
+        or getattr(args, "false_colour", False)
+    if getattr(args, "normalize", False) or data.dtype.kind != "f" or not (asked or args.pass_name is None):
+        return None
+    return View(exposure=args.exposure or 0.0, tonemap=args.tonemap or "clamp",
+                false_colour=bool(getattr(args, "false_colour", False)))
+
+
+def _to_picture(data: Any, normalize: bool, grey_to_rgb: bool = True) -> Any:
     """Cube faces and 3d slices side by side; float data optionally mapped min..max to 0..1."""
     import numpy as np
 
@@ -208,7 +230,7 @@ def _to_picture(data: Any, normalize: bool) -> Any:
         lo = float(arr[finite].min()) if finite.any() else 0.0
         hi = float(arr[finite].max()) if finite.any() else 1.0
         arr = (arr - lo) / (hi - lo) if hi > lo else np.zeros_like(arr)
-    if arr.shape[-1] == 1:
+    if arr.shape[-1] == 1 and grey_to_rgb:
         arr = np.repeat(arr, 3, axis=-1)
     return arr
 
@@ -278,9 +300,15 @@ def register(sub: Any) -> None:
     p.add_argument("--frame", type=whole_number(0, 2**31 - 1), default=0)
     p.add_argument("--frames", type=whole_number(1, MAX_FRAMES), default=1,
                    help=f"frames to run (for persistent resources), 1..{MAX_FRAMES}")
-    p.add_argument("--out", help="PNG path (default out/EFFECT.png)")
+    p.add_argument("--out", help="PNG path (default out/EFFECT.png); .exr or .npy: the linear image, unmapped")
     p.add_argument("--pass", dest="pass_name", metavar="NAME", help="dump what this pass writes instead")
     p.add_argument("--raw", metavar="FILE.npy", help="write the data unquantised as .npy")
     p.add_argument("--normalize", action="store_true", help="map float data min..max to the PNG range")
     p.add_argument("--ss", type=int, choices=(1, 2, 4), default=1, metavar="N",
                    help="supersample: render at N times the size and average N x N blocks (1, 2 or 4)")
+    p.add_argument("--tonemap", choices=TONEMAPS,
+                   help="view transform of float data in the PNG: exposure, this tone map, sRGB (default clamp; "
+                        "a float output always goes through it, a --pass only when a view option is given)")
+    p.add_argument("--exposure", type=finite_float, metavar="STOPS", help="scale float data by 2^STOPS for the PNG")
+    p.add_argument("--false-colour", action="store_true",
+                   help="PNG of float data in false colour: clipped red, crushed blue, grey elsewhere")

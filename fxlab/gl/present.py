@@ -16,8 +16,10 @@ from typing import Any
 import moderngl
 import numpy as np
 
+from fxlab import viewtransform
 from fxlab.gl.context import wrap_current_context
 from fxlab.gl.textures import GpuTexture
+from fxlab.scene.camera import linear_depth
 
 __all__ = ["DrawCommand", "DrawList", "ResourcePreview", "UiDrawer", "display_range", "read_screen",
            "wrap_window_context"]
@@ -235,6 +237,14 @@ uniform float u_slice;
 uniform int u_cross;  // cube maps: 1 shows all six faces unfolded as a horizontal cross
 uniform float u_exposure;  // stops: the value is scaled by 2^exposure before the black..white map
 uniform int u_srgb;        // 1: encode the mapped value for display (linear data seen as a picture)
+uniform int u_tonemap;     // fxlab.viewtransform.TONEMAPS index (0: clamp)
+uniform int u_false;       // 1: false colour (clipped red, crushed blue, grey elsewhere)
+uniform int u_channel;     // 0 rgb, 1 r, 2 g, 3 b, 4 alpha, 5 luminance (channels shown as grey)
+uniform int u_lin_depth;   // 1: depth shown as eye distance between the camera planes
+uniform int u_lin_persp;   // 1: perspective (hyperbolic) depth, 0: orthographic (linear)
+uniform float u_near;
+uniform float u_far;
+VIEW_GLSL
 bool g_outside = false;  // a cell of the cross that holds no face
 vec3 cube_dir(int face, vec2 uv) {
     vec2 st = uv * 2.0 - 1.0;
@@ -264,10 +274,16 @@ void main() {
         o_col = vec4(0.13, 0.13, 0.14, 1.0);
         return;
     }
-    vec3 c = u_alpha == 1 ? vec3(texel.a) : (u_gray == 1 ? vec3(texel.r) : texel.rgb);
+    vec3 c = u_gray == 1 ? vec3(texel.r) : texel.rgb;
+    if (u_lin_depth == 1) c = vec3(u_lin_persp == 1 ? u_near * u_far / (u_far - texel.r * (u_far - u_near))
+                                                  : u_near + texel.r * (u_far - u_near));
+    if (u_channel >= 1 && u_channel <= 3) c = vec3(c[u_channel - 1]);
+    else if (u_channel == 4 || u_alpha == 1) c = vec3(texel.a);
+    else if (u_channel == 5) c = vec3(dot(c, vec3(0.2126, 0.7152, 0.0722)));
     c = (c * exp2(u_exposure) - u_lo) / max(u_hi - u_lo, 1e-20);
-    c = clamp(c, 0.0, 1.0);
-    if (u_srgb == 1) c = mix(c * 12.92, 1.055 * pow(c, vec3(1.0 / 2.4)) - 0.055, step(0.0031308, c));
+    c = fx_tonemap(c, u_tonemap);
+    if (u_false == 1) c = fx_false_colour(c);
+    else if (u_srgb == 1) c = fx_srgb(c);
     bool bad = any(isnan(texel)) || any(isinf(texel));
     o_col = bad ? vec4(1.0, 0.0, 1.0, 1.0) : vec4(c, 1.0);
 }
@@ -301,6 +317,13 @@ class PreviewSettings:
     cross: bool = False  # cube maps: every face at once, unfolded as a cross (else `face` alone)
     exposure: float = 0.0  # stops, applied before lo..hi
     srgb: bool = False  # encode for display after the lo..hi map
+    tonemap: str = "clamp"  # fxlab.viewtransform.TONEMAPS, applied after the lo..hi map
+    false_colour: bool = False  # clipped red, crushed blue (fxlab.viewtransform.false_colour)
+    channel: str = "rgb"  # CHANNELS: one channel (or luminance) shown as grey
+    linear_depth: tuple[float, float, bool] | None = None  # (near, far, perspective): depth as eye distance
+
+
+CHANNELS = ("rgb", "red", "green", "blue", "alpha", "luminance")
 
 
 class ResourcePreview:
@@ -318,7 +341,8 @@ class ResourcePreview:
     def _program(self, kind: str) -> tuple[Any, Any]:
         if kind not in self._programs:
             decl, fetch = _SAMPLERS[kind]
-            frag = _PREVIEW_FRAG.replace("SAMPLER_DECL", decl).replace("FETCH", fetch)
+            frag = (_PREVIEW_FRAG.replace("SAMPLER_DECL", decl).replace("FETCH", fetch)
+                    .replace("VIEW_GLSL", viewtransform.GLSL))
             prog = self.ctx.program(vertex_shader=_PREVIEW_VERT, fragment_shader=frag)
             self._programs[kind] = prog
             self._vaos[kind] = self.ctx.vertex_array(prog, [])
@@ -358,6 +382,12 @@ class ResourcePreview:
                 "u_face": int(settings.face) % 6,
                 "u_cross": int(settings.cross and tex.faces == 6),
                 "u_exposure": float(settings.exposure), "u_srgb": int(settings.srgb),
+                "u_tonemap": viewtransform.TONEMAPS.index(settings.tonemap), "u_false": int(settings.false_colour),
+                "u_channel": CHANNELS.index(settings.channel),
+                "u_lin_depth": int(settings.linear_depth is not None and bool(tex.fmt.depth)),
+                "u_near": float(settings.linear_depth[0]) if settings.linear_depth else 0.1,
+                "u_far": float(settings.linear_depth[1]) if settings.linear_depth else 100.0,
+                "u_lin_persp": int(settings.linear_depth[2]) if settings.linear_depth else 1,
                 "u_slice": (settings.slice + 0.5) / max(tex.layers, 1),
             }
             if tex.kind == "2d_array":
@@ -386,16 +416,32 @@ def value_range(tex: GpuTexture, settings: PreviewSettings) -> tuple[float, floa
     data = tex.read(settings.face if tex.faces == 6 and not settings.cross else None)
     if data.ndim == 4 and not (tex.faces == 6 and settings.cross):
         data = data[min(settings.slice, data.shape[0] - 1)]
-    if settings.alpha and data.shape[-1] == 4:
-        data = data[..., 3:]
-    elif data.shape[-1] >= 3:
-        data = data[..., :3]
-    else:
-        data = data[..., :1]
-    arr = data.astype(np.float32) / (255.0 if data.dtype == np.uint8 else 1.0)
-    lo, hi = display_range(arr, depth=bool(tex.fmt.depth) and not settings.alpha)
+    arr = shown_values(data, settings, depth=bool(tex.fmt.depth))
+    lo, hi = display_range(arr, depth=bool(tex.fmt.depth) and settings.channel == "rgb" and not settings.alpha
+                           and settings.linear_depth is None)
     gain = 2.0 ** settings.exposure  # the range is of the exposed values the shader maps
     return lo * gain, hi * gain
+
+
+def shown_values(data: np.ndarray, settings: PreviewSettings, depth: bool = False) -> np.ndarray:
+    """The values the preview maps to black..white: the channel chosen, depth linearised, 8-bit as 0..1.
+
+    Linearised depth leaves the clear value out (NaN), so the auto range spans what was drawn.
+    """
+    arr = data.astype(np.float64) / (255.0 if data.dtype == np.uint8 else 1.0)
+    c = arr.shape[-1]
+    if depth and settings.linear_depth is not None:
+        near, far, persp = settings.linear_depth
+        d = arr[..., :1]
+        return np.asarray(np.where(d < DEPTH_CLEAR, linear_depth(d, near, far, persp), np.nan))
+    if settings.alpha or settings.channel == "alpha":
+        return arr[..., 3:] if c == 4 else np.ones_like(arr[..., :1])
+    if settings.channel in ("red", "green", "blue"):
+        i = ("red", "green", "blue").index(settings.channel)
+        return arr[..., i : i + 1] if i < c else arr[..., :1]
+    if settings.channel == "luminance" and c >= 3:
+        return np.asarray(arr[..., :3] @ np.array([0.2126, 0.7152, 0.0722])[:, None])
+    return arr[..., :3] if c >= 3 else arr[..., :1]
 
 
 DEPTH_CLEAR = 1.0

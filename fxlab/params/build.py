@@ -134,6 +134,8 @@ class _Builder:
             self.drop(notes, "enum", f"needs an int or uint, '{decl.name}' is a {t.name}")
         if not (t.base == "float" and t.components in (3, 4) and not t.is_matrix):
             self.drop(notes, "color", f"needs a vec3 or vec4, '{decl.name}' is a {t.name}")
+        if "hdr" in notes and "color" not in notes:
+            self.drop(notes, "hdr", f"needs @color ('{decl.name}' is not a colour)")
         if not numeric:
             for key in ("range", "step", "log", "soft"):
                 self.drop(notes, key, f"does not apply to {t.name} '{decl.name}'")
@@ -144,6 +146,8 @@ class _Builder:
             self.drop(notes, "log", "does not apply to an @enum")
 
         color = "color" in notes
+        hdr_note = notes["hdr"].args[0] if "hdr" in notes else None
+        hdr = float(hdr_note) if isinstance(hdr_note, int | float) else None
         texture = str(notes["texture"].args[0]) if "texture" in notes else None
         element_default: Value
         if t.is_sampler:
@@ -178,6 +182,8 @@ class _Builder:
             outside = [c for c in _components(default) if not lo <= c <= hi]
             if outside:
                 self.warn(decl.location, f"default of '{decl.name}' lies outside @range({lo}, {hi})")
+        elif hdr is not None:  # linear colour x intensity: each component runs to the top intensity
+            minimum, maximum = 0.0, max(hdr, *(abs(c) for c in _components(default)))
         else:
             guessed = infer_range(t, default, color)
             if guessed is not None:
@@ -217,6 +223,7 @@ class _Builder:
             hidden=hidden,
             location=decl.location,
             passes=self.passes,
+            hdr=hdr,
             order=float(o) if "order" in notes and isinstance(o := notes["order"].args[0], int | float) else None,
         )
 

@@ -115,6 +115,19 @@ def orthographic(left: float, right: float, bottom: float, top: float, near: flo
     return m
 
 
+def linear_depth(depth: ArrayLike, near: float, far: float, perspective: bool = True) -> F64:
+    """Eye distance of depth-buffer values 0..1 (GL's default depth range) for the camera planes.
+
+    Perspective depth is hyperbolic, ``near * far / (far - d (far - near))``, which is why a
+    raw depth view shows everything near white; orthographic depth is linear.
+    """
+    d = np.asarray(depth, dtype=np.float64)
+    if perspective:
+        out: F64 = near * far / (far - d * (far - near))
+        return out
+    return np.asarray(near + d * (far - near), dtype=np.float64)
+
+
 def gl_bytes(m: ArrayLike) -> bytes:
     """float32 column-major bytes of a matrix: what glUniformMatrix*fv (transpose=false) expects."""
     return np.asarray(m, dtype=np.float32).tobytes(order="F")

@@ -187,6 +187,19 @@ def _order(raw: str | None) -> tuple[object, ...]:
     return (_number(parts[0]),)
 
 
+def _hdr(raw: str | None) -> tuple[object, ...]:
+    """@hdr or @hdr(max): an HDR colour, its intensity slider running to max (default 16)."""
+    if raw is None:
+        return (HDR_DEFAULT_MAX,)
+    parts = _split_args(raw)
+    if len(parts) != 1:
+        raise _BadArgs(f"takes at most one number: @hdr(max intensity), got {len(parts)} arguments")
+    top = _number(parts[0])
+    if top <= 0:
+        raise _BadArgs(f"max intensity must be positive, got {parts[0]}")
+    return (float(top),)
+
+
 _Checker = Callable[[str | None], tuple[object, ...]]
 
 KNOWN_ANNOTATIONS: dict[str, _Checker] = {
@@ -202,8 +215,12 @@ KNOWN_ANNOTATIONS: dict[str, _Checker] = {
     "tip": _text,
     "texture": _text,
     "order": _order,
+    "hdr": _hdr,
 }
 """The written vocabulary, each with the function that checks and converts its arguments."""
+
+HDR_DEFAULT_MAX = 16.0
+"""The top of an @hdr colour's intensity slider when @hdr gives none."""
 
 _AT = re.compile(r"(?<![\w@])@([A-Za-z_]\w*)")
 

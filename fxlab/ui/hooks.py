@@ -138,6 +138,7 @@ class Hook:
 
     def state(self) -> dict[str, Any]:
         app, s = self.app, self.app.session
+        scopes = app.viewport.scopes
         rec = s.last_reload
         out: dict[str, Any] = _plain({
             "frame": app.frames,
@@ -166,6 +167,14 @@ class Hook:
             "save_camera": s.save_camera,
             "histogram": None if app.viewport.histogram is None else dataclasses.asdict(app.viewport.histogram),
             "probe": None if app.viewport.probe is None else dataclasses.asdict(app.viewport.probe),
+            "view": dataclasses.asdict(s.view),
+            "view_rects": {k: list(v) for k, v in app.viewport.controls.rects.items()},
+            "channel": app.viewport.controls.channel,
+            "colour_rects": {k: list(v) for k, v in app.params.colours.rects.items()},
+            "waveform": None if scopes.waveform is None else scopes.waveform.counts.tolist(),
+            "parade": None if scopes.parade is None else [w.counts.tolist() for w in scopes.parade],
+            "rgb_histogram": None if scopes.histograms is None else {
+                k: list(h.counts) for k, h in scopes.histograms.items()},
             "slots": {slot: s.model.slot_label(slot) for slot in ("A", "B")},
             "active_slot": s.model.active_slot,
             "watch_mode": s.watcher.mode if s.watcher else None,

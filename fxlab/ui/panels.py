@@ -163,8 +163,7 @@ class PassesPanel:
             self.viewer.resource = None
         out_tex = r.textures.get(out)
         if out_tex is not None and out_tex.fmt.is_float and self.viewer.resource is None:
-            ost = self.viewer.output_settings
-            _, ost.exposure = imgui.slider_float("output exposure (stops)", ost.exposure, -10.0, 10.0, "%.1f")
+            imgui.text_disabled("HDR output: exposure and tone map in the viewport's view row")
         for name, res in r.plan.resources.items():
             if name == out:
                 continue

@@ -17,6 +17,7 @@ from imgui_bundle import imgui
 from fxlab.app.session import Session
 from fxlab.gl.present import upload_image
 from fxlab.params.spec import ParamSpec, Value, Widget
+from fxlab.ui.colour_widget import ColourWidgets
 from fxlab.ui.files import FilePicker
 
 _EDGE = 1e-6
@@ -32,6 +33,7 @@ class ParamsPanel:
         self.picker = FilePicker()
         self._thumbs: dict[str, Any] = {}
         self._widget_rect: tuple[float, float, float, float] | None = None
+        self.colours = ColourWidgets()
 
     # -- entry points -----------------------------------------------------------------------
 
@@ -137,10 +139,9 @@ class ParamsPanel:
             changed, chosen = imgui.combo(label, idx, list(p.choices))
             return (int(chosen) if changed else None), False
         if w == Widget.COLOR and isinstance(value, tuple):
-            fn = imgui.color_edit3 if len(value) == 3 else imgui.color_edit4
-            changed, col = fn(label, [float(x) for x in value if isinstance(x, int | float)],
-                              imgui.ColorEditFlags_.float)
-            return (tuple(float(c) for c in col) if changed else None), True
+            out = self.colours.draw(p, label, value, key)
+            self._widget_rect = self.colours.widget_rect
+            return out
         if w == Widget.TEXTURE or t.is_sampler:
             return self._texture(p, label, value, key), False
         if t.is_matrix and isinstance(value, tuple):
@@ -305,6 +306,8 @@ def _tooltip(p: ParamSpec, value: Value) -> str:
         lines.append(rng + (" (inferred from the default)" if p.range_inferred else ""))
     if p.step:
         lines.append(f"step {p.step:g}")
+    if p.widget == Widget.COLOR:
+        lines.append("linear colour" + (f" x HDR intensity 0..{p.hdr:g} (@hdr)" if p.hdr is not None else ""))
     if p.choices:
         lines.append("choices: " + ", ".join(p.choices))
     lines.append(f"default {_fmt(p.default)}, now {_fmt(value)}")

@@ -12,8 +12,10 @@ from imgui_bundle import imgui
 
 from fxlab.app.scopes import Histogram, histogram
 from fxlab.app.session import Session
-from fxlab.gl.present import ResourcePreview, value_range
+from fxlab.gl.present import PreviewSettings, ResourcePreview, value_range
 from fxlab.ui.panels import ViewerState
+from fxlab.ui.scopes_view import ScopesView
+from fxlab.ui.view_controls import ViewControls
 
 ORBIT_DEG_PER_PX = 0.35
 
@@ -63,6 +65,10 @@ class Viewport:
         self.show_histogram = False
         self.histogram: Histogram | None = None  # of the image on screen, while shown
         self._probe_data: tuple[tuple[Any, ...], np.ndarray] | None = None  # (what, texels) read once per frame
+        self.controls = ViewControls(session)
+        self.scopes = ScopesView(session.ctx, drawer)
+        self._plain = PreviewSettings()  # an 8-bit output seen one channel at a time
+        self.shown: Any = None  # the texture on screen (the output itself or a preview of it)
 
     def draw(self) -> None:
         s = self.session
@@ -70,6 +76,7 @@ class Viewport:
         avail = imgui.get_content_region_avail()
         origin = imgui.get_cursor_screen_pos()
         texture, (tw, th) = self._texture()
+        self.shown = texture
         if texture is None or avail.x < 4 or avail.y < 4:
             imgui.text_disabled("nothing to show yet: the effect has not built (see the log)")
             self._overlay(origin.x, origin.y, max(avail.x, 1))
@@ -87,6 +94,7 @@ class Viewport:
         self._camera()
         self._probe()
         self._histogram(x0 + w, y0)
+        self._scopes(texture, x0, y0 + h)
         dl = imgui.get_window_draw_list()
         info = f"frame {self.frame_ms:.1f} ms   render {s.render_ms:.1f} ms   {s.size[0]}x{s.size[1]}"
         if s.ss > 1:
@@ -103,6 +111,32 @@ class Viewport:
         self._overlay(x0, y0 + 22, w)
 
     def _toolbar(self) -> None:
+        s = self.session
+        self._toolbar_buttons()
+        r = s.renderer
+        tex = None if r is None else r.textures.get(self.viewer.resource or r.plan.effect.output)
+        float_output = tex is not None and self.viewer.resource is None and tex.fmt.is_float and tex.kind == "2d"
+        self.controls.draw(float_output, tex is not None and bool(tex.fmt.depth))
+
+    def _scopes(self, texture: Any, x0: float, y1: float) -> None:
+        """Waveform, parade and RGB histogram of the picture on screen, once per new picture."""
+        shown = self.controls.scopes
+        if not any(shown.values()):
+            return
+        key = (self.session.rendered_frames, self.session.generation, id(texture), repr(self.viewer.settings),
+               repr(self.viewer.output_settings), repr(self._plain), self.viewer.resource)
+        self.scopes.update(key, self.picture(texture), shown)
+        self.scopes.draw(x0, y1)
+
+    @staticmethod
+    def picture(texture: Any) -> np.ndarray:
+        """The pixels of the texture on screen, uint8 [h][w][c] in GL order."""
+        if hasattr(texture, "fmt"):  # a renderer's 8-bit output, shown as it is
+            return np.asarray(texture.read())
+        w, h = texture.size
+        return np.frombuffer(texture.read(), np.uint8).reshape(h, w, 4)
+
+    def _toolbar_buttons(self) -> None:
         s = self.session
         if imgui.button("Pause" if s.playing else "Play"):
             s.playing = not s.playing
@@ -145,14 +179,25 @@ class Viewport:
         if name is None or name not in r.textures:
             self.viewer.resource = None
             out = r.textures[r.plan.effect.output]
+            channel = self.controls.channel
             if out.kind == "2d" and not out.fmt.depth and not out.fmt.is_float:
-                return out, (out.width, out.height)
+                if channel == "rgb":
+                    return out, (out.width, out.height)
+                self._plain.channel = channel
+                return self.preview.render(out, self._plain), self.preview.size_for(out, self._plain)
             name = r.plan.effect.output
-            if out.fmt.is_float and out.kind == "2d":  # HDR output: a picture, through exposure and sRGB
+            if out.fmt.is_float and out.kind == "2d":  # HDR output: a picture, through the session's view
                 st = self.viewer.output_settings
+                view = self.session.view
+                st.exposure, st.tonemap, st.false_colour, st.channel = (view.exposure, view.tonemap,
+                                                                        view.false_colour, channel)
                 return self.preview.render(out, st), self.preview.size_for(out, st)
         tex = r.textures[name]
         st = self.viewer.settings
+        planes = self.controls.depth_planes() if tex.fmt.depth else None
+        if (st.channel, st.linear_depth) != (self.controls.channel, planes):
+            st.channel, st.linear_depth = self.controls.channel, planes
+            self.viewer._range_frame = -1  # another channel or depth mapping: its own auto range
         if self.viewer.auto_range and self.viewer._range_frame != self.session.rendered_frames:
             if tex.fmt.is_float or tex.fmt.depth:
                 st.lo, st.hi = value_range(tex, st)
@@ -249,4 +294,5 @@ class Viewport:
             dl.add_text((x0 + 6, y0 + 4 + 17 * i), imgui.get_color_u32(colour), line)
 
     def release(self) -> None:
+        self.scopes.release()
         self.preview.release()

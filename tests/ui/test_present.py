@@ -162,3 +162,46 @@ def test_exposure_in_stops_and_the_srgb_encoding_follow_their_formulas(gl_ctx: A
     st = PreviewSettings(exposure=-2.0)
     assert value_range(hdr, st) == (0.0625, 1.0)  # the auto range of what the exposure gives
     preview.release()
+
+
+def test_the_preview_tone_maps_and_false_colour_match_the_view_transform(gl_ctx: Any) -> None:
+    from fxlab.viewtransform import TONEMAPS, View, apply_view
+
+    preview = ResourcePreview(gl_ctx)
+    hdr = create_texture(gl_ctx, "2d", "rgba32f", (4, 4), filter="nearest")
+    level = (0.3, 1.7, 6.0, 1.0)
+    hdr.write(np.full((4, 4, 4), level, np.float32))
+    for name in TONEMAPS:
+        want = np.rint(apply_view(np.array([[level]]), View(exposure=0.5, tonemap=name))[0, 0, :3] * 255)
+        got = _pixel(preview, hdr, exposure=0.5, tonemap=name, srgb=True)
+        assert np.abs(got - want).max() <= 1, (name, got, want)
+    assert _pixel(preview, hdr, tonemap="clamp", false_colour=True).tolist() == [255, 0, 0]  # 1.7 and 6 clip
+    hdr.write(np.zeros((4, 4, 4), np.float32))
+    assert _pixel(preview, hdr, false_colour=True).tolist() == [0, 0, 255]  # crushed
+    preview.release()
+
+
+def test_single_channels_luminance_and_linearised_depth(gl_ctx: Any) -> None:
+    from fxlab.gl.present import shown_values
+    from fxlab.scene.camera import linear_depth
+
+    preview = ResourcePreview(gl_ctx)
+    tex = create_texture(gl_ctx, "2d", "rgba32f", (4, 4), filter="nearest")
+    tex.write(np.full((4, 4, 4), (0.2, 0.4, 0.6, 0.8), np.float32))
+    for channel, v in (("red", 0.2), ("green", 0.4), ("blue", 0.6), ("alpha", 0.8),
+                       ("luminance", 0.2126 * 0.2 + 0.7152 * 0.4 + 0.0722 * 0.6)):
+        assert _pixel(preview, tex, channel=channel).tolist() == [round(v * 255)] * 3, channel
+    depth = create_texture(gl_ctx, "depth", "depth32f", (4, 4))
+    d = np.full((4, 4, 1), 1.0, np.float32)  # the clear value around two drawn depths
+    d[1, 1], d[2, 2] = 0.9, 0.99
+    depth.write(d)
+    lin = (0.1, 100.0, True)
+    z = linear_depth(np.array([0.9, 0.99]), 0.1, 100.0)
+    assert value_range(depth, PreviewSettings(linear_depth=lin)) == pytest.approx((z[0], z[1]), rel=1e-5)
+    assert np.isnan(shown_values(d, PreviewSettings(linear_depth=lin), depth=True)[0, 0, 0])  # clear left out
+    handle = preview.render(depth, PreviewSettings(linear_depth=lin, lo=float(z[0]), hi=float(z[1])))
+    img = np.frombuffer(handle.read(), np.uint8).reshape(4, 4, 4)
+    assert img[1, 1, 0] == 0 and img[2, 2, 0] == 255  # near drawn point black, far one white
+    assert linear_depth(0.5, 1.0, 3.0, perspective=False) == pytest.approx(2.0)
+    assert linear_depth(0.0, 0.1, 100.0) == pytest.approx(0.1) and linear_depth(1.0, 0.1, 100.0) == pytest.approx(100)
+    preview.release()

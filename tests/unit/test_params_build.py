@@ -394,3 +394,28 @@ def test_all_forms_fixture() -> None:
     assert len(got) == len(EXPECTED_WARNINGS), [str(w) for w in warnings]
     for (line, message), (want_line, want) in zip(got, EXPECTED_WARNINGS, strict=True):
         assert line == want_line and want in message, (line, message)
+
+
+def test_hdr_colours_take_their_top_intensity_and_need_a_colour() -> None:
+    from fxlab.params.build import build_params
+    from fxlab.params.colour import hdr_join, hdr_split, srgb_hex
+    from fxlab.shaders.uniforms import parse_uniforms
+
+    src = ("uniform vec3 light = vec3(4.0, 2.0, 1.0);  // @color @hdr(64)\n"
+           "uniform vec3 sky = vec3(0.5);  // @color @hdr\n"
+           "uniform float gain = 1.0;  // @hdr\n"
+           "uniform vec3 bad = vec3(1.0);  // @color @hdr(0)\n")
+    warnings: list[ParseWarning] = []
+    decls, parse_warnings = parse_uniforms(src, ("x.frag",))
+    warnings.extend(parse_warnings)
+    specs = {p.name: p for p in build_params(decls, warnings)}
+    assert specs["light"].hdr == 64.0 and (specs["light"].minimum, specs["light"].maximum) == (0.0, 64.0)
+    assert specs["sky"].hdr == 16.0 and not specs["sky"].range_inferred
+    assert specs["gain"].hdr is None and specs["bad"].hdr is None
+    text = [w.message for w in warnings]
+    assert any("@hdr needs @color" in m for m in text), text
+    assert any("max intensity must be positive" in m for m in text), text
+    assert hdr_split((4.0, 2.0, 1.0)) == ((1.0, 0.5, 0.25), 4.0)
+    assert hdr_split((0.5, 0.2, 0.1, 0.7)) == ((0.5, 0.2, 0.1, 0.7), 1.0)  # ordinary colours stay as they are
+    assert hdr_join((1.0, 0.5, 0.25), 4.0) == (4.0, 2.0, 1.0)
+    assert srgb_hex((1.0, 0.2159, 0.0)) == "#FF8000" and srgb_hex((5.0, -1.0, 0.5)) == "#FF00BC"
