@@ -19,6 +19,7 @@ from typing import Any
 import numpy as np
 
 from fxlab import imageio
+from fxlab.app.compare import Compare
 from fxlab.app.logbook import LogBook, LogEntry, parse_messages
 from fxlab.app.opening import OpenedEffect, effect_presets, open_effect, preset_camera, read_preset
 from fxlab.app.params_model import ParamModel
@@ -110,6 +111,7 @@ class Session:
         self._camera_spec = self.effect.spec.camera
         self.save_camera = False  # a save writes the current view into the preset (`camera:`)
         self.view = View()  # how a float (HDR) output becomes a picture: viewport and screenshots
+        self.compare = Compare()  # A/B shown together (wipe, side by side): the other slot's picture
         self._use_preset_camera(self._preset)
         self.deps: DependencyMap = effect_dependencies(self.effect, self.effect.preset_roots, self.model.values)
         self._watched_textures = self._texture_values()
@@ -382,7 +384,8 @@ class Session:
         c = self.camera
         cam = (c.yaw, c.pitch, c.distance, tuple(c.target), tuple(c.extent))
         clock = (self.time, self.frame) if self.uses_time else ()
-        return (self.model.revision, cam, clock, self.size, frozenset(self.disabled), self._generation)
+        return (self.model.revision, cam, clock, self.size, frozenset(self.disabled), self._generation,
+                self.compare.key(self.model))
 
     def needs_render(self) -> bool:
         """Something that affects the image changed since the last render (or its failure)."""
@@ -399,6 +402,10 @@ class Session:
             self._refresh_deps()  # a texture slot now names another file: watch that one
         t0 = time.perf_counter()
         try:
+            other = self.compare.other_values(self.model)
+            if other is not None:  # the other slot first, so the textures hold the look on screen after
+                self.renderer.render(other, self.inputs(), skip=frozenset(self.disabled))
+                self.compare.keep(self.ctx, self.renderer.output_image())
             result = self.renderer.render(self.model.values, self.inputs(), skip=frozenset(self.disabled))
         except RenderError as exc:
             if key[-1] != (self._last_key or (None,))[-1] or not self.errors:
@@ -466,6 +473,7 @@ class Session:
     def close(self) -> None:
         if self.watcher is not None:
             self.watcher.stop()
+        self.compare.release()
         if self.renderer is not None:
             self.renderer.release()
             self.renderer = None

@@ -168,6 +168,8 @@ class Hook:
             "histogram": None if app.viewport.histogram is None else dataclasses.asdict(app.viewport.histogram),
             "probe": None if app.viewport.probe is None else dataclasses.asdict(app.viewport.probe),
             "view": dataclasses.asdict(s.view),
+            "compare": {"mode": s.compare.mode, "wipe": s.compare.wipe, "showing": s.compare.showing(s.model),
+                        "rects": {k: list(v) for k, v in app.viewport.compare.rects.items()}},
             "view_rects": {k: list(v) for k, v in app.viewport.controls.rects.items()},
             "channel": app.viewport.controls.channel,
             "colour_rects": {k: list(v) for k, v in app.params.colours.rects.items()},

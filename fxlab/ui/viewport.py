@@ -13,6 +13,7 @@ from imgui_bundle import imgui
 from fxlab.app.scopes import Histogram, histogram
 from fxlab.app.session import Session
 from fxlab.gl.present import PreviewSettings, ResourcePreview, value_range
+from fxlab.ui.compare_view import CompareView
 from fxlab.ui.panels import ViewerState
 from fxlab.ui.scopes_view import ScopesView
 from fxlab.ui.view_controls import ViewControls
@@ -66,6 +67,8 @@ class Viewport:
         self.histogram: Histogram | None = None  # of the image on screen, while shown
         self._probe_data: tuple[tuple[Any, ...], np.ndarray] | None = None  # (what, texels) read once per frame
         self.controls = ViewControls(session)
+        self.compare = CompareView(session, drawer)
+        self.preview_other = ResourcePreview(session.ctx)  # the other slot's picture in a compare view
         self.scopes = ScopesView(session.ctx, drawer)
         self._plain = PreviewSettings()  # an 8-bit output seen one channel at a time
         self.shown: Any = None  # the texture on screen (the output itself or a preview of it)
@@ -81,18 +84,29 @@ class Viewport:
             imgui.text_disabled("nothing to show yet: the effect has not built (see the log)")
             self._overlay(origin.x, origin.y, max(avail.x, 1))
             return
-        scale = min(avail.x / tw, avail.y / th)
-        w, h = tw * scale, th * scale
+        both = self.compare.active()
+        if both:
+            w, h = self.compare.layout((avail.x, avail.y), (tw, th))
+        else:
+            scale = min(avail.x / tw, avail.y / th)
+            w, h = tw * scale, th * scale
         x0 = origin.x + (avail.x - w) / 2
         y0 = origin.y + (avail.y - h) / 2
         imgui.set_cursor_screen_pos((x0, y0))
-        imgui.image(imgui.ImTextureRef(self.drawer.show(texture)), (w, h), (0, 1), (1, 0))
+        if both:
+            self.compare.draw(texture, self._other_picture(), x0, y0, w, h)
+        else:
+            imgui.image(imgui.ImTextureRef(self.drawer.show(texture)), (w, h), (0, 1), (1, 0))
         self.image_rect = (x0, y0, x0 + w, y0 + h)
         imgui.set_cursor_screen_pos((x0, y0))
         imgui.invisible_button("##viewport", (w, h), imgui.ButtonFlags_.mouse_button_left
                                | imgui.ButtonFlags_.mouse_button_right | imgui.ButtonFlags_.mouse_button_middle)
-        self._camera()
-        self._probe()
+        if not (both and self.compare.drag(x0, w)):
+            self._camera()
+        if both:
+            self.probe = None  # the image holds two looks; the probe reads the one being edited when alone
+        else:
+            self._probe()
         self._histogram(x0 + w, y0)
         self._scopes(texture, x0, y0 + h)
         dl = imgui.get_window_draw_list()
@@ -117,6 +131,17 @@ class Viewport:
         tex = None if r is None else r.textures.get(self.viewer.resource or r.plan.effect.output)
         float_output = tex is not None and self.viewer.resource is None and tex.fmt.is_float and tex.kind == "2d"
         self.controls.draw(float_output, tex is not None and bool(tex.fmt.depth))
+        self.compare.controls()
+
+    def _other_picture(self) -> Any:
+        """The other slot's output as it is shown: through the same view as the output on screen."""
+        tex = self.session.compare.texture
+        assert tex is not None
+        if tex.fmt.is_float:
+            return self.preview_other.render(tex, self.viewer.output_settings)
+        if self.controls.channel != "rgb":
+            return self.preview_other.render(tex, self._plain)
+        return tex
 
     def _scopes(self, texture: Any, x0: float, y1: float) -> None:
         """Waveform, parade and RGB histogram of the picture on screen, once per new picture."""
@@ -295,4 +320,5 @@ class Viewport:
 
     def release(self) -> None:
         self.scopes.release()
+        self.preview_other.release()
         self.preview.release()
