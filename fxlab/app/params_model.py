@@ -16,7 +16,7 @@ free of imgui and GL makes every rule testable on its own:
 
 from __future__ import annotations
 
-from collections.abc import Iterable, Mapping, Sequence
+from collections.abc import Callable, Iterable, Mapping, Sequence
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -43,6 +43,7 @@ class Edit:
     label: str
     changes: tuple[tuple[str, Value, Value], ...]
     presets: tuple[PresetState, PresetState] | None = None
+    views: tuple[Mapping[str, object], Mapping[str, object]] | None = None  # camera before/after (a preset's)
 
 
 def group_order(params: Sequence[ParamSpec]) -> list[str]:
@@ -89,6 +90,7 @@ class ParamModel:
         self._slot_presets: dict[str, PresetState | None] = {s: None for s in SLOTS}
         self.active_slot = "A"
         self._undo: list[Edit] = []
+        self.on_view: Callable[[Mapping[str, object]], None] | None = None  # undo/redo of a step with a camera
         self._redo: list[Edit] = []
         self._gesture: str | None = None
         self._stash: dict[str, tuple[str, Value]] = {}  # removed params: name -> (type, value)
@@ -159,19 +161,22 @@ class ParamModel:
     def end_gesture(self) -> None:
         self._gesture = None
 
-    def apply(self, changes: Mapping[str, Value], label: str, presets: tuple[PresetState, PresetState] | None = None
-              ) -> bool:
+    def apply(self, changes: Mapping[str, Value], label: str, presets: tuple[PresetState, PresetState] | None = None,
+              views: tuple[Mapping[str, object], Mapping[str, object]] | None = None) -> bool:
         """Set several values as one undo step; names that are not parameters are skipped.
 
-        `presets` (before, after) makes the step also switch which preset is loaded.
+        `presets` (before, after) makes the step also switch which preset is loaded; `views`
+        (before, after) makes undo and redo also give the camera back (through `on_view`).
         """
         diff = tuple((n, self.values[n], v) for n, v in changes.items() if n in self.values and self.values[n] != v)
         if presets is not None:
             self._restore(presets[1])
-        if not diff:
+        if views is not None and views[0] == views[1]:
+            views = None
+        if not diff and views is None:
             return False
         self._gesture = None
-        self._undo.append(Edit(label, diff, presets))
+        self._undo.append(Edit(label, diff, presets, views))
         self._redo.clear()
         for n, _, v in diff:
             self.values[n] = v
@@ -198,6 +203,8 @@ class ParamModel:
                 self.values[name] = after if forward else before
         if edit.presets is not None:
             self._restore(edit.presets[1 if forward else 0])
+        if edit.views is not None and self.on_view is not None:
+            self.on_view(edit.views[1 if forward else 0])
         self.revision += 1
         return edit.label
 
@@ -231,7 +238,8 @@ class ParamModel:
         full.update({k: v for k, v in values.items() if k in full})
         return full, PresetState(name, path, frozenset(k for k in values if k in full), dict(full))
 
-    def apply_preset(self, name: str, path: Path | None, values: Mapping[str, Value]
+    def apply_preset(self, name: str, path: Path | None, values: Mapping[str, Value],
+                     views: tuple[Mapping[str, object], Mapping[str, object]] | None = None
                      ) -> list[tuple[str, Value, Value]]:
         """Apply a preset (unmentioned parameters go to their defaults) and make it the baseline.
 
@@ -240,7 +248,7 @@ class ParamModel:
         """
         dropped = self.diff_from_baseline()
         full, state = self._preset_target(name, path, values)
-        self.apply(full, f"load preset {name}", (self.preset_state(), state))
+        self.apply(full, f"load preset {name}", (self.preset_state(), state), views)
         return dropped
 
     def look_label(self) -> str:

@@ -19,6 +19,7 @@ from typing import Any
 import numpy as np
 
 from fxlab import imageio
+from fxlab.app import bookmarks
 from fxlab.app.compare import Compare
 from fxlab.app.logbook import LogBook, LogEntry, parse_messages
 from fxlab.app.opening import OpenedEffect, effect_presets, open_effect, preset_camera, read_preset
@@ -40,6 +41,7 @@ from fxlab.scene.camera import OrbitCamera
 from fxlab.viewtransform import View, apply_view
 
 LINEAR_SUFFIXES = (".exr", ".npy")
+TURNTABLE_DEG_PER_S = 30.0
 TIME_UNIFORMS = frozenset({"u_time", "u_timeDelta", "u_frame"})
 
 
@@ -107,11 +109,15 @@ class Session:
         self._build_renderer()
         self.model = ParamModel(self._marked(self.effect), values,
                                 preset_name=self._preset.name if self._preset else None, preset_path=preset_path)
+        self.model.on_view = self._set_view
         self.camera = OrbitCamera.from_spec(self.effect.spec.camera)
         self._camera_spec = self.effect.spec.camera
         self.save_camera = False  # a save writes the current view into the preset (`camera:`)
         self.view = View()  # how a float (HDR) output becomes a picture: viewport and screenshots
         self.compare = Compare()  # A/B shown together (wipe, side by side): the other slot's picture
+        self.turntable = False  # the camera orbits on its own (TURNTABLE_DEG_PER_S), playing or not
+        self.views: dict[str, dict[str, Any]] = {}
+        self.load_views()
         self._use_preset_camera(self._preset)
         self.deps: DependencyMap = effect_dependencies(self.effect, self.effect.preset_roots, self.model.values)
         self._watched_textures = self._texture_values()
@@ -170,7 +176,7 @@ class Session:
 
     @property
     def animating(self) -> bool:
-        return self.playing and self.uses_time
+        return (self.playing and self.uses_time) or self.turntable
 
     # -- file changes -----------------------------------------------------------------------
 
@@ -301,7 +307,9 @@ class Session:
             self.log.add("warning", str(issue))
         before = self.model.preset_name or "the defaults"
         self._preset = preset
-        dropped = self.model.apply_preset(preset.name, path, preset.values)
+        camera = preset_camera(self.effect, preset)
+        views = None if camera is None else (self.camera.view_state(), camera.view_state())
+        dropped = self.model.apply_preset(preset.name, path, preset.values, views)  # undo gives the view back
         self._use_preset_camera(preset)
         self.log.add("info", f"loaded preset {preset.name}")
         if dropped:
@@ -310,6 +318,10 @@ class Session:
                                     f"{'s' if len(dropped) > 1 else ''} of {before} ({names}); "
                                     "Undo (Ctrl+Z) brings them back with that preset")
         return True
+
+    def _set_view(self, view: Any) -> None:
+        """Undo or redo of a preset load that set the camera: the view it replaced (or set)."""
+        self.camera = self.camera.with_view(view)
 
     def _use_preset_camera(self, preset: Preset | None) -> None:
         """A preset saved with a view shows it; saving it again keeps the view unless switched off."""
@@ -331,6 +343,49 @@ class Session:
         """Where new presets go: beside the current preset, the project's presets folder, or the effect's own."""
         if self.model.preset_path is not None:
             return Path(self.model.preset_path).parent
+        return self._presets_home()
+
+    # -- camera views -----------------------------------------------------------------------
+
+    def views_path(self) -> Path:
+        """The effect's camera bookmarks: views.json in the folder its new presets go to."""
+        return self._presets_home() / bookmarks.FILE_NAME
+
+    def load_views(self) -> dict[str, dict[str, Any]]:
+        try:
+            self.views = bookmarks.load_views(self.views_path())
+        except (bookmarks.BookmarkError, OSError) as exc:
+            self.log.add("error", f"camera views: {exc} (left as it is)")
+            self.views = {}
+        return self.views
+
+    def store_view(self, name: str) -> bool:
+        """Bookmark the current view under `name` (replacing one of that name)."""
+        try:
+            self.views = bookmarks.store_view(self.views_path(), self.views, name, self.camera.view_state())
+        except (bookmarks.BookmarkError, OSError) as exc:
+            self.log.add("error", f"cannot store the view: {exc}")
+            return False
+        self.log.add("info", f"stored view {name.strip()} in {_short(str(self.views_path()), self.effect.root)}")
+        return True
+
+    def recall_view(self, name: str) -> bool:
+        view = self.views.get(name)
+        if view is None:
+            self.log.add("error", f"no view {name!r}")
+            return False
+        self.camera = self.camera.with_view(view)
+        return True
+
+    def remove_view(self, name: str) -> bool:
+        try:
+            self.views = bookmarks.remove_view(self.views_path(), self.views, name)
+        except OSError as exc:
+            self.log.add("error", f"cannot remove the view: {exc}")
+            return False
+        return True
+
+    def _presets_home(self) -> Path:
         where = self.project.save_dir(self.effect.root, self.effect.name)
         if self.effect.peer_format is not None and where == self.effect.root / "presets":
             return where / self.effect.name  # shaders share a folder: each keeps presets/<its name>/
@@ -373,6 +428,8 @@ class Session:
     # -- frames -----------------------------------------------------------------------------
 
     def advance(self, dt: float) -> None:
+        if self.turntable:
+            self.camera.orbit(TURNTABLE_DEG_PER_S * min(dt, 0.25), 0.0)
         if self.playing:
             self.time += dt
             self.frame += 1

@@ -13,6 +13,7 @@ from imgui_bundle import imgui
 from fxlab.app.scopes import Histogram, histogram
 from fxlab.app.session import Session
 from fxlab.gl.present import PreviewSettings, ResourcePreview, value_range
+from fxlab.ui.camera_row import CameraRow
 from fxlab.ui.compare_view import CompareView
 from fxlab.ui.panels import ViewerState
 from fxlab.ui.scopes_view import ScopesView
@@ -68,6 +69,7 @@ class Viewport:
         self._probe_data: tuple[tuple[Any, ...], np.ndarray] | None = None  # (what, texels) read once per frame
         self.controls = ViewControls(session)
         self.compare = CompareView(session, drawer)
+        self.camera_row = CameraRow(session)
         self.preview_other = ResourcePreview(session.ctx)  # the other slot's picture in a compare view
         self.scopes = ScopesView(session.ctx, drawer)
         self._plain = PreviewSettings()  # an 8-bit output seen one channel at a time
@@ -132,6 +134,7 @@ class Viewport:
         float_output = tex is not None and self.viewer.resource is None and tex.fmt.is_float and tex.kind == "2d"
         self.controls.draw(float_output, tex is not None and bool(tex.fmt.depth))
         self.compare.controls()
+        self.camera_row.draw()
 
     def _other_picture(self) -> Any:
         """The other slot's output as it is shown: through the same view as the output on screen."""

@@ -200,3 +200,20 @@ def test_opening_compiles_each_pass_once(gl_ctx: Any, tmp_path: Path, monkeypatc
         assert not note and [p.active for p in s.model.params] == [p.active for p in separately]
     finally:
         s.close()
+
+
+def test_undo_of_a_preset_load_gives_back_the_camera_the_preset_set(session: Session) -> None:
+    presets = session.effect.root / "presets"
+    (presets / "framed.yaml").write_text(
+        "effect: uitest\nversion: 1\nvalues:\n  keyIntensity: 1.2\n"
+        "camera: {yaw: -60, pitch: 40, distance: 5.5, target: [0, 0.1, 0], fov: 30}\n")
+    session.camera.orbit(10, 5)  # the designer's own view before the load
+    mine = session.camera.view_state()
+    assert session.switch_preset("framed")
+    assert (session.camera.yaw, session.camera.pitch, session.camera.distance) == (-60, 40, 5.5)
+    assert session.model.undo() == "load preset framed"
+    assert session.camera.view_state() == mine and session.model.preset_name is None
+    assert session.model.redo() == "load preset framed"
+    assert session.camera.fov == 30 and session.camera.yaw == -60
+    assert session.switch_preset("warm")  # a preset without a camera leaves the view, and its undo too
+    assert session.model.undo() == "load preset warm" and session.camera.yaw == -60
