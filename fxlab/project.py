@@ -13,6 +13,7 @@ project's own (a project effect of the same name wins), unless the project sets
     golden = "tests/golden"            # golden images for `fxlab snapshot` and the pytest plugin
     include = ["shaders"]              # extra #include folders for every effect
     library = true                     # fxlab's shipped effects under their names
+    editor = "code -g {file}:{line}"   # the workbench's "jump to editor" (default: $VISUAL / $EDITOR)
     [snapshot]
     size = [128, 128]                  # for effects and presets that set none
     jobs = 1
@@ -36,7 +37,7 @@ PROJECT_FILE = "fxlab.toml"
 PYPROJECT = "pyproject.toml"
 MAX_PROJECT_BYTES = 256 * 1024  # a project file is a few lines; anything bigger is not one
 PACKAGE_DIR = Path(__file__).resolve().parent
-TOP_KEYS = ("effects", "presets", "golden", "include", "library", "snapshot", "export")
+TOP_KEYS = ("effects", "presets", "golden", "include", "library", "snapshot", "export", "editor")
 SNAPSHOT_KEYS = ("size", "jobs", "timeout", "report")
 EXPORT_KEYS = ("out",)
 
@@ -81,6 +82,7 @@ class Project:
     snapshot: SnapshotDefaults = field(default_factory=SnapshotDefaults)
     export_dir: Path | None = None
     library: Library | None = None
+    editor: str | None = None  # the workbench's "jump to editor" command, with {file} and {line}
 
     def search_dirs(self) -> list[Path]:
         """Folders holding the project's own effect folders: $FXLAB_EFFECTS_PATH entries, then the project's."""
@@ -276,7 +278,16 @@ def read_project(path: Path) -> Project | None:
         snapshot=_snapshot(table.get("snapshot", {}), path),
         export_dir=_one_path(export["out"], "export.out", path) if "out" in export else None,
         library=shipped_library() if library else None,
+        editor=_editor(table.get("editor"), path),
     )
+
+
+def _editor(raw: object, path: Path) -> str | None:
+    if raw is None:
+        return None
+    if not isinstance(raw, str) or not raw.strip():
+        raise ProjectError(f"{_where(path, 'editor')} must be a command (a string), e.g. \"code -g {{file}}:{{line}}\"")
+    return raw
 
 
 def folder_defaults(folder: Path) -> Project:

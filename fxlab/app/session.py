@@ -21,6 +21,7 @@ import numpy as np
 from fxlab import imageio
 from fxlab.app import bookmarks
 from fxlab.app.compare import Compare
+from fxlab.app.editor import EditorError, open_in_editor
 from fxlab.app.logbook import LogBook, LogEntry, parse_messages
 from fxlab.app.opening import OpenedEffect, effect_presets, open_effect, preset_camera, read_preset
 from fxlab.app.params_model import ParamModel
@@ -383,6 +384,27 @@ class Session:
         except OSError as exc:
             self.log.add("error", f"cannot remove the view: {exc}")
             return False
+        return True
+
+    # -- jump to editor ---------------------------------------------------------------------
+
+    def open_editor(self, entry: LogEntry) -> bool:
+        """Open the file:line a log entry names in the editor (fxlab.toml `editor`, $VISUAL, $EDITOR)."""
+        if not entry.location:
+            return False
+        where, _, line = entry.location.rpartition(":")
+        if not where or not line.isdigit():
+            where, line = entry.location, "1"
+        path = Path(where)
+        if not path.is_absolute():
+            path = next((base / path for base in (self.effect.root, Path.cwd()) if (base / path).exists()),
+                        self.effect.root / path)
+        try:
+            argv = open_in_editor(path, int(line), self.project.editor)
+        except EditorError as exc:
+            self.log.add("error", f"jump to editor: {exc}")
+            return False
+        self.log.add("info", f"opened {path.name}:{line} in {argv[0]}")
         return True
 
     def _presets_home(self) -> Path:

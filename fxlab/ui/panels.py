@@ -215,6 +215,7 @@ class LogPanel:
         self.session = session
         self.show = {level: True for level in COLOURS}
         self._seen = 0
+        self.rects: dict[str, tuple[float, float, float, float]] = {}  # "edit:N": the button of entry N (hooks)
 
     def draw(self) -> None:
         for level in COLOURS:
@@ -225,9 +226,18 @@ class LogPanel:
             self._seen = 0
         imgui.begin_child("##log", (0, 0))
         entries = self.session.log.entries
-        for e in entries:
+        self.rects.clear()
+        for i, e in enumerate(entries):
             if not self.show.get(e.level, True):
                 continue
+            if e.location and e.level in ("error", "warning"):  # jump to editor at the file:line
+                if imgui.small_button(f"edit##log{i}"):
+                    self.session.open_editor(e)
+                lo, hi = imgui.get_item_rect_min(), imgui.get_item_rect_max()
+                self.rects[f"edit:{i}"] = (lo.x, lo.y, hi.x, hi.y)
+                if imgui.is_item_hovered():
+                    imgui.set_tooltip(f"open {e.location} in the editor ($VISUAL, $EDITOR or fxlab.toml 'editor')")
+                imgui.same_line()
             imgui.push_style_color(imgui.Col_.text, COLOURS.get(e.level, COLOURS["info"]))
             imgui.text_unformatted(str(e))
             imgui.pop_style_color()
