@@ -24,6 +24,7 @@ from fxlab.app.opening import OpenedEffect
 from fxlab.app.session import Session
 from fxlab.gl.present import UiDrawer, read_screen, wrap_window_context
 from fxlab.ui.backend import ImguiPlatform, open_window
+from fxlab.ui.effect_menu import EffectMenu
 from fxlab.ui.hooks import Hook
 from fxlab.ui.panels import LogPanel, PassesPanel, PresetsPanel, ViewerState
 from fxlab.ui.params_panel import ParamsPanel
@@ -66,6 +67,16 @@ class Workbench:
             self.session.log.echo = lambda e: print(f"[{e.level}] {e}", file=sys.stderr)
             for e in self.session.log.entries:
                 print(f"[{e.level}] {e}", file=sys.stderr)
+        self._panels()
+        self.nav = EffectMenu()
+        self.nav.opened(str(self.session.effect.root))
+        self.hook = Hook(hook_dir, self) if hook_dir else None
+        self.frames = 0
+        self.quit = False
+        self._last = time.monotonic()
+        self._idle = 0
+
+    def _panels(self) -> None:
         glfw.set_window_title(self.window, f"fxlab - {self.session.effect.name}")
         self.viewer = ViewerState()
         self.params = ParamsPanel(self.session, self.drawer)
@@ -73,11 +84,26 @@ class Workbench:
         self.passes = PassesPanel(self.session, self.viewer)
         self.logs = LogPanel(self.session)
         self.viewport = Viewport(self.session, self.drawer, self.viewer)
-        self.hook = Hook(hook_dir, self) if hook_dir else None
-        self.frames = 0
-        self.quit = False
-        self._last = time.monotonic()
-        self._idle = 0
+
+    def switch_effect(self, ref: str) -> bool:
+        """Put another effect in the window; one that cannot be opened leaves the current one (reason logged)."""
+        from fxlab.app.opening import open_effect
+
+        old = self.session
+        try:
+            new = Session(self.ctx, open_effect(ref, project=old.project), size=old.size,
+                          wake=glfw.post_empty_event, ss=old.ss)
+        except Exception as exc:  # noqa: BLE001 - a broken effect.yaml or a missing effect must not close the window
+            old.log.add("error", f"cannot switch to {ref}: {exc}")
+            return False
+        new.log.echo, new.playing = old.log.echo, old.playing
+        old.close()
+        self.viewport.release()
+        self.params.forget_thumbnails()
+        self.session = new
+        self._panels()
+        self.nav.opened(str(new.effect.root))
+        return True
 
     # -- window facts (hooks and tests) ---------------------------------------------------
 
@@ -98,6 +124,9 @@ class Workbench:
         """One frame; False once the window should close."""
         if self.quit or glfw.window_should_close(self.window):
             return False
+        if self.nav.pending is not None:  # between frames: the panels drawn belong to the session replaced
+            ref, self.nav.pending = self.nav.pending, None
+            self.switch_effect(ref)
         busy = self.session.animating or self._idle < 3 or imgui.is_any_item_active()
         if busy:
             glfw.poll_events()
@@ -201,12 +230,16 @@ class Workbench:
         log_h = _clamp(h * 0.25, 110, 220)
         centre = max(w - left - right, 160)
         split = int(h * 0.62)
-        self._panel("Parameters", (0, 0), (left, split), self.params.draw)
+        self._panel("Parameters", (0, 0), (left, split), self._parameters)
         self._panel("Presets", (0, split), (left, h - split), self.presets.draw)
         self._panel(f"Viewport - {self.session.effect.name}", (left, 0), (centre, h - log_h),
                     self.viewport.draw, imgui.WindowFlags_.no_scrollbar | imgui.WindowFlags_.no_scroll_with_mouse)
         self._panel("Log", (left, h - log_h), (centre, log_h), self.logs.draw)
         self._panel("Passes", (left + centre, 0), (right, h), self.passes.draw)
+
+    def _parameters(self) -> None:
+        self.nav.draw(self.session.effect.name, self.session.project)
+        self.params.draw()
 
     def _panel(self, title: str, pos: tuple[float, float], size: tuple[float, float], body: Any,
                flags: int = 0) -> None:

@@ -168,6 +168,8 @@ class Hook:
             "histogram": None if app.viewport.histogram is None else dataclasses.asdict(app.viewport.histogram),
             "probe": None if app.viewport.probe is None else dataclasses.asdict(app.viewport.probe),
             "view": dataclasses.asdict(s.view),
+            "effect": s.effect.name,
+            "effect_rects": {k: list(v) for k, v in app.nav.rects.items()},
             "log_rects": {k: list(v) for k, v in app.logs.rects.items()},
             "camera_rects": {k: list(v) for k, v in app.viewport.camera_row.rects.items()},
             "views": s.views,
