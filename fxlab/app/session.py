@@ -25,6 +25,7 @@ from fxlab.app.editor import EditorError, open_in_editor
 from fxlab.app.logbook import LogBook, LogEntry, parse_messages
 from fxlab.app.opening import OpenedEffect, effect_presets, open_effect, preset_camera, read_preset
 from fxlab.app.params_model import ParamModel
+from fxlab.app.thumbnails import ThumbnailCache, shrink, thumbnail_key
 from fxlab.effects import Effect, EffectError, load_effect
 from fxlab.gl.present import bind_screen
 from fxlab.gl.timing import PassTiming
@@ -118,6 +119,10 @@ class Session:
         self.compare = Compare()  # A/B shown together (wipe, side by side): the other slot's picture
         self.turntable = False  # the camera orbits on its own (TURNTABLE_DEG_PER_S), playing or not
         self.views: dict[str, dict[str, Any]] = {}
+        self.thumbnails = ThumbnailCache()
+        self._thumbs_wanted: dict[str, Path] = {}  # content hash -> preset file, rendered one per frame
+        self._thumbs_failed: set[str] = set()
+        self._thumb_keys: dict[Path, tuple[tuple[int, int, int], str | None]] = {}
         self.load_views()
         self._use_preset_camera(self._preset)
         self.deps: DependencyMap = effect_dependencies(self.effect, self.effect.preset_roots, self.model.values)
@@ -468,12 +473,61 @@ class Session:
 
     def needs_render(self) -> bool:
         """Something that affects the image changed since the last render (or its failure)."""
-        return self.renderer is not None and self._key() != self._last_key
+        return self.renderer is not None and (self._key() != self._last_key or bool(self._thumbs_wanted))
+
+    # -- preset thumbnails ------------------------------------------------------------------
+
+    def preset_thumbnail(self, name: str) -> tuple[str, np.ndarray] | None:
+        """(content hash, RGBA8 image) of a preset's thumbnail; a missing one is rendered by a later render()."""
+        path = self.presets().get(name)
+        key = None if path is None or self.renderer is None else self._thumbnail_key(path)
+        if path is None or key is None or key in self._thumbs_failed:
+            return None
+        image = self.thumbnails.get(key)
+        if image is None:
+            self._thumbs_wanted[key] = path
+            return None
+        return key, image
+
+    def _thumbnail_key(self, path: Path) -> str | None:
+        """thumbnail_key, hashed again only when the file's size or time or the generation changed."""
+        try:
+            st = path.stat()
+        except OSError:
+            return None
+        stamp = (st.st_mtime_ns, st.st_size, self._generation)
+        known = self._thumb_keys.get(path)
+        if known is None or known[0] != stamp:
+            known = (stamp, thumbnail_key(path, self._generation))
+            self._thumb_keys[path] = known
+        return known[1]
+
+    def _render_thumbnail(self) -> None:
+        """One wanted thumbnail, before the frame's own render (which then runs again)."""
+        key, path = self._thumbs_wanted.popitem()
+        assert self.renderer is not None
+        try:
+            preset, _, _ = read_preset(self.effect, str(path), params=self.model.params)
+            values = {**{p.name: p.default for p in self.model.params}, **preset.values}
+            camera = preset_camera(self.effect, preset) or OrbitCamera.from_spec(self.effect.spec.camera)
+            self.renderer.render(values, FrameInputs(time=0.0, frame=0, camera=camera), skip=frozenset(self.disabled))
+            image = self.renderer.output_image()
+        except Exception:  # noqa: BLE001 - a broken preset gets no thumbnail; loading it says why
+            self._thumbs_failed.add(key)
+            return
+        image = image[0] if image.ndim == 4 else image
+        small = shrink(image.astype(np.float64) / (255.0 if image.dtype == np.uint8 else 1.0))
+        if image.dtype != np.uint8:
+            small = apply_view(small, self.view)
+        self.thumbnails.put(key, imageio.to_uint8(small))
 
     def render(self, force: bool = False) -> bool:
         """Render a frame if anything that affects it changed; True when it did."""
         if self.renderer is None:
             return False
+        if self._thumbs_wanted:
+            self._render_thumbnail()
+            force = True  # the renderer's textures now hold the thumbnail's look
         key = self._key()
         if key == self._last_key and not force:
             return False

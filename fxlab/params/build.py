@@ -134,6 +134,8 @@ class _Builder:
             self.drop(notes, "enum", f"needs an int or uint, '{decl.name}' is a {t.name}")
         if not (t.base == "float" and t.components in (3, 4) and not t.is_matrix):
             self.drop(notes, "color", f"needs a vec3 or vec4, '{decl.name}' is a {t.name}")
+        if "direction" in notes and (t.name != "vec3" or "color" in notes):
+            self.drop(notes, "direction", f"needs a vec3 that is not a colour, '{decl.name}' is a {t.name}")
         if "hdr" in notes and "color" not in notes:
             self.drop(notes, "hdr", f"needs @color ('{decl.name}' is not a colour)")
         if not numeric:
@@ -182,6 +184,8 @@ class _Builder:
             outside = [c for c in _components(default) if not lo <= c <= hi]
             if outside:
                 self.warn(decl.location, f"default of '{decl.name}' lies outside @range({lo}, {hi})")
+        elif "direction" in notes:  # a unit vector: each component in -1..1
+            minimum, maximum = -1.0, 1.0
         elif hdr is not None:  # linear colour x intensity: each component runs to the top intensity
             minimum, maximum = 0.0, max(hdr, *(abs(c) for c in _components(default)))
         else:
@@ -224,6 +228,7 @@ class _Builder:
             location=decl.location,
             passes=self.passes,
             hdr=hdr,
+            direction="direction" in notes,
             order=float(o) if "order" in notes and isinstance(o := notes["order"].args[0], int | float) else None,
         )
 

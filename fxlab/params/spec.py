@@ -134,6 +134,7 @@ class ParamSpec:
     location: SourceLocation | None = None
     passes: tuple[str, ...] = field(default=())  # passes whose shaders declare it
     order: float | None = None  # @order(n): where its group goes in the panel (lowest first)
+    direction: bool = False  # @direction: a unit vec3 with a sphere gizmo
     hdr: float | None = None  # @hdr: a colour stored as linear colour x intensity; the top intensity
 
     @property

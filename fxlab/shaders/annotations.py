@@ -216,6 +216,7 @@ KNOWN_ANNOTATIONS: dict[str, _Checker] = {
     "texture": _text,
     "order": _order,
     "hdr": _hdr,
+    "direction": _no_args,
 }
 """The written vocabulary, each with the function that checks and converts its arguments."""
 

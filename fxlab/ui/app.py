@@ -28,6 +28,7 @@ from fxlab.ui.effect_menu import EffectMenu
 from fxlab.ui.hooks import Hook
 from fxlab.ui.panels import LogPanel, PassesPanel, PresetsPanel, ViewerState
 from fxlab.ui.params_panel import ParamsPanel
+from fxlab.ui.preset_thumbs import PresetThumbs
 from fxlab.ui.viewport import Viewport
 
 
@@ -80,7 +81,8 @@ class Workbench:
         glfw.set_window_title(self.window, f"fxlab - {self.session.effect.name}")
         self.viewer = ViewerState()
         self.params = ParamsPanel(self.session, self.drawer)
-        self.presets = PresetsPanel(self.session)
+        self.thumbs = PresetThumbs(self.session, self.drawer)
+        self.presets = PresetsPanel(self.session, self.thumbs)
         self.passes = PassesPanel(self.session, self.viewer)
         self.logs = LogPanel(self.session)
         self.viewport = Viewport(self.session, self.drawer, self.viewer)
@@ -99,6 +101,7 @@ class Workbench:
         new.log.echo, new.playing = old.log.echo, old.playing
         old.close()
         self.viewport.release()
+        self.thumbs.release()
         self.params.forget_thumbnails()
         self.session = new
         self._panels()
@@ -254,6 +257,7 @@ class Workbench:
     def close(self) -> None:
         self.session.close()
         self.viewport.release()
+        self.thumbs.release()
         self.params.forget_thumbnails()
         self.platform.shutdown()
         self.drawer.release()

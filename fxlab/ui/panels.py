@@ -4,6 +4,7 @@ from __future__ import annotations
 
 from collections.abc import Mapping
 from dataclasses import dataclass, field
+from typing import Any
 
 from imgui_bundle import imgui
 
@@ -25,8 +26,9 @@ def _fmt(v: object) -> str:
 
 
 class PresetsPanel:
-    def __init__(self, session: Session) -> None:
+    def __init__(self, session: Session, thumbs: Any = None) -> None:
         self.session = session
+        self.thumbs = thumbs  # fxlab.ui.preset_thumbs.PresetThumbs, or None for a plain list
         self.new_name = ""
         self.rects: dict[str, tuple[float, float, float, float]] = {}  # "preset:NAME", "slot:A", "camera" (hooks)
 
@@ -60,10 +62,12 @@ class PresetsPanel:
                               "loading the preset, fxlab render and the golden tests then use it")
         imgui.separator()
         presets = s.presets()
-        imgui.begin_child("##presetlist", (0, min(24 * max(len(presets), 1) + 8, 140)))
+        imgui.begin_child("##presetlist", (0, min(32 * max(len(presets), 1) + 8, 170)))
         for pname in presets:
             current = pname == m.preset_name
-            clicked, _ = imgui.selectable(f"{pname}##preset", current)
+            if self.thumbs is not None:
+                self.thumbs.draw(pname)
+            clicked, _ = imgui.selectable(f"{pname}##preset", current, 0, (0, 27))
             if imgui.is_item_visible():
                 self._rect(f"preset:{pname}")
             if clicked:

@@ -16,8 +16,10 @@ from imgui_bundle import imgui
 
 from fxlab.app.session import Session
 from fxlab.gl.present import upload_image
+from fxlab.params.direction import normalise
 from fxlab.params.spec import ParamSpec, Value, Widget
 from fxlab.ui.colour_widget import ColourWidgets
+from fxlab.ui.direction_widget import DirectionGizmos
 from fxlab.ui.files import FilePicker
 
 _EDGE = 1e-6
@@ -34,6 +36,7 @@ class ParamsPanel:
         self._thumbs: dict[str, Any] = {}
         self._widget_rect: tuple[float, float, float, float] | None = None
         self.colours = ColourWidgets()
+        self.gizmos = DirectionGizmos()
 
     # -- entry points -----------------------------------------------------------------------
 
@@ -146,6 +149,14 @@ class ParamsPanel:
             return self._texture(p, label, value, key), False
         if t.is_matrix and isinstance(value, tuple):
             return self._matrix(p, label, value), True
+        if p.direction and isinstance(value, tuple):  # the sliders (kept unit length) and the gizmo
+            edited = self._vector(p, label, value)
+            lo, hi = imgui.get_item_rect_min(), imgui.get_item_rect_max()
+            self._widget_rect = (lo.x, lo.y, hi.x, hi.y)
+            if edited is not None and isinstance(edited, tuple):
+                edited = normalise([float(c) for c in edited if isinstance(c, int | float)])
+            turned = self.gizmos.draw(key, tuple(float(c) for c in value if isinstance(c, int | float)))
+            return (turned if turned is not None else edited), True
         if t.components > 1 and isinstance(value, tuple):
             return self._vector(p, label, value), True
         return self._scalar(p, label, value), True

@@ -419,3 +419,29 @@ def test_hdr_colours_take_their_top_intensity_and_need_a_colour() -> None:
     assert hdr_split((0.5, 0.2, 0.1, 0.7)) == ((0.5, 0.2, 0.1, 0.7), 1.0)  # ordinary colours stay as they are
     assert hdr_join((1.0, 0.5, 0.25), 4.0) == (4.0, 2.0, 1.0)
     assert srgb_hex((1.0, 0.2159, 0.0)) == "#FF8000" and srgb_hex((5.0, -1.0, 0.5)) == "#FF00BC"
+
+
+def test_direction_parameters_are_unit_vectors_turned_by_angles() -> None:
+    import math
+
+    from fxlab.params.build import build_params
+    from fxlab.params.direction import drag, from_angles, gizmo_tip, normalise, to_angles
+    from fxlab.shaders.uniforms import parse_uniforms
+
+    src = ("uniform vec3 sunDir = vec3(0.0, 1.0, 1.0);  // @direction\n"
+           "uniform float notOne = 1.0;  // @direction\n")
+    decls, parse_warnings = parse_uniforms(src, ("x.frag",))
+    warnings = list(parse_warnings)
+    specs = {p.name: p for p in build_params(decls, warnings)}
+    assert specs["sunDir"].direction and (specs["sunDir"].minimum, specs["sunDir"].maximum) == (-1.0, 1.0)
+    assert not specs["notOne"].direction
+    assert any("@direction needs a vec3" in w.message for w in warnings)
+    assert normalise((0.0, 3.0, 4.0)) == pytest.approx((0.0, 0.6, 0.8)) and normalise((0, 0, 0)) == (0.0, 0.0, 1.0)
+    az, el = to_angles((1.0, 1.0, 0.0))
+    assert (az, el) == pytest.approx((math.pi / 2, math.pi / 4))
+    assert from_angles(0.0, 0.0) == (0.0, 0.0, 1.0)
+    turned = drag((0.0, 0.0, 1.0), 100 * math.pi / 2, 0.0, rad_per_px=0.01)  # a quarter turn to the right
+    assert turned == pytest.approx((1.0, 0.0, 0.0), abs=1e-12)
+    up = drag((0.0, 0.0, 1.0), 0.0, -1000.0)  # dragging up raises it, never past the pole
+    assert up[1] == pytest.approx(math.sin(math.radians(89.9))) and abs(math.hypot(*up) - 1) < 1e-12
+    assert gizmo_tip((0.0, 1.0, 0.0), 20.0) == (0.0, -20.0, True) and gizmo_tip((0, 0, -1), 20.0)[2] is False
