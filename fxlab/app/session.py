@@ -576,6 +576,10 @@ class Session:
         self.log.add("info", f"render size {size[0]}x{size[1]}")
         return True
 
+    def screenshot_path(self, suffix: str) -> Path:
+        """out/screenshots/EFFECT-YYYYmmdd-HHMMSS.SUFFIX under the working folder."""
+        return Path("out") / "screenshots" / f"{self.effect.name}-{time.strftime('%Y%m%d-%H%M%S')}{suffix}"
+
     def screenshot(self, path: Path | None = None) -> Path | None:
         """The output at render resolution as PNG (default out/screenshots/EFFECT-TIME.png).
 
@@ -585,7 +589,7 @@ class Session:
         if self.renderer is None:
             self.log.add("error", "nothing rendered yet: no screenshot")
             return None
-        target = path or Path("out") / "screenshots" / f"{self.effect.name}-{time.strftime('%Y%m%d-%H%M%S')}.png"
+        target = path or self.screenshot_path(".png")
         try:
             image = self.renderer.output_image()
             if image.ndim == 4:

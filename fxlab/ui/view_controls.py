@@ -63,6 +63,12 @@ class ViewControls:
             self._rect("false_colour")
             if imgui.is_item_hovered():
                 imgui.set_tooltip("red: a channel clips after the tone map; blue: crushed to black; grey elsewhere")
+            imgui.same_line()
+            if imgui.button("Save EXR"):
+                self.session.screenshot(self.session.screenshot_path(".exr"))
+            self._rect("save_exr")
+            if imgui.is_item_hovered():
+                imgui.set_tooltip("the linear output, unmapped, as a 32-bit float OpenEXR in out/screenshots/")
         elif depth:
             _, self.linear_depth = imgui.checkbox("linear depth", self.linear_depth)
             self._rect("linear_depth")

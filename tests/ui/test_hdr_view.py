@@ -13,6 +13,7 @@ import numpy as np
 import pytest
 from PIL import Image
 
+from fxlab import imageio
 from tests.ui.test_compare import click, opened
 
 pytestmark = pytest.mark.ui
@@ -69,6 +70,12 @@ def test_the_hdr_view_tone_maps_false_colours_and_scopes_in_the_window(
         pixel = np.asarray(Image.open(run / path).convert("RGB"))[32, 32].tolist()
         assert pixel == aces, (pixel, aces)
 
+        click(xdo, st, st["view_rects"]["save_exr"])  # the linear values, not the picture
+        shots = client.wait_for(lambda s: any(".exr" in e["text"] for e in s["log"]))
+        path = next(e["text"] for e in reversed(shots["log"]) if ".exr" in e["text"]).split()[1]
+        linear = imageio.load_exr(run / path)
+        assert linear.shape == (64, 64, 4) and linear[32, 32, :3].tolist() == list(LEVEL)
+
         click(xdo, st, st["view_rects"]["tonemap:clamp"])
         click(xdo, st, st["view_rects"]["false_colour"])
         st = client.wait_for(lambda s: s["view"]["false_colour"] and s["view"]["tonemap"] == "clamp")
@@ -84,6 +91,18 @@ def test_the_hdr_view_tone_maps_false_colours_and_scopes_in_the_window(
         counts = np.array(st["waveform"])
         level = int(grey / 255 * 64)
         assert counts.shape == (64, 64) and counts[level].tolist() == [64] * 64 and counts.sum() == 64 * 64
+        click(xdo, st, st["view_rects"]["channel:RGB"])
+        click(xdo, st, st["view_rects"]["scope:parade"])
+        click(xdo, st, st["view_rects"]["scope:rgb histogram"])
+        st = client.wait_for(lambda s: s["channel"] == "rgb" and s["parade"] is not None
+                             and s["rgb_histogram"] is not None)
+        codes = [round(255 * _srgb(min(v, 1.0))) for v in LEVEL]  # the picture: clamp, sRGB
+        for wf, code in zip(st["parade"], codes, strict=True):
+            wf = np.array(wf)  # one column per image column: the 64 px image is narrower than the scope
+            assert wf.shape == (64, 64) and wf[min(int(code / 255 * 64), 63)].tolist() == [64] * 64
+        for channel, code in zip(("red", "green", "blue"), codes, strict=True):
+            hist = st["rgb_histogram"][channel]
+            assert hist[min(int(code / 255 * 64), 63)] == 64 * 64 and sum(hist) == 64 * 64
 
         # the @hdr colour: Ctrl+click the intensity slider, type 2: the value is colour x 2
         rect = st["colour_rects"]["level:intensity"]
