@@ -15,6 +15,24 @@ from pathlib import Path
 from types import MappingProxyType
 
 from fxlab.graph import spec as s
+from fxlab.shaders.glsl_scan import blank_comments
+
+_INCLUDE = re.compile(r'^[ \t]*#[ \t]*include[ \t]+"([^"]+)"', re.M)
+
+
+def named_include_folders(path: Path, text: str) -> tuple[Path, ...]:
+    """Folders outside the shader's own that its (uncommented) `#include "../lib/x.glsl"` lines name.
+
+    glslViewer and lygia examples include from a sibling folder; the file naming the folder is the
+    permission (as `uses:` is for a chain), so those folders are readable and nothing else is.
+    """
+    here = path.parent.resolve()
+    out: dict[Path, None] = {}
+    for m in _INCLUDE.finditer(blank_comments(text)):
+        folder = (path.parent / m.group(1)).resolve().parent
+        if not folder.is_relative_to(here):
+            out[folder] = None
+    return tuple(out)
 
 
 class PeerFormatError(Exception):
@@ -101,6 +119,15 @@ void main() { fxlab_copy = texelFetch(fxlab_src, ivec2(gl_FragCoord.xy), 0); }
 """
 
 
+SHOW_FRAGMENT = """#version 330 core
+uniform sampler2D fxlab_src;
+uniform vec2 u_resolution;
+layout(location = 0) out vec4 fxlab_show;
+void main() { fxlab_show = texture(fxlab_src, gl_FragCoord.xy / u_resolution); }
+"""
+"""Draws a target into the output: ISF shows the last pass's TARGET when every pass has one."""
+
+
 def wire(stages: list[Stage], buffers: dict[str, s.ResourceSpec], inputs: dict[str, s.ResourceSpec],
          origin: Path, output_format: str = "rgba8") -> tuple[tuple[s.PassSpec, ...], dict[str, s.ResourceSpec],
                                                               dict[str, GeneratedPass]]:  # fmt: skip
@@ -135,4 +162,9 @@ def wire(stages: list[Stage], buffers: dict[str, s.ResourceSpec], inputs: dict[s
             passes.append(s.PassSpec(name=keep, fragment=f"{keep}.frag", reads=(("fxlab_src", st.target),),
                                      color_writes=(f"{st.target}_prev",), line=st.line))  # fmt: skip
             code[keep] = GeneratedPass(COPY_FRAGMENT, f"{origin.name}:{keep}")
+    last = stages[-1].target if stages else None
+    if last is not None and all(st.target is not None for st in stages):
+        passes.append(s.PassSpec(name="show", fragment="show.frag", reads=(("fxlab_src", last),),
+                                 color_writes=("output",), line=stages[-1].line))  # fmt: skip
+        code["show"] = GeneratedPass(SHOW_FRAGMENT, f"{origin.name}:show")
     return tuple(passes), resources, code

@@ -13,7 +13,15 @@ from pathlib import Path
 from types import MappingProxyType
 
 from fxlab.graph import spec as s
-from fxlab.peer.common import LEGACY_SHIMS, GeneratedPass, PeerEffect, Stage, fragcolor_shim, wire
+from fxlab.peer.common import (
+    LEGACY_SHIMS,
+    GeneratedPass,
+    PeerEffect,
+    Stage,
+    fragcolor_shim,
+    named_include_folders,
+    wire,
+)
 from fxlab.shaders.glsl_scan import blank_comments
 
 VERTEX = """#version 330 core
@@ -86,5 +94,6 @@ def translate(path: Path) -> PeerEffect:
                          VERTEX, "glslviewer.vert", virtual)  # fmt: skip
     stages.append(Stage("main", None, reads, main, 1))
     passes, res, code = wire(stages, resources, {}, path)
-    spec = s.EffectSpec(name=path.stem, root=path.parent, path=path, resources=MappingProxyType(res), passes=passes)
+    spec = s.EffectSpec(name=path.stem, root=path.parent, path=path, resources=MappingProxyType(res), passes=passes,
+                        include_paths=named_include_folders(path, text))  # fmt: skip
     return PeerEffect("glslviewer", spec, code, warnings)

@@ -27,6 +27,7 @@ from fxlab.peer.common import (
     glsl_float,
     glsl_string,
     include_root,
+    named_include_folders,
     wire,
 )
 
@@ -312,6 +313,7 @@ def translate(path: Path) -> PeerEffect:
     cats = header.get("CATEGORIES", [])
     credit = header.get("CREDIT", "")
     spec = s.EffectSpec(name=path.stem, description=desc if isinstance(desc, str) else "", root=path.parent,
-                        path=path, resources=MappingProxyType(resources), passes=spec_passes)  # fmt: skip
+                        path=path, resources=MappingProxyType(resources), passes=spec_passes,
+                        include_paths=named_include_folders(path, text))  # fmt: skip
     return PeerEffect("isf", spec, code, warnings,
                       tuple(str(c) for c in cats) if isinstance(cats, list) else (), str(credit or ""), locations)

@@ -1,0 +1,97 @@
+"""Peer-format cases found in real corpora: ISF whose every pass has a TARGET, includes from a sibling
+folder, ISF vertex shaders, momentary events. Small shaders written here to the published specs."""
+
+from __future__ import annotations
+
+import sys
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import pytest
+
+from fxlab.app.opening import open_effect
+from fxlab.effects import EffectError
+from fxlab.runtime.render import render_effect
+
+pytestmark = pytest.mark.gl
+
+
+def _px(img: np.ndarray, x: float, y: float) -> np.ndarray:
+    h, w = img.shape[:2]
+    v = img[int(y * h), int(x * w)].astype(np.float64)
+    return v / 255.0 if img.dtype == np.uint8 else v
+
+
+ALL_TARGETS = """/*{
+  "ISFVSN": "2",
+  "INPUTS": [{"NAME": "level", "TYPE": "float", "MIN": 0.0, "MAX": 1.0, "DEFAULT": 0.25}],
+  "PASSES": [{"TARGET": "first"}, {"TARGET": "second", "WIDTH": "floor($WIDTH/2.0)", "HEIGHT": "floor($HEIGHT/2.0)"}]
+}*/
+void main() {
+    if (PASSINDEX == 0) gl_FragColor = vec4(level, 0.0, 0.0, 1.0);
+    else gl_FragColor = IMG_NORM_PIXEL(first, isf_FragNormCoord) + vec4(0.0, isf_FragNormCoord.x, 0.5, 0.0);
+}
+"""
+
+
+def test_isf_last_pass_with_a_target_is_what_shows(gl_ctx: Any, tmp_path: Path) -> None:
+    # ISF spec: the output is what the last pass renders, TARGET or not (Vidvox's Bloom, Edge Blur...)
+    (tmp_path / "t.fs").write_text(ALL_TARGETS)
+    eff = open_effect(tmp_path / "t.fs").effect
+    assert [p.name for p in eff.spec.passes][-1] == "show"
+    img = render_effect(eff, {"level": 0.5}, (64, 64), ctx=gl_ctx).image
+    np.testing.assert_allclose(_px(img, 0.25, 0.5)[[0, 2, 3]], [0.5, 0.5, 1.0], atol=1 / 255)
+    # the half-size target is stretched over the whole output, its gradient across it
+    assert _px(img, 0.1, 0.5)[1] < 0.2 < 0.8 < _px(img, 0.9, 0.5)[1]
+
+
+def test_an_include_from_a_sibling_folder_the_file_names_is_read(gl_ctx: Any, tmp_path: Path) -> None:
+    (tmp_path / "lib").mkdir()
+    (tmp_path / "examples").mkdir()
+    (tmp_path / "lib" / "half.glsl").write_text("float half_of(float x) { return x * 0.5; }\n")
+    (tmp_path / "private").mkdir()
+    (tmp_path / "private" / "p.glsl").write_text("float secret() { return 1.0; }\n")
+    shader = tmp_path / "examples" / "uses_lib.frag"
+    shader.write_text('uniform vec2 u_resolution;\n#include "../lib/half.glsl"\n'
+                      "void main() { gl_FragColor = vec4(half_of(1.0), 0.0, 0.0, 1.0); }\n")  # fmt: skip
+    img = render_effect(open_effect(shader).effect, None, (16, 16), ctx=gl_ctx).image
+    assert _px(img, 0.5, 0.5)[0] == pytest.approx(0.5, abs=1 / 255)
+    # only the folders the shader itself names open: an include inside the library reaching further is refused
+    (tmp_path / "lib" / "half.glsl").write_text('#include "../private/p.glsl"\nfloat half_of(float x) { return x; }\n')
+    with pytest.raises(EffectError) as err:
+        render_effect(open_effect(shader).effect, None, (16, 16), ctx=gl_ctx)
+    assert "outside the folders" in str(err.value)
+
+
+def _corpus_tool() -> Any:
+    import importlib.util
+
+    script = Path(__file__).resolve().parents[2] / "tools" / "peer_corpus.py"
+    spec = importlib.util.spec_from_file_location("fxlab_tool_peer_corpus", script)
+    assert spec is not None and spec.loader is not None
+    module = importlib.util.module_from_spec(spec)
+    sys.modules[spec.name] = module  # its dataclasses look their module up
+    spec.loader.exec_module(module)
+    return module
+
+
+def test_corpus_tool_counts_shares_and_failure_classes(gl_ctx: Any, tmp_path: Path,
+                                                      capsys: pytest.CaptureFixture[str]) -> None:  # fmt: skip
+    isf = tmp_path / "isf"
+    isf.mkdir()
+    (isf / "ok.fs").write_text(ALL_TARGETS)
+    (isf / "filter.fs").write_text('/*{"INPUTS": [{"NAME": "inputImage", "TYPE": "image"},'
+                                   '{"NAME": "amt", "TYPE": "float", "LABEL": "Amount", "DEFAULT": 0.5}]}*/\n'
+                                   "void main() { gl_FragColor = IMG_THIS_PIXEL(inputImage) * amt; }\n")  # fmt: skip
+    (isf / "flat.fs").write_text('/*{"INPUTS": []}*/\nvoid main() { gl_FragColor = vec4(0.2); }\n')
+    (isf / "broken.fs").write_text('/*{"INPUTS": []}*/\nvoid main() { gl_FragColor = nope; }\n')
+    toy = tmp_path / "shadertoy"
+    toy.mkdir()
+    (toy / "t.glsl").write_text("void mainImage(out vec4 c, in vec2 p) { c = vec4(p / iResolution.xy, 0.0, 1.0); }\n")
+    assert _corpus_tool().main([str(tmp_path), "--size", "32"]) == 0
+    out = capsys.readouterr().out
+    assert "isf: 4 files; check 3/4 (75%); render non-blank 2/4 (50%); check + non-blank + inputs right 2/4" in out
+    assert "  1 x check: `nope' undeclared  [broken.fs]" in out
+    assert "1 x blank: render is one colour" in out
+    assert "shadertoy: 1 files; check 1/1 (100%); render non-blank 1/1 (100%)" in out
