@@ -20,7 +20,7 @@ from collections.abc import Iterable, Mapping, Sequence
 from dataclasses import dataclass
 from pathlib import Path
 
-from fxlab.params.spec import ParamSpec, Value
+from fxlab.params.spec import ParamSpec, Value, Widget
 from fxlab.params.values import ParamValueError, coerce_value
 
 SLOTS = ("A", "B")
@@ -92,6 +92,7 @@ class ParamModel:
         self._redo: list[Edit] = []
         self._gesture: str | None = None
         self._stash: dict[str, tuple[str, Value]] = {}  # removed params: name -> (type, value)
+        self.pulses: set[str] = set()  # @button parameters clicked since the last rendered frame
 
     # -- reading ----------------------------------------------------------------------------
 
@@ -155,6 +156,25 @@ class ParamModel:
         self.values[name] = value
         self.revision += 1
         return True
+
+    def trigger(self, name: str) -> bool:
+        """Click a @button: it reads true for the next rendered frame only. Not an edit (no undo, not saved)."""
+        spec = self._by_name.get(name)
+        if spec is None or spec.widget != Widget.BUTTON:
+            return False
+        self.pulses.add(name)
+        self.revision += 1
+        return True
+
+    def frame_values(self) -> dict[str, Value]:
+        """The values one frame renders with: the clicked buttons true."""
+        return {**self.values, **{n: True for n in self.pulses}} if self.pulses else self.values
+
+    def frame_rendered(self) -> None:
+        """A frame used the clicks: the buttons go back to false (and the next frame shows it)."""
+        if self.pulses:
+            self.pulses.clear()
+            self.revision += 1
 
     def end_gesture(self) -> None:
         self._gesture = None

@@ -394,7 +394,7 @@ class Session:
             self._refresh_deps()  # a texture slot now names another file: watch that one
         t0 = time.perf_counter()
         try:
-            result = self.renderer.render(self.model.values, self.inputs(), skip=frozenset(self.disabled))
+            result = self.renderer.render(self.model.frame_values(), self.inputs(), skip=frozenset(self.disabled))
         except RenderError as exc:
             if key[-1] != (self._last_key or (None,))[-1] or not self.errors:
                 self._fail(exc.messages, "rendering failed")
@@ -405,6 +405,7 @@ class Session:
         self.skipped = list(result.skipped)
         self.rendered_frames += 1
         self._last_key = key
+        self.model.frame_rendered()  # a clicked @button was true for this frame only
         return True
 
     def presented(self, now: float | None = None) -> None:

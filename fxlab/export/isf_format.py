@@ -14,6 +14,7 @@ from typing import Any
 
 from fxlab.atomic import atomic_write_text
 from fxlab.export.common import ExportError, ExportJob, ExportResult
+from fxlab.params.spec import Widget
 
 # fxlab built-in -> ISF expression
 BUILTINS = {"u_time": "TIME", "u_timeDelta": "TIMEDELTA", "u_frame": "FRAMEINDEX", "u_date": "DATE",
@@ -36,6 +37,8 @@ def _input(p: Any, value: Any, problems: list[str]) -> dict[str, Any] | None:
         out.update(TYPE="float", DEFAULT=float(value))
         if p.minimum is not None and p.maximum is not None:
             out.update(MIN=float(p.minimum), MAX=float(p.maximum))
+    elif p.type == "bool" and p.widget == Widget.BUTTON:
+        out.update(TYPE="event")  # a momentary @button is ISF's event
     elif p.type == "bool":
         out.update(TYPE="bool", DEFAULT=bool(value))
     elif p.type == "int" and p.choices:

@@ -90,6 +90,8 @@ def _element_widget(t: GlslType, notes: dict[str, Annotation]) -> Widget:
     if t.is_sampler:
         return Widget.TEXTURE
     if t.base == "bool":
+        if t.components == 1 and "button" in notes:
+            return Widget.BUTTON
         return Widget.CHECKBOX if t.components == 1 else Widget.VECTOR
     if t.is_matrix:
         return Widget.MATRIX
@@ -134,6 +136,8 @@ class _Builder:
             self.drop(notes, "enum", f"needs an int or uint, '{decl.name}' is a {t.name}")
         if not (t.base == "float" and t.components in (3, 4) and not t.is_matrix):
             self.drop(notes, "color", f"needs a vec3 or vec4, '{decl.name}' is a {t.name}")
+        if not (t.base == "bool" and t.components == 1 and decl.array_size is None):
+            self.drop(notes, "button", f"needs a bool, '{decl.name}' is a {t.name}")
         if not numeric:
             for key in ("range", "step", "log", "soft"):
                 self.drop(notes, key, f"does not apply to {t.name} '{decl.name}'")

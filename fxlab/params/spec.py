@@ -86,6 +86,7 @@ class Widget(StrEnum):
     DRAG = "drag"  # float/int without a known range
     COLOR = "color"  # vec3/vec4 with @color
     CHECKBOX = "checkbox"  # bool
+    BUTTON = "button"  # bool with @button: true for the one frame after a click (an ISF event)
     COMBO = "combo"  # int with @enum
     TEXTURE = "texture"  # samplers
     VECTOR = "vector"  # vecN / ivecN / bvecN without @color

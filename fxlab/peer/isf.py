@@ -54,6 +54,28 @@ uniform vec2 u_resolution;
 #define IMG_THIS_PIXEL(img) texture(img, isf_FragNormCoord)
 """
 EPILOGUE = ""
+VERTEX_SHIMS = """#define varying out
+#define attribute in
+#define texture2D texture
+#define texture2DLod textureLod
+"""
+VERTEX_INIT = """vec2 isf_FragNormCoord;
+#define vv_FragNormCoord isf_FragNormCoord
+void isf_vertShaderInit() {
+    vec2 p = vec2((gl_VertexID << 1) & 2, gl_VertexID & 2);
+    isf_FragNormCoord = p;
+    gl_Position = vec4(p * 2.0 - 1.0, 0.0, 1.0);
+}
+#define vv_vertShaderInit isf_vertShaderInit
+"""
+"""A .vs file calls isf_vertShaderInit() for the fullscreen triangle fxlab draws, then sets its varyings."""
+
+
+def vertex_prelude(fragment_prelude: str) -> str:
+    """The ISF built-ins for a vertex stage: isf_FragNormCoord is a variable isf_vertShaderInit() sets."""
+    keep = [ln for ln in BUILTIN_MACROS.splitlines(keepends=True)
+            if not ln.startswith(("#define isf_FragNormCoord", "#define vv_FragNormCoord"))]  # fmt: skip
+    return VERTEX_SHIMS + "".join(keep) + VERTEX_INIT + fragment_prelude
 
 
 def read_header(path: Path, text: str) -> tuple[dict[str, Any], int]:
@@ -111,7 +133,7 @@ def _uniform(inp: Mapping[str, Any], where: str, errors: list[str], warnings: li
         d = inp.get("DEFAULT", False)
         flag = "true" if (d is True or (isinstance(d, int | float) and d != 0)) and kind == "bool" else "false"
         if kind == "event":
-            notes.append('@tip("ISF event: true for one frame when triggered")')
+            notes.append('@button @tip("ISF event: true for one frame after a click")')
         return f"uniform bool {name} = {flag};  // {' '.join(notes)}\n"
     if kind == "long":
         values, labels = inp.get("VALUES"), inp.get("LABELS")
@@ -288,9 +310,8 @@ def translate(path: Path) -> PeerEffect:
                                              line=line_of(target))  # fmt: skip
     if errors:
         raise PeerFormatError(errors)
-    if path.with_suffix(".vs").is_file():
-        warnings.append(f"{path.with_suffix('.vs')}: ISF vertex shaders are not translated; the pass draws with "
-                        "fxlab's fullscreen triangle")  # fmt: skip
+    vs = path.with_suffix(".vs")
+    has_vs = vs.is_file()
     user = text
     extra = [f"uniform sampler2D {n};\n" for n in [*buffers, *imported]]
     stages: list[Stage] = []
@@ -300,6 +321,10 @@ def translate(path: Path) -> PeerEffect:
                    + "".join(decls) + "".join(extra))  # fmt: skip
         name = f"pass{i}" if not target else str(target)
         gen = GeneratedPass(include_root(prelude, path, EPILOGUE), f"{path.name}:{name}")
+        if has_vs:  # the pair's vertex stage: same inputs and PASSINDEX, its varyings feed the fragment's
+            per_pass = f"#define PASSINDEX {i}\n" + "".join(decls) + "".join(extra)
+            gen = GeneratedPass(gen.fragment, gen.fragment_name, include_root(vertex_prelude(per_pass), vs, ""),
+                                f"{vs.name}:{name}")  # fmt: skip
         reads = {n: n for n in [*buffers, *imported]}
         stages.append(Stage(name, target if target else None, reads, gen, line_of(str(target)) if target else 1))
     # persistent targets keep their contents across frames

@@ -195,6 +195,7 @@ KNOWN_ANNOTATIONS: dict[str, _Checker] = {
     "log": _no_args,
     "soft": _no_args,
     "color": _no_args,
+    "button": _no_args,
     "hidden": _no_args,
     "enum": _enum,
     "group": _text,

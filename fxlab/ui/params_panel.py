@@ -129,6 +129,10 @@ class ParamsPanel:
         """Draw one widget; returns (new value or None, whether it is a continuous gesture)."""
         t = p.glsl
         w = p.widget
+        if w == Widget.BUTTON:  # momentary: true for the next frame (fxlab.app.params_model.trigger)
+            if imgui.button(label):
+                self.session.model.trigger(p.name)
+            return None, False
         if w == Widget.CHECKBOX or (t.base == "bool" and t.components == 1):
             changed, on = imgui.checkbox(label, bool(value))
             return (on if changed else None), False

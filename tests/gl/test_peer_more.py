@@ -95,3 +95,51 @@ def test_corpus_tool_counts_shares_and_failure_classes(gl_ctx: Any, tmp_path: Pa
     assert "  1 x check: `nope' undeclared  [broken.fs]" in out
     assert "1 x blank: render is one colour" in out
     assert "shadertoy: 1 files; check 1/1 (100%); render non-blank 1/1 (100%)" in out
+
+
+VS_PAIR_FS = """/*{
+  "ISFVSN": "2",
+  "INPUTS": [{"NAME": "shift", "TYPE": "float", "MIN": 0.0, "MAX": 1.0, "DEFAULT": 0.25}],
+  "PASSES": [{"TARGET": "a"}, {}]
+}*/
+varying vec2 shifted;
+varying float pass_seen;
+void main() { gl_FragColor = vec4(shifted, pass_seen, 1.0); }
+"""
+VS_PAIR_VS = """varying vec2 shifted;
+varying float pass_seen;
+void main() {
+    isf_vertShaderInit();
+    shifted = vec2(isf_FragNormCoord.x * 0.5 + shift, isf_FragNormCoord.y);
+    pass_seen = float(PASSINDEX) * 0.5;
+}
+"""
+
+
+def test_isf_vertex_shader_pair_feeds_its_varyings(gl_ctx: Any, tmp_path: Path) -> None:
+    # ISF spec v2: X.vs beside X.fs is the vertex stage; it calls isf_vertShaderInit() and may read inputs
+    (tmp_path / "pair.fs").write_text(VS_PAIR_FS)
+    (tmp_path / "pair.vs").write_text(VS_PAIR_VS)
+    eff = open_effect(tmp_path / "pair.fs").effect
+    assert not any(".vs" in w for w in eff.warnings)
+    img = render_effect(eff, {"shift": 0.25}, (64, 64), ctx=gl_ctx).image
+    for x, y in ((0.2, 0.3), (0.7, 0.9)):
+        xc, yc = (int(x * 64) + 0.5) / 64, (int(y * 64) + 0.5) / 64
+        np.testing.assert_allclose(_px(img, x, y)[:3], [xc * 0.5 + 0.25, yc, 0.5], atol=1 / 255)
+    a = render_effect(eff, {"shift": 0.0}, (64, 64), capture_pass="a", ctx=gl_ctx).image
+    assert _px(a, 0.5, 0.5)[2] == pytest.approx(0.0, abs=1 / 255)  # PASSINDEX 0 in the vertex stage too
+
+
+def test_an_isf_event_exports_back_as_an_event(tmp_path: Path) -> None:
+    import json
+
+    from fxlab.cli import main
+
+    src = tmp_path / "ev.fs"
+    src.write_text('/*{"ISFVSN": "2", "INPUTS": [{"NAME": "kick", "TYPE": "event"},'
+                   '{"NAME": "on", "TYPE": "bool", "DEFAULT": true}]}*/\n'
+                   "void main() { gl_FragColor = vec4(kick ? 1.0 : 0.0, on ? 1.0 : 0.0, 0.0, 1.0); }\n")  # fmt: skip
+    out = tmp_path / "back.fs"
+    assert main(["export", str(src), "--to", "isf", "--out", str(out)]) == 0
+    header = json.loads(out.read_text().split("*/", 1)[0][2:])
+    assert {i["NAME"]: i["TYPE"] for i in header["INPUTS"]} == {"kick": "event", "on": "bool"}

@@ -38,3 +38,38 @@ def test_an_edit_to_an_isf_file_reloads_it(gl_ctx: Any, tmp_path: Path) -> None:
         np.testing.assert_array_equal(s.renderer.output_image()[8, 8, :3], [0, 255, 0])
     finally:
         s.close()
+
+
+EVENT_SHADER = """/*{ "ISFVSN": "2",
+  "INPUTS": [ {"NAME": "bump", "TYPE": "event"} ],
+  "PASSES": [ {"TARGET": "count", "PERSISTENT": true, "FLOAT": true}, {} ] }*/
+void main() {
+    if (PASSINDEX == 0) gl_FragColor = IMG_THIS_PIXEL(count) + vec4(bump ? 0.125 : 0.0);
+    else gl_FragColor = vec4(IMG_THIS_PIXEL(count).r, bump ? 1.0 : 0.0, 0.0, 1.0);
+}
+"""
+
+
+def test_an_isf_event_is_true_for_the_one_frame_after_a_click(gl_ctx: Any, tmp_path: Path) -> None:
+    from fxlab.params.spec import Widget
+
+    path = tmp_path / "event.fs"
+    path.write_text(EVENT_SHADER)
+    s = Session(gl_ctx, path, size=(8, 8))
+    try:
+        assert s.model.spec("bump") is not None and s.model.spec("bump").widget == Widget.BUTTON
+        assert s.render(), [str(e) for e in s.log.entries]
+
+        def shown() -> tuple[float, float]:
+            assert s.renderer is not None
+            px = s.renderer.output_image()[4, 4].astype(float) / 255.0
+            return round(px[0] * 8) / 8, px[1]
+
+        assert shown() == (0.0, 0.0)
+        assert s.model.trigger("bump") and not s.model.trigger("nope")
+        assert s.render() and shown() == (0.125, 1.0)  # the click's frame: true, the counter bumped once
+        assert s.render() and shown() == (0.125, 0.0)  # the next frame renders again, with it false
+        assert not s.render()  # and then nothing is pending
+        assert not s.model.can_undo and s.model.values["bump"] is False and "bump" not in s.model.values_to_save()
+    finally:
+        s.close()
