@@ -143,6 +143,8 @@ class _Builder:
                 self.drop(notes, key, f"does not apply to {t.name} '{decl.name}'")
         if not t.is_sampler:
             self.drop(notes, "texture", f"needs a sampler, '{decl.name}' is a {t.name}")
+        if t.name != "sampler2D" or decl.array_size is not None:
+            self.drop(notes, "audio", f"needs a sampler2D, '{decl.name}' is a {t.name}")
         if "enum" in notes:
             self.drop(notes, "range", "does not apply to an @enum (its range is the choices)")
             self.drop(notes, "log", "does not apply to an @enum")
@@ -222,6 +224,7 @@ class _Builder:
             location=decl.location,
             passes=self.passes,
             order=float(o) if "order" in notes and isinstance(o := notes["order"].args[0], int | float) else None,
+            audio=str(notes["audio"].args[0]) if "audio" in notes else "",
         )
 
     def clamp_enum(self, decl: UniformDecl, default: Value, n: int) -> Value:

@@ -135,6 +135,7 @@ class ParamSpec:
     location: SourceLocation | None = None
     passes: tuple[str, ...] = field(default=())  # passes whose shaders declare it
     order: float | None = None  # @order(n): where its group goes in the panel (lowest first)
+    audio: str = ""  # @audio: "wave" or "fft", a sampler2D fed from a WAV file (fxlab.runtime.audio)
 
     @property
     def glsl(self) -> GlslType:

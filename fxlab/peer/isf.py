@@ -161,9 +161,9 @@ def _uniform(inp: Mapping[str, Any], where: str, errors: list[str], warnings: li
             rng = f"@range({glsl_float(min(lo2))}, {glsl_float(max(hi2))})"
         return f"uniform vec2 {name} = vec2({glsl_float(p[0])}, {glsl_float(p[1])});  // {rng} {' '.join(notes)}\n"
     # image, audio, audioFFT: a texture slot, a placeholder until a file is bound
-    if kind in ("audio", "audioFFT"):
-        warnings.append(f"{where}: input '{name}' ({kind}) is a texture input: bind an image of the samples, "
-                        "otherwise it reads a placeholder")  # fmt: skip
+    if kind in ("audio", "audioFFT"):  # fed from a bound WAV file at the frame's time, else silence
+        return f'uniform sampler2D {name};  // @texture("") @audio({"fft" if kind == "audioFFT" else "wave"}) ' \
+               f'{" ".join(notes)}\n'  # fmt: skip
     return f'uniform sampler2D {name};  // @texture("") {" ".join(notes)}\n'
 
 

@@ -28,7 +28,7 @@ from fxlab.graph.errors import GraphError
 from fxlab.graph.plan import Plan
 from fxlab.graph.spec import condition_holds
 from fxlab.params.spec import ParamSpec, Value
-from fxlab.runtime import TIMING_METHODS
+from fxlab.runtime import TIMING_METHODS, audio
 from fxlab.runtime.frame import FrameInputs
 from fxlab.runtime.introspect import without_initializers
 from fxlab.runtime.passes import FrameEnv, PassRunner
@@ -105,6 +105,9 @@ class Renderer:
         self.warnings: list[str] = []
         self.camera = OrbitCamera.from_spec(effect.spec.camera)
         self._file_textures: dict[str, GpuTexture] = {}
+        self._sounds: dict[str, audio.Sound | None] = {}  # @audio slots: decoded once per bound file
+        self._written: dict[str, float] = {}  # @audio slot -> the frame time its texture holds
+        self._frame_time = 0.0
         self._cameras: dict[tuple[Any, ...], Any] = {}  # camera matrices by camera state and target size
         glcontext.set_seamless_cube(ctx, True)
         self._b = self._build(effect, output_size)
@@ -239,6 +242,7 @@ class Renderer:
         for t in self._file_textures.values():
             t.release()
         self._file_textures.clear()
+        self._written.clear()
 
     def release(self) -> None:
         self._b.release()
@@ -257,6 +261,7 @@ class Renderer:
         `skip` names passes to leave out of this frame, as if their `enabled_by` were off.
         """
         inputs = inputs or FrameInputs()
+        self._frame_time = float(inputs.time)
         params = {p.name: p for p in self.effect.params}
         vals: dict[str, Value] = {p.name: p.default for p in self.effect.params}
         if values:
@@ -332,8 +337,35 @@ class Renderer:
     def output_image(self) -> np.ndarray:
         return self.read(self.plan.effect.output)
 
+    def _audio_texture(self, p: ParamSpec, path: str) -> GpuTexture:
+        """An @audio slot: the bound WAV's waveform/spectrum at this frame's time, silence without one."""
+        key = f"audio:{p.name}:{path}"
+        if key not in self._sounds:
+            sound = None
+            if path:
+                full = self.effect.root / path
+                try:
+                    outside = outside_message(full, self.effect.spec.readable_folders(), "audio file")
+                    if outside is not None:
+                        raise ValueError(outside)
+                    sound = audio.read_wav(full)
+                except (OSError, ValueError) as exc:
+                    self.warnings.append(f"audio '{p.name}': cannot read '{path}' ({exc}); using silence")
+            self._sounds[key] = sound
+        img = audio.audio_image(p.audio, self._sounds[key], self._frame_time)
+        tex = self._file_textures.get(key)
+        if tex is None or tuple(tex.size[:2]) != (img.shape[1], img.shape[0]):
+            tex = create_texture(self.ctx, "2d", "rgba32f", (img.shape[1], img.shape[0]))
+            self._file_textures[key] = tex
+        if self._written.get(key) != self._frame_time:
+            tex.write(img)
+            self._written[key] = self._frame_time
+        return tex
+
     def _file_texture(self, p: ParamSpec, value: Value) -> GpuTexture:
         """Texture parameters load their file once; a missing file gets a placeholder and a warning."""
+        if p.audio:
+            return self._audio_texture(p, str(value or p.texture or ""))
         path = str(value or p.texture or "")
         key = f"{p.type}:{path}"
         tex = self._file_textures.get(key)

@@ -136,6 +136,14 @@ def _no_args(raw: str | None) -> tuple[object, ...]:
     return ()
 
 
+def _audio(raw: str | None) -> tuple[object, ...]:
+    """@audio (the waveform) or @audio(fft) (the spectrum)."""
+    kind = (_unquote(raw.strip()) or raw.strip()) if raw is not None and raw.strip() else "wave"
+    if kind not in ("wave", "fft"):
+        raise _BadArgs(f"takes wave or fft, got {kind!r}")
+    return (kind,)
+
+
 def _range(raw: str | None) -> tuple[object, ...]:
     if raw is None:
         raise _BadArgs("needs two numbers: @range(min, max)")
@@ -202,6 +210,7 @@ KNOWN_ANNOTATIONS: dict[str, _Checker] = {
     "label": _text,
     "tip": _text,
     "texture": _text,
+    "audio": _audio,
     "order": _order,
 }
 """The written vocabulary, each with the function that checks and converts its arguments."""

@@ -12,6 +12,7 @@ import pytest
 
 from fxlab.app.opening import open_effect
 from fxlab.effects import EffectError
+from fxlab.runtime.frame import FrameInputs
 from fxlab.runtime.render import render_effect
 
 pytestmark = pytest.mark.gl
@@ -143,3 +144,52 @@ def test_an_isf_event_exports_back_as_an_event(tmp_path: Path) -> None:
     assert main(["export", str(src), "--to", "isf", "--out", str(out)]) == 0
     header = json.loads(out.read_text().split("*/", 1)[0][2:])
     assert {i["NAME"]: i["TYPE"] for i in header["INPUTS"]} == {"kick": "event", "on": "bool"}
+
+
+AUDIO_FS = """/*{"ISFVSN": "2", "INPUTS": [{"NAME": "spec", "TYPE": "audioFFT"}, {"NAME": "wav", "TYPE": "audio"}]}*/
+void main() {
+    float x = floor(gl_FragCoord.x);
+    gl_FragColor = vec4(IMG_PIXEL(spec, vec2(x + 0.5, gl_FragCoord.y)).r,
+                        IMG_PIXEL(wav, vec2(x * 2.0 + 0.5, gl_FragCoord.y)).r, 0.0, 1.0);
+}
+"""
+
+
+def _write_wav(path: Path, left: np.ndarray, right: np.ndarray, rate: int) -> np.ndarray:
+    import wave
+
+    pcm = np.round(np.stack([left, right], axis=1) * 32767.0).astype("<i2")
+    with wave.open(str(path), "wb") as w:
+        w.setnchannels(2)
+        w.setsampwidth(2)
+        w.setframerate(rate)
+        w.writeframes(pcm.tobytes())
+    return pcm.astype(np.float64) / 32768.0
+
+
+def test_isf_audio_inputs_are_fed_from_a_wav_file_or_silence(gl_ctx: Any, tmp_path: Path) -> None:
+    # ISF spec v2: audio is an image of samples, audioFFT of magnitudes, one row per channel
+    rate, t = 44100, 0.5
+    n = np.arange(rate)
+    freq = 12 * rate / 512  # the centre of FFT bin 12 of a 512-sample window
+    samples = _write_wav(tmp_path / "tone.wav", 0.5 * np.sin(2 * np.pi * freq * n / rate), np.zeros(rate), rate)
+    (tmp_path / "a.fs").write_text(AUDIO_FS)
+    eff = open_effect(tmp_path / "a.fs").effect
+    assert {p.name: p.audio for p in eff.params} == {"spec": "fft", "wav": "wave"}
+    out = render_effect(eff, {"spec": "tone.wav", "wav": "tone.wav"}, (256, 2), FrameInputs(time=t), ctx=gl_ctx)
+    img = out.image.astype(np.float64) / 255.0
+    assert not out.warnings
+    left, right = img[0], img[1]
+    assert int(np.argmax(left[:, 0])) == 12 and left[12, 0] == pytest.approx(0.5, abs=0.02)
+    assert right[:, 0].max() < 1 / 255  # the silent channel has no spectrum
+    end = int(round(t * rate))
+    expected = 0.5 + 0.5 * samples[end - 512 : end : 2, 0]
+    np.testing.assert_allclose(left[:, 1], expected, atol=1 / 255)
+    np.testing.assert_allclose(right[:, 1], 0.5, atol=1 / 255)
+    later = render_effect(eff, {"spec": "tone.wav", "wav": "tone.wav"}, (256, 2), FrameInputs(time=t + 0.01),
+                          ctx=gl_ctx).image  # fmt: skip
+    assert np.abs(later[0, :, 1].astype(float) - left[:, 1] * 255).max() > 20  # the window moves with time
+    silent = render_effect(eff, None, (256, 2), FrameInputs(time=t), ctx=gl_ctx)
+    np.testing.assert_allclose(silent.image[..., :2].astype(float) / 255.0, np.broadcast_to([0.0, 0.5], (2, 256, 2)),
+                               atol=1 / 255)  # fmt: skip
+    assert not silent.warnings
