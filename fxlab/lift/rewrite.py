@@ -14,6 +14,7 @@ from __future__ import annotations
 
 import re
 from collections import Counter
+from collections.abc import Collection, Mapping
 from dataclasses import dataclass, field
 
 from fxlab.lift.scan import COLOR_WORDS, Candidate, Skipped, scan
@@ -99,6 +100,10 @@ def _insert_at(tokens: list[Token]) -> int:
     """Token index after the header (#version, #extension, leading precision statements)."""
     at = 0
     k = 0
+    lead = next((i for i, t in enumerate(tokens) if t.kind not in ("ws", "nl")), None)
+    if lead is not None and tokens[lead].kind == "comment" and re.match(r"/\*\s*\{", tokens[lead].text):
+        k = lead + 1  # an ISF file's JSON header must stay its first comment
+        at = k + 1 if k < len(tokens) and tokens[k].kind == "nl" else k
     while k < len(tokens):
         t = tokens[k]
         if t.kind in ("ws", "nl", "comment"):
@@ -116,11 +121,21 @@ def _insert_at(tokens: list[Token]) -> int:
     return at
 
 
-def lift_source(text: str, name: str = "<shader>", lift_all: bool = False, prefix: str = "k") -> LiftResult:
-    """Rewrite `text`: every tunable literal becomes a uniform declared after the header."""
+def lift_source(text: str, name: str = "<shader>", lift_all: bool = False, prefix: str = "k",
+                only: Collection[int] | None = None, why: Mapping[int, str] | None = None) -> LiftResult:  # fmt: skip
+    """Rewrite `text`: every tunable literal becomes a uniform declared after the header.
+
+    `only` keeps the candidates at those positions (in source order, as `lifted` lists them when
+    `only` is None) and leaves the others as written, reported as "over the cap" (or `why[i]`)."""
     tokens = tokenize(text, name)
     walker = scan(tokens, lift_all)
     candidates = walker.candidates
+    if only is not None:
+        keep = set(only)
+        for i, c in enumerate(candidates):
+            if i not in keep:
+                walker.skipped.append(Skipped(c.line, c.initializer, (why or {}).get(i, "over the cap")))
+        candidates = [c for i, c in enumerate(candidates) if i in keep]
     taken = {t.text for t in tokens if t.kind == "id"}
     names = _names(candidates, taken, prefix)
     lines = text.splitlines()

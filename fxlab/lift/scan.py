@@ -28,6 +28,9 @@ _MATH_CONSTANTS = (math.pi, 2 * math.pi, math.pi / 2, math.pi / 4, 1 / math.pi, 
                    math.e, math.sqrt(2), math.sqrt(3), 1 / math.sqrt(2), math.log(2))  # fmt: skip
 _ASSIGN = {"=", "+=", "-=", "*=", "/="}
 _STRUCTURAL = (0.0, 1.0, -1.0)  # clamps, complements, remaps: structure rather than look
+HASH_FUNCTION = re.compile(r"hash|rand|hachage", re.IGNORECASE)
+"""Functions named like a hash: their literals are bit patterns of noise, not looks."""
+HASH_SCALE = 1000.0  # fract(x * 43758.5453): a literal this large inside fract() magnifies every ulp
 
 
 @dataclass(frozen=True)
@@ -79,6 +82,7 @@ class Scan:
         self.consts: list[tuple[int, int]] = []  # code ranges of every const declaration
         self.skipped_at: list[int] = []  # code index of each skipped literal (parallel to skipped)
         self.position = [i for i, t in enumerate(tokens) if t.code]  # code index -> token index
+        self.noise = self.hash_regions()  # code indices inside fract(sin(..) * 43758.5453)-style hashes
 
     # -- helpers ------------------------------------------------------------------------------
 
@@ -120,6 +124,29 @@ class Scan:
             if self.text(k) != ",":
                 return None
             k += 1
+
+    def hash_regions(self) -> set[int]:
+        """Code indices inside a `fract(...)` holding sin/cos or a literal >= HASH_SCALE: hash noise.
+
+        Lifting such a literal changes nothing visible at its default in exact arithmetic, but a
+        uniform is not folded or fused by the compiler as the constant was, and the hash magnifies
+        the last-bit difference into different noise; so these stay as written."""
+        out: set[int] = set()
+        for k, tok in enumerate(self.code):
+            if tok.text != "fract" or self.text(k + 1) != "(":
+                continue
+            depth, end = 0, k + 1
+            for end in range(k + 1, len(self.code)):
+                depth += self.code[end].text == "("
+                depth -= self.code[end].text == ")"
+                if depth == 0:
+                    break
+            inner = self.code[k + 2 : end]
+            big = any(t.kind == "num" and not t.text.lower().startswith("0x")
+                      and abs(number_info(t.text).value) >= HASH_SCALE for t in inner)  # fmt: skip
+            if big or any(t.text in ("sin", "cos") for t in inner):
+                out.update(range(k, end + 1))
+        return out
 
     # -- the walk -----------------------------------------------------------------------------
 
@@ -201,6 +228,9 @@ class Scan:
             return
         if not info.is_float:
             return  # integers are counts, indices and sizes: never lifted
+        if k in self.noise or (func is not None and HASH_FUNCTION.search(func)):
+            self.skip(k, "hash noise")
+            return
         if func is None or brace == 0:
             self.skip(k, "uniform default" if uniform else "global initializer")
             return

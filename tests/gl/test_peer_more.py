@@ -193,3 +193,51 @@ def test_isf_audio_inputs_are_fed_from_a_wav_file_or_silence(gl_ctx: Any, tmp_pa
     np.testing.assert_allclose(silent.image[..., :2].astype(float) / 255.0, np.broadcast_to([0.0, 0.5], (2, 256, 2)),
                                atol=1 / 255)  # fmt: skip
     assert not silent.warnings
+
+
+CAPPED = """float rand(vec2 co) { return fract(sin(dot(co, vec2(12.9898, 78.233))) * 43758.5453); }
+void mainImage(out vec4 c, in vec2 f) {
+    vec2 uv = f / iResolution.xy;
+    float faint = 0.0001 * uv.x + 0.0002 * uv.y + 0.0003;
+    float strong = uv.x * 0.9 + 0.05;
+    c = vec4(strong, uv.y * 0.6, rand(floor(f / 8.0)) * 0.3 + faint, 1.0);
+}
+"""
+
+
+def test_lift_caps_by_visual_effect_and_renders_bit_identically(gl_ctx: Any, tmp_path: Path,
+                                                               capsys: pytest.CaptureFixture[str]) -> None:  # fmt: skip
+    from fxlab.cli import main
+
+    src, out = tmp_path / "toy.glsl", tmp_path / "lifted.glsl"
+    src.write_text(CAPPED)
+    assert main(["lift", str(src), "--max", "3", "--out", str(out)]) == 0
+    err = capsys.readouterr().err
+    assert "8 literals; kept the 3 with the largest visual effect" in err and "hash noise" in err
+    assert "renders identically at the defaults" in err
+    lifted = {p.name: p.default for p in open_effect(out).effect.params if p.type == "float"}
+    assert sorted(lifted.values()) == pytest.approx([0.6, 0.9, 8.0])  # the faint offsets stay literals
+    for size, t in (((64, 40), 2.0), ((33, 17), 0.25)):
+        a = render_effect(open_effect(src).effect, None, size, FrameInputs(time=t), ctx=gl_ctx).image
+        b = render_effect(open_effect(out).effect, None, size, FrameInputs(time=t), ctx=gl_ctx).image
+        assert a.std() > 10 and np.array_equal(a, b)
+
+
+def test_lift_leaves_alone_the_literals_whose_uniform_changes_pixels(gl_ctx: Any, tmp_path: Path) -> None:
+    # a uniform can change pixels where the constant did not (no folding or fused multiply-add); the
+    # bisection finds which: here a lift variant whose uniform 2 is made to change the image stands in
+    from fxlab.app.lift_check import identical_subset
+    from fxlab.lift import lift_source
+
+    text = "void mainImage(out vec4 c, in vec2 f) { c = vec4(0.2, 0.3, 0.4, 1.0) * 0.7 + 0.05 * f.x + 0.25; }\n"
+    src = tmp_path / "toy.glsl"
+    src.write_text(text)
+
+    def relift(only: list[int], why: dict[int, str] | None = None) -> Any:
+        result = lift_source(text, src.name, only=only, why=why)
+        if 2 in only:
+            result.text = result.text.replace("* f.x", "* f.x * 1.5")
+        return result
+
+    assert len(lift_source(text).lifted) == 4
+    assert identical_subset(src, text, [0, 1, 2, 3], relift) == ([0, 1, 3], [2])

@@ -217,11 +217,11 @@ def test_command_writes_the_file_and_reports(tmp_path: Path, capsys: pytest.Capt
     src = tmp_path / "plain.frag"
     src.write_text(PLAIN)
     out = tmp_path / "lifted.frag"
-    assert main(["lift", str(src), "--out", str(out)]) == 0
+    assert main(["lift", str(src), "--out", str(out), "--no-render"]) == 0
     assert out.read_text() == lift_file(src).text
     err = capsys.readouterr().err
     assert "lifted 15 literal(s)" in err and "4 loop bound" in err and f"wrote {out}" in err
-    assert main(["lift", str(src)]) == 0
+    assert main(["lift", str(src), "--no-render"]) == 0
     assert capsys.readouterr().out == out.read_text()
 
 
@@ -238,3 +238,28 @@ def test_command_errors_are_messages(tmp_path: Path, capsys: pytest.CaptureFixtu
     assert main(argv) == 2
     err = capsys.readouterr().err
     assert err.startswith("fxlab lift: ") and message in err and "Traceback" not in err
+
+
+def test_hash_noise_literals_stay_as_written() -> None:
+    src = """float rand(vec2 co) { return fract(sin(dot(co, vec2(12.9898, 78.233))) * 43758.5453); }
+float hash12(vec2 p) { vec3 p3 = fract(vec3(p.xyx) * 0.1031); p3 += dot(p3, p3.yzx + 33.33); return p3.x; }
+void mainImage(out vec4 c, in vec2 f) {
+    float n = fract(sin(f.x * 7.31) * 0.37);
+    c = vec4(rand(f) * 0.8, hash12(f), n, 1.0) * 0.5;
+}
+"""
+    result = lift_source(src)
+    assert [x.initializer for x in result.lifted] == ["0.8", "0.5"]
+    noise = sorted(s.text for s in result.skipped if s.reason == "hash noise")
+    assert noise == sorted(["12.9898", "78.233", "43758.5453", "0.1031", "33.33", "7.31", "0.37"])
+
+
+def test_only_keeps_the_chosen_candidates_and_an_isf_header_stays_first() -> None:
+    src = '/*{"ISFVSN": "2", "INPUTS": []}*/\nvoid main() { gl_FragColor = vec4(0.2, 0.3, 0.4, 1.0) * 0.7 + 0.05; }\n'
+    everything = lift_source(src)
+    assert [x.initializer for x in everything.lifted] == ["vec4(0.2, 0.3, 0.4, 1.0)", "0.7", "0.05"]
+    some = lift_source(src, only=[1], why={2: "changes pixels as a uniform"})
+    assert [x.initializer for x in some.lifted] == ["0.7"]
+    assert some.text.startswith('/*{"ISFVSN"') and "vec4(0.2, 0.3, 0.4, 1.0) * k_main_gl_FragColor + 0.05" in some.text
+    reasons = {s.text: s.reason for s in some.skipped}
+    assert reasons["0.05"] == "changes pixels as a uniform" and reasons["vec4(0.2, 0.3, 0.4, 1.0)"] == "over the cap"
