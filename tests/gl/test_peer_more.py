@@ -241,3 +241,49 @@ def test_lift_leaves_alone_the_literals_whose_uniform_changes_pixels(gl_ctx: Any
 
     assert len(lift_source(text).lifted) == 4
     assert identical_subset(src, text, [0, 1, 2, 3], relift) == ([0, 1, 3], [2])
+
+
+SECTIONED = """// ==== Common (common) ====
+float step_size() { return 0.125; }
+
+// ==== Buffer A (buffer) ====
+void mainImage(out vec4 c, in vec2 f) {
+    c = texture(iChannel0, f / iResolution.xy) + vec4(step_size(), 0.0, 0.0, 0.0);
+}
+
+// ==== Image (image) ====
+void mainImage(out vec4 c, in vec2 f) {
+    vec2 uv = f / iResolution.xy;
+    float count = texture(iChannel0, uv).r;
+    float mine = texture(iChannel1, uv).g;
+    float key = texture(iChannel2, vec2(65.5 / 256.0, 0.25)).r;
+    vec3 side = texture(iChannel3, vec3(1.0, 0.0, 0.0)).rgb;
+    c = vec4(count, min(mine + 0.25, 1.0), key + side.r * 0.5, 1.0);
+}
+"""
+
+
+def test_shadertoy_sections_in_one_file_and_declared_channels(gl_ctx: Any, tmp_path: Path) -> None:
+    import json
+
+    from fxlab.imageio import save_png
+
+    src = tmp_path / "toy.glsl"
+    src.write_text(SECTIONED)
+    n = 4
+    cross = np.zeros((3 * n, 4 * n, 4), np.uint8)  # top-down, as in the file: +X at row 1, column 2
+    cross[..., 3] = 255
+    cross[n : 2 * n, 2 * n : 3 * n, 0] = 255
+    save_png(tmp_path / "sky.png", cross[::-1])
+    (tmp_path / "toy.channels.json").write_text(json.dumps(
+        {"image": {"iChannel1": "self", "iChannel2": "keyboard", "iChannel3": {"cube": "sky.png"}}}))  # fmt: skip
+    opened = open_effect(src)
+    eff = opened.effect
+    assert any("keyboard" in w for w in eff.warnings)
+    img = render_effect(eff, None, (16, 16), frames=3, ctx=gl_ctx).image.astype(np.float64) / 255.0
+    # Buffer A read itself (the default: iChannel0 is Buffer A) three times, with Common's step;
+    # the Image read its own previous frame (0.25 a frame), a blank keyboard and the cube's +X face
+    np.testing.assert_allclose(img[8, 8, :3], [0.375, 0.75, 0.5], atol=1 / 255)
+    (tmp_path / "toy.channels.json").write_text('{"image": {"iChannel7": "self"}}')
+    with pytest.raises(EffectError, match="not iChannel0..iChannel3"):
+        open_effect(src)
