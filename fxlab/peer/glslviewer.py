@@ -9,6 +9,7 @@ rewritten on their own line (`uniform float u_delta;` -> a macro), so no line of
 from __future__ import annotations
 
 import re
+from dataclasses import replace
 from pathlib import Path
 from types import MappingProxyType
 
@@ -39,6 +40,45 @@ void main() {
     gl_Position = v_position;
 }
 """
+MODEL_VERTEX = """#version 330 core
+// glslViewer's default vertex stage for a model: world position, normal, texcoord, tangent
+in vec3 a_position;
+in vec3 a_normal;
+in vec2 a_uv;
+in vec4 a_tangent;
+uniform mat4 u_model;
+uniform mat4 u_viewProjection;
+uniform mat3 u_normalMatrix;
+out vec4 v_position;
+out vec4 v_color;
+out vec3 v_normal;
+out vec2 v_texcoord;
+out vec4 v_tangent;
+void main() {
+    v_position = u_model * vec4(a_position, 1.0);
+    v_color = vec4(1.0);
+    v_normal = normalize(u_normalMatrix * a_normal);
+    v_texcoord = a_uv;
+    v_tangent = vec4(normalize(u_normalMatrix * a_tangent.xyz), a_tangent.w);
+    gl_Position = u_viewProjection * v_position;
+}
+"""
+MODEL_DEFINES = (("MODEL_VERTEX_NORMAL", ""), ("MODEL_VERTEX_TEXCOORD", ""), ("MODEL_VERTEX_TANGENT", ""))
+"""What the default mesh (a sphere: positions, normals, uvs, tangents, no colours) lets a shader use."""
+VERTEX_SHIMS = """#define attribute in
+#define varying out
+#define texture2D texture
+#define u_modelViewProjectionMatrix u_modelViewProjection
+#define u_modelMatrix u_model
+#define u_viewMatrix u_view
+#define u_projectionMatrix u_projection
+#define a_texcoord a_uv
+"""
+"""A glslViewer .vert beside the .frag: its attribute and matrix names onto fxlab's mesh built-ins."""
+_MODEL = re.compile(r"\bMODEL_VERTEX_\w+|\bv_normal\b")
+LIGHT = {"u_light": "vec3(4.0, 6.0, 8.0)", "u_lightColor": "vec3(1.0)"}
+"""glslViewer's light: a parameter here (position in world space, colour), so it gets a slider."""
+
 PRELUDE = """uniform float u_timeDelta;
 uniform vec3 u_cameraPosition;
 """
@@ -66,6 +106,9 @@ def translate(path: Path) -> PeerEffect:
         if not blank_comments(line).strip():
             continue
         d = _DECL.match(line)
+        if d is not None and d.group(2) in LIGHT and d.group(1) == "vec3":
+            lines[i] = f"uniform vec3 {d.group(2)} = {LIGHT[d.group(2)]};  // @group(\"Light\")"
+            continue
         if d is not None and d.group(2) in RENAMES:
             lines[i] = f"#define {d.group(2)} {RENAMES[d.group(2)]}"
             continue
@@ -90,10 +133,24 @@ def translate(path: Path) -> PeerEffect:
                             VERTEX, "glslviewer.vert", virtual)  # fmt: skip
         stages.append(Stage(define.lower(), name, reads, gen, 1, ((define, ""),)))
         resources[name] = s.ResourceSpec(name, format="rgba32f")
+    vert = path.with_suffix(".vert")
+    model = vert.is_file() or _MODEL.search(code_only) is not None  # glslViewer would show a model: a sphere
+    vertex, vertex_name = (VERTEX, "glslviewer.vert")
+    if model and vert.is_file():
+        vertex, vertex_name = f'#version 330 core\n{VERTEX_SHIMS}#include "{vert.name}"\n', f"{vert.name}:main"
+    elif model:
+        vertex, vertex_name = MODEL_VERTEX, "glslviewer-model.vert"
     main = GeneratedPass(f'#version 330 core\n{prelude}#include "{path.name}"\n', f"{path.name}:main",
-                         VERTEX, "glslviewer.vert", virtual)  # fmt: skip
-    stages.append(Stage("main", None, reads, main, 1))
+                         vertex, vertex_name, virtual)  # fmt: skip
+    stages.append(Stage("main", None, reads, main, 1, MODEL_DEFINES if model else ()))
     passes, res, code = wire(stages, resources, {}, path)
+    meshes: dict[str, s.MeshSpec] = {}
+    if model:
+        res["depth"] = s.ResourceSpec("depth", kind="depth")
+        meshes["model"] = s.MeshSpec("model", generator="sphere")
+        passes = tuple(replace(p, vertex=vertex_name, draw=s.DrawSpec("meshes", ("model",)), depth_write="depth",
+                               clear=s.ClearSpec((0.0, 0.0, 0.0, 1.0), 1.0)) if p.name == "main" else p
+                       for p in passes)  # fmt: skip
     spec = s.EffectSpec(name=path.stem, root=path.parent, path=path, resources=MappingProxyType(res), passes=passes,
-                        include_paths=named_include_folders(path, text))  # fmt: skip
+                        include_paths=named_include_folders(path, text), meshes=MappingProxyType(meshes))  # fmt: skip
     return PeerEffect("glslviewer", spec, code, warnings)

@@ -287,3 +287,51 @@ def test_shadertoy_sections_in_one_file_and_declared_channels(gl_ctx: Any, tmp_p
     (tmp_path / "toy.channels.json").write_text('{"image": {"iChannel7": "self"}}')
     with pytest.raises(EffectError, match="not iChannel0..iChannel3"):
         open_effect(src)
+
+
+MODEL_FRAG = """#ifdef GL_ES
+precision mediump float;
+#endif
+uniform vec3 u_light;
+uniform vec3 u_camera;
+varying vec4 v_position;
+#ifdef MODEL_VERTEX_NORMAL
+varying vec3 v_normal;
+#endif
+void main() {
+    vec3 n = vec3(0.0);
+#ifdef MODEL_VERTEX_NORMAL
+    n = normalize(v_normal);
+#endif
+    float facing = dot(n, normalize(u_camera - v_position.xyz));
+    gl_FragColor = vec4(facing, length(u_light) / 16.0, 0.0, 1.0);
+}
+"""
+MODEL_VERT = """attribute vec4 a_position;
+attribute vec3 a_normal;
+uniform mat4 u_modelViewProjectionMatrix;
+uniform mat4 u_modelMatrix;
+varying vec4 v_position;
+varying vec3 v_normal;
+void main() {
+    v_position = u_modelMatrix * a_position;
+    v_normal = a_normal;
+    gl_Position = u_modelViewProjectionMatrix * a_position;
+}
+"""
+
+
+@pytest.mark.parametrize("with_vert", [False, True], ids=["default-vertex", "own-vert"])
+def test_glslviewer_model_shader_draws_a_default_sphere(gl_ctx: Any, tmp_path: Path, with_vert: bool) -> None:
+    # glslViewer: a shader reading v_normal / MODEL_VERTEX_* shades a model; fxlab's default model is a sphere
+    (tmp_path / "m.frag").write_text(MODEL_FRAG)
+    if with_vert:
+        (tmp_path / "m.vert").write_text(MODEL_VERT)
+    eff = open_effect(tmp_path / "m.frag").effect
+    light = next(p for p in eff.params if p.name == "u_light")
+    assert light.group == "Light" and light.default == pytest.approx((4.0, 6.0, 8.0))
+    img = render_effect(eff, {"u_light": (0.0, 0.0, 8.0)}, (64, 64), ctx=gl_ctx).image.astype(np.float64) / 255
+    assert img[32, 32, 0] > 0.95 and img[32, 32, 1] == pytest.approx(0.5, abs=1 / 255)  # faces the camera
+    assert img[1, 1, :3].max() == 0.0  # the background around the sphere
+    rim = img[32, :, 0][img[32, :, 3] > 0]
+    assert rim.min() < 0.5 < rim.max()  # normals turn away towards the silhouette
