@@ -27,6 +27,7 @@ from fxlab.peer.common import (
     wire,
 )
 from fxlab.peer.detect import tab_files
+from fxlab.shaders.glsl_scan import blank_comments
 
 BUFFER_TABS = ("buffer a", "buffer b", "buffer c", "buffer d")
 
@@ -78,6 +79,9 @@ def _root(tab: Path, common: Path | None, channels: dict[int, str], image: bool,
 
 _SECTION = re.compile(r"^//\s*=+\s*(image|buffer [a-d]|common)\b[^\n]*?=+\s*$", re.I | re.M)
 """`// ==== Buffer A (buffer) ====`: several tabs exported into one file, each after its marker."""
+_OWN_MAIN = re.compile(r"(?:\bout\s+vec4\s+\w+\s*;\s*)?"
+                       r"\bvoid\s+main\s*\(\s*(?:void)?\s*\)\s*\{[^{}]*\bmainImage\b[^{}]*\}")
+"""A tool's own binding (`out vec4 fragColor; void main() { mainImage(fragColor, gl_FragCoord.xy); }`)."""
 BLANK_KEYBOARD = "keyboard"  # the resource a keyboard channel reads: 256x3, nothing pressed
 
 
@@ -95,6 +99,18 @@ def sections(path: Path, text: str) -> dict[str, tuple[Path, str]] | None:
         body = ["" if not lo <= i < hi else ln for i, ln in enumerate(lines)]
         out.setdefault(tab, (path.with_name(f"{path.stem}.{tab.replace(' ', '_')}{path.suffix}"), "\n".join(body)))
     return out
+
+
+def without_own_main(text: str) -> str | None:
+    """The text with a tool's own main() around mainImage blanked (lines kept), or None if it has none."""
+    code = blank_comments(text)
+    spans = [m.span() for m in _OWN_MAIN.finditer(code)]
+    if not spans:
+        return None
+    out = list(text)
+    for a, b in spans:
+        out[a:b] = [c if c == "\n" else " " for c in text[a:b]]
+    return "".join(out)
 
 
 def channel_file(path: Path) -> Path:
@@ -138,6 +154,11 @@ def translate(path: Path) -> PeerEffect:
         virtual = {} if split is None else {v.resolve(): body for v, body in split.values()}
     if "image" not in tabs:
         raise PeerFormatError([f"{path}: error: a Shadertoy folder needs an Image tab (image.glsl)"])
+    for f in tabs.values():  # fxlab writes main(): a binding some tools keep in the file goes
+        body = virtual.get(f.resolve())
+        edited = without_own_main(body if body is not None else f.read_text(encoding="utf-8"))
+        if edited is not None:
+            virtual[f.resolve()] = edited
     common = tabs.get("common")
     for tab, f in tabs.items():
         body = virtual.get(f.resolve()) if virtual else None

@@ -335,3 +335,13 @@ def test_glslviewer_model_shader_draws_a_default_sphere(gl_ctx: Any, tmp_path: P
     assert img[1, 1, :3].max() == 0.0  # the background around the sphere
     rim = img[32, :, 0][img[32, :, 3] > 0]
     assert rim.min() < 0.5 < rim.max()  # normals turn away towards the silhouette
+
+
+def test_a_shadertoy_file_with_its_own_main_binding_opens(gl_ctx: Any, tmp_path: Path) -> None:
+    # tools that run Shadertoy code elsewhere append `out vec4 fragColor; void main() { mainImage(..); }`
+    src = tmp_path / "own.glsl"
+    src.write_text("void mainImage(out vec4 c, in vec2 f) { c = vec4(0.25, f.x / iResolution.x, 0.0, 1.0); }\n"
+                   "// a binding\nout vec4 fragColor; void main() { mainImage(fragColor, gl_FragCoord.xy); }\n"
+                   "int after_it = 1; void nope() { int x = after_it; }\n")  # fmt: skip
+    img = render_effect(open_effect(src).effect, None, (16, 4), ctx=gl_ctx).image
+    assert _px(img, 0.0, 0.5)[0] == pytest.approx(0.25, abs=1 / 255) and _px(img, 0.9, 0.5)[1] > 0.85
