@@ -15,7 +15,7 @@ shadertoy/), else the detected format. Each failure gets a class (the first erro
 numbers and names blanked) so the most common classes can be fixed first.
 """
 
-from __future__ import annotations
+
 
 import argparse
 import json

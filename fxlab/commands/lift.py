@@ -20,7 +20,7 @@ def _cmd_lift(args: argparse.Namespace) -> int:
             raise LiftError(f"--max must be 0 (no cap) or more, got {args.max}")
         checked = None
         if not args.no_render or (cap and len(result.lifted) > cap):
-            from fxlab.app.lift_check import fit_lift
+            from fxlab.lift.check import fit_lift
 
             result, checked, ranked = fit_lift(Path(args.shader), result, cap, not args.no_render,
                                                lift_all=args.all, prefix=args.prefix)  # fmt: skip
@@ -55,7 +55,7 @@ def _cmd_lift(args: argparse.Namespace) -> int:
 
 
 def checked_size() -> str:
-    from fxlab.app.lift_check import SIZE
+    from fxlab.lift.check import SIZE
 
     return f"{SIZE[0]}x{SIZE[1]}"
 

@@ -226,8 +226,8 @@ def test_lift_caps_by_visual_effect_and_renders_bit_identically(gl_ctx: Any, tmp
 def test_lift_leaves_alone_the_literals_whose_uniform_changes_pixels(gl_ctx: Any, tmp_path: Path) -> None:
     # a uniform can change pixels where the constant did not (no folding or fused multiply-add); the
     # bisection finds which: here a lift variant whose uniform 2 is made to change the image stands in
-    from fxlab.app.lift_check import identical_subset
     from fxlab.lift import lift_source
+    from fxlab.lift.check import identical_subset
 
     text = "void mainImage(out vec4 c, in vec2 f) { c = vec4(0.2, 0.3, 0.4, 1.0) * 0.7 + 0.05 * f.x + 0.25; }\n"
     src = tmp_path / "toy.glsl"

@@ -18,7 +18,7 @@ from pathlib import Path
 
 import numpy as np
 
-from fxlab.lift import LiftResult
+from fxlab.lift.rewrite import LiftResult
 from fxlab.params.spec import Value
 
 SIZE = (48, 48)
@@ -140,7 +140,7 @@ def identical_subset(shader: Path, original: str, keep: list[int], relift: Calla
 def fit_lift(shader: Path, result: LiftResult, cap: int, render: bool, *, lift_all: bool, prefix: str
              ) -> tuple[LiftResult, Check | None, str]:  # fmt: skip
     """The cap, the ranking and the identity check around one lift: (result, check, what was capped)."""
-    from fxlab.lift import lift_source
+    from fxlab.lift.rewrite import lift_source
 
     text = shader.read_text(encoding="utf-8")  # lift_file read it within the size limit
 
