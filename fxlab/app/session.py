@@ -539,7 +539,7 @@ class Session:
             if other is not None:  # the other slot first, so the textures hold the look on screen after
                 self.renderer.render(other, self.inputs(), skip=frozenset(self.disabled))
                 self.compare.keep(self.ctx, self.renderer.output_image())
-            result = self.renderer.render(self.model.values, self.inputs(), skip=frozenset(self.disabled))
+            result = self.renderer.render(self.model.frame_values(), self.inputs(), skip=frozenset(self.disabled))
         except RenderError as exc:
             if key[-1] != (self._last_key or (None,))[-1] or not self.errors:
                 self._fail(exc.messages, "rendering failed")
@@ -550,6 +550,7 @@ class Session:
         self.skipped = list(result.skipped)
         self.rendered_frames += 1
         self._last_key = key
+        self.model.frame_rendered()  # a clicked @button was true for this frame only
         return True
 
     def presented(self, now: float | None = None) -> None:

@@ -90,6 +90,8 @@ def _element_widget(t: GlslType, notes: dict[str, Annotation]) -> Widget:
     if t.is_sampler:
         return Widget.TEXTURE
     if t.base == "bool":
+        if t.components == 1 and "button" in notes:
+            return Widget.BUTTON
         return Widget.CHECKBOX if t.components == 1 else Widget.VECTOR
     if t.is_matrix:
         return Widget.MATRIX
@@ -138,11 +140,15 @@ class _Builder:
             self.drop(notes, "direction", f"needs a vec3 that is not a colour, '{decl.name}' is a {t.name}")
         if "hdr" in notes and "color" not in notes:
             self.drop(notes, "hdr", f"needs @color ('{decl.name}' is not a colour)")
+        if not (t.base == "bool" and t.components == 1 and decl.array_size is None):
+            self.drop(notes, "button", f"needs a bool, '{decl.name}' is a {t.name}")
         if not numeric:
             for key in ("range", "step", "log", "soft"):
                 self.drop(notes, key, f"does not apply to {t.name} '{decl.name}'")
         if not t.is_sampler:
             self.drop(notes, "texture", f"needs a sampler, '{decl.name}' is a {t.name}")
+        if t.name != "sampler2D" or decl.array_size is not None:
+            self.drop(notes, "audio", f"needs a sampler2D, '{decl.name}' is a {t.name}")
         if "enum" in notes:
             self.drop(notes, "range", "does not apply to an @enum (its range is the choices)")
             self.drop(notes, "log", "does not apply to an @enum")
@@ -230,6 +236,7 @@ class _Builder:
             hdr=hdr,
             direction="direction" in notes,
             order=float(o) if "order" in notes and isinstance(o := notes["order"].args[0], int | float) else None,
+            audio=str(notes["audio"].args[0]) if "audio" in notes else "",
         )
 
     def clamp_enum(self, decl: UniformDecl, default: Value, n: int) -> Value:

@@ -86,6 +86,7 @@ class Widget(StrEnum):
     DRAG = "drag"  # float/int without a known range
     COLOR = "color"  # vec3/vec4 with @color
     CHECKBOX = "checkbox"  # bool
+    BUTTON = "button"  # bool with @button: true for the one frame after a click (an ISF event)
     COMBO = "combo"  # int with @enum
     TEXTURE = "texture"  # samplers
     VECTOR = "vector"  # vecN / ivecN / bvecN without @color
@@ -136,6 +137,7 @@ class ParamSpec:
     order: float | None = None  # @order(n): where its group goes in the panel (lowest first)
     direction: bool = False  # @direction: a unit vec3 with a sphere gizmo
     hdr: float | None = None  # @hdr: a colour stored as linear colour x intensity; the top intensity
+    audio: str = ""  # @audio: "wave" or "fft", a sampler2D fed from a WAV file (fxlab.runtime.audio)
 
     @property
     def glsl(self) -> GlslType:
