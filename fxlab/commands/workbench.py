@@ -33,6 +33,10 @@ def register(subparsers: Any) -> None:
                    "(default out/workbench.png)")
     p.add_argument("--quit-after", type=float, metavar="SECONDS", help="close the window after this long")
     p.add_argument("--log", action="store_true", help="echo the log panel to stderr")
+    p.add_argument("--recover", action="store_true",
+                   help="bring back the unsaved values (and view) kept when the last session crashed or was stopped")
+    p.add_argument("--discard-recovery", action="store_true",
+                   help="remove the unsaved values kept from the last session, then open as usual")
     p.add_argument("--hook", type=Path, help=argparse.SUPPRESS)  # test/benchmark control channel
     p.set_defaults(func=cmd_open)
 
@@ -53,9 +57,12 @@ def cmd_open(args: argparse.Namespace) -> int:
         supersampled_size(args.size, args.ss)
     except SupersampleError as exc:
         raise CliError(str(exc)) from None
+    if args.recover and args.discard_recovery:
+        raise CliError("--recover and --discard-recovery exclude each other")
     hook = args.hook or (Path(os.environ["FXLAB_UI_HOOK"]) if os.environ.get("FXLAB_UI_HOOK") else None)
     return run_workbench(
         args.effect, args.preset, render_size=args.size, window_size=args.window, paused=args.paused,
         hook_dir=hook, echo_log=args.log, ss=args.ss, quit_after=args.quit_after,
         screenshot_after=args.screenshot_after, screenshot_path=args.screenshot_path,
+        recover=args.recover, discard_recovery=args.discard_recovery,
     )

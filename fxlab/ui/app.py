@@ -9,6 +9,7 @@ up at once without burning a core while the designer thinks.
 
 from __future__ import annotations
 
+import contextlib
 import os
 import sys
 import time
@@ -25,6 +26,7 @@ from fxlab.app.session import Session
 from fxlab.gl.present import UiDrawer, read_screen, wrap_window_context
 from fxlab.ui.backend import ImguiPlatform, open_window
 from fxlab.ui.hooks import Hook
+from fxlab.ui.last_resort import LastResort
 from fxlab.ui.panels import LogPanel, PassesPanel, PresetsPanel, ViewerState
 from fxlab.ui.params_panel import ParamsPanel
 from fxlab.ui.viewport import Viewport
@@ -78,6 +80,8 @@ class Workbench:
         self.quit = False
         self._last = time.monotonic()
         self._idle = 0
+        self.ref = str(effect if not isinstance(effect, OpenedEffect) else self.session.effect.name)
+        self.recovered: Path | None = None  # a recovery file applied at start (fxlab.app.recovery)
 
     # -- window facts (hooks and tests) ---------------------------------------------------
 
@@ -144,7 +148,8 @@ class Workbench:
             screenshot_path: Path | None = None) -> int:
         start = time.monotonic()
         shot_done = screenshot_after is None
-        try:
+        with LastResort(self.session, self.ref, self.recovered) as guard, contextlib.ExitStack() as closing:
+            closing.callback(self.close)
             while True:
                 elapsed = time.monotonic() - start
                 if not shot_done and screenshot_after is not None and elapsed >= screenshot_after:
@@ -154,11 +159,7 @@ class Workbench:
                     break
                 if not self.step():
                     break
-        except KeyboardInterrupt:
-            pass
-        finally:
-            self.close()
-        return 0
+        return guard.code
 
     def _screenshot_window(self, path: Path) -> None:
         """Draw one more frame and save the whole window as the user sees it."""
@@ -260,8 +261,14 @@ def run_workbench(effect: str, preset: str | None = None, **options: Any) -> int
         print(f"fxlab: {problem}", file=sys.stderr)
         return 2
     from fxlab.app.opening import open_effect
+    from fxlab.app.recovery import offer_recovery
 
+    recover, discard = bool(options.pop("recover", False)), bool(options.pop("discard_recovery", False))
     opened = open_effect(effect, preset)  # an unknown or broken effect or preset fails here, before a window opens
+    found, opened = offer_recovery(effect, opened, recover=recover, discard=discard)
     run_opts = {k: options.pop(k) for k in ("quit_after", "screenshot_after", "screenshot_path") if k in options}
     bench = Workbench(opened, **options)
+    bench.ref = effect
+    if found is not None:
+        bench.recovered = found.apply(bench.session)
     return bench.run(**run_opts)

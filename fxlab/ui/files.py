@@ -23,6 +23,7 @@ class FilePicker:
         self.root = Path(".")
         self.folder = Path(".")
         self._open_now = False
+        self._placed = False
         self._picked: tuple[str, str] | None = None
         self.rects: dict[str, tuple[float, float, float, float]] = {}  # entry -> rect (test hook)
 
@@ -45,6 +46,8 @@ class FilePicker:
             return str(path.resolve())
 
     def _note(self, name: str) -> None:
+        if not self._placed:
+            return
         lo, hi = imgui.get_item_rect_min(), imgui.get_item_rect_max()
         self.rects[name] = (lo.x, lo.y, hi.x, hi.y)
 
@@ -57,6 +60,9 @@ class FilePicker:
         self.rects.clear()
         if not opened:
             return
+        # a modal is measured on a hidden first frame and only then centred: rects of that
+        # frame are not where the entries show, so the hook reports them from the next one
+        self._placed = not imgui.is_window_appearing()
         imgui.text_wrapped(str(self.folder))
         if imgui.button("Up") and self.folder.parent != self.folder:
             self.folder = self.folder.parent

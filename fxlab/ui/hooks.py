@@ -46,6 +46,7 @@ class Hook:
         self.dir.mkdir(parents=True, exist_ok=True)
         self.app = app
         self._after_draw: list[tuple[str, dict[str, Any]]] = []
+        self._fault: str | None = None
 
     def poll(self) -> None:
         """Run queued commands (called once per frame before the UI is built)."""
@@ -60,6 +61,9 @@ class Hook:
                 self._after_draw.append((ident, cmd))  # the window is read after it is drawn
                 continue
             self._reply(ident, self._run(cmd))
+        if self._fault is not None:  # `fault`: an error escaping the frame loop, as a bug would raise it
+            message, self._fault = self._fault, None
+            raise RuntimeError(message)
 
     def after_draw(self) -> None:
         """Window screenshots: read the back buffer once the frame is drawn, before the swap."""
@@ -128,6 +132,9 @@ class Hook:
                 return {"ok": True}
             if op == "pause":
                 s.playing = not cmd.get("value", True)
+                return {"ok": True}
+            if op == "fault":
+                self._fault = str(cmd.get("message", "fault injected through the hook"))
                 return {"ok": True}
             if op == "quit":
                 app.quit = True

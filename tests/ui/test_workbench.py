@@ -238,6 +238,8 @@ def test_a_texture_slot_picks_a_file_and_follows_it_on_disk(workbench: Workbench
     click(xdo, st, st["rects"]["albedoMap"])  # the path button opens the picker
     st = client.wait_for(lambda s: "green.png" in s["picker"])
     client.window("09-picker")
+    # the entries are reported where they show, not where the modal's hidden first frame had them
+    assert client.wait_for(lambda s: s["frame"] >= st["frame"] + 2)["picker"] == st["picker"]
     click(xdo, st, st["picker"]["green.png"])
     client.wait_for(lambda s: s["values"]["albedoMap"] == "textures/green.png")
     after = client.viewport("09-after-pick")
