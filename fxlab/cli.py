@@ -63,6 +63,11 @@ def main(argv: Sequence[str] | None = None) -> int:
         return exc.code if isinstance(exc, CliError) else 2
     except KeyboardInterrupt:
         return 130
+    except RuntimeError as exc:  # Python 3.11's Path.resolve() reports a symlink loop as RuntimeError
+        if not str(exc).startswith("Symlink loop"):
+            raise
+        print(f"fxlab {args.command}: {exc}: a symbolic link that leads back to itself", file=sys.stderr)
+        return 2
     except BrokenPipeError:  # `fxlab list | head`: the reader left; stop quietly
         import os
 

@@ -7,6 +7,8 @@ top-down, so every read and write here flips rows; nothing else in fxlab should.
 from __future__ import annotations
 
 import io
+import os
+import stat
 import warnings
 from pathlib import Path
 
@@ -49,12 +51,22 @@ def save_npy(path: str | Path, data: np.ndarray) -> Path:
     return p
 
 
+def require_regular_file(path: str | Path, what: str = "image") -> None:
+    """Refuse a FIFO, device or socket before opening it: reading one blocks or never ends."""
+    mode = os.stat(path).st_mode  # a missing file raises FileNotFoundError, as open would
+    if not stat.S_ISREG(mode):
+        kind = ("a folder" if stat.S_ISDIR(mode) else "a FIFO" if stat.S_ISFIFO(mode)
+                else "a socket" if stat.S_ISSOCK(mode) else "a device")  # fmt: skip
+        raise ValueError(f"{path} is {kind}, not a regular file ({what}s are read from files)")
+
+
 def _open_checked(path: str | Path) -> Image.Image:
     """Open an image, refusing one over fxlab's pixel limit (not Pillow's own, lower one).
 
     Pillow's decompression-bomb guard stops at about 179M pixels with an exception fxlab does
     not expect, below the 16384² that fxlab allows for any target; fxlab's limit replaces it.
     """
+    require_regular_file(path)
     limit = limits.IMAGE_PIXELS
     Image.MAX_IMAGE_PIXELS = limit.value
     try:

@@ -11,6 +11,8 @@ import math
 from pathlib import Path
 from typing import Any
 
+from fxlab.params.values import FLOAT32_MAX
+
 
 class CliError(Exception):
     """A user-facing failure: printed as is, exit code attached."""
@@ -55,6 +57,8 @@ def finite_float(text: str) -> float:
         raise argparse.ArgumentTypeError(f"expected a number, got '{text}'") from None
     if not math.isfinite(value):
         raise argparse.ArgumentTypeError(f"expected a finite number, got '{text}'")
+    if abs(value) > FLOAT32_MAX:  # the shader gets a 32-bit float: beyond this it would be inf
+        raise argparse.ArgumentTypeError(f"{text} is beyond the range of a 32-bit float (about ±3.4e38)")
     return value
 
 

@@ -11,7 +11,7 @@ import time
 from pathlib import Path
 from typing import Any
 
-from fxlab.app.usage import CliError, parse_size
+from fxlab.app.usage import CliError, finite_float, parse_size
 from fxlab.commands.snapshot import _cluster, _jobs, _Progress, _timeout
 
 
@@ -29,7 +29,7 @@ def register(subparsers: Any) -> None:
     p.add_argument("--turntable", type=int, metavar="N",
                    help="N views a full turn apart for every cell: the sheet's columns, and one animated PNG per row")
     p.add_argument("--size", type=parse_size, default=(128, 128), metavar="WxH", help="size of each image (128x128)")
-    p.add_argument("--time", type=float, default=0.0, help="the clock (seconds) for every image")
+    p.add_argument("--time", type=finite_float, default=0.0, help="the clock (seconds) for every image")
     p.add_argument("--frames", type=int, default=1, help="frames run before each capture (default 1)")
     p.add_argument("--columns", type=int, metavar="N", help="images per row of the sheet (default: the last axis)")
     p.add_argument("--out", type=Path, metavar="DIR", help="output folder (default out/sweep-EFFECT)")

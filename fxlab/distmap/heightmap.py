@@ -14,6 +14,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from fxlab.distmap.build import DistmapError, check_height
+from fxlab.imageio import require_regular_file
 
 MAX_FILE_BYTES = 256 << 20
 SUFFIXES = (".png", ".exr", ".npy")
@@ -27,8 +28,11 @@ def load_heightmap(path: Path) -> NDArray[np.float64]:
                            f"not '{p.suffix or 'no suffix'}'")
     try:
         size = p.stat().st_size
+        require_regular_file(p, "heightmap")
     except OSError as exc:
         raise DistmapError(f"{p}: {exc.strerror or exc}") from None
+    except ValueError as exc:
+        raise DistmapError(str(exc)) from None
     if size > MAX_FILE_BYTES:
         raise DistmapError(f"{p.name}: {size} bytes is more than the {MAX_FILE_BYTES} a heightmap may have")
     try:

@@ -11,6 +11,7 @@ File format and messages: docs/presets.md.
 from __future__ import annotations
 
 import dataclasses
+import math
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -21,6 +22,7 @@ import yaml
 from .. import yamlio
 from ..params.spec import ParamSpec, Value
 from ..params.values import (
+    FLOAT32_MAX,
     ParamValueError,
     check_range,
     closest_name,
@@ -251,6 +253,12 @@ def _snapshot(doc: yamlio.LinedDict, out: _Collector) -> dict[str, object]:
     return {str(k): _plain_data(v) for k, v in raw.items()}
 
 
+def _camera_number(value: object) -> bool:
+    """A real number the camera math (float64, then float32 matrices) can hold: no NaN, inf or 1e300."""
+    return (not isinstance(value, bool) and isinstance(value, int | float) and math.isfinite(value)
+            and abs(value) <= FLOAT32_MAX)
+
+
 def _camera(doc: yamlio.LinedDict, out: _Collector) -> dict[str, object]:
     """`camera: {yaw: 30, pitch: 10, distance: 3, target: [0, 0.5, 0]}`: the view saved with the look."""
     raw = doc.get("camera")
@@ -269,8 +277,9 @@ def _camera(doc: yamlio.LinedDict, out: _Collector) -> dict[str, object]:
             out.error(line, f"camera.{key}", f"camera: unknown key {key!r}; {hint}")
             continue
         if key in CAMERA_NUMBERS:
-            if isinstance(value, bool) or not isinstance(value, int | float) or value != value:
-                out.error(line, f"camera.{key}", f"camera.{key} must be a number, not {value!r}")
+            if not _camera_number(value):
+                out.error(line, f"camera.{key}", f"camera.{key} must be a number (finite, within a 32-bit "
+                                                 f"float's range), not {value!r}")
                 continue
             if key in ("distance", "fov") and value <= 0:
                 out.error(line, f"camera.{key}", f"camera.{key} must be > 0, not {value!r}")
@@ -279,8 +288,9 @@ def _camera(doc: yamlio.LinedDict, out: _Collector) -> dict[str, object]:
             continue
         n = CAMERA_VECTORS[key]
         if (not isinstance(value, list) or len(value) != n
-                or any(isinstance(v, bool) or not isinstance(v, int | float) for v in value)):
-            out.error(line, f"camera.{key}", f"camera.{key} must be a list of {n} numbers, not {_plain_data(value)!r}")
+                or not all(_camera_number(v) for v in value)):
+            out.error(line, f"camera.{key}", f"camera.{key} must be a list of {n} numbers (finite, within a "
+                                             f"32-bit float's range), not {_plain_data(value)!r}")
             continue
         camera[key] = [float(v) for v in value]
     return camera

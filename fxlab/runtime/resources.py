@@ -122,6 +122,7 @@ def _input_data(res: ResourceSpec, root: Path, components: int) -> np.ndarray:
         return imageio.load_cross(files[0], components)
     path = files[0]
     if path.suffix == ".npy":
+        imageio.require_regular_file(path, "array")
         header = np.load(path, allow_pickle=False, mmap_mode="r")  # the shape first: refuse before reading
         limits.ARRAY_VALUES.check(str(path), int(header.size))
         del header  # no mapping may outlive this call: a file rewritten in place would fault it

@@ -13,7 +13,7 @@ from collections.abc import Sequence
 from dataclasses import dataclass
 
 from fxlab.params.spec import ParamSpec, Value
-from fxlab.params.values import ParamValueError, closest_name, coerce_value
+from fxlab.params.values import FLOAT32_MAX, ParamValueError, closest_name, coerce_value
 
 CAMERA_FIELDS = ("yaw", "pitch", "distance", "fov")
 MAX_STEPS = 1000  # per axis
@@ -46,6 +46,8 @@ def _number(text: str, what: str) -> float:
         raise SweepError(f"{what}: '{text}' is not a number") from None
     if not math.isfinite(x):
         raise SweepError(f"{what}: '{text}' is not a finite number")
+    if abs(x) > FLOAT32_MAX:  # the shader (and the camera's float32 matrices) would get inf
+        raise SweepError(f"{what}: '{text}' is beyond the range of a 32-bit float")
     return x
 
 
