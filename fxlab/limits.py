@@ -70,3 +70,8 @@ IMAGE_PIXELS = Limit("pixels", 16384 * 16384, "FXLAB_MAX_IMAGE_PIXELS")
 
 TEXT_INPUT_BYTES = Limit("bytes", 1_000_000, "FXLAB_MAX_INPUT_BYTES")
 """Other text files fxlab reads whole (a shader given to `fxlab lift`, engine files to import)."""
+
+UNIFORM_ARRAY_ELEMENTS = Limit("elements", 16_384, "FXLAB_MAX_UNIFORM_ARRAY")
+"""One uniform array that becomes a parameter: far above what GL lets a shader declare (a few
+thousand vec4s), so only a typo or a hostile shader reaches it; a billion would take minutes
+and gigabytes of defaults before GL said no."""

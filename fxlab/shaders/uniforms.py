@@ -19,6 +19,7 @@ import math
 from collections.abc import Sequence
 from dataclasses import dataclass
 
+from fxlab import limits
 from fxlab.params.spec import GLSL_TYPES, GlslType, SourceLocation, Value
 from fxlab.shaders.annotations import COMMENT, Annotation, ParseWarning, parse_annotations
 from fxlab.shaders.const_eval import Scope
@@ -167,7 +168,7 @@ class _Parser:
             type_array = self.array_size(toks[i + 1 : close], toks[i]) if close > i + 1 else -1
             if type_array is None:
                 if is_uniform:
-                    self.warn(type_tok, "declaration skipped: its array size is unknown")
+                    self.warn(type_tok, "declaration skipped: its array size is unknown or over the limit")
                 return
             i = close + 1
         annotations = self.annotations(toks, end) if is_uniform else ()
@@ -176,10 +177,15 @@ class _Parser:
 
     def array_size(self, tokens: Sequence[Tok], at: Tok) -> int | None:
         try:
-            return as_size(self.scope.evaluate(tokens))
+            n = as_size(self.scope.evaluate(tokens))
         except NotConst as exc:
             self.warn(at, f"cannot evaluate array size: {exc}")
             return None
+        limit = limits.UNIFORM_ARRAY_ELEMENTS  # its defaults would be built element by element
+        if n > limit.value:
+            self.warn(at, limit.message("the uniform array", n))
+            return None
+        return n
 
     def declarator(
         self,
@@ -207,7 +213,7 @@ class _Parser:
             size = self.array_size(part[j + 1 : close], part[j]) if close > j + 1 else -1
             if size is None:  # unreadable size: a wrong shape is worse than a warning
                 if is_uniform:
-                    self.warn(name_tok, f"'{name}' skipped: its array size is unknown")
+                    self.warn(name_tok, f"'{name}' skipped: its array size is unknown or over the limit")
                 return
             j = close + 1
         if j < len(part) and part[j].text == "[":

@@ -61,3 +61,12 @@ def test_symlink_loops_are_messages(tmp_path: Path) -> None:
     (presets / "presets").symlink_to("presets")
     refused(run_fxlab("check", str(presets)), "Symlink loop", "presets")
     assert snapshot(effect) == before
+
+
+def test_a_uniform_array_of_a_hundred_million_is_skipped_not_built(tmp_path: Path) -> None:
+    frag = FLAT.replace("out vec4", "uniform float huge[100000000]; // @range(0, 1)\nout vec4", 1)
+    effect = flat_effect(tmp_path / "fx", files={"main.frag": frag})
+    res = run_fxlab("params", str(effect), timeout=60)  # it used to build 10^8 defaults: minutes, gigabytes
+    assert res.returncode == 0 and "Traceback" not in res.stderr, res.stderr
+    assert "the uniform array is 100,000,000 elements, over the limit of 16,384" in res.stderr
+    assert "FXLAB_MAX_UNIFORM_ARRAY" in res.stderr and "huge" not in res.stdout
