@@ -12,7 +12,10 @@ import os
 import sys
 import time
 from pathlib import Path
-from typing import Any, TextIO
+from typing import TYPE_CHECKING, Any, TextIO
+
+if TYPE_CHECKING:
+    from fxlab.app.progress import Progress
 
 
 def _jobs(text: str) -> int:
@@ -79,37 +82,6 @@ def register(subparsers: Any) -> None:
     p.set_defaults(func=cmd_snapshot)
 
 
-class _Progress:
-    """One self-rewriting line on a terminal: case, elapsed, remaining."""
-
-    def __init__(self, total: int, stream: TextIO, jobs: int) -> None:
-        self.total, self.stream, self.jobs = total, stream, jobs
-        self.done = 0
-        self.start = time.perf_counter()
-        self.current = ""
-
-    def _draw(self) -> None:
-        elapsed = time.perf_counter() - self.start
-        left = f"~{elapsed / self.done * (self.total - self.done):.1f}s left" if self.done else "estimating"
-        line = f"[{self.done}/{self.total}] {self.current}  {elapsed:.1f}s elapsed  {left}"
-        self.stream.write("\r\033[K" + line[:200])
-        self.stream.flush()
-
-    def started(self, i: int, case: Any) -> None:
-        self.current = case.describe()
-        self._draw()
-
-    def finished(self, i: int, case: Any, rendered: Any) -> None:
-        self.done += 1
-        if self.jobs > 1:
-            self.current = case.describe()
-        self._draw()
-
-    def close(self) -> None:
-        self.stream.write("\r\033[K")
-        self.stream.flush()
-
-
 def cmd_snapshot(args: argparse.Namespace) -> int:
     from fxlab.project import current_project
     from fxlab.testing.cluster import ClusterError
@@ -127,10 +99,12 @@ def cmd_snapshot(args: argparse.Namespace) -> int:
     if args.drift is not None:
         return _drift(args, size)
     tty = sys.stderr.isatty()
-    progress: _Progress | None = None
+    progress: Progress | None = None
     if tty:
         total = len(collect_cases(args.effects, size)[0])
-        progress = _Progress(total, sys.stderr, args.jobs)
+        from fxlab.app.progress import Progress
+
+        progress = Progress(total, sys.stderr, args.jobs)
     engine = None
     if args.scheduler or args.cluster:
         from fxlab.testing.cluster import dask_engine

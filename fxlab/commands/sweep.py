@@ -12,7 +12,7 @@ from pathlib import Path
 from typing import Any
 
 from fxlab.app.usage import CliError, finite_float, parse_size
-from fxlab.commands.snapshot import _cluster, _jobs, _Progress, _timeout
+from fxlab.commands.snapshot import _cluster, _jobs, _timeout
 
 
 def register(subparsers: Any) -> None:
@@ -79,7 +79,9 @@ def cmd_sweep(args: argparse.Namespace) -> int:
         engine = dask_engine(args.scheduler, args.cluster or 0)
     else:
         engine = local_engine(args.jobs, args.timeout)
-    progress = _Progress(len(plan.cases), sys.stderr, 2) if sys.stderr.isatty() else None
+    from fxlab.app.progress import Progress
+
+    progress = Progress(len(plan.cases), sys.stderr, 2, unit="image") if sys.stderr.isatty() else None
     start = time.perf_counter()
     try:
         result = run_sweep(plan, folder, engine, on_done=progress.finished if progress else None)
