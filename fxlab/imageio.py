@@ -123,14 +123,34 @@ def load_cross(path: str | Path, components: int = 4) -> np.ndarray:
     return np.ascontiguousarray(np.stack(faces))
 
 
-def save_animated_png(path: str | Path, frames_gl: list[np.ndarray], frame_ms: int = 100) -> Path:
-    """Frames (GL order, same size) as one looping animated PNG, written atomically."""
+def _frames(frames_gl: list[np.ndarray]) -> list[Image.Image]:
     if not frames_gl:
         raise ValueError("an animation needs at least one frame")
-    images = [Image.fromarray(np.ascontiguousarray(to_uint8(np.asarray(f))[::-1]), "RGBA" if f.shape[2] == 4
-                              else "RGB") for f in frames_gl]
+    return [Image.fromarray(np.ascontiguousarray(to_uint8(np.asarray(f))[::-1]), "RGBA" if f.shape[2] == 4
+                            else "RGB") for f in frames_gl]
+
+
+def save_animated_png(path: str | Path, frames_gl: list[np.ndarray], frame_ms: int = 100) -> Path:
+    """Frames (GL order, same size) as one looping animated PNG, written atomically."""
+    images = _frames(frames_gl)
     buffer = io.BytesIO()
     images[0].save(buffer, format="PNG", save_all=True, append_images=images[1:], duration=frame_ms, loop=0)
+    p = Path(path)
+    p.parent.mkdir(parents=True, exist_ok=True)
+    atomic_write_bytes(p, buffer.getvalue())
+    return p
+
+
+def save_animated_webp(path: str | Path, frames_gl: list[np.ndarray], frame_ms: int = 100) -> Path:
+    """Frames as one looping animated WebP, lossless and exact (the 8-bit pixels of the PNG frames).
+
+    Smaller than APNG and played by every browser; libwebp merges a frame identical to the one
+    before it into a longer one, so a still turntable may hold fewer frames than it was given.
+    """
+    images = _frames(frames_gl)
+    buffer = io.BytesIO()
+    images[0].save(buffer, format="WEBP", save_all=True, append_images=images[1:], duration=frame_ms, loop=0,
+                   lossless=True, exact=True, quality=100, method=4)  # fmt: skip
     p = Path(path)
     p.parent.mkdir(parents=True, exist_ok=True)
     atomic_write_bytes(p, buffer.getvalue())

@@ -28,6 +28,8 @@ def register(subparsers: Any) -> None:
                    help="a camera view (orbit fields yaw, pitch, distance, fov); repeat for an axis of views")
     p.add_argument("--turntable", type=int, metavar="N",
                    help="N views a full turn apart for every cell: the sheet's columns, and one animated PNG per row")
+    p.add_argument("--turntable-format", choices=("png", "webp", "both"), default="png",
+                   help="turntables as animated PNG (default), animated WebP (lossless, smaller) or both")
     p.add_argument("--size", type=parse_size, default=(128, 128), metavar="WxH", help="size of each image (128x128)")
     p.add_argument("--time", type=finite_float, default=0.0, help="the clock (seconds) for every image")
     p.add_argument("--frames", type=int, default=1, help="frames run before each capture (default 1)")
@@ -84,7 +86,9 @@ def cmd_sweep(args: argparse.Namespace) -> int:
     progress = Progress(len(plan.cases), sys.stderr, 2, unit="image") if sys.stderr.isatty() else None
     start = time.perf_counter()
     try:
-        result = run_sweep(plan, folder, engine, on_done=progress.finished if progress else None)
+        formats = ("png", "webp") if args.turntable_format == "both" else (args.turntable_format,)
+        result = run_sweep(plan, folder, engine, on_done=progress.finished if progress else None,
+                           turntable_formats=formats)
     except ClusterError as exc:
         raise CliError(str(exc)) from None
     finally:

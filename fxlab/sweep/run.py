@@ -6,7 +6,8 @@ camera fields, size, time, frames), so a cell renders through `render_case` exac
 inputs and the renderer, which `sweep.json` records next to every image's SHA-256.
 
 Output folder: `images/NNNN.png`, `sheet.png` (the contact sheet), `index.html`, `sweep.json`
-and, with a turntable, `turntables/NNN.png` (one animated PNG per row of the sheet).
+and, with a turntable, `turntables/NNN.png` (one animated PNG per row of the sheet) and/or
+`turntables/NNN.webp` (the same frames as a lossless animated WebP).
 """
 
 from __future__ import annotations
@@ -122,7 +123,8 @@ def _error_tile(size: tuple[int, int]) -> np.ndarray:
     return tile
 
 
-def run_sweep(plan: SweepPlan, folder: Path, engine: Engine, on_done: Progress | None = None) -> SweepResult:
+def run_sweep(plan: SweepPlan, folder: Path, engine: Engine, on_done: Progress | None = None,
+              turntable_formats: Sequence[str] = ("png",)) -> SweepResult:  # fmt: skip
     """Render every cell and write the images, contact sheet, page and manifest into `folder`."""
     rendered = engine(plan.cases, on_done)
     folder = Path(folder)
@@ -159,7 +161,7 @@ def run_sweep(plan: SweepPlan, folder: Path, engine: Engine, on_done: Progress |
     result.files["page"] = folder / "index.html"
     atomic_write_text(result.files["page"], page)
     if plan.turntable:
-        result.files.update(_turntables(plan, rendered, folder))
+        result.files.update(_turntables(plan, rendered, folder, turntable_formats))
     manifest = {
         "effect": effect.name, "effect_root": str(effect.root), "preset": preset,
         "preset_path": str(plan.opened.preset_path) if plan.opened.preset_path else None,
@@ -171,13 +173,18 @@ def run_sweep(plan: SweepPlan, folder: Path, engine: Engine, on_done: Progress |
     return result
 
 
-def _turntables(plan: SweepPlan, rendered: Sequence[Rendered], folder: Path) -> dict[str, Path]:
+def _turntables(plan: SweepPlan, rendered: Sequence[Rendered], folder: Path,
+                formats: Sequence[str]) -> dict[str, Path]:  # fmt: skip
     out = {}
     steps = plan.turntable
     for row in range(math.ceil(len(rendered) / steps)):
         frames = [r.image if r.image is not None else _error_tile(plan.size)
                   for r in rendered[row * steps:(row + 1) * steps]]
-        out[f"turntable-{row}"] = imageio.save_animated_png(folder / "turntables" / f"{row:03d}.png", frames)
+        if "png" in formats:
+            out[f"turntable-{row}"] = imageio.save_animated_png(folder / "turntables" / f"{row:03d}.png", frames)
+        if "webp" in formats:
+            out[f"turntable-{row}-webp"] = imageio.save_animated_webp(folder / "turntables" / f"{row:03d}.webp",
+                                                                      frames)  # fmt: skip
     return out
 
 
