@@ -46,8 +46,8 @@ table {{ border-collapse: collapse; margin-top: 4px; }} th {{ text-align: left; 
 textarea {{ width: 100%; height: 14em; margin-top: 12px; background: #111; color: #eee; }}
 </style></head><body>
 <h1>{title}</h1><p>{summary}</p>
-<p>Click an image to copy its values as a preset (YAML): paste it into a preset file and open it with
-<code>fxlab open EFFECT --preset FILE</code>.</p>
+<p>Click an image to copy its values as a preset (YAML): press Ctrl+V in the workbench to see it there
+as unsaved edits, or paste it into a preset file and open it with <code>fxlab open EFFECT --preset FILE</code>.</p>
 <div class="grid">
 {figures}
 </div>

@@ -25,6 +25,7 @@ from fxlab.app.opening import OpenedEffect
 from fxlab.app.session import Session
 from fxlab.gl.present import UiDrawer, read_screen, wrap_window_context
 from fxlab.ui.backend import ImguiPlatform, open_window
+from fxlab.ui.clipboard import paste_from_clipboard
 from fxlab.ui.hooks import Hook
 from fxlab.ui.last_resort import LastResort
 from fxlab.ui.panels import LogPanel, PassesPanel, PresetsPanel, ViewerState
@@ -177,7 +178,7 @@ class Workbench:
     # -- UI -----------------------------------------------------------------------------------
 
     def _shortcuts(self) -> None:
-        """Ctrl+Z undo, Ctrl+Shift+Z / Ctrl+Y redo, Ctrl+S save, F12 screenshot, F5 reload."""
+        """Ctrl+Z undo, Ctrl+Shift+Z / Ctrl+Y redo, Ctrl+S save, F12 screenshot, F5 reload, Ctrl+V paste values."""
         if imgui.get_io().want_text_input:  # the text field has the keys (its own undo included)
             return
         m = self.session.model
@@ -194,6 +195,8 @@ class Workbench:
                 self.session.screenshot()
             elif key == glfw.KEY_F5:
                 self.session.reload_effect(["F5"])
+            elif ctrl and key == glfw.KEY_V:
+                paste_from_clipboard(self.session)
 
     def _layout(self) -> None:
         """Side panels scale with the window (within limits); the viewport takes the rest."""

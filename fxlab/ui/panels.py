@@ -9,6 +9,7 @@ from imgui_bundle import imgui
 
 from fxlab.app.session import Session
 from fxlab.gl.present import PreviewSettings
+from fxlab.ui.clipboard import paste_from_clipboard
 
 COLOURS = {
     "error": (1.0, 0.42, 0.38, 1.0),
@@ -58,6 +59,12 @@ class PresetsPanel:
         if imgui.is_item_hovered():
             imgui.set_tooltip("Save writes the current view (orbit, distance, target) into the preset;\n"
                               "loading the preset, fxlab render and the golden tests then use it")
+        if imgui.button("Paste values"):
+            paste_from_clipboard(s)
+        self._rect("paste")
+        if imgui.is_item_hovered():
+            imgui.set_tooltip("Ctrl+V: apply the values on the clipboard (a sweep page's cell, a preset's YAML\n"
+                              "or JSON) as unsaved edits; Undo drops them, Save as keeps them")
         imgui.separator()
         presets = s.presets()
         imgui.begin_child("##presetlist", (0, min(24 * max(len(presets), 1) + 8, 140)))
