@@ -10,6 +10,7 @@ now either saved or deliberately closed.
 
 from __future__ import annotations
 
+import contextlib
 import signal
 import sys
 import traceback
@@ -29,6 +30,12 @@ class Stopped(Exception):  # noqa: N818 - not an error: the process was told to 
     def __init__(self, number: int) -> None:
         super().__init__(signal.Signals(number).name)
         self.number = number
+
+
+def _say(text: str) -> None:
+    """To stderr, which after SIGHUP may be a terminal that is gone: then nothing is said."""
+    with contextlib.suppress(OSError, ValueError):
+        print(text, file=sys.stderr)
 
 
 def _raise_stopped(number: int, _frame: FrameType | None) -> None:
@@ -57,8 +64,7 @@ class LastResort:
             signal.signal(sig, handler)  # type: ignore[arg-type]
         if exc is None:
             if self.recovered is not None and recovery.discard_file(self.recovered):
-                print(f"fxlab open: removed the recovery file {self.recovered} (its values were applied)",
-                      file=sys.stderr)
+                _say(f"fxlab open: removed the recovery file {self.recovered} (its values were applied)")
             return False
         if isinstance(exc, KeyboardInterrupt):
             self.code = 130
@@ -68,8 +74,8 @@ class LastResort:
             self.keep(f"stopped by {exc}")
         elif isinstance(exc, Exception):
             self.code = 1
-            print("fxlab open: unexpected error in the workbench (please report it):", file=sys.stderr)
-            traceback.print_exception(exc, file=sys.stderr)
+            _say("fxlab open: unexpected error in the workbench (please report it):\n"
+                 + "".join(traceback.format_exception(exc)).rstrip())
             self.keep(f"the workbench stopped on an unexpected error ({type(exc).__name__}: {exc})")
         else:
             return False  # SystemExit and the like go on as they are
@@ -79,14 +85,14 @@ class LastResort:
         """Write the recovery preset when there is something unsaved; say what happened either way."""
         s = self.session
         if not s.model.dirty:
-            print(f"fxlab open: {why}; there were no unsaved values", file=sys.stderr)
+            _say(f"fxlab open: {why}; there were no unsaved values")
             return None
         try:
             path = recovery.write_recovery(s.effect.root, s.effect.name, s.model.params, dict(s.model.values),
                                            s.camera.view_state(), s.model.preset_name)  # fmt: skip
         except Exception as exc:  # noqa: BLE001 - the last resort must not raise over the error it handles
-            print(f"fxlab open: {why}; the unsaved values could not be kept: {exc}", file=sys.stderr)
+            _say(f"fxlab open: {why}; the unsaved values could not be kept: {exc}")
             return None
-        print(f"fxlab open: {why}; the unsaved values were kept in {path}; "
-              f"`fxlab open {self.ref} --recover` brings them back", file=sys.stderr)
+        _say(f"fxlab open: {why}; the unsaved values were kept in {path}; "
+             f"`fxlab open {self.ref} --recover` brings them back")
         return path

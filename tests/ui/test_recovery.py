@@ -128,3 +128,15 @@ def test_an_error_escaping_the_frame_loop_keeps_the_edits_and_discard_removes_th
                            "--quit-after", "0"], env=env, capture_output=True, text=True, timeout=60)  # fmt: skip
     assert done.returncode == 0, done.stderr
     assert "removed the recovery file" in done.stderr and not kept[0].exists()
+
+
+def test_ctrl_c_without_unsaved_edits_writes_nothing(tmp_path: Path, xvfb: str) -> None:
+    effect = copy_effect(tmp_path / "fx")
+    bench = Bench(tmp_path, xvfb, effect)
+    try:
+        bench.proc.send_signal(signal.SIGINT)
+        assert bench.proc.wait(timeout=20) == 130
+    finally:
+        bench.stop()
+    assert "interrupted; there were no unsaved values" in bench.said() and "Traceback" not in bench.said()
+    assert _kept(tmp_path) == []
