@@ -11,6 +11,7 @@ import os
 import re
 import subprocess
 import sys
+import time
 from collections.abc import Callable, Iterator
 from pathlib import Path
 
@@ -41,11 +42,13 @@ def clipboard(xvfb: str, text: str) -> Iterator[None]:
         proc.wait(timeout=10)
 
 
-def _click(xdo: Callable[..., None], st: dict, rect: list[float]) -> None:
+def _point(xdo: Callable[..., None], st: dict, rect: list[float], click: bool = False) -> None:
     wx, wy = st["window_pos"]
     x0, y0, x1, y1 = rect
     xdo("mousemove", str(int(wx + (x0 + x1) / 2)), str(int(wy + (y0 + y1) / 2)))
-    xdo("click", "1")
+    time.sleep(0.2)  # the move is seen in a frame of its own: a click with it could read as a drag
+    if click:
+        xdo("click", "1")
 
 
 def test_a_sweep_cell_pasted_into_the_workbench_shows_that_cell(tmp_path: Path, xvfb: str,
@@ -70,12 +73,13 @@ def test_a_sweep_cell_pasted_into_the_workbench_shows_that_cell(tmp_path: Path, 
     client = HookClient(hook, proc)
     try:
         st = client.wait_for(lambda s: s["rendered_frames"] >= 1 and s["rects"], timeout=60)
-        before = dict(st["values"])
+        before, before_camera = dict(st["values"]), dict(st["camera"])
         with clipboard(xvfb, copied[3]):
-            _click(xdo, st, st["image_rect"])  # keys reach the shortcuts, not a text field
+            _point(xdo, st, st["image_rect"])  # over the image, no text field active: keys reach the shortcuts
             xdo("key", "ctrl+v")
             st = client.wait_for(lambda s: s["values"]["rimPower"] == 7.0)
         assert st["values"]["keyIntensity"] == 2.5 and st["dirty"] and st["preset"] is None
+        assert st["camera"] == before_camera  # the sweep's view, so its image can be compared
         assert any(e["text"].startswith("pasted from a sweep of uitest") for e in st["log"])
         cell = np.asarray(Image.open(tmp_path / "sw" / "images" / "0003.png").convert("RGB"), dtype=np.int16)
         shown = client.viewport("paste-cell-3")
@@ -84,13 +88,13 @@ def test_a_sweep_cell_pasted_into_the_workbench_shows_that_cell(tmp_path: Path, 
 
         # the button, with values copied as bare JSON
         with clipboard(xvfb, '{"rimPower": 2.25, "wrap": 0.4}'):
-            _click(xdo, st, st["preset_rects"]["paste"])
+            _point(xdo, st, st["preset_rects"]["paste"], click=True)
             st = client.wait_for(lambda s: s["values"]["rimPower"] == 2.25)
         assert st["values"]["wrap"] == 0.4 and st["values"]["keyIntensity"] == before["keyIntensity"]
 
         # a preset of another effect changes nothing and says why
         with clipboard(xvfb, "effect: iris\nversion: 1\nvalues:\n  rimPower: 5\n"):
-            _click(xdo, st, st["image_rect"])
+            _point(xdo, st, st["image_rect"])
             xdo("key", "ctrl+v")
             st = client.wait_for(lambda s: any("paste values" in e["text"] and e["level"] == "error"
                                                for e in s["log"]))  # fmt: skip
