@@ -7,6 +7,8 @@ top-down, so every read and write here flips rows; nothing else in fxlab should.
 from __future__ import annotations
 
 import io
+import os
+import stat
 import warnings
 from pathlib import Path
 
@@ -100,6 +102,13 @@ def save_linear(path: str | Path, image_gl: np.ndarray) -> Path:
         data = np.asarray(image_gl)
         return save_npy(p, data if data.dtype == np.uint8 else data.astype(np.float32))
     raise ValueError(f"{p}: a linear image is written as .exr or .npy")
+def require_regular_file(path: str | Path, what: str = "image") -> None:
+    """Refuse a FIFO, device or socket before opening it: reading one blocks or never ends."""
+    mode = os.stat(path).st_mode  # a missing file raises FileNotFoundError, as open would
+    if not stat.S_ISREG(mode):
+        kind = ("a folder" if stat.S_ISDIR(mode) else "a FIFO" if stat.S_ISFIFO(mode)
+                else "a socket" if stat.S_ISSOCK(mode) else "a device")  # fmt: skip
+        raise ValueError(f"{path} is {kind}, not a regular file ({what}s are read from files)")
 
 
 def _open_checked(path: str | Path) -> Image.Image:
@@ -108,6 +117,7 @@ def _open_checked(path: str | Path) -> Image.Image:
     Pillow's decompression-bomb guard stops at about 179M pixels with an exception fxlab does
     not expect, below the 16384² that fxlab allows for any target; fxlab's limit replaces it.
     """
+    require_regular_file(path)
     limit = limits.IMAGE_PIXELS
     Image.MAX_IMAGE_PIXELS = limit.value
     try:
@@ -164,14 +174,34 @@ def load_cross(path: str | Path, components: int = 4) -> np.ndarray:
     return np.ascontiguousarray(np.stack(faces))
 
 
-def save_animated_png(path: str | Path, frames_gl: list[np.ndarray], frame_ms: int = 100) -> Path:
-    """Frames (GL order, same size) as one looping animated PNG, written atomically."""
+def _frames(frames_gl: list[np.ndarray]) -> list[Image.Image]:
     if not frames_gl:
         raise ValueError("an animation needs at least one frame")
-    images = [Image.fromarray(np.ascontiguousarray(to_uint8(np.asarray(f))[::-1]), "RGBA" if f.shape[2] == 4
-                              else "RGB") for f in frames_gl]
+    return [Image.fromarray(np.ascontiguousarray(to_uint8(np.asarray(f))[::-1]), "RGBA" if f.shape[2] == 4
+                            else "RGB") for f in frames_gl]
+
+
+def save_animated_png(path: str | Path, frames_gl: list[np.ndarray], frame_ms: int = 100) -> Path:
+    """Frames (GL order, same size) as one looping animated PNG, written atomically."""
+    images = _frames(frames_gl)
     buffer = io.BytesIO()
     images[0].save(buffer, format="PNG", save_all=True, append_images=images[1:], duration=frame_ms, loop=0)
+    p = Path(path)
+    p.parent.mkdir(parents=True, exist_ok=True)
+    atomic_write_bytes(p, buffer.getvalue())
+    return p
+
+
+def save_animated_webp(path: str | Path, frames_gl: list[np.ndarray], frame_ms: int = 100) -> Path:
+    """Frames as one looping animated WebP, lossless and exact (the 8-bit pixels of the PNG frames).
+
+    Smaller than APNG and played by every browser; libwebp merges a frame identical to the one
+    before it into a longer one, so a still turntable may hold fewer frames than it was given.
+    """
+    images = _frames(frames_gl)
+    buffer = io.BytesIO()
+    images[0].save(buffer, format="WEBP", save_all=True, append_images=images[1:], duration=frame_ms, loop=0,
+                   lossless=True, exact=True, quality=100, method=4)  # fmt: skip
     p = Path(path)
     p.parent.mkdir(parents=True, exist_ok=True)
     atomic_write_bytes(p, buffer.getvalue())

@@ -11,8 +11,8 @@ import time
 from pathlib import Path
 from typing import Any
 
-from fxlab.app.usage import CliError, parse_size
-from fxlab.commands.snapshot import _cluster, _jobs, _Progress, _timeout
+from fxlab.app.usage import CliError, finite_float, parse_size
+from fxlab.commands.snapshot import _cluster, _jobs, _timeout
 
 
 def register(subparsers: Any) -> None:
@@ -28,8 +28,10 @@ def register(subparsers: Any) -> None:
                    help="a camera view (orbit fields yaw, pitch, distance, fov); repeat for an axis of views")
     p.add_argument("--turntable", type=int, metavar="N",
                    help="N views a full turn apart for every cell: the sheet's columns, and one animated PNG per row")
+    p.add_argument("--turntable-format", choices=("png", "webp", "both"), default="png",
+                   help="turntables as animated PNG (default), animated WebP (lossless, smaller) or both")
     p.add_argument("--size", type=parse_size, default=(128, 128), metavar="WxH", help="size of each image (128x128)")
-    p.add_argument("--time", type=float, default=0.0, help="the clock (seconds) for every image")
+    p.add_argument("--time", type=finite_float, default=0.0, help="the clock (seconds) for every image")
     p.add_argument("--frames", type=int, default=1, help="frames run before each capture (default 1)")
     p.add_argument("--columns", type=int, metavar="N", help="images per row of the sheet (default: the last axis)")
     p.add_argument("--out", type=Path, metavar="DIR", help="output folder (default out/sweep-EFFECT)")
@@ -79,10 +81,14 @@ def cmd_sweep(args: argparse.Namespace) -> int:
         engine = dask_engine(args.scheduler, args.cluster or 0)
     else:
         engine = local_engine(args.jobs, args.timeout)
-    progress = _Progress(len(plan.cases), sys.stderr, 2) if sys.stderr.isatty() else None
+    from fxlab.app.progress import Progress
+
+    progress = Progress(len(plan.cases), sys.stderr, 2, unit="image") if sys.stderr.isatty() else None
     start = time.perf_counter()
     try:
-        result = run_sweep(plan, folder, engine, on_done=progress.finished if progress else None)
+        formats = ("png", "webp") if args.turntable_format == "both" else (args.turntable_format,)
+        result = run_sweep(plan, folder, engine, on_done=progress.finished if progress else None,
+                           turntable_formats=formats)
     except ClusterError as exc:
         raise CliError(str(exc)) from None
     finally:
