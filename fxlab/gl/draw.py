@@ -9,6 +9,7 @@ import moderngl
 import numpy as np
 
 from fxlab.gl import rawgl
+from fxlab.gl.multisample import set_alpha_to_coverage
 from fxlab.gl.program import Program
 
 # Interleaved layout of fxlab.scene.mesh.MeshData.interleaved(): name, float count.
@@ -111,6 +112,7 @@ class PassState:
     cull: str = "none"
     polygon_offset: tuple[float, float] | None = None
     color_mask: tuple[bool, bool, bool, bool] = (True, True, True, True)
+    alpha_to_coverage: bool = False  # the fragment's alpha picks the samples it covers (MSAA targets)
 
 
 def check_state(state: PassState) -> None:
@@ -146,6 +148,7 @@ def apply_state(ctx: moderngl.Context, fbo: Any, state: PassState, color_attachm
         flags |= moderngl.CULL_FACE
         ctx.cull_face = state.cull
     ctx.enable_only(flags)
+    set_alpha_to_coverage(ctx, state.alpha_to_coverage)
     # Each redundant set makes Mesa revalidate state at the next draw: set only what changed
     # (moderngl keeps the polygon offset and each framebuffer's masks, so the getters are cheap).
     offset = state.polygon_offset or (0.0, 0.0)

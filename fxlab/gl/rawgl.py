@@ -24,6 +24,7 @@ GL_DEPTH_COMPONENT = 0x1902
 GL_DEPTH_COMPONENT32F = 0x8CAC
 GL_FLOAT = 0x1406
 GL_TEXTURE_CUBE_MAP_SEAMLESS = 0x884F
+GL_SAMPLE_ALPHA_TO_COVERAGE = 0x809E
 GL_SAMPLER_CUBE_SHADOW = 0x8DC5  # moderngl 5.13 writes garbage into uniforms of this type
 
 
@@ -86,6 +87,10 @@ class _GL:
         self.get_shader_info_log.argtypes = [u, i, ctypes.POINTER(i), ctypes.c_char_p]
         self.delete_shader = lib.glDeleteShader
         self.delete_shader.argtypes = [u]
+        self.enable = lib.glEnable
+        self.enable.argtypes = [u]
+        self.disable = lib.glDisable
+        self.disable.argtypes = [u]
 
 
 @cache
@@ -259,3 +264,8 @@ def compile_error(stage: str, text: str) -> str | None:
         return buf.value.decode("utf-8", errors="replace")
     finally:
         g.delete_shader(shader)
+
+
+def set_capability(cap: int, on: bool) -> None:
+    """glEnable / glDisable of a capability moderngl has no flag for."""
+    (gl().enable if on else gl().disable)(cap)

@@ -38,6 +38,7 @@ class Targets:
     kind: str = "2d"
     faces: tuple[int, ...] = ()
     size: SizeSpec | None = None
+    samples: int = 1  # of every attachment (a pass that mixes counts is an error)
 
 
 def _wh(size: SizeSpec) -> tuple[object, ...]:
@@ -82,6 +83,7 @@ def _check_targets(d: Diagnostics, spec: EffectSpec, p: PassSpec) -> Targets:
     if len(sizes) > 1:
         listing = ", ".join(f"{r.name} ({r.size})" for r in attached)
         d.error(p.line_of("writes"), f"{who}: targets of different sizes in one pass: {listing}", ps)
+    samples = _check_samples(d, p, attached)
     layered = [r for r in colors if r.kind in ("2d_array", "3d")]
     if layered and p.layer is None:
         if any(r.kind == "3d" for r in layered):
@@ -112,7 +114,26 @@ def _check_targets(d: Diagnostics, spec: EffectSpec, p: PassSpec) -> Targets:
                                            f"{size} target", ps)  # fmt: skip
     if p.depth.test and depth is None:
         d.warning(p.line_of("depth"), f"{who}: depth test is on but the pass writes no depth target", ps)
-    return Targets(kind, faces, size)
+    return Targets(kind, faces, size, samples)
+
+
+def _check_samples(d: Diagnostics, p: PassSpec, attached: list[ResourceSpec]) -> int:
+    """One sample count per pass (GL's framebuffer rule); MSAA targets are never ping-ponged."""
+    ps, who = (p.name,), f"pass '{p.name}'"
+    counts = {r.samples for r in attached}
+    if len(counts) > 1:
+        listing = ", ".join(f"{r.name} ({r.samples} sample{'s' if r.samples > 1 else ''})" for r in attached)
+        d.error(p.line_of("writes"), f"{who}: its targets mix sample counts: {listing}; give every target "
+                                     "of one pass the same 'samples'", ps)  # fmt: skip
+    samples = max(counts, default=1)
+    both = [r.name for r in attached if r.multisampled and r.name in p.read_resources]
+    if both:
+        d.error(p.line_of("reads"), f"{who}: reads and writes the multisampled '{both[0]}'; ping-pong "
+                                    "needs single-sample targets", ps)  # fmt: skip
+    if p.alpha_to_coverage and samples == 1:
+        d.warning(p.line_of("alpha_to_coverage"), f"{who}: alpha_to_coverage does nothing on single-sample "
+                                                  "targets; give its targets 'samples'", ps)  # fmt: skip
+    return samples
 
 
 def _check_shaders(d: Diagnostics, spec: EffectSpec, p: PassSpec, iface: ShaderInterface) -> None:

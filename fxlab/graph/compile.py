@@ -17,7 +17,16 @@ from types import MappingProxyType
 from fxlab.graph.check import check_mesh_conditions, check_pass
 from fxlab.graph.errors import Diagnostics, did_you_mean
 from fxlab.graph.plan import Lifetime, Plan, PlannedPass, ShaderInterface
-from fxlab.graph.spec import COLOR_FORMATS, DEPTH_FORMATS, KINDS, ClearSpec, EffectSpec, ResourceSpec
+from fxlab.graph.spec import (
+    COLOR_FORMATS,
+    DEPTH_FORMATS,
+    KINDS,
+    MULTISAMPLE_KINDS,
+    SAMPLE_COUNTS,
+    ClearSpec,
+    EffectSpec,
+    ResourceSpec,
+)
 
 __all__ = ["compile_plan"]
 
@@ -205,7 +214,7 @@ def _not_cleared_by_first_writer(planned: list[PlannedPass]) -> set[str]:
 
 
 def _pool_key(r: ResourceSpec) -> tuple[object, ...]:
-    return (r.kind, r.format, r.size, r.layers, r.filter, r.wrap, r.mipmaps, r.compare)
+    return (r.kind, r.format, r.size, r.layers, r.filter, r.wrap, r.mipmaps, r.compare, r.samples)
 
 
 def _pool(resources: Mapping[str, ResourceSpec], lifetimes: Mapping[str, Lifetime],
@@ -267,6 +276,11 @@ def compile_plan(spec: EffectSpec, shaders: Mapping[str, ShaderInterface] | None
         formats = DEPTH_FORMATS if r.is_depth else COLOR_FORMATS
         if r.kind not in KINDS or r.format not in formats:
             d.error(r.line, f"resource '{name}': format '{r.format}' does not fit kind '{r.kind}'")
+        if r.samples not in SAMPLE_COUNTS or (r.multisampled and (r.kind not in MULTISAMPLE_KINDS or r.is_input
+                                                                   or r.persistent or r.format == "depth32f")):
+            d.error(r.line_of("samples"), f"resource '{name}': samples {r.samples} is not possible for a "
+                                          f"{'persistent ' if r.persistent else ''}{r.kind} {r.format} "
+                                          f"{'input' if r.is_input else 'target'}")  # fmt: skip
     used_names = {r for p in passes for r in (*p.writes, *p.read_resources)} | {spec.output, *keep}
     for name, r in res.items():
         if name not in used_names and not r.implicit:
@@ -297,7 +311,7 @@ def compile_plan(spec: EffectSpec, shaders: Mapping[str, ShaderInterface] | None
             pingpong=tuple(x for x in p.writes if x in p.read_resources) if p.repeat > 1 else (),
             clear=clear, depth_test=p.depth.test if p.depth.test is not None else p.depth_write is not None,
             target_kind=t.kind, first_writer_of=first, clear_targets=cleared, faces=t.faces,
-            target_size=t.size, previous_frame_reads=tuple(g.previous[i]),
+            target_size=t.size, previous_frame_reads=tuple(g.previous[i]), samples=t.samples,
         ))  # fmt: skip
     keep_res = {k for k in keep if k in res}
     touches = {i: {*passes[i].writes, *passes[i].read_resources} for i in order}

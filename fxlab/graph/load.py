@@ -23,12 +23,12 @@ _TOP_KEYS = ("name", "description", "output", "include_paths", "allow_outside", 
 _CAMERA_KEYS = ("type", "fov", "extent", "near", "far", "target", "distance", "yaw", "pitch", "up")
 _MESH_KEYS = ("generator", "file", "translate", "rotate", "scale", "enabled_by")
 _RESOURCE_KEYS = ("kind", "format", "size", "layers", "filter", "wrap", "mipmaps", "compare",
-                  "persistent", "file", "generator", "args", "clear")  # fmt: skip
+                  "persistent", "file", "generator", "args", "clear", "samples")  # fmt: skip
 _PASS_KEYS = ("name", "vertex", "geometry", "fragment", "defines", "draw", "writes", "reads", "clear",
               "blend", "depth", "cull", "polygon_offset", "color_mask", "viewport", "faces", "layer",
               "repeat", "enabled_by", "cube_origin", "cube_origin_param", "cube_near",
               "cube_far", "seamless", "polygon_offset_params", "seamless_param", "scene", "camera_near",
-              "camera_far")  # fmt: skip
+              "camera_far", "alpha_to_coverage")  # fmt: skip
 _USE_KEYS = ("chain", "group", "bind", "output", "values")
 _BLEND_KEYS = ("src", "dst", "op", "src_alpha", "dst_alpha", "op_alpha", "constant")
 _SNAPSHOT_KEYS = ("size", "tolerance")
@@ -181,11 +181,39 @@ def _resource(r: Reader, name: str, m: LinedDict) -> s.ResourceSpec:
         elif depth:
             r.err(m.line_of("clear"), f"{w}: 'clear' of a depth resource must be one number")
     lines = {k: m.line_of(k) for k in m}
+    samples = _samples(r, m, w, kind, str(fmt), is_input, persistent)
     return s.ResourceSpec(
         name, kind, str(fmt), size, layers or 1, r.choice(m, "filter", w, s.FILTERS, "linear"),
         r.choice(m, "wrap", w, s.WRAPS, "clamp"), r.bool_(m, "mipmaps", w, False), compare,
-        persistent, file, gen, plain(args or {}), m.line, clear, False, MappingProxyType(lines),
+        persistent, file, gen, plain(args or {}), m.line, clear, False, samples=samples, lines=MappingProxyType(lines),
     )  # fmt: skip
+
+
+def _samples(r: Reader, m: LinedDict, w: str, kind: str, fmt: str, is_input: bool, persistent: bool) -> int:
+    """`samples: 2|4|8`: an MSAA render target; refused where GL has no multisample renderbuffer for it."""
+    if "samples" not in m:
+        return 1
+    v, line = m["samples"], m.line_of("samples")
+    counts = ", ".join(map(str, s.SAMPLE_COUNTS))
+    if not isinstance(v, int) or isinstance(v, bool) or v not in s.SAMPLE_COUNTS:
+        r.err(line, f"{w}: 'samples' must be one of {counts} (samples per pixel), not {describe(v)}")
+        return 1
+    if v == 1:
+        return 1
+    if is_input:
+        r.err(line, f"{w}: 'samples' is for render targets; an input (file or generator) is not drawn into")
+    elif kind not in s.MULTISAMPLE_KINDS:
+        r.err(line, f"{w}: 'samples' is only for kind 2d or depth: GL has no multisample {kind} render "
+                    "target (render the faces or slices into a 2d target instead)")  # fmt: skip
+    elif persistent:
+        r.err(line, f"{w}: a persistent resource cannot have 'samples' (its samples are not kept across "
+                    "frames); resolve into a persistent target with a copy pass instead")  # fmt: skip
+    elif fmt == "depth32f":
+        r.err(line, f"{w}: 'samples' needs format depth24 for a depth target (its resolve copies into a "
+                    "depth24 texture)")  # fmt: skip
+    else:
+        return int(v)
+    return 1
 
 
 def _named(r: Reader, top: LinedDict, key: str) -> list[tuple[str, LinedDict]]:
@@ -467,6 +495,7 @@ def read_pass(r: Reader, item: object, line: int, index: int, output: str) -> s.
         polygon_offset_params=(po_params[0], po_params[1]) if po_params else None,
         seamless_param=seamless_param[0] if seamless_param else None,
         scene=scene, camera_near=_plane(r, m, "camera_near", w), camera_far=_plane(r, m, "camera_far", w),
+        alpha_to_coverage=r.bool_(m, "alpha_to_coverage", w, False),
         line=line, lines=MappingProxyType(lines),
     )  # fmt: skip
 

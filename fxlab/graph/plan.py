@@ -39,6 +39,7 @@ class PlannedPass:
     faces: tuple[int, ...] = ()  # cube faces drawn (cube targets only)
     target_size: SizeSpec | None = None  # the common size of the attachments
     previous_frame_reads: tuple[str, ...] = ()  # persistent resources read before this frame writes them
+    samples: int = 1  # > 1: drawn into the targets' MSAA renderbuffers, resolved after the pass
 
     @property
     def name(self) -> str:
@@ -182,7 +183,8 @@ class Plan:
                     "output" if name == e.output else "kept" if name in self.keep else "-")  # fmt: skip
             span = f"{life.first}..{life.last}" if life else "-"
             where = str(slot) if slot is not None else note
-            rows.append((name, r.kind, r.format, dims, _size(size), span, where))
+            fmt = f"{r.format} x{r.samples}" if r.multisampled else r.format
+            rows.append((name, r.kind, fmt, dims, _size(size), span, where))
         widths = [max(len(row[i]) for row in rows) for i in range(len(rows[0]))]
         for row in rows:
             lines.append("  " + "  ".join(c.ljust(w) for c, w in zip(row, widths, strict=True)).rstrip())
@@ -213,6 +215,10 @@ def _describe_pass(p: PlannedPass, source: str = "") -> list[str]:
         state.append(f"clear {'+'.join(parts)} ({', '.join(p.clear_targets)})")
     if p.depth_test:
         state.append(f"depth test {s.depth.func}" + ("" if s.depth.write else ", no depth write"))
+    if p.samples > 1:
+        state.append(f"{p.samples}x MSAA, resolved after the pass")
+    if s.alpha_to_coverage:
+        state.append("alpha to coverage")
     if s.blend is not None:
         b = s.blend
         state.append(f"blend {b.src}*src {b.op} {b.dst}*dst")

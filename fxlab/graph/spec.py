@@ -48,6 +48,8 @@ MAX_FACTOR = 8.0  # a size number up to this is a factor of the output size
 MAX_BYTES = 2 << 30  # 2 GiB of targets in total
 MAX_REPEAT = 4096
 CUBE_FACES = (0, 1, 2, 3, 4, 5)
+SAMPLE_COUNTS = (1, 2, 4, 8)  # `samples` of a 2d or depth target: MSAA renderbuffers resolved after each pass
+MULTISAMPLE_KINDS = ("2d", "depth")  # GL renderbuffers are 2d: no cube, array or 3d multisampling
 
 
 
@@ -99,6 +101,7 @@ class ResourceSpec:
     line: int = 0
     clear: tuple[float, ...] = ()  # initial contents of a persistent resource: 4 colour floats or 1 depth
     implicit: bool = False  # the implicit `output` resource
+    samples: int = 1  # > 1: passes draw into an MSAA renderbuffer, resolved into the texture after each pass
     lines: Mapping[str, int] = field(default_factory=_no_lines, compare=False, repr=False)
 
     def __post_init__(self) -> None:
@@ -139,9 +142,15 @@ class ResourceSpec:
         depth = size[2] if len(size) > 2 else (self.layers if self.kind in ("3d", "2d_array") else 1)
         return size[0], size[1], depth
 
+    @property
+    def multisampled(self) -> bool:
+        return self.samples > 1
+
     def byte_size(self, output: tuple[int, int]) -> int:
-        """GPU bytes of one texture of this resource (faces, layers and mip chain included)."""
+        """GPU bytes of one texture of this resource (faces, layers and mip chain included),
+        plus its multisample renderbuffer when it has `samples`."""
         w, h, d = self.dims(output)
+        msaa = w * h * self.samples * self.bytes_per_texel if self.multisampled else 0
         faces = 6 if self.is_cube else 1
         total = 0
         while True:
@@ -151,7 +160,7 @@ class ResourceSpec:
             w, h = max(1, w // 2), max(1, h // 2)
             if self.kind == "3d":
                 d = max(1, d // 2)
-        return total * faces * self.bytes_per_texel
+        return total * faces * self.bytes_per_texel + msaa
 
     def line_of(self, key: str) -> int:
         return self.lines.get(key, self.line)
@@ -246,6 +255,7 @@ class PassSpec:
     scene: str | None = None  # a chain pass re-rendering the host pass bound to this `scene` input
     camera_near: float | str | None = None  # the camera's near plane for this pass: a number or a float parameter
     camera_far: float | str | None = None  # the camera's far plane for this pass (None: the camera's own)
+    alpha_to_coverage: bool = False  # fragment alpha becomes MSAA sample coverage (multisampled targets only)
     line: int = 0
     lines: Mapping[str, int] = field(default_factory=_no_lines, compare=False, repr=False)
 

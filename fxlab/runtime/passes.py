@@ -85,6 +85,7 @@ def pass_state(planned: PlannedPass) -> PassState:
         cull=spec.cull,
         polygon_offset=spec.polygon_offset,
         color_mask=spec.color_mask,
+        alpha_to_coverage=spec.alpha_to_coverage and planned.samples > 1,
     )
 
 
@@ -117,6 +118,7 @@ class PassRunner:
         self._per_face = planned.target_kind == "cube" and not self.layered
         self._indices: list[int | None] = list(planned.faces) if self._per_face else [spec.layer]
         self._uses_builtins = bool(builtins)
+        self._msaa = planned.samples > 1  # the targets' MSAA renderbuffers, resolved after the draws
         # u_mouse may be declared vec2 (glslViewer): it then gets the pointer's xy
         self._mouse_xy = program.uniform_type("u_mouse") == ("2f", 1)
         # Ping-pong textures whose spare must first copy the resource: the pass leaves texels unwritten.
@@ -144,7 +146,7 @@ class PassRunner:
         res = env.resources
         for name in self.planned.first_writer_of:
             if not res.plan.resources[name].persistent:
-                res.fill(res.textures[name], res.plan.resources[name].initial_clear)
+                res.fill_resource(name, res.plan.resources[name].initial_clear)
                 res.written(name)
 
     def run(self, env: FrameEnv) -> None:
@@ -182,12 +184,16 @@ class PassRunner:
             base = self._context(env, (lead.width, lead.height), iteration) if self._uses_builtins else None
             self._bind(env, res)
             for index in self._indices:
-                target = res.target(colors, depth, index)
+                target = (res.multisample_target(list(spec.color_writes), spec.depth_write) if self._msaa
+                          else res.target(colors, depth, index))  # fmt: skip
                 self._explicit_clear(target, iteration, pingpong)
                 target.use(spec.viewport)
                 apply_state(self.ctx, target.fbo, self.state, target.colors)
                 face = base.for_face(index) if base is not None and self._per_face and index is not None else base
                 self._draw(face, env)
+            if self._msaa:
+                for name in spec.writes:
+                    res.resolve(name)
             for tex in colors:
                 tex.build_mipmaps()
             for name in pingpong:
@@ -255,9 +261,15 @@ class PassRunner:
         clear = self.planned.clear
         for name, tex in zip(spec.color_writes, colors, strict=True):
             if name in chosen and clear.color is not None:
-                res.fill(tex, clear.color)
+                if self._msaa:
+                    res.fill_resource(name, clear.color)
+                else:
+                    res.fill(tex, clear.color)
         if depth is not None and spec.depth_write in chosen and clear.depth is not None:
-            res.fill(depth, (clear.depth,))
+            if self._msaa and spec.depth_write is not None:
+                res.fill_resource(spec.depth_write, (clear.depth,))
+            else:
+                res.fill(depth, (clear.depth,))
 
     def _explicit_clear(self, target: Any, iteration: int, pingpong: frozenset[str]) -> None:
         """A `clear:` written on the pass covers its viewport on the face or layer it draws."""

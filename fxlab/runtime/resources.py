@@ -17,6 +17,7 @@ import numpy as np
 from fxlab import imageio, limits
 from fxlab.gl.context import GL_EXCEPTIONS
 from fxlab.gl.formats import get_format
+from fxlab.gl.multisample import MultisampleBuffer, create_multisample, multisample_target, resolve
 from fxlab.gl.targets import RenderTarget, clear_attachments, copy_target, create_target
 from fxlab.gl.textures import GpuTexture, create_texture
 from fxlab.graph.plan import Plan
@@ -169,6 +170,7 @@ class ResourceSet:
         self.textures: dict[str, GpuTexture] = {}  # resource -> its current texture
         self.spares: dict[str, GpuTexture] = {}  # second textures of ping-pong resources
         self.inputs: dict[str, GpuTexture] = {}
+        self.multisample: dict[str, MultisampleBuffer] = {}  # MSAA renderbuffers of resources with `samples`
         self._targets: dict[tuple[Any, ...], RenderTarget] = {}
         self._owner: dict[int, str] = {}  # id(shared texture) -> the pooled resource it holds now
         self._pooled = frozenset(plan.pool_slots)
@@ -181,6 +183,7 @@ class ResourceSet:
     def _allocate(self, root: Path) -> None:
         errors: list[str] = []
         slots: dict[int, GpuTexture] = {}
+        msaa_slots: dict[int, MultisampleBuffer] = {}
         pingpong = self.plan.pingpong
         for name, res in self.plan.resources.items():
             try:
@@ -190,8 +193,19 @@ class ResourceSet:
                 slot = self.plan.pool_slots.get(name)
                 if slot is not None and slot in slots:
                     self.textures[name] = slots[slot]
+                    if slot in msaa_slots:
+                        self.multisample[name] = msaa_slots[slot]
                     continue
                 size = texture_size(res, self.output_size)
+                if res.multisampled:
+                    where = f"resource '{name}' (effect.yaml:{res.line_of('samples')})"
+                    try:
+                        buf = create_multisample(self.ctx, res.format, (size[0], size[1]), res.samples, name)
+                    except _FAILURES as exc:
+                        raise ResourceError(f"{where}: {exc}") from None
+                    self.multisample[name] = buf
+                    if slot is not None:
+                        msaa_slots[slot] = buf
                 tex = self.textures[name] = allocate(self.ctx, res, size)
                 if slot is not None:
                     slots[slot] = tex
@@ -222,6 +236,35 @@ class ResourceSet:
             target = create_target(self.ctx, [(c, at(c)) for c in colors], (depth, at(depth)) if depth else None)
             self._targets[key] = target
         return target
+
+    def multisample_target(self, colors: list[str], depth: str | None) -> RenderTarget:
+        """The cached framebuffer over the MSAA renderbuffers of these resources."""
+        bufs = [self.multisample[c] for c in colors]
+        dbuf = self.multisample[depth] if depth is not None else None
+        key = ("msaa", tuple(id(b) for b in bufs), id(dbuf) if dbuf is not None else None)
+        target = self._targets.get(key)
+        if target is None:
+            target = self._targets[key] = multisample_target(self.ctx, bufs, dbuf)
+        return target
+
+    def resolve(self, name: str) -> None:
+        """Resolve the MSAA renderbuffer of `name` into its texture (colour averaged, depth copied)."""
+        tex, buf = self.textures[name], self.multisample[name]
+        if buf.fmt.depth:
+            resolve(self.multisample_target([], name), self.target([], tex, None))
+        else:
+            resolve(self.multisample_target([name], None), self.target([tex], None, None))
+
+    def fill_resource(self, name: str, value: tuple[float, ...]) -> None:
+        """`fill` the texture of `name` and, if it has one, its MSAA renderbuffer."""
+        self.fill(self.textures[name], value)
+        buf = self.multisample.get(name)
+        if buf is not None:
+            if buf.fmt.depth:
+                clear_attachments(self.multisample_target([], name), {}, float(value[0]))
+            else:
+                rgba = tuple(value) if len(value) == 4 else (float(value[0]),) * 4
+                clear_attachments(self.multisample_target([name], None), {0: rgba}, None)  # type: ignore[dict-item]
 
     def fill(self, tex: GpuTexture, value: tuple[float, ...]) -> None:
         """Set every texel of every face/layer: colour textures to an RGBA value, depth to value[0]."""
@@ -278,6 +321,9 @@ class ResourceSet:
             if id(tex) not in seen:
                 seen.add(id(tex))
                 tex.release()
+        for buf in {id(b): b for b in self.multisample.values()}.values():
+            buf.release()
         self.textures.clear()
         self.spares.clear()
         self.inputs.clear()
+        self.multisample.clear()
