@@ -43,7 +43,10 @@ resources:
   mikeCut:      {file: maps/mike_cut.png, format: r8, filter: nearest}
   mikeLength:   {file: maps/mike_length.png, format: r8}
   mikeColour:   {file: maps/mike_colour.png}
-  depth:        {kind: depth}
+  # 4x MSAA: the hair passes turn each ribbon's coverage alpha into samples (alpha to coverage);
+  # readers and the saved image get the resolved texture
+  output:       {samples: 4}
+  depth:        {kind: depth, samples: 4}
   mTable:       {generator: marschner_m, format: rgba32f, args: {size: 256, alpha_r: -7.5, beta_r: 7.5}}
   nTable:       {generator: marschner_n, format: rgba32f, args: {size: 64, eta: 1.55, absorption: 0.3}}
   # opacity shadow map: 16 slices, four per target (common/osm.glsl)
@@ -105,6 +108,8 @@ passes:
     reads: {strands: lunaPoints, strandData: lunaStrands, colourMap: lunaColour,
             osm0: osm0, osm1: osm1, osm2: osm2, osm3: osm3, mTable: mTable, nTable: nTable}
     writes: {color: [output], depth: depth}
+    alpha_to_coverage: true        # the fragment's alpha is the strand's pixel coverage
+    color_mask: [true, true, true, false]   # the picture stays opaque: alpha only picks samples
     enabled_by: "!beard"
   - name: hair_mike
     vertex: ribbon.vert
@@ -113,6 +118,8 @@ passes:
     reads: {strands: mikePoints, strandData: mikeStrands, colourMap: mikeColour,
             osm0: osm0, osm1: osm1, osm2: osm2, osm3: osm3, mTable: mTable, nTable: nTable}
     writes: {color: [output], depth: depth}
+    alpha_to_coverage: true        # the fragment's alpha is the strand's pixel coverage
+    color_mask: [true, true, true, false]   # the picture stays opaque: alpha only picks samples
     enabled_by: beard
 
 snapshot: {size: [256, 256]}

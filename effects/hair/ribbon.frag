@@ -11,6 +11,7 @@ in vec3 v_tangent;
 in vec3 v_worldPos;
 in vec3 v_colour;
 in float v_t;
+in float v_alpha;
 uniform vec3 u_cameraPosition;
 uniform float hairKd = 0.8;        // @range(0, 2) @group("Hair") @label("Diffuse Kd")
 uniform float hairKs = 0.35;       // @range(0, 2) @group("Hair") @label("Specular Ks")
@@ -47,9 +48,9 @@ void main() {
     vec3 base = v_colour * hairTint * mix(1.0 - rootDarken, 1.0, v_t);
     vec3 light = lightColor * hairShadow(v_worldPos);
     if (hairModel == 1) {
-        fragColor = vec4(base * ambient + marschner(T, L, V, base) * light * marschnerGain, 1.0);
+        fragColor = vec4(base * ambient + marschner(T, L, V, base) * light * marschnerGain, v_alpha);
         return;
     }
     vec2 kk = kajiyaKay(T, L, V, hairKd, hairKs, hairShine);
-    fragColor = vec4(base * (ambient + kk.x * light) + kk.y * light, 1.0);
+    fragColor = vec4(base * (ambient + kk.x * light) + kk.y * light, v_alpha);
 }

@@ -274,3 +274,38 @@ def test_an_edited_style_or_scalp_map_reloads_and_a_broken_style_keeps_the_last_
         assert np.array_equal(kept, after)
     finally:
         r.release()
+
+
+def _opaque(folder: Path) -> Path:
+    """The effect as it was before MSAA: single-sample targets, opaque ribbons."""
+    yaml = (folder / "effect.yaml").read_text()
+    for old in ("  output:       {samples: 4}\n", "{kind: depth, samples: 4}", "    alpha_to_coverage: true"):
+        assert old in yaml, old
+    yaml = yaml.replace("  output:       {samples: 4}\n", "").replace("{kind: depth, samples: 4}", "{kind: depth}")
+    yaml = yaml.replace("    alpha_to_coverage: true", "    alpha_to_coverage: false")
+    (folder / "effect.yaml").write_text(yaml)
+    return folder
+
+
+def test_msaa_and_alpha_to_coverage_make_the_strands_soft(gl_ctx: Any, tmp_path: Path) -> None:
+    """4x MSAA with coverage alpha brings a 1x hair render closer to a 4x4 supersampled one than opaque ribbons."""
+    from fxlab.graph.compile import compile_plan
+    from fxlab.runtime.render import render_effect
+    from fxlab.runtime.supersample import downsample
+
+    soft = load_effect(_copy(tmp_path / "soft", luna_strands=4096))
+    opaque = load_effect(_opaque(_copy(tmp_path / "opaque", luna_strands=4096)))
+    hair = compile_plan(soft.spec).planned("hair_luna")
+    assert hair is not None and hair.samples == 4 and hair.spec.alpha_to_coverage
+    size = (96, 96)
+
+    def linear(img: np.ndarray) -> np.ndarray:
+        c = img[..., :3].astype(np.float64) / 255.0
+        return np.where(c <= 0.04045, c / 12.92, ((c + 0.055) / 1.055) ** 2.4)
+
+    reference = linear(downsample(render_effect(opaque, size=(384, 384), ctx=gl_ctx).image, 4))
+    images = {name: render_effect(e, size=size, ctx=gl_ctx).image for name, e in (("opaque", opaque), ("msaa", soft))}
+    errors = {name: float(np.abs(linear(img) - reference).mean()) for name, img in images.items()}
+    print("hair: mean error vs 4x4 supersampled opaque ribbons:", errors)
+    assert errors["msaa"] < 0.85 * errors["opaque"], errors
+    assert images["msaa"][..., 3].min() == 255  # coverage alpha only picks samples: the picture stays opaque
