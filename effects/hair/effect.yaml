@@ -122,4 +122,14 @@ passes:
     color_mask: [true, true, true, false]   # the picture stays opaque: alpha only picks samples
     enabled_by: beard
 
+# The strand counts under the passes' timing line in the workbench: each hair's row in the points
+# target has alpha 1 (shown), 0 (hidden, still computed) or -1 (an unused row).
+readouts:
+  "Luna strands shown":       {count: lunaPoints, column: 0, channel: a, above: 0.5, enabled_by: "!beard"}
+  "Luna strands computed":    {count: lunaPoints, column: 0, channel: a, above: -0.5, enabled_by: "!beard"}
+  "Luna segments per strand": {mesh: lunaRibbons, arg: segments, enabled_by: "!beard"}
+  "Mike strands shown":       {count: mikePoints, column: 0, channel: a, above: 0.5, enabled_by: beard}
+  "Mike strands computed":    {count: mikePoints, column: 0, channel: a, above: -0.5, enabled_by: beard}
+  "Mike segments per strand": {mesh: mikeRibbons, arg: segments, enabled_by: beard}
+
 snapshot: {size: [256, 256]}

@@ -16,10 +16,14 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
+import numpy as np
+
 from fxlab import imageio
 from fxlab.app.logbook import LogBook, LogEntry, parse_messages
 from fxlab.app.opening import OpenedEffect, effect_presets, open_effect, preset_camera, read_preset
 from fxlab.app.params_model import ParamModel
+from fxlab.app.readouts import Readout
+from fxlab.app.readouts import evaluate as evaluate_readouts
 from fxlab.effects import Effect, EffectError, load_effect
 from fxlab.gl.present import bind_screen
 from fxlab.gl.timing import PassTiming
@@ -81,6 +85,7 @@ class Session:
         self.timings: list[PassTiming] = []
         self.skipped: list[str] = []  # passes the last frame left out (switched off, enabled_by off)
         self.render_ms = 0.0
+        self.readouts: list[Readout] = []  # the effect's `readouts:` on the last frame
         self.rendered_frames = 0
         self.reloads = 0
         self.last_reload: ReloadRecord | None = None
@@ -403,9 +408,20 @@ class Session:
         self.render_ms = (time.perf_counter() - t0) * 1000.0
         self.timings = result.timings
         self.skipped = list(result.skipped)
+        if self.effect.spec.readouts:
+            self.readouts = evaluate_readouts(self.effect.spec, self.model.values, self._read_back)
         self.rendered_frames += 1
         self._last_key = key
         return True
+
+    def _read_back(self, resource: str) -> np.ndarray | None:
+        """A resource's texels after the frame, or None when the renderer cannot give them (a readout shows '-')."""
+        if self.renderer is None:
+            return None
+        try:
+            return self.renderer.read(resource)
+        except RenderError:
+            return None
 
     def presented(self, now: float | None = None) -> None:
         """The window showed the latest render: completes a pending reload's latency record."""

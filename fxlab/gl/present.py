@@ -230,6 +230,7 @@ uniform float u_lo;
 uniform float u_hi;
 uniform int u_gray;   // 1: show the first channel as grey (depth, r-only formats)
 uniform int u_alpha;  // 1: show alpha as grey
+uniform int u_channel;  // 0..3: show that channel alone as grey (an opacity slice packed in RGBA); -1: all
 uniform int u_face;
 uniform float u_slice;
 uniform int u_cross;  // cube maps: 1 shows all six faces unfolded as a horizontal cross
@@ -265,6 +266,7 @@ void main() {
         return;
     }
     vec3 c = u_alpha == 1 ? vec3(texel.a) : (u_gray == 1 ? vec3(texel.r) : texel.rgb);
+    if (u_channel >= 0) c = vec3(texel[u_channel]);
     c = (c * exp2(u_exposure) - u_lo) / max(u_hi - u_lo, 1e-20);
     c = clamp(c, 0.0, 1.0);
     if (u_srgb == 1) c = mix(c * 12.92, 1.055 * pow(c, vec3(1.0 / 2.4)) - 0.055, step(0.0031308, c));
@@ -298,6 +300,7 @@ class PreviewSettings:
     lo: float = 0.0
     hi: float = 1.0
     alpha: bool = False
+    channel: int = -1  # 0..3 shows one channel as grey (RGBA-packed slices); -1 the colour (or alpha)
     cross: bool = False  # cube maps: every face at once, unfolded as a cross (else `face` alone)
     exposure: float = 0.0  # stops, applied before lo..hi
     srgb: bool = False  # encode for display after the lo..hi map
@@ -355,6 +358,7 @@ class ResourcePreview:
             values = {
                 "u_src": 0, "u_lo": float(settings.lo), "u_hi": float(settings.hi),
                 "u_gray": int(tex.fmt.depth or tex.fmt.components == 1), "u_alpha": int(settings.alpha),
+                "u_channel": _channel(tex, settings),
                 "u_face": int(settings.face) % 6,
                 "u_cross": int(settings.cross and tex.faces == 6),
                 "u_exposure": float(settings.exposure), "u_srgb": int(settings.srgb),
@@ -381,12 +385,20 @@ class ResourcePreview:
             self._target.release()
 
 
+def _channel(tex: GpuTexture, settings: PreviewSettings) -> int:
+    """The single channel shown, or -1; a channel the format lacks shows the colour."""
+    return settings.channel if 0 <= settings.channel < tex.fmt.components else -1
+
+
 def value_range(tex: GpuTexture, settings: PreviewSettings) -> tuple[float, float]:
     """Finite min and max of what the preview shows (for 'auto' float ranges)."""
     data = tex.read(settings.face if tex.faces == 6 and not settings.cross else None)
     if data.ndim == 4 and not (tex.faces == 6 and settings.cross):
         data = data[min(settings.slice, data.shape[0] - 1)]
-    if settings.alpha and data.shape[-1] == 4:
+    channel = _channel(tex, settings)
+    if channel >= 0:
+        data = data[..., channel : channel + 1]
+    elif settings.alpha and data.shape[-1] == 4:
         data = data[..., 3:]
     elif data.shape[-1] >= 3:
         data = data[..., :3]

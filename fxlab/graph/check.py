@@ -200,3 +200,23 @@ def check_mesh_conditions(d: Diagnostics, spec: EffectSpec, bool_params: Collect
         if cond is not None and cond not in bool_params:
             d.error(m.line, f"mesh '{m.name}': enabled_by '{m.enabled_by}' is not a bool parameter"
                             f"{did_you_mean(cond, bool_params)}")  # fmt: skip
+
+
+def check_readouts(d: Diagnostics, spec: EffectSpec, bool_params: Collection[str] | None) -> None:
+    """A readout counts a resource that exists, or shows an argument its mesh's generator has."""
+    for ro in spec.readouts:
+        who = f"readout '{ro.label}'"
+        if ro.resource is not None and ro.resource not in spec.resources:
+            hint = did_you_mean(ro.resource, spec.resources)
+            d.error(ro.line, f"{who}: counts unknown resource '{ro.resource}'{hint}")
+        if ro.mesh is not None:
+            mesh = spec.meshes.get(ro.mesh)
+            if mesh is None:
+                d.error(ro.line, f"{who}: unknown mesh '{ro.mesh}'{did_you_mean(ro.mesh, spec.meshes)}")
+            elif ro.arg is not None and ro.arg not in mesh.args:
+                d.error(ro.line, f"{who}: mesh '{ro.mesh}' has no generator argument '{ro.arg}'"
+                                 f"{did_you_mean(ro.arg, mesh.args)}")  # fmt: skip
+        cond = condition_param(ro.enabled_by) if ro.enabled_by is not None else None
+        if cond is not None and bool_params is not None and cond not in bool_params:
+            d.error(ro.line, f"{who}: enabled_by '{ro.enabled_by}' is not a bool parameter"
+                             f"{did_you_mean(cond, bool_params)}")  # fmt: skip

@@ -14,7 +14,7 @@ from dataclasses import dataclass
 from heapq import heappop, heappush
 from types import MappingProxyType
 
-from fxlab.graph.check import check_mesh_conditions, check_pass
+from fxlab.graph.check import check_mesh_conditions, check_pass, check_readouts
 from fxlab.graph.errors import Diagnostics, did_you_mean
 from fxlab.graph.plan import Lifetime, Plan, PlannedPass, ShaderInterface
 from fxlab.graph.spec import (
@@ -254,6 +254,10 @@ def compile_plan(spec: EffectSpec, shaders: Mapping[str, ShaderInterface] | None
     targets = [check_pass(d, spec, p, None if shaders is None else shaders.get(p.name), bool_params)
                for p in passes]  # fmt: skip
     check_mesh_conditions(d, spec, bool_params)
+    check_readouts(d, spec, bool_params)
+    # a counted resource must still hold its texels after the frame: kept, like `--pass`
+    counted = [ro.resource for ro in spec.readouts if ro.resource is not None and ro.resource in res]
+    keep = tuple(dict.fromkeys([*keep, *counted]))
     g = _build_graph(spec, d)
     out = res.get(spec.output)
     if out is None:

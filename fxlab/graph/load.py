@@ -19,7 +19,7 @@ from fxlab.yamlio import LinedDict, LinedList, YamlError
 from fxlab.yamlio import load as load_yaml
 
 _TOP_KEYS = ("name", "description", "output", "include_paths", "allow_outside", "defines", "camera",
-             "meshes", "resources", "passes", "snapshot", "inputs", "uses")  # fmt: skip
+             "meshes", "resources", "passes", "snapshot", "inputs", "uses", "readouts")  # fmt: skip
 _CAMERA_KEYS = ("type", "fov", "extent", "near", "far", "target", "distance", "yaw", "pitch", "up")
 _MESH_KEYS = ("generator", "file", "translate", "rotate", "scale", "enabled_by")
 _RESOURCE_KEYS = ("kind", "format", "size", "layers", "filter", "wrap", "mipmaps", "compare",
@@ -437,6 +437,34 @@ def _uses(r: Reader, top: LinedDict) -> tuple[s.UseSpec, ...]:
     return tuple(out)
 
 
+def _readouts(r: Reader, top: LinedDict) -> tuple[s.ReadoutSpec, ...]:
+    """`readouts:` LABEL: {count: RESOURCE, column: N, channel: r|g|b|a, above: X} or {mesh: NAME, arg: ARG}."""
+    block = r.mapping(top["readouts"], top.line_of("readouts"), "'readouts'") if "readouts" in top else None
+    out: list[s.ReadoutSpec] = []
+    for label, v in (block or {}).items():
+        line = block.line_of(label) if block is not None else 0
+        w = f"readout '{label}'"
+        m = r.mapping(v, line, w)
+        if m is None:
+            continue
+        cond = _condition(r, m, w)
+        if "count" in m:
+            r.keys(m, ("count", "column", "channel", "above", "enabled_by"), w)
+            res = r.str_(m, "count", w)
+            channel = r.choice(m, "channel", w, s.CHANNELS, "r")
+            above = r.num(m, "above", w, 0.0)
+            column = r.int_(m, "column", w, None, 0, s.MAX_SIDE - 1)
+            out.append(s.ReadoutSpec(str(label), resource=res, column=column, channel=s.CHANNELS.index(channel),
+                                     above=above, enabled_by=cond, line=line))  # fmt: skip
+        elif "mesh" in m:
+            r.keys(m, ("mesh", "arg", "enabled_by"), w)
+            out.append(s.ReadoutSpec(str(label), mesh=r.str_(m, "mesh", w), arg=r.str_(m, "arg", w, required=True),
+                                     enabled_by=cond, line=line))  # fmt: skip
+        else:
+            r.err(line, f"{w}: give 'count: RESOURCE' (texels above a value) or 'mesh: NAME' with 'arg'")
+    return tuple(out)
+
+
 def read_pass(r: Reader, item: object, line: int, index: int, output: str) -> s.PassSpec | None:
     """One entry of `passes`, or None when it is not even a mapping."""
     m = r.mapping(item, line, f"passes[{index}]")
@@ -550,6 +578,7 @@ def read_effect_spec(folder_or_yaml: Path) -> s.EffectSpec:
         r.err(top.line_of("description"), f"'description' must be a string, not {describe(description)}")
     defines, camera = r.defines(top, "effect.yaml"), _camera(r, top)
     inputs, uses = _inputs(r, top), _uses(r, top)
+    readouts = _readouts(r, top)
     for p in passes:
         if p.scene is not None and (inputs.get(p.scene) is None or inputs[p.scene].kind != "scene"):
             scenes = [n for n, i in inputs.items() if i.kind == "scene"]
@@ -565,5 +594,5 @@ def read_effect_spec(folder_or_yaml: Path) -> s.EffectSpec:
         meshes=MappingProxyType(meshes), resources=MappingProxyType(resources), passes=tuple(passes),
         snapshot=plain(snap or {}), warnings=r.diags.warnings,
         snapshot_source=top.get("snapshot"), snapshot_line=top.line_of("snapshot") if snap is not None else 0,
-        inputs=MappingProxyType(inputs), uses=uses,
+        inputs=MappingProxyType(inputs), uses=uses, readouts=readouts,
     )  # fmt: skip

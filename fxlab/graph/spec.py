@@ -347,6 +347,28 @@ class SubgraphSpec:
     defaults_at: Mapping[str, str] = field(default_factory=_empty)  # "FILE:LINE" of each of them
 
 
+CHANNELS = ("r", "g", "b", "a")
+
+
+@dataclass(frozen=True)
+class ReadoutSpec:
+    """A number the workbench shows beside the passes (`readouts:`), so counts need no script.
+
+    Either the texels of `resource` (one `column` of it, when given) whose `channel` is above
+    `above`, counted after each frame; or the generator argument `arg` of `mesh`.
+    """
+
+    label: str
+    resource: str | None = None
+    column: int | None = None
+    channel: int = 0  # index into CHANNELS
+    above: float = 0.0
+    mesh: str | None = None
+    arg: str | None = None
+    enabled_by: str | None = None  # a condition (see condition_holds); off: not shown
+    line: int = 0
+
+
 @dataclass(frozen=True)
 class EffectSpec:
     """A whole effect as declared; compile_plan turns it into a Plan without changing it."""
@@ -372,6 +394,7 @@ class EffectSpec:
     inputs: Mapping[str, InputSpec] = field(default_factory=_empty)  # a chain's inputs (docs/effect-format.md)
     uses: tuple[UseSpec, ...] = ()  # sub-graphs; load_effect_spec expands them into passes and resources
     subgraphs: tuple[SubgraphSpec, ...] = ()  # what the expansion added, outermost first
+    readouts: tuple[ReadoutSpec, ...] = ()  # counts the workbench shows (docs/effect-format.md#readouts)
 
     def origins(self) -> dict[str, tuple[str, str]]:
         """Pass name -> (file that declared it, where it is used) for passes that came from a sub-graph."""

@@ -105,6 +105,7 @@ class Hook:
                 v.resource = res
                 v.settings.face = int(cmd.get("face", 0))
                 v.settings.slice = int(cmd.get("slice", 0))
+                v.settings.channel = int(cmd.get("channel", -1))
                 v.auto_range = True
                 v._range_frame = -1
                 return {"ok": True}
@@ -171,5 +172,9 @@ class Hook:
             "watch_mode": s.watcher.mode if s.watcher else None,
             "want_text_input": bool(imgui.get_io().want_text_input),
             "passes": [p.spec.name for p in s.renderer.plan.passes] if s.renderer else [],
+            "readouts": dict(app.passes.readouts_drawn),  # label -> the text the passes panel drew
+            "viewer": {"resource": app.viewer.resource, "channel": app.viewer.settings.channel,
+                       "slice": app.viewer.settings.slice, "lo": app.viewer.settings.lo,
+                       "hi": app.viewer.settings.hi},
         })
         return out

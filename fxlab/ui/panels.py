@@ -9,6 +9,7 @@ from imgui_bundle import imgui
 
 from fxlab.app.session import Session
 from fxlab.gl.present import PreviewSettings
+from fxlab.ui.readouts_view import channel_combo, draw_readouts
 
 COLOURS = {
     "error": (1.0, 0.42, 0.38, 1.0),
@@ -126,6 +127,7 @@ class PassesPanel:
     def __init__(self, session: Session, viewer: ViewerState) -> None:
         self.session = session
         self.viewer = viewer
+        self.readouts_drawn: dict[str, str] = {}
 
     def draw(self) -> None:
         s = self.session
@@ -137,6 +139,7 @@ class PassesPanel:
         total = sum(t.gpu_ms for t in s.timings)
         method = s.timings[0].method if s.timings else ""
         imgui.text(f"{len(r.plan.passes)} passes, {total:.1f} ms {f'({method})' if method else ''}")
+        self.readouts_drawn = draw_readouts(s.readouts)
         for planned in r.plan.passes:
             name = planned.spec.name
             on = name not in s.disabled
@@ -190,7 +193,7 @@ class PassesPanel:
         st = v.settings
         imgui.separator()
         imgui.text(f"Viewing {v.resource}")
-        shown = (st.face, st.slice, st.alpha, st.cross)
+        shown, channel = (st.face, st.slice, st.alpha, st.cross), st.channel
         if tex.faces == 6:
             _, st.cross = imgui.checkbox("unfolded (cross)", st.cross)
             if not st.cross:
@@ -198,7 +201,8 @@ class PassesPanel:
         if tex.layers > 1:
             _, st.slice = imgui.slider_int("slice", st.slice, 0, tex.layers - 1)
         _, st.alpha = imgui.checkbox("alpha", st.alpha)
-        if (st.face, st.slice, st.alpha, st.cross) != shown:
+        st.channel = channel_combo(tex.fmt.components, st.channel)
+        if (st.face, st.slice, st.alpha, st.cross) != shown or st.channel != channel:
             v._range_frame = -1  # another face, slice or channel: its own auto range, even while paused
         if tex.fmt.is_float:
             _, st.exposure = imgui.slider_float("exposure (stops)", st.exposure, -10.0, 10.0, "%.1f")

@@ -162,3 +162,22 @@ def test_exposure_in_stops_and_the_srgb_encoding_follow_their_formulas(gl_ctx: A
     st = PreviewSettings(exposure=-2.0)
     assert value_range(hdr, st) == (0.0625, 1.0)  # the auto range of what the exposure gives
     preview.release()
+
+
+def test_one_channel_of_an_rgba_target_is_shown_alone_with_its_own_range(gl_ctx: Any) -> None:
+    """Opacity shadow slices are packed four to a texel: each channel can be viewed as grey by itself."""
+    preview = ResourcePreview(gl_ctx)
+    osm = create_texture(gl_ctx, "2d", "rgba32f", (4, 4), filter="nearest")
+    data = np.zeros((4, 4, 4), np.float32)
+    data[..., 0], data[..., 1], data[..., 2], data[..., 3] = 0.25, 0.5, 3.0, 1.0
+    data[0, 0, 2] = 1.0
+    osm.write(data)
+    for channel, value in enumerate((0.25, 0.5, 3.0, 1.0)):
+        assert _pixel(preview, osm, channel=channel, lo=0.0, hi=4.0).tolist() == [round(value / 4 * 255)] * 3
+    st = PreviewSettings(channel=2)
+    assert value_range(osm, st) == (1.0, 3.0)  # the auto range of that channel alone
+    assert _pixel(preview, osm, lo=0.0, hi=4.0).tolist() == [16, 32, 191]  # all channels: the colour
+    grey = create_texture(gl_ctx, "2d", "r32f", (4, 4))
+    grey.write(np.full((4, 4, 1), 2.0, np.float32))
+    assert _pixel(preview, grey, channel=3, lo=0.0, hi=4.0).tolist() == [128] * 3  # a channel it lacks: as it is
+    preview.release()
