@@ -48,6 +48,14 @@ def _size(text: str) -> tuple[int, int]:
     return parse_size(text)
 
 
+def _ss(text: str) -> int:
+    from fxlab.runtime.supersample import SS_FACTORS
+
+    if not text.isdigit() or int(text) not in SS_FACTORS:
+        raise argparse.ArgumentTypeError(f"must be one of {', '.join(map(str, SS_FACTORS))}, not {text!r}")
+    return int(text)
+
+
 def register(subparsers: Any) -> None:
     help_text = "render every effect x preset headlessly and compare with the golden images"
     p = subparsers.add_parser("snapshot", help=help_text, description=help_text + " (docs/testing.md)")
@@ -68,6 +76,9 @@ def register(subparsers: Any) -> None:
                          help="render on a Dask cluster of N worker processes started here")
     p.add_argument("--size", type=_size, metavar="WxH",
                    help="size for effects and presets that set no snapshot size (default 128x128)")
+    p.add_argument("--ss", type=_ss, default=None, metavar="N",
+                   help="supersample every case: render at N times the size and average N x N blocks (1, 2 "
+                   "or 4); with --update it is recorded per golden, and later runs render those goldens so")
     p.add_argument("--accept-renderer", action="store_true",
                    help="let goldens blessed on another renderer be advisory on the reference rasterizer too")
     p.add_argument("--golden-dir", type=Path, metavar="DIR", help="golden folder (default tests/golden)")
@@ -144,7 +155,7 @@ def cmd_snapshot(args: argparse.Namespace) -> int:
             default_size=size, report_dir=args.report, always_report=args.report is not None,
             on_start=progress.started if progress else None, on_done=progress.finished if progress else None,
             accept_renderer=args.accept_renderer,
-            engine=engine,
+            engine=engine, ss=args.ss,
         )
     except (SnapshotRefused, SnapshotSettingsError, ClusterError) as exc:
         print(f"fxlab snapshot: {exc}", file=sys.stderr)

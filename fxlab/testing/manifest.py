@@ -163,6 +163,11 @@ class Manifest:
             return False
         return bool(rec["sha256"] != file_sha256(png))
 
+    def ss_for(self, key: str) -> int:
+        """The supersampling a golden was blessed with (`fxlab snapshot --update --ss N`); 1 when none is recorded."""
+        raw = (self.goldens.get(key) or {}).get("ss", 1)
+        return raw if isinstance(raw, int) and not isinstance(raw, bool) and raw in (1, 2, 4) else 1
+
     def record(self, key: str, png: Path, current: Blessing, extra: dict[str, Any]) -> None:
         self.reference = current
         self.goldens[key] = {

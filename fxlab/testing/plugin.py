@@ -192,15 +192,20 @@ class Snapshot:
         `name` defaults to `<effect>/<preset>` (with the time/frame suffix of each case); the
         tolerance defaults to the effect's and preset's settings, and `tolerance` overrides keys.
         """
+        from dataclasses import replace
+
+        from fxlab.testing.manifest import Manifest
         from fxlab.testing.runner import render_case
 
         ctx = self._gl()
         outcomes = []
         for case in self.cases(effect, preset, size=size, tolerance=tolerance):
             key = case.key if name is None else name + case.name.removeprefix(case.preset or case.name)
+            case = replace(case, ss=Manifest(self.golden_dir).ss_for(key))  # as the golden was blessed
             rendered = render_case(case, ctx=ctx)
             details = {"effect": case.effect, "preset": case.preset, "case": case.name, "time": case.time,
-                       "frames": case.frames, "size": list(case.size), "test": self._request.node.nodeid}
+                       "frames": case.frames, "size": list(case.size), "test": self._request.node.nodeid,
+                       "ss": case.ss}
             outcomes.append(self._judge(key, rendered, case.tolerance, details))
         self._conclude(outcomes)
         return outcomes
@@ -232,7 +237,10 @@ class Snapshot:
                 pytest.fail(f"refusing to update {outcome.golden}: {why}; pass --fxlab-force to bless anyway",
                             pytrace=False)
             with Manifest.updating(self.golden_dir) as fresh:  # other xdist workers may bless too
-                bless(outcome, fresh, {k: details[k] for k in ("size", "time", "frames") if k in details})
+                extra: dict[str, Any] = {k: details[k] for k in ("size", "time", "frames") if k in details}
+                if details.get("ss", 1) != 1:
+                    extra["ss"] = details["ss"]
+                bless(outcome, fresh, extra)
         elif outcome.status in REPORTED:
             Report(self._state.report_dir).add(outcome)
             self._state.reported += 1

@@ -85,7 +85,7 @@ def render_case(case: Case, ctx: Any = None, cache: dict[Path, Any] | None = Non
             base = camera or OrbitCamera.from_spec(effect.spec.camera)
             camera = dataclasses.replace(base, **dict(case.camera))  # type: ignore[arg-type]
         inputs = FrameInputs(time=case.time, frame=0, camera=camera)
-        outcome = render_effect(effect, values, case.size, inputs, frames=case.frames, ctx=ctx)
+        outcome = render_effect(effect, values, case.size, inputs, frames=case.frames, ctx=ctx, ss=case.ss)
         out.image = as_rgba8(outcome.image)
         out.warnings = list(dict.fromkeys(warnings + outcome.warnings))
     except _known_errors() as exc:

@@ -54,6 +54,7 @@ class Case:
     # camera fields (yaw, pitch, distance, fov) -> value on top of the effect's camera.
     values: tuple[tuple[str, Value], ...] = ()
     camera: tuple[tuple[str, float], ...] = ()
+    ss: int = 1  # supersampling (render at ss times the size, average blocks): recorded per golden
 
     @property
     def key(self) -> str:
@@ -62,6 +63,7 @@ class Case:
     def describe(self) -> str:
         extra = [] if self.time == 0.0 else [f"t={self.time:g}"]
         extra += [] if self.frames == 1 else [f"{self.frames} frames"]
+        extra += [] if self.ss == 1 else [f"ss {self.ss}"]
         return self.key + (f" ({', '.join(extra)})" if extra else "")
 
 

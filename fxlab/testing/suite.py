@@ -7,7 +7,7 @@ aborting the run, so one broken effect never hides the state of the others.
 from __future__ import annotations
 
 from collections.abc import Callable, Sequence
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from pathlib import Path
 from typing import Any
 
@@ -109,6 +109,7 @@ def run_suite(
     on_done: Progress | None = None,
     accept_renderer: bool = False,
     engine: Callable[[Sequence[Case], Progress | None], list[Rendered]] | None = None,
+    ss: int | None = None,
 ) -> SuiteResult:
     """Render and judge every case; with `update`, bless failed, new and advisory ones.
 
@@ -117,8 +118,10 @@ def run_suite(
 
     `timeout` (seconds per case) renders in worker processes that are killed when a case runs
     past it (see render_cases). `engine` renders the cases instead (a Dask cluster: see
-    fxlab.testing.cluster), calling `on_done` as each finishes. The report (default out/snapshot-report) is written when
-    something is reported, or always with `always_report`.
+    fxlab.testing.cluster), calling `on_done` as each finishes. `ss` supersamples every case
+    (an update records it per golden); None renders each case as its golden was blessed. The
+    report (default out/snapshot-report) is written when something is reported, or always with
+    `always_report`.
     """
     from fxlab.gl.context import renderer_info
     from fxlab.runtime.render import shared_context
@@ -127,6 +130,7 @@ def run_suite(
     cases, loaded = collect_cases(refs, default_size)
     manifest = Manifest(golden_dir)
     manifest.accept_renderer = manifest.accept_renderer or accept_renderer
+    cases = [replace(c, ss=ss if ss is not None else manifest.ss_for(c.key)) for c in cases]
     current = Blessing.from_info(renderer_info(shared_context()).as_dict())  # GLUnavailable surfaces here
     forced = ""
     if update:
@@ -143,8 +147,12 @@ def run_suite(
     outcomes = []
     for case, r in zip(cases, rendered, strict=True):
         details = {"effect": case.effect, "preset": case.preset, "case": case.name, "time": case.time,
-                   "frames": case.frames, "size": list(case.size)}
-        outcomes.append(judge(case.key, r, golden_path(golden_dir, case.key), case.tolerance, manifest, details))
+                   "frames": case.frames, "size": list(case.size), "ss": case.ss}
+        outcome = judge(case.key, r, golden_path(golden_dir, case.key), case.tolerance, manifest, details)
+        blessed_ss = manifest.ss_for(case.key)
+        if case.ss != blessed_ss and outcome.golden.is_file():
+            outcome.notes.append(f"rendered at --ss {case.ss}; the golden was blessed at --ss {blessed_ss}")
+        outcomes.append(outcome)
     result = SuiteResult(outcomes, current, forced=forced)
     ok_effects = loaded - {c.effect for c in cases if c.problem}
     result.stale = _stale(golden_dir, cases, ok_effects)
@@ -164,6 +172,8 @@ def run_suite(
 def _apply_update(result: SuiteResult, manifest: Manifest, golden_dir: Path) -> None:
     for o in result.outcomes:
         extra: dict[str, Any] = {k: o.details[k] for k in ("size", "time", "frames") if k in o.details}
+        if o.details.get("ss", 1) != 1:
+            extra["ss"] = o.details["ss"]  # a plain run renders this golden supersampled again
         if o.status in REPORTED and o.rendered.error is None and o.rendered.image is not None:
             bless(o, manifest, extra)
         elif o.status == "passed" and o.key not in manifest.goldens and o.golden.is_file():
