@@ -23,6 +23,9 @@ uniform float limbusWidth = 0.01;  // @range(0, 0.05) @group("Cornea") @label("L
 uniform float eta = 0.727;         // @range(0.70, 0.76) @group("Cornea") @tip("1 / index of refraction of the cornea")
 uniform float specExponent = 4000.0;  // @range(500, 10000) @log @group("Cornea") @label("Specular exponent")
 uniform float specMultiplier = 6.0;   // @range(1, 10) @group("Cornea")
+/// @group("Cornea") @range(0, 4) @label("Specular antialiasing")
+/// @tip("Widens the pin-point highlight by the normal's variation within the pixel (0: off), so it does not flicker")
+uniform float specularAA = 1.0;
 uniform float f0 = 0.025;             // @range(0.02, 0.06) @group("Cornea") @label("Fresnel F0")
 uniform samplerCube envMap;
 uniform float envIntensity = 1.0;     // @range(0, 4) @group("Cornea") @label("Reflection intensity")
@@ -176,7 +179,8 @@ void main() {
     float shadowP = spotShadow(spotVP, pw);
     float shadowQ = beta > 0.0 ? spotShadow(spotVP, qw) : shadowP;
     vec3 Vw = -rd;
-    Surface sw = Surface(toWorld * s.N, toWorld * N, s.kd, s.ks, s.expo);  // lit in world space
+    vec2 lobe = antialiasedLobe(toWorld * s.N, s.expo, specularAA);  // the cornea's pin-point highlight, per pixel
+    Surface sw = Surface(toWorld * s.N, toWorld * N, s.kd, s.ks * lobe.y, lobe.x);  // lit in world space
     vec3 color = lightSurface(sw, mix(pw, qw, beta), pw, Vw, mix(shadowP, shadowQ, beta), shadowP);
 
     float F = f0 + (1.0 - f0) * pow(1.0 - max(dot(N, V), 0.0), 5.0);

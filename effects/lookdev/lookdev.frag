@@ -20,6 +20,9 @@ uniform float mapScale = 4.0;    // @range(1, 16) @step(1) @group("Surface")
 uniform float specExponent = 64.0;
 uniform float specStrength = 0.6;  // @range(0, 2) @group("Specular")
 uniform vec3 specColor = vec3(1.0, 0.95, 0.9);  // @color @group("Specular")
+/// @group("Specular") @range(0, 4) @label("Specular antialiasing")
+/// @tip("Widens the highlight by the normal's variation within the pixel (0: off)")
+uniform float specularAA = 1.0;
 
 /// @group("Rim") @tip("Suit layer 3 falloff: bias + scale * (1 - N.V)^power")
 uniform float rimBias = 0.05;   // @range(0, 1) @group("Rim")
@@ -72,7 +75,8 @@ void main() {
 
     vec3 light = keyColor * keyIntensity;
     vec3 diffuse = albedo * wrapDiffuse(N, L, wrap) * light;
-    vec3 specular = specColor * specStrength * blinnPhong(N, L, V, specExponent) * light;
+    vec2 lobe = antialiasedLobe(N, specExponent, specularAA);  // the highlight widened by N's variation in the pixel
+    vec3 specular = specColor * specStrength * lobe.y * blinnPhong(N, L, V, lobe.x) * light;
     float rim = rimFalloff(N, V, rimBias, rimScale, rimPower);
     vec3 lit = mix(diffuse + specular, rimColor * background(reflect(dir, N)) * 2.0, rim);
 

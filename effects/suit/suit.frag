@@ -87,8 +87,12 @@ uniform float lightWrap = 0.5;       // @group("Lights") @range(0, 1) @tip("Wrap
 /// @label("Show") @tip("Debug views are raw linear values (no exposure, no curve)")
 uniform int viewMode = 0;
 
-vec3 layer1Light(vec3 N, vec3 V, vec3 L, vec3 C, vec3 albedo, vec3 sheen) {
-    return C * (diffuseAmount * albedo * max(dot(N, L), 0.0) + sheen * blinnPhong(N, L, V, spec1Exponent));
+/// @group("View") @range(0, 4) @label("Specular antialiasing")
+/// @tip("Widens each highlight by the normal's variation within the pixel (0: off); keeps bumpy metal from sparkling")
+uniform float specularAA = 1.0;
+
+vec3 layer1Light(vec3 N, vec3 V, vec3 L, vec3 C, vec3 albedo, vec3 sheen, vec2 lobe) {
+    return C * (diffuseAmount * albedo * max(dot(N, L), 0.0) + sheen * lobe.y * blinnPhong(N, L, V, lobe.x));
 }
 
 void main() {
@@ -107,16 +111,18 @@ void main() {
     vec3 specCol = texture(specColorMap, uv).rgb;
     float noise = texture(specNoiseMap, uv * noiseFrequency).r;
     vec3 sheen = spec1Strength * amount * specCol * (1.0 + noiseAmount * (noise - 0.5));
+    vec2 lobe1 = antialiasedLobe(N1, spec1Exponent, specularAA);  // (exponent, energy factor) for this pixel
     vec3 layer1 = ambientColor * albedo
-        + layer1Light(N1, V, L1, light1Color * light1Power, albedo, sheen)
-        + layer1Light(N1, V, L2, light2Color * light2Power, albedo, sheen)
-        + layer1Light(N1, V, L3, light3Color * light3Power, albedo, sheen);
+        + layer1Light(N1, V, L1, light1Color * light1Power, albedo, sheen, lobe1)
+        + layer1Light(N1, V, L2, light2Color * light2Power, albedo, sheen, lobe1)
+        + layer1Light(N1, V, L3, light3Color * light3Power, albedo, sheen, lobe1);
 
     // Layer 2: Σ C_j metalColor BP(n2), no diffuse
-    vec3 layer2 = spec2Strength * metalColor * (
-          light4Color * light4Power * blinnPhong(N2, L4, V, spec2Exponent)
-        + light5Color * light5Power * blinnPhong(N2, L5, V, spec2Exponent)
-        + light6Color * light6Power * blinnPhong(N2, L6, V, spec2Exponent));
+    vec2 lobe2 = antialiasedLobe(N2, spec2Exponent, specularAA);
+    vec3 layer2 = spec2Strength * metalColor * lobe2.y * (
+          light4Color * light4Power * blinnPhong(N2, L4, V, lobe2.x)
+        + light5Color * light5Power * blinnPhong(N2, L5, V, lobe2.x)
+        + light6Color * light6Power * blinnPhong(N2, L6, V, lobe2.x));
 
     // Composited after layer 1, so it only shows where the ratio lets it: ratio 0 is layer 1 alone.
     float ratio = layerRatio * texture(ratioMap, uv).r;

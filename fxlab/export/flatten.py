@@ -31,6 +31,8 @@ def _resource(r: ResourceSpec) -> dict[str, Any]:
         out["persistent"] = True
         if r.clear:
             out["clear"] = r.clear[0] if r.is_depth else list(r.clear)
+    if r.multisampled:
+        out["samples"] = r.samples
     if r.file is not None:
         out["file"] = list(r.file) if len(r.file) > 1 else r.file[0]
     if r.generator is not None:
@@ -88,6 +90,7 @@ def _pass(p: PassSpec) -> dict[str, Any]:
         "layer": p.layer, "repeat": p.repeat if p.repeat > 1 else None, "enabled_by": p.enabled_by,
         "cube_origin": list(p.cube_origin) if p.cube_origin else None, "cube_origin_param": p.cube_origin_param,
         "camera_near": p.camera_near, "camera_far": p.camera_far,
+        "alpha_to_coverage": True if p.alpha_to_coverage else None,
     }  # fmt: skip
     out.update({k: v for k, v in optional.items() if v is not None})
     if (p.cube_near, p.cube_far) != (0.05, 100.0):

@@ -172,6 +172,7 @@ def _fold_conditions(job: ExportJob, doc: dict[str, Any], result: ExportResult) 
         if isinstance(seamless, str):
             raw["seamless"] = bool(values.get(seamless, True))
     removed.update({k: v for k, v in _fold_meshes(job, doc, result).items() if k not in removed})
+    _fold_readouts(job, doc)
     if not removed:
         return
     doc["passes"] = [raw for raw in doc["passes"] if raw.get("name") not in removed]
@@ -183,8 +184,27 @@ def _fold_conditions(job: ExportJob, doc: dict[str, Any], result: ExportResult) 
     doc["resources"] = resources
     for res in sorted(orphans):
         resources.setdefault(res, {})["persistent"] = True
+        resources[res].pop("samples", None)  # a persistent target has one sample; it only reads as cleared
     for name, why in removed.items():
         result.notes.append(f"pass '{name}' removed: {why}")
+
+
+def _fold_readouts(job: ExportJob, doc: dict[str, Any]) -> None:
+    """Readouts whose `enabled_by` is off go (with the meshes the bake removed); the others lose the condition."""
+    block = doc.get("readouts")
+    if not isinstance(block, dict):
+        return
+    values = dict(job.values)
+    meshes = doc.get("meshes") or {}
+    for label, raw in list(block.items()):
+        cond = raw.get("enabled_by") if isinstance(raw, dict) else None
+        gone = isinstance(raw, dict) and "mesh" in raw and raw["mesh"] not in meshes
+        if gone or (isinstance(cond, str) and not condition_holds(cond, values)):
+            del block[label]
+        elif isinstance(raw, dict):
+            raw.pop("enabled_by", None)
+    if not block:
+        doc.pop("readouts")
 
 
 def export_glsl(job: ExportJob, out_dir: Path) -> ExportResult:

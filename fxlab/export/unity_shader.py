@@ -161,6 +161,8 @@ def _state(p: PassSpec) -> list[str]:
         lines.append(f"ColorMask {mask}")
     if p.polygon_offset is not None:
         lines.append(f"Offset {p.polygon_offset[0]}, {p.polygon_offset[1]}")
+    if p.alpha_to_coverage:
+        lines.append("AlphaToMask On")  # effective where the camera's target has MSAA
     return lines
 
 

@@ -38,11 +38,19 @@ def _compare(job: ExportJob, folder: Path, ctx: Any) -> tuple[np.ndarray, np.nda
     baked = render_effect(baked_effect, {}, SIZE, ctx=ctx).image
     assert live.dtype == np.uint8 and live.shape == baked.shape
     diff = np.abs(live.astype(np.int16) - baked.astype(np.int16))
+    # Alpha to coverage turns alpha into whole samples: a constant folded in the bake that moves an
+    # alpha by one ulp across a sample threshold changes that pixel by a fraction of a strand's
+    # contrast. A few such channels are allowed where a pass uses it; anything more still fails.
+    coverage = any(p.alpha_to_coverage for p in job.effect.spec.passes)
+    stray = int((diff > 1).sum())
     if diff.max() > 1:
         FAILURES.mkdir(parents=True, exist_ok=True)
         imageio.save_png(FAILURES / f"{job.stem}_live.png", live)
         imageio.save_png(FAILURES / f"{job.stem}_baked.png", baked)
-    assert diff.max() <= 1, f"{job.stem}: {int((diff > 1).sum())} channels differ by more than 1 (up to {diff.max()})"
+    if coverage:
+        assert stray <= 0.0005 * diff.size and diff.max() <= 16, f"{job.stem}: {stray} differ (up to {diff.max()})"
+    else:
+        assert diff.max() <= 1, f"{job.stem}: {stray} channels differ by more than 1 (up to {diff.max()})"
     return live, baked
 
 

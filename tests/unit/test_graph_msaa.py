@@ -123,3 +123,16 @@ passes:
     assert plan.pool_slots["a"] != plan.pool_slots["b"]
     same = compile_plan(load_effect_spec(write_effect(tmp_path, text.replace("a: {samples: 4}", "a: {}"))))
     assert same.pool_slots["a"] == same.pool_slots["b"]  # without samples they would share
+
+
+def test_exports_carry_samples_and_alpha_to_coverage(tmp_path: Path) -> None:
+    """A flattened chain keeps its MSAA targets and pass state; the Unity pass asks for AlphaToMask."""
+    from fxlab.export.flatten import _pass, _resource
+    from fxlab.export.unity_shader import _state
+
+    spec = load_effect_spec(write_effect(tmp_path, SCENE))
+    assert _resource(spec.resources["output"])["samples"] == 4
+    assert "samples" not in _resource(spec.resources["blurred"])
+    scene, post = spec.passes
+    assert _pass(scene)["alpha_to_coverage"] is True and "alpha_to_coverage" not in _pass(post)
+    assert "AlphaToMask On" in _state(scene) and "AlphaToMask On" not in _state(post)

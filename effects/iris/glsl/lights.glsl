@@ -32,6 +32,20 @@ float blinn(vec3 N, vec3 L, vec3 V, float expo) {
     return pow(max(dot(N, normalize(L + V)), 0.0), expo);
 }
 
+// Specular antialiasing (Kaplanyan and Hoffman 2016, after Toksvig): a normal that varies within
+// a pixel widens the lobe the pixel sees. The Blinn-Phong exponent n is read as a roughness,
+// alpha^2 = 2 / (n + 2); the screen-space derivatives of N give the normal's variance over the
+// pixel, sigma^2 = (|dN/dx|^2 + |dN/dy|^2) / 8, and alpha^2 grows by min(2 strength sigma^2, 0.18).
+// Returns (n', (n' + 2) / (n + 2)): the widened exponent, and the factor that keeps the
+// unnormalised lobe's energy, so the pixel gets the mean of its highlight instead of a sparkle.
+// strength 0 returns (n, 1).
+vec2 antialiasedLobe(vec3 N, float n, float strength) {
+    vec3 dx = dFdx(N), dy = dFdy(N);
+    float a2 = min(2.0 / (n + 2.0) + min(strength * 0.25 * (dot(dx, dx) + dot(dy, dy)), 0.18), 1.0);
+    float widened = max(2.0 / a2 - 2.0, 0.0);
+    return vec2(widened, (widened + 2.0) / (n + 2.0));
+}
+
 // Spot radiance at a world point (cone with a soft edge), and the direction towards the spot.
 vec3 spotRadiance(vec3 world, out vec3 L) {
     L = normalize(spotPosition - world);
