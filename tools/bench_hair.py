@@ -60,7 +60,7 @@ def main() -> int:
     for preset, who, extra in CASES:
         values = _values(effect, preset, extra)
         full = bench_effect(ctx, effect, values, (w, h), frames=args.frames)
-        narrow = {**values, "hairWidth": 1e-5, "tipWidth": 1.0}
+        narrow = {**values, "hairWidth": 1e-5, "tipWidth": 1.0, "minPixels": 1e-3}  # not widened to a pixel
         thin = bench_effect(ctx, effect, narrow, (w, h), frames=args.frames)
         ms = {p.name: p.gpu_ms for p in full.passes}
         thin_ms = {p.name: p.gpu_ms for p in thin.passes}
