@@ -19,16 +19,16 @@ from fxlab.yamlio import LinedDict, LinedList, YamlError
 from fxlab.yamlio import load as load_yaml
 
 _TOP_KEYS = ("name", "description", "output", "include_paths", "allow_outside", "defines", "camera",
-             "meshes", "resources", "passes", "snapshot", "inputs", "uses")  # fmt: skip
+             "meshes", "resources", "passes", "snapshot", "inputs", "uses", "readouts")  # fmt: skip
 _CAMERA_KEYS = ("type", "fov", "extent", "near", "far", "target", "distance", "yaw", "pitch", "up")
 _MESH_KEYS = ("generator", "file", "translate", "rotate", "scale", "enabled_by")
 _RESOURCE_KEYS = ("kind", "format", "size", "layers", "filter", "wrap", "mipmaps", "compare",
-                  "persistent", "file", "generator", "args", "clear")  # fmt: skip
+                  "persistent", "file", "generator", "args", "clear", "samples")  # fmt: skip
 _PASS_KEYS = ("name", "vertex", "geometry", "fragment", "defines", "draw", "writes", "reads", "clear",
               "blend", "depth", "cull", "polygon_offset", "color_mask", "viewport", "faces", "layer",
               "repeat", "enabled_by", "cube_origin", "cube_origin_param", "cube_near",
               "cube_far", "seamless", "polygon_offset_params", "seamless_param", "scene", "camera_near",
-              "camera_far")  # fmt: skip
+              "camera_far", "alpha_to_coverage")  # fmt: skip
 _USE_KEYS = ("chain", "group", "bind", "output", "values")
 _BLEND_KEYS = ("src", "dst", "op", "src_alpha", "dst_alpha", "op_alpha", "constant")
 _SNAPSHOT_KEYS = ("size", "tolerance")
@@ -181,11 +181,39 @@ def _resource(r: Reader, name: str, m: LinedDict) -> s.ResourceSpec:
         elif depth:
             r.err(m.line_of("clear"), f"{w}: 'clear' of a depth resource must be one number")
     lines = {k: m.line_of(k) for k in m}
+    samples = _samples(r, m, w, kind, str(fmt), is_input, persistent)
     return s.ResourceSpec(
         name, kind, str(fmt), size, layers or 1, r.choice(m, "filter", w, s.FILTERS, "linear"),
         r.choice(m, "wrap", w, s.WRAPS, "clamp"), r.bool_(m, "mipmaps", w, False), compare,
-        persistent, file, gen, plain(args or {}), m.line, clear, False, MappingProxyType(lines),
+        persistent, file, gen, plain(args or {}), m.line, clear, False, samples=samples, lines=MappingProxyType(lines),
     )  # fmt: skip
+
+
+def _samples(r: Reader, m: LinedDict, w: str, kind: str, fmt: str, is_input: bool, persistent: bool) -> int:
+    """`samples: 2|4|8`: an MSAA render target; refused where GL has no multisample renderbuffer for it."""
+    if "samples" not in m:
+        return 1
+    v, line = m["samples"], m.line_of("samples")
+    counts = ", ".join(map(str, s.SAMPLE_COUNTS))
+    if not isinstance(v, int) or isinstance(v, bool) or v not in s.SAMPLE_COUNTS:
+        r.err(line, f"{w}: 'samples' must be one of {counts} (samples per pixel), not {describe(v)}")
+        return 1
+    if v == 1:
+        return 1
+    if is_input:
+        r.err(line, f"{w}: 'samples' is for render targets; an input (file or generator) is not drawn into")
+    elif kind not in s.MULTISAMPLE_KINDS:
+        r.err(line, f"{w}: 'samples' is only for kind 2d or depth: GL has no multisample {kind} render "
+                    "target (render the faces or slices into a 2d target instead)")  # fmt: skip
+    elif persistent:
+        r.err(line, f"{w}: a persistent resource cannot have 'samples' (its samples are not kept across "
+                    "frames); resolve into a persistent target with a copy pass instead")  # fmt: skip
+    elif fmt == "depth32f":
+        r.err(line, f"{w}: 'samples' needs format depth24 for a depth target (its resolve copies into a "
+                    "depth24 texture)")  # fmt: skip
+    else:
+        return int(v)
+    return 1
 
 
 def _named(r: Reader, top: LinedDict, key: str) -> list[tuple[str, LinedDict]]:
@@ -409,6 +437,34 @@ def _uses(r: Reader, top: LinedDict) -> tuple[s.UseSpec, ...]:
     return tuple(out)
 
 
+def _readouts(r: Reader, top: LinedDict) -> tuple[s.ReadoutSpec, ...]:
+    """`readouts:` LABEL: {count: RESOURCE, column: N, channel: r|g|b|a, above: X} or {mesh: NAME, arg: ARG}."""
+    block = r.mapping(top["readouts"], top.line_of("readouts"), "'readouts'") if "readouts" in top else None
+    out: list[s.ReadoutSpec] = []
+    for label, v in (block or {}).items():
+        line = block.line_of(label) if block is not None else 0
+        w = f"readout '{label}'"
+        m = r.mapping(v, line, w)
+        if m is None:
+            continue
+        cond = _condition(r, m, w)
+        if "count" in m:
+            r.keys(m, ("count", "column", "channel", "above", "enabled_by"), w)
+            res = r.str_(m, "count", w)
+            channel = r.choice(m, "channel", w, s.CHANNELS, "r")
+            above = r.num(m, "above", w, 0.0)
+            column = r.int_(m, "column", w, None, 0, s.MAX_SIDE - 1)
+            out.append(s.ReadoutSpec(str(label), resource=res, column=column, channel=s.CHANNELS.index(channel),
+                                     above=above, enabled_by=cond, line=line))  # fmt: skip
+        elif "mesh" in m:
+            r.keys(m, ("mesh", "arg", "enabled_by"), w)
+            out.append(s.ReadoutSpec(str(label), mesh=r.str_(m, "mesh", w), arg=r.str_(m, "arg", w, required=True),
+                                     enabled_by=cond, line=line))  # fmt: skip
+        else:
+            r.err(line, f"{w}: give 'count: RESOURCE' (texels above a value) or 'mesh: NAME' with 'arg'")
+    return tuple(out)
+
+
 def read_pass(r: Reader, item: object, line: int, index: int, output: str) -> s.PassSpec | None:
     """One entry of `passes`, or None when it is not even a mapping."""
     m = r.mapping(item, line, f"passes[{index}]")
@@ -467,6 +523,7 @@ def read_pass(r: Reader, item: object, line: int, index: int, output: str) -> s.
         polygon_offset_params=(po_params[0], po_params[1]) if po_params else None,
         seamless_param=seamless_param[0] if seamless_param else None,
         scene=scene, camera_near=_plane(r, m, "camera_near", w), camera_far=_plane(r, m, "camera_far", w),
+        alpha_to_coverage=r.bool_(m, "alpha_to_coverage", w, False),
         line=line, lines=MappingProxyType(lines),
     )  # fmt: skip
 
@@ -521,6 +578,7 @@ def read_effect_spec(folder_or_yaml: Path) -> s.EffectSpec:
         r.err(top.line_of("description"), f"'description' must be a string, not {describe(description)}")
     defines, camera = r.defines(top, "effect.yaml"), _camera(r, top)
     inputs, uses = _inputs(r, top), _uses(r, top)
+    readouts = _readouts(r, top)
     for p in passes:
         if p.scene is not None and (inputs.get(p.scene) is None or inputs[p.scene].kind != "scene"):
             scenes = [n for n, i in inputs.items() if i.kind == "scene"]
@@ -536,5 +594,5 @@ def read_effect_spec(folder_or_yaml: Path) -> s.EffectSpec:
         meshes=MappingProxyType(meshes), resources=MappingProxyType(resources), passes=tuple(passes),
         snapshot=plain(snap or {}), warnings=r.diags.warnings,
         snapshot_source=top.get("snapshot"), snapshot_line=top.line_of("snapshot") if snap is not None else 0,
-        inputs=MappingProxyType(inputs), uses=uses,
+        inputs=MappingProxyType(inputs), uses=uses, readouts=readouts,
     )  # fmt: skip

@@ -204,4 +204,22 @@ def test_single_channels_luminance_and_linearised_depth(gl_ctx: Any) -> None:
     assert img[1, 1, 0] == 0 and img[2, 2, 0] == 255  # near drawn point black, far one white
     assert linear_depth(0.5, 1.0, 3.0, perspective=False) == pytest.approx(2.0)
     assert linear_depth(0.0, 0.1, 100.0) == pytest.approx(0.1) and linear_depth(1.0, 0.1, 100.0) == pytest.approx(100)
+
+
+def test_one_channel_of_an_rgba_target_is_shown_alone_with_its_own_range(gl_ctx: Any) -> None:
+    """Opacity shadow slices are packed four to a texel: each channel can be viewed as grey by itself."""
+    preview = ResourcePreview(gl_ctx)
+    osm = create_texture(gl_ctx, "2d", "rgba32f", (4, 4), filter="nearest")
+    data = np.zeros((4, 4, 4), np.float32)
+    data[..., 0], data[..., 1], data[..., 2], data[..., 3] = 0.25, 0.5, 3.0, 1.0
+    data[0, 0, 2] = 1.0
+    osm.write(data)
+    for channel, value in zip(("red", "green", "blue", "alpha"), (0.25, 0.5, 3.0, 1.0), strict=True):
+        assert _pixel(preview, osm, channel=channel, lo=0.0, hi=4.0).tolist() == [round(value / 4 * 255)] * 3
+    st = PreviewSettings(channel="blue")
+    assert value_range(osm, st) == (1.0, 3.0)  # the auto range of that channel alone
+    assert _pixel(preview, osm, lo=0.0, hi=4.0).tolist() == [16, 32, 191]  # all channels: the colour
+    grey = create_texture(gl_ctx, "2d", "r32f", (4, 4))
+    grey.write(np.full((4, 4, 1), 2.0, np.float32))
+    assert _pixel(preview, grey, channel="red", lo=0.0, hi=4.0).tolist() == [128] * 3  # a one-channel format
     preview.release()
