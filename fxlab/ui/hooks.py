@@ -18,6 +18,7 @@ from typing import TYPE_CHECKING, Any
 from imgui_bundle import imgui
 
 from fxlab import imageio
+from fxlab.gl.present import CHANNELS
 from fxlab.params.values import ParamValueError, coerce_value
 
 if TYPE_CHECKING:
@@ -109,7 +110,10 @@ class Hook:
                 v.resource = res
                 v.settings.face = int(cmd.get("face", 0))
                 v.settings.slice = int(cmd.get("slice", 0))
-                v.settings.channel = str(cmd.get("channel", "rgb"))
+                channel = str(cmd.get("channel", "rgb"))  # the view row's channel
+                if channel not in CHANNELS:
+                    return {"ok": False, "error": f"no channel {channel!r} (one of {', '.join(CHANNELS)})"}
+                app.viewport.controls.channel = channel
                 v.auto_range = True
                 v._range_frame = -1
                 return {"ok": True}

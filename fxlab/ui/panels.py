@@ -11,7 +11,7 @@ from imgui_bundle import imgui
 from fxlab.app.session import Session
 from fxlab.gl.present import PreviewSettings
 from fxlab.ui.clipboard import paste_from_clipboard
-from fxlab.ui.readouts_view import channel_combo, draw_readouts
+from fxlab.ui.readouts_view import draw_readouts
 
 COLOURS = {
     "error": (1.0, 0.42, 0.38, 1.0),
@@ -203,7 +203,7 @@ class PassesPanel:
         st = v.settings
         imgui.separator()
         imgui.text(f"Viewing {v.resource}")
-        shown, channel = (st.face, st.slice, st.alpha, st.cross), st.channel
+        shown = (st.face, st.slice, st.alpha, st.cross)
         if tex.faces == 6:
             _, st.cross = imgui.checkbox("unfolded (cross)", st.cross)
             if not st.cross:
@@ -211,9 +211,8 @@ class PassesPanel:
         if tex.layers > 1:
             _, st.slice = imgui.slider_int("slice", st.slice, 0, tex.layers - 1)
         _, st.alpha = imgui.checkbox("alpha", st.alpha)
-        st.channel = channel_combo(tex.fmt.components, st.channel)
-        if (st.face, st.slice, st.alpha, st.cross) != shown or st.channel != channel:
-            v._range_frame = -1  # another face, slice or channel: its own auto range, even while paused
+        if (st.face, st.slice, st.alpha, st.cross) != shown:
+            v._range_frame = -1  # another face or slice: its own auto range, even while paused
         if tex.fmt.is_float:
             _, st.exposure = imgui.slider_float("exposure (stops)", st.exposure, -10.0, 10.0, "%.1f")
             _, st.srgb = imgui.checkbox("sRGB (show linear data as a picture)", st.srgb)

@@ -1,5 +1,7 @@
-"""The effect's readouts (`readouts:` in effect.yaml) under the passes' timing line, and the viewer's
-channel picker (one channel of an RGBA target alone: opacity shadow slices are packed four per texel)."""
+"""The effect's readouts (`readouts:` in effect.yaml) under the passes' timing line.
+
+One channel of a resource alone (an opacity shadow slice packed in RGBA) is the view row's channel
+buttons (fxlab/ui/view_controls.py)."""
 
 from __future__ import annotations
 
@@ -19,14 +21,3 @@ def draw_readouts(readouts: list[Readout]) -> dict[str, str]:
     if readouts:
         imgui.separator()
     return drawn
-
-
-def channel_combo(components: int, channel: str) -> str:
-    """A combo of the channels a format has (for more than one): fxlab.gl.present.CHANNELS names."""
-    if components < 2:
-        return "rgb"
-    names = ["rgb", "red", "green", "blue"][: components + 1] + (["alpha"] if components == 4 else [])
-    names += ["luminance"] if components >= 3 else []
-    current = names.index(channel) if channel in names else 0
-    _, picked = imgui.combo("channel", current, names)
-    return names[int(picked)]
