@@ -23,9 +23,12 @@ resources:
   diffuseTex: {kind: 2d, format: r8, generator: noise, args: {size: 128, frequency: 6}, wrap: repeat, mipmaps: true}
   env: {kind: cube, format: rgba16f, size: 96}          # unblurred radiance (rgb) + soft shadow mask (a)
   envDepth: {kind: depth_cube, size: 96}
-  blurX: {kind: cube, format: rgba16f, size: 96}        # pooled with blurY/env: two cubes ping-pong
-  blurY: {kind: cube, format: rgba16f, size: 96}
-  irradiance: {kind: cube, format: rgba16f, size: 96}   # blurred around X, Y and Z
+  # The blurs run on a 24x24 reduction of env: their 30-degree kernels keep nothing finer, and
+  # at 3.75 degrees a texel their 3-degree taps are neighbours, so they merge in pairs.
+  envSmall: {kind: cube, format: rgba16f, size: 24}     # env, 4x4 box-averaged
+  blurX: {kind: cube, format: rgba16f, size: 24}
+  blurY: {kind: cube, format: rgba16f, size: 24}
+  irradiance: {kind: cube, format: rgba16f, size: 24}   # blurred around X, Y and Z
   depth: {kind: depth, size: 1.0}
 
 passes:
@@ -49,20 +52,25 @@ passes:
     color_mask: [false, false, false, true]
     cube_origin_param: carriedPos
     cube_near: 0.01
-  # 3. three cylindrical blurs over all six faces (RGB and the shadow alpha alike)
+  # 3. the cube reduced to 24x24, then three cylindrical blurs over all six faces (RGB and the
+  #    shadow alpha alike)
+  - name: downsample
+    fragment: downsample.frag
+    reads: {u_source: env}
+    writes: [envSmall]
   - name: blur_x
     fragment: blur.frag
-    defines: {AXIS: 0}
-    reads: {u_source: env}
+    defines: {AXIS: 0, MERGE_TAPS: 1}
+    reads: {u_source: envSmall}
     writes: [blurX]
   - name: blur_y
     fragment: blur.frag
-    defines: {AXIS: 1}
+    defines: {AXIS: 1, MERGE_TAPS: 1}
     reads: {u_source: blurX}
     writes: [blurY]
   - name: irradiance
     fragment: blur.frag
-    defines: {AXIS: 2}
+    defines: {AXIS: 2, MERGE_TAPS: 1}
     reads: {u_source: blurY}
     writes: [irradiance]
   # 4. the camera view: room with the soft shadow, the character with indirect light, lamps

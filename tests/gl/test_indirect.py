@@ -23,9 +23,12 @@ from fxlab.scene.camera import cube_direction, cube_faces_for_directions, cube_t
 pytestmark = pytest.mark.gl
 
 DATA = Path(__file__).resolve().parent / "data"
-N = 96  # face size of every cube here
+N = 96  # face size of the radiance cubes
+SMALL = 24  # face size of the shipped effect's reduced and blurred cubes
 AXES = {"blur_x": np.array([1.0, 0.0, 0.0]), "blur_y": np.array([0.0, 1.0, 0.0]),
         "irradiance": np.array([0.0, 0.0, 1.0])}  # fmt: skip
+# the same three blurs in tests/gl/data/indirect_blur with MERGE_TAPS defined
+MERGED_AXES = dict(zip(("merged_x", "merged_y", "merged_z"), AXES.values(), strict=True))
 
 
 def _effect(name: str) -> Effect:
@@ -87,12 +90,29 @@ def test_mesh_index_counts_the_draw_list(gl_ctx: Any) -> None:
 # --- the blur ----------------------------------------------------------------------------------
 
 
-def blur_weights(half_angle_deg: float, taps: int, sigma_fraction: float) -> tuple[np.ndarray, np.ndarray]:
-    """The angles and normalised weights cube.glsl's cylinderBlur uses."""
+def blur_weights(half_angle_deg: float, taps: int, sigma_fraction: float,
+                 merged: bool = False) -> tuple[np.ndarray, np.ndarray]:  # fmt: skip
+    """The angles and normalised weights cube.glsl's cylinderBlur uses, or with `merged` those of
+    cylinderBlurMerged: side taps paired outwards from the centre, each pair one tap at the
+    pair's weight-averaged angle carrying both weights."""
     half = np.radians(half_angle_deg)
+    sigma = sigma_fraction * half
     k = np.arange(taps)
     phi = half * (2.0 * k / (taps - 1) - 1.0)
-    w = np.exp(-0.5 * (phi / (sigma_fraction * half)) ** 2)
+    w = np.exp(-0.5 * (phi / sigma) ** 2)
+    if merged:
+        centre, side = phi[taps // 2 :], w[taps // 2 :]  # the centre (odd taps) and one side
+        if taps % 2:
+            phi_m, w_m = [0.0], [1.0]
+            centre, side = centre[1:], side[1:]
+        else:
+            phi_m, w_m = [], []
+        for j in range(0, len(centre), 2):
+            pw = side[j : j + 2]
+            p = float(np.sum(pw * centre[j : j + 2]) / np.sum(pw))
+            phi_m += [p, -p]
+            w_m += [float(np.sum(pw))] * 2
+        phi, w = np.array(phi_m), np.array(w_m)
     return phi, w / w.sum()
 
 
@@ -107,41 +127,74 @@ BLUR = {"blurHalfAngle": 40.0, "blurTaps": 15, "blurSigma": 0.6}
 
 def test_constant_cube_stays_constant_through_every_pass(gl_ctx: Any) -> None:
     c = (0.25, 0.5, 0.75, 1.0)
-    caps = _run(gl_ctx, _effect("indirect_blur"), {**BLUR, "fillBias": c}, ["fill", *AXES])
-    for name in ("fill", *AXES):
+    caps = _run(gl_ctx, _effect("indirect_blur"), {**BLUR, "fillBias": c}, ["fill", *AXES, *MERGED_AXES])
+    for name in ("fill", *AXES, *MERGED_AXES):
         assert np.abs(caps[name] - np.array(c)).max() < 1e-5, name
 
 
-def test_linear_field_matches_the_closed_form_after_each_pass(gl_ctx: Any) -> None:
+@pytest.mark.parametrize("merged", [True, False])
+def test_linear_field_matches_the_closed_form_after_each_pass(gl_ctx: Any, merged: bool) -> None:
+    """Merged or not, a linear field comes out as the closed form of the kernel actually used."""
     b = np.array([0.5, 0.4, 0.6, 0.7])
     g = np.array([[0.3, -0.1, 0.05], [0.0, 0.25, -0.2], [-0.15, 0.1, 0.3], [0.1, 0.1, 0.1]])  # 4x3
     values = {**BLUR, "fillBias": tuple(b), "fillGainX": tuple(g[:, 0]), "fillGainY": tuple(g[:, 1]),
               "fillGainZ": tuple(g[:, 2])}  # fmt: skip
-    caps = _run(gl_ctx, _effect("indirect_blur"), values, ["fill", *AXES])
+    axes = MERGED_AXES if merged else AXES
+    caps = _run(gl_ctx, _effect("indirect_blur"), values, ["fill", *axes])
     d = cube_texel_directions(N)
     assert np.abs(caps["fill"] - (b + d @ g.T)).max() < 1e-5  # cubeFaceDirection matches GL's faces
-    phi, w = blur_weights(BLUR["blurHalfAngle"], BLUR["blurTaps"], BLUR["blurSigma"])
+    phi, w = blur_weights(BLUR["blurHalfAngle"], BLUR["blurTaps"], BLUR["blurSigma"], merged)
     m = np.eye(3)
-    for name, axis in AXES.items():
+    for name, axis in axes.items():
         m = m @ blur_matrix(axis, phi, w)  # out_n(d) = b + G M_1 ... M_n d
         err = np.abs(caps[name] - (b + d @ (g @ m).T)).max()
-        assert err < 1e-3, (name, err)
-    single = blur_matrix(AXES["blur_x"], phi, w)
-    assert np.abs(caps["blur_x"] - (b + d @ (g @ single).T)).max() < 1e-3
+        # 1.5e-4 measured; the other kernel's closed form misses by 3.3e-4 to 6.9e-4
+        assert err < 2.5e-4, (name, err)
+    first = next(iter(axes))
+    single = blur_matrix(axes[first], phi, w)
+    assert np.abs(caps[first] - (b + d @ (g @ single).T)).max() < 2.5e-4
+
+
+def test_reduced_cube_is_the_box_average_of_the_radiance_cube(gl_ctx: Any) -> None:
+    caps = _run(gl_ctx, _effect("indirect"), {}, ["shadow", "downsample"])
+    env, small = caps["shadow"], caps["downsample"]
+    f = N // SMALL
+    box = env.reshape(6, SMALL, f, SMALL, f, 4).mean(axis=(2, 4))
+    assert small.shape == (6, SMALL, SMALL, 4)
+    assert np.abs(small - box).max() < 2e-3 * max(1.0, float(np.abs(box).max()))  # rgba16f rounding
+
+
+def test_merged_taps_blur_as_the_one_fetch_per_tap_reference(gl_ctx: Any) -> None:
+    """effects/indirect's blurs with tap pairs merged against the same kernel fetched tap by
+    tap, on the room's radiance reduced to 24x24 as in the effect: within 3% of the range after
+    the first pass (sharp edges in its source; 2.2% measured) and 1.5% after all three (0.8%
+    measured). At 3.75 degree texels the 3 degree taps are neighbours; with 7 taps (10 degrees,
+    2.7 texels apart) the same comparison misses by 17% and 8.5%."""
+    passes = ["merged_x", "merged_z", "per_tap_x", "per_tap_z"]
+    for values, bounds in (({}, (0.03, 0.015)), ({"blurTaps": 7}, (0.1, 0.05))):
+        caps = _run(gl_ctx, _effect("indirect_merge"), values, passes)
+        errors = []
+        for merged, single in (("merged_x", "per_tap_x"), ("merged_z", "per_tap_z")):
+            ref = caps[single][..., :3]
+            errors.append(float(np.abs(caps[merged][..., :3] - ref).max() / (ref.max() - ref.min())))
+        if values:  # the sensitivity check: pairs of taps several texels apart do not merge
+            assert errors[0] > bounds[0] and errors[1] > bounds[1], errors
+        else:
+            assert 0.0 < errors[0] < bounds[0] and 0.0 < errors[1] < bounds[1], errors
 
 
 # --- seams -------------------------------------------------------------------------------------
 
 
-def _border_step(r: np.ndarray, c: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+def _border_step(r: np.ndarray, c: np.ndarray, n: int) -> tuple[np.ndarray, np.ndarray]:
     """One texel into the face from the border row/column (r, c) lies on."""
     if np.all(r == 0):
         return r + 1, c
-    if np.all(r == N - 1):
+    if np.all(r == n - 1):
         return r - 1, c
     if np.all(c == 0):
         return r, c + 1
-    assert np.all(c == N - 1)
+    assert np.all(c == n - 1)
     return r, c - 1
 
 
@@ -149,8 +202,9 @@ def edge_seam_ratios(cube: np.ndarray) -> dict[tuple[int, int], float]:
     """Per cube edge: median jump between the two border texels facing each other across it,
     over the median difference between each of them and its in-face neighbour one texel in."""
     ratios: dict[tuple[int, int], float] = {}
-    centre = (np.arange(N) + 0.5) / N
-    beyond = np.full(N, 1.0 + 0.5 / N)
+    n = cube.shape[1]
+    centre = (np.arange(n) + 0.5) / n
+    beyond = np.full(n, 1.0 + 0.5 / n)
     for face in range(6):
         for s, t in ((beyond, centre), (1.0 - beyond, centre), (centre, beyond), (centre, 1.0 - beyond)):
             other, so, to = cube_faces_for_directions(cube_direction(face, s, t))
@@ -158,13 +212,13 @@ def edge_seam_ratios(cube: np.ndarray) -> dict[tuple[int, int], float]:
             key = (min(face, int(other[0])), max(face, int(other[0])))
             if key in ratios:
                 continue
-            ra = np.clip((t * N).astype(int), 0, N - 1)
-            ca = np.clip((s * N).astype(int), 0, N - 1)
-            rb = np.clip((to * N).astype(int), 0, N - 1)
-            cb = np.clip((so * N).astype(int), 0, N - 1)
+            ra = np.clip((t * n).astype(int), 0, n - 1)
+            ca = np.clip((s * n).astype(int), 0, n - 1)
+            rb = np.clip((to * n).astype(int), 0, n - 1)
+            cb = np.clip((so * n).astype(int), 0, n - 1)
             a0, b0 = cube[face, ra, ca, :3], cube[int(other[0]), rb, cb, :3]
-            a1 = cube[face][_border_step(ra, ca)][:, :3]
-            b1 = cube[int(other[0])][_border_step(rb, cb)][:, :3]
+            a1 = cube[face][_border_step(ra, ca, n)][:, :3]
+            b1 = cube[int(other[0])][_border_step(rb, cb, n)][:, :3]
             jump = np.linalg.norm(a0 - b0, axis=-1)
             inside = np.concatenate([np.linalg.norm(a0 - a1, axis=-1), np.linalg.norm(b0 - b1, axis=-1)])
             ratios[key] = float(np.median(jump) / np.median(inside))
@@ -259,7 +313,7 @@ def test_cli_dumps_the_six_blurred_faces_as_floats(gl_ctx: Any, tmp_path: Path) 
     out = tmp_path / "c.npy"
     assert main(["render", "indirect", "--pass", "irradiance", "--raw", str(out), "--size", "64x48"]) == 0
     data = np.load(out)
-    assert data.shape == (6, N, N, 4) and data.dtype == np.float32
+    assert data.shape == (6, SMALL, SMALL, 4) and data.dtype == np.float32
     assert np.array_equal(data, _run(gl_ctx, _effect("indirect"), {}, ["irradiance"])["irradiance"])
 
 

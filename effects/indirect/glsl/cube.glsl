@@ -33,6 +33,7 @@ float blurWeight(float phi, float sigma) {
 
 // One cylindrical pass: out(d) = sum_k w_k src(Rot_axis(phi_k) d), weights normalised to 1.
 // No blur at the axis' poles (the rotation leaves them fixed), hence three passes X, Y, Z.
+// This is the reference: one fetch per tap.
 vec4 cylinderBlur(samplerCube src, vec3 d, vec3 axis, float halfAngle, int taps, float sigmaFraction) {
     int n = max(taps, 1);
     float sigma = max(sigmaFraction * halfAngle, 1e-4);
@@ -43,6 +44,42 @@ vec4 cylinderBlur(samplerCube src, vec3 d, vec3 axis, float halfAngle, int taps,
         float w = blurWeight(phi, sigma);
         sum += w * texture(src, rotateAround(d, axis, phi));
         total += w;
+    }
+    return sum / total;
+}
+
+// The same kernel with neighbouring taps merged in pairs (the bilinear trick): taps j and j+1
+// on one side of the centre become one fetch at their weight-averaged angle carrying both
+// weights, so n taps cost about n/2 fetches. Pairs are taken outwards from the centre on both
+// sides, keeping the kernel symmetric. Filtering is linear between texel centres, so a pair
+// whose taps lie within about a texel of each other reads what the two fetches would; the
+// blur therefore runs on a cube small enough that the taps are about a texel apart.
+vec4 cylinderBlurMerged(samplerCube src, vec3 d, vec3 axis, float halfAngle, int taps, float sigmaFraction) {
+    int n = max(taps, 1);
+    float sigma = max(sigmaFraction * halfAngle, 1e-4);
+    float step = n > 1 ? 2.0 * halfAngle / float(n - 1) : 0.0;
+    bool odd = (n % 2) == 1;
+    int side = n / 2;                 // taps on each side of the centre
+    float first = odd ? step : 0.5 * step;  // angle of the innermost side tap
+    vec4 sum = vec4(0.0);
+    float total = 0.0;
+    if (odd) {
+        sum = texture(src, d);
+        total = 1.0;  // blurWeight(0)
+    }
+    for (int j = 0; j < side; j += 2) {
+        float a = first + float(j) * step;
+        float wa = blurWeight(a, sigma);
+        float phi = a;
+        float w = wa;
+        if (j + 1 < side) {
+            float b = a + step;
+            float wb = blurWeight(b, sigma);
+            w = wa + wb;
+            phi = (wa * a + wb * b) / w;
+        }
+        sum += w * (texture(src, rotateAround(d, axis, phi)) + texture(src, rotateAround(d, axis, -phi)));
+        total += 2.0 * w;
     }
     return sum / total;
 }

@@ -1,5 +1,5 @@
 name: indirect_blur
-description: Test-only - a constant or linear field on a float cube through effects/indirect's three cylindrical blurs
+description: Test-only - a constant or linear field on a float cube through effects/indirect's three cylindrical blurs, one fetch per tap (blur_*, irradiance) and with merged tap pairs (merged_*)
 include_paths: [../../../../effects/indirect/glsl]
 allow_outside: true  # runs the shipped effect's own pass shaders from beside it
 resources:
@@ -7,6 +7,9 @@ resources:
   bx: {kind: cube, format: rgba32f, size: 96}
   by: {kind: cube, format: rgba32f, size: 96}
   bz: {kind: cube, format: rgba32f, size: 96}
+  mx: {kind: cube, format: rgba32f, size: 96}
+  my: {kind: cube, format: rgba32f, size: 96}
+  mz: {kind: cube, format: rgba32f, size: 96}
   output: {kind: 2d, format: rgba32f, size: [64, 32]}
 passes:
   - name: fill
@@ -27,6 +30,9 @@ passes:
     defines: {AXIS: 2}
     reads: {u_source: by}
     writes: [bz]
+  - {name: merged_x, fragment: ../../../../effects/indirect/blur.frag, defines: {AXIS: 0, MERGE_TAPS: 1}, reads: {u_source: src}, writes: [mx]}
+  - {name: merged_y, fragment: ../../../../effects/indirect/blur.frag, defines: {AXIS: 1, MERGE_TAPS: 1}, reads: {u_source: mx}, writes: [my]}
+  - {name: merged_z, fragment: ../../../../effects/indirect/blur.frag, defines: {AXIS: 2, MERGE_TAPS: 1}, reads: {u_source: my}, writes: [mz]}
   - name: view
     fragment: latlong.frag
     reads: {u_cube: bz}
