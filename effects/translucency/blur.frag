@@ -1,24 +1,22 @@
 // One axis of the separable 11x11 blur of the thickness map (R body, G bones blurred together,
 // so light seems to scatter around the bones). Pass `blur_x` runs it along x, `blur_y` along y.
+// The eleven taps arrive as six merged fetches from blur.vert (the bilinear trick).
 uniform sampler2D source;
 
-/// @group("Blur") @range(0, 0.5) @label("Kernel weights (11 taps)")
-/// @tip("Taps -5..5 of the separable kernel; the default is a Gaussian of sigma 2.5 px summing to 1")
-uniform float blurWeights[11] = float[](0.022191, 0.045589, 0.079811, 0.119065, 0.151361, 0.163966,
-                                        0.151361, 0.119065, 0.079811, 0.045589, 0.022191);
-/// @group("Blur") @range(0.25, 4) @label("Tap spacing (texels)")
-/// @tip("Distance between taps; 1 samples texel centres exactly")
-uniform float blurStep = 1.0;
-
+flat in vec4 v_fetches01;  // two (offset in texels along BLUR_AXIS, weight) pairs each
+flat in vec4 v_fetches23;
+flat in vec4 v_fetches45;
 out vec4 fragColor;
+
+vec2 fetch(vec2 offsetWeight, vec2 size) {
+    return offsetWeight.y * texture(source, (gl_FragCoord.xy + BLUR_AXIS * offsetWeight.x) / size).rg;
+}
 
 void main() {
     vec2 size = vec2(textureSize(source, 0));
-    vec2 sum = vec2(0.0);
-    for (int i = 0; i < 11; ++i) {
-        // a convolution, as scipy.ndimage.convolve1d: weight i applies to the texel 5 - i away
-        vec2 at = gl_FragCoord.xy + BLUR_AXIS * (float(5 - i) * blurStep);
-        sum += blurWeights[i] * texture(source, at / size).rg;  // CLAMP_TO_EDGE repeats the border
-    }
+    // a convolution, as scipy.ndimage.convolve1d: weight i applies to the texel 5 - i away;
+    // CLAMP_TO_EDGE repeats the border, as mode "nearest"
+    vec2 sum = fetch(v_fetches01.xy, size) + fetch(v_fetches01.zw, size) + fetch(v_fetches23.xy, size)
+             + fetch(v_fetches23.zw, size) + fetch(v_fetches45.xy, size) + fetch(v_fetches45.zw, size);
     fragColor = vec4(sum, 0.0, 0.0);
 }

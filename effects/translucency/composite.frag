@@ -5,6 +5,8 @@
 #include "common/skin.glsl"
 
 in vec2 v_uv;
+noperspective in vec4 v_rayNear;  // the view ray's near and far points (composite.vert)
+noperspective in vec4 v_rayFar;
 out vec4 fragColor;
 
 uniform sampler2D shaded;        // rgb: linear colour; a: distance from the eye to the surface, 0 = none
@@ -44,8 +46,8 @@ void main() {
         fragColor = vec4(clamp(surf.rgb, 0.0, 1.0), 1.0);
         return;
     }
-    vec3 o, d;
-    sceneRay(v_uv * 2.0 - 1.0, o, d);
+    vec3 o = v_rayNear.xyz / v_rayNear.w;
+    vec3 d = normalize(v_rayFar.xyz / v_rayFar.w - o);
     vec2 hit = rayToLight(o, d);
     float glow = exp(-pow(hit.x / glowRadius, 2.0)) + 0.015 * exp(-hit.x / (2.0 * glowRadius));
     vec3 light = hit.y > 0.0 ? glowStrength * glow * lightColor * lightIntensity : vec3(0.0);

@@ -81,11 +81,13 @@ passes:
     writes: [thick]
   # -- 11x11 blur as two separable passes ------------------------------------------------
   - name: blur_x
+    vertex: blur.vert
     fragment: blur.frag
     defines: {BLUR_AXIS: "vec2(1.0, 0.0)"}
     reads: {source: thick}
     writes: [blurX]
   - name: blur_y
+    vertex: blur.vert
     fragment: blur.frag
     defines: {BLUR_AXIS: "vec2(0.0, 1.0)"}
     reads: {source: blurX}
@@ -100,6 +102,7 @@ passes:
     cull: back
   # -- the light behind, the surface over it, tone curve ---------------------------------
   - name: composite
+    vertex: composite.vert
     fragment: composite.frag
     reads: {shaded: shaded, thicknessMap: thick, blurred: blurred}
     writes: [output]

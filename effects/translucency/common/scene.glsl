@@ -64,17 +64,25 @@ vec3 toCamera(vec3 p) {
 }
 
 // The world-space view ray through a point of the target given in NDC (x, y in [-1, 1]).
-void sceneRay(vec2 ndc, out vec3 origin, out vec3 dir) {
+// The view ray through ndc as two homogeneous points, on the near and the far plane. Both are
+// linear in ndc, so a vertex shader can compute them at the corners and let the rasteriser
+// interpolate them (noperspective) instead of inverting the matrix for every pixel.
+void sceneRayPoints(vec2 ndc, out vec4 nearH, out vec4 farH) {
     if (oracleSphere) {
-        origin = vec3(ndc * oracleHalfExtent(), ORACLE_EYE_Z);
-        dir = vec3(0.0, 0.0, -1.0);
+        nearH = vec4(ndc * oracleHalfExtent(), ORACLE_EYE_Z, 1.0);
+        farH = nearH - vec4(0.0, 0.0, 1.0, 0.0);
         return;
     }
     mat4 inv = inverse(u_viewProjection);
-    vec4 a = inv * vec4(ndc, -1.0, 1.0);
-    vec4 b = inv * vec4(ndc, 1.0, 1.0);
-    origin = a.xyz / a.w;
-    dir = normalize(b.xyz / b.w - origin);
+    nearH = inv * vec4(ndc, -1.0, 1.0);
+    farH = inv * vec4(ndc, 1.0, 1.0);
+}
+
+void sceneRay(vec2 ndc, out vec3 origin, out vec3 dir) {
+    vec4 nearH, farH;
+    sceneRayPoints(ndc, nearH, farH);
+    origin = nearH.xyz / nearH.w;
+    dir = normalize(farH.xyz / farH.w - origin);
 }
 
 // The point the light arrives from: the light itself, or the nearest point of the pillar.
