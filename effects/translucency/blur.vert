@@ -10,8 +10,8 @@
 uniform float blurWeights[11] = float[](0.022191, 0.045589, 0.079811, 0.119065, 0.151361, 0.163966,
                                         0.151361, 0.119065, 0.079811, 0.045589, 0.022191);
 /// @group("Blur") @range(0.25, 4) @label("Tap spacing (texels)")
-/// @tip("Distance between taps; at 1 the taps sample texel centres and pairs of them merge exactly into one filtered fetch; other spacings merge pairs approximately")
-uniform float blurStep = 1.0;
+/// @tip("Distance between taps, in texels of the half-size thickness map (0.5: one output pixel). Up to 1, both taps of a merged pair lie between the same two texel centres and the six fetches equal the eleven taps exactly; wider spacings merge pairs approximately")
+uniform float blurStep = 0.5;
 
 out vec2 v_uv;
 // the six fetches as (offset in texels along the axis, weight) pairs, two per vec4 (plain

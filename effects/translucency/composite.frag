@@ -37,7 +37,8 @@ void main() {
     ivec2 px = ivec2(gl_FragCoord.xy);
     vec4 surf = texelFetch(shaded, px, 0);
     if (debugView == VIEW_THICKNESS || debugView == VIEW_BLURRED || debugView == VIEW_BONES) {
-        vec2 tb = debugView == VIEW_THICKNESS ? texelFetch(thicknessMap, px, 0).rg : texelFetch(blurred, px, 0).rg;
+        // the maps are half the output size: read them filtered at this pixel's place
+        vec2 tb = debugView == VIEW_THICKNESS ? texture(thicknessMap, v_uv).rg : texture(blurred, v_uv).rg;
         float v = debugView == VIEW_BONES ? saturate(tb.g / boneMax) : normalisedThickness(tb.r, thicknessMin, thicknessMax);
         fragColor = vec4(vec3(v), 1.0);  // what the ramp and the bone term see
         return;

@@ -21,14 +21,17 @@ meshes:
   # The oracle scene: a unit sphere, whose thickness seen along z is 2 sqrt(1 - r^2).
   ball:  {generator: sphere, segments: [50, 50], radius: 1.0, enabled_by: oracleSphere}
 
+# The thickness is measured and blurred at half the output resolution: the blur keeps nothing
+# finer, and the fetches of the blur and the layer passes fall to a quarter. The blur's taps are
+# half a texel apart (blurStep 0.5), one output pixel, so its kernel keeps its size on screen.
 resources:
-  frontLayer: {format: r16f, filter: nearest}   # method A: nearest front face
-  backLayer:  {format: r16f, filter: nearest}   # method A: farthest back face
-  layerDepth: {kind: depth}
-  layerSums:  {format: rg32f, filter: nearest}  # method B: R body, G bones (always all layers)
-  thick:      {format: rg32f}                   # the thickness map: R body, G bones, world units
-  blurX:      {format: rg32f}
-  blurred:    {format: rg32f}
+  frontLayer: {format: r16f, filter: nearest, size: 0.5}   # method A: nearest front face
+  backLayer:  {format: r16f, filter: nearest, size: 0.5}   # method A: farthest back face
+  layerDepth: {kind: depth, size: 0.5}
+  layerSums:  {format: rg32f, filter: nearest, size: 0.5}  # method B: R body, G bones (always all layers)
+  thick:      {format: rg32f, size: 0.5}                   # the thickness map: R body, G bones, world units
+  blurX:      {format: rg32f, size: 0.5}
+  blurred:    {format: rg32f, size: 0.5}
   shaded:     {format: rgba16f, filter: nearest}  # linear colour; alpha = distance from the eye
   sceneDepth: {kind: depth}
   rampSkin:   {generator: ramp, format: rgba16f, args: {thin: [1.0, 0.75, 0.55], thick: [0.45, 0.03, 0.02]}}

@@ -48,7 +48,7 @@ vec3 rampColour(float t) {
 void main() {
     vec3 N = normalize(v_normal);
     vec3 P = v_worldPos;
-    vec2 tb = texture(blurredThickness, gl_FragCoord.xy / vec2(textureSize(blurredThickness, 0))).rg;
+    vec2 tb = texture(blurredThickness, gl_FragCoord.xy / u_resolution).rg;  // a half-size map, filtered
     float t = normalisedThickness(tb.r, thicknessMin, thicknessMax);
     vec3 ramp = rampColour(t);
     float vein = texture(veinMap, v_uv * veinTiling).r;

@@ -14,7 +14,7 @@ from typing import Any
 
 import numpy as np
 import pytest
-from scipy.ndimage import convolve1d
+from scipy.ndimage import convolve1d, map_coordinates
 
 from fxlab.app.opening import load_values
 from fxlab.effects import load_effect
@@ -36,6 +36,17 @@ def _radius(n: int) -> np.ndarray:
     """Distance from the view axis of each pixel centre of an n x n oracle render."""
     c = -HALF + 2 * HALF * (np.arange(n) + 0.5) / n
     return np.hypot(c[None, :], c[:, None])
+
+
+def _upsampled(half: np.ndarray, shape: tuple[int, ...]) -> np.ndarray:
+    """A half-size map as the full-size passes read it: a filtered (LINEAR, CLAMP) fetch at each
+    full-size pixel centre, as scipy map_coordinates order 1, mode "nearest"."""
+    h, w = shape[:2]
+    y = (np.arange(h) + 0.5) * half.shape[0] / h - 0.5
+    x = (np.arange(w) + 0.5) * half.shape[1] / w - 0.5
+    yy, xx = np.meshgrid(y, x, indexing="ij")
+    return np.stack([map_coordinates(half[..., c], (yy, xx), order=1, mode="nearest")
+                     for c in range(half.shape[2])], -1)  # fmt: skip
 
 
 def _oracle_values(**extra: object) -> dict[str, object]:
@@ -74,7 +85,7 @@ def _variant(tmp: Path, *, fp32_layers: bool = False, second_sphere: bool = Fals
         yaml = yaml.replace(old, new)
 
     if fp32_layers:
-        edit("{format: r16f, filter: nearest}", "{format: r32f, filter: nearest}")
+        edit("{format: r16f, filter: nearest, size: 0.5}", "{format: r32f, filter: nearest, size: 0.5}")
     if second_sphere:  # a half-size sphere behind the unit one, on the same view rays
         ball = "  ball:  {generator: sphere, segments: [50, 50], radius: 1.0, enabled_by: oracleSphere}\n"
         edit(ball, ball + "  ball2: {generator: sphere, segments: [50, 50], radius: 0.5, translate: [0, 0, -2],"
@@ -93,9 +104,9 @@ def test_oracle_sphere_thickness_through_the_cli(tmp_path: Path) -> None:
                     "--raw", str(raw), "--size", "256x256")  # fmt: skip
     assert res.returncode == 0, res.stderr
     t = np.load(raw)
-    assert t.shape == (256, 256, 2) and t.dtype == np.float32
+    assert t.shape == (128, 128, 2) and t.dtype == np.float32  # measured at half the output size
     assert np.isfinite(t).all()
-    r = _radius(256)
+    r = _radius(128)
     thick = t[..., 0].astype(np.float64)
     err = np.abs(thick - 2 * np.sqrt(np.clip(1 - r * r, 0, None)))
     assert err[r < 0.5].max() <= 0.006
@@ -107,7 +118,7 @@ def test_oracle_sphere_thickness_through_the_cli(tmp_path: Path) -> None:
 def test_methods_agree_on_a_convex_mesh(renderer: Renderer, tmp_path: Path, gl_ctx: Any) -> None:
     b = _frame(renderer, _oracle_values(allLayers=True), ["thickness"])["thickness"][..., 0]
     a16 = _frame(renderer, _oracle_values(allLayers=False), ["thickness"])["thickness"][..., 0]
-    r = _radius(128)
+    r = _radius(b.shape[0])
     inside = r < 0.97
     # Shipped A stores distances relative to the sphere's centre in fp16: each layer (|value| <= 1)
     # is off by at most one ulp, 2^-11 (llvmpipe truncates; measured 9.76e-4 for the pair at 256^2).
@@ -132,7 +143,7 @@ def test_two_spheres_on_one_ray(tmp_path: Path, gl_ctx: Any) -> None:
         a = _frame(rend, _oracle_values(allLayers=False), ["thickness"])["thickness"][..., 0]
     finally:
         rend.release()
-    r = _radius(128)
+    r = _radius(b.shape[0])
     big = np.sqrt(np.clip(1 - r * r, 0, None))
     small = np.sqrt(np.clip(0.25 - r * r, 0, None))
     both, one = r < 0.4, (r > 0.55) & (r < 0.9)
@@ -147,14 +158,44 @@ def test_two_spheres_on_one_ray(tmp_path: Path, gl_ctx: Any) -> None:
 
 
 def test_blur_is_scipy_separable_convolution(renderer: Renderer) -> None:
+    """At a one-texel step the six merged fetches are the eleven-tap convolution exactly."""
     rng = np.random.default_rng(8)
     weights = rng.uniform(0.0, 0.2, 11)  # asymmetric: a flipped or transposed kernel would show
-    out = _frame(renderer, {"blurWeights": tuple(float(w) for w in weights)}, ["thickness", "blur_y"])
+    out = _frame(renderer, {"blurWeights": tuple(float(w) for w in weights), "blurStep": 1.0}, ["thickness", "blur_y"])
     raw, blurred = out["thickness"], out["blur_y"]
     assert raw[..., 1].max() > 0.02, "the hand's bones should be in G"
     w32 = weights.astype(np.float32).astype(np.float64)  # what the uniform holds
     expected = convolve1d(convolve1d(raw, w32, axis=1, mode="nearest"), w32, axis=0, mode="nearest")
     assert np.abs(blurred - expected).max() <= 1e-5  # R32F targets (thick, blurX, blurred: rg32f)
+
+
+def _linear_taps(data: np.ndarray, weights: np.ndarray, step: float, axis: int) -> np.ndarray:
+    """sum_i w_i data(x + (5 - i) step) along one axis, read between texels linearly (CLAMP)."""
+    n = data.shape[axis]
+    out = np.zeros_like(data)
+    for i, w in enumerate(weights):
+        at = np.clip(np.arange(n) + (5 - i) * step, 0, n - 1)
+        lo = np.floor(at).astype(int)
+        hi = np.minimum(lo + 1, n - 1)
+        f = (at - lo).reshape([-1 if k == axis else 1 for k in range(data.ndim)])
+        out += w * (np.take(data, lo, axis=axis) * (1 - f) + np.take(data, hi, axis=axis) * f)
+    return out
+
+
+def test_half_texel_taps_merge_exactly_and_wider_ones_do_not(renderer: Renderer) -> None:
+    """The shipped step, half a texel (one output pixel): both taps of every merged pair lie
+    between the same two texel centres, so the six fetches equal the eleven taps read one by
+    one. At a step of 2 the pairs straddle texels and the merged blur departs from it."""
+    rng = np.random.default_rng(9)
+    weights = rng.uniform(0.0, 0.2, 11)
+    w32 = weights.astype(np.float32).astype(np.float64)
+    errors = {}
+    for step in (0.5, 2.0):
+        out = _frame(renderer, {"blurWeights": tuple(float(w) for w in weights), "blurStep": step},
+                     ["thickness", "blur_y"])  # fmt: skip
+        expected = _linear_taps(_linear_taps(out["thickness"], w32, step, 1), w32, step, 0)
+        errors[step] = np.abs(out["blur_y"] - expected).max() / np.abs(expected).max()
+    assert errors[0.5] <= 1e-5 and errors[2.0] > 1e-3, errors
 
 
 # -- shading terms ------------------------------------------------------------------------
@@ -165,7 +206,8 @@ def test_ramp_lookup_follows_the_generator(renderer: Renderer, ramp_set: str) ->
     """Skin is the two-colour ramp: lerp(thin, thick, t); Wax has a middle stop."""
     vals = {"debugView": "Ramp", "rampSet": ramp_set, "thicknessMin": 0.02, "thicknessMax": 0.22}
     out = _frame(renderer, vals, ["blur_y", "shade"])
-    shade, blurred = out["shade"], out["blur_y"]
+    shade = out["shade"]
+    blurred = _upsampled(out["blur_y"], shade.shape)
     covered = shade[..., 3] > 0
     t = np.clip((blurred[..., 0] - 0.02) / 0.20, 0.0, 1.0)[covered]
     assert t.min() < 0.1 and t.max() == 1.0 and 0.2 < np.median(t) < 0.9, "t should span the ramp"
@@ -242,7 +284,7 @@ def test_bones_darken_only_where_they_are(renderer: Renderer) -> None:
     off = _frame(renderer, {**base, "boneStrength": 0.0}, ["blur_y", "shade"])
     on = _frame(renderer, {**base, "boneStrength": 1.0}, ["shade"])["shade"]
     covered = off["shade"][..., 3] > 0
-    bones = off["blur_y"][..., 1] / 0.08  # boneMax
+    bones = _upsampled(off["blur_y"], on.shape)[..., 1] / 0.08  # boneMax
     ratio = on[..., 0][covered] / np.maximum(off["shade"][..., 0][covered], 1e-6)
     expected = 1.0 - np.clip(bones[covered], 0, 1)
     assert np.abs(ratio - expected).max() <= 4e-3
@@ -253,7 +295,7 @@ def test_veins_fade_where_the_flesh_is_thick(renderer: Renderer) -> None:
     out = _frame(renderer, {"debugView": "Veins", "veinStrength": 1.0, "thicknessMax": 0.2},
                  ["blur_y", "shade"])  # fmt: skip
     covered = out["shade"][..., 3] > 0
-    t = np.clip(out["blur_y"][..., 0] / 0.2, 0, 1)
+    t = np.clip(_upsampled(out["blur_y"], out["shade"].shape)[..., 0] / 0.2, 0, 1)
     veins = out["shade"][..., 0]
     assert (veins[covered & (t >= 1.0)] == 0.0).all()
     thin, mid = covered & (t < 0.5), covered & (t > 0.5) & (t < 1.0)
