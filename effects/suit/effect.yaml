@@ -7,10 +7,12 @@ camera:
   distance: 3.8
   yaw: 16
   pitch: 5
+# The detail given is what a 1920x1080 render needs; `lod_error` lowers it for smaller outputs
+# while the meshes stay within half a pixel of it (fxlab.runtime.lod).
 meshes:
-  hero: {generator: character, height: 1.8, arm_angle: 24, detail: 48}
-  ball: {generator: sphere, radius: 0.4, segments: [64, 48], translate: [0.95, 0.62, -0.2]}
-  ring: {generator: torus, major: 0.55, minor: 0.06, segments: [96, 24], translate: [0.95, 0.62, -0.2], rotate: [62, 0, 24]}
+  hero: {generator: character, height: 1.8, arm_angle: 24, detail: 48, lod_error: 0.5}
+  ball: {generator: sphere, radius: 0.4, segments: [64, 48], translate: [0.95, 0.62, -0.2], lod_error: 0.5}
+  ring: {generator: torus, major: 0.55, minor: 0.06, segments: [96, 24], translate: [0.95, 0.62, -0.2], rotate: [62, 0, 24], lod_error: 0.5}
 resources:
   hdr: {format: rgba16f}             # the suit in linear light: the studio cube is HDR
   depth: {kind: depth, format: depth24}

@@ -44,6 +44,8 @@ def _mesh(m: MeshSpec) -> dict[str, Any]:
     out.update(translate=list(m.translate), rotate=list(m.rotate), scale=list(m.scale))
     if m.enabled_by:
         out["enabled_by"] = m.enabled_by
+    if m.lod_error is not None:
+        out["lod_error"] = m.lod_error
     return out
 
 

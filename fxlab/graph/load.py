@@ -21,7 +21,7 @@ from fxlab.yamlio import load as load_yaml
 _TOP_KEYS = ("name", "description", "output", "include_paths", "allow_outside", "defines", "camera",
              "meshes", "resources", "passes", "snapshot", "inputs", "uses")  # fmt: skip
 _CAMERA_KEYS = ("type", "fov", "extent", "near", "far", "target", "distance", "yaw", "pitch", "up")
-_MESH_KEYS = ("generator", "file", "translate", "rotate", "scale", "enabled_by")
+_MESH_KEYS = ("generator", "file", "translate", "rotate", "scale", "enabled_by", "lod_error")
 _RESOURCE_KEYS = ("kind", "format", "size", "layers", "filter", "wrap", "mipmaps", "compare",
                   "persistent", "file", "generator", "args", "clear")  # fmt: skip
 _PASS_KEYS = ("name", "vertex", "geometry", "fragment", "defines", "draw", "writes", "reads", "clear",
@@ -73,6 +73,12 @@ def _mesh(r: Reader, name: str, m: LinedDict) -> s.MeshSpec:
         args = {k: plain(v) for k, v in m.items() if k not in _MESH_KEYS}  # generator arguments
     else:
         r.keys(m, _MESH_KEYS, w)
+    lod: float | None = None
+    if "lod_error" in m:
+        lod = r.num(m, "lod_error", w, 0.0, lo=0.0, open_lo=True)
+        if gen is None or not ({"detail", "segments"} & set(args)):
+            r.err(m.line_of("lod_error"), f"{w}: 'lod_error' needs a generator given 'detail' or 'segments' "
+                                           "(what the level of detail lowers)")  # fmt: skip
     if file is not None:
         if not file.lower().endswith(_MESH_EXTS):
             r.err(m.line_of("file"), f"{w}: '{file}' is not an OBJ or glTF/GLB file")
@@ -80,7 +86,7 @@ def _mesh(r: Reader, name: str, m: LinedDict) -> s.MeshSpec:
     return s.MeshSpec(name, gen, file, MappingProxyType(args), r.vec3(m, "translate", w, (0.0, 0.0, 0.0)),
                       r.vec3(m, "rotate", w, (0.0, 0.0, 0.0)),
                       r.vec3(m, "scale", w, (1.0, 1.0, 1.0), scalar_ok=True), m.line,
-                      enabled_by=_condition(r, m, w))  # fmt: skip
+                      enabled_by=_condition(r, m, w), lod_error=lod)  # fmt: skip
 
 
 def _condition(r: Reader, m: LinedDict, w: str) -> str | None:

@@ -276,6 +276,9 @@ class MeshSpec:
     scale: tuple[float, float, float] = (1.0, 1.0, 1.0)
     line: int = 0
     enabled_by: str | None = None  # a condition (see condition_holds); off: passes skip this mesh
+    # level of detail: the generator's `detail` / `segments` lowered as far as keeps the mesh
+    # within this many output pixels of the full one (fxlab.runtime.lod); None: as given
+    lod_error: float | None = None
 
 
 @dataclass(frozen=True)

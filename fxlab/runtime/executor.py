@@ -118,7 +118,7 @@ class Renderer:
         b = _Build(_plan(effect, self.keep) if programs is None else self.plan)
         try:
             b.programs = programs if programs is not None else self._programs(effect, b.plan)
-            b.meshes = self._meshes(effect, b.plan)
+            b.meshes = self._meshes(effect, b.plan, size)
             try:
                 b.plan.check_size(size)  # refuse oversized or empty targets before allocating any
                 b.resources = ResourceSet(self.ctx, b.plan, effect.root, size)
@@ -164,14 +164,14 @@ class Renderer:
         """Uniforms some built program reads (passes the plan culled are not built)."""
         return frozenset().union(*(p.active_uniforms() for p in self.programs.values()))
 
-    def _meshes(self, effect: Effect, plan: Plan) -> dict[str, SceneMesh]:
+    def _meshes(self, effect: Effect, plan: Plan, size: tuple[int, int]) -> dict[str, SceneMesh]:
         meshes: dict[str, SceneMesh] = {}
         needed = {m for p in plan.passes for m in p.spec.draw.meshes}
         try:
             for name in sorted(needed):
                 spec = effect.spec.meshes[name]
                 try:
-                    data, model = build_mesh(spec, effect.root)
+                    data, model = build_mesh(spec, effect.root, (self.camera, size))
                 except Exception as exc:  # scene and loader errors carry their own message
                     raise RenderError([f"mesh '{name}' ({_where(effect, spec.line)}): {exc}"]) from None
                 geo: Geometry = upload_geometry(self.ctx, data.interleaved(), data.indices)

@@ -22,6 +22,7 @@ from fxlab.gl.textures import GpuTexture, create_texture
 from fxlab.graph.plan import Plan
 from fxlab.graph.spec import MAX_SIDE, MeshSpec, ResourceSpec
 from fxlab.runtime.generated import generated_mesh, generated_texture
+from fxlab.runtime.lod import lod_args
 from fxlab.scene.loaders import load_mesh
 from fxlab.scene.mesh import MeshData
 from fxlab.scene.primitives import generate
@@ -145,14 +146,20 @@ class SceneMesh:
     geometry: Any  # fxlab.gl.draw.Geometry
 
 
-def build_mesh(spec: MeshSpec, root: Path) -> tuple[MeshData, np.ndarray]:
-    if spec.file:
-        data = load_mesh(root / spec.file)
-    else:
-        name = spec.generator or ""
-        data = generated_mesh(name, spec.args, lambda: generate(name, spec.args))
+def build_mesh(spec: MeshSpec, root: Path, view: tuple[Any, tuple[int, int]] | None = None,
+               ) -> tuple[MeshData, np.ndarray]:  # fmt: skip
+    """The mesh and its model matrix; with `view` (camera, output size) a mesh that asks for a
+    level of detail (`lod_error`) is built at the detail its size on screen needs."""
     model = model_matrix(spec.translate, spec.rotate, spec.scale)
     model.setflags(write=False)  # shared by every draw of the mesh, never changed
+    if spec.file:
+        return load_mesh(root / spec.file), model
+    name = spec.generator or ""
+    data = generated_mesh(name, spec.args, lambda: generate(name, spec.args))
+    if spec.lod_error is not None and view is not None:
+        lowered = lod_args(spec.args, data, model, view[0], view[1], spec.lod_error)
+        if lowered is not None:
+            data = generated_mesh(name, lowered, lambda: generate(name, lowered))
     return data, model
 
 
