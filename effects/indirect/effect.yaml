@@ -75,7 +75,7 @@ passes:
     writes: [irradiance]
   # 4. the camera view: room with the soft shadow, the character with indirect light, lamps
   - name: room
-    vertex: fxlab/mesh.vert
+    vertex: room.vert
     fragment: room.frag
     draw: {meshes: [room, shelf, table, toolbox]}
     reads: {diffuseMap: diffuseTex, u_irradiance: irradiance}

@@ -8,9 +8,8 @@
 in vec3 v_worldPos;
 in vec3 v_normal;
 in vec2 v_uv;
+flat in vec3 v_color;  // the material colour, picked per vertex (room.vert)
 out vec4 fragColor;
-
-uniform int u_meshIndex;
 uniform samplerCube u_irradiance;  // @hidden bound by the graph: the blurred cube
 
 uniform vec3 roomAmbient = vec3(0.05, 0.05, 0.06);  // @color @group("Room") @tip("Stand-in for the room's own bounce light")
@@ -20,15 +19,11 @@ uniform int roomView = 0;
 
 void main() {
     vec3 N = normalize(v_normal);
-    vec3 albedo = surfaceAlbedo(u_meshIndex, N, v_uv, 0.0);
+    vec3 albedo = texturedAlbedo(v_color, v_uv, 0.0);
     float shadow = mix(1.0, softShadow(u_irradiance, v_worldPos, carriedPos), shadowAmount);
     vec3 light = roomAmbient + roomLightsDiffuse(v_worldPos, N)
                + pointDiffuse(carriedPos, carried(), v_worldPos, N) * shadow;
-    if (roomView == 1) {
-        fragColor = vec4(vec3(shadow), 1.0);
-    } else if (roomView == 2) {
-        fragColor = toDisplay(albedo);
-    } else {
-        fragColor = toDisplay(albedo * light);
-    }
+    // one toDisplay for every view: llvmpipe runs both sides of a branch, even on a uniform
+    vec3 shown = roomView == 2 ? albedo : albedo * light;
+    fragColor = roomView == 1 ? vec4(vec3(shadow), 1.0) : toDisplay(shown);
 }

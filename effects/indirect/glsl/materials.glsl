@@ -35,9 +35,15 @@ vec3 meshColor(int mesh, vec3 N) {
 
 // Albedo = material colour times the diffuse texture; `bias` is the mip bias (the radiance
 // cube uses > 1: it is blurred afterwards, so fine texture detail is wasted work).
-vec3 surfaceAlbedo(int mesh, vec3 N, vec2 uv, float bias) {
+#ifndef MATERIAL_COLOURS_ONLY  // a vertex shader may pick colours, but has no biased fetches
+vec3 texturedAlbedo(vec3 color, vec2 uv, float bias) {
     float tex = texture(diffuseMap, uv * textureTiles, bias).r;
-    return meshColor(mesh, N) * mix(1.0, tex, textureAmount);
+    return color * mix(1.0, tex, textureAmount);
 }
+
+vec3 surfaceAlbedo(int mesh, vec3 N, vec2 uv, float bias) {
+    return texturedAlbedo(meshColor(mesh, N), uv, bias);
+}
+#endif
 
 #endif
