@@ -32,7 +32,7 @@ uniform sampler2D thicknessMap : repeat_enable, filter_linear_mipmap;  // raw th
 uniform sampler2D blurred : repeat_enable, filter_linear_mipmap;  // the same after the 11x11 blur
 group_uniforms Blur;
 uniform float blurWeights[11];  // Taps -5..5 of the separable kernel; the default is a Gaussian of sigma 2.5 px summing to 1
-uniform float blurStep : hint_range(0.25, 4.0) = 1.0;  // Distance between taps; 1 samples texel centres exactly
+uniform float blurStep : hint_range(0.25, 4.0) = 0.5;  // Distance between taps, in texels of the half-size thickness map (0.5: one output pixel). Up to 1, both taps of a merged pair lie between the same two texel centres and the six fetches equal the eleven taps exactly; wider spacings merge pairs approximately
 group_uniforms Translucency;
 uniform float thicknessMin : hint_range(0.0, 1.0) = 0.0;  // Thickness mapped to the thin end of the ramp
 uniform float thicknessMax : hint_range(0.05, 2.0) = 0.18;  // Thickness mapped to the thick end of the ramp; about a limb's diameter
@@ -60,8 +60,8 @@ uniform vec3 backgroundColor : source_color = vec3(0.015, 0.014, 0.02);
 uniform float exposure : hint_range(0.1, 8.0) = 1.0;
 group_uniforms;
 
-#define u_view VIEW_MATRIX
 #define u_resolution VIEWPORT_SIZE
+#define u_view VIEW_MATRIX
 uniform vec3 u_cameraPosition;
 
 uniform mat4 u_viewProjection;
@@ -168,7 +168,7 @@ void fragment()
     vec4 fragColor = vec4(0.0);
     vec3 N = normalize(v_normal);
     vec3 P = v_worldPos;
-    vec2 tb = texture(blurredThickness, FRAGCOORD.xy / vec2(textureSize(blurredThickness, 0))).xy;
+    vec2 tb = texture(blurredThickness, FRAGCOORD.xy / u_resolution).xy;
     float param = tb.x;
     float param_1 = thicknessMin;
     float param_2 = thicknessMax;

@@ -1440,12 +1440,20 @@ Shader "fxlab/omnishadow"
                 return toolboxColor;
             }
 
-            float3 surfaceAlbedo(int mesh, float3 N, float2 uv, float bias)
+            float3 texturedAlbedo(float3 color, float2 uv, float bias)
             {
                 float tex = diffuseMap.SampleBias(sampler_diffuseMap, uv * textureTiles, bias).x;
+                return color * lerp(1.0f, tex, textureAmount);
+            }
+
+            float3 surfaceAlbedo(int mesh, float3 N, float2 uv, float bias)
+            {
                 int param = mesh;
                 float3 param_1 = N;
-                return meshColor(param, param_1) * lerp(1.0f, tex, textureAmount);
+                float3 param_2 = meshColor(param, param_1);
+                float2 param_3 = uv;
+                float param_4 = bias;
+                return texturedAlbedo(param_2, param_3, param_4);
             }
 
             float depthRef(float3 L)
@@ -1459,17 +1467,17 @@ Shader "fxlab/omnishadow"
             int cubeFace(float3 d)
             {
                 float3 a = abs(d);
-                bool _272 = a.x >= a.y;
-                bool _280;
-                if (_272)
+                bool _287 = a.x >= a.y;
+                bool _295;
+                if (_287)
                 {
-                    _280 = a.x >= a.z;
+                    _295 = a.x >= a.z;
                 }
                 else
                 {
-                    _280 = _272;
+                    _295 = _287;
                 }
-                if (_280)
+                if (_295)
                 {
                     return (d.x >= 0.0f) ? 0 : 1;
                 }
@@ -1482,16 +1490,16 @@ Shader "fxlab/omnishadow"
 
             int pcfCount(int pcf_1)
             {
-                int _476;
+                int _491;
                 if (pcf_1 == 0)
                 {
-                    _476 = 1;
+                    _491 = 1;
                 }
                 else
                 {
-                    _476 = (pcf_1 == 1) ? 4 : 16;
+                    _491 = (pcf_1 == 1) ? 4 : 16;
                 }
-                return _476;
+                return _491;
             }
 
             float2 pcfOffset(int pcf_1, int i)
@@ -1509,19 +1517,19 @@ Shader "fxlab/omnishadow"
                 float3 param = L;
                 int f = cubeFace(param);
                 float ma = max(max(abs(L.x), abs(L.y)), abs(L.z));
-                bool3 _576 = (f < 2).xxx;
-                float3 e1 = float3(_576.x ? float3(0.0f, 0.0f, 1.0f).x : float3(1.0f, 0.0f, 0.0f).x, _576.y ? float3(0.0f, 0.0f, 1.0f).y : float3(1.0f, 0.0f, 0.0f).y, _576.z ? float3(0.0f, 0.0f, 1.0f).z : float3(1.0f, 0.0f, 0.0f).z);
-                float3 _581;
+                bool3 _591 = (f < 2).xxx;
+                float3 e1 = float3(_591.x ? float3(0.0f, 0.0f, 1.0f).x : float3(1.0f, 0.0f, 0.0f).x, _591.y ? float3(0.0f, 0.0f, 1.0f).y : float3(1.0f, 0.0f, 0.0f).y, _591.z ? float3(0.0f, 0.0f, 1.0f).z : float3(1.0f, 0.0f, 0.0f).z);
+                float3 _596;
                 if (f < 2)
                 {
-                    _581 = float3(0.0f, 1.0f, 0.0f);
+                    _596 = float3(0.0f, 1.0f, 0.0f);
                 }
                 else
                 {
-                    bool3 _588 = (f < 4).xxx;
-                    _581 = float3(_588.x ? float3(0.0f, 0.0f, 1.0f).x : float3(0.0f, 1.0f, 0.0f).x, _588.y ? float3(0.0f, 0.0f, 1.0f).y : float3(0.0f, 1.0f, 0.0f).y, _588.z ? float3(0.0f, 0.0f, 1.0f).z : float3(0.0f, 1.0f, 0.0f).z);
+                    bool3 _603 = (f < 4).xxx;
+                    _596 = float3(_603.x ? float3(0.0f, 0.0f, 1.0f).x : float3(0.0f, 1.0f, 0.0f).x, _603.y ? float3(0.0f, 0.0f, 1.0f).y : float3(0.0f, 1.0f, 0.0f).y, _603.z ? float3(0.0f, 0.0f, 1.0f).z : float3(0.0f, 1.0f, 0.0f).z);
                 }
-                float3 e2 = _581;
+                float3 e2 = _596;
                 float _step = (2.0f * ma) / 1024.0f;
                 float lit = 0.0f;
                 int param_1 = pcf_1;
@@ -1531,8 +1539,8 @@ Shader "fxlab/omnishadow"
                     int param_2 = pcf_1;
                     int param_3 = i;
                     float2 o = pcfOffset(param_2, param_3) * _step;
-                    float4 _634 = float4((L + (e1 * o.x)) + (e2 * o.y), ref);
-                    lit += cube.SampleCmp(sampler_cube, _634.xyz, _634.w);
+                    float4 _649 = float4((L + (e1 * o.x)) + (e2 * o.y), ref);
+                    lit += cube.SampleCmp(sampler_cube, _649.xyz, _649.w);
                 }
                 return lit / float(n);
             }
@@ -1598,16 +1606,16 @@ Shader "fxlab/omnishadow"
                     float param_1 = atlasFactor;
                     return exactAtlasUV(param, param_1);
                 }
-                float2 _663;
+                float2 _678;
                 if (indirection == 1)
                 {
-                    _663 = u_ind32.Sample(sampler_u_ind32, L).xy;
+                    _678 = u_ind32.Sample(sampler_u_ind32, L).xy;
                 }
                 else
                 {
-                    _663 = u_ind16.Sample(sampler_u_ind16, L).xy;
+                    _678 = u_ind16.Sample(sampler_u_ind16, L).xy;
                 }
-                return _663;
+                return _678;
             }
 
             float atlasShadow(Texture2D<float4> atlas, SamplerState sampler_atlas, float2 uv, float ref, int pcf_1)
@@ -1653,16 +1661,16 @@ Shader "fxlab/omnishadow"
                 }
                 float3 param_1 = L;
                 float hard = virtualShadow(u_atlas, sampler_u_atlas, param_1);
-                float _749;
+                float _764;
                 if (method == 3)
                 {
-                    _749 = hard * soft;
+                    _764 = hard * soft;
                 }
                 else
                 {
-                    _749 = hard;
+                    _764 = hard;
                 }
-                return _749;
+                return _764;
             }
 
             float fillShadowTerm(float3 L)
@@ -1696,20 +1704,20 @@ Shader "fxlab/omnishadow"
             void frag_main()
             {
                 float3 N = normalize(v_normal);
-                float3 _828;
+                float3 _843;
                 if (u_meshIndex < 4)
                 {
                     int param = u_meshIndex;
                     float3 param_1 = N;
                     float2 param_2 = v_uv;
                     float param_3 = 0.0f;
-                    _828 = surfaceAlbedo(param, param_1, param_2, param_3);
+                    _843 = surfaceAlbedo(param, param_1, param_2, param_3);
                 }
                 else
                 {
-                    _828 = characterColor;
+                    _843 = characterColor;
                 }
-                float3 albedo = _828;
+                float3 albedo = _843;
                 float3 L = v_worldPos - lightPos;
                 float3 param_4 = L;
                 float shadow = lerp(1.0f, shadowTerm(param_4), shadowAmount);
@@ -3408,12 +3416,20 @@ Shader "fxlab/omnishadow"
                 return toolboxColor;
             }
 
-            float3 surfaceAlbedo(int mesh, float3 N, float2 uv, float bias)
+            float3 texturedAlbedo(float3 color, float2 uv, float bias)
             {
                 float tex = diffuseMap.SampleBias(sampler_diffuseMap, uv * textureTiles, bias).x;
+                return color * lerp(1.0f, tex, textureAmount);
+            }
+
+            float3 surfaceAlbedo(int mesh, float3 N, float2 uv, float bias)
+            {
                 int param = mesh;
                 float3 param_1 = N;
-                return meshColor(param, param_1) * lerp(1.0f, tex, textureAmount);
+                float3 param_2 = meshColor(param, param_1);
+                float2 param_3 = uv;
+                float param_4 = bias;
+                return texturedAlbedo(param_2, param_3, param_4);
             }
 
             float depthRef(float3 L)
@@ -3427,17 +3443,17 @@ Shader "fxlab/omnishadow"
             int cubeFace(float3 d)
             {
                 float3 a = abs(d);
-                bool _272 = a.x >= a.y;
-                bool _280;
-                if (_272)
+                bool _287 = a.x >= a.y;
+                bool _295;
+                if (_287)
                 {
-                    _280 = a.x >= a.z;
+                    _295 = a.x >= a.z;
                 }
                 else
                 {
-                    _280 = _272;
+                    _295 = _287;
                 }
-                if (_280)
+                if (_295)
                 {
                     return (d.x >= 0.0f) ? 0 : 1;
                 }
@@ -3450,16 +3466,16 @@ Shader "fxlab/omnishadow"
 
             int pcfCount(int pcf_1)
             {
-                int _476;
+                int _491;
                 if (pcf_1 == 0)
                 {
-                    _476 = 1;
+                    _491 = 1;
                 }
                 else
                 {
-                    _476 = (pcf_1 == 1) ? 4 : 16;
+                    _491 = (pcf_1 == 1) ? 4 : 16;
                 }
-                return _476;
+                return _491;
             }
 
             float2 pcfOffset(int pcf_1, int i)
@@ -3477,19 +3493,19 @@ Shader "fxlab/omnishadow"
                 float3 param = L;
                 int f = cubeFace(param);
                 float ma = max(max(abs(L.x), abs(L.y)), abs(L.z));
-                bool3 _576 = (f < 2).xxx;
-                float3 e1 = float3(_576.x ? float3(0.0f, 0.0f, 1.0f).x : float3(1.0f, 0.0f, 0.0f).x, _576.y ? float3(0.0f, 0.0f, 1.0f).y : float3(1.0f, 0.0f, 0.0f).y, _576.z ? float3(0.0f, 0.0f, 1.0f).z : float3(1.0f, 0.0f, 0.0f).z);
-                float3 _581;
+                bool3 _591 = (f < 2).xxx;
+                float3 e1 = float3(_591.x ? float3(0.0f, 0.0f, 1.0f).x : float3(1.0f, 0.0f, 0.0f).x, _591.y ? float3(0.0f, 0.0f, 1.0f).y : float3(1.0f, 0.0f, 0.0f).y, _591.z ? float3(0.0f, 0.0f, 1.0f).z : float3(1.0f, 0.0f, 0.0f).z);
+                float3 _596;
                 if (f < 2)
                 {
-                    _581 = float3(0.0f, 1.0f, 0.0f);
+                    _596 = float3(0.0f, 1.0f, 0.0f);
                 }
                 else
                 {
-                    bool3 _588 = (f < 4).xxx;
-                    _581 = float3(_588.x ? float3(0.0f, 0.0f, 1.0f).x : float3(0.0f, 1.0f, 0.0f).x, _588.y ? float3(0.0f, 0.0f, 1.0f).y : float3(0.0f, 1.0f, 0.0f).y, _588.z ? float3(0.0f, 0.0f, 1.0f).z : float3(0.0f, 1.0f, 0.0f).z);
+                    bool3 _603 = (f < 4).xxx;
+                    _596 = float3(_603.x ? float3(0.0f, 0.0f, 1.0f).x : float3(0.0f, 1.0f, 0.0f).x, _603.y ? float3(0.0f, 0.0f, 1.0f).y : float3(0.0f, 1.0f, 0.0f).y, _603.z ? float3(0.0f, 0.0f, 1.0f).z : float3(0.0f, 1.0f, 0.0f).z);
                 }
-                float3 e2 = _581;
+                float3 e2 = _596;
                 float _step = (2.0f * ma) / 1024.0f;
                 float lit = 0.0f;
                 int param_1 = pcf_1;
@@ -3499,8 +3515,8 @@ Shader "fxlab/omnishadow"
                     int param_2 = pcf_1;
                     int param_3 = i;
                     float2 o = pcfOffset(param_2, param_3) * _step;
-                    float4 _634 = float4((L + (e1 * o.x)) + (e2 * o.y), ref);
-                    lit += cube.SampleCmp(sampler_cube, _634.xyz, _634.w);
+                    float4 _649 = float4((L + (e1 * o.x)) + (e2 * o.y), ref);
+                    lit += cube.SampleCmp(sampler_cube, _649.xyz, _649.w);
                 }
                 return lit / float(n);
             }
@@ -3566,16 +3582,16 @@ Shader "fxlab/omnishadow"
                     float param_1 = atlasFactor;
                     return exactAtlasUV(param, param_1);
                 }
-                float2 _663;
+                float2 _678;
                 if (indirection == 1)
                 {
-                    _663 = u_ind32.Sample(sampler_u_ind32, L).xy;
+                    _678 = u_ind32.Sample(sampler_u_ind32, L).xy;
                 }
                 else
                 {
-                    _663 = u_ind16.Sample(sampler_u_ind16, L).xy;
+                    _678 = u_ind16.Sample(sampler_u_ind16, L).xy;
                 }
-                return _663;
+                return _678;
             }
 
             float atlasShadow(Texture2D<float4> atlas, SamplerState sampler_atlas, float2 uv, float ref, int pcf_1)
@@ -3621,16 +3637,16 @@ Shader "fxlab/omnishadow"
                 }
                 float3 param_1 = L;
                 float hard = virtualShadow(u_atlas, sampler_u_atlas, param_1);
-                float _749;
+                float _764;
                 if (method == 3)
                 {
-                    _749 = hard * soft;
+                    _764 = hard * soft;
                 }
                 else
                 {
-                    _749 = hard;
+                    _764 = hard;
                 }
-                return _749;
+                return _764;
             }
 
             float fillShadowTerm(float3 L)
@@ -3664,20 +3680,20 @@ Shader "fxlab/omnishadow"
             void frag_main()
             {
                 float3 N = normalize(v_normal);
-                float3 _828;
+                float3 _843;
                 if (u_meshIndex < 4)
                 {
                     int param = u_meshIndex;
                     float3 param_1 = N;
                     float2 param_2 = v_uv;
                     float param_3 = 0.0f;
-                    _828 = surfaceAlbedo(param, param_1, param_2, param_3);
+                    _843 = surfaceAlbedo(param, param_1, param_2, param_3);
                 }
                 else
                 {
-                    _828 = characterColor;
+                    _843 = characterColor;
                 }
-                float3 albedo = _828;
+                float3 albedo = _843;
                 float3 L = v_worldPos - lightPos;
                 float3 param_4 = L;
                 float shadow = lerp(1.0f, shadowTerm(param_4), shadowAmount);

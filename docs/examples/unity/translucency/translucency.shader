@@ -34,7 +34,7 @@ Shader "fxlab/translucency"
         blurred ("Blurred", 2D) = "white" {}  // the same after the 11x11 blur
         // not expressible in a Unity material: blurWeights (float[11])
         [Header(Blur)]
-        blurStep ("Tap spacing (texels)", Range(0.25, 4.0)) = 1.0  // Distance between taps; 1 samples texel centres exactly
+        blurStep ("Tap spacing (texels)", Range(0.25, 4.0)) = 0.5  // Distance between taps, in texels of the half-size thickness map (0.5: one output pixel). Up to 1, both taps of a merged pair lie between the same two texel centres and the six fetches equal the eleven taps exactly; wider spacings merge pairs approximately
         [Header(Translucency)]
         thicknessMin ("Thin limit (world units)", Range(0.0, 1.0)) = 0.0  // Thickness mapped to the thin end of the ramp
         thicknessMax ("Thick limit (world units)", Range(0.05, 2.0)) = 0.18  // Thickness mapped to the thick end of the ramp; about a limb's diameter
@@ -561,6 +561,9 @@ Shader "fxlab/translucency"
             };
             struct fxlab_Varyings
             {
+                float4 v_fetches01 : TEXCOORD0;
+                float4 v_fetches23 : TEXCOORD1;
+                float4 v_fetches45 : TEXCOORD2;
                 float4 fxlab_position : SV_POSITION;
             };
             // a full-screen pass: Graphics.Blit / Blitter draw a quad whose uv is fxlab v_uv
@@ -569,21 +572,26 @@ Shader "fxlab/translucency"
                 fxlab_Varyings o;
                 float4 world = mul(unity_ObjectToWorld, float4(v.vertex.xyz, 1.0));
                 o.fxlab_position = mul(UNITY_MATRIX_VP, world);
+                o.v_fetches01 = (float4)0;
+                o.v_fetches23 = (float4)0;
+                o.v_fetches45 = (float4)0;
                 return o;
             }
 
-            static const float _62[11] = { 0.0221909992396831512451171875f, 0.0455889999866485595703125f, 0.079810999333858489990234375f, 0.11906500160694122314453125f, 0.15136100351810455322265625f, 0.163966000080108642578125f, 0.15136100351810455322265625f, 0.11906500160694122314453125f, 0.079810999333858489990234375f, 0.0455889999866485595703125f, 0.0221909992396831512451171875f };
-
             Texture2D<float4> source;
             SamplerState sampler_source;
-            uniform float blurStep = 1.0f;
-            uniform float blurWeights[11] = _62;
 
             static float4 gl_FragCoord;
+            static float4 v_fetches01;
+            static float4 v_fetches23;
+            static float4 v_fetches45;
             static float4 fragColor;
 
             struct SPIRV_Cross_Input
             {
+                nointerpolation float4 v_fetches01 : TEXCOORD0;
+                nointerpolation float4 v_fetches23 : TEXCOORD1;
+                nointerpolation float4 v_fetches45 : TEXCOORD2;
                 float4 gl_FragCoord : SV_Position;
             };
 
@@ -599,16 +607,28 @@ Shader "fxlab/translucency"
                 return ret;
             }
 
+            float2 fetch(float2 offsetWeight, float2 size)
+            {
+                return source.Sample(sampler_source, (gl_FragCoord.xy + (float2(1.0f, 0.0f) * offsetWeight.x)) / size).xy * offsetWeight.y;
+            }
+
             void frag_main()
             {
-                uint _19_dummy_parameter;
-                float2 size = float2(int2(spvTextureSize(source, uint(0), _19_dummy_parameter)));
-                float2 sum = 0.0f.xx;
-                for (int i = 0; i < 11; i++)
-                {
-                    float2 at = gl_FragCoord.xy + (float2(1.0f, 0.0f) * (float(5 - i) * blurStep));
-                    sum += (source.Sample(sampler_source, at / size).xy * blurWeights[i]);
-                }
+                uint _50_dummy_parameter;
+                float2 size = float2(int2(spvTextureSize(source, uint(0), _50_dummy_parameter)));
+                float2 param = v_fetches01.xy;
+                float2 param_1 = size;
+                float2 param_2 = v_fetches01.zw;
+                float2 param_3 = size;
+                float2 param_4 = v_fetches23.xy;
+                float2 param_5 = size;
+                float2 param_6 = v_fetches23.zw;
+                float2 param_7 = size;
+                float2 param_8 = v_fetches45.xy;
+                float2 param_9 = size;
+                float2 param_10 = v_fetches45.zw;
+                float2 param_11 = size;
+                float2 sum = ((((fetch(param, param_1) + fetch(param_2, param_3)) + fetch(param_4, param_5)) + fetch(param_6, param_7)) + fetch(param_8, param_9)) + fetch(param_10, param_11);
                 fragColor = float4(sum, 0.0f, 0.0f);
             }
 
@@ -616,6 +636,9 @@ Shader "fxlab/translucency"
             {
                 gl_FragCoord = stage_input.gl_FragCoord;
                 gl_FragCoord.w = 1.0 / gl_FragCoord.w;
+                v_fetches01 = stage_input.v_fetches01;
+                v_fetches23 = stage_input.v_fetches23;
+                v_fetches45 = stage_input.v_fetches45;
                 frag_main();
                 SPIRV_Cross_Output stage_output;
                 stage_output.fragColor = fragColor;
@@ -644,6 +667,9 @@ Shader "fxlab/translucency"
             };
             struct fxlab_Varyings
             {
+                float4 v_fetches01 : TEXCOORD0;
+                float4 v_fetches23 : TEXCOORD1;
+                float4 v_fetches45 : TEXCOORD2;
                 float4 fxlab_position : SV_POSITION;
             };
             // a full-screen pass: Graphics.Blit / Blitter draw a quad whose uv is fxlab v_uv
@@ -652,21 +678,26 @@ Shader "fxlab/translucency"
                 fxlab_Varyings o;
                 float4 world = mul(unity_ObjectToWorld, float4(v.vertex.xyz, 1.0));
                 o.fxlab_position = mul(UNITY_MATRIX_VP, world);
+                o.v_fetches01 = (float4)0;
+                o.v_fetches23 = (float4)0;
+                o.v_fetches45 = (float4)0;
                 return o;
             }
 
-            static const float _62[11] = { 0.0221909992396831512451171875f, 0.0455889999866485595703125f, 0.079810999333858489990234375f, 0.11906500160694122314453125f, 0.15136100351810455322265625f, 0.163966000080108642578125f, 0.15136100351810455322265625f, 0.11906500160694122314453125f, 0.079810999333858489990234375f, 0.0455889999866485595703125f, 0.0221909992396831512451171875f };
-
             Texture2D<float4> source;
             SamplerState sampler_source;
-            uniform float blurStep = 1.0f;
-            uniform float blurWeights[11] = _62;
 
             static float4 gl_FragCoord;
+            static float4 v_fetches01;
+            static float4 v_fetches23;
+            static float4 v_fetches45;
             static float4 fragColor;
 
             struct SPIRV_Cross_Input
             {
+                nointerpolation float4 v_fetches01 : TEXCOORD0;
+                nointerpolation float4 v_fetches23 : TEXCOORD1;
+                nointerpolation float4 v_fetches45 : TEXCOORD2;
                 float4 gl_FragCoord : SV_Position;
             };
 
@@ -682,16 +713,28 @@ Shader "fxlab/translucency"
                 return ret;
             }
 
+            float2 fetch(float2 offsetWeight, float2 size)
+            {
+                return source.Sample(sampler_source, (gl_FragCoord.xy + (float2(0.0f, 1.0f) * offsetWeight.x)) / size).xy * offsetWeight.y;
+            }
+
             void frag_main()
             {
-                uint _19_dummy_parameter;
-                float2 size = float2(int2(spvTextureSize(source, uint(0), _19_dummy_parameter)));
-                float2 sum = 0.0f.xx;
-                for (int i = 0; i < 11; i++)
-                {
-                    float2 at = gl_FragCoord.xy + (float2(0.0f, 1.0f) * (float(5 - i) * blurStep));
-                    sum += (source.Sample(sampler_source, at / size).xy * blurWeights[i]);
-                }
+                uint _50_dummy_parameter;
+                float2 size = float2(int2(spvTextureSize(source, uint(0), _50_dummy_parameter)));
+                float2 param = v_fetches01.xy;
+                float2 param_1 = size;
+                float2 param_2 = v_fetches01.zw;
+                float2 param_3 = size;
+                float2 param_4 = v_fetches23.xy;
+                float2 param_5 = size;
+                float2 param_6 = v_fetches23.zw;
+                float2 param_7 = size;
+                float2 param_8 = v_fetches45.xy;
+                float2 param_9 = size;
+                float2 param_10 = v_fetches45.zw;
+                float2 param_11 = size;
+                float2 sum = ((((fetch(param, param_1) + fetch(param_2, param_3)) + fetch(param_4, param_5)) + fetch(param_6, param_7)) + fetch(param_8, param_9)) + fetch(param_10, param_11);
                 fragColor = float4(sum, 0.0f, 0.0f);
             }
 
@@ -699,6 +742,9 @@ Shader "fxlab/translucency"
             {
                 gl_FragCoord = stage_input.gl_FragCoord;
                 gl_FragCoord.w = 1.0 / gl_FragCoord.w;
+                v_fetches01 = stage_input.v_fetches01;
+                v_fetches23 = stage_input.v_fetches23;
+                v_fetches45 = stage_input.v_fetches45;
                 frag_main();
                 SPIRV_Cross_Output stage_output;
                 stage_output.fragColor = fragColor;
@@ -757,6 +803,7 @@ Shader "fxlab/translucency"
             SamplerState sampler_rampSkin;
             Texture2D<float4> blurredThickness;
             SamplerState sampler_blurredThickness;
+            #define u_resolution (_ScreenParams.xy)
             uniform float thicknessMin = 0.0f;
             uniform float thicknessMax = 0.180000007152557373046875f;
             Texture2D<float4> veinMap;
@@ -779,7 +826,6 @@ Shader "fxlab/translucency"
             uniform int debugView = 0;
             #define u_view (transpose(UNITY_MATRIX_V))
             #define u_viewProjection (transpose(UNITY_MATRIX_VP))
-            #define u_resolution (_ScreenParams.xy)
 
             static float4 gl_FragCoord;
             static float3 v_normal;
@@ -799,13 +845,6 @@ Shader "fxlab/translucency"
             {
                 float4 fragColor : SV_Target0;
             };
-
-            uint2 spvTextureSize(Texture2D<float4> Tex, uint Level, out uint Param)
-            {
-                uint2 ret;
-                Tex.GetDimensions(Level, ret.x, ret.y, Param);
-                return ret;
-            }
 
             float saturate(float x)
             {
@@ -904,8 +943,7 @@ Shader "fxlab/translucency"
             {
                 float3 N = normalize(v_normal);
                 float3 P = v_worldPos;
-                uint _257_dummy_parameter;
-                float2 tb = blurredThickness.Sample(sampler_blurredThickness, gl_FragCoord.xy / float2(int2(spvTextureSize(blurredThickness, uint(0), _257_dummy_parameter)))).xy;
+                float2 tb = blurredThickness.Sample(sampler_blurredThickness, gl_FragCoord.xy / u_resolution).xy;
                 float param = tb.x;
                 float param_1 = thicknessMin;
                 float param_2 = thicknessMax;
@@ -1007,6 +1045,8 @@ Shader "fxlab/translucency"
             struct fxlab_Varyings
             {
                 float2 v_uv : TEXCOORD0;
+                float4 v_rayNear : TEXCOORD1;
+                float4 v_rayFar : TEXCOORD2;
                 float4 fxlab_position : SV_POSITION;
             };
             // a full-screen pass: Graphics.Blit / Blitter draw a quad whose uv is fxlab v_uv
@@ -1016,12 +1056,11 @@ Shader "fxlab/translucency"
                 float4 world = mul(unity_ObjectToWorld, float4(v.vertex.xyz, 1.0));
                 o.fxlab_position = mul(UNITY_MATRIX_VP, world);
                 o.v_uv = v.uv;
+                o.v_rayNear = (float4)0;
+                o.v_rayFar = (float4)0;
                 return o;
             }
 
-            #define u_resolution (_ScreenParams.xy)
-            uniform float oracleSphere = 0.0;
-            #define u_viewProjection (transpose(UNITY_MATRIX_VP))
             uniform float lightPillar = 0.0;
             uniform float3 lightPosition = float3(0.100000001490116119384765625f, 0.5f, -2.599999904632568359375f);
             Texture2D<float4> shaded;
@@ -1041,15 +1080,22 @@ Shader "fxlab/translucency"
             uniform float3 backgroundColor = float3(0.014999999664723873138427734375f, 0.01400000043213367462158203125f, 0.0199999995529651641845703125f);
             uniform float exposure = 1.0f;
             #define u_view (transpose(UNITY_MATRIX_V))
+            #define u_viewProjection (transpose(UNITY_MATRIX_VP))
             #define u_cameraPosition (_WorldSpaceCameraPos)
+            #define u_resolution (_ScreenParams.xy)
+            uniform float oracleSphere = 0.0;
 
             static float4 gl_FragCoord;
-            static float4 fragColor;
             static float2 v_uv;
+            static float4 fragColor;
+            static float4 v_rayNear;
+            static float4 v_rayFar;
 
             struct SPIRV_Cross_Input
             {
                 float2 v_uv : TEXCOORD0;
+                noperspective float4 v_rayNear : TEXCOORD1;
+                noperspective float4 v_rayFar : TEXCOORD2;
                 float4 gl_FragCoord : SV_Position;
             };
 
@@ -1057,53 +1103,6 @@ Shader "fxlab/translucency"
             {
                 float4 fragColor : SV_Target0;
             };
-
-            // Returns the determinant of a 2x2 matrix.
-            float spvDet2x2(float a1, float a2, float b1, float b2)
-            {
-                return a1 * b2 - b1 * a2;
-            }
-
-            // Returns the determinant of a 3x3 matrix.
-            float spvDet3x3(float a1, float a2, float a3, float b1, float b2, float b3, float c1, float c2, float c3)
-            {
-                return a1 * spvDet2x2(b2, b3, c2, c3) - b1 * spvDet2x2(a2, a3, c2, c3) + c1 * spvDet2x2(a2, a3, b2, b3);
-            }
-
-            // Returns the inverse of a matrix, by using the algorithm of calculating the classical
-            // adjoint and dividing by the determinant. The contents of the matrix are changed.
-            float4x4 spvInverse(float4x4 m)
-            {
-                float4x4 adj;	// The adjoint matrix (inverse after dividing by determinant)
-
-                // Create the transpose of the cofactors, as the classical adjoint of the matrix.
-                adj[0][0] =  spvDet3x3(m[1][1], m[1][2], m[1][3], m[2][1], m[2][2], m[2][3], m[3][1], m[3][2], m[3][3]);
-                adj[0][1] = -spvDet3x3(m[0][1], m[0][2], m[0][3], m[2][1], m[2][2], m[2][3], m[3][1], m[3][2], m[3][3]);
-                adj[0][2] =  spvDet3x3(m[0][1], m[0][2], m[0][3], m[1][1], m[1][2], m[1][3], m[3][1], m[3][2], m[3][3]);
-                adj[0][3] = -spvDet3x3(m[0][1], m[0][2], m[0][3], m[1][1], m[1][2], m[1][3], m[2][1], m[2][2], m[2][3]);
-
-                adj[1][0] = -spvDet3x3(m[1][0], m[1][2], m[1][3], m[2][0], m[2][2], m[2][3], m[3][0], m[3][2], m[3][3]);
-                adj[1][1] =  spvDet3x3(m[0][0], m[0][2], m[0][3], m[2][0], m[2][2], m[2][3], m[3][0], m[3][2], m[3][3]);
-                adj[1][2] = -spvDet3x3(m[0][0], m[0][2], m[0][3], m[1][0], m[1][2], m[1][3], m[3][0], m[3][2], m[3][3]);
-                adj[1][3] =  spvDet3x3(m[0][0], m[0][2], m[0][3], m[1][0], m[1][2], m[1][3], m[2][0], m[2][2], m[2][3]);
-
-                adj[2][0] =  spvDet3x3(m[1][0], m[1][1], m[1][3], m[2][0], m[2][1], m[2][3], m[3][0], m[3][1], m[3][3]);
-                adj[2][1] = -spvDet3x3(m[0][0], m[0][1], m[0][3], m[2][0], m[2][1], m[2][3], m[3][0], m[3][1], m[3][3]);
-                adj[2][2] =  spvDet3x3(m[0][0], m[0][1], m[0][3], m[1][0], m[1][1], m[1][3], m[3][0], m[3][1], m[3][3]);
-                adj[2][3] = -spvDet3x3(m[0][0], m[0][1], m[0][3], m[1][0], m[1][1], m[1][3], m[2][0], m[2][1], m[2][3]);
-
-                adj[3][0] = -spvDet3x3(m[1][0], m[1][1], m[1][2], m[2][0], m[2][1], m[2][2], m[3][0], m[3][1], m[3][2]);
-                adj[3][1] =  spvDet3x3(m[0][0], m[0][1], m[0][2], m[2][0], m[2][1], m[2][2], m[3][0], m[3][1], m[3][2]);
-                adj[3][2] = -spvDet3x3(m[0][0], m[0][1], m[0][2], m[1][0], m[1][1], m[1][2], m[3][0], m[3][1], m[3][2]);
-                adj[3][3] =  spvDet3x3(m[0][0], m[0][1], m[0][2], m[1][0], m[1][1], m[1][2], m[2][0], m[2][1], m[2][2]);
-
-                // Calculate the determinant as a combination of the cofactors of the first row.
-                float det = (adj[0][0] * m[0][0]) + (adj[0][1] * m[1][0]) + (adj[0][2] * m[2][0]) + (adj[0][3] * m[3][0]);
-
-                // Divide the classical adjoint matrix by the determinant.
-                // If determinant is zero, matrix is not invertable, so leave it unchanged.
-                return (det != 0.0f) ? (adj * (1.0f / det)) : m;
-            }
 
             float saturate(float x)
             {
@@ -1114,27 +1113,6 @@ Shader "fxlab/translucency"
             {
                 float param = (thickness - tMin) / max(tMax - tMin, 9.9999999747524270787835121154785e-07f);
                 return saturate(param);
-            }
-
-            float2 oracleHalfExtent()
-            {
-                float aspect = u_resolution.x / max(u_resolution.y, 1.0f);
-                return float2(max(aspect, 1.0f), max(1.0f / aspect, 1.0f)) * 1.25f;
-            }
-
-            void sceneRay(float2 ndc, inout float3 origin, out float3 dir)
-            {
-                if (oracleSphere)
-                {
-                    origin = float3(ndc * oracleHalfExtent(), 5.0f);
-                    dir = float3(0.0f, 0.0f, -1.0f);
-                    return;
-                }
-                float4x4 inv = spvInverse(u_viewProjection);
-                float4 a = mul(float4(ndc, -1.0f, 1.0f), inv);
-                float4 b = mul(float4(ndc, 1.0f, 1.0f), inv);
-                origin = a.xyz / a.w.xxx;
-                dir = normalize((b.xyz / b.w.xxx) - origin);
             }
 
             float2 rayToLight(float3 o, float3 d)
@@ -1159,30 +1137,30 @@ Shader "fxlab/translucency"
                 float4 surf = shaded.Load(int3(px, 0));
                 if (((debugView == 1) || (debugView == 2)) || (debugView == 3))
                 {
-                    float2 _235;
+                    float2 _152;
                     if (debugView == 1)
                     {
-                        _235 = thicknessMap.Load(int3(px, 0)).xy;
+                        _152 = thicknessMap.Sample(sampler_thicknessMap, v_uv).xy;
                     }
                     else
                     {
-                        _235 = blurred.Load(int3(px, 0)).xy;
+                        _152 = blurred.Sample(sampler_blurred, v_uv).xy;
                     }
-                    float2 tb = _235;
-                    float _255;
+                    float2 tb = _152;
+                    float _172;
                     if (debugView == 3)
                     {
                         float param = tb.y / boneMax;
-                        _255 = saturate(param);
+                        _172 = saturate(param);
                     }
                     else
                     {
                         float param_1 = tb.x;
                         float param_2 = thicknessMin;
                         float param_3 = thicknessMax;
-                        _255 = normalisedThickness(param_1, param_2, param_3);
+                        _172 = normalisedThickness(param_1, param_2, param_3);
                     }
-                    float v = _255;
+                    float v = _172;
                     fragColor = float4(v.xxx, 1.0f);
                     return;
                 }
@@ -1191,48 +1169,44 @@ Shader "fxlab/translucency"
                     fragColor = float4(clamp(surf.xyz, 0.0f.xxx, 1.0f.xxx), 1.0f);
                     return;
                 }
-                float2 param_4 = (v_uv * 2.0f) - 1.0f.xx;
-                float3 param_5;
-                float3 param_6;
-                sceneRay(param_4, param_5, param_6);
-                float3 o = param_5;
-                float3 d = param_6;
-                float3 param_7 = o;
-                float3 param_8 = d;
-                float2 hit = rayToLight(param_7, param_8);
+                float3 o = v_rayNear.xyz / v_rayNear.w.xxx;
+                float3 d = normalize((v_rayFar.xyz / v_rayFar.w.xxx) - o);
+                float3 param_4 = o;
+                float3 param_5 = d;
+                float2 hit = rayToLight(param_4, param_5);
                 float glow = exp(-pow(hit.x / glowRadius, 2.0f)) + (0.014999999664723873138427734375f * exp((-hit.x) / (2.0f * glowRadius)));
-                float3 _346;
+                float3 _274;
                 if (hit.y > 0.0f)
                 {
-                    _346 = (lightColor * (glowStrength * glow)) * lightIntensity;
+                    _274 = (lightColor * (glowStrength * glow)) * lightIntensity;
                 }
                 else
                 {
-                    _346 = 0.0f.xxx;
+                    _274 = 0.0f.xxx;
                 }
-                float3 light = _346;
+                float3 light = _274;
                 bool covered = surf.w > 0.0f;
-                float3 _373;
+                float3 _301;
                 if (covered)
                 {
-                    _373 = surf.xyz;
+                    _301 = surf.xyz;
                 }
                 else
                 {
-                    _373 = backgroundColor;
+                    _301 = backgroundColor;
                 }
-                float3 colour = _373;
-                bool _386 = !covered;
-                bool _395;
-                if (!_386)
+                float3 colour = _301;
+                bool _314 = !covered;
+                bool _323;
+                if (!_314)
                 {
-                    _395 = hit.y < surf.w;
+                    _323 = hit.y < surf.w;
                 }
                 else
                 {
-                    _395 = _386;
+                    _323 = _314;
                 }
-                if (_395)
+                if (_323)
                 {
                     colour += light;
                 }
@@ -1244,6 +1218,8 @@ Shader "fxlab/translucency"
                 gl_FragCoord = stage_input.gl_FragCoord;
                 gl_FragCoord.w = 1.0 / gl_FragCoord.w;
                 v_uv = stage_input.v_uv;
+                v_rayNear = stage_input.v_rayNear;
+                v_rayFar = stage_input.v_rayFar;
                 frag_main();
                 SPIRV_Cross_Output stage_output;
                 stage_output.fragColor = fragColor;
@@ -1752,6 +1728,9 @@ Shader "fxlab/translucency"
             };
             struct fxlab_Varyings
             {
+                float4 v_fetches01 : TEXCOORD0;
+                float4 v_fetches23 : TEXCOORD1;
+                float4 v_fetches45 : TEXCOORD2;
                 float4 fxlab_position : SV_POSITION;
             };
             // a full-screen pass: Graphics.Blit / Blitter draw a quad whose uv is fxlab v_uv
@@ -1760,21 +1739,26 @@ Shader "fxlab/translucency"
                 fxlab_Varyings o;
                 float4 world = mul(unity_ObjectToWorld, float4(v.vertex.xyz, 1.0));
                 o.fxlab_position = mul(UNITY_MATRIX_VP, world);
+                o.v_fetches01 = (float4)0;
+                o.v_fetches23 = (float4)0;
+                o.v_fetches45 = (float4)0;
                 return o;
             }
 
-            static const float _62[11] = { 0.0221909992396831512451171875f, 0.0455889999866485595703125f, 0.079810999333858489990234375f, 0.11906500160694122314453125f, 0.15136100351810455322265625f, 0.163966000080108642578125f, 0.15136100351810455322265625f, 0.11906500160694122314453125f, 0.079810999333858489990234375f, 0.0455889999866485595703125f, 0.0221909992396831512451171875f };
-
             Texture2D<float4> source;
             SamplerState sampler_source;
-            uniform float blurStep = 1.0f;
-            uniform float blurWeights[11] = _62;
 
             static float4 gl_FragCoord;
+            static float4 v_fetches01;
+            static float4 v_fetches23;
+            static float4 v_fetches45;
             static float4 fragColor;
 
             struct SPIRV_Cross_Input
             {
+                nointerpolation float4 v_fetches01 : TEXCOORD0;
+                nointerpolation float4 v_fetches23 : TEXCOORD1;
+                nointerpolation float4 v_fetches45 : TEXCOORD2;
                 float4 gl_FragCoord : SV_Position;
             };
 
@@ -1790,16 +1774,28 @@ Shader "fxlab/translucency"
                 return ret;
             }
 
+            float2 fetch(float2 offsetWeight, float2 size)
+            {
+                return source.Sample(sampler_source, (gl_FragCoord.xy + (float2(1.0f, 0.0f) * offsetWeight.x)) / size).xy * offsetWeight.y;
+            }
+
             void frag_main()
             {
-                uint _19_dummy_parameter;
-                float2 size = float2(int2(spvTextureSize(source, uint(0), _19_dummy_parameter)));
-                float2 sum = 0.0f.xx;
-                for (int i = 0; i < 11; i++)
-                {
-                    float2 at = gl_FragCoord.xy + (float2(1.0f, 0.0f) * (float(5 - i) * blurStep));
-                    sum += (source.Sample(sampler_source, at / size).xy * blurWeights[i]);
-                }
+                uint _50_dummy_parameter;
+                float2 size = float2(int2(spvTextureSize(source, uint(0), _50_dummy_parameter)));
+                float2 param = v_fetches01.xy;
+                float2 param_1 = size;
+                float2 param_2 = v_fetches01.zw;
+                float2 param_3 = size;
+                float2 param_4 = v_fetches23.xy;
+                float2 param_5 = size;
+                float2 param_6 = v_fetches23.zw;
+                float2 param_7 = size;
+                float2 param_8 = v_fetches45.xy;
+                float2 param_9 = size;
+                float2 param_10 = v_fetches45.zw;
+                float2 param_11 = size;
+                float2 sum = ((((fetch(param, param_1) + fetch(param_2, param_3)) + fetch(param_4, param_5)) + fetch(param_6, param_7)) + fetch(param_8, param_9)) + fetch(param_10, param_11);
                 fragColor = float4(sum, 0.0f, 0.0f);
             }
 
@@ -1807,6 +1803,9 @@ Shader "fxlab/translucency"
             {
                 gl_FragCoord = stage_input.gl_FragCoord;
                 gl_FragCoord.w = 1.0 / gl_FragCoord.w;
+                v_fetches01 = stage_input.v_fetches01;
+                v_fetches23 = stage_input.v_fetches23;
+                v_fetches45 = stage_input.v_fetches45;
                 frag_main();
                 SPIRV_Cross_Output stage_output;
                 stage_output.fragColor = fragColor;
@@ -1835,6 +1834,9 @@ Shader "fxlab/translucency"
             };
             struct fxlab_Varyings
             {
+                float4 v_fetches01 : TEXCOORD0;
+                float4 v_fetches23 : TEXCOORD1;
+                float4 v_fetches45 : TEXCOORD2;
                 float4 fxlab_position : SV_POSITION;
             };
             // a full-screen pass: Graphics.Blit / Blitter draw a quad whose uv is fxlab v_uv
@@ -1843,21 +1845,26 @@ Shader "fxlab/translucency"
                 fxlab_Varyings o;
                 float4 world = mul(unity_ObjectToWorld, float4(v.vertex.xyz, 1.0));
                 o.fxlab_position = mul(UNITY_MATRIX_VP, world);
+                o.v_fetches01 = (float4)0;
+                o.v_fetches23 = (float4)0;
+                o.v_fetches45 = (float4)0;
                 return o;
             }
 
-            static const float _62[11] = { 0.0221909992396831512451171875f, 0.0455889999866485595703125f, 0.079810999333858489990234375f, 0.11906500160694122314453125f, 0.15136100351810455322265625f, 0.163966000080108642578125f, 0.15136100351810455322265625f, 0.11906500160694122314453125f, 0.079810999333858489990234375f, 0.0455889999866485595703125f, 0.0221909992396831512451171875f };
-
             Texture2D<float4> source;
             SamplerState sampler_source;
-            uniform float blurStep = 1.0f;
-            uniform float blurWeights[11] = _62;
 
             static float4 gl_FragCoord;
+            static float4 v_fetches01;
+            static float4 v_fetches23;
+            static float4 v_fetches45;
             static float4 fragColor;
 
             struct SPIRV_Cross_Input
             {
+                nointerpolation float4 v_fetches01 : TEXCOORD0;
+                nointerpolation float4 v_fetches23 : TEXCOORD1;
+                nointerpolation float4 v_fetches45 : TEXCOORD2;
                 float4 gl_FragCoord : SV_Position;
             };
 
@@ -1873,16 +1880,28 @@ Shader "fxlab/translucency"
                 return ret;
             }
 
+            float2 fetch(float2 offsetWeight, float2 size)
+            {
+                return source.Sample(sampler_source, (gl_FragCoord.xy + (float2(0.0f, 1.0f) * offsetWeight.x)) / size).xy * offsetWeight.y;
+            }
+
             void frag_main()
             {
-                uint _19_dummy_parameter;
-                float2 size = float2(int2(spvTextureSize(source, uint(0), _19_dummy_parameter)));
-                float2 sum = 0.0f.xx;
-                for (int i = 0; i < 11; i++)
-                {
-                    float2 at = gl_FragCoord.xy + (float2(0.0f, 1.0f) * (float(5 - i) * blurStep));
-                    sum += (source.Sample(sampler_source, at / size).xy * blurWeights[i]);
-                }
+                uint _50_dummy_parameter;
+                float2 size = float2(int2(spvTextureSize(source, uint(0), _50_dummy_parameter)));
+                float2 param = v_fetches01.xy;
+                float2 param_1 = size;
+                float2 param_2 = v_fetches01.zw;
+                float2 param_3 = size;
+                float2 param_4 = v_fetches23.xy;
+                float2 param_5 = size;
+                float2 param_6 = v_fetches23.zw;
+                float2 param_7 = size;
+                float2 param_8 = v_fetches45.xy;
+                float2 param_9 = size;
+                float2 param_10 = v_fetches45.zw;
+                float2 param_11 = size;
+                float2 sum = ((((fetch(param, param_1) + fetch(param_2, param_3)) + fetch(param_4, param_5)) + fetch(param_6, param_7)) + fetch(param_8, param_9)) + fetch(param_10, param_11);
                 fragColor = float4(sum, 0.0f, 0.0f);
             }
 
@@ -1890,6 +1909,9 @@ Shader "fxlab/translucency"
             {
                 gl_FragCoord = stage_input.gl_FragCoord;
                 gl_FragCoord.w = 1.0 / gl_FragCoord.w;
+                v_fetches01 = stage_input.v_fetches01;
+                v_fetches23 = stage_input.v_fetches23;
+                v_fetches45 = stage_input.v_fetches45;
                 frag_main();
                 SPIRV_Cross_Output stage_output;
                 stage_output.fragColor = fragColor;
@@ -1947,6 +1969,7 @@ Shader "fxlab/translucency"
             SamplerState sampler_rampSkin;
             Texture2D<float4> blurredThickness;
             SamplerState sampler_blurredThickness;
+            #define u_resolution (_ScreenParams.xy)
             uniform float thicknessMin = 0.0f;
             uniform float thicknessMax = 0.180000007152557373046875f;
             Texture2D<float4> veinMap;
@@ -1969,7 +1992,6 @@ Shader "fxlab/translucency"
             uniform int debugView = 0;
             #define u_view (transpose(UNITY_MATRIX_V))
             #define u_viewProjection (transpose(UNITY_MATRIX_VP))
-            #define u_resolution (_ScreenParams.xy)
 
             static float4 gl_FragCoord;
             static float3 v_normal;
@@ -1989,13 +2011,6 @@ Shader "fxlab/translucency"
             {
                 float4 fragColor : SV_Target0;
             };
-
-            uint2 spvTextureSize(Texture2D<float4> Tex, uint Level, out uint Param)
-            {
-                uint2 ret;
-                Tex.GetDimensions(Level, ret.x, ret.y, Param);
-                return ret;
-            }
 
             float saturate(float x)
             {
@@ -2094,8 +2109,7 @@ Shader "fxlab/translucency"
             {
                 float3 N = normalize(v_normal);
                 float3 P = v_worldPos;
-                uint _257_dummy_parameter;
-                float2 tb = blurredThickness.Sample(sampler_blurredThickness, gl_FragCoord.xy / float2(int2(spvTextureSize(blurredThickness, uint(0), _257_dummy_parameter)))).xy;
+                float2 tb = blurredThickness.Sample(sampler_blurredThickness, gl_FragCoord.xy / u_resolution).xy;
                 float param = tb.x;
                 float param_1 = thicknessMin;
                 float param_2 = thicknessMax;
@@ -2197,6 +2211,8 @@ Shader "fxlab/translucency"
             struct fxlab_Varyings
             {
                 float2 v_uv : TEXCOORD0;
+                float4 v_rayNear : TEXCOORD1;
+                float4 v_rayFar : TEXCOORD2;
                 float4 fxlab_position : SV_POSITION;
             };
             // a full-screen pass: Graphics.Blit / Blitter draw a quad whose uv is fxlab v_uv
@@ -2206,12 +2222,11 @@ Shader "fxlab/translucency"
                 float4 world = mul(unity_ObjectToWorld, float4(v.vertex.xyz, 1.0));
                 o.fxlab_position = mul(UNITY_MATRIX_VP, world);
                 o.v_uv = v.uv;
+                o.v_rayNear = (float4)0;
+                o.v_rayFar = (float4)0;
                 return o;
             }
 
-            #define u_resolution (_ScreenParams.xy)
-            uniform float oracleSphere = 0.0;
-            #define u_viewProjection (transpose(UNITY_MATRIX_VP))
             uniform float lightPillar = 0.0;
             uniform float3 lightPosition = float3(0.100000001490116119384765625f, 0.5f, -2.599999904632568359375f);
             Texture2D<float4> shaded;
@@ -2231,15 +2246,22 @@ Shader "fxlab/translucency"
             uniform float3 backgroundColor = float3(0.014999999664723873138427734375f, 0.01400000043213367462158203125f, 0.0199999995529651641845703125f);
             uniform float exposure = 1.0f;
             #define u_view (transpose(UNITY_MATRIX_V))
+            #define u_viewProjection (transpose(UNITY_MATRIX_VP))
             #define u_cameraPosition (_WorldSpaceCameraPos)
+            #define u_resolution (_ScreenParams.xy)
+            uniform float oracleSphere = 0.0;
 
             static float4 gl_FragCoord;
-            static float4 fragColor;
             static float2 v_uv;
+            static float4 fragColor;
+            static float4 v_rayNear;
+            static float4 v_rayFar;
 
             struct SPIRV_Cross_Input
             {
                 float2 v_uv : TEXCOORD0;
+                noperspective float4 v_rayNear : TEXCOORD1;
+                noperspective float4 v_rayFar : TEXCOORD2;
                 float4 gl_FragCoord : SV_Position;
             };
 
@@ -2247,53 +2269,6 @@ Shader "fxlab/translucency"
             {
                 float4 fragColor : SV_Target0;
             };
-
-            // Returns the determinant of a 2x2 matrix.
-            float spvDet2x2(float a1, float a2, float b1, float b2)
-            {
-                return a1 * b2 - b1 * a2;
-            }
-
-            // Returns the determinant of a 3x3 matrix.
-            float spvDet3x3(float a1, float a2, float a3, float b1, float b2, float b3, float c1, float c2, float c3)
-            {
-                return a1 * spvDet2x2(b2, b3, c2, c3) - b1 * spvDet2x2(a2, a3, c2, c3) + c1 * spvDet2x2(a2, a3, b2, b3);
-            }
-
-            // Returns the inverse of a matrix, by using the algorithm of calculating the classical
-            // adjoint and dividing by the determinant. The contents of the matrix are changed.
-            float4x4 spvInverse(float4x4 m)
-            {
-                float4x4 adj;	// The adjoint matrix (inverse after dividing by determinant)
-
-                // Create the transpose of the cofactors, as the classical adjoint of the matrix.
-                adj[0][0] =  spvDet3x3(m[1][1], m[1][2], m[1][3], m[2][1], m[2][2], m[2][3], m[3][1], m[3][2], m[3][3]);
-                adj[0][1] = -spvDet3x3(m[0][1], m[0][2], m[0][3], m[2][1], m[2][2], m[2][3], m[3][1], m[3][2], m[3][3]);
-                adj[0][2] =  spvDet3x3(m[0][1], m[0][2], m[0][3], m[1][1], m[1][2], m[1][3], m[3][1], m[3][2], m[3][3]);
-                adj[0][3] = -spvDet3x3(m[0][1], m[0][2], m[0][3], m[1][1], m[1][2], m[1][3], m[2][1], m[2][2], m[2][3]);
-
-                adj[1][0] = -spvDet3x3(m[1][0], m[1][2], m[1][3], m[2][0], m[2][2], m[2][3], m[3][0], m[3][2], m[3][3]);
-                adj[1][1] =  spvDet3x3(m[0][0], m[0][2], m[0][3], m[2][0], m[2][2], m[2][3], m[3][0], m[3][2], m[3][3]);
-                adj[1][2] = -spvDet3x3(m[0][0], m[0][2], m[0][3], m[1][0], m[1][2], m[1][3], m[3][0], m[3][2], m[3][3]);
-                adj[1][3] =  spvDet3x3(m[0][0], m[0][2], m[0][3], m[1][0], m[1][2], m[1][3], m[2][0], m[2][2], m[2][3]);
-
-                adj[2][0] =  spvDet3x3(m[1][0], m[1][1], m[1][3], m[2][0], m[2][1], m[2][3], m[3][0], m[3][1], m[3][3]);
-                adj[2][1] = -spvDet3x3(m[0][0], m[0][1], m[0][3], m[2][0], m[2][1], m[2][3], m[3][0], m[3][1], m[3][3]);
-                adj[2][2] =  spvDet3x3(m[0][0], m[0][1], m[0][3], m[1][0], m[1][1], m[1][3], m[3][0], m[3][1], m[3][3]);
-                adj[2][3] = -spvDet3x3(m[0][0], m[0][1], m[0][3], m[1][0], m[1][1], m[1][3], m[2][0], m[2][1], m[2][3]);
-
-                adj[3][0] = -spvDet3x3(m[1][0], m[1][1], m[1][2], m[2][0], m[2][1], m[2][2], m[3][0], m[3][1], m[3][2]);
-                adj[3][1] =  spvDet3x3(m[0][0], m[0][1], m[0][2], m[2][0], m[2][1], m[2][2], m[3][0], m[3][1], m[3][2]);
-                adj[3][2] = -spvDet3x3(m[0][0], m[0][1], m[0][2], m[1][0], m[1][1], m[1][2], m[3][0], m[3][1], m[3][2]);
-                adj[3][3] =  spvDet3x3(m[0][0], m[0][1], m[0][2], m[1][0], m[1][1], m[1][2], m[2][0], m[2][1], m[2][2]);
-
-                // Calculate the determinant as a combination of the cofactors of the first row.
-                float det = (adj[0][0] * m[0][0]) + (adj[0][1] * m[1][0]) + (adj[0][2] * m[2][0]) + (adj[0][3] * m[3][0]);
-
-                // Divide the classical adjoint matrix by the determinant.
-                // If determinant is zero, matrix is not invertable, so leave it unchanged.
-                return (det != 0.0f) ? (adj * (1.0f / det)) : m;
-            }
 
             float saturate(float x)
             {
@@ -2304,27 +2279,6 @@ Shader "fxlab/translucency"
             {
                 float param = (thickness - tMin) / max(tMax - tMin, 9.9999999747524270787835121154785e-07f);
                 return saturate(param);
-            }
-
-            float2 oracleHalfExtent()
-            {
-                float aspect = u_resolution.x / max(u_resolution.y, 1.0f);
-                return float2(max(aspect, 1.0f), max(1.0f / aspect, 1.0f)) * 1.25f;
-            }
-
-            void sceneRay(float2 ndc, inout float3 origin, out float3 dir)
-            {
-                if (oracleSphere)
-                {
-                    origin = float3(ndc * oracleHalfExtent(), 5.0f);
-                    dir = float3(0.0f, 0.0f, -1.0f);
-                    return;
-                }
-                float4x4 inv = spvInverse(u_viewProjection);
-                float4 a = mul(float4(ndc, -1.0f, 1.0f), inv);
-                float4 b = mul(float4(ndc, 1.0f, 1.0f), inv);
-                origin = a.xyz / a.w.xxx;
-                dir = normalize((b.xyz / b.w.xxx) - origin);
             }
 
             float2 rayToLight(float3 o, float3 d)
@@ -2349,30 +2303,30 @@ Shader "fxlab/translucency"
                 float4 surf = shaded.Load(int3(px, 0));
                 if (((debugView == 1) || (debugView == 2)) || (debugView == 3))
                 {
-                    float2 _235;
+                    float2 _152;
                     if (debugView == 1)
                     {
-                        _235 = thicknessMap.Load(int3(px, 0)).xy;
+                        _152 = thicknessMap.Sample(sampler_thicknessMap, v_uv).xy;
                     }
                     else
                     {
-                        _235 = blurred.Load(int3(px, 0)).xy;
+                        _152 = blurred.Sample(sampler_blurred, v_uv).xy;
                     }
-                    float2 tb = _235;
-                    float _255;
+                    float2 tb = _152;
+                    float _172;
                     if (debugView == 3)
                     {
                         float param = tb.y / boneMax;
-                        _255 = saturate(param);
+                        _172 = saturate(param);
                     }
                     else
                     {
                         float param_1 = tb.x;
                         float param_2 = thicknessMin;
                         float param_3 = thicknessMax;
-                        _255 = normalisedThickness(param_1, param_2, param_3);
+                        _172 = normalisedThickness(param_1, param_2, param_3);
                     }
-                    float v = _255;
+                    float v = _172;
                     fragColor = float4(v.xxx, 1.0f);
                     return;
                 }
@@ -2381,48 +2335,44 @@ Shader "fxlab/translucency"
                     fragColor = float4(clamp(surf.xyz, 0.0f.xxx, 1.0f.xxx), 1.0f);
                     return;
                 }
-                float2 param_4 = (v_uv * 2.0f) - 1.0f.xx;
-                float3 param_5;
-                float3 param_6;
-                sceneRay(param_4, param_5, param_6);
-                float3 o = param_5;
-                float3 d = param_6;
-                float3 param_7 = o;
-                float3 param_8 = d;
-                float2 hit = rayToLight(param_7, param_8);
+                float3 o = v_rayNear.xyz / v_rayNear.w.xxx;
+                float3 d = normalize((v_rayFar.xyz / v_rayFar.w.xxx) - o);
+                float3 param_4 = o;
+                float3 param_5 = d;
+                float2 hit = rayToLight(param_4, param_5);
                 float glow = exp(-pow(hit.x / glowRadius, 2.0f)) + (0.014999999664723873138427734375f * exp((-hit.x) / (2.0f * glowRadius)));
-                float3 _346;
+                float3 _274;
                 if (hit.y > 0.0f)
                 {
-                    _346 = (lightColor * (glowStrength * glow)) * lightIntensity;
+                    _274 = (lightColor * (glowStrength * glow)) * lightIntensity;
                 }
                 else
                 {
-                    _346 = 0.0f.xxx;
+                    _274 = 0.0f.xxx;
                 }
-                float3 light = _346;
+                float3 light = _274;
                 bool covered = surf.w > 0.0f;
-                float3 _373;
+                float3 _301;
                 if (covered)
                 {
-                    _373 = surf.xyz;
+                    _301 = surf.xyz;
                 }
                 else
                 {
-                    _373 = backgroundColor;
+                    _301 = backgroundColor;
                 }
-                float3 colour = _373;
-                bool _386 = !covered;
-                bool _395;
-                if (!_386)
+                float3 colour = _301;
+                bool _314 = !covered;
+                bool _323;
+                if (!_314)
                 {
-                    _395 = hit.y < surf.w;
+                    _323 = hit.y < surf.w;
                 }
                 else
                 {
-                    _395 = _386;
+                    _323 = _314;
                 }
-                if (_395)
+                if (_323)
                 {
                     colour += light;
                 }
@@ -2434,6 +2384,8 @@ Shader "fxlab/translucency"
                 gl_FragCoord = stage_input.gl_FragCoord;
                 gl_FragCoord.w = 1.0 / gl_FragCoord.w;
                 v_uv = stage_input.v_uv;
+                v_rayNear = stage_input.v_rayNear;
+                v_rayFar = stage_input.v_rayFar;
                 frag_main();
                 SPIRV_Cross_Output stage_output;
                 stage_output.fragColor = fragColor;
