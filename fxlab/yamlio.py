@@ -10,7 +10,10 @@ Loaded mappings are `LinedDict` (a dict with `.line` and `.key_lines`), sequence
 
 from __future__ import annotations
 
+import copy
 import re
+import threading
+from collections import OrderedDict
 from pathlib import Path
 from typing import Any
 
@@ -162,8 +165,36 @@ def _reader_message(exc: yaml.reader.ReaderError) -> str:
     return f"unacceptable character #x{code:04x}: control characters are not allowed in YAML"
 
 
+_PARSED: OrderedDict[tuple[str, str], Any] = OrderedDict()
+_PARSED_MAX_ENTRIES, _PARSED_MAX_TEXT = 64, 64 * 1024
+_PARSED_LOCK = threading.Lock()
+
+
 def loads(text: str, path: str = "<string>") -> Any:
-    """Parse one YAML document safely; an empty document gives an empty LinedDict."""
+    """Parse one YAML document safely; an empty document gives an empty LinedDict.
+
+    PyYAML's pure-Python parser (the checked composer needs it) takes 20-30 ms for an
+    effect.yaml, and every reload of a shader edit reads the unchanged YAML again: documents
+    parsed recently are kept (by text and path) and handed out as deep copies (under 1 ms).
+    """
+    key = (text, path)
+    with _PARSED_LOCK:
+        kept = _PARSED.get(key)
+        if kept is not None:
+            _PARSED.move_to_end(key)
+    if kept is not None:
+        return copy.deepcopy(kept)
+    doc = _loads(text, path)
+    if len(text) <= _PARSED_MAX_TEXT:
+        fresh = copy.deepcopy(doc)
+        with _PARSED_LOCK:
+            _PARSED[key] = fresh
+            while len(_PARSED) > _PARSED_MAX_ENTRIES:
+                _PARSED.popitem(last=False)
+    return doc
+
+
+def _loads(text: str, path: str) -> Any:
     if len(text.encode("utf-8", errors="replace")) > MAX_YAML_BYTES:
         raise YamlError(path, None, f"file is larger than the {MAX_YAML_BYTES} byte limit for YAML")
     try:

@@ -8,6 +8,7 @@ the line structure (and so every error location) stays exactly as it was.
 
 from __future__ import annotations
 
+import functools
 import re
 from collections.abc import Collection
 
@@ -27,8 +28,14 @@ def strip_uniform_initializers(text: str, names: Collection[str] | None = None) 
     """`uniform float a = 1.0, b, c = vec2(1, 2).x;` -> `uniform float a, b, c;` (newlines kept).
 
     With `names`, only those uniforms lose their initializers (the ones whose values the
-    renderer writes every frame anyway); the others keep them.
+    renderer writes every frame anyway); the others keep them. Kept for the texts seen last:
+    every rebuild strips every pass, an edit changes one.
     """
+    return _strip(text, None if names is None else frozenset(names))
+
+
+@functools.lru_cache(maxsize=128)
+def _strip(text: str, names: frozenset[str] | None) -> str:
     scan = _blank_comments(text)
     out: list[str] = []
     pos = 0

@@ -15,6 +15,7 @@ value rules of fxlab.shaders.const_values).
 from __future__ import annotations
 
 import bisect
+import functools
 import math
 from collections.abc import Sequence
 from dataclasses import dataclass
@@ -310,7 +311,18 @@ def parse_uniforms(
     is written as `S * line_stride + n` (fxlab.shaders.source does this) means line n; the
     stride is found by itself unless given. Never raises on bad input: problems come back as
     warnings. Built-in uniforms are returned too; the parameter builder drops them.
+
+    The result is a pure function of the arguments and is kept for the texts seen last: a
+    reload re-reads every pass, but an edit changes one of them.
     """
+    decls, warnings = _parse_uniforms(text, tuple(files), line_stride)
+    return list(decls), list(warnings)
+
+
+@functools.lru_cache(maxsize=128)
+def _parse_uniforms(
+    text: str, files: tuple[str, ...], line_stride: int | None
+) -> tuple[tuple[UniformDecl, ...], tuple[ParseWarning, ...]]:
     parser = _Parser(text, files, line_stride)
     try:
         decls = parser.run()
@@ -322,4 +334,4 @@ def parse_uniforms(
             )
         )
         decls = list(parser.decls.values())
-    return decls, parser.warnings
+    return tuple(decls), tuple(parser.warnings)

@@ -1,0 +1,52 @@
+"""Parsers that keep recent results (YAML documents, uniform declarations, stripped initializers)
+hand out results that callers can change without changing what the next caller gets."""
+
+from __future__ import annotations
+
+import pytest
+
+from fxlab import yamlio
+from fxlab.shaders.initializers import strip_uniform_initializers
+from fxlab.shaders.uniforms import parse_uniforms
+
+DOC = "name: demo\npasses:\n  - {name: a, fragment: a.frag}\nresources:\n  t: {format: r16f}\n"
+
+
+def test_a_kept_yaml_document_is_a_fresh_copy_with_its_lines() -> None:
+    first = yamlio.loads(DOC, "demo.yaml")
+    first["name"] = "changed"
+    first["passes"][0]["name"] = "changed"
+    second = yamlio.loads(DOC, "demo.yaml")
+    assert second["name"] == "demo" and second["passes"][0]["name"] == "a"
+    assert isinstance(second, yamlio.LinedDict) and second.line_of("resources") == 4
+    assert second["resources"]["t"].line_of("format") == 5
+    assert second is not first and second["passes"] is not first["passes"]
+
+
+def test_yaml_errors_are_raised_every_time() -> None:
+    for _ in range(2):
+        with pytest.raises(yamlio.YamlError, match="bad.yaml"):
+            yamlio.loads("a: [1, 2\n", "bad.yaml")
+
+
+def test_the_same_text_under_another_path_reports_that_path() -> None:
+    for name in ("one.yaml", "two.yaml"):
+        with pytest.raises(yamlio.YamlError, match=name):
+            yamlio.loads("a: {\n", name)
+
+
+def test_parsed_uniforms_can_be_changed_by_the_caller() -> None:
+    text = "uniform float gain = 2.0;\nuniform vec3 tint;\n"
+    decls, _ = parse_uniforms(text)
+    names = [d.name for d in decls]
+    decls.clear()
+    again, _ = parse_uniforms(text)
+    assert [d.name for d in again] == names == ["gain", "tint"]
+
+
+def test_stripping_depends_on_the_set_of_names_not_their_order() -> None:
+    text = "uniform float a = 1.0;\nuniform float b = 2.0;\nuniform float c = 3.0;\n"
+    assert strip_uniform_initializers(text, ["a", "b"]) == strip_uniform_initializers(text, ("b", "a"))
+    only_a = "uniform float a;\nuniform float b = 2.0;\nuniform float c = 3.0;\n"
+    assert strip_uniform_initializers(text, ["a"]) == only_a
+    assert strip_uniform_initializers(text) == "uniform float a;\nuniform float b;\nuniform float c;\n"
