@@ -129,8 +129,13 @@ def check_state(state: PassState) -> None:
         raise ValueError(f"unknown cull mode '{state.cull}'")
 
 
-def apply_state(ctx: moderngl.Context, fbo: Any, state: PassState, color_attachments: int = 1) -> None:
-    """Set blend, depth, cull, polygon offset and write masks for the bound framebuffer."""
+def apply_state(ctx: moderngl.Context, fbo: Any, state: PassState, color_attachments: int = 1,
+                bound: bool = False) -> None:  # fmt: skip
+    """Set blend, depth, cull, polygon offset and write masks for `fbo`, and bind it.
+
+    `bound`: the caller has just bound `fbo` (moderngl's use()), so it is bound again only when
+    a write mask changed: each use() is six GL calls, and Mesa revalidates after each.
+    """
     flags = 0
     if state.blend is not None:
         flags |= moderngl.BLEND
@@ -151,13 +156,18 @@ def apply_state(ctx: moderngl.Context, fbo: Any, state: PassState, color_attachm
     offset = state.polygon_offset or (0.0, 0.0)
     if tuple(ctx.polygon_offset) != offset:
         ctx.polygon_offset = offset
+    changed = False
     if fbo.depth_mask != state.depth_write:
         fbo.depth_mask = state.depth_write
+        changed = True
     if color_attachments == 1:
         if tuple(fbo.color_mask) != state.color_mask:
             fbo.color_mask = state.color_mask
+            changed = True
     elif color_attachments > 1:  # moderngl wants one mask per attachment
         masks = tuple(state.color_mask for _ in range(color_attachments))
         if tuple(fbo.color_mask) != masks:
             fbo.color_mask = masks
-    fbo.use()  # moderngl 5.13 sends write masks to GL only when a framebuffer is bound, not when set
+            changed = True
+    if changed or not bound:
+        fbo.use()  # moderngl 5.13 sends write masks to GL only when a framebuffer is bound, not when set

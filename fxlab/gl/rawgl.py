@@ -190,7 +190,8 @@ def clear_all(rgba: tuple[float, float, float, float] | None, depth: float | Non
     g = gl()
     bits = 0
     if rgba is not None:
-        g.clear_color(*(float(x) for x in rgba))
+        r, gr, b, a = rgba
+        g.clear_color(float(r), float(gr), float(b), float(a))
         bits |= GL_COLOR_BUFFER_BIT
     if depth is not None:
         g.clear_depth(float(depth))

@@ -26,8 +26,11 @@ class RenderTarget:
     has_depth: bool = False
 
     def use(self, viewport: tuple[int, int, int, int] | None = None) -> None:
+        """Bind the framebuffer with `viewport` (default: all of it); use() applies the stored viewport."""
+        wanted = viewport or (0, 0, self.size[0], self.size[1])
+        if self.fbo.viewport != wanted:
+            self.fbo.viewport = wanted
         self.fbo.use()
-        self.fbo.viewport = viewport or (0, 0, self.size[0], self.size[1])
 
     def release(self) -> None:
         # moderngl re-binds "the bound framebuffer" after creating the next one; were that the

@@ -106,6 +106,7 @@ class Renderer:
         self.camera = OrbitCamera.from_spec(effect.spec.camera)
         self._file_textures: dict[str, GpuTexture] = {}
         self._cameras: dict[tuple[Any, ...], Any] = {}  # camera matrices by camera state and target size
+        self._defaults: tuple[Effect | None, dict[str, Value]] = (None, {})  # parameter defaults of self.effect
         glcontext.set_seamless_cube(ctx, True)
         self._b = self._build(effect, output_size)
         self._check_each_pass = True  # the first frame after any build checks GL after every pass
@@ -257,10 +258,12 @@ class Renderer:
         `skip` names passes to leave out of this frame, as if their `enabled_by` were off.
         """
         inputs = inputs or FrameInputs()
-        params = {p.name: p for p in self.effect.params}
-        vals: dict[str, Value] = {p.name: p.default for p in self.effect.params}
+        if self._defaults[0] is not self.effect:  # per effect, not per frame: the frame of small passes is Python
+            self._defaults = (self.effect, {p.name: p.default for p in self.effect.params})
+        defaults = self._defaults[1]
+        vals: dict[str, Value] = dict(defaults)
         if values:
-            vals.update({k: v for k, v in values.items() if k in params})
+            vals.update({k: v for k, v in values.items() if k in defaults})
         env = FrameEnv(self.resources, vals, inputs, inputs.camera or self.camera, self.output_size,
                        self._file_texture, self._cameras)  # fmt: skip
         result = FrameResult()

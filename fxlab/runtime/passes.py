@@ -113,6 +113,7 @@ class PassRunner:
         self._cube: tuple[tuple[Any, ...], DrawContext] | None = None
         # decided once, not per frame: a frame of small passes is mostly this Python
         self._pingpong = frozenset(planned.pingpong)
+        self._writes = spec.writes
         self._values = [(p.name, p.default) for p in self.params]
         self._per_face = planned.target_kind == "cube" and not self.layered
         self._indices: list[int | None] = list(planned.faces) if self._per_face else [spec.layer]
@@ -185,14 +186,14 @@ class PassRunner:
                 target = res.target(colors, depth, index)
                 self._explicit_clear(target, iteration, pingpong)
                 target.use(spec.viewport)
-                apply_state(self.ctx, target.fbo, self.state, target.colors)
+                apply_state(self.ctx, target.fbo, self.state, target.colors, bound=True)
                 face = base.for_face(index) if base is not None and self._per_face and index is not None else base
                 self._draw(face, env)
             for tex in colors:
                 tex.build_mipmaps()
             for name in pingpong:
                 res.swap(name)
-        for name in spec.writes:
+        for name in self._writes:
             res.written(name)
 
     def _context(self, env: FrameEnv, size: tuple[int, int], iteration: int) -> DrawContext:

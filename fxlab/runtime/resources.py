@@ -212,7 +212,7 @@ class ResourceSet:
 
     def target(self, colors: list[GpuTexture], depth: GpuTexture | None, index: int | None) -> RenderTarget:
         """A cached framebuffer; `index` is the cube face or layer drawn (None: whole/layered)."""
-        key = (tuple(id(c) for c in colors), id(depth) if depth else None, index)
+        key = (tuple(map(id, colors)), id(depth) if depth else None, index)
         target = self._targets.get(key)
         if target is None:
 
