@@ -9,6 +9,7 @@ resource or file:line at fault.
 
 from __future__ import annotations
 
+import functools
 from collections.abc import Collection, Mapping
 from dataclasses import dataclass, field
 from typing import Any
@@ -32,6 +33,7 @@ from fxlab.runtime import TIMING_METHODS
 from fxlab.runtime.frame import FrameInputs
 from fxlab.runtime.introspect import without_initializers
 from fxlab.runtime.passes import FrameEnv, PassRunner
+from fxlab.runtime.programs import ProgramPool
 from fxlab.runtime.resources import ResourceError, ResourceSet, SceneMesh, build_mesh
 from fxlab.sandbox import outside_message
 from fxlab.scene.camera import OrbitCamera
@@ -92,13 +94,16 @@ class Renderer:
     """Owns programs, textures and meshes of one effect at one output size."""
 
     def __init__(self, ctx: Any, effect: Effect, output_size: tuple[int, int], *,
-                 keep: Collection[str] = (), timing: str | None = None) -> None:  # fmt: skip
+                 keep: Collection[str] = (), timing: str | None = None,
+                 pool: ProgramPool | None = None) -> None:  # fmt: skip
+        """`pool` lends programs kept from earlier Renderers (fxlab.runtime.programs); they stay the pool's."""
         if timing == "auto":
             timing = default_timing(ctx)
         if timing is not None and timing not in TIMING_METHODS:
             raise RenderError([f"unknown timing method '{timing}' (valid: auto, {', '.join(TIMING_METHODS)})"])
         self.ctx = ctx
         self.effect = effect
+        self.pool = pool
         self.keep = tuple(keep)
         self.output_size = output_size
         self.timing = timing
@@ -137,7 +142,7 @@ class Renderer:
                 except _FAILURES as exc:
                     raise RenderError([f"pass '{name}' ({_where(effect, planned.spec.line)}): {exc}"]) from None
         except BaseException:
-            b.release(keep_programs=programs is not None)
+            b.release(keep_programs=programs is not None or self.pool is not None)
             raise
         return b
 
@@ -152,12 +157,18 @@ class Renderer:
             # uniforms are then the true set, and the workbench needs no second compile to find it.
             src = without_initializers(effect.sources[name], params)
             try:
-                programs[name] = build_program(self.ctx, src.vertex, src.fragment, src.geometry)
+                build = functools.partial(build_program, self.ctx, src.vertex, src.fragment, src.geometry)
+                if self.pool is None:
+                    programs[name] = build()
+                else:
+                    key = (name, src.vertex.text, src.fragment.text, src.geometry.text if src.geometry else None)
+                    programs[name] = self.pool.get(key, build)
             except ShaderBuildError as exc:
                 errors.append(f"pass '{name}': shader build failed:\n{exc}")
         if errors:
-            for p in programs.values():
-                p.release()
+            if self.pool is None:
+                for p in programs.values():
+                    p.release()
             raise RenderError(errors)
         return programs
 
@@ -228,7 +239,7 @@ class Renderer:
             new = self._build(effect, self.output_size)
         except RenderError as exc:
             return exc.messages
-        self._b.release()
+        self._b.release(keep_programs=self.pool is not None)
         self._b = new
         self._check_each_pass = True
         self.effect = effect
@@ -242,7 +253,7 @@ class Renderer:
         self._file_textures.clear()
 
     def release(self) -> None:
-        self._b.release()
+        self._b.release(keep_programs=self.pool is not None)
         self._release_file_textures()
         if self._timer is not None:
             self._timer.release()

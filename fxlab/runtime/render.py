@@ -14,6 +14,7 @@ from fxlab.gl.context import create_headless_context, renderer_info
 from fxlab.params.spec import Value
 from fxlab.runtime.executor import FrameResult, Renderer
 from fxlab.runtime.frame import FrameInputs
+from fxlab.runtime.programs import ProgramPool
 from fxlab.runtime.supersample import downsample, supersampled_size
 
 _CONTEXT: Any = None
@@ -44,15 +45,17 @@ def render_effect(
     frames: int = 1,
     ctx: Any = None,
     ss: int = 1,
+    pool: ProgramPool | None = None,
 ) -> RenderOutcome:
     """Render `frames` frames (persistent resources need more than one) and return the last image.
 
     `ss` 2 or 4 renders at that many times the size and averages the blocks (supersampling).
+    `pool` lends programs kept from earlier renders on the same context (fxlab.runtime.programs).
     """
     eff = effect if isinstance(effect, Effect) else load_effect(effect)
     ctx = ctx or shared_context()
     keep = (capture_pass.partition(":")[0],) if capture_pass else ()  # "pass", "pass:resource" or "resource"
-    renderer = Renderer(ctx, eff, supersampled_size(size, ss), keep=keep)
+    renderer = Renderer(ctx, eff, supersampled_size(size, ss), keep=keep, pool=pool)
     try:
         inputs = inputs or FrameInputs()
         result = FrameResult()

@@ -53,8 +53,12 @@ def _known_errors() -> tuple[type[BaseException], ...]:
     return (EffectError, GLUnavailable, GraphError, PresetError, RenderError, YamlError, SnapshotSettingsError)
 
 
-def render_case(case: Case, ctx: Any = None, cache: dict[Path, Any] | None = None) -> Rendered:
-    """Render one case; every failure (bad effect, preset, shader, driver crash text) becomes `error`."""
+def render_case(case: Case, ctx: Any = None, cache: dict[Path, Any] | None = None, pool: Any = None) -> Rendered:
+    """Render one case; every failure (bad effect, preset, shader, driver crash text) becomes `error`.
+
+    `cache` keeps loaded effects by folder and `pool` (a fxlab.runtime.programs.ProgramPool on
+    `ctx`) linked programs, for the next cases of the same effect.
+    """
     from fxlab.app.opening import open_effect, preset_camera, read_preset
     from fxlab.gl.context import renderer_info
     from fxlab.runtime.frame import FrameInputs
@@ -68,6 +72,8 @@ def render_case(case: Case, ctx: Any = None, cache: dict[Path, Any] | None = Non
         return out
     try:
         ctx = ctx or shared_context()
+        if pool is not None and pool.ctx is not ctx:
+            pool = None  # programs belong to the context that linked them
         out.renderer = renderer_info(ctx).as_dict()
         effect = cache.get(case.effect_root) if cache is not None else None
         if effect is None:
@@ -85,7 +91,7 @@ def render_case(case: Case, ctx: Any = None, cache: dict[Path, Any] | None = Non
             base = camera or OrbitCamera.from_spec(effect.spec.camera)
             camera = dataclasses.replace(base, **dict(case.camera))  # type: ignore[arg-type]
         inputs = FrameInputs(time=case.time, frame=0, camera=camera)
-        outcome = render_effect(effect, values, case.size, inputs, frames=case.frames, ctx=ctx)
+        outcome = render_effect(effect, values, case.size, inputs, frames=case.frames, ctx=ctx, pool=pool)
         out.image = as_rgba8(outcome.image)
         out.warnings = list(dict.fromkeys(warnings + outcome.warnings))
     except _known_errors() as exc:
@@ -94,6 +100,17 @@ def render_case(case: Case, ctx: Any = None, cache: dict[Path, Any] | None = Non
         out.error = f"{type(exc).__name__}: {exc}\n{traceback.format_exc(limit=6)}"
     out.seconds = time.perf_counter() - start
     return out
+
+
+def _pool() -> Any:
+    """A program pool on this process's shared context, or None without GL (each case then says why)."""
+    from fxlab.runtime.programs import ProgramPool
+    from fxlab.runtime.render import shared_context
+
+    try:
+        return ProgramPool(shared_context())
+    except _known_errors():
+        return None
 
 
 Progress = Callable[[int, Case, Rendered], None]
@@ -114,14 +131,19 @@ def render_cases(cases: Sequence[Case], jobs: int = 1, on_done: Progress | None 
     """
     if (jobs <= 1 or len(cases) <= 1) and not timeout:
         cache: dict[Path, Any] = {}
+        pool = _pool()
         results = []
-        for i, case in enumerate(cases):
-            if on_start:
-                on_start(i, case)
-            r = render_case(case, cache=cache)
-            results.append(r)
-            if on_done:
-                on_done(i, case, r)
+        try:
+            for i, case in enumerate(cases):
+                if on_start:
+                    on_start(i, case)
+                r = render_case(case, cache=cache, pool=pool)
+                results.append(r)
+                if on_done:
+                    on_done(i, case, r)
+        finally:
+            if pool is not None:
+                pool.release()
         return results
     return _render_in_workers(cases, max(1, jobs), timeout or None, on_done, on_start)
 
@@ -142,6 +164,7 @@ def _worker_main(conn: Connection) -> None:
     with contextlib.suppress(OSError):
         conn.send(_READY)
     cache: dict[Path, Any] = {}
+    pool = _pool()
     while True:
         try:
             case = conn.recv()
@@ -149,7 +172,7 @@ def _worker_main(conn: Connection) -> None:
             return
         if case is None:
             return
-        r = render_case(case, cache=cache)
+        r = render_case(case, cache=cache, pool=pool)
         try:
             conn.send(r)
         except Exception as exc:  # an unpicklable result: this case fails, the worker goes on
