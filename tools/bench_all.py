@@ -1,16 +1,23 @@
-"""Every shipped effect benchmarked in one run, plus start-up and snapshot-suite times: one table.
+"""Every shipped effect benchmarked in one run beside this machine's limits, plus overhead, reload and suite times.
 
-    .venv/bin/python tools/bench_all.py [--scale 0.5] [--frames 5] [--snapshot] [--json] [--markdown FILE]
+    .venv/bin/python tools/bench_all.py [EFFECT ...] [--scale 0.5] [--frames 5] [--snapshot] [--reload EFFECT ...]
+        [--edits 3] [--identical] [--no-startup] [--no-overhead] [--json] [--markdown FILE]
 
 Each effect renders its default values at the talk's resolution (1280x1024 for the eye, 1280x720
 for the rest; `--scale` shrinks both sides) through `fxlab.runtime.bench.bench_effect`: frame
 milliseconds (median, glFinish per frame, no profiling), Mpixel/s of output, and the three most
-expensive passes (finish-fenced per-pass timing on software GL). Beside it: the talk's figure
-where the talk gives one, `fxlab --help` and `fxlab list` wall time (fresh processes, min of 5),
-and with `--snapshot` the whole snapshot suite at `--jobs 1` and `--jobs 2`. Everything runs in
-one process after another on the same machine, so ratios between rows are comparable; the load
-average at start and end is printed, because on a shared machine it moves every figure.
-`--markdown FILE` writes the table with the date and machine (docs/performance.md).
+expensive passes (finish-fenced per-pass timing on software GL). Beside it, measured in the same
+run: the machine anchors of fxlab.runtime.anchors (fill rate, a six-light Blinn-Phong pass, a bare
+16-step 3D-texture march) as a share of their rate, and the talk's figure where the talk gives one.
+Then: the executor overhead at 512² and 16² (tools/bench_overhead.py: fxlab's Renderer against the
+same draws in plain moderngl), the reload latency of a shader edit split into fxlab / fxlab's
+error-check compile / driver compile and link / JIT at the first draw / first frame, under
+`GALLIVM_PERF=nopt` (the window's setting) and optimised, each in a fresh process; `--identical`
+checks that every effect renders the same bytes both ways; `fxlab --help` and `fxlab list` wall
+time (fresh processes, min of 5) and with `--snapshot` the whole snapshot suite at `--jobs 1` and
+`--jobs 2`. Ratios between rows of one run are comparable; the load average at start and end is
+printed, because on a shared machine it moves every figure. `--json` prints everything for
+machines; `--markdown FILE` writes the tables with the date and machine (docs/performance.md).
 """
 
 from __future__ import annotations
@@ -193,6 +200,31 @@ def reload_split(effect: str, size: tuple[int, int], edits: int, settings: list[
     return out
 
 
+_IMAGE_CHILD = r"""
+import hashlib, sys
+from fxlab.app.opening import open_effect
+from fxlab.runtime.render import render_effect
+opened = open_effect(sys.argv[1])
+image = render_effect(opened.effect, opened.values, (int(sys.argv[2]), int(sys.argv[3]))).image
+print(hashlib.sha256(image.tobytes()).hexdigest())
+"""
+
+
+def jit_identical(effect: str, size: tuple[int, int]) -> bool | str:
+    """Whether `effect` renders the same bytes with llvmpipe's optimiser off and on (fresh processes,
+    Mesa's shader cache off so that neither can reuse the other's machine code)."""
+    digests = []
+    for setting in RELOAD_SETTINGS.values():
+        env = dict(os.environ, GALLIVM_PERF=setting, MESA_SHADER_CACHE_DISABLE="true")
+        env.setdefault("EGL_PLATFORM", "surfaceless")
+        done = subprocess.run([sys.executable, "-c", _IMAGE_CHILD, effect, str(size[0]), str(size[1])], cwd=ROOT,
+                              env=env, capture_output=True, text=True, check=False)  # fmt: skip
+        if done.returncode != 0:
+            return "failed: " + (done.stderr.strip().splitlines() or ["no output"])[-1]
+        digests.append(done.stdout.strip().splitlines()[-1])
+    return digests[0] == digests[1]
+
+
 def machine() -> dict[str, Any]:
     from fxlab.gl.context import renderer_info
     from fxlab.runtime.render import shared_context
@@ -246,6 +278,13 @@ def table(result: dict[str, Any]) -> str:
             lines.append(f"| GALLIVM_PERF {setting} | {v['fxlab_ms']:.1f} ms | {v['check_compile_ms']:.1f} ms | "
                          f"{v['driver_compile_ms']:.1f} ms | {v['jit_ms']:.1f} ms | {v['first_frame_ms']:.1f} ms | "
                          f"{v['edit_to_first_frame_ms']:.1f} ms | {v['steady_frame_ms']:.1f} ms |")  # fmt: skip
+    if "identical" in result:
+        side = result["identical_size"]
+        same = [n for n, v in result["identical"].items() if v is True]
+        other = {n: v for n, v in result["identical"].items() if v is not True}
+        lines += ["", f"Bit-identical with GALLIVM_PERF=nopt and optimised ({side[0]}x{side[1]}, default values, "
+                  f"shader cache off): {', '.join(same) or 'none'}"
+                  + (f"; differing or failed: {other}" if other else "") + "."]  # fmt: skip
     lines += ["", "| start-up and suite | figure |", "|---|---|"]
     for k, v in result["other"].items():
         lines.append(f"| {k} | {v} |")
@@ -262,6 +301,8 @@ def main(argv: list[str] | None = None) -> int:
                     help="effects whose reload latency is split (default lookdev suit iris; none: skip)")
     ap.add_argument("--edits", type=int, default=3, help="edits per reload measurement (default 3)")
     ap.add_argument("--no-startup", action="store_true", help="skip the `fxlab --help` / `fxlab list` timing")
+    ap.add_argument("--identical", action="store_true",
+                    help="check that every effect renders bit-identically with GALLIVM_PERF=nopt and optimised")
     ap.add_argument("--no-overhead", action="store_true", help="skip the executor overhead")
     ap.add_argument("--json", action="store_true")
     ap.add_argument("--markdown", type=Path, metavar="FILE", help="write the table with date and machine")
@@ -285,6 +326,10 @@ def main(argv: list[str] | None = None) -> int:
         result["overhead"] = executor_overhead(max(args.frames, 20))
     w, h = round(1280 * args.scale) or 1, round(720 * args.scale) or 1
     result["reload"] = [reload_split(n, (w, h), max(1, args.edits), list(RELOAD_SETTINGS)) for n in reload_names]
+    if args.identical:
+        side = max(16, round(256 * args.scale))
+        result["identical"] = {n: jit_identical(n, (side, side)) for n in names}
+        result["identical_size"] = [side, side]
     if args.snapshot:
         one, two = _snapshot_s(1), _snapshot_s(2)
         other["snapshot suite, --jobs 1"] = f"{one:.1f} s"
@@ -300,6 +345,8 @@ def main(argv: list[str] | None = None) -> int:
     if args.markdown:
         m = result["machine"]
         flags = (" --snapshot" if args.snapshot else "") + (f" --scale {args.scale}" if args.scale != 1 else "")
+        flags += (" --reload " + " ".join(reload_names)) if args.reload is not None else ""
+        flags += f" --edits {args.edits}" + (" --identical" if args.identical else "")
         head = (f"# Performance\n\nMeasured {result['date']} with `python tools/bench_all.py{flags}"
                 f" --frames {args.frames} --markdown docs/performance.md`"
                 f" on {m['renderer']} ({m['gl']}), {m['cpus']} CPU cores, Python {m['python']}, "
