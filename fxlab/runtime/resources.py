@@ -8,6 +8,7 @@ reused by another is refused instead of returning the other's pixels.
 
 from __future__ import annotations
 
+import hashlib
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -25,7 +26,7 @@ from fxlab.runtime.generated import generated_mesh, generated_texture
 from fxlab.scene.loaders import load_mesh
 from fxlab.scene.mesh import MeshData
 from fxlab.scene.primitives import generate
-from fxlab.scene.textures import TEXTURE_GENERATORS, generate_texture
+from fxlab.scene.textures import DATA_TEXTURE_GENERATORS, GENERATOR_FILE_ARGS, TEXTURE_GENERATORS, generate_texture
 from fxlab.scene.transforms import model_matrix
 
 MAX_TARGET_SIDE = MAX_SIDE
@@ -101,17 +102,49 @@ def load_input(ctx: Any, res: ResourceSpec, root: Path) -> GpuTexture:
     return tex
 
 
-def _input_data(res: ResourceSpec, root: Path, components: int) -> np.ndarray:
-    """Texel data of an input in GL order (row 0 = v = 0); .npy files are taken as they are."""
-    if res.generator == "distmap" and res.kind == "3d":  # a distance volume, cached beside the effect
-        from fxlab.distmap.resource import distance_input
+def _digest(path: Path) -> str | None:
+    """The content hash of a file a generator reads, or None when it cannot be read (the generator says why)."""
+    try:
+        with path.open("rb") as f:
+            return hashlib.file_digest(f, "sha256").hexdigest()
+    except OSError:
+        return None
 
-        return distance_input(res.args, root, res.wrap)
+
+def _with_files(args: dict[str, object], root: Path, names: list[str]) -> dict[str, object] | None:
+    """`args` plus the content of the files of the effect folder named in `names`: the store's key."""
+    contents = {}
+    for name in names:
+        digest = _digest(root / name)
+        if digest is None:
+            return None
+        contents[name] = digest
+    return {**args, "fxlab:files": contents} if contents else args
+
+
+def _input_data(res: ResourceSpec, root: Path, components: int) -> np.ndarray:
+    """Texel data of an input in GL order (row 0 = v = 0); .npy files are taken as they are.
+
+    Generator output is a function of the arguments and the files they name, so it is built once
+    per process (fxlab.runtime.generated) and every later Renderer (each preset in `fxlab snapshot`,
+    each rebuild in the workbench) takes it from there; an edited file is a new key.
+    """
+    if res.generator == "distmap" and res.kind == "3d":  # a distance volume, cached beside the effect
+        from fxlab.distmap.resource import distance_input, height_files
+
+        key = _with_files({**res.args, "fxlab:wrap": res.wrap}, root, height_files(res.args))
+        if key is None:
+            return distance_input(res.args, root, res.wrap)
+        return generated_texture("distmap", key, lambda: distance_input(res.args, root, res.wrap))
     if res.generator:
         args = {**res.args, "channels": components}
-        if res.generator in TEXTURE_GENERATORS:  # pure: built once per process (fxlab.runtime.generated)
-            return generated_texture(res.generator, args, lambda: generate_texture(res.generator or "", args, root))
-        return generate_texture(res.generator, args, root)
+        name = res.generator
+        if name in TEXTURE_GENERATORS or name in DATA_TEXTURE_GENERATORS:
+            named = [v for a in GENERATOR_FILE_ARGS.get(name, ()) if isinstance(v := args.get(a), str)]
+            key = _with_files(args, root, named)
+            if key is not None:
+                return generated_texture(name, key, lambda: generate_texture(name, args, root))
+        return generate_texture(name, args, root)
     files = [root / f for f in (res.file or ())]
     if res.is_cube:
         if len(files) == 6:

@@ -322,6 +322,8 @@ DATA_TEXTURE_GENERATORS: dict[str, Callable[[ArgReader, Path], tuple[F32, int]]]
     "marschner_m": gen_marschner_m,
     "marschner_n": gen_marschner_n,
 }
+GENERATOR_FILE_ARGS: dict[str, tuple[str, ...]] = {"hair_strands": ("style",)}
+"""Arguments that name a file of the effect folder the generator reads: what else its output depends on."""
 _CUBE_GENERATORS = frozenset({"env_studio", "env_room"})
 
 
