@@ -119,15 +119,19 @@ class Renderer:
 
     # -- building ---------------------------------------------------------------------------
 
-    def _build(self, effect: Effect, size: tuple[int, int], programs: dict[str, Program] | None = None) -> _Build:
-        """Build plan, programs, meshes and textures; on any failure release what was made and raise."""
+    def _build(self, effect: Effect, size: tuple[int, int], programs: dict[str, Program] | None = None,
+               reuse: ResourceSet | None = None) -> _Build:  # fmt: skip
+        """Build plan, programs, meshes and textures; on any failure release what was made and raise.
+
+        `reuse` is the current build's resources: unchanged input textures are borrowed from it
+        (the caller adopts them once it swaps builds)."""
         b = _Build(_plan(effect, self.keep) if programs is None else self.plan)
         try:
             b.programs = programs if programs is not None else self._programs(effect, b.plan)
             b.meshes = self._meshes(effect, b.plan)
             try:
                 b.plan.check_size(size)  # refuse oversized or empty targets before allocating any
-                b.resources = ResourceSet(self.ctx, b.plan, effect.root, size)
+                b.resources = ResourceSet(self.ctx, b.plan, effect.root, size, reuse=reuse)
             except GraphError as exc:
                 raise RenderError([str(d) for d in exc.diagnostics]) from None
             except ResourceError as exc:
@@ -223,9 +227,8 @@ class Renderer:
         """
         if output_size == self.output_size:
             return
-        new = self._build(self.effect, output_size, programs=self.programs)
-        self._b.release(keep_programs=True)
-        self._b = new
+        new = self._build(self.effect, output_size, programs=self.programs, reuse=self._b.resources)
+        self._swap(new, keep_programs=True)
         self.output_size = output_size
         self._check_each_pass = True
 
@@ -236,16 +239,22 @@ class Renderer:
         survive either way.
         """
         try:
-            new = self._build(effect, self.output_size)
+            new = self._build(effect, self.output_size, reuse=self._b.resources)
         except RenderError as exc:
             return exc.messages
-        self._b.release(keep_programs=self.pool is not None)
-        self._b = new
+        self._swap(new, keep_programs=self.pool is not None)
         self._check_each_pass = True
         self.effect = effect
         self.camera = OrbitCamera.from_spec(effect.spec.camera)
         self._release_file_textures()
         return []
+
+    def _swap(self, new: _Build, keep_programs: bool) -> None:
+        """Make `new` the current build: it takes the input textures it borrowed, the rest of the old one goes."""
+        if new.resources is not None:
+            new.resources.adopt_inputs()
+        self._b.release(keep_programs=keep_programs)
+        self._b = new
 
     def _release_file_textures(self) -> None:
         for t in self._file_textures.values():

@@ -9,7 +9,8 @@ reused by another is refused instead of returning the other's pixels.
 from __future__ import annotations
 
 import hashlib
-from dataclasses import dataclass
+from collections.abc import Mapping
+from dataclasses import dataclass, replace
 from pathlib import Path
 from typing import Any
 
@@ -170,6 +171,34 @@ def _input_data(res: ResourceSpec, root: Path, components: int) -> np.ndarray:
     return imageio.load_image(path, components)
 
 
+def _file_stamps(value: object, root: Path, out: list[tuple[str, int, int]]) -> None:
+    """(path, mtime, size) of every file of the effect folder a resource names (files, generator arguments)."""
+    if isinstance(value, str):
+        path = root / value
+        try:
+            st = path.stat()
+        except (OSError, ValueError):
+            return
+        out.append((str(path), st.st_mtime_ns, st.st_size))
+    elif isinstance(value, Mapping):
+        for v in value.values():
+            _file_stamps(v, root, out)
+    elif isinstance(value, list | tuple):
+        for v in value:
+            _file_stamps(v, root, out)
+
+
+def input_key(res: ResourceSpec, root: Path) -> tuple[Any, ...]:
+    """What an input texture is made of: its spec (not where it is written) and the files it reads as they are now.
+
+    A rebuild whose input has the same key keeps the texture already uploaded (a shader edit does
+    not touch textures); an edited file has a new modification time, so it is read again.
+    """
+    stamps: list[tuple[str, int, int]] = []
+    _file_stamps([res.file or (), res.args], root, stamps)
+    return (replace(res, line=0), str(root), tuple(stamps))
+
+
 @dataclass(eq=False)
 class SceneMesh:
     name: str
@@ -195,30 +224,54 @@ Color = tuple[float, float, float, float]
 class ResourceSet:
     """Every texture and framebuffer of a plan at one output size."""
 
-    def __init__(self, ctx: Any, plan: Plan, root: Path, output_size: tuple[int, int]) -> None:
+    def __init__(self, ctx: Any, plan: Plan, root: Path, output_size: tuple[int, int],
+                 reuse: ResourceSet | None = None) -> None:  # fmt: skip
+        """`reuse`: the set this one replaces; its input textures whose `input_key` is unchanged are
+        borrowed instead of loaded again, and become this set's with `adopt_inputs` (until then, a
+        failed build or `release` leaves them to `reuse`)."""
         self.ctx = ctx
         self.plan = plan
         self.output_size = output_size
         self.textures: dict[str, GpuTexture] = {}  # resource -> its current texture
         self.spares: dict[str, GpuTexture] = {}  # second textures of ping-pong resources
         self.inputs: dict[str, GpuTexture] = {}
+        self.input_keys: dict[str, tuple[Any, ...]] = {}
+        self._borrowed: dict[str, ResourceSet] = {}  # inputs still owned by the set they came from
         self._targets: dict[tuple[Any, ...], RenderTarget] = {}
         self._owner: dict[int, str] = {}  # id(shared texture) -> the pooled resource it holds now
         self._pooled = frozenset(plan.pool_slots)
         try:
-            self._allocate(root)
+            self._allocate(root, reuse)
         except ResourceError:
             self.release()
             raise
 
-    def _allocate(self, root: Path) -> None:
+    def adopt_inputs(self) -> None:
+        """Take over the borrowed input textures: the set they came from no longer releases them."""
+        for name, lender in self._borrowed.items():
+            tex = self.inputs[name]
+            for other, t in list(lender.inputs.items()):
+                if t is tex:
+                    del lender.inputs[other]
+                    lender.textures.pop(other, None)
+        self._borrowed.clear()
+
+    def _allocate(self, root: Path, reuse: ResourceSet | None) -> None:
         errors: list[str] = []
         slots: dict[int, GpuTexture] = {}
         pingpong = self.plan.pingpong
+        kept = [] if reuse is None else [(k, n) for n, k in reuse.input_keys.items()]  # specs hold dicts: no hash
         for name, res in self.plan.resources.items():
             try:
                 if res.is_input:
-                    self.inputs[name] = self.textures[name] = load_input(self.ctx, res, root)
+                    key = self.input_keys[name] = input_key(res, root)
+                    lent = next((n for k, n in kept if k == key), None)
+                    if reuse is not None and lent is not None:
+                        kept.remove((key, lent))
+                        self.inputs[name] = self.textures[name] = reuse.inputs[lent]
+                        self._borrowed[name] = reuse
+                    else:
+                        self.inputs[name] = self.textures[name] = load_input(self.ctx, res, root)
                     continue
                 slot = self.plan.pool_slots.get(name)
                 if slot is not None and slot in slots:
@@ -306,7 +359,8 @@ class ResourceSet:
         for t in self._targets.values():
             t.release()
         self._targets.clear()
-        seen: set[int] = set()
+        seen: set[int] = {id(self.inputs[name]) for name in self._borrowed}  # still the lender's
+        self._borrowed.clear()
         for tex in [*self.textures.values(), *self.spares.values(), *self.inputs.values()]:
             if id(tex) not in seen:
                 seen.add(id(tex))
