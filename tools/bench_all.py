@@ -143,7 +143,13 @@ s = Session(ctx, root, size=(w, h), watch=False)
 for _ in range(3):
     s.render(force=True)
 finish(ctx)
-frag = root / s.effect.spec.passes[-1].fragment
+# the last pass whose shader is the copy's own (a used chain's files lie outside it and stay untouched)
+for p in reversed(s.effect.spec.passes):
+    frag = (root / p.fragment).resolve()
+    if frag.is_relative_to(root.resolve()) and "void main()" in frag.read_text():
+        break
+else:
+    sys.exit(f"no fragment shader of {name} lies in its own folder")
 original = frag.read_text()
 out = re.search(r"^\s*(?:layout\s*\([^)]*\)\s*)?out\s+vec4\s+(\w+)\s*;", original, re.M)
 renamed = original.replace("void main()", "void fxlabBenchMain()", 1)
