@@ -137,8 +137,11 @@ executor.build_program = timed("build", executor.build_program)  # that check + 
 name, w, h, edits = sys.argv[1], int(sys.argv[2]), int(sys.argv[3]), int(sys.argv[4])
 ctx = shared_context()
 tmp = Path(tempfile.mkdtemp(prefix="fxlab-reload-"))
-root = tmp / name
-shutil.copytree(resolve_effect(name), root)
+folder = resolve_effect(name)
+# the whole library folder, so an effect that reads a sibling's files (omnishadow: ../indirect) finds them
+shutil.copytree(folder.parent, tmp / "lib", ignore=lambda d, names: [n for n in names if n == ".fxlab-cache"
+                and Path(d).name != name])
+root = tmp / "lib" / name
 s = Session(ctx, root, size=(w, h), watch=False)
 for _ in range(3):
     s.render(force=True)
