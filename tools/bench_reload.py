@@ -104,7 +104,12 @@ def main() -> int:
             wb.step()
         s = wb.session
         assert s.renderer is not None
-        frag = effect_dir / s.effect.spec.passes[-1].fragment
+        # the last pass whose shader is the copy's own: a used chain's file lies outside it and stays untouched
+        owned = [(effect_dir / p.fragment).resolve() for p in s.effect.spec.passes]
+        owned = [f for f in owned if f.is_relative_to(effect_dir.resolve())]
+        if not owned:
+            sys.exit(f"bench_reload: no fragment shader of {args.effect} lies in its own folder")
+        frag = owned[-1]
         original = frag.read_text()
         out = re.search(r"^\s*(?:layout\s*\([^)]*\)\s*)?out\s+vec4\s+(\w+)\s*;", original, re.M)
         if "void main()" not in original or out is None:
