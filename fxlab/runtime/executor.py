@@ -9,6 +9,7 @@ resource or file:line at fault.
 
 from __future__ import annotations
 
+import functools
 from collections.abc import Collection, Mapping
 from dataclasses import dataclass, field
 from typing import Any
@@ -32,6 +33,7 @@ from fxlab.runtime import TIMING_METHODS, audio
 from fxlab.runtime.frame import FrameInputs
 from fxlab.runtime.introspect import without_initializers
 from fxlab.runtime.passes import FrameEnv, PassRunner
+from fxlab.runtime.programs import ProgramPool
 from fxlab.runtime.resources import ResourceError, ResourceSet, SceneMesh, build_mesh
 from fxlab.sandbox import outside_message
 from fxlab.scene.camera import OrbitCamera
@@ -92,13 +94,16 @@ class Renderer:
     """Owns programs, textures and meshes of one effect at one output size."""
 
     def __init__(self, ctx: Any, effect: Effect, output_size: tuple[int, int], *,
-                 keep: Collection[str] = (), timing: str | None = None) -> None:  # fmt: skip
+                 keep: Collection[str] = (), timing: str | None = None,
+                 pool: ProgramPool | None = None) -> None:  # fmt: skip
+        """`pool` lends programs kept from earlier Renderers (fxlab.runtime.programs); they stay the pool's."""
         if timing == "auto":
             timing = default_timing(ctx)
         if timing is not None and timing not in TIMING_METHODS:
             raise RenderError([f"unknown timing method '{timing}' (valid: auto, {', '.join(TIMING_METHODS)})"])
         self.ctx = ctx
         self.effect = effect
+        self.pool = pool
         self.keep = tuple(keep)
         self.output_size = output_size
         self.timing = timing
@@ -109,6 +114,7 @@ class Renderer:
         self._written: dict[str, float] = {}  # @audio slot -> the frame time its texture holds
         self._frame_time = 0.0
         self._cameras: dict[tuple[Any, ...], Any] = {}  # camera matrices by camera state and target size
+        self._defaults: tuple[Effect | None, dict[str, Value]] = (None, {})  # parameter defaults of self.effect
         glcontext.set_seamless_cube(ctx, True)
         self._b = self._build(effect, output_size)
         self._check_each_pass = True  # the first frame after any build checks GL after every pass
@@ -116,15 +122,19 @@ class Renderer:
 
     # -- building ---------------------------------------------------------------------------
 
-    def _build(self, effect: Effect, size: tuple[int, int], programs: dict[str, Program] | None = None) -> _Build:
-        """Build plan, programs, meshes and textures; on any failure release what was made and raise."""
+    def _build(self, effect: Effect, size: tuple[int, int], programs: dict[str, Program] | None = None,
+               reuse: ResourceSet | None = None) -> _Build:  # fmt: skip
+        """Build plan, programs, meshes and textures; on any failure release what was made and raise.
+
+        `reuse` is the current build's resources: unchanged input textures are borrowed from it
+        (the caller adopts them once it swaps builds)."""
         b = _Build(_plan(effect, self.keep) if programs is None else self.plan)
         try:
             b.programs = programs if programs is not None else self._programs(effect, b.plan)
             b.meshes = self._meshes(effect, b.plan, size)
             try:
                 b.plan.check_size(size)  # refuse oversized or empty targets before allocating any
-                b.resources = ResourceSet(self.ctx, b.plan, effect.root, size)
+                b.resources = ResourceSet(self.ctx, b.plan, effect.root, size, reuse=reuse)
             except GraphError as exc:
                 raise RenderError([str(d) for d in exc.diagnostics]) from None
             except ResourceError as exc:
@@ -139,7 +149,7 @@ class Renderer:
                 except _FAILURES as exc:
                     raise RenderError([f"pass '{name}' ({_where(effect, planned.spec.line)}): {exc}"]) from None
         except BaseException:
-            b.release(keep_programs=programs is not None)
+            b.release(keep_programs=programs is not None or self.pool is not None)
             raise
         return b
 
@@ -154,12 +164,18 @@ class Renderer:
             # uniforms are then the true set, and the workbench needs no second compile to find it.
             src = without_initializers(effect.sources[name], params)
             try:
-                programs[name] = build_program(self.ctx, src.vertex, src.fragment, src.geometry)
+                build = functools.partial(build_program, self.ctx, src.vertex, src.fragment, src.geometry)
+                if self.pool is None:
+                    programs[name] = build()
+                else:
+                    key = (name, src.vertex.text, src.fragment.text, src.geometry.text if src.geometry else None)
+                    programs[name] = self.pool.get(key, build)
             except ShaderBuildError as exc:
                 errors.append(f"pass '{name}': shader build failed:\n{exc}")
         if errors:
-            for p in programs.values():
-                p.release()
+            if self.pool is None:
+                for p in programs.values():
+                    p.release()
             raise RenderError(errors)
         return programs
 
@@ -214,9 +230,8 @@ class Renderer:
         """
         if output_size == self.output_size:
             return
-        new = self._build(self.effect, output_size, programs=self.programs)
-        self._b.release(keep_programs=True)
-        self._b = new
+        new = self._build(self.effect, output_size, programs=self.programs, reuse=self._b.resources)
+        self._swap(new, keep_programs=True)
         self.output_size = output_size
         self._check_each_pass = True
 
@@ -227,16 +242,22 @@ class Renderer:
         survive either way.
         """
         try:
-            new = self._build(effect, self.output_size)
+            new = self._build(effect, self.output_size, reuse=self._b.resources)
         except RenderError as exc:
             return exc.messages
-        self._b.release()
-        self._b = new
+        self._swap(new, keep_programs=self.pool is not None)
         self._check_each_pass = True
         self.effect = effect
         self.camera = OrbitCamera.from_spec(effect.spec.camera)
         self._release_file_textures()
         return []
+
+    def _swap(self, new: _Build, keep_programs: bool) -> None:
+        """Make `new` the current build: it takes the input textures it borrowed, the rest of the old one goes."""
+        if new.resources is not None:
+            new.resources.adopt_inputs()
+        self._b.release(keep_programs=keep_programs)
+        self._b = new
 
     def _release_file_textures(self) -> None:
         for t in self._file_textures.values():
@@ -245,7 +266,7 @@ class Renderer:
         self._written.clear()
 
     def release(self) -> None:
-        self._b.release()
+        self._b.release(keep_programs=self.pool is not None)
         self._release_file_textures()
         if self._timer is not None:
             self._timer.release()
@@ -262,10 +283,12 @@ class Renderer:
         """
         inputs = inputs or FrameInputs()
         self._frame_time = float(inputs.time)
-        params = {p.name: p for p in self.effect.params}
-        vals: dict[str, Value] = {p.name: p.default for p in self.effect.params}
+        if self._defaults[0] is not self.effect:  # per effect, not per frame: the frame of small passes is Python
+            self._defaults = (self.effect, {p.name: p.default for p in self.effect.params})
+        defaults = self._defaults[1]
+        vals: dict[str, Value] = dict(defaults)
         if values:
-            vals.update({k: v for k, v in values.items() if k in params})
+            vals.update({k: v for k, v in values.items() if k in defaults})
         env = FrameEnv(self.resources, vals, inputs, inputs.camera or self.camera, self.output_size,
                        self._file_texture, self._cameras)  # fmt: skip
         result = FrameResult()

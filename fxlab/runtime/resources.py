@@ -8,7 +8,9 @@ reused by another is refused instead of returning the other's pixels.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+import hashlib
+from collections.abc import Mapping
+from dataclasses import dataclass, replace
 from pathlib import Path
 from typing import Any
 
@@ -27,7 +29,7 @@ from fxlab.runtime.lod import lod_args
 from fxlab.scene.loaders import load_mesh
 from fxlab.scene.mesh import MeshData
 from fxlab.scene.primitives import generate
-from fxlab.scene.textures import TEXTURE_GENERATORS, generate_texture
+from fxlab.scene.textures import DATA_TEXTURE_GENERATORS, GENERATOR_FILE_ARGS, TEXTURE_GENERATORS, generate_texture
 from fxlab.scene.transforms import model_matrix
 
 MAX_TARGET_SIDE = MAX_SIDE
@@ -103,17 +105,49 @@ def load_input(ctx: Any, res: ResourceSpec, root: Path) -> GpuTexture:
     return tex
 
 
-def _input_data(res: ResourceSpec, root: Path, components: int) -> np.ndarray:
-    """Texel data of an input in GL order (row 0 = v = 0); .npy files are taken as they are."""
-    if res.generator == "distmap" and res.kind == "3d":  # a distance volume, cached beside the effect
-        from fxlab.distmap.resource import distance_input
+def _digest(path: Path) -> str | None:
+    """The content hash of a file a generator reads, or None when it cannot be read (the generator says why)."""
+    try:
+        with path.open("rb") as f:
+            return hashlib.file_digest(f, "sha256").hexdigest()
+    except OSError:
+        return None
 
-        return distance_input(res.args, root, res.wrap)
+
+def _with_files(args: dict[str, object], root: Path, names: list[str]) -> dict[str, object] | None:
+    """`args` plus the content of the files of the effect folder named in `names`: the store's key."""
+    contents = {}
+    for name in names:
+        digest = _digest(root / name)
+        if digest is None:
+            return None
+        contents[name] = digest
+    return {**args, "fxlab:files": contents} if contents else args
+
+
+def _input_data(res: ResourceSpec, root: Path, components: int) -> np.ndarray:
+    """Texel data of an input in GL order (row 0 = v = 0); .npy files are taken as they are.
+
+    Generator output is a function of the arguments and the files they name, so it is built once
+    per process (fxlab.runtime.generated) and every later Renderer (each preset in `fxlab snapshot`,
+    each rebuild in the workbench) takes it from there; an edited file is a new key.
+    """
+    if res.generator == "distmap" and res.kind == "3d":  # a distance volume, cached beside the effect
+        from fxlab.distmap.resource import distance_input, height_files
+
+        key = _with_files({**res.args, "fxlab:wrap": res.wrap}, root, height_files(res.args))
+        if key is None:
+            return distance_input(res.args, root, res.wrap)
+        return generated_texture("distmap", key, lambda: distance_input(res.args, root, res.wrap))
     if res.generator:
         args = {**res.args, "channels": components}
-        if res.generator in TEXTURE_GENERATORS:  # pure: built once per process (fxlab.runtime.generated)
-            return generated_texture(res.generator, args, lambda: generate_texture(res.generator or "", args, root))
-        return generate_texture(res.generator, args, root)
+        name = res.generator
+        if name in TEXTURE_GENERATORS or name in DATA_TEXTURE_GENERATORS:
+            named = [v for a in GENERATOR_FILE_ARGS.get(name, ()) if isinstance(v := args.get(a), str)]
+            key = _with_files(args, root, named)
+            if key is not None:
+                return generated_texture(name, key, lambda: generate_texture(name, args, root))
+        return generate_texture(name, args, root)
     files = [root / f for f in (res.file or ())]
     if res.is_cube:
         if len(files) == 6:
@@ -138,6 +172,34 @@ def _input_data(res: ResourceSpec, root: Path, components: int) -> np.ndarray:
     if res.kind in ("3d", "2d_array"):
         raise ValueError(f"{path.name}: a {res.kind} input is read from a .npy array [d][h][w](+channels)")
     return imageio.load_image(path, components)
+
+
+def _file_stamps(value: object, root: Path, out: list[tuple[str, int, int]]) -> None:
+    """(path, mtime, size) of every file of the effect folder a resource names (files, generator arguments)."""
+    if isinstance(value, str):
+        path = root / value
+        try:
+            st = path.stat()
+        except (OSError, ValueError):
+            return
+        out.append((str(path), st.st_mtime_ns, st.st_size))
+    elif isinstance(value, Mapping):
+        for v in value.values():
+            _file_stamps(v, root, out)
+    elif isinstance(value, list | tuple):
+        for v in value:
+            _file_stamps(v, root, out)
+
+
+def input_key(res: ResourceSpec, root: Path) -> tuple[Any, ...]:
+    """What an input texture is made of: its spec (not where it is written) and the files it reads as they are now.
+
+    A rebuild whose input has the same key keeps the texture already uploaded (a shader edit does
+    not touch textures); an edited file has a new modification time, so it is read again.
+    """
+    stamps: list[tuple[str, int, int]] = []
+    _file_stamps([res.file or (), res.args], root, stamps)
+    return (replace(res, line=0), str(root), tuple(stamps))
 
 
 @dataclass(eq=False)
@@ -171,7 +233,11 @@ Color = tuple[float, float, float, float]
 class ResourceSet:
     """Every texture and framebuffer of a plan at one output size."""
 
-    def __init__(self, ctx: Any, plan: Plan, root: Path, output_size: tuple[int, int]) -> None:
+    def __init__(self, ctx: Any, plan: Plan, root: Path, output_size: tuple[int, int],
+                 reuse: ResourceSet | None = None) -> None:  # fmt: skip
+        """`reuse`: the set this one replaces; its input textures whose `input_key` is unchanged are
+        borrowed instead of loaded again, and become this set's with `adopt_inputs` (until then, a
+        failed build or `release` leaves them to `reuse`)."""
         self.ctx = ctx
         self.plan = plan
         self.output_size = output_size
@@ -179,24 +245,44 @@ class ResourceSet:
         self.spares: dict[str, GpuTexture] = {}  # second textures of ping-pong resources
         self.inputs: dict[str, GpuTexture] = {}
         self.multisample: dict[str, MultisampleBuffer] = {}  # MSAA renderbuffers of resources with `samples`
+        self.input_keys: dict[str, tuple[Any, ...]] = {}
+        self._borrowed: dict[str, ResourceSet] = {}  # inputs still owned by the set they came from
         self._targets: dict[tuple[Any, ...], RenderTarget] = {}
         self._owner: dict[int, str] = {}  # id(shared texture) -> the pooled resource it holds now
         self._pooled = frozenset(plan.pool_slots)
         try:
-            self._allocate(root)
+            self._allocate(root, reuse)
         except ResourceError:
             self.release()
             raise
 
-    def _allocate(self, root: Path) -> None:
+    def adopt_inputs(self) -> None:
+        """Take over the borrowed input textures: the set they came from no longer releases them."""
+        for name, lender in self._borrowed.items():
+            tex = self.inputs[name]
+            for other, t in list(lender.inputs.items()):
+                if t is tex:
+                    del lender.inputs[other]
+                    lender.textures.pop(other, None)
+        self._borrowed.clear()
+
+    def _allocate(self, root: Path, reuse: ResourceSet | None) -> None:
         errors: list[str] = []
         slots: dict[int, GpuTexture] = {}
         msaa_slots: dict[int, MultisampleBuffer] = {}
         pingpong = self.plan.pingpong
+        kept = [] if reuse is None else [(k, n) for n, k in reuse.input_keys.items()]  # specs hold dicts: no hash
         for name, res in self.plan.resources.items():
             try:
                 if res.is_input:
-                    self.inputs[name] = self.textures[name] = load_input(self.ctx, res, root)
+                    key = self.input_keys[name] = input_key(res, root)
+                    lent = next((n for k, n in kept if k == key), None)
+                    if reuse is not None and lent is not None:
+                        kept.remove((key, lent))
+                        self.inputs[name] = self.textures[name] = reuse.inputs[lent]
+                        self._borrowed[name] = reuse
+                    else:
+                        self.inputs[name] = self.textures[name] = load_input(self.ctx, res, root)
                     continue
                 slot = self.plan.pool_slots.get(name)
                 if slot is not None and slot in slots:
@@ -234,7 +320,7 @@ class ResourceSet:
 
     def target(self, colors: list[GpuTexture], depth: GpuTexture | None, index: int | None) -> RenderTarget:
         """A cached framebuffer; `index` is the cube face or layer drawn (None: whole/layered)."""
-        key = (tuple(id(c) for c in colors), id(depth) if depth else None, index)
+        key = (tuple(map(id, colors)), id(depth) if depth else None, index)
         target = self._targets.get(key)
         if target is None:
 
@@ -324,7 +410,8 @@ class ResourceSet:
         for t in self._targets.values():
             t.release()
         self._targets.clear()
-        seen: set[int] = set()
+        seen: set[int] = {id(self.inputs[name]) for name in self._borrowed}  # still the lender's
+        self._borrowed.clear()
         for tex in [*self.textures.values(), *self.spares.values(), *self.inputs.values()]:
             if id(tex) not in seen:
                 seen.add(id(tex))
