@@ -63,7 +63,7 @@ def test_opens_and_draws_the_effect(workbench: Workbench, xvfb: str) -> None:
     client, _ = workbench
     st = client.state()
     assert st["render_size"] == [320, 180] and st["passes"] == ["main"]
-    assert {"baseColor", "specExponent", "rimPower", "albedoMap", "__filter__"} <= set(st["rects"])
+    assert {"baseColor", "specExponent", "rimScale", "albedoMap", "__filter__"} <= set(st["rects"])
     window = client.window("01-opened")
     view = image_region(window, st["image_rect"])
     assert view.std() > 20  # a lit ball over a gradient, not a flat fill
@@ -95,7 +95,7 @@ def test_dragging_a_slider_with_the_mouse_changes_the_image(workbench: Workbench
     assert "keyIntensity" not in st["rects"]  # below the fold of the parameters panel
     click(xdo, st, st["rects"]["__filter__"])  # the filter box brings it up
     xdo("type", "--delay", "30", "intensity")
-    st = client.wait_for(lambda s: "keyIntensity" in s["rects"] and "rimPower" not in s["rects"])
+    st = client.wait_for(lambda s: "keyIntensity" in s["rects"] and "rimScale" not in s["rects"])
     before = client.viewport("02-before-drag")
     x0, y0, x1, y1 = st["rects"]["keyIntensity"]
     wx, wy = st["window_pos"]
@@ -131,7 +131,7 @@ def test_dragging_a_slider_with_the_mouse_changes_the_image(workbench: Workbench
     xdo("keyup", "ctrl")
     xdo("key", "BackSpace")
     click(xdo, st, st["image_rect"])
-    client.wait_for(lambda s: "rimPower" in s["rects"])
+    client.wait_for(lambda s: "rimScale" in s["rects"])
 
 
 def test_a_vim_save_reloads_and_keeps_the_values(workbench: Workbench) -> None:
