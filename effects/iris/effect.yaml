@@ -16,6 +16,9 @@ resources:
   shadowMap: {kind: depth, format: depth24, size: 1024, compare: less_equal, filter: linear}
   depth: {kind: depth, format: depth24}
   hdr: {kind: 2d, format: rgba16f}
+  # the procedural iris, baked each frame by the iris_pattern pass: angle (repeating) x band; the size is
+  # IRIS_PATTERN_SIZE in glsl/iris.glsl
+  irisPattern: {kind: 2d, format: rgba16f, size: [768, 96], wrap: repeat}
   veinTex: {kind: 2d, format: r8, generator: veins, args: {size: 256, frequency: 4, width: 0.05, branches: 0.7}, wrap: repeat, mipmaps: true}
   env:
     kind: cube
@@ -32,6 +35,10 @@ resources:
         - {direction: [-4.0, 0.8, 3.0], size: [30, 40], intensity: 1.2, color: [0.85, 0.92, 1.0]} # fill
         - {direction: [0.0, 0.3, -1.0], size: [80, 12], intensity: 1.5}                         # behind
 passes:
+  # 0. the iris (pattern or photo) into its polar texture (768x96: a fifteenth of the pixels the iris covers full screen)
+  - name: iris_pattern
+    fragment: iris_pattern.frag
+    writes: [irisPattern]
   # 1. spot-light shadow map of the face (the eyeball itself is traced, not rasterised, here)
   - name: shadow
     vertex: shadow.vert
@@ -41,25 +48,31 @@ passes:
     clear: {depth: 1.0}
     cull: none
     polygon_offset: [1.5, 2.0]
-  # 2. the skin and lids around the eye, first so the eye's hidden fragments fail the depth test
+  # 2. the skin and lids around the eye, first so the eye's hidden fragments fail the depth test; the face and
+  #    the eye write HDR and, tone mapped as they draw, the display image (no full-screen pass re-reads hdr)
   - name: face
     vertex: face.vert
     fragment: skin.frag
     draw: {meshes: [face]}
     reads: {shadowMap: shadowMap}
-    writes: {color: [hdr], depth: depth}
-    clear: {color: [0.02, 0.015, 0.012, 1.0], depth: 1.0}
+    writes: {color: [hdr, output], depth: depth}
+    clear: {color: [0.0, 0.0, 0.0, 1.0], depth: 1.0}  # black: a fixed point of the tone map (both targets)
     cull: none
-  # 3. the eye: a 50x50 sphere mesh, ray traced per fragment
+  # 3. the eye: a 50x50 sphere mesh, ray traced per fragment, in two parts split at the limbus (eye.vert):
+  #    the sclera part skips the refraction and the iris, the iris part the veins
+  - name: sclera
+    vertex: eye.vert
+    fragment: eye.frag
+    defines: {EYE_PART: 1}
+    draw: {meshes: [eyeball]}
+    reads: {shadowMap: shadowMap, envMap: env, veinMap: veinTex, irisPatternMap: irisPattern}
+    writes: {color: [hdr, output], depth: depth}
+    cull: back
   - name: eye
     vertex: eye.vert
     fragment: eye.frag
+    defines: {EYE_PART: 2}
     draw: {meshes: [eyeball]}
-    reads: {shadowMap: shadowMap, envMap: env, veinMap: veinTex}
-    writes: {color: [hdr], depth: depth}
+    reads: {shadowMap: shadowMap, envMap: env, veinMap: veinTex, irisPatternMap: irisPattern}
+    writes: {color: [hdr, output], depth: depth}
     cull: back
-  # 4. HDR to the 8-bit output
-  - name: tonemap
-    fragment: tonemap.frag
-    reads: {hdrImage: hdr}
-    writes: [output]

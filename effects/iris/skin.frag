@@ -3,10 +3,14 @@
 #include "glsl/face.glsl"
 #include "glsl/lights.glsl"
 #include "glsl/shadow.glsl"
-#include "glsl/debug.glsl"
+#include "glsl/tonemap.glsl"
 
 in vec3 v_worldPos;
-out vec4 fragColor;
+flat in mat4 v_spotVP;  // uniform terms, built per vertex (face.vert)
+flat in vec4 v_spotAxisOuter;
+flat in float v_spotInner;
+layout(location = 0) out vec4 fragColor;     // HDR
+layout(location = 1) out vec4 displayColor;  // tone mapped
 
 uniform vec3 u_cameraPosition;
 
@@ -25,14 +29,13 @@ void main() {
     float crease = exp(-fold * fold)
                  * smoothstep(1.3, 0.4, abs(xy.x));
     vec3 kd = mix(skinColor, lidMarginColor, margin) * (1.0 - 0.35 * crease);
-    Surface s = Surface(N, N, kd, vec3(0.04), 24.0);
-    float shadow = spotShadow(spotViewProjection(), v_worldPos + 0.01 * N);  // normal offset against acne
+    float shadow = spotShadow(v_spotVP, v_worldPos + 0.01 * N);  // normal offset against acne
     vec3 L;
-    vec3 spot = spotRadiance(v_worldPos, L);
+    vec3 spot = spotRadiance(v_worldPos, v_spotAxisOuter, v_spotInner, L);
     // the skin wraps light further than the eye: its own wrap replaces the eye's for the diffuse
     vec3 color = kd * ambient
                + spot * (kd * max(0.0, (dot(N, L) + skinWrap) / (1.0 + skinWrap)) * shadow
-                         + s.ks * blinn(N, L, V, s.expo) * shadow);
+                         + 0.04 * blinn(N, L, V, 24.0) * shadow);
     vec3 L1 = normalize(point1Position - v_worldPos);
     vec3 L2 = normalize(point2Position - v_worldPos);
     color += point1Color * kd * max(0.0, (dot(N, L1) + skinWrap) / (1.0 + skinWrap));
@@ -40,4 +43,5 @@ void main() {
     color *= mix(0.35, 1.0, smoothstep(1.9, 0.6, length(xy * vec2(0.8, 1.0))) * 0.6 + 0.4);
     if (debugView != 0) color = vec3(0.08) * (0.5 + 0.5 * N.z);
     fragColor = vec4(color, 1.0);
+    displayColor = toneMap(color);
 }

@@ -63,7 +63,11 @@ resources:
   shadowMap: {{kind: depth, size: 1024, compare: less_equal, filter: {filter_}}}
   veinTex: {{kind: 2d, format: r8, generator: veins, args: {{size: 64}}, wrap: repeat, mipmaps: true}}
   env: {{kind: cube, format: rgba16f, generator: env_studio, args: {{size: 16}}}}
+  irisPattern: {{kind: 2d, format: rgba16f, size: [768, 96], wrap: repeat}}
 passes:
+  - name: iris_pattern
+    fragment: {rel}/iris_pattern.frag
+    writes: [irisPattern]
   - name: shadow
     vertex: {rel}/shadow.vert
     fragment: {rel}/shadow.frag
@@ -75,7 +79,7 @@ passes:
     vertex: {rel}/eye.vert
     fragment: {rel}/eye.frag
     draw: {{meshes: [eyeball]}}
-    reads: {{shadowMap: shadowMap, envMap: env, veinMap: veinTex}}
+    reads: {{shadowMap: shadowMap, envMap: env, veinMap: veinTex, irisPatternMap: irisPattern}}
     writes: {{color: [out], depth: depth}}
     clear: {{color: [0, 0, 0, 0], depth: 1.0}}
     cull: back
@@ -236,7 +240,7 @@ def _occluder_distance(points: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
 
 def test_pcf_is_sixteen_comparisons_on_a_straight_edge(tmp_path: Path, gl_ctx: Any) -> None:
     nearest = _probe(tmp_path / "nearest", filter_="nearest")
-    shadow = _view(nearest, gl_ctx, "Shadow from q", **SHADOW_VALUES)[..., 0]
+    shadow = _view(nearest, gl_ctx, "Shadow from q", pcfBilinear=False, **SHADOW_VALUES)[..., 0]
     want = trace(nearest)
     iris = want["hit"] & (want["n"][..., 1] > 0.815)
     k = shadow[iris] * 16
@@ -245,13 +249,22 @@ def test_pcf_is_sixteen_comparisons_on_a_straight_edge(tmp_path: Path, gl_ctx: A
     assert partial.sum() >= 10 and len(np.unique(np.rint(k[partial]))) >= 5  # the edge shows the steps
     assert (k < 0.5).sum() > 50 and (k > 15.5).sum() > 50
     # the early-out (4 corner taps first) is a speed switch: on a straight edge it changes nothing
-    exact = _view(nearest, gl_ctx, "Shadow from q", pcfEarlyOut=False, **SHADOW_VALUES)[..., 0]
+    exact = _view(nearest, gl_ctx, "Shadow from q", pcfBilinear=False, pcfEarlyOut=False, **SHADOW_VALUES)[..., 0]
     assert np.array_equal(exact, shadow)
+    # the shipped mode: 4 LINEAR compare fetches at texel corners are those 16 comparisons exactly
+    linear = _probe(tmp_path / "linear")
+    fast = _view(linear, gl_ctx, "Shadow from q", **SHADOW_VALUES)[..., 0]
+    assert np.array_equal(fast[iris], shadow[iris])
+    # (with a NEAREST map the corner fetches are single comparisons: quarters, not sixteenths)
+    quarters = _view(nearest, gl_ctx, "Shadow from q", **SHADOW_VALUES)[..., 0][iris] * 4
+    assert np.abs(quarters - np.rint(quarters)).max() <= 1e-6
 
 
 def test_the_shadow_edge_lies_where_q_not_p_predicts(probe: Effect, gl_ctx: Any) -> None:
     from_q = _view(probe, gl_ctx, "Shadow from q", **SHADOW_VALUES)[..., 0]
-    assert np.array_equal(from_q, _view(probe, gl_ctx, "Shadow from q", pcfEarlyOut=False, **SHADOW_VALUES)[..., 0])
+    taps16 = _view(probe, gl_ctx, "Shadow from q", pcfBilinear=False, **SHADOW_VALUES)[..., 0]
+    assert np.array_equal(taps16, _view(probe, gl_ctx, "Shadow from q", pcfBilinear=False, pcfEarlyOut=False,
+                                        **SHADOW_VALUES)[..., 0])  # fmt: skip
     from_p = _view(probe, gl_ctx, "Shadow from p", **SHADOW_VALUES)[..., 0]
     want = trace(probe)
     iris = want["hit"] & (want["n"][..., 1] > 0.815)
@@ -301,3 +314,24 @@ def test_hdr_highlight_survives_to_the_tone_map(gl_ctx: Any) -> None:
     aces = np.clip(x * (2.51 * x + 0.03) / (x * (2.43 * x + 0.59) + 0.14), 0, 1)
     srgb = np.where(aces <= 0.0031308, aces * 12.92, 1.055 * aces ** (1 / 2.4) - 0.055)
     assert np.abs(out - srgb).max() <= 1.5 / 255
+
+
+@pytest.mark.parametrize("gaze", [(0.0, 0.0), (55.0, -20.0)])
+def test_the_two_part_eye_equals_the_whole_ball(tmp_path: Path, gl_ctx: Any, gaze: tuple[float, float]) -> None:
+    """The shipped eye draws the ball in two parts split at the limbus (sclera: no refraction,
+    iris: no veins), each rasterizing only its part; the image is the one-pass eye's, every pixel
+    covered, also with the gaze turned far (the limbus near the silhouette)."""
+    import shutil
+
+    whole = tmp_path / "iris"
+    shutil.copytree(IRIS, whole)
+    text = (whole / "effect.yaml").read_text()
+    sclera = text.index("  - name: sclera\n")
+    text = text[:sclera] + text[text.index("  - name: eye\n"):]
+    (whole / "effect.yaml").write_text(text.replace("defines: {EYE_PART: 2}", "defines: {EYE_PART: 0}"))
+    values: dict[str, Value] = {"gaze": gaze, "showFace": False}
+    size = (160, 128)
+    parts = render_effect(load_effect(IRIS), values, size, capture_pass="eye:hdr", ctx=gl_ctx).image[..., :3]
+    one = render_effect(load_effect(whole), values, size, capture_pass="eye:hdr", ctx=gl_ctx).image[..., :3]
+    assert (one.max(-1) > 0).mean() > 0.3
+    assert np.abs(parts.astype(np.float64) - one).max() <= 1e-3 * max(1.0, float(one.max()))

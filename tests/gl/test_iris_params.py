@@ -21,7 +21,7 @@ pytestmark = pytest.mark.gl
 # The sclera's highlight lobe shows only once the gaze turns the iris away from the highlights.
 NEEDS: dict[str, dict[str, Value]] = {"irisMapPupil": {"useIrisMap": True}, "scleraSpecular": {"gaze": (45.0, 0.0)},
                                       "scleraExponent": {"gaze": (45.0, 0.0)}}  # fmt: skip
-GRAPH_BOUND = {"shadowMap", "envMap", "veinMap", "hdrImage"}  # samplers the graph binds, not sliders
+GRAPH_BOUND = {"shadowMap", "envMap", "veinMap", "irisPatternMap"}  # samplers the graph binds, not sliders
 # A speed switch whose result equals the exact path's (tests/gl/test_iris.py checks that instead).
 SAME_IMAGE = {"pcfEarlyOut"}
 

@@ -14,16 +14,6 @@ uniform vec3 point1Color = vec3(0.30, 0.36, 0.45);   // @color @group("Point lig
 uniform vec3 point2Position = vec3(1.5, -3.5, 3.0);  // @range(-6, 6) @group("Point lights")
 uniform vec3 point2Color = vec3(0.32, 0.22, 0.16);   // @color @group("Point lights") @tip("Warm bounce from below")
 
-// A surface as the talk lights it: the limbus blend has already mixed these four between sclera and
-// iris. N shades the diffuse term; the specular lobe sits on the cornea, normal Nc.
-struct Surface {
-    vec3 N;
-    vec3 Nc;
-    vec3 kd;
-    vec3 ks;
-    float expo;
-};
-
 float wrapDiffuse(vec3 N, vec3 L) {
     return max(0.0, (dot(N, L) + wrap) / (1.0 + wrap));
 }
@@ -32,27 +22,21 @@ float blinn(vec3 N, vec3 L, vec3 V, float expo) {
     return pow(max(dot(N, normalize(L + V)), 0.0), expo);
 }
 
-// Spot radiance at a world point (cone with a soft edge), and the direction towards the spot.
-vec3 spotRadiance(vec3 world, out vec3 L) {
-    L = normalize(spotPosition - world);
-    float c = dot(-L, normalize(spotTarget - spotPosition));
-    float outer = cos(radians(spotAngle));
-    float inner = cos(radians(spotAngle * (1.0 - spotSoftness)));
-    return spotColor * spotIntensity * smoothstep(outer, inner + 1e-5, c);
+// The spot's uniform terms: its axis (xyz) and the cos of the cone's outer edge (w); then the cos
+// of the inner edge. Built once per vertex and handed to the fragments flat (a software rasterizer
+// would otherwise take the trigonometry per pixel).
+vec4 spotAxisOuter() {
+    return vec4(normalize(spotTarget - spotPosition), cos(radians(spotAngle)));
 }
 
-// Light once. P is the diffuse point (the traced iris hit under the cornea), Pc the cornea point the
-// highlight sits on; V the view vector; spot shadows for the diffuse and the specular term.
-vec3 lightSurface(Surface s, vec3 P, vec3 Pc, vec3 V, float shadowDiffuse, float shadowSpecular) {
-    vec3 L, Lc;
-    vec3 spot = spotRadiance(P, L);
-    vec3 spotC = spotRadiance(Pc, Lc);
-    vec3 c = s.kd * ambient;
-    c += spot * s.kd * wrapDiffuse(s.N, L) * shadowDiffuse + spotC * s.ks * blinn(s.Nc, Lc, V, s.expo) * shadowSpecular;
-    c += point1Color * (s.kd * wrapDiffuse(s.N, normalize(point1Position - P))
-                        + s.ks * blinn(s.Nc, normalize(point1Position - Pc), V, s.expo));
-    c += point2Color * (s.kd * wrapDiffuse(s.N, normalize(point2Position - P))
-                        + s.ks * blinn(s.Nc, normalize(point2Position - Pc), V, s.expo));
-    return c;
+float spotInner() {
+    return cos(radians(spotAngle * (1.0 - spotSoftness))) + 1e-5;
+}
+
+// Spot radiance at a world point (cone with a soft edge), and the direction towards the spot.
+vec3 spotRadiance(vec3 world, vec4 axisOuter, float inner, out vec3 L) {
+    L = normalize(spotPosition - world);
+    float c = dot(-L, axisOuter.xyz);
+    return spotColor * spotIntensity * smoothstep(axisOuter.w, inner, c);
 }
 #endif
