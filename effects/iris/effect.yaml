@@ -12,6 +12,7 @@ camera:
 meshes:
   eyeball: {generator: sphere, segments: [50, 50], radius: 1.004}   # covers the traced unit ball
   face: {generator: plane, size: [5, 5], segments: [96, 96], enabled_by: showFace}
+  lashes: {generator: plane, size: [1, 1], segments: [140, 6], enabled_by: showFace}   # both lids' lash cards (lashes.vert)
 resources:
   shadowMap: {kind: depth, format: depth24, size: 1024, compare: less_equal, filter: linear}
   depth: {kind: depth, format: depth24}
@@ -48,6 +49,24 @@ passes:
     clear: {depth: 1.0}
     cull: none
     polygon_offset: [1.5, 2.0]
+  - name: shadow_lashes
+    vertex: lashes.vert
+    fragment: lashes_shadow.frag
+    defines: {SHADOW_PASS: 1}
+    draw: {meshes: [lashes]}
+    writes: {depth: shadowMap}
+    cull: none
+    polygon_offset: [1.5, 2.0]
+  # the eyeball casts too: the sclera, a little inside the traced ball (its own lit side stays lit),
+  # with the cornea cut out so light reaches the iris through it
+  - name: shadow_ball
+    vertex: shadow.vert
+    fragment: shadow.frag
+    defines: {EYEBALL: 1}
+    draw: {meshes: [eyeball]}
+    writes: {depth: shadowMap}
+    cull: none
+    polygon_offset: [1.5, 2.0]
   # 2. the skin and lids around the eye, first so the eye's hidden fragments fail the depth test; the face and
   #    the eye write HDR and, tone mapped as they draw, the display image (no full-screen pass re-reads hdr)
   - name: face
@@ -76,3 +95,11 @@ passes:
     reads: {shadowMap: shadowMap, envMap: env, veinMap: veinTex, irisPatternMap: irisPattern}
     writes: {color: [hdr, output], depth: depth}
     cull: back
+  # 4. the lashes, in front of lids and eye
+  - name: lashes
+    vertex: lashes.vert
+    fragment: lashes.frag
+    draw: {meshes: [lashes]}
+    reads: {shadowMap: shadowMap}
+    writes: {color: [hdr, output], depth: depth}
+    cull: none

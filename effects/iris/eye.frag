@@ -125,6 +125,7 @@ void main() {
     vec3 irisN = normalize(q - c2);
     float delta = max(limbusWidth, 1e-4);  // smoothstep with equal edges is undefined
     float beta = smoothstep(irisThreshold - delta, irisThreshold + delta, N.y);
+    if (beta <= 0.0) q = p;  // outside the iris nothing is traced (as in the sclera part)
 #endif
 
     // Limbus blend of the four lighting parameters (normal, diffuse, specular colour, exponent).

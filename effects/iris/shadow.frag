@@ -2,9 +2,12 @@
 #include "glsl/face.glsl"
 
 in vec3 v_worldPos;
+in vec3 v_eyeDir;
 
 void main() {
-#ifndef OCCLUDER_MESH
+#if defined(EYEBALL)
+    if (v_eyeDir.y > irisThreshold) discard;  // the cornea is clear
+#elif !defined(OCCLUDER_MESH)
     if (openingInside(v_worldPos.xy) > 0.0) discard;
 #endif
 }

@@ -25,7 +25,8 @@ void main() {
     vec3 N = faceNormal(xy);  // per fragment: the steep lid-to-face blend is finer than the grid
     vec3 V = normalize(u_cameraPosition - v_worldPos);
     float margin = smoothstep(-0.06, 0.0, inside);
-    float fold = (xy.y - (upperLid + 0.22) * clamp(1.0 - xy.x * xy.x, 0.0, 1.0)) / 0.06;
+    float foldHeight = upperLid + 0.22 + 0.6 * (lidHeights().x - upperLid);  // the crease follows the lid, less
+    float fold = (xy.y - foldHeight * clamp(1.0 - xy.x * xy.x, 0.0, 1.0)) / 0.06;
     float crease = exp(-fold * fold)
                  * smoothstep(1.3, 0.4, abs(xy.x));
     vec3 kd = mix(skinColor, lidMarginColor, margin) * (1.0 - 0.35 * crease);

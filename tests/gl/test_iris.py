@@ -303,11 +303,12 @@ def test_iris_pattern_has_no_seam_at_angle_zero(probe: Effect, gl_ctx: Any) -> N
 
 
 def test_hdr_highlight_survives_to_the_tone_map(gl_ctx: Any) -> None:
-    """The eye writes RGBA16F: the x6 highlight stays above 1 until the tone map, which is
+    """The eye writes RGBA16F (the HDR target after the last pass, the lashes): the x6 highlight
+    stays above 1 until the tone map, which is
     ACES (Narkowicz) then sRGB, per channel."""
     eye = load_effect(IRIS)
     size = (128, 128)
-    hdr = render_effect(eye, {}, size, capture_pass="eye:hdr", ctx=gl_ctx).image[..., :3].astype(np.float64)
+    hdr = render_effect(eye, {}, size, capture_pass="lashes:hdr", ctx=gl_ctx).image[..., :3].astype(np.float64)
     out = render_effect(eye, {}, size, ctx=gl_ctx).image[..., :3].astype(np.float64) / 255.0
     assert np.isfinite(hdr).all() and hdr.max() > 2.0
     x = np.maximum(hdr, 0)

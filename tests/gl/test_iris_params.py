@@ -18,9 +18,11 @@ from fxlab.runtime.executor import Renderer
 pytestmark = pytest.mark.gl
 
 # Parameters that only act together with another one: the other is set for both renders.
-# The sclera's highlight lobe shows only once the gaze turns the iris away from the highlights.
+# The sclera's highlight lobe shows only once the gaze turns the iris away from the highlights;
+# the lids follow only a gaze that looks up or down.
 NEEDS: dict[str, dict[str, Value]] = {"irisMapPupil": {"useIrisMap": True}, "scleraSpecular": {"gaze": (45.0, 0.0)},
-                                      "scleraExponent": {"gaze": (45.0, 0.0)}}  # fmt: skip
+                                      "scleraExponent": {"gaze": (45.0, 0.0)},
+                                      "lidFollow": {"gaze": (0.0, -20.0)}}  # fmt: skip
 GRAPH_BOUND = {"shadowMap", "envMap", "veinMap", "irisPatternMap"}  # samplers the graph binds, not sliders
 # A speed switch whose result equals the exact path's (tests/gl/test_iris.py checks that instead).
 SAME_IMAGE = {"pcfEarlyOut"}

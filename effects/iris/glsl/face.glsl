@@ -3,11 +3,15 @@
 // opening through which the eyeball shows. The shadow pass cuts the same opening.
 #ifndef IRIS_FACE_GLSL
 #define IRIS_FACE_GLSL
+#include "gaze.glsl"
 
 uniform bool showFace = true;  // @group("Face") @tip("Eyelids and skin around the eye (off: the bare eyeball)")
 uniform float lidWidth = 0.92;  // @range(0.6, 1.0) @group("Face") @tip("Half-width of the eye opening")
 uniform float upperLid = 0.5;   // @range(0.1, 0.9) @group("Face") @tip("Height of the upper lid's edge above the centre")
 uniform float lowerLid = 0.4;   // @range(0.1, 0.9) @group("Face") @tip("Depth of the lower lid's edge below the centre")
+/// @range(0, 1) @group("Face") @label("Lids follow the gaze")
+/// @tip("The upper lid lowers with a downward look (one to one with the iris at 1) and rises half as much with an upward one; the lower lid follows a little")
+uniform float lidFollow = 0.8;
 
 const float LID_RADIUS = 1.07;
 
@@ -40,11 +44,25 @@ vec3 faceNormal(vec2 xy) {
     return normalize(vec3(-g.y, -g.z, 1.0));
 }
 
+// The lid edges' heights at the centre (upper above, lower below) for the gaze: the iris' top
+// moves by sin(pitch), the upper lid with it looking down and half as much looking up, the
+// lower lid by a third and a sixth of that.
+vec2 lidHeights() {
+    float s = sin(radians(gaze.y));
+    float up = upperLid + lidFollow * s * (s < 0.0 ? 1.0 : 0.5);
+    float low = lowerLid - lidFollow * s * (s < 0.0 ? 0.35 : 0.15);
+    return clamp(vec2(up, low), 0.05, 0.95);
+}
+
+// The lid margins: height of the upper and the lower edge at x (almond shape, corners at lidWidth).
+vec2 lidEdges(float x, vec2 lids) {
+    float s = clamp(1.0 - (x / lidWidth) * (x / lidWidth), 0.0, 1.0);
+    return vec2((lids.x + 0.05 * x) * pow(s, 0.85), -lids.y * pow(s, 1.2));
+}
+
 // Signed distance-like measure to the lid edges: positive inside the opening.
 float openingInside(vec2 xy) {
-    float s = clamp(1.0 - (xy.x / lidWidth) * (xy.x / lidWidth), 0.0, 1.0);
-    float top = (upperLid + 0.05 * xy.x) * pow(s, 0.85);
-    float bottom = -lowerLid * pow(s, 1.2);
-    return min(min(top - xy.y, xy.y - bottom), lidWidth - abs(xy.x));
+    vec2 e = lidEdges(xy.x, lidHeights());
+    return min(min(e.x - xy.y, xy.y - e.y), lidWidth - abs(xy.x));
 }
 #endif
