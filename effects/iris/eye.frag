@@ -126,6 +126,9 @@ void main() {
     float delta = max(limbusWidth, 1e-4);  // smoothstep with equal edges is undefined
     float beta = smoothstep(irisThreshold - delta, irisThreshold + delta, N.y);
     if (beta <= 0.0) q = p;  // outside the iris nothing is traced (as in the sclera part)
+#if EYE_PART == 2
+    if (beta <= 0.0) T = vec3(0.0);  // and the debug view shows no refraction there (grey), as the sclera part
+#endif
 #endif
 
     // Limbus blend of the four lighting parameters (normal, diffuse, specular colour, exponent).
@@ -158,9 +161,16 @@ void main() {
 #endif
     float lobe = ks * blinn(Nc, Lc, Vw, expo);
 
-    // Spot shadows from the traced point: 4x4 PCF at P (q in the iris, p on the sclera); the
-    // cornea's highlight, at p, takes one bilinear fetch there (2x2) inside the limbus.
-    float shadowD = spotShadow(v_spotVP, debugView == 7 ? pw : P);
+    // Spot shadows from the traced point: 4x4 PCF at q in the iris, at p on the sclera, blended
+    // across the inner half of the limbus only: outside the cap the view ray enters the sclera, and
+    // the iris sphere's hit there lies deep in the ball, in the eyeball's own shadow. The cornea's
+    // highlight, at p, takes one bilinear fetch there (2x2) inside the limbus.
+#if EYE_PART == 1
+    vec3 S = pw;
+#else
+    vec3 S = mix(pw, qw, clamp((N.y - irisThreshold) / delta, 0.0, 1.0));
+#endif
+    float shadowD = spotShadow(v_spotVP, debugView == 7 ? pw : S);
 #if EYE_PART == 1
     float shadowS = shadowD;
 #else
