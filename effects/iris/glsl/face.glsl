@@ -51,12 +51,15 @@ vec2 lidHeights() {
     float s = sin(radians(gaze.y));
     float up = upperLid + lidFollow * s * (s < 0.0 ? 1.0 : 0.5);
     float low = lowerLid - lidFollow * s * (s < 0.0 ? 0.35 : 0.15);
-    return clamp(vec2(up, low), 0.05, 0.95);
+    // snapped to 1/4096: a compiler folding the uniforms (baked exports) and the GPU running them
+    // differ in the last bits, which would flip the pixels that lie exactly on the lids' edge
+    return clamp(floor(vec2(up, low) * 4096.0 + 0.5) / 4096.0, 0.05, 0.95);
 }
 
 // The lid margins: height of the upper and the lower edge at x (almond shape, corners at lidWidth).
 vec2 lidEdges(float x, vec2 lids) {
-    float s = clamp(1.0 - (x / lidWidth) * (x / lidWidth), 0.0, 1.0);
+    float u = x * (1.0 / lidWidth);  // (a reciprocal, not x / lidWidth: folded or not, the same bits)
+    float s = clamp(1.0 - u * u, 0.0, 1.0);
     return vec2((lids.x + 0.05 * x) * pow(s, 0.85), -lids.y * pow(s, 1.2));
 }
 

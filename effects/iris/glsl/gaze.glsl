@@ -19,11 +19,15 @@ float partSplit() {
 }
 
 // Columns map eye space (gaze = +Y) to world space; default gaze looks at +Z (the camera).
+// The sines and cosines are snapped to 2^-20 and the rest is plain arithmetic (the basis is
+// orthonormal by construction, no normalize): a compiler folding the uniforms (baked exports) and
+// the GPU running them then build the same bits, where sin() and inversesqrt() may differ in the
+// last ones and move the eyeball caster's cornea edge by a shadow-map texel.
 mat3 gazeBasis() {
-    float yaw = radians(gaze.x), pitch = radians(gaze.y);
-    vec3 fwd = normalize(vec3(sin(yaw) * cos(pitch), sin(pitch), cos(yaw) * cos(pitch)));
-    vec3 right = normalize(cross(vec3(0.0, 1.0, 0.0), fwd));
-    if (abs(fwd.y) > 0.999) right = vec3(1.0, 0.0, 0.0);
+    vec4 sc = vec4(sin(radians(gaze)), cos(radians(gaze)));
+    sc = floor(sc * 1048576.0 + 0.5) / 1048576.0;  // (sin yaw, sin pitch, cos yaw, cos pitch)
+    vec3 fwd = vec3(sc.x * sc.w, sc.y, sc.z * sc.w);
+    vec3 right = vec3(sc.z, 0.0, -sc.x);  // normalize(cross(+Y, fwd))
     vec3 up = cross(fwd, right);
     return mat3(right, fwd, -up);
 }

@@ -3,8 +3,11 @@
 #ifndef IRIS_LASHES_GLSL
 #define IRIS_LASHES_GLSL
 
+// An integer hash (exact on any compiler, unlike fract(sin(x))) of a strand number, in [0, 1).
 float lashHash(float n) {
-    return fract(sin(n * 91.3458) * 47453.5453);
+    uint x = uint(n) * 0x9E3779B1u;
+    x ^= x >> 16; x *= 0x7feb352du; x ^= x >> 15; x *= 0x846ca68bu; x ^= x >> 16;
+    return float(x >> 8) / 16777216.0;
 }
 
 // Distance inside the strand at (along the lid, along the lash), in cells (negative: off it);
