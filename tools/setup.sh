@@ -20,6 +20,11 @@ python3 -c 'import ensurepip' >/dev/null 2>&1 || need_debs+=(python3-venv)
 # the Khronos tools that cross-compile shaders for `fxlab export --to unity|godot` (docs/export.md)
 command -v glslangValidator >/dev/null 2>&1 || need_debs+=(glslang-tools)
 command -v spirv-cross >/dev/null 2>&1 || need_debs+=(spirv-cross)
+# Mono's C# compiler: the tests compile the generated Unity render-pass scripts (docs/export.md)
+command -v mcs >/dev/null 2>&1 || need_debs+=(mono-mcs)
+# node and npm: the tests run the Khronos glTF validator (npm gltf-validator) on glTF exports
+command -v node >/dev/null 2>&1 || need_debs+=(nodejs)
+command -v npm >/dev/null 2>&1 || need_debs+=(npm)
 
 if [ "${#need_debs[@]}" -gt 0 ]; then
   if [ "$(id -u)" = 0 ] && command -v apt-get >/dev/null 2>&1; then
@@ -46,4 +51,12 @@ if [ ! -f "$stamp" ] || [ "$(cat "$stamp")" != "$want" ]; then
     exit 1
   fi
   echo "$want" > "$stamp"
+fi
+
+# the Khronos glTF validator, for the glTF export tests (tests/unit/test_export_gltf.py)
+validator=.venv/node/node_modules/gltf-validator/package.json
+if [ ! -f "$validator" ] && command -v npm >/dev/null 2>&1; then
+  echo "fxlab setup: installing the glTF validator (npm gltf-validator) into .venv/node"
+  npm install --prefix .venv/node --no-audit --no-fund --silent gltf-validator@2.0.0-dev.3.10 >/dev/null \
+    || echo "fxlab setup: npm could not install gltf-validator" >&2
 fi

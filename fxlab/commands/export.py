@@ -20,8 +20,8 @@ from fxlab.export import FORMATS
 if TYPE_CHECKING:  # the exporters load numpy: imported where a command runs, not by `fxlab --help`
     from fxlab.export.common import ExportJob, ExportResult, ImportResult
 
-SUFFIX = {"json": ".json", "header": ".h", "glsl": "", "unity": "", "godot": "", "isf": ".fs"}
-IMPORTERS = {".json": "json", ".mat": "unity", ".tres": "godot"}
+SUFFIX = {"json": ".json", "header": ".h", "glsl": "", "unity": "", "godot": "", "gltf": "", "isf": ".fs"}
+IMPORTERS = {".json": "json", ".mat": "unity", ".tres": "godot", ".gltf": "gltf"}
 
 
 def _writer(fmt: str) -> Callable[[ExportJob, Path], ExportResult]:
@@ -41,6 +41,10 @@ def _writer(fmt: str) -> Callable[[ExportJob, Path], ExportResult]:
         from fxlab.export.godot import export_godot
 
         return export_godot
+    if fmt == "gltf":
+        from fxlab.export.gltf import export_gltf
+
+        return export_gltf
     if fmt == "isf":
         from fxlab.export.isf_format import export_isf
 
@@ -151,6 +155,10 @@ def import_file(path: Path, effect_ref: str, fmt: str | None = None) -> tuple[ob
         from fxlab.export.unity_import import read_mat
 
         return effect, read_mat(path, effect)
+    if kind == "gltf":
+        from fxlab.export.gltf_import import read_gltf
+
+        return effect, read_gltf(path, effect)
     from fxlab.export.godot_import import read_tres
 
     return effect, read_tres(path, effect)
@@ -203,6 +211,7 @@ def register(subparsers: argparse._SubParsersAction) -> None:  # type: ignore[ty
     q.add_argument("file", help="a .json, .mat or .tres file")
     q.add_argument("--effect", required=True, help="the effect the values are for")
     q.add_argument("--out", required=True, help="preset file to write, e.g. presets/EFFECT/NAME.yaml")
-    q.add_argument("--format", choices=("json", "unity", "godot"), help="override the format the suffix implies")
+    q.add_argument("--format", choices=("json", "unity", "godot", "gltf"),
+                   help="override the format the suffix implies")  # fmt: skip
     q.add_argument("--force", action="store_true", help="replace an existing preset file")
     q.set_defaults(func=cmd_import)
