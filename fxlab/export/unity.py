@@ -42,6 +42,7 @@ from fxlab.export.common import (
 )
 from fxlab.export.crosscompile import require_tools
 from fxlab.export.unity_meta import is_normal_map, plain_meta, texture_meta
+from fxlab.export.unity_runner import class_name, feature_name, graph_script
 from fxlab.export.unity_shader import UnityPasses, unity_passes
 from fxlab.params.spec import ParamSpec, Value, Widget
 
@@ -213,6 +214,8 @@ def export_unity(job: ExportJob, out_dir: Path) -> ExportResult:
     shader_path = out_dir / f"{job.effect.name}.shader"
     atomic_write_text(shader_path, shader_text)
     atomic_write_text(out_dir / f"{job.effect.name}.shader.meta", plain_meta(guid_for("shader", job.effect.name)))
+    if len(job.effect.spec.passes) > 1:
+        result.files += _graph_scripts(job, passes, out_dir, result)
     lists: dict[str, list[str]] = {"m_TexEnvs": [], "m_Ints": [], "m_Floats": [], "m_Colors": []}
     keywords: list[str] = []
     for p in job.params():
@@ -238,6 +241,21 @@ def export_unity(job: ExportJob, out_dir: Path) -> ExportResult:
     atomic_write_text(mat_path, _material_text(job, lists, keywords))
     result.files[:0] = [mat_path, shader_path]
     return result
+
+
+def _graph_scripts(job: ExportJob, passes: UnityPasses, out_dir: Path, result: ExportResult) -> list[Path]:
+    """The C# that runs a multi-pass graph (fxlab.export.unity_runner), each with a .meta; Unity wants a
+    MonoBehaviour's or ScriptableObject's file named after its class."""
+    graph, feature, notes = graph_script(job, passes.names)
+    result.notes += notes
+    paths = []
+    cls = class_name(job.effect.name)
+    for name, text in ((cls, graph), (feature_name(cls), feature)):
+        path = out_dir / f"{name}.cs"
+        atomic_write_text(path, text)
+        atomic_write_text(out_dir / f"{path.name}.meta", plain_meta(guid_for("script", path.name)))
+        paths.append(path)
+    return paths
 
 
 def _texture_entry(job: ExportJob, spec: ParamSpec, value: Value, out_dir: Path, result: ExportResult) -> str:

@@ -20,6 +20,7 @@ from __future__ import annotations
 import re
 from dataclasses import dataclass, field
 
+from fxlab.effects import Effect
 from fxlab.export.common import ExportJob
 from fxlab.export.crosscompile import cross_compile
 from fxlab.graph.spec import PassSpec
@@ -78,6 +79,7 @@ class UnityPasses:
     """The SubShader text, and what could not be carried across (by pass), and softer notes."""
 
     text: str = ""
+    names: list[str] = field(default_factory=list)  # the Pass names in order: a pass's index in the shader
     unsupported: list[str] = field(default_factory=list)
     notes: list[str] = field(default_factory=list)
 
@@ -171,14 +173,21 @@ def _drawn_by_engine(passes: list[PassSpec]) -> str:
     return meshes[-1] if meshes else passes[-1].name
 
 
+def unity_pass_names(effect: Effect) -> list[str]:
+    """The passes that become Passes of the Unity shader, in order (a Pass's index is its place here):
+    every pass but those with a geometry stage."""
+    return [p.name for p in effect.spec.passes if "geometry" not in effect.sources[p.name].stages()]
+
+
 def unity_passes(job: ExportJob) -> UnityPasses:
     """Both SubShaders, each with one Pass per fxlab pass that cross-compiles."""
     out = UnityPasses()
     programs: list[tuple[PassSpec, str]] = []
+    reach = set(unity_pass_names(job.effect))
     for p in job.effect.spec.passes:
         where = f"pass '{p.name}'"
         stages = job.effect.sources[p.name].stages()
-        if "geometry" in stages:
+        if p.name not in reach:
             out.unsupported.append(f"{where}: a geometry shader (SPIRV-Cross writes no HLSL geometry stage); "
                                    "no Unity pass")  # fmt: skip
             continue
@@ -189,8 +198,9 @@ def unity_passes(job: ExportJob) -> UnityPasses:
         vertex = _vertex(inputs, p.draw.kind != "meshes", where, out)
         programs.append((p, f"{vertex}\n\n{hlsl.strip()}"))
     if len(job.effect.spec.passes) > 1:
-        out.notes.append("a multi-pass graph: each pass is a Pass of the shader, run in graph order with its "
-                         "targets by a render feature or command buffer (docs/export.md)")  # fmt: skip
+        out.notes.append("a multi-pass graph: each pass is a Pass of the shader; <Effect>FxlabGraph.cs runs them in "
+                         "graph order with their targets (docs/export.md)")  # fmt: skip
+    out.names = [p.name for p, _ in programs]
     auto = _drawn_by_engine([p for p, _ in programs])
     blocks: list[str] = []
     for pipeline, (tags, include, light_mode) in PIPELINES.items():
@@ -211,4 +221,4 @@ def unity_passes(job: ExportJob) -> UnityPasses:
     return out
 
 
-__all__ = ["UNITY_BUILTINS", "UnityPasses", "unity_passes"]
+__all__ = ["UNITY_BUILTINS", "UnityPasses", "unity_pass_names", "unity_passes"]
