@@ -32,6 +32,7 @@ from fxlab.export.common import (
 )
 from fxlab.export.crosscompile import require_tools
 from fxlab.export.glsl_source import glsl_literal
+from fxlab.export.godot_chain import write_chain
 from fxlab.export.godot_shader import GodotCode, godot_code
 from fxlab.export.unity import grouped, is_hdr_colour
 from fxlab.params.spec import ParamSpec, Value, Widget
@@ -141,12 +142,14 @@ def uniform_line(spec: ParamSpec, value: Value = None) -> str:
     return f"uniform {spec.type} {spec.name}{size}{hint}{default};{tip}"
 
 
-def gdshader(job: ExportJob, result: ExportResult | None = None) -> str:
-    """The .gdshader: the parameters' uniform block, then the shown pass's code (godot_shader)."""
+def gdshader(job: ExportJob, result: ExportResult | None = None, pass_name: str | None = None,
+             blend: str | None = None) -> str:
+    """The .gdshader: the parameters' uniform block, then the shown pass's code (godot_shader), or
+    `pass_name`'s for the graph scene (godot_chain)."""
     report = result if result is not None else ExportResult()
     params = {p.name for p in job.params()}
     try:
-        code: GodotCode | None = godot_code(job, lambda name: "" if name in params else None)
+        code: GodotCode | None = godot_code(job, lambda name: "" if name in params else None, pass_name, blend)
     except ValueError as exc:
         code = None
         report.unsupported.append(f"{exc}; the shader has no fragment()")
@@ -176,6 +179,7 @@ def gdshader(job: ExportJob, result: ExportResult | None = None) -> str:
         lines.append("group_uniforms;")
     if code is not None:
         lines += ["", code.text]
+    if code is not None and pass_name is None:
         report.unsupported += code.unsupported
         report.notes += code.notes
     return "\n".join(lines).rstrip("\n") + "\n"
@@ -225,6 +229,8 @@ def export_godot(job: ExportJob, out_dir: Path) -> ExportResult:
     text = "\n".join([f'[gd_resource type="ShaderMaterial" load_steps={len(ext) + 1} format=3]', "", *ext, "",
                       "[resource]", *entries, ""])  # fmt: skip
     note_generated(job.effect, result)
+    if len(job.effect.spec.passes) > 1:
+        write_chain(job, out_dir, result)
     tres_path = out_dir / f"{job.stem}.tres"
     atomic_write_text(tres_path, text)
     result.files[:0] = [tres_path, shader_path]

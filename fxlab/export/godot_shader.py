@@ -74,20 +74,27 @@ def _body_span(text: str, name: str) -> tuple[int, int] | None:
     return None
 
 
-def godot_code(job: ExportJob, uniform_line: Callable[[str], str | None]) -> GodotCode:
-    """The Godot code of the effect's shown pass; `uniform_line(name)` gives a parameter's Godot
-    declaration (None: not a parameter, or one Godot cannot declare)."""
+def godot_code(job: ExportJob, uniform_line: Callable[[str], str | None], pass_name: str | None = None,
+               blend: str | None = None) -> GodotCode:
+    """The Godot code of the effect's shown pass (or of `pass_name`, for a pass of the graph scene);
+    `uniform_line(name)` gives a parameter's Godot declaration (None: not a parameter, or one Godot
+    cannot declare); `blend` is a render_mode blend (`blend_add`) for a pass drawn over others."""
     passes = [p for p in job.effect.spec.passes if "geometry" not in job.effect.sources[p.name].stages()]
+    if pass_name is not None:
+        passes = [p for p in passes if p.name == pass_name]
+        if not passes:
+            raise ValueError(f"pass '{pass_name}' has a geometry shader, which Godot's shaders cannot hold")
     if not passes:
         raise ValueError(f"pass '{job.effect.spec.passes[-1].name}': every pass has a geometry shader")
     shown = godot_pass(passes)
     kind = "spatial" if shown.draw.kind == "meshes" else "canvas_item"
     modes = ["unshaded"] + ([CULL.get(shown.cull, "cull_disabled")] if kind == "spatial" else [])
+    modes += [blend] if blend else []
     out = GodotCode(kind, f"render_mode {', '.join(modes)};")
     where = f"pass '{shown.name}'"
-    if len(job.effect.spec.passes) > 1:
+    if len(job.effect.spec.passes) > 1 and pass_name is None:
         out.notes.append(f"Godot: the ShaderMaterial shows {where} ({kind}); the other passes of the graph need "
-                         "a CompositorEffect or SubViewport chain (docs/export.md)")  # fmt: skip
+                         "the SubViewport chain of EFFECT_graph.tscn (docs/export.md)")  # fmt: skip
     stage = job.effect.sources[shown.name].stages()["fragment"]
     glsl = cross_compile(stage.text, "fragment", where).glsl
     glsl = "\n".join(ln for ln in glsl.splitlines() if not ln.startswith(("#version", "#extension", "#if", "#endif")))
