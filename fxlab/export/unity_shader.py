@@ -24,6 +24,7 @@ from fxlab.effects import Effect
 from fxlab.export.common import ExportJob
 from fxlab.export.crosscompile import cross_compile
 from fxlab.graph.spec import PassSpec
+from fxlab.params.spec import ParamSpec
 
 # GLSL `A * v` comes out of SPIRV-Cross as `mul(v, A)`, so a matrix Unity multiplies as
 # `mul(M, v)` goes in transposed.
@@ -72,6 +73,8 @@ _INPUT = re.compile(r"struct SPIRV_Cross_Input\s*\{([^}]*)\};")
 _MEMBER = re.compile(r"(\w+)\s+(\w+)\s*:\s*(\w+)\s*;")
 _ENTRY = re.compile(r"^(SPIRV_Cross_Output|void) main\(", re.M)
 _UNIFORM = re.compile(r"^uniform\s+(\w+)\s+(\w+)\s*(=[^;]*)?;", re.M)
+_DECL = re.compile(r"^uniform\s+((?:row_major\s+|column_major\s+)?\w+)\s+(\w+)\s*(\[\d+\])?\s*(?:=[^;]*)?;"
+                   r"[ \t]*\n?", re.M)  # fmt: skip
 
 
 @dataclass
@@ -166,6 +169,44 @@ def _state(p: PassSpec) -> list[str]:
     return lines
 
 
+def _hlsl_type(spec: ParamSpec) -> str:
+    """The HLSL declaration type of a parameter no pass's code declares (so SPIRV-Cross wrote none)."""
+    t = spec.glsl
+    if t.is_matrix:
+        return f"float{t.columns}x{t.components // t.columns}"
+    if t.base == "bool":  # a bool is a [Toggle] float; a bvec has no material slot and stays bool
+        return "float" if t.components == 1 else f"bool{t.components}"
+    base = {"int": "int", "uint": "uint"}.get(t.base, "float")
+    return base if t.components == 1 else f"{base}{t.components}"
+
+
+def per_material_block(job: ExportJob, programs: list[tuple[PassSpec, str]]) -> tuple[str, list[str]]:
+    """The `UnityPerMaterial` cbuffer every Pass declares (the SRP Batcher needs one layout in all of
+    them) and the parameters in it. Every parameter that is not a texture goes in, in one order, with the
+    type SPIRV-Cross gave it; loose initialisers are dropped (Unity feeds uniforms from the material)."""
+    decls: dict[str, str] = {}
+    for _p, text in programs:
+        for m in _DECL.finditer(text):
+            decls.setdefault(m.group(2), f"{m.group(1)} {m.group(2)}{m.group(3) or ''}")
+    names: list[str] = []
+    lines = ["CBUFFER_START(UnityPerMaterial)"]
+    for spec in job.params():
+        if spec.glsl.is_sampler:
+            continue
+        size = f"[{spec.array_size}]" if spec.array_size else ""
+        lines.append(f"    {decls.get(spec.name, f'{_hlsl_type(spec)} {spec.name}{size}')};")
+        names.append(spec.name)
+    lines.append("CBUFFER_END")
+    return "\n".join(lines), names
+
+
+def _into_block(program: str, block: str, names: list[str]) -> str:
+    """A Pass's HLSL with its loose parameter uniforms replaced by the shared cbuffer."""
+    wanted = set(names)
+    program = _DECL.sub(lambda m: "" if m.group(2) in wanted else m.group(0), program)
+    return f"{block}\n\n{program}"
+
+
 def _drawn_by_engine(passes: list[PassSpec]) -> str:
     if not passes:
         return ""
@@ -201,6 +242,8 @@ def unity_passes(job: ExportJob) -> UnityPasses:
         out.notes.append("a multi-pass graph: each pass is a Pass of the shader; <Effect>FxlabGraph.cs runs them in "
                          "graph order with their targets (docs/export.md)")  # fmt: skip
     out.names = [p.name for p, _ in programs]
+    block, in_block = per_material_block(job, programs)
+    programs = [(p, _into_block(text, block, in_block)) for p, text in programs]
     auto = _drawn_by_engine([p for p, _ in programs])
     blocks: list[str] = []
     for pipeline, (tags, include, light_mode) in PIPELINES.items():

@@ -21,6 +21,8 @@ float4 _Time; float4 unity_DeltaTime; float4 _ScreenParams; float3 _WorldSpaceCa
 float4 _ProjectionParams; float4x4 unity_ObjectToWorld; float4x4 unity_WorldToObject;
 float4x4 UNITY_MATRIX_V; float4x4 UNITY_MATRIX_P; float4x4 UNITY_MATRIX_VP; float4x4 UNITY_MATRIX_I_V;
 float4x4 unity_CameraInvProjection;
+#define CBUFFER_START(name) cbuffer name {
+#define CBUFFER_END };
 """
 _PROGRAM = re.compile(r"HLSLPROGRAM\n(.*?)\n\s*ENDHLSL", re.S)
 
@@ -88,10 +90,33 @@ def test_uniform_names_are_the_property_names(tmp_path: Path) -> None:
     shader = (tmp_path / "l" / "lookdev.shader").read_text(encoding="utf-8")
     props = shader.split("    Properties\n", 1)[1].split("    // URP", 1)[0]
     names = set(re.findall(r"^\s*(?:\[[^\]]*\]\s*)*(\w+) \(\"", props, re.M))
-    declared = set(re.findall(r"uniform \w+ (\w+)", shader)) | set(re.findall(r"Texture\w*<\w+> (\w+);", shader))
+    block = shader.split("CBUFFER_START(UnityPerMaterial)", 1)[1].split("CBUFFER_END", 1)[0]
+    declared = set(re.findall(r"^\s*\w+ (\w+)(?:\[\d+\])?;", block, re.M))
+    declared |= set(re.findall(r"Texture\w*<\w+> (\w+);", shader))
     assert names and names <= declared, f"properties with no uniform: {names - declared}"
-    assert "uniform float spin = 0.0;" in shader, "a bool is a float, as its [Toggle] property"
+    assert re.search(r"^\s*float spin;", block, re.M), "a bool is a float, as its [Toggle] property"
     assert "SamplerState sampler_albedoMap;" in shader, "Unity pairs sampler_<texture> with the texture"
+
+
+@pytest.mark.parametrize("name", ["suit", "translucency"])
+def test_every_pass_declares_one_identical_unity_per_material_cbuffer(tmp_path: Path, name: str) -> None:
+    """SRP Batcher compatibility: all material properties in one UnityPerMaterial cbuffer, the same in
+    every Pass; no parameter left as a loose uniform."""
+    job = shipped_job(name, None)
+    export_unity(job, tmp_path / name)
+    shader = (tmp_path / name / f"{name}.shader").read_text(encoding="utf-8")
+    bodies = programs(shader)
+    blocks = [re.findall(r"CBUFFER_START\(UnityPerMaterial\)\n(.*?)CBUFFER_END", b, re.S) for b in bodies]
+    assert all(len(b) == 1 for b in blocks), "one UnityPerMaterial cbuffer per Pass"
+    assert len({b[0] for b in blocks}) == 1, "the same layout in every Pass"
+    members = re.findall(r"^\s*[\w ]+? (\w+)(?:\[\d+\])?;", blocks[0][0], re.M)
+    params = [p.name for p in job.effect.params if not p.glsl.is_sampler]
+    assert members == params
+    for body in bodies:
+        loose = set(re.findall(r"^\s*uniform\s+\w+\s+(\w+)", body, re.M))
+        assert not loose & set(params), f"parameters outside the cbuffer: {loose & set(params)}"
+    for n, body in enumerate(bodies):  # with the block, every Pass still compiles (vertex and fragment)
+        assert hlsl_to_spirv(body, "fragment", f"{name} {n}", "fxlab_frag")[:4] == b"\x03\x02\x23\x07"
 
 
 def test_texture_meta_files_carry_importer_settings(tmp_path: Path) -> None:
