@@ -1,7 +1,8 @@
-"""Write the shipped effects' Unity and Godot exports (default values) under docs/examples/.
+"""Write the shipped effects' Unity, Godot and glTF exports (default values) under docs/examples/.
 
 They are committed for a person to open in the engines: `docs/examples/unity/EFFECT/` goes into a
-Unity project's `Assets/`, `docs/examples/godot/EFFECT/` at `res://EFFECT/` of a Godot project.
+Unity project's `Assets/`, `docs/examples/godot/EFFECT/` at `res://EFFECT/` of a Godot project,
+`docs/examples/gltf/EFFECT/` into any glTF viewer (effects with a glTF table only).
 Run again after changing an effect or the exporters:
 
     .venv/bin/python tools/make_export_examples.py
@@ -14,6 +15,8 @@ from pathlib import Path
 
 from fxlab.effects import list_effects, load_effect
 from fxlab.export.common import ExportError, prepare
+from fxlab.export.gltf import export_gltf
+from fxlab.export.gltf_map import MAPPINGS
 from fxlab.export.godot import export_godot
 from fxlab.export.unity import export_unity
 
@@ -24,7 +27,9 @@ OUT = ROOT / "docs" / "examples"
 def main() -> int:
     for name in sorted(list_effects()):
         job = prepare(load_effect(name), {}, "defaults")
-        for engine, export in (("unity", export_unity), ("godot", export_godot)):
+        for engine, export in (("unity", export_unity), ("godot", export_godot), ("gltf", export_gltf)):
+            if engine == "gltf" and name not in MAPPINGS:
+                continue
             try:
                 result = export(job, OUT / engine / name)
             except ExportError as exc:

@@ -38,7 +38,7 @@ from fxlab.scene.shapes import sphere
 
 FORMAT = "fxlab-gltf-material"
 FORMAT_VERSION = 1
-PREVIEW_SEGMENTS = (64, 32)
+PREVIEW_SEGMENTS = (48, 24)
 WRAP = {"repeat": 10497, "clamp": 33071, "mirror": 33648}
 FLOAT, UINT = 5126, 5125
 ARRAY_BUFFER, ELEMENT_ARRAY_BUFFER = 34962, 34963

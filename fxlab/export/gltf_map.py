@@ -204,7 +204,8 @@ TRANSLUCENCY = EffectMapping(
                "the colour light takes deep in the hand (the veins' colour)", high=1.0),
     ),
     constants={BASE + "metallicFactor": 0.0, BASE + "roughnessFactor": 1.0,
-               "KHR_materials_volume.thicknessFactor": 0.05},  # fmt: skip
+               "KHR_materials_volume.thicknessFactor": 0.05,  # a hand's few centimetres, in metres
+               "KHR_materials_volume.attenuationDistance": 0.02},  # fmt: skip
     unmapped={
         "rampSet": "the thickness ramps are measured colour tables; glTF's volume attenuates exponentially",
         "influencePower": "the view-to-light glow lobe has no glTF counterpart",

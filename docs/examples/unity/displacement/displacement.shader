@@ -57,6 +57,32 @@ Shader "fxlab/displacement"
             #pragma fragment fxlab_frag
             #pragma target 3.5
             #include "Packages/com.unity.render-pipelines.universal/ShaderLibrary/Core.hlsl"
+            CBUFFER_START(UnityPerMaterial)
+                float viewAngle;
+                float showWall;
+                int method;
+                int iterations;
+                float bumpDepth;
+                float parallaxScale;
+                float parallaxBias;
+                float offsetLimiting;
+                int bruteSteps;
+                int heightField;
+                float tiling;
+                float normalStrength;
+                float3 tint;
+                float3 lightDirection;
+                float3 lightColor;
+                float ambient;
+                float specStrength;
+                float specExponent;
+                float selfShadow;
+                float shadowBias;
+                float shadowSoftness;
+                int debugView;
+                float diffScale;
+            CBUFFER_END
+
             struct fxlab_Attributes
             {
                 float4 vertex : POSITION;
@@ -85,34 +111,13 @@ Shader "fxlab/displacement"
                 return o;
             }
 
-            uniform float tiling = 6.0f;
-            uniform float bumpDepth = 0.0599999986588954925537109375f;
             #define u_cameraPosition (_WorldSpaceCameraPos)
-            uniform float3 lightDirection = float3(-0.449999988079071044921875f, 0.550000011920928955078125f, 0.699999988079071044921875f);
-            uniform int heightField = 0;
             Texture3D<float4> distFields;
             SamplerState sampler_distFields;
-            uniform int debugView = 0;
-            uniform int method = 0;
-            uniform int bruteSteps = 1024;
-            uniform int iterations = 16;
             Texture2DArray<float4> normalFields;
             SamplerState sampler_normalFields;
-            uniform float parallaxScale = 0.039999999105930328369140625f;
-            uniform float parallaxBias = -0.0199999995529651641845703125f;
-            uniform float offsetLimiting = 1.0;
-            uniform float selfShadow = 1.0;
-            uniform float shadowBias = 1.0f;
-            uniform float shadowSoftness = 1.5f;
             Texture2DArray<float4> colorFields;
             SamplerState sampler_colorFields;
-            uniform float normalStrength = 1.0f;
-            uniform float specExponent = 40.0f;
-            uniform float specStrength = 0.3499999940395355224609375f;
-            uniform float3 tint = 1.0f.xxx;
-            uniform float ambient = 0.180000007152557373046875f;
-            uniform float3 lightColor = float3(1.0f, 0.959999978542327880859375f, 0.89999997615814208984375f);
-            uniform float diffScale = 2.0f;
 
             static float3 v_normal;
             static float4 v_tangent;
@@ -413,6 +418,32 @@ Shader "fxlab/displacement"
             #pragma fragment fxlab_frag
             #pragma target 3.5
             #include "UnityCG.cginc"
+            CBUFFER_START(UnityPerMaterial)
+                float viewAngle;
+                float showWall;
+                int method;
+                int iterations;
+                float bumpDepth;
+                float parallaxScale;
+                float parallaxBias;
+                float offsetLimiting;
+                int bruteSteps;
+                int heightField;
+                float tiling;
+                float normalStrength;
+                float3 tint;
+                float3 lightDirection;
+                float3 lightColor;
+                float ambient;
+                float specStrength;
+                float specExponent;
+                float selfShadow;
+                float shadowBias;
+                float shadowSoftness;
+                int debugView;
+                float diffScale;
+            CBUFFER_END
+
             struct fxlab_Attributes
             {
                 float4 vertex : POSITION;
@@ -441,34 +472,13 @@ Shader "fxlab/displacement"
                 return o;
             }
 
-            uniform float tiling = 6.0f;
-            uniform float bumpDepth = 0.0599999986588954925537109375f;
             #define u_cameraPosition (_WorldSpaceCameraPos)
-            uniform float3 lightDirection = float3(-0.449999988079071044921875f, 0.550000011920928955078125f, 0.699999988079071044921875f);
-            uniform int heightField = 0;
             Texture3D<float4> distFields;
             SamplerState sampler_distFields;
-            uniform int debugView = 0;
-            uniform int method = 0;
-            uniform int bruteSteps = 1024;
-            uniform int iterations = 16;
             Texture2DArray<float4> normalFields;
             SamplerState sampler_normalFields;
-            uniform float parallaxScale = 0.039999999105930328369140625f;
-            uniform float parallaxBias = -0.0199999995529651641845703125f;
-            uniform float offsetLimiting = 1.0;
-            uniform float selfShadow = 1.0;
-            uniform float shadowBias = 1.0f;
-            uniform float shadowSoftness = 1.5f;
             Texture2DArray<float4> colorFields;
             SamplerState sampler_colorFields;
-            uniform float normalStrength = 1.0f;
-            uniform float specExponent = 40.0f;
-            uniform float specStrength = 0.3499999940395355224609375f;
-            uniform float3 tint = 1.0f.xxx;
-            uniform float ambient = 0.180000007152557373046875f;
-            uniform float3 lightColor = float3(1.0f, 0.959999978542327880859375f, 0.89999997615814208984375f);
-            uniform float diffScale = 2.0f;
 
             static float3 v_normal;
             static float4 v_tangent;

@@ -65,6 +65,34 @@ Shader "fxlab/focus"
             #pragma fragment fxlab_frag
             #pragma target 3.5
             #include "Packages/com.unity.render-pipelines.universal/ShaderLibrary/Core.hlsl"
+            CBUFFER_START(UnityPerMaterial)
+                float3 lightDir;
+                float3 floorA;
+                float3 floorB;
+                float checkerSize;
+                float shininess;
+                float focusDistance;
+                float fStop;
+                float focalLength;
+                float cocMax;
+                float zSplit;
+                float blurOverride;
+                float bilinearTrick;
+                float farInnerWeight;
+                float farOuterWeight;
+                float farSpread;
+                float threeLayer;
+                float frontSplit;
+                float frontSpread;
+                float nearInnerWeight;
+                float nearOuterWeight;
+                float nearSpread;
+                float seamLessEqual;
+                float toneExposure;
+                int toneOperator;
+                float toneGamma;
+            CBUFFER_END
+
             struct fxlab_Attributes
             {
                 float4 vertex : POSITION;
@@ -93,13 +121,8 @@ Shader "fxlab/focus"
 
             static const float3 _100[6] = { float3(0.800000011920928955078125f, 0.25f, 0.180000007152557373046875f), float3(0.949999988079071044921875f, 0.699999988079071044921875f, 0.20000000298023223876953125f), float3(0.300000011920928955078125f, 0.699999988079071044921875f, 0.3499999940395355224609375f), float3(0.25f, 0.5f, 0.89999997615814208984375f), float3(0.64999997615814208984375f, 0.3499999940395355224609375f, 0.85000002384185791015625f), float3(0.89999997615814208984375f, 0.89999997615814208984375f, 0.920000016689300537109375f) };
 
-            uniform float3 lightDir = float3(-0.449999988079071044921875f, 0.800000011920928955078125f, 0.4000000059604644775390625f);
             #define u_cameraPosition (_WorldSpaceCameraPos)
             uniform int u_meshIndex;
-            uniform float checkerSize = 1.0f;
-            uniform float3 floorA = float3(0.7200000286102294921875f, 0.699999988079071044921875f, 0.660000026226043701171875f);
-            uniform float3 floorB = float3(0.1599999964237213134765625f, 0.17000000178813934326171875f, 0.20000000298023223876953125f);
-            uniform float shininess = 48.0f;
 
             static float3 v_normal;
             static float3 v_worldPos;
@@ -164,6 +187,34 @@ Shader "fxlab/focus"
             #pragma fragment fxlab_frag
             #pragma target 3.5
             #include "Packages/com.unity.render-pipelines.universal/ShaderLibrary/Core.hlsl"
+            CBUFFER_START(UnityPerMaterial)
+                float3 lightDir;
+                float3 floorA;
+                float3 floorB;
+                float checkerSize;
+                float shininess;
+                float focusDistance;
+                float fStop;
+                float focalLength;
+                float cocMax;
+                float zSplit;
+                float blurOverride;
+                float bilinearTrick;
+                float farInnerWeight;
+                float farOuterWeight;
+                float farSpread;
+                float threeLayer;
+                float frontSplit;
+                float frontSpread;
+                float nearInnerWeight;
+                float nearOuterWeight;
+                float nearSpread;
+                float seamLessEqual;
+                float toneExposure;
+                int toneOperator;
+                float toneGamma;
+            CBUFFER_END
+
             struct fxlab_Attributes
             {
                 float4 vertex : POSITION;
@@ -192,13 +243,8 @@ Shader "fxlab/focus"
 
             static const float3 _100[6] = { float3(0.800000011920928955078125f, 0.25f, 0.180000007152557373046875f), float3(0.949999988079071044921875f, 0.699999988079071044921875f, 0.20000000298023223876953125f), float3(0.300000011920928955078125f, 0.699999988079071044921875f, 0.3499999940395355224609375f), float3(0.25f, 0.5f, 0.89999997615814208984375f), float3(0.64999997615814208984375f, 0.3499999940395355224609375f, 0.85000002384185791015625f), float3(0.89999997615814208984375f, 0.89999997615814208984375f, 0.920000016689300537109375f) };
 
-            uniform float3 lightDir = float3(-0.449999988079071044921875f, 0.800000011920928955078125f, 0.4000000059604644775390625f);
             #define u_cameraPosition (_WorldSpaceCameraPos)
             uniform int u_meshIndex;
-            uniform float checkerSize = 1.0f;
-            uniform float3 floorA = float3(0.7200000286102294921875f, 0.699999988079071044921875f, 0.660000026226043701171875f);
-            uniform float3 floorB = float3(0.1599999964237213134765625f, 0.17000000178813934326171875f, 0.20000000298023223876953125f);
-            uniform float shininess = 48.0f;
 
             static float3 v_normal;
             static float3 v_worldPos;
@@ -263,6 +309,34 @@ Shader "fxlab/focus"
             #pragma fragment fxlab_frag
             #pragma target 3.5
             #include "Packages/com.unity.render-pipelines.universal/ShaderLibrary/Core.hlsl"
+            CBUFFER_START(UnityPerMaterial)
+                float3 lightDir;
+                float3 floorA;
+                float3 floorB;
+                float checkerSize;
+                float shininess;
+                float focusDistance;
+                float fStop;
+                float focalLength;
+                float cocMax;
+                float zSplit;
+                float blurOverride;
+                float bilinearTrick;
+                float farInnerWeight;
+                float farOuterWeight;
+                float farSpread;
+                float threeLayer;
+                float frontSplit;
+                float frontSpread;
+                float nearInnerWeight;
+                float nearOuterWeight;
+                float nearSpread;
+                float seamLessEqual;
+                float toneExposure;
+                int toneOperator;
+                float toneGamma;
+            CBUFFER_END
+
             struct fxlab_Attributes
             {
                 float4 vertex : POSITION;
@@ -287,21 +361,11 @@ Shader "fxlab/focus"
             static const float2 _257[12] = { 1.5f.xx, float2(-1.5f, 1.5f), float2(1.5f, -1.5f), (-1.5f).xx, float2(2.5f, 0.5f), float2(2.5f, -0.5f), float2(-2.5f, 0.5f), float2(-2.5f, -0.5f), float2(0.5f, 2.5f), float2(-0.5f, 2.5f), float2(0.5f, -2.5f), float2(-0.5f, -2.5f) };
 
             #define u_projection (transpose(UNITY_MATRIX_P))
-            uniform float blurOverride = -1.0f;
-            uniform float focalLength = 85.0f;
-            uniform float fStop = 2.0f;
-            uniform float focusDistance = 4.0f;
-            uniform float cocMax = 0.119999997317790985107421875f;
-            uniform float bilinearTrick = 1.0;
             Texture2D<float4> u_far;
             SamplerState sampler_u_far;
             Texture2D<float4> u_farDepth;
             SamplerState sampler_u_farDepth;
-            uniform float zSplit = 6.0f;
             #define u_cameraFar (_ProjectionParams.z)
-            uniform float farSpread = 1.0f;
-            uniform float farOuterWeight = 48.0f;
-            uniform float farInnerWeight = 17.0f;
 
             static float4 gl_FragCoord;
             static float4 fragColor;
@@ -406,6 +470,34 @@ Shader "fxlab/focus"
             #pragma fragment fxlab_frag
             #pragma target 3.5
             #include "Packages/com.unity.render-pipelines.universal/ShaderLibrary/Core.hlsl"
+            CBUFFER_START(UnityPerMaterial)
+                float3 lightDir;
+                float3 floorA;
+                float3 floorB;
+                float checkerSize;
+                float shininess;
+                float focusDistance;
+                float fStop;
+                float focalLength;
+                float cocMax;
+                float zSplit;
+                float blurOverride;
+                float bilinearTrick;
+                float farInnerWeight;
+                float farOuterWeight;
+                float farSpread;
+                float threeLayer;
+                float frontSplit;
+                float frontSpread;
+                float nearInnerWeight;
+                float nearOuterWeight;
+                float nearSpread;
+                float seamLessEqual;
+                float toneExposure;
+                int toneOperator;
+                float toneGamma;
+            CBUFFER_END
+
             struct fxlab_Attributes
             {
                 float4 vertex : POSITION;
@@ -475,6 +567,34 @@ Shader "fxlab/focus"
             #pragma fragment fxlab_frag
             #pragma target 3.5
             #include "Packages/com.unity.render-pipelines.universal/ShaderLibrary/Core.hlsl"
+            CBUFFER_START(UnityPerMaterial)
+                float3 lightDir;
+                float3 floorA;
+                float3 floorB;
+                float checkerSize;
+                float shininess;
+                float focusDistance;
+                float fStop;
+                float focalLength;
+                float cocMax;
+                float zSplit;
+                float blurOverride;
+                float bilinearTrick;
+                float farInnerWeight;
+                float farOuterWeight;
+                float farSpread;
+                float threeLayer;
+                float frontSplit;
+                float frontSpread;
+                float nearInnerWeight;
+                float nearOuterWeight;
+                float nearSpread;
+                float seamLessEqual;
+                float toneExposure;
+                int toneOperator;
+                float toneGamma;
+            CBUFFER_END
+
             struct fxlab_Attributes
             {
                 float4 vertex : POSITION;
@@ -503,13 +623,8 @@ Shader "fxlab/focus"
 
             static const float3 _100[6] = { float3(0.800000011920928955078125f, 0.25f, 0.180000007152557373046875f), float3(0.949999988079071044921875f, 0.699999988079071044921875f, 0.20000000298023223876953125f), float3(0.300000011920928955078125f, 0.699999988079071044921875f, 0.3499999940395355224609375f), float3(0.25f, 0.5f, 0.89999997615814208984375f), float3(0.64999997615814208984375f, 0.3499999940395355224609375f, 0.85000002384185791015625f), float3(0.89999997615814208984375f, 0.89999997615814208984375f, 0.920000016689300537109375f) };
 
-            uniform float3 lightDir = float3(-0.449999988079071044921875f, 0.800000011920928955078125f, 0.4000000059604644775390625f);
             #define u_cameraPosition (_WorldSpaceCameraPos)
             uniform int u_meshIndex;
-            uniform float checkerSize = 1.0f;
-            uniform float3 floorA = float3(0.7200000286102294921875f, 0.699999988079071044921875f, 0.660000026226043701171875f);
-            uniform float3 floorB = float3(0.1599999964237213134765625f, 0.17000000178813934326171875f, 0.20000000298023223876953125f);
-            uniform float shininess = 48.0f;
 
             static float3 v_normal;
             static float3 v_worldPos;
@@ -574,6 +689,34 @@ Shader "fxlab/focus"
             #pragma fragment fxlab_frag
             #pragma target 3.5
             #include "Packages/com.unity.render-pipelines.universal/ShaderLibrary/Core.hlsl"
+            CBUFFER_START(UnityPerMaterial)
+                float3 lightDir;
+                float3 floorA;
+                float3 floorB;
+                float checkerSize;
+                float shininess;
+                float focusDistance;
+                float fStop;
+                float focalLength;
+                float cocMax;
+                float zSplit;
+                float blurOverride;
+                float bilinearTrick;
+                float farInnerWeight;
+                float farOuterWeight;
+                float farSpread;
+                float threeLayer;
+                float frontSplit;
+                float frontSpread;
+                float nearInnerWeight;
+                float nearOuterWeight;
+                float nearSpread;
+                float seamLessEqual;
+                float toneExposure;
+                int toneOperator;
+                float toneGamma;
+            CBUFFER_END
+
             struct fxlab_Attributes
             {
                 float4 vertex : POSITION;
@@ -602,13 +745,8 @@ Shader "fxlab/focus"
 
             static const float3 _100[6] = { float3(0.800000011920928955078125f, 0.25f, 0.180000007152557373046875f), float3(0.949999988079071044921875f, 0.699999988079071044921875f, 0.20000000298023223876953125f), float3(0.300000011920928955078125f, 0.699999988079071044921875f, 0.3499999940395355224609375f), float3(0.25f, 0.5f, 0.89999997615814208984375f), float3(0.64999997615814208984375f, 0.3499999940395355224609375f, 0.85000002384185791015625f), float3(0.89999997615814208984375f, 0.89999997615814208984375f, 0.920000016689300537109375f) };
 
-            uniform float3 lightDir = float3(-0.449999988079071044921875f, 0.800000011920928955078125f, 0.4000000059604644775390625f);
             #define u_cameraPosition (_WorldSpaceCameraPos)
             uniform int u_meshIndex;
-            uniform float checkerSize = 1.0f;
-            uniform float3 floorA = float3(0.7200000286102294921875f, 0.699999988079071044921875f, 0.660000026226043701171875f);
-            uniform float3 floorB = float3(0.1599999964237213134765625f, 0.17000000178813934326171875f, 0.20000000298023223876953125f);
-            uniform float shininess = 48.0f;
 
             static float3 v_normal;
             static float3 v_worldPos;
@@ -673,6 +811,34 @@ Shader "fxlab/focus"
             #pragma fragment fxlab_frag
             #pragma target 3.5
             #include "Packages/com.unity.render-pipelines.universal/ShaderLibrary/Core.hlsl"
+            CBUFFER_START(UnityPerMaterial)
+                float3 lightDir;
+                float3 floorA;
+                float3 floorB;
+                float checkerSize;
+                float shininess;
+                float focusDistance;
+                float fStop;
+                float focalLength;
+                float cocMax;
+                float zSplit;
+                float blurOverride;
+                float bilinearTrick;
+                float farInnerWeight;
+                float farOuterWeight;
+                float farSpread;
+                float threeLayer;
+                float frontSplit;
+                float frontSpread;
+                float nearInnerWeight;
+                float nearOuterWeight;
+                float nearSpread;
+                float seamLessEqual;
+                float toneExposure;
+                int toneOperator;
+                float toneGamma;
+            CBUFFER_END
+
             struct fxlab_Attributes
             {
                 float4 vertex : POSITION;
@@ -701,13 +867,8 @@ Shader "fxlab/focus"
 
             static const float3 _100[6] = { float3(0.800000011920928955078125f, 0.25f, 0.180000007152557373046875f), float3(0.949999988079071044921875f, 0.699999988079071044921875f, 0.20000000298023223876953125f), float3(0.300000011920928955078125f, 0.699999988079071044921875f, 0.3499999940395355224609375f), float3(0.25f, 0.5f, 0.89999997615814208984375f), float3(0.64999997615814208984375f, 0.3499999940395355224609375f, 0.85000002384185791015625f), float3(0.89999997615814208984375f, 0.89999997615814208984375f, 0.920000016689300537109375f) };
 
-            uniform float3 lightDir = float3(-0.449999988079071044921875f, 0.800000011920928955078125f, 0.4000000059604644775390625f);
             #define u_cameraPosition (_WorldSpaceCameraPos)
             uniform int u_meshIndex;
-            uniform float checkerSize = 1.0f;
-            uniform float3 floorA = float3(0.7200000286102294921875f, 0.699999988079071044921875f, 0.660000026226043701171875f);
-            uniform float3 floorB = float3(0.1599999964237213134765625f, 0.17000000178813934326171875f, 0.20000000298023223876953125f);
-            uniform float shininess = 48.0f;
 
             static float3 v_normal;
             static float3 v_worldPos;
@@ -772,6 +933,34 @@ Shader "fxlab/focus"
             #pragma fragment fxlab_frag
             #pragma target 3.5
             #include "Packages/com.unity.render-pipelines.universal/ShaderLibrary/Core.hlsl"
+            CBUFFER_START(UnityPerMaterial)
+                float3 lightDir;
+                float3 floorA;
+                float3 floorB;
+                float checkerSize;
+                float shininess;
+                float focusDistance;
+                float fStop;
+                float focalLength;
+                float cocMax;
+                float zSplit;
+                float blurOverride;
+                float bilinearTrick;
+                float farInnerWeight;
+                float farOuterWeight;
+                float farSpread;
+                float threeLayer;
+                float frontSplit;
+                float frontSpread;
+                float nearInnerWeight;
+                float nearOuterWeight;
+                float nearSpread;
+                float seamLessEqual;
+                float toneExposure;
+                int toneOperator;
+                float toneGamma;
+            CBUFFER_END
+
             struct fxlab_Attributes
             {
                 float4 vertex : POSITION;
@@ -800,13 +989,8 @@ Shader "fxlab/focus"
 
             static const float3 _100[6] = { float3(0.800000011920928955078125f, 0.25f, 0.180000007152557373046875f), float3(0.949999988079071044921875f, 0.699999988079071044921875f, 0.20000000298023223876953125f), float3(0.300000011920928955078125f, 0.699999988079071044921875f, 0.3499999940395355224609375f), float3(0.25f, 0.5f, 0.89999997615814208984375f), float3(0.64999997615814208984375f, 0.3499999940395355224609375f, 0.85000002384185791015625f), float3(0.89999997615814208984375f, 0.89999997615814208984375f, 0.920000016689300537109375f) };
 
-            uniform float3 lightDir = float3(-0.449999988079071044921875f, 0.800000011920928955078125f, 0.4000000059604644775390625f);
             #define u_cameraPosition (_WorldSpaceCameraPos)
             uniform int u_meshIndex;
-            uniform float checkerSize = 1.0f;
-            uniform float3 floorA = float3(0.7200000286102294921875f, 0.699999988079071044921875f, 0.660000026226043701171875f);
-            uniform float3 floorB = float3(0.1599999964237213134765625f, 0.17000000178813934326171875f, 0.20000000298023223876953125f);
-            uniform float shininess = 48.0f;
 
             static float3 v_normal;
             static float3 v_worldPos;
@@ -871,6 +1055,34 @@ Shader "fxlab/focus"
             #pragma fragment fxlab_frag
             #pragma target 3.5
             #include "Packages/com.unity.render-pipelines.universal/ShaderLibrary/Core.hlsl"
+            CBUFFER_START(UnityPerMaterial)
+                float3 lightDir;
+                float3 floorA;
+                float3 floorB;
+                float checkerSize;
+                float shininess;
+                float focusDistance;
+                float fStop;
+                float focalLength;
+                float cocMax;
+                float zSplit;
+                float blurOverride;
+                float bilinearTrick;
+                float farInnerWeight;
+                float farOuterWeight;
+                float farSpread;
+                float threeLayer;
+                float frontSplit;
+                float frontSpread;
+                float nearInnerWeight;
+                float nearOuterWeight;
+                float nearSpread;
+                float seamLessEqual;
+                float toneExposure;
+                int toneOperator;
+                float toneGamma;
+            CBUFFER_END
+
             struct fxlab_Attributes
             {
                 float4 vertex : POSITION;
@@ -895,21 +1107,11 @@ Shader "fxlab/focus"
             static const float2 _199[12] = { 1.5f.xx, float2(-1.5f, 1.5f), float2(1.5f, -1.5f), (-1.5f).xx, float2(2.5f, 0.5f), float2(2.5f, -0.5f), float2(-2.5f, 0.5f), float2(-2.5f, -0.5f), float2(0.5f, 2.5f), float2(-0.5f, 2.5f), float2(0.5f, -2.5f), float2(-0.5f, -2.5f) };
 
             #define u_projection (transpose(UNITY_MATRIX_P))
-            uniform float blurOverride = -1.0f;
-            uniform float focalLength = 85.0f;
-            uniform float fStop = 2.0f;
-            uniform float focusDistance = 4.0f;
-            uniform float cocMax = 0.119999997317790985107421875f;
-            uniform float bilinearTrick = 1.0;
             Texture2D<float4> u_front;
             SamplerState sampler_u_front;
             Texture2D<float4> u_frontDepth;
             SamplerState sampler_u_frontDepth;
-            uniform float frontSpread = 2.0f;
             #define u_cameraNear (_ProjectionParams.y)
-            uniform float frontSplit = 1.5f;
-            uniform float zSplit = 6.0f;
-            uniform float threeLayer = 0.0;
 
             static float4 gl_FragCoord;
             static float4 fragColor;
@@ -1046,6 +1248,34 @@ Shader "fxlab/focus"
             #pragma fragment fxlab_frag
             #pragma target 3.5
             #include "Packages/com.unity.render-pipelines.universal/ShaderLibrary/Core.hlsl"
+            CBUFFER_START(UnityPerMaterial)
+                float3 lightDir;
+                float3 floorA;
+                float3 floorB;
+                float checkerSize;
+                float shininess;
+                float focusDistance;
+                float fStop;
+                float focalLength;
+                float cocMax;
+                float zSplit;
+                float blurOverride;
+                float bilinearTrick;
+                float farInnerWeight;
+                float farOuterWeight;
+                float farSpread;
+                float threeLayer;
+                float frontSplit;
+                float frontSpread;
+                float nearInnerWeight;
+                float nearOuterWeight;
+                float nearSpread;
+                float seamLessEqual;
+                float toneExposure;
+                int toneOperator;
+                float toneGamma;
+            CBUFFER_END
+
             struct fxlab_Attributes
             {
                 float4 vertex : POSITION;
@@ -1070,26 +1300,13 @@ Shader "fxlab/focus"
             static const float2 _255[4] = { float2(1.5f, 0.0f), float2(-1.5f, 0.0f), float2(0.0f, 1.5f), float2(0.0f, -1.5f) };
 
             #define u_projection (transpose(UNITY_MATRIX_P))
-            uniform float blurOverride = -1.0f;
-            uniform float focalLength = 85.0f;
-            uniform float fStop = 2.0f;
-            uniform float focusDistance = 4.0f;
-            uniform float cocMax = 0.119999997317790985107421875f;
-            uniform float bilinearTrick = 1.0;
             Texture2D<float4> u_near;
             SamplerState sampler_u_near;
             Texture2D<float4> u_nearDepth;
             SamplerState sampler_u_nearDepth;
-            uniform float threeLayer = 0.0;
-            uniform float frontSplit = 1.5f;
             #define u_cameraNear (_ProjectionParams.y)
-            uniform float zSplit = 6.0f;
-            uniform float nearSpread = 1.0f;
-            uniform float nearOuterWeight = 16.0f;
-            uniform float nearInnerWeight = 17.0f;
             Texture2D<float4> u_frontBlur;
             SamplerState sampler_u_frontBlur;
-            uniform float seamLessEqual = 0.0;
 
             static float4 gl_FragCoord;
             static float4 fragColor;
@@ -1205,6 +1422,34 @@ Shader "fxlab/focus"
             #pragma fragment fxlab_frag
             #pragma target 3.5
             #include "Packages/com.unity.render-pipelines.universal/ShaderLibrary/Core.hlsl"
+            CBUFFER_START(UnityPerMaterial)
+                float3 lightDir;
+                float3 floorA;
+                float3 floorB;
+                float checkerSize;
+                float shininess;
+                float focusDistance;
+                float fStop;
+                float focalLength;
+                float cocMax;
+                float zSplit;
+                float blurOverride;
+                float bilinearTrick;
+                float farInnerWeight;
+                float farOuterWeight;
+                float farSpread;
+                float threeLayer;
+                float frontSplit;
+                float frontSpread;
+                float nearInnerWeight;
+                float nearOuterWeight;
+                float nearSpread;
+                float seamLessEqual;
+                float toneExposure;
+                int toneOperator;
+                float toneGamma;
+            CBUFFER_END
+
             struct fxlab_Attributes
             {
                 float4 vertex : POSITION;
@@ -1228,9 +1473,6 @@ Shader "fxlab/focus"
             Texture2D<float4> u_hdr;
             SamplerState sampler_u_hdr;
             #define u_resolution (_ScreenParams.xy)
-            uniform float toneExposure = 0.0f;
-            uniform int toneOperator = 1;
-            uniform float toneGamma = 1.0f;
 
             static float4 gl_FragCoord;
             static float4 fragColor;
@@ -1297,6 +1539,34 @@ Shader "fxlab/focus"
             #pragma fragment fxlab_frag
             #pragma target 3.5
             #include "UnityCG.cginc"
+            CBUFFER_START(UnityPerMaterial)
+                float3 lightDir;
+                float3 floorA;
+                float3 floorB;
+                float checkerSize;
+                float shininess;
+                float focusDistance;
+                float fStop;
+                float focalLength;
+                float cocMax;
+                float zSplit;
+                float blurOverride;
+                float bilinearTrick;
+                float farInnerWeight;
+                float farOuterWeight;
+                float farSpread;
+                float threeLayer;
+                float frontSplit;
+                float frontSpread;
+                float nearInnerWeight;
+                float nearOuterWeight;
+                float nearSpread;
+                float seamLessEqual;
+                float toneExposure;
+                int toneOperator;
+                float toneGamma;
+            CBUFFER_END
+
             struct fxlab_Attributes
             {
                 float4 vertex : POSITION;
@@ -1325,13 +1595,8 @@ Shader "fxlab/focus"
 
             static const float3 _100[6] = { float3(0.800000011920928955078125f, 0.25f, 0.180000007152557373046875f), float3(0.949999988079071044921875f, 0.699999988079071044921875f, 0.20000000298023223876953125f), float3(0.300000011920928955078125f, 0.699999988079071044921875f, 0.3499999940395355224609375f), float3(0.25f, 0.5f, 0.89999997615814208984375f), float3(0.64999997615814208984375f, 0.3499999940395355224609375f, 0.85000002384185791015625f), float3(0.89999997615814208984375f, 0.89999997615814208984375f, 0.920000016689300537109375f) };
 
-            uniform float3 lightDir = float3(-0.449999988079071044921875f, 0.800000011920928955078125f, 0.4000000059604644775390625f);
             #define u_cameraPosition (_WorldSpaceCameraPos)
             uniform int u_meshIndex;
-            uniform float checkerSize = 1.0f;
-            uniform float3 floorA = float3(0.7200000286102294921875f, 0.699999988079071044921875f, 0.660000026226043701171875f);
-            uniform float3 floorB = float3(0.1599999964237213134765625f, 0.17000000178813934326171875f, 0.20000000298023223876953125f);
-            uniform float shininess = 48.0f;
 
             static float3 v_normal;
             static float3 v_worldPos;
@@ -1396,6 +1661,34 @@ Shader "fxlab/focus"
             #pragma fragment fxlab_frag
             #pragma target 3.5
             #include "UnityCG.cginc"
+            CBUFFER_START(UnityPerMaterial)
+                float3 lightDir;
+                float3 floorA;
+                float3 floorB;
+                float checkerSize;
+                float shininess;
+                float focusDistance;
+                float fStop;
+                float focalLength;
+                float cocMax;
+                float zSplit;
+                float blurOverride;
+                float bilinearTrick;
+                float farInnerWeight;
+                float farOuterWeight;
+                float farSpread;
+                float threeLayer;
+                float frontSplit;
+                float frontSpread;
+                float nearInnerWeight;
+                float nearOuterWeight;
+                float nearSpread;
+                float seamLessEqual;
+                float toneExposure;
+                int toneOperator;
+                float toneGamma;
+            CBUFFER_END
+
             struct fxlab_Attributes
             {
                 float4 vertex : POSITION;
@@ -1424,13 +1717,8 @@ Shader "fxlab/focus"
 
             static const float3 _100[6] = { float3(0.800000011920928955078125f, 0.25f, 0.180000007152557373046875f), float3(0.949999988079071044921875f, 0.699999988079071044921875f, 0.20000000298023223876953125f), float3(0.300000011920928955078125f, 0.699999988079071044921875f, 0.3499999940395355224609375f), float3(0.25f, 0.5f, 0.89999997615814208984375f), float3(0.64999997615814208984375f, 0.3499999940395355224609375f, 0.85000002384185791015625f), float3(0.89999997615814208984375f, 0.89999997615814208984375f, 0.920000016689300537109375f) };
 
-            uniform float3 lightDir = float3(-0.449999988079071044921875f, 0.800000011920928955078125f, 0.4000000059604644775390625f);
             #define u_cameraPosition (_WorldSpaceCameraPos)
             uniform int u_meshIndex;
-            uniform float checkerSize = 1.0f;
-            uniform float3 floorA = float3(0.7200000286102294921875f, 0.699999988079071044921875f, 0.660000026226043701171875f);
-            uniform float3 floorB = float3(0.1599999964237213134765625f, 0.17000000178813934326171875f, 0.20000000298023223876953125f);
-            uniform float shininess = 48.0f;
 
             static float3 v_normal;
             static float3 v_worldPos;
@@ -1495,6 +1783,34 @@ Shader "fxlab/focus"
             #pragma fragment fxlab_frag
             #pragma target 3.5
             #include "UnityCG.cginc"
+            CBUFFER_START(UnityPerMaterial)
+                float3 lightDir;
+                float3 floorA;
+                float3 floorB;
+                float checkerSize;
+                float shininess;
+                float focusDistance;
+                float fStop;
+                float focalLength;
+                float cocMax;
+                float zSplit;
+                float blurOverride;
+                float bilinearTrick;
+                float farInnerWeight;
+                float farOuterWeight;
+                float farSpread;
+                float threeLayer;
+                float frontSplit;
+                float frontSpread;
+                float nearInnerWeight;
+                float nearOuterWeight;
+                float nearSpread;
+                float seamLessEqual;
+                float toneExposure;
+                int toneOperator;
+                float toneGamma;
+            CBUFFER_END
+
             struct fxlab_Attributes
             {
                 float4 vertex : POSITION;
@@ -1519,21 +1835,11 @@ Shader "fxlab/focus"
             static const float2 _257[12] = { 1.5f.xx, float2(-1.5f, 1.5f), float2(1.5f, -1.5f), (-1.5f).xx, float2(2.5f, 0.5f), float2(2.5f, -0.5f), float2(-2.5f, 0.5f), float2(-2.5f, -0.5f), float2(0.5f, 2.5f), float2(-0.5f, 2.5f), float2(0.5f, -2.5f), float2(-0.5f, -2.5f) };
 
             #define u_projection (transpose(UNITY_MATRIX_P))
-            uniform float blurOverride = -1.0f;
-            uniform float focalLength = 85.0f;
-            uniform float fStop = 2.0f;
-            uniform float focusDistance = 4.0f;
-            uniform float cocMax = 0.119999997317790985107421875f;
-            uniform float bilinearTrick = 1.0;
             Texture2D<float4> u_far;
             SamplerState sampler_u_far;
             Texture2D<float4> u_farDepth;
             SamplerState sampler_u_farDepth;
-            uniform float zSplit = 6.0f;
             #define u_cameraFar (_ProjectionParams.z)
-            uniform float farSpread = 1.0f;
-            uniform float farOuterWeight = 48.0f;
-            uniform float farInnerWeight = 17.0f;
 
             static float4 gl_FragCoord;
             static float4 fragColor;
@@ -1638,6 +1944,34 @@ Shader "fxlab/focus"
             #pragma fragment fxlab_frag
             #pragma target 3.5
             #include "UnityCG.cginc"
+            CBUFFER_START(UnityPerMaterial)
+                float3 lightDir;
+                float3 floorA;
+                float3 floorB;
+                float checkerSize;
+                float shininess;
+                float focusDistance;
+                float fStop;
+                float focalLength;
+                float cocMax;
+                float zSplit;
+                float blurOverride;
+                float bilinearTrick;
+                float farInnerWeight;
+                float farOuterWeight;
+                float farSpread;
+                float threeLayer;
+                float frontSplit;
+                float frontSpread;
+                float nearInnerWeight;
+                float nearOuterWeight;
+                float nearSpread;
+                float seamLessEqual;
+                float toneExposure;
+                int toneOperator;
+                float toneGamma;
+            CBUFFER_END
+
             struct fxlab_Attributes
             {
                 float4 vertex : POSITION;
@@ -1707,6 +2041,34 @@ Shader "fxlab/focus"
             #pragma fragment fxlab_frag
             #pragma target 3.5
             #include "UnityCG.cginc"
+            CBUFFER_START(UnityPerMaterial)
+                float3 lightDir;
+                float3 floorA;
+                float3 floorB;
+                float checkerSize;
+                float shininess;
+                float focusDistance;
+                float fStop;
+                float focalLength;
+                float cocMax;
+                float zSplit;
+                float blurOverride;
+                float bilinearTrick;
+                float farInnerWeight;
+                float farOuterWeight;
+                float farSpread;
+                float threeLayer;
+                float frontSplit;
+                float frontSpread;
+                float nearInnerWeight;
+                float nearOuterWeight;
+                float nearSpread;
+                float seamLessEqual;
+                float toneExposure;
+                int toneOperator;
+                float toneGamma;
+            CBUFFER_END
+
             struct fxlab_Attributes
             {
                 float4 vertex : POSITION;
@@ -1735,13 +2097,8 @@ Shader "fxlab/focus"
 
             static const float3 _100[6] = { float3(0.800000011920928955078125f, 0.25f, 0.180000007152557373046875f), float3(0.949999988079071044921875f, 0.699999988079071044921875f, 0.20000000298023223876953125f), float3(0.300000011920928955078125f, 0.699999988079071044921875f, 0.3499999940395355224609375f), float3(0.25f, 0.5f, 0.89999997615814208984375f), float3(0.64999997615814208984375f, 0.3499999940395355224609375f, 0.85000002384185791015625f), float3(0.89999997615814208984375f, 0.89999997615814208984375f, 0.920000016689300537109375f) };
 
-            uniform float3 lightDir = float3(-0.449999988079071044921875f, 0.800000011920928955078125f, 0.4000000059604644775390625f);
             #define u_cameraPosition (_WorldSpaceCameraPos)
             uniform int u_meshIndex;
-            uniform float checkerSize = 1.0f;
-            uniform float3 floorA = float3(0.7200000286102294921875f, 0.699999988079071044921875f, 0.660000026226043701171875f);
-            uniform float3 floorB = float3(0.1599999964237213134765625f, 0.17000000178813934326171875f, 0.20000000298023223876953125f);
-            uniform float shininess = 48.0f;
 
             static float3 v_normal;
             static float3 v_worldPos;
@@ -1806,6 +2163,34 @@ Shader "fxlab/focus"
             #pragma fragment fxlab_frag
             #pragma target 3.5
             #include "UnityCG.cginc"
+            CBUFFER_START(UnityPerMaterial)
+                float3 lightDir;
+                float3 floorA;
+                float3 floorB;
+                float checkerSize;
+                float shininess;
+                float focusDistance;
+                float fStop;
+                float focalLength;
+                float cocMax;
+                float zSplit;
+                float blurOverride;
+                float bilinearTrick;
+                float farInnerWeight;
+                float farOuterWeight;
+                float farSpread;
+                float threeLayer;
+                float frontSplit;
+                float frontSpread;
+                float nearInnerWeight;
+                float nearOuterWeight;
+                float nearSpread;
+                float seamLessEqual;
+                float toneExposure;
+                int toneOperator;
+                float toneGamma;
+            CBUFFER_END
+
             struct fxlab_Attributes
             {
                 float4 vertex : POSITION;
@@ -1834,13 +2219,8 @@ Shader "fxlab/focus"
 
             static const float3 _100[6] = { float3(0.800000011920928955078125f, 0.25f, 0.180000007152557373046875f), float3(0.949999988079071044921875f, 0.699999988079071044921875f, 0.20000000298023223876953125f), float3(0.300000011920928955078125f, 0.699999988079071044921875f, 0.3499999940395355224609375f), float3(0.25f, 0.5f, 0.89999997615814208984375f), float3(0.64999997615814208984375f, 0.3499999940395355224609375f, 0.85000002384185791015625f), float3(0.89999997615814208984375f, 0.89999997615814208984375f, 0.920000016689300537109375f) };
 
-            uniform float3 lightDir = float3(-0.449999988079071044921875f, 0.800000011920928955078125f, 0.4000000059604644775390625f);
             #define u_cameraPosition (_WorldSpaceCameraPos)
             uniform int u_meshIndex;
-            uniform float checkerSize = 1.0f;
-            uniform float3 floorA = float3(0.7200000286102294921875f, 0.699999988079071044921875f, 0.660000026226043701171875f);
-            uniform float3 floorB = float3(0.1599999964237213134765625f, 0.17000000178813934326171875f, 0.20000000298023223876953125f);
-            uniform float shininess = 48.0f;
 
             static float3 v_normal;
             static float3 v_worldPos;
@@ -1905,6 +2285,34 @@ Shader "fxlab/focus"
             #pragma fragment fxlab_frag
             #pragma target 3.5
             #include "UnityCG.cginc"
+            CBUFFER_START(UnityPerMaterial)
+                float3 lightDir;
+                float3 floorA;
+                float3 floorB;
+                float checkerSize;
+                float shininess;
+                float focusDistance;
+                float fStop;
+                float focalLength;
+                float cocMax;
+                float zSplit;
+                float blurOverride;
+                float bilinearTrick;
+                float farInnerWeight;
+                float farOuterWeight;
+                float farSpread;
+                float threeLayer;
+                float frontSplit;
+                float frontSpread;
+                float nearInnerWeight;
+                float nearOuterWeight;
+                float nearSpread;
+                float seamLessEqual;
+                float toneExposure;
+                int toneOperator;
+                float toneGamma;
+            CBUFFER_END
+
             struct fxlab_Attributes
             {
                 float4 vertex : POSITION;
@@ -1933,13 +2341,8 @@ Shader "fxlab/focus"
 
             static const float3 _100[6] = { float3(0.800000011920928955078125f, 0.25f, 0.180000007152557373046875f), float3(0.949999988079071044921875f, 0.699999988079071044921875f, 0.20000000298023223876953125f), float3(0.300000011920928955078125f, 0.699999988079071044921875f, 0.3499999940395355224609375f), float3(0.25f, 0.5f, 0.89999997615814208984375f), float3(0.64999997615814208984375f, 0.3499999940395355224609375f, 0.85000002384185791015625f), float3(0.89999997615814208984375f, 0.89999997615814208984375f, 0.920000016689300537109375f) };
 
-            uniform float3 lightDir = float3(-0.449999988079071044921875f, 0.800000011920928955078125f, 0.4000000059604644775390625f);
             #define u_cameraPosition (_WorldSpaceCameraPos)
             uniform int u_meshIndex;
-            uniform float checkerSize = 1.0f;
-            uniform float3 floorA = float3(0.7200000286102294921875f, 0.699999988079071044921875f, 0.660000026226043701171875f);
-            uniform float3 floorB = float3(0.1599999964237213134765625f, 0.17000000178813934326171875f, 0.20000000298023223876953125f);
-            uniform float shininess = 48.0f;
 
             static float3 v_normal;
             static float3 v_worldPos;
@@ -2003,6 +2406,34 @@ Shader "fxlab/focus"
             #pragma fragment fxlab_frag
             #pragma target 3.5
             #include "UnityCG.cginc"
+            CBUFFER_START(UnityPerMaterial)
+                float3 lightDir;
+                float3 floorA;
+                float3 floorB;
+                float checkerSize;
+                float shininess;
+                float focusDistance;
+                float fStop;
+                float focalLength;
+                float cocMax;
+                float zSplit;
+                float blurOverride;
+                float bilinearTrick;
+                float farInnerWeight;
+                float farOuterWeight;
+                float farSpread;
+                float threeLayer;
+                float frontSplit;
+                float frontSpread;
+                float nearInnerWeight;
+                float nearOuterWeight;
+                float nearSpread;
+                float seamLessEqual;
+                float toneExposure;
+                int toneOperator;
+                float toneGamma;
+            CBUFFER_END
+
             struct fxlab_Attributes
             {
                 float4 vertex : POSITION;
@@ -2031,13 +2462,8 @@ Shader "fxlab/focus"
 
             static const float3 _100[6] = { float3(0.800000011920928955078125f, 0.25f, 0.180000007152557373046875f), float3(0.949999988079071044921875f, 0.699999988079071044921875f, 0.20000000298023223876953125f), float3(0.300000011920928955078125f, 0.699999988079071044921875f, 0.3499999940395355224609375f), float3(0.25f, 0.5f, 0.89999997615814208984375f), float3(0.64999997615814208984375f, 0.3499999940395355224609375f, 0.85000002384185791015625f), float3(0.89999997615814208984375f, 0.89999997615814208984375f, 0.920000016689300537109375f) };
 
-            uniform float3 lightDir = float3(-0.449999988079071044921875f, 0.800000011920928955078125f, 0.4000000059604644775390625f);
             #define u_cameraPosition (_WorldSpaceCameraPos)
             uniform int u_meshIndex;
-            uniform float checkerSize = 1.0f;
-            uniform float3 floorA = float3(0.7200000286102294921875f, 0.699999988079071044921875f, 0.660000026226043701171875f);
-            uniform float3 floorB = float3(0.1599999964237213134765625f, 0.17000000178813934326171875f, 0.20000000298023223876953125f);
-            uniform float shininess = 48.0f;
 
             static float3 v_normal;
             static float3 v_worldPos;
@@ -2102,6 +2528,34 @@ Shader "fxlab/focus"
             #pragma fragment fxlab_frag
             #pragma target 3.5
             #include "UnityCG.cginc"
+            CBUFFER_START(UnityPerMaterial)
+                float3 lightDir;
+                float3 floorA;
+                float3 floorB;
+                float checkerSize;
+                float shininess;
+                float focusDistance;
+                float fStop;
+                float focalLength;
+                float cocMax;
+                float zSplit;
+                float blurOverride;
+                float bilinearTrick;
+                float farInnerWeight;
+                float farOuterWeight;
+                float farSpread;
+                float threeLayer;
+                float frontSplit;
+                float frontSpread;
+                float nearInnerWeight;
+                float nearOuterWeight;
+                float nearSpread;
+                float seamLessEqual;
+                float toneExposure;
+                int toneOperator;
+                float toneGamma;
+            CBUFFER_END
+
             struct fxlab_Attributes
             {
                 float4 vertex : POSITION;
@@ -2126,21 +2580,11 @@ Shader "fxlab/focus"
             static const float2 _199[12] = { 1.5f.xx, float2(-1.5f, 1.5f), float2(1.5f, -1.5f), (-1.5f).xx, float2(2.5f, 0.5f), float2(2.5f, -0.5f), float2(-2.5f, 0.5f), float2(-2.5f, -0.5f), float2(0.5f, 2.5f), float2(-0.5f, 2.5f), float2(0.5f, -2.5f), float2(-0.5f, -2.5f) };
 
             #define u_projection (transpose(UNITY_MATRIX_P))
-            uniform float blurOverride = -1.0f;
-            uniform float focalLength = 85.0f;
-            uniform float fStop = 2.0f;
-            uniform float focusDistance = 4.0f;
-            uniform float cocMax = 0.119999997317790985107421875f;
-            uniform float bilinearTrick = 1.0;
             Texture2D<float4> u_front;
             SamplerState sampler_u_front;
             Texture2D<float4> u_frontDepth;
             SamplerState sampler_u_frontDepth;
-            uniform float frontSpread = 2.0f;
             #define u_cameraNear (_ProjectionParams.y)
-            uniform float frontSplit = 1.5f;
-            uniform float zSplit = 6.0f;
-            uniform float threeLayer = 0.0;
 
             static float4 gl_FragCoord;
             static float4 fragColor;
@@ -2277,6 +2721,34 @@ Shader "fxlab/focus"
             #pragma fragment fxlab_frag
             #pragma target 3.5
             #include "UnityCG.cginc"
+            CBUFFER_START(UnityPerMaterial)
+                float3 lightDir;
+                float3 floorA;
+                float3 floorB;
+                float checkerSize;
+                float shininess;
+                float focusDistance;
+                float fStop;
+                float focalLength;
+                float cocMax;
+                float zSplit;
+                float blurOverride;
+                float bilinearTrick;
+                float farInnerWeight;
+                float farOuterWeight;
+                float farSpread;
+                float threeLayer;
+                float frontSplit;
+                float frontSpread;
+                float nearInnerWeight;
+                float nearOuterWeight;
+                float nearSpread;
+                float seamLessEqual;
+                float toneExposure;
+                int toneOperator;
+                float toneGamma;
+            CBUFFER_END
+
             struct fxlab_Attributes
             {
                 float4 vertex : POSITION;
@@ -2301,26 +2773,13 @@ Shader "fxlab/focus"
             static const float2 _255[4] = { float2(1.5f, 0.0f), float2(-1.5f, 0.0f), float2(0.0f, 1.5f), float2(0.0f, -1.5f) };
 
             #define u_projection (transpose(UNITY_MATRIX_P))
-            uniform float blurOverride = -1.0f;
-            uniform float focalLength = 85.0f;
-            uniform float fStop = 2.0f;
-            uniform float focusDistance = 4.0f;
-            uniform float cocMax = 0.119999997317790985107421875f;
-            uniform float bilinearTrick = 1.0;
             Texture2D<float4> u_near;
             SamplerState sampler_u_near;
             Texture2D<float4> u_nearDepth;
             SamplerState sampler_u_nearDepth;
-            uniform float threeLayer = 0.0;
-            uniform float frontSplit = 1.5f;
             #define u_cameraNear (_ProjectionParams.y)
-            uniform float zSplit = 6.0f;
-            uniform float nearSpread = 1.0f;
-            uniform float nearOuterWeight = 16.0f;
-            uniform float nearInnerWeight = 17.0f;
             Texture2D<float4> u_frontBlur;
             SamplerState sampler_u_frontBlur;
-            uniform float seamLessEqual = 0.0;
 
             static float4 gl_FragCoord;
             static float4 fragColor;
@@ -2436,6 +2895,34 @@ Shader "fxlab/focus"
             #pragma fragment fxlab_frag
             #pragma target 3.5
             #include "UnityCG.cginc"
+            CBUFFER_START(UnityPerMaterial)
+                float3 lightDir;
+                float3 floorA;
+                float3 floorB;
+                float checkerSize;
+                float shininess;
+                float focusDistance;
+                float fStop;
+                float focalLength;
+                float cocMax;
+                float zSplit;
+                float blurOverride;
+                float bilinearTrick;
+                float farInnerWeight;
+                float farOuterWeight;
+                float farSpread;
+                float threeLayer;
+                float frontSplit;
+                float frontSpread;
+                float nearInnerWeight;
+                float nearOuterWeight;
+                float nearSpread;
+                float seamLessEqual;
+                float toneExposure;
+                int toneOperator;
+                float toneGamma;
+            CBUFFER_END
+
             struct fxlab_Attributes
             {
                 float4 vertex : POSITION;
@@ -2459,9 +2946,6 @@ Shader "fxlab/focus"
             Texture2D<float4> u_hdr;
             SamplerState sampler_u_hdr;
             #define u_resolution (_ScreenParams.xy)
-            uniform float toneExposure = 0.0f;
-            uniform int toneOperator = 1;
-            uniform float toneGamma = 1.0f;
 
             static float4 gl_FragCoord;
             static float4 fragColor;

@@ -90,6 +90,44 @@ Shader "fxlab/hair"
             #pragma fragment fxlab_frag
             #pragma target 3.5
             #include "Packages/com.unity.render-pipelines.universal/ShaderLibrary/Core.hlsl"
+            CBUFFER_START(UnityPerMaterial)
+                float jawOpen;
+                float cheekPuff;
+                float smile;
+                float jawAngle;
+                float neckYaw;
+                float neckPitch;
+                float neckRoll;
+                float3 headOffset;
+                float animate;
+                float animSpeed;
+                float densityScale;
+                float lengthScale;
+                float clumping;
+                float showGuides;
+                float showInterpolated;
+                float3 lightDir;
+                float3 lightColor;
+                float ambient;
+                float shadowDensity;
+                float shadowBias;
+                float shadowExtent;
+                float shadowRange;
+                float hairWidth;
+                float tipWidth;
+                float shadowAlpha;
+                float beard;
+                float3 skinColor;
+                float rootTint;
+                float hairKd;
+                float hairKs;
+                float hairShine;
+                float3 hairTint;
+                float rootDarken;
+                int hairModel;
+                float marschnerGain;
+            CBUFFER_END
+
             struct fxlab_Attributes
             {
                 float4 vertex : POSITION;
@@ -117,17 +155,7 @@ Shader "fxlab/hair"
                 float jaw;
             };
 
-            uniform float jawOpen = 0.0f;
-            uniform float cheekPuff = 0.0f;
-            uniform float smile = 0.0f;
-            uniform float neckYaw = 0.0f;
-            uniform float neckPitch = 0.0f;
-            uniform float neckRoll = 0.0f;
-            uniform float jawAngle = 0.0f;
-            uniform float animate = 0.0;
             #define u_time (_Time.y)
-            uniform float animSpeed = 1.0f;
-            uniform float3 headOffset = 0.0f.xxx;
             Texture2D<float4> rig;
             SamplerState sampler_rig;
 
@@ -318,6 +346,44 @@ Shader "fxlab/hair"
             #pragma fragment fxlab_frag
             #pragma target 3.5
             #include "Packages/com.unity.render-pipelines.universal/ShaderLibrary/Core.hlsl"
+            CBUFFER_START(UnityPerMaterial)
+                float jawOpen;
+                float cheekPuff;
+                float smile;
+                float jawAngle;
+                float neckYaw;
+                float neckPitch;
+                float neckRoll;
+                float3 headOffset;
+                float animate;
+                float animSpeed;
+                float densityScale;
+                float lengthScale;
+                float clumping;
+                float showGuides;
+                float showInterpolated;
+                float3 lightDir;
+                float3 lightColor;
+                float ambient;
+                float shadowDensity;
+                float shadowBias;
+                float shadowExtent;
+                float shadowRange;
+                float hairWidth;
+                float tipWidth;
+                float shadowAlpha;
+                float beard;
+                float3 skinColor;
+                float rootTint;
+                float hairKd;
+                float hairKs;
+                float hairShine;
+                float3 hairTint;
+                float rootDarken;
+                int hairModel;
+                float marschnerGain;
+            CBUFFER_END
+
             struct fxlab_Attributes
             {
                 float4 vertex : POSITION;
@@ -346,17 +412,12 @@ Shader "fxlab/hair"
             SamplerState sampler_skinNrm;
             Texture2D<float4> skinTan;
             SamplerState sampler_skinTan;
-            uniform float showGuides = 1.0;
             Texture2D<float4> lengthMap;
             SamplerState sampler_lengthMap;
-            uniform float lengthScale = 1.0f;
             Texture2D<float4> clumpMap;
             SamplerState sampler_clumpMap;
-            uniform float clumping = 1.0f;
             Texture2D<float4> densityMap;
             SamplerState sampler_densityMap;
-            uniform float densityScale = 2400.0f;
-            uniform float showInterpolated = 1.0;
             Texture2D<float4> cutMap;
             SamplerState sampler_cutMap;
 
@@ -522,6 +583,44 @@ Shader "fxlab/hair"
             #pragma fragment fxlab_frag
             #pragma target 3.5
             #include "Packages/com.unity.render-pipelines.universal/ShaderLibrary/Core.hlsl"
+            CBUFFER_START(UnityPerMaterial)
+                float jawOpen;
+                float cheekPuff;
+                float smile;
+                float jawAngle;
+                float neckYaw;
+                float neckPitch;
+                float neckRoll;
+                float3 headOffset;
+                float animate;
+                float animSpeed;
+                float densityScale;
+                float lengthScale;
+                float clumping;
+                float showGuides;
+                float showInterpolated;
+                float3 lightDir;
+                float3 lightColor;
+                float ambient;
+                float shadowDensity;
+                float shadowBias;
+                float shadowExtent;
+                float shadowRange;
+                float hairWidth;
+                float tipWidth;
+                float shadowAlpha;
+                float beard;
+                float3 skinColor;
+                float rootTint;
+                float hairKd;
+                float hairKs;
+                float hairShine;
+                float3 hairTint;
+                float rootDarken;
+                int hairModel;
+                float marschnerGain;
+            CBUFFER_END
+
             struct fxlab_Attributes
             {
                 float4 vertex : POSITION;
@@ -550,17 +649,12 @@ Shader "fxlab/hair"
             SamplerState sampler_skinNrm;
             Texture2D<float4> skinTan;
             SamplerState sampler_skinTan;
-            uniform float showGuides = 1.0;
             Texture2D<float4> lengthMap;
             SamplerState sampler_lengthMap;
-            uniform float lengthScale = 1.0f;
             Texture2D<float4> clumpMap;
             SamplerState sampler_clumpMap;
-            uniform float clumping = 1.0f;
             Texture2D<float4> densityMap;
             SamplerState sampler_densityMap;
-            uniform float densityScale = 2400.0f;
-            uniform float showInterpolated = 1.0;
             Texture2D<float4> cutMap;
             SamplerState sampler_cutMap;
 
@@ -728,6 +822,44 @@ Shader "fxlab/hair"
             #pragma fragment fxlab_frag
             #pragma target 3.5
             #include "Packages/com.unity.render-pipelines.universal/ShaderLibrary/Core.hlsl"
+            CBUFFER_START(UnityPerMaterial)
+                float jawOpen;
+                float cheekPuff;
+                float smile;
+                float jawAngle;
+                float neckYaw;
+                float neckPitch;
+                float neckRoll;
+                float3 headOffset;
+                float animate;
+                float animSpeed;
+                float densityScale;
+                float lengthScale;
+                float clumping;
+                float showGuides;
+                float showInterpolated;
+                float3 lightDir;
+                float3 lightColor;
+                float ambient;
+                float shadowDensity;
+                float shadowBias;
+                float shadowExtent;
+                float shadowRange;
+                float hairWidth;
+                float tipWidth;
+                float shadowAlpha;
+                float beard;
+                float3 skinColor;
+                float rootTint;
+                float hairKd;
+                float hairKs;
+                float hairShine;
+                float3 hairTint;
+                float rootDarken;
+                int hairModel;
+                float marschnerGain;
+            CBUFFER_END
+
             struct fxlab_Attributes
             {
                 float4 vertex : POSITION;
@@ -750,9 +882,6 @@ Shader "fxlab/hair"
                 return o;
             }
 
-            uniform float shadowAlpha = 0.119999997317790985107421875f;
-            uniform float shadowExtent = 1.7999999523162841796875f;
-            uniform float shadowRange = 2.0f;
 
             static float v_lightDepth;
             static float4 slice0;
@@ -824,6 +953,44 @@ Shader "fxlab/hair"
             #pragma fragment fxlab_frag
             #pragma target 3.5
             #include "Packages/com.unity.render-pipelines.universal/ShaderLibrary/Core.hlsl"
+            CBUFFER_START(UnityPerMaterial)
+                float jawOpen;
+                float cheekPuff;
+                float smile;
+                float jawAngle;
+                float neckYaw;
+                float neckPitch;
+                float neckRoll;
+                float3 headOffset;
+                float animate;
+                float animSpeed;
+                float densityScale;
+                float lengthScale;
+                float clumping;
+                float showGuides;
+                float showInterpolated;
+                float3 lightDir;
+                float3 lightColor;
+                float ambient;
+                float shadowDensity;
+                float shadowBias;
+                float shadowExtent;
+                float shadowRange;
+                float hairWidth;
+                float tipWidth;
+                float shadowAlpha;
+                float beard;
+                float3 skinColor;
+                float rootTint;
+                float hairKd;
+                float hairKs;
+                float hairShine;
+                float3 hairTint;
+                float rootDarken;
+                int hairModel;
+                float marschnerGain;
+            CBUFFER_END
+
             struct fxlab_Attributes
             {
                 float4 vertex : POSITION;
@@ -846,9 +1013,6 @@ Shader "fxlab/hair"
                 return o;
             }
 
-            uniform float shadowAlpha = 0.119999997317790985107421875f;
-            uniform float shadowExtent = 1.7999999523162841796875f;
-            uniform float shadowRange = 2.0f;
 
             static float v_lightDepth;
             static float4 slice0;
@@ -918,6 +1082,44 @@ Shader "fxlab/hair"
             #pragma fragment fxlab_frag
             #pragma target 3.5
             #include "Packages/com.unity.render-pipelines.universal/ShaderLibrary/Core.hlsl"
+            CBUFFER_START(UnityPerMaterial)
+                float jawOpen;
+                float cheekPuff;
+                float smile;
+                float jawAngle;
+                float neckYaw;
+                float neckPitch;
+                float neckRoll;
+                float3 headOffset;
+                float animate;
+                float animSpeed;
+                float densityScale;
+                float lengthScale;
+                float clumping;
+                float showGuides;
+                float showInterpolated;
+                float3 lightDir;
+                float3 lightColor;
+                float ambient;
+                float shadowDensity;
+                float shadowBias;
+                float shadowExtent;
+                float shadowRange;
+                float hairWidth;
+                float tipWidth;
+                float shadowAlpha;
+                float beard;
+                float3 skinColor;
+                float rootTint;
+                float hairKd;
+                float hairKs;
+                float hairShine;
+                float3 hairTint;
+                float rootDarken;
+                int hairModel;
+                float marschnerGain;
+            CBUFFER_END
+
             struct fxlab_Attributes
             {
                 float4 vertex : POSITION;
@@ -944,11 +1146,6 @@ Shader "fxlab/hair"
                 return o;
             }
 
-            uniform float shadowExtent = 1.7999999523162841796875f;
-            uniform float shadowRange = 2.0f;
-            uniform float3 lightDir = float3(0.449999988079071044921875f, 0.64999997615814208984375f, 0.60000002384185791015625f);
-            uniform float shadowBias = 0.02999999932944774627685546875f;
-            uniform float shadowDensity = 0.5f;
             Texture2D<float4> osm0;
             SamplerState sampler_osm0;
             Texture2D<float4> osm1;
@@ -957,7 +1154,6 @@ Shader "fxlab/hair"
             SamplerState sampler_osm2;
             Texture2D<float4> osm3;
             SamplerState sampler_osm3;
-            uniform float beard = 0.0;
             Texture2D<float4> mikeDensity;
             SamplerState sampler_mikeDensity;
             Texture2D<float4> lunaDensity;
@@ -966,10 +1162,6 @@ Shader "fxlab/hair"
             SamplerState sampler_mikeColour;
             Texture2D<float4> lunaColour;
             SamplerState sampler_lunaColour;
-            uniform float rootTint = 0.60000002384185791015625f;
-            uniform float3 skinColor = float3(0.85000002384185791015625f, 0.62000000476837158203125f, 0.5f);
-            uniform float ambient = 0.25f;
-            uniform float3 lightColor = float3(1.0f, 0.9700000286102294921875f, 0.920000016689300537109375f);
 
             static float3 v_normal;
             static float2 v_uv;
@@ -1121,6 +1313,44 @@ Shader "fxlab/hair"
             #pragma fragment fxlab_frag
             #pragma target 3.5
             #include "Packages/com.unity.render-pipelines.universal/ShaderLibrary/Core.hlsl"
+            CBUFFER_START(UnityPerMaterial)
+                float jawOpen;
+                float cheekPuff;
+                float smile;
+                float jawAngle;
+                float neckYaw;
+                float neckPitch;
+                float neckRoll;
+                float3 headOffset;
+                float animate;
+                float animSpeed;
+                float densityScale;
+                float lengthScale;
+                float clumping;
+                float showGuides;
+                float showInterpolated;
+                float3 lightDir;
+                float3 lightColor;
+                float ambient;
+                float shadowDensity;
+                float shadowBias;
+                float shadowExtent;
+                float shadowRange;
+                float hairWidth;
+                float tipWidth;
+                float shadowAlpha;
+                float beard;
+                float3 skinColor;
+                float rootTint;
+                float hairKd;
+                float hairKs;
+                float hairShine;
+                float3 hairTint;
+                float rootDarken;
+                int hairModel;
+                float marschnerGain;
+            CBUFFER_END
+
             struct fxlab_Attributes
             {
                 float4 vertex : POSITION;
@@ -1149,15 +1379,10 @@ Shader "fxlab/hair"
                 return o;
             }
 
-            uniform float shadowExtent = 1.7999999523162841796875f;
-            uniform float shadowRange = 2.0f;
             Texture2D<float4> mTable;
             SamplerState sampler_mTable;
             Texture2D<float4> nTable;
             SamplerState sampler_nTable;
-            uniform float3 lightDir = float3(0.449999988079071044921875f, 0.64999997615814208984375f, 0.60000002384185791015625f);
-            uniform float shadowBias = 0.02999999932944774627685546875f;
-            uniform float shadowDensity = 0.5f;
             Texture2D<float4> osm0;
             SamplerState sampler_osm0;
             Texture2D<float4> osm1;
@@ -1167,15 +1392,6 @@ Shader "fxlab/hair"
             Texture2D<float4> osm3;
             SamplerState sampler_osm3;
             #define u_cameraPosition (_WorldSpaceCameraPos)
-            uniform float3 hairTint = 1.0f.xxx;
-            uniform float rootDarken = 0.5f;
-            uniform float3 lightColor = float3(1.0f, 0.9700000286102294921875f, 0.920000016689300537109375f);
-            uniform int hairModel = 0;
-            uniform float ambient = 0.25f;
-            uniform float marschnerGain = 1.0f;
-            uniform float hairKd = 0.800000011920928955078125f;
-            uniform float hairKs = 0.3499999940395355224609375f;
-            uniform float hairShine = 60.0f;
 
             static float3 v_tangent;
             static float3 v_worldPos;
@@ -1350,6 +1566,44 @@ Shader "fxlab/hair"
             #pragma fragment fxlab_frag
             #pragma target 3.5
             #include "Packages/com.unity.render-pipelines.universal/ShaderLibrary/Core.hlsl"
+            CBUFFER_START(UnityPerMaterial)
+                float jawOpen;
+                float cheekPuff;
+                float smile;
+                float jawAngle;
+                float neckYaw;
+                float neckPitch;
+                float neckRoll;
+                float3 headOffset;
+                float animate;
+                float animSpeed;
+                float densityScale;
+                float lengthScale;
+                float clumping;
+                float showGuides;
+                float showInterpolated;
+                float3 lightDir;
+                float3 lightColor;
+                float ambient;
+                float shadowDensity;
+                float shadowBias;
+                float shadowExtent;
+                float shadowRange;
+                float hairWidth;
+                float tipWidth;
+                float shadowAlpha;
+                float beard;
+                float3 skinColor;
+                float rootTint;
+                float hairKd;
+                float hairKs;
+                float hairShine;
+                float3 hairTint;
+                float rootDarken;
+                int hairModel;
+                float marschnerGain;
+            CBUFFER_END
+
             struct fxlab_Attributes
             {
                 float4 vertex : POSITION;
@@ -1378,15 +1632,10 @@ Shader "fxlab/hair"
                 return o;
             }
 
-            uniform float shadowExtent = 1.7999999523162841796875f;
-            uniform float shadowRange = 2.0f;
             Texture2D<float4> mTable;
             SamplerState sampler_mTable;
             Texture2D<float4> nTable;
             SamplerState sampler_nTable;
-            uniform float3 lightDir = float3(0.449999988079071044921875f, 0.64999997615814208984375f, 0.60000002384185791015625f);
-            uniform float shadowBias = 0.02999999932944774627685546875f;
-            uniform float shadowDensity = 0.5f;
             Texture2D<float4> osm0;
             SamplerState sampler_osm0;
             Texture2D<float4> osm1;
@@ -1396,15 +1645,6 @@ Shader "fxlab/hair"
             Texture2D<float4> osm3;
             SamplerState sampler_osm3;
             #define u_cameraPosition (_WorldSpaceCameraPos)
-            uniform float3 hairTint = 1.0f.xxx;
-            uniform float rootDarken = 0.5f;
-            uniform float3 lightColor = float3(1.0f, 0.9700000286102294921875f, 0.920000016689300537109375f);
-            uniform int hairModel = 0;
-            uniform float ambient = 0.25f;
-            uniform float marschnerGain = 1.0f;
-            uniform float hairKd = 0.800000011920928955078125f;
-            uniform float hairKs = 0.3499999940395355224609375f;
-            uniform float hairShine = 60.0f;
 
             static float3 v_tangent;
             static float3 v_worldPos;
@@ -1584,6 +1824,44 @@ Shader "fxlab/hair"
             #pragma fragment fxlab_frag
             #pragma target 3.5
             #include "UnityCG.cginc"
+            CBUFFER_START(UnityPerMaterial)
+                float jawOpen;
+                float cheekPuff;
+                float smile;
+                float jawAngle;
+                float neckYaw;
+                float neckPitch;
+                float neckRoll;
+                float3 headOffset;
+                float animate;
+                float animSpeed;
+                float densityScale;
+                float lengthScale;
+                float clumping;
+                float showGuides;
+                float showInterpolated;
+                float3 lightDir;
+                float3 lightColor;
+                float ambient;
+                float shadowDensity;
+                float shadowBias;
+                float shadowExtent;
+                float shadowRange;
+                float hairWidth;
+                float tipWidth;
+                float shadowAlpha;
+                float beard;
+                float3 skinColor;
+                float rootTint;
+                float hairKd;
+                float hairKs;
+                float hairShine;
+                float3 hairTint;
+                float rootDarken;
+                int hairModel;
+                float marschnerGain;
+            CBUFFER_END
+
             struct fxlab_Attributes
             {
                 float4 vertex : POSITION;
@@ -1611,17 +1889,7 @@ Shader "fxlab/hair"
                 float jaw;
             };
 
-            uniform float jawOpen = 0.0f;
-            uniform float cheekPuff = 0.0f;
-            uniform float smile = 0.0f;
-            uniform float neckYaw = 0.0f;
-            uniform float neckPitch = 0.0f;
-            uniform float neckRoll = 0.0f;
-            uniform float jawAngle = 0.0f;
-            uniform float animate = 0.0;
             #define u_time (_Time.y)
-            uniform float animSpeed = 1.0f;
-            uniform float3 headOffset = 0.0f.xxx;
             Texture2D<float4> rig;
             SamplerState sampler_rig;
 
@@ -1812,6 +2080,44 @@ Shader "fxlab/hair"
             #pragma fragment fxlab_frag
             #pragma target 3.5
             #include "UnityCG.cginc"
+            CBUFFER_START(UnityPerMaterial)
+                float jawOpen;
+                float cheekPuff;
+                float smile;
+                float jawAngle;
+                float neckYaw;
+                float neckPitch;
+                float neckRoll;
+                float3 headOffset;
+                float animate;
+                float animSpeed;
+                float densityScale;
+                float lengthScale;
+                float clumping;
+                float showGuides;
+                float showInterpolated;
+                float3 lightDir;
+                float3 lightColor;
+                float ambient;
+                float shadowDensity;
+                float shadowBias;
+                float shadowExtent;
+                float shadowRange;
+                float hairWidth;
+                float tipWidth;
+                float shadowAlpha;
+                float beard;
+                float3 skinColor;
+                float rootTint;
+                float hairKd;
+                float hairKs;
+                float hairShine;
+                float3 hairTint;
+                float rootDarken;
+                int hairModel;
+                float marschnerGain;
+            CBUFFER_END
+
             struct fxlab_Attributes
             {
                 float4 vertex : POSITION;
@@ -1840,17 +2146,12 @@ Shader "fxlab/hair"
             SamplerState sampler_skinNrm;
             Texture2D<float4> skinTan;
             SamplerState sampler_skinTan;
-            uniform float showGuides = 1.0;
             Texture2D<float4> lengthMap;
             SamplerState sampler_lengthMap;
-            uniform float lengthScale = 1.0f;
             Texture2D<float4> clumpMap;
             SamplerState sampler_clumpMap;
-            uniform float clumping = 1.0f;
             Texture2D<float4> densityMap;
             SamplerState sampler_densityMap;
-            uniform float densityScale = 2400.0f;
-            uniform float showInterpolated = 1.0;
             Texture2D<float4> cutMap;
             SamplerState sampler_cutMap;
 
@@ -2016,6 +2317,44 @@ Shader "fxlab/hair"
             #pragma fragment fxlab_frag
             #pragma target 3.5
             #include "UnityCG.cginc"
+            CBUFFER_START(UnityPerMaterial)
+                float jawOpen;
+                float cheekPuff;
+                float smile;
+                float jawAngle;
+                float neckYaw;
+                float neckPitch;
+                float neckRoll;
+                float3 headOffset;
+                float animate;
+                float animSpeed;
+                float densityScale;
+                float lengthScale;
+                float clumping;
+                float showGuides;
+                float showInterpolated;
+                float3 lightDir;
+                float3 lightColor;
+                float ambient;
+                float shadowDensity;
+                float shadowBias;
+                float shadowExtent;
+                float shadowRange;
+                float hairWidth;
+                float tipWidth;
+                float shadowAlpha;
+                float beard;
+                float3 skinColor;
+                float rootTint;
+                float hairKd;
+                float hairKs;
+                float hairShine;
+                float3 hairTint;
+                float rootDarken;
+                int hairModel;
+                float marschnerGain;
+            CBUFFER_END
+
             struct fxlab_Attributes
             {
                 float4 vertex : POSITION;
@@ -2044,17 +2383,12 @@ Shader "fxlab/hair"
             SamplerState sampler_skinNrm;
             Texture2D<float4> skinTan;
             SamplerState sampler_skinTan;
-            uniform float showGuides = 1.0;
             Texture2D<float4> lengthMap;
             SamplerState sampler_lengthMap;
-            uniform float lengthScale = 1.0f;
             Texture2D<float4> clumpMap;
             SamplerState sampler_clumpMap;
-            uniform float clumping = 1.0f;
             Texture2D<float4> densityMap;
             SamplerState sampler_densityMap;
-            uniform float densityScale = 2400.0f;
-            uniform float showInterpolated = 1.0;
             Texture2D<float4> cutMap;
             SamplerState sampler_cutMap;
 
@@ -2222,6 +2556,44 @@ Shader "fxlab/hair"
             #pragma fragment fxlab_frag
             #pragma target 3.5
             #include "UnityCG.cginc"
+            CBUFFER_START(UnityPerMaterial)
+                float jawOpen;
+                float cheekPuff;
+                float smile;
+                float jawAngle;
+                float neckYaw;
+                float neckPitch;
+                float neckRoll;
+                float3 headOffset;
+                float animate;
+                float animSpeed;
+                float densityScale;
+                float lengthScale;
+                float clumping;
+                float showGuides;
+                float showInterpolated;
+                float3 lightDir;
+                float3 lightColor;
+                float ambient;
+                float shadowDensity;
+                float shadowBias;
+                float shadowExtent;
+                float shadowRange;
+                float hairWidth;
+                float tipWidth;
+                float shadowAlpha;
+                float beard;
+                float3 skinColor;
+                float rootTint;
+                float hairKd;
+                float hairKs;
+                float hairShine;
+                float3 hairTint;
+                float rootDarken;
+                int hairModel;
+                float marschnerGain;
+            CBUFFER_END
+
             struct fxlab_Attributes
             {
                 float4 vertex : POSITION;
@@ -2244,9 +2616,6 @@ Shader "fxlab/hair"
                 return o;
             }
 
-            uniform float shadowAlpha = 0.119999997317790985107421875f;
-            uniform float shadowExtent = 1.7999999523162841796875f;
-            uniform float shadowRange = 2.0f;
 
             static float v_lightDepth;
             static float4 slice0;
@@ -2318,6 +2687,44 @@ Shader "fxlab/hair"
             #pragma fragment fxlab_frag
             #pragma target 3.5
             #include "UnityCG.cginc"
+            CBUFFER_START(UnityPerMaterial)
+                float jawOpen;
+                float cheekPuff;
+                float smile;
+                float jawAngle;
+                float neckYaw;
+                float neckPitch;
+                float neckRoll;
+                float3 headOffset;
+                float animate;
+                float animSpeed;
+                float densityScale;
+                float lengthScale;
+                float clumping;
+                float showGuides;
+                float showInterpolated;
+                float3 lightDir;
+                float3 lightColor;
+                float ambient;
+                float shadowDensity;
+                float shadowBias;
+                float shadowExtent;
+                float shadowRange;
+                float hairWidth;
+                float tipWidth;
+                float shadowAlpha;
+                float beard;
+                float3 skinColor;
+                float rootTint;
+                float hairKd;
+                float hairKs;
+                float hairShine;
+                float3 hairTint;
+                float rootDarken;
+                int hairModel;
+                float marschnerGain;
+            CBUFFER_END
+
             struct fxlab_Attributes
             {
                 float4 vertex : POSITION;
@@ -2340,9 +2747,6 @@ Shader "fxlab/hair"
                 return o;
             }
 
-            uniform float shadowAlpha = 0.119999997317790985107421875f;
-            uniform float shadowExtent = 1.7999999523162841796875f;
-            uniform float shadowRange = 2.0f;
 
             static float v_lightDepth;
             static float4 slice0;
@@ -2412,6 +2816,44 @@ Shader "fxlab/hair"
             #pragma fragment fxlab_frag
             #pragma target 3.5
             #include "UnityCG.cginc"
+            CBUFFER_START(UnityPerMaterial)
+                float jawOpen;
+                float cheekPuff;
+                float smile;
+                float jawAngle;
+                float neckYaw;
+                float neckPitch;
+                float neckRoll;
+                float3 headOffset;
+                float animate;
+                float animSpeed;
+                float densityScale;
+                float lengthScale;
+                float clumping;
+                float showGuides;
+                float showInterpolated;
+                float3 lightDir;
+                float3 lightColor;
+                float ambient;
+                float shadowDensity;
+                float shadowBias;
+                float shadowExtent;
+                float shadowRange;
+                float hairWidth;
+                float tipWidth;
+                float shadowAlpha;
+                float beard;
+                float3 skinColor;
+                float rootTint;
+                float hairKd;
+                float hairKs;
+                float hairShine;
+                float3 hairTint;
+                float rootDarken;
+                int hairModel;
+                float marschnerGain;
+            CBUFFER_END
+
             struct fxlab_Attributes
             {
                 float4 vertex : POSITION;
@@ -2438,11 +2880,6 @@ Shader "fxlab/hair"
                 return o;
             }
 
-            uniform float shadowExtent = 1.7999999523162841796875f;
-            uniform float shadowRange = 2.0f;
-            uniform float3 lightDir = float3(0.449999988079071044921875f, 0.64999997615814208984375f, 0.60000002384185791015625f);
-            uniform float shadowBias = 0.02999999932944774627685546875f;
-            uniform float shadowDensity = 0.5f;
             Texture2D<float4> osm0;
             SamplerState sampler_osm0;
             Texture2D<float4> osm1;
@@ -2451,7 +2888,6 @@ Shader "fxlab/hair"
             SamplerState sampler_osm2;
             Texture2D<float4> osm3;
             SamplerState sampler_osm3;
-            uniform float beard = 0.0;
             Texture2D<float4> mikeDensity;
             SamplerState sampler_mikeDensity;
             Texture2D<float4> lunaDensity;
@@ -2460,10 +2896,6 @@ Shader "fxlab/hair"
             SamplerState sampler_mikeColour;
             Texture2D<float4> lunaColour;
             SamplerState sampler_lunaColour;
-            uniform float rootTint = 0.60000002384185791015625f;
-            uniform float3 skinColor = float3(0.85000002384185791015625f, 0.62000000476837158203125f, 0.5f);
-            uniform float ambient = 0.25f;
-            uniform float3 lightColor = float3(1.0f, 0.9700000286102294921875f, 0.920000016689300537109375f);
 
             static float3 v_normal;
             static float2 v_uv;
@@ -2615,6 +3047,44 @@ Shader "fxlab/hair"
             #pragma fragment fxlab_frag
             #pragma target 3.5
             #include "UnityCG.cginc"
+            CBUFFER_START(UnityPerMaterial)
+                float jawOpen;
+                float cheekPuff;
+                float smile;
+                float jawAngle;
+                float neckYaw;
+                float neckPitch;
+                float neckRoll;
+                float3 headOffset;
+                float animate;
+                float animSpeed;
+                float densityScale;
+                float lengthScale;
+                float clumping;
+                float showGuides;
+                float showInterpolated;
+                float3 lightDir;
+                float3 lightColor;
+                float ambient;
+                float shadowDensity;
+                float shadowBias;
+                float shadowExtent;
+                float shadowRange;
+                float hairWidth;
+                float tipWidth;
+                float shadowAlpha;
+                float beard;
+                float3 skinColor;
+                float rootTint;
+                float hairKd;
+                float hairKs;
+                float hairShine;
+                float3 hairTint;
+                float rootDarken;
+                int hairModel;
+                float marschnerGain;
+            CBUFFER_END
+
             struct fxlab_Attributes
             {
                 float4 vertex : POSITION;
@@ -2643,15 +3113,10 @@ Shader "fxlab/hair"
                 return o;
             }
 
-            uniform float shadowExtent = 1.7999999523162841796875f;
-            uniform float shadowRange = 2.0f;
             Texture2D<float4> mTable;
             SamplerState sampler_mTable;
             Texture2D<float4> nTable;
             SamplerState sampler_nTable;
-            uniform float3 lightDir = float3(0.449999988079071044921875f, 0.64999997615814208984375f, 0.60000002384185791015625f);
-            uniform float shadowBias = 0.02999999932944774627685546875f;
-            uniform float shadowDensity = 0.5f;
             Texture2D<float4> osm0;
             SamplerState sampler_osm0;
             Texture2D<float4> osm1;
@@ -2661,15 +3126,6 @@ Shader "fxlab/hair"
             Texture2D<float4> osm3;
             SamplerState sampler_osm3;
             #define u_cameraPosition (_WorldSpaceCameraPos)
-            uniform float3 hairTint = 1.0f.xxx;
-            uniform float rootDarken = 0.5f;
-            uniform float3 lightColor = float3(1.0f, 0.9700000286102294921875f, 0.920000016689300537109375f);
-            uniform int hairModel = 0;
-            uniform float ambient = 0.25f;
-            uniform float marschnerGain = 1.0f;
-            uniform float hairKd = 0.800000011920928955078125f;
-            uniform float hairKs = 0.3499999940395355224609375f;
-            uniform float hairShine = 60.0f;
 
             static float3 v_tangent;
             static float3 v_worldPos;
@@ -2843,6 +3299,44 @@ Shader "fxlab/hair"
             #pragma fragment fxlab_frag
             #pragma target 3.5
             #include "UnityCG.cginc"
+            CBUFFER_START(UnityPerMaterial)
+                float jawOpen;
+                float cheekPuff;
+                float smile;
+                float jawAngle;
+                float neckYaw;
+                float neckPitch;
+                float neckRoll;
+                float3 headOffset;
+                float animate;
+                float animSpeed;
+                float densityScale;
+                float lengthScale;
+                float clumping;
+                float showGuides;
+                float showInterpolated;
+                float3 lightDir;
+                float3 lightColor;
+                float ambient;
+                float shadowDensity;
+                float shadowBias;
+                float shadowExtent;
+                float shadowRange;
+                float hairWidth;
+                float tipWidth;
+                float shadowAlpha;
+                float beard;
+                float3 skinColor;
+                float rootTint;
+                float hairKd;
+                float hairKs;
+                float hairShine;
+                float3 hairTint;
+                float rootDarken;
+                int hairModel;
+                float marschnerGain;
+            CBUFFER_END
+
             struct fxlab_Attributes
             {
                 float4 vertex : POSITION;
@@ -2871,15 +3365,10 @@ Shader "fxlab/hair"
                 return o;
             }
 
-            uniform float shadowExtent = 1.7999999523162841796875f;
-            uniform float shadowRange = 2.0f;
             Texture2D<float4> mTable;
             SamplerState sampler_mTable;
             Texture2D<float4> nTable;
             SamplerState sampler_nTable;
-            uniform float3 lightDir = float3(0.449999988079071044921875f, 0.64999997615814208984375f, 0.60000002384185791015625f);
-            uniform float shadowBias = 0.02999999932944774627685546875f;
-            uniform float shadowDensity = 0.5f;
             Texture2D<float4> osm0;
             SamplerState sampler_osm0;
             Texture2D<float4> osm1;
@@ -2889,15 +3378,6 @@ Shader "fxlab/hair"
             Texture2D<float4> osm3;
             SamplerState sampler_osm3;
             #define u_cameraPosition (_WorldSpaceCameraPos)
-            uniform float3 hairTint = 1.0f.xxx;
-            uniform float rootDarken = 0.5f;
-            uniform float3 lightColor = float3(1.0f, 0.9700000286102294921875f, 0.920000016689300537109375f);
-            uniform int hairModel = 0;
-            uniform float ambient = 0.25f;
-            uniform float marschnerGain = 1.0f;
-            uniform float hairKd = 0.800000011920928955078125f;
-            uniform float hairKs = 0.3499999940395355224609375f;
-            uniform float hairShine = 60.0f;
 
             static float3 v_tangent;
             static float3 v_worldPos;

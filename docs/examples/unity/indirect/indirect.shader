@@ -82,6 +82,53 @@ Shader "fxlab/indirect"
             #pragma fragment fxlab_frag
             #pragma target 3.5
             #include "Packages/com.unity.render-pipelines.universal/ShaderLibrary/Core.hlsl"
+            CBUFFER_START(UnityPerMaterial)
+                float3 light0Pos;
+                float3 light0Color;
+                float light0Intensity;
+                float3 light1Pos;
+                float3 light1Color;
+                float light1Intensity;
+                float3 carriedPos;
+                float3 carriedColor;
+                float carriedIntensity;
+                float lightRange;
+                float textureAmount;
+                float textureTiles;
+                float3 floorColor;
+                float3 ceilingColor;
+                float3 wallLeftColor;
+                float3 wallRightColor;
+                float3 wallBackColor;
+                float3 wallFrontColor;
+                float3 shelfColor;
+                float3 tableColor;
+                float3 toolboxColor;
+                float3 cubeCentre;
+                float mipBias;
+                float attNear;
+                float attFarDistance;
+                float attFar;
+                float radianceGain;
+                float blurHalfAngle;
+                int blurTaps;
+                float blurSigma;
+                float exposure;
+                float3 roomAmbient;
+                float shadowAmount;
+                int roomView;
+                float lookupScale;
+                float characterHeight;
+                float directAmount;
+                float indirectAmount;
+                float envShadowFloor;
+                float3 diffuseColor;
+                float3 specColor;
+                float specExponent;
+                int characterView;
+                float lampRadius;
+            CBUFFER_END
+
             struct fxlab_Attributes
             {
                 float4 vertex : POSITION;
@@ -108,36 +155,9 @@ Shader "fxlab/indirect"
                 return o;
             }
 
-            uniform float lightRange = 3.0f;
-            uniform float3 light0Color = float3(1.0f, 0.89999997615814208984375f, 0.7799999713897705078125f);
-            uniform float light0Intensity = 1.39999997615814208984375f;
-            uniform float3 light1Color = float3(0.62000000476837158203125f, 0.7400000095367431640625f, 1.0f);
-            uniform float light1Intensity = 0.800000011920928955078125f;
-            uniform float3 light0Pos = float3(-1.2999999523162841796875f, 2.599999904632568359375f, 1.60000002384185791015625f);
-            uniform float3 light1Pos = float3(-1.5f, 2.2999999523162841796875f, -1.89999997615814208984375f);
-            uniform float3 floorColor = float3(0.300000011920928955078125f, 0.2199999988079071044921875f, 0.20000000298023223876953125f);
-            uniform float3 ceilingColor = float3(0.699999988079071044921875f, 0.699999988079071044921875f, 0.660000026226043701171875f);
-            uniform float3 wallLeftColor = float3(0.14000000059604644775390625f, 0.4799999892711639404296875f, 0.180000007152557373046875f);
-            uniform float3 wallRightColor = float3(0.7200000286102294921875f, 0.62000000476837158203125f, 0.4600000083446502685546875f);
-            uniform float3 wallBackColor = float3(0.2199999988079071044921875f, 0.319999992847442626953125f, 0.62000000476837158203125f);
-            uniform float3 wallFrontColor = float3(0.660000026226043701171875f, 0.60000002384185791015625f, 0.5f);
-            uniform float3 shelfColor = float3(0.5f, 0.300000011920928955078125f, 0.14000000059604644775390625f);
-            uniform float3 tableColor = float3(0.85000002384185791015625f, 0.62000000476837158203125f, 0.119999997317790985107421875f);
-            uniform float3 toolboxColor = float3(0.85000002384185791015625f, 0.039999999105930328369140625f, 0.0199999995529651641845703125f);
             Texture2D<float4> diffuseMap;
             SamplerState sampler_diffuseMap;
-            uniform float textureTiles = 3.0f;
-            uniform float textureAmount = 0.3499999940395355224609375f;
             uniform int u_meshIndex;
-            uniform float mipBias = 1.5f;
-            uniform float3 cubeCentre = float3(0.0f, 1.0f, 0.0f);
-            uniform float attFar = 0.20000000298023223876953125f;
-            uniform float attNear = 0.5f;
-            uniform float attFarDistance = 3.0f;
-            uniform float radianceGain = 6.0f;
-            uniform float3 carriedPos = float3(-0.5f, 0.85000002384185791015625f, 0.2199999988079071044921875f);
-            uniform float3 carriedColor = float3(1.0f, 0.7200000286102294921875f, 0.4199999868869781494140625f);
-            uniform float carriedIntensity = 2.0f;
 
             static float3 v_normal;
             static float2 v_uv;
@@ -278,6 +298,53 @@ Shader "fxlab/indirect"
             #pragma fragment fxlab_frag
             #pragma target 3.5
             #include "Packages/com.unity.render-pipelines.universal/ShaderLibrary/Core.hlsl"
+            CBUFFER_START(UnityPerMaterial)
+                float3 light0Pos;
+                float3 light0Color;
+                float light0Intensity;
+                float3 light1Pos;
+                float3 light1Color;
+                float light1Intensity;
+                float3 carriedPos;
+                float3 carriedColor;
+                float carriedIntensity;
+                float lightRange;
+                float textureAmount;
+                float textureTiles;
+                float3 floorColor;
+                float3 ceilingColor;
+                float3 wallLeftColor;
+                float3 wallRightColor;
+                float3 wallBackColor;
+                float3 wallFrontColor;
+                float3 shelfColor;
+                float3 tableColor;
+                float3 toolboxColor;
+                float3 cubeCentre;
+                float mipBias;
+                float attNear;
+                float attFarDistance;
+                float attFar;
+                float radianceGain;
+                float blurHalfAngle;
+                int blurTaps;
+                float blurSigma;
+                float exposure;
+                float3 roomAmbient;
+                float shadowAmount;
+                int roomView;
+                float lookupScale;
+                float characterHeight;
+                float directAmount;
+                float indirectAmount;
+                float envShadowFloor;
+                float3 diffuseColor;
+                float3 specColor;
+                float specExponent;
+                int characterView;
+                float lampRadius;
+            CBUFFER_END
+
             struct fxlab_Attributes
             {
                 float4 vertex : POSITION;
@@ -331,6 +398,53 @@ Shader "fxlab/indirect"
             #pragma fragment fxlab_frag
             #pragma target 3.5
             #include "Packages/com.unity.render-pipelines.universal/ShaderLibrary/Core.hlsl"
+            CBUFFER_START(UnityPerMaterial)
+                float3 light0Pos;
+                float3 light0Color;
+                float light0Intensity;
+                float3 light1Pos;
+                float3 light1Color;
+                float light1Intensity;
+                float3 carriedPos;
+                float3 carriedColor;
+                float carriedIntensity;
+                float lightRange;
+                float textureAmount;
+                float textureTiles;
+                float3 floorColor;
+                float3 ceilingColor;
+                float3 wallLeftColor;
+                float3 wallRightColor;
+                float3 wallBackColor;
+                float3 wallFrontColor;
+                float3 shelfColor;
+                float3 tableColor;
+                float3 toolboxColor;
+                float3 cubeCentre;
+                float mipBias;
+                float attNear;
+                float attFarDistance;
+                float attFar;
+                float radianceGain;
+                float blurHalfAngle;
+                int blurTaps;
+                float blurSigma;
+                float exposure;
+                float3 roomAmbient;
+                float shadowAmount;
+                int roomView;
+                float lookupScale;
+                float characterHeight;
+                float directAmount;
+                float indirectAmount;
+                float envShadowFloor;
+                float3 diffuseColor;
+                float3 specColor;
+                float specExponent;
+                int characterView;
+                float lampRadius;
+            CBUFFER_END
+
             struct fxlab_Attributes
             {
                 float4 vertex : POSITION;
@@ -355,9 +469,6 @@ Shader "fxlab/indirect"
             #define u_texelSize ((1.0 / _ScreenParams.xy))
             TextureCube<float4> u_source;
             SamplerState sampler_u_source;
-            uniform float blurHalfAngle = 30.0f;
-            uniform int blurTaps = 21;
-            uniform float blurSigma = 0.5f;
 
             static float4 gl_FragCoord;
             static float4 fragColor;
@@ -485,6 +596,53 @@ Shader "fxlab/indirect"
             #pragma fragment fxlab_frag
             #pragma target 3.5
             #include "Packages/com.unity.render-pipelines.universal/ShaderLibrary/Core.hlsl"
+            CBUFFER_START(UnityPerMaterial)
+                float3 light0Pos;
+                float3 light0Color;
+                float light0Intensity;
+                float3 light1Pos;
+                float3 light1Color;
+                float light1Intensity;
+                float3 carriedPos;
+                float3 carriedColor;
+                float carriedIntensity;
+                float lightRange;
+                float textureAmount;
+                float textureTiles;
+                float3 floorColor;
+                float3 ceilingColor;
+                float3 wallLeftColor;
+                float3 wallRightColor;
+                float3 wallBackColor;
+                float3 wallFrontColor;
+                float3 shelfColor;
+                float3 tableColor;
+                float3 toolboxColor;
+                float3 cubeCentre;
+                float mipBias;
+                float attNear;
+                float attFarDistance;
+                float attFar;
+                float radianceGain;
+                float blurHalfAngle;
+                int blurTaps;
+                float blurSigma;
+                float exposure;
+                float3 roomAmbient;
+                float shadowAmount;
+                int roomView;
+                float lookupScale;
+                float characterHeight;
+                float directAmount;
+                float indirectAmount;
+                float envShadowFloor;
+                float3 diffuseColor;
+                float3 specColor;
+                float specExponent;
+                int characterView;
+                float lampRadius;
+            CBUFFER_END
+
             struct fxlab_Attributes
             {
                 float4 vertex : POSITION;
@@ -509,9 +667,6 @@ Shader "fxlab/indirect"
             #define u_texelSize ((1.0 / _ScreenParams.xy))
             TextureCube<float4> u_source;
             SamplerState sampler_u_source;
-            uniform float blurHalfAngle = 30.0f;
-            uniform int blurTaps = 21;
-            uniform float blurSigma = 0.5f;
 
             static float4 gl_FragCoord;
             static float4 fragColor;
@@ -639,6 +794,53 @@ Shader "fxlab/indirect"
             #pragma fragment fxlab_frag
             #pragma target 3.5
             #include "Packages/com.unity.render-pipelines.universal/ShaderLibrary/Core.hlsl"
+            CBUFFER_START(UnityPerMaterial)
+                float3 light0Pos;
+                float3 light0Color;
+                float light0Intensity;
+                float3 light1Pos;
+                float3 light1Color;
+                float light1Intensity;
+                float3 carriedPos;
+                float3 carriedColor;
+                float carriedIntensity;
+                float lightRange;
+                float textureAmount;
+                float textureTiles;
+                float3 floorColor;
+                float3 ceilingColor;
+                float3 wallLeftColor;
+                float3 wallRightColor;
+                float3 wallBackColor;
+                float3 wallFrontColor;
+                float3 shelfColor;
+                float3 tableColor;
+                float3 toolboxColor;
+                float3 cubeCentre;
+                float mipBias;
+                float attNear;
+                float attFarDistance;
+                float attFar;
+                float radianceGain;
+                float blurHalfAngle;
+                int blurTaps;
+                float blurSigma;
+                float exposure;
+                float3 roomAmbient;
+                float shadowAmount;
+                int roomView;
+                float lookupScale;
+                float characterHeight;
+                float directAmount;
+                float indirectAmount;
+                float envShadowFloor;
+                float3 diffuseColor;
+                float3 specColor;
+                float specExponent;
+                int characterView;
+                float lampRadius;
+            CBUFFER_END
+
             struct fxlab_Attributes
             {
                 float4 vertex : POSITION;
@@ -663,9 +865,6 @@ Shader "fxlab/indirect"
             #define u_texelSize ((1.0 / _ScreenParams.xy))
             TextureCube<float4> u_source;
             SamplerState sampler_u_source;
-            uniform float blurHalfAngle = 30.0f;
-            uniform int blurTaps = 21;
-            uniform float blurSigma = 0.5f;
 
             static float4 gl_FragCoord;
             static float4 fragColor;
@@ -793,6 +992,53 @@ Shader "fxlab/indirect"
             #pragma fragment fxlab_frag
             #pragma target 3.5
             #include "Packages/com.unity.render-pipelines.universal/ShaderLibrary/Core.hlsl"
+            CBUFFER_START(UnityPerMaterial)
+                float3 light0Pos;
+                float3 light0Color;
+                float light0Intensity;
+                float3 light1Pos;
+                float3 light1Color;
+                float light1Intensity;
+                float3 carriedPos;
+                float3 carriedColor;
+                float carriedIntensity;
+                float lightRange;
+                float textureAmount;
+                float textureTiles;
+                float3 floorColor;
+                float3 ceilingColor;
+                float3 wallLeftColor;
+                float3 wallRightColor;
+                float3 wallBackColor;
+                float3 wallFrontColor;
+                float3 shelfColor;
+                float3 tableColor;
+                float3 toolboxColor;
+                float3 cubeCentre;
+                float mipBias;
+                float attNear;
+                float attFarDistance;
+                float attFar;
+                float radianceGain;
+                float blurHalfAngle;
+                int blurTaps;
+                float blurSigma;
+                float exposure;
+                float3 roomAmbient;
+                float shadowAmount;
+                int roomView;
+                float lookupScale;
+                float characterHeight;
+                float directAmount;
+                float indirectAmount;
+                float envShadowFloor;
+                float3 diffuseColor;
+                float3 specColor;
+                float specExponent;
+                int characterView;
+                float lampRadius;
+            CBUFFER_END
+
             struct fxlab_Attributes
             {
                 float4 vertex : POSITION;
@@ -819,37 +1065,11 @@ Shader "fxlab/indirect"
                 return o;
             }
 
-            uniform float lightRange = 3.0f;
-            uniform float3 light0Color = float3(1.0f, 0.89999997615814208984375f, 0.7799999713897705078125f);
-            uniform float light0Intensity = 1.39999997615814208984375f;
-            uniform float3 light1Color = float3(0.62000000476837158203125f, 0.7400000095367431640625f, 1.0f);
-            uniform float light1Intensity = 0.800000011920928955078125f;
-            uniform float3 carriedColor = float3(1.0f, 0.7200000286102294921875f, 0.4199999868869781494140625f);
-            uniform float carriedIntensity = 2.0f;
-            uniform float3 light0Pos = float3(-1.2999999523162841796875f, 2.599999904632568359375f, 1.60000002384185791015625f);
-            uniform float3 light1Pos = float3(-1.5f, 2.2999999523162841796875f, -1.89999997615814208984375f);
-            uniform float3 floorColor = float3(0.300000011920928955078125f, 0.2199999988079071044921875f, 0.20000000298023223876953125f);
-            uniform float3 ceilingColor = float3(0.699999988079071044921875f, 0.699999988079071044921875f, 0.660000026226043701171875f);
-            uniform float3 wallLeftColor = float3(0.14000000059604644775390625f, 0.4799999892711639404296875f, 0.180000007152557373046875f);
-            uniform float3 wallRightColor = float3(0.7200000286102294921875f, 0.62000000476837158203125f, 0.4600000083446502685546875f);
-            uniform float3 wallBackColor = float3(0.2199999988079071044921875f, 0.319999992847442626953125f, 0.62000000476837158203125f);
-            uniform float3 wallFrontColor = float3(0.660000026226043701171875f, 0.60000002384185791015625f, 0.5f);
-            uniform float3 shelfColor = float3(0.5f, 0.300000011920928955078125f, 0.14000000059604644775390625f);
-            uniform float3 tableColor = float3(0.85000002384185791015625f, 0.62000000476837158203125f, 0.119999997317790985107421875f);
-            uniform float3 toolboxColor = float3(0.85000002384185791015625f, 0.039999999105930328369140625f, 0.0199999995529651641845703125f);
             Texture2D<float4> diffuseMap;
             SamplerState sampler_diffuseMap;
-            uniform float textureTiles = 3.0f;
-            uniform float textureAmount = 0.3499999940395355224609375f;
-            uniform float exposure = 1.0f;
             uniform int u_meshIndex;
             TextureCube<float4> u_irradiance;
             SamplerState sampler_u_irradiance;
-            uniform float3 carriedPos = float3(-0.5f, 0.85000002384185791015625f, 0.2199999988079071044921875f);
-            uniform float shadowAmount = 1.0f;
-            uniform float3 roomAmbient = float3(0.0500000007450580596923828125f, 0.0500000007450580596923828125f, 0.0599999986588954925537109375f);
-            uniform int roomView = 0;
-            uniform float3 cubeCentre = float3(0.0f, 1.0f, 0.0f);
 
             static float3 v_normal;
             static float2 v_uv;
@@ -1026,6 +1246,53 @@ Shader "fxlab/indirect"
             #pragma fragment fxlab_frag
             #pragma target 3.5
             #include "Packages/com.unity.render-pipelines.universal/ShaderLibrary/Core.hlsl"
+            CBUFFER_START(UnityPerMaterial)
+                float3 light0Pos;
+                float3 light0Color;
+                float light0Intensity;
+                float3 light1Pos;
+                float3 light1Color;
+                float light1Intensity;
+                float3 carriedPos;
+                float3 carriedColor;
+                float carriedIntensity;
+                float lightRange;
+                float textureAmount;
+                float textureTiles;
+                float3 floorColor;
+                float3 ceilingColor;
+                float3 wallLeftColor;
+                float3 wallRightColor;
+                float3 wallBackColor;
+                float3 wallFrontColor;
+                float3 shelfColor;
+                float3 tableColor;
+                float3 toolboxColor;
+                float3 cubeCentre;
+                float mipBias;
+                float attNear;
+                float attFarDistance;
+                float attFar;
+                float radianceGain;
+                float blurHalfAngle;
+                int blurTaps;
+                float blurSigma;
+                float exposure;
+                float3 roomAmbient;
+                float shadowAmount;
+                int roomView;
+                float lookupScale;
+                float characterHeight;
+                float directAmount;
+                float indirectAmount;
+                float envShadowFloor;
+                float3 diffuseColor;
+                float3 specColor;
+                float specExponent;
+                int characterView;
+                float lampRadius;
+            CBUFFER_END
+
             struct fxlab_Attributes
             {
                 float4 vertex : POSITION;
@@ -1050,30 +1317,9 @@ Shader "fxlab/indirect"
                 return o;
             }
 
-            uniform float lightRange = 3.0f;
-            uniform float3 light0Color = float3(1.0f, 0.89999997615814208984375f, 0.7799999713897705078125f);
-            uniform float light0Intensity = 1.39999997615814208984375f;
-            uniform float3 light1Color = float3(0.62000000476837158203125f, 0.7400000095367431640625f, 1.0f);
-            uniform float light1Intensity = 0.800000011920928955078125f;
-            uniform float3 carriedColor = float3(1.0f, 0.7200000286102294921875f, 0.4199999868869781494140625f);
-            uniform float carriedIntensity = 2.0f;
-            uniform float3 light0Pos = float3(-1.2999999523162841796875f, 2.599999904632568359375f, 1.60000002384185791015625f);
-            uniform float3 light1Pos = float3(-1.5f, 2.2999999523162841796875f, -1.89999997615814208984375f);
-            uniform float exposure = 1.0f;
-            uniform float3 carriedPos = float3(-0.5f, 0.85000002384185791015625f, 0.2199999988079071044921875f);
             #define u_cameraPosition (_WorldSpaceCameraPos)
-            uniform float lookupScale = 7.0f;
-            uniform float characterHeight = 1.7999999523162841796875f;
             TextureCube<float4> u_irradiance;
             SamplerState sampler_u_irradiance;
-            uniform float3 cubeCentre = float3(0.0f, 1.0f, 0.0f);
-            uniform float envShadowFloor = 0.800000011920928955078125f;
-            uniform float indirectAmount = 0.25f;
-            uniform float directAmount = 0.75f;
-            uniform float specExponent = 40.0f;
-            uniform float3 diffuseColor = float3(0.7200000286102294921875f, 0.7200000286102294921875f, 0.7400000095367431640625f);
-            uniform float3 specColor = 0.3499999940395355224609375f.xxx;
-            uniform int characterView = 0;
 
             static float3 v_normal;
             static float3 v_worldPos;
@@ -1282,6 +1528,53 @@ Shader "fxlab/indirect"
             #pragma fragment fxlab_frag
             #pragma target 3.5
             #include "UnityCG.cginc"
+            CBUFFER_START(UnityPerMaterial)
+                float3 light0Pos;
+                float3 light0Color;
+                float light0Intensity;
+                float3 light1Pos;
+                float3 light1Color;
+                float light1Intensity;
+                float3 carriedPos;
+                float3 carriedColor;
+                float carriedIntensity;
+                float lightRange;
+                float textureAmount;
+                float textureTiles;
+                float3 floorColor;
+                float3 ceilingColor;
+                float3 wallLeftColor;
+                float3 wallRightColor;
+                float3 wallBackColor;
+                float3 wallFrontColor;
+                float3 shelfColor;
+                float3 tableColor;
+                float3 toolboxColor;
+                float3 cubeCentre;
+                float mipBias;
+                float attNear;
+                float attFarDistance;
+                float attFar;
+                float radianceGain;
+                float blurHalfAngle;
+                int blurTaps;
+                float blurSigma;
+                float exposure;
+                float3 roomAmbient;
+                float shadowAmount;
+                int roomView;
+                float lookupScale;
+                float characterHeight;
+                float directAmount;
+                float indirectAmount;
+                float envShadowFloor;
+                float3 diffuseColor;
+                float3 specColor;
+                float specExponent;
+                int characterView;
+                float lampRadius;
+            CBUFFER_END
+
             struct fxlab_Attributes
             {
                 float4 vertex : POSITION;
@@ -1308,36 +1601,9 @@ Shader "fxlab/indirect"
                 return o;
             }
 
-            uniform float lightRange = 3.0f;
-            uniform float3 light0Color = float3(1.0f, 0.89999997615814208984375f, 0.7799999713897705078125f);
-            uniform float light0Intensity = 1.39999997615814208984375f;
-            uniform float3 light1Color = float3(0.62000000476837158203125f, 0.7400000095367431640625f, 1.0f);
-            uniform float light1Intensity = 0.800000011920928955078125f;
-            uniform float3 light0Pos = float3(-1.2999999523162841796875f, 2.599999904632568359375f, 1.60000002384185791015625f);
-            uniform float3 light1Pos = float3(-1.5f, 2.2999999523162841796875f, -1.89999997615814208984375f);
-            uniform float3 floorColor = float3(0.300000011920928955078125f, 0.2199999988079071044921875f, 0.20000000298023223876953125f);
-            uniform float3 ceilingColor = float3(0.699999988079071044921875f, 0.699999988079071044921875f, 0.660000026226043701171875f);
-            uniform float3 wallLeftColor = float3(0.14000000059604644775390625f, 0.4799999892711639404296875f, 0.180000007152557373046875f);
-            uniform float3 wallRightColor = float3(0.7200000286102294921875f, 0.62000000476837158203125f, 0.4600000083446502685546875f);
-            uniform float3 wallBackColor = float3(0.2199999988079071044921875f, 0.319999992847442626953125f, 0.62000000476837158203125f);
-            uniform float3 wallFrontColor = float3(0.660000026226043701171875f, 0.60000002384185791015625f, 0.5f);
-            uniform float3 shelfColor = float3(0.5f, 0.300000011920928955078125f, 0.14000000059604644775390625f);
-            uniform float3 tableColor = float3(0.85000002384185791015625f, 0.62000000476837158203125f, 0.119999997317790985107421875f);
-            uniform float3 toolboxColor = float3(0.85000002384185791015625f, 0.039999999105930328369140625f, 0.0199999995529651641845703125f);
             Texture2D<float4> diffuseMap;
             SamplerState sampler_diffuseMap;
-            uniform float textureTiles = 3.0f;
-            uniform float textureAmount = 0.3499999940395355224609375f;
             uniform int u_meshIndex;
-            uniform float mipBias = 1.5f;
-            uniform float3 cubeCentre = float3(0.0f, 1.0f, 0.0f);
-            uniform float attFar = 0.20000000298023223876953125f;
-            uniform float attNear = 0.5f;
-            uniform float attFarDistance = 3.0f;
-            uniform float radianceGain = 6.0f;
-            uniform float3 carriedPos = float3(-0.5f, 0.85000002384185791015625f, 0.2199999988079071044921875f);
-            uniform float3 carriedColor = float3(1.0f, 0.7200000286102294921875f, 0.4199999868869781494140625f);
-            uniform float carriedIntensity = 2.0f;
 
             static float3 v_normal;
             static float2 v_uv;
@@ -1478,6 +1744,53 @@ Shader "fxlab/indirect"
             #pragma fragment fxlab_frag
             #pragma target 3.5
             #include "UnityCG.cginc"
+            CBUFFER_START(UnityPerMaterial)
+                float3 light0Pos;
+                float3 light0Color;
+                float light0Intensity;
+                float3 light1Pos;
+                float3 light1Color;
+                float light1Intensity;
+                float3 carriedPos;
+                float3 carriedColor;
+                float carriedIntensity;
+                float lightRange;
+                float textureAmount;
+                float textureTiles;
+                float3 floorColor;
+                float3 ceilingColor;
+                float3 wallLeftColor;
+                float3 wallRightColor;
+                float3 wallBackColor;
+                float3 wallFrontColor;
+                float3 shelfColor;
+                float3 tableColor;
+                float3 toolboxColor;
+                float3 cubeCentre;
+                float mipBias;
+                float attNear;
+                float attFarDistance;
+                float attFar;
+                float radianceGain;
+                float blurHalfAngle;
+                int blurTaps;
+                float blurSigma;
+                float exposure;
+                float3 roomAmbient;
+                float shadowAmount;
+                int roomView;
+                float lookupScale;
+                float characterHeight;
+                float directAmount;
+                float indirectAmount;
+                float envShadowFloor;
+                float3 diffuseColor;
+                float3 specColor;
+                float specExponent;
+                int characterView;
+                float lampRadius;
+            CBUFFER_END
+
             struct fxlab_Attributes
             {
                 float4 vertex : POSITION;
@@ -1531,6 +1844,53 @@ Shader "fxlab/indirect"
             #pragma fragment fxlab_frag
             #pragma target 3.5
             #include "UnityCG.cginc"
+            CBUFFER_START(UnityPerMaterial)
+                float3 light0Pos;
+                float3 light0Color;
+                float light0Intensity;
+                float3 light1Pos;
+                float3 light1Color;
+                float light1Intensity;
+                float3 carriedPos;
+                float3 carriedColor;
+                float carriedIntensity;
+                float lightRange;
+                float textureAmount;
+                float textureTiles;
+                float3 floorColor;
+                float3 ceilingColor;
+                float3 wallLeftColor;
+                float3 wallRightColor;
+                float3 wallBackColor;
+                float3 wallFrontColor;
+                float3 shelfColor;
+                float3 tableColor;
+                float3 toolboxColor;
+                float3 cubeCentre;
+                float mipBias;
+                float attNear;
+                float attFarDistance;
+                float attFar;
+                float radianceGain;
+                float blurHalfAngle;
+                int blurTaps;
+                float blurSigma;
+                float exposure;
+                float3 roomAmbient;
+                float shadowAmount;
+                int roomView;
+                float lookupScale;
+                float characterHeight;
+                float directAmount;
+                float indirectAmount;
+                float envShadowFloor;
+                float3 diffuseColor;
+                float3 specColor;
+                float specExponent;
+                int characterView;
+                float lampRadius;
+            CBUFFER_END
+
             struct fxlab_Attributes
             {
                 float4 vertex : POSITION;
@@ -1555,9 +1915,6 @@ Shader "fxlab/indirect"
             #define u_texelSize ((1.0 / _ScreenParams.xy))
             TextureCube<float4> u_source;
             SamplerState sampler_u_source;
-            uniform float blurHalfAngle = 30.0f;
-            uniform int blurTaps = 21;
-            uniform float blurSigma = 0.5f;
 
             static float4 gl_FragCoord;
             static float4 fragColor;
@@ -1685,6 +2042,53 @@ Shader "fxlab/indirect"
             #pragma fragment fxlab_frag
             #pragma target 3.5
             #include "UnityCG.cginc"
+            CBUFFER_START(UnityPerMaterial)
+                float3 light0Pos;
+                float3 light0Color;
+                float light0Intensity;
+                float3 light1Pos;
+                float3 light1Color;
+                float light1Intensity;
+                float3 carriedPos;
+                float3 carriedColor;
+                float carriedIntensity;
+                float lightRange;
+                float textureAmount;
+                float textureTiles;
+                float3 floorColor;
+                float3 ceilingColor;
+                float3 wallLeftColor;
+                float3 wallRightColor;
+                float3 wallBackColor;
+                float3 wallFrontColor;
+                float3 shelfColor;
+                float3 tableColor;
+                float3 toolboxColor;
+                float3 cubeCentre;
+                float mipBias;
+                float attNear;
+                float attFarDistance;
+                float attFar;
+                float radianceGain;
+                float blurHalfAngle;
+                int blurTaps;
+                float blurSigma;
+                float exposure;
+                float3 roomAmbient;
+                float shadowAmount;
+                int roomView;
+                float lookupScale;
+                float characterHeight;
+                float directAmount;
+                float indirectAmount;
+                float envShadowFloor;
+                float3 diffuseColor;
+                float3 specColor;
+                float specExponent;
+                int characterView;
+                float lampRadius;
+            CBUFFER_END
+
             struct fxlab_Attributes
             {
                 float4 vertex : POSITION;
@@ -1709,9 +2113,6 @@ Shader "fxlab/indirect"
             #define u_texelSize ((1.0 / _ScreenParams.xy))
             TextureCube<float4> u_source;
             SamplerState sampler_u_source;
-            uniform float blurHalfAngle = 30.0f;
-            uniform int blurTaps = 21;
-            uniform float blurSigma = 0.5f;
 
             static float4 gl_FragCoord;
             static float4 fragColor;
@@ -1839,6 +2240,53 @@ Shader "fxlab/indirect"
             #pragma fragment fxlab_frag
             #pragma target 3.5
             #include "UnityCG.cginc"
+            CBUFFER_START(UnityPerMaterial)
+                float3 light0Pos;
+                float3 light0Color;
+                float light0Intensity;
+                float3 light1Pos;
+                float3 light1Color;
+                float light1Intensity;
+                float3 carriedPos;
+                float3 carriedColor;
+                float carriedIntensity;
+                float lightRange;
+                float textureAmount;
+                float textureTiles;
+                float3 floorColor;
+                float3 ceilingColor;
+                float3 wallLeftColor;
+                float3 wallRightColor;
+                float3 wallBackColor;
+                float3 wallFrontColor;
+                float3 shelfColor;
+                float3 tableColor;
+                float3 toolboxColor;
+                float3 cubeCentre;
+                float mipBias;
+                float attNear;
+                float attFarDistance;
+                float attFar;
+                float radianceGain;
+                float blurHalfAngle;
+                int blurTaps;
+                float blurSigma;
+                float exposure;
+                float3 roomAmbient;
+                float shadowAmount;
+                int roomView;
+                float lookupScale;
+                float characterHeight;
+                float directAmount;
+                float indirectAmount;
+                float envShadowFloor;
+                float3 diffuseColor;
+                float3 specColor;
+                float specExponent;
+                int characterView;
+                float lampRadius;
+            CBUFFER_END
+
             struct fxlab_Attributes
             {
                 float4 vertex : POSITION;
@@ -1863,9 +2311,6 @@ Shader "fxlab/indirect"
             #define u_texelSize ((1.0 / _ScreenParams.xy))
             TextureCube<float4> u_source;
             SamplerState sampler_u_source;
-            uniform float blurHalfAngle = 30.0f;
-            uniform int blurTaps = 21;
-            uniform float blurSigma = 0.5f;
 
             static float4 gl_FragCoord;
             static float4 fragColor;
@@ -1993,6 +2438,53 @@ Shader "fxlab/indirect"
             #pragma fragment fxlab_frag
             #pragma target 3.5
             #include "UnityCG.cginc"
+            CBUFFER_START(UnityPerMaterial)
+                float3 light0Pos;
+                float3 light0Color;
+                float light0Intensity;
+                float3 light1Pos;
+                float3 light1Color;
+                float light1Intensity;
+                float3 carriedPos;
+                float3 carriedColor;
+                float carriedIntensity;
+                float lightRange;
+                float textureAmount;
+                float textureTiles;
+                float3 floorColor;
+                float3 ceilingColor;
+                float3 wallLeftColor;
+                float3 wallRightColor;
+                float3 wallBackColor;
+                float3 wallFrontColor;
+                float3 shelfColor;
+                float3 tableColor;
+                float3 toolboxColor;
+                float3 cubeCentre;
+                float mipBias;
+                float attNear;
+                float attFarDistance;
+                float attFar;
+                float radianceGain;
+                float blurHalfAngle;
+                int blurTaps;
+                float blurSigma;
+                float exposure;
+                float3 roomAmbient;
+                float shadowAmount;
+                int roomView;
+                float lookupScale;
+                float characterHeight;
+                float directAmount;
+                float indirectAmount;
+                float envShadowFloor;
+                float3 diffuseColor;
+                float3 specColor;
+                float specExponent;
+                int characterView;
+                float lampRadius;
+            CBUFFER_END
+
             struct fxlab_Attributes
             {
                 float4 vertex : POSITION;
@@ -2019,37 +2511,11 @@ Shader "fxlab/indirect"
                 return o;
             }
 
-            uniform float lightRange = 3.0f;
-            uniform float3 light0Color = float3(1.0f, 0.89999997615814208984375f, 0.7799999713897705078125f);
-            uniform float light0Intensity = 1.39999997615814208984375f;
-            uniform float3 light1Color = float3(0.62000000476837158203125f, 0.7400000095367431640625f, 1.0f);
-            uniform float light1Intensity = 0.800000011920928955078125f;
-            uniform float3 carriedColor = float3(1.0f, 0.7200000286102294921875f, 0.4199999868869781494140625f);
-            uniform float carriedIntensity = 2.0f;
-            uniform float3 light0Pos = float3(-1.2999999523162841796875f, 2.599999904632568359375f, 1.60000002384185791015625f);
-            uniform float3 light1Pos = float3(-1.5f, 2.2999999523162841796875f, -1.89999997615814208984375f);
-            uniform float3 floorColor = float3(0.300000011920928955078125f, 0.2199999988079071044921875f, 0.20000000298023223876953125f);
-            uniform float3 ceilingColor = float3(0.699999988079071044921875f, 0.699999988079071044921875f, 0.660000026226043701171875f);
-            uniform float3 wallLeftColor = float3(0.14000000059604644775390625f, 0.4799999892711639404296875f, 0.180000007152557373046875f);
-            uniform float3 wallRightColor = float3(0.7200000286102294921875f, 0.62000000476837158203125f, 0.4600000083446502685546875f);
-            uniform float3 wallBackColor = float3(0.2199999988079071044921875f, 0.319999992847442626953125f, 0.62000000476837158203125f);
-            uniform float3 wallFrontColor = float3(0.660000026226043701171875f, 0.60000002384185791015625f, 0.5f);
-            uniform float3 shelfColor = float3(0.5f, 0.300000011920928955078125f, 0.14000000059604644775390625f);
-            uniform float3 tableColor = float3(0.85000002384185791015625f, 0.62000000476837158203125f, 0.119999997317790985107421875f);
-            uniform float3 toolboxColor = float3(0.85000002384185791015625f, 0.039999999105930328369140625f, 0.0199999995529651641845703125f);
             Texture2D<float4> diffuseMap;
             SamplerState sampler_diffuseMap;
-            uniform float textureTiles = 3.0f;
-            uniform float textureAmount = 0.3499999940395355224609375f;
-            uniform float exposure = 1.0f;
             uniform int u_meshIndex;
             TextureCube<float4> u_irradiance;
             SamplerState sampler_u_irradiance;
-            uniform float3 carriedPos = float3(-0.5f, 0.85000002384185791015625f, 0.2199999988079071044921875f);
-            uniform float shadowAmount = 1.0f;
-            uniform float3 roomAmbient = float3(0.0500000007450580596923828125f, 0.0500000007450580596923828125f, 0.0599999986588954925537109375f);
-            uniform int roomView = 0;
-            uniform float3 cubeCentre = float3(0.0f, 1.0f, 0.0f);
 
             static float3 v_normal;
             static float2 v_uv;
@@ -2225,6 +2691,53 @@ Shader "fxlab/indirect"
             #pragma fragment fxlab_frag
             #pragma target 3.5
             #include "UnityCG.cginc"
+            CBUFFER_START(UnityPerMaterial)
+                float3 light0Pos;
+                float3 light0Color;
+                float light0Intensity;
+                float3 light1Pos;
+                float3 light1Color;
+                float light1Intensity;
+                float3 carriedPos;
+                float3 carriedColor;
+                float carriedIntensity;
+                float lightRange;
+                float textureAmount;
+                float textureTiles;
+                float3 floorColor;
+                float3 ceilingColor;
+                float3 wallLeftColor;
+                float3 wallRightColor;
+                float3 wallBackColor;
+                float3 wallFrontColor;
+                float3 shelfColor;
+                float3 tableColor;
+                float3 toolboxColor;
+                float3 cubeCentre;
+                float mipBias;
+                float attNear;
+                float attFarDistance;
+                float attFar;
+                float radianceGain;
+                float blurHalfAngle;
+                int blurTaps;
+                float blurSigma;
+                float exposure;
+                float3 roomAmbient;
+                float shadowAmount;
+                int roomView;
+                float lookupScale;
+                float characterHeight;
+                float directAmount;
+                float indirectAmount;
+                float envShadowFloor;
+                float3 diffuseColor;
+                float3 specColor;
+                float specExponent;
+                int characterView;
+                float lampRadius;
+            CBUFFER_END
+
             struct fxlab_Attributes
             {
                 float4 vertex : POSITION;
@@ -2249,30 +2762,9 @@ Shader "fxlab/indirect"
                 return o;
             }
 
-            uniform float lightRange = 3.0f;
-            uniform float3 light0Color = float3(1.0f, 0.89999997615814208984375f, 0.7799999713897705078125f);
-            uniform float light0Intensity = 1.39999997615814208984375f;
-            uniform float3 light1Color = float3(0.62000000476837158203125f, 0.7400000095367431640625f, 1.0f);
-            uniform float light1Intensity = 0.800000011920928955078125f;
-            uniform float3 carriedColor = float3(1.0f, 0.7200000286102294921875f, 0.4199999868869781494140625f);
-            uniform float carriedIntensity = 2.0f;
-            uniform float3 light0Pos = float3(-1.2999999523162841796875f, 2.599999904632568359375f, 1.60000002384185791015625f);
-            uniform float3 light1Pos = float3(-1.5f, 2.2999999523162841796875f, -1.89999997615814208984375f);
-            uniform float exposure = 1.0f;
-            uniform float3 carriedPos = float3(-0.5f, 0.85000002384185791015625f, 0.2199999988079071044921875f);
             #define u_cameraPosition (_WorldSpaceCameraPos)
-            uniform float lookupScale = 7.0f;
-            uniform float characterHeight = 1.7999999523162841796875f;
             TextureCube<float4> u_irradiance;
             SamplerState sampler_u_irradiance;
-            uniform float3 cubeCentre = float3(0.0f, 1.0f, 0.0f);
-            uniform float envShadowFloor = 0.800000011920928955078125f;
-            uniform float indirectAmount = 0.25f;
-            uniform float directAmount = 0.75f;
-            uniform float specExponent = 40.0f;
-            uniform float3 diffuseColor = float3(0.7200000286102294921875f, 0.7200000286102294921875f, 0.7400000095367431640625f);
-            uniform float3 specColor = 0.3499999940395355224609375f.xxx;
-            uniform int characterView = 0;
 
             static float3 v_normal;
             static float3 v_worldPos;

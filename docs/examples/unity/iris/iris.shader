@@ -91,6 +91,58 @@ Shader "fxlab/iris"
             #pragma fragment fxlab_frag
             #pragma target 3.5
             #include "Packages/com.unity.render-pipelines.universal/ShaderLibrary/Core.hlsl"
+            CBUFFER_START(UnityPerMaterial)
+                float3 spotPosition;
+                float3 spotTarget;
+                float spotAngle;
+                float showFace;
+                float lidWidth;
+                float upperLid;
+                float lowerLid;
+                float3 ambient;
+                float wrap;
+                float3 spotColor;
+                float spotIntensity;
+                float spotSoftness;
+                float3 point1Position;
+                float3 point1Color;
+                float3 point2Position;
+                float3 point2Color;
+                float shadowBias;
+                float pcfScale;
+                float pcfEarlyOut;
+                int debugView;
+                float3 skinColor;
+                float3 lidMarginColor;
+                float skinWrap;
+                float2 gaze;
+                float irisThreshold;
+                float limbusWidth;
+                float eta;
+                float specExponent;
+                float specMultiplier;
+                float f0;
+                float envIntensity;
+                float3 irisColor;
+                float3 irisInnerColor;
+                float3 irisRimColor;
+                float limbalDarkening;
+                float limbalWidth;
+                float pupilRadius;
+                float irisDome;
+                float fibreDetail;
+                float useIrisMap;
+                float irisMapPupil;
+                float3 scleraColor;
+                float scleraSpecular;
+                float scleraExponent;
+                float showVeins;
+                float veinAmount;
+                float3 veinColor;
+                float exposure;
+                int toneCurve;
+            CBUFFER_END
+
             struct fxlab_Attributes
             {
                 float4 vertex : POSITION;
@@ -113,10 +165,6 @@ Shader "fxlab/iris"
                 return o;
             }
 
-            uniform float lidWidth = 0.920000016689300537109375f;
-            uniform float upperLid = 0.5f;
-            uniform float lowerLid = 0.4000000059604644775390625f;
-            uniform float showFace = 1.0;
 
             static float3 v_worldPos;
 
@@ -161,6 +209,58 @@ Shader "fxlab/iris"
             #pragma fragment fxlab_frag
             #pragma target 3.5
             #include "Packages/com.unity.render-pipelines.universal/ShaderLibrary/Core.hlsl"
+            CBUFFER_START(UnityPerMaterial)
+                float3 spotPosition;
+                float3 spotTarget;
+                float spotAngle;
+                float showFace;
+                float lidWidth;
+                float upperLid;
+                float lowerLid;
+                float3 ambient;
+                float wrap;
+                float3 spotColor;
+                float spotIntensity;
+                float spotSoftness;
+                float3 point1Position;
+                float3 point1Color;
+                float3 point2Position;
+                float3 point2Color;
+                float shadowBias;
+                float pcfScale;
+                float pcfEarlyOut;
+                int debugView;
+                float3 skinColor;
+                float3 lidMarginColor;
+                float skinWrap;
+                float2 gaze;
+                float irisThreshold;
+                float limbusWidth;
+                float eta;
+                float specExponent;
+                float specMultiplier;
+                float f0;
+                float envIntensity;
+                float3 irisColor;
+                float3 irisInnerColor;
+                float3 irisRimColor;
+                float limbalDarkening;
+                float limbalWidth;
+                float pupilRadius;
+                float irisDome;
+                float fibreDetail;
+                float useIrisMap;
+                float irisMapPupil;
+                float3 scleraColor;
+                float scleraSpecular;
+                float scleraExponent;
+                float showVeins;
+                float veinAmount;
+                float3 veinColor;
+                float exposure;
+                int toneCurve;
+            CBUFFER_END
+
             struct fxlab_Attributes
             {
                 float4 vertex : POSITION;
@@ -192,32 +292,9 @@ Shader "fxlab/iris"
                 float expo;
             };
 
-            uniform float lidWidth = 0.920000016689300537109375f;
-            uniform float upperLid = 0.5f;
-            uniform float lowerLid = 0.4000000059604644775390625f;
-            uniform float3 spotTarget = 0.0f.xxx;
-            uniform float3 spotPosition = float3(2.0f, 3.2000000476837158203125f, 4.400000095367431640625f);
-            uniform float spotAngle = 22.0f;
-            uniform float spotSoftness = 0.300000011920928955078125f;
-            uniform float3 spotColor = float3(1.0f, 0.959999978542327880859375f, 0.89999997615814208984375f);
-            uniform float spotIntensity = 1.60000002384185791015625f;
-            uniform float pcfScale = 1.0f;
             Texture2D<float4> shadowMap;
             SamplerComparisonState sampler_shadowMap;
-            uniform float pcfEarlyOut = 1.0;
-            uniform float shadowBias = 0.00150000001303851604461669921875f;
-            uniform float showFace = 1.0;
             #define u_cameraPosition (_WorldSpaceCameraPos)
-            uniform float3 skinColor = float3(0.4199999868869781494140625f, 0.2199999988079071044921875f, 0.1500000059604644775390625f);
-            uniform float3 lidMarginColor = float3(0.4000000059604644775390625f, 0.100000001490116119384765625f, 0.07999999821186065673828125f);
-            uniform float3 ambient = float3(0.0500000007450580596923828125f, 0.0500000007450580596923828125f, 0.0599999986588954925537109375f);
-            uniform float skinWrap = 0.449999988079071044921875f;
-            uniform float3 point1Position = float3(-4.0f, 0.800000011920928955078125f, 3.0f);
-            uniform float3 point2Position = float3(1.5f, -3.5f, 3.0f);
-            uniform float3 point1Color = float3(0.300000011920928955078125f, 0.36000001430511474609375f, 0.449999988079071044921875f);
-            uniform float3 point2Color = float3(0.319999992847442626953125f, 0.2199999988079071044921875f, 0.1599999964237213134765625f);
-            uniform int debugView = 0;
-            uniform float wrap = 0.20000000298023223876953125f;
 
             static float3 v_worldPos;
             static float4 fragColor;
@@ -419,6 +496,58 @@ Shader "fxlab/iris"
             #pragma fragment fxlab_frag
             #pragma target 3.5
             #include "Packages/com.unity.render-pipelines.universal/ShaderLibrary/Core.hlsl"
+            CBUFFER_START(UnityPerMaterial)
+                float3 spotPosition;
+                float3 spotTarget;
+                float spotAngle;
+                float showFace;
+                float lidWidth;
+                float upperLid;
+                float lowerLid;
+                float3 ambient;
+                float wrap;
+                float3 spotColor;
+                float spotIntensity;
+                float spotSoftness;
+                float3 point1Position;
+                float3 point1Color;
+                float3 point2Position;
+                float3 point2Color;
+                float shadowBias;
+                float pcfScale;
+                float pcfEarlyOut;
+                int debugView;
+                float3 skinColor;
+                float3 lidMarginColor;
+                float skinWrap;
+                float2 gaze;
+                float irisThreshold;
+                float limbusWidth;
+                float eta;
+                float specExponent;
+                float specMultiplier;
+                float f0;
+                float envIntensity;
+                float3 irisColor;
+                float3 irisInnerColor;
+                float3 irisRimColor;
+                float limbalDarkening;
+                float limbalWidth;
+                float pupilRadius;
+                float irisDome;
+                float fibreDetail;
+                float useIrisMap;
+                float irisMapPupil;
+                float3 scleraColor;
+                float scleraSpecular;
+                float scleraExponent;
+                float showVeins;
+                float veinAmount;
+                float3 veinColor;
+                float exposure;
+                int toneCurve;
+            CBUFFER_END
+
             struct fxlab_Attributes
             {
                 float4 vertex : POSITION;
@@ -450,55 +579,15 @@ Shader "fxlab/iris"
                 float expo;
             };
 
-            uniform float3 spotTarget = 0.0f.xxx;
-            uniform float3 spotPosition = float3(2.0f, 3.2000000476837158203125f, 4.400000095367431640625f);
-            uniform float spotAngle = 22.0f;
-            uniform float wrap = 0.20000000298023223876953125f;
-            uniform float spotSoftness = 0.300000011920928955078125f;
-            uniform float3 spotColor = float3(1.0f, 0.959999978542327880859375f, 0.89999997615814208984375f);
-            uniform float spotIntensity = 1.60000002384185791015625f;
-            uniform float3 ambient = float3(0.0500000007450580596923828125f, 0.0500000007450580596923828125f, 0.0599999986588954925537109375f);
-            uniform float3 point1Color = float3(0.300000011920928955078125f, 0.36000001430511474609375f, 0.449999988079071044921875f);
-            uniform float3 point1Position = float3(-4.0f, 0.800000011920928955078125f, 3.0f);
-            uniform float3 point2Color = float3(0.319999992847442626953125f, 0.2199999988079071044921875f, 0.1599999964237213134765625f);
-            uniform float3 point2Position = float3(1.5f, -3.5f, 3.0f);
-            uniform float pcfScale = 1.0f;
             Texture2D<float4> shadowMap;
             SamplerComparisonState sampler_shadowMap;
-            uniform float pcfEarlyOut = 1.0;
-            uniform float shadowBias = 0.00150000001303851604461669921875f;
-            uniform float irisThreshold = 0.805000007152557373046875f;
-            uniform float2 gaze = 0.0f.xx;
-            uniform float pupilRadius = 0.319999992847442626953125f;
-            uniform float useIrisMap = 0.0;
-            uniform float irisMapPupil = 0.300000011920928955078125f;
             Texture2D<float4> irisMap;
             SamplerState sampler_irisMap;
-            uniform float fibreDetail = 48.0f;
-            uniform float3 irisInnerColor = float3(0.1500000059604644775390625f, 0.1599999964237213134765625f, 0.1599999964237213134765625f);
-            uniform float3 irisColor = float3(0.0900000035762786865234375f, 0.14000000059604644775390625f, 0.20000000298023223876953125f);
             Texture2D<float4> veinMap;
             SamplerState sampler_veinMap;
             #define u_cameraPosition (_WorldSpaceCameraPos)
-            uniform float eta = 0.7269999980926513671875f;
-            uniform float irisDome = 0.0599999986588954925537109375f;
-            uniform float limbusWidth = 0.00999999977648258209228515625f;
-            uniform float showVeins = 1.0;
-            uniform float veinAmount = 0.60000002384185791015625f;
-            uniform float3 scleraColor = float3(0.62000000476837158203125f, 0.560000002384185791015625f, 0.519999980926513671875f);
-            uniform float3 veinColor = float3(0.699999988079071044921875f, 0.119999997317790985107421875f, 0.100000001490116119384765625f);
-            uniform float limbalWidth = 0.0350000001490116119384765625f;
-            uniform float3 irisRimColor = float3(0.00999999977648258209228515625f, 0.014999999664723873138427734375f, 0.02500000037252902984619140625f);
-            uniform float limbalDarkening = 0.800000011920928955078125f;
-            uniform float scleraSpecular = 1.5f;
-            uniform float specMultiplier = 6.0f;
-            uniform float scleraExponent = 600.0f;
-            uniform float specExponent = 4000.0f;
-            uniform float f0 = 0.02500000037252902984619140625f;
-            uniform float envIntensity = 1.0f;
             TextureCube<float4> envMap;
             SamplerState sampler_envMap;
-            uniform int debugView = 0;
 
             static float3 v_worldPos;
             static float4 fragColor;
@@ -959,6 +1048,58 @@ Shader "fxlab/iris"
             #pragma fragment fxlab_frag
             #pragma target 3.5
             #include "Packages/com.unity.render-pipelines.universal/ShaderLibrary/Core.hlsl"
+            CBUFFER_START(UnityPerMaterial)
+                float3 spotPosition;
+                float3 spotTarget;
+                float spotAngle;
+                float showFace;
+                float lidWidth;
+                float upperLid;
+                float lowerLid;
+                float3 ambient;
+                float wrap;
+                float3 spotColor;
+                float spotIntensity;
+                float spotSoftness;
+                float3 point1Position;
+                float3 point1Color;
+                float3 point2Position;
+                float3 point2Color;
+                float shadowBias;
+                float pcfScale;
+                float pcfEarlyOut;
+                int debugView;
+                float3 skinColor;
+                float3 lidMarginColor;
+                float skinWrap;
+                float2 gaze;
+                float irisThreshold;
+                float limbusWidth;
+                float eta;
+                float specExponent;
+                float specMultiplier;
+                float f0;
+                float envIntensity;
+                float3 irisColor;
+                float3 irisInnerColor;
+                float3 irisRimColor;
+                float limbalDarkening;
+                float limbalWidth;
+                float pupilRadius;
+                float irisDome;
+                float fibreDetail;
+                float useIrisMap;
+                float irisMapPupil;
+                float3 scleraColor;
+                float scleraSpecular;
+                float scleraExponent;
+                float showVeins;
+                float veinAmount;
+                float3 veinColor;
+                float exposure;
+                int toneCurve;
+            CBUFFER_END
+
             struct fxlab_Attributes
             {
                 float4 vertex : POSITION;
@@ -983,9 +1124,6 @@ Shader "fxlab/iris"
 
             Texture2D<float4> hdrImage;
             SamplerState sampler_hdrImage;
-            uniform int debugView = 0;
-            uniform float exposure = 0.0f;
-            uniform int toneCurve = 0;
 
             static float2 v_uv;
             static float4 fragColor;
@@ -1067,6 +1205,58 @@ Shader "fxlab/iris"
             #pragma fragment fxlab_frag
             #pragma target 3.5
             #include "UnityCG.cginc"
+            CBUFFER_START(UnityPerMaterial)
+                float3 spotPosition;
+                float3 spotTarget;
+                float spotAngle;
+                float showFace;
+                float lidWidth;
+                float upperLid;
+                float lowerLid;
+                float3 ambient;
+                float wrap;
+                float3 spotColor;
+                float spotIntensity;
+                float spotSoftness;
+                float3 point1Position;
+                float3 point1Color;
+                float3 point2Position;
+                float3 point2Color;
+                float shadowBias;
+                float pcfScale;
+                float pcfEarlyOut;
+                int debugView;
+                float3 skinColor;
+                float3 lidMarginColor;
+                float skinWrap;
+                float2 gaze;
+                float irisThreshold;
+                float limbusWidth;
+                float eta;
+                float specExponent;
+                float specMultiplier;
+                float f0;
+                float envIntensity;
+                float3 irisColor;
+                float3 irisInnerColor;
+                float3 irisRimColor;
+                float limbalDarkening;
+                float limbalWidth;
+                float pupilRadius;
+                float irisDome;
+                float fibreDetail;
+                float useIrisMap;
+                float irisMapPupil;
+                float3 scleraColor;
+                float scleraSpecular;
+                float scleraExponent;
+                float showVeins;
+                float veinAmount;
+                float3 veinColor;
+                float exposure;
+                int toneCurve;
+            CBUFFER_END
+
             struct fxlab_Attributes
             {
                 float4 vertex : POSITION;
@@ -1089,10 +1279,6 @@ Shader "fxlab/iris"
                 return o;
             }
 
-            uniform float lidWidth = 0.920000016689300537109375f;
-            uniform float upperLid = 0.5f;
-            uniform float lowerLid = 0.4000000059604644775390625f;
-            uniform float showFace = 1.0;
 
             static float3 v_worldPos;
 
@@ -1137,6 +1323,58 @@ Shader "fxlab/iris"
             #pragma fragment fxlab_frag
             #pragma target 3.5
             #include "UnityCG.cginc"
+            CBUFFER_START(UnityPerMaterial)
+                float3 spotPosition;
+                float3 spotTarget;
+                float spotAngle;
+                float showFace;
+                float lidWidth;
+                float upperLid;
+                float lowerLid;
+                float3 ambient;
+                float wrap;
+                float3 spotColor;
+                float spotIntensity;
+                float spotSoftness;
+                float3 point1Position;
+                float3 point1Color;
+                float3 point2Position;
+                float3 point2Color;
+                float shadowBias;
+                float pcfScale;
+                float pcfEarlyOut;
+                int debugView;
+                float3 skinColor;
+                float3 lidMarginColor;
+                float skinWrap;
+                float2 gaze;
+                float irisThreshold;
+                float limbusWidth;
+                float eta;
+                float specExponent;
+                float specMultiplier;
+                float f0;
+                float envIntensity;
+                float3 irisColor;
+                float3 irisInnerColor;
+                float3 irisRimColor;
+                float limbalDarkening;
+                float limbalWidth;
+                float pupilRadius;
+                float irisDome;
+                float fibreDetail;
+                float useIrisMap;
+                float irisMapPupil;
+                float3 scleraColor;
+                float scleraSpecular;
+                float scleraExponent;
+                float showVeins;
+                float veinAmount;
+                float3 veinColor;
+                float exposure;
+                int toneCurve;
+            CBUFFER_END
+
             struct fxlab_Attributes
             {
                 float4 vertex : POSITION;
@@ -1168,32 +1406,9 @@ Shader "fxlab/iris"
                 float expo;
             };
 
-            uniform float lidWidth = 0.920000016689300537109375f;
-            uniform float upperLid = 0.5f;
-            uniform float lowerLid = 0.4000000059604644775390625f;
-            uniform float3 spotTarget = 0.0f.xxx;
-            uniform float3 spotPosition = float3(2.0f, 3.2000000476837158203125f, 4.400000095367431640625f);
-            uniform float spotAngle = 22.0f;
-            uniform float spotSoftness = 0.300000011920928955078125f;
-            uniform float3 spotColor = float3(1.0f, 0.959999978542327880859375f, 0.89999997615814208984375f);
-            uniform float spotIntensity = 1.60000002384185791015625f;
-            uniform float pcfScale = 1.0f;
             Texture2D<float4> shadowMap;
             SamplerComparisonState sampler_shadowMap;
-            uniform float pcfEarlyOut = 1.0;
-            uniform float shadowBias = 0.00150000001303851604461669921875f;
-            uniform float showFace = 1.0;
             #define u_cameraPosition (_WorldSpaceCameraPos)
-            uniform float3 skinColor = float3(0.4199999868869781494140625f, 0.2199999988079071044921875f, 0.1500000059604644775390625f);
-            uniform float3 lidMarginColor = float3(0.4000000059604644775390625f, 0.100000001490116119384765625f, 0.07999999821186065673828125f);
-            uniform float3 ambient = float3(0.0500000007450580596923828125f, 0.0500000007450580596923828125f, 0.0599999986588954925537109375f);
-            uniform float skinWrap = 0.449999988079071044921875f;
-            uniform float3 point1Position = float3(-4.0f, 0.800000011920928955078125f, 3.0f);
-            uniform float3 point2Position = float3(1.5f, -3.5f, 3.0f);
-            uniform float3 point1Color = float3(0.300000011920928955078125f, 0.36000001430511474609375f, 0.449999988079071044921875f);
-            uniform float3 point2Color = float3(0.319999992847442626953125f, 0.2199999988079071044921875f, 0.1599999964237213134765625f);
-            uniform int debugView = 0;
-            uniform float wrap = 0.20000000298023223876953125f;
 
             static float3 v_worldPos;
             static float4 fragColor;
@@ -1394,6 +1609,58 @@ Shader "fxlab/iris"
             #pragma fragment fxlab_frag
             #pragma target 3.5
             #include "UnityCG.cginc"
+            CBUFFER_START(UnityPerMaterial)
+                float3 spotPosition;
+                float3 spotTarget;
+                float spotAngle;
+                float showFace;
+                float lidWidth;
+                float upperLid;
+                float lowerLid;
+                float3 ambient;
+                float wrap;
+                float3 spotColor;
+                float spotIntensity;
+                float spotSoftness;
+                float3 point1Position;
+                float3 point1Color;
+                float3 point2Position;
+                float3 point2Color;
+                float shadowBias;
+                float pcfScale;
+                float pcfEarlyOut;
+                int debugView;
+                float3 skinColor;
+                float3 lidMarginColor;
+                float skinWrap;
+                float2 gaze;
+                float irisThreshold;
+                float limbusWidth;
+                float eta;
+                float specExponent;
+                float specMultiplier;
+                float f0;
+                float envIntensity;
+                float3 irisColor;
+                float3 irisInnerColor;
+                float3 irisRimColor;
+                float limbalDarkening;
+                float limbalWidth;
+                float pupilRadius;
+                float irisDome;
+                float fibreDetail;
+                float useIrisMap;
+                float irisMapPupil;
+                float3 scleraColor;
+                float scleraSpecular;
+                float scleraExponent;
+                float showVeins;
+                float veinAmount;
+                float3 veinColor;
+                float exposure;
+                int toneCurve;
+            CBUFFER_END
+
             struct fxlab_Attributes
             {
                 float4 vertex : POSITION;
@@ -1425,55 +1692,15 @@ Shader "fxlab/iris"
                 float expo;
             };
 
-            uniform float3 spotTarget = 0.0f.xxx;
-            uniform float3 spotPosition = float3(2.0f, 3.2000000476837158203125f, 4.400000095367431640625f);
-            uniform float spotAngle = 22.0f;
-            uniform float wrap = 0.20000000298023223876953125f;
-            uniform float spotSoftness = 0.300000011920928955078125f;
-            uniform float3 spotColor = float3(1.0f, 0.959999978542327880859375f, 0.89999997615814208984375f);
-            uniform float spotIntensity = 1.60000002384185791015625f;
-            uniform float3 ambient = float3(0.0500000007450580596923828125f, 0.0500000007450580596923828125f, 0.0599999986588954925537109375f);
-            uniform float3 point1Color = float3(0.300000011920928955078125f, 0.36000001430511474609375f, 0.449999988079071044921875f);
-            uniform float3 point1Position = float3(-4.0f, 0.800000011920928955078125f, 3.0f);
-            uniform float3 point2Color = float3(0.319999992847442626953125f, 0.2199999988079071044921875f, 0.1599999964237213134765625f);
-            uniform float3 point2Position = float3(1.5f, -3.5f, 3.0f);
-            uniform float pcfScale = 1.0f;
             Texture2D<float4> shadowMap;
             SamplerComparisonState sampler_shadowMap;
-            uniform float pcfEarlyOut = 1.0;
-            uniform float shadowBias = 0.00150000001303851604461669921875f;
-            uniform float irisThreshold = 0.805000007152557373046875f;
-            uniform float2 gaze = 0.0f.xx;
-            uniform float pupilRadius = 0.319999992847442626953125f;
-            uniform float useIrisMap = 0.0;
-            uniform float irisMapPupil = 0.300000011920928955078125f;
             Texture2D<float4> irisMap;
             SamplerState sampler_irisMap;
-            uniform float fibreDetail = 48.0f;
-            uniform float3 irisInnerColor = float3(0.1500000059604644775390625f, 0.1599999964237213134765625f, 0.1599999964237213134765625f);
-            uniform float3 irisColor = float3(0.0900000035762786865234375f, 0.14000000059604644775390625f, 0.20000000298023223876953125f);
             Texture2D<float4> veinMap;
             SamplerState sampler_veinMap;
             #define u_cameraPosition (_WorldSpaceCameraPos)
-            uniform float eta = 0.7269999980926513671875f;
-            uniform float irisDome = 0.0599999986588954925537109375f;
-            uniform float limbusWidth = 0.00999999977648258209228515625f;
-            uniform float showVeins = 1.0;
-            uniform float veinAmount = 0.60000002384185791015625f;
-            uniform float3 scleraColor = float3(0.62000000476837158203125f, 0.560000002384185791015625f, 0.519999980926513671875f);
-            uniform float3 veinColor = float3(0.699999988079071044921875f, 0.119999997317790985107421875f, 0.100000001490116119384765625f);
-            uniform float limbalWidth = 0.0350000001490116119384765625f;
-            uniform float3 irisRimColor = float3(0.00999999977648258209228515625f, 0.014999999664723873138427734375f, 0.02500000037252902984619140625f);
-            uniform float limbalDarkening = 0.800000011920928955078125f;
-            uniform float scleraSpecular = 1.5f;
-            uniform float specMultiplier = 6.0f;
-            uniform float scleraExponent = 600.0f;
-            uniform float specExponent = 4000.0f;
-            uniform float f0 = 0.02500000037252902984619140625f;
-            uniform float envIntensity = 1.0f;
             TextureCube<float4> envMap;
             SamplerState sampler_envMap;
-            uniform int debugView = 0;
 
             static float3 v_worldPos;
             static float4 fragColor;
@@ -1934,6 +2161,58 @@ Shader "fxlab/iris"
             #pragma fragment fxlab_frag
             #pragma target 3.5
             #include "UnityCG.cginc"
+            CBUFFER_START(UnityPerMaterial)
+                float3 spotPosition;
+                float3 spotTarget;
+                float spotAngle;
+                float showFace;
+                float lidWidth;
+                float upperLid;
+                float lowerLid;
+                float3 ambient;
+                float wrap;
+                float3 spotColor;
+                float spotIntensity;
+                float spotSoftness;
+                float3 point1Position;
+                float3 point1Color;
+                float3 point2Position;
+                float3 point2Color;
+                float shadowBias;
+                float pcfScale;
+                float pcfEarlyOut;
+                int debugView;
+                float3 skinColor;
+                float3 lidMarginColor;
+                float skinWrap;
+                float2 gaze;
+                float irisThreshold;
+                float limbusWidth;
+                float eta;
+                float specExponent;
+                float specMultiplier;
+                float f0;
+                float envIntensity;
+                float3 irisColor;
+                float3 irisInnerColor;
+                float3 irisRimColor;
+                float limbalDarkening;
+                float limbalWidth;
+                float pupilRadius;
+                float irisDome;
+                float fibreDetail;
+                float useIrisMap;
+                float irisMapPupil;
+                float3 scleraColor;
+                float scleraSpecular;
+                float scleraExponent;
+                float showVeins;
+                float veinAmount;
+                float3 veinColor;
+                float exposure;
+                int toneCurve;
+            CBUFFER_END
+
             struct fxlab_Attributes
             {
                 float4 vertex : POSITION;
@@ -1958,9 +2237,6 @@ Shader "fxlab/iris"
 
             Texture2D<float4> hdrImage;
             SamplerState sampler_hdrImage;
-            uniform int debugView = 0;
-            uniform float exposure = 0.0f;
-            uniform int toneCurve = 0;
 
             static float2 v_uv;
             static float4 fragColor;

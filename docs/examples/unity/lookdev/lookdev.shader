@@ -51,6 +51,28 @@ Shader "fxlab/lookdev"
             #pragma fragment fxlab_frag
             #pragma target 3.5
             #include "Packages/com.unity.render-pipelines.universal/ShaderLibrary/Core.hlsl"
+            CBUFFER_START(UnityPerMaterial)
+                float3 baseColor;
+                float mapAmount;
+                float mapScale;
+                float specExponent;
+                float specStrength;
+                float3 specColor;
+                float rimBias;
+                float rimScale;
+                float rimPower;
+                float3 rimColor;
+                float3 keyDirection;
+                float3 keyColor;
+                float keyIntensity;
+                float wrap;
+                float spin;
+                int viewMode;
+                float3 backgroundTop;
+                float3 backgroundBottom;
+                float ballRadius;
+            CBUFFER_END
+
             struct fxlab_Attributes
             {
                 float4 vertex : POSITION;
@@ -73,31 +95,12 @@ Shader "fxlab/lookdev"
                 return o;
             }
 
-            uniform float3 backgroundBottom = float3(0.07999999821186065673828125f, 0.07999999821186065673828125f, 0.0900000035762786865234375f);
-            uniform float3 backgroundTop = float3(0.300000011920928955078125f, 0.3300000131130218505859375f, 0.37999999523162841796875f);
             #define u_projectionInverse (transpose(unity_CameraInvProjection))
             #define u_viewInverse (transpose(UNITY_MATRIX_I_V))
             #define u_cameraPosition (_WorldSpaceCameraPos)
-            uniform float ballRadius = 1.0f;
-            uniform float3 keyDirection = float3(-0.5f, 0.699999988079071044921875f, 0.60000002384185791015625f);
-            uniform float spin = 0.0;
             #define u_time (_Time.y)
-            uniform float3 baseColor = float3(0.800000011920928955078125f, 0.319999992847442626953125f, 0.180000007152557373046875f);
             Texture2D<float4> albedoMap;
             SamplerState sampler_albedoMap;
-            uniform float mapScale = 4.0f;
-            uniform float mapAmount = 0.3499999940395355224609375f;
-            uniform float3 keyColor = float3(1.0f, 0.959999978542327880859375f, 0.89999997615814208984375f);
-            uniform float keyIntensity = 1.2000000476837158203125f;
-            uniform float wrap = 0.20000000298023223876953125f;
-            uniform float3 specColor = float3(1.0f, 0.949999988079071044921875f, 0.89999997615814208984375f);
-            uniform float specStrength = 0.60000002384185791015625f;
-            uniform float specExponent = 64.0f;
-            uniform float rimBias = 0.0500000007450580596923828125f;
-            uniform float rimScale = 1.0f;
-            uniform float rimPower = 5.0f;
-            uniform float3 rimColor = float3(0.550000011920928955078125f, 0.699999988079071044921875f, 1.0f);
-            uniform int viewMode = 0;
 
             static float2 v_uv;
             static float4 fragColor;
@@ -232,6 +235,28 @@ Shader "fxlab/lookdev"
             #pragma fragment fxlab_frag
             #pragma target 3.5
             #include "UnityCG.cginc"
+            CBUFFER_START(UnityPerMaterial)
+                float3 baseColor;
+                float mapAmount;
+                float mapScale;
+                float specExponent;
+                float specStrength;
+                float3 specColor;
+                float rimBias;
+                float rimScale;
+                float rimPower;
+                float3 rimColor;
+                float3 keyDirection;
+                float3 keyColor;
+                float keyIntensity;
+                float wrap;
+                float spin;
+                int viewMode;
+                float3 backgroundTop;
+                float3 backgroundBottom;
+                float ballRadius;
+            CBUFFER_END
+
             struct fxlab_Attributes
             {
                 float4 vertex : POSITION;
@@ -254,31 +279,12 @@ Shader "fxlab/lookdev"
                 return o;
             }
 
-            uniform float3 backgroundBottom = float3(0.07999999821186065673828125f, 0.07999999821186065673828125f, 0.0900000035762786865234375f);
-            uniform float3 backgroundTop = float3(0.300000011920928955078125f, 0.3300000131130218505859375f, 0.37999999523162841796875f);
             #define u_projectionInverse (transpose(unity_CameraInvProjection))
             #define u_viewInverse (transpose(UNITY_MATRIX_I_V))
             #define u_cameraPosition (_WorldSpaceCameraPos)
-            uniform float ballRadius = 1.0f;
-            uniform float3 keyDirection = float3(-0.5f, 0.699999988079071044921875f, 0.60000002384185791015625f);
-            uniform float spin = 0.0;
             #define u_time (_Time.y)
-            uniform float3 baseColor = float3(0.800000011920928955078125f, 0.319999992847442626953125f, 0.180000007152557373046875f);
             Texture2D<float4> albedoMap;
             SamplerState sampler_albedoMap;
-            uniform float mapScale = 4.0f;
-            uniform float mapAmount = 0.3499999940395355224609375f;
-            uniform float3 keyColor = float3(1.0f, 0.959999978542327880859375f, 0.89999997615814208984375f);
-            uniform float keyIntensity = 1.2000000476837158203125f;
-            uniform float wrap = 0.20000000298023223876953125f;
-            uniform float3 specColor = float3(1.0f, 0.949999988079071044921875f, 0.89999997615814208984375f);
-            uniform float specStrength = 0.60000002384185791015625f;
-            uniform float specExponent = 64.0f;
-            uniform float rimBias = 0.0500000007450580596923828125f;
-            uniform float rimScale = 1.0f;
-            uniform float rimPower = 5.0f;
-            uniform float3 rimColor = float3(0.550000011920928955078125f, 0.699999988079071044921875f, 1.0f);
-            uniform int viewMode = 0;
 
             static float2 v_uv;
             static float4 fragColor;

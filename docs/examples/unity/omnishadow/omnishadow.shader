@@ -82,6 +82,48 @@ Shader "fxlab/omnishadow"
             #pragma fragment fxlab_frag
             #pragma target 3.5
             #include "Packages/com.unity.render-pipelines.universal/ShaderLibrary/Core.hlsl"
+            CBUFFER_START(UnityPerMaterial)
+                float atlasFactor;
+                float3 lightPos;
+                float3 fillPos;
+                float atlasFov;
+                float offsetFactor;
+                float offsetUnits;
+                float blurHalfAngle;
+                int blurTaps;
+                float blurSigma;
+                float textureAmount;
+                float textureTiles;
+                float3 floorColor;
+                float3 ceilingColor;
+                float3 wallLeftColor;
+                float3 wallRightColor;
+                float3 wallBackColor;
+                float3 wallFrontColor;
+                float3 shelfColor;
+                float3 tableColor;
+                float3 toolboxColor;
+                float exposure;
+                int indirection;
+                int pcf;
+                float shadowBias;
+                int method;
+                float shadowAmount;
+                float3 lightColor;
+                float lightIntensity;
+                float lightRange;
+                float3 fillColor;
+                float fillIntensity;
+                float3 ambient;
+                float3 characterColor;
+                int view;
+                float seamlessLookup;
+                float lampRadius;
+                int mapView;
+                int debugFace;
+                float debugRange;
+            CBUFFER_END
+
             struct fxlab_Attributes
             {
                 float4 vertex : POSITION;
@@ -102,8 +144,6 @@ Shader "fxlab/omnishadow"
                 return o;
             }
 
-            uniform float offsetFactor = 2.0f;
-            uniform float offsetUnits = 4.0f;
 
             void frag_main()
             {
@@ -127,6 +167,48 @@ Shader "fxlab/omnishadow"
             #pragma fragment fxlab_frag
             #pragma target 3.5
             #include "Packages/com.unity.render-pipelines.universal/ShaderLibrary/Core.hlsl"
+            CBUFFER_START(UnityPerMaterial)
+                float atlasFactor;
+                float3 lightPos;
+                float3 fillPos;
+                float atlasFov;
+                float offsetFactor;
+                float offsetUnits;
+                float blurHalfAngle;
+                int blurTaps;
+                float blurSigma;
+                float textureAmount;
+                float textureTiles;
+                float3 floorColor;
+                float3 ceilingColor;
+                float3 wallLeftColor;
+                float3 wallRightColor;
+                float3 wallBackColor;
+                float3 wallFrontColor;
+                float3 shelfColor;
+                float3 tableColor;
+                float3 toolboxColor;
+                float exposure;
+                int indirection;
+                int pcf;
+                float shadowBias;
+                int method;
+                float shadowAmount;
+                float3 lightColor;
+                float lightIntensity;
+                float lightRange;
+                float3 fillColor;
+                float fillIntensity;
+                float3 ambient;
+                float3 characterColor;
+                int view;
+                float seamlessLookup;
+                float lampRadius;
+                int mapView;
+                int debugFace;
+                float debugRange;
+            CBUFFER_END
+
             struct fxlab_Attributes
             {
                 float4 vertex : POSITION;
@@ -147,8 +229,6 @@ Shader "fxlab/omnishadow"
                 return o;
             }
 
-            uniform float offsetFactor = 2.0f;
-            uniform float offsetUnits = 4.0f;
 
             void frag_main()
             {
@@ -172,6 +252,48 @@ Shader "fxlab/omnishadow"
             #pragma fragment fxlab_frag
             #pragma target 3.5
             #include "Packages/com.unity.render-pipelines.universal/ShaderLibrary/Core.hlsl"
+            CBUFFER_START(UnityPerMaterial)
+                float atlasFactor;
+                float3 lightPos;
+                float3 fillPos;
+                float atlasFov;
+                float offsetFactor;
+                float offsetUnits;
+                float blurHalfAngle;
+                int blurTaps;
+                float blurSigma;
+                float textureAmount;
+                float textureTiles;
+                float3 floorColor;
+                float3 ceilingColor;
+                float3 wallLeftColor;
+                float3 wallRightColor;
+                float3 wallBackColor;
+                float3 wallFrontColor;
+                float3 shelfColor;
+                float3 tableColor;
+                float3 toolboxColor;
+                float exposure;
+                int indirection;
+                int pcf;
+                float shadowBias;
+                int method;
+                float shadowAmount;
+                float3 lightColor;
+                float lightIntensity;
+                float lightRange;
+                float3 fillColor;
+                float fillIntensity;
+                float3 ambient;
+                float3 characterColor;
+                int view;
+                float seamlessLookup;
+                float lampRadius;
+                int mapView;
+                int debugFace;
+                float debugRange;
+            CBUFFER_END
+
             struct fxlab_Attributes
             {
                 float4 vertex : POSITION;
@@ -192,8 +314,6 @@ Shader "fxlab/omnishadow"
                 return o;
             }
 
-            uniform float offsetFactor = 2.0f;
-            uniform float offsetUnits = 4.0f;
 
             void frag_main()
             {
@@ -217,6 +337,48 @@ Shader "fxlab/omnishadow"
             #pragma fragment fxlab_frag
             #pragma target 3.5
             #include "Packages/com.unity.render-pipelines.universal/ShaderLibrary/Core.hlsl"
+            CBUFFER_START(UnityPerMaterial)
+                float atlasFactor;
+                float3 lightPos;
+                float3 fillPos;
+                float atlasFov;
+                float offsetFactor;
+                float offsetUnits;
+                float blurHalfAngle;
+                int blurTaps;
+                float blurSigma;
+                float textureAmount;
+                float textureTiles;
+                float3 floorColor;
+                float3 ceilingColor;
+                float3 wallLeftColor;
+                float3 wallRightColor;
+                float3 wallBackColor;
+                float3 wallFrontColor;
+                float3 shelfColor;
+                float3 tableColor;
+                float3 toolboxColor;
+                float exposure;
+                int indirection;
+                int pcf;
+                float shadowBias;
+                int method;
+                float shadowAmount;
+                float3 lightColor;
+                float lightIntensity;
+                float lightRange;
+                float3 fillColor;
+                float fillIntensity;
+                float3 ambient;
+                float3 characterColor;
+                int view;
+                float seamlessLookup;
+                float lampRadius;
+                int mapView;
+                int debugFace;
+                float debugRange;
+            CBUFFER_END
+
             struct fxlab_Attributes
             {
                 float4 vertex : POSITION;
@@ -237,8 +399,6 @@ Shader "fxlab/omnishadow"
                 return o;
             }
 
-            uniform float offsetFactor = 2.0f;
-            uniform float offsetUnits = 4.0f;
 
             void frag_main()
             {
@@ -262,6 +422,48 @@ Shader "fxlab/omnishadow"
             #pragma fragment fxlab_frag
             #pragma target 3.5
             #include "Packages/com.unity.render-pipelines.universal/ShaderLibrary/Core.hlsl"
+            CBUFFER_START(UnityPerMaterial)
+                float atlasFactor;
+                float3 lightPos;
+                float3 fillPos;
+                float atlasFov;
+                float offsetFactor;
+                float offsetUnits;
+                float blurHalfAngle;
+                int blurTaps;
+                float blurSigma;
+                float textureAmount;
+                float textureTiles;
+                float3 floorColor;
+                float3 ceilingColor;
+                float3 wallLeftColor;
+                float3 wallRightColor;
+                float3 wallBackColor;
+                float3 wallFrontColor;
+                float3 shelfColor;
+                float3 tableColor;
+                float3 toolboxColor;
+                float exposure;
+                int indirection;
+                int pcf;
+                float shadowBias;
+                int method;
+                float shadowAmount;
+                float3 lightColor;
+                float lightIntensity;
+                float lightRange;
+                float3 fillColor;
+                float fillIntensity;
+                float3 ambient;
+                float3 characterColor;
+                int view;
+                float seamlessLookup;
+                float lampRadius;
+                int mapView;
+                int debugFace;
+                float debugRange;
+            CBUFFER_END
+
             struct fxlab_Attributes
             {
                 float4 vertex : POSITION;
@@ -282,8 +484,6 @@ Shader "fxlab/omnishadow"
                 return o;
             }
 
-            uniform float offsetFactor = 2.0f;
-            uniform float offsetUnits = 4.0f;
 
             void frag_main()
             {
@@ -307,6 +507,48 @@ Shader "fxlab/omnishadow"
             #pragma fragment fxlab_frag
             #pragma target 3.5
             #include "Packages/com.unity.render-pipelines.universal/ShaderLibrary/Core.hlsl"
+            CBUFFER_START(UnityPerMaterial)
+                float atlasFactor;
+                float3 lightPos;
+                float3 fillPos;
+                float atlasFov;
+                float offsetFactor;
+                float offsetUnits;
+                float blurHalfAngle;
+                int blurTaps;
+                float blurSigma;
+                float textureAmount;
+                float textureTiles;
+                float3 floorColor;
+                float3 ceilingColor;
+                float3 wallLeftColor;
+                float3 wallRightColor;
+                float3 wallBackColor;
+                float3 wallFrontColor;
+                float3 shelfColor;
+                float3 tableColor;
+                float3 toolboxColor;
+                float exposure;
+                int indirection;
+                int pcf;
+                float shadowBias;
+                int method;
+                float shadowAmount;
+                float3 lightColor;
+                float lightIntensity;
+                float lightRange;
+                float3 fillColor;
+                float fillIntensity;
+                float3 ambient;
+                float3 characterColor;
+                int view;
+                float seamlessLookup;
+                float lampRadius;
+                int mapView;
+                int debugFace;
+                float debugRange;
+            CBUFFER_END
+
             struct fxlab_Attributes
             {
                 float4 vertex : POSITION;
@@ -327,8 +569,6 @@ Shader "fxlab/omnishadow"
                 return o;
             }
 
-            uniform float offsetFactor = 2.0f;
-            uniform float offsetUnits = 4.0f;
 
             void frag_main()
             {
@@ -352,6 +592,48 @@ Shader "fxlab/omnishadow"
             #pragma fragment fxlab_frag
             #pragma target 3.5
             #include "Packages/com.unity.render-pipelines.universal/ShaderLibrary/Core.hlsl"
+            CBUFFER_START(UnityPerMaterial)
+                float atlasFactor;
+                float3 lightPos;
+                float3 fillPos;
+                float atlasFov;
+                float offsetFactor;
+                float offsetUnits;
+                float blurHalfAngle;
+                int blurTaps;
+                float blurSigma;
+                float textureAmount;
+                float textureTiles;
+                float3 floorColor;
+                float3 ceilingColor;
+                float3 wallLeftColor;
+                float3 wallRightColor;
+                float3 wallBackColor;
+                float3 wallFrontColor;
+                float3 shelfColor;
+                float3 tableColor;
+                float3 toolboxColor;
+                float exposure;
+                int indirection;
+                int pcf;
+                float shadowBias;
+                int method;
+                float shadowAmount;
+                float3 lightColor;
+                float lightIntensity;
+                float lightRange;
+                float3 fillColor;
+                float fillIntensity;
+                float3 ambient;
+                float3 characterColor;
+                int view;
+                float seamlessLookup;
+                float lampRadius;
+                int mapView;
+                int debugFace;
+                float debugRange;
+            CBUFFER_END
+
             struct fxlab_Attributes
             {
                 float4 vertex : POSITION;
@@ -374,7 +656,6 @@ Shader "fxlab/omnishadow"
 
             #define u_texelSize ((1.0 / _ScreenParams.xy))
             uniform int u_face;
-            uniform float atlasFactor = 0.989000022411346435546875f;
 
             static float4 gl_FragCoord;
             static float4 out32;
@@ -432,6 +713,48 @@ Shader "fxlab/omnishadow"
             #pragma fragment fxlab_frag
             #pragma target 3.5
             #include "Packages/com.unity.render-pipelines.universal/ShaderLibrary/Core.hlsl"
+            CBUFFER_START(UnityPerMaterial)
+                float atlasFactor;
+                float3 lightPos;
+                float3 fillPos;
+                float atlasFov;
+                float offsetFactor;
+                float offsetUnits;
+                float blurHalfAngle;
+                int blurTaps;
+                float blurSigma;
+                float textureAmount;
+                float textureTiles;
+                float3 floorColor;
+                float3 ceilingColor;
+                float3 wallLeftColor;
+                float3 wallRightColor;
+                float3 wallBackColor;
+                float3 wallFrontColor;
+                float3 shelfColor;
+                float3 tableColor;
+                float3 toolboxColor;
+                float exposure;
+                int indirection;
+                int pcf;
+                float shadowBias;
+                int method;
+                float shadowAmount;
+                float3 lightColor;
+                float lightIntensity;
+                float lightRange;
+                float3 fillColor;
+                float fillIntensity;
+                float3 ambient;
+                float3 characterColor;
+                int view;
+                float seamlessLookup;
+                float lampRadius;
+                int mapView;
+                int debugFace;
+                float debugRange;
+            CBUFFER_END
+
             struct fxlab_Attributes
             {
                 float4 vertex : POSITION;
@@ -452,8 +775,6 @@ Shader "fxlab/omnishadow"
                 return o;
             }
 
-            uniform float offsetFactor = 2.0f;
-            uniform float offsetUnits = 4.0f;
 
             void frag_main()
             {
@@ -477,6 +798,48 @@ Shader "fxlab/omnishadow"
             #pragma fragment fxlab_frag
             #pragma target 3.5
             #include "Packages/com.unity.render-pipelines.universal/ShaderLibrary/Core.hlsl"
+            CBUFFER_START(UnityPerMaterial)
+                float atlasFactor;
+                float3 lightPos;
+                float3 fillPos;
+                float atlasFov;
+                float offsetFactor;
+                float offsetUnits;
+                float blurHalfAngle;
+                int blurTaps;
+                float blurSigma;
+                float textureAmount;
+                float textureTiles;
+                float3 floorColor;
+                float3 ceilingColor;
+                float3 wallLeftColor;
+                float3 wallRightColor;
+                float3 wallBackColor;
+                float3 wallFrontColor;
+                float3 shelfColor;
+                float3 tableColor;
+                float3 toolboxColor;
+                float exposure;
+                int indirection;
+                int pcf;
+                float shadowBias;
+                int method;
+                float shadowAmount;
+                float3 lightColor;
+                float lightIntensity;
+                float lightRange;
+                float3 fillColor;
+                float fillIntensity;
+                float3 ambient;
+                float3 characterColor;
+                int view;
+                float seamlessLookup;
+                float lampRadius;
+                int mapView;
+                int debugFace;
+                float debugRange;
+            CBUFFER_END
+
             struct fxlab_Attributes
             {
                 float4 vertex : POSITION;
@@ -497,8 +860,6 @@ Shader "fxlab/omnishadow"
                 return o;
             }
 
-            uniform float offsetFactor = 2.0f;
-            uniform float offsetUnits = 4.0f;
 
             void frag_main()
             {
@@ -522,6 +883,48 @@ Shader "fxlab/omnishadow"
             #pragma fragment fxlab_frag
             #pragma target 3.5
             #include "Packages/com.unity.render-pipelines.universal/ShaderLibrary/Core.hlsl"
+            CBUFFER_START(UnityPerMaterial)
+                float atlasFactor;
+                float3 lightPos;
+                float3 fillPos;
+                float atlasFov;
+                float offsetFactor;
+                float offsetUnits;
+                float blurHalfAngle;
+                int blurTaps;
+                float blurSigma;
+                float textureAmount;
+                float textureTiles;
+                float3 floorColor;
+                float3 ceilingColor;
+                float3 wallLeftColor;
+                float3 wallRightColor;
+                float3 wallBackColor;
+                float3 wallFrontColor;
+                float3 shelfColor;
+                float3 tableColor;
+                float3 toolboxColor;
+                float exposure;
+                int indirection;
+                int pcf;
+                float shadowBias;
+                int method;
+                float shadowAmount;
+                float3 lightColor;
+                float lightIntensity;
+                float lightRange;
+                float3 fillColor;
+                float fillIntensity;
+                float3 ambient;
+                float3 characterColor;
+                int view;
+                float seamlessLookup;
+                float lampRadius;
+                int mapView;
+                int debugFace;
+                float debugRange;
+            CBUFFER_END
+
             struct fxlab_Attributes
             {
                 float4 vertex : POSITION;
@@ -542,8 +945,6 @@ Shader "fxlab/omnishadow"
                 return o;
             }
 
-            uniform float offsetFactor = 2.0f;
-            uniform float offsetUnits = 4.0f;
 
             void frag_main()
             {
@@ -567,6 +968,48 @@ Shader "fxlab/omnishadow"
             #pragma fragment fxlab_frag
             #pragma target 3.5
             #include "Packages/com.unity.render-pipelines.universal/ShaderLibrary/Core.hlsl"
+            CBUFFER_START(UnityPerMaterial)
+                float atlasFactor;
+                float3 lightPos;
+                float3 fillPos;
+                float atlasFov;
+                float offsetFactor;
+                float offsetUnits;
+                float blurHalfAngle;
+                int blurTaps;
+                float blurSigma;
+                float textureAmount;
+                float textureTiles;
+                float3 floorColor;
+                float3 ceilingColor;
+                float3 wallLeftColor;
+                float3 wallRightColor;
+                float3 wallBackColor;
+                float3 wallFrontColor;
+                float3 shelfColor;
+                float3 tableColor;
+                float3 toolboxColor;
+                float exposure;
+                int indirection;
+                int pcf;
+                float shadowBias;
+                int method;
+                float shadowAmount;
+                float3 lightColor;
+                float lightIntensity;
+                float lightRange;
+                float3 fillColor;
+                float fillIntensity;
+                float3 ambient;
+                float3 characterColor;
+                int view;
+                float seamlessLookup;
+                float lampRadius;
+                int mapView;
+                int debugFace;
+                float debugRange;
+            CBUFFER_END
+
             struct fxlab_Attributes
             {
                 float4 vertex : POSITION;
@@ -587,8 +1030,6 @@ Shader "fxlab/omnishadow"
                 return o;
             }
 
-            uniform float offsetFactor = 2.0f;
-            uniform float offsetUnits = 4.0f;
 
             void frag_main()
             {
@@ -612,6 +1053,48 @@ Shader "fxlab/omnishadow"
             #pragma fragment fxlab_frag
             #pragma target 3.5
             #include "Packages/com.unity.render-pipelines.universal/ShaderLibrary/Core.hlsl"
+            CBUFFER_START(UnityPerMaterial)
+                float atlasFactor;
+                float3 lightPos;
+                float3 fillPos;
+                float atlasFov;
+                float offsetFactor;
+                float offsetUnits;
+                float blurHalfAngle;
+                int blurTaps;
+                float blurSigma;
+                float textureAmount;
+                float textureTiles;
+                float3 floorColor;
+                float3 ceilingColor;
+                float3 wallLeftColor;
+                float3 wallRightColor;
+                float3 wallBackColor;
+                float3 wallFrontColor;
+                float3 shelfColor;
+                float3 tableColor;
+                float3 toolboxColor;
+                float exposure;
+                int indirection;
+                int pcf;
+                float shadowBias;
+                int method;
+                float shadowAmount;
+                float3 lightColor;
+                float lightIntensity;
+                float lightRange;
+                float3 fillColor;
+                float fillIntensity;
+                float3 ambient;
+                float3 characterColor;
+                int view;
+                float seamlessLookup;
+                float lampRadius;
+                int mapView;
+                int debugFace;
+                float debugRange;
+            CBUFFER_END
+
             struct fxlab_Attributes
             {
                 float4 vertex : POSITION;
@@ -632,8 +1115,6 @@ Shader "fxlab/omnishadow"
                 return o;
             }
 
-            uniform float offsetFactor = 2.0f;
-            uniform float offsetUnits = 4.0f;
 
             void frag_main()
             {
@@ -657,6 +1138,48 @@ Shader "fxlab/omnishadow"
             #pragma fragment fxlab_frag
             #pragma target 3.5
             #include "Packages/com.unity.render-pipelines.universal/ShaderLibrary/Core.hlsl"
+            CBUFFER_START(UnityPerMaterial)
+                float atlasFactor;
+                float3 lightPos;
+                float3 fillPos;
+                float atlasFov;
+                float offsetFactor;
+                float offsetUnits;
+                float blurHalfAngle;
+                int blurTaps;
+                float blurSigma;
+                float textureAmount;
+                float textureTiles;
+                float3 floorColor;
+                float3 ceilingColor;
+                float3 wallLeftColor;
+                float3 wallRightColor;
+                float3 wallBackColor;
+                float3 wallFrontColor;
+                float3 shelfColor;
+                float3 tableColor;
+                float3 toolboxColor;
+                float exposure;
+                int indirection;
+                int pcf;
+                float shadowBias;
+                int method;
+                float shadowAmount;
+                float3 lightColor;
+                float lightIntensity;
+                float lightRange;
+                float3 fillColor;
+                float fillIntensity;
+                float3 ambient;
+                float3 characterColor;
+                int view;
+                float seamlessLookup;
+                float lampRadius;
+                int mapView;
+                int debugFace;
+                float debugRange;
+            CBUFFER_END
+
             struct fxlab_Attributes
             {
                 float4 vertex : POSITION;
@@ -677,8 +1200,6 @@ Shader "fxlab/omnishadow"
                 return o;
             }
 
-            uniform float offsetFactor = 2.0f;
-            uniform float offsetUnits = 4.0f;
 
             void frag_main()
             {
@@ -702,6 +1223,48 @@ Shader "fxlab/omnishadow"
             #pragma fragment fxlab_frag
             #pragma target 3.5
             #include "Packages/com.unity.render-pipelines.universal/ShaderLibrary/Core.hlsl"
+            CBUFFER_START(UnityPerMaterial)
+                float atlasFactor;
+                float3 lightPos;
+                float3 fillPos;
+                float atlasFov;
+                float offsetFactor;
+                float offsetUnits;
+                float blurHalfAngle;
+                int blurTaps;
+                float blurSigma;
+                float textureAmount;
+                float textureTiles;
+                float3 floorColor;
+                float3 ceilingColor;
+                float3 wallLeftColor;
+                float3 wallRightColor;
+                float3 wallBackColor;
+                float3 wallFrontColor;
+                float3 shelfColor;
+                float3 tableColor;
+                float3 toolboxColor;
+                float exposure;
+                int indirection;
+                int pcf;
+                float shadowBias;
+                int method;
+                float shadowAmount;
+                float3 lightColor;
+                float lightIntensity;
+                float lightRange;
+                float3 fillColor;
+                float fillIntensity;
+                float3 ambient;
+                float3 characterColor;
+                int view;
+                float seamlessLookup;
+                float lampRadius;
+                int mapView;
+                int debugFace;
+                float debugRange;
+            CBUFFER_END
+
             struct fxlab_Attributes
             {
                 float4 vertex : POSITION;
@@ -722,8 +1285,6 @@ Shader "fxlab/omnishadow"
                 return o;
             }
 
-            uniform float offsetFactor = 2.0f;
-            uniform float offsetUnits = 4.0f;
 
             void frag_main()
             {
@@ -747,6 +1308,48 @@ Shader "fxlab/omnishadow"
             #pragma fragment fxlab_frag
             #pragma target 3.5
             #include "Packages/com.unity.render-pipelines.universal/ShaderLibrary/Core.hlsl"
+            CBUFFER_START(UnityPerMaterial)
+                float atlasFactor;
+                float3 lightPos;
+                float3 fillPos;
+                float atlasFov;
+                float offsetFactor;
+                float offsetUnits;
+                float blurHalfAngle;
+                int blurTaps;
+                float blurSigma;
+                float textureAmount;
+                float textureTiles;
+                float3 floorColor;
+                float3 ceilingColor;
+                float3 wallLeftColor;
+                float3 wallRightColor;
+                float3 wallBackColor;
+                float3 wallFrontColor;
+                float3 shelfColor;
+                float3 tableColor;
+                float3 toolboxColor;
+                float exposure;
+                int indirection;
+                int pcf;
+                float shadowBias;
+                int method;
+                float shadowAmount;
+                float3 lightColor;
+                float lightIntensity;
+                float lightRange;
+                float3 fillColor;
+                float fillIntensity;
+                float3 ambient;
+                float3 characterColor;
+                int view;
+                float seamlessLookup;
+                float lampRadius;
+                int mapView;
+                int debugFace;
+                float debugRange;
+            CBUFFER_END
+
             struct fxlab_Attributes
             {
                 float4 vertex : POSITION;
@@ -767,8 +1370,6 @@ Shader "fxlab/omnishadow"
                 return o;
             }
 
-            uniform float offsetFactor = 2.0f;
-            uniform float offsetUnits = 4.0f;
 
             void frag_main()
             {
@@ -792,6 +1393,48 @@ Shader "fxlab/omnishadow"
             #pragma fragment fxlab_frag
             #pragma target 3.5
             #include "Packages/com.unity.render-pipelines.universal/ShaderLibrary/Core.hlsl"
+            CBUFFER_START(UnityPerMaterial)
+                float atlasFactor;
+                float3 lightPos;
+                float3 fillPos;
+                float atlasFov;
+                float offsetFactor;
+                float offsetUnits;
+                float blurHalfAngle;
+                int blurTaps;
+                float blurSigma;
+                float textureAmount;
+                float textureTiles;
+                float3 floorColor;
+                float3 ceilingColor;
+                float3 wallLeftColor;
+                float3 wallRightColor;
+                float3 wallBackColor;
+                float3 wallFrontColor;
+                float3 shelfColor;
+                float3 tableColor;
+                float3 toolboxColor;
+                float exposure;
+                int indirection;
+                int pcf;
+                float shadowBias;
+                int method;
+                float shadowAmount;
+                float3 lightColor;
+                float lightIntensity;
+                float lightRange;
+                float3 fillColor;
+                float fillIntensity;
+                float3 ambient;
+                float3 characterColor;
+                int view;
+                float seamlessLookup;
+                float lampRadius;
+                int mapView;
+                int debugFace;
+                float debugRange;
+            CBUFFER_END
+
             struct fxlab_Attributes
             {
                 float4 vertex : POSITION;
@@ -845,6 +1488,48 @@ Shader "fxlab/omnishadow"
             #pragma fragment fxlab_frag
             #pragma target 3.5
             #include "Packages/com.unity.render-pipelines.universal/ShaderLibrary/Core.hlsl"
+            CBUFFER_START(UnityPerMaterial)
+                float atlasFactor;
+                float3 lightPos;
+                float3 fillPos;
+                float atlasFov;
+                float offsetFactor;
+                float offsetUnits;
+                float blurHalfAngle;
+                int blurTaps;
+                float blurSigma;
+                float textureAmount;
+                float textureTiles;
+                float3 floorColor;
+                float3 ceilingColor;
+                float3 wallLeftColor;
+                float3 wallRightColor;
+                float3 wallBackColor;
+                float3 wallFrontColor;
+                float3 shelfColor;
+                float3 tableColor;
+                float3 toolboxColor;
+                float exposure;
+                int indirection;
+                int pcf;
+                float shadowBias;
+                int method;
+                float shadowAmount;
+                float3 lightColor;
+                float lightIntensity;
+                float lightRange;
+                float3 fillColor;
+                float fillIntensity;
+                float3 ambient;
+                float3 characterColor;
+                int view;
+                float seamlessLookup;
+                float lampRadius;
+                int mapView;
+                int debugFace;
+                float debugRange;
+            CBUFFER_END
+
             struct fxlab_Attributes
             {
                 float4 vertex : POSITION;
@@ -869,9 +1554,6 @@ Shader "fxlab/omnishadow"
             #define u_texelSize ((1.0 / _ScreenParams.xy))
             TextureCube<float4> u_source;
             SamplerState sampler_u_source;
-            uniform float blurHalfAngle = 30.0f;
-            uniform int blurTaps = 21;
-            uniform float blurSigma = 0.5f;
 
             static float4 gl_FragCoord;
             static float4 fragColor;
@@ -999,6 +1681,48 @@ Shader "fxlab/omnishadow"
             #pragma fragment fxlab_frag
             #pragma target 3.5
             #include "Packages/com.unity.render-pipelines.universal/ShaderLibrary/Core.hlsl"
+            CBUFFER_START(UnityPerMaterial)
+                float atlasFactor;
+                float3 lightPos;
+                float3 fillPos;
+                float atlasFov;
+                float offsetFactor;
+                float offsetUnits;
+                float blurHalfAngle;
+                int blurTaps;
+                float blurSigma;
+                float textureAmount;
+                float textureTiles;
+                float3 floorColor;
+                float3 ceilingColor;
+                float3 wallLeftColor;
+                float3 wallRightColor;
+                float3 wallBackColor;
+                float3 wallFrontColor;
+                float3 shelfColor;
+                float3 tableColor;
+                float3 toolboxColor;
+                float exposure;
+                int indirection;
+                int pcf;
+                float shadowBias;
+                int method;
+                float shadowAmount;
+                float3 lightColor;
+                float lightIntensity;
+                float lightRange;
+                float3 fillColor;
+                float fillIntensity;
+                float3 ambient;
+                float3 characterColor;
+                int view;
+                float seamlessLookup;
+                float lampRadius;
+                int mapView;
+                int debugFace;
+                float debugRange;
+            CBUFFER_END
+
             struct fxlab_Attributes
             {
                 float4 vertex : POSITION;
@@ -1023,9 +1747,6 @@ Shader "fxlab/omnishadow"
             #define u_texelSize ((1.0 / _ScreenParams.xy))
             TextureCube<float4> u_source;
             SamplerState sampler_u_source;
-            uniform float blurHalfAngle = 30.0f;
-            uniform int blurTaps = 21;
-            uniform float blurSigma = 0.5f;
 
             static float4 gl_FragCoord;
             static float4 fragColor;
@@ -1153,6 +1874,48 @@ Shader "fxlab/omnishadow"
             #pragma fragment fxlab_frag
             #pragma target 3.5
             #include "Packages/com.unity.render-pipelines.universal/ShaderLibrary/Core.hlsl"
+            CBUFFER_START(UnityPerMaterial)
+                float atlasFactor;
+                float3 lightPos;
+                float3 fillPos;
+                float atlasFov;
+                float offsetFactor;
+                float offsetUnits;
+                float blurHalfAngle;
+                int blurTaps;
+                float blurSigma;
+                float textureAmount;
+                float textureTiles;
+                float3 floorColor;
+                float3 ceilingColor;
+                float3 wallLeftColor;
+                float3 wallRightColor;
+                float3 wallBackColor;
+                float3 wallFrontColor;
+                float3 shelfColor;
+                float3 tableColor;
+                float3 toolboxColor;
+                float exposure;
+                int indirection;
+                int pcf;
+                float shadowBias;
+                int method;
+                float shadowAmount;
+                float3 lightColor;
+                float lightIntensity;
+                float lightRange;
+                float3 fillColor;
+                float fillIntensity;
+                float3 ambient;
+                float3 characterColor;
+                int view;
+                float seamlessLookup;
+                float lampRadius;
+                int mapView;
+                int debugFace;
+                float debugRange;
+            CBUFFER_END
+
             struct fxlab_Attributes
             {
                 float4 vertex : POSITION;
@@ -1177,9 +1940,6 @@ Shader "fxlab/omnishadow"
             #define u_texelSize ((1.0 / _ScreenParams.xy))
             TextureCube<float4> u_source;
             SamplerState sampler_u_source;
-            uniform float blurHalfAngle = 30.0f;
-            uniform int blurTaps = 21;
-            uniform float blurSigma = 0.5f;
 
             static float4 gl_FragCoord;
             static float4 fragColor;
@@ -1307,6 +2067,48 @@ Shader "fxlab/omnishadow"
             #pragma fragment fxlab_frag
             #pragma target 3.5
             #include "Packages/com.unity.render-pipelines.universal/ShaderLibrary/Core.hlsl"
+            CBUFFER_START(UnityPerMaterial)
+                float atlasFactor;
+                float3 lightPos;
+                float3 fillPos;
+                float atlasFov;
+                float offsetFactor;
+                float offsetUnits;
+                float blurHalfAngle;
+                int blurTaps;
+                float blurSigma;
+                float textureAmount;
+                float textureTiles;
+                float3 floorColor;
+                float3 ceilingColor;
+                float3 wallLeftColor;
+                float3 wallRightColor;
+                float3 wallBackColor;
+                float3 wallFrontColor;
+                float3 shelfColor;
+                float3 tableColor;
+                float3 toolboxColor;
+                float exposure;
+                int indirection;
+                int pcf;
+                float shadowBias;
+                int method;
+                float shadowAmount;
+                float3 lightColor;
+                float lightIntensity;
+                float lightRange;
+                float3 fillColor;
+                float fillIntensity;
+                float3 ambient;
+                float3 characterColor;
+                int view;
+                float seamlessLookup;
+                float lampRadius;
+                int mapView;
+                int debugFace;
+                float debugRange;
+            CBUFFER_END
+
             struct fxlab_Attributes
             {
                 float4 vertex : POSITION;
@@ -1333,29 +2135,12 @@ Shader "fxlab/omnishadow"
                 return o;
             }
 
-            uniform float3 floorColor = float3(0.300000011920928955078125f, 0.2199999988079071044921875f, 0.20000000298023223876953125f);
-            uniform float3 ceilingColor = float3(0.699999988079071044921875f, 0.699999988079071044921875f, 0.660000026226043701171875f);
-            uniform float3 wallLeftColor = float3(0.14000000059604644775390625f, 0.4799999892711639404296875f, 0.180000007152557373046875f);
-            uniform float3 wallRightColor = float3(0.7200000286102294921875f, 0.62000000476837158203125f, 0.4600000083446502685546875f);
-            uniform float3 wallBackColor = float3(0.2199999988079071044921875f, 0.319999992847442626953125f, 0.62000000476837158203125f);
-            uniform float3 wallFrontColor = float3(0.660000026226043701171875f, 0.60000002384185791015625f, 0.5f);
-            uniform float3 shelfColor = float3(0.5f, 0.300000011920928955078125f, 0.14000000059604644775390625f);
-            uniform float3 tableColor = float3(0.85000002384185791015625f, 0.62000000476837158203125f, 0.119999997317790985107421875f);
-            uniform float3 toolboxColor = float3(0.85000002384185791015625f, 0.039999999105930328369140625f, 0.0199999995529651641845703125f);
             Texture2D<float4> diffuseMap;
             SamplerState sampler_diffuseMap;
-            uniform float textureTiles = 3.0f;
-            uniform float textureAmount = 0.3499999940395355224609375f;
-            uniform float exposure = 1.0f;
-            uniform int indirection = 0;
-            uniform float atlasFactor = 0.989000022411346435546875f;
             TextureCube<float4> u_ind32;
             SamplerState sampler_u_ind32;
             TextureCube<float4> u_ind16;
             SamplerState sampler_u_ind16;
-            uniform float shadowBias = 1.9999999494757503271102905273438e-05f;
-            uniform int pcf = 1;
-            uniform int method = 0;
             TextureCube<float4> u_cube;
             SamplerComparisonState sampler_u_cube;
             TextureCube<float4> u_soft;
@@ -1366,19 +2151,7 @@ Shader "fxlab/omnishadow"
             SamplerComparisonState sampler_u_fillCube;
             Texture2D<float4> u_fillAtlas;
             SamplerState sampler_u_fillAtlas;
-            uniform float lightRange = 3.0f;
             uniform int u_meshIndex;
-            uniform float3 characterColor = float3(0.62000000476837158203125f, 0.60000002384185791015625f, 0.579999983310699462890625f);
-            uniform float3 lightPos = float3(0.89999997615814208984375f, 2.099999904632568359375f, 1.10000002384185791015625f);
-            uniform float shadowAmount = 1.0f;
-            uniform float3 fillPos = float3(-1.5f, 2.2999999523162841796875f, -1.89999997615814208984375f);
-            uniform float3 ambient = float3(0.0599999986588954925537109375f, 0.0599999986588954925537109375f, 0.070000000298023223876953125f);
-            uniform float3 lightColor = float3(1.0f, 0.87999999523162841796875f, 0.7200000286102294921875f);
-            uniform float lightIntensity = 3.0f;
-            uniform float3 fillColor = float3(0.62000000476837158203125f, 0.7400000095367431640625f, 1.0f);
-            uniform float fillIntensity = 1.0f;
-            uniform int view = 0;
-            uniform float seamlessLookup = 0.0;
 
             static float3 v_normal;
             static float2 v_uv;
@@ -1788,6 +2561,48 @@ Shader "fxlab/omnishadow"
             #pragma fragment fxlab_frag
             #pragma target 3.5
             #include "Packages/com.unity.render-pipelines.universal/ShaderLibrary/Core.hlsl"
+            CBUFFER_START(UnityPerMaterial)
+                float atlasFactor;
+                float3 lightPos;
+                float3 fillPos;
+                float atlasFov;
+                float offsetFactor;
+                float offsetUnits;
+                float blurHalfAngle;
+                int blurTaps;
+                float blurSigma;
+                float textureAmount;
+                float textureTiles;
+                float3 floorColor;
+                float3 ceilingColor;
+                float3 wallLeftColor;
+                float3 wallRightColor;
+                float3 wallBackColor;
+                float3 wallFrontColor;
+                float3 shelfColor;
+                float3 tableColor;
+                float3 toolboxColor;
+                float exposure;
+                int indirection;
+                int pcf;
+                float shadowBias;
+                int method;
+                float shadowAmount;
+                float3 lightColor;
+                float lightIntensity;
+                float lightRange;
+                float3 fillColor;
+                float fillIntensity;
+                float3 ambient;
+                float3 characterColor;
+                int view;
+                float seamlessLookup;
+                float lampRadius;
+                int mapView;
+                int debugFace;
+                float debugRange;
+            CBUFFER_END
+
             struct fxlab_Attributes
             {
                 float4 vertex : POSITION;
@@ -1808,8 +2623,6 @@ Shader "fxlab/omnishadow"
                 return o;
             }
 
-            uniform float3 lightColor = float3(1.0f, 0.87999999523162841796875f, 0.7200000286102294921875f);
-            uniform float3 fillColor = float3(0.62000000476837158203125f, 0.7400000095367431640625f, 1.0f);
 
             static float4 fragColor;
 
@@ -1844,6 +2657,48 @@ Shader "fxlab/omnishadow"
             #pragma fragment fxlab_frag
             #pragma target 3.5
             #include "Packages/com.unity.render-pipelines.universal/ShaderLibrary/Core.hlsl"
+            CBUFFER_START(UnityPerMaterial)
+                float atlasFactor;
+                float3 lightPos;
+                float3 fillPos;
+                float atlasFov;
+                float offsetFactor;
+                float offsetUnits;
+                float blurHalfAngle;
+                int blurTaps;
+                float blurSigma;
+                float textureAmount;
+                float textureTiles;
+                float3 floorColor;
+                float3 ceilingColor;
+                float3 wallLeftColor;
+                float3 wallRightColor;
+                float3 wallBackColor;
+                float3 wallFrontColor;
+                float3 shelfColor;
+                float3 tableColor;
+                float3 toolboxColor;
+                float exposure;
+                int indirection;
+                int pcf;
+                float shadowBias;
+                int method;
+                float shadowAmount;
+                float3 lightColor;
+                float lightIntensity;
+                float lightRange;
+                float3 fillColor;
+                float fillIntensity;
+                float3 ambient;
+                float3 characterColor;
+                int view;
+                float seamlessLookup;
+                float lampRadius;
+                int mapView;
+                int debugFace;
+                float debugRange;
+            CBUFFER_END
+
             struct fxlab_Attributes
             {
                 float4 vertex : POSITION;
@@ -1864,8 +2719,6 @@ Shader "fxlab/omnishadow"
                 return o;
             }
 
-            uniform float3 fillColor = float3(0.62000000476837158203125f, 0.7400000095367431640625f, 1.0f);
-            uniform float3 lightColor = float3(1.0f, 0.87999999523162841796875f, 0.7200000286102294921875f);
 
             static float4 fragColor;
 
@@ -1900,6 +2753,48 @@ Shader "fxlab/omnishadow"
             #pragma fragment fxlab_frag
             #pragma target 3.5
             #include "Packages/com.unity.render-pipelines.universal/ShaderLibrary/Core.hlsl"
+            CBUFFER_START(UnityPerMaterial)
+                float atlasFactor;
+                float3 lightPos;
+                float3 fillPos;
+                float atlasFov;
+                float offsetFactor;
+                float offsetUnits;
+                float blurHalfAngle;
+                int blurTaps;
+                float blurSigma;
+                float textureAmount;
+                float textureTiles;
+                float3 floorColor;
+                float3 ceilingColor;
+                float3 wallLeftColor;
+                float3 wallRightColor;
+                float3 wallBackColor;
+                float3 wallFrontColor;
+                float3 shelfColor;
+                float3 tableColor;
+                float3 toolboxColor;
+                float exposure;
+                int indirection;
+                int pcf;
+                float shadowBias;
+                int method;
+                float shadowAmount;
+                float3 lightColor;
+                float lightIntensity;
+                float lightRange;
+                float3 fillColor;
+                float fillIntensity;
+                float3 ambient;
+                float3 characterColor;
+                int view;
+                float seamlessLookup;
+                float lampRadius;
+                int mapView;
+                int debugFace;
+                float debugRange;
+            CBUFFER_END
+
             struct fxlab_Attributes
             {
                 float4 vertex : POSITION;
@@ -1922,14 +2817,10 @@ Shader "fxlab/omnishadow"
                 return o;
             }
 
-            uniform int mapView = 0;
-            uniform int debugFace = 0;
             TextureCube<float4> u_ind32;
             SamplerState sampler_u_ind32;
             Texture2D<float4> u_atlas;
             SamplerState sampler_u_atlas;
-            uniform float debugRange = 5.0f;
-            uniform float atlasFactor = 0.989000022411346435546875f;
 
             static float2 v_uv;
             static float4 fragColor;
@@ -2050,6 +2941,48 @@ Shader "fxlab/omnishadow"
             #pragma fragment fxlab_frag
             #pragma target 3.5
             #include "UnityCG.cginc"
+            CBUFFER_START(UnityPerMaterial)
+                float atlasFactor;
+                float3 lightPos;
+                float3 fillPos;
+                float atlasFov;
+                float offsetFactor;
+                float offsetUnits;
+                float blurHalfAngle;
+                int blurTaps;
+                float blurSigma;
+                float textureAmount;
+                float textureTiles;
+                float3 floorColor;
+                float3 ceilingColor;
+                float3 wallLeftColor;
+                float3 wallRightColor;
+                float3 wallBackColor;
+                float3 wallFrontColor;
+                float3 shelfColor;
+                float3 tableColor;
+                float3 toolboxColor;
+                float exposure;
+                int indirection;
+                int pcf;
+                float shadowBias;
+                int method;
+                float shadowAmount;
+                float3 lightColor;
+                float lightIntensity;
+                float lightRange;
+                float3 fillColor;
+                float fillIntensity;
+                float3 ambient;
+                float3 characterColor;
+                int view;
+                float seamlessLookup;
+                float lampRadius;
+                int mapView;
+                int debugFace;
+                float debugRange;
+            CBUFFER_END
+
             struct fxlab_Attributes
             {
                 float4 vertex : POSITION;
@@ -2070,8 +3003,6 @@ Shader "fxlab/omnishadow"
                 return o;
             }
 
-            uniform float offsetFactor = 2.0f;
-            uniform float offsetUnits = 4.0f;
 
             void frag_main()
             {
@@ -2095,6 +3026,48 @@ Shader "fxlab/omnishadow"
             #pragma fragment fxlab_frag
             #pragma target 3.5
             #include "UnityCG.cginc"
+            CBUFFER_START(UnityPerMaterial)
+                float atlasFactor;
+                float3 lightPos;
+                float3 fillPos;
+                float atlasFov;
+                float offsetFactor;
+                float offsetUnits;
+                float blurHalfAngle;
+                int blurTaps;
+                float blurSigma;
+                float textureAmount;
+                float textureTiles;
+                float3 floorColor;
+                float3 ceilingColor;
+                float3 wallLeftColor;
+                float3 wallRightColor;
+                float3 wallBackColor;
+                float3 wallFrontColor;
+                float3 shelfColor;
+                float3 tableColor;
+                float3 toolboxColor;
+                float exposure;
+                int indirection;
+                int pcf;
+                float shadowBias;
+                int method;
+                float shadowAmount;
+                float3 lightColor;
+                float lightIntensity;
+                float lightRange;
+                float3 fillColor;
+                float fillIntensity;
+                float3 ambient;
+                float3 characterColor;
+                int view;
+                float seamlessLookup;
+                float lampRadius;
+                int mapView;
+                int debugFace;
+                float debugRange;
+            CBUFFER_END
+
             struct fxlab_Attributes
             {
                 float4 vertex : POSITION;
@@ -2115,8 +3088,6 @@ Shader "fxlab/omnishadow"
                 return o;
             }
 
-            uniform float offsetFactor = 2.0f;
-            uniform float offsetUnits = 4.0f;
 
             void frag_main()
             {
@@ -2140,6 +3111,48 @@ Shader "fxlab/omnishadow"
             #pragma fragment fxlab_frag
             #pragma target 3.5
             #include "UnityCG.cginc"
+            CBUFFER_START(UnityPerMaterial)
+                float atlasFactor;
+                float3 lightPos;
+                float3 fillPos;
+                float atlasFov;
+                float offsetFactor;
+                float offsetUnits;
+                float blurHalfAngle;
+                int blurTaps;
+                float blurSigma;
+                float textureAmount;
+                float textureTiles;
+                float3 floorColor;
+                float3 ceilingColor;
+                float3 wallLeftColor;
+                float3 wallRightColor;
+                float3 wallBackColor;
+                float3 wallFrontColor;
+                float3 shelfColor;
+                float3 tableColor;
+                float3 toolboxColor;
+                float exposure;
+                int indirection;
+                int pcf;
+                float shadowBias;
+                int method;
+                float shadowAmount;
+                float3 lightColor;
+                float lightIntensity;
+                float lightRange;
+                float3 fillColor;
+                float fillIntensity;
+                float3 ambient;
+                float3 characterColor;
+                int view;
+                float seamlessLookup;
+                float lampRadius;
+                int mapView;
+                int debugFace;
+                float debugRange;
+            CBUFFER_END
+
             struct fxlab_Attributes
             {
                 float4 vertex : POSITION;
@@ -2160,8 +3173,6 @@ Shader "fxlab/omnishadow"
                 return o;
             }
 
-            uniform float offsetFactor = 2.0f;
-            uniform float offsetUnits = 4.0f;
 
             void frag_main()
             {
@@ -2185,6 +3196,48 @@ Shader "fxlab/omnishadow"
             #pragma fragment fxlab_frag
             #pragma target 3.5
             #include "UnityCG.cginc"
+            CBUFFER_START(UnityPerMaterial)
+                float atlasFactor;
+                float3 lightPos;
+                float3 fillPos;
+                float atlasFov;
+                float offsetFactor;
+                float offsetUnits;
+                float blurHalfAngle;
+                int blurTaps;
+                float blurSigma;
+                float textureAmount;
+                float textureTiles;
+                float3 floorColor;
+                float3 ceilingColor;
+                float3 wallLeftColor;
+                float3 wallRightColor;
+                float3 wallBackColor;
+                float3 wallFrontColor;
+                float3 shelfColor;
+                float3 tableColor;
+                float3 toolboxColor;
+                float exposure;
+                int indirection;
+                int pcf;
+                float shadowBias;
+                int method;
+                float shadowAmount;
+                float3 lightColor;
+                float lightIntensity;
+                float lightRange;
+                float3 fillColor;
+                float fillIntensity;
+                float3 ambient;
+                float3 characterColor;
+                int view;
+                float seamlessLookup;
+                float lampRadius;
+                int mapView;
+                int debugFace;
+                float debugRange;
+            CBUFFER_END
+
             struct fxlab_Attributes
             {
                 float4 vertex : POSITION;
@@ -2205,8 +3258,6 @@ Shader "fxlab/omnishadow"
                 return o;
             }
 
-            uniform float offsetFactor = 2.0f;
-            uniform float offsetUnits = 4.0f;
 
             void frag_main()
             {
@@ -2230,6 +3281,48 @@ Shader "fxlab/omnishadow"
             #pragma fragment fxlab_frag
             #pragma target 3.5
             #include "UnityCG.cginc"
+            CBUFFER_START(UnityPerMaterial)
+                float atlasFactor;
+                float3 lightPos;
+                float3 fillPos;
+                float atlasFov;
+                float offsetFactor;
+                float offsetUnits;
+                float blurHalfAngle;
+                int blurTaps;
+                float blurSigma;
+                float textureAmount;
+                float textureTiles;
+                float3 floorColor;
+                float3 ceilingColor;
+                float3 wallLeftColor;
+                float3 wallRightColor;
+                float3 wallBackColor;
+                float3 wallFrontColor;
+                float3 shelfColor;
+                float3 tableColor;
+                float3 toolboxColor;
+                float exposure;
+                int indirection;
+                int pcf;
+                float shadowBias;
+                int method;
+                float shadowAmount;
+                float3 lightColor;
+                float lightIntensity;
+                float lightRange;
+                float3 fillColor;
+                float fillIntensity;
+                float3 ambient;
+                float3 characterColor;
+                int view;
+                float seamlessLookup;
+                float lampRadius;
+                int mapView;
+                int debugFace;
+                float debugRange;
+            CBUFFER_END
+
             struct fxlab_Attributes
             {
                 float4 vertex : POSITION;
@@ -2250,8 +3343,6 @@ Shader "fxlab/omnishadow"
                 return o;
             }
 
-            uniform float offsetFactor = 2.0f;
-            uniform float offsetUnits = 4.0f;
 
             void frag_main()
             {
@@ -2275,6 +3366,48 @@ Shader "fxlab/omnishadow"
             #pragma fragment fxlab_frag
             #pragma target 3.5
             #include "UnityCG.cginc"
+            CBUFFER_START(UnityPerMaterial)
+                float atlasFactor;
+                float3 lightPos;
+                float3 fillPos;
+                float atlasFov;
+                float offsetFactor;
+                float offsetUnits;
+                float blurHalfAngle;
+                int blurTaps;
+                float blurSigma;
+                float textureAmount;
+                float textureTiles;
+                float3 floorColor;
+                float3 ceilingColor;
+                float3 wallLeftColor;
+                float3 wallRightColor;
+                float3 wallBackColor;
+                float3 wallFrontColor;
+                float3 shelfColor;
+                float3 tableColor;
+                float3 toolboxColor;
+                float exposure;
+                int indirection;
+                int pcf;
+                float shadowBias;
+                int method;
+                float shadowAmount;
+                float3 lightColor;
+                float lightIntensity;
+                float lightRange;
+                float3 fillColor;
+                float fillIntensity;
+                float3 ambient;
+                float3 characterColor;
+                int view;
+                float seamlessLookup;
+                float lampRadius;
+                int mapView;
+                int debugFace;
+                float debugRange;
+            CBUFFER_END
+
             struct fxlab_Attributes
             {
                 float4 vertex : POSITION;
@@ -2295,8 +3428,6 @@ Shader "fxlab/omnishadow"
                 return o;
             }
 
-            uniform float offsetFactor = 2.0f;
-            uniform float offsetUnits = 4.0f;
 
             void frag_main()
             {
@@ -2320,6 +3451,48 @@ Shader "fxlab/omnishadow"
             #pragma fragment fxlab_frag
             #pragma target 3.5
             #include "UnityCG.cginc"
+            CBUFFER_START(UnityPerMaterial)
+                float atlasFactor;
+                float3 lightPos;
+                float3 fillPos;
+                float atlasFov;
+                float offsetFactor;
+                float offsetUnits;
+                float blurHalfAngle;
+                int blurTaps;
+                float blurSigma;
+                float textureAmount;
+                float textureTiles;
+                float3 floorColor;
+                float3 ceilingColor;
+                float3 wallLeftColor;
+                float3 wallRightColor;
+                float3 wallBackColor;
+                float3 wallFrontColor;
+                float3 shelfColor;
+                float3 tableColor;
+                float3 toolboxColor;
+                float exposure;
+                int indirection;
+                int pcf;
+                float shadowBias;
+                int method;
+                float shadowAmount;
+                float3 lightColor;
+                float lightIntensity;
+                float lightRange;
+                float3 fillColor;
+                float fillIntensity;
+                float3 ambient;
+                float3 characterColor;
+                int view;
+                float seamlessLookup;
+                float lampRadius;
+                int mapView;
+                int debugFace;
+                float debugRange;
+            CBUFFER_END
+
             struct fxlab_Attributes
             {
                 float4 vertex : POSITION;
@@ -2342,7 +3515,6 @@ Shader "fxlab/omnishadow"
 
             #define u_texelSize ((1.0 / _ScreenParams.xy))
             uniform int u_face;
-            uniform float atlasFactor = 0.989000022411346435546875f;
 
             static float4 gl_FragCoord;
             static float4 out32;
@@ -2400,6 +3572,48 @@ Shader "fxlab/omnishadow"
             #pragma fragment fxlab_frag
             #pragma target 3.5
             #include "UnityCG.cginc"
+            CBUFFER_START(UnityPerMaterial)
+                float atlasFactor;
+                float3 lightPos;
+                float3 fillPos;
+                float atlasFov;
+                float offsetFactor;
+                float offsetUnits;
+                float blurHalfAngle;
+                int blurTaps;
+                float blurSigma;
+                float textureAmount;
+                float textureTiles;
+                float3 floorColor;
+                float3 ceilingColor;
+                float3 wallLeftColor;
+                float3 wallRightColor;
+                float3 wallBackColor;
+                float3 wallFrontColor;
+                float3 shelfColor;
+                float3 tableColor;
+                float3 toolboxColor;
+                float exposure;
+                int indirection;
+                int pcf;
+                float shadowBias;
+                int method;
+                float shadowAmount;
+                float3 lightColor;
+                float lightIntensity;
+                float lightRange;
+                float3 fillColor;
+                float fillIntensity;
+                float3 ambient;
+                float3 characterColor;
+                int view;
+                float seamlessLookup;
+                float lampRadius;
+                int mapView;
+                int debugFace;
+                float debugRange;
+            CBUFFER_END
+
             struct fxlab_Attributes
             {
                 float4 vertex : POSITION;
@@ -2420,8 +3634,6 @@ Shader "fxlab/omnishadow"
                 return o;
             }
 
-            uniform float offsetFactor = 2.0f;
-            uniform float offsetUnits = 4.0f;
 
             void frag_main()
             {
@@ -2445,6 +3657,48 @@ Shader "fxlab/omnishadow"
             #pragma fragment fxlab_frag
             #pragma target 3.5
             #include "UnityCG.cginc"
+            CBUFFER_START(UnityPerMaterial)
+                float atlasFactor;
+                float3 lightPos;
+                float3 fillPos;
+                float atlasFov;
+                float offsetFactor;
+                float offsetUnits;
+                float blurHalfAngle;
+                int blurTaps;
+                float blurSigma;
+                float textureAmount;
+                float textureTiles;
+                float3 floorColor;
+                float3 ceilingColor;
+                float3 wallLeftColor;
+                float3 wallRightColor;
+                float3 wallBackColor;
+                float3 wallFrontColor;
+                float3 shelfColor;
+                float3 tableColor;
+                float3 toolboxColor;
+                float exposure;
+                int indirection;
+                int pcf;
+                float shadowBias;
+                int method;
+                float shadowAmount;
+                float3 lightColor;
+                float lightIntensity;
+                float lightRange;
+                float3 fillColor;
+                float fillIntensity;
+                float3 ambient;
+                float3 characterColor;
+                int view;
+                float seamlessLookup;
+                float lampRadius;
+                int mapView;
+                int debugFace;
+                float debugRange;
+            CBUFFER_END
+
             struct fxlab_Attributes
             {
                 float4 vertex : POSITION;
@@ -2465,8 +3719,6 @@ Shader "fxlab/omnishadow"
                 return o;
             }
 
-            uniform float offsetFactor = 2.0f;
-            uniform float offsetUnits = 4.0f;
 
             void frag_main()
             {
@@ -2490,6 +3742,48 @@ Shader "fxlab/omnishadow"
             #pragma fragment fxlab_frag
             #pragma target 3.5
             #include "UnityCG.cginc"
+            CBUFFER_START(UnityPerMaterial)
+                float atlasFactor;
+                float3 lightPos;
+                float3 fillPos;
+                float atlasFov;
+                float offsetFactor;
+                float offsetUnits;
+                float blurHalfAngle;
+                int blurTaps;
+                float blurSigma;
+                float textureAmount;
+                float textureTiles;
+                float3 floorColor;
+                float3 ceilingColor;
+                float3 wallLeftColor;
+                float3 wallRightColor;
+                float3 wallBackColor;
+                float3 wallFrontColor;
+                float3 shelfColor;
+                float3 tableColor;
+                float3 toolboxColor;
+                float exposure;
+                int indirection;
+                int pcf;
+                float shadowBias;
+                int method;
+                float shadowAmount;
+                float3 lightColor;
+                float lightIntensity;
+                float lightRange;
+                float3 fillColor;
+                float fillIntensity;
+                float3 ambient;
+                float3 characterColor;
+                int view;
+                float seamlessLookup;
+                float lampRadius;
+                int mapView;
+                int debugFace;
+                float debugRange;
+            CBUFFER_END
+
             struct fxlab_Attributes
             {
                 float4 vertex : POSITION;
@@ -2510,8 +3804,6 @@ Shader "fxlab/omnishadow"
                 return o;
             }
 
-            uniform float offsetFactor = 2.0f;
-            uniform float offsetUnits = 4.0f;
 
             void frag_main()
             {
@@ -2535,6 +3827,48 @@ Shader "fxlab/omnishadow"
             #pragma fragment fxlab_frag
             #pragma target 3.5
             #include "UnityCG.cginc"
+            CBUFFER_START(UnityPerMaterial)
+                float atlasFactor;
+                float3 lightPos;
+                float3 fillPos;
+                float atlasFov;
+                float offsetFactor;
+                float offsetUnits;
+                float blurHalfAngle;
+                int blurTaps;
+                float blurSigma;
+                float textureAmount;
+                float textureTiles;
+                float3 floorColor;
+                float3 ceilingColor;
+                float3 wallLeftColor;
+                float3 wallRightColor;
+                float3 wallBackColor;
+                float3 wallFrontColor;
+                float3 shelfColor;
+                float3 tableColor;
+                float3 toolboxColor;
+                float exposure;
+                int indirection;
+                int pcf;
+                float shadowBias;
+                int method;
+                float shadowAmount;
+                float3 lightColor;
+                float lightIntensity;
+                float lightRange;
+                float3 fillColor;
+                float fillIntensity;
+                float3 ambient;
+                float3 characterColor;
+                int view;
+                float seamlessLookup;
+                float lampRadius;
+                int mapView;
+                int debugFace;
+                float debugRange;
+            CBUFFER_END
+
             struct fxlab_Attributes
             {
                 float4 vertex : POSITION;
@@ -2555,8 +3889,6 @@ Shader "fxlab/omnishadow"
                 return o;
             }
 
-            uniform float offsetFactor = 2.0f;
-            uniform float offsetUnits = 4.0f;
 
             void frag_main()
             {
@@ -2580,6 +3912,48 @@ Shader "fxlab/omnishadow"
             #pragma fragment fxlab_frag
             #pragma target 3.5
             #include "UnityCG.cginc"
+            CBUFFER_START(UnityPerMaterial)
+                float atlasFactor;
+                float3 lightPos;
+                float3 fillPos;
+                float atlasFov;
+                float offsetFactor;
+                float offsetUnits;
+                float blurHalfAngle;
+                int blurTaps;
+                float blurSigma;
+                float textureAmount;
+                float textureTiles;
+                float3 floorColor;
+                float3 ceilingColor;
+                float3 wallLeftColor;
+                float3 wallRightColor;
+                float3 wallBackColor;
+                float3 wallFrontColor;
+                float3 shelfColor;
+                float3 tableColor;
+                float3 toolboxColor;
+                float exposure;
+                int indirection;
+                int pcf;
+                float shadowBias;
+                int method;
+                float shadowAmount;
+                float3 lightColor;
+                float lightIntensity;
+                float lightRange;
+                float3 fillColor;
+                float fillIntensity;
+                float3 ambient;
+                float3 characterColor;
+                int view;
+                float seamlessLookup;
+                float lampRadius;
+                int mapView;
+                int debugFace;
+                float debugRange;
+            CBUFFER_END
+
             struct fxlab_Attributes
             {
                 float4 vertex : POSITION;
@@ -2600,8 +3974,6 @@ Shader "fxlab/omnishadow"
                 return o;
             }
 
-            uniform float offsetFactor = 2.0f;
-            uniform float offsetUnits = 4.0f;
 
             void frag_main()
             {
@@ -2625,6 +3997,48 @@ Shader "fxlab/omnishadow"
             #pragma fragment fxlab_frag
             #pragma target 3.5
             #include "UnityCG.cginc"
+            CBUFFER_START(UnityPerMaterial)
+                float atlasFactor;
+                float3 lightPos;
+                float3 fillPos;
+                float atlasFov;
+                float offsetFactor;
+                float offsetUnits;
+                float blurHalfAngle;
+                int blurTaps;
+                float blurSigma;
+                float textureAmount;
+                float textureTiles;
+                float3 floorColor;
+                float3 ceilingColor;
+                float3 wallLeftColor;
+                float3 wallRightColor;
+                float3 wallBackColor;
+                float3 wallFrontColor;
+                float3 shelfColor;
+                float3 tableColor;
+                float3 toolboxColor;
+                float exposure;
+                int indirection;
+                int pcf;
+                float shadowBias;
+                int method;
+                float shadowAmount;
+                float3 lightColor;
+                float lightIntensity;
+                float lightRange;
+                float3 fillColor;
+                float fillIntensity;
+                float3 ambient;
+                float3 characterColor;
+                int view;
+                float seamlessLookup;
+                float lampRadius;
+                int mapView;
+                int debugFace;
+                float debugRange;
+            CBUFFER_END
+
             struct fxlab_Attributes
             {
                 float4 vertex : POSITION;
@@ -2645,8 +4059,6 @@ Shader "fxlab/omnishadow"
                 return o;
             }
 
-            uniform float offsetFactor = 2.0f;
-            uniform float offsetUnits = 4.0f;
 
             void frag_main()
             {
@@ -2670,6 +4082,48 @@ Shader "fxlab/omnishadow"
             #pragma fragment fxlab_frag
             #pragma target 3.5
             #include "UnityCG.cginc"
+            CBUFFER_START(UnityPerMaterial)
+                float atlasFactor;
+                float3 lightPos;
+                float3 fillPos;
+                float atlasFov;
+                float offsetFactor;
+                float offsetUnits;
+                float blurHalfAngle;
+                int blurTaps;
+                float blurSigma;
+                float textureAmount;
+                float textureTiles;
+                float3 floorColor;
+                float3 ceilingColor;
+                float3 wallLeftColor;
+                float3 wallRightColor;
+                float3 wallBackColor;
+                float3 wallFrontColor;
+                float3 shelfColor;
+                float3 tableColor;
+                float3 toolboxColor;
+                float exposure;
+                int indirection;
+                int pcf;
+                float shadowBias;
+                int method;
+                float shadowAmount;
+                float3 lightColor;
+                float lightIntensity;
+                float lightRange;
+                float3 fillColor;
+                float fillIntensity;
+                float3 ambient;
+                float3 characterColor;
+                int view;
+                float seamlessLookup;
+                float lampRadius;
+                int mapView;
+                int debugFace;
+                float debugRange;
+            CBUFFER_END
+
             struct fxlab_Attributes
             {
                 float4 vertex : POSITION;
@@ -2690,8 +4144,6 @@ Shader "fxlab/omnishadow"
                 return o;
             }
 
-            uniform float offsetFactor = 2.0f;
-            uniform float offsetUnits = 4.0f;
 
             void frag_main()
             {
@@ -2715,6 +4167,48 @@ Shader "fxlab/omnishadow"
             #pragma fragment fxlab_frag
             #pragma target 3.5
             #include "UnityCG.cginc"
+            CBUFFER_START(UnityPerMaterial)
+                float atlasFactor;
+                float3 lightPos;
+                float3 fillPos;
+                float atlasFov;
+                float offsetFactor;
+                float offsetUnits;
+                float blurHalfAngle;
+                int blurTaps;
+                float blurSigma;
+                float textureAmount;
+                float textureTiles;
+                float3 floorColor;
+                float3 ceilingColor;
+                float3 wallLeftColor;
+                float3 wallRightColor;
+                float3 wallBackColor;
+                float3 wallFrontColor;
+                float3 shelfColor;
+                float3 tableColor;
+                float3 toolboxColor;
+                float exposure;
+                int indirection;
+                int pcf;
+                float shadowBias;
+                int method;
+                float shadowAmount;
+                float3 lightColor;
+                float lightIntensity;
+                float lightRange;
+                float3 fillColor;
+                float fillIntensity;
+                float3 ambient;
+                float3 characterColor;
+                int view;
+                float seamlessLookup;
+                float lampRadius;
+                int mapView;
+                int debugFace;
+                float debugRange;
+            CBUFFER_END
+
             struct fxlab_Attributes
             {
                 float4 vertex : POSITION;
@@ -2735,8 +4229,6 @@ Shader "fxlab/omnishadow"
                 return o;
             }
 
-            uniform float offsetFactor = 2.0f;
-            uniform float offsetUnits = 4.0f;
 
             void frag_main()
             {
@@ -2760,6 +4252,48 @@ Shader "fxlab/omnishadow"
             #pragma fragment fxlab_frag
             #pragma target 3.5
             #include "UnityCG.cginc"
+            CBUFFER_START(UnityPerMaterial)
+                float atlasFactor;
+                float3 lightPos;
+                float3 fillPos;
+                float atlasFov;
+                float offsetFactor;
+                float offsetUnits;
+                float blurHalfAngle;
+                int blurTaps;
+                float blurSigma;
+                float textureAmount;
+                float textureTiles;
+                float3 floorColor;
+                float3 ceilingColor;
+                float3 wallLeftColor;
+                float3 wallRightColor;
+                float3 wallBackColor;
+                float3 wallFrontColor;
+                float3 shelfColor;
+                float3 tableColor;
+                float3 toolboxColor;
+                float exposure;
+                int indirection;
+                int pcf;
+                float shadowBias;
+                int method;
+                float shadowAmount;
+                float3 lightColor;
+                float lightIntensity;
+                float lightRange;
+                float3 fillColor;
+                float fillIntensity;
+                float3 ambient;
+                float3 characterColor;
+                int view;
+                float seamlessLookup;
+                float lampRadius;
+                int mapView;
+                int debugFace;
+                float debugRange;
+            CBUFFER_END
+
             struct fxlab_Attributes
             {
                 float4 vertex : POSITION;
@@ -2813,6 +4347,48 @@ Shader "fxlab/omnishadow"
             #pragma fragment fxlab_frag
             #pragma target 3.5
             #include "UnityCG.cginc"
+            CBUFFER_START(UnityPerMaterial)
+                float atlasFactor;
+                float3 lightPos;
+                float3 fillPos;
+                float atlasFov;
+                float offsetFactor;
+                float offsetUnits;
+                float blurHalfAngle;
+                int blurTaps;
+                float blurSigma;
+                float textureAmount;
+                float textureTiles;
+                float3 floorColor;
+                float3 ceilingColor;
+                float3 wallLeftColor;
+                float3 wallRightColor;
+                float3 wallBackColor;
+                float3 wallFrontColor;
+                float3 shelfColor;
+                float3 tableColor;
+                float3 toolboxColor;
+                float exposure;
+                int indirection;
+                int pcf;
+                float shadowBias;
+                int method;
+                float shadowAmount;
+                float3 lightColor;
+                float lightIntensity;
+                float lightRange;
+                float3 fillColor;
+                float fillIntensity;
+                float3 ambient;
+                float3 characterColor;
+                int view;
+                float seamlessLookup;
+                float lampRadius;
+                int mapView;
+                int debugFace;
+                float debugRange;
+            CBUFFER_END
+
             struct fxlab_Attributes
             {
                 float4 vertex : POSITION;
@@ -2837,9 +4413,6 @@ Shader "fxlab/omnishadow"
             #define u_texelSize ((1.0 / _ScreenParams.xy))
             TextureCube<float4> u_source;
             SamplerState sampler_u_source;
-            uniform float blurHalfAngle = 30.0f;
-            uniform int blurTaps = 21;
-            uniform float blurSigma = 0.5f;
 
             static float4 gl_FragCoord;
             static float4 fragColor;
@@ -2967,6 +4540,48 @@ Shader "fxlab/omnishadow"
             #pragma fragment fxlab_frag
             #pragma target 3.5
             #include "UnityCG.cginc"
+            CBUFFER_START(UnityPerMaterial)
+                float atlasFactor;
+                float3 lightPos;
+                float3 fillPos;
+                float atlasFov;
+                float offsetFactor;
+                float offsetUnits;
+                float blurHalfAngle;
+                int blurTaps;
+                float blurSigma;
+                float textureAmount;
+                float textureTiles;
+                float3 floorColor;
+                float3 ceilingColor;
+                float3 wallLeftColor;
+                float3 wallRightColor;
+                float3 wallBackColor;
+                float3 wallFrontColor;
+                float3 shelfColor;
+                float3 tableColor;
+                float3 toolboxColor;
+                float exposure;
+                int indirection;
+                int pcf;
+                float shadowBias;
+                int method;
+                float shadowAmount;
+                float3 lightColor;
+                float lightIntensity;
+                float lightRange;
+                float3 fillColor;
+                float fillIntensity;
+                float3 ambient;
+                float3 characterColor;
+                int view;
+                float seamlessLookup;
+                float lampRadius;
+                int mapView;
+                int debugFace;
+                float debugRange;
+            CBUFFER_END
+
             struct fxlab_Attributes
             {
                 float4 vertex : POSITION;
@@ -2991,9 +4606,6 @@ Shader "fxlab/omnishadow"
             #define u_texelSize ((1.0 / _ScreenParams.xy))
             TextureCube<float4> u_source;
             SamplerState sampler_u_source;
-            uniform float blurHalfAngle = 30.0f;
-            uniform int blurTaps = 21;
-            uniform float blurSigma = 0.5f;
 
             static float4 gl_FragCoord;
             static float4 fragColor;
@@ -3121,6 +4733,48 @@ Shader "fxlab/omnishadow"
             #pragma fragment fxlab_frag
             #pragma target 3.5
             #include "UnityCG.cginc"
+            CBUFFER_START(UnityPerMaterial)
+                float atlasFactor;
+                float3 lightPos;
+                float3 fillPos;
+                float atlasFov;
+                float offsetFactor;
+                float offsetUnits;
+                float blurHalfAngle;
+                int blurTaps;
+                float blurSigma;
+                float textureAmount;
+                float textureTiles;
+                float3 floorColor;
+                float3 ceilingColor;
+                float3 wallLeftColor;
+                float3 wallRightColor;
+                float3 wallBackColor;
+                float3 wallFrontColor;
+                float3 shelfColor;
+                float3 tableColor;
+                float3 toolboxColor;
+                float exposure;
+                int indirection;
+                int pcf;
+                float shadowBias;
+                int method;
+                float shadowAmount;
+                float3 lightColor;
+                float lightIntensity;
+                float lightRange;
+                float3 fillColor;
+                float fillIntensity;
+                float3 ambient;
+                float3 characterColor;
+                int view;
+                float seamlessLookup;
+                float lampRadius;
+                int mapView;
+                int debugFace;
+                float debugRange;
+            CBUFFER_END
+
             struct fxlab_Attributes
             {
                 float4 vertex : POSITION;
@@ -3145,9 +4799,6 @@ Shader "fxlab/omnishadow"
             #define u_texelSize ((1.0 / _ScreenParams.xy))
             TextureCube<float4> u_source;
             SamplerState sampler_u_source;
-            uniform float blurHalfAngle = 30.0f;
-            uniform int blurTaps = 21;
-            uniform float blurSigma = 0.5f;
 
             static float4 gl_FragCoord;
             static float4 fragColor;
@@ -3275,6 +4926,48 @@ Shader "fxlab/omnishadow"
             #pragma fragment fxlab_frag
             #pragma target 3.5
             #include "UnityCG.cginc"
+            CBUFFER_START(UnityPerMaterial)
+                float atlasFactor;
+                float3 lightPos;
+                float3 fillPos;
+                float atlasFov;
+                float offsetFactor;
+                float offsetUnits;
+                float blurHalfAngle;
+                int blurTaps;
+                float blurSigma;
+                float textureAmount;
+                float textureTiles;
+                float3 floorColor;
+                float3 ceilingColor;
+                float3 wallLeftColor;
+                float3 wallRightColor;
+                float3 wallBackColor;
+                float3 wallFrontColor;
+                float3 shelfColor;
+                float3 tableColor;
+                float3 toolboxColor;
+                float exposure;
+                int indirection;
+                int pcf;
+                float shadowBias;
+                int method;
+                float shadowAmount;
+                float3 lightColor;
+                float lightIntensity;
+                float lightRange;
+                float3 fillColor;
+                float fillIntensity;
+                float3 ambient;
+                float3 characterColor;
+                int view;
+                float seamlessLookup;
+                float lampRadius;
+                int mapView;
+                int debugFace;
+                float debugRange;
+            CBUFFER_END
+
             struct fxlab_Attributes
             {
                 float4 vertex : POSITION;
@@ -3301,29 +4994,12 @@ Shader "fxlab/omnishadow"
                 return o;
             }
 
-            uniform float3 floorColor = float3(0.300000011920928955078125f, 0.2199999988079071044921875f, 0.20000000298023223876953125f);
-            uniform float3 ceilingColor = float3(0.699999988079071044921875f, 0.699999988079071044921875f, 0.660000026226043701171875f);
-            uniform float3 wallLeftColor = float3(0.14000000059604644775390625f, 0.4799999892711639404296875f, 0.180000007152557373046875f);
-            uniform float3 wallRightColor = float3(0.7200000286102294921875f, 0.62000000476837158203125f, 0.4600000083446502685546875f);
-            uniform float3 wallBackColor = float3(0.2199999988079071044921875f, 0.319999992847442626953125f, 0.62000000476837158203125f);
-            uniform float3 wallFrontColor = float3(0.660000026226043701171875f, 0.60000002384185791015625f, 0.5f);
-            uniform float3 shelfColor = float3(0.5f, 0.300000011920928955078125f, 0.14000000059604644775390625f);
-            uniform float3 tableColor = float3(0.85000002384185791015625f, 0.62000000476837158203125f, 0.119999997317790985107421875f);
-            uniform float3 toolboxColor = float3(0.85000002384185791015625f, 0.039999999105930328369140625f, 0.0199999995529651641845703125f);
             Texture2D<float4> diffuseMap;
             SamplerState sampler_diffuseMap;
-            uniform float textureTiles = 3.0f;
-            uniform float textureAmount = 0.3499999940395355224609375f;
-            uniform float exposure = 1.0f;
-            uniform int indirection = 0;
-            uniform float atlasFactor = 0.989000022411346435546875f;
             TextureCube<float4> u_ind32;
             SamplerState sampler_u_ind32;
             TextureCube<float4> u_ind16;
             SamplerState sampler_u_ind16;
-            uniform float shadowBias = 1.9999999494757503271102905273438e-05f;
-            uniform int pcf = 1;
-            uniform int method = 0;
             TextureCube<float4> u_cube;
             SamplerComparisonState sampler_u_cube;
             TextureCube<float4> u_soft;
@@ -3334,19 +5010,7 @@ Shader "fxlab/omnishadow"
             SamplerComparisonState sampler_u_fillCube;
             Texture2D<float4> u_fillAtlas;
             SamplerState sampler_u_fillAtlas;
-            uniform float lightRange = 3.0f;
             uniform int u_meshIndex;
-            uniform float3 characterColor = float3(0.62000000476837158203125f, 0.60000002384185791015625f, 0.579999983310699462890625f);
-            uniform float3 lightPos = float3(0.89999997615814208984375f, 2.099999904632568359375f, 1.10000002384185791015625f);
-            uniform float shadowAmount = 1.0f;
-            uniform float3 fillPos = float3(-1.5f, 2.2999999523162841796875f, -1.89999997615814208984375f);
-            uniform float3 ambient = float3(0.0599999986588954925537109375f, 0.0599999986588954925537109375f, 0.070000000298023223876953125f);
-            uniform float3 lightColor = float3(1.0f, 0.87999999523162841796875f, 0.7200000286102294921875f);
-            uniform float lightIntensity = 3.0f;
-            uniform float3 fillColor = float3(0.62000000476837158203125f, 0.7400000095367431640625f, 1.0f);
-            uniform float fillIntensity = 1.0f;
-            uniform int view = 0;
-            uniform float seamlessLookup = 0.0;
 
             static float3 v_normal;
             static float2 v_uv;
@@ -3756,6 +5420,48 @@ Shader "fxlab/omnishadow"
             #pragma fragment fxlab_frag
             #pragma target 3.5
             #include "UnityCG.cginc"
+            CBUFFER_START(UnityPerMaterial)
+                float atlasFactor;
+                float3 lightPos;
+                float3 fillPos;
+                float atlasFov;
+                float offsetFactor;
+                float offsetUnits;
+                float blurHalfAngle;
+                int blurTaps;
+                float blurSigma;
+                float textureAmount;
+                float textureTiles;
+                float3 floorColor;
+                float3 ceilingColor;
+                float3 wallLeftColor;
+                float3 wallRightColor;
+                float3 wallBackColor;
+                float3 wallFrontColor;
+                float3 shelfColor;
+                float3 tableColor;
+                float3 toolboxColor;
+                float exposure;
+                int indirection;
+                int pcf;
+                float shadowBias;
+                int method;
+                float shadowAmount;
+                float3 lightColor;
+                float lightIntensity;
+                float lightRange;
+                float3 fillColor;
+                float fillIntensity;
+                float3 ambient;
+                float3 characterColor;
+                int view;
+                float seamlessLookup;
+                float lampRadius;
+                int mapView;
+                int debugFace;
+                float debugRange;
+            CBUFFER_END
+
             struct fxlab_Attributes
             {
                 float4 vertex : POSITION;
@@ -3776,8 +5482,6 @@ Shader "fxlab/omnishadow"
                 return o;
             }
 
-            uniform float3 lightColor = float3(1.0f, 0.87999999523162841796875f, 0.7200000286102294921875f);
-            uniform float3 fillColor = float3(0.62000000476837158203125f, 0.7400000095367431640625f, 1.0f);
 
             static float4 fragColor;
 
@@ -3811,6 +5515,48 @@ Shader "fxlab/omnishadow"
             #pragma fragment fxlab_frag
             #pragma target 3.5
             #include "UnityCG.cginc"
+            CBUFFER_START(UnityPerMaterial)
+                float atlasFactor;
+                float3 lightPos;
+                float3 fillPos;
+                float atlasFov;
+                float offsetFactor;
+                float offsetUnits;
+                float blurHalfAngle;
+                int blurTaps;
+                float blurSigma;
+                float textureAmount;
+                float textureTiles;
+                float3 floorColor;
+                float3 ceilingColor;
+                float3 wallLeftColor;
+                float3 wallRightColor;
+                float3 wallBackColor;
+                float3 wallFrontColor;
+                float3 shelfColor;
+                float3 tableColor;
+                float3 toolboxColor;
+                float exposure;
+                int indirection;
+                int pcf;
+                float shadowBias;
+                int method;
+                float shadowAmount;
+                float3 lightColor;
+                float lightIntensity;
+                float lightRange;
+                float3 fillColor;
+                float fillIntensity;
+                float3 ambient;
+                float3 characterColor;
+                int view;
+                float seamlessLookup;
+                float lampRadius;
+                int mapView;
+                int debugFace;
+                float debugRange;
+            CBUFFER_END
+
             struct fxlab_Attributes
             {
                 float4 vertex : POSITION;
@@ -3831,8 +5577,6 @@ Shader "fxlab/omnishadow"
                 return o;
             }
 
-            uniform float3 fillColor = float3(0.62000000476837158203125f, 0.7400000095367431640625f, 1.0f);
-            uniform float3 lightColor = float3(1.0f, 0.87999999523162841796875f, 0.7200000286102294921875f);
 
             static float4 fragColor;
 
@@ -3867,6 +5611,48 @@ Shader "fxlab/omnishadow"
             #pragma fragment fxlab_frag
             #pragma target 3.5
             #include "UnityCG.cginc"
+            CBUFFER_START(UnityPerMaterial)
+                float atlasFactor;
+                float3 lightPos;
+                float3 fillPos;
+                float atlasFov;
+                float offsetFactor;
+                float offsetUnits;
+                float blurHalfAngle;
+                int blurTaps;
+                float blurSigma;
+                float textureAmount;
+                float textureTiles;
+                float3 floorColor;
+                float3 ceilingColor;
+                float3 wallLeftColor;
+                float3 wallRightColor;
+                float3 wallBackColor;
+                float3 wallFrontColor;
+                float3 shelfColor;
+                float3 tableColor;
+                float3 toolboxColor;
+                float exposure;
+                int indirection;
+                int pcf;
+                float shadowBias;
+                int method;
+                float shadowAmount;
+                float3 lightColor;
+                float lightIntensity;
+                float lightRange;
+                float3 fillColor;
+                float fillIntensity;
+                float3 ambient;
+                float3 characterColor;
+                int view;
+                float seamlessLookup;
+                float lampRadius;
+                int mapView;
+                int debugFace;
+                float debugRange;
+            CBUFFER_END
+
             struct fxlab_Attributes
             {
                 float4 vertex : POSITION;
@@ -3889,14 +5675,10 @@ Shader "fxlab/omnishadow"
                 return o;
             }
 
-            uniform int mapView = 0;
-            uniform int debugFace = 0;
             TextureCube<float4> u_ind32;
             SamplerState sampler_u_ind32;
             Texture2D<float4> u_atlas;
             SamplerState sampler_u_atlas;
-            uniform float debugRange = 5.0f;
-            uniform float atlasFactor = 0.989000022411346435546875f;
 
             static float2 v_uv;
             static float4 fragColor;

@@ -88,6 +88,58 @@ Shader "fxlab/suit"
             #pragma fragment fxlab_frag
             #pragma target 3.5
             #include "Packages/com.unity.render-pipelines.universal/ShaderLibrary/Core.hlsl"
+            CBUFFER_START(UnityPerMaterial)
+                float envExposure;
+                float exposure;
+                float backgroundLevel;
+                float backgroundBlur;
+                float textureScale;
+                float3 baseColor;
+                float diffuseAmount;
+                float3 ambientColor;
+                float bumpStrength;
+                float spec1Strength;
+                float spec1Exponent;
+                float noiseAmount;
+                float noiseFrequency;
+                float3 metalColor;
+                float spec2Strength;
+                float spec2Exponent;
+                float layerRatio;
+                float layer2Bump;
+                float3 reflectColor;
+                float reflectBias;
+                float reflectScale;
+                float reflectPower;
+                float reflectBlur;
+                float maskStrength;
+                int falloffMode;
+                float3 light1Dir;
+                float3 light1Color;
+                float light1Power;
+                float3 light2Dir;
+                float3 light2Color;
+                float light2Power;
+                float3 light3Dir;
+                float3 light3Color;
+                float light3Power;
+                float3 light4Dir;
+                float3 light4Color;
+                float light4Power;
+                float3 light5Dir;
+                float3 light5Color;
+                float light5Power;
+                float3 light6Dir;
+                float3 light6Color;
+                float light6Power;
+                float lightingAmount;
+                float lightWrap;
+                int viewMode;
+                float toneExposure;
+                int toneOperator;
+                float toneGamma;
+            CBUFFER_END
+
             struct fxlab_Attributes
             {
                 float4 vertex : POSITION;
@@ -114,10 +166,6 @@ Shader "fxlab/suit"
             #define u_viewInverse (transpose(UNITY_MATRIX_I_V))
             TextureCube<float4> envMap;
             SamplerState sampler_envMap;
-            uniform float backgroundBlur = 2.0f;
-            uniform float envExposure = 1.0f;
-            uniform float backgroundLevel = 0.4000000059604644775390625f;
-            uniform float exposure = 1.0f;
 
             static float2 v_uv;
             static float4 fragColor;
@@ -170,6 +218,58 @@ Shader "fxlab/suit"
             #pragma fragment fxlab_frag
             #pragma target 3.5
             #include "Packages/com.unity.render-pipelines.universal/ShaderLibrary/Core.hlsl"
+            CBUFFER_START(UnityPerMaterial)
+                float envExposure;
+                float exposure;
+                float backgroundLevel;
+                float backgroundBlur;
+                float textureScale;
+                float3 baseColor;
+                float diffuseAmount;
+                float3 ambientColor;
+                float bumpStrength;
+                float spec1Strength;
+                float spec1Exponent;
+                float noiseAmount;
+                float noiseFrequency;
+                float3 metalColor;
+                float spec2Strength;
+                float spec2Exponent;
+                float layerRatio;
+                float layer2Bump;
+                float3 reflectColor;
+                float reflectBias;
+                float reflectScale;
+                float reflectPower;
+                float reflectBlur;
+                float maskStrength;
+                int falloffMode;
+                float3 light1Dir;
+                float3 light1Color;
+                float light1Power;
+                float3 light2Dir;
+                float3 light2Color;
+                float light2Power;
+                float3 light3Dir;
+                float3 light3Color;
+                float light3Power;
+                float3 light4Dir;
+                float3 light4Color;
+                float light4Power;
+                float3 light5Dir;
+                float3 light5Color;
+                float light5Power;
+                float3 light6Dir;
+                float3 light6Color;
+                float light6Power;
+                float lightingAmount;
+                float lightWrap;
+                int viewMode;
+                float toneExposure;
+                int toneOperator;
+                float toneGamma;
+            CBUFFER_END
+
             struct fxlab_Attributes
             {
                 float4 vertex : POSITION;
@@ -198,21 +298,9 @@ Shader "fxlab/suit"
                 return o;
             }
 
-            uniform float diffuseAmount = 0.89999997615814208984375f;
-            uniform float spec1Exponent = 16.0f;
-            uniform float textureScale = 2.0f;
             Texture2D<float4> normalMap;
             SamplerState sampler_normalMap;
-            uniform float bumpStrength = 1.0f;
-            uniform float layer2Bump = 0.300000011920928955078125f;
             #define u_cameraPosition (_WorldSpaceCameraPos)
-            uniform float3 light1Dir = float3(0.800000011920928955078125f, 0.60000002384185791015625f, 0.89999997615814208984375f);
-            uniform float3 light2Dir = float3(-1.0f, 0.300000011920928955078125f, 0.60000002384185791015625f);
-            uniform float3 light3Dir = float3(0.100000001490116119384765625f, 0.4000000059604644775390625f, -1.0f);
-            uniform float3 light4Dir = float3(0.5f, 0.89999997615814208984375f, 0.699999988079071044921875f);
-            uniform float3 light5Dir = float3(-0.699999988079071044921875f, 0.5f, 0.800000011920928955078125f);
-            uniform float3 light6Dir = float3(-0.300000011920928955078125f, 0.800000011920928955078125f, -0.89999997615814208984375f);
-            uniform float3 baseColor = float3(0.119999997317790985107421875f, 0.17000000178813934326171875f, 0.36000001430511474609375f);
             Texture2D<float4> colorMap;
             SamplerState sampler_colorMap;
             Texture2D<float4> specAmountMap;
@@ -221,44 +309,12 @@ Shader "fxlab/suit"
             SamplerState sampler_specColorMap;
             Texture2D<float4> specNoiseMap;
             SamplerState sampler_specNoiseMap;
-            uniform float noiseFrequency = 16.0f;
-            uniform float spec1Strength = 0.5f;
-            uniform float noiseAmount = 0.800000011920928955078125f;
-            uniform float3 ambientColor = float3(0.0500000007450580596923828125f, 0.054999999701976776123046875f, 0.064999997615814208984375f);
-            uniform float3 light1Color = float3(1.0f, 0.959999978542327880859375f, 0.89999997615814208984375f);
-            uniform float light1Power = 1.10000002384185791015625f;
-            uniform float3 light2Color = float3(0.800000011920928955078125f, 0.87999999523162841796875f, 1.0f);
-            uniform float light2Power = 0.449999988079071044921875f;
-            uniform float3 light3Color = 1.0f.xxx;
-            uniform float light3Power = 0.800000011920928955078125f;
-            uniform float spec2Strength = 3.0f;
-            uniform float3 metalColor = float3(0.85000002384185791015625f, 0.87999999523162841796875f, 0.949999988079071044921875f);
-            uniform float3 light4Color = float3(1.0f, 0.9700000286102294921875f, 0.920000016689300537109375f);
-            uniform float light4Power = 1.0f;
-            uniform float spec2Exponent = 160.0f;
-            uniform float3 light5Color = float3(0.85000002384185791015625f, 0.89999997615814208984375f, 1.0f);
-            uniform float light5Power = 0.699999988079071044921875f;
-            uniform float3 light6Color = 1.0f.xxx;
-            uniform float light6Power = 0.800000011920928955078125f;
-            uniform float layerRatio = 0.800000011920928955078125f;
             Texture2D<float4> ratioMap;
             SamplerState sampler_ratioMap;
-            uniform int falloffMode = 0;
-            uniform float reflectBias = 0.1500000059604644775390625f;
-            uniform float reflectScale = 0.89999997615814208984375f;
-            uniform float reflectPower = 3.0f;
             TextureCube<float4> envMap;
             SamplerState sampler_envMap;
-            uniform float reflectBlur = 0.0f;
-            uniform float envExposure = 1.0f;
-            uniform float3 reflectColor = float3(0.800000011920928955078125f, 0.85000002384185791015625f, 0.949999988079071044921875f);
             Texture2D<float4> reflectMaskMap;
             SamplerState sampler_reflectMaskMap;
-            uniform float maskStrength = 1.0f;
-            uniform float lightWrap = 0.5f;
-            uniform float lightingAmount = 0.3499999940395355224609375f;
-            uniform int viewMode = 0;
-            uniform float exposure = 1.0f;
 
             static float2 v_uv;
             static float3 v_normal;
@@ -473,6 +529,58 @@ Shader "fxlab/suit"
             #pragma fragment fxlab_frag
             #pragma target 3.5
             #include "Packages/com.unity.render-pipelines.universal/ShaderLibrary/Core.hlsl"
+            CBUFFER_START(UnityPerMaterial)
+                float envExposure;
+                float exposure;
+                float backgroundLevel;
+                float backgroundBlur;
+                float textureScale;
+                float3 baseColor;
+                float diffuseAmount;
+                float3 ambientColor;
+                float bumpStrength;
+                float spec1Strength;
+                float spec1Exponent;
+                float noiseAmount;
+                float noiseFrequency;
+                float3 metalColor;
+                float spec2Strength;
+                float spec2Exponent;
+                float layerRatio;
+                float layer2Bump;
+                float3 reflectColor;
+                float reflectBias;
+                float reflectScale;
+                float reflectPower;
+                float reflectBlur;
+                float maskStrength;
+                int falloffMode;
+                float3 light1Dir;
+                float3 light1Color;
+                float light1Power;
+                float3 light2Dir;
+                float3 light2Color;
+                float light2Power;
+                float3 light3Dir;
+                float3 light3Color;
+                float light3Power;
+                float3 light4Dir;
+                float3 light4Color;
+                float light4Power;
+                float3 light5Dir;
+                float3 light5Color;
+                float light5Power;
+                float3 light6Dir;
+                float3 light6Color;
+                float light6Power;
+                float lightingAmount;
+                float lightWrap;
+                int viewMode;
+                float toneExposure;
+                int toneOperator;
+                float toneGamma;
+            CBUFFER_END
+
             struct fxlab_Attributes
             {
                 float4 vertex : POSITION;
@@ -496,9 +604,6 @@ Shader "fxlab/suit"
             Texture2D<float4> u_hdr;
             SamplerState sampler_u_hdr;
             #define u_resolution (_ScreenParams.xy)
-            uniform float toneExposure = 0.0f;
-            uniform int toneOperator = 1;
-            uniform float toneGamma = 1.0f;
 
             static float4 gl_FragCoord;
             static float4 fragColor;
@@ -565,6 +670,58 @@ Shader "fxlab/suit"
             #pragma fragment fxlab_frag
             #pragma target 3.5
             #include "UnityCG.cginc"
+            CBUFFER_START(UnityPerMaterial)
+                float envExposure;
+                float exposure;
+                float backgroundLevel;
+                float backgroundBlur;
+                float textureScale;
+                float3 baseColor;
+                float diffuseAmount;
+                float3 ambientColor;
+                float bumpStrength;
+                float spec1Strength;
+                float spec1Exponent;
+                float noiseAmount;
+                float noiseFrequency;
+                float3 metalColor;
+                float spec2Strength;
+                float spec2Exponent;
+                float layerRatio;
+                float layer2Bump;
+                float3 reflectColor;
+                float reflectBias;
+                float reflectScale;
+                float reflectPower;
+                float reflectBlur;
+                float maskStrength;
+                int falloffMode;
+                float3 light1Dir;
+                float3 light1Color;
+                float light1Power;
+                float3 light2Dir;
+                float3 light2Color;
+                float light2Power;
+                float3 light3Dir;
+                float3 light3Color;
+                float light3Power;
+                float3 light4Dir;
+                float3 light4Color;
+                float light4Power;
+                float3 light5Dir;
+                float3 light5Color;
+                float light5Power;
+                float3 light6Dir;
+                float3 light6Color;
+                float light6Power;
+                float lightingAmount;
+                float lightWrap;
+                int viewMode;
+                float toneExposure;
+                int toneOperator;
+                float toneGamma;
+            CBUFFER_END
+
             struct fxlab_Attributes
             {
                 float4 vertex : POSITION;
@@ -591,10 +748,6 @@ Shader "fxlab/suit"
             #define u_viewInverse (transpose(UNITY_MATRIX_I_V))
             TextureCube<float4> envMap;
             SamplerState sampler_envMap;
-            uniform float backgroundBlur = 2.0f;
-            uniform float envExposure = 1.0f;
-            uniform float backgroundLevel = 0.4000000059604644775390625f;
-            uniform float exposure = 1.0f;
 
             static float2 v_uv;
             static float4 fragColor;
@@ -646,6 +799,58 @@ Shader "fxlab/suit"
             #pragma fragment fxlab_frag
             #pragma target 3.5
             #include "UnityCG.cginc"
+            CBUFFER_START(UnityPerMaterial)
+                float envExposure;
+                float exposure;
+                float backgroundLevel;
+                float backgroundBlur;
+                float textureScale;
+                float3 baseColor;
+                float diffuseAmount;
+                float3 ambientColor;
+                float bumpStrength;
+                float spec1Strength;
+                float spec1Exponent;
+                float noiseAmount;
+                float noiseFrequency;
+                float3 metalColor;
+                float spec2Strength;
+                float spec2Exponent;
+                float layerRatio;
+                float layer2Bump;
+                float3 reflectColor;
+                float reflectBias;
+                float reflectScale;
+                float reflectPower;
+                float reflectBlur;
+                float maskStrength;
+                int falloffMode;
+                float3 light1Dir;
+                float3 light1Color;
+                float light1Power;
+                float3 light2Dir;
+                float3 light2Color;
+                float light2Power;
+                float3 light3Dir;
+                float3 light3Color;
+                float light3Power;
+                float3 light4Dir;
+                float3 light4Color;
+                float light4Power;
+                float3 light5Dir;
+                float3 light5Color;
+                float light5Power;
+                float3 light6Dir;
+                float3 light6Color;
+                float light6Power;
+                float lightingAmount;
+                float lightWrap;
+                int viewMode;
+                float toneExposure;
+                int toneOperator;
+                float toneGamma;
+            CBUFFER_END
+
             struct fxlab_Attributes
             {
                 float4 vertex : POSITION;
@@ -674,21 +879,9 @@ Shader "fxlab/suit"
                 return o;
             }
 
-            uniform float diffuseAmount = 0.89999997615814208984375f;
-            uniform float spec1Exponent = 16.0f;
-            uniform float textureScale = 2.0f;
             Texture2D<float4> normalMap;
             SamplerState sampler_normalMap;
-            uniform float bumpStrength = 1.0f;
-            uniform float layer2Bump = 0.300000011920928955078125f;
             #define u_cameraPosition (_WorldSpaceCameraPos)
-            uniform float3 light1Dir = float3(0.800000011920928955078125f, 0.60000002384185791015625f, 0.89999997615814208984375f);
-            uniform float3 light2Dir = float3(-1.0f, 0.300000011920928955078125f, 0.60000002384185791015625f);
-            uniform float3 light3Dir = float3(0.100000001490116119384765625f, 0.4000000059604644775390625f, -1.0f);
-            uniform float3 light4Dir = float3(0.5f, 0.89999997615814208984375f, 0.699999988079071044921875f);
-            uniform float3 light5Dir = float3(-0.699999988079071044921875f, 0.5f, 0.800000011920928955078125f);
-            uniform float3 light6Dir = float3(-0.300000011920928955078125f, 0.800000011920928955078125f, -0.89999997615814208984375f);
-            uniform float3 baseColor = float3(0.119999997317790985107421875f, 0.17000000178813934326171875f, 0.36000001430511474609375f);
             Texture2D<float4> colorMap;
             SamplerState sampler_colorMap;
             Texture2D<float4> specAmountMap;
@@ -697,44 +890,12 @@ Shader "fxlab/suit"
             SamplerState sampler_specColorMap;
             Texture2D<float4> specNoiseMap;
             SamplerState sampler_specNoiseMap;
-            uniform float noiseFrequency = 16.0f;
-            uniform float spec1Strength = 0.5f;
-            uniform float noiseAmount = 0.800000011920928955078125f;
-            uniform float3 ambientColor = float3(0.0500000007450580596923828125f, 0.054999999701976776123046875f, 0.064999997615814208984375f);
-            uniform float3 light1Color = float3(1.0f, 0.959999978542327880859375f, 0.89999997615814208984375f);
-            uniform float light1Power = 1.10000002384185791015625f;
-            uniform float3 light2Color = float3(0.800000011920928955078125f, 0.87999999523162841796875f, 1.0f);
-            uniform float light2Power = 0.449999988079071044921875f;
-            uniform float3 light3Color = 1.0f.xxx;
-            uniform float light3Power = 0.800000011920928955078125f;
-            uniform float spec2Strength = 3.0f;
-            uniform float3 metalColor = float3(0.85000002384185791015625f, 0.87999999523162841796875f, 0.949999988079071044921875f);
-            uniform float3 light4Color = float3(1.0f, 0.9700000286102294921875f, 0.920000016689300537109375f);
-            uniform float light4Power = 1.0f;
-            uniform float spec2Exponent = 160.0f;
-            uniform float3 light5Color = float3(0.85000002384185791015625f, 0.89999997615814208984375f, 1.0f);
-            uniform float light5Power = 0.699999988079071044921875f;
-            uniform float3 light6Color = 1.0f.xxx;
-            uniform float light6Power = 0.800000011920928955078125f;
-            uniform float layerRatio = 0.800000011920928955078125f;
             Texture2D<float4> ratioMap;
             SamplerState sampler_ratioMap;
-            uniform int falloffMode = 0;
-            uniform float reflectBias = 0.1500000059604644775390625f;
-            uniform float reflectScale = 0.89999997615814208984375f;
-            uniform float reflectPower = 3.0f;
             TextureCube<float4> envMap;
             SamplerState sampler_envMap;
-            uniform float reflectBlur = 0.0f;
-            uniform float envExposure = 1.0f;
-            uniform float3 reflectColor = float3(0.800000011920928955078125f, 0.85000002384185791015625f, 0.949999988079071044921875f);
             Texture2D<float4> reflectMaskMap;
             SamplerState sampler_reflectMaskMap;
-            uniform float maskStrength = 1.0f;
-            uniform float lightWrap = 0.5f;
-            uniform float lightingAmount = 0.3499999940395355224609375f;
-            uniform int viewMode = 0;
-            uniform float exposure = 1.0f;
 
             static float2 v_uv;
             static float3 v_normal;
@@ -949,6 +1110,58 @@ Shader "fxlab/suit"
             #pragma fragment fxlab_frag
             #pragma target 3.5
             #include "UnityCG.cginc"
+            CBUFFER_START(UnityPerMaterial)
+                float envExposure;
+                float exposure;
+                float backgroundLevel;
+                float backgroundBlur;
+                float textureScale;
+                float3 baseColor;
+                float diffuseAmount;
+                float3 ambientColor;
+                float bumpStrength;
+                float spec1Strength;
+                float spec1Exponent;
+                float noiseAmount;
+                float noiseFrequency;
+                float3 metalColor;
+                float spec2Strength;
+                float spec2Exponent;
+                float layerRatio;
+                float layer2Bump;
+                float3 reflectColor;
+                float reflectBias;
+                float reflectScale;
+                float reflectPower;
+                float reflectBlur;
+                float maskStrength;
+                int falloffMode;
+                float3 light1Dir;
+                float3 light1Color;
+                float light1Power;
+                float3 light2Dir;
+                float3 light2Color;
+                float light2Power;
+                float3 light3Dir;
+                float3 light3Color;
+                float light3Power;
+                float3 light4Dir;
+                float3 light4Color;
+                float light4Power;
+                float3 light5Dir;
+                float3 light5Color;
+                float light5Power;
+                float3 light6Dir;
+                float3 light6Color;
+                float light6Power;
+                float lightingAmount;
+                float lightWrap;
+                int viewMode;
+                float toneExposure;
+                int toneOperator;
+                float toneGamma;
+            CBUFFER_END
+
             struct fxlab_Attributes
             {
                 float4 vertex : POSITION;
@@ -972,9 +1185,6 @@ Shader "fxlab/suit"
             Texture2D<float4> u_hdr;
             SamplerState sampler_u_hdr;
             #define u_resolution (_ScreenParams.xy)
-            uniform float toneExposure = 0.0f;
-            uniform int toneOperator = 1;
-            uniform float toneGamma = 1.0f;
 
             static float4 gl_FragCoord;
             static float4 fragColor;

@@ -77,6 +77,39 @@ Shader "fxlab/translucency"
             #pragma fragment fxlab_frag
             #pragma target 3.5
             #include "Packages/com.unity.render-pipelines.universal/ShaderLibrary/Core.hlsl"
+            CBUFFER_START(UnityPerMaterial)
+                float oracleSphere;
+                float3 lightPosition;
+                float lightPillar;
+                float3 lightColor;
+                float lightIntensity;
+                float3 referenceCentre;
+                float allLayers;
+                float blurWeights[11];
+                float blurStep;
+                float thicknessMin;
+                float thicknessMax;
+                float boneMax;
+                int debugView;
+                int rampSet;
+                float translucency;
+                float influencePower;
+                float wrapShiftAmount;
+                float brightDiffuse;
+                float boneStrength;
+                float veinStrength;
+                float3 veinColor;
+                float2 veinTiling;
+                float3 surfaceColor;
+                float3 ambientColor;
+                float3 fillDirection;
+                float3 fillColor;
+                float3 backgroundColor;
+                float glowRadius;
+                float glowStrength;
+                float exposure;
+            CBUFFER_END
+
             struct fxlab_Attributes
             {
                 float4 vertex : POSITION;
@@ -99,16 +132,10 @@ Shader "fxlab/translucency"
                 return o;
             }
 
-            uniform float oracleSphere = 0.0;
             #define u_cameraPosition (_WorldSpaceCameraPos)
-            uniform float3 referenceCentre = 0.0f.xxx;
             #define u_view (transpose(UNITY_MATRIX_V))
             #define u_viewProjection (transpose(UNITY_MATRIX_VP))
             #define u_resolution (_ScreenParams.xy)
-            uniform float3 lightPosition = float3(0.100000001490116119384765625f, 0.5f, -2.599999904632568359375f);
-            uniform float lightPillar = 0.0;
-            uniform float3 lightColor = float3(1.0f, 0.930000007152557373046875f, 0.819999992847442626953125f);
-            uniform float lightIntensity = 3.0f;
 
             static float3 v_worldPos;
             static float4 fragColor;
@@ -167,6 +194,39 @@ Shader "fxlab/translucency"
             #pragma fragment fxlab_frag
             #pragma target 3.5
             #include "Packages/com.unity.render-pipelines.universal/ShaderLibrary/Core.hlsl"
+            CBUFFER_START(UnityPerMaterial)
+                float oracleSphere;
+                float3 lightPosition;
+                float lightPillar;
+                float3 lightColor;
+                float lightIntensity;
+                float3 referenceCentre;
+                float allLayers;
+                float blurWeights[11];
+                float blurStep;
+                float thicknessMin;
+                float thicknessMax;
+                float boneMax;
+                int debugView;
+                int rampSet;
+                float translucency;
+                float influencePower;
+                float wrapShiftAmount;
+                float brightDiffuse;
+                float boneStrength;
+                float veinStrength;
+                float3 veinColor;
+                float2 veinTiling;
+                float3 surfaceColor;
+                float3 ambientColor;
+                float3 fillDirection;
+                float3 fillColor;
+                float3 backgroundColor;
+                float glowRadius;
+                float glowStrength;
+                float exposure;
+            CBUFFER_END
+
             struct fxlab_Attributes
             {
                 float4 vertex : POSITION;
@@ -189,16 +249,10 @@ Shader "fxlab/translucency"
                 return o;
             }
 
-            uniform float oracleSphere = 0.0;
             #define u_cameraPosition (_WorldSpaceCameraPos)
-            uniform float3 referenceCentre = 0.0f.xxx;
             #define u_view (transpose(UNITY_MATRIX_V))
             #define u_viewProjection (transpose(UNITY_MATRIX_VP))
             #define u_resolution (_ScreenParams.xy)
-            uniform float3 lightPosition = float3(0.100000001490116119384765625f, 0.5f, -2.599999904632568359375f);
-            uniform float lightPillar = 0.0;
-            uniform float3 lightColor = float3(1.0f, 0.930000007152557373046875f, 0.819999992847442626953125f);
-            uniform float lightIntensity = 3.0f;
 
             static float3 v_worldPos;
             static float4 fragColor;
@@ -259,6 +313,39 @@ Shader "fxlab/translucency"
             #pragma fragment fxlab_frag
             #pragma target 3.5
             #include "Packages/com.unity.render-pipelines.universal/ShaderLibrary/Core.hlsl"
+            CBUFFER_START(UnityPerMaterial)
+                float oracleSphere;
+                float3 lightPosition;
+                float lightPillar;
+                float3 lightColor;
+                float lightIntensity;
+                float3 referenceCentre;
+                float allLayers;
+                float blurWeights[11];
+                float blurStep;
+                float thicknessMin;
+                float thicknessMax;
+                float boneMax;
+                int debugView;
+                int rampSet;
+                float translucency;
+                float influencePower;
+                float wrapShiftAmount;
+                float brightDiffuse;
+                float boneStrength;
+                float veinStrength;
+                float3 veinColor;
+                float2 veinTiling;
+                float3 surfaceColor;
+                float3 ambientColor;
+                float3 fillDirection;
+                float3 fillColor;
+                float3 backgroundColor;
+                float glowRadius;
+                float glowStrength;
+                float exposure;
+            CBUFFER_END
+
             struct fxlab_Attributes
             {
                 float4 vertex : POSITION;
@@ -283,16 +370,10 @@ Shader "fxlab/translucency"
                 return o;
             }
 
-            uniform float oracleSphere = 0.0;
             #define u_cameraPosition (_WorldSpaceCameraPos)
-            uniform float3 referenceCentre = 0.0f.xxx;
             #define u_view (transpose(UNITY_MATRIX_V))
             #define u_viewProjection (transpose(UNITY_MATRIX_VP))
             #define u_resolution (_ScreenParams.xy)
-            uniform float3 lightPosition = float3(0.100000001490116119384765625f, 0.5f, -2.599999904632568359375f);
-            uniform float lightPillar = 0.0;
-            uniform float3 lightColor = float3(1.0f, 0.930000007152557373046875f, 0.819999992847442626953125f);
-            uniform float lightIntensity = 3.0f;
 
             static bool gl_FrontFacing;
             static float3 v_worldPos;
@@ -366,6 +447,39 @@ Shader "fxlab/translucency"
             #pragma fragment fxlab_frag
             #pragma target 3.5
             #include "Packages/com.unity.render-pipelines.universal/ShaderLibrary/Core.hlsl"
+            CBUFFER_START(UnityPerMaterial)
+                float oracleSphere;
+                float3 lightPosition;
+                float lightPillar;
+                float3 lightColor;
+                float lightIntensity;
+                float3 referenceCentre;
+                float allLayers;
+                float blurWeights[11];
+                float blurStep;
+                float thicknessMin;
+                float thicknessMax;
+                float boneMax;
+                int debugView;
+                int rampSet;
+                float translucency;
+                float influencePower;
+                float wrapShiftAmount;
+                float brightDiffuse;
+                float boneStrength;
+                float veinStrength;
+                float3 veinColor;
+                float2 veinTiling;
+                float3 surfaceColor;
+                float3 ambientColor;
+                float3 fillDirection;
+                float3 fillColor;
+                float3 backgroundColor;
+                float glowRadius;
+                float glowStrength;
+                float exposure;
+            CBUFFER_END
+
             struct fxlab_Attributes
             {
                 float4 vertex : POSITION;
@@ -390,16 +504,10 @@ Shader "fxlab/translucency"
                 return o;
             }
 
-            uniform float oracleSphere = 0.0;
             #define u_cameraPosition (_WorldSpaceCameraPos)
-            uniform float3 referenceCentre = 0.0f.xxx;
             #define u_view (transpose(UNITY_MATRIX_V))
             #define u_viewProjection (transpose(UNITY_MATRIX_VP))
             #define u_resolution (_ScreenParams.xy)
-            uniform float3 lightPosition = float3(0.100000001490116119384765625f, 0.5f, -2.599999904632568359375f);
-            uniform float lightPillar = 0.0;
-            uniform float3 lightColor = float3(1.0f, 0.930000007152557373046875f, 0.819999992847442626953125f);
-            uniform float lightIntensity = 3.0f;
 
             static bool gl_FrontFacing;
             static float3 v_worldPos;
@@ -471,6 +579,39 @@ Shader "fxlab/translucency"
             #pragma fragment fxlab_frag
             #pragma target 3.5
             #include "Packages/com.unity.render-pipelines.universal/ShaderLibrary/Core.hlsl"
+            CBUFFER_START(UnityPerMaterial)
+                float oracleSphere;
+                float3 lightPosition;
+                float lightPillar;
+                float3 lightColor;
+                float lightIntensity;
+                float3 referenceCentre;
+                float allLayers;
+                float blurWeights[11];
+                float blurStep;
+                float thicknessMin;
+                float thicknessMax;
+                float boneMax;
+                int debugView;
+                int rampSet;
+                float translucency;
+                float influencePower;
+                float wrapShiftAmount;
+                float brightDiffuse;
+                float boneStrength;
+                float veinStrength;
+                float3 veinColor;
+                float2 veinTiling;
+                float3 surfaceColor;
+                float3 ambientColor;
+                float3 fillDirection;
+                float3 fillColor;
+                float3 backgroundColor;
+                float glowRadius;
+                float glowStrength;
+                float exposure;
+            CBUFFER_END
+
             struct fxlab_Attributes
             {
                 float4 vertex : POSITION;
@@ -493,7 +634,6 @@ Shader "fxlab/translucency"
 
             Texture2D<float4> layerSums;
             SamplerState sampler_layerSums;
-            uniform float allLayers = 0.0;
             Texture2D<float4> backLayer;
             SamplerState sampler_backLayer;
             Texture2D<float4> frontLayer;
@@ -552,6 +692,39 @@ Shader "fxlab/translucency"
             #pragma fragment fxlab_frag
             #pragma target 3.5
             #include "Packages/com.unity.render-pipelines.universal/ShaderLibrary/Core.hlsl"
+            CBUFFER_START(UnityPerMaterial)
+                float oracleSphere;
+                float3 lightPosition;
+                float lightPillar;
+                float3 lightColor;
+                float lightIntensity;
+                float3 referenceCentre;
+                float allLayers;
+                float blurWeights[11];
+                float blurStep;
+                float thicknessMin;
+                float thicknessMax;
+                float boneMax;
+                int debugView;
+                int rampSet;
+                float translucency;
+                float influencePower;
+                float wrapShiftAmount;
+                float brightDiffuse;
+                float boneStrength;
+                float veinStrength;
+                float3 veinColor;
+                float2 veinTiling;
+                float3 surfaceColor;
+                float3 ambientColor;
+                float3 fillDirection;
+                float3 fillColor;
+                float3 backgroundColor;
+                float glowRadius;
+                float glowStrength;
+                float exposure;
+            CBUFFER_END
+
             struct fxlab_Attributes
             {
                 float4 vertex : POSITION;
@@ -576,8 +749,6 @@ Shader "fxlab/translucency"
 
             Texture2D<float4> source;
             SamplerState sampler_source;
-            uniform float blurStep = 1.0f;
-            uniform float blurWeights[11] = _62;
 
             static float4 gl_FragCoord;
             static float4 fragColor;
@@ -635,6 +806,39 @@ Shader "fxlab/translucency"
             #pragma fragment fxlab_frag
             #pragma target 3.5
             #include "Packages/com.unity.render-pipelines.universal/ShaderLibrary/Core.hlsl"
+            CBUFFER_START(UnityPerMaterial)
+                float oracleSphere;
+                float3 lightPosition;
+                float lightPillar;
+                float3 lightColor;
+                float lightIntensity;
+                float3 referenceCentre;
+                float allLayers;
+                float blurWeights[11];
+                float blurStep;
+                float thicknessMin;
+                float thicknessMax;
+                float boneMax;
+                int debugView;
+                int rampSet;
+                float translucency;
+                float influencePower;
+                float wrapShiftAmount;
+                float brightDiffuse;
+                float boneStrength;
+                float veinStrength;
+                float3 veinColor;
+                float2 veinTiling;
+                float3 surfaceColor;
+                float3 ambientColor;
+                float3 fillDirection;
+                float3 fillColor;
+                float3 backgroundColor;
+                float glowRadius;
+                float glowStrength;
+                float exposure;
+            CBUFFER_END
+
             struct fxlab_Attributes
             {
                 float4 vertex : POSITION;
@@ -659,8 +863,6 @@ Shader "fxlab/translucency"
 
             Texture2D<float4> source;
             SamplerState sampler_source;
-            uniform float blurStep = 1.0f;
-            uniform float blurWeights[11] = _62;
 
             static float4 gl_FragCoord;
             static float4 fragColor;
@@ -718,6 +920,39 @@ Shader "fxlab/translucency"
             #pragma fragment fxlab_frag
             #pragma target 3.5
             #include "Packages/com.unity.render-pipelines.universal/ShaderLibrary/Core.hlsl"
+            CBUFFER_START(UnityPerMaterial)
+                float oracleSphere;
+                float3 lightPosition;
+                float lightPillar;
+                float3 lightColor;
+                float lightIntensity;
+                float3 referenceCentre;
+                float allLayers;
+                float blurWeights[11];
+                float blurStep;
+                float thicknessMin;
+                float thicknessMax;
+                float boneMax;
+                int debugView;
+                int rampSet;
+                float translucency;
+                float influencePower;
+                float wrapShiftAmount;
+                float brightDiffuse;
+                float boneStrength;
+                float veinStrength;
+                float3 veinColor;
+                float2 veinTiling;
+                float3 surfaceColor;
+                float3 ambientColor;
+                float3 fillDirection;
+                float3 fillColor;
+                float3 backgroundColor;
+                float glowRadius;
+                float glowStrength;
+                float exposure;
+            CBUFFER_END
+
             struct fxlab_Attributes
             {
                 float4 vertex : POSITION;
@@ -744,11 +979,7 @@ Shader "fxlab/translucency"
                 return o;
             }
 
-            uniform float oracleSphere = 0.0;
             #define u_cameraPosition (_WorldSpaceCameraPos)
-            uniform float lightPillar = 0.0;
-            uniform float3 lightPosition = float3(0.100000001490116119384765625f, 0.5f, -2.599999904632568359375f);
-            uniform int rampSet = 0;
             Texture2D<float4> rampWax;
             SamplerState sampler_rampWax;
             Texture2D<float4> rampJade;
@@ -757,26 +988,8 @@ Shader "fxlab/translucency"
             SamplerState sampler_rampSkin;
             Texture2D<float4> blurredThickness;
             SamplerState sampler_blurredThickness;
-            uniform float thicknessMin = 0.0f;
-            uniform float thicknessMax = 0.180000007152557373046875f;
             Texture2D<float4> veinMap;
             SamplerState sampler_veinMap;
-            uniform float2 veinTiling = 1.0f.xx;
-            uniform float boneMax = 0.07999999821186065673828125f;
-            uniform float boneStrength = 0.5f;
-            uniform float3 veinColor = float3(0.300000011920928955078125f, 0.07999999821186065673828125f, 0.2199999988079071044921875f);
-            uniform float veinStrength = 0.800000011920928955078125f;
-            uniform float influencePower = 4.0f;
-            uniform float wrapShiftAmount = 0.300000011920928955078125f;
-            uniform float3 lightColor = float3(1.0f, 0.930000007152557373046875f, 0.819999992847442626953125f);
-            uniform float lightIntensity = 3.0f;
-            uniform float3 surfaceColor = float3(0.7799999713897705078125f, 0.550000011920928955078125f, 0.449999988079071044921875f);
-            uniform float3 ambientColor = float3(0.100000001490116119384765625f, 0.100000001490116119384765625f, 0.12999999523162841796875f);
-            uniform float3 fillColor = float3(0.1599999964237213134765625f, 0.17000000178813934326171875f, 0.20000000298023223876953125f);
-            uniform float3 fillDirection = float3(0.4000000059604644775390625f, 0.5f, 1.0f);
-            uniform float brightDiffuse = 1.0f;
-            uniform float translucency = 0.949999988079071044921875f;
-            uniform int debugView = 0;
             #define u_view (transpose(UNITY_MATRIX_V))
             #define u_viewProjection (transpose(UNITY_MATRIX_VP))
             #define u_resolution (_ScreenParams.xy)
@@ -997,6 +1210,39 @@ Shader "fxlab/translucency"
             #pragma fragment fxlab_frag
             #pragma target 3.5
             #include "Packages/com.unity.render-pipelines.universal/ShaderLibrary/Core.hlsl"
+            CBUFFER_START(UnityPerMaterial)
+                float oracleSphere;
+                float3 lightPosition;
+                float lightPillar;
+                float3 lightColor;
+                float lightIntensity;
+                float3 referenceCentre;
+                float allLayers;
+                float blurWeights[11];
+                float blurStep;
+                float thicknessMin;
+                float thicknessMax;
+                float boneMax;
+                int debugView;
+                int rampSet;
+                float translucency;
+                float influencePower;
+                float wrapShiftAmount;
+                float brightDiffuse;
+                float boneStrength;
+                float veinStrength;
+                float3 veinColor;
+                float2 veinTiling;
+                float3 surfaceColor;
+                float3 ambientColor;
+                float3 fillDirection;
+                float3 fillColor;
+                float3 backgroundColor;
+                float glowRadius;
+                float glowStrength;
+                float exposure;
+            CBUFFER_END
+
             struct fxlab_Attributes
             {
                 float4 vertex : POSITION;
@@ -1020,26 +1266,13 @@ Shader "fxlab/translucency"
             }
 
             #define u_resolution (_ScreenParams.xy)
-            uniform float oracleSphere = 0.0;
             #define u_viewProjection (transpose(UNITY_MATRIX_VP))
-            uniform float lightPillar = 0.0;
-            uniform float3 lightPosition = float3(0.100000001490116119384765625f, 0.5f, -2.599999904632568359375f);
             Texture2D<float4> shaded;
             SamplerState sampler_shaded;
-            uniform int debugView = 0;
             Texture2D<float4> thicknessMap;
             SamplerState sampler_thicknessMap;
             Texture2D<float4> blurred;
             SamplerState sampler_blurred;
-            uniform float boneMax = 0.07999999821186065673828125f;
-            uniform float thicknessMin = 0.0f;
-            uniform float thicknessMax = 0.180000007152557373046875f;
-            uniform float glowRadius = 0.5f;
-            uniform float glowStrength = 3.0f;
-            uniform float3 lightColor = float3(1.0f, 0.930000007152557373046875f, 0.819999992847442626953125f);
-            uniform float lightIntensity = 3.0f;
-            uniform float3 backgroundColor = float3(0.014999999664723873138427734375f, 0.01400000043213367462158203125f, 0.0199999995529651641845703125f);
-            uniform float exposure = 1.0f;
             #define u_view (transpose(UNITY_MATRIX_V))
             #define u_cameraPosition (_WorldSpaceCameraPos)
 
@@ -1268,6 +1501,39 @@ Shader "fxlab/translucency"
             #pragma fragment fxlab_frag
             #pragma target 3.5
             #include "UnityCG.cginc"
+            CBUFFER_START(UnityPerMaterial)
+                float oracleSphere;
+                float3 lightPosition;
+                float lightPillar;
+                float3 lightColor;
+                float lightIntensity;
+                float3 referenceCentre;
+                float allLayers;
+                float blurWeights[11];
+                float blurStep;
+                float thicknessMin;
+                float thicknessMax;
+                float boneMax;
+                int debugView;
+                int rampSet;
+                float translucency;
+                float influencePower;
+                float wrapShiftAmount;
+                float brightDiffuse;
+                float boneStrength;
+                float veinStrength;
+                float3 veinColor;
+                float2 veinTiling;
+                float3 surfaceColor;
+                float3 ambientColor;
+                float3 fillDirection;
+                float3 fillColor;
+                float3 backgroundColor;
+                float glowRadius;
+                float glowStrength;
+                float exposure;
+            CBUFFER_END
+
             struct fxlab_Attributes
             {
                 float4 vertex : POSITION;
@@ -1290,16 +1556,10 @@ Shader "fxlab/translucency"
                 return o;
             }
 
-            uniform float oracleSphere = 0.0;
             #define u_cameraPosition (_WorldSpaceCameraPos)
-            uniform float3 referenceCentre = 0.0f.xxx;
             #define u_view (transpose(UNITY_MATRIX_V))
             #define u_viewProjection (transpose(UNITY_MATRIX_VP))
             #define u_resolution (_ScreenParams.xy)
-            uniform float3 lightPosition = float3(0.100000001490116119384765625f, 0.5f, -2.599999904632568359375f);
-            uniform float lightPillar = 0.0;
-            uniform float3 lightColor = float3(1.0f, 0.930000007152557373046875f, 0.819999992847442626953125f);
-            uniform float lightIntensity = 3.0f;
 
             static float3 v_worldPos;
             static float4 fragColor;
@@ -1358,6 +1618,39 @@ Shader "fxlab/translucency"
             #pragma fragment fxlab_frag
             #pragma target 3.5
             #include "UnityCG.cginc"
+            CBUFFER_START(UnityPerMaterial)
+                float oracleSphere;
+                float3 lightPosition;
+                float lightPillar;
+                float3 lightColor;
+                float lightIntensity;
+                float3 referenceCentre;
+                float allLayers;
+                float blurWeights[11];
+                float blurStep;
+                float thicknessMin;
+                float thicknessMax;
+                float boneMax;
+                int debugView;
+                int rampSet;
+                float translucency;
+                float influencePower;
+                float wrapShiftAmount;
+                float brightDiffuse;
+                float boneStrength;
+                float veinStrength;
+                float3 veinColor;
+                float2 veinTiling;
+                float3 surfaceColor;
+                float3 ambientColor;
+                float3 fillDirection;
+                float3 fillColor;
+                float3 backgroundColor;
+                float glowRadius;
+                float glowStrength;
+                float exposure;
+            CBUFFER_END
+
             struct fxlab_Attributes
             {
                 float4 vertex : POSITION;
@@ -1380,16 +1673,10 @@ Shader "fxlab/translucency"
                 return o;
             }
 
-            uniform float oracleSphere = 0.0;
             #define u_cameraPosition (_WorldSpaceCameraPos)
-            uniform float3 referenceCentre = 0.0f.xxx;
             #define u_view (transpose(UNITY_MATRIX_V))
             #define u_viewProjection (transpose(UNITY_MATRIX_VP))
             #define u_resolution (_ScreenParams.xy)
-            uniform float3 lightPosition = float3(0.100000001490116119384765625f, 0.5f, -2.599999904632568359375f);
-            uniform float lightPillar = 0.0;
-            uniform float3 lightColor = float3(1.0f, 0.930000007152557373046875f, 0.819999992847442626953125f);
-            uniform float lightIntensity = 3.0f;
 
             static float3 v_worldPos;
             static float4 fragColor;
@@ -1450,6 +1737,39 @@ Shader "fxlab/translucency"
             #pragma fragment fxlab_frag
             #pragma target 3.5
             #include "UnityCG.cginc"
+            CBUFFER_START(UnityPerMaterial)
+                float oracleSphere;
+                float3 lightPosition;
+                float lightPillar;
+                float3 lightColor;
+                float lightIntensity;
+                float3 referenceCentre;
+                float allLayers;
+                float blurWeights[11];
+                float blurStep;
+                float thicknessMin;
+                float thicknessMax;
+                float boneMax;
+                int debugView;
+                int rampSet;
+                float translucency;
+                float influencePower;
+                float wrapShiftAmount;
+                float brightDiffuse;
+                float boneStrength;
+                float veinStrength;
+                float3 veinColor;
+                float2 veinTiling;
+                float3 surfaceColor;
+                float3 ambientColor;
+                float3 fillDirection;
+                float3 fillColor;
+                float3 backgroundColor;
+                float glowRadius;
+                float glowStrength;
+                float exposure;
+            CBUFFER_END
+
             struct fxlab_Attributes
             {
                 float4 vertex : POSITION;
@@ -1474,16 +1794,10 @@ Shader "fxlab/translucency"
                 return o;
             }
 
-            uniform float oracleSphere = 0.0;
             #define u_cameraPosition (_WorldSpaceCameraPos)
-            uniform float3 referenceCentre = 0.0f.xxx;
             #define u_view (transpose(UNITY_MATRIX_V))
             #define u_viewProjection (transpose(UNITY_MATRIX_VP))
             #define u_resolution (_ScreenParams.xy)
-            uniform float3 lightPosition = float3(0.100000001490116119384765625f, 0.5f, -2.599999904632568359375f);
-            uniform float lightPillar = 0.0;
-            uniform float3 lightColor = float3(1.0f, 0.930000007152557373046875f, 0.819999992847442626953125f);
-            uniform float lightIntensity = 3.0f;
 
             static bool gl_FrontFacing;
             static float3 v_worldPos;
@@ -1557,6 +1871,39 @@ Shader "fxlab/translucency"
             #pragma fragment fxlab_frag
             #pragma target 3.5
             #include "UnityCG.cginc"
+            CBUFFER_START(UnityPerMaterial)
+                float oracleSphere;
+                float3 lightPosition;
+                float lightPillar;
+                float3 lightColor;
+                float lightIntensity;
+                float3 referenceCentre;
+                float allLayers;
+                float blurWeights[11];
+                float blurStep;
+                float thicknessMin;
+                float thicknessMax;
+                float boneMax;
+                int debugView;
+                int rampSet;
+                float translucency;
+                float influencePower;
+                float wrapShiftAmount;
+                float brightDiffuse;
+                float boneStrength;
+                float veinStrength;
+                float3 veinColor;
+                float2 veinTiling;
+                float3 surfaceColor;
+                float3 ambientColor;
+                float3 fillDirection;
+                float3 fillColor;
+                float3 backgroundColor;
+                float glowRadius;
+                float glowStrength;
+                float exposure;
+            CBUFFER_END
+
             struct fxlab_Attributes
             {
                 float4 vertex : POSITION;
@@ -1581,16 +1928,10 @@ Shader "fxlab/translucency"
                 return o;
             }
 
-            uniform float oracleSphere = 0.0;
             #define u_cameraPosition (_WorldSpaceCameraPos)
-            uniform float3 referenceCentre = 0.0f.xxx;
             #define u_view (transpose(UNITY_MATRIX_V))
             #define u_viewProjection (transpose(UNITY_MATRIX_VP))
             #define u_resolution (_ScreenParams.xy)
-            uniform float3 lightPosition = float3(0.100000001490116119384765625f, 0.5f, -2.599999904632568359375f);
-            uniform float lightPillar = 0.0;
-            uniform float3 lightColor = float3(1.0f, 0.930000007152557373046875f, 0.819999992847442626953125f);
-            uniform float lightIntensity = 3.0f;
 
             static bool gl_FrontFacing;
             static float3 v_worldPos;
@@ -1662,6 +2003,39 @@ Shader "fxlab/translucency"
             #pragma fragment fxlab_frag
             #pragma target 3.5
             #include "UnityCG.cginc"
+            CBUFFER_START(UnityPerMaterial)
+                float oracleSphere;
+                float3 lightPosition;
+                float lightPillar;
+                float3 lightColor;
+                float lightIntensity;
+                float3 referenceCentre;
+                float allLayers;
+                float blurWeights[11];
+                float blurStep;
+                float thicknessMin;
+                float thicknessMax;
+                float boneMax;
+                int debugView;
+                int rampSet;
+                float translucency;
+                float influencePower;
+                float wrapShiftAmount;
+                float brightDiffuse;
+                float boneStrength;
+                float veinStrength;
+                float3 veinColor;
+                float2 veinTiling;
+                float3 surfaceColor;
+                float3 ambientColor;
+                float3 fillDirection;
+                float3 fillColor;
+                float3 backgroundColor;
+                float glowRadius;
+                float glowStrength;
+                float exposure;
+            CBUFFER_END
+
             struct fxlab_Attributes
             {
                 float4 vertex : POSITION;
@@ -1684,7 +2058,6 @@ Shader "fxlab/translucency"
 
             Texture2D<float4> layerSums;
             SamplerState sampler_layerSums;
-            uniform float allLayers = 0.0;
             Texture2D<float4> backLayer;
             SamplerState sampler_backLayer;
             Texture2D<float4> frontLayer;
@@ -1743,6 +2116,39 @@ Shader "fxlab/translucency"
             #pragma fragment fxlab_frag
             #pragma target 3.5
             #include "UnityCG.cginc"
+            CBUFFER_START(UnityPerMaterial)
+                float oracleSphere;
+                float3 lightPosition;
+                float lightPillar;
+                float3 lightColor;
+                float lightIntensity;
+                float3 referenceCentre;
+                float allLayers;
+                float blurWeights[11];
+                float blurStep;
+                float thicknessMin;
+                float thicknessMax;
+                float boneMax;
+                int debugView;
+                int rampSet;
+                float translucency;
+                float influencePower;
+                float wrapShiftAmount;
+                float brightDiffuse;
+                float boneStrength;
+                float veinStrength;
+                float3 veinColor;
+                float2 veinTiling;
+                float3 surfaceColor;
+                float3 ambientColor;
+                float3 fillDirection;
+                float3 fillColor;
+                float3 backgroundColor;
+                float glowRadius;
+                float glowStrength;
+                float exposure;
+            CBUFFER_END
+
             struct fxlab_Attributes
             {
                 float4 vertex : POSITION;
@@ -1767,8 +2173,6 @@ Shader "fxlab/translucency"
 
             Texture2D<float4> source;
             SamplerState sampler_source;
-            uniform float blurStep = 1.0f;
-            uniform float blurWeights[11] = _62;
 
             static float4 gl_FragCoord;
             static float4 fragColor;
@@ -1826,6 +2230,39 @@ Shader "fxlab/translucency"
             #pragma fragment fxlab_frag
             #pragma target 3.5
             #include "UnityCG.cginc"
+            CBUFFER_START(UnityPerMaterial)
+                float oracleSphere;
+                float3 lightPosition;
+                float lightPillar;
+                float3 lightColor;
+                float lightIntensity;
+                float3 referenceCentre;
+                float allLayers;
+                float blurWeights[11];
+                float blurStep;
+                float thicknessMin;
+                float thicknessMax;
+                float boneMax;
+                int debugView;
+                int rampSet;
+                float translucency;
+                float influencePower;
+                float wrapShiftAmount;
+                float brightDiffuse;
+                float boneStrength;
+                float veinStrength;
+                float3 veinColor;
+                float2 veinTiling;
+                float3 surfaceColor;
+                float3 ambientColor;
+                float3 fillDirection;
+                float3 fillColor;
+                float3 backgroundColor;
+                float glowRadius;
+                float glowStrength;
+                float exposure;
+            CBUFFER_END
+
             struct fxlab_Attributes
             {
                 float4 vertex : POSITION;
@@ -1850,8 +2287,6 @@ Shader "fxlab/translucency"
 
             Texture2D<float4> source;
             SamplerState sampler_source;
-            uniform float blurStep = 1.0f;
-            uniform float blurWeights[11] = _62;
 
             static float4 gl_FragCoord;
             static float4 fragColor;
@@ -1908,6 +2343,39 @@ Shader "fxlab/translucency"
             #pragma fragment fxlab_frag
             #pragma target 3.5
             #include "UnityCG.cginc"
+            CBUFFER_START(UnityPerMaterial)
+                float oracleSphere;
+                float3 lightPosition;
+                float lightPillar;
+                float3 lightColor;
+                float lightIntensity;
+                float3 referenceCentre;
+                float allLayers;
+                float blurWeights[11];
+                float blurStep;
+                float thicknessMin;
+                float thicknessMax;
+                float boneMax;
+                int debugView;
+                int rampSet;
+                float translucency;
+                float influencePower;
+                float wrapShiftAmount;
+                float brightDiffuse;
+                float boneStrength;
+                float veinStrength;
+                float3 veinColor;
+                float2 veinTiling;
+                float3 surfaceColor;
+                float3 ambientColor;
+                float3 fillDirection;
+                float3 fillColor;
+                float3 backgroundColor;
+                float glowRadius;
+                float glowStrength;
+                float exposure;
+            CBUFFER_END
+
             struct fxlab_Attributes
             {
                 float4 vertex : POSITION;
@@ -1934,11 +2402,7 @@ Shader "fxlab/translucency"
                 return o;
             }
 
-            uniform float oracleSphere = 0.0;
             #define u_cameraPosition (_WorldSpaceCameraPos)
-            uniform float lightPillar = 0.0;
-            uniform float3 lightPosition = float3(0.100000001490116119384765625f, 0.5f, -2.599999904632568359375f);
-            uniform int rampSet = 0;
             Texture2D<float4> rampWax;
             SamplerState sampler_rampWax;
             Texture2D<float4> rampJade;
@@ -1947,26 +2411,8 @@ Shader "fxlab/translucency"
             SamplerState sampler_rampSkin;
             Texture2D<float4> blurredThickness;
             SamplerState sampler_blurredThickness;
-            uniform float thicknessMin = 0.0f;
-            uniform float thicknessMax = 0.180000007152557373046875f;
             Texture2D<float4> veinMap;
             SamplerState sampler_veinMap;
-            uniform float2 veinTiling = 1.0f.xx;
-            uniform float boneMax = 0.07999999821186065673828125f;
-            uniform float boneStrength = 0.5f;
-            uniform float3 veinColor = float3(0.300000011920928955078125f, 0.07999999821186065673828125f, 0.2199999988079071044921875f);
-            uniform float veinStrength = 0.800000011920928955078125f;
-            uniform float influencePower = 4.0f;
-            uniform float wrapShiftAmount = 0.300000011920928955078125f;
-            uniform float3 lightColor = float3(1.0f, 0.930000007152557373046875f, 0.819999992847442626953125f);
-            uniform float lightIntensity = 3.0f;
-            uniform float3 surfaceColor = float3(0.7799999713897705078125f, 0.550000011920928955078125f, 0.449999988079071044921875f);
-            uniform float3 ambientColor = float3(0.100000001490116119384765625f, 0.100000001490116119384765625f, 0.12999999523162841796875f);
-            uniform float3 fillColor = float3(0.1599999964237213134765625f, 0.17000000178813934326171875f, 0.20000000298023223876953125f);
-            uniform float3 fillDirection = float3(0.4000000059604644775390625f, 0.5f, 1.0f);
-            uniform float brightDiffuse = 1.0f;
-            uniform float translucency = 0.949999988079071044921875f;
-            uniform int debugView = 0;
             #define u_view (transpose(UNITY_MATRIX_V))
             #define u_viewProjection (transpose(UNITY_MATRIX_VP))
             #define u_resolution (_ScreenParams.xy)
@@ -2187,6 +2633,39 @@ Shader "fxlab/translucency"
             #pragma fragment fxlab_frag
             #pragma target 3.5
             #include "UnityCG.cginc"
+            CBUFFER_START(UnityPerMaterial)
+                float oracleSphere;
+                float3 lightPosition;
+                float lightPillar;
+                float3 lightColor;
+                float lightIntensity;
+                float3 referenceCentre;
+                float allLayers;
+                float blurWeights[11];
+                float blurStep;
+                float thicknessMin;
+                float thicknessMax;
+                float boneMax;
+                int debugView;
+                int rampSet;
+                float translucency;
+                float influencePower;
+                float wrapShiftAmount;
+                float brightDiffuse;
+                float boneStrength;
+                float veinStrength;
+                float3 veinColor;
+                float2 veinTiling;
+                float3 surfaceColor;
+                float3 ambientColor;
+                float3 fillDirection;
+                float3 fillColor;
+                float3 backgroundColor;
+                float glowRadius;
+                float glowStrength;
+                float exposure;
+            CBUFFER_END
+
             struct fxlab_Attributes
             {
                 float4 vertex : POSITION;
@@ -2210,26 +2689,13 @@ Shader "fxlab/translucency"
             }
 
             #define u_resolution (_ScreenParams.xy)
-            uniform float oracleSphere = 0.0;
             #define u_viewProjection (transpose(UNITY_MATRIX_VP))
-            uniform float lightPillar = 0.0;
-            uniform float3 lightPosition = float3(0.100000001490116119384765625f, 0.5f, -2.599999904632568359375f);
             Texture2D<float4> shaded;
             SamplerState sampler_shaded;
-            uniform int debugView = 0;
             Texture2D<float4> thicknessMap;
             SamplerState sampler_thicknessMap;
             Texture2D<float4> blurred;
             SamplerState sampler_blurred;
-            uniform float boneMax = 0.07999999821186065673828125f;
-            uniform float thicknessMin = 0.0f;
-            uniform float thicknessMax = 0.180000007152557373046875f;
-            uniform float glowRadius = 0.5f;
-            uniform float glowStrength = 3.0f;
-            uniform float3 lightColor = float3(1.0f, 0.930000007152557373046875f, 0.819999992847442626953125f);
-            uniform float lightIntensity = 3.0f;
-            uniform float3 backgroundColor = float3(0.014999999664723873138427734375f, 0.01400000043213367462158203125f, 0.0199999995529651641845703125f);
-            uniform float exposure = 1.0f;
             #define u_view (transpose(UNITY_MATRIX_V))
             #define u_cameraPosition (_WorldSpaceCameraPos)
 
