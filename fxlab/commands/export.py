@@ -195,7 +195,7 @@ def cmd_import(args: argparse.Namespace) -> int:
 
 def register(subparsers: argparse._SubParsersAction) -> None:  # type: ignore[type-arg]
     """Add `export` and `import` to the fxlab command line."""
-    p = subparsers.add_parser("export", help="export a preset to JSON, baked GLSL, Unity, Godot or a C header",
+    p = subparsers.add_parser("export", help="export a preset to JSON, baked GLSL, Unity, Godot, glTF or a C header",
                               description="Export an effect's preset for an engine (docs/export.md).")  # fmt: skip
     p.add_argument("effect", help="effect name or folder")
     p.add_argument("--preset", help="preset name or file (default: the effect's defaults)")
