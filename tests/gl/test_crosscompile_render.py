@@ -34,10 +34,10 @@ _STAGE_INPUT = re.compile(r"\bin\s+\w+\s+stage_input_(\w+)\s*;")
 
 
 def loose_uniforms(glsl: str) -> str:
-    """The `$Global` block of HLSL-born GLSL as plain uniforms (fxlab sets uniforms by name), and
-    `stage_input_NAME` inputs named NAME again so they link with fxlab's vertex shaders."""
-    m = _BLOCK.search(glsl)
-    if m is not None:
+    """The uniform blocks of HLSL-born GLSL (`$Global`, Unity's `UnityPerMaterial` cbuffer) as plain
+    uniforms (fxlab sets uniforms by name), and `stage_input_NAME` inputs named NAME again so they
+    link with fxlab's vertex shaders."""
+    while (m := _BLOCK.search(glsl)) is not None:
         members = [f"uniform {t} {n}{a};" for t, n, a in _MEMBER.findall(m.group(1))]
         glsl = glsl[: m.start()] + "\n".join(members) + glsl[m.end() :]
         glsl = re.sub(rf"\b{m.group(2)}\.", "", glsl)
