@@ -83,7 +83,6 @@ passes:
     cull: back
   - name: lamps
     vertex: lamp.vert
-    geometry: lamp.geom
     fragment: lamp.frag
-    draw: {meshes: [lamp]}
+    draw: {meshes: [lamp], instances: 3}   # one per light: lamp.vert places instance i at light i
     writes: {color: [output], depth: depth}

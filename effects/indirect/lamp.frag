@@ -1,8 +1,8 @@
 #include "display.glsl"
 
-in vec3 g_color;
+in vec3 v_color;
 out vec4 fragColor;
 
 void main() {
-    fragColor = toDisplay(g_color);
+    fragColor = toDisplay(v_color);
 }

@@ -63,6 +63,8 @@ def _pass(p: PassSpec) -> dict[str, Any]:
         out["geometry"] = p.geometry
     if p.draw.kind == "meshes":
         out["draw"] = {"meshes": list(p.draw.meshes)}
+        if p.draw.instances > 1:
+            out["draw"]["instances"] = p.draw.instances
     if p.reads:
         out["reads"] = dict(p.reads)
     out["writes"] = {"color": list(p.color_writes), "depth": p.depth_write} if p.depth_write else list(p.color_writes)

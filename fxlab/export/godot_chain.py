@@ -72,6 +72,9 @@ def plan_chain(job: ExportJob) -> Chain:
         why = None
         if p.name in geometry:
             why = "a geometry shader, which Godot's shaders cannot hold"
+        elif p.draw.instances > 1:
+            why = (f"an instanced draw ({p.draw.instances} instances placed by its own vertex shader, "
+                   "gl_InstanceID); not carried to a MultiMesh")  # fmt: skip
         elif len(p.color_writes) != 1:
             why = ("no colour target (a depth-only pass)" if not p.color_writes
                    else f"{len(p.color_writes)} colour targets; a SubViewport has one")  # fmt: skip

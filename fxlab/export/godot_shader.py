@@ -79,11 +79,15 @@ def godot_code(job: ExportJob, uniform_line: Callable[[str], str | None], pass_n
     """The Godot code of the effect's shown pass (or of `pass_name`, for a pass of the graph scene);
     `uniform_line(name)` gives a parameter's Godot declaration (None: not a parameter, or one Godot
     cannot declare); `blend` is a render_mode blend (`blend_add`) for a pass drawn over others."""
-    passes = [p for p in job.effect.spec.passes if "geometry" not in job.effect.sources[p.name].stages()]
+    # a geometry stage has no Godot equivalent; an instanced draw's copies are placed by fxlab's own
+    # vertex shader, which Godot's vertex() (and a MultiMesh's per-instance transforms) do not replace
+    passes = [p for p in job.effect.spec.passes
+              if "geometry" not in job.effect.sources[p.name].stages() and p.draw.instances == 1]  # fmt: skip
     if pass_name is not None:
         passes = [p for p in passes if p.name == pass_name]
         if not passes:
-            raise ValueError(f"pass '{pass_name}' has a geometry shader, which Godot's shaders cannot hold")
+            raise ValueError(f"pass '{pass_name}' has a geometry shader or an instanced draw, "
+                             "which Godot's shaders cannot hold")  # fmt: skip
     if not passes:
         raise ValueError(f"pass '{job.effect.spec.passes[-1].name}': every pass has a geometry shader")
     shown = godot_pass(passes)

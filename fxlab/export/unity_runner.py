@@ -164,7 +164,7 @@ class _Writer:
                    f"{str(clear_color).lower()}, {_colour(clear.color or (0.0, 0.0, 0.0, 0.0))}, "
                    f"{str(clear_depth).lower()}, {_float(clear.depth if clear.depth is not None else 1.0)}, "
                    f"{face_list}, {origin}, {_float(p.cube_near)}, {_float(p.cube_far)}, {layer}, {viewport}, "
-                   f"{proj}, {repeat}, {self.renderers(p.draw.meshes)});")  # fmt: skip
+                   f"{proj}, {repeat}, {self.renderers(p.draw.meshes)}, {p.draw.instances});")  # fmt: skip
         if cond is not None:
             out.append("        }")
 
@@ -335,7 +335,7 @@ def graph_script(job: ExportJob, pass_names: list[str]) -> tuple[str, str, list[
         "    void RunPass(CommandBuffer cmd, Camera camera, Material mat, int pass, RenderTexture[] colors,",
         "                 RenderTexture depth, bool clearColor, Color color, bool clearDepth, float depthValue,",
         "                 int[] faces, Vector3 origin, float cubeNear, float cubeFar, int layer, Rect? viewport,",
-        "                 Matrix4x4 cameraProjection, int repeat, Renderer[] renderers)",
+        "                 Matrix4x4 cameraProjection, int repeat, Renderer[] renderers, int instances)",
         "    {",
         "        int count = faces.Length > 0 ? faces.Length : 1;",
         "        for (int i = 0; i < count; i++)",
@@ -367,6 +367,18 @@ def graph_script(job: ExportJob, pass_names: list[str]) -> tuple[str, str, list[
         "                    var gpu = GL.GetGPUProjectionMatrix(proj, true) * view;",
         "                    cmd.DrawMesh(quad, gpu.inverse, mat, 0, pass);",
         "                }",
+        "                else if (instances > 1)",
+        "                    foreach (var renderer in renderers)",
+        "                    {",
+        "                        // one instanced draw per mesh: the Pass's vertex stage places copy",
+        "                        // SV_InstanceID itself (fxlab's gl_InstanceID)",
+        "                        var filter = renderer != null ? renderer.GetComponent<MeshFilter>() : null;",
+        "                        if (filter == null || filter.sharedMesh == null) continue;",
+        "                        mat.enableInstancing = true;",
+        "                        var matrices = new Matrix4x4[instances];",
+        "                        for (int k = 0; k < instances; k++) matrices[k] = renderer.localToWorldMatrix;",
+        "                        cmd.DrawMeshInstanced(filter.sharedMesh, 0, mat, pass, matrices, instances);",
+        "                    }",
         "                else",
         "                    foreach (var renderer in renderers)",
         "                        if (renderer != null) cmd.DrawRenderer(renderer, mat, 0, pass);",

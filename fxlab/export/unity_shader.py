@@ -54,6 +54,7 @@ VARYINGS = {  # what the generated vertex stage writes for each varying of fxlab
     "v_normal": "normalize(mul(v.normal, (float3x3)unity_WorldToObject))",
     "v_tangent": "float4(normalize(mul((float3x3)unity_ObjectToWorld, v.tangent.xyz)), v.tangent.w)",
 }
+UNITY_MAX_INSTANCES = 1023  # CommandBuffer.DrawMeshInstanced's limit per call
 BUILTIN_VERTEX = ("fxlab/fullscreen.vert", "fxlab/mesh.vert")
 CULL = {"none": "Off", "back": "Back", "front": "Front"}
 ZTEST = {"less": "Less", "lequal": "LEqual", "less_equal": "LEqual", "equal": "Equal", "greater": "Greater",
@@ -73,6 +74,9 @@ _INPUT = re.compile(r"struct SPIRV_Cross_Input\s*\{([^}]*)\};")
 _MEMBER = re.compile(r"(\w+)\s+(\w+)\s*:\s*(\w+)\s*;")
 _ENTRY = re.compile(r"^(SPIRV_Cross_Output|void) main\(", re.M)
 _UNIFORM = re.compile(r"^uniform\s+(\w+)\s+(\w+)\s*(=[^;]*)?;", re.M)
+_STATIC = re.compile(r"^static\s+(?:const\s+)?\w+\s+(\w+)", re.M)
+_FUNCTION = re.compile(r"^\w+\s+(\w+)\s*\(", re.M)
+ATTRIBUTES = {"a_position": "POSITION", "a_normal": "NORMAL", "a_tangent": "TANGENT", "a_uv": "TEXCOORD0"}
 _DECL = re.compile(r"^uniform\s+((?:row_major\s+|column_major\s+)?\w+)\s+(\w+)\s*(\[\d+\])?\s*(?:=[^;]*)?;"
                    r"[ \t]*\n?", re.M)  # fmt: skip
 
@@ -87,9 +91,8 @@ class UnityPasses:
     notes: list[str] = field(default_factory=list)
 
 
-def _fragment(hlsl: str, where: str, out: UnityPasses) -> tuple[str, list[tuple[str, str, str]]]:
-    """SPIRV-Cross HLSL made Unity's: entry `fxlab_frag`, built-ins defined, bools as floats."""
-    hlsl = _ENTRY.sub(lambda m: f"{m.group(1)} fxlab_frag(", hlsl, count=1)
+def _unity_uniforms(hlsl: str, where: str, out: UnityPasses) -> str:
+    """fxlab built-ins Unity has become #defines of Unity's; bools become floats; the rest are noted."""
     left: list[str] = []
 
     def uniform(m: re.Match[str]) -> str:
@@ -105,9 +108,61 @@ def _fragment(hlsl: str, where: str, out: UnityPasses) -> tuple[str, list[tuple[
     hlsl = _UNIFORM.sub(uniform, hlsl)
     if left:
         out.notes.append(f"{where} reads {', '.join(left)}, which Unity does not provide; a script sets them")
+    return hlsl
+
+
+def _fragment(hlsl: str, where: str, out: UnityPasses) -> tuple[str, list[tuple[str, str, str]]]:
+    """SPIRV-Cross HLSL made Unity's: entry `fxlab_frag`, built-ins defined, bools as floats."""
+    hlsl = _ENTRY.sub(lambda m: f"{m.group(1)} fxlab_frag(", hlsl, count=1)
+    hlsl = _unity_uniforms(hlsl, where, out)
     block = _INPUT.search(hlsl)
     inputs = _MEMBER.findall(block.group(1)) if block else []
     return hlsl, inputs
+
+
+def _own_vertex(hlsl: str, inputs: list[tuple[str, str, str]], fragment: str, where: str,
+                out: UnityPasses) -> str:  # fmt: skip
+    """The pass's own vertex shader, cross-compiled, as the Pass's `fxlab_vert`: its globals, functions
+    and structs renamed apart from the fragment stage's (one HLSLPROGRAM holds both), mesh attributes
+    on Unity's semantics, varyings on the semantics the fragment stage reads them by. gl_InstanceID
+    arrives as SV_InstanceID (OpenGL SPIR-V's InstanceId, which counts from 0 in every draw)."""
+    hlsl = _ENTRY.sub(lambda m: f"{m.group(1)} fxlab_vert(", hlsl, count=1)
+    hlsl = _unity_uniforms(hlsl, where, out)
+    hlsl = "\n".join(ln for ln in hlsl.splitlines() if not (ln.startswith("#define ") and ln in fragment))
+    read = {name: sem for _t, name, sem in inputs}
+    spare = iter(range(max((int(m) for m in re.findall(r"TEXCOORD(\d+)", " ".join(read.values()))), default=-1) + 1,
+                       64))  # fmt: skip
+
+    def member(block: str, attributes: bool) -> str:
+        def one(m: re.Match[str]) -> str:
+            kind, name, sem = m.group(1), m.group(2), m.group(3)
+            if sem.upper().startswith("SV_"):
+                return m.group(0)
+            if attributes:
+                if name not in ATTRIBUTES:
+                    out.unsupported.append(f"{where}: vertex attribute '{name}' is not mesh data Unity provides")
+                    return m.group(0)
+                return f"{kind} {name} : {ATTRIBUTES[name]};"
+            return f"{kind} {name} : {read[name] if name in read else f'TEXCOORD{next(spare)}'};"
+
+        return _MEMBER.sub(one, block)
+
+    for struct, attributes in (("SPIRV_Cross_Input", True), ("SPIRV_Cross_Output", False)):
+        found = re.search(rf"struct {struct}\s*\{{([^}}]*)\}};", hlsl)
+        if found is not None:
+            body = member(found.group(1), attributes)
+            hlsl = hlsl[: found.start(1)] + body + hlsl[found.end(1) :]
+    written = set(_MEMBER.findall(hlsl.split("struct SPIRV_Cross_Output", 1)[-1].split("};", 1)[0]))
+    for _t, name, _s in inputs:
+        if name not in {n for _k, n, _x in written}:
+            out.unsupported.append(f"{where}: its vertex shader writes no '{name}', which the fragment stage reads")
+    renames = {"SPIRV_Cross_Input": "fxlab_Attributes", "SPIRV_Cross_Output": "fxlab_Varyings"}
+    renames.update({n: f"fxlab_vs_{n}" for n in _STATIC.findall(hlsl)})
+    renames.update({n: f"fxlab_vs_{n}" for n in _FUNCTION.findall(hlsl) if n != "fxlab_vert"})
+    # members keep their names: not after `.`, not in a `name : SEMANTIC;` declaration
+    names = "|".join(map(re.escape, renames))
+    hlsl = re.sub(rf"(?<!\.)\b({names})\b(?!\s*:\s*\w+\s*;)", lambda m: renames[m.group(1)], hlsl)
+    return f"// {where}'s own vertex shader, cross-compiled\n{hlsl.strip()}"
 
 
 def _vertex(inputs: list[tuple[str, str, str]], fullscreen: bool, where: str, out: UnityPasses) -> str:
@@ -232,11 +287,19 @@ def unity_passes(job: ExportJob) -> UnityPasses:
             out.unsupported.append(f"{where}: a geometry shader (SPIRV-Cross writes no HLSL geometry stage); "
                                    "no Unity pass")  # fmt: skip
             continue
-        if p.vertex is not None and p.vertex not in BUILTIN_VERTEX:
+        own = p.draw.instances > 1  # the copies are placed by the pass's vertex shader: it must come along
+        if p.vertex is not None and p.vertex not in BUILTIN_VERTEX and not own:
             out.notes.append(f"{where}: its vertex shader '{p.vertex}' is not translated; Unity's vertex stage "
                              "provides fxlab/mesh.vert's varyings")  # fmt: skip
         hlsl, inputs = _fragment(cross_compile(stages["fragment"].text, "fragment", where).hlsl, where, out)
-        vertex = _vertex(inputs, p.draw.kind != "meshes", where, out)
+        if own:
+            if p.draw.instances > UNITY_MAX_INSTANCES:
+                out.unsupported.append(f"{where}: {p.draw.instances} instances; Unity draws at most "
+                                       f"{UNITY_MAX_INSTANCES} in one DrawMeshInstanced call")  # fmt: skip
+            compiled = cross_compile(stages["vertex"].text, "vertex", where).hlsl
+            vertex = _own_vertex(compiled, inputs, hlsl, where, out)
+        else:
+            vertex = _vertex(inputs, p.draw.kind != "meshes", where, out)
         programs.append((p, f"{vertex}\n\n{hlsl.strip()}"))
     if len(job.effect.spec.passes) > 1:
         out.notes.append("a multi-pass graph: each pass is a Pass of the shader; <Effect>FxlabGraph.cs runs them in "

@@ -212,7 +212,7 @@ def _draw(r: Reader, m: LinedDict, w: str, lines: dict[str, int]) -> s.DrawSpec:
     v, line = m.get("draw", "fullscreen"), m.line_of("draw")
     if v == "fullscreen":
         return s.DrawSpec()
-    if isinstance(v, LinedDict) and len(v) == 1 and ("mesh" in v or "meshes" in v):
+    if isinstance(v, LinedDict) and ("mesh" in v) != ("meshes" in v) and set(v) <= {"mesh", "meshes", "instances"}:
         if "mesh" in v:
             names = [(v["mesh"], v.line_of("mesh"))] if isinstance(v["mesh"], str) and v["mesh"] else []
             if not names:
@@ -221,11 +221,12 @@ def _draw(r: Reader, m: LinedDict, w: str, lines: dict[str, int]) -> s.DrawSpec:
             names = _names(r, v["meshes"], v.line_of("meshes"), f"{w}: 'draw.meshes'")
         for n, ln in names:
             lines[f"draw.{n}"] = ln
-        return s.DrawSpec("meshes", tuple(n for n, _ in names)) if names else s.DrawSpec()
+        instances = r.int_(v, "instances", f"{w}: 'draw'", 1, 1, s.MAX_INSTANCES) or 1
+        return s.DrawSpec("meshes", tuple(n for n, _ in names), instances) if names else s.DrawSpec()
     if isinstance(v, LinedDict):
-        r.keys(v, ("mesh",) if "meshes" not in v else ("meshes",), f"{w}: 'draw'")
+        r.keys(v, ("mesh" if "meshes" not in v else "meshes", "instances"), f"{w}: 'draw'")
     hint = f" (did you mean {{mesh: {v}}}?)" if isinstance(v, str) else ""
-    shape = "fullscreen, {mesh: NAME} or {meshes: [A, B]}"
+    shape = "fullscreen, {mesh: NAME} or {meshes: [A, B]} (with optional instances: N)"
     r.err(line, f"{w}: 'draw' must be {shape}, not {describe(v)}{hint}")
     return s.DrawSpec()
 

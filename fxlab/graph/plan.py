@@ -201,6 +201,8 @@ def _describe_pass(p: PlannedPass, source: str = "") -> list[str]:
     if s.line:  # a pass of a used chain: its own file's line
         head += f" ({'/'.join(Path(source).parts[-2:])}:{s.line})" if source else f" (line {s.line})"
     draws = "fullscreen" if s.draw.kind == "fullscreen" else "meshes " + ", ".join(s.draw.meshes)
+    if s.draw.instances > 1:
+        draws += f" x{s.draw.instances} instances"
     if p.target_kind == "cube":
         draws += f", cube faces {', '.join(map(str, p.faces))}"
     elif s.layer is not None:

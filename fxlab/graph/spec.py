@@ -47,6 +47,7 @@ MAX_SIDE = 16384  # pixels per side of any target
 MAX_FACTOR = 8.0  # a size number up to this is a factor of the output size
 MAX_BYTES = 2 << 30  # 2 GiB of targets in total
 MAX_REPEAT = 4096
+MAX_INSTANCES = 65536  # copies of a pass's meshes in one instanced draw (`draw: {instances: N}`)
 CUBE_FACES = (0, 1, 2, 3, 4, 5)
 
 
@@ -206,10 +207,12 @@ class ClearSpec:
 
 @dataclass(frozen=True)
 class DrawSpec:
-    """What a pass draws: the fullscreen triangle, or the named meshes in order."""
+    """What a pass draws: the fullscreen triangle, or the named meshes in order, each as `instances`
+    copies in one instanced draw (the vertex stage tells them apart by gl_InstanceID)."""
 
     kind: str = "fullscreen"  # "fullscreen" | "meshes"
     meshes: tuple[str, ...] = ()
+    instances: int = 1
 
 
 @dataclass(frozen=True)

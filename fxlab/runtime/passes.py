@@ -105,6 +105,7 @@ class PassRunner:
         bound = {u for u, _ in spec.reads}
         builtins = active & BUILTIN_NAMES
         self.meshes = [meshes[m] for m in spec.draw.meshes] if spec.draw.kind == "meshes" else []
+        self.instances = spec.draw.instances
         self.model_builtins = builtins & MODEL_BUILTINS if self.meshes else frozenset()
         self.pass_builtins = builtins - self.model_builtins
         self.params = [p for n, p in params.items() if n in active and not p.glsl.is_sampler and n not in builtins]
@@ -300,4 +301,4 @@ class PassRunner:
                 dc.mesh_index = index
                 for name, value in dc.values(inputs, self.model_builtins).items():
                     program.set(name, value)
-            vao.render()
+            vao.render(instances=self.instances)

@@ -154,3 +154,5 @@ def test_passes_a_subviewport_cannot_hold_are_reported(exports: str) -> None:
     assert any("pass 'deform' is left out of the Godot graph scene: 3 colour targets" in u for u in result.unsupported)
     _, result = _exported("indirect", exports)
     assert any("pass 'radiance' is left out of the Godot graph scene: a cube target" in u for u in result.unsupported)
+    assert any("pass 'lamps' is left out of the Godot graph scene: an instanced draw (3 instances" in u
+               for u in result.unsupported)  # fmt: skip

@@ -14,7 +14,7 @@ from pathlib import Path
 
 import pytest
 
-from fxlab.effects import Effect, list_effects
+from fxlab.effects import Effect, list_effects, load_effect
 from fxlab.export.common import prepare
 from fxlab.export.unity import export_unity
 from fxlab.export.unity_runner import class_name, feature_name, graph_script
@@ -123,7 +123,9 @@ def expected_recording(effect: Effect, toggles: dict[str, bool]) -> list[str]:
             for _ in range(max(1, p.repeat)):
                 index = names.index(p.name)
                 if p.draw.kind == "meshes":
-                    out += [f"draw mesh_{m} {mat} pass={index}" for m in p.draw.meshes]
+                    n = p.draw.instances
+                    out += [f"draw mesh_{m} {mat} pass={index}" + (f" instances={n}" if n > 1 else "")
+                            for m in p.draw.meshes]
                 else:
                     out.append(f"draw quad {mat} pass={index}")
     out.append(f"blit fxlab {plan.output} CameraTarget")
@@ -187,14 +189,43 @@ def test_cube_passes_draw_each_face_with_its_face_index(driver: Path) -> None:
     assert faces == [0, 1, 2, 3, 4, 5]
 
 
-def test_a_geometry_pass_is_skipped_with_a_warning(driver: Path) -> None:
+def test_the_instanced_lamps_pass_is_one_draw_mesh_instanced_of_three(driver: Path) -> None:
     effect = shipped_effect("indirect")
-    skipped = [p.name for p in effect.spec.passes if p.name not in unity_pass_names(effect)]
-    assert skipped, "indirect has a pass with a geometry shader"
+    assert unity_pass_names(effect)[-1] == "lamps" and effect.spec.passes[-1].draw.instances == 3
     log = run_graph(driver, "indirect")
-    assert [line for line in log if line.startswith("warning ")] == [
-        f"warning fxlab: pass '{n}' has no Unity Pass (a geometry shader); skipped" for n in skipped
-    ]
+    assert not [line for line in log if line.startswith("warning ")]
+    index = unity_pass_names(effect).index("lamps")
+    assert [ln for ln in log if "material/lamps" in ln] == [f"draw mesh_lamp material/lamps pass={index} instances=3"]
+
+
+def test_a_geometry_pass_gets_no_unity_pass_and_the_script_skips_it_with_a_warning(tmp_path: Path) -> None:
+    from fxlab.export.unity_shader import unity_passes
+    from tests.helpers import write_effect
+
+    geom = "#version 330\nlayout(triangles) in;\nlayout(triangle_strip, max_vertices = 3) out;\n" \
+           "void main() { for (int i = 0; i < 3; ++i) { gl_Position = gl_in[i].gl_Position; EmitVertex(); } }\n"
+    frag = "#version 330\nout vec4 c;\nvoid main() { c = vec4(1.0); }\n"
+    vert = "#version 330\nin vec3 a_position;\nvoid main() { gl_Position = vec4(a_position, 1.0); }\n"
+    effect = load_effect(write_effect(tmp_path / "geo", {
+        "effect.yaml": """
+            name: geo
+            meshes: {ball: {generator: sphere}}
+            passes:
+              - name: back
+                fragment: f.frag
+              - name: copies
+                vertex: v.vert
+                geometry: g.geom
+                fragment: f.frag
+                draw: {mesh: ball}
+            """,
+        "f.frag": frag, "v.vert": vert, "g.geom": geom}))  # fmt: skip
+    assert unity_pass_names(effect) == ["back"]
+    job = prepare(effect, {})
+    assert any(u.startswith("pass 'copies': a geometry shader") for u in unity_passes(job).unsupported)
+    graph, _feature, notes = graph_script(job, unity_pass_names(effect))
+    assert "Debug.LogWarning(\"fxlab: pass 'copies' has no Unity Pass (a geometry shader); skipped\");" in graph
+    assert any("skips copies" in n for n in notes)
 
 
 def test_the_export_writes_the_scripts_whose_pass_indices_are_the_shaders(tmp_path: Path) -> None:

@@ -237,3 +237,26 @@ def test_diagnostic_and_error_formatting() -> None:
     assert str(warning) == "fx/effect.yaml: warning: hm"
     err = GraphError([d, GraphDiagnostic("p", 3, "other")])
     assert str(err) == "fx/effect.yaml:12: error: bad thing\np:3: error: other"
+
+
+def test_draw_instances_is_a_count_of_copies_checked_with_its_line(tmp_path: Path) -> None:
+    head = """\
+        name: inst
+        meshes: {ball: {generator: sphere}}
+        passes:
+          - name: p
+            vertex: v.vert
+            fragment: f.frag
+        """
+    spec = load_effect_spec(write_effect(tmp_path / "ok", head + "    draw: {mesh: ball, instances: 3}\n"))
+    assert spec.passes[0].draw == DrawSpec("meshes", ("ball",), 3)
+    spec = load_effect_spec(write_effect(tmp_path / "one", head + "    draw: {meshes: [ball]}\n"))
+    assert spec.passes[0].draw.instances == 1
+    for i, (bad, words) in enumerate([("0", "between 1 and 65536, not 0"), ("70000", "not 70000"),
+                                      ("2.5", "whole number"), ("true", "whole number"),
+                                      ("three", "whole number")]):  # fmt: skip
+        errors = load_errors(tmp_path / f"bad{i}", head + f"    draw: {{mesh: ball,\n           instances: {bad}}}\n")
+        assert len(errors) == 1 and errors[0].line == 8, errors
+        assert "'instances'" in errors[0].message and words in errors[0].message, errors[0].message
+    errors = load_errors(tmp_path / "nomesh", head + "    draw: {instances: 3}\n")
+    assert errors and errors[0].line == 7 and "'draw' must be" in errors[-1].message

@@ -20,7 +20,7 @@ namespace UnityEngine
     public class ScriptableObject : Object { }
     public class Component : Object
     {
-        public T GetComponent<T>() where T : Component { return default(T); }
+        public virtual T GetComponent<T>() where T : Component { return default(T); }
     }
     public class Behaviour : Component { public bool enabled { get; set; } }
     public class MonoBehaviour : Behaviour { }
@@ -37,7 +37,20 @@ namespace UnityEngine
         public void AddCommandBuffer(Rendering.CameraEvent evt, Rendering.CommandBuffer buffer) { }
         public void RemoveCommandBuffer(Rendering.CameraEvent evt, Rendering.CommandBuffer buffer) { }
     }
-    public class Renderer : Component { }
+    public class Renderer : Component
+    {
+        public Matrix4x4 localToWorldMatrix { get { return Matrix4x4.identity; } }
+        // a renderer of the tests stands on a GameObject with a MeshFilter whose mesh has its name
+        public override T GetComponent<T>()
+        {
+            if (typeof(T) == typeof(MeshFilter)) return new MeshFilter { sharedMesh = new Mesh { name = name } } as T;
+            return default(T);
+        }
+    }
+    public sealed class MeshFilter : Component
+    {
+        public Mesh sharedMesh { get; set; }
+    }
     public class Texture : Object
     {
         public FilterMode filterMode { get; set; }
@@ -91,6 +104,7 @@ namespace UnityEngine
             CopyPropertiesFromMaterial(source);
         }
         public Material(Shader shader) { }
+        public bool enableInstancing { get; set; }
         public void CopyPropertiesFromMaterial(Material mat)
         {
             foreach (var kv in mat.floats) floats[kv.Key] = kv.Value;
@@ -106,6 +120,7 @@ namespace UnityEngine
         public Vector4 GetVector(string name) { Vector4 v; return vectors.TryGetValue(name, out v) ? v : Vector4.zero; }
     }
     public class Shader : Object { }
+    public sealed class MaterialPropertyBlock { }
     public sealed class Mesh : Object
     {
         public Vector3[] vertices { get; set; }
@@ -247,6 +262,12 @@ namespace UnityEngine.Rendering
         public void DrawMesh(Mesh mesh, Matrix4x4 matrix, Material material, int submeshIndex, int shaderPass)
         {
             Add("draw quad " + material.name + " pass=" + shaderPass);
+        }
+        public void DrawMeshInstanced(Mesh mesh, int submeshIndex, Material material, int shaderPass,
+                                      Matrix4x4[] matrices, int count, MaterialPropertyBlock properties = null)
+        {
+            if (!material.enableInstancing) throw new InvalidOperationException("material.enableInstancing is off");
+            Add(string.Format("draw {0} {1} pass={2} instances={3}", mesh.name, material.name, shaderPass, count));
         }
         public void DrawRenderer(Renderer renderer, Material material, int submeshIndex, int shaderPass)
         {
