@@ -11,7 +11,8 @@ textures bound. fxlab writes that script rather than documenting it:
   records every planned pass in execution order: its targets (a cube target's six faces with
   fxlab's face matrices, an array layer, a viewport), the clears fxlab's plan resolves, the
   pass's own copy of the material with its `reads` bound, `enabled_by` from the material's
-  toggle, `repeat`, then a full-screen quad or `DrawRenderer` per mesh with the Pass index.
+  toggle, `repeat`, then a full-screen quad or `DrawRenderer` per mesh with the Pass index (an
+  instanced pass: one `DrawMeshInstanced` of N copies per mesh, placed by its Pass's vertex stage).
   The last step copies the graph's output to the camera target. In the Built-in pipeline the
   component adds its command buffer to the camera (CameraEvent.BeforeImageEffects).
 - `<Effect>FxlabFeature.cs` (needs URP, Unity 2021.3-2022.3 `Execute` API): a
@@ -116,6 +117,8 @@ class _Writer:
         index = self.pass_index.get(p.name)
         out = self.lines
         what = f"meshes {', '.join(p.draw.meshes)}" if p.draw.kind == "meshes" else "full screen"
+        if p.draw.instances > 1:
+            what += f", {p.draw.instances} instances each"
         out.append(f"        // pass '{p.name}' ({what}) -> {', '.join(p.writes) or 'nothing'}")
         if index is None:
             self.skipped.append(p.name)

@@ -7,8 +7,10 @@ is fxlab's own code through glslang and SPIRV-Cross (fxlab.export.crosscompile),
 are the parameter names and the material's properties feed them. The vertex stage is written
 here: it provides the varyings fxlab's built-in vertex shaders give (`v_uv` for a full-screen
 pass; `v_worldPos`, `v_normal`, `v_tangent`, `v_uv` for a mesh pass) from Unity's mesh data and
-matrices. fxlab built-in uniforms that Unity has (time, camera, matrices) are defined from
-Unity's; the others stay uniforms for a script to set, and are reported.
+matrices; an instanced pass (`draw: {instances: N}`) keeps its own vertex shader, cross-compiled
+too, since it places the copies by gl_InstanceID (SV_InstanceID). fxlab built-in uniforms that
+Unity has (time, camera, matrices) are defined from Unity's; the others stay uniforms for a script
+to set, and are reported.
 
 The pass the engine draws on its own (LightMode `UniversalForward` in URP, none in Built-in) is
 the last pass (of those that reach Unity) that draws meshes, else the last pass; the others get

@@ -27,7 +27,7 @@ public sealed class IndirectFxlabGraph : MonoBehaviour
     static readonly int[] NoFaces = new int[0];
     static readonly Vector3[] FaceForward = { new Vector3(1.0f, 0.0f, 0.0f), new Vector3(-1.0f, 0.0f, 0.0f), new Vector3(0.0f, 1.0f, 0.0f), new Vector3(0.0f, -1.0f, 0.0f), new Vector3(0.0f, 0.0f, 1.0f), new Vector3(0.0f, 0.0f, -1.0f) };
     static readonly Vector3[] FaceUp = { new Vector3(0.0f, -1.0f, 0.0f), new Vector3(0.0f, -1.0f, 0.0f), new Vector3(0.0f, 0.0f, 1.0f), new Vector3(0.0f, 0.0f, -1.0f), new Vector3(0.0f, -1.0f, 0.0f), new Vector3(0.0f, -1.0f, 0.0f) };
-    static readonly string[] PassNames = { "radiance", "shadow", "blur_x", "blur_y", "irradiance", "room", "character" };
+    static readonly string[] PassNames = { "radiance", "shadow", "blur_x", "blur_y", "irradiance", "room", "character", "lamps" };
     Material[] passMaterials;
     Mesh quad;
     CommandBuffer buffer;
@@ -50,39 +50,41 @@ public sealed class IndirectFxlabGraph : MonoBehaviour
         passMaterials[0].CopyPropertiesFromMaterial(material);
         if (input_diffuseTex != null) passMaterials[0].SetTexture("diffuseMap", input_diffuseTex);
         Targets(cmd, new RenderTexture[] { env }, envDepth);
-        RunPass(cmd, camera, passMaterials[0], 0, new RenderTexture[] { env }, envDepth, true, new Color(0.0f, 0.0f, 0.0f, 1.0f), true, 1.0f, new int[] { 0, 1, 2, 3, 4, 5 }, (Vector3)material.GetVector("cubeCentre"), 0.02f, 100.0f, -1, null, camera.projectionMatrix, 1, new Renderer[] { mesh_room, mesh_shelf, mesh_table, mesh_toolbox });
+        RunPass(cmd, camera, passMaterials[0], 0, new RenderTexture[] { env }, envDepth, true, new Color(0.0f, 0.0f, 0.0f, 1.0f), true, 1.0f, new int[] { 0, 1, 2, 3, 4, 5 }, (Vector3)material.GetVector("cubeCentre"), 0.02f, 100.0f, -1, null, camera.projectionMatrix, 1, new Renderer[] { mesh_room, mesh_shelf, mesh_table, mesh_toolbox }, 1);
         // pass 'shadow' (meshes character) -> env
         passMaterials[1].CopyPropertiesFromMaterial(material);
         Targets(cmd, new RenderTexture[] { env }, null);
-        RunPass(cmd, camera, passMaterials[1], 1, new RenderTexture[] { env }, null, false, new Color(0.0f, 0.0f, 0.0f, 0.0f), false, 1.0f, new int[] { 0, 1, 2, 3, 4, 5 }, (Vector3)material.GetVector("carriedPos"), 0.01f, 100.0f, -1, null, camera.projectionMatrix, 1, new Renderer[] { mesh_character });
+        RunPass(cmd, camera, passMaterials[1], 1, new RenderTexture[] { env }, null, false, new Color(0.0f, 0.0f, 0.0f, 0.0f), false, 1.0f, new int[] { 0, 1, 2, 3, 4, 5 }, (Vector3)material.GetVector("carriedPos"), 0.01f, 100.0f, -1, null, camera.projectionMatrix, 1, new Renderer[] { mesh_character }, 1);
         // pass 'blur_x' (full screen) -> blurX
         passMaterials[2].CopyPropertiesFromMaterial(material);
         passMaterials[2].SetTexture("u_source", env);
         Targets(cmd, new RenderTexture[] { blurX }, null);
-        RunPass(cmd, camera, passMaterials[2], 2, new RenderTexture[] { blurX }, null, true, new Color(0.0f, 0.0f, 0.0f, 0.0f), false, 1.0f, new int[] { 0, 1, 2, 3, 4, 5 }, Vector3.zero, 0.05f, 100.0f, -1, null, camera.projectionMatrix, 1, null);
+        RunPass(cmd, camera, passMaterials[2], 2, new RenderTexture[] { blurX }, null, true, new Color(0.0f, 0.0f, 0.0f, 0.0f), false, 1.0f, new int[] { 0, 1, 2, 3, 4, 5 }, Vector3.zero, 0.05f, 100.0f, -1, null, camera.projectionMatrix, 1, null, 1);
         // pass 'blur_y' (full screen) -> blurY
         passMaterials[3].CopyPropertiesFromMaterial(material);
         passMaterials[3].SetTexture("u_source", blurX);
         Targets(cmd, new RenderTexture[] { blurY }, null);
-        RunPass(cmd, camera, passMaterials[3], 3, new RenderTexture[] { blurY }, null, true, new Color(0.0f, 0.0f, 0.0f, 0.0f), false, 1.0f, new int[] { 0, 1, 2, 3, 4, 5 }, Vector3.zero, 0.05f, 100.0f, -1, null, camera.projectionMatrix, 1, null);
+        RunPass(cmd, camera, passMaterials[3], 3, new RenderTexture[] { blurY }, null, true, new Color(0.0f, 0.0f, 0.0f, 0.0f), false, 1.0f, new int[] { 0, 1, 2, 3, 4, 5 }, Vector3.zero, 0.05f, 100.0f, -1, null, camera.projectionMatrix, 1, null, 1);
         // pass 'irradiance' (full screen) -> irradiance
         passMaterials[4].CopyPropertiesFromMaterial(material);
         passMaterials[4].SetTexture("u_source", blurY);
         Targets(cmd, new RenderTexture[] { irradiance }, null);
-        RunPass(cmd, camera, passMaterials[4], 4, new RenderTexture[] { irradiance }, null, true, new Color(0.0f, 0.0f, 0.0f, 0.0f), false, 1.0f, new int[] { 0, 1, 2, 3, 4, 5 }, Vector3.zero, 0.05f, 100.0f, -1, null, camera.projectionMatrix, 1, null);
+        RunPass(cmd, camera, passMaterials[4], 4, new RenderTexture[] { irradiance }, null, true, new Color(0.0f, 0.0f, 0.0f, 0.0f), false, 1.0f, new int[] { 0, 1, 2, 3, 4, 5 }, Vector3.zero, 0.05f, 100.0f, -1, null, camera.projectionMatrix, 1, null, 1);
         // pass 'room' (meshes room, shelf, table, toolbox) -> output, depth
         passMaterials[5].CopyPropertiesFromMaterial(material);
         if (input_diffuseTex != null) passMaterials[5].SetTexture("diffuseMap", input_diffuseTex);
         passMaterials[5].SetTexture("u_irradiance", irradiance);
         Targets(cmd, new RenderTexture[] { output }, depth);
-        RunPass(cmd, camera, passMaterials[5], 5, new RenderTexture[] { output }, depth, true, new Color(0.0f, 0.0f, 0.0f, 1.0f), true, 1.0f, NoFaces, Vector3.zero, 0.05f, 100.0f, -1, null, camera.projectionMatrix, 1, new Renderer[] { mesh_room, mesh_shelf, mesh_table, mesh_toolbox });
+        RunPass(cmd, camera, passMaterials[5], 5, new RenderTexture[] { output }, depth, true, new Color(0.0f, 0.0f, 0.0f, 1.0f), true, 1.0f, NoFaces, Vector3.zero, 0.05f, 100.0f, -1, null, camera.projectionMatrix, 1, new Renderer[] { mesh_room, mesh_shelf, mesh_table, mesh_toolbox }, 1);
         // pass 'character' (meshes character) -> output, depth
         passMaterials[6].CopyPropertiesFromMaterial(material);
         passMaterials[6].SetTexture("u_irradiance", irradiance);
         Targets(cmd, new RenderTexture[] { output }, depth);
-        RunPass(cmd, camera, passMaterials[6], 6, new RenderTexture[] { output }, depth, false, new Color(0.0f, 0.0f, 0.0f, 0.0f), false, 1.0f, NoFaces, Vector3.zero, 0.05f, 100.0f, -1, null, camera.projectionMatrix, 1, new Renderer[] { mesh_character });
-        // pass 'lamps' (meshes lamp) -> output, depth
-        Debug.LogWarning("fxlab: pass 'lamps' has no Unity Pass (a geometry shader); skipped");
+        RunPass(cmd, camera, passMaterials[6], 6, new RenderTexture[] { output }, depth, false, new Color(0.0f, 0.0f, 0.0f, 0.0f), false, 1.0f, NoFaces, Vector3.zero, 0.05f, 100.0f, -1, null, camera.projectionMatrix, 1, new Renderer[] { mesh_character }, 1);
+        // pass 'lamps' (meshes lamp, 3 instances each) -> output, depth
+        passMaterials[7].CopyPropertiesFromMaterial(material);
+        Targets(cmd, new RenderTexture[] { output }, depth);
+        RunPass(cmd, camera, passMaterials[7], 7, new RenderTexture[] { output }, depth, false, new Color(0.0f, 0.0f, 0.0f, 0.0f), false, 1.0f, NoFaces, Vector3.zero, 0.05f, 100.0f, -1, null, camera.projectionMatrix, 1, new Renderer[] { mesh_lamp }, 3);
         cmd.Blit(output, target);
         cmd.SetViewProjectionMatrices(camera.worldToCameraMatrix, camera.projectionMatrix);
     }
@@ -181,7 +183,7 @@ public sealed class IndirectFxlabGraph : MonoBehaviour
     void RunPass(CommandBuffer cmd, Camera camera, Material mat, int pass, RenderTexture[] colors,
                  RenderTexture depth, bool clearColor, Color color, bool clearDepth, float depthValue,
                  int[] faces, Vector3 origin, float cubeNear, float cubeFar, int layer, Rect? viewport,
-                 Matrix4x4 cameraProjection, int repeat, Renderer[] renderers)
+                 Matrix4x4 cameraProjection, int repeat, Renderer[] renderers, int instances)
     {
         int count = faces.Length > 0 ? faces.Length : 1;
         for (int i = 0; i < count; i++)
@@ -213,6 +215,18 @@ public sealed class IndirectFxlabGraph : MonoBehaviour
                     var gpu = GL.GetGPUProjectionMatrix(proj, true) * view;
                     cmd.DrawMesh(quad, gpu.inverse, mat, 0, pass);
                 }
+                else if (instances > 1)
+                    foreach (var renderer in renderers)
+                    {
+                        // one instanced draw per mesh: the Pass's vertex stage places copy
+                        // SV_InstanceID itself (fxlab's gl_InstanceID)
+                        var filter = renderer != null ? renderer.GetComponent<MeshFilter>() : null;
+                        if (filter == null || filter.sharedMesh == null) continue;
+                        mat.enableInstancing = true;
+                        var matrices = new Matrix4x4[instances];
+                        for (int k = 0; k < instances; k++) matrices[k] = renderer.localToWorldMatrix;
+                        cmd.DrawMeshInstanced(filter.sharedMesh, 0, mat, pass, matrices, instances);
+                    }
                 else
                     foreach (var renderer in renderers)
                         if (renderer != null) cmd.DrawRenderer(renderer, mat, 0, pass);

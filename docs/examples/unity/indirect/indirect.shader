@@ -1237,7 +1237,7 @@ Shader "fxlab/indirect"
         Pass
         {
             Name "character"
-            Tags { "LightMode" = "UniversalForward" }
+            Tags { "LightMode" = "fxlab_character" }
             Cull Back
             ZTest Less
             ZWrite On
@@ -1504,6 +1504,156 @@ Shader "fxlab/indirect"
             {
                 v_normal = stage_input.v_normal;
                 v_worldPos = stage_input.v_worldPos;
+                frag_main();
+                SPIRV_Cross_Output stage_output;
+                stage_output.fragColor = fragColor;
+                return stage_output;
+            }
+            ENDHLSL
+        }
+        Pass
+        {
+            Name "lamps"
+            Tags { "LightMode" = "UniversalForward" }
+            Cull Off
+            ZTest Less
+            ZWrite On
+            HLSLPROGRAM
+            #pragma vertex fxlab_vert
+            #pragma fragment fxlab_frag
+            #pragma target 3.5
+            #include "Packages/com.unity.render-pipelines.universal/ShaderLibrary/Core.hlsl"
+            CBUFFER_START(UnityPerMaterial)
+                float3 light0Pos;
+                float3 light0Color;
+                float light0Intensity;
+                float3 light1Pos;
+                float3 light1Color;
+                float light1Intensity;
+                float3 carriedPos;
+                float3 carriedColor;
+                float carriedIntensity;
+                float lightRange;
+                float textureAmount;
+                float textureTiles;
+                float3 floorColor;
+                float3 ceilingColor;
+                float3 wallLeftColor;
+                float3 wallRightColor;
+                float3 wallBackColor;
+                float3 wallFrontColor;
+                float3 shelfColor;
+                float3 tableColor;
+                float3 toolboxColor;
+                float3 cubeCentre;
+                float mipBias;
+                float attNear;
+                float attFarDistance;
+                float attFar;
+                float radianceGain;
+                float blurHalfAngle;
+                int blurTaps;
+                float blurSigma;
+                float exposure;
+                float3 roomAmbient;
+                float shadowAmount;
+                int roomView;
+                float lookupScale;
+                float characterHeight;
+                float directAmount;
+                float indirectAmount;
+                float envShadowFloor;
+                float3 diffuseColor;
+                float3 specColor;
+                float specExponent;
+                int characterView;
+                float lampRadius;
+            CBUFFER_END
+
+            // pass 'lamps''s own vertex shader, cross-compiled
+            #define u_viewProjection (transpose(UNITY_MATRIX_VP))
+
+            static float4 fxlab_vs_gl_Position;
+            static int fxlab_vs_gl_InstanceID;
+            static float3 fxlab_vs_v_color;
+            static float3 fxlab_vs_a_position;
+
+            struct fxlab_Attributes
+            {
+                float3 a_position : POSITION;
+                uint gl_InstanceID : SV_InstanceID;
+            };
+
+            struct fxlab_Varyings
+            {
+                float3 v_color : TEXCOORD0;
+                float4 gl_Position : SV_Position;
+            };
+
+            float3 fxlab_vs_light0()
+            {
+                return light0Color * light0Intensity;
+            }
+
+            float3 fxlab_vs_light1()
+            {
+                return light1Color * light1Intensity;
+            }
+
+            float3 fxlab_vs_carried()
+            {
+                return carriedColor * carriedIntensity;
+            }
+
+            void fxlab_vs_vert_main()
+            {
+                float3 _74[3] = { light0Pos, light1Pos, carriedPos };
+                float3 pos[3] = _74;
+                float3 _79[3] = { fxlab_vs_light0(), fxlab_vs_light1(), fxlab_vs_carried() };
+                float3 col[3] = _79;
+                fxlab_vs_v_color = col[fxlab_vs_gl_InstanceID];
+                fxlab_vs_gl_Position = mul(float4(pos[fxlab_vs_gl_InstanceID] + (fxlab_vs_a_position * lampRadius), 1.0f), u_viewProjection);
+            }
+
+            fxlab_Varyings fxlab_vert(fxlab_Attributes stage_input)
+            {
+                fxlab_vs_gl_InstanceID = int(stage_input.gl_InstanceID);
+                fxlab_vs_a_position = stage_input.a_position;
+                fxlab_vs_vert_main();
+                fxlab_Varyings stage_output;
+                stage_output.gl_Position = fxlab_vs_gl_Position;
+                stage_output.v_color = fxlab_vs_v_color;
+                return stage_output;
+            }
+
+
+            static float4 fragColor;
+            static float3 v_color;
+
+            struct SPIRV_Cross_Input
+            {
+                float3 v_color : TEXCOORD0;
+            };
+
+            struct SPIRV_Cross_Output
+            {
+                float4 fragColor : SV_Target0;
+            };
+
+            float4 toDisplay(float3 _linear)
+            {
+                return float4(pow(clamp(_linear * exposure, 0.0f.xxx, 1.0f.xxx), 0.4545454680919647216796875f.xxx), 1.0f);
+            }
+
+            void frag_main()
+            {
+                float3 param = v_color;
+                fragColor = toDisplay(param);
+            }
+
+            SPIRV_Cross_Output fxlab_frag(SPIRV_Cross_Input stage_input)
+            {
+                v_color = stage_input.v_color;
                 frag_main();
                 SPIRV_Cross_Output stage_output;
                 stage_output.fragColor = fragColor;
@@ -2683,6 +2833,7 @@ Shader "fxlab/indirect"
         Pass
         {
             Name "character"
+            Tags { "LightMode" = "fxlab_character" }
             Cull Back
             ZTest Less
             ZWrite On
@@ -2949,6 +3100,155 @@ Shader "fxlab/indirect"
             {
                 v_normal = stage_input.v_normal;
                 v_worldPos = stage_input.v_worldPos;
+                frag_main();
+                SPIRV_Cross_Output stage_output;
+                stage_output.fragColor = fragColor;
+                return stage_output;
+            }
+            ENDHLSL
+        }
+        Pass
+        {
+            Name "lamps"
+            Cull Off
+            ZTest Less
+            ZWrite On
+            HLSLPROGRAM
+            #pragma vertex fxlab_vert
+            #pragma fragment fxlab_frag
+            #pragma target 3.5
+            #include "UnityCG.cginc"
+            CBUFFER_START(UnityPerMaterial)
+                float3 light0Pos;
+                float3 light0Color;
+                float light0Intensity;
+                float3 light1Pos;
+                float3 light1Color;
+                float light1Intensity;
+                float3 carriedPos;
+                float3 carriedColor;
+                float carriedIntensity;
+                float lightRange;
+                float textureAmount;
+                float textureTiles;
+                float3 floorColor;
+                float3 ceilingColor;
+                float3 wallLeftColor;
+                float3 wallRightColor;
+                float3 wallBackColor;
+                float3 wallFrontColor;
+                float3 shelfColor;
+                float3 tableColor;
+                float3 toolboxColor;
+                float3 cubeCentre;
+                float mipBias;
+                float attNear;
+                float attFarDistance;
+                float attFar;
+                float radianceGain;
+                float blurHalfAngle;
+                int blurTaps;
+                float blurSigma;
+                float exposure;
+                float3 roomAmbient;
+                float shadowAmount;
+                int roomView;
+                float lookupScale;
+                float characterHeight;
+                float directAmount;
+                float indirectAmount;
+                float envShadowFloor;
+                float3 diffuseColor;
+                float3 specColor;
+                float specExponent;
+                int characterView;
+                float lampRadius;
+            CBUFFER_END
+
+            // pass 'lamps''s own vertex shader, cross-compiled
+            #define u_viewProjection (transpose(UNITY_MATRIX_VP))
+
+            static float4 fxlab_vs_gl_Position;
+            static int fxlab_vs_gl_InstanceID;
+            static float3 fxlab_vs_v_color;
+            static float3 fxlab_vs_a_position;
+
+            struct fxlab_Attributes
+            {
+                float3 a_position : POSITION;
+                uint gl_InstanceID : SV_InstanceID;
+            };
+
+            struct fxlab_Varyings
+            {
+                float3 v_color : TEXCOORD0;
+                float4 gl_Position : SV_Position;
+            };
+
+            float3 fxlab_vs_light0()
+            {
+                return light0Color * light0Intensity;
+            }
+
+            float3 fxlab_vs_light1()
+            {
+                return light1Color * light1Intensity;
+            }
+
+            float3 fxlab_vs_carried()
+            {
+                return carriedColor * carriedIntensity;
+            }
+
+            void fxlab_vs_vert_main()
+            {
+                float3 _74[3] = { light0Pos, light1Pos, carriedPos };
+                float3 pos[3] = _74;
+                float3 _79[3] = { fxlab_vs_light0(), fxlab_vs_light1(), fxlab_vs_carried() };
+                float3 col[3] = _79;
+                fxlab_vs_v_color = col[fxlab_vs_gl_InstanceID];
+                fxlab_vs_gl_Position = mul(float4(pos[fxlab_vs_gl_InstanceID] + (fxlab_vs_a_position * lampRadius), 1.0f), u_viewProjection);
+            }
+
+            fxlab_Varyings fxlab_vert(fxlab_Attributes stage_input)
+            {
+                fxlab_vs_gl_InstanceID = int(stage_input.gl_InstanceID);
+                fxlab_vs_a_position = stage_input.a_position;
+                fxlab_vs_vert_main();
+                fxlab_Varyings stage_output;
+                stage_output.gl_Position = fxlab_vs_gl_Position;
+                stage_output.v_color = fxlab_vs_v_color;
+                return stage_output;
+            }
+
+
+            static float4 fragColor;
+            static float3 v_color;
+
+            struct SPIRV_Cross_Input
+            {
+                float3 v_color : TEXCOORD0;
+            };
+
+            struct SPIRV_Cross_Output
+            {
+                float4 fragColor : SV_Target0;
+            };
+
+            float4 toDisplay(float3 _linear)
+            {
+                return float4(pow(clamp(_linear * exposure, 0.0f.xxx, 1.0f.xxx), 0.4545454680919647216796875f.xxx), 1.0f);
+            }
+
+            void frag_main()
+            {
+                float3 param = v_color;
+                fragColor = toDisplay(param);
+            }
+
+            SPIRV_Cross_Output fxlab_frag(SPIRV_Cross_Input stage_input)
+            {
+                v_color = stage_input.v_color;
                 frag_main();
                 SPIRV_Cross_Output stage_output;
                 stage_output.fragColor = fragColor;

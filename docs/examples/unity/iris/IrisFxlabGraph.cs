@@ -43,24 +43,24 @@ public sealed class IrisFxlabGraph : MonoBehaviour
         // pass 'shadow' (meshes face) -> shadowMap
         passMaterials[0].CopyPropertiesFromMaterial(material);
         Targets(cmd, new RenderTexture[] {  }, shadowMap);
-        RunPass(cmd, camera, passMaterials[0], 0, new RenderTexture[] {  }, shadowMap, false, new Color(0.0f, 0.0f, 0.0f, 0.0f), true, 1.0f, NoFaces, Vector3.zero, 0.05f, 100.0f, -1, null, camera.projectionMatrix, 1, new Renderer[] { mesh_face });
+        RunPass(cmd, camera, passMaterials[0], 0, new RenderTexture[] {  }, shadowMap, false, new Color(0.0f, 0.0f, 0.0f, 0.0f), true, 1.0f, NoFaces, Vector3.zero, 0.05f, 100.0f, -1, null, camera.projectionMatrix, 1, new Renderer[] { mesh_face }, 1);
         // pass 'face' (meshes face) -> hdr, depth
         passMaterials[1].CopyPropertiesFromMaterial(material);
         passMaterials[1].SetTexture("shadowMap", shadowMap);
         Targets(cmd, new RenderTexture[] { hdr }, depth);
-        RunPass(cmd, camera, passMaterials[1], 1, new RenderTexture[] { hdr }, depth, true, new Color(0.02f, 0.015f, 0.012f, 1.0f), true, 1.0f, NoFaces, Vector3.zero, 0.05f, 100.0f, -1, null, camera.projectionMatrix, 1, new Renderer[] { mesh_face });
+        RunPass(cmd, camera, passMaterials[1], 1, new RenderTexture[] { hdr }, depth, true, new Color(0.02f, 0.015f, 0.012f, 1.0f), true, 1.0f, NoFaces, Vector3.zero, 0.05f, 100.0f, -1, null, camera.projectionMatrix, 1, new Renderer[] { mesh_face }, 1);
         // pass 'eye' (meshes eyeball) -> hdr, depth
         passMaterials[2].CopyPropertiesFromMaterial(material);
         passMaterials[2].SetTexture("shadowMap", shadowMap);
         if (input_env != null) passMaterials[2].SetTexture("envMap", input_env);
         if (input_veinTex != null) passMaterials[2].SetTexture("veinMap", input_veinTex);
         Targets(cmd, new RenderTexture[] { hdr }, depth);
-        RunPass(cmd, camera, passMaterials[2], 2, new RenderTexture[] { hdr }, depth, false, new Color(0.0f, 0.0f, 0.0f, 0.0f), false, 1.0f, NoFaces, Vector3.zero, 0.05f, 100.0f, -1, null, camera.projectionMatrix, 1, new Renderer[] { mesh_eyeball });
+        RunPass(cmd, camera, passMaterials[2], 2, new RenderTexture[] { hdr }, depth, false, new Color(0.0f, 0.0f, 0.0f, 0.0f), false, 1.0f, NoFaces, Vector3.zero, 0.05f, 100.0f, -1, null, camera.projectionMatrix, 1, new Renderer[] { mesh_eyeball }, 1);
         // pass 'tonemap' (full screen) -> output
         passMaterials[3].CopyPropertiesFromMaterial(material);
         passMaterials[3].SetTexture("hdrImage", hdr);
         Targets(cmd, new RenderTexture[] { output }, null);
-        RunPass(cmd, camera, passMaterials[3], 3, new RenderTexture[] { output }, null, true, new Color(0.0f, 0.0f, 0.0f, 0.0f), false, 1.0f, NoFaces, Vector3.zero, 0.05f, 100.0f, -1, null, camera.projectionMatrix, 1, null);
+        RunPass(cmd, camera, passMaterials[3], 3, new RenderTexture[] { output }, null, true, new Color(0.0f, 0.0f, 0.0f, 0.0f), false, 1.0f, NoFaces, Vector3.zero, 0.05f, 100.0f, -1, null, camera.projectionMatrix, 1, null, 1);
         cmd.Blit(output, target);
         cmd.SetViewProjectionMatrices(camera.worldToCameraMatrix, camera.projectionMatrix);
     }
@@ -156,7 +156,7 @@ public sealed class IrisFxlabGraph : MonoBehaviour
     void RunPass(CommandBuffer cmd, Camera camera, Material mat, int pass, RenderTexture[] colors,
                  RenderTexture depth, bool clearColor, Color color, bool clearDepth, float depthValue,
                  int[] faces, Vector3 origin, float cubeNear, float cubeFar, int layer, Rect? viewport,
-                 Matrix4x4 cameraProjection, int repeat, Renderer[] renderers)
+                 Matrix4x4 cameraProjection, int repeat, Renderer[] renderers, int instances)
     {
         int count = faces.Length > 0 ? faces.Length : 1;
         for (int i = 0; i < count; i++)
@@ -188,6 +188,18 @@ public sealed class IrisFxlabGraph : MonoBehaviour
                     var gpu = GL.GetGPUProjectionMatrix(proj, true) * view;
                     cmd.DrawMesh(quad, gpu.inverse, mat, 0, pass);
                 }
+                else if (instances > 1)
+                    foreach (var renderer in renderers)
+                    {
+                        // one instanced draw per mesh: the Pass's vertex stage places copy
+                        // SV_InstanceID itself (fxlab's gl_InstanceID)
+                        var filter = renderer != null ? renderer.GetComponent<MeshFilter>() : null;
+                        if (filter == null || filter.sharedMesh == null) continue;
+                        mat.enableInstancing = true;
+                        var matrices = new Matrix4x4[instances];
+                        for (int k = 0; k < instances; k++) matrices[k] = renderer.localToWorldMatrix;
+                        cmd.DrawMeshInstanced(filter.sharedMesh, 0, mat, pass, matrices, instances);
+                    }
                 else
                     foreach (var renderer in renderers)
                         if (renderer != null) cmd.DrawRenderer(renderer, mat, 0, pass);
