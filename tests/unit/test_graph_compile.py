@@ -315,3 +315,12 @@ def test_dot_dump_names_passes_resources_and_culled() -> None:
     assert '"res:albedo" -> "pass:lighting" [label="u_albedo"];' in dot
     assert '"pass:debug" [shape=box label="debug (culled)"' in dot
     assert '"res:output" [shape=doubleoctagon' in dot
+
+
+def test_the_plan_text_names_an_instanced_draw() -> None:
+    from fxlab.effects import load_effect
+
+    effect = load_effect("indirect")
+    plan = compile_plan(effect.spec, effect.shader_interfaces(), effect.bool_params())
+    lamps = [ln for ln in plan.describe((128, 128)).splitlines() if "draws   meshes lamp" in ln]
+    assert lamps == ["       draws   meshes lamp x3 instances"]
