@@ -263,11 +263,22 @@ namespace UnityEngine.Rendering
         {
             Add("draw quad " + material.name + " pass=" + shaderPass);
         }
+        // Unity: with Material.enableInstancing false the command logs an error and draws nothing
         public void DrawMeshInstanced(Mesh mesh, int submeshIndex, Material material, int shaderPass,
-                                      Matrix4x4[] matrices, int count, MaterialPropertyBlock properties = null)
+                                      Matrix4x4[] matrices, int count, MaterialPropertyBlock properties)
         {
-            if (!material.enableInstancing) throw new InvalidOperationException("material.enableInstancing is off");
+            if (!material.enableInstancing) { Add("error " + material.name + ": enableInstancing is false"); return; }
             Add(string.Format("draw {0} {1} pass={2} instances={3}", mesh.name, material.name, shaderPass, count));
+        }
+        public void DrawMeshInstanced(Mesh mesh, int submeshIndex, Material material, int shaderPass,
+                                      Matrix4x4[] matrices, int count)
+        {
+            DrawMeshInstanced(mesh, submeshIndex, material, shaderPass, matrices, count, null);
+        }
+        public void DrawMeshInstanced(Mesh mesh, int submeshIndex, Material material, int shaderPass,
+                                      Matrix4x4[] matrices)
+        {
+            DrawMeshInstanced(mesh, submeshIndex, material, shaderPass, matrices, matrices.Length, null);
         }
         public void DrawRenderer(Renderer renderer, Material material, int submeshIndex, int shaderPass)
         {
