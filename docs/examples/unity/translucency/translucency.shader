@@ -34,7 +34,7 @@ Shader "fxlab/translucency"
         blurred ("Blurred", 2D) = "white" {}  // the same after the 11x11 blur
         // not expressible in a Unity material: blurWeights (float[11])
         [Header(Blur)]
-        blurStep ("Tap spacing (texels)", Range(0.25, 4.0)) = 0.5  // Distance between taps, in texels of the half-size thickness map (0.5: one output pixel). Up to 1, both taps of a merged pair lie between the same two texel centres and the six fetches equal the eleven taps exactly; wider spacings merge pairs approximately
+        blurStep ("Tap spacing (texels)", Range(0.25, 4.0)) = 1.0  // Distance between taps; 1 samples texel centres exactly
         [Header(Translucency)]
         thicknessMin ("Thin limit (world units)", Range(0.0, 1.0)) = 0.0  // Thickness mapped to the thin end of the ramp
         thicknessMax ("Thick limit (world units)", Range(0.05, 2.0)) = 0.18  // Thickness mapped to the thick end of the ramp; about a limb's diameter
@@ -77,6 +77,39 @@ Shader "fxlab/translucency"
             #pragma fragment fxlab_frag
             #pragma target 3.5
             #include "Packages/com.unity.render-pipelines.universal/ShaderLibrary/Core.hlsl"
+            CBUFFER_START(UnityPerMaterial)
+                float oracleSphere;
+                float3 lightPosition;
+                float lightPillar;
+                float3 lightColor;
+                float lightIntensity;
+                float3 referenceCentre;
+                float allLayers;
+                float blurWeights[11];
+                float blurStep;
+                float thicknessMin;
+                float thicknessMax;
+                float boneMax;
+                int debugView;
+                int rampSet;
+                float translucency;
+                float influencePower;
+                float wrapShiftAmount;
+                float brightDiffuse;
+                float boneStrength;
+                float veinStrength;
+                float3 veinColor;
+                float2 veinTiling;
+                float3 surfaceColor;
+                float3 ambientColor;
+                float3 fillDirection;
+                float3 fillColor;
+                float3 backgroundColor;
+                float glowRadius;
+                float glowStrength;
+                float exposure;
+            CBUFFER_END
+
             struct fxlab_Attributes
             {
                 float4 vertex : POSITION;
@@ -99,16 +132,10 @@ Shader "fxlab/translucency"
                 return o;
             }
 
-            uniform float oracleSphere = 0.0;
             #define u_cameraPosition (_WorldSpaceCameraPos)
-            uniform float3 referenceCentre = 0.0f.xxx;
             #define u_view (transpose(UNITY_MATRIX_V))
             #define u_viewProjection (transpose(UNITY_MATRIX_VP))
             #define u_resolution (_ScreenParams.xy)
-            uniform float3 lightPosition = float3(0.100000001490116119384765625f, 0.5f, -2.599999904632568359375f);
-            uniform float lightPillar = 0.0;
-            uniform float3 lightColor = float3(1.0f, 0.930000007152557373046875f, 0.819999992847442626953125f);
-            uniform float lightIntensity = 3.0f;
 
             static float3 v_worldPos;
             static float4 fragColor;
@@ -167,6 +194,39 @@ Shader "fxlab/translucency"
             #pragma fragment fxlab_frag
             #pragma target 3.5
             #include "Packages/com.unity.render-pipelines.universal/ShaderLibrary/Core.hlsl"
+            CBUFFER_START(UnityPerMaterial)
+                float oracleSphere;
+                float3 lightPosition;
+                float lightPillar;
+                float3 lightColor;
+                float lightIntensity;
+                float3 referenceCentre;
+                float allLayers;
+                float blurWeights[11];
+                float blurStep;
+                float thicknessMin;
+                float thicknessMax;
+                float boneMax;
+                int debugView;
+                int rampSet;
+                float translucency;
+                float influencePower;
+                float wrapShiftAmount;
+                float brightDiffuse;
+                float boneStrength;
+                float veinStrength;
+                float3 veinColor;
+                float2 veinTiling;
+                float3 surfaceColor;
+                float3 ambientColor;
+                float3 fillDirection;
+                float3 fillColor;
+                float3 backgroundColor;
+                float glowRadius;
+                float glowStrength;
+                float exposure;
+            CBUFFER_END
+
             struct fxlab_Attributes
             {
                 float4 vertex : POSITION;
@@ -189,16 +249,10 @@ Shader "fxlab/translucency"
                 return o;
             }
 
-            uniform float oracleSphere = 0.0;
             #define u_cameraPosition (_WorldSpaceCameraPos)
-            uniform float3 referenceCentre = 0.0f.xxx;
             #define u_view (transpose(UNITY_MATRIX_V))
             #define u_viewProjection (transpose(UNITY_MATRIX_VP))
             #define u_resolution (_ScreenParams.xy)
-            uniform float3 lightPosition = float3(0.100000001490116119384765625f, 0.5f, -2.599999904632568359375f);
-            uniform float lightPillar = 0.0;
-            uniform float3 lightColor = float3(1.0f, 0.930000007152557373046875f, 0.819999992847442626953125f);
-            uniform float lightIntensity = 3.0f;
 
             static float3 v_worldPos;
             static float4 fragColor;
@@ -259,6 +313,39 @@ Shader "fxlab/translucency"
             #pragma fragment fxlab_frag
             #pragma target 3.5
             #include "Packages/com.unity.render-pipelines.universal/ShaderLibrary/Core.hlsl"
+            CBUFFER_START(UnityPerMaterial)
+                float oracleSphere;
+                float3 lightPosition;
+                float lightPillar;
+                float3 lightColor;
+                float lightIntensity;
+                float3 referenceCentre;
+                float allLayers;
+                float blurWeights[11];
+                float blurStep;
+                float thicknessMin;
+                float thicknessMax;
+                float boneMax;
+                int debugView;
+                int rampSet;
+                float translucency;
+                float influencePower;
+                float wrapShiftAmount;
+                float brightDiffuse;
+                float boneStrength;
+                float veinStrength;
+                float3 veinColor;
+                float2 veinTiling;
+                float3 surfaceColor;
+                float3 ambientColor;
+                float3 fillDirection;
+                float3 fillColor;
+                float3 backgroundColor;
+                float glowRadius;
+                float glowStrength;
+                float exposure;
+            CBUFFER_END
+
             struct fxlab_Attributes
             {
                 float4 vertex : POSITION;
@@ -283,16 +370,10 @@ Shader "fxlab/translucency"
                 return o;
             }
 
-            uniform float oracleSphere = 0.0;
             #define u_cameraPosition (_WorldSpaceCameraPos)
-            uniform float3 referenceCentre = 0.0f.xxx;
             #define u_view (transpose(UNITY_MATRIX_V))
             #define u_viewProjection (transpose(UNITY_MATRIX_VP))
             #define u_resolution (_ScreenParams.xy)
-            uniform float3 lightPosition = float3(0.100000001490116119384765625f, 0.5f, -2.599999904632568359375f);
-            uniform float lightPillar = 0.0;
-            uniform float3 lightColor = float3(1.0f, 0.930000007152557373046875f, 0.819999992847442626953125f);
-            uniform float lightIntensity = 3.0f;
 
             static bool gl_FrontFacing;
             static float3 v_worldPos;
@@ -366,6 +447,39 @@ Shader "fxlab/translucency"
             #pragma fragment fxlab_frag
             #pragma target 3.5
             #include "Packages/com.unity.render-pipelines.universal/ShaderLibrary/Core.hlsl"
+            CBUFFER_START(UnityPerMaterial)
+                float oracleSphere;
+                float3 lightPosition;
+                float lightPillar;
+                float3 lightColor;
+                float lightIntensity;
+                float3 referenceCentre;
+                float allLayers;
+                float blurWeights[11];
+                float blurStep;
+                float thicknessMin;
+                float thicknessMax;
+                float boneMax;
+                int debugView;
+                int rampSet;
+                float translucency;
+                float influencePower;
+                float wrapShiftAmount;
+                float brightDiffuse;
+                float boneStrength;
+                float veinStrength;
+                float3 veinColor;
+                float2 veinTiling;
+                float3 surfaceColor;
+                float3 ambientColor;
+                float3 fillDirection;
+                float3 fillColor;
+                float3 backgroundColor;
+                float glowRadius;
+                float glowStrength;
+                float exposure;
+            CBUFFER_END
+
             struct fxlab_Attributes
             {
                 float4 vertex : POSITION;
@@ -390,16 +504,10 @@ Shader "fxlab/translucency"
                 return o;
             }
 
-            uniform float oracleSphere = 0.0;
             #define u_cameraPosition (_WorldSpaceCameraPos)
-            uniform float3 referenceCentre = 0.0f.xxx;
             #define u_view (transpose(UNITY_MATRIX_V))
             #define u_viewProjection (transpose(UNITY_MATRIX_VP))
             #define u_resolution (_ScreenParams.xy)
-            uniform float3 lightPosition = float3(0.100000001490116119384765625f, 0.5f, -2.599999904632568359375f);
-            uniform float lightPillar = 0.0;
-            uniform float3 lightColor = float3(1.0f, 0.930000007152557373046875f, 0.819999992847442626953125f);
-            uniform float lightIntensity = 3.0f;
 
             static bool gl_FrontFacing;
             static float3 v_worldPos;
@@ -471,6 +579,39 @@ Shader "fxlab/translucency"
             #pragma fragment fxlab_frag
             #pragma target 3.5
             #include "Packages/com.unity.render-pipelines.universal/ShaderLibrary/Core.hlsl"
+            CBUFFER_START(UnityPerMaterial)
+                float oracleSphere;
+                float3 lightPosition;
+                float lightPillar;
+                float3 lightColor;
+                float lightIntensity;
+                float3 referenceCentre;
+                float allLayers;
+                float blurWeights[11];
+                float blurStep;
+                float thicknessMin;
+                float thicknessMax;
+                float boneMax;
+                int debugView;
+                int rampSet;
+                float translucency;
+                float influencePower;
+                float wrapShiftAmount;
+                float brightDiffuse;
+                float boneStrength;
+                float veinStrength;
+                float3 veinColor;
+                float2 veinTiling;
+                float3 surfaceColor;
+                float3 ambientColor;
+                float3 fillDirection;
+                float3 fillColor;
+                float3 backgroundColor;
+                float glowRadius;
+                float glowStrength;
+                float exposure;
+            CBUFFER_END
+
             struct fxlab_Attributes
             {
                 float4 vertex : POSITION;
@@ -493,7 +634,6 @@ Shader "fxlab/translucency"
 
             Texture2D<float4> layerSums;
             SamplerState sampler_layerSums;
-            uniform float allLayers = 0.0;
             Texture2D<float4> backLayer;
             SamplerState sampler_backLayer;
             Texture2D<float4> frontLayer;
@@ -552,6 +692,39 @@ Shader "fxlab/translucency"
             #pragma fragment fxlab_frag
             #pragma target 3.5
             #include "Packages/com.unity.render-pipelines.universal/ShaderLibrary/Core.hlsl"
+            CBUFFER_START(UnityPerMaterial)
+                float oracleSphere;
+                float3 lightPosition;
+                float lightPillar;
+                float3 lightColor;
+                float lightIntensity;
+                float3 referenceCentre;
+                float allLayers;
+                float blurWeights[11];
+                float blurStep;
+                float thicknessMin;
+                float thicknessMax;
+                float boneMax;
+                int debugView;
+                int rampSet;
+                float translucency;
+                float influencePower;
+                float wrapShiftAmount;
+                float brightDiffuse;
+                float boneStrength;
+                float veinStrength;
+                float3 veinColor;
+                float2 veinTiling;
+                float3 surfaceColor;
+                float3 ambientColor;
+                float3 fillDirection;
+                float3 fillColor;
+                float3 backgroundColor;
+                float glowRadius;
+                float glowStrength;
+                float exposure;
+            CBUFFER_END
+
             struct fxlab_Attributes
             {
                 float4 vertex : POSITION;
@@ -561,9 +734,6 @@ Shader "fxlab/translucency"
             };
             struct fxlab_Varyings
             {
-                float4 v_fetches01 : TEXCOORD0;
-                float4 v_fetches23 : TEXCOORD1;
-                float4 v_fetches45 : TEXCOORD2;
                 float4 fxlab_position : SV_POSITION;
             };
             // a full-screen pass: Graphics.Blit / Blitter draw a quad whose uv is fxlab v_uv
@@ -572,26 +742,19 @@ Shader "fxlab/translucency"
                 fxlab_Varyings o;
                 float4 world = mul(unity_ObjectToWorld, float4(v.vertex.xyz, 1.0));
                 o.fxlab_position = mul(UNITY_MATRIX_VP, world);
-                o.v_fetches01 = (float4)0;
-                o.v_fetches23 = (float4)0;
-                o.v_fetches45 = (float4)0;
                 return o;
             }
+
+            static const float _62[11] = { 0.0221909992396831512451171875f, 0.0455889999866485595703125f, 0.079810999333858489990234375f, 0.11906500160694122314453125f, 0.15136100351810455322265625f, 0.163966000080108642578125f, 0.15136100351810455322265625f, 0.11906500160694122314453125f, 0.079810999333858489990234375f, 0.0455889999866485595703125f, 0.0221909992396831512451171875f };
 
             Texture2D<float4> source;
             SamplerState sampler_source;
 
             static float4 gl_FragCoord;
-            static float4 v_fetches01;
-            static float4 v_fetches23;
-            static float4 v_fetches45;
             static float4 fragColor;
 
             struct SPIRV_Cross_Input
             {
-                nointerpolation float4 v_fetches01 : TEXCOORD0;
-                nointerpolation float4 v_fetches23 : TEXCOORD1;
-                nointerpolation float4 v_fetches45 : TEXCOORD2;
                 float4 gl_FragCoord : SV_Position;
             };
 
@@ -607,28 +770,16 @@ Shader "fxlab/translucency"
                 return ret;
             }
 
-            float2 fetch(float2 offsetWeight, float2 size)
-            {
-                return source.Sample(sampler_source, (gl_FragCoord.xy + (float2(1.0f, 0.0f) * offsetWeight.x)) / size).xy * offsetWeight.y;
-            }
-
             void frag_main()
             {
-                uint _50_dummy_parameter;
-                float2 size = float2(int2(spvTextureSize(source, uint(0), _50_dummy_parameter)));
-                float2 param = v_fetches01.xy;
-                float2 param_1 = size;
-                float2 param_2 = v_fetches01.zw;
-                float2 param_3 = size;
-                float2 param_4 = v_fetches23.xy;
-                float2 param_5 = size;
-                float2 param_6 = v_fetches23.zw;
-                float2 param_7 = size;
-                float2 param_8 = v_fetches45.xy;
-                float2 param_9 = size;
-                float2 param_10 = v_fetches45.zw;
-                float2 param_11 = size;
-                float2 sum = ((((fetch(param, param_1) + fetch(param_2, param_3)) + fetch(param_4, param_5)) + fetch(param_6, param_7)) + fetch(param_8, param_9)) + fetch(param_10, param_11);
+                uint _19_dummy_parameter;
+                float2 size = float2(int2(spvTextureSize(source, uint(0), _19_dummy_parameter)));
+                float2 sum = 0.0f.xx;
+                for (int i = 0; i < 11; i++)
+                {
+                    float2 at = gl_FragCoord.xy + (float2(1.0f, 0.0f) * (float(5 - i) * blurStep));
+                    sum += (source.Sample(sampler_source, at / size).xy * blurWeights[i]);
+                }
                 fragColor = float4(sum, 0.0f, 0.0f);
             }
 
@@ -636,9 +787,6 @@ Shader "fxlab/translucency"
             {
                 gl_FragCoord = stage_input.gl_FragCoord;
                 gl_FragCoord.w = 1.0 / gl_FragCoord.w;
-                v_fetches01 = stage_input.v_fetches01;
-                v_fetches23 = stage_input.v_fetches23;
-                v_fetches45 = stage_input.v_fetches45;
                 frag_main();
                 SPIRV_Cross_Output stage_output;
                 stage_output.fragColor = fragColor;
@@ -658,6 +806,39 @@ Shader "fxlab/translucency"
             #pragma fragment fxlab_frag
             #pragma target 3.5
             #include "Packages/com.unity.render-pipelines.universal/ShaderLibrary/Core.hlsl"
+            CBUFFER_START(UnityPerMaterial)
+                float oracleSphere;
+                float3 lightPosition;
+                float lightPillar;
+                float3 lightColor;
+                float lightIntensity;
+                float3 referenceCentre;
+                float allLayers;
+                float blurWeights[11];
+                float blurStep;
+                float thicknessMin;
+                float thicknessMax;
+                float boneMax;
+                int debugView;
+                int rampSet;
+                float translucency;
+                float influencePower;
+                float wrapShiftAmount;
+                float brightDiffuse;
+                float boneStrength;
+                float veinStrength;
+                float3 veinColor;
+                float2 veinTiling;
+                float3 surfaceColor;
+                float3 ambientColor;
+                float3 fillDirection;
+                float3 fillColor;
+                float3 backgroundColor;
+                float glowRadius;
+                float glowStrength;
+                float exposure;
+            CBUFFER_END
+
             struct fxlab_Attributes
             {
                 float4 vertex : POSITION;
@@ -667,9 +848,6 @@ Shader "fxlab/translucency"
             };
             struct fxlab_Varyings
             {
-                float4 v_fetches01 : TEXCOORD0;
-                float4 v_fetches23 : TEXCOORD1;
-                float4 v_fetches45 : TEXCOORD2;
                 float4 fxlab_position : SV_POSITION;
             };
             // a full-screen pass: Graphics.Blit / Blitter draw a quad whose uv is fxlab v_uv
@@ -678,26 +856,19 @@ Shader "fxlab/translucency"
                 fxlab_Varyings o;
                 float4 world = mul(unity_ObjectToWorld, float4(v.vertex.xyz, 1.0));
                 o.fxlab_position = mul(UNITY_MATRIX_VP, world);
-                o.v_fetches01 = (float4)0;
-                o.v_fetches23 = (float4)0;
-                o.v_fetches45 = (float4)0;
                 return o;
             }
+
+            static const float _62[11] = { 0.0221909992396831512451171875f, 0.0455889999866485595703125f, 0.079810999333858489990234375f, 0.11906500160694122314453125f, 0.15136100351810455322265625f, 0.163966000080108642578125f, 0.15136100351810455322265625f, 0.11906500160694122314453125f, 0.079810999333858489990234375f, 0.0455889999866485595703125f, 0.0221909992396831512451171875f };
 
             Texture2D<float4> source;
             SamplerState sampler_source;
 
             static float4 gl_FragCoord;
-            static float4 v_fetches01;
-            static float4 v_fetches23;
-            static float4 v_fetches45;
             static float4 fragColor;
 
             struct SPIRV_Cross_Input
             {
-                nointerpolation float4 v_fetches01 : TEXCOORD0;
-                nointerpolation float4 v_fetches23 : TEXCOORD1;
-                nointerpolation float4 v_fetches45 : TEXCOORD2;
                 float4 gl_FragCoord : SV_Position;
             };
 
@@ -713,28 +884,16 @@ Shader "fxlab/translucency"
                 return ret;
             }
 
-            float2 fetch(float2 offsetWeight, float2 size)
-            {
-                return source.Sample(sampler_source, (gl_FragCoord.xy + (float2(0.0f, 1.0f) * offsetWeight.x)) / size).xy * offsetWeight.y;
-            }
-
             void frag_main()
             {
-                uint _50_dummy_parameter;
-                float2 size = float2(int2(spvTextureSize(source, uint(0), _50_dummy_parameter)));
-                float2 param = v_fetches01.xy;
-                float2 param_1 = size;
-                float2 param_2 = v_fetches01.zw;
-                float2 param_3 = size;
-                float2 param_4 = v_fetches23.xy;
-                float2 param_5 = size;
-                float2 param_6 = v_fetches23.zw;
-                float2 param_7 = size;
-                float2 param_8 = v_fetches45.xy;
-                float2 param_9 = size;
-                float2 param_10 = v_fetches45.zw;
-                float2 param_11 = size;
-                float2 sum = ((((fetch(param, param_1) + fetch(param_2, param_3)) + fetch(param_4, param_5)) + fetch(param_6, param_7)) + fetch(param_8, param_9)) + fetch(param_10, param_11);
+                uint _19_dummy_parameter;
+                float2 size = float2(int2(spvTextureSize(source, uint(0), _19_dummy_parameter)));
+                float2 sum = 0.0f.xx;
+                for (int i = 0; i < 11; i++)
+                {
+                    float2 at = gl_FragCoord.xy + (float2(0.0f, 1.0f) * (float(5 - i) * blurStep));
+                    sum += (source.Sample(sampler_source, at / size).xy * blurWeights[i]);
+                }
                 fragColor = float4(sum, 0.0f, 0.0f);
             }
 
@@ -742,9 +901,6 @@ Shader "fxlab/translucency"
             {
                 gl_FragCoord = stage_input.gl_FragCoord;
                 gl_FragCoord.w = 1.0 / gl_FragCoord.w;
-                v_fetches01 = stage_input.v_fetches01;
-                v_fetches23 = stage_input.v_fetches23;
-                v_fetches45 = stage_input.v_fetches45;
                 frag_main();
                 SPIRV_Cross_Output stage_output;
                 stage_output.fragColor = fragColor;
@@ -764,6 +920,39 @@ Shader "fxlab/translucency"
             #pragma fragment fxlab_frag
             #pragma target 3.5
             #include "Packages/com.unity.render-pipelines.universal/ShaderLibrary/Core.hlsl"
+            CBUFFER_START(UnityPerMaterial)
+                float oracleSphere;
+                float3 lightPosition;
+                float lightPillar;
+                float3 lightColor;
+                float lightIntensity;
+                float3 referenceCentre;
+                float allLayers;
+                float blurWeights[11];
+                float blurStep;
+                float thicknessMin;
+                float thicknessMax;
+                float boneMax;
+                int debugView;
+                int rampSet;
+                float translucency;
+                float influencePower;
+                float wrapShiftAmount;
+                float brightDiffuse;
+                float boneStrength;
+                float veinStrength;
+                float3 veinColor;
+                float2 veinTiling;
+                float3 surfaceColor;
+                float3 ambientColor;
+                float3 fillDirection;
+                float3 fillColor;
+                float3 backgroundColor;
+                float glowRadius;
+                float glowStrength;
+                float exposure;
+            CBUFFER_END
+
             struct fxlab_Attributes
             {
                 float4 vertex : POSITION;
@@ -790,11 +979,7 @@ Shader "fxlab/translucency"
                 return o;
             }
 
-            uniform float oracleSphere = 0.0;
             #define u_cameraPosition (_WorldSpaceCameraPos)
-            uniform float lightPillar = 0.0;
-            uniform float3 lightPosition = float3(0.100000001490116119384765625f, 0.5f, -2.599999904632568359375f);
-            uniform int rampSet = 0;
             Texture2D<float4> rampWax;
             SamplerState sampler_rampWax;
             Texture2D<float4> rampJade;
@@ -803,29 +988,11 @@ Shader "fxlab/translucency"
             SamplerState sampler_rampSkin;
             Texture2D<float4> blurredThickness;
             SamplerState sampler_blurredThickness;
-            #define u_resolution (_ScreenParams.xy)
-            uniform float thicknessMin = 0.0f;
-            uniform float thicknessMax = 0.180000007152557373046875f;
             Texture2D<float4> veinMap;
             SamplerState sampler_veinMap;
-            uniform float2 veinTiling = 1.0f.xx;
-            uniform float boneMax = 0.07999999821186065673828125f;
-            uniform float boneStrength = 0.5f;
-            uniform float3 veinColor = float3(0.300000011920928955078125f, 0.07999999821186065673828125f, 0.2199999988079071044921875f);
-            uniform float veinStrength = 0.800000011920928955078125f;
-            uniform float influencePower = 4.0f;
-            uniform float wrapShiftAmount = 0.300000011920928955078125f;
-            uniform float3 lightColor = float3(1.0f, 0.930000007152557373046875f, 0.819999992847442626953125f);
-            uniform float lightIntensity = 3.0f;
-            uniform float3 surfaceColor = float3(0.7799999713897705078125f, 0.550000011920928955078125f, 0.449999988079071044921875f);
-            uniform float3 ambientColor = float3(0.100000001490116119384765625f, 0.100000001490116119384765625f, 0.12999999523162841796875f);
-            uniform float3 fillColor = float3(0.1599999964237213134765625f, 0.17000000178813934326171875f, 0.20000000298023223876953125f);
-            uniform float3 fillDirection = float3(0.4000000059604644775390625f, 0.5f, 1.0f);
-            uniform float brightDiffuse = 1.0f;
-            uniform float translucency = 0.949999988079071044921875f;
-            uniform int debugView = 0;
             #define u_view (transpose(UNITY_MATRIX_V))
             #define u_viewProjection (transpose(UNITY_MATRIX_VP))
+            #define u_resolution (_ScreenParams.xy)
 
             static float4 gl_FragCoord;
             static float3 v_normal;
@@ -845,6 +1012,13 @@ Shader "fxlab/translucency"
             {
                 float4 fragColor : SV_Target0;
             };
+
+            uint2 spvTextureSize(Texture2D<float4> Tex, uint Level, out uint Param)
+            {
+                uint2 ret;
+                Tex.GetDimensions(Level, ret.x, ret.y, Param);
+                return ret;
+            }
 
             float saturate(float x)
             {
@@ -943,7 +1117,8 @@ Shader "fxlab/translucency"
             {
                 float3 N = normalize(v_normal);
                 float3 P = v_worldPos;
-                float2 tb = blurredThickness.Sample(sampler_blurredThickness, gl_FragCoord.xy / u_resolution).xy;
+                uint _257_dummy_parameter;
+                float2 tb = blurredThickness.Sample(sampler_blurredThickness, gl_FragCoord.xy / float2(int2(spvTextureSize(blurredThickness, uint(0), _257_dummy_parameter)))).xy;
                 float param = tb.x;
                 float param_1 = thicknessMin;
                 float param_2 = thicknessMax;
@@ -1035,6 +1210,39 @@ Shader "fxlab/translucency"
             #pragma fragment fxlab_frag
             #pragma target 3.5
             #include "Packages/com.unity.render-pipelines.universal/ShaderLibrary/Core.hlsl"
+            CBUFFER_START(UnityPerMaterial)
+                float oracleSphere;
+                float3 lightPosition;
+                float lightPillar;
+                float3 lightColor;
+                float lightIntensity;
+                float3 referenceCentre;
+                float allLayers;
+                float blurWeights[11];
+                float blurStep;
+                float thicknessMin;
+                float thicknessMax;
+                float boneMax;
+                int debugView;
+                int rampSet;
+                float translucency;
+                float influencePower;
+                float wrapShiftAmount;
+                float brightDiffuse;
+                float boneStrength;
+                float veinStrength;
+                float3 veinColor;
+                float2 veinTiling;
+                float3 surfaceColor;
+                float3 ambientColor;
+                float3 fillDirection;
+                float3 fillColor;
+                float3 backgroundColor;
+                float glowRadius;
+                float glowStrength;
+                float exposure;
+            CBUFFER_END
+
             struct fxlab_Attributes
             {
                 float4 vertex : POSITION;
@@ -1045,8 +1253,6 @@ Shader "fxlab/translucency"
             struct fxlab_Varyings
             {
                 float2 v_uv : TEXCOORD0;
-                float4 v_rayNear : TEXCOORD1;
-                float4 v_rayFar : TEXCOORD2;
                 float4 fxlab_position : SV_POSITION;
             };
             // a full-screen pass: Graphics.Blit / Blitter draw a quad whose uv is fxlab v_uv
@@ -1056,46 +1262,27 @@ Shader "fxlab/translucency"
                 float4 world = mul(unity_ObjectToWorld, float4(v.vertex.xyz, 1.0));
                 o.fxlab_position = mul(UNITY_MATRIX_VP, world);
                 o.v_uv = v.uv;
-                o.v_rayNear = (float4)0;
-                o.v_rayFar = (float4)0;
                 return o;
             }
 
-            uniform float lightPillar = 0.0;
-            uniform float3 lightPosition = float3(0.100000001490116119384765625f, 0.5f, -2.599999904632568359375f);
+            #define u_resolution (_ScreenParams.xy)
+            #define u_viewProjection (transpose(UNITY_MATRIX_VP))
             Texture2D<float4> shaded;
             SamplerState sampler_shaded;
-            uniform int debugView = 0;
             Texture2D<float4> thicknessMap;
             SamplerState sampler_thicknessMap;
             Texture2D<float4> blurred;
             SamplerState sampler_blurred;
-            uniform float boneMax = 0.07999999821186065673828125f;
-            uniform float thicknessMin = 0.0f;
-            uniform float thicknessMax = 0.180000007152557373046875f;
-            uniform float glowRadius = 0.5f;
-            uniform float glowStrength = 3.0f;
-            uniform float3 lightColor = float3(1.0f, 0.930000007152557373046875f, 0.819999992847442626953125f);
-            uniform float lightIntensity = 3.0f;
-            uniform float3 backgroundColor = float3(0.014999999664723873138427734375f, 0.01400000043213367462158203125f, 0.0199999995529651641845703125f);
-            uniform float exposure = 1.0f;
             #define u_view (transpose(UNITY_MATRIX_V))
-            #define u_viewProjection (transpose(UNITY_MATRIX_VP))
             #define u_cameraPosition (_WorldSpaceCameraPos)
-            #define u_resolution (_ScreenParams.xy)
-            uniform float oracleSphere = 0.0;
 
             static float4 gl_FragCoord;
-            static float2 v_uv;
             static float4 fragColor;
-            static float4 v_rayNear;
-            static float4 v_rayFar;
+            static float2 v_uv;
 
             struct SPIRV_Cross_Input
             {
                 float2 v_uv : TEXCOORD0;
-                noperspective float4 v_rayNear : TEXCOORD1;
-                noperspective float4 v_rayFar : TEXCOORD2;
                 float4 gl_FragCoord : SV_Position;
             };
 
@@ -1103,6 +1290,53 @@ Shader "fxlab/translucency"
             {
                 float4 fragColor : SV_Target0;
             };
+
+            // Returns the determinant of a 2x2 matrix.
+            float spvDet2x2(float a1, float a2, float b1, float b2)
+            {
+                return a1 * b2 - b1 * a2;
+            }
+
+            // Returns the determinant of a 3x3 matrix.
+            float spvDet3x3(float a1, float a2, float a3, float b1, float b2, float b3, float c1, float c2, float c3)
+            {
+                return a1 * spvDet2x2(b2, b3, c2, c3) - b1 * spvDet2x2(a2, a3, c2, c3) + c1 * spvDet2x2(a2, a3, b2, b3);
+            }
+
+            // Returns the inverse of a matrix, by using the algorithm of calculating the classical
+            // adjoint and dividing by the determinant. The contents of the matrix are changed.
+            float4x4 spvInverse(float4x4 m)
+            {
+                float4x4 adj;	// The adjoint matrix (inverse after dividing by determinant)
+
+                // Create the transpose of the cofactors, as the classical adjoint of the matrix.
+                adj[0][0] =  spvDet3x3(m[1][1], m[1][2], m[1][3], m[2][1], m[2][2], m[2][3], m[3][1], m[3][2], m[3][3]);
+                adj[0][1] = -spvDet3x3(m[0][1], m[0][2], m[0][3], m[2][1], m[2][2], m[2][3], m[3][1], m[3][2], m[3][3]);
+                adj[0][2] =  spvDet3x3(m[0][1], m[0][2], m[0][3], m[1][1], m[1][2], m[1][3], m[3][1], m[3][2], m[3][3]);
+                adj[0][3] = -spvDet3x3(m[0][1], m[0][2], m[0][3], m[1][1], m[1][2], m[1][3], m[2][1], m[2][2], m[2][3]);
+
+                adj[1][0] = -spvDet3x3(m[1][0], m[1][2], m[1][3], m[2][0], m[2][2], m[2][3], m[3][0], m[3][2], m[3][3]);
+                adj[1][1] =  spvDet3x3(m[0][0], m[0][2], m[0][3], m[2][0], m[2][2], m[2][3], m[3][0], m[3][2], m[3][3]);
+                adj[1][2] = -spvDet3x3(m[0][0], m[0][2], m[0][3], m[1][0], m[1][2], m[1][3], m[3][0], m[3][2], m[3][3]);
+                adj[1][3] =  spvDet3x3(m[0][0], m[0][2], m[0][3], m[1][0], m[1][2], m[1][3], m[2][0], m[2][2], m[2][3]);
+
+                adj[2][0] =  spvDet3x3(m[1][0], m[1][1], m[1][3], m[2][0], m[2][1], m[2][3], m[3][0], m[3][1], m[3][3]);
+                adj[2][1] = -spvDet3x3(m[0][0], m[0][1], m[0][3], m[2][0], m[2][1], m[2][3], m[3][0], m[3][1], m[3][3]);
+                adj[2][2] =  spvDet3x3(m[0][0], m[0][1], m[0][3], m[1][0], m[1][1], m[1][3], m[3][0], m[3][1], m[3][3]);
+                adj[2][3] = -spvDet3x3(m[0][0], m[0][1], m[0][3], m[1][0], m[1][1], m[1][3], m[2][0], m[2][1], m[2][3]);
+
+                adj[3][0] = -spvDet3x3(m[1][0], m[1][1], m[1][2], m[2][0], m[2][1], m[2][2], m[3][0], m[3][1], m[3][2]);
+                adj[3][1] =  spvDet3x3(m[0][0], m[0][1], m[0][2], m[2][0], m[2][1], m[2][2], m[3][0], m[3][1], m[3][2]);
+                adj[3][2] = -spvDet3x3(m[0][0], m[0][1], m[0][2], m[1][0], m[1][1], m[1][2], m[3][0], m[3][1], m[3][2]);
+                adj[3][3] =  spvDet3x3(m[0][0], m[0][1], m[0][2], m[1][0], m[1][1], m[1][2], m[2][0], m[2][1], m[2][2]);
+
+                // Calculate the determinant as a combination of the cofactors of the first row.
+                float det = (adj[0][0] * m[0][0]) + (adj[0][1] * m[1][0]) + (adj[0][2] * m[2][0]) + (adj[0][3] * m[3][0]);
+
+                // Divide the classical adjoint matrix by the determinant.
+                // If determinant is zero, matrix is not invertable, so leave it unchanged.
+                return (det != 0.0f) ? (adj * (1.0f / det)) : m;
+            }
 
             float saturate(float x)
             {
@@ -1113,6 +1347,27 @@ Shader "fxlab/translucency"
             {
                 float param = (thickness - tMin) / max(tMax - tMin, 9.9999999747524270787835121154785e-07f);
                 return saturate(param);
+            }
+
+            float2 oracleHalfExtent()
+            {
+                float aspect = u_resolution.x / max(u_resolution.y, 1.0f);
+                return float2(max(aspect, 1.0f), max(1.0f / aspect, 1.0f)) * 1.25f;
+            }
+
+            void sceneRay(float2 ndc, inout float3 origin, out float3 dir)
+            {
+                if (oracleSphere)
+                {
+                    origin = float3(ndc * oracleHalfExtent(), 5.0f);
+                    dir = float3(0.0f, 0.0f, -1.0f);
+                    return;
+                }
+                float4x4 inv = spvInverse(u_viewProjection);
+                float4 a = mul(float4(ndc, -1.0f, 1.0f), inv);
+                float4 b = mul(float4(ndc, 1.0f, 1.0f), inv);
+                origin = a.xyz / a.w.xxx;
+                dir = normalize((b.xyz / b.w.xxx) - origin);
             }
 
             float2 rayToLight(float3 o, float3 d)
@@ -1137,30 +1392,30 @@ Shader "fxlab/translucency"
                 float4 surf = shaded.Load(int3(px, 0));
                 if (((debugView == 1) || (debugView == 2)) || (debugView == 3))
                 {
-                    float2 _152;
+                    float2 _235;
                     if (debugView == 1)
                     {
-                        _152 = thicknessMap.Sample(sampler_thicknessMap, v_uv).xy;
+                        _235 = thicknessMap.Load(int3(px, 0)).xy;
                     }
                     else
                     {
-                        _152 = blurred.Sample(sampler_blurred, v_uv).xy;
+                        _235 = blurred.Load(int3(px, 0)).xy;
                     }
-                    float2 tb = _152;
-                    float _172;
+                    float2 tb = _235;
+                    float _255;
                     if (debugView == 3)
                     {
                         float param = tb.y / boneMax;
-                        _172 = saturate(param);
+                        _255 = saturate(param);
                     }
                     else
                     {
                         float param_1 = tb.x;
                         float param_2 = thicknessMin;
                         float param_3 = thicknessMax;
-                        _172 = normalisedThickness(param_1, param_2, param_3);
+                        _255 = normalisedThickness(param_1, param_2, param_3);
                     }
-                    float v = _172;
+                    float v = _255;
                     fragColor = float4(v.xxx, 1.0f);
                     return;
                 }
@@ -1169,44 +1424,48 @@ Shader "fxlab/translucency"
                     fragColor = float4(clamp(surf.xyz, 0.0f.xxx, 1.0f.xxx), 1.0f);
                     return;
                 }
-                float3 o = v_rayNear.xyz / v_rayNear.w.xxx;
-                float3 d = normalize((v_rayFar.xyz / v_rayFar.w.xxx) - o);
-                float3 param_4 = o;
-                float3 param_5 = d;
-                float2 hit = rayToLight(param_4, param_5);
+                float2 param_4 = (v_uv * 2.0f) - 1.0f.xx;
+                float3 param_5;
+                float3 param_6;
+                sceneRay(param_4, param_5, param_6);
+                float3 o = param_5;
+                float3 d = param_6;
+                float3 param_7 = o;
+                float3 param_8 = d;
+                float2 hit = rayToLight(param_7, param_8);
                 float glow = exp(-pow(hit.x / glowRadius, 2.0f)) + (0.014999999664723873138427734375f * exp((-hit.x) / (2.0f * glowRadius)));
-                float3 _274;
+                float3 _346;
                 if (hit.y > 0.0f)
                 {
-                    _274 = (lightColor * (glowStrength * glow)) * lightIntensity;
+                    _346 = (lightColor * (glowStrength * glow)) * lightIntensity;
                 }
                 else
                 {
-                    _274 = 0.0f.xxx;
+                    _346 = 0.0f.xxx;
                 }
-                float3 light = _274;
+                float3 light = _346;
                 bool covered = surf.w > 0.0f;
-                float3 _301;
+                float3 _373;
                 if (covered)
                 {
-                    _301 = surf.xyz;
+                    _373 = surf.xyz;
                 }
                 else
                 {
-                    _301 = backgroundColor;
+                    _373 = backgroundColor;
                 }
-                float3 colour = _301;
-                bool _314 = !covered;
-                bool _323;
-                if (!_314)
+                float3 colour = _373;
+                bool _386 = !covered;
+                bool _395;
+                if (!_386)
                 {
-                    _323 = hit.y < surf.w;
+                    _395 = hit.y < surf.w;
                 }
                 else
                 {
-                    _323 = _314;
+                    _395 = _386;
                 }
-                if (_323)
+                if (_395)
                 {
                     colour += light;
                 }
@@ -1218,8 +1477,6 @@ Shader "fxlab/translucency"
                 gl_FragCoord = stage_input.gl_FragCoord;
                 gl_FragCoord.w = 1.0 / gl_FragCoord.w;
                 v_uv = stage_input.v_uv;
-                v_rayNear = stage_input.v_rayNear;
-                v_rayFar = stage_input.v_rayFar;
                 frag_main();
                 SPIRV_Cross_Output stage_output;
                 stage_output.fragColor = fragColor;
@@ -1244,6 +1501,39 @@ Shader "fxlab/translucency"
             #pragma fragment fxlab_frag
             #pragma target 3.5
             #include "UnityCG.cginc"
+            CBUFFER_START(UnityPerMaterial)
+                float oracleSphere;
+                float3 lightPosition;
+                float lightPillar;
+                float3 lightColor;
+                float lightIntensity;
+                float3 referenceCentre;
+                float allLayers;
+                float blurWeights[11];
+                float blurStep;
+                float thicknessMin;
+                float thicknessMax;
+                float boneMax;
+                int debugView;
+                int rampSet;
+                float translucency;
+                float influencePower;
+                float wrapShiftAmount;
+                float brightDiffuse;
+                float boneStrength;
+                float veinStrength;
+                float3 veinColor;
+                float2 veinTiling;
+                float3 surfaceColor;
+                float3 ambientColor;
+                float3 fillDirection;
+                float3 fillColor;
+                float3 backgroundColor;
+                float glowRadius;
+                float glowStrength;
+                float exposure;
+            CBUFFER_END
+
             struct fxlab_Attributes
             {
                 float4 vertex : POSITION;
@@ -1266,16 +1556,10 @@ Shader "fxlab/translucency"
                 return o;
             }
 
-            uniform float oracleSphere = 0.0;
             #define u_cameraPosition (_WorldSpaceCameraPos)
-            uniform float3 referenceCentre = 0.0f.xxx;
             #define u_view (transpose(UNITY_MATRIX_V))
             #define u_viewProjection (transpose(UNITY_MATRIX_VP))
             #define u_resolution (_ScreenParams.xy)
-            uniform float3 lightPosition = float3(0.100000001490116119384765625f, 0.5f, -2.599999904632568359375f);
-            uniform float lightPillar = 0.0;
-            uniform float3 lightColor = float3(1.0f, 0.930000007152557373046875f, 0.819999992847442626953125f);
-            uniform float lightIntensity = 3.0f;
 
             static float3 v_worldPos;
             static float4 fragColor;
@@ -1334,6 +1618,39 @@ Shader "fxlab/translucency"
             #pragma fragment fxlab_frag
             #pragma target 3.5
             #include "UnityCG.cginc"
+            CBUFFER_START(UnityPerMaterial)
+                float oracleSphere;
+                float3 lightPosition;
+                float lightPillar;
+                float3 lightColor;
+                float lightIntensity;
+                float3 referenceCentre;
+                float allLayers;
+                float blurWeights[11];
+                float blurStep;
+                float thicknessMin;
+                float thicknessMax;
+                float boneMax;
+                int debugView;
+                int rampSet;
+                float translucency;
+                float influencePower;
+                float wrapShiftAmount;
+                float brightDiffuse;
+                float boneStrength;
+                float veinStrength;
+                float3 veinColor;
+                float2 veinTiling;
+                float3 surfaceColor;
+                float3 ambientColor;
+                float3 fillDirection;
+                float3 fillColor;
+                float3 backgroundColor;
+                float glowRadius;
+                float glowStrength;
+                float exposure;
+            CBUFFER_END
+
             struct fxlab_Attributes
             {
                 float4 vertex : POSITION;
@@ -1356,16 +1673,10 @@ Shader "fxlab/translucency"
                 return o;
             }
 
-            uniform float oracleSphere = 0.0;
             #define u_cameraPosition (_WorldSpaceCameraPos)
-            uniform float3 referenceCentre = 0.0f.xxx;
             #define u_view (transpose(UNITY_MATRIX_V))
             #define u_viewProjection (transpose(UNITY_MATRIX_VP))
             #define u_resolution (_ScreenParams.xy)
-            uniform float3 lightPosition = float3(0.100000001490116119384765625f, 0.5f, -2.599999904632568359375f);
-            uniform float lightPillar = 0.0;
-            uniform float3 lightColor = float3(1.0f, 0.930000007152557373046875f, 0.819999992847442626953125f);
-            uniform float lightIntensity = 3.0f;
 
             static float3 v_worldPos;
             static float4 fragColor;
@@ -1426,6 +1737,39 @@ Shader "fxlab/translucency"
             #pragma fragment fxlab_frag
             #pragma target 3.5
             #include "UnityCG.cginc"
+            CBUFFER_START(UnityPerMaterial)
+                float oracleSphere;
+                float3 lightPosition;
+                float lightPillar;
+                float3 lightColor;
+                float lightIntensity;
+                float3 referenceCentre;
+                float allLayers;
+                float blurWeights[11];
+                float blurStep;
+                float thicknessMin;
+                float thicknessMax;
+                float boneMax;
+                int debugView;
+                int rampSet;
+                float translucency;
+                float influencePower;
+                float wrapShiftAmount;
+                float brightDiffuse;
+                float boneStrength;
+                float veinStrength;
+                float3 veinColor;
+                float2 veinTiling;
+                float3 surfaceColor;
+                float3 ambientColor;
+                float3 fillDirection;
+                float3 fillColor;
+                float3 backgroundColor;
+                float glowRadius;
+                float glowStrength;
+                float exposure;
+            CBUFFER_END
+
             struct fxlab_Attributes
             {
                 float4 vertex : POSITION;
@@ -1450,16 +1794,10 @@ Shader "fxlab/translucency"
                 return o;
             }
 
-            uniform float oracleSphere = 0.0;
             #define u_cameraPosition (_WorldSpaceCameraPos)
-            uniform float3 referenceCentre = 0.0f.xxx;
             #define u_view (transpose(UNITY_MATRIX_V))
             #define u_viewProjection (transpose(UNITY_MATRIX_VP))
             #define u_resolution (_ScreenParams.xy)
-            uniform float3 lightPosition = float3(0.100000001490116119384765625f, 0.5f, -2.599999904632568359375f);
-            uniform float lightPillar = 0.0;
-            uniform float3 lightColor = float3(1.0f, 0.930000007152557373046875f, 0.819999992847442626953125f);
-            uniform float lightIntensity = 3.0f;
 
             static bool gl_FrontFacing;
             static float3 v_worldPos;
@@ -1533,6 +1871,39 @@ Shader "fxlab/translucency"
             #pragma fragment fxlab_frag
             #pragma target 3.5
             #include "UnityCG.cginc"
+            CBUFFER_START(UnityPerMaterial)
+                float oracleSphere;
+                float3 lightPosition;
+                float lightPillar;
+                float3 lightColor;
+                float lightIntensity;
+                float3 referenceCentre;
+                float allLayers;
+                float blurWeights[11];
+                float blurStep;
+                float thicknessMin;
+                float thicknessMax;
+                float boneMax;
+                int debugView;
+                int rampSet;
+                float translucency;
+                float influencePower;
+                float wrapShiftAmount;
+                float brightDiffuse;
+                float boneStrength;
+                float veinStrength;
+                float3 veinColor;
+                float2 veinTiling;
+                float3 surfaceColor;
+                float3 ambientColor;
+                float3 fillDirection;
+                float3 fillColor;
+                float3 backgroundColor;
+                float glowRadius;
+                float glowStrength;
+                float exposure;
+            CBUFFER_END
+
             struct fxlab_Attributes
             {
                 float4 vertex : POSITION;
@@ -1557,16 +1928,10 @@ Shader "fxlab/translucency"
                 return o;
             }
 
-            uniform float oracleSphere = 0.0;
             #define u_cameraPosition (_WorldSpaceCameraPos)
-            uniform float3 referenceCentre = 0.0f.xxx;
             #define u_view (transpose(UNITY_MATRIX_V))
             #define u_viewProjection (transpose(UNITY_MATRIX_VP))
             #define u_resolution (_ScreenParams.xy)
-            uniform float3 lightPosition = float3(0.100000001490116119384765625f, 0.5f, -2.599999904632568359375f);
-            uniform float lightPillar = 0.0;
-            uniform float3 lightColor = float3(1.0f, 0.930000007152557373046875f, 0.819999992847442626953125f);
-            uniform float lightIntensity = 3.0f;
 
             static bool gl_FrontFacing;
             static float3 v_worldPos;
@@ -1638,6 +2003,39 @@ Shader "fxlab/translucency"
             #pragma fragment fxlab_frag
             #pragma target 3.5
             #include "UnityCG.cginc"
+            CBUFFER_START(UnityPerMaterial)
+                float oracleSphere;
+                float3 lightPosition;
+                float lightPillar;
+                float3 lightColor;
+                float lightIntensity;
+                float3 referenceCentre;
+                float allLayers;
+                float blurWeights[11];
+                float blurStep;
+                float thicknessMin;
+                float thicknessMax;
+                float boneMax;
+                int debugView;
+                int rampSet;
+                float translucency;
+                float influencePower;
+                float wrapShiftAmount;
+                float brightDiffuse;
+                float boneStrength;
+                float veinStrength;
+                float3 veinColor;
+                float2 veinTiling;
+                float3 surfaceColor;
+                float3 ambientColor;
+                float3 fillDirection;
+                float3 fillColor;
+                float3 backgroundColor;
+                float glowRadius;
+                float glowStrength;
+                float exposure;
+            CBUFFER_END
+
             struct fxlab_Attributes
             {
                 float4 vertex : POSITION;
@@ -1660,7 +2058,6 @@ Shader "fxlab/translucency"
 
             Texture2D<float4> layerSums;
             SamplerState sampler_layerSums;
-            uniform float allLayers = 0.0;
             Texture2D<float4> backLayer;
             SamplerState sampler_backLayer;
             Texture2D<float4> frontLayer;
@@ -1719,6 +2116,39 @@ Shader "fxlab/translucency"
             #pragma fragment fxlab_frag
             #pragma target 3.5
             #include "UnityCG.cginc"
+            CBUFFER_START(UnityPerMaterial)
+                float oracleSphere;
+                float3 lightPosition;
+                float lightPillar;
+                float3 lightColor;
+                float lightIntensity;
+                float3 referenceCentre;
+                float allLayers;
+                float blurWeights[11];
+                float blurStep;
+                float thicknessMin;
+                float thicknessMax;
+                float boneMax;
+                int debugView;
+                int rampSet;
+                float translucency;
+                float influencePower;
+                float wrapShiftAmount;
+                float brightDiffuse;
+                float boneStrength;
+                float veinStrength;
+                float3 veinColor;
+                float2 veinTiling;
+                float3 surfaceColor;
+                float3 ambientColor;
+                float3 fillDirection;
+                float3 fillColor;
+                float3 backgroundColor;
+                float glowRadius;
+                float glowStrength;
+                float exposure;
+            CBUFFER_END
+
             struct fxlab_Attributes
             {
                 float4 vertex : POSITION;
@@ -1728,9 +2158,6 @@ Shader "fxlab/translucency"
             };
             struct fxlab_Varyings
             {
-                float4 v_fetches01 : TEXCOORD0;
-                float4 v_fetches23 : TEXCOORD1;
-                float4 v_fetches45 : TEXCOORD2;
                 float4 fxlab_position : SV_POSITION;
             };
             // a full-screen pass: Graphics.Blit / Blitter draw a quad whose uv is fxlab v_uv
@@ -1739,26 +2166,19 @@ Shader "fxlab/translucency"
                 fxlab_Varyings o;
                 float4 world = mul(unity_ObjectToWorld, float4(v.vertex.xyz, 1.0));
                 o.fxlab_position = mul(UNITY_MATRIX_VP, world);
-                o.v_fetches01 = (float4)0;
-                o.v_fetches23 = (float4)0;
-                o.v_fetches45 = (float4)0;
                 return o;
             }
+
+            static const float _62[11] = { 0.0221909992396831512451171875f, 0.0455889999866485595703125f, 0.079810999333858489990234375f, 0.11906500160694122314453125f, 0.15136100351810455322265625f, 0.163966000080108642578125f, 0.15136100351810455322265625f, 0.11906500160694122314453125f, 0.079810999333858489990234375f, 0.0455889999866485595703125f, 0.0221909992396831512451171875f };
 
             Texture2D<float4> source;
             SamplerState sampler_source;
 
             static float4 gl_FragCoord;
-            static float4 v_fetches01;
-            static float4 v_fetches23;
-            static float4 v_fetches45;
             static float4 fragColor;
 
             struct SPIRV_Cross_Input
             {
-                nointerpolation float4 v_fetches01 : TEXCOORD0;
-                nointerpolation float4 v_fetches23 : TEXCOORD1;
-                nointerpolation float4 v_fetches45 : TEXCOORD2;
                 float4 gl_FragCoord : SV_Position;
             };
 
@@ -1774,28 +2194,16 @@ Shader "fxlab/translucency"
                 return ret;
             }
 
-            float2 fetch(float2 offsetWeight, float2 size)
-            {
-                return source.Sample(sampler_source, (gl_FragCoord.xy + (float2(1.0f, 0.0f) * offsetWeight.x)) / size).xy * offsetWeight.y;
-            }
-
             void frag_main()
             {
-                uint _50_dummy_parameter;
-                float2 size = float2(int2(spvTextureSize(source, uint(0), _50_dummy_parameter)));
-                float2 param = v_fetches01.xy;
-                float2 param_1 = size;
-                float2 param_2 = v_fetches01.zw;
-                float2 param_3 = size;
-                float2 param_4 = v_fetches23.xy;
-                float2 param_5 = size;
-                float2 param_6 = v_fetches23.zw;
-                float2 param_7 = size;
-                float2 param_8 = v_fetches45.xy;
-                float2 param_9 = size;
-                float2 param_10 = v_fetches45.zw;
-                float2 param_11 = size;
-                float2 sum = ((((fetch(param, param_1) + fetch(param_2, param_3)) + fetch(param_4, param_5)) + fetch(param_6, param_7)) + fetch(param_8, param_9)) + fetch(param_10, param_11);
+                uint _19_dummy_parameter;
+                float2 size = float2(int2(spvTextureSize(source, uint(0), _19_dummy_parameter)));
+                float2 sum = 0.0f.xx;
+                for (int i = 0; i < 11; i++)
+                {
+                    float2 at = gl_FragCoord.xy + (float2(1.0f, 0.0f) * (float(5 - i) * blurStep));
+                    sum += (source.Sample(sampler_source, at / size).xy * blurWeights[i]);
+                }
                 fragColor = float4(sum, 0.0f, 0.0f);
             }
 
@@ -1803,9 +2211,6 @@ Shader "fxlab/translucency"
             {
                 gl_FragCoord = stage_input.gl_FragCoord;
                 gl_FragCoord.w = 1.0 / gl_FragCoord.w;
-                v_fetches01 = stage_input.v_fetches01;
-                v_fetches23 = stage_input.v_fetches23;
-                v_fetches45 = stage_input.v_fetches45;
                 frag_main();
                 SPIRV_Cross_Output stage_output;
                 stage_output.fragColor = fragColor;
@@ -1825,6 +2230,39 @@ Shader "fxlab/translucency"
             #pragma fragment fxlab_frag
             #pragma target 3.5
             #include "UnityCG.cginc"
+            CBUFFER_START(UnityPerMaterial)
+                float oracleSphere;
+                float3 lightPosition;
+                float lightPillar;
+                float3 lightColor;
+                float lightIntensity;
+                float3 referenceCentre;
+                float allLayers;
+                float blurWeights[11];
+                float blurStep;
+                float thicknessMin;
+                float thicknessMax;
+                float boneMax;
+                int debugView;
+                int rampSet;
+                float translucency;
+                float influencePower;
+                float wrapShiftAmount;
+                float brightDiffuse;
+                float boneStrength;
+                float veinStrength;
+                float3 veinColor;
+                float2 veinTiling;
+                float3 surfaceColor;
+                float3 ambientColor;
+                float3 fillDirection;
+                float3 fillColor;
+                float3 backgroundColor;
+                float glowRadius;
+                float glowStrength;
+                float exposure;
+            CBUFFER_END
+
             struct fxlab_Attributes
             {
                 float4 vertex : POSITION;
@@ -1834,9 +2272,6 @@ Shader "fxlab/translucency"
             };
             struct fxlab_Varyings
             {
-                float4 v_fetches01 : TEXCOORD0;
-                float4 v_fetches23 : TEXCOORD1;
-                float4 v_fetches45 : TEXCOORD2;
                 float4 fxlab_position : SV_POSITION;
             };
             // a full-screen pass: Graphics.Blit / Blitter draw a quad whose uv is fxlab v_uv
@@ -1845,26 +2280,19 @@ Shader "fxlab/translucency"
                 fxlab_Varyings o;
                 float4 world = mul(unity_ObjectToWorld, float4(v.vertex.xyz, 1.0));
                 o.fxlab_position = mul(UNITY_MATRIX_VP, world);
-                o.v_fetches01 = (float4)0;
-                o.v_fetches23 = (float4)0;
-                o.v_fetches45 = (float4)0;
                 return o;
             }
+
+            static const float _62[11] = { 0.0221909992396831512451171875f, 0.0455889999866485595703125f, 0.079810999333858489990234375f, 0.11906500160694122314453125f, 0.15136100351810455322265625f, 0.163966000080108642578125f, 0.15136100351810455322265625f, 0.11906500160694122314453125f, 0.079810999333858489990234375f, 0.0455889999866485595703125f, 0.0221909992396831512451171875f };
 
             Texture2D<float4> source;
             SamplerState sampler_source;
 
             static float4 gl_FragCoord;
-            static float4 v_fetches01;
-            static float4 v_fetches23;
-            static float4 v_fetches45;
             static float4 fragColor;
 
             struct SPIRV_Cross_Input
             {
-                nointerpolation float4 v_fetches01 : TEXCOORD0;
-                nointerpolation float4 v_fetches23 : TEXCOORD1;
-                nointerpolation float4 v_fetches45 : TEXCOORD2;
                 float4 gl_FragCoord : SV_Position;
             };
 
@@ -1880,28 +2308,16 @@ Shader "fxlab/translucency"
                 return ret;
             }
 
-            float2 fetch(float2 offsetWeight, float2 size)
-            {
-                return source.Sample(sampler_source, (gl_FragCoord.xy + (float2(0.0f, 1.0f) * offsetWeight.x)) / size).xy * offsetWeight.y;
-            }
-
             void frag_main()
             {
-                uint _50_dummy_parameter;
-                float2 size = float2(int2(spvTextureSize(source, uint(0), _50_dummy_parameter)));
-                float2 param = v_fetches01.xy;
-                float2 param_1 = size;
-                float2 param_2 = v_fetches01.zw;
-                float2 param_3 = size;
-                float2 param_4 = v_fetches23.xy;
-                float2 param_5 = size;
-                float2 param_6 = v_fetches23.zw;
-                float2 param_7 = size;
-                float2 param_8 = v_fetches45.xy;
-                float2 param_9 = size;
-                float2 param_10 = v_fetches45.zw;
-                float2 param_11 = size;
-                float2 sum = ((((fetch(param, param_1) + fetch(param_2, param_3)) + fetch(param_4, param_5)) + fetch(param_6, param_7)) + fetch(param_8, param_9)) + fetch(param_10, param_11);
+                uint _19_dummy_parameter;
+                float2 size = float2(int2(spvTextureSize(source, uint(0), _19_dummy_parameter)));
+                float2 sum = 0.0f.xx;
+                for (int i = 0; i < 11; i++)
+                {
+                    float2 at = gl_FragCoord.xy + (float2(0.0f, 1.0f) * (float(5 - i) * blurStep));
+                    sum += (source.Sample(sampler_source, at / size).xy * blurWeights[i]);
+                }
                 fragColor = float4(sum, 0.0f, 0.0f);
             }
 
@@ -1909,9 +2325,6 @@ Shader "fxlab/translucency"
             {
                 gl_FragCoord = stage_input.gl_FragCoord;
                 gl_FragCoord.w = 1.0 / gl_FragCoord.w;
-                v_fetches01 = stage_input.v_fetches01;
-                v_fetches23 = stage_input.v_fetches23;
-                v_fetches45 = stage_input.v_fetches45;
                 frag_main();
                 SPIRV_Cross_Output stage_output;
                 stage_output.fragColor = fragColor;
@@ -1930,6 +2343,39 @@ Shader "fxlab/translucency"
             #pragma fragment fxlab_frag
             #pragma target 3.5
             #include "UnityCG.cginc"
+            CBUFFER_START(UnityPerMaterial)
+                float oracleSphere;
+                float3 lightPosition;
+                float lightPillar;
+                float3 lightColor;
+                float lightIntensity;
+                float3 referenceCentre;
+                float allLayers;
+                float blurWeights[11];
+                float blurStep;
+                float thicknessMin;
+                float thicknessMax;
+                float boneMax;
+                int debugView;
+                int rampSet;
+                float translucency;
+                float influencePower;
+                float wrapShiftAmount;
+                float brightDiffuse;
+                float boneStrength;
+                float veinStrength;
+                float3 veinColor;
+                float2 veinTiling;
+                float3 surfaceColor;
+                float3 ambientColor;
+                float3 fillDirection;
+                float3 fillColor;
+                float3 backgroundColor;
+                float glowRadius;
+                float glowStrength;
+                float exposure;
+            CBUFFER_END
+
             struct fxlab_Attributes
             {
                 float4 vertex : POSITION;
@@ -1956,11 +2402,7 @@ Shader "fxlab/translucency"
                 return o;
             }
 
-            uniform float oracleSphere = 0.0;
             #define u_cameraPosition (_WorldSpaceCameraPos)
-            uniform float lightPillar = 0.0;
-            uniform float3 lightPosition = float3(0.100000001490116119384765625f, 0.5f, -2.599999904632568359375f);
-            uniform int rampSet = 0;
             Texture2D<float4> rampWax;
             SamplerState sampler_rampWax;
             Texture2D<float4> rampJade;
@@ -1969,29 +2411,11 @@ Shader "fxlab/translucency"
             SamplerState sampler_rampSkin;
             Texture2D<float4> blurredThickness;
             SamplerState sampler_blurredThickness;
-            #define u_resolution (_ScreenParams.xy)
-            uniform float thicknessMin = 0.0f;
-            uniform float thicknessMax = 0.180000007152557373046875f;
             Texture2D<float4> veinMap;
             SamplerState sampler_veinMap;
-            uniform float2 veinTiling = 1.0f.xx;
-            uniform float boneMax = 0.07999999821186065673828125f;
-            uniform float boneStrength = 0.5f;
-            uniform float3 veinColor = float3(0.300000011920928955078125f, 0.07999999821186065673828125f, 0.2199999988079071044921875f);
-            uniform float veinStrength = 0.800000011920928955078125f;
-            uniform float influencePower = 4.0f;
-            uniform float wrapShiftAmount = 0.300000011920928955078125f;
-            uniform float3 lightColor = float3(1.0f, 0.930000007152557373046875f, 0.819999992847442626953125f);
-            uniform float lightIntensity = 3.0f;
-            uniform float3 surfaceColor = float3(0.7799999713897705078125f, 0.550000011920928955078125f, 0.449999988079071044921875f);
-            uniform float3 ambientColor = float3(0.100000001490116119384765625f, 0.100000001490116119384765625f, 0.12999999523162841796875f);
-            uniform float3 fillColor = float3(0.1599999964237213134765625f, 0.17000000178813934326171875f, 0.20000000298023223876953125f);
-            uniform float3 fillDirection = float3(0.4000000059604644775390625f, 0.5f, 1.0f);
-            uniform float brightDiffuse = 1.0f;
-            uniform float translucency = 0.949999988079071044921875f;
-            uniform int debugView = 0;
             #define u_view (transpose(UNITY_MATRIX_V))
             #define u_viewProjection (transpose(UNITY_MATRIX_VP))
+            #define u_resolution (_ScreenParams.xy)
 
             static float4 gl_FragCoord;
             static float3 v_normal;
@@ -2011,6 +2435,13 @@ Shader "fxlab/translucency"
             {
                 float4 fragColor : SV_Target0;
             };
+
+            uint2 spvTextureSize(Texture2D<float4> Tex, uint Level, out uint Param)
+            {
+                uint2 ret;
+                Tex.GetDimensions(Level, ret.x, ret.y, Param);
+                return ret;
+            }
 
             float saturate(float x)
             {
@@ -2109,7 +2540,8 @@ Shader "fxlab/translucency"
             {
                 float3 N = normalize(v_normal);
                 float3 P = v_worldPos;
-                float2 tb = blurredThickness.Sample(sampler_blurredThickness, gl_FragCoord.xy / u_resolution).xy;
+                uint _257_dummy_parameter;
+                float2 tb = blurredThickness.Sample(sampler_blurredThickness, gl_FragCoord.xy / float2(int2(spvTextureSize(blurredThickness, uint(0), _257_dummy_parameter)))).xy;
                 float param = tb.x;
                 float param_1 = thicknessMin;
                 float param_2 = thicknessMax;
@@ -2201,6 +2633,39 @@ Shader "fxlab/translucency"
             #pragma fragment fxlab_frag
             #pragma target 3.5
             #include "UnityCG.cginc"
+            CBUFFER_START(UnityPerMaterial)
+                float oracleSphere;
+                float3 lightPosition;
+                float lightPillar;
+                float3 lightColor;
+                float lightIntensity;
+                float3 referenceCentre;
+                float allLayers;
+                float blurWeights[11];
+                float blurStep;
+                float thicknessMin;
+                float thicknessMax;
+                float boneMax;
+                int debugView;
+                int rampSet;
+                float translucency;
+                float influencePower;
+                float wrapShiftAmount;
+                float brightDiffuse;
+                float boneStrength;
+                float veinStrength;
+                float3 veinColor;
+                float2 veinTiling;
+                float3 surfaceColor;
+                float3 ambientColor;
+                float3 fillDirection;
+                float3 fillColor;
+                float3 backgroundColor;
+                float glowRadius;
+                float glowStrength;
+                float exposure;
+            CBUFFER_END
+
             struct fxlab_Attributes
             {
                 float4 vertex : POSITION;
@@ -2211,8 +2676,6 @@ Shader "fxlab/translucency"
             struct fxlab_Varyings
             {
                 float2 v_uv : TEXCOORD0;
-                float4 v_rayNear : TEXCOORD1;
-                float4 v_rayFar : TEXCOORD2;
                 float4 fxlab_position : SV_POSITION;
             };
             // a full-screen pass: Graphics.Blit / Blitter draw a quad whose uv is fxlab v_uv
@@ -2222,46 +2685,27 @@ Shader "fxlab/translucency"
                 float4 world = mul(unity_ObjectToWorld, float4(v.vertex.xyz, 1.0));
                 o.fxlab_position = mul(UNITY_MATRIX_VP, world);
                 o.v_uv = v.uv;
-                o.v_rayNear = (float4)0;
-                o.v_rayFar = (float4)0;
                 return o;
             }
 
-            uniform float lightPillar = 0.0;
-            uniform float3 lightPosition = float3(0.100000001490116119384765625f, 0.5f, -2.599999904632568359375f);
+            #define u_resolution (_ScreenParams.xy)
+            #define u_viewProjection (transpose(UNITY_MATRIX_VP))
             Texture2D<float4> shaded;
             SamplerState sampler_shaded;
-            uniform int debugView = 0;
             Texture2D<float4> thicknessMap;
             SamplerState sampler_thicknessMap;
             Texture2D<float4> blurred;
             SamplerState sampler_blurred;
-            uniform float boneMax = 0.07999999821186065673828125f;
-            uniform float thicknessMin = 0.0f;
-            uniform float thicknessMax = 0.180000007152557373046875f;
-            uniform float glowRadius = 0.5f;
-            uniform float glowStrength = 3.0f;
-            uniform float3 lightColor = float3(1.0f, 0.930000007152557373046875f, 0.819999992847442626953125f);
-            uniform float lightIntensity = 3.0f;
-            uniform float3 backgroundColor = float3(0.014999999664723873138427734375f, 0.01400000043213367462158203125f, 0.0199999995529651641845703125f);
-            uniform float exposure = 1.0f;
             #define u_view (transpose(UNITY_MATRIX_V))
-            #define u_viewProjection (transpose(UNITY_MATRIX_VP))
             #define u_cameraPosition (_WorldSpaceCameraPos)
-            #define u_resolution (_ScreenParams.xy)
-            uniform float oracleSphere = 0.0;
 
             static float4 gl_FragCoord;
-            static float2 v_uv;
             static float4 fragColor;
-            static float4 v_rayNear;
-            static float4 v_rayFar;
+            static float2 v_uv;
 
             struct SPIRV_Cross_Input
             {
                 float2 v_uv : TEXCOORD0;
-                noperspective float4 v_rayNear : TEXCOORD1;
-                noperspective float4 v_rayFar : TEXCOORD2;
                 float4 gl_FragCoord : SV_Position;
             };
 
@@ -2269,6 +2713,53 @@ Shader "fxlab/translucency"
             {
                 float4 fragColor : SV_Target0;
             };
+
+            // Returns the determinant of a 2x2 matrix.
+            float spvDet2x2(float a1, float a2, float b1, float b2)
+            {
+                return a1 * b2 - b1 * a2;
+            }
+
+            // Returns the determinant of a 3x3 matrix.
+            float spvDet3x3(float a1, float a2, float a3, float b1, float b2, float b3, float c1, float c2, float c3)
+            {
+                return a1 * spvDet2x2(b2, b3, c2, c3) - b1 * spvDet2x2(a2, a3, c2, c3) + c1 * spvDet2x2(a2, a3, b2, b3);
+            }
+
+            // Returns the inverse of a matrix, by using the algorithm of calculating the classical
+            // adjoint and dividing by the determinant. The contents of the matrix are changed.
+            float4x4 spvInverse(float4x4 m)
+            {
+                float4x4 adj;	// The adjoint matrix (inverse after dividing by determinant)
+
+                // Create the transpose of the cofactors, as the classical adjoint of the matrix.
+                adj[0][0] =  spvDet3x3(m[1][1], m[1][2], m[1][3], m[2][1], m[2][2], m[2][3], m[3][1], m[3][2], m[3][3]);
+                adj[0][1] = -spvDet3x3(m[0][1], m[0][2], m[0][3], m[2][1], m[2][2], m[2][3], m[3][1], m[3][2], m[3][3]);
+                adj[0][2] =  spvDet3x3(m[0][1], m[0][2], m[0][3], m[1][1], m[1][2], m[1][3], m[3][1], m[3][2], m[3][3]);
+                adj[0][3] = -spvDet3x3(m[0][1], m[0][2], m[0][3], m[1][1], m[1][2], m[1][3], m[2][1], m[2][2], m[2][3]);
+
+                adj[1][0] = -spvDet3x3(m[1][0], m[1][2], m[1][3], m[2][0], m[2][2], m[2][3], m[3][0], m[3][2], m[3][3]);
+                adj[1][1] =  spvDet3x3(m[0][0], m[0][2], m[0][3], m[2][0], m[2][2], m[2][3], m[3][0], m[3][2], m[3][3]);
+                adj[1][2] = -spvDet3x3(m[0][0], m[0][2], m[0][3], m[1][0], m[1][2], m[1][3], m[3][0], m[3][2], m[3][3]);
+                adj[1][3] =  spvDet3x3(m[0][0], m[0][2], m[0][3], m[1][0], m[1][2], m[1][3], m[2][0], m[2][2], m[2][3]);
+
+                adj[2][0] =  spvDet3x3(m[1][0], m[1][1], m[1][3], m[2][0], m[2][1], m[2][3], m[3][0], m[3][1], m[3][3]);
+                adj[2][1] = -spvDet3x3(m[0][0], m[0][1], m[0][3], m[2][0], m[2][1], m[2][3], m[3][0], m[3][1], m[3][3]);
+                adj[2][2] =  spvDet3x3(m[0][0], m[0][1], m[0][3], m[1][0], m[1][1], m[1][3], m[3][0], m[3][1], m[3][3]);
+                adj[2][3] = -spvDet3x3(m[0][0], m[0][1], m[0][3], m[1][0], m[1][1], m[1][3], m[2][0], m[2][1], m[2][3]);
+
+                adj[3][0] = -spvDet3x3(m[1][0], m[1][1], m[1][2], m[2][0], m[2][1], m[2][2], m[3][0], m[3][1], m[3][2]);
+                adj[3][1] =  spvDet3x3(m[0][0], m[0][1], m[0][2], m[2][0], m[2][1], m[2][2], m[3][0], m[3][1], m[3][2]);
+                adj[3][2] = -spvDet3x3(m[0][0], m[0][1], m[0][2], m[1][0], m[1][1], m[1][2], m[3][0], m[3][1], m[3][2]);
+                adj[3][3] =  spvDet3x3(m[0][0], m[0][1], m[0][2], m[1][0], m[1][1], m[1][2], m[2][0], m[2][1], m[2][2]);
+
+                // Calculate the determinant as a combination of the cofactors of the first row.
+                float det = (adj[0][0] * m[0][0]) + (adj[0][1] * m[1][0]) + (adj[0][2] * m[2][0]) + (adj[0][3] * m[3][0]);
+
+                // Divide the classical adjoint matrix by the determinant.
+                // If determinant is zero, matrix is not invertable, so leave it unchanged.
+                return (det != 0.0f) ? (adj * (1.0f / det)) : m;
+            }
 
             float saturate(float x)
             {
@@ -2279,6 +2770,27 @@ Shader "fxlab/translucency"
             {
                 float param = (thickness - tMin) / max(tMax - tMin, 9.9999999747524270787835121154785e-07f);
                 return saturate(param);
+            }
+
+            float2 oracleHalfExtent()
+            {
+                float aspect = u_resolution.x / max(u_resolution.y, 1.0f);
+                return float2(max(aspect, 1.0f), max(1.0f / aspect, 1.0f)) * 1.25f;
+            }
+
+            void sceneRay(float2 ndc, inout float3 origin, out float3 dir)
+            {
+                if (oracleSphere)
+                {
+                    origin = float3(ndc * oracleHalfExtent(), 5.0f);
+                    dir = float3(0.0f, 0.0f, -1.0f);
+                    return;
+                }
+                float4x4 inv = spvInverse(u_viewProjection);
+                float4 a = mul(float4(ndc, -1.0f, 1.0f), inv);
+                float4 b = mul(float4(ndc, 1.0f, 1.0f), inv);
+                origin = a.xyz / a.w.xxx;
+                dir = normalize((b.xyz / b.w.xxx) - origin);
             }
 
             float2 rayToLight(float3 o, float3 d)
@@ -2303,30 +2815,30 @@ Shader "fxlab/translucency"
                 float4 surf = shaded.Load(int3(px, 0));
                 if (((debugView == 1) || (debugView == 2)) || (debugView == 3))
                 {
-                    float2 _152;
+                    float2 _235;
                     if (debugView == 1)
                     {
-                        _152 = thicknessMap.Sample(sampler_thicknessMap, v_uv).xy;
+                        _235 = thicknessMap.Load(int3(px, 0)).xy;
                     }
                     else
                     {
-                        _152 = blurred.Sample(sampler_blurred, v_uv).xy;
+                        _235 = blurred.Load(int3(px, 0)).xy;
                     }
-                    float2 tb = _152;
-                    float _172;
+                    float2 tb = _235;
+                    float _255;
                     if (debugView == 3)
                     {
                         float param = tb.y / boneMax;
-                        _172 = saturate(param);
+                        _255 = saturate(param);
                     }
                     else
                     {
                         float param_1 = tb.x;
                         float param_2 = thicknessMin;
                         float param_3 = thicknessMax;
-                        _172 = normalisedThickness(param_1, param_2, param_3);
+                        _255 = normalisedThickness(param_1, param_2, param_3);
                     }
-                    float v = _172;
+                    float v = _255;
                     fragColor = float4(v.xxx, 1.0f);
                     return;
                 }
@@ -2335,44 +2847,48 @@ Shader "fxlab/translucency"
                     fragColor = float4(clamp(surf.xyz, 0.0f.xxx, 1.0f.xxx), 1.0f);
                     return;
                 }
-                float3 o = v_rayNear.xyz / v_rayNear.w.xxx;
-                float3 d = normalize((v_rayFar.xyz / v_rayFar.w.xxx) - o);
-                float3 param_4 = o;
-                float3 param_5 = d;
-                float2 hit = rayToLight(param_4, param_5);
+                float2 param_4 = (v_uv * 2.0f) - 1.0f.xx;
+                float3 param_5;
+                float3 param_6;
+                sceneRay(param_4, param_5, param_6);
+                float3 o = param_5;
+                float3 d = param_6;
+                float3 param_7 = o;
+                float3 param_8 = d;
+                float2 hit = rayToLight(param_7, param_8);
                 float glow = exp(-pow(hit.x / glowRadius, 2.0f)) + (0.014999999664723873138427734375f * exp((-hit.x) / (2.0f * glowRadius)));
-                float3 _274;
+                float3 _346;
                 if (hit.y > 0.0f)
                 {
-                    _274 = (lightColor * (glowStrength * glow)) * lightIntensity;
+                    _346 = (lightColor * (glowStrength * glow)) * lightIntensity;
                 }
                 else
                 {
-                    _274 = 0.0f.xxx;
+                    _346 = 0.0f.xxx;
                 }
-                float3 light = _274;
+                float3 light = _346;
                 bool covered = surf.w > 0.0f;
-                float3 _301;
+                float3 _373;
                 if (covered)
                 {
-                    _301 = surf.xyz;
+                    _373 = surf.xyz;
                 }
                 else
                 {
-                    _301 = backgroundColor;
+                    _373 = backgroundColor;
                 }
-                float3 colour = _301;
-                bool _314 = !covered;
-                bool _323;
-                if (!_314)
+                float3 colour = _373;
+                bool _386 = !covered;
+                bool _395;
+                if (!_386)
                 {
-                    _323 = hit.y < surf.w;
+                    _395 = hit.y < surf.w;
                 }
                 else
                 {
-                    _323 = _314;
+                    _395 = _386;
                 }
-                if (_323)
+                if (_395)
                 {
                     colour += light;
                 }
@@ -2384,8 +2900,6 @@ Shader "fxlab/translucency"
                 gl_FragCoord = stage_input.gl_FragCoord;
                 gl_FragCoord.w = 1.0 / gl_FragCoord.w;
                 v_uv = stage_input.v_uv;
-                v_rayNear = stage_input.v_rayNear;
-                v_rayFar = stage_input.v_rayFar;
                 frag_main();
                 SPIRV_Cross_Output stage_output;
                 stage_output.fragColor = fragColor;
