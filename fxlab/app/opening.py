@@ -11,9 +11,10 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 from pathlib import Path
 
+from fxlab.app.mesh_override import MeshOverrideError, with_meshes
 from fxlab.effects import Effect, load_effect
 from fxlab.params.spec import ParamSpec, Value
-from fxlab.presets.model import Preset, PresetIssue, load_preset
+from fxlab.presets.model import Preset, PresetError, PresetIssue, load_preset
 from fxlab.presets.store import list_presets, resolve_preset
 from fxlab.project import Project, current_project
 from fxlab.scene.camera import OrbitCamera
@@ -55,7 +56,18 @@ def open_effect(ref: str | Path, preset: str | Path | None = None, project: Proj
     if preset is not None and str(preset):
         opened.preset, opened.preset_path, opened.issues = read_preset(effect, preset, strict=strict)
         opened.values = dict(opened.preset.values)
+        opened.effect = preset_meshes(effect, opened.preset)
     return opened
+
+
+def preset_meshes(effect: Effect, preset: Preset | None) -> Effect:
+    """The effect with the preset's own mesh files in their slots (`meshes:`); PresetError names a bad one."""
+    if preset is None or not preset.meshes:
+        return effect
+    try:
+        return with_meshes(effect, preset.meshes)
+    except MeshOverrideError as exc:
+        raise PresetError([PresetIssue(str(preset.path or preset.name), None, "meshes", str(exc))]) from None
 
 
 def find_preset(effect: Effect, ref: str | Path) -> Path:

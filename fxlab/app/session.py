@@ -18,6 +18,7 @@ from typing import Any
 
 from fxlab import imageio
 from fxlab.app.logbook import LogBook, LogEntry, parse_messages
+from fxlab.app.mesh_override import MeshOverrideError, check_override, with_meshes
 from fxlab.app.opening import OpenedEffect, effect_presets, open_effect, preset_camera, read_preset
 from fxlab.app.params_model import ParamModel
 from fxlab.effects import Effect, EffectError, load_effect
@@ -95,6 +96,9 @@ class Session:
         for w in self.effect.warnings:
             self.log.add("warning", w)
         self._preset = opened.preset
+        # slot -> file of the designer's own meshes (picked, dropped or from the preset); open_effect applied them
+        self.mesh_overrides: dict[str, str] = dict(opened.preset.meshes) if opened.preset else {}
+        self._meshes_pending: str | None = None  # why the effect must be rebuilt with new mesh overrides
         values: dict[str, Any] = dict(opened.values)
         preset_path = opened.preset_path
         for w in opened.preset_warnings:
@@ -199,8 +203,10 @@ class Session:
     def _reload(self, reasons: list[str], first_event: float | None, same_effect: bool, t0: float, why: str) -> bool:
         try:
             effect = self.effect if same_effect else load_effect(self.effect.ref, self.project)
-        except EffectError as exc:
-            self._fail(exc.messages, f"reload failed ({why}); still showing the last good image")
+            effect = with_meshes(effect, self.mesh_overrides)  # the designer's meshes survive a reload
+        except (EffectError, MeshOverrideError) as exc:
+            messages = exc.messages if isinstance(exc, EffectError) else [str(exc)]
+            self._fail(messages, f"reload failed ({why}); still showing the last good image")
             self._record(reasons, first_event, t0, ok=False)
             return False
         bind_screen(self.ctx)  # releasing the old build must not leave a deleted framebuffer bound
@@ -230,6 +236,33 @@ class Session:
             self.log.add("info", f"parameter {n} is gone (its value comes back if the uniform does)")
         self.reloads += 1
         self._record(reasons, first_event, t0, ok=True)
+        return True
+
+    def mesh_slots(self) -> list[str]:
+        """The effect's named meshes, in effect.yaml order: what a mesh file can replace."""
+        return list(self.effect.spec.meshes)
+
+    def set_mesh(self, slot: str, path: str | None) -> bool:
+        """Draw `path` (a mesh file) in mesh slot `slot`, or the effect's own mesh again (None).
+
+        The effect is rebuilt with the file; on any failure (unknown slot, format, size limit,
+        unreadable file) the log says why and the last good image stays.
+        """
+        overrides = dict(self.mesh_overrides)
+        if path is None:
+            overrides.pop(slot, None)
+        else:
+            try:
+                check_override(self.effect, slot, path)
+            except MeshOverrideError as exc:
+                self.log.add("error", str(exc))
+                return False
+            overrides[slot] = path
+        before, self.mesh_overrides = self.mesh_overrides, overrides
+        what = f"mesh {slot} = {path}" if path else f"mesh {slot} = the effect's own"
+        if not self.reload_effect([what]):
+            self.mesh_overrides = before
+            return False
         return True
 
     def _record(self, reasons: list[str], first_event: float | None, t0: float, ok: bool) -> None:
@@ -294,6 +327,10 @@ class Session:
             self.log.add("warning", str(issue))
         before = self.model.preset_name or "the defaults"
         self._preset = preset
+        if dict(preset.meshes) != self.mesh_overrides:
+            # rebuilt by the next render(), not here: a preset click comes while the UI is drawn
+            self.mesh_overrides = dict(preset.meshes)
+            self._meshes_pending = f"preset {preset.name} meshes"
         dropped = self.model.apply_preset(preset.name, path, preset.values)
         self._use_preset_camera(preset)
         self.log.add("info", f"loaded preset {preset.name}")
@@ -343,7 +380,7 @@ class Session:
         base = self._preset if self._preset is not None else Preset(self.effect.name, name)
         camera = self.camera.view_state() if self.save_camera else {}
         preset = dataclasses.replace(base, name=name, effect=self.effect.name, values=self.model.values_to_save(),
-                                     path=path, camera=camera)
+                                     path=path, camera=camera, meshes=dict(self.mesh_overrides))
         try:
             if self.watcher is not None:
                 self.watcher.note_own_write(path, dump_preset(preset, self.model.params))
@@ -385,6 +422,9 @@ class Session:
 
     def render(self, force: bool = False) -> bool:
         """Render a frame if anything that affects it changed; True when it did."""
+        if self._meshes_pending is not None:
+            why, self._meshes_pending = self._meshes_pending, None
+            self.reload_effect([why])
         if self.renderer is None:
             return False
         key = self._key()

@@ -30,7 +30,7 @@ from ..params.values import (
 )
 
 SCHEMA_VERSION = 1
-TOP_LEVEL_KEYS = ("effect", "version", "description", "uses", "values", "snapshot", "camera")
+TOP_LEVEL_KEYS = ("effect", "version", "description", "uses", "values", "snapshot", "camera", "meshes")
 # What of the orbit camera a preset may pin (`camera:`); the effect's camera gives the rest.
 CAMERA_NUMBERS = ("yaw", "pitch", "distance", "fov")
 CAMERA_VECTORS = {"target": 3, "extent": 4}
@@ -92,6 +92,9 @@ class Preset:
     included: Mapping[str, Value] = field(default_factory=dict, hash=False)
     # The view the look was judged from (yaw, pitch, distance, target, fov, extent), if saved with it.
     camera: Mapping[str, object] = field(default_factory=dict, hash=False)
+    # Mesh slots of the effect replaced by the designer's own files (`meshes: {head: scans/me.obj}`):
+    # slot -> path, relative to the effect folder or absolute (fxlab.app.mesh_override applies them).
+    meshes: Mapping[str, str] = field(default_factory=dict, hash=False)
 
     def __post_init__(self) -> None:
         # A read-only copy: a caller's dict changing later must not change the preset.
@@ -100,6 +103,7 @@ class Preset:
         object.__setattr__(self, "uses", MappingProxyType(dict(self.uses)))
         object.__setattr__(self, "included", _frozen(self.included))
         object.__setattr__(self, "camera", MappingProxyType(dict(self.camera)))
+        object.__setattr__(self, "meshes", MappingProxyType(dict(self.meshes)))
 
     def with_values(self, changes: Mapping[str, Value]) -> Preset:
         """A copy with `changes` set on top of the current values."""
@@ -286,6 +290,24 @@ def _camera(doc: yamlio.LinedDict, out: _Collector) -> dict[str, object]:
     return camera
 
 
+def _meshes(doc: yamlio.LinedDict, out: _Collector) -> dict[str, str]:
+    """`meshes: {SLOT: FILE}`: the designer's own mesh files in the effect's mesh slots."""
+    raw = doc.get("meshes")
+    if raw is None:
+        return {}
+    if not isinstance(raw, yamlio.LinedDict):
+        out.error(_line(doc, "meshes"), "meshes", "'meshes' must be a mapping of mesh slot to file, "
+                                                  "such as {head: scans/head.obj}")
+        return {}
+    meshes: dict[str, str] = {}
+    for key, value in raw.items():
+        if not isinstance(value, str) or not value.strip():
+            out.error(_line(raw, key), f"meshes.{key}", f"meshes.{key} must be a file path, not {_plain_data(value)!r}")
+            continue
+        meshes[str(key)] = value
+    return meshes
+
+
 def _uses(
     doc: yamlio.LinedDict, out: _Collector, params: Sequence[ParamSpec], strict: bool, nested: bool
 ) -> tuple[dict[str, str], dict[str, Value]]:
@@ -358,9 +380,10 @@ def _parse(
     values = {**included, **_values(doc, out, params, strict)}
     snapshot = _snapshot(doc, out)
     camera = _camera(doc, out)
+    meshes = _meshes(doc, out)
     out.raise_if_errors()
     p = Path(path)
-    preset = Preset(effect, p.stem, values, version, description, p, snapshot, uses, included, camera)
+    preset = Preset(effect, p.stem, values, version, description, p, snapshot, uses, included, camera, meshes)
     return preset, out.issues
 
 
@@ -420,6 +443,9 @@ def dump_preset(preset: Preset, params: Sequence[ParamSpec]) -> str:
                                allow_unicode=True, width=1 << 30))
     if preset.camera:
         parts.append(yaml.dump({"camera": _plain_data(preset.camera)}, Dumper=yamlio.Dumper, default_flow_style=None,
+                               sort_keys=False, allow_unicode=True, width=1 << 30))
+    if preset.meshes:
+        parts.append(yaml.dump({"meshes": dict(preset.meshes)}, Dumper=yamlio.Dumper, default_flow_style=False,
                                sort_keys=False, allow_unicode=True, width=1 << 30))
     if preset.uses:
         parts.append(yaml.dump({"uses": dict(preset.uses)}, Dumper=yamlio.Dumper, default_flow_style=False,

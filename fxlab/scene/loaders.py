@@ -1,4 +1,4 @@
-"""Mesh files (OBJ, glTF, GLB) to MeshData, through trimesh.
+"""Mesh files (OBJ, glTF, GLB, PLY) to MeshData, through trimesh.
 
 A file may hold a scene of several geometries placed by a node graph: every triangle mesh
 instance is baked with its world transform and all are merged into one MeshData (an effect's
@@ -19,7 +19,7 @@ import numpy as np
 from fxlab import limits
 from fxlab.scene.mesh import MeshData, SceneError, merge_meshes
 
-SUPPORTED_SUFFIXES = (".obj", ".gltf", ".glb")
+SUPPORTED_SUFFIXES = (".obj", ".gltf", ".glb", ".ply")
 
 
 def _mesh_from_trimesh(geom: Any, transform: np.ndarray) -> MeshData | None:
@@ -47,7 +47,7 @@ def _mesh_from_trimesh(geom: Any, transform: np.ndarray) -> MeshData | None:
 
 
 def load_mesh(path: Path | str) -> MeshData:
-    """Load an OBJ, glTF or GLB file as one merged MeshData (scene transforms applied)."""
+    """Load an OBJ, glTF, GLB or PLY file as one merged MeshData (scene transforms applied)."""
     p = Path(path)
     if p.suffix.lower() not in SUPPORTED_SUFFIXES:
         raise SceneError(
@@ -67,6 +67,7 @@ def load_mesh(path: Path | str) -> MeshData:
     except Exception as exc:  # trimesh raises many kinds for broken files
         raise SceneError(f"mesh file {p} could not be read: {type(exc).__name__}: {exc}") from exc
     meshes: list[MeshData] = []
+    vertices = 0
     try:
         graph = scene.graph
         for node in graph.nodes_geometry:
@@ -74,6 +75,10 @@ def load_mesh(path: Path | str) -> MeshData:
             geom = scene.geometry.get(geom_name)
             if geom is None:
                 continue
+            # checked before normals and tangents are made: those cost several times the file's memory
+            vertices += len(getattr(geom, "vertices", ()))
+            if vertices > limits.MESH_VERTICES.value:
+                raise SceneError(limits.MESH_VERTICES.message("it", vertices))
             m = _mesh_from_trimesh(geom, np.asarray(transform, dtype=np.float64))
             if m is not None:
                 meshes.append(m)

@@ -25,6 +25,7 @@ from fxlab.app.session import Session
 from fxlab.gl.present import UiDrawer, read_screen, wrap_window_context
 from fxlab.ui.backend import ImguiPlatform, open_window
 from fxlab.ui.hooks import Hook
+from fxlab.ui.mesh_slots import MeshSlots
 from fxlab.ui.panels import LogPanel, PassesPanel, PresetsPanel, ViewerState
 from fxlab.ui.params_panel import ParamsPanel
 from fxlab.ui.viewport import Viewport
@@ -71,6 +72,8 @@ class Workbench:
         self.params = ParamsPanel(self.session, self.drawer)
         self.presets = PresetsPanel(self.session)
         self.passes = PassesPanel(self.session, self.viewer)
+        self.meshes = MeshSlots(self.session)
+        glfw.set_drop_callback(self.window, self.meshes.on_drop)  # type: ignore[arg-type]  # pyGLFW's stub lists the C signature; it hands over a list of paths
         self.logs = LogPanel(self.session)
         self.viewport = Viewport(self.session, self.drawer, self.viewer)
         self.hook = Hook(hook_dir, self) if hook_dir else None
@@ -106,6 +109,7 @@ class Workbench:
         now = time.monotonic()
         dt, self._last = now - self._last, now
         plan = self.session.poll()
+        self.meshes.apply()
         if plan is not None and plan.textures:
             self.params.forget_thumbnails()
         self.session.advance(dt)
@@ -206,7 +210,11 @@ class Workbench:
         self._panel(f"Viewport - {self.session.effect.name}", (left, 0), (centre, h - log_h),
                     self.viewport.draw, imgui.WindowFlags_.no_scrollbar | imgui.WindowFlags_.no_scroll_with_mouse)
         self._panel("Log", (left, h - log_h), (centre, log_h), self.logs.draw)
-        self._panel("Passes", (left + centre, 0), (right, h), self.passes.draw)
+        self._panel("Passes", (left + centre, 0), (right, h), self._passes_and_meshes)
+
+    def _passes_and_meshes(self) -> None:
+        self.passes.draw()
+        self.meshes.draw()
 
     def _panel(self, title: str, pos: tuple[float, float], size: tuple[float, float], body: Any,
                flags: int = 0) -> None:

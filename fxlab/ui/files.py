@@ -1,4 +1,4 @@
-"""A small in-window file picker for texture slots.
+"""A small in-window file picker for texture slots (and, with other suffixes, mesh slots).
 
 Native dialogs need a desktop portal or zenity, which a bare X server (or Xvfb) lacks, so
 the picker is drawn with imgui itself: it lists folders and image files, starting in the
@@ -18,7 +18,9 @@ _POPUP = "Choose a texture##picker"
 
 
 class FilePicker:
-    def __init__(self) -> None:
+    def __init__(self, suffixes: tuple[str, ...] = IMAGE_SUFFIXES, title: str = _POPUP) -> None:
+        self.suffixes = suffixes
+        self.title = title
         self.param: str | None = None
         self.root = Path(".")
         self.folder = Path(".")
@@ -50,10 +52,10 @@ class FilePicker:
 
     def draw(self) -> None:
         if self._open_now:
-            imgui.open_popup(_POPUP)
+            imgui.open_popup(self.title)
             self._open_now = False
         imgui.set_next_window_size((420, 360), imgui.Cond_.appearing)
-        opened, _ = imgui.begin_popup_modal(_POPUP, True)
+        opened, _ = imgui.begin_popup_modal(self.title, True)
         self.rects.clear()
         if not opened:
             return
@@ -79,7 +81,7 @@ class FilePicker:
                 if imgui.selectable(f"[{entry.name}]", False)[0]:
                     self.folder = Path(entry.path)
                 self._note(f"[{entry.name}]")
-            elif entry.name.lower().endswith(IMAGE_SUFFIXES):
+            elif entry.name.lower().endswith(self.suffixes):
                 if imgui.selectable(entry.name, False)[0]:
                     if self.param is not None:
                         self._picked = (self.param, self._relative(Path(entry.path)))

@@ -126,6 +126,12 @@ class Hook:
             if op == "histogram":  # the viewport's Histogram box
                 app.viewport.show_histogram = bool(cmd.get("value", True))
                 return {"ok": True}
+            if op == "drop":  # what glfw's drop callback hands over: files dropped onto the window
+                app.meshes.on_drop(app.window, [str(p) for p in cmd["paths"]])
+                return {"ok": True}
+            if op == "mesh_target":  # the Meshes section's radio button
+                app.meshes.target = str(cmd["slot"])
+                return {"ok": True}
             if op == "pause":
                 s.playing = not cmd.get("value", True)
                 return {"ok": True}
@@ -158,6 +164,9 @@ class Hook:
             "widgets": dict(app.params.drawn),
             "inactive": [p.name for p in s.model.params if not p.active],
             "picker": {k: list(v) for k, v in app.params.picker.rects.items()},
+            "mesh_rects": {k: list(v) for k, v in app.meshes.rects.items()},
+            "mesh_picker": {k: list(v) for k, v in app.meshes.picker.rects.items()},
+            "meshes": dict(s.mesh_overrides),
             "image_rect": list(app.viewport.image_rect),
             "window_pos": list(app.window_pos()),
             "window_size": list(app.window_size()),

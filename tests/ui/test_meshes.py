@@ -1,0 +1,104 @@
+"""The designer's own mesh through the real window: the Meshes section's file picker, a drop, a save.
+
+The workbench runs on a copy of tests/gl/data/meshslot (orthographic, looking down -z), so
+the viewport must show the exact silhouette of the tetrahedron the test writes; the preset
+saved afterwards must render the same image headless (`fxlab render --preset`).
+"""
+
+from __future__ import annotations
+
+import contextlib
+import os
+import shutil
+import subprocess
+import time
+from collections.abc import Callable, Iterator
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import pytest
+from PIL import Image
+
+from tests.helpers import run_fxlab
+from tests.mesh_files import silhouette, write_tetra_obj, write_tetra_ply
+from tests.ui.kit import FXLAB, REPO, SHOTS, HookClient
+
+N = 128
+Bench = tuple[HookClient, Path]
+
+
+@pytest.fixture(scope="module")
+def meshbench(xvfb: str, tmp_path_factory: pytest.TempPathFactory) -> Iterator[Bench]:
+    SHOTS.mkdir(parents=True, exist_ok=True)
+    base = tmp_path_factory.mktemp("meshes")
+    effect = Path(shutil.copytree(REPO / "tests" / "gl" / "data" / "meshslot", base / "meshslot"))
+    (effect / "presets").mkdir()
+    hook = base / "hook"
+    hook.mkdir()
+    env = dict(os.environ, DISPLAY=xvfb)
+    env.pop("WAYLAND_DISPLAY", None)
+    log = open(base / "stderr.txt", "wb")  # noqa: SIM115 - closed below
+    proc = subprocess.Popen([str(FXLAB), "open", str(effect), "--size", f"{N}x{N}", "--paused", "--log",
+                             "--hook", str(hook)], env=env, stdout=log, stderr=subprocess.STDOUT, cwd=base)
+    client = HookClient(hook, proc)
+    try:
+        client.wait_for(lambda s: s["rendered_frames"] >= 1 and s["mesh_rects"], timeout=60)
+        yield client, effect
+    finally:
+        if proc.poll() is None:
+            with contextlib.suppress(AssertionError):
+                client.call("quit", timeout=5)
+            try:
+                proc.wait(timeout=10)
+            except subprocess.TimeoutExpired:
+                proc.kill()
+        log.close()
+        (SHOTS / "meshes-stderr.txt").write_text((base / "stderr.txt").read_text(errors="replace"))
+
+
+def _click(xdo: Callable[..., None], st: dict[str, Any], rect: list[float]) -> None:
+    wx, wy = st["window_pos"]
+    x0, y0, x1, y1 = rect
+    xdo("mousemove", str(int(wx + (x0 + x1) / 2)), str(int(wy + (y0 + y1) / 2)))
+    time.sleep(0.1)
+    xdo("click", "1")
+
+
+def _covered(image: np.ndarray) -> np.ndarray:
+    return np.asarray(image, dtype=np.int32).sum(axis=2) > 0
+
+
+def test_a_picked_obj_and_a_dropped_ply_are_drawn_and_saved_with_the_preset(
+        meshbench: Bench, xdo: Callable[..., None], tmp_path: Path) -> None:
+    client, effect = meshbench
+    write_tetra_obj(effect / "tetra.obj")
+    want = silhouette(N)
+    before = _covered(client.viewport("meshes-01-own"))
+    assert (before != want).sum() > 0.15 * N * N  # the effect's own sphere
+    st = client.state()
+    _click(xdo, st, st["mesh_rects"]["model"])  # the slot's button opens the mesh picker
+    st = client.wait_for(lambda s: "tetra.obj" in s["mesh_picker"])
+    client.window("meshes-02-picker")
+    _click(xdo, st, st["mesh_picker"]["tetra.obj"])
+    client.wait_for(lambda s: s["meshes"] == {"model": "tetra.obj"} and not s["broken"], timeout=30)
+    picked = _covered(client.viewport("meshes-03-obj"))
+    assert (picked != want).sum() <= N // 4  # the tetrahedron's silhouette, to a few edge pixels
+
+    ply = write_tetra_ply(tmp_path / "mirrored.ply", mirrored=True)  # outside the effect folder: allowed
+    assert client.call("drop", paths=[str(ply)])["ok"]  # what glfw's drop callback hands over
+    client.wait_for(lambda s: s["meshes"].get("model") == str(ply.resolve()), timeout=30)
+    dropped = client.viewport("meshes-04-ply")
+    assert (_covered(dropped) != want[:, ::-1]).sum() <= N // 4
+    assert client.call("drop", paths=[str(effect / "effect.yaml")])["ok"]  # not a mesh: a warning, nothing lost
+    st = client.wait_for(lambda s: any("not a mesh file" in e["text"] for e in s["log"]))
+    assert st["meshes"]["model"] == str(ply.resolve())
+
+    saved = client.call("save_preset", name="mine")
+    assert saved["ok"]
+    assert f"meshes:\n  model: {ply.resolve()}\n" in Path(saved["path"]).read_text()
+    out = tmp_path / "headless.png"
+    res = run_fxlab("render", str(effect), "--preset", saved["path"], "--size", f"{N}x{N}", "--out", str(out))
+    assert res.returncode == 0, res.stderr
+    headless = np.asarray(Image.open(out).convert("RGB"), dtype=np.int16)
+    assert np.abs(headless - dropped).max() <= 2
