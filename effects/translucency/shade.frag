@@ -37,6 +37,11 @@ uniform vec3 surfaceColor = vec3(0.78, 0.55, 0.45);  // @color @group("Surface")
 uniform vec3 ambientColor = vec3(0.10, 0.10, 0.13);  // @color @group("Surface") @label("Ambient")
 uniform vec3 fillDirection = vec3(0.4, 0.5, 1.0);  // @range(-1, 1) @group("Surface") @label("Fill light direction") @tip("Towards the fill light, which lights the side facing the camera")
 uniform vec3 fillColor = vec3(0.16, 0.17, 0.20);  // @color @group("Surface") @label("Fill light")
+/// @group("Surface") @range(0, 4) @label("Front sheen")
+/// @tip("Blinn-Phong highlight of the fill light on the camera side, added on top of the transmitted light: the front of the hand keeps its form where the glow fills it")
+uniform float frontSheen = 1.5;
+/// @group("Surface") @range(2, 128) @log @label("Front sheen exponent")
+uniform float frontSheenPower = 12.0;
 
 vec3 rampColour(float t) {
     vec2 at = vec2(t, 0.5);
@@ -60,7 +65,9 @@ void main() {
     vec3 light = lightColor * lightIntensity;
     vec3 surface = surfaceColor * (ambientColor + fillColor * max(dot(N, normalize(fillDirection)), 0.0));
     vec3 bright = brightDiffuse * surfaceColor * max(dot(N, -L), 0.0) * light;
-    vec3 colour = mix(surface, transl * light, translucency * infl) + bright;
+    vec3 H = normalize(normalize(fillDirection) + V);
+    vec3 sheen = frontSheen * fillColor * pow(max(dot(N, H), 0.0), frontSheenPower) * step(0.0, dot(N, V));
+    vec3 colour = mix(surface, transl * light, translucency * infl) + bright + sheen;
 
     if (debugView == VIEW_RAMP) colour = ramp;
     else if (debugView == VIEW_INFLUENCE) colour = vec3(infl);

@@ -238,9 +238,9 @@ def _image(ctx: Any, effect: Effect, values: Mapping[str, Value], size: tuple[in
 
 def test_indirect_light_tints_the_unlit_side_red(gl_ctx: Any) -> None:
     """The by-eye check in numbers: where no light reaches the character and its lookup leans to
-    the toolbox, the default image is visibly red and the direct-only preset is black."""
+    the toolbox, the small room's image is visibly red and the direct-only preset is black."""
     effect = _effect("indirect")
-    default, _ = load_values(effect, "default", strict=True)
+    default, _ = load_values(effect, "small_room", strict=True)
     direct, _ = load_values(effect, "direct_only", strict=True)
     shadow = _image(gl_ctx, effect, {**default, "characterView": 4})
     lookup = _image(gl_ctx, effect, {**default, "characterView": 3})

@@ -261,19 +261,56 @@ def test_veins_fade_where_the_flesh_is_thick(renderer: Renderer) -> None:
     assert veins[thin].mean() > veins[mid].mean()
 
 
+def _hand_thickness(out: dict[str, np.ndarray]) -> tuple[np.ndarray, np.ndarray]:
+    """The blurred thickness at the hand's pixels (where the raw map has flesh), at the raw map's size."""
+    raw, blurred = out["thickness"][..., 0], out["blur_y"][..., 0]
+    rows = np.arange(raw.shape[0]) * blurred.shape[0] // raw.shape[0]  # the blur may run at another size
+    cols = np.arange(raw.shape[1]) * blurred.shape[1] // raw.shape[1]
+    return blurred[np.ix_(rows, cols)][raw > 1e-4], raw
+
+
+@pytest.mark.parametrize("preset", [None, "skin"])
+def test_the_thick_limit_fits_the_measured_hand(renderer: Renderer, preset: str | None) -> None:
+    """Item 7 of #21: with thicknessMax at 0.18 the palm clamped (38% of hand pixels at the thick
+    end); the limit now sits at the hand's measured thickest part, so the ramp's whole range is
+    used and under 5% of the hand is clamped."""
+    vals = load_values(load_effect(EFFECT), preset, strict=True)[0] if preset else {}
+    limit = float(vals.get("thicknessMax", next(p.default for p in renderer.effect.params
+                                                if p.name == "thicknessMax")))  # type: ignore[arg-type]
+    t, _ = _hand_thickness(_frame(renderer, vals, ["thickness", "blur_y"]))
+    assert t.size > 1000
+    assert (t >= limit).mean() < 0.05, (limit, np.percentile(t, [50, 90, 99]))
+    assert np.percentile(t, 99) > 0.9 * limit  # and the thick end of the ramp is still reached
+
+
+def test_front_sheen_adds_the_fill_highlight_on_the_camera_side(renderer: Renderer) -> None:
+    base = {"debugView": "Final"}
+    off = _frame(renderer, {**base, "frontSheen": 0.0}, ["shade"])["shade"]
+    on = _frame(renderer, {**base, "frontSheen": 2.0}, ["shade"])["shade"]
+    covered = off[..., 3] > 0
+    added = on[..., :3] - off[..., :3]
+    fill = np.array([0.16, 0.17, 0.20])  # fillColor's default
+    assert np.abs(added[~covered]).max() == 0.0
+    assert added.min() >= -2e-3  # only ever added
+    strength = added[covered] / fill  # Blinn-Phong: the same factor on every channel of the fill colour
+    lit = strength.max(axis=1) > 0.05
+    assert lit.mean() > 0.2, "the sheen should cover a good part of the hand's front"
+    assert np.abs(strength[lit] - strength[lit].mean(axis=1, keepdims=True)).max() < 0.02
+    assert strength.max() <= 2.0 + 1e-2 and strength.max() > 1.0  # at most frontSheen, near it at N = H
+
+
 def test_every_preset_loads_strictly_and_renders(renderer: Renderer) -> None:
     effect = load_effect(EFFECT)
     folder = REPO / "presets" / "translucency"
     names = sorted(p.stem for p in folder.glob("*.yaml"))
-    assert {"default", "skin", "wax", "jade", "debug-thickness", "oracle-sphere"} <= set(names)
-    # the issue's `skin (default)`: one file under both names, so the two can never drift apart
-    assert (folder / "skin.yaml").resolve() == (folder / "default.yaml").resolve()
+    assert {"skin", "wax", "jade", "debug-thickness", "oracle-sphere"} <= set(names)
+    assert "default" not in names  # it was skin under a second name; the shader defaults are the skin look
     for name in names:
         vals, issues = load_values(effect, name, strict=True)
         assert not issues, (name, issues)
         hand = renderer.render(vals, capture=["shade"]).captures["shade"][..., 3] > 0
         img = renderer.output_image()[..., :3].astype(np.float64)
         assert img.std() > 5 and hand.any(), f"{name}: blank render"
-        if name in ("default", "skin"):  # the hand glows red against the light
+        if name == "skin":  # the hand glows red against the light
             red, green, blue = img[hand].T
             assert np.median(red) > 100 and (red > green + 30).mean() > 0.9 and (green >= blue).mean() > 0.9

@@ -5,8 +5,8 @@
 /// @tip("Thickness mapped to the thin end of the ramp")
 uniform float thicknessMin = 0.0;
 /// @group("Translucency") @range(0.05, 2) @label("Thick limit (world units)")
-/// @tip("Thickness mapped to the thick end of the ramp; about a limb's diameter")
-uniform float thicknessMax = 0.18;
+/// @tip("Thickness mapped to the thick end of the ramp; the hand's thickest part (the palm) measures 0.28")
+uniform float thicknessMax = 0.28;
 /// @group("Bones") @range(0.01, 1) @label("Bone thickness for full shadow")
 uniform float boneMax = 0.08;
 
