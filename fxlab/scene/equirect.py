@@ -12,9 +12,10 @@ is the source convolved with the normalised lobe max(n . l, 0)^e, e = 2 / r^4 - 
 Blinn-Phong exponent of GGX alpha = r^2 (the usual mapping). Mip 0 is the unfiltered mirror.
 Each output texel's weights are normalised over the solid angle of the source texels, so a
 constant environment stays constant at every mip and the integral over the sphere is kept.
-A lobe narrower than the mip's texels is the 2x2 box average itself (solid-angle weighted); wider lobes integrate the
-source box-averaged to the mip's size (at least 16, at most 32 texels a side: the lobe is then
-wider than those texels, and the cost stays 6 x 32^2 weights per output texel).
+A lobe under half a texel of its mip wide is the 2x2 box average itself (solid-angle
+weighted); wider lobes integrate the source box-averaged to the mip's size (at least 16,
+at most 32 texels a side: the lobe is then wider than those texels, and the cost stays
+6 x 32^2 weights per output texel).
 """
 
 from __future__ import annotations
@@ -113,7 +114,7 @@ def prefilter(cube: F64, levels: int | None = None) -> list[F64]:
     for m in range(1, levels):
         size = n >> m
         e = lobe_exponent(m / (total - 1))
-        if 1.0 / math.sqrt(e + 1.0) < (math.pi / 2) / size:  # the lobe is narrower than a texel: the box is it
+        if 1.0 / math.sqrt(e + 1.0) < 0.5 * (math.pi / 2) / size:  # under half a texel wide: the box is it
             chain.append(sources[m])
             continue
         src = sources[int(math.log2(n)) - min(int(math.log2(n)), max(int(math.log2(size)), 4), 5)]
@@ -123,8 +124,8 @@ def prefilter(cube: F64, levels: int | None = None) -> list[F64]:
         od = cube_texel_directions(size).reshape(-1, 3)
         out = np.empty((od.shape[0], sv.shape[1]))
         for start in range(0, od.shape[0], 256):
-            cos = np.clip(od[start:start + 256] @ sd.T, 0.0, None)
-            w = np.power(cos, e) * sw
+            cos = od[start:start + 256] @ sd.T
+            w = np.where(cos > 0.0, np.power(np.maximum(cos, 0.0), e), 0.0) * sw  # e = 0 (r = 1): a hemisphere
             w /= w.sum(axis=1, keepdims=True)
             out[start:start + 256] = w @ sv
         chain.append(out.reshape(6, size, size, -1))

@@ -79,6 +79,6 @@ def test_the_prefiltered_mips_keep_the_integral_and_widen_the_lobe() -> None:
     chain = prefilter(equirect_to_cube(img, 32))
     total = [(m * texel_solid_angles(m.shape[1])[..., None]).sum(axis=(0, 1, 2)) for m in chain]
     for t in total[1:]:
-        np.testing.assert_allclose(t, total[0], rtol=0.02)
+        np.testing.assert_allclose(t, total[0], rtol=0.01)  # measured: within 0.5% at 32², 0.11% at 64²
     peaks = [m[..., 0].max() / m[..., 0].mean() for m in chain]
     assert all(b < a for a, b in zip(peaks, peaks[1:], strict=False))  # rougher mips: a wider, lower sun
