@@ -1,7 +1,7 @@
 """Equirectangular (latitude-longitude) HDR images to cube maps with a mip chain prefiltered by roughness.
 
-Convention: image row 0 is straight up (+Y), the last row straight down; column 0 and the last
-column meet behind the viewer at -Z, the centre column looks down -Z... precisely:
+Convention: image row 0 is straight up (+Y), the last row straight down; the centre column is
+-Z (where the default camera looks) and column 0 meets the last column at +Z. Precisely:
 u = 0.5 + atan2(x, -z) / 2pi, v = acos(y) / pi, so the image centre is the direction -Z (the
 default camera's view) and +X lies a quarter turn to the right. `rotation` turns the
 environment about +Y by that many degrees (positive: counter-clockwise seen from above);
