@@ -59,7 +59,7 @@ def render_case(case: Case, ctx: Any = None, cache: dict[Path, Any] | None = Non
     `cache` keeps loaded effects by folder and `pool` (a fxlab.runtime.programs.ProgramPool on
     `ctx`) linked programs, for the next cases of the same effect.
     """
-    from fxlab.app.opening import open_effect, preset_camera, read_preset
+    from fxlab.app.opening import open_effect, preset_camera, preset_meshes, read_preset
     from fxlab.gl.context import renderer_info
     from fxlab.runtime.frame import FrameInputs
     from fxlab.runtime.render import render_effect, shared_context
@@ -86,6 +86,7 @@ def render_case(case: Case, ctx: Any = None, cache: dict[Path, Any] | None = Non
         if case.preset_path:
             preset, _, issues = read_preset(effect, str(case.preset_path))
             values, warnings, camera = dict(preset.values), [str(i) for i in issues], preset_camera(effect, preset)
+            effect = preset_meshes(effect, preset)
         values.update(case.values)
         if case.camera:
             base = camera or OrbitCamera.from_spec(effect.spec.camera)

@@ -29,6 +29,7 @@ from fxlab.ui.clipboard import paste_from_clipboard
 from fxlab.ui.effect_menu import EffectMenu
 from fxlab.ui.hooks import Hook
 from fxlab.ui.last_resort import LastResort
+from fxlab.ui.mesh_slots import MeshSlots
 from fxlab.ui.panels import LogPanel, PassesPanel, PresetsPanel, ViewerState
 from fxlab.ui.params_panel import ParamsPanel
 from fxlab.ui.preset_thumbs import PresetThumbs
@@ -74,6 +75,7 @@ class Workbench:
         self._panels()
         self.nav = EffectMenu()
         self.nav.opened(str(self.session.effect.root))
+        glfw.set_drop_callback(self.window, self._on_drop)  # type: ignore[arg-type]  # pyGLFW's stub lists the C signature; it hands over a list of paths
         self.hook = Hook(hook_dir, self) if hook_dir else None
         self.frames = 0
         self.quit = False
@@ -89,8 +91,13 @@ class Workbench:
         self.thumbs = PresetThumbs(self.session, self.drawer)
         self.presets = PresetsPanel(self.session, self.thumbs)
         self.passes = PassesPanel(self.session, self.viewer)
+        self.meshes = MeshSlots(self.session)
         self.logs = LogPanel(self.session)
         self.viewport = Viewport(self.session, self.drawer, self.viewer)
+
+    def _on_drop(self, window: Any, paths: list[str]) -> None:
+        """Files dropped on the window go to the mesh slots of the effect shown now (rebuilt on a switch)."""
+        self.meshes.on_drop(window, paths)
 
     def switch_effect(self, ref: str) -> bool:
         """Put another effect in the window; one that cannot be opened leaves the current one (reason logged)."""
@@ -143,6 +150,7 @@ class Workbench:
         now = time.monotonic()
         dt, self._last = now - self._last, now
         plan = self.session.poll()
+        self.meshes.apply()
         if plan is not None and plan.textures:
             self.params.forget_thumbnails()
         self.session.advance(dt)
@@ -242,7 +250,11 @@ class Workbench:
         self._panel(f"Viewport - {self.session.effect.name}", (left, 0), (centre, h - log_h),
                     self.viewport.draw, imgui.WindowFlags_.no_scrollbar | imgui.WindowFlags_.no_scroll_with_mouse)
         self._panel("Log", (left, h - log_h), (centre, log_h), self.logs.draw)
-        self._panel("Passes", (left + centre, 0), (right, h), self.passes.draw)
+        self._panel("Passes", (left + centre, 0), (right, h), self._passes_and_meshes)
+
+    def _passes_and_meshes(self) -> None:
+        self.passes.draw()
+        self.meshes.draw()
 
     def _parameters(self) -> None:
         self.nav.draw(self.session.effect.name, self.session.project)
