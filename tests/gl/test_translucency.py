@@ -320,7 +320,7 @@ def test_the_thick_limit_fits_the_measured_hand(renderer: Renderer, preset: str 
     limit = float(vals.get("thicknessMax", next(p.default for p in renderer.effect.params
                                                 if p.name == "thicknessMax")))  # type: ignore[arg-type]
     t, _ = _hand_thickness(_frame(renderer, vals, ["thickness", "blur_y"]))
-    assert t.size > 1000
+    assert t.size > 400  # the hand covers hundreds of texels of the (half-size) thickness map
     assert (t >= limit).mean() < 0.05, (limit, np.percentile(t, [50, 90, 99]))
     assert np.percentile(t, 99) > 0.9 * limit  # and the thick end of the ramp is still reached
 
