@@ -3,8 +3,20 @@
 // The uniforms mirror the effect's parameters (defaults are the shader's); the material holds
 // the preset. fragment() is fxlab's code cross-compiled by glslang and SPIRV-Cross.
 shader_type spatial;
-render_mode unshaded, cull_back;
+render_mode unshaded, cull_disabled;
 
+group_uniforms Iris;
+uniform vec3 irisColor : source_color = vec3(0.09, 0.14, 0.2);
+uniform vec3 irisInnerColor : source_color = vec3(0.15, 0.16, 0.16);
+uniform bool useIrisMap = false;  // Use the iris texture (a photograph) instead of the procedural pattern
+uniform sampler2D irisMap : repeat_enable, filter_linear_mipmap;
+uniform float irisMapPupil : hint_range(0.05, 0.7) = 0.3;  // Pupil radius in the texture, as a fraction of its iris
+uniform float fibreDetail : hint_range(8.0, 128.0, 1.0) = 48.0;  // Fibres around the iris (whole number: the pattern is periodic)
+uniform vec3 irisRimColor : source_color = vec3(0.01, 0.015, 0.025);
+uniform float limbalDarkening : hint_range(0.0, 1.0) = 0.8;  // Strength of the soft dark ring at the limbus
+uniform float limbalWidth : hint_range(0.005, 0.1) = 0.035;  // Width of the limbal ring, in units of dot(p, gaze)
+uniform float pupilRadius : hint_range(0.1, 0.7) = 0.32;  // In units of the iris radius
+uniform float irisDome : hint_range(0.0, 0.1) = 0.06;  // How far the iris bulges towards the cornea
 group_uniforms Spot_light;
 uniform vec3 spotPosition = vec3(2.0, 3.2, 4.4);
 uniform vec3 spotTarget = vec3(0.0, 0.0, 0.0);  // Where the spot aims
@@ -12,14 +24,30 @@ uniform float spotAngle : hint_range(5.0, 45.0) = 22.0;
 uniform vec3 spotColor : source_color = vec3(1.0, 0.96, 0.9);
 uniform float spotIntensity : hint_range(0.0, 8.0) = 1.6;
 uniform float spotSoftness : hint_range(0.0, 1.0) = 0.3;  // Fraction of the cone over which it fades
+group_uniforms Gaze;
+uniform vec2 gaze = vec2(0.0, 0.0);
+group_uniforms Cornea;
+uniform float irisThreshold : hint_range(0.7, 0.9, 0.001) = 0.805;  // dot(normalize(p), gaze) above this is iris; 0.805 in the talk
+uniform float limbusWidth : hint_range(0.0, 0.05) = 0.01;
+uniform float eta : hint_range(0.7, 0.76) = 0.727;  // 1 / index of refraction of the cornea
+uniform float specExponent : hint_range(500.0, 10000.0) = 4000.0;
+uniform float specMultiplier : hint_range(1.0, 10.0) = 6.0;
+uniform float specularAA : hint_range(0.0, 4.0) = 1.0;  // Widens the pin-point highlight by the normal's variation within the pixel (0: off), so it does not flicker
+uniform float f0 : hint_range(0.02, 0.06) = 0.025;
+uniform float envIntensity : hint_range(0.0, 4.0) = 1.0;
 group_uniforms Face;
 uniform bool showFace = true;  // Eyelids and skin around the eye (off: the bare eyeball)
 uniform float lidWidth : hint_range(0.6, 1.0) = 0.92;  // Half-width of the eye opening
 uniform float upperLid : hint_range(0.1, 0.9) = 0.5;  // Height of the upper lid's edge above the centre
 uniform float lowerLid : hint_range(0.1, 0.9) = 0.4;  // Depth of the lower lid's edge below the centre
+uniform float lidFollow : hint_range(0.0, 1.0) = 0.8;  // The upper lid lowers with a downward look (one to one with the iris at 1) and rises half as much with an upward one; the lower lid follows a little
+uniform bool showLashes = true;
+uniform float lashLength : hint_range(0.0, 0.4) = 0.2;  // Length of the upper lashes (the lower ones: 0.4 of it)
+uniform float lashCurl : hint_range(0.0, 1.0) = 0.5;  // How far the lashes curl away from the eye
 uniform vec3 skinColor : source_color = vec3(0.42, 0.22, 0.15);
 uniform vec3 lidMarginColor : source_color = vec3(0.4, 0.1, 0.08);
 uniform float skinWrap : hint_range(0.0, 1.0) = 0.45;  // Wrap diffuse of the skin: light bleeds past the terminator
+uniform vec3 lashColor : source_color = vec3(0.02, 0.012, 0.01);
 group_uniforms Lights;
 uniform vec3 ambient : source_color = vec3(0.05, 0.05, 0.06);
 uniform float wrap : hint_range(0.0, 0.5) = 0.2;  // Wrap diffuse (N.L + w) / (1 + w); 0.2 in the talk
@@ -32,35 +60,17 @@ uniform vec3 point2Color : source_color = vec3(0.32, 0.22, 0.16);  // Warm bounc
 group_uniforms Parameters;
 uniform samplerCube envMap;
 uniform sampler2D veinMap : repeat_enable, filter_linear_mipmap;
-uniform sampler2D hdrImage : repeat_enable, filter_linear_mipmap;
+uniform sampler2D irisPatternMap : repeat_enable, filter_linear_mipmap;  // baked by the iris_pattern pass (glsl/iris.glsl)
 group_uniforms Shadows;
 uniform float shadowBias : hint_range(0.0005, 0.005, 0.0001) = 0.0015;  // Subtracted from the depth compared
 uniform float pcfScale : hint_range(0.5, 3.0) = 1.0;
-uniform bool pcfEarlyOut = true;  // Skip the 12 inner taps where the 4 corner taps agree (speed)
+uniform bool pcfBilinear = true;  // The 16 comparisons as 4 LINEAR compare fetches at texel corners (needs the map's LINEAR filter); off: 16 taps
+uniform bool pcfEarlyOut = true;  // 16 taps: skip the 12 inner taps where the 4 corner taps agree (speed)
 group_uniforms Debug;
 uniform int debugView : hint_enum("Final", "Refracted direction", "Iris uv", "Fresnel", "Limbus blend", "Traced hit q", "Shadow from q", "Shadow from p", "Shadow p vs q", "Specular", "Iris albedo", "Sclera veins") = 0;
-group_uniforms Gaze;
-uniform vec2 gaze = vec2(0.0, 0.0);
-group_uniforms Cornea;
-uniform float irisThreshold : hint_range(0.7, 0.9, 0.001) = 0.805;  // dot(normalize(p), gaze) above this is iris; 0.805 in the talk
-uniform float limbusWidth : hint_range(0.0, 0.05) = 0.01;
-uniform float eta : hint_range(0.7, 0.76) = 0.727;  // 1 / index of refraction of the cornea
-uniform float specExponent : hint_range(500.0, 10000.0) = 4000.0;
-uniform float specMultiplier : hint_range(1.0, 10.0) = 6.0;
-uniform float f0 : hint_range(0.02, 0.06) = 0.025;
-uniform float envIntensity : hint_range(0.0, 4.0) = 1.0;
-group_uniforms Iris;
-uniform vec3 irisColor : source_color = vec3(0.09, 0.14, 0.2);
-uniform vec3 irisInnerColor : source_color = vec3(0.15, 0.16, 0.16);
-uniform vec3 irisRimColor : source_color = vec3(0.01, 0.015, 0.025);
-uniform float limbalDarkening : hint_range(0.0, 1.0) = 0.8;  // Strength of the soft dark ring at the limbus
-uniform float limbalWidth : hint_range(0.005, 0.1) = 0.035;  // Width of the limbal ring, in units of dot(p, gaze)
-uniform float pupilRadius : hint_range(0.1, 0.7) = 0.32;  // In units of the iris radius
-uniform float irisDome : hint_range(0.0, 0.1) = 0.06;  // How far the iris bulges towards the cornea
-uniform float fibreDetail : hint_range(8.0, 128.0, 1.0) = 48.0;  // Fibres around the iris (whole number: the pattern is periodic)
-uniform bool useIrisMap = false;  // Use the iris texture (a photograph) instead of the procedural pattern
-uniform sampler2D irisMap : repeat_enable, filter_linear_mipmap;
-uniform float irisMapPupil : hint_range(0.05, 0.7) = 0.3;  // Pupil radius in the texture, as a fraction of its iris
+group_uniforms Tone_map;
+uniform float exposure : hint_range(-4.0, 4.0) = 0.0;
+uniform int toneCurve : hint_enum("ACES", "Reinhard", "Clamp") = 0;
 group_uniforms Sclera;
 uniform vec3 scleraColor : source_color = vec3(0.62, 0.56, 0.52);
 uniform float scleraSpecular : hint_range(0.0, 6.0) = 1.5;  // The wet sclera's highlight strength
@@ -68,164 +78,59 @@ uniform float scleraExponent : hint_range(10.0, 4000.0) = 600.0;
 uniform bool showVeins = true;
 uniform float veinAmount : hint_range(0.0, 1.0) = 0.6;
 uniform vec3 veinColor : source_color = vec3(0.7, 0.12, 0.1);
-group_uniforms Tone_map;
-uniform float exposure : hint_range(-4.0, 4.0) = 0.0;
-uniform int toneCurve : hint_enum("ACES", "Reinhard", "Clamp") = 0;
 group_uniforms;
 
 #define u_cameraPosition CAMERA_POSITION_WORLD
-struct Surface
-{
-    vec3 N;
-    vec3 Nc;
-    vec3 kd;
-    vec3 ks;
-    float expo;
-};
-
+varying vec2 v_lash;
+flat in float v_upper;
 varying vec3 v_worldPos;
+flat in vec4 v_spotAxisOuter;
+flat in float v_spotInner;
+flat in mat4 v_spotVP;
 
-mat3 gazeBasis()
+float lashHash(float n)
 {
-    float yaw = radians(gaze.x);
-    float pitch = radians(gaze.y);
-    vec3 fwd = normalize(vec3(sin(yaw) * cos(pitch), sin(pitch), cos(yaw) * cos(pitch)));
-    vec3 right = normalize(cross(vec3(0.0, 1.0, 0.0), fwd));
-    if (abs(fwd.y) > 0.999000012874603271484375)
-    {
-        right = vec3(1.0, 0.0, 0.0);
-    }
-    vec3 up = cross(fwd, right);
-    return mat3(vec3(right), vec3(fwd), vec3(-up));
-}
-
-float irisRim()
-{
-    return sqrt(max(1.0 - (irisThreshold * irisThreshold), 9.9999999747524270787835121154785e-07));
-}
-
-float scleraVeins(vec3 n)
-{
-    float phi = atan(n.z, n.x) / 6.283185482025146484375;
-    float theta = acos(clamp(n.y, -1.0, 1.0)) / 3.1415927410125732421875;
-    vec2 uv = vec2(phi * 3.0, theta * 2.5);
-    vec2 dx = dFdx(uv);
-    vec2 dy = dFdy(uv);
-    dx.x -= (3.0 * round(dx.x / 3.0));
-    dy.x -= (3.0 * round(dy.x / 3.0));
-    float v = textureGrad(veinMap, uv, dx, dy).x;
-    return v * smoothstep(irisThreshold - 0.039999999105930328369140625, irisThreshold - 0.2199999988079071044921875, n.y);
-}
-
-uint hashu(inout uint x)
-{
+    uint x = uint(n) * 2654435761u;
     x ^= (x >> uint(16));
     x *= 2146121005u;
     x ^= (x >> uint(15));
     x *= 2221713035u;
     x ^= (x >> uint(16));
-    return x;
+    return float(x >> uint(8)) / 16777216.0;
 }
 
-float lattice(int x, int y)
+float strand(vec2 lash, float upper)
 {
-    uint param = uint(y + 4096);
-    uint _746 = hashu(param);
-    uint param_1 = uint(x + 4096) + _746;
-    uint _749 = hashu(param_1);
-    return float(_749) / 4294967296.0;
-}
-
-float periodicNoise(vec2 p, int period)
-{
-    vec2 i = floor(p);
-    vec2 f = fract(p);
-    vec2 u = (f * f) * (vec2(3.0) - (f * 2.0));
-    float per = float(period);
-    int x0 = int(i.x - (per * floor(i.x / per)));
-    int _790;
-    if ((x0 + 1) == period)
+    float count = (upper > 0.5) ? 70.0 : 32.0;
+    float c = lash.x * count;
+    float i = floor(c) + ((upper > 0.5) ? 0.0 : 500.0);
+    float param = i + 7.0;
+    float tip = 0.64999997615814208984375 + (0.3499999940395355224609375 * lashHash(param));
+    float param_1 = i;
+    float param_2 = i + 13.0;
+    float lean = ((lashHash(param_1) - 0.5) * 0.4000000059604644775390625) + ((((lashHash(param_2) - 0.5) * 1.2000000476837158203125) * lash.y) * lash.y);
+    float width = 0.319999992847442626953125 * (1.0 - ((0.85000002384185791015625 * lash.y) / tip));
+    float d = abs((fract(c) - 0.5) - lean);
+    float _169;
+    if (lash.y > tip)
     {
-        _790 = 0;
+        _169 = -1.0;
     }
     else
     {
-        _790 = x0 + 1;
+        _169 = width - d;
     }
-    int x1 = _790;
-    int y0 = int(i.y);
-    int param = x0;
-    int param_1 = y0;
-    int param_2 = x1;
-    int param_3 = y0;
-    int param_4 = x0;
-    int param_5 = y0 + 1;
-    int param_6 = x1;
-    int param_7 = y0 + 1;
-    return mix(mix(lattice(param, param_1), lattice(param_2, param_3), u.x), mix(lattice(param_4, param_5), lattice(param_6, param_7), u.x), u.y);
+    return _169;
 }
 
-vec3 irisAlbedo(vec2 q)
+vec3 spotRadiance(vec3 world, vec4 axisOuter, float inner, inout vec3 L)
 {
-    float r = length(q);
-    float a = atan(q.y, q.x) / 6.283185482025146484375;
-    float band = clamp((r - pupilRadius) / max(1.0 - pupilRadius, 0.001000000047497451305389404296875), 0.0, 1.0);
-    vec3 col;
-    if (useIrisMap)
-    {
-        float rt = irisMapPupil + (band * (1.0 - irisMapPupil));
-        vec2 _872;
-        if (r > 9.9999999747524270787835121154785e-07)
-        {
-            _872 = q / vec2(r);
-        }
-        else
-        {
-            _872 = vec2(1.0, 0.0);
-        }
-        vec2 dir = _872;
-        col = pow(texture(irisMap, vec2(0.5) + (dir * (0.5 * rt))).xyz, vec3(2.2000000476837158203125));
-    }
-    else
-    {
-        int n = max(int(fibreDetail + 0.5), 1);
-        vec2 param = vec2(a * float(n), band * 6.0);
-        int param_1 = n;
-        vec2 param_2 = vec2((a * float(2 * n)) + 17.0, band * 14.0);
-        int param_3 = 2 * n;
-        float fibres = (periodicNoise(param, param_1) * 0.60000002384185791015625) + (periodicNoise(param_2, param_3) * 0.4000000059604644775390625);
-        vec2 param_4 = vec2(a * 9.0, 3.0);
-        int param_5 = 9;
-        float collar = 0.2800000011920928955078125 + (0.0500000007450580596923828125 * periodicNoise(param_4, param_5));
-        vec2 param_6 = vec2(a * 20.0, (band * 4.0) + 5.0);
-        int param_7 = 20;
-        float crypts = (smoothstep(0.62000000476837158203125, 0.85000002384185791015625, periodicNoise(param_6, param_7)) * smoothstep(collar, collar + 0.100000001490116119384765625, band)) * smoothstep(0.949999988079071044921875, 0.60000002384185791015625, band);
-        col = mix(irisInnerColor, irisColor, vec3(smoothstep(collar - 0.0500000007450580596923828125, collar + 0.07999999821186065673828125, band)));
-        col *= (0.550000011920928955078125 + (0.89999997615814208984375 * fibres));
-        col *= (1.0 - (0.449999988079071044921875 * crypts));
-        float ring = (band - collar) / 0.039999999105930328369140625;
-        col += ((irisInnerColor * 0.119999997317790985107421875) * exp((-ring) * ring));
-    }
-    float pupilEdge = smoothstep(pupilRadius - 0.014999999664723873138427734375, pupilRadius + 0.004999999888241291046142578125, r);
-    return mix(vec3(0.006000000052154064178466796875), col, vec3(pupilEdge));
+    L = normalize(spotPosition - world);
+    float c = dot(-L, axisOuter.xyz);
+    return (spotColor * spotIntensity) * smoothstep(axisOuter.w, inner, c);
 }
 
-mat4 spotViewProjection()
-{
-    vec3 f = normalize(spotTarget - spotPosition);
-    bvec3 _110 = bvec3(abs(f.y) > 0.9900000095367431640625);
-    vec3 up = vec3(_110.x ? vec3(0.0, 0.0, 1.0).x : vec3(0.0, 1.0, 0.0).x, _110.y ? vec3(0.0, 0.0, 1.0).y : vec3(0.0, 1.0, 0.0).y, _110.z ? vec3(0.0, 0.0, 1.0).z : vec3(0.0, 1.0, 0.0).z);
-    vec3 s = normalize(cross(f, up));
-    vec3 u = cross(s, f);
-    mat4 view = mat4(vec4(vec4(s.x, u.x, -f.x, 0.0)), vec4(vec4(s.y, u.y, -f.y, 0.0)), vec4(vec4(s.z, u.z, -f.z, 0.0)), vec4(vec4(-dot(s, spotPosition), -dot(u, spotPosition), dot(f, spotPosition), 1.0)));
-    float t = 1.0 / tan(radians(min(spotAngle * 1.10000002384185791015625, 80.0)));
-    float n = 1.0;
-    float fa = 20.0;
-    mat4 proj = mat4(vec4(vec4(t, 0.0, 0.0, 0.0)), vec4(vec4(0.0, t, 0.0, 0.0)), vec4(vec4(0.0, 0.0, (fa + n) / (n - fa), -1.0)), vec4(vec4(0.0, 0.0, ((2.0 * fa) * n) / (n - fa), 0.0)));
-    return proj * view;
-}
-
-float spotShadow(mat4 spotVP, vec3 world)
+float spotShadowBilinear(mat4 spotVP, vec3 world)
 {
     vec4 c = spotVP * vec4(world, 1.0);
     if (c.w <= 0.0)
@@ -233,43 +138,8 @@ float spotShadow(mat4 spotVP, vec3 world)
         return 1.0;
     }
     vec3 s = ((c.xyz / vec3(c.w)) * 0.5) + vec3(0.5);
-    vec2 texel = vec2(pcfScale) / vec2(textureSize(shadowMap, 0));
-    if (pcfEarlyOut)
-    {
-        vec3 _527 = vec3(s.xy + (vec2(-1.5) * texel), s.z - shadowBias);
-        vec3 _543 = vec3(s.xy + (vec2(1.5, -1.5) * texel), s.z - shadowBias);
-        vec3 _560 = vec3(s.xy + (vec2(-1.5, 1.5) * texel), s.z - shadowBias);
-        vec3 _577 = vec3(s.xy + (vec2(1.5) * texel), s.z - shadowBias);
-        float corners = ((texture(shadowMap, vec3(_527.xy, _527.z)) + texture(shadowMap, vec3(_543.xy, _543.z))) + texture(shadowMap, vec3(_560.xy, _560.z))) + texture(shadowMap, vec3(_577.xy, _577.z));
-        if ((corners == 0.0) || (corners == 4.0))
-        {
-            return corners * 0.25;
-        }
-    }
-    float sum = 0.0;
-    for (int j = 0; j < 4; j++)
-    {
-        for (int i = 0; i < 4; i++)
-        {
-            vec3 _629 = vec3(s.xy + ((vec2(float(i), float(j)) - vec2(1.5)) * texel), s.z - shadowBias);
-            sum += texture(shadowMap, vec3(_629.xy, _629.z));
-        }
-    }
-    return sum / 16.0;
-}
-
-vec3 spotRadiance(vec3 world, inout vec3 L)
-{
-    L = normalize(spotPosition - world);
-    float c = dot(-L, normalize(spotTarget - spotPosition));
-    float outer = cos(radians(spotAngle));
-    float inner = cos(radians(spotAngle * (1.0 - spotSoftness)));
-    return (spotColor * spotIntensity) * smoothstep(outer, inner + 9.9999997473787516355514526367188e-06, c);
-}
-
-float wrapDiffuse(vec3 N, vec3 L)
-{
-    return max(0.0, (dot(N, L) + wrap) / (1.0 + wrap));
+    vec3 _266 = vec3(s.xy, s.z - shadowBias);
+    return texture(shadowMap, vec3(_266.xy, _266.z));
 }
 
 float blinn(vec3 N, vec3 L, vec3 V, float expo)
@@ -277,231 +147,82 @@ float blinn(vec3 N, vec3 L, vec3 V, float expo)
     return pow(max(dot(N, normalize(L + V)), 0.0), expo);
 }
 
-vec3 lightSurface(Surface s, vec3 P, vec3 Pc, vec3 V, float shadowDiffuse, float shadowSpecular)
+vec3 aces(vec3 x)
 {
-    vec3 param = P;
-    vec3 param_1;
-    vec3 _317 = spotRadiance(param, param_1);
-    vec3 L = param_1;
-    vec3 spot = _317;
-    vec3 param_2 = Pc;
-    vec3 param_3;
-    vec3 _324 = spotRadiance(param_2, param_3);
-    vec3 Lc = param_3;
-    vec3 spotC = _324;
-    vec3 c = s.kd * ambient;
-    vec3 param_4 = s.N;
-    vec3 param_5 = L;
-    vec3 param_6 = s.Nc;
-    vec3 param_7 = Lc;
-    vec3 param_8 = V;
-    float param_9 = s.expo;
-    c += ((((spot * s.kd) * wrapDiffuse(param_4, param_5)) * shadowDiffuse) + (((spotC * s.ks) * blinn(param_6, param_7, param_8, param_9)) * shadowSpecular));
-    vec3 param_10 = s.N;
-    vec3 param_11 = normalize(point1Position - P);
-    vec3 param_12 = s.Nc;
-    vec3 param_13 = normalize(point1Position - Pc);
-    vec3 param_14 = V;
-    float param_15 = s.expo;
-    c += (point1Color * ((s.kd * wrapDiffuse(param_10, param_11)) + (s.ks * blinn(param_12, param_13, param_14, param_15))));
-    vec3 param_16 = s.N;
-    vec3 param_17 = normalize(point2Position - P);
-    vec3 param_18 = s.Nc;
-    vec3 param_19 = normalize(point2Position - Pc);
-    vec3 param_20 = V;
-    float param_21 = s.expo;
-    c += (point2Color * ((s.kd * wrapDiffuse(param_16, param_17)) + (s.ks * blinn(param_18, param_19, param_20, param_21))));
-    return c;
+    return clamp((x * ((x * 2.5099999904632568359375) + vec3(0.02999999932944774627685546875))) / ((x * ((x * 2.4300000667572021484375) + vec3(0.589999973773956298828125))) + vec3(0.14000000059604644775390625)), vec3(0.0), vec3(1.0));
+}
+
+vec3 srgb(vec3 c)
+{
+    vec3 t = sqrt(sqrt(c));
+    vec3 hi = (((((((t * 0.065527498722076416015625) - vec3(0.2934830486774444580078125)) * t) + vec3(1.082820415496826171875)) * t) + vec3(0.21195401251316070556640625)) * t) - vec3(0.06679920852184295654296875);
+    return mix(c * 12.9200000762939453125, hi, step(vec3(0.003130800090730190277099609375), c));
+}
+
+vec4 toneMap(vec3 hdr)
+{
+    if (debugView != 0)
+    {
+        return vec4(hdr, 1.0);
+    }
+    vec3 c = max(hdr, vec3(0.0)) * exp2(exposure);
+    if (toneCurve == 0)
+    {
+        vec3 param = c;
+        c = aces(param);
+    }
+    else
+    {
+        if (toneCurve == 1)
+        {
+            c /= (vec3(1.0) + c);
+        }
+        else
+        {
+            c = clamp(c, vec3(0.0), vec3(1.0));
+        }
+    }
+    vec3 param_1 = c;
+    return vec4(srgb(param_1), 1.0);
 }
 
 void fragment()
 {
     vec4 fragColor = vec4(0.0);
-    vec3 ro = u_cameraPosition;
-    vec3 rd = normalize(v_worldPos - ro);
-    float b = dot(ro, rd);
-    float disc = (b * b) - (dot(ro, ro) - 1.0);
-    if (disc < 0.0)
+    vec2 param = v_lash;
+    float param_1 = v_upper;
+    if (strand(param, param_1) < 0.0)
     {
         discard;
     }
-    mat3 toWorld = gazeBasis();
-    mat3 toEye = transpose(toWorld);
-    vec3 pw = ro + (rd * ((-b) - sqrt(disc)));
-    vec3 p = toEye * pw;
-    vec3 dir = toEye * rd;
-    vec3 N = normalize(p);
-    vec3 V = -dir;
-    vec3 T = refract(dir, N, eta);
-    bool cannotLeave = dot(T, T) == 0.0;
-    float rim = irisRim();
-    float dome = max(irisDome, 0.004999999888241291046142578125);
-    float r2 = ((rim * rim) + (dome * dome)) / (2.0 * dome);
-    vec3 c2 = vec3(0.0, (irisThreshold + dome) - r2, 0.0);
-    float bb = dot(T, p - c2);
-    float cc = dot(p - c2, p - c2) - (r2 * r2);
-    float hd = (bb * bb) - cc;
-    float _1228;
-    if (hd > 0.0)
+    vec3 V = normalize(u_cameraPosition - v_worldPos);
+    vec3 param_2 = v_worldPos;
+    vec4 param_3 = v_spotAxisOuter;
+    float param_4 = v_spotInner;
+    vec3 param_5;
+    vec3 _420 = spotRadiance(param_2, param_3, param_4, param_5);
+    vec3 L = param_5;
+    vec3 spot = _420;
+    mat4 param_6 = v_spotVP;
+    vec3 param_7 = v_worldPos;
+    float shadow = spotShadowBilinear(param_6, param_7);
+    vec3 param_8 = V;
+    vec3 param_9 = L;
+    vec3 param_10 = V;
+    float param_11 = 8.0;
+    vec3 color = (lashColor * ((ambient + ((spot * 0.5) * shadow)) + ((point1Color + point2Color) * 0.5))) + (((spot * 0.0500000007450580596923828125) * shadow) * blinn(param_8, param_9, param_10, param_11));
+    if (debugView != 0)
     {
-        _1228 = (-bb) - sqrt(hd);
-    }
-    else
-    {
-        _1228 = 0.0;
-    }
-    float t = _1228;
-    if (t < 0.0)
-    {
-        t = (-bb) + sqrt(max(hd, 0.0));
-    }
-    vec3 q = p + (T * t);
-    vec3 irisN = normalize(q - c2);
-    float delta = max(limbusWidth, 9.9999997473787516355514526367188e-05);
-    float beta = smoothstep(irisThreshold - delta, irisThreshold + delta, N.y);
-    float _1278;
-    if (showVeins)
-    {
-        vec3 param = N;
-        _1278 = veinAmount * scleraVeins(param);
-    }
-    else
-    {
-        _1278 = 0.0;
-    }
-    float veins = _1278;
-    vec3 sclera = mix(scleraColor, veinColor, vec3(veins));
-    vec3 _1305;
-    if (beta > 0.0)
-    {
-        vec2 param_1 = q.xz / vec2(rim);
-        _1305 = irisAlbedo(param_1);
-    }
-    else
-    {
-        _1305 = vec3(0.0);
-    }
-    vec3 iris = _1305;
-    vec3 kd = mix(sclera, iris, vec3(beta));
-    float limbal = (N.y - irisThreshold) / limbalWidth;
-    kd = mix(kd, irisRimColor, vec3(limbalDarkening * exp((-limbal) * limbal)));
-    Surface s = Surface(normalize(mix(N, irisN, vec3(beta))), N, kd, vec3(mix(scleraSpecular, specMultiplier, beta)), mix(scleraExponent, specExponent, beta));
-    mat4 spotVP = spotViewProjection();
-    vec3 qw = toWorld * q;
-    mat4 param_2 = spotVP;
-    vec3 param_3 = pw;
-    float shadowP = spotShadow(param_2, param_3);
-    float _1387;
-    if (beta > 0.0)
-    {
-        mat4 param_4 = spotVP;
-        vec3 param_5 = qw;
-        _1387 = spotShadow(param_4, param_5);
-    }
-    else
-    {
-        _1387 = shadowP;
-    }
-    float shadowQ = _1387;
-    vec3 Vw = -rd;
-    Surface sw = Surface(toWorld * s.N, toWorld * N, s.kd, s.ks, s.expo);
-    Surface param_6 = sw;
-    vec3 param_7 = mix(pw, qw, vec3(beta));
-    vec3 param_8 = pw;
-    vec3 param_9 = Vw;
-    float param_10 = mix(shadowP, shadowQ, beta);
-    float param_11 = shadowP;
-    vec3 color = lightSurface(param_6, param_7, param_8, param_9, param_10, param_11);
-    float F = f0 + ((1.0 - f0) * pow(1.0 - max(dot(N, V), 0.0), 5.0));
-    color += (texture(envMap, reflect(rd, toWorld * N)).xyz * (F * envIntensity));
-    if (cannotLeave && (beta > 0.0))
-    {
-        color = vec3(0.0, 0.0, 1.0);
-    }
-    if (debugView == 1)
-    {
-        color = (T * 0.5) + vec3(0.5);
-    }
-    else
-    {
-        if (debugView == 2)
-        {
-            color = vec3(vec2(0.5) + ((q.xz * 0.5) / vec2(rim)), 0.0);
-        }
-        else
-        {
-            if (debugView == 3)
-            {
-                color = vec3(F);
-            }
-            else
-            {
-                if (debugView == 4)
-                {
-                    color = vec3(beta);
-                }
-                else
-                {
-                    if (debugView == 5)
-                    {
-                        color = (q * 0.5) + vec3(0.5);
-                    }
-                    else
-                    {
-                        if (debugView == 6)
-                        {
-                            color = vec3(shadowQ);
-                        }
-                        else
-                        {
-                            if (debugView == 7)
-                            {
-                                color = vec3(shadowP);
-                            }
-                            else
-                            {
-                                if (debugView == 8)
-                                {
-                                    color = vec3(shadowP, shadowQ, 0.0);
-                                }
-                                else
-                                {
-                                    if (debugView == 9)
-                                    {
-                                        vec3 L = normalize(spotPosition - pw);
-                                        vec3 param_12 = toWorld * N;
-                                        vec3 param_13 = L;
-                                        vec3 param_14 = Vw;
-                                        float param_15 = s.expo;
-                                        color = vec3(s.ks.x * blinn(param_12, param_13, param_14, param_15));
-                                    }
-                                    else
-                                    {
-                                        if (debugView == 10)
-                                        {
-                                            color = kd;
-                                        }
-                                        else
-                                        {
-                                            if (debugView == 11)
-                                            {
-                                                color = vec3(veins);
-                                            }
-                                        }
-                                    }
-                                }
-                            }
-                        }
-                    }
-                }
-            }
-        }
+        color = vec3(0.02999999932944774627685546875);
     }
     fragColor = vec4(color, 1.0);
+    vec3 param_12 = color;
+    displayColor = toneMap(param_12);
     ALBEDO = fragColor.rgb;
 }
 
 void vertex()
 {
+    v_lash = vec2(0.0);
     v_worldPos = (MODEL_MATRIX * vec4(VERTEX, 1.0)).xyz;
 }

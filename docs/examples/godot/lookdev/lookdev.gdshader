@@ -14,6 +14,7 @@ group_uniforms Specular;
 uniform float specExponent : hint_range(2.0, 4000.0) = 64.0;
 uniform float specStrength : hint_range(0.0, 2.0) = 0.6;
 uniform vec3 specColor : source_color = vec3(1.0, 0.95, 0.9);
+uniform float specularAA : hint_range(0.0, 4.0) = 1.0;  // Widens the highlight by the normal's variation within the pixel (0: off)
 group_uniforms Rim;
 uniform float rimBias : hint_range(0.0, 1.0) = 0.05;  // Suit layer 3 falloff: bias + scale * (1 - N.V)^power
 uniform float rimScale : hint_range(0.0, 2.0) = 1.0;
@@ -49,6 +50,15 @@ vec3 background(vec3 dir)
 float wrapDiffuse(vec3 N, vec3 L, float w)
 {
     return max(0.0, (dot(N, L) + w) / (1.0 + w));
+}
+
+vec2 antialiasedLobe(vec3 N, float n, float strength)
+{
+    vec3 dx = dFdx(N);
+    vec3 dy = dFdy(N);
+    float a2 = min((2.0 / (n + 2.0)) + min((strength * 0.25) * (dot(dx, dx) + dot(dy, dy)), 0.180000007152557373046875), 1.0);
+    float widened = max((2.0 / a2) - 2.0, 0.0);
+    return vec2(widened, (widened + 2.0) / (n + 2.0));
 }
 
 float blinnPhong(vec3 N, vec3 L, vec3 V, float n)
@@ -95,18 +105,22 @@ void fragment()
     float param_3 = wrap;
     vec3 diffuse = (albedo * wrapDiffuse(param_1, param_2, param_3)) * light;
     vec3 param_4 = N;
-    vec3 param_5 = L;
-    vec3 param_6 = V;
-    float param_7 = specExponent;
-    vec3 specular = ((specColor * specStrength) * blinnPhong(param_4, param_5, param_6, param_7)) * light;
-    vec3 param_8 = N;
+    float param_5 = specExponent;
+    float param_6 = specularAA;
+    vec2 lobe = antialiasedLobe(param_4, param_5, param_6);
+    vec3 param_7 = N;
+    vec3 param_8 = L;
     vec3 param_9 = V;
-    float param_10 = rimBias;
-    float param_11 = rimScale;
-    float param_12 = rimPower;
-    float rim = rimFalloff(param_8, param_9, param_10, param_11, param_12);
-    vec3 param_13 = reflect(dir, N);
-    vec3 lit = mix(diffuse + specular, (rimColor * background(param_13)) * 2.0, vec3(rim));
+    float param_10 = lobe.x;
+    vec3 specular = (((specColor * specStrength) * lobe.y) * blinnPhong(param_7, param_8, param_9, param_10)) * light;
+    vec3 param_11 = N;
+    vec3 param_12 = V;
+    float param_13 = rimBias;
+    float param_14 = rimScale;
+    float param_15 = rimPower;
+    float rim = rimFalloff(param_11, param_12, param_13, param_14, param_15);
+    vec3 param_16 = reflect(dir, N);
+    vec3 lit = mix(diffuse + specular, (rimColor * background(param_16)) * 2.0, vec3(rim));
     vec3 color = lit;
     if (viewMode == 1)
     {

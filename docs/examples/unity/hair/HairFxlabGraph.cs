@@ -49,12 +49,12 @@ public sealed class HairFxlabGraph : MonoBehaviour
     RenderTexture skinTan;
     RenderTexture lunaPoints;
     RenderTexture mikePoints;
+    RenderTexture output;
     RenderTexture depth;
     RenderTexture osm0;
     RenderTexture osm1;
     RenderTexture osm2;
     RenderTexture osm3;
-    RenderTexture output;
 
     /// <summary>The graph's passes into `target` (the camera's colour target).</summary>
     public void Record(CommandBuffer cmd, Camera camera, RenderTargetIdentifier target)
@@ -183,12 +183,12 @@ public sealed class HairFxlabGraph : MonoBehaviour
         skinTan = Target(skinTan, "skinTan", 256, 8, RenderTextureFormat.ARGBFloat, 0, TextureDimension.Tex2D, 1, false, FilterMode.Point, TextureWrapMode.Clamp);
         lunaPoints = Target(lunaPoints, "lunaPoints", 17, 8192, RenderTextureFormat.ARGBFloat, 0, TextureDimension.Tex2D, 1, false, FilterMode.Point, TextureWrapMode.Clamp);
         mikePoints = Target(mikePoints, "mikePoints", 17, 4096, RenderTextureFormat.ARGBFloat, 0, TextureDimension.Tex2D, 1, false, FilterMode.Point, TextureWrapMode.Clamp);
+        output = Target(output, "output", Scaled(width, 1.0f), Scaled(height, 1.0f), RenderTextureFormat.ARGB32, 0, TextureDimension.Tex2D, 1, false, FilterMode.Bilinear, TextureWrapMode.Clamp);
         depth = Target(depth, "depth", Scaled(width, 1.0f), Scaled(height, 1.0f), RenderTextureFormat.Depth, 24, TextureDimension.Tex2D, 1, false, FilterMode.Bilinear, TextureWrapMode.Clamp);
         osm0 = Target(osm0, "osm0", 256, 256, RenderTextureFormat.ARGBFloat, 0, TextureDimension.Tex2D, 1, false, FilterMode.Bilinear, TextureWrapMode.Clamp);
         osm1 = Target(osm1, "osm1", 256, 256, RenderTextureFormat.ARGBFloat, 0, TextureDimension.Tex2D, 1, false, FilterMode.Bilinear, TextureWrapMode.Clamp);
         osm2 = Target(osm2, "osm2", 256, 256, RenderTextureFormat.ARGBFloat, 0, TextureDimension.Tex2D, 1, false, FilterMode.Bilinear, TextureWrapMode.Clamp);
         osm3 = Target(osm3, "osm3", 256, 256, RenderTextureFormat.ARGBFloat, 0, TextureDimension.Tex2D, 1, false, FilterMode.Bilinear, TextureWrapMode.Clamp);
-        output = Target(output, "output", Scaled(width, 1.0f), Scaled(height, 1.0f), RenderTextureFormat.ARGB32, 0, TextureDimension.Tex2D, 1, false, FilterMode.Bilinear, TextureWrapMode.Clamp);
     }
 
     static int Scaled(int pixels, float factor)
@@ -340,12 +340,12 @@ public sealed class HairFxlabGraph : MonoBehaviour
         Release(ref skinTan);
         Release(ref lunaPoints);
         Release(ref mikePoints);
+        Release(ref output);
         Release(ref depth);
         Release(ref osm0);
         Release(ref osm1);
         Release(ref osm2);
         Release(ref osm3);
-        Release(ref output);
         width = height = 0;
     }
 }

@@ -61,6 +61,7 @@ Shader "fxlab/hair"
         [Header(Hair)]
         hairWidth ("Width at the root", Range(0.0005, 0.03)) = 0.007
         tipWidth ("Tip width (fraction)", Range(0.0, 1.0)) = 0.3
+        minPixels ("Minimum width (pixels)", Range(0.25, 4.0)) = 1.0
         hairKd ("Diffuse Kd", Range(0.0, 2.0)) = 0.8
         hairKs ("Specular Ks", Range(0.0, 2.0)) = 0.35
         [PowerSlider(4.55)] hairShine ("Specular exponent", Range(1.0, 500.0)) = 60.0
@@ -115,6 +116,7 @@ Shader "fxlab/hair"
                 float shadowRange;
                 float hairWidth;
                 float tipWidth;
+                float minPixels;
                 float shadowAlpha;
                 float beard;
                 float3 skinColor;
@@ -371,6 +373,7 @@ Shader "fxlab/hair"
                 float shadowRange;
                 float hairWidth;
                 float tipWidth;
+                float minPixels;
                 float shadowAlpha;
                 float beard;
                 float3 skinColor;
@@ -608,6 +611,7 @@ Shader "fxlab/hair"
                 float shadowRange;
                 float hairWidth;
                 float tipWidth;
+                float minPixels;
                 float shadowAlpha;
                 float beard;
                 float3 skinColor;
@@ -847,6 +851,7 @@ Shader "fxlab/hair"
                 float shadowRange;
                 float hairWidth;
                 float tipWidth;
+                float minPixels;
                 float shadowAlpha;
                 float beard;
                 float3 skinColor;
@@ -978,6 +983,7 @@ Shader "fxlab/hair"
                 float shadowRange;
                 float hairWidth;
                 float tipWidth;
+                float minPixels;
                 float shadowAlpha;
                 float beard;
                 float3 skinColor;
@@ -1107,6 +1113,7 @@ Shader "fxlab/hair"
                 float shadowRange;
                 float hairWidth;
                 float tipWidth;
+                float minPixels;
                 float shadowAlpha;
                 float beard;
                 float3 skinColor;
@@ -1308,6 +1315,8 @@ Shader "fxlab/hair"
             Cull Off
             ZTest Less
             ZWrite On
+            ColorMask RGB
+            AlphaToMask On
             HLSLPROGRAM
             #pragma vertex fxlab_vert
             #pragma fragment fxlab_frag
@@ -1338,6 +1347,7 @@ Shader "fxlab/hair"
                 float shadowRange;
                 float hairWidth;
                 float tipWidth;
+                float minPixels;
                 float shadowAlpha;
                 float beard;
                 float3 skinColor;
@@ -1364,6 +1374,7 @@ Shader "fxlab/hair"
                 float3 v_worldPos : TEXCOORD1;
                 float3 v_colour : TEXCOORD2;
                 float v_t : TEXCOORD3;
+                float v_alpha : TEXCOORD4;
                 float4 fxlab_position : SV_POSITION;
             };
             // a mesh pass: world-space varyings as fxlab/mesh.vert writes them
@@ -1376,6 +1387,7 @@ Shader "fxlab/hair"
                 o.v_worldPos = world.xyz;
                 o.v_colour = (float3)0;
                 o.v_t = (float)0;
+                o.v_alpha = (float)0;
                 return o;
             }
 
@@ -1398,6 +1410,7 @@ Shader "fxlab/hair"
             static float3 v_colour;
             static float v_t;
             static float4 fragColor;
+            static float v_alpha;
 
             struct SPIRV_Cross_Input
             {
@@ -1405,6 +1418,7 @@ Shader "fxlab/hair"
                 float3 v_worldPos : TEXCOORD1;
                 float3 v_colour : TEXCOORD2;
                 float v_t : TEXCOORD3;
+                float v_alpha : TEXCOORD4;
             };
 
             struct SPIRV_Cross_Output
@@ -1528,7 +1542,7 @@ Shader "fxlab/hair"
                     float3 param_2 = L;
                     float3 param_3 = V;
                     float3 param_4 = base;
-                    fragColor = float4((base * ambient) + ((marschner(param_1, param_2, param_3, param_4) * light) * marschnerGain), 1.0f);
+                    fragColor = float4((base * ambient) + ((marschner(param_1, param_2, param_3, param_4) * light) * marschnerGain), v_alpha);
                     return;
                 }
                 float3 param_5 = T;
@@ -1538,7 +1552,7 @@ Shader "fxlab/hair"
                 float param_9 = hairKs;
                 float param_10 = hairShine;
                 float2 kk = kajiyaKay(param_5, param_6, param_7, param_8, param_9, param_10);
-                fragColor = float4((base * (ambient.xxx + (light * kk.x))) + (light * kk.y), 1.0f);
+                fragColor = float4((base * (ambient.xxx + (light * kk.x))) + (light * kk.y), v_alpha);
             }
 
             SPIRV_Cross_Output fxlab_frag(SPIRV_Cross_Input stage_input)
@@ -1547,6 +1561,7 @@ Shader "fxlab/hair"
                 v_worldPos = stage_input.v_worldPos;
                 v_colour = stage_input.v_colour;
                 v_t = stage_input.v_t;
+                v_alpha = stage_input.v_alpha;
                 frag_main();
                 SPIRV_Cross_Output stage_output;
                 stage_output.fragColor = fragColor;
@@ -1561,6 +1576,8 @@ Shader "fxlab/hair"
             Cull Off
             ZTest Less
             ZWrite On
+            ColorMask RGB
+            AlphaToMask On
             HLSLPROGRAM
             #pragma vertex fxlab_vert
             #pragma fragment fxlab_frag
@@ -1591,6 +1608,7 @@ Shader "fxlab/hair"
                 float shadowRange;
                 float hairWidth;
                 float tipWidth;
+                float minPixels;
                 float shadowAlpha;
                 float beard;
                 float3 skinColor;
@@ -1617,6 +1635,7 @@ Shader "fxlab/hair"
                 float3 v_worldPos : TEXCOORD1;
                 float3 v_colour : TEXCOORD2;
                 float v_t : TEXCOORD3;
+                float v_alpha : TEXCOORD4;
                 float4 fxlab_position : SV_POSITION;
             };
             // a mesh pass: world-space varyings as fxlab/mesh.vert writes them
@@ -1629,6 +1648,7 @@ Shader "fxlab/hair"
                 o.v_worldPos = world.xyz;
                 o.v_colour = (float3)0;
                 o.v_t = (float)0;
+                o.v_alpha = (float)0;
                 return o;
             }
 
@@ -1651,6 +1671,7 @@ Shader "fxlab/hair"
             static float3 v_colour;
             static float v_t;
             static float4 fragColor;
+            static float v_alpha;
 
             struct SPIRV_Cross_Input
             {
@@ -1658,6 +1679,7 @@ Shader "fxlab/hair"
                 float3 v_worldPos : TEXCOORD1;
                 float3 v_colour : TEXCOORD2;
                 float v_t : TEXCOORD3;
+                float v_alpha : TEXCOORD4;
             };
 
             struct SPIRV_Cross_Output
@@ -1781,7 +1803,7 @@ Shader "fxlab/hair"
                     float3 param_2 = L;
                     float3 param_3 = V;
                     float3 param_4 = base;
-                    fragColor = float4((base * ambient) + ((marschner(param_1, param_2, param_3, param_4) * light) * marschnerGain), 1.0f);
+                    fragColor = float4((base * ambient) + ((marschner(param_1, param_2, param_3, param_4) * light) * marschnerGain), v_alpha);
                     return;
                 }
                 float3 param_5 = T;
@@ -1791,7 +1813,7 @@ Shader "fxlab/hair"
                 float param_9 = hairKs;
                 float param_10 = hairShine;
                 float2 kk = kajiyaKay(param_5, param_6, param_7, param_8, param_9, param_10);
-                fragColor = float4((base * (ambient.xxx + (light * kk.x))) + (light * kk.y), 1.0f);
+                fragColor = float4((base * (ambient.xxx + (light * kk.x))) + (light * kk.y), v_alpha);
             }
 
             SPIRV_Cross_Output fxlab_frag(SPIRV_Cross_Input stage_input)
@@ -1800,6 +1822,7 @@ Shader "fxlab/hair"
                 v_worldPos = stage_input.v_worldPos;
                 v_colour = stage_input.v_colour;
                 v_t = stage_input.v_t;
+                v_alpha = stage_input.v_alpha;
                 frag_main();
                 SPIRV_Cross_Output stage_output;
                 stage_output.fragColor = fragColor;
@@ -1849,6 +1872,7 @@ Shader "fxlab/hair"
                 float shadowRange;
                 float hairWidth;
                 float tipWidth;
+                float minPixels;
                 float shadowAlpha;
                 float beard;
                 float3 skinColor;
@@ -2105,6 +2129,7 @@ Shader "fxlab/hair"
                 float shadowRange;
                 float hairWidth;
                 float tipWidth;
+                float minPixels;
                 float shadowAlpha;
                 float beard;
                 float3 skinColor;
@@ -2342,6 +2367,7 @@ Shader "fxlab/hair"
                 float shadowRange;
                 float hairWidth;
                 float tipWidth;
+                float minPixels;
                 float shadowAlpha;
                 float beard;
                 float3 skinColor;
@@ -2581,6 +2607,7 @@ Shader "fxlab/hair"
                 float shadowRange;
                 float hairWidth;
                 float tipWidth;
+                float minPixels;
                 float shadowAlpha;
                 float beard;
                 float3 skinColor;
@@ -2712,6 +2739,7 @@ Shader "fxlab/hair"
                 float shadowRange;
                 float hairWidth;
                 float tipWidth;
+                float minPixels;
                 float shadowAlpha;
                 float beard;
                 float3 skinColor;
@@ -2841,6 +2869,7 @@ Shader "fxlab/hair"
                 float shadowRange;
                 float hairWidth;
                 float tipWidth;
+                float minPixels;
                 float shadowAlpha;
                 float beard;
                 float3 skinColor;
@@ -3042,6 +3071,8 @@ Shader "fxlab/hair"
             Cull Off
             ZTest Less
             ZWrite On
+            ColorMask RGB
+            AlphaToMask On
             HLSLPROGRAM
             #pragma vertex fxlab_vert
             #pragma fragment fxlab_frag
@@ -3072,6 +3103,7 @@ Shader "fxlab/hair"
                 float shadowRange;
                 float hairWidth;
                 float tipWidth;
+                float minPixels;
                 float shadowAlpha;
                 float beard;
                 float3 skinColor;
@@ -3098,6 +3130,7 @@ Shader "fxlab/hair"
                 float3 v_worldPos : TEXCOORD1;
                 float3 v_colour : TEXCOORD2;
                 float v_t : TEXCOORD3;
+                float v_alpha : TEXCOORD4;
                 float4 fxlab_position : SV_POSITION;
             };
             // a mesh pass: world-space varyings as fxlab/mesh.vert writes them
@@ -3110,6 +3143,7 @@ Shader "fxlab/hair"
                 o.v_worldPos = world.xyz;
                 o.v_colour = (float3)0;
                 o.v_t = (float)0;
+                o.v_alpha = (float)0;
                 return o;
             }
 
@@ -3132,6 +3166,7 @@ Shader "fxlab/hair"
             static float3 v_colour;
             static float v_t;
             static float4 fragColor;
+            static float v_alpha;
 
             struct SPIRV_Cross_Input
             {
@@ -3139,6 +3174,7 @@ Shader "fxlab/hair"
                 float3 v_worldPos : TEXCOORD1;
                 float3 v_colour : TEXCOORD2;
                 float v_t : TEXCOORD3;
+                float v_alpha : TEXCOORD4;
             };
 
             struct SPIRV_Cross_Output
@@ -3262,7 +3298,7 @@ Shader "fxlab/hair"
                     float3 param_2 = L;
                     float3 param_3 = V;
                     float3 param_4 = base;
-                    fragColor = float4((base * ambient) + ((marschner(param_1, param_2, param_3, param_4) * light) * marschnerGain), 1.0f);
+                    fragColor = float4((base * ambient) + ((marschner(param_1, param_2, param_3, param_4) * light) * marschnerGain), v_alpha);
                     return;
                 }
                 float3 param_5 = T;
@@ -3272,7 +3308,7 @@ Shader "fxlab/hair"
                 float param_9 = hairKs;
                 float param_10 = hairShine;
                 float2 kk = kajiyaKay(param_5, param_6, param_7, param_8, param_9, param_10);
-                fragColor = float4((base * (ambient.xxx + (light * kk.x))) + (light * kk.y), 1.0f);
+                fragColor = float4((base * (ambient.xxx + (light * kk.x))) + (light * kk.y), v_alpha);
             }
 
             SPIRV_Cross_Output fxlab_frag(SPIRV_Cross_Input stage_input)
@@ -3281,6 +3317,7 @@ Shader "fxlab/hair"
                 v_worldPos = stage_input.v_worldPos;
                 v_colour = stage_input.v_colour;
                 v_t = stage_input.v_t;
+                v_alpha = stage_input.v_alpha;
                 frag_main();
                 SPIRV_Cross_Output stage_output;
                 stage_output.fragColor = fragColor;
@@ -3294,6 +3331,8 @@ Shader "fxlab/hair"
             Cull Off
             ZTest Less
             ZWrite On
+            ColorMask RGB
+            AlphaToMask On
             HLSLPROGRAM
             #pragma vertex fxlab_vert
             #pragma fragment fxlab_frag
@@ -3324,6 +3363,7 @@ Shader "fxlab/hair"
                 float shadowRange;
                 float hairWidth;
                 float tipWidth;
+                float minPixels;
                 float shadowAlpha;
                 float beard;
                 float3 skinColor;
@@ -3350,6 +3390,7 @@ Shader "fxlab/hair"
                 float3 v_worldPos : TEXCOORD1;
                 float3 v_colour : TEXCOORD2;
                 float v_t : TEXCOORD3;
+                float v_alpha : TEXCOORD4;
                 float4 fxlab_position : SV_POSITION;
             };
             // a mesh pass: world-space varyings as fxlab/mesh.vert writes them
@@ -3362,6 +3403,7 @@ Shader "fxlab/hair"
                 o.v_worldPos = world.xyz;
                 o.v_colour = (float3)0;
                 o.v_t = (float)0;
+                o.v_alpha = (float)0;
                 return o;
             }
 
@@ -3384,6 +3426,7 @@ Shader "fxlab/hair"
             static float3 v_colour;
             static float v_t;
             static float4 fragColor;
+            static float v_alpha;
 
             struct SPIRV_Cross_Input
             {
@@ -3391,6 +3434,7 @@ Shader "fxlab/hair"
                 float3 v_worldPos : TEXCOORD1;
                 float3 v_colour : TEXCOORD2;
                 float v_t : TEXCOORD3;
+                float v_alpha : TEXCOORD4;
             };
 
             struct SPIRV_Cross_Output
@@ -3514,7 +3558,7 @@ Shader "fxlab/hair"
                     float3 param_2 = L;
                     float3 param_3 = V;
                     float3 param_4 = base;
-                    fragColor = float4((base * ambient) + ((marschner(param_1, param_2, param_3, param_4) * light) * marschnerGain), 1.0f);
+                    fragColor = float4((base * ambient) + ((marschner(param_1, param_2, param_3, param_4) * light) * marschnerGain), v_alpha);
                     return;
                 }
                 float3 param_5 = T;
@@ -3524,7 +3568,7 @@ Shader "fxlab/hair"
                 float param_9 = hairKs;
                 float param_10 = hairShine;
                 float2 kk = kajiyaKay(param_5, param_6, param_7, param_8, param_9, param_10);
-                fragColor = float4((base * (ambient.xxx + (light * kk.x))) + (light * kk.y), 1.0f);
+                fragColor = float4((base * (ambient.xxx + (light * kk.x))) + (light * kk.y), v_alpha);
             }
 
             SPIRV_Cross_Output fxlab_frag(SPIRV_Cross_Input stage_input)
@@ -3533,6 +3577,7 @@ Shader "fxlab/hair"
                 v_worldPos = stage_input.v_worldPos;
                 v_colour = stage_input.v_colour;
                 v_t = stage_input.v_t;
+                v_alpha = stage_input.v_alpha;
                 frag_main();
                 SPIRV_Cross_Output stage_output;
                 stage_output.fragColor = fragColor;

@@ -23,7 +23,7 @@ Shader "fxlab/indirect"
         shadowAmount ("Soft shadow strength", Range(0.0, 1.0)) = 1.0
         [Header(Parameters)]
         [HideInInspector] diffuseMap ("Diffuse Map", 2D) = "white" {}  // the "main diffuse texture" (bound by the graph): tileable noise
-        [HideInInspector] u_source ("Source", Cube) = "" {}  // bound by the graph
+        [HideInInspector] u_source ("Source", Cube) = "" {}  // bound by the graph: the full-size radiance cube
         [HideInInspector] u_irradiance ("Irradiance", Cube) = "" {}  // bound by the graph: the blurred cube
         [Header(Room)]
         textureAmount ("Texture Amount", Range(0.0, 1.0)) = 0.35  // How much the diffuse texture darkens
@@ -219,12 +219,20 @@ Shader "fxlab/indirect"
                 return toolboxColor;
             }
 
-            float3 surfaceAlbedo(int mesh, float3 N, float2 uv, float bias)
+            float3 texturedAlbedo(float3 color, float2 uv, float bias)
             {
                 float tex = diffuseMap.SampleBias(sampler_diffuseMap, uv * textureTiles, bias).x;
+                return color * lerp(1.0f, tex, textureAmount);
+            }
+
+            float3 surfaceAlbedo(int mesh, float3 N, float2 uv, float bias)
+            {
                 int param = mesh;
                 float3 param_1 = N;
-                return meshColor(param, param_1) * lerp(1.0f, tex, textureAmount);
+                float3 param_2 = meshColor(param, param_1);
+                float2 param_3 = uv;
+                float param_4 = bias;
+                return texturedAlbedo(param_2, param_3, param_4);
             }
 
             float3 light0()
@@ -388,6 +396,183 @@ Shader "fxlab/indirect"
         }
         Pass
         {
+            Name "downsample"
+            Tags { "LightMode" = "fxlab_downsample" }
+            Cull Off
+            ZTest Always
+            ZWrite Off
+            HLSLPROGRAM
+            #pragma vertex fxlab_vert
+            #pragma fragment fxlab_frag
+            #pragma target 3.5
+            #include "Packages/com.unity.render-pipelines.universal/ShaderLibrary/Core.hlsl"
+            CBUFFER_START(UnityPerMaterial)
+                float3 light0Pos;
+                float3 light0Color;
+                float light0Intensity;
+                float3 light1Pos;
+                float3 light1Color;
+                float light1Intensity;
+                float3 carriedPos;
+                float3 carriedColor;
+                float carriedIntensity;
+                float lightRange;
+                float textureAmount;
+                float textureTiles;
+                float3 floorColor;
+                float3 ceilingColor;
+                float3 wallLeftColor;
+                float3 wallRightColor;
+                float3 wallBackColor;
+                float3 wallFrontColor;
+                float3 shelfColor;
+                float3 tableColor;
+                float3 toolboxColor;
+                float3 cubeCentre;
+                float mipBias;
+                float attNear;
+                float attFarDistance;
+                float attFar;
+                float radianceGain;
+                float blurHalfAngle;
+                int blurTaps;
+                float blurSigma;
+                float exposure;
+                float3 roomAmbient;
+                float shadowAmount;
+                int roomView;
+                float lookupScale;
+                float characterHeight;
+                float directAmount;
+                float indirectAmount;
+                float envShadowFloor;
+                float3 diffuseColor;
+                float3 specColor;
+                float specExponent;
+                int characterView;
+                float lampRadius;
+            CBUFFER_END
+
+            struct fxlab_Attributes
+            {
+                float4 vertex : POSITION;
+                float3 normal : NORMAL;
+                float4 tangent : TANGENT;
+                float2 uv : TEXCOORD0;
+            };
+            struct fxlab_Varyings
+            {
+                float4 fxlab_position : SV_POSITION;
+            };
+            // a full-screen pass: Graphics.Blit / Blitter draw a quad whose uv is fxlab v_uv
+            fxlab_Varyings fxlab_vert(fxlab_Attributes v)
+            {
+                fxlab_Varyings o;
+                float4 world = mul(unity_ObjectToWorld, float4(v.vertex.xyz, 1.0));
+                o.fxlab_position = mul(UNITY_MATRIX_VP, world);
+                return o;
+            }
+
+            TextureCube<float4> u_source;
+            SamplerState sampler_u_source;
+            #define u_texelSize ((1.0 / _ScreenParams.xy))
+            uniform int u_face;
+
+            static float4 gl_FragCoord;
+            static float4 fragColor;
+
+            struct SPIRV_Cross_Input
+            {
+                float4 gl_FragCoord : SV_Position;
+            };
+
+            struct SPIRV_Cross_Output
+            {
+                float4 fragColor : SV_Target0;
+            };
+
+            uint2 spvTextureSize(TextureCube<float4> Tex, uint Level, out uint Param)
+            {
+                uint2 ret;
+                Tex.GetDimensions(Level, ret.x, ret.y, Param);
+                return ret;
+            }
+
+            float3 cubeFaceDirection(int face, float2 st)
+            {
+                float2 c = (st * 2.0f) - 1.0f.xx;
+                if (face == 0)
+                {
+                    return float3(1.0f, -c.y, -c.x);
+                }
+                if (face == 1)
+                {
+                    return float3(-1.0f, -c.y, c.x);
+                }
+                if (face == 2)
+                {
+                    return float3(c.x, 1.0f, c.y);
+                }
+                if (face == 3)
+                {
+                    return float3(c.x, -1.0f, -c.y);
+                }
+                if (face == 4)
+                {
+                    return float3(c.x, -c.y, 1.0f);
+                }
+                return float3(-c.x, -c.y, -1.0f);
+            }
+
+            void frag_main()
+            {
+                uint _107_dummy_parameter;
+                float big = float(int2(spvTextureSize(u_source, uint(0), _107_dummy_parameter)).x);
+                int f = max(int((big * u_texelSize.x) + 0.5f), 1);
+                float2 corner = floor(gl_FragCoord.xy) * float(f);
+                float4 sum = 0.0f.xxxx;
+                if ((f % 2) == 0)
+                {
+                    int h = f / 2;
+                    for (int j = 0; j < h; j++)
+                    {
+                        for (int i = 0; i < h; i++)
+                        {
+                            int param = u_face;
+                            float2 param_1 = (corner + float2(float((2 * i) + 1), float((2 * j) + 1))) / big.xx;
+                            sum += u_source.Sample(sampler_u_source, cubeFaceDirection(param, param_1));
+                        }
+                    }
+                    fragColor = sum / float(h * h).xxxx;
+                }
+                else
+                {
+                    for (int j_1 = 0; j_1 < f; j_1++)
+                    {
+                        for (int i_1 = 0; i_1 < f; i_1++)
+                        {
+                            int param_2 = u_face;
+                            float2 param_3 = ((corner + float2(float(i_1), float(j_1))) + 0.5f.xx) / big.xx;
+                            sum += u_source.Sample(sampler_u_source, cubeFaceDirection(param_2, param_3));
+                        }
+                    }
+                    fragColor = sum / float(f * f).xxxx;
+                }
+            }
+
+            SPIRV_Cross_Output fxlab_frag(SPIRV_Cross_Input stage_input)
+            {
+                gl_FragCoord = stage_input.gl_FragCoord;
+                gl_FragCoord.w = 1.0 / gl_FragCoord.w;
+                frag_main();
+                SPIRV_Cross_Output stage_output;
+                stage_output.fragColor = fragColor;
+                return stage_output;
+            }
+            ENDHLSL
+        }
+        Pass
+        {
             Name "blur_x"
             Tags { "LightMode" = "fxlab_blur_x" }
             Cull Off
@@ -509,20 +694,6 @@ Shader "fxlab/indirect"
                 return float3(-c.x, -c.y, -1.0f);
             }
 
-            float blurAngle(int k, int n, float halfAngle)
-            {
-                float _156;
-                if (n > 1)
-                {
-                    _156 = halfAngle * (((2.0f * float(k)) / float(n - 1)) - 1.0f);
-                }
-                else
-                {
-                    _156 = 0.0f;
-                }
-                return _156;
-            }
-
             float blurWeight(float phi, float sigma)
             {
                 float x = phi / sigma;
@@ -535,26 +706,64 @@ Shader "fxlab/indirect"
                 return ((d * c) + (cross(a, d) * sin(phi))) + ((a * dot(a, d)) * (1.0f - c));
             }
 
-            float4 cylinderBlur(TextureCube<float4> src, SamplerState sampler_src, float3 d, float3 axis, float halfAngle, int taps, float sigmaFraction)
+            float4 cylinderBlurMerged(TextureCube<float4> src, SamplerState sampler_src, float3 d, float3 axis, float halfAngle, int taps, float sigmaFraction)
             {
                 int n = max(taps, 1);
                 float sigma = max(sigmaFraction * halfAngle, 9.9999997473787516355514526367188e-05f);
+                float _172;
+                if (n > 1)
+                {
+                    _172 = (2.0f * halfAngle) / float(n - 1);
+                }
+                else
+                {
+                    _172 = 0.0f;
+                }
+                float _step = _172;
+                bool odd = (n % 2) == 1;
+                int side = n / 2;
+                float _194;
+                if (odd)
+                {
+                    _194 = _step;
+                }
+                else
+                {
+                    _194 = 0.5f * _step;
+                }
+                float first = _194;
                 float4 sum = 0.0f.xxxx;
                 float total = 0.0f;
-                for (int k = 0; k < n; k++)
+                if (odd)
                 {
-                    int param = k;
-                    int param_1 = n;
-                    float param_2 = halfAngle;
-                    float phi = blurAngle(param, param_1, param_2);
-                    float param_3 = phi;
-                    float param_4 = sigma;
-                    float w = blurWeight(param_3, param_4);
-                    float3 param_5 = d;
-                    float3 param_6 = axis;
-                    float param_7 = phi;
-                    sum += (src.Sample(sampler_src, rotateAround(param_5, param_6, param_7)) * w);
-                    total += w;
+                    sum = src.Sample(sampler_src, d);
+                    total = 1.0f;
+                }
+                for (int j = 0; j < side; j += 2)
+                {
+                    float a = first + (float(j) * _step);
+                    float param = a;
+                    float param_1 = sigma;
+                    float wa = blurWeight(param, param_1);
+                    float phi = a;
+                    float w = wa;
+                    if ((j + 1) < side)
+                    {
+                        float b = a + _step;
+                        float param_2 = b;
+                        float param_3 = sigma;
+                        float wb = blurWeight(param_2, param_3);
+                        w = wa + wb;
+                        phi = ((wa * a) + (wb * b)) / w;
+                    }
+                    float3 param_4 = d;
+                    float3 param_5 = axis;
+                    float param_6 = phi;
+                    float3 param_7 = d;
+                    float3 param_8 = axis;
+                    float param_9 = -phi;
+                    sum += ((src.Sample(sampler_src, rotateAround(param_4, param_5, param_6)) + src.Sample(sampler_src, rotateAround(param_7, param_8, param_9))) * w);
+                    total += (2.0f * w);
                 }
                 return sum / total.xxxx;
             }
@@ -570,7 +779,7 @@ Shader "fxlab/indirect"
                 float param_4 = radians(blurHalfAngle);
                 int param_5 = blurTaps;
                 float param_6 = blurSigma;
-                fragColor = cylinderBlur(u_source, sampler_u_source, param_2, param_3, param_4, param_5, param_6);
+                fragColor = cylinderBlurMerged(u_source, sampler_u_source, param_2, param_3, param_4, param_5, param_6);
             }
 
             SPIRV_Cross_Output fxlab_frag(SPIRV_Cross_Input stage_input)
@@ -707,20 +916,6 @@ Shader "fxlab/indirect"
                 return float3(-c.x, -c.y, -1.0f);
             }
 
-            float blurAngle(int k, int n, float halfAngle)
-            {
-                float _156;
-                if (n > 1)
-                {
-                    _156 = halfAngle * (((2.0f * float(k)) / float(n - 1)) - 1.0f);
-                }
-                else
-                {
-                    _156 = 0.0f;
-                }
-                return _156;
-            }
-
             float blurWeight(float phi, float sigma)
             {
                 float x = phi / sigma;
@@ -733,26 +928,64 @@ Shader "fxlab/indirect"
                 return ((d * c) + (cross(a, d) * sin(phi))) + ((a * dot(a, d)) * (1.0f - c));
             }
 
-            float4 cylinderBlur(TextureCube<float4> src, SamplerState sampler_src, float3 d, float3 axis, float halfAngle, int taps, float sigmaFraction)
+            float4 cylinderBlurMerged(TextureCube<float4> src, SamplerState sampler_src, float3 d, float3 axis, float halfAngle, int taps, float sigmaFraction)
             {
                 int n = max(taps, 1);
                 float sigma = max(sigmaFraction * halfAngle, 9.9999997473787516355514526367188e-05f);
+                float _172;
+                if (n > 1)
+                {
+                    _172 = (2.0f * halfAngle) / float(n - 1);
+                }
+                else
+                {
+                    _172 = 0.0f;
+                }
+                float _step = _172;
+                bool odd = (n % 2) == 1;
+                int side = n / 2;
+                float _194;
+                if (odd)
+                {
+                    _194 = _step;
+                }
+                else
+                {
+                    _194 = 0.5f * _step;
+                }
+                float first = _194;
                 float4 sum = 0.0f.xxxx;
                 float total = 0.0f;
-                for (int k = 0; k < n; k++)
+                if (odd)
                 {
-                    int param = k;
-                    int param_1 = n;
-                    float param_2 = halfAngle;
-                    float phi = blurAngle(param, param_1, param_2);
-                    float param_3 = phi;
-                    float param_4 = sigma;
-                    float w = blurWeight(param_3, param_4);
-                    float3 param_5 = d;
-                    float3 param_6 = axis;
-                    float param_7 = phi;
-                    sum += (src.Sample(sampler_src, rotateAround(param_5, param_6, param_7)) * w);
-                    total += w;
+                    sum = src.Sample(sampler_src, d);
+                    total = 1.0f;
+                }
+                for (int j = 0; j < side; j += 2)
+                {
+                    float a = first + (float(j) * _step);
+                    float param = a;
+                    float param_1 = sigma;
+                    float wa = blurWeight(param, param_1);
+                    float phi = a;
+                    float w = wa;
+                    if ((j + 1) < side)
+                    {
+                        float b = a + _step;
+                        float param_2 = b;
+                        float param_3 = sigma;
+                        float wb = blurWeight(param_2, param_3);
+                        w = wa + wb;
+                        phi = ((wa * a) + (wb * b)) / w;
+                    }
+                    float3 param_4 = d;
+                    float3 param_5 = axis;
+                    float param_6 = phi;
+                    float3 param_7 = d;
+                    float3 param_8 = axis;
+                    float param_9 = -phi;
+                    sum += ((src.Sample(sampler_src, rotateAround(param_4, param_5, param_6)) + src.Sample(sampler_src, rotateAround(param_7, param_8, param_9))) * w);
+                    total += (2.0f * w);
                 }
                 return sum / total.xxxx;
             }
@@ -768,7 +1001,7 @@ Shader "fxlab/indirect"
                 float param_4 = radians(blurHalfAngle);
                 int param_5 = blurTaps;
                 float param_6 = blurSigma;
-                fragColor = cylinderBlur(u_source, sampler_u_source, param_2, param_3, param_4, param_5, param_6);
+                fragColor = cylinderBlurMerged(u_source, sampler_u_source, param_2, param_3, param_4, param_5, param_6);
             }
 
             SPIRV_Cross_Output fxlab_frag(SPIRV_Cross_Input stage_input)
@@ -905,20 +1138,6 @@ Shader "fxlab/indirect"
                 return float3(-c.x, -c.y, -1.0f);
             }
 
-            float blurAngle(int k, int n, float halfAngle)
-            {
-                float _156;
-                if (n > 1)
-                {
-                    _156 = halfAngle * (((2.0f * float(k)) / float(n - 1)) - 1.0f);
-                }
-                else
-                {
-                    _156 = 0.0f;
-                }
-                return _156;
-            }
-
             float blurWeight(float phi, float sigma)
             {
                 float x = phi / sigma;
@@ -931,26 +1150,64 @@ Shader "fxlab/indirect"
                 return ((d * c) + (cross(a, d) * sin(phi))) + ((a * dot(a, d)) * (1.0f - c));
             }
 
-            float4 cylinderBlur(TextureCube<float4> src, SamplerState sampler_src, float3 d, float3 axis, float halfAngle, int taps, float sigmaFraction)
+            float4 cylinderBlurMerged(TextureCube<float4> src, SamplerState sampler_src, float3 d, float3 axis, float halfAngle, int taps, float sigmaFraction)
             {
                 int n = max(taps, 1);
                 float sigma = max(sigmaFraction * halfAngle, 9.9999997473787516355514526367188e-05f);
+                float _172;
+                if (n > 1)
+                {
+                    _172 = (2.0f * halfAngle) / float(n - 1);
+                }
+                else
+                {
+                    _172 = 0.0f;
+                }
+                float _step = _172;
+                bool odd = (n % 2) == 1;
+                int side = n / 2;
+                float _194;
+                if (odd)
+                {
+                    _194 = _step;
+                }
+                else
+                {
+                    _194 = 0.5f * _step;
+                }
+                float first = _194;
                 float4 sum = 0.0f.xxxx;
                 float total = 0.0f;
-                for (int k = 0; k < n; k++)
+                if (odd)
                 {
-                    int param = k;
-                    int param_1 = n;
-                    float param_2 = halfAngle;
-                    float phi = blurAngle(param, param_1, param_2);
-                    float param_3 = phi;
-                    float param_4 = sigma;
-                    float w = blurWeight(param_3, param_4);
-                    float3 param_5 = d;
-                    float3 param_6 = axis;
-                    float param_7 = phi;
-                    sum += (src.Sample(sampler_src, rotateAround(param_5, param_6, param_7)) * w);
-                    total += w;
+                    sum = src.Sample(sampler_src, d);
+                    total = 1.0f;
+                }
+                for (int j = 0; j < side; j += 2)
+                {
+                    float a = first + (float(j) * _step);
+                    float param = a;
+                    float param_1 = sigma;
+                    float wa = blurWeight(param, param_1);
+                    float phi = a;
+                    float w = wa;
+                    if ((j + 1) < side)
+                    {
+                        float b = a + _step;
+                        float param_2 = b;
+                        float param_3 = sigma;
+                        float wb = blurWeight(param_2, param_3);
+                        w = wa + wb;
+                        phi = ((wa * a) + (wb * b)) / w;
+                    }
+                    float3 param_4 = d;
+                    float3 param_5 = axis;
+                    float param_6 = phi;
+                    float3 param_7 = d;
+                    float3 param_8 = axis;
+                    float param_9 = -phi;
+                    sum += ((src.Sample(sampler_src, rotateAround(param_4, param_5, param_6)) + src.Sample(sampler_src, rotateAround(param_7, param_8, param_9))) * w);
+                    total += (2.0f * w);
                 }
                 return sum / total.xxxx;
             }
@@ -966,7 +1223,7 @@ Shader "fxlab/indirect"
                 float param_4 = radians(blurHalfAngle);
                 int param_5 = blurTaps;
                 float param_6 = blurSigma;
-                fragColor = cylinderBlur(u_source, sampler_u_source, param_2, param_3, param_4, param_5, param_6);
+                fragColor = cylinderBlurMerged(u_source, sampler_u_source, param_2, param_3, param_4, param_5, param_6);
             }
 
             SPIRV_Cross_Output fxlab_frag(SPIRV_Cross_Input stage_input)
@@ -1051,6 +1308,7 @@ Shader "fxlab/indirect"
                 float3 v_worldPos : TEXCOORD0;
                 float3 v_normal : TEXCOORD1;
                 float2 v_uv : TEXCOORD2;
+                float3 v_color : TEXCOORD3;
                 float4 fxlab_position : SV_POSITION;
             };
             // a mesh pass: world-space varyings as fxlab/mesh.vert writes them
@@ -1062,16 +1320,17 @@ Shader "fxlab/indirect"
                 o.v_worldPos = world.xyz;
                 o.v_normal = normalize(mul(v.normal, (float3x3)unity_WorldToObject));
                 o.v_uv = v.uv;
+                o.v_color = (float3)0;
                 return o;
             }
 
             Texture2D<float4> diffuseMap;
             SamplerState sampler_diffuseMap;
-            uniform int u_meshIndex;
             TextureCube<float4> u_irradiance;
             SamplerState sampler_u_irradiance;
 
             static float3 v_normal;
+            static float3 v_color;
             static float2 v_uv;
             static float3 v_worldPos;
             static float4 fragColor;
@@ -1081,6 +1340,7 @@ Shader "fxlab/indirect"
                 float3 v_worldPos : TEXCOORD0;
                 float3 v_normal : TEXCOORD1;
                 float2 v_uv : TEXCOORD2;
+                nointerpolation float3 v_color : TEXCOORD3;
             };
 
             struct SPIRV_Cross_Output
@@ -1088,55 +1348,10 @@ Shader "fxlab/indirect"
                 float4 fragColor : SV_Target0;
             };
 
-            float3 roomColor(float3 N)
-            {
-                if (N.y > 0.5f)
-                {
-                    return floorColor;
-                }
-                if (N.y < (-0.5f))
-                {
-                    return ceilingColor;
-                }
-                if (N.x > 0.5f)
-                {
-                    return wallLeftColor;
-                }
-                if (N.x < (-0.5f))
-                {
-                    return wallRightColor;
-                }
-                if (N.z > 0.5f)
-                {
-                    return wallBackColor;
-                }
-                return wallFrontColor;
-            }
-
-            float3 meshColor(int mesh, float3 N)
-            {
-                if (mesh == 0)
-                {
-                    float3 param = N;
-                    return roomColor(param);
-                }
-                if (mesh == 1)
-                {
-                    return shelfColor;
-                }
-                if (mesh == 2)
-                {
-                    return tableColor;
-                }
-                return toolboxColor;
-            }
-
-            float3 surfaceAlbedo(int mesh, float3 N, float2 uv, float bias)
+            float3 texturedAlbedo(float3 color, float2 uv, float bias)
             {
                 float tex = diffuseMap.SampleBias(sampler_diffuseMap, uv * textureTiles, bias).x;
-                int param = mesh;
-                float3 param_1 = N;
-                return meshColor(param, param_1) * lerp(1.0f, tex, textureAmount);
+                return color * lerp(1.0f, tex, textureAmount);
             }
 
             float softShadow(TextureCube<float4> irradiance, SamplerState sampler_irradiance, float3 P, float3 lightPos)
@@ -1188,43 +1403,47 @@ Shader "fxlab/indirect"
             void frag_main()
             {
                 float3 N = normalize(v_normal);
-                int param = u_meshIndex;
-                float3 param_1 = N;
-                float2 param_2 = v_uv;
-                float param_3 = 0.0f;
-                float3 albedo = surfaceAlbedo(param, param_1, param_2, param_3);
-                float3 param_4 = v_worldPos;
-                float3 param_5 = carriedPos;
-                float shadow = lerp(1.0f, softShadow(u_irradiance, sampler_u_irradiance, param_4, param_5), shadowAmount);
-                float3 param_6 = v_worldPos;
-                float3 param_7 = N;
-                float3 param_8 = carriedPos;
-                float3 param_9 = carried();
-                float3 param_10 = v_worldPos;
-                float3 param_11 = N;
-                float3 light = (roomAmbient + roomLightsDiffuse(param_6, param_7)) + (pointDiffuse(param_8, param_9, param_10, param_11) * shadow);
-                if (roomView == 1)
+                float3 param = v_color;
+                float2 param_1 = v_uv;
+                float param_2 = 0.0f;
+                float3 albedo = texturedAlbedo(param, param_1, param_2);
+                float3 param_3 = v_worldPos;
+                float3 param_4 = carriedPos;
+                float shadow = lerp(1.0f, softShadow(u_irradiance, sampler_u_irradiance, param_3, param_4), shadowAmount);
+                float3 param_5 = v_worldPos;
+                float3 param_6 = N;
+                float3 param_7 = carriedPos;
+                float3 param_8 = carried();
+                float3 param_9 = v_worldPos;
+                float3 param_10 = N;
+                float3 light = (roomAmbient + roomLightsDiffuse(param_5, param_6)) + (pointDiffuse(param_7, param_8, param_9, param_10) * shadow);
+                float3 _266;
+                if (roomView == 2)
                 {
-                    fragColor = float4(shadow.xxx, 1.0f);
+                    _266 = albedo;
                 }
                 else
                 {
-                    if (roomView == 2)
-                    {
-                        float3 param_12 = albedo;
-                        fragColor = toDisplay(param_12);
-                    }
-                    else
-                    {
-                        float3 param_13 = albedo * light;
-                        fragColor = toDisplay(param_13);
-                    }
+                    _266 = albedo * light;
                 }
+                float3 shown = _266;
+                float4 _281;
+                if (roomView == 1)
+                {
+                    _281 = float4(shadow.xxx, 1.0f);
+                }
+                else
+                {
+                    float3 param_11 = shown;
+                    _281 = toDisplay(param_11);
+                }
+                fragColor = _281;
             }
 
             SPIRV_Cross_Output fxlab_frag(SPIRV_Cross_Input stage_input)
             {
                 v_normal = stage_input.v_normal;
+                v_color = stage_input.v_color;
                 v_uv = stage_input.v_uv;
                 v_worldPos = stage_input.v_worldPos;
                 frag_main();
@@ -1815,12 +2034,20 @@ Shader "fxlab/indirect"
                 return toolboxColor;
             }
 
-            float3 surfaceAlbedo(int mesh, float3 N, float2 uv, float bias)
+            float3 texturedAlbedo(float3 color, float2 uv, float bias)
             {
                 float tex = diffuseMap.SampleBias(sampler_diffuseMap, uv * textureTiles, bias).x;
+                return color * lerp(1.0f, tex, textureAmount);
+            }
+
+            float3 surfaceAlbedo(int mesh, float3 N, float2 uv, float bias)
+            {
                 int param = mesh;
                 float3 param_1 = N;
-                return meshColor(param, param_1) * lerp(1.0f, tex, textureAmount);
+                float3 param_2 = meshColor(param, param_1);
+                float2 param_3 = uv;
+                float param_4 = bias;
+                return texturedAlbedo(param_2, param_3, param_4);
             }
 
             float3 light0()
@@ -1984,6 +2211,183 @@ Shader "fxlab/indirect"
         }
         Pass
         {
+            Name "downsample"
+            Tags { "LightMode" = "fxlab_downsample" }
+            Cull Off
+            ZTest Always
+            ZWrite Off
+            HLSLPROGRAM
+            #pragma vertex fxlab_vert
+            #pragma fragment fxlab_frag
+            #pragma target 3.5
+            #include "UnityCG.cginc"
+            CBUFFER_START(UnityPerMaterial)
+                float3 light0Pos;
+                float3 light0Color;
+                float light0Intensity;
+                float3 light1Pos;
+                float3 light1Color;
+                float light1Intensity;
+                float3 carriedPos;
+                float3 carriedColor;
+                float carriedIntensity;
+                float lightRange;
+                float textureAmount;
+                float textureTiles;
+                float3 floorColor;
+                float3 ceilingColor;
+                float3 wallLeftColor;
+                float3 wallRightColor;
+                float3 wallBackColor;
+                float3 wallFrontColor;
+                float3 shelfColor;
+                float3 tableColor;
+                float3 toolboxColor;
+                float3 cubeCentre;
+                float mipBias;
+                float attNear;
+                float attFarDistance;
+                float attFar;
+                float radianceGain;
+                float blurHalfAngle;
+                int blurTaps;
+                float blurSigma;
+                float exposure;
+                float3 roomAmbient;
+                float shadowAmount;
+                int roomView;
+                float lookupScale;
+                float characterHeight;
+                float directAmount;
+                float indirectAmount;
+                float envShadowFloor;
+                float3 diffuseColor;
+                float3 specColor;
+                float specExponent;
+                int characterView;
+                float lampRadius;
+            CBUFFER_END
+
+            struct fxlab_Attributes
+            {
+                float4 vertex : POSITION;
+                float3 normal : NORMAL;
+                float4 tangent : TANGENT;
+                float2 uv : TEXCOORD0;
+            };
+            struct fxlab_Varyings
+            {
+                float4 fxlab_position : SV_POSITION;
+            };
+            // a full-screen pass: Graphics.Blit / Blitter draw a quad whose uv is fxlab v_uv
+            fxlab_Varyings fxlab_vert(fxlab_Attributes v)
+            {
+                fxlab_Varyings o;
+                float4 world = mul(unity_ObjectToWorld, float4(v.vertex.xyz, 1.0));
+                o.fxlab_position = mul(UNITY_MATRIX_VP, world);
+                return o;
+            }
+
+            TextureCube<float4> u_source;
+            SamplerState sampler_u_source;
+            #define u_texelSize ((1.0 / _ScreenParams.xy))
+            uniform int u_face;
+
+            static float4 gl_FragCoord;
+            static float4 fragColor;
+
+            struct SPIRV_Cross_Input
+            {
+                float4 gl_FragCoord : SV_Position;
+            };
+
+            struct SPIRV_Cross_Output
+            {
+                float4 fragColor : SV_Target0;
+            };
+
+            uint2 spvTextureSize(TextureCube<float4> Tex, uint Level, out uint Param)
+            {
+                uint2 ret;
+                Tex.GetDimensions(Level, ret.x, ret.y, Param);
+                return ret;
+            }
+
+            float3 cubeFaceDirection(int face, float2 st)
+            {
+                float2 c = (st * 2.0f) - 1.0f.xx;
+                if (face == 0)
+                {
+                    return float3(1.0f, -c.y, -c.x);
+                }
+                if (face == 1)
+                {
+                    return float3(-1.0f, -c.y, c.x);
+                }
+                if (face == 2)
+                {
+                    return float3(c.x, 1.0f, c.y);
+                }
+                if (face == 3)
+                {
+                    return float3(c.x, -1.0f, -c.y);
+                }
+                if (face == 4)
+                {
+                    return float3(c.x, -c.y, 1.0f);
+                }
+                return float3(-c.x, -c.y, -1.0f);
+            }
+
+            void frag_main()
+            {
+                uint _107_dummy_parameter;
+                float big = float(int2(spvTextureSize(u_source, uint(0), _107_dummy_parameter)).x);
+                int f = max(int((big * u_texelSize.x) + 0.5f), 1);
+                float2 corner = floor(gl_FragCoord.xy) * float(f);
+                float4 sum = 0.0f.xxxx;
+                if ((f % 2) == 0)
+                {
+                    int h = f / 2;
+                    for (int j = 0; j < h; j++)
+                    {
+                        for (int i = 0; i < h; i++)
+                        {
+                            int param = u_face;
+                            float2 param_1 = (corner + float2(float((2 * i) + 1), float((2 * j) + 1))) / big.xx;
+                            sum += u_source.Sample(sampler_u_source, cubeFaceDirection(param, param_1));
+                        }
+                    }
+                    fragColor = sum / float(h * h).xxxx;
+                }
+                else
+                {
+                    for (int j_1 = 0; j_1 < f; j_1++)
+                    {
+                        for (int i_1 = 0; i_1 < f; i_1++)
+                        {
+                            int param_2 = u_face;
+                            float2 param_3 = ((corner + float2(float(i_1), float(j_1))) + 0.5f.xx) / big.xx;
+                            sum += u_source.Sample(sampler_u_source, cubeFaceDirection(param_2, param_3));
+                        }
+                    }
+                    fragColor = sum / float(f * f).xxxx;
+                }
+            }
+
+            SPIRV_Cross_Output fxlab_frag(SPIRV_Cross_Input stage_input)
+            {
+                gl_FragCoord = stage_input.gl_FragCoord;
+                gl_FragCoord.w = 1.0 / gl_FragCoord.w;
+                frag_main();
+                SPIRV_Cross_Output stage_output;
+                stage_output.fragColor = fragColor;
+                return stage_output;
+            }
+            ENDHLSL
+        }
+        Pass
+        {
             Name "blur_x"
             Tags { "LightMode" = "fxlab_blur_x" }
             Cull Off
@@ -2105,20 +2509,6 @@ Shader "fxlab/indirect"
                 return float3(-c.x, -c.y, -1.0f);
             }
 
-            float blurAngle(int k, int n, float halfAngle)
-            {
-                float _156;
-                if (n > 1)
-                {
-                    _156 = halfAngle * (((2.0f * float(k)) / float(n - 1)) - 1.0f);
-                }
-                else
-                {
-                    _156 = 0.0f;
-                }
-                return _156;
-            }
-
             float blurWeight(float phi, float sigma)
             {
                 float x = phi / sigma;
@@ -2131,26 +2521,64 @@ Shader "fxlab/indirect"
                 return ((d * c) + (cross(a, d) * sin(phi))) + ((a * dot(a, d)) * (1.0f - c));
             }
 
-            float4 cylinderBlur(TextureCube<float4> src, SamplerState sampler_src, float3 d, float3 axis, float halfAngle, int taps, float sigmaFraction)
+            float4 cylinderBlurMerged(TextureCube<float4> src, SamplerState sampler_src, float3 d, float3 axis, float halfAngle, int taps, float sigmaFraction)
             {
                 int n = max(taps, 1);
                 float sigma = max(sigmaFraction * halfAngle, 9.9999997473787516355514526367188e-05f);
+                float _172;
+                if (n > 1)
+                {
+                    _172 = (2.0f * halfAngle) / float(n - 1);
+                }
+                else
+                {
+                    _172 = 0.0f;
+                }
+                float _step = _172;
+                bool odd = (n % 2) == 1;
+                int side = n / 2;
+                float _194;
+                if (odd)
+                {
+                    _194 = _step;
+                }
+                else
+                {
+                    _194 = 0.5f * _step;
+                }
+                float first = _194;
                 float4 sum = 0.0f.xxxx;
                 float total = 0.0f;
-                for (int k = 0; k < n; k++)
+                if (odd)
                 {
-                    int param = k;
-                    int param_1 = n;
-                    float param_2 = halfAngle;
-                    float phi = blurAngle(param, param_1, param_2);
-                    float param_3 = phi;
-                    float param_4 = sigma;
-                    float w = blurWeight(param_3, param_4);
-                    float3 param_5 = d;
-                    float3 param_6 = axis;
-                    float param_7 = phi;
-                    sum += (src.Sample(sampler_src, rotateAround(param_5, param_6, param_7)) * w);
-                    total += w;
+                    sum = src.Sample(sampler_src, d);
+                    total = 1.0f;
+                }
+                for (int j = 0; j < side; j += 2)
+                {
+                    float a = first + (float(j) * _step);
+                    float param = a;
+                    float param_1 = sigma;
+                    float wa = blurWeight(param, param_1);
+                    float phi = a;
+                    float w = wa;
+                    if ((j + 1) < side)
+                    {
+                        float b = a + _step;
+                        float param_2 = b;
+                        float param_3 = sigma;
+                        float wb = blurWeight(param_2, param_3);
+                        w = wa + wb;
+                        phi = ((wa * a) + (wb * b)) / w;
+                    }
+                    float3 param_4 = d;
+                    float3 param_5 = axis;
+                    float param_6 = phi;
+                    float3 param_7 = d;
+                    float3 param_8 = axis;
+                    float param_9 = -phi;
+                    sum += ((src.Sample(sampler_src, rotateAround(param_4, param_5, param_6)) + src.Sample(sampler_src, rotateAround(param_7, param_8, param_9))) * w);
+                    total += (2.0f * w);
                 }
                 return sum / total.xxxx;
             }
@@ -2166,7 +2594,7 @@ Shader "fxlab/indirect"
                 float param_4 = radians(blurHalfAngle);
                 int param_5 = blurTaps;
                 float param_6 = blurSigma;
-                fragColor = cylinderBlur(u_source, sampler_u_source, param_2, param_3, param_4, param_5, param_6);
+                fragColor = cylinderBlurMerged(u_source, sampler_u_source, param_2, param_3, param_4, param_5, param_6);
             }
 
             SPIRV_Cross_Output fxlab_frag(SPIRV_Cross_Input stage_input)
@@ -2303,20 +2731,6 @@ Shader "fxlab/indirect"
                 return float3(-c.x, -c.y, -1.0f);
             }
 
-            float blurAngle(int k, int n, float halfAngle)
-            {
-                float _156;
-                if (n > 1)
-                {
-                    _156 = halfAngle * (((2.0f * float(k)) / float(n - 1)) - 1.0f);
-                }
-                else
-                {
-                    _156 = 0.0f;
-                }
-                return _156;
-            }
-
             float blurWeight(float phi, float sigma)
             {
                 float x = phi / sigma;
@@ -2329,26 +2743,64 @@ Shader "fxlab/indirect"
                 return ((d * c) + (cross(a, d) * sin(phi))) + ((a * dot(a, d)) * (1.0f - c));
             }
 
-            float4 cylinderBlur(TextureCube<float4> src, SamplerState sampler_src, float3 d, float3 axis, float halfAngle, int taps, float sigmaFraction)
+            float4 cylinderBlurMerged(TextureCube<float4> src, SamplerState sampler_src, float3 d, float3 axis, float halfAngle, int taps, float sigmaFraction)
             {
                 int n = max(taps, 1);
                 float sigma = max(sigmaFraction * halfAngle, 9.9999997473787516355514526367188e-05f);
+                float _172;
+                if (n > 1)
+                {
+                    _172 = (2.0f * halfAngle) / float(n - 1);
+                }
+                else
+                {
+                    _172 = 0.0f;
+                }
+                float _step = _172;
+                bool odd = (n % 2) == 1;
+                int side = n / 2;
+                float _194;
+                if (odd)
+                {
+                    _194 = _step;
+                }
+                else
+                {
+                    _194 = 0.5f * _step;
+                }
+                float first = _194;
                 float4 sum = 0.0f.xxxx;
                 float total = 0.0f;
-                for (int k = 0; k < n; k++)
+                if (odd)
                 {
-                    int param = k;
-                    int param_1 = n;
-                    float param_2 = halfAngle;
-                    float phi = blurAngle(param, param_1, param_2);
-                    float param_3 = phi;
-                    float param_4 = sigma;
-                    float w = blurWeight(param_3, param_4);
-                    float3 param_5 = d;
-                    float3 param_6 = axis;
-                    float param_7 = phi;
-                    sum += (src.Sample(sampler_src, rotateAround(param_5, param_6, param_7)) * w);
-                    total += w;
+                    sum = src.Sample(sampler_src, d);
+                    total = 1.0f;
+                }
+                for (int j = 0; j < side; j += 2)
+                {
+                    float a = first + (float(j) * _step);
+                    float param = a;
+                    float param_1 = sigma;
+                    float wa = blurWeight(param, param_1);
+                    float phi = a;
+                    float w = wa;
+                    if ((j + 1) < side)
+                    {
+                        float b = a + _step;
+                        float param_2 = b;
+                        float param_3 = sigma;
+                        float wb = blurWeight(param_2, param_3);
+                        w = wa + wb;
+                        phi = ((wa * a) + (wb * b)) / w;
+                    }
+                    float3 param_4 = d;
+                    float3 param_5 = axis;
+                    float param_6 = phi;
+                    float3 param_7 = d;
+                    float3 param_8 = axis;
+                    float param_9 = -phi;
+                    sum += ((src.Sample(sampler_src, rotateAround(param_4, param_5, param_6)) + src.Sample(sampler_src, rotateAround(param_7, param_8, param_9))) * w);
+                    total += (2.0f * w);
                 }
                 return sum / total.xxxx;
             }
@@ -2364,7 +2816,7 @@ Shader "fxlab/indirect"
                 float param_4 = radians(blurHalfAngle);
                 int param_5 = blurTaps;
                 float param_6 = blurSigma;
-                fragColor = cylinderBlur(u_source, sampler_u_source, param_2, param_3, param_4, param_5, param_6);
+                fragColor = cylinderBlurMerged(u_source, sampler_u_source, param_2, param_3, param_4, param_5, param_6);
             }
 
             SPIRV_Cross_Output fxlab_frag(SPIRV_Cross_Input stage_input)
@@ -2501,20 +2953,6 @@ Shader "fxlab/indirect"
                 return float3(-c.x, -c.y, -1.0f);
             }
 
-            float blurAngle(int k, int n, float halfAngle)
-            {
-                float _156;
-                if (n > 1)
-                {
-                    _156 = halfAngle * (((2.0f * float(k)) / float(n - 1)) - 1.0f);
-                }
-                else
-                {
-                    _156 = 0.0f;
-                }
-                return _156;
-            }
-
             float blurWeight(float phi, float sigma)
             {
                 float x = phi / sigma;
@@ -2527,26 +2965,64 @@ Shader "fxlab/indirect"
                 return ((d * c) + (cross(a, d) * sin(phi))) + ((a * dot(a, d)) * (1.0f - c));
             }
 
-            float4 cylinderBlur(TextureCube<float4> src, SamplerState sampler_src, float3 d, float3 axis, float halfAngle, int taps, float sigmaFraction)
+            float4 cylinderBlurMerged(TextureCube<float4> src, SamplerState sampler_src, float3 d, float3 axis, float halfAngle, int taps, float sigmaFraction)
             {
                 int n = max(taps, 1);
                 float sigma = max(sigmaFraction * halfAngle, 9.9999997473787516355514526367188e-05f);
+                float _172;
+                if (n > 1)
+                {
+                    _172 = (2.0f * halfAngle) / float(n - 1);
+                }
+                else
+                {
+                    _172 = 0.0f;
+                }
+                float _step = _172;
+                bool odd = (n % 2) == 1;
+                int side = n / 2;
+                float _194;
+                if (odd)
+                {
+                    _194 = _step;
+                }
+                else
+                {
+                    _194 = 0.5f * _step;
+                }
+                float first = _194;
                 float4 sum = 0.0f.xxxx;
                 float total = 0.0f;
-                for (int k = 0; k < n; k++)
+                if (odd)
                 {
-                    int param = k;
-                    int param_1 = n;
-                    float param_2 = halfAngle;
-                    float phi = blurAngle(param, param_1, param_2);
-                    float param_3 = phi;
-                    float param_4 = sigma;
-                    float w = blurWeight(param_3, param_4);
-                    float3 param_5 = d;
-                    float3 param_6 = axis;
-                    float param_7 = phi;
-                    sum += (src.Sample(sampler_src, rotateAround(param_5, param_6, param_7)) * w);
-                    total += w;
+                    sum = src.Sample(sampler_src, d);
+                    total = 1.0f;
+                }
+                for (int j = 0; j < side; j += 2)
+                {
+                    float a = first + (float(j) * _step);
+                    float param = a;
+                    float param_1 = sigma;
+                    float wa = blurWeight(param, param_1);
+                    float phi = a;
+                    float w = wa;
+                    if ((j + 1) < side)
+                    {
+                        float b = a + _step;
+                        float param_2 = b;
+                        float param_3 = sigma;
+                        float wb = blurWeight(param_2, param_3);
+                        w = wa + wb;
+                        phi = ((wa * a) + (wb * b)) / w;
+                    }
+                    float3 param_4 = d;
+                    float3 param_5 = axis;
+                    float param_6 = phi;
+                    float3 param_7 = d;
+                    float3 param_8 = axis;
+                    float param_9 = -phi;
+                    sum += ((src.Sample(sampler_src, rotateAround(param_4, param_5, param_6)) + src.Sample(sampler_src, rotateAround(param_7, param_8, param_9))) * w);
+                    total += (2.0f * w);
                 }
                 return sum / total.xxxx;
             }
@@ -2562,7 +3038,7 @@ Shader "fxlab/indirect"
                 float param_4 = radians(blurHalfAngle);
                 int param_5 = blurTaps;
                 float param_6 = blurSigma;
-                fragColor = cylinderBlur(u_source, sampler_u_source, param_2, param_3, param_4, param_5, param_6);
+                fragColor = cylinderBlurMerged(u_source, sampler_u_source, param_2, param_3, param_4, param_5, param_6);
             }
 
             SPIRV_Cross_Output fxlab_frag(SPIRV_Cross_Input stage_input)
@@ -2647,6 +3123,7 @@ Shader "fxlab/indirect"
                 float3 v_worldPos : TEXCOORD0;
                 float3 v_normal : TEXCOORD1;
                 float2 v_uv : TEXCOORD2;
+                float3 v_color : TEXCOORD3;
                 float4 fxlab_position : SV_POSITION;
             };
             // a mesh pass: world-space varyings as fxlab/mesh.vert writes them
@@ -2658,16 +3135,17 @@ Shader "fxlab/indirect"
                 o.v_worldPos = world.xyz;
                 o.v_normal = normalize(mul(v.normal, (float3x3)unity_WorldToObject));
                 o.v_uv = v.uv;
+                o.v_color = (float3)0;
                 return o;
             }
 
             Texture2D<float4> diffuseMap;
             SamplerState sampler_diffuseMap;
-            uniform int u_meshIndex;
             TextureCube<float4> u_irradiance;
             SamplerState sampler_u_irradiance;
 
             static float3 v_normal;
+            static float3 v_color;
             static float2 v_uv;
             static float3 v_worldPos;
             static float4 fragColor;
@@ -2677,6 +3155,7 @@ Shader "fxlab/indirect"
                 float3 v_worldPos : TEXCOORD0;
                 float3 v_normal : TEXCOORD1;
                 float2 v_uv : TEXCOORD2;
+                nointerpolation float3 v_color : TEXCOORD3;
             };
 
             struct SPIRV_Cross_Output
@@ -2684,55 +3163,10 @@ Shader "fxlab/indirect"
                 float4 fragColor : SV_Target0;
             };
 
-            float3 roomColor(float3 N)
-            {
-                if (N.y > 0.5f)
-                {
-                    return floorColor;
-                }
-                if (N.y < (-0.5f))
-                {
-                    return ceilingColor;
-                }
-                if (N.x > 0.5f)
-                {
-                    return wallLeftColor;
-                }
-                if (N.x < (-0.5f))
-                {
-                    return wallRightColor;
-                }
-                if (N.z > 0.5f)
-                {
-                    return wallBackColor;
-                }
-                return wallFrontColor;
-            }
-
-            float3 meshColor(int mesh, float3 N)
-            {
-                if (mesh == 0)
-                {
-                    float3 param = N;
-                    return roomColor(param);
-                }
-                if (mesh == 1)
-                {
-                    return shelfColor;
-                }
-                if (mesh == 2)
-                {
-                    return tableColor;
-                }
-                return toolboxColor;
-            }
-
-            float3 surfaceAlbedo(int mesh, float3 N, float2 uv, float bias)
+            float3 texturedAlbedo(float3 color, float2 uv, float bias)
             {
                 float tex = diffuseMap.SampleBias(sampler_diffuseMap, uv * textureTiles, bias).x;
-                int param = mesh;
-                float3 param_1 = N;
-                return meshColor(param, param_1) * lerp(1.0f, tex, textureAmount);
+                return color * lerp(1.0f, tex, textureAmount);
             }
 
             float softShadow(TextureCube<float4> irradiance, SamplerState sampler_irradiance, float3 P, float3 lightPos)
@@ -2784,43 +3218,47 @@ Shader "fxlab/indirect"
             void frag_main()
             {
                 float3 N = normalize(v_normal);
-                int param = u_meshIndex;
-                float3 param_1 = N;
-                float2 param_2 = v_uv;
-                float param_3 = 0.0f;
-                float3 albedo = surfaceAlbedo(param, param_1, param_2, param_3);
-                float3 param_4 = v_worldPos;
-                float3 param_5 = carriedPos;
-                float shadow = lerp(1.0f, softShadow(u_irradiance, sampler_u_irradiance, param_4, param_5), shadowAmount);
-                float3 param_6 = v_worldPos;
-                float3 param_7 = N;
-                float3 param_8 = carriedPos;
-                float3 param_9 = carried();
-                float3 param_10 = v_worldPos;
-                float3 param_11 = N;
-                float3 light = (roomAmbient + roomLightsDiffuse(param_6, param_7)) + (pointDiffuse(param_8, param_9, param_10, param_11) * shadow);
-                if (roomView == 1)
+                float3 param = v_color;
+                float2 param_1 = v_uv;
+                float param_2 = 0.0f;
+                float3 albedo = texturedAlbedo(param, param_1, param_2);
+                float3 param_3 = v_worldPos;
+                float3 param_4 = carriedPos;
+                float shadow = lerp(1.0f, softShadow(u_irradiance, sampler_u_irradiance, param_3, param_4), shadowAmount);
+                float3 param_5 = v_worldPos;
+                float3 param_6 = N;
+                float3 param_7 = carriedPos;
+                float3 param_8 = carried();
+                float3 param_9 = v_worldPos;
+                float3 param_10 = N;
+                float3 light = (roomAmbient + roomLightsDiffuse(param_5, param_6)) + (pointDiffuse(param_7, param_8, param_9, param_10) * shadow);
+                float3 _266;
+                if (roomView == 2)
                 {
-                    fragColor = float4(shadow.xxx, 1.0f);
+                    _266 = albedo;
                 }
                 else
                 {
-                    if (roomView == 2)
-                    {
-                        float3 param_12 = albedo;
-                        fragColor = toDisplay(param_12);
-                    }
-                    else
-                    {
-                        float3 param_13 = albedo * light;
-                        fragColor = toDisplay(param_13);
-                    }
+                    _266 = albedo * light;
                 }
+                float3 shown = _266;
+                float4 _281;
+                if (roomView == 1)
+                {
+                    _281 = float4(shadow.xxx, 1.0f);
+                }
+                else
+                {
+                    float3 param_11 = shown;
+                    _281 = toDisplay(param_11);
+                }
+                fragColor = _281;
             }
 
             SPIRV_Cross_Output fxlab_frag(SPIRV_Cross_Input stage_input)
             {
                 v_normal = stage_input.v_normal;
+                v_color = stage_input.v_color;
                 v_uv = stage_input.v_uv;
                 v_worldPos = stage_input.v_worldPos;
                 frag_main();

@@ -7,6 +7,18 @@ Shader "fxlab/iris"
 {
     Properties
     {
+        [Header(Iris)]
+        irisColor ("Iris colour (outer)", Color) = (0.09, 0.14, 0.2, 1.0)
+        irisInnerColor ("Iris colour (around the pupil)", Color) = (0.15, 0.16, 0.16, 1.0)
+        [Toggle] useIrisMap ("Use Iris Map", Float) = 0  // Use the iris texture (a photograph) instead of the procedural pattern
+        irisMap ("Iris Map", 2D) = "white" {}
+        irisMapPupil ("Iris Map Pupil", Range(0.05, 0.7)) = 0.3  // Pupil radius in the texture, as a fraction of its iris
+        fibreDetail ("Fibre Detail", Range(8.0, 128.0)) = 48.0  // Fibres around the iris (whole number: the pattern is periodic)
+        irisRimColor ("Limbal ring colour", Color) = (0.01, 0.015, 0.025, 1.0)
+        limbalDarkening ("Limbal Darkening", Range(0.0, 1.0)) = 0.8  // Strength of the soft dark ring at the limbus
+        limbalWidth ("Limbal Width", Range(0.005, 0.1)) = 0.035  // Width of the limbal ring, in units of dot(p, gaze)
+        pupilRadius ("Pupil radius (dilation)", Range(0.1, 0.7)) = 0.32  // In units of the iris radius
+        irisDome ("Iris Dome", Range(0.0, 0.1)) = 0.06  // How far the iris bulges towards the cornea
         [Header(Spot light)]
         spotPosition ("Spot Position", Vector) = (2.0, 3.2, 4.4, 0)
         spotTarget ("Spot Target", Vector) = (0.0, 0.0, 0.0, 0)  // Where the spot aims
@@ -14,14 +26,30 @@ Shader "fxlab/iris"
         spotColor ("Spot Color", Color) = (1.0, 0.96, 0.9, 1.0)
         spotIntensity ("Spot Intensity", Range(0.0, 8.0)) = 1.6
         spotSoftness ("Spot Softness", Range(0.0, 1.0)) = 0.3  // Fraction of the cone over which it fades
+        [Header(Gaze)]
+        gaze ("Gaze yaw, pitch (degrees)", Vector) = (0.0, 0.0, 0, 0)
+        [Header(Cornea)]
+        irisThreshold ("Iris threshold", Range(0.7, 0.9)) = 0.805  // dot(normalize(p), gaze) above this is iris; 0.805 in the talk
+        limbusWidth ("Limbus blend width", Range(0.0, 0.05)) = 0.01
+        eta ("Eta", Range(0.7, 0.76)) = 0.727  // 1 / index of refraction of the cornea
+        [PowerSlider(2.45)] specExponent ("Specular exponent", Range(500.0, 10000.0)) = 4000.0
+        specMultiplier ("Spec Multiplier", Range(1.0, 10.0)) = 6.0
+        specularAA ("Specular antialiasing", Range(0.0, 4.0)) = 1.0  // Widens the pin-point highlight by the normal's variation within the pixel (0: off), so it does not flicker
+        f0 ("Fresnel F0", Range(0.02, 0.06)) = 0.025
+        envIntensity ("Reflection intensity", Range(0.0, 4.0)) = 1.0
         [Header(Face)]
         [Toggle] showFace ("Show Face", Float) = 1  // Eyelids and skin around the eye (off: the bare eyeball)
         lidWidth ("Lid Width", Range(0.6, 1.0)) = 0.92  // Half-width of the eye opening
         upperLid ("Upper Lid", Range(0.1, 0.9)) = 0.5  // Height of the upper lid's edge above the centre
         lowerLid ("Lower Lid", Range(0.1, 0.9)) = 0.4  // Depth of the lower lid's edge below the centre
+        lidFollow ("Lids follow the gaze", Range(0.0, 1.0)) = 0.8  // The upper lid lowers with a downward look (one to one with the iris at 1) and rises half as much with an upward one; the lower lid follows a little
+        [Toggle] showLashes ("Show Lashes", Float) = 1
+        lashLength ("Lash Length", Range(0.0, 0.4)) = 0.2  // Length of the upper lashes (the lower ones: 0.4 of it)
+        lashCurl ("Lash Curl", Range(0.0, 1.0)) = 0.5  // How far the lashes curl away from the eye
         skinColor ("Skin Color", Color) = (0.42, 0.22, 0.15, 1.0)
         lidMarginColor ("Lid margin colour", Color) = (0.4, 0.1, 0.08, 1.0)
         skinWrap ("Skin Wrap", Range(0.0, 1.0)) = 0.45  // Wrap diffuse of the skin: light bleeds past the terminator
+        lashColor ("Lash Color", Color) = (0.02, 0.012, 0.01, 1.0)
         [Header(Lights)]
         ambient ("Ambient", Color) = (0.05, 0.05, 0.06, 1.0)
         wrap ("Wrap", Range(0.0, 0.5)) = 0.2  // Wrap diffuse (N.L + w) / (1 + w); 0.2 in the talk
@@ -34,35 +62,17 @@ Shader "fxlab/iris"
         shadowMap ("Shadow Map", 2D) = "white" {}
         envMap ("Env Map", Cube) = "" {}
         veinMap ("Vein Map", 2D) = "white" {}
-        hdrImage ("Hdr Image", 2D) = "white" {}
+        irisPatternMap ("Iris Pattern Map", 2D) = "white" {}  // baked by the iris_pattern pass (glsl/iris.glsl)
         [Header(Shadows)]
         shadowBias ("Shadow Bias", Range(0.0005, 0.005)) = 0.0015  // Subtracted from the depth compared
         pcfScale ("PCF tap spacing (texels)", Range(0.5, 3.0)) = 1.0
-        [Toggle] pcfEarlyOut ("Pcf Early Out", Float) = 1  // Skip the 12 inner taps where the 4 corner taps agree (speed)
+        [Toggle] pcfBilinear ("PCF in 4 bilinear fetches", Float) = 1  // The 16 comparisons as 4 LINEAR compare fetches at texel corners (needs the map's LINEAR filter); off: 16 taps
+        [Toggle] pcfEarlyOut ("Pcf Early Out", Float) = 1  // 16 taps: skip the 12 inner taps where the 4 corner taps agree (speed)
         [Header(Debug)]
         [Enum(Final, 0, Refracted direction, 1, Iris uv, 2, Fresnel, 3, Limbus blend, 4, Traced hit q, 5, Shadow from q, 6, Shadow from p, 7, Shadow p vs q, 8, Specular, 9, Iris albedo, 10, Sclera veins, 11)] debugView ("Debug View", Float) = 0
-        [Header(Gaze)]
-        gaze ("Gaze yaw, pitch (degrees)", Vector) = (0.0, 0.0, 0, 0)
-        [Header(Cornea)]
-        irisThreshold ("Iris threshold", Range(0.7, 0.9)) = 0.805  // dot(normalize(p), gaze) above this is iris; 0.805 in the talk
-        limbusWidth ("Limbus blend width", Range(0.0, 0.05)) = 0.01
-        eta ("Eta", Range(0.7, 0.76)) = 0.727  // 1 / index of refraction of the cornea
-        [PowerSlider(2.45)] specExponent ("Specular exponent", Range(500.0, 10000.0)) = 4000.0
-        specMultiplier ("Spec Multiplier", Range(1.0, 10.0)) = 6.0
-        f0 ("Fresnel F0", Range(0.02, 0.06)) = 0.025
-        envIntensity ("Reflection intensity", Range(0.0, 4.0)) = 1.0
-        [Header(Iris)]
-        irisColor ("Iris colour (outer)", Color) = (0.09, 0.14, 0.2, 1.0)
-        irisInnerColor ("Iris colour (around the pupil)", Color) = (0.15, 0.16, 0.16, 1.0)
-        irisRimColor ("Limbal ring colour", Color) = (0.01, 0.015, 0.025, 1.0)
-        limbalDarkening ("Limbal Darkening", Range(0.0, 1.0)) = 0.8  // Strength of the soft dark ring at the limbus
-        limbalWidth ("Limbal Width", Range(0.005, 0.1)) = 0.035  // Width of the limbal ring, in units of dot(p, gaze)
-        pupilRadius ("Pupil radius (dilation)", Range(0.1, 0.7)) = 0.32  // In units of the iris radius
-        irisDome ("Iris Dome", Range(0.0, 0.1)) = 0.06  // How far the iris bulges towards the cornea
-        fibreDetail ("Fibre Detail", Range(8.0, 128.0)) = 48.0  // Fibres around the iris (whole number: the pattern is periodic)
-        [Toggle] useIrisMap ("Use Iris Map", Float) = 0  // Use the iris texture (a photograph) instead of the procedural pattern
-        irisMap ("Iris Map", 2D) = "white" {}
-        irisMapPupil ("Iris Map Pupil", Range(0.05, 0.7)) = 0.3  // Pupil radius in the texture, as a fraction of its iris
+        [Header(Tone map)]
+        exposure ("Exposure (EV)", Range(-4.0, 4.0)) = 0.0
+        [Enum(ACES, 0, Reinhard, 1, Clamp, 2)] toneCurve ("Tone Curve", Float) = 0
         [Header(Sclera)]
         scleraColor ("Sclera Color", Color) = (0.62, 0.56, 0.52, 1.0)
         scleraSpecular ("Sclera Specular", Range(0.0, 6.0)) = 1.5  // The wet sclera's highlight strength
@@ -70,14 +80,226 @@ Shader "fxlab/iris"
         [Toggle] showVeins ("Show Veins", Float) = 1
         veinAmount ("Vein Amount", Range(0.0, 1.0)) = 0.6
         veinColor ("Vein Color", Color) = (0.7, 0.12, 0.1, 1.0)
-        [Header(Tone map)]
-        exposure ("Exposure (EV)", Range(-4.0, 4.0)) = 0.0
-        [Enum(ACES, 0, Reinhard, 1, Clamp, 2)] toneCurve ("Tone Curve", Float) = 0
     }
     // URP render pipeline
     SubShader
     {
         Tags { "RenderPipeline" = "UniversalPipeline" "RenderType" = "Opaque" "Queue" = "Geometry" }
+        Pass
+        {
+            Name "iris_pattern"
+            Tags { "LightMode" = "fxlab_iris_pattern" }
+            Cull Off
+            ZTest Always
+            ZWrite Off
+            HLSLPROGRAM
+            #pragma vertex fxlab_vert
+            #pragma fragment fxlab_frag
+            #pragma target 3.5
+            #include "Packages/com.unity.render-pipelines.universal/ShaderLibrary/Core.hlsl"
+            CBUFFER_START(UnityPerMaterial)
+                float3 irisColor;
+                float3 irisInnerColor;
+                float useIrisMap;
+                float irisMapPupil;
+                float fibreDetail;
+                float3 spotPosition;
+                float3 spotTarget;
+                float spotAngle;
+                float2 gaze;
+                float irisThreshold;
+                float limbusWidth;
+                float showFace;
+                float lidWidth;
+                float upperLid;
+                float lowerLid;
+                float lidFollow;
+                float3 ambient;
+                float wrap;
+                float3 spotColor;
+                float spotIntensity;
+                float spotSoftness;
+                float3 point1Position;
+                float3 point1Color;
+                float3 point2Position;
+                float3 point2Color;
+                float showLashes;
+                float lashLength;
+                float lashCurl;
+                float shadowBias;
+                float pcfScale;
+                float pcfBilinear;
+                float pcfEarlyOut;
+                int debugView;
+                float exposure;
+                int toneCurve;
+                float3 skinColor;
+                float3 lidMarginColor;
+                float skinWrap;
+                float eta;
+                float specExponent;
+                float specMultiplier;
+                float specularAA;
+                float f0;
+                float envIntensity;
+                float3 irisRimColor;
+                float limbalDarkening;
+                float limbalWidth;
+                float pupilRadius;
+                float irisDome;
+                float3 scleraColor;
+                float scleraSpecular;
+                float scleraExponent;
+                float showVeins;
+                float veinAmount;
+                float3 veinColor;
+                float3 lashColor;
+            CBUFFER_END
+
+            struct fxlab_Attributes
+            {
+                float4 vertex : POSITION;
+                float3 normal : NORMAL;
+                float4 tangent : TANGENT;
+                float2 uv : TEXCOORD0;
+            };
+            struct fxlab_Varyings
+            {
+                float4 fxlab_position : SV_POSITION;
+            };
+            // a full-screen pass: Graphics.Blit / Blitter draw a quad whose uv is fxlab v_uv
+            fxlab_Varyings fxlab_vert(fxlab_Attributes v)
+            {
+                fxlab_Varyings o;
+                float4 world = mul(unity_ObjectToWorld, float4(v.vertex.xyz, 1.0));
+                o.fxlab_position = mul(UNITY_MATRIX_VP, world);
+                return o;
+            }
+
+            Texture2D<float4> irisMap;
+            SamplerState sampler_irisMap;
+
+            static float4 gl_FragCoord;
+            static float4 fragColor;
+
+            struct SPIRV_Cross_Input
+            {
+                float4 gl_FragCoord : SV_Position;
+            };
+
+            struct SPIRV_Cross_Output
+            {
+                float4 fragColor : SV_Target0;
+            };
+
+            float3 irisPhoto(float a, float band)
+            {
+                float rt = irisMapPupil + (band * (1.0f - irisMapPupil));
+                float2 dir = float2(cos(6.283185482025146484375f * a), sin(6.283185482025146484375f * a));
+                return pow(irisMap.Sample(sampler_irisMap, 0.5f.xx + (dir * (0.5f * rt))).xyz, 2.2000000476837158203125f.xxx);
+            }
+
+            uint hashu(inout uint x)
+            {
+                x ^= (x >> uint(16));
+                x *= 2146121005u;
+                x ^= (x >> uint(15));
+                x *= 2221713035u;
+                x ^= (x >> uint(16));
+                return x;
+            }
+
+            float lattice(int x, int y)
+            {
+                uint param = uint(y + 4096);
+                uint _69 = hashu(param);
+                uint param_1 = uint(x + 4096) + _69;
+                uint _72 = hashu(param_1);
+                return float(_72) / 4294967296.0f;
+            }
+
+            float periodicNoise(float2 p, int period)
+            {
+                float2 i = floor(p);
+                float2 f = frac(p);
+                float2 u = (f * f) * (3.0f.xx - (f * 2.0f));
+                float per = float(period);
+                int x0 = int(i.x - (per * floor(i.x / per)));
+                int _118;
+                if ((x0 + 1) == period)
+                {
+                    _118 = 0;
+                }
+                else
+                {
+                    _118 = x0 + 1;
+                }
+                int x1 = _118;
+                int y0 = int(i.y);
+                int param = x0;
+                int param_1 = y0;
+                int param_2 = x1;
+                int param_3 = y0;
+                int param_4 = x0;
+                int param_5 = y0 + 1;
+                int param_6 = x1;
+                int param_7 = y0 + 1;
+                return lerp(lerp(lattice(param, param_1), lattice(param_2, param_3), u.x), lerp(lattice(param_4, param_5), lattice(param_6, param_7), u.x), u.y);
+            }
+
+            float3 irisPattern(float a, float band)
+            {
+                int n = max(int(fibreDetail + 0.5f), 1);
+                float2 param = float2(a * float(n), band * 6.0f);
+                int param_1 = n;
+                float2 param_2 = float2((a * float(2 * n)) + 17.0f, band * 14.0f);
+                int param_3 = 2 * n;
+                float fibres = (periodicNoise(param, param_1) * 0.60000002384185791015625f) + (periodicNoise(param_2, param_3) * 0.4000000059604644775390625f);
+                float2 param_4 = float2(a * 9.0f, 3.0f);
+                int param_5 = 9;
+                float collar = 0.2800000011920928955078125f + (0.0500000007450580596923828125f * periodicNoise(param_4, param_5));
+                float2 param_6 = float2(a * 20.0f, (band * 4.0f) + 5.0f);
+                int param_7 = 20;
+                float crypts = (smoothstep(0.62000000476837158203125f, 0.85000002384185791015625f, periodicNoise(param_6, param_7)) * smoothstep(collar, collar + 0.100000001490116119384765625f, band)) * smoothstep(0.949999988079071044921875f, 0.60000002384185791015625f, band);
+                float3 col = lerp(irisInnerColor, irisColor, smoothstep(collar - 0.0500000007450580596923828125f, collar + 0.07999999821186065673828125f, band).xxx);
+                col *= (0.550000011920928955078125f + (0.89999997615814208984375f * fibres));
+                col *= (1.0f - (0.449999988079071044921875f * crypts));
+                float ring = (band - collar) / 0.039999999105930328369140625f;
+                return col + ((irisInnerColor * 0.119999997317790985107421875f) * exp((-ring) * ring));
+            }
+
+            void frag_main()
+            {
+                float2 size = float2(768.0f, 96.0f);
+                float a = (gl_FragCoord.x / size.x) - 0.5f;
+                float band = (gl_FragCoord.y - 0.5f) / (size.y - 1.0f);
+                float3 _370;
+                if (useIrisMap)
+                {
+                    float param = a;
+                    float param_1 = band;
+                    _370 = irisPhoto(param, param_1);
+                }
+                else
+                {
+                    float param_2 = a;
+                    float param_3 = band;
+                    _370 = irisPattern(param_2, param_3);
+                }
+                fragColor = float4(_370, 1.0f);
+            }
+
+            SPIRV_Cross_Output fxlab_frag(SPIRV_Cross_Input stage_input)
+            {
+                gl_FragCoord = stage_input.gl_FragCoord;
+                gl_FragCoord.w = 1.0 / gl_FragCoord.w;
+                frag_main();
+                SPIRV_Cross_Output stage_output;
+                stage_output.fragColor = fragColor;
+                return stage_output;
+            }
+            ENDHLSL
+        }
         Pass
         {
             Name "shadow"
@@ -92,13 +314,22 @@ Shader "fxlab/iris"
             #pragma target 3.5
             #include "Packages/com.unity.render-pipelines.universal/ShaderLibrary/Core.hlsl"
             CBUFFER_START(UnityPerMaterial)
+                float3 irisColor;
+                float3 irisInnerColor;
+                float useIrisMap;
+                float irisMapPupil;
+                float fibreDetail;
                 float3 spotPosition;
                 float3 spotTarget;
                 float spotAngle;
+                float2 gaze;
+                float irisThreshold;
+                float limbusWidth;
                 float showFace;
                 float lidWidth;
                 float upperLid;
                 float lowerLid;
+                float lidFollow;
                 float3 ambient;
                 float wrap;
                 float3 spotColor;
@@ -108,39 +339,37 @@ Shader "fxlab/iris"
                 float3 point1Color;
                 float3 point2Position;
                 float3 point2Color;
+                float showLashes;
+                float lashLength;
+                float lashCurl;
                 float shadowBias;
                 float pcfScale;
+                float pcfBilinear;
                 float pcfEarlyOut;
                 int debugView;
+                float exposure;
+                int toneCurve;
                 float3 skinColor;
                 float3 lidMarginColor;
                 float skinWrap;
-                float2 gaze;
-                float irisThreshold;
-                float limbusWidth;
                 float eta;
                 float specExponent;
                 float specMultiplier;
+                float specularAA;
                 float f0;
                 float envIntensity;
-                float3 irisColor;
-                float3 irisInnerColor;
                 float3 irisRimColor;
                 float limbalDarkening;
                 float limbalWidth;
                 float pupilRadius;
                 float irisDome;
-                float fibreDetail;
-                float useIrisMap;
-                float irisMapPupil;
                 float3 scleraColor;
                 float scleraSpecular;
                 float scleraExponent;
                 float showVeins;
                 float veinAmount;
                 float3 veinColor;
-                float exposure;
-                int toneCurve;
+                float3 lashColor;
             CBUFFER_END
 
             struct fxlab_Attributes
@@ -153,6 +382,7 @@ Shader "fxlab/iris"
             struct fxlab_Varyings
             {
                 float3 v_worldPos : TEXCOORD0;
+                float3 v_eyeDir : TEXCOORD1;
                 float4 fxlab_position : SV_POSITION;
             };
             // a mesh pass: world-space varyings as fxlab/mesh.vert writes them
@@ -162,23 +392,41 @@ Shader "fxlab/iris"
                 float4 world = mul(unity_ObjectToWorld, float4(v.vertex.xyz, 1.0));
                 o.fxlab_position = mul(UNITY_MATRIX_VP, world);
                 o.v_worldPos = world.xyz;
+                o.v_eyeDir = (float3)0;
                 return o;
             }
 
 
             static float3 v_worldPos;
+            static float3 v_eyeDir;
 
             struct SPIRV_Cross_Input
             {
                 float3 v_worldPos : TEXCOORD0;
+                float3 v_eyeDir : TEXCOORD1;
             };
+
+            float2 lidHeights()
+            {
+                float s = sin(radians(gaze.y));
+                float up = upperLid + ((lidFollow * s) * ((s < 0.0f) ? 1.0f : 0.5f));
+                float low = lowerLid - ((lidFollow * s) * ((s < 0.0f) ? 0.3499999940395355224609375f : 0.1500000059604644775390625f));
+                return clamp(floor((float2(up, low) * 4096.0f) + 0.5f.xx) / 4096.0f.xx, 0.0500000007450580596923828125f.xx, 0.949999988079071044921875f.xx);
+            }
+
+            float2 lidEdges(float x, float2 lids)
+            {
+                float u = x * (1.0f / lidWidth);
+                float s = clamp(1.0f - (u * u), 0.0f, 1.0f);
+                return float2((lids.x + (0.0500000007450580596923828125f * x)) * pow(s, 0.85000002384185791015625f), (-lids.y) * pow(s, 1.2000000476837158203125f));
+            }
 
             float openingInside(float2 xy)
             {
-                float s = clamp(1.0f - ((xy.x / lidWidth) * (xy.x / lidWidth)), 0.0f, 1.0f);
-                float top = (upperLid + (0.0500000007450580596923828125f * xy.x)) * pow(s, 0.85000002384185791015625f);
-                float bottom = (-lowerLid) * pow(s, 1.2000000476837158203125f);
-                return min(min(top - xy.y, xy.y - bottom), lidWidth - abs(xy.x));
+                float param = xy.x;
+                float2 param_1 = lidHeights();
+                float2 e = lidEdges(param, param_1);
+                return min(min(e.x - xy.y, xy.y - e.y), lidWidth - abs(xy.x));
             }
 
             void frag_main()
@@ -192,6 +440,287 @@ Shader "fxlab/iris"
 
             void fxlab_frag(SPIRV_Cross_Input stage_input)
             {
+                v_worldPos = stage_input.v_worldPos;
+                v_eyeDir = stage_input.v_eyeDir;
+                frag_main();
+            }
+            ENDHLSL
+        }
+        Pass
+        {
+            Name "shadow_lashes"
+            Tags { "LightMode" = "fxlab_shadow_lashes" }
+            Cull Off
+            ZTest Less
+            ZWrite On
+            Offset 1.5, 2.0
+            HLSLPROGRAM
+            #pragma vertex fxlab_vert
+            #pragma fragment fxlab_frag
+            #pragma target 3.5
+            #include "Packages/com.unity.render-pipelines.universal/ShaderLibrary/Core.hlsl"
+            CBUFFER_START(UnityPerMaterial)
+                float3 irisColor;
+                float3 irisInnerColor;
+                float useIrisMap;
+                float irisMapPupil;
+                float fibreDetail;
+                float3 spotPosition;
+                float3 spotTarget;
+                float spotAngle;
+                float2 gaze;
+                float irisThreshold;
+                float limbusWidth;
+                float showFace;
+                float lidWidth;
+                float upperLid;
+                float lowerLid;
+                float lidFollow;
+                float3 ambient;
+                float wrap;
+                float3 spotColor;
+                float spotIntensity;
+                float spotSoftness;
+                float3 point1Position;
+                float3 point1Color;
+                float3 point2Position;
+                float3 point2Color;
+                float showLashes;
+                float lashLength;
+                float lashCurl;
+                float shadowBias;
+                float pcfScale;
+                float pcfBilinear;
+                float pcfEarlyOut;
+                int debugView;
+                float exposure;
+                int toneCurve;
+                float3 skinColor;
+                float3 lidMarginColor;
+                float skinWrap;
+                float eta;
+                float specExponent;
+                float specMultiplier;
+                float specularAA;
+                float f0;
+                float envIntensity;
+                float3 irisRimColor;
+                float limbalDarkening;
+                float limbalWidth;
+                float pupilRadius;
+                float irisDome;
+                float3 scleraColor;
+                float scleraSpecular;
+                float scleraExponent;
+                float showVeins;
+                float veinAmount;
+                float3 veinColor;
+                float3 lashColor;
+            CBUFFER_END
+
+            struct fxlab_Attributes
+            {
+                float4 vertex : POSITION;
+                float3 normal : NORMAL;
+                float4 tangent : TANGENT;
+                float2 uv : TEXCOORD0;
+            };
+            struct fxlab_Varyings
+            {
+                float2 v_lash : TEXCOORD0;
+                float v_upper : TEXCOORD1;
+                float4 fxlab_position : SV_POSITION;
+            };
+            // a mesh pass: world-space varyings as fxlab/mesh.vert writes them
+            fxlab_Varyings fxlab_vert(fxlab_Attributes v)
+            {
+                fxlab_Varyings o;
+                float4 world = mul(unity_ObjectToWorld, float4(v.vertex.xyz, 1.0));
+                o.fxlab_position = mul(UNITY_MATRIX_VP, world);
+                o.v_lash = (float2)0;
+                o.v_upper = (float)0;
+                return o;
+            }
+
+            static float2 v_lash;
+            static float v_upper;
+
+            struct SPIRV_Cross_Input
+            {
+                float2 v_lash : TEXCOORD0;
+                nointerpolation float v_upper : TEXCOORD1;
+            };
+
+            float lashHash(float n)
+            {
+                uint x = uint(n) * 2654435761u;
+                x ^= (x >> uint(16));
+                x *= 2146121005u;
+                x ^= (x >> uint(15));
+                x *= 2221713035u;
+                x ^= (x >> uint(16));
+                return float(x >> uint(8)) / 16777216.0f;
+            }
+
+            float strand(float2 lash, float upper)
+            {
+                float count = (upper > 0.5f) ? 70.0f : 32.0f;
+                float c = lash.x * count;
+                float i = floor(c) + ((upper > 0.5f) ? 0.0f : 500.0f);
+                float param = i + 7.0f;
+                float tip = 0.64999997615814208984375f + (0.3499999940395355224609375f * lashHash(param));
+                float param_1 = i;
+                float param_2 = i + 13.0f;
+                float lean = ((lashHash(param_1) - 0.5f) * 0.4000000059604644775390625f) + ((((lashHash(param_2) - 0.5f) * 1.2000000476837158203125f) * lash.y) * lash.y);
+                float width = 0.319999992847442626953125f * (1.0f - ((0.85000002384185791015625f * lash.y) / tip));
+                float d = abs((frac(c) - 0.5f) - lean);
+                float _133;
+                if (lash.y > tip)
+                {
+                    _133 = -1.0f;
+                }
+                else
+                {
+                    _133 = width - d;
+                }
+                return _133;
+            }
+
+            void frag_main()
+            {
+                float2 param = v_lash;
+                float param_1 = v_upper;
+                if (strand(param, param_1) < 0.0f)
+                {
+                    discard;
+                }
+            }
+
+            void fxlab_frag(SPIRV_Cross_Input stage_input)
+            {
+                v_lash = stage_input.v_lash;
+                v_upper = stage_input.v_upper;
+                frag_main();
+            }
+            ENDHLSL
+        }
+        Pass
+        {
+            Name "shadow_ball"
+            Tags { "LightMode" = "fxlab_shadow_ball" }
+            Cull Off
+            ZTest Less
+            ZWrite On
+            Offset 1.5, 2.0
+            HLSLPROGRAM
+            #pragma vertex fxlab_vert
+            #pragma fragment fxlab_frag
+            #pragma target 3.5
+            #include "Packages/com.unity.render-pipelines.universal/ShaderLibrary/Core.hlsl"
+            CBUFFER_START(UnityPerMaterial)
+                float3 irisColor;
+                float3 irisInnerColor;
+                float useIrisMap;
+                float irisMapPupil;
+                float fibreDetail;
+                float3 spotPosition;
+                float3 spotTarget;
+                float spotAngle;
+                float2 gaze;
+                float irisThreshold;
+                float limbusWidth;
+                float showFace;
+                float lidWidth;
+                float upperLid;
+                float lowerLid;
+                float lidFollow;
+                float3 ambient;
+                float wrap;
+                float3 spotColor;
+                float spotIntensity;
+                float spotSoftness;
+                float3 point1Position;
+                float3 point1Color;
+                float3 point2Position;
+                float3 point2Color;
+                float showLashes;
+                float lashLength;
+                float lashCurl;
+                float shadowBias;
+                float pcfScale;
+                float pcfBilinear;
+                float pcfEarlyOut;
+                int debugView;
+                float exposure;
+                int toneCurve;
+                float3 skinColor;
+                float3 lidMarginColor;
+                float skinWrap;
+                float eta;
+                float specExponent;
+                float specMultiplier;
+                float specularAA;
+                float f0;
+                float envIntensity;
+                float3 irisRimColor;
+                float limbalDarkening;
+                float limbalWidth;
+                float pupilRadius;
+                float irisDome;
+                float3 scleraColor;
+                float scleraSpecular;
+                float scleraExponent;
+                float showVeins;
+                float veinAmount;
+                float3 veinColor;
+                float3 lashColor;
+            CBUFFER_END
+
+            struct fxlab_Attributes
+            {
+                float4 vertex : POSITION;
+                float3 normal : NORMAL;
+                float4 tangent : TANGENT;
+                float2 uv : TEXCOORD0;
+            };
+            struct fxlab_Varyings
+            {
+                float3 v_worldPos : TEXCOORD0;
+                float3 v_eyeDir : TEXCOORD1;
+                float4 fxlab_position : SV_POSITION;
+            };
+            // a mesh pass: world-space varyings as fxlab/mesh.vert writes them
+            fxlab_Varyings fxlab_vert(fxlab_Attributes v)
+            {
+                fxlab_Varyings o;
+                float4 world = mul(unity_ObjectToWorld, float4(v.vertex.xyz, 1.0));
+                o.fxlab_position = mul(UNITY_MATRIX_VP, world);
+                o.v_worldPos = world.xyz;
+                o.v_eyeDir = (float3)0;
+                return o;
+            }
+
+
+            static float3 v_eyeDir;
+            static float3 v_worldPos;
+
+            struct SPIRV_Cross_Input
+            {
+                float3 v_worldPos : TEXCOORD0;
+                float3 v_eyeDir : TEXCOORD1;
+            };
+
+            void frag_main()
+            {
+                if (v_eyeDir.y > irisThreshold)
+                {
+                    discard;
+                }
+            }
+
+            void fxlab_frag(SPIRV_Cross_Input stage_input)
+            {
+                v_eyeDir = stage_input.v_eyeDir;
                 v_worldPos = stage_input.v_worldPos;
                 frag_main();
             }
@@ -210,13 +739,22 @@ Shader "fxlab/iris"
             #pragma target 3.5
             #include "Packages/com.unity.render-pipelines.universal/ShaderLibrary/Core.hlsl"
             CBUFFER_START(UnityPerMaterial)
+                float3 irisColor;
+                float3 irisInnerColor;
+                float useIrisMap;
+                float irisMapPupil;
+                float fibreDetail;
                 float3 spotPosition;
                 float3 spotTarget;
                 float spotAngle;
+                float2 gaze;
+                float irisThreshold;
+                float limbusWidth;
                 float showFace;
                 float lidWidth;
                 float upperLid;
                 float lowerLid;
+                float lidFollow;
                 float3 ambient;
                 float wrap;
                 float3 spotColor;
@@ -226,39 +764,37 @@ Shader "fxlab/iris"
                 float3 point1Color;
                 float3 point2Position;
                 float3 point2Color;
+                float showLashes;
+                float lashLength;
+                float lashCurl;
                 float shadowBias;
                 float pcfScale;
+                float pcfBilinear;
                 float pcfEarlyOut;
                 int debugView;
+                float exposure;
+                int toneCurve;
                 float3 skinColor;
                 float3 lidMarginColor;
                 float skinWrap;
-                float2 gaze;
-                float irisThreshold;
-                float limbusWidth;
                 float eta;
                 float specExponent;
                 float specMultiplier;
+                float specularAA;
                 float f0;
                 float envIntensity;
-                float3 irisColor;
-                float3 irisInnerColor;
                 float3 irisRimColor;
                 float limbalDarkening;
                 float limbalWidth;
                 float pupilRadius;
                 float irisDome;
-                float fibreDetail;
-                float useIrisMap;
-                float irisMapPupil;
                 float3 scleraColor;
                 float scleraSpecular;
                 float scleraExponent;
                 float showVeins;
                 float veinAmount;
                 float3 veinColor;
-                float exposure;
-                int toneCurve;
+                float3 lashColor;
             CBUFFER_END
 
             struct fxlab_Attributes
@@ -271,6 +807,9 @@ Shader "fxlab/iris"
             struct fxlab_Varyings
             {
                 float3 v_worldPos : TEXCOORD0;
+                float4x4 v_spotVP : TEXCOORD1;
+                float4 v_spotAxisOuter : TEXCOORD5;
+                float v_spotInner : TEXCOORD6;
                 float4 fxlab_position : SV_POSITION;
             };
             // a mesh pass: world-space varyings as fxlab/mesh.vert writes them
@@ -280,33 +819,35 @@ Shader "fxlab/iris"
                 float4 world = mul(unity_ObjectToWorld, float4(v.vertex.xyz, 1.0));
                 o.fxlab_position = mul(UNITY_MATRIX_VP, world);
                 o.v_worldPos = world.xyz;
+                o.v_spotVP = (float4x4)0;
+                o.v_spotAxisOuter = (float4)0;
+                o.v_spotInner = (float)0;
                 return o;
             }
-
-            struct Surface
-            {
-                float3 N;
-                float3 Nc;
-                float3 kd;
-                float3 ks;
-                float expo;
-            };
 
             Texture2D<float4> shadowMap;
             SamplerComparisonState sampler_shadowMap;
             #define u_cameraPosition (_WorldSpaceCameraPos)
 
             static float3 v_worldPos;
+            static float4x4 v_spotVP;
+            static float4 v_spotAxisOuter;
+            static float v_spotInner;
             static float4 fragColor;
+            static float4 displayColor;
 
             struct SPIRV_Cross_Input
             {
                 float3 v_worldPos : TEXCOORD0;
+                nointerpolation float4x4 v_spotVP : TEXCOORD1;
+                nointerpolation float4 v_spotAxisOuter : TEXCOORD5;
+                nointerpolation float v_spotInner : TEXCOORD6;
             };
 
             struct SPIRV_Cross_Output
             {
                 float4 fragColor : SV_Target0;
+                float4 displayColor : SV_Target1;
             };
 
             uint2 spvTextureSize(Texture2D<float4> Tex, uint Level, out uint Param)
@@ -316,28 +857,43 @@ Shader "fxlab/iris"
                 return ret;
             }
 
+            float2 lidHeights()
+            {
+                float s = sin(radians(gaze.y));
+                float up = upperLid + ((lidFollow * s) * ((s < 0.0f) ? 1.0f : 0.5f));
+                float low = lowerLid - ((lidFollow * s) * ((s < 0.0f) ? 0.3499999940395355224609375f : 0.1500000059604644775390625f));
+                return clamp(floor((float2(up, low) * 4096.0f) + 0.5f.xx) / 4096.0f.xx, 0.0500000007450580596923828125f.xx, 0.949999988079071044921875f.xx);
+            }
+
+            float2 lidEdges(float x, float2 lids)
+            {
+                float u = x * (1.0f / lidWidth);
+                float s = clamp(1.0f - (u * u), 0.0f, 1.0f);
+                return float2((lids.x + (0.0500000007450580596923828125f * x)) * pow(s, 0.85000002384185791015625f), (-lids.y) * pow(s, 1.2000000476837158203125f));
+            }
+
             float openingInside(float2 xy)
             {
-                float s = clamp(1.0f - ((xy.x / lidWidth) * (xy.x / lidWidth)), 0.0f, 1.0f);
-                float top = (upperLid + (0.0500000007450580596923828125f * xy.x)) * pow(s, 0.85000002384185791015625f);
-                float bottom = (-lowerLid) * pow(s, 1.2000000476837158203125f);
-                return min(min(top - xy.y, xy.y - bottom), lidWidth - abs(xy.x));
+                float param = xy.x;
+                float2 param_1 = lidHeights();
+                float2 e = lidEdges(param, param_1);
+                return min(min(e.x - xy.y, xy.y - e.y), lidWidth - abs(xy.x));
             }
 
             float3 faceHeightGrad(float2 xy)
             {
                 float s2 = 1.14489996433258056640625f - dot(xy, xy);
                 float shell = sqrt(max(s2, 0.0f));
-                float2 _62;
+                float2 _81;
                 if (s2 > 9.9999999747524270787835121154785e-07f)
                 {
-                    _62 = (-xy) / shell.xx;
+                    _81 = (-xy) / shell.xx;
                 }
                 else
                 {
-                    _62 = 0.0f.xx;
+                    _81 = 0.0f.xx;
                 }
-                float2 dShell = _62;
+                float2 dShell = _81;
                 float dy = xy.y - 1.25f;
                 float brow = (0.1599999964237213134765625f * exp(((-dy) * dy) / 0.119999997317790985107421875f)) * exp(((-xy.x) * xy.x) / 2.5f);
                 float x2 = xy.x * xy.x;
@@ -346,16 +902,16 @@ Shader "fxlab/iris"
                 float k = 0.25f;
                 float hr = 0.5f + ((0.5f * (shell - base)) / k);
                 float h = clamp(hr, 0.0f, 1.0f);
-                float2 _163;
+                float2 _182;
                 if ((hr > 0.0f) && (hr < 1.0f))
                 {
-                    _163 = (dShell - dBase) * (0.5f / k);
+                    _182 = (dShell - dBase) * (0.5f / k);
                 }
                 else
                 {
-                    _163 = 0.0f.xx;
+                    _182 = 0.0f.xx;
                 }
-                float2 dh = _163;
+                float2 dh = _182;
                 float z = lerp(base, shell, h) + (((k * h) * (1.0f - h)) * 0.5f);
                 float2 dz = (lerp(dBase, dShell, h.xx) + (dh * (shell - base))) + (dh * ((0.5f * k) * (1.0f - (2.0f * h))));
                 return float3(z, dz);
@@ -368,21 +924,6 @@ Shader "fxlab/iris"
                 return normalize(float3(-g.y, -g.z, 1.0f));
             }
 
-            float4x4 spotViewProjection()
-            {
-                float3 f = normalize(spotTarget - spotPosition);
-                bool3 _305 = (abs(f.y) > 0.9900000095367431640625f).xxx;
-                float3 up = float3(_305.x ? float3(0.0f, 0.0f, 1.0f).x : float3(0.0f, 1.0f, 0.0f).x, _305.y ? float3(0.0f, 0.0f, 1.0f).y : float3(0.0f, 1.0f, 0.0f).y, _305.z ? float3(0.0f, 0.0f, 1.0f).z : float3(0.0f, 1.0f, 0.0f).z);
-                float3 s = normalize(cross(f, up));
-                float3 u = cross(s, f);
-                float4x4 view = float4x4(float4(float4(s.x, u.x, -f.x, 0.0f)), float4(float4(s.y, u.y, -f.y, 0.0f)), float4(float4(s.z, u.z, -f.z, 0.0f)), float4(float4(-dot(s, spotPosition), -dot(u, spotPosition), dot(f, spotPosition), 1.0f)));
-                float t = 1.0f / tan(radians(min(spotAngle * 1.10000002384185791015625f, 80.0f)));
-                float n = 1.0f;
-                float fa = 20.0f;
-                float4x4 proj = float4x4(float4(float4(t, 0.0f, 0.0f, 0.0f)), float4(float4(0.0f, t, 0.0f, 0.0f)), float4(float4(0.0f, 0.0f, (fa + n) / (n - fa), -1.0f)), float4(float4(0.0f, 0.0f, ((2.0f * fa) * n) / (n - fa), 0.0f)));
-                return mul(view, proj);
-            }
-
             float spotShadow(float4x4 spotVP, float3 world)
             {
                 float4 c = mul(float4(world, 1.0f), spotVP);
@@ -391,15 +932,28 @@ Shader "fxlab/iris"
                     return 1.0f;
                 }
                 float3 s = ((c.xyz / c.w.xxx) * 0.5f) + 0.5f.xxx;
-                uint _529_dummy_parameter;
-                float2 texel = pcfScale.xx / float2(int2(spvTextureSize(shadowMap, uint(0), _529_dummy_parameter)));
+                uint _438_dummy_parameter;
+                float2 size = float2(int2(spvTextureSize(shadowMap, uint(0), _438_dummy_parameter)));
+                float z = s.z - shadowBias;
+                if (pcfBilinear)
+                {
+                    float2 X = s.xy * size;
+                    float2 lo = floor((X - pcfScale.xx) + 0.5f.xx) / size;
+                    float2 hi = floor((X + pcfScale.xx) + 0.5f.xx) / size;
+                    float3 _484 = float3(lo, z);
+                    float3 _493 = float3(hi.x, lo.y, z);
+                    float3 _503 = float3(lo.x, hi.y, z);
+                    float3 _512 = float3(hi, z);
+                    return 0.25f * (((shadowMap.SampleCmp(sampler_shadowMap, _484.xy, _484.z) + shadowMap.SampleCmp(sampler_shadowMap, _493.xy, _493.z)) + shadowMap.SampleCmp(sampler_shadowMap, _503.xy, _503.z)) + shadowMap.SampleCmp(sampler_shadowMap, _512.xy, _512.z));
+                }
+                float2 texel = pcfScale.xx / size;
                 if (pcfEarlyOut)
                 {
-                    float3 _556 = float3(s.xy + ((-1.5f).xx * texel), s.z - shadowBias);
-                    float3 _573 = float3(s.xy + (float2(1.5f, -1.5f) * texel), s.z - shadowBias);
-                    float3 _590 = float3(s.xy + (float2(-1.5f, 1.5f) * texel), s.z - shadowBias);
-                    float3 _607 = float3(s.xy + (1.5f.xx * texel), s.z - shadowBias);
-                    float corners = ((shadowMap.SampleCmp(sampler_shadowMap, _556.xy, _556.z) + shadowMap.SampleCmp(sampler_shadowMap, _573.xy, _573.z)) + shadowMap.SampleCmp(sampler_shadowMap, _590.xy, _590.z)) + shadowMap.SampleCmp(sampler_shadowMap, _607.xy, _607.z);
+                    float3 _539 = float3(s.xy + ((-1.5f).xx * texel), z);
+                    float3 _553 = float3(s.xy + (float2(1.5f, -1.5f) * texel), z);
+                    float3 _567 = float3(s.xy + (float2(-1.5f, 1.5f) * texel), z);
+                    float3 _581 = float3(s.xy + (1.5f.xx * texel), z);
+                    float corners = ((shadowMap.SampleCmp(sampler_shadowMap, _539.xy, _539.z) + shadowMap.SampleCmp(sampler_shadowMap, _553.xy, _553.z)) + shadowMap.SampleCmp(sampler_shadowMap, _567.xy, _567.z)) + shadowMap.SampleCmp(sampler_shadowMap, _581.xy, _581.z);
                     if ((corners == 0.0f) || (corners == 4.0f))
                     {
                         return corners * 0.25f;
@@ -410,25 +964,62 @@ Shader "fxlab/iris"
                 {
                     for (int i = 0; i < 4; i++)
                     {
-                        float3 _660 = float3(s.xy + ((float2(float(i), float(j)) - 1.5f.xx) * texel), s.z - shadowBias);
-                        sum += shadowMap.SampleCmp(sampler_shadowMap, _660.xy, _660.z);
+                        float3 _631 = float3(s.xy + ((float2(float(i), float(j)) - 1.5f.xx) * texel), z);
+                        sum += shadowMap.SampleCmp(sampler_shadowMap, _631.xy, _631.z);
                     }
                 }
                 return sum / 16.0f;
             }
 
-            float3 spotRadiance(float3 world, inout float3 L)
+            float3 spotRadiance(float3 world, float4 axisOuter, float inner, inout float3 L)
             {
                 L = normalize(spotPosition - world);
-                float c = dot(-L, normalize(spotTarget - spotPosition));
-                float outer = cos(radians(spotAngle));
-                float inner = cos(radians(spotAngle * (1.0f - spotSoftness)));
-                return (spotColor * spotIntensity) * smoothstep(outer, inner + 9.9999997473787516355514526367188e-06f, c);
+                float c = dot(-L, axisOuter.xyz);
+                return (spotColor * spotIntensity) * smoothstep(axisOuter.w, inner, c);
             }
 
             float blinn(float3 N, float3 L, float3 V, float expo)
             {
                 return pow(max(dot(N, normalize(L + V)), 0.0f), expo);
+            }
+
+            float3 aces(float3 x)
+            {
+                return clamp((x * ((x * 2.5099999904632568359375f) + 0.02999999932944774627685546875f.xxx)) / ((x * ((x * 2.4300000667572021484375f) + 0.589999973773956298828125f.xxx)) + 0.14000000059604644775390625f.xxx), 0.0f.xxx, 1.0f.xxx);
+            }
+
+            float3 srgb(float3 c)
+            {
+                float3 t = sqrt(sqrt(c));
+                float3 hi = (((((((t * 0.065527498722076416015625f) - 0.2934830486774444580078125f.xxx) * t) + 1.082820415496826171875f.xxx) * t) + 0.21195401251316070556640625f.xxx) * t) - 0.06679920852184295654296875f.xxx;
+                return lerp(c * 12.9200000762939453125f, hi, step(0.003130800090730190277099609375f.xxx, c));
+            }
+
+            float4 toneMap(float3 hdr)
+            {
+                if (debugView != 0)
+                {
+                    return float4(hdr, 1.0f);
+                }
+                float3 c = max(hdr, 0.0f.xxx) * exp2(exposure);
+                if (toneCurve == 0)
+                {
+                    float3 param = c;
+                    c = aces(param);
+                }
+                else
+                {
+                    if (toneCurve == 1)
+                    {
+                        c /= (1.0f.xxx + c);
+                    }
+                    else
+                    {
+                        c = clamp(c, 0.0f.xxx, 1.0f.xxx);
+                    }
+                }
+                float3 param_1 = c;
+                return float4(srgb(param_1), 1.0f);
             }
 
             void frag_main()
@@ -444,24 +1035,25 @@ Shader "fxlab/iris"
                 float3 N = faceNormal(param_1);
                 float3 V = normalize(u_cameraPosition - v_worldPos);
                 float margin = smoothstep(-0.0599999986588954925537109375f, 0.0f, inside);
-                float fold = (xy.y - ((upperLid + 0.2199999988079071044921875f) * clamp(1.0f - (xy.x * xy.x), 0.0f, 1.0f))) / 0.0599999986588954925537109375f;
+                float foldHeight = (upperLid + 0.2199999988079071044921875f) + (0.60000002384185791015625f * (lidHeights().x - upperLid));
+                float fold = (xy.y - (foldHeight * clamp(1.0f - (xy.x * xy.x), 0.0f, 1.0f))) / 0.0599999986588954925537109375f;
                 float crease = exp((-fold) * fold) * smoothstep(1.2999999523162841796875f, 0.4000000059604644775390625f, abs(xy.x));
                 float3 kd = lerp(skinColor, lidMarginColor, margin.xxx) * (1.0f - (0.3499999940395355224609375f * crease));
-                Surface _762 = { N, N, kd, 0.039999999105930328369140625f.xxx, 24.0f };
-                Surface s = _762;
-                float4x4 param_2 = spotViewProjection();
+                float4x4 param_2 = v_spotVP;
                 float3 param_3 = v_worldPos + (N * 0.00999999977648258209228515625f);
                 float shadow = spotShadow(param_2, param_3);
                 float3 param_4 = v_worldPos;
-                float3 param_5;
-                float3 _778 = spotRadiance(param_4, param_5);
-                float3 L = param_5;
-                float3 spot = _778;
-                float3 param_6 = N;
-                float3 param_7 = L;
-                float3 param_8 = V;
-                float param_9 = s.expo;
-                float3 color = (kd * ambient) + (spot * (((kd * max(0.0f, (dot(N, L) + skinWrap) / (1.0f + skinWrap))) * shadow) + ((s.ks * blinn(param_6, param_7, param_8, param_9)) * shadow)));
+                float4 param_5 = v_spotAxisOuter;
+                float param_6 = v_spotInner;
+                float3 param_7;
+                float3 _871 = spotRadiance(param_4, param_5, param_6, param_7);
+                float3 L = param_7;
+                float3 spot = _871;
+                float3 param_8 = N;
+                float3 param_9 = L;
+                float3 param_10 = V;
+                float param_11 = 24.0f;
+                float3 color = (kd * ambient) + (spot * (((kd * max(0.0f, (dot(N, L) + skinWrap) / (1.0f + skinWrap))) * shadow) + ((0.039999999105930328369140625f * blinn(param_8, param_9, param_10, param_11)) * shadow).xxx));
                 float3 L1 = normalize(point1Position - v_worldPos);
                 float3 L2 = normalize(point2Position - v_worldPos);
                 color += ((point1Color * kd) * max(0.0f, (dot(N, L1) + skinWrap) / (1.0f + skinWrap)));
@@ -472,22 +1064,28 @@ Shader "fxlab/iris"
                     color = 0.07999999821186065673828125f.xxx * (0.5f + (0.5f * N.z));
                 }
                 fragColor = float4(color, 1.0f);
+                float3 param_12 = color;
+                displayColor = toneMap(param_12);
             }
 
             SPIRV_Cross_Output fxlab_frag(SPIRV_Cross_Input stage_input)
             {
                 v_worldPos = stage_input.v_worldPos;
+                v_spotVP = stage_input.v_spotVP;
+                v_spotAxisOuter = stage_input.v_spotAxisOuter;
+                v_spotInner = stage_input.v_spotInner;
                 frag_main();
                 SPIRV_Cross_Output stage_output;
                 stage_output.fragColor = fragColor;
+                stage_output.displayColor = displayColor;
                 return stage_output;
             }
             ENDHLSL
         }
         Pass
         {
-            Name "eye"
-            Tags { "LightMode" = "UniversalForward" }
+            Name "sclera"
+            Tags { "LightMode" = "fxlab_sclera" }
             Cull Back
             ZTest Less
             ZWrite On
@@ -497,13 +1095,22 @@ Shader "fxlab/iris"
             #pragma target 3.5
             #include "Packages/com.unity.render-pipelines.universal/ShaderLibrary/Core.hlsl"
             CBUFFER_START(UnityPerMaterial)
+                float3 irisColor;
+                float3 irisInnerColor;
+                float useIrisMap;
+                float irisMapPupil;
+                float fibreDetail;
                 float3 spotPosition;
                 float3 spotTarget;
                 float spotAngle;
+                float2 gaze;
+                float irisThreshold;
+                float limbusWidth;
                 float showFace;
                 float lidWidth;
                 float upperLid;
                 float lowerLid;
+                float lidFollow;
                 float3 ambient;
                 float wrap;
                 float3 spotColor;
@@ -513,39 +1120,37 @@ Shader "fxlab/iris"
                 float3 point1Color;
                 float3 point2Position;
                 float3 point2Color;
+                float showLashes;
+                float lashLength;
+                float lashCurl;
                 float shadowBias;
                 float pcfScale;
+                float pcfBilinear;
                 float pcfEarlyOut;
                 int debugView;
+                float exposure;
+                int toneCurve;
                 float3 skinColor;
                 float3 lidMarginColor;
                 float skinWrap;
-                float2 gaze;
-                float irisThreshold;
-                float limbusWidth;
                 float eta;
                 float specExponent;
                 float specMultiplier;
+                float specularAA;
                 float f0;
                 float envIntensity;
-                float3 irisColor;
-                float3 irisInnerColor;
                 float3 irisRimColor;
                 float limbalDarkening;
                 float limbalWidth;
                 float pupilRadius;
                 float irisDome;
-                float fibreDetail;
-                float useIrisMap;
-                float irisMapPupil;
                 float3 scleraColor;
                 float scleraSpecular;
                 float scleraExponent;
                 float showVeins;
                 float veinAmount;
                 float3 veinColor;
-                float exposure;
-                int toneCurve;
+                float3 lashColor;
             CBUFFER_END
 
             struct fxlab_Attributes
@@ -558,6 +1163,10 @@ Shader "fxlab/iris"
             struct fxlab_Varyings
             {
                 float3 v_worldPos : TEXCOORD0;
+                float3x3 v_toWorld : TEXCOORD1;
+                float4x4 v_spotVP : TEXCOORD4;
+                float4 v_spotAxisOuter : TEXCOORD8;
+                float v_spotInner : TEXCOORD9;
                 float4 fxlab_position : SV_POSITION;
             };
             // a mesh pass: world-space varyings as fxlab/mesh.vert writes them
@@ -567,39 +1176,46 @@ Shader "fxlab/iris"
                 float4 world = mul(unity_ObjectToWorld, float4(v.vertex.xyz, 1.0));
                 o.fxlab_position = mul(UNITY_MATRIX_VP, world);
                 o.v_worldPos = world.xyz;
+                o.v_toWorld = (float3x3)0;
+                o.v_spotVP = (float4x4)0;
+                o.v_spotAxisOuter = (float4)0;
+                o.v_spotInner = (float)0;
                 return o;
             }
 
-            struct Surface
-            {
-                float3 N;
-                float3 Nc;
-                float3 kd;
-                float3 ks;
-                float expo;
-            };
-
             Texture2D<float4> shadowMap;
             SamplerComparisonState sampler_shadowMap;
-            Texture2D<float4> irisMap;
-            SamplerState sampler_irisMap;
+            Texture2D<float4> irisPatternMap;
+            SamplerState sampler_irisPatternMap;
             Texture2D<float4> veinMap;
             SamplerState sampler_veinMap;
             #define u_cameraPosition (_WorldSpaceCameraPos)
             TextureCube<float4> envMap;
             SamplerState sampler_envMap;
+            Texture2D<float4> irisMap;
+            SamplerState sampler_irisMap;
 
             static float3 v_worldPos;
+            static float3x3 v_toWorld;
+            static float4 v_spotAxisOuter;
+            static float v_spotInner;
+            static float4x4 v_spotVP;
             static float4 fragColor;
+            static float4 displayColor;
 
             struct SPIRV_Cross_Input
             {
                 float3 v_worldPos : TEXCOORD0;
+                nointerpolation float3x3 v_toWorld : TEXCOORD1;
+                nointerpolation float4x4 v_spotVP : TEXCOORD4;
+                nointerpolation float4 v_spotAxisOuter : TEXCOORD8;
+                nointerpolation float v_spotInner : TEXCOORD9;
             };
 
             struct SPIRV_Cross_Output
             {
                 float4 fragColor : SV_Target0;
+                float4 displayColor : SV_Target1;
             };
 
             uint2 spvTextureSize(Texture2D<float4> Tex, uint Level, out uint Param)
@@ -609,18 +1225,9 @@ Shader "fxlab/iris"
                 return ret;
             }
 
-            float3x3 gazeBasis()
+            float partSplit()
             {
-                float yaw = radians(gaze.x);
-                float pitch = radians(gaze.y);
-                float3 fwd = normalize(float3(sin(yaw) * cos(pitch), sin(pitch), cos(yaw) * cos(pitch)));
-                float3 right = normalize(cross(float3(0.0f, 1.0f, 0.0f), fwd));
-                if (abs(fwd.y) > 0.999000012874603271484375f)
-                {
-                    right = float3(1.0f, 0.0f, 0.0f);
-                }
-                float3 up = cross(fwd, right);
-                return float3x3(float3(right), float3(fwd), float3(-up));
+                return (irisThreshold - max(limbusWidth, 9.9999997473787516355514526367188e-05f)) - 0.039999999105930328369140625f;
             }
 
             float irisRim()
@@ -628,125 +1235,49 @@ Shader "fxlab/iris"
                 return sqrt(max(1.0f - (irisThreshold * irisThreshold), 9.9999999747524270787835121154785e-07f));
             }
 
-            float scleraVeins(float3 n)
+            float scleraVeins(float3 n, float3 dndx, float3 dndy)
             {
-                float phi = atan2(n.z, n.x) / 6.283185482025146484375f;
-                float theta = acos(clamp(n.y, -1.0f, 1.0f)) / 3.1415927410125732421875f;
-                float2 uv = float2(phi * 3.0f, theta * 2.5f);
-                float2 dx = ddx(uv);
-                float2 dy = ddy(uv);
-                dx.x -= (3.0f * round(dx.x / 3.0f));
-                dy.x -= (3.0f * round(dy.x / 3.0f));
+                float rxz2 = max((n.x * n.x) + (n.z * n.z), 9.9999999747524270787835121154785e-07f);
+                float2 uv = float2((atan2(n.z, n.x) / 6.283185482025146484375f) * 3.0f, (acos(clamp(n.y, -1.0f, 1.0f)) / 3.1415927410125732421875f) * 2.5f);
+                float2 g = float2(3.0f / (6.283185482025146484375f * rxz2), (-2.5f) / (3.1415927410125732421875f * sqrt(rxz2)));
+                float2 dx = g * float2((n.x * dndx.z) - (n.z * dndx.x), dndx.y);
+                float2 dy = g * float2((n.x * dndy.z) - (n.z * dndy.x), dndy.y);
                 float v = veinMap.SampleGrad(sampler_veinMap, uv, dx, dy).x;
-                return v * smoothstep(irisThreshold - 0.039999999105930328369140625f, irisThreshold - 0.2199999988079071044921875f, n.y);
-            }
-
-            uint hashu(inout uint x)
-            {
-                x ^= (x >> uint(16));
-                x *= 2146121005u;
-                x ^= (x >> uint(15));
-                x *= 2221713035u;
-                x ^= (x >> uint(16));
-                return x;
-            }
-
-            float lattice(int x, int y)
-            {
-                uint param = uint(y + 4096);
-                uint _746 = hashu(param);
-                uint param_1 = uint(x + 4096) + _746;
-                uint _749 = hashu(param_1);
-                return float(_749) / 4294967296.0f;
-            }
-
-            float periodicNoise(float2 p, int period)
-            {
-                float2 i = floor(p);
-                float2 f = frac(p);
-                float2 u = (f * f) * (3.0f.xx - (f * 2.0f));
-                float per = float(period);
-                int x0 = int(i.x - (per * floor(i.x / per)));
-                int _790;
-                if ((x0 + 1) == period)
-                {
-                    _790 = 0;
-                }
-                else
-                {
-                    _790 = x0 + 1;
-                }
-                int x1 = _790;
-                int y0 = int(i.y);
-                int param = x0;
-                int param_1 = y0;
-                int param_2 = x1;
-                int param_3 = y0;
-                int param_4 = x0;
-                int param_5 = y0 + 1;
-                int param_6 = x1;
-                int param_7 = y0 + 1;
-                return lerp(lerp(lattice(param, param_1), lattice(param_2, param_3), u.x), lerp(lattice(param_4, param_5), lattice(param_6, param_7), u.x), u.y);
+                float top = partSplit();
+                return v * smoothstep(top, top - 0.180000007152557373046875f, n.y);
             }
 
             float3 irisAlbedo(float2 q)
             {
                 float r = length(q);
-                float a = atan2(q.y, q.x) / 6.283185482025146484375f;
                 float band = clamp((r - pupilRadius) / max(1.0f - pupilRadius, 0.001000000047497451305389404296875f), 0.0f, 1.0f);
-                float3 col;
-                if (useIrisMap)
-                {
-                    float rt = irisMapPupil + (band * (1.0f - irisMapPupil));
-                    float2 _872;
-                    if (r > 9.9999999747524270787835121154785e-07f)
-                    {
-                        _872 = q / r.xx;
-                    }
-                    else
-                    {
-                        _872 = float2(1.0f, 0.0f);
-                    }
-                    float2 dir = _872;
-                    col = pow(irisMap.Sample(sampler_irisMap, 0.5f.xx + (dir * (0.5f * rt))).xyz, 2.2000000476837158203125f.xxx);
-                }
-                else
-                {
-                    int n = max(int(fibreDetail + 0.5f), 1);
-                    float2 param = float2(a * float(n), band * 6.0f);
-                    int param_1 = n;
-                    float2 param_2 = float2((a * float(2 * n)) + 17.0f, band * 14.0f);
-                    int param_3 = 2 * n;
-                    float fibres = (periodicNoise(param, param_1) * 0.60000002384185791015625f) + (periodicNoise(param_2, param_3) * 0.4000000059604644775390625f);
-                    float2 param_4 = float2(a * 9.0f, 3.0f);
-                    int param_5 = 9;
-                    float collar = 0.2800000011920928955078125f + (0.0500000007450580596923828125f * periodicNoise(param_4, param_5));
-                    float2 param_6 = float2(a * 20.0f, (band * 4.0f) + 5.0f);
-                    int param_7 = 20;
-                    float crypts = (smoothstep(0.62000000476837158203125f, 0.85000002384185791015625f, periodicNoise(param_6, param_7)) * smoothstep(collar, collar + 0.100000001490116119384765625f, band)) * smoothstep(0.949999988079071044921875f, 0.60000002384185791015625f, band);
-                    col = lerp(irisInnerColor, irisColor, smoothstep(collar - 0.0500000007450580596923828125f, collar + 0.07999999821186065673828125f, band).xxx);
-                    col *= (0.550000011920928955078125f + (0.89999997615814208984375f * fibres));
-                    col *= (1.0f - (0.449999988079071044921875f * crypts));
-                    float ring = (band - collar) / 0.039999999105930328369140625f;
-                    col += ((irisInnerColor * 0.119999997317790985107421875f) * exp((-ring) * ring));
-                }
+                uint _540_dummy_parameter;
+                float rows = float(int2(spvTextureSize(irisPatternMap, uint(0), _540_dummy_parameter)).y);
+                float turns = (atan2(q.y, q.x) / 6.283185482025146484375f) + 0.5f;
+                float3 col = irisPatternMap.SampleLevel(sampler_irisPatternMap, float2(turns, ((band * (rows - 1.0f)) + 0.5f) / rows), 0.0f).xyz;
                 float pupilEdge = smoothstep(pupilRadius - 0.014999999664723873138427734375f, pupilRadius + 0.004999999888241291046142578125f, r);
                 return lerp(0.006000000052154064178466796875f.xxx, col, pupilEdge.xxx);
             }
 
-            float4x4 spotViewProjection()
+            float2 antialiasedLobe(float3 N, float n, float strength)
             {
-                float3 f = normalize(spotTarget - spotPosition);
-                bool3 _110 = (abs(f.y) > 0.9900000095367431640625f).xxx;
-                float3 up = float3(_110.x ? float3(0.0f, 0.0f, 1.0f).x : float3(0.0f, 1.0f, 0.0f).x, _110.y ? float3(0.0f, 0.0f, 1.0f).y : float3(0.0f, 1.0f, 0.0f).y, _110.z ? float3(0.0f, 0.0f, 1.0f).z : float3(0.0f, 1.0f, 0.0f).z);
-                float3 s = normalize(cross(f, up));
-                float3 u = cross(s, f);
-                float4x4 view = float4x4(float4(float4(s.x, u.x, -f.x, 0.0f)), float4(float4(s.y, u.y, -f.y, 0.0f)), float4(float4(s.z, u.z, -f.z, 0.0f)), float4(float4(-dot(s, spotPosition), -dot(u, spotPosition), dot(f, spotPosition), 1.0f)));
-                float t = 1.0f / tan(radians(min(spotAngle * 1.10000002384185791015625f, 80.0f)));
-                float n = 1.0f;
-                float fa = 20.0f;
-                float4x4 proj = float4x4(float4(float4(t, 0.0f, 0.0f, 0.0f)), float4(float4(0.0f, t, 0.0f, 0.0f)), float4(float4(0.0f, 0.0f, (fa + n) / (n - fa), -1.0f)), float4(float4(0.0f, 0.0f, ((2.0f * fa) * n) / (n - fa), 0.0f)));
-                return mul(view, proj);
+                float3 dx = ddx(N);
+                float3 dy = ddy(N);
+                float a2 = min((2.0f / (n + 2.0f)) + min((strength * 0.25f) * (dot(dx, dx) + dot(dy, dy)), 0.180000007152557373046875f), 1.0f);
+                float widened = max((2.0f / a2) - 2.0f, 0.0f);
+                return float2(widened, (widened + 2.0f) / (n + 2.0f));
+            }
+
+            float3 spotRadiance(float3 world, float4 axisOuter, float inner, inout float3 L)
+            {
+                L = normalize(spotPosition - world);
+                float c = dot(-L, axisOuter.xyz);
+                return (spotColor * spotIntensity) * smoothstep(axisOuter.w, inner, c);
+            }
+
+            float blinn(float3 N, float3 L, float3 V, float expo)
+            {
+                return pow(max(dot(N, normalize(L + V)), 0.0f), expo);
             }
 
             float spotShadow(float4x4 spotVP, float3 world)
@@ -757,15 +1288,28 @@ Shader "fxlab/iris"
                     return 1.0f;
                 }
                 float3 s = ((c.xyz / c.w.xxx) * 0.5f) + 0.5f.xxx;
-                uint _500_dummy_parameter;
-                float2 texel = pcfScale.xx / float2(int2(spvTextureSize(shadowMap, uint(0), _500_dummy_parameter)));
+                uint _183_dummy_parameter;
+                float2 size = float2(int2(spvTextureSize(shadowMap, uint(0), _183_dummy_parameter)));
+                float z = s.z - shadowBias;
+                if (pcfBilinear)
+                {
+                    float2 X = s.xy * size;
+                    float2 lo = floor((X - pcfScale.xx) + 0.5f.xx) / size;
+                    float2 hi = floor((X + pcfScale.xx) + 0.5f.xx) / size;
+                    float3 _231 = float3(lo, z);
+                    float3 _242 = float3(hi.x, lo.y, z);
+                    float3 _252 = float3(lo.x, hi.y, z);
+                    float3 _261 = float3(hi, z);
+                    return 0.25f * (((shadowMap.SampleCmp(sampler_shadowMap, _231.xy, _231.z) + shadowMap.SampleCmp(sampler_shadowMap, _242.xy, _242.z)) + shadowMap.SampleCmp(sampler_shadowMap, _252.xy, _252.z)) + shadowMap.SampleCmp(sampler_shadowMap, _261.xy, _261.z));
+                }
+                float2 texel = pcfScale.xx / size;
                 if (pcfEarlyOut)
                 {
-                    float3 _527 = float3(s.xy + ((-1.5f).xx * texel), s.z - shadowBias);
-                    float3 _543 = float3(s.xy + (float2(1.5f, -1.5f) * texel), s.z - shadowBias);
-                    float3 _560 = float3(s.xy + (float2(-1.5f, 1.5f) * texel), s.z - shadowBias);
-                    float3 _577 = float3(s.xy + (1.5f.xx * texel), s.z - shadowBias);
-                    float corners = ((shadowMap.SampleCmp(sampler_shadowMap, _527.xy, _527.z) + shadowMap.SampleCmp(sampler_shadowMap, _543.xy, _543.z)) + shadowMap.SampleCmp(sampler_shadowMap, _560.xy, _560.z)) + shadowMap.SampleCmp(sampler_shadowMap, _577.xy, _577.z);
+                    float3 _288 = float3(s.xy + ((-1.5f).xx * texel), z);
+                    float3 _302 = float3(s.xy + (float2(1.5f, -1.5f) * texel), z);
+                    float3 _316 = float3(s.xy + (float2(-1.5f, 1.5f) * texel), z);
+                    float3 _330 = float3(s.xy + (1.5f.xx * texel), z);
+                    float corners = ((shadowMap.SampleCmp(sampler_shadowMap, _288.xy, _288.z) + shadowMap.SampleCmp(sampler_shadowMap, _302.xy, _302.z)) + shadowMap.SampleCmp(sampler_shadowMap, _316.xy, _316.z)) + shadowMap.SampleCmp(sampler_shadowMap, _330.xy, _330.z);
                     if ((corners == 0.0f) || (corners == 4.0f))
                     {
                         return corners * 0.25f;
@@ -776,20 +1320,11 @@ Shader "fxlab/iris"
                 {
                     for (int i = 0; i < 4; i++)
                     {
-                        float3 _629 = float3(s.xy + ((float2(float(i), float(j)) - 1.5f.xx) * texel), s.z - shadowBias);
-                        sum += shadowMap.SampleCmp(sampler_shadowMap, _629.xy, _629.z);
+                        float3 _380 = float3(s.xy + ((float2(float(i), float(j)) - 1.5f.xx) * texel), z);
+                        sum += shadowMap.SampleCmp(sampler_shadowMap, _380.xy, _380.z);
                     }
                 }
                 return sum / 16.0f;
-            }
-
-            float3 spotRadiance(float3 world, inout float3 L)
-            {
-                L = normalize(spotPosition - world);
-                float c = dot(-L, normalize(spotTarget - spotPosition));
-                float outer = cos(radians(spotAngle));
-                float inner = cos(radians(spotAngle * (1.0f - spotSoftness)));
-                return (spotColor * spotIntensity) * smoothstep(outer, inner + 9.9999997473787516355514526367188e-06f, c);
             }
 
             float wrapDiffuse(float3 N, float3 L)
@@ -797,46 +1332,43 @@ Shader "fxlab/iris"
                 return max(0.0f, (dot(N, L) + wrap) / (1.0f + wrap));
             }
 
-            float blinn(float3 N, float3 L, float3 V, float expo)
+            float3 aces(float3 x)
             {
-                return pow(max(dot(N, normalize(L + V)), 0.0f), expo);
+                return clamp((x * ((x * 2.5099999904632568359375f) + 0.02999999932944774627685546875f.xxx)) / ((x * ((x * 2.4300000667572021484375f) + 0.589999973773956298828125f.xxx)) + 0.14000000059604644775390625f.xxx), 0.0f.xxx, 1.0f.xxx);
             }
 
-            float3 lightSurface(Surface s, float3 P, float3 Pc, float3 V, float shadowDiffuse, float shadowSpecular)
+            float3 srgb(float3 c)
             {
-                float3 param = P;
-                float3 param_1;
-                float3 _317 = spotRadiance(param, param_1);
-                float3 L = param_1;
-                float3 spot = _317;
-                float3 param_2 = Pc;
-                float3 param_3;
-                float3 _324 = spotRadiance(param_2, param_3);
-                float3 Lc = param_3;
-                float3 spotC = _324;
-                float3 c = s.kd * ambient;
-                float3 param_4 = s.N;
-                float3 param_5 = L;
-                float3 param_6 = s.Nc;
-                float3 param_7 = Lc;
-                float3 param_8 = V;
-                float param_9 = s.expo;
-                c += ((((spot * s.kd) * wrapDiffuse(param_4, param_5)) * shadowDiffuse) + (((spotC * s.ks) * blinn(param_6, param_7, param_8, param_9)) * shadowSpecular));
-                float3 param_10 = s.N;
-                float3 param_11 = normalize(point1Position - P);
-                float3 param_12 = s.Nc;
-                float3 param_13 = normalize(point1Position - Pc);
-                float3 param_14 = V;
-                float param_15 = s.expo;
-                c += (point1Color * ((s.kd * wrapDiffuse(param_10, param_11)) + (s.ks * blinn(param_12, param_13, param_14, param_15))));
-                float3 param_16 = s.N;
-                float3 param_17 = normalize(point2Position - P);
-                float3 param_18 = s.Nc;
-                float3 param_19 = normalize(point2Position - Pc);
-                float3 param_20 = V;
-                float param_21 = s.expo;
-                c += (point2Color * ((s.kd * wrapDiffuse(param_16, param_17)) + (s.ks * blinn(param_18, param_19, param_20, param_21))));
-                return c;
+                float3 t = sqrt(sqrt(c));
+                float3 hi = (((((((t * 0.065527498722076416015625f) - 0.2934830486774444580078125f.xxx) * t) + 1.082820415496826171875f.xxx) * t) + 0.21195401251316070556640625f.xxx) * t) - 0.06679920852184295654296875f.xxx;
+                return lerp(c * 12.9200000762939453125f, hi, step(0.003130800090730190277099609375f.xxx, c));
+            }
+
+            float4 toneMap(float3 hdr)
+            {
+                if (debugView != 0)
+                {
+                    return float4(hdr, 1.0f);
+                }
+                float3 c = max(hdr, 0.0f.xxx) * exp2(exposure);
+                if (toneCurve == 0)
+                {
+                    float3 param = c;
+                    c = aces(param);
+                }
+                else
+                {
+                    if (toneCurve == 1)
+                    {
+                        c /= (1.0f.xxx + c);
+                    }
+                    else
+                    {
+                        c = clamp(c, 0.0f.xxx, 1.0f.xxx);
+                    }
+                }
+                float3 param_1 = c;
+                return float4(srgb(param_1), 1.0f);
             }
 
             void frag_main()
@@ -849,97 +1381,99 @@ Shader "fxlab/iris"
                 {
                     discard;
                 }
-                float3x3 toWorld = gazeBasis();
+                float3x3 toWorld = v_toWorld;
                 float3x3 toEye = transpose(toWorld);
                 float3 pw = ro + (rd * ((-b) - sqrt(disc)));
                 float3 p = mul(pw, toEye);
                 float3 dir = mul(rd, toEye);
                 float3 N = normalize(p);
                 float3 V = -dir;
-                float3 T = refract(dir, N, eta);
-                bool cannotLeave = dot(T, T) == 0.0f;
+                if (N.y >= partSplit())
+                {
+                    discard;
+                }
                 float rim = irisRim();
-                float dome = max(irisDome, 0.004999999888241291046142578125f);
-                float r2 = ((rim * rim) + (dome * dome)) / (2.0f * dome);
-                float3 c2 = float3(0.0f, (irisThreshold + dome) - r2, 0.0f);
-                float bb = dot(T, p - c2);
-                float cc = dot(p - c2, p - c2) - (r2 * r2);
-                float hd = (bb * bb) - cc;
-                float _1228;
-                if (hd > 0.0f)
-                {
-                    _1228 = (-bb) - sqrt(hd);
-                }
-                else
-                {
-                    _1228 = 0.0f;
-                }
-                float t = _1228;
-                if (t < 0.0f)
-                {
-                    t = (-bb) + sqrt(max(hd, 0.0f));
-                }
-                float3 q = p + (T * t);
-                float3 irisN = normalize(q - c2);
-                float delta = max(limbusWidth, 9.9999997473787516355514526367188e-05f);
-                float beta = smoothstep(irisThreshold - delta, irisThreshold + delta, N.y);
-                float _1278;
+                float3 T = 0.0f.xxx;
+                float3 q = p;
+                float3 irisN = N;
+                bool cannotLeave = false;
+                float beta = 0.0f;
+                float veins = 0.0f;
                 if (showVeins)
                 {
                     float3 param = N;
-                    _1278 = veinAmount * scleraVeins(param);
+                    float3 param_1 = ddx(N);
+                    float3 param_2 = ddy(N);
+                    veins = veinAmount * scleraVeins(param, param_1, param_2);
                 }
-                else
-                {
-                    _1278 = 0.0f;
-                }
-                float veins = _1278;
                 float3 sclera = lerp(scleraColor, veinColor, veins.xxx);
-                float3 _1305;
+                float3 _833;
                 if (beta > 0.0f)
                 {
-                    float2 param_1 = q.xz / rim.xx;
-                    _1305 = irisAlbedo(param_1);
+                    float2 param_3 = q.xz / rim.xx;
+                    _833 = irisAlbedo(param_3);
                 }
                 else
                 {
-                    _1305 = 0.0f.xxx;
+                    _833 = 0.0f.xxx;
                 }
-                float3 iris = _1305;
+                float3 iris = _833;
                 float3 kd = lerp(sclera, iris, beta.xxx);
                 float limbal = (N.y - irisThreshold) / limbalWidth;
                 kd = lerp(kd, irisRimColor, (limbalDarkening * exp((-limbal) * limbal)).xxx);
-                Surface _1371 = { normalize(lerp(N, irisN, beta.xxx)), N, kd, lerp(scleraSpecular, specMultiplier, beta).xxx, lerp(scleraExponent, specExponent, beta) };
-                Surface s = _1371;
-                float4x4 spotVP = spotViewProjection();
+                float3 Nd = mul(normalize(lerp(N, irisN, beta.xxx)), toWorld);
+                float3 Nc = mul(N, toWorld);
+                float ks = lerp(scleraSpecular, specMultiplier, beta);
+                float expo = lerp(scleraExponent, specExponent, beta);
+                float3 param_4 = Nc;
+                float param_5 = expo;
+                float param_6 = specularAA;
+                float2 widened = antialiasedLobe(param_4, param_5, param_6);
+                ks *= widened.y;
+                expo = widened.x;
                 float3 qw = mul(q, toWorld);
-                float4x4 param_2 = spotVP;
-                float3 param_3 = pw;
-                float shadowP = spotShadow(param_2, param_3);
-                float _1387;
-                if (beta > 0.0f)
-                {
-                    float4x4 param_4 = spotVP;
-                    float3 param_5 = qw;
-                    _1387 = spotShadow(param_4, param_5);
-                }
-                else
-                {
-                    _1387 = shadowP;
-                }
-                float shadowQ = _1387;
+                float3 P = lerp(pw, qw, beta.xxx);
                 float3 Vw = -rd;
-                Surface _1415 = { mul(s.N, toWorld), mul(N, toWorld), s.kd, s.ks, s.expo };
-                Surface sw = _1415;
-                Surface param_6 = sw;
-                float3 param_7 = lerp(pw, qw, beta.xxx);
-                float3 param_8 = pw;
-                float3 param_9 = Vw;
-                float param_10 = lerp(shadowP, shadowQ, beta);
-                float param_11 = shadowP;
-                float3 color = lightSurface(param_6, param_7, param_8, param_9, param_10, param_11);
-                float F = f0 + ((1.0f - f0) * pow(1.0f - max(dot(N, V), 0.0f), 5.0f));
-                color += (envMap.Sample(sampler_envMap, reflect(rd, mul(N, toWorld))).xyz * (F * envIntensity));
+                float3 param_7 = P;
+                float4 param_8 = v_spotAxisOuter;
+                float param_9 = v_spotInner;
+                float3 param_10;
+                float3 _947 = spotRadiance(param_7, param_8, param_9, param_10);
+                float3 L = param_10;
+                float3 spotD = _947;
+                float3 Lc = L;
+                float3 spotS = spotD;
+                float3 param_11 = Nc;
+                float3 param_12 = Lc;
+                float3 param_13 = Vw;
+                float param_14 = expo;
+                float lobe = ks * blinn(param_11, param_12, param_13, param_14);
+                float3 S = pw;
+                bool3 _976 = (debugView == 7).xxx;
+                float4x4 param_15 = v_spotVP;
+                float3 param_16 = float3(_976.x ? pw.x : S.x, _976.y ? pw.y : S.y, _976.z ? pw.z : S.z);
+                float shadowD = spotShadow(param_15, param_16);
+                float shadowS = shadowD;
+                float3 param_17 = Nd;
+                float3 param_18 = L;
+                float3 color = ((kd * ambient) + (((spotD * kd) * wrapDiffuse(param_17, param_18)) * shadowD)) + ((spotS * lobe) * shadowS);
+                float3 param_19 = Nd;
+                float3 param_20 = normalize(point1Position - P);
+                float3 param_21 = Nc;
+                float3 param_22 = normalize(point1Position - pw);
+                float3 param_23 = Vw;
+                float param_24 = expo;
+                color += (point1Color * ((kd * wrapDiffuse(param_19, param_20)) + (ks * blinn(param_21, param_22, param_23, param_24)).xxx));
+                float3 param_25 = Nd;
+                float3 param_26 = normalize(point2Position - P);
+                float3 param_27 = Nc;
+                float3 param_28 = normalize(point2Position - pw);
+                float3 param_29 = Vw;
+                float param_30 = expo;
+                color += (point2Color * ((kd * wrapDiffuse(param_25, param_26)) + (ks * blinn(param_27, param_28, param_29, param_30)).xxx));
+                float g = 1.0f - max(dot(N, V), 0.0f);
+                float F = f0 + ((((1.0f - f0) * (g * g)) * (g * g)) * g);
+                color += (envMap.Sample(sampler_envMap, reflect(rd, Nc)).xyz * (F * envIntensity));
                 if (cannotLeave && (beta > 0.0f))
                 {
                     color = float3(0.0f, 0.0f, 1.0f);
@@ -974,45 +1508,33 @@ Shader "fxlab/iris"
                                 }
                                 else
                                 {
-                                    if (debugView == 6)
+                                    if ((debugView == 6) || (debugView == 7))
                                     {
-                                        color = shadowQ.xxx;
+                                        color = shadowD.xxx;
                                     }
                                     else
                                     {
-                                        if (debugView == 7)
+                                        if (debugView == 8)
                                         {
-                                            color = shadowP.xxx;
+                                            color = float3(shadowS, shadowD, 0.0f);
                                         }
                                         else
                                         {
-                                            if (debugView == 8)
+                                            if (debugView == 9)
                                             {
-                                                color = float3(shadowP, shadowQ, 0.0f);
+                                                color = lobe.xxx;
                                             }
                                             else
                                             {
-                                                if (debugView == 9)
+                                                if (debugView == 10)
                                                 {
-                                                    float3 L = normalize(spotPosition - pw);
-                                                    float3 param_12 = mul(N, toWorld);
-                                                    float3 param_13 = L;
-                                                    float3 param_14 = Vw;
-                                                    float param_15 = s.expo;
-                                                    color = (s.ks.x * blinn(param_12, param_13, param_14, param_15)).xxx;
+                                                    color = kd;
                                                 }
                                                 else
                                                 {
-                                                    if (debugView == 10)
+                                                    if (debugView == 11)
                                                     {
-                                                        color = kd;
-                                                    }
-                                                    else
-                                                    {
-                                                        if (debugView == 11)
-                                                        {
-                                                            color = veins.xxx;
-                                                        }
+                                                        color = veins.xxx;
                                                     }
                                                 }
                                             }
@@ -1024,38 +1546,54 @@ Shader "fxlab/iris"
                     }
                 }
                 fragColor = float4(color, 1.0f);
+                float3 param_31 = color;
+                displayColor = toneMap(param_31);
             }
 
             SPIRV_Cross_Output fxlab_frag(SPIRV_Cross_Input stage_input)
             {
                 v_worldPos = stage_input.v_worldPos;
+                v_toWorld = stage_input.v_toWorld;
+                v_spotAxisOuter = stage_input.v_spotAxisOuter;
+                v_spotInner = stage_input.v_spotInner;
+                v_spotVP = stage_input.v_spotVP;
                 frag_main();
                 SPIRV_Cross_Output stage_output;
                 stage_output.fragColor = fragColor;
+                stage_output.displayColor = displayColor;
                 return stage_output;
             }
             ENDHLSL
         }
         Pass
         {
-            Name "tonemap"
-            Tags { "LightMode" = "fxlab_tonemap" }
-            Cull Off
-            ZTest Always
-            ZWrite Off
+            Name "eye"
+            Tags { "LightMode" = "fxlab_eye" }
+            Cull Back
+            ZTest Less
+            ZWrite On
             HLSLPROGRAM
             #pragma vertex fxlab_vert
             #pragma fragment fxlab_frag
             #pragma target 3.5
             #include "Packages/com.unity.render-pipelines.universal/ShaderLibrary/Core.hlsl"
             CBUFFER_START(UnityPerMaterial)
+                float3 irisColor;
+                float3 irisInnerColor;
+                float useIrisMap;
+                float irisMapPupil;
+                float fibreDetail;
                 float3 spotPosition;
                 float3 spotTarget;
                 float spotAngle;
+                float2 gaze;
+                float irisThreshold;
+                float limbusWidth;
                 float showFace;
                 float lidWidth;
                 float upperLid;
                 float lowerLid;
+                float lidFollow;
                 float3 ambient;
                 float wrap;
                 float3 spotColor;
@@ -1065,39 +1603,37 @@ Shader "fxlab/iris"
                 float3 point1Color;
                 float3 point2Position;
                 float3 point2Color;
+                float showLashes;
+                float lashLength;
+                float lashCurl;
                 float shadowBias;
                 float pcfScale;
+                float pcfBilinear;
                 float pcfEarlyOut;
                 int debugView;
+                float exposure;
+                int toneCurve;
                 float3 skinColor;
                 float3 lidMarginColor;
                 float skinWrap;
-                float2 gaze;
-                float irisThreshold;
-                float limbusWidth;
                 float eta;
                 float specExponent;
                 float specMultiplier;
+                float specularAA;
                 float f0;
                 float envIntensity;
-                float3 irisColor;
-                float3 irisInnerColor;
                 float3 irisRimColor;
                 float limbalDarkening;
                 float limbalWidth;
                 float pupilRadius;
                 float irisDome;
-                float fibreDetail;
-                float useIrisMap;
-                float irisMapPupil;
                 float3 scleraColor;
                 float scleraSpecular;
                 float scleraExponent;
                 float showVeins;
                 float veinAmount;
                 float3 veinColor;
-                float exposure;
-                int toneCurve;
+                float3 lashColor;
             CBUFFER_END
 
             struct fxlab_Attributes
@@ -1109,34 +1645,175 @@ Shader "fxlab/iris"
             };
             struct fxlab_Varyings
             {
-                float2 v_uv : TEXCOORD0;
+                float3 v_worldPos : TEXCOORD0;
+                float3x3 v_toWorld : TEXCOORD1;
+                float4x4 v_spotVP : TEXCOORD4;
+                float4 v_spotAxisOuter : TEXCOORD8;
+                float v_spotInner : TEXCOORD9;
                 float4 fxlab_position : SV_POSITION;
             };
-            // a full-screen pass: Graphics.Blit / Blitter draw a quad whose uv is fxlab v_uv
+            // a mesh pass: world-space varyings as fxlab/mesh.vert writes them
             fxlab_Varyings fxlab_vert(fxlab_Attributes v)
             {
                 fxlab_Varyings o;
                 float4 world = mul(unity_ObjectToWorld, float4(v.vertex.xyz, 1.0));
                 o.fxlab_position = mul(UNITY_MATRIX_VP, world);
-                o.v_uv = v.uv;
+                o.v_worldPos = world.xyz;
+                o.v_toWorld = (float3x3)0;
+                o.v_spotVP = (float4x4)0;
+                o.v_spotAxisOuter = (float4)0;
+                o.v_spotInner = (float)0;
                 return o;
             }
 
-            Texture2D<float4> hdrImage;
-            SamplerState sampler_hdrImage;
+            Texture2D<float4> shadowMap;
+            SamplerComparisonState sampler_shadowMap;
+            Texture2D<float4> irisPatternMap;
+            SamplerState sampler_irisPatternMap;
+            #define u_cameraPosition (_WorldSpaceCameraPos)
+            TextureCube<float4> envMap;
+            SamplerState sampler_envMap;
+            Texture2D<float4> irisMap;
+            SamplerState sampler_irisMap;
+            Texture2D<float4> veinMap;
+            SamplerState sampler_veinMap;
 
-            static float2 v_uv;
+            static float3 v_worldPos;
+            static float3x3 v_toWorld;
+            static float4 v_spotAxisOuter;
+            static float v_spotInner;
+            static float4x4 v_spotVP;
             static float4 fragColor;
+            static float4 displayColor;
 
             struct SPIRV_Cross_Input
             {
-                float2 v_uv : TEXCOORD0;
+                float3 v_worldPos : TEXCOORD0;
+                nointerpolation float3x3 v_toWorld : TEXCOORD1;
+                nointerpolation float4x4 v_spotVP : TEXCOORD4;
+                nointerpolation float4 v_spotAxisOuter : TEXCOORD8;
+                nointerpolation float v_spotInner : TEXCOORD9;
             };
 
             struct SPIRV_Cross_Output
             {
                 float4 fragColor : SV_Target0;
+                float4 displayColor : SV_Target1;
             };
+
+            uint2 spvTextureSize(Texture2D<float4> Tex, uint Level, out uint Param)
+            {
+                uint2 ret;
+                Tex.GetDimensions(Level, ret.x, ret.y, Param);
+                return ret;
+            }
+
+            float partSplit()
+            {
+                return (irisThreshold - max(limbusWidth, 9.9999997473787516355514526367188e-05f)) - 0.039999999105930328369140625f;
+            }
+
+            float irisRim()
+            {
+                return sqrt(max(1.0f - (irisThreshold * irisThreshold), 9.9999999747524270787835121154785e-07f));
+            }
+
+            float3 irisAlbedo(float2 q)
+            {
+                float r = length(q);
+                float band = clamp((r - pupilRadius) / max(1.0f - pupilRadius, 0.001000000047497451305389404296875f), 0.0f, 1.0f);
+                uint _576_dummy_parameter;
+                float rows = float(int2(spvTextureSize(irisPatternMap, uint(0), _576_dummy_parameter)).y);
+                float turns = (atan2(q.y, q.x) / 6.283185482025146484375f) + 0.5f;
+                float3 col = irisPatternMap.SampleLevel(sampler_irisPatternMap, float2(turns, ((band * (rows - 1.0f)) + 0.5f) / rows), 0.0f).xyz;
+                float pupilEdge = smoothstep(pupilRadius - 0.014999999664723873138427734375f, pupilRadius + 0.004999999888241291046142578125f, r);
+                return lerp(0.006000000052154064178466796875f.xxx, col, pupilEdge.xxx);
+            }
+
+            float2 antialiasedLobe(float3 N, float n, float strength)
+            {
+                float3 dx = ddx(N);
+                float3 dy = ddy(N);
+                float a2 = min((2.0f / (n + 2.0f)) + min((strength * 0.25f) * (dot(dx, dx) + dot(dy, dy)), 0.180000007152557373046875f), 1.0f);
+                float widened = max((2.0f / a2) - 2.0f, 0.0f);
+                return float2(widened, (widened + 2.0f) / (n + 2.0f));
+            }
+
+            float3 spotRadiance(float3 world, float4 axisOuter, float inner, inout float3 L)
+            {
+                L = normalize(spotPosition - world);
+                float c = dot(-L, axisOuter.xyz);
+                return (spotColor * spotIntensity) * smoothstep(axisOuter.w, inner, c);
+            }
+
+            float blinn(float3 N, float3 L, float3 V, float expo)
+            {
+                return pow(max(dot(N, normalize(L + V)), 0.0f), expo);
+            }
+
+            float spotShadow(float4x4 spotVP, float3 world)
+            {
+                float4 c = mul(float4(world, 1.0f), spotVP);
+                if (c.w <= 0.0f)
+                {
+                    return 1.0f;
+                }
+                float3 s = ((c.xyz / c.w.xxx) * 0.5f) + 0.5f.xxx;
+                uint _181_dummy_parameter;
+                float2 size = float2(int2(spvTextureSize(shadowMap, uint(0), _181_dummy_parameter)));
+                float z = s.z - shadowBias;
+                if (pcfBilinear)
+                {
+                    float2 X = s.xy * size;
+                    float2 lo = floor((X - pcfScale.xx) + 0.5f.xx) / size;
+                    float2 hi = floor((X + pcfScale.xx) + 0.5f.xx) / size;
+                    float3 _229 = float3(lo, z);
+                    float3 _240 = float3(hi.x, lo.y, z);
+                    float3 _250 = float3(lo.x, hi.y, z);
+                    float3 _259 = float3(hi, z);
+                    return 0.25f * (((shadowMap.SampleCmp(sampler_shadowMap, _229.xy, _229.z) + shadowMap.SampleCmp(sampler_shadowMap, _240.xy, _240.z)) + shadowMap.SampleCmp(sampler_shadowMap, _250.xy, _250.z)) + shadowMap.SampleCmp(sampler_shadowMap, _259.xy, _259.z));
+                }
+                float2 texel = pcfScale.xx / size;
+                if (pcfEarlyOut)
+                {
+                    float3 _286 = float3(s.xy + ((-1.5f).xx * texel), z);
+                    float3 _300 = float3(s.xy + (float2(1.5f, -1.5f) * texel), z);
+                    float3 _314 = float3(s.xy + (float2(-1.5f, 1.5f) * texel), z);
+                    float3 _328 = float3(s.xy + (1.5f.xx * texel), z);
+                    float corners = ((shadowMap.SampleCmp(sampler_shadowMap, _286.xy, _286.z) + shadowMap.SampleCmp(sampler_shadowMap, _300.xy, _300.z)) + shadowMap.SampleCmp(sampler_shadowMap, _314.xy, _314.z)) + shadowMap.SampleCmp(sampler_shadowMap, _328.xy, _328.z);
+                    if ((corners == 0.0f) || (corners == 4.0f))
+                    {
+                        return corners * 0.25f;
+                    }
+                }
+                float sum = 0.0f;
+                for (int j = 0; j < 4; j++)
+                {
+                    for (int i = 0; i < 4; i++)
+                    {
+                        float3 _378 = float3(s.xy + ((float2(float(i), float(j)) - 1.5f.xx) * texel), z);
+                        sum += shadowMap.SampleCmp(sampler_shadowMap, _378.xy, _378.z);
+                    }
+                }
+                return sum / 16.0f;
+            }
+
+            float spotShadowBilinear(float4x4 spotVP, float3 world)
+            {
+                float4 c = mul(float4(world, 1.0f), spotVP);
+                if (c.w <= 0.0f)
+                {
+                    return 1.0f;
+                }
+                float3 s = ((c.xyz / c.w.xxx) * 0.5f) + 0.5f.xxx;
+                float3 _426 = float3(s.xy, s.z - shadowBias);
+                return shadowMap.SampleCmp(sampler_shadowMap, _426.xy, _426.z);
+            }
+
+            float wrapDiffuse(float3 N, float3 L)
+            {
+                return max(0.0f, (dot(N, L) + wrap) / (1.0f + wrap));
+            }
 
             float3 aces(float3 x)
             {
@@ -1145,16 +1822,16 @@ Shader "fxlab/iris"
 
             float3 srgb(float3 c)
             {
-                return lerp(c * 12.9200000762939453125f, (pow(c, 0.4166666567325592041015625f.xxx) * 1.05499994754791259765625f) - 0.054999999701976776123046875f.xxx, step(0.003130800090730190277099609375f.xxx, c));
+                float3 t = sqrt(sqrt(c));
+                float3 hi = (((((((t * 0.065527498722076416015625f) - 0.2934830486774444580078125f.xxx) * t) + 1.082820415496826171875f.xxx) * t) + 0.21195401251316070556640625f.xxx) * t) - 0.06679920852184295654296875f.xxx;
+                return lerp(c * 12.9200000762939453125f, hi, step(0.003130800090730190277099609375f.xxx, c));
             }
 
-            void frag_main()
+            float4 toneMap(float3 hdr)
             {
-                float3 hdr = hdrImage.Sample(sampler_hdrImage, v_uv).xyz;
                 if (debugView != 0)
                 {
-                    fragColor = float4(hdr, 1.0f);
-                    return;
+                    return float4(hdr, 1.0f);
                 }
                 float3 c = max(hdr, 0.0f.xxx) * exp2(exposure);
                 if (toneCurve == 0)
@@ -1174,15 +1851,516 @@ Shader "fxlab/iris"
                     }
                 }
                 float3 param_1 = c;
-                fragColor = float4(srgb(param_1), 1.0f);
+                return float4(srgb(param_1), 1.0f);
+            }
+
+            void frag_main()
+            {
+                float3 ro = u_cameraPosition;
+                float3 rd = normalize(v_worldPos - ro);
+                float b = dot(ro, rd);
+                float disc = (b * b) - (dot(ro, ro) - 1.0f);
+                if (disc < 0.0f)
+                {
+                    discard;
+                }
+                float3x3 toWorld = v_toWorld;
+                float3x3 toEye = transpose(toWorld);
+                float3 pw = ro + (rd * ((-b) - sqrt(disc)));
+                float3 p = mul(pw, toEye);
+                float3 dir = mul(rd, toEye);
+                float3 N = normalize(p);
+                float3 V = -dir;
+                if (N.y < partSplit())
+                {
+                    discard;
+                }
+                float rim = irisRim();
+                float3 T = refract(dir, N, eta);
+                bool cannotLeave = dot(T, T) == 0.0f;
+                float dome = max(irisDome, 0.004999999888241291046142578125f);
+                float r2 = ((rim * rim) + (dome * dome)) / (2.0f * dome);
+                float3 c2 = float3(0.0f, (irisThreshold + dome) - r2, 0.0f);
+                float bb = dot(T, p - c2);
+                float cc = dot(p - c2, p - c2) - (r2 * r2);
+                float hd = (bb * bb) - cc;
+                float _789;
+                if (hd > 0.0f)
+                {
+                    _789 = (-bb) - sqrt(hd);
+                }
+                else
+                {
+                    _789 = 0.0f;
+                }
+                float t = _789;
+                if (t < 0.0f)
+                {
+                    t = (-bb) + sqrt(max(hd, 0.0f));
+                }
+                float3 q = p + (T * t);
+                float3 irisN = normalize(q - c2);
+                float delta = max(limbusWidth, 9.9999997473787516355514526367188e-05f);
+                float beta = smoothstep(irisThreshold - delta, irisThreshold + delta, N.y);
+                if (beta <= 0.0f)
+                {
+                    q = p;
+                }
+                if (beta <= 0.0f)
+                {
+                    T = 0.0f.xxx;
+                }
+                float veins = 0.0f;
+                float3 sclera = lerp(scleraColor, veinColor, veins.xxx);
+                float3 _863;
+                if (beta > 0.0f)
+                {
+                    float2 param = q.xz / rim.xx;
+                    _863 = irisAlbedo(param);
+                }
+                else
+                {
+                    _863 = 0.0f.xxx;
+                }
+                float3 iris = _863;
+                float3 kd = lerp(sclera, iris, beta.xxx);
+                float limbal = (N.y - irisThreshold) / limbalWidth;
+                kd = lerp(kd, irisRimColor, (limbalDarkening * exp((-limbal) * limbal)).xxx);
+                float3 Nd = mul(normalize(lerp(N, irisN, beta.xxx)), toWorld);
+                float3 Nc = mul(N, toWorld);
+                float ks = lerp(scleraSpecular, specMultiplier, beta);
+                float expo = lerp(scleraExponent, specExponent, beta);
+                float3 param_1 = Nc;
+                float param_2 = expo;
+                float param_3 = specularAA;
+                float2 widened = antialiasedLobe(param_1, param_2, param_3);
+                ks *= widened.y;
+                expo = widened.x;
+                float3 qw = mul(q, toWorld);
+                float3 P = lerp(pw, qw, beta.xxx);
+                float3 Vw = -rd;
+                float3 param_4 = P;
+                float4 param_5 = v_spotAxisOuter;
+                float param_6 = v_spotInner;
+                float3 param_7;
+                float3 _977 = spotRadiance(param_4, param_5, param_6, param_7);
+                float3 L = param_7;
+                float3 spotD = _977;
+                float3 param_8 = pw;
+                float4 param_9 = v_spotAxisOuter;
+                float param_10 = v_spotInner;
+                float3 param_11;
+                float3 _988 = spotRadiance(param_8, param_9, param_10, param_11);
+                float3 Lc = param_11;
+                float3 spotS = _988;
+                float3 param_12 = Nc;
+                float3 param_13 = Lc;
+                float3 param_14 = Vw;
+                float param_15 = expo;
+                float lobe = ks * blinn(param_12, param_13, param_14, param_15);
+                float3 S = lerp(pw, qw, clamp((N.y - irisThreshold) / delta, 0.0f, 1.0f).xxx);
+                bool3 _1023 = (debugView == 7).xxx;
+                float4x4 param_16 = v_spotVP;
+                float3 param_17 = float3(_1023.x ? pw.x : S.x, _1023.y ? pw.y : S.y, _1023.z ? pw.z : S.z);
+                float shadowD = spotShadow(param_16, param_17);
+                float _1032;
+                if (beta > 0.0f)
+                {
+                    float4x4 param_18 = v_spotVP;
+                    float3 param_19 = pw;
+                    _1032 = spotShadowBilinear(param_18, param_19);
+                }
+                else
+                {
+                    _1032 = shadowD;
+                }
+                float shadowS = _1032;
+                float3 param_20 = Nd;
+                float3 param_21 = L;
+                float3 color = ((kd * ambient) + (((spotD * kd) * wrapDiffuse(param_20, param_21)) * shadowD)) + ((spotS * lobe) * shadowS);
+                float3 param_22 = Nd;
+                float3 param_23 = normalize(point1Position - P);
+                float3 param_24 = Nc;
+                float3 param_25 = normalize(point1Position - pw);
+                float3 param_26 = Vw;
+                float param_27 = expo;
+                color += (point1Color * ((kd * wrapDiffuse(param_22, param_23)) + (ks * blinn(param_24, param_25, param_26, param_27)).xxx));
+                float3 param_28 = Nd;
+                float3 param_29 = normalize(point2Position - P);
+                float3 param_30 = Nc;
+                float3 param_31 = normalize(point2Position - pw);
+                float3 param_32 = Vw;
+                float param_33 = expo;
+                color += (point2Color * ((kd * wrapDiffuse(param_28, param_29)) + (ks * blinn(param_30, param_31, param_32, param_33)).xxx));
+                float g = 1.0f - max(dot(N, V), 0.0f);
+                float F = f0 + ((((1.0f - f0) * (g * g)) * (g * g)) * g);
+                color += (envMap.Sample(sampler_envMap, reflect(rd, Nc)).xyz * (F * envIntensity));
+                if (cannotLeave && (beta > 0.0f))
+                {
+                    color = float3(0.0f, 0.0f, 1.0f);
+                }
+                if (debugView == 1)
+                {
+                    color = (T * 0.5f) + 0.5f.xxx;
+                }
+                else
+                {
+                    if (debugView == 2)
+                    {
+                        color = float3(0.5f.xx + ((q.xz * 0.5f) / rim.xx), 0.0f);
+                    }
+                    else
+                    {
+                        if (debugView == 3)
+                        {
+                            color = F.xxx;
+                        }
+                        else
+                        {
+                            if (debugView == 4)
+                            {
+                                color = beta.xxx;
+                            }
+                            else
+                            {
+                                if (debugView == 5)
+                                {
+                                    color = (q * 0.5f) + 0.5f.xxx;
+                                }
+                                else
+                                {
+                                    if ((debugView == 6) || (debugView == 7))
+                                    {
+                                        color = shadowD.xxx;
+                                    }
+                                    else
+                                    {
+                                        if (debugView == 8)
+                                        {
+                                            color = float3(shadowS, shadowD, 0.0f);
+                                        }
+                                        else
+                                        {
+                                            if (debugView == 9)
+                                            {
+                                                color = lobe.xxx;
+                                            }
+                                            else
+                                            {
+                                                if (debugView == 10)
+                                                {
+                                                    color = kd;
+                                                }
+                                                else
+                                                {
+                                                    if (debugView == 11)
+                                                    {
+                                                        color = veins.xxx;
+                                                    }
+                                                }
+                                            }
+                                        }
+                                    }
+                                }
+                            }
+                        }
+                    }
+                }
+                fragColor = float4(color, 1.0f);
+                float3 param_34 = color;
+                displayColor = toneMap(param_34);
             }
 
             SPIRV_Cross_Output fxlab_frag(SPIRV_Cross_Input stage_input)
             {
-                v_uv = stage_input.v_uv;
+                v_worldPos = stage_input.v_worldPos;
+                v_toWorld = stage_input.v_toWorld;
+                v_spotAxisOuter = stage_input.v_spotAxisOuter;
+                v_spotInner = stage_input.v_spotInner;
+                v_spotVP = stage_input.v_spotVP;
                 frag_main();
                 SPIRV_Cross_Output stage_output;
                 stage_output.fragColor = fragColor;
+                stage_output.displayColor = displayColor;
+                return stage_output;
+            }
+            ENDHLSL
+        }
+        Pass
+        {
+            Name "lashes"
+            Tags { "LightMode" = "UniversalForward" }
+            Cull Off
+            ZTest Less
+            ZWrite On
+            HLSLPROGRAM
+            #pragma vertex fxlab_vert
+            #pragma fragment fxlab_frag
+            #pragma target 3.5
+            #include "Packages/com.unity.render-pipelines.universal/ShaderLibrary/Core.hlsl"
+            CBUFFER_START(UnityPerMaterial)
+                float3 irisColor;
+                float3 irisInnerColor;
+                float useIrisMap;
+                float irisMapPupil;
+                float fibreDetail;
+                float3 spotPosition;
+                float3 spotTarget;
+                float spotAngle;
+                float2 gaze;
+                float irisThreshold;
+                float limbusWidth;
+                float showFace;
+                float lidWidth;
+                float upperLid;
+                float lowerLid;
+                float lidFollow;
+                float3 ambient;
+                float wrap;
+                float3 spotColor;
+                float spotIntensity;
+                float spotSoftness;
+                float3 point1Position;
+                float3 point1Color;
+                float3 point2Position;
+                float3 point2Color;
+                float showLashes;
+                float lashLength;
+                float lashCurl;
+                float shadowBias;
+                float pcfScale;
+                float pcfBilinear;
+                float pcfEarlyOut;
+                int debugView;
+                float exposure;
+                int toneCurve;
+                float3 skinColor;
+                float3 lidMarginColor;
+                float skinWrap;
+                float eta;
+                float specExponent;
+                float specMultiplier;
+                float specularAA;
+                float f0;
+                float envIntensity;
+                float3 irisRimColor;
+                float limbalDarkening;
+                float limbalWidth;
+                float pupilRadius;
+                float irisDome;
+                float3 scleraColor;
+                float scleraSpecular;
+                float scleraExponent;
+                float showVeins;
+                float veinAmount;
+                float3 veinColor;
+                float3 lashColor;
+            CBUFFER_END
+
+            struct fxlab_Attributes
+            {
+                float4 vertex : POSITION;
+                float3 normal : NORMAL;
+                float4 tangent : TANGENT;
+                float2 uv : TEXCOORD0;
+            };
+            struct fxlab_Varyings
+            {
+                float3 v_worldPos : TEXCOORD0;
+                float2 v_lash : TEXCOORD1;
+                float v_upper : TEXCOORD2;
+                float4x4 v_spotVP : TEXCOORD3;
+                float4 v_spotAxisOuter : TEXCOORD7;
+                float v_spotInner : TEXCOORD8;
+                float4 fxlab_position : SV_POSITION;
+            };
+            // a mesh pass: world-space varyings as fxlab/mesh.vert writes them
+            fxlab_Varyings fxlab_vert(fxlab_Attributes v)
+            {
+                fxlab_Varyings o;
+                float4 world = mul(unity_ObjectToWorld, float4(v.vertex.xyz, 1.0));
+                o.fxlab_position = mul(UNITY_MATRIX_VP, world);
+                o.v_worldPos = world.xyz;
+                o.v_lash = (float2)0;
+                o.v_upper = (float)0;
+                o.v_spotVP = (float4x4)0;
+                o.v_spotAxisOuter = (float4)0;
+                o.v_spotInner = (float)0;
+                return o;
+            }
+
+            Texture2D<float4> shadowMap;
+            SamplerComparisonState sampler_shadowMap;
+            #define u_cameraPosition (_WorldSpaceCameraPos)
+
+            static float2 v_lash;
+            static float v_upper;
+            static float3 v_worldPos;
+            static float4 v_spotAxisOuter;
+            static float v_spotInner;
+            static float4x4 v_spotVP;
+            static float4 fragColor;
+            static float4 displayColor;
+
+            struct SPIRV_Cross_Input
+            {
+                float3 v_worldPos : TEXCOORD0;
+                float2 v_lash : TEXCOORD1;
+                nointerpolation float v_upper : TEXCOORD2;
+                nointerpolation float4x4 v_spotVP : TEXCOORD3;
+                nointerpolation float4 v_spotAxisOuter : TEXCOORD7;
+                nointerpolation float v_spotInner : TEXCOORD8;
+            };
+
+            struct SPIRV_Cross_Output
+            {
+                float4 fragColor : SV_Target0;
+                float4 displayColor : SV_Target1;
+            };
+
+            float lashHash(float n)
+            {
+                uint x = uint(n) * 2654435761u;
+                x ^= (x >> uint(16));
+                x *= 2146121005u;
+                x ^= (x >> uint(15));
+                x *= 2221713035u;
+                x ^= (x >> uint(16));
+                return float(x >> uint(8)) / 16777216.0f;
+            }
+
+            float strand(float2 lash, float upper)
+            {
+                float count = (upper > 0.5f) ? 70.0f : 32.0f;
+                float c = lash.x * count;
+                float i = floor(c) + ((upper > 0.5f) ? 0.0f : 500.0f);
+                float param = i + 7.0f;
+                float tip = 0.64999997615814208984375f + (0.3499999940395355224609375f * lashHash(param));
+                float param_1 = i;
+                float param_2 = i + 13.0f;
+                float lean = ((lashHash(param_1) - 0.5f) * 0.4000000059604644775390625f) + ((((lashHash(param_2) - 0.5f) * 1.2000000476837158203125f) * lash.y) * lash.y);
+                float width = 0.319999992847442626953125f * (1.0f - ((0.85000002384185791015625f * lash.y) / tip));
+                float d = abs((frac(c) - 0.5f) - lean);
+                float _169;
+                if (lash.y > tip)
+                {
+                    _169 = -1.0f;
+                }
+                else
+                {
+                    _169 = width - d;
+                }
+                return _169;
+            }
+
+            float3 spotRadiance(float3 world, float4 axisOuter, float inner, inout float3 L)
+            {
+                L = normalize(spotPosition - world);
+                float c = dot(-L, axisOuter.xyz);
+                return (spotColor * spotIntensity) * smoothstep(axisOuter.w, inner, c);
+            }
+
+            float spotShadowBilinear(float4x4 spotVP, float3 world)
+            {
+                float4 c = mul(float4(world, 1.0f), spotVP);
+                if (c.w <= 0.0f)
+                {
+                    return 1.0f;
+                }
+                float3 s = ((c.xyz / c.w.xxx) * 0.5f) + 0.5f.xxx;
+                float3 _266 = float3(s.xy, s.z - shadowBias);
+                return shadowMap.SampleCmp(sampler_shadowMap, _266.xy, _266.z);
+            }
+
+            float blinn(float3 N, float3 L, float3 V, float expo)
+            {
+                return pow(max(dot(N, normalize(L + V)), 0.0f), expo);
+            }
+
+            float3 aces(float3 x)
+            {
+                return clamp((x * ((x * 2.5099999904632568359375f) + 0.02999999932944774627685546875f.xxx)) / ((x * ((x * 2.4300000667572021484375f) + 0.589999973773956298828125f.xxx)) + 0.14000000059604644775390625f.xxx), 0.0f.xxx, 1.0f.xxx);
+            }
+
+            float3 srgb(float3 c)
+            {
+                float3 t = sqrt(sqrt(c));
+                float3 hi = (((((((t * 0.065527498722076416015625f) - 0.2934830486774444580078125f.xxx) * t) + 1.082820415496826171875f.xxx) * t) + 0.21195401251316070556640625f.xxx) * t) - 0.06679920852184295654296875f.xxx;
+                return lerp(c * 12.9200000762939453125f, hi, step(0.003130800090730190277099609375f.xxx, c));
+            }
+
+            float4 toneMap(float3 hdr)
+            {
+                if (debugView != 0)
+                {
+                    return float4(hdr, 1.0f);
+                }
+                float3 c = max(hdr, 0.0f.xxx) * exp2(exposure);
+                if (toneCurve == 0)
+                {
+                    float3 param = c;
+                    c = aces(param);
+                }
+                else
+                {
+                    if (toneCurve == 1)
+                    {
+                        c /= (1.0f.xxx + c);
+                    }
+                    else
+                    {
+                        c = clamp(c, 0.0f.xxx, 1.0f.xxx);
+                    }
+                }
+                float3 param_1 = c;
+                return float4(srgb(param_1), 1.0f);
+            }
+
+            void frag_main()
+            {
+                float2 param = v_lash;
+                float param_1 = v_upper;
+                if (strand(param, param_1) < 0.0f)
+                {
+                    discard;
+                }
+                float3 V = normalize(u_cameraPosition - v_worldPos);
+                float3 param_2 = v_worldPos;
+                float4 param_3 = v_spotAxisOuter;
+                float param_4 = v_spotInner;
+                float3 param_5;
+                float3 _420 = spotRadiance(param_2, param_3, param_4, param_5);
+                float3 L = param_5;
+                float3 spot = _420;
+                float4x4 param_6 = v_spotVP;
+                float3 param_7 = v_worldPos;
+                float shadow = spotShadowBilinear(param_6, param_7);
+                float3 param_8 = V;
+                float3 param_9 = L;
+                float3 param_10 = V;
+                float param_11 = 8.0f;
+                float3 color = (lashColor * ((ambient + ((spot * 0.5f) * shadow)) + ((point1Color + point2Color) * 0.5f))) + (((spot * 0.0500000007450580596923828125f) * shadow) * blinn(param_8, param_9, param_10, param_11));
+                if (debugView != 0)
+                {
+                    color = 0.02999999932944774627685546875f.xxx;
+                }
+                fragColor = float4(color, 1.0f);
+                float3 param_12 = color;
+                displayColor = toneMap(param_12);
+            }
+
+            SPIRV_Cross_Output fxlab_frag(SPIRV_Cross_Input stage_input)
+            {
+                v_lash = stage_input.v_lash;
+                v_upper = stage_input.v_upper;
+                v_worldPos = stage_input.v_worldPos;
+                v_spotAxisOuter = stage_input.v_spotAxisOuter;
+                v_spotInner = stage_input.v_spotInner;
+                v_spotVP = stage_input.v_spotVP;
+                frag_main();
+                SPIRV_Cross_Output stage_output;
+                stage_output.fragColor = fragColor;
+                stage_output.displayColor = displayColor;
                 return stage_output;
             }
             ENDHLSL
@@ -1194,6 +2372,221 @@ Shader "fxlab/iris"
         Tags { "RenderType" = "Opaque" "Queue" = "Geometry" }
         Pass
         {
+            Name "iris_pattern"
+            Tags { "LightMode" = "fxlab_iris_pattern" }
+            Cull Off
+            ZTest Always
+            ZWrite Off
+            HLSLPROGRAM
+            #pragma vertex fxlab_vert
+            #pragma fragment fxlab_frag
+            #pragma target 3.5
+            #include "UnityCG.cginc"
+            CBUFFER_START(UnityPerMaterial)
+                float3 irisColor;
+                float3 irisInnerColor;
+                float useIrisMap;
+                float irisMapPupil;
+                float fibreDetail;
+                float3 spotPosition;
+                float3 spotTarget;
+                float spotAngle;
+                float2 gaze;
+                float irisThreshold;
+                float limbusWidth;
+                float showFace;
+                float lidWidth;
+                float upperLid;
+                float lowerLid;
+                float lidFollow;
+                float3 ambient;
+                float wrap;
+                float3 spotColor;
+                float spotIntensity;
+                float spotSoftness;
+                float3 point1Position;
+                float3 point1Color;
+                float3 point2Position;
+                float3 point2Color;
+                float showLashes;
+                float lashLength;
+                float lashCurl;
+                float shadowBias;
+                float pcfScale;
+                float pcfBilinear;
+                float pcfEarlyOut;
+                int debugView;
+                float exposure;
+                int toneCurve;
+                float3 skinColor;
+                float3 lidMarginColor;
+                float skinWrap;
+                float eta;
+                float specExponent;
+                float specMultiplier;
+                float specularAA;
+                float f0;
+                float envIntensity;
+                float3 irisRimColor;
+                float limbalDarkening;
+                float limbalWidth;
+                float pupilRadius;
+                float irisDome;
+                float3 scleraColor;
+                float scleraSpecular;
+                float scleraExponent;
+                float showVeins;
+                float veinAmount;
+                float3 veinColor;
+                float3 lashColor;
+            CBUFFER_END
+
+            struct fxlab_Attributes
+            {
+                float4 vertex : POSITION;
+                float3 normal : NORMAL;
+                float4 tangent : TANGENT;
+                float2 uv : TEXCOORD0;
+            };
+            struct fxlab_Varyings
+            {
+                float4 fxlab_position : SV_POSITION;
+            };
+            // a full-screen pass: Graphics.Blit / Blitter draw a quad whose uv is fxlab v_uv
+            fxlab_Varyings fxlab_vert(fxlab_Attributes v)
+            {
+                fxlab_Varyings o;
+                float4 world = mul(unity_ObjectToWorld, float4(v.vertex.xyz, 1.0));
+                o.fxlab_position = mul(UNITY_MATRIX_VP, world);
+                return o;
+            }
+
+            Texture2D<float4> irisMap;
+            SamplerState sampler_irisMap;
+
+            static float4 gl_FragCoord;
+            static float4 fragColor;
+
+            struct SPIRV_Cross_Input
+            {
+                float4 gl_FragCoord : SV_Position;
+            };
+
+            struct SPIRV_Cross_Output
+            {
+                float4 fragColor : SV_Target0;
+            };
+
+            float3 irisPhoto(float a, float band)
+            {
+                float rt = irisMapPupil + (band * (1.0f - irisMapPupil));
+                float2 dir = float2(cos(6.283185482025146484375f * a), sin(6.283185482025146484375f * a));
+                return pow(irisMap.Sample(sampler_irisMap, 0.5f.xx + (dir * (0.5f * rt))).xyz, 2.2000000476837158203125f.xxx);
+            }
+
+            uint hashu(inout uint x)
+            {
+                x ^= (x >> uint(16));
+                x *= 2146121005u;
+                x ^= (x >> uint(15));
+                x *= 2221713035u;
+                x ^= (x >> uint(16));
+                return x;
+            }
+
+            float lattice(int x, int y)
+            {
+                uint param = uint(y + 4096);
+                uint _69 = hashu(param);
+                uint param_1 = uint(x + 4096) + _69;
+                uint _72 = hashu(param_1);
+                return float(_72) / 4294967296.0f;
+            }
+
+            float periodicNoise(float2 p, int period)
+            {
+                float2 i = floor(p);
+                float2 f = frac(p);
+                float2 u = (f * f) * (3.0f.xx - (f * 2.0f));
+                float per = float(period);
+                int x0 = int(i.x - (per * floor(i.x / per)));
+                int _118;
+                if ((x0 + 1) == period)
+                {
+                    _118 = 0;
+                }
+                else
+                {
+                    _118 = x0 + 1;
+                }
+                int x1 = _118;
+                int y0 = int(i.y);
+                int param = x0;
+                int param_1 = y0;
+                int param_2 = x1;
+                int param_3 = y0;
+                int param_4 = x0;
+                int param_5 = y0 + 1;
+                int param_6 = x1;
+                int param_7 = y0 + 1;
+                return lerp(lerp(lattice(param, param_1), lattice(param_2, param_3), u.x), lerp(lattice(param_4, param_5), lattice(param_6, param_7), u.x), u.y);
+            }
+
+            float3 irisPattern(float a, float band)
+            {
+                int n = max(int(fibreDetail + 0.5f), 1);
+                float2 param = float2(a * float(n), band * 6.0f);
+                int param_1 = n;
+                float2 param_2 = float2((a * float(2 * n)) + 17.0f, band * 14.0f);
+                int param_3 = 2 * n;
+                float fibres = (periodicNoise(param, param_1) * 0.60000002384185791015625f) + (periodicNoise(param_2, param_3) * 0.4000000059604644775390625f);
+                float2 param_4 = float2(a * 9.0f, 3.0f);
+                int param_5 = 9;
+                float collar = 0.2800000011920928955078125f + (0.0500000007450580596923828125f * periodicNoise(param_4, param_5));
+                float2 param_6 = float2(a * 20.0f, (band * 4.0f) + 5.0f);
+                int param_7 = 20;
+                float crypts = (smoothstep(0.62000000476837158203125f, 0.85000002384185791015625f, periodicNoise(param_6, param_7)) * smoothstep(collar, collar + 0.100000001490116119384765625f, band)) * smoothstep(0.949999988079071044921875f, 0.60000002384185791015625f, band);
+                float3 col = lerp(irisInnerColor, irisColor, smoothstep(collar - 0.0500000007450580596923828125f, collar + 0.07999999821186065673828125f, band).xxx);
+                col *= (0.550000011920928955078125f + (0.89999997615814208984375f * fibres));
+                col *= (1.0f - (0.449999988079071044921875f * crypts));
+                float ring = (band - collar) / 0.039999999105930328369140625f;
+                return col + ((irisInnerColor * 0.119999997317790985107421875f) * exp((-ring) * ring));
+            }
+
+            void frag_main()
+            {
+                float2 size = float2(768.0f, 96.0f);
+                float a = (gl_FragCoord.x / size.x) - 0.5f;
+                float band = (gl_FragCoord.y - 0.5f) / (size.y - 1.0f);
+                float3 _370;
+                if (useIrisMap)
+                {
+                    float param = a;
+                    float param_1 = band;
+                    _370 = irisPhoto(param, param_1);
+                }
+                else
+                {
+                    float param_2 = a;
+                    float param_3 = band;
+                    _370 = irisPattern(param_2, param_3);
+                }
+                fragColor = float4(_370, 1.0f);
+            }
+
+            SPIRV_Cross_Output fxlab_frag(SPIRV_Cross_Input stage_input)
+            {
+                gl_FragCoord = stage_input.gl_FragCoord;
+                gl_FragCoord.w = 1.0 / gl_FragCoord.w;
+                frag_main();
+                SPIRV_Cross_Output stage_output;
+                stage_output.fragColor = fragColor;
+                return stage_output;
+            }
+            ENDHLSL
+        }
+        Pass
+        {
             Name "shadow"
             Tags { "LightMode" = "fxlab_shadow" }
             Cull Off
@@ -1206,13 +2599,22 @@ Shader "fxlab/iris"
             #pragma target 3.5
             #include "UnityCG.cginc"
             CBUFFER_START(UnityPerMaterial)
+                float3 irisColor;
+                float3 irisInnerColor;
+                float useIrisMap;
+                float irisMapPupil;
+                float fibreDetail;
                 float3 spotPosition;
                 float3 spotTarget;
                 float spotAngle;
+                float2 gaze;
+                float irisThreshold;
+                float limbusWidth;
                 float showFace;
                 float lidWidth;
                 float upperLid;
                 float lowerLid;
+                float lidFollow;
                 float3 ambient;
                 float wrap;
                 float3 spotColor;
@@ -1222,39 +2624,37 @@ Shader "fxlab/iris"
                 float3 point1Color;
                 float3 point2Position;
                 float3 point2Color;
+                float showLashes;
+                float lashLength;
+                float lashCurl;
                 float shadowBias;
                 float pcfScale;
+                float pcfBilinear;
                 float pcfEarlyOut;
                 int debugView;
+                float exposure;
+                int toneCurve;
                 float3 skinColor;
                 float3 lidMarginColor;
                 float skinWrap;
-                float2 gaze;
-                float irisThreshold;
-                float limbusWidth;
                 float eta;
                 float specExponent;
                 float specMultiplier;
+                float specularAA;
                 float f0;
                 float envIntensity;
-                float3 irisColor;
-                float3 irisInnerColor;
                 float3 irisRimColor;
                 float limbalDarkening;
                 float limbalWidth;
                 float pupilRadius;
                 float irisDome;
-                float fibreDetail;
-                float useIrisMap;
-                float irisMapPupil;
                 float3 scleraColor;
                 float scleraSpecular;
                 float scleraExponent;
                 float showVeins;
                 float veinAmount;
                 float3 veinColor;
-                float exposure;
-                int toneCurve;
+                float3 lashColor;
             CBUFFER_END
 
             struct fxlab_Attributes
@@ -1267,6 +2667,7 @@ Shader "fxlab/iris"
             struct fxlab_Varyings
             {
                 float3 v_worldPos : TEXCOORD0;
+                float3 v_eyeDir : TEXCOORD1;
                 float4 fxlab_position : SV_POSITION;
             };
             // a mesh pass: world-space varyings as fxlab/mesh.vert writes them
@@ -1276,23 +2677,41 @@ Shader "fxlab/iris"
                 float4 world = mul(unity_ObjectToWorld, float4(v.vertex.xyz, 1.0));
                 o.fxlab_position = mul(UNITY_MATRIX_VP, world);
                 o.v_worldPos = world.xyz;
+                o.v_eyeDir = (float3)0;
                 return o;
             }
 
 
             static float3 v_worldPos;
+            static float3 v_eyeDir;
 
             struct SPIRV_Cross_Input
             {
                 float3 v_worldPos : TEXCOORD0;
+                float3 v_eyeDir : TEXCOORD1;
             };
+
+            float2 lidHeights()
+            {
+                float s = sin(radians(gaze.y));
+                float up = upperLid + ((lidFollow * s) * ((s < 0.0f) ? 1.0f : 0.5f));
+                float low = lowerLid - ((lidFollow * s) * ((s < 0.0f) ? 0.3499999940395355224609375f : 0.1500000059604644775390625f));
+                return clamp(floor((float2(up, low) * 4096.0f) + 0.5f.xx) / 4096.0f.xx, 0.0500000007450580596923828125f.xx, 0.949999988079071044921875f.xx);
+            }
+
+            float2 lidEdges(float x, float2 lids)
+            {
+                float u = x * (1.0f / lidWidth);
+                float s = clamp(1.0f - (u * u), 0.0f, 1.0f);
+                return float2((lids.x + (0.0500000007450580596923828125f * x)) * pow(s, 0.85000002384185791015625f), (-lids.y) * pow(s, 1.2000000476837158203125f));
+            }
 
             float openingInside(float2 xy)
             {
-                float s = clamp(1.0f - ((xy.x / lidWidth) * (xy.x / lidWidth)), 0.0f, 1.0f);
-                float top = (upperLid + (0.0500000007450580596923828125f * xy.x)) * pow(s, 0.85000002384185791015625f);
-                float bottom = (-lowerLid) * pow(s, 1.2000000476837158203125f);
-                return min(min(top - xy.y, xy.y - bottom), lidWidth - abs(xy.x));
+                float param = xy.x;
+                float2 param_1 = lidHeights();
+                float2 e = lidEdges(param, param_1);
+                return min(min(e.x - xy.y, xy.y - e.y), lidWidth - abs(xy.x));
             }
 
             void frag_main()
@@ -1306,6 +2725,287 @@ Shader "fxlab/iris"
 
             void fxlab_frag(SPIRV_Cross_Input stage_input)
             {
+                v_worldPos = stage_input.v_worldPos;
+                v_eyeDir = stage_input.v_eyeDir;
+                frag_main();
+            }
+            ENDHLSL
+        }
+        Pass
+        {
+            Name "shadow_lashes"
+            Tags { "LightMode" = "fxlab_shadow_lashes" }
+            Cull Off
+            ZTest Less
+            ZWrite On
+            Offset 1.5, 2.0
+            HLSLPROGRAM
+            #pragma vertex fxlab_vert
+            #pragma fragment fxlab_frag
+            #pragma target 3.5
+            #include "UnityCG.cginc"
+            CBUFFER_START(UnityPerMaterial)
+                float3 irisColor;
+                float3 irisInnerColor;
+                float useIrisMap;
+                float irisMapPupil;
+                float fibreDetail;
+                float3 spotPosition;
+                float3 spotTarget;
+                float spotAngle;
+                float2 gaze;
+                float irisThreshold;
+                float limbusWidth;
+                float showFace;
+                float lidWidth;
+                float upperLid;
+                float lowerLid;
+                float lidFollow;
+                float3 ambient;
+                float wrap;
+                float3 spotColor;
+                float spotIntensity;
+                float spotSoftness;
+                float3 point1Position;
+                float3 point1Color;
+                float3 point2Position;
+                float3 point2Color;
+                float showLashes;
+                float lashLength;
+                float lashCurl;
+                float shadowBias;
+                float pcfScale;
+                float pcfBilinear;
+                float pcfEarlyOut;
+                int debugView;
+                float exposure;
+                int toneCurve;
+                float3 skinColor;
+                float3 lidMarginColor;
+                float skinWrap;
+                float eta;
+                float specExponent;
+                float specMultiplier;
+                float specularAA;
+                float f0;
+                float envIntensity;
+                float3 irisRimColor;
+                float limbalDarkening;
+                float limbalWidth;
+                float pupilRadius;
+                float irisDome;
+                float3 scleraColor;
+                float scleraSpecular;
+                float scleraExponent;
+                float showVeins;
+                float veinAmount;
+                float3 veinColor;
+                float3 lashColor;
+            CBUFFER_END
+
+            struct fxlab_Attributes
+            {
+                float4 vertex : POSITION;
+                float3 normal : NORMAL;
+                float4 tangent : TANGENT;
+                float2 uv : TEXCOORD0;
+            };
+            struct fxlab_Varyings
+            {
+                float2 v_lash : TEXCOORD0;
+                float v_upper : TEXCOORD1;
+                float4 fxlab_position : SV_POSITION;
+            };
+            // a mesh pass: world-space varyings as fxlab/mesh.vert writes them
+            fxlab_Varyings fxlab_vert(fxlab_Attributes v)
+            {
+                fxlab_Varyings o;
+                float4 world = mul(unity_ObjectToWorld, float4(v.vertex.xyz, 1.0));
+                o.fxlab_position = mul(UNITY_MATRIX_VP, world);
+                o.v_lash = (float2)0;
+                o.v_upper = (float)0;
+                return o;
+            }
+
+            static float2 v_lash;
+            static float v_upper;
+
+            struct SPIRV_Cross_Input
+            {
+                float2 v_lash : TEXCOORD0;
+                nointerpolation float v_upper : TEXCOORD1;
+            };
+
+            float lashHash(float n)
+            {
+                uint x = uint(n) * 2654435761u;
+                x ^= (x >> uint(16));
+                x *= 2146121005u;
+                x ^= (x >> uint(15));
+                x *= 2221713035u;
+                x ^= (x >> uint(16));
+                return float(x >> uint(8)) / 16777216.0f;
+            }
+
+            float strand(float2 lash, float upper)
+            {
+                float count = (upper > 0.5f) ? 70.0f : 32.0f;
+                float c = lash.x * count;
+                float i = floor(c) + ((upper > 0.5f) ? 0.0f : 500.0f);
+                float param = i + 7.0f;
+                float tip = 0.64999997615814208984375f + (0.3499999940395355224609375f * lashHash(param));
+                float param_1 = i;
+                float param_2 = i + 13.0f;
+                float lean = ((lashHash(param_1) - 0.5f) * 0.4000000059604644775390625f) + ((((lashHash(param_2) - 0.5f) * 1.2000000476837158203125f) * lash.y) * lash.y);
+                float width = 0.319999992847442626953125f * (1.0f - ((0.85000002384185791015625f * lash.y) / tip));
+                float d = abs((frac(c) - 0.5f) - lean);
+                float _133;
+                if (lash.y > tip)
+                {
+                    _133 = -1.0f;
+                }
+                else
+                {
+                    _133 = width - d;
+                }
+                return _133;
+            }
+
+            void frag_main()
+            {
+                float2 param = v_lash;
+                float param_1 = v_upper;
+                if (strand(param, param_1) < 0.0f)
+                {
+                    discard;
+                }
+            }
+
+            void fxlab_frag(SPIRV_Cross_Input stage_input)
+            {
+                v_lash = stage_input.v_lash;
+                v_upper = stage_input.v_upper;
+                frag_main();
+            }
+            ENDHLSL
+        }
+        Pass
+        {
+            Name "shadow_ball"
+            Tags { "LightMode" = "fxlab_shadow_ball" }
+            Cull Off
+            ZTest Less
+            ZWrite On
+            Offset 1.5, 2.0
+            HLSLPROGRAM
+            #pragma vertex fxlab_vert
+            #pragma fragment fxlab_frag
+            #pragma target 3.5
+            #include "UnityCG.cginc"
+            CBUFFER_START(UnityPerMaterial)
+                float3 irisColor;
+                float3 irisInnerColor;
+                float useIrisMap;
+                float irisMapPupil;
+                float fibreDetail;
+                float3 spotPosition;
+                float3 spotTarget;
+                float spotAngle;
+                float2 gaze;
+                float irisThreshold;
+                float limbusWidth;
+                float showFace;
+                float lidWidth;
+                float upperLid;
+                float lowerLid;
+                float lidFollow;
+                float3 ambient;
+                float wrap;
+                float3 spotColor;
+                float spotIntensity;
+                float spotSoftness;
+                float3 point1Position;
+                float3 point1Color;
+                float3 point2Position;
+                float3 point2Color;
+                float showLashes;
+                float lashLength;
+                float lashCurl;
+                float shadowBias;
+                float pcfScale;
+                float pcfBilinear;
+                float pcfEarlyOut;
+                int debugView;
+                float exposure;
+                int toneCurve;
+                float3 skinColor;
+                float3 lidMarginColor;
+                float skinWrap;
+                float eta;
+                float specExponent;
+                float specMultiplier;
+                float specularAA;
+                float f0;
+                float envIntensity;
+                float3 irisRimColor;
+                float limbalDarkening;
+                float limbalWidth;
+                float pupilRadius;
+                float irisDome;
+                float3 scleraColor;
+                float scleraSpecular;
+                float scleraExponent;
+                float showVeins;
+                float veinAmount;
+                float3 veinColor;
+                float3 lashColor;
+            CBUFFER_END
+
+            struct fxlab_Attributes
+            {
+                float4 vertex : POSITION;
+                float3 normal : NORMAL;
+                float4 tangent : TANGENT;
+                float2 uv : TEXCOORD0;
+            };
+            struct fxlab_Varyings
+            {
+                float3 v_worldPos : TEXCOORD0;
+                float3 v_eyeDir : TEXCOORD1;
+                float4 fxlab_position : SV_POSITION;
+            };
+            // a mesh pass: world-space varyings as fxlab/mesh.vert writes them
+            fxlab_Varyings fxlab_vert(fxlab_Attributes v)
+            {
+                fxlab_Varyings o;
+                float4 world = mul(unity_ObjectToWorld, float4(v.vertex.xyz, 1.0));
+                o.fxlab_position = mul(UNITY_MATRIX_VP, world);
+                o.v_worldPos = world.xyz;
+                o.v_eyeDir = (float3)0;
+                return o;
+            }
+
+
+            static float3 v_eyeDir;
+            static float3 v_worldPos;
+
+            struct SPIRV_Cross_Input
+            {
+                float3 v_worldPos : TEXCOORD0;
+                float3 v_eyeDir : TEXCOORD1;
+            };
+
+            void frag_main()
+            {
+                if (v_eyeDir.y > irisThreshold)
+                {
+                    discard;
+                }
+            }
+
+            void fxlab_frag(SPIRV_Cross_Input stage_input)
+            {
+                v_eyeDir = stage_input.v_eyeDir;
                 v_worldPos = stage_input.v_worldPos;
                 frag_main();
             }
@@ -1324,13 +3024,22 @@ Shader "fxlab/iris"
             #pragma target 3.5
             #include "UnityCG.cginc"
             CBUFFER_START(UnityPerMaterial)
+                float3 irisColor;
+                float3 irisInnerColor;
+                float useIrisMap;
+                float irisMapPupil;
+                float fibreDetail;
                 float3 spotPosition;
                 float3 spotTarget;
                 float spotAngle;
+                float2 gaze;
+                float irisThreshold;
+                float limbusWidth;
                 float showFace;
                 float lidWidth;
                 float upperLid;
                 float lowerLid;
+                float lidFollow;
                 float3 ambient;
                 float wrap;
                 float3 spotColor;
@@ -1340,39 +3049,37 @@ Shader "fxlab/iris"
                 float3 point1Color;
                 float3 point2Position;
                 float3 point2Color;
+                float showLashes;
+                float lashLength;
+                float lashCurl;
                 float shadowBias;
                 float pcfScale;
+                float pcfBilinear;
                 float pcfEarlyOut;
                 int debugView;
+                float exposure;
+                int toneCurve;
                 float3 skinColor;
                 float3 lidMarginColor;
                 float skinWrap;
-                float2 gaze;
-                float irisThreshold;
-                float limbusWidth;
                 float eta;
                 float specExponent;
                 float specMultiplier;
+                float specularAA;
                 float f0;
                 float envIntensity;
-                float3 irisColor;
-                float3 irisInnerColor;
                 float3 irisRimColor;
                 float limbalDarkening;
                 float limbalWidth;
                 float pupilRadius;
                 float irisDome;
-                float fibreDetail;
-                float useIrisMap;
-                float irisMapPupil;
                 float3 scleraColor;
                 float scleraSpecular;
                 float scleraExponent;
                 float showVeins;
                 float veinAmount;
                 float3 veinColor;
-                float exposure;
-                int toneCurve;
+                float3 lashColor;
             CBUFFER_END
 
             struct fxlab_Attributes
@@ -1385,6 +3092,9 @@ Shader "fxlab/iris"
             struct fxlab_Varyings
             {
                 float3 v_worldPos : TEXCOORD0;
+                float4x4 v_spotVP : TEXCOORD1;
+                float4 v_spotAxisOuter : TEXCOORD5;
+                float v_spotInner : TEXCOORD6;
                 float4 fxlab_position : SV_POSITION;
             };
             // a mesh pass: world-space varyings as fxlab/mesh.vert writes them
@@ -1394,33 +3104,35 @@ Shader "fxlab/iris"
                 float4 world = mul(unity_ObjectToWorld, float4(v.vertex.xyz, 1.0));
                 o.fxlab_position = mul(UNITY_MATRIX_VP, world);
                 o.v_worldPos = world.xyz;
+                o.v_spotVP = (float4x4)0;
+                o.v_spotAxisOuter = (float4)0;
+                o.v_spotInner = (float)0;
                 return o;
             }
-
-            struct Surface
-            {
-                float3 N;
-                float3 Nc;
-                float3 kd;
-                float3 ks;
-                float expo;
-            };
 
             Texture2D<float4> shadowMap;
             SamplerComparisonState sampler_shadowMap;
             #define u_cameraPosition (_WorldSpaceCameraPos)
 
             static float3 v_worldPos;
+            static float4x4 v_spotVP;
+            static float4 v_spotAxisOuter;
+            static float v_spotInner;
             static float4 fragColor;
+            static float4 displayColor;
 
             struct SPIRV_Cross_Input
             {
                 float3 v_worldPos : TEXCOORD0;
+                nointerpolation float4x4 v_spotVP : TEXCOORD1;
+                nointerpolation float4 v_spotAxisOuter : TEXCOORD5;
+                nointerpolation float v_spotInner : TEXCOORD6;
             };
 
             struct SPIRV_Cross_Output
             {
                 float4 fragColor : SV_Target0;
+                float4 displayColor : SV_Target1;
             };
 
             uint2 spvTextureSize(Texture2D<float4> Tex, uint Level, out uint Param)
@@ -1430,28 +3142,43 @@ Shader "fxlab/iris"
                 return ret;
             }
 
+            float2 lidHeights()
+            {
+                float s = sin(radians(gaze.y));
+                float up = upperLid + ((lidFollow * s) * ((s < 0.0f) ? 1.0f : 0.5f));
+                float low = lowerLid - ((lidFollow * s) * ((s < 0.0f) ? 0.3499999940395355224609375f : 0.1500000059604644775390625f));
+                return clamp(floor((float2(up, low) * 4096.0f) + 0.5f.xx) / 4096.0f.xx, 0.0500000007450580596923828125f.xx, 0.949999988079071044921875f.xx);
+            }
+
+            float2 lidEdges(float x, float2 lids)
+            {
+                float u = x * (1.0f / lidWidth);
+                float s = clamp(1.0f - (u * u), 0.0f, 1.0f);
+                return float2((lids.x + (0.0500000007450580596923828125f * x)) * pow(s, 0.85000002384185791015625f), (-lids.y) * pow(s, 1.2000000476837158203125f));
+            }
+
             float openingInside(float2 xy)
             {
-                float s = clamp(1.0f - ((xy.x / lidWidth) * (xy.x / lidWidth)), 0.0f, 1.0f);
-                float top = (upperLid + (0.0500000007450580596923828125f * xy.x)) * pow(s, 0.85000002384185791015625f);
-                float bottom = (-lowerLid) * pow(s, 1.2000000476837158203125f);
-                return min(min(top - xy.y, xy.y - bottom), lidWidth - abs(xy.x));
+                float param = xy.x;
+                float2 param_1 = lidHeights();
+                float2 e = lidEdges(param, param_1);
+                return min(min(e.x - xy.y, xy.y - e.y), lidWidth - abs(xy.x));
             }
 
             float3 faceHeightGrad(float2 xy)
             {
                 float s2 = 1.14489996433258056640625f - dot(xy, xy);
                 float shell = sqrt(max(s2, 0.0f));
-                float2 _62;
+                float2 _81;
                 if (s2 > 9.9999999747524270787835121154785e-07f)
                 {
-                    _62 = (-xy) / shell.xx;
+                    _81 = (-xy) / shell.xx;
                 }
                 else
                 {
-                    _62 = 0.0f.xx;
+                    _81 = 0.0f.xx;
                 }
-                float2 dShell = _62;
+                float2 dShell = _81;
                 float dy = xy.y - 1.25f;
                 float brow = (0.1599999964237213134765625f * exp(((-dy) * dy) / 0.119999997317790985107421875f)) * exp(((-xy.x) * xy.x) / 2.5f);
                 float x2 = xy.x * xy.x;
@@ -1460,16 +3187,16 @@ Shader "fxlab/iris"
                 float k = 0.25f;
                 float hr = 0.5f + ((0.5f * (shell - base)) / k);
                 float h = clamp(hr, 0.0f, 1.0f);
-                float2 _163;
+                float2 _182;
                 if ((hr > 0.0f) && (hr < 1.0f))
                 {
-                    _163 = (dShell - dBase) * (0.5f / k);
+                    _182 = (dShell - dBase) * (0.5f / k);
                 }
                 else
                 {
-                    _163 = 0.0f.xx;
+                    _182 = 0.0f.xx;
                 }
-                float2 dh = _163;
+                float2 dh = _182;
                 float z = lerp(base, shell, h) + (((k * h) * (1.0f - h)) * 0.5f);
                 float2 dz = (lerp(dBase, dShell, h.xx) + (dh * (shell - base))) + (dh * ((0.5f * k) * (1.0f - (2.0f * h))));
                 return float3(z, dz);
@@ -1482,21 +3209,6 @@ Shader "fxlab/iris"
                 return normalize(float3(-g.y, -g.z, 1.0f));
             }
 
-            float4x4 spotViewProjection()
-            {
-                float3 f = normalize(spotTarget - spotPosition);
-                bool3 _305 = (abs(f.y) > 0.9900000095367431640625f).xxx;
-                float3 up = float3(_305.x ? float3(0.0f, 0.0f, 1.0f).x : float3(0.0f, 1.0f, 0.0f).x, _305.y ? float3(0.0f, 0.0f, 1.0f).y : float3(0.0f, 1.0f, 0.0f).y, _305.z ? float3(0.0f, 0.0f, 1.0f).z : float3(0.0f, 1.0f, 0.0f).z);
-                float3 s = normalize(cross(f, up));
-                float3 u = cross(s, f);
-                float4x4 view = float4x4(float4(float4(s.x, u.x, -f.x, 0.0f)), float4(float4(s.y, u.y, -f.y, 0.0f)), float4(float4(s.z, u.z, -f.z, 0.0f)), float4(float4(-dot(s, spotPosition), -dot(u, spotPosition), dot(f, spotPosition), 1.0f)));
-                float t = 1.0f / tan(radians(min(spotAngle * 1.10000002384185791015625f, 80.0f)));
-                float n = 1.0f;
-                float fa = 20.0f;
-                float4x4 proj = float4x4(float4(float4(t, 0.0f, 0.0f, 0.0f)), float4(float4(0.0f, t, 0.0f, 0.0f)), float4(float4(0.0f, 0.0f, (fa + n) / (n - fa), -1.0f)), float4(float4(0.0f, 0.0f, ((2.0f * fa) * n) / (n - fa), 0.0f)));
-                return mul(view, proj);
-            }
-
             float spotShadow(float4x4 spotVP, float3 world)
             {
                 float4 c = mul(float4(world, 1.0f), spotVP);
@@ -1505,15 +3217,28 @@ Shader "fxlab/iris"
                     return 1.0f;
                 }
                 float3 s = ((c.xyz / c.w.xxx) * 0.5f) + 0.5f.xxx;
-                uint _529_dummy_parameter;
-                float2 texel = pcfScale.xx / float2(int2(spvTextureSize(shadowMap, uint(0), _529_dummy_parameter)));
+                uint _438_dummy_parameter;
+                float2 size = float2(int2(spvTextureSize(shadowMap, uint(0), _438_dummy_parameter)));
+                float z = s.z - shadowBias;
+                if (pcfBilinear)
+                {
+                    float2 X = s.xy * size;
+                    float2 lo = floor((X - pcfScale.xx) + 0.5f.xx) / size;
+                    float2 hi = floor((X + pcfScale.xx) + 0.5f.xx) / size;
+                    float3 _484 = float3(lo, z);
+                    float3 _493 = float3(hi.x, lo.y, z);
+                    float3 _503 = float3(lo.x, hi.y, z);
+                    float3 _512 = float3(hi, z);
+                    return 0.25f * (((shadowMap.SampleCmp(sampler_shadowMap, _484.xy, _484.z) + shadowMap.SampleCmp(sampler_shadowMap, _493.xy, _493.z)) + shadowMap.SampleCmp(sampler_shadowMap, _503.xy, _503.z)) + shadowMap.SampleCmp(sampler_shadowMap, _512.xy, _512.z));
+                }
+                float2 texel = pcfScale.xx / size;
                 if (pcfEarlyOut)
                 {
-                    float3 _556 = float3(s.xy + ((-1.5f).xx * texel), s.z - shadowBias);
-                    float3 _573 = float3(s.xy + (float2(1.5f, -1.5f) * texel), s.z - shadowBias);
-                    float3 _590 = float3(s.xy + (float2(-1.5f, 1.5f) * texel), s.z - shadowBias);
-                    float3 _607 = float3(s.xy + (1.5f.xx * texel), s.z - shadowBias);
-                    float corners = ((shadowMap.SampleCmp(sampler_shadowMap, _556.xy, _556.z) + shadowMap.SampleCmp(sampler_shadowMap, _573.xy, _573.z)) + shadowMap.SampleCmp(sampler_shadowMap, _590.xy, _590.z)) + shadowMap.SampleCmp(sampler_shadowMap, _607.xy, _607.z);
+                    float3 _539 = float3(s.xy + ((-1.5f).xx * texel), z);
+                    float3 _553 = float3(s.xy + (float2(1.5f, -1.5f) * texel), z);
+                    float3 _567 = float3(s.xy + (float2(-1.5f, 1.5f) * texel), z);
+                    float3 _581 = float3(s.xy + (1.5f.xx * texel), z);
+                    float corners = ((shadowMap.SampleCmp(sampler_shadowMap, _539.xy, _539.z) + shadowMap.SampleCmp(sampler_shadowMap, _553.xy, _553.z)) + shadowMap.SampleCmp(sampler_shadowMap, _567.xy, _567.z)) + shadowMap.SampleCmp(sampler_shadowMap, _581.xy, _581.z);
                     if ((corners == 0.0f) || (corners == 4.0f))
                     {
                         return corners * 0.25f;
@@ -1524,25 +3249,62 @@ Shader "fxlab/iris"
                 {
                     for (int i = 0; i < 4; i++)
                     {
-                        float3 _660 = float3(s.xy + ((float2(float(i), float(j)) - 1.5f.xx) * texel), s.z - shadowBias);
-                        sum += shadowMap.SampleCmp(sampler_shadowMap, _660.xy, _660.z);
+                        float3 _631 = float3(s.xy + ((float2(float(i), float(j)) - 1.5f.xx) * texel), z);
+                        sum += shadowMap.SampleCmp(sampler_shadowMap, _631.xy, _631.z);
                     }
                 }
                 return sum / 16.0f;
             }
 
-            float3 spotRadiance(float3 world, inout float3 L)
+            float3 spotRadiance(float3 world, float4 axisOuter, float inner, inout float3 L)
             {
                 L = normalize(spotPosition - world);
-                float c = dot(-L, normalize(spotTarget - spotPosition));
-                float outer = cos(radians(spotAngle));
-                float inner = cos(radians(spotAngle * (1.0f - spotSoftness)));
-                return (spotColor * spotIntensity) * smoothstep(outer, inner + 9.9999997473787516355514526367188e-06f, c);
+                float c = dot(-L, axisOuter.xyz);
+                return (spotColor * spotIntensity) * smoothstep(axisOuter.w, inner, c);
             }
 
             float blinn(float3 N, float3 L, float3 V, float expo)
             {
                 return pow(max(dot(N, normalize(L + V)), 0.0f), expo);
+            }
+
+            float3 aces(float3 x)
+            {
+                return clamp((x * ((x * 2.5099999904632568359375f) + 0.02999999932944774627685546875f.xxx)) / ((x * ((x * 2.4300000667572021484375f) + 0.589999973773956298828125f.xxx)) + 0.14000000059604644775390625f.xxx), 0.0f.xxx, 1.0f.xxx);
+            }
+
+            float3 srgb(float3 c)
+            {
+                float3 t = sqrt(sqrt(c));
+                float3 hi = (((((((t * 0.065527498722076416015625f) - 0.2934830486774444580078125f.xxx) * t) + 1.082820415496826171875f.xxx) * t) + 0.21195401251316070556640625f.xxx) * t) - 0.06679920852184295654296875f.xxx;
+                return lerp(c * 12.9200000762939453125f, hi, step(0.003130800090730190277099609375f.xxx, c));
+            }
+
+            float4 toneMap(float3 hdr)
+            {
+                if (debugView != 0)
+                {
+                    return float4(hdr, 1.0f);
+                }
+                float3 c = max(hdr, 0.0f.xxx) * exp2(exposure);
+                if (toneCurve == 0)
+                {
+                    float3 param = c;
+                    c = aces(param);
+                }
+                else
+                {
+                    if (toneCurve == 1)
+                    {
+                        c /= (1.0f.xxx + c);
+                    }
+                    else
+                    {
+                        c = clamp(c, 0.0f.xxx, 1.0f.xxx);
+                    }
+                }
+                float3 param_1 = c;
+                return float4(srgb(param_1), 1.0f);
             }
 
             void frag_main()
@@ -1558,24 +3320,25 @@ Shader "fxlab/iris"
                 float3 N = faceNormal(param_1);
                 float3 V = normalize(u_cameraPosition - v_worldPos);
                 float margin = smoothstep(-0.0599999986588954925537109375f, 0.0f, inside);
-                float fold = (xy.y - ((upperLid + 0.2199999988079071044921875f) * clamp(1.0f - (xy.x * xy.x), 0.0f, 1.0f))) / 0.0599999986588954925537109375f;
+                float foldHeight = (upperLid + 0.2199999988079071044921875f) + (0.60000002384185791015625f * (lidHeights().x - upperLid));
+                float fold = (xy.y - (foldHeight * clamp(1.0f - (xy.x * xy.x), 0.0f, 1.0f))) / 0.0599999986588954925537109375f;
                 float crease = exp((-fold) * fold) * smoothstep(1.2999999523162841796875f, 0.4000000059604644775390625f, abs(xy.x));
                 float3 kd = lerp(skinColor, lidMarginColor, margin.xxx) * (1.0f - (0.3499999940395355224609375f * crease));
-                Surface _762 = { N, N, kd, 0.039999999105930328369140625f.xxx, 24.0f };
-                Surface s = _762;
-                float4x4 param_2 = spotViewProjection();
+                float4x4 param_2 = v_spotVP;
                 float3 param_3 = v_worldPos + (N * 0.00999999977648258209228515625f);
                 float shadow = spotShadow(param_2, param_3);
                 float3 param_4 = v_worldPos;
-                float3 param_5;
-                float3 _778 = spotRadiance(param_4, param_5);
-                float3 L = param_5;
-                float3 spot = _778;
-                float3 param_6 = N;
-                float3 param_7 = L;
-                float3 param_8 = V;
-                float param_9 = s.expo;
-                float3 color = (kd * ambient) + (spot * (((kd * max(0.0f, (dot(N, L) + skinWrap) / (1.0f + skinWrap))) * shadow) + ((s.ks * blinn(param_6, param_7, param_8, param_9)) * shadow)));
+                float4 param_5 = v_spotAxisOuter;
+                float param_6 = v_spotInner;
+                float3 param_7;
+                float3 _871 = spotRadiance(param_4, param_5, param_6, param_7);
+                float3 L = param_7;
+                float3 spot = _871;
+                float3 param_8 = N;
+                float3 param_9 = L;
+                float3 param_10 = V;
+                float param_11 = 24.0f;
+                float3 color = (kd * ambient) + (spot * (((kd * max(0.0f, (dot(N, L) + skinWrap) / (1.0f + skinWrap))) * shadow) + ((0.039999999105930328369140625f * blinn(param_8, param_9, param_10, param_11)) * shadow).xxx));
                 float3 L1 = normalize(point1Position - v_worldPos);
                 float3 L2 = normalize(point2Position - v_worldPos);
                 color += ((point1Color * kd) * max(0.0f, (dot(N, L1) + skinWrap) / (1.0f + skinWrap)));
@@ -1586,21 +3349,28 @@ Shader "fxlab/iris"
                     color = 0.07999999821186065673828125f.xxx * (0.5f + (0.5f * N.z));
                 }
                 fragColor = float4(color, 1.0f);
+                float3 param_12 = color;
+                displayColor = toneMap(param_12);
             }
 
             SPIRV_Cross_Output fxlab_frag(SPIRV_Cross_Input stage_input)
             {
                 v_worldPos = stage_input.v_worldPos;
+                v_spotVP = stage_input.v_spotVP;
+                v_spotAxisOuter = stage_input.v_spotAxisOuter;
+                v_spotInner = stage_input.v_spotInner;
                 frag_main();
                 SPIRV_Cross_Output stage_output;
                 stage_output.fragColor = fragColor;
+                stage_output.displayColor = displayColor;
                 return stage_output;
             }
             ENDHLSL
         }
         Pass
         {
-            Name "eye"
+            Name "sclera"
+            Tags { "LightMode" = "fxlab_sclera" }
             Cull Back
             ZTest Less
             ZWrite On
@@ -1610,13 +3380,22 @@ Shader "fxlab/iris"
             #pragma target 3.5
             #include "UnityCG.cginc"
             CBUFFER_START(UnityPerMaterial)
+                float3 irisColor;
+                float3 irisInnerColor;
+                float useIrisMap;
+                float irisMapPupil;
+                float fibreDetail;
                 float3 spotPosition;
                 float3 spotTarget;
                 float spotAngle;
+                float2 gaze;
+                float irisThreshold;
+                float limbusWidth;
                 float showFace;
                 float lidWidth;
                 float upperLid;
                 float lowerLid;
+                float lidFollow;
                 float3 ambient;
                 float wrap;
                 float3 spotColor;
@@ -1626,39 +3405,37 @@ Shader "fxlab/iris"
                 float3 point1Color;
                 float3 point2Position;
                 float3 point2Color;
+                float showLashes;
+                float lashLength;
+                float lashCurl;
                 float shadowBias;
                 float pcfScale;
+                float pcfBilinear;
                 float pcfEarlyOut;
                 int debugView;
+                float exposure;
+                int toneCurve;
                 float3 skinColor;
                 float3 lidMarginColor;
                 float skinWrap;
-                float2 gaze;
-                float irisThreshold;
-                float limbusWidth;
                 float eta;
                 float specExponent;
                 float specMultiplier;
+                float specularAA;
                 float f0;
                 float envIntensity;
-                float3 irisColor;
-                float3 irisInnerColor;
                 float3 irisRimColor;
                 float limbalDarkening;
                 float limbalWidth;
                 float pupilRadius;
                 float irisDome;
-                float fibreDetail;
-                float useIrisMap;
-                float irisMapPupil;
                 float3 scleraColor;
                 float scleraSpecular;
                 float scleraExponent;
                 float showVeins;
                 float veinAmount;
                 float3 veinColor;
-                float exposure;
-                int toneCurve;
+                float3 lashColor;
             CBUFFER_END
 
             struct fxlab_Attributes
@@ -1671,6 +3448,10 @@ Shader "fxlab/iris"
             struct fxlab_Varyings
             {
                 float3 v_worldPos : TEXCOORD0;
+                float3x3 v_toWorld : TEXCOORD1;
+                float4x4 v_spotVP : TEXCOORD4;
+                float4 v_spotAxisOuter : TEXCOORD8;
+                float v_spotInner : TEXCOORD9;
                 float4 fxlab_position : SV_POSITION;
             };
             // a mesh pass: world-space varyings as fxlab/mesh.vert writes them
@@ -1680,39 +3461,46 @@ Shader "fxlab/iris"
                 float4 world = mul(unity_ObjectToWorld, float4(v.vertex.xyz, 1.0));
                 o.fxlab_position = mul(UNITY_MATRIX_VP, world);
                 o.v_worldPos = world.xyz;
+                o.v_toWorld = (float3x3)0;
+                o.v_spotVP = (float4x4)0;
+                o.v_spotAxisOuter = (float4)0;
+                o.v_spotInner = (float)0;
                 return o;
             }
 
-            struct Surface
-            {
-                float3 N;
-                float3 Nc;
-                float3 kd;
-                float3 ks;
-                float expo;
-            };
-
             Texture2D<float4> shadowMap;
             SamplerComparisonState sampler_shadowMap;
-            Texture2D<float4> irisMap;
-            SamplerState sampler_irisMap;
+            Texture2D<float4> irisPatternMap;
+            SamplerState sampler_irisPatternMap;
             Texture2D<float4> veinMap;
             SamplerState sampler_veinMap;
             #define u_cameraPosition (_WorldSpaceCameraPos)
             TextureCube<float4> envMap;
             SamplerState sampler_envMap;
+            Texture2D<float4> irisMap;
+            SamplerState sampler_irisMap;
 
             static float3 v_worldPos;
+            static float3x3 v_toWorld;
+            static float4 v_spotAxisOuter;
+            static float v_spotInner;
+            static float4x4 v_spotVP;
             static float4 fragColor;
+            static float4 displayColor;
 
             struct SPIRV_Cross_Input
             {
                 float3 v_worldPos : TEXCOORD0;
+                nointerpolation float3x3 v_toWorld : TEXCOORD1;
+                nointerpolation float4x4 v_spotVP : TEXCOORD4;
+                nointerpolation float4 v_spotAxisOuter : TEXCOORD8;
+                nointerpolation float v_spotInner : TEXCOORD9;
             };
 
             struct SPIRV_Cross_Output
             {
                 float4 fragColor : SV_Target0;
+                float4 displayColor : SV_Target1;
             };
 
             uint2 spvTextureSize(Texture2D<float4> Tex, uint Level, out uint Param)
@@ -1722,18 +3510,9 @@ Shader "fxlab/iris"
                 return ret;
             }
 
-            float3x3 gazeBasis()
+            float partSplit()
             {
-                float yaw = radians(gaze.x);
-                float pitch = radians(gaze.y);
-                float3 fwd = normalize(float3(sin(yaw) * cos(pitch), sin(pitch), cos(yaw) * cos(pitch)));
-                float3 right = normalize(cross(float3(0.0f, 1.0f, 0.0f), fwd));
-                if (abs(fwd.y) > 0.999000012874603271484375f)
-                {
-                    right = float3(1.0f, 0.0f, 0.0f);
-                }
-                float3 up = cross(fwd, right);
-                return float3x3(float3(right), float3(fwd), float3(-up));
+                return (irisThreshold - max(limbusWidth, 9.9999997473787516355514526367188e-05f)) - 0.039999999105930328369140625f;
             }
 
             float irisRim()
@@ -1741,125 +3520,49 @@ Shader "fxlab/iris"
                 return sqrt(max(1.0f - (irisThreshold * irisThreshold), 9.9999999747524270787835121154785e-07f));
             }
 
-            float scleraVeins(float3 n)
+            float scleraVeins(float3 n, float3 dndx, float3 dndy)
             {
-                float phi = atan2(n.z, n.x) / 6.283185482025146484375f;
-                float theta = acos(clamp(n.y, -1.0f, 1.0f)) / 3.1415927410125732421875f;
-                float2 uv = float2(phi * 3.0f, theta * 2.5f);
-                float2 dx = ddx(uv);
-                float2 dy = ddy(uv);
-                dx.x -= (3.0f * round(dx.x / 3.0f));
-                dy.x -= (3.0f * round(dy.x / 3.0f));
+                float rxz2 = max((n.x * n.x) + (n.z * n.z), 9.9999999747524270787835121154785e-07f);
+                float2 uv = float2((atan2(n.z, n.x) / 6.283185482025146484375f) * 3.0f, (acos(clamp(n.y, -1.0f, 1.0f)) / 3.1415927410125732421875f) * 2.5f);
+                float2 g = float2(3.0f / (6.283185482025146484375f * rxz2), (-2.5f) / (3.1415927410125732421875f * sqrt(rxz2)));
+                float2 dx = g * float2((n.x * dndx.z) - (n.z * dndx.x), dndx.y);
+                float2 dy = g * float2((n.x * dndy.z) - (n.z * dndy.x), dndy.y);
                 float v = veinMap.SampleGrad(sampler_veinMap, uv, dx, dy).x;
-                return v * smoothstep(irisThreshold - 0.039999999105930328369140625f, irisThreshold - 0.2199999988079071044921875f, n.y);
-            }
-
-            uint hashu(inout uint x)
-            {
-                x ^= (x >> uint(16));
-                x *= 2146121005u;
-                x ^= (x >> uint(15));
-                x *= 2221713035u;
-                x ^= (x >> uint(16));
-                return x;
-            }
-
-            float lattice(int x, int y)
-            {
-                uint param = uint(y + 4096);
-                uint _746 = hashu(param);
-                uint param_1 = uint(x + 4096) + _746;
-                uint _749 = hashu(param_1);
-                return float(_749) / 4294967296.0f;
-            }
-
-            float periodicNoise(float2 p, int period)
-            {
-                float2 i = floor(p);
-                float2 f = frac(p);
-                float2 u = (f * f) * (3.0f.xx - (f * 2.0f));
-                float per = float(period);
-                int x0 = int(i.x - (per * floor(i.x / per)));
-                int _790;
-                if ((x0 + 1) == period)
-                {
-                    _790 = 0;
-                }
-                else
-                {
-                    _790 = x0 + 1;
-                }
-                int x1 = _790;
-                int y0 = int(i.y);
-                int param = x0;
-                int param_1 = y0;
-                int param_2 = x1;
-                int param_3 = y0;
-                int param_4 = x0;
-                int param_5 = y0 + 1;
-                int param_6 = x1;
-                int param_7 = y0 + 1;
-                return lerp(lerp(lattice(param, param_1), lattice(param_2, param_3), u.x), lerp(lattice(param_4, param_5), lattice(param_6, param_7), u.x), u.y);
+                float top = partSplit();
+                return v * smoothstep(top, top - 0.180000007152557373046875f, n.y);
             }
 
             float3 irisAlbedo(float2 q)
             {
                 float r = length(q);
-                float a = atan2(q.y, q.x) / 6.283185482025146484375f;
                 float band = clamp((r - pupilRadius) / max(1.0f - pupilRadius, 0.001000000047497451305389404296875f), 0.0f, 1.0f);
-                float3 col;
-                if (useIrisMap)
-                {
-                    float rt = irisMapPupil + (band * (1.0f - irisMapPupil));
-                    float2 _872;
-                    if (r > 9.9999999747524270787835121154785e-07f)
-                    {
-                        _872 = q / r.xx;
-                    }
-                    else
-                    {
-                        _872 = float2(1.0f, 0.0f);
-                    }
-                    float2 dir = _872;
-                    col = pow(irisMap.Sample(sampler_irisMap, 0.5f.xx + (dir * (0.5f * rt))).xyz, 2.2000000476837158203125f.xxx);
-                }
-                else
-                {
-                    int n = max(int(fibreDetail + 0.5f), 1);
-                    float2 param = float2(a * float(n), band * 6.0f);
-                    int param_1 = n;
-                    float2 param_2 = float2((a * float(2 * n)) + 17.0f, band * 14.0f);
-                    int param_3 = 2 * n;
-                    float fibres = (periodicNoise(param, param_1) * 0.60000002384185791015625f) + (periodicNoise(param_2, param_3) * 0.4000000059604644775390625f);
-                    float2 param_4 = float2(a * 9.0f, 3.0f);
-                    int param_5 = 9;
-                    float collar = 0.2800000011920928955078125f + (0.0500000007450580596923828125f * periodicNoise(param_4, param_5));
-                    float2 param_6 = float2(a * 20.0f, (band * 4.0f) + 5.0f);
-                    int param_7 = 20;
-                    float crypts = (smoothstep(0.62000000476837158203125f, 0.85000002384185791015625f, periodicNoise(param_6, param_7)) * smoothstep(collar, collar + 0.100000001490116119384765625f, band)) * smoothstep(0.949999988079071044921875f, 0.60000002384185791015625f, band);
-                    col = lerp(irisInnerColor, irisColor, smoothstep(collar - 0.0500000007450580596923828125f, collar + 0.07999999821186065673828125f, band).xxx);
-                    col *= (0.550000011920928955078125f + (0.89999997615814208984375f * fibres));
-                    col *= (1.0f - (0.449999988079071044921875f * crypts));
-                    float ring = (band - collar) / 0.039999999105930328369140625f;
-                    col += ((irisInnerColor * 0.119999997317790985107421875f) * exp((-ring) * ring));
-                }
+                uint _540_dummy_parameter;
+                float rows = float(int2(spvTextureSize(irisPatternMap, uint(0), _540_dummy_parameter)).y);
+                float turns = (atan2(q.y, q.x) / 6.283185482025146484375f) + 0.5f;
+                float3 col = irisPatternMap.SampleLevel(sampler_irisPatternMap, float2(turns, ((band * (rows - 1.0f)) + 0.5f) / rows), 0.0f).xyz;
                 float pupilEdge = smoothstep(pupilRadius - 0.014999999664723873138427734375f, pupilRadius + 0.004999999888241291046142578125f, r);
                 return lerp(0.006000000052154064178466796875f.xxx, col, pupilEdge.xxx);
             }
 
-            float4x4 spotViewProjection()
+            float2 antialiasedLobe(float3 N, float n, float strength)
             {
-                float3 f = normalize(spotTarget - spotPosition);
-                bool3 _110 = (abs(f.y) > 0.9900000095367431640625f).xxx;
-                float3 up = float3(_110.x ? float3(0.0f, 0.0f, 1.0f).x : float3(0.0f, 1.0f, 0.0f).x, _110.y ? float3(0.0f, 0.0f, 1.0f).y : float3(0.0f, 1.0f, 0.0f).y, _110.z ? float3(0.0f, 0.0f, 1.0f).z : float3(0.0f, 1.0f, 0.0f).z);
-                float3 s = normalize(cross(f, up));
-                float3 u = cross(s, f);
-                float4x4 view = float4x4(float4(float4(s.x, u.x, -f.x, 0.0f)), float4(float4(s.y, u.y, -f.y, 0.0f)), float4(float4(s.z, u.z, -f.z, 0.0f)), float4(float4(-dot(s, spotPosition), -dot(u, spotPosition), dot(f, spotPosition), 1.0f)));
-                float t = 1.0f / tan(radians(min(spotAngle * 1.10000002384185791015625f, 80.0f)));
-                float n = 1.0f;
-                float fa = 20.0f;
-                float4x4 proj = float4x4(float4(float4(t, 0.0f, 0.0f, 0.0f)), float4(float4(0.0f, t, 0.0f, 0.0f)), float4(float4(0.0f, 0.0f, (fa + n) / (n - fa), -1.0f)), float4(float4(0.0f, 0.0f, ((2.0f * fa) * n) / (n - fa), 0.0f)));
-                return mul(view, proj);
+                float3 dx = ddx(N);
+                float3 dy = ddy(N);
+                float a2 = min((2.0f / (n + 2.0f)) + min((strength * 0.25f) * (dot(dx, dx) + dot(dy, dy)), 0.180000007152557373046875f), 1.0f);
+                float widened = max((2.0f / a2) - 2.0f, 0.0f);
+                return float2(widened, (widened + 2.0f) / (n + 2.0f));
+            }
+
+            float3 spotRadiance(float3 world, float4 axisOuter, float inner, inout float3 L)
+            {
+                L = normalize(spotPosition - world);
+                float c = dot(-L, axisOuter.xyz);
+                return (spotColor * spotIntensity) * smoothstep(axisOuter.w, inner, c);
+            }
+
+            float blinn(float3 N, float3 L, float3 V, float expo)
+            {
+                return pow(max(dot(N, normalize(L + V)), 0.0f), expo);
             }
 
             float spotShadow(float4x4 spotVP, float3 world)
@@ -1870,15 +3573,28 @@ Shader "fxlab/iris"
                     return 1.0f;
                 }
                 float3 s = ((c.xyz / c.w.xxx) * 0.5f) + 0.5f.xxx;
-                uint _500_dummy_parameter;
-                float2 texel = pcfScale.xx / float2(int2(spvTextureSize(shadowMap, uint(0), _500_dummy_parameter)));
+                uint _183_dummy_parameter;
+                float2 size = float2(int2(spvTextureSize(shadowMap, uint(0), _183_dummy_parameter)));
+                float z = s.z - shadowBias;
+                if (pcfBilinear)
+                {
+                    float2 X = s.xy * size;
+                    float2 lo = floor((X - pcfScale.xx) + 0.5f.xx) / size;
+                    float2 hi = floor((X + pcfScale.xx) + 0.5f.xx) / size;
+                    float3 _231 = float3(lo, z);
+                    float3 _242 = float3(hi.x, lo.y, z);
+                    float3 _252 = float3(lo.x, hi.y, z);
+                    float3 _261 = float3(hi, z);
+                    return 0.25f * (((shadowMap.SampleCmp(sampler_shadowMap, _231.xy, _231.z) + shadowMap.SampleCmp(sampler_shadowMap, _242.xy, _242.z)) + shadowMap.SampleCmp(sampler_shadowMap, _252.xy, _252.z)) + shadowMap.SampleCmp(sampler_shadowMap, _261.xy, _261.z));
+                }
+                float2 texel = pcfScale.xx / size;
                 if (pcfEarlyOut)
                 {
-                    float3 _527 = float3(s.xy + ((-1.5f).xx * texel), s.z - shadowBias);
-                    float3 _543 = float3(s.xy + (float2(1.5f, -1.5f) * texel), s.z - shadowBias);
-                    float3 _560 = float3(s.xy + (float2(-1.5f, 1.5f) * texel), s.z - shadowBias);
-                    float3 _577 = float3(s.xy + (1.5f.xx * texel), s.z - shadowBias);
-                    float corners = ((shadowMap.SampleCmp(sampler_shadowMap, _527.xy, _527.z) + shadowMap.SampleCmp(sampler_shadowMap, _543.xy, _543.z)) + shadowMap.SampleCmp(sampler_shadowMap, _560.xy, _560.z)) + shadowMap.SampleCmp(sampler_shadowMap, _577.xy, _577.z);
+                    float3 _288 = float3(s.xy + ((-1.5f).xx * texel), z);
+                    float3 _302 = float3(s.xy + (float2(1.5f, -1.5f) * texel), z);
+                    float3 _316 = float3(s.xy + (float2(-1.5f, 1.5f) * texel), z);
+                    float3 _330 = float3(s.xy + (1.5f.xx * texel), z);
+                    float corners = ((shadowMap.SampleCmp(sampler_shadowMap, _288.xy, _288.z) + shadowMap.SampleCmp(sampler_shadowMap, _302.xy, _302.z)) + shadowMap.SampleCmp(sampler_shadowMap, _316.xy, _316.z)) + shadowMap.SampleCmp(sampler_shadowMap, _330.xy, _330.z);
                     if ((corners == 0.0f) || (corners == 4.0f))
                     {
                         return corners * 0.25f;
@@ -1889,20 +3605,11 @@ Shader "fxlab/iris"
                 {
                     for (int i = 0; i < 4; i++)
                     {
-                        float3 _629 = float3(s.xy + ((float2(float(i), float(j)) - 1.5f.xx) * texel), s.z - shadowBias);
-                        sum += shadowMap.SampleCmp(sampler_shadowMap, _629.xy, _629.z);
+                        float3 _380 = float3(s.xy + ((float2(float(i), float(j)) - 1.5f.xx) * texel), z);
+                        sum += shadowMap.SampleCmp(sampler_shadowMap, _380.xy, _380.z);
                     }
                 }
                 return sum / 16.0f;
-            }
-
-            float3 spotRadiance(float3 world, inout float3 L)
-            {
-                L = normalize(spotPosition - world);
-                float c = dot(-L, normalize(spotTarget - spotPosition));
-                float outer = cos(radians(spotAngle));
-                float inner = cos(radians(spotAngle * (1.0f - spotSoftness)));
-                return (spotColor * spotIntensity) * smoothstep(outer, inner + 9.9999997473787516355514526367188e-06f, c);
             }
 
             float wrapDiffuse(float3 N, float3 L)
@@ -1910,46 +3617,43 @@ Shader "fxlab/iris"
                 return max(0.0f, (dot(N, L) + wrap) / (1.0f + wrap));
             }
 
-            float blinn(float3 N, float3 L, float3 V, float expo)
+            float3 aces(float3 x)
             {
-                return pow(max(dot(N, normalize(L + V)), 0.0f), expo);
+                return clamp((x * ((x * 2.5099999904632568359375f) + 0.02999999932944774627685546875f.xxx)) / ((x * ((x * 2.4300000667572021484375f) + 0.589999973773956298828125f.xxx)) + 0.14000000059604644775390625f.xxx), 0.0f.xxx, 1.0f.xxx);
             }
 
-            float3 lightSurface(Surface s, float3 P, float3 Pc, float3 V, float shadowDiffuse, float shadowSpecular)
+            float3 srgb(float3 c)
             {
-                float3 param = P;
-                float3 param_1;
-                float3 _317 = spotRadiance(param, param_1);
-                float3 L = param_1;
-                float3 spot = _317;
-                float3 param_2 = Pc;
-                float3 param_3;
-                float3 _324 = spotRadiance(param_2, param_3);
-                float3 Lc = param_3;
-                float3 spotC = _324;
-                float3 c = s.kd * ambient;
-                float3 param_4 = s.N;
-                float3 param_5 = L;
-                float3 param_6 = s.Nc;
-                float3 param_7 = Lc;
-                float3 param_8 = V;
-                float param_9 = s.expo;
-                c += ((((spot * s.kd) * wrapDiffuse(param_4, param_5)) * shadowDiffuse) + (((spotC * s.ks) * blinn(param_6, param_7, param_8, param_9)) * shadowSpecular));
-                float3 param_10 = s.N;
-                float3 param_11 = normalize(point1Position - P);
-                float3 param_12 = s.Nc;
-                float3 param_13 = normalize(point1Position - Pc);
-                float3 param_14 = V;
-                float param_15 = s.expo;
-                c += (point1Color * ((s.kd * wrapDiffuse(param_10, param_11)) + (s.ks * blinn(param_12, param_13, param_14, param_15))));
-                float3 param_16 = s.N;
-                float3 param_17 = normalize(point2Position - P);
-                float3 param_18 = s.Nc;
-                float3 param_19 = normalize(point2Position - Pc);
-                float3 param_20 = V;
-                float param_21 = s.expo;
-                c += (point2Color * ((s.kd * wrapDiffuse(param_16, param_17)) + (s.ks * blinn(param_18, param_19, param_20, param_21))));
-                return c;
+                float3 t = sqrt(sqrt(c));
+                float3 hi = (((((((t * 0.065527498722076416015625f) - 0.2934830486774444580078125f.xxx) * t) + 1.082820415496826171875f.xxx) * t) + 0.21195401251316070556640625f.xxx) * t) - 0.06679920852184295654296875f.xxx;
+                return lerp(c * 12.9200000762939453125f, hi, step(0.003130800090730190277099609375f.xxx, c));
+            }
+
+            float4 toneMap(float3 hdr)
+            {
+                if (debugView != 0)
+                {
+                    return float4(hdr, 1.0f);
+                }
+                float3 c = max(hdr, 0.0f.xxx) * exp2(exposure);
+                if (toneCurve == 0)
+                {
+                    float3 param = c;
+                    c = aces(param);
+                }
+                else
+                {
+                    if (toneCurve == 1)
+                    {
+                        c /= (1.0f.xxx + c);
+                    }
+                    else
+                    {
+                        c = clamp(c, 0.0f.xxx, 1.0f.xxx);
+                    }
+                }
+                float3 param_1 = c;
+                return float4(srgb(param_1), 1.0f);
             }
 
             void frag_main()
@@ -1962,97 +3666,99 @@ Shader "fxlab/iris"
                 {
                     discard;
                 }
-                float3x3 toWorld = gazeBasis();
+                float3x3 toWorld = v_toWorld;
                 float3x3 toEye = transpose(toWorld);
                 float3 pw = ro + (rd * ((-b) - sqrt(disc)));
                 float3 p = mul(pw, toEye);
                 float3 dir = mul(rd, toEye);
                 float3 N = normalize(p);
                 float3 V = -dir;
-                float3 T = refract(dir, N, eta);
-                bool cannotLeave = dot(T, T) == 0.0f;
+                if (N.y >= partSplit())
+                {
+                    discard;
+                }
                 float rim = irisRim();
-                float dome = max(irisDome, 0.004999999888241291046142578125f);
-                float r2 = ((rim * rim) + (dome * dome)) / (2.0f * dome);
-                float3 c2 = float3(0.0f, (irisThreshold + dome) - r2, 0.0f);
-                float bb = dot(T, p - c2);
-                float cc = dot(p - c2, p - c2) - (r2 * r2);
-                float hd = (bb * bb) - cc;
-                float _1228;
-                if (hd > 0.0f)
-                {
-                    _1228 = (-bb) - sqrt(hd);
-                }
-                else
-                {
-                    _1228 = 0.0f;
-                }
-                float t = _1228;
-                if (t < 0.0f)
-                {
-                    t = (-bb) + sqrt(max(hd, 0.0f));
-                }
-                float3 q = p + (T * t);
-                float3 irisN = normalize(q - c2);
-                float delta = max(limbusWidth, 9.9999997473787516355514526367188e-05f);
-                float beta = smoothstep(irisThreshold - delta, irisThreshold + delta, N.y);
-                float _1278;
+                float3 T = 0.0f.xxx;
+                float3 q = p;
+                float3 irisN = N;
+                bool cannotLeave = false;
+                float beta = 0.0f;
+                float veins = 0.0f;
                 if (showVeins)
                 {
                     float3 param = N;
-                    _1278 = veinAmount * scleraVeins(param);
+                    float3 param_1 = ddx(N);
+                    float3 param_2 = ddy(N);
+                    veins = veinAmount * scleraVeins(param, param_1, param_2);
                 }
-                else
-                {
-                    _1278 = 0.0f;
-                }
-                float veins = _1278;
                 float3 sclera = lerp(scleraColor, veinColor, veins.xxx);
-                float3 _1305;
+                float3 _833;
                 if (beta > 0.0f)
                 {
-                    float2 param_1 = q.xz / rim.xx;
-                    _1305 = irisAlbedo(param_1);
+                    float2 param_3 = q.xz / rim.xx;
+                    _833 = irisAlbedo(param_3);
                 }
                 else
                 {
-                    _1305 = 0.0f.xxx;
+                    _833 = 0.0f.xxx;
                 }
-                float3 iris = _1305;
+                float3 iris = _833;
                 float3 kd = lerp(sclera, iris, beta.xxx);
                 float limbal = (N.y - irisThreshold) / limbalWidth;
                 kd = lerp(kd, irisRimColor, (limbalDarkening * exp((-limbal) * limbal)).xxx);
-                Surface _1371 = { normalize(lerp(N, irisN, beta.xxx)), N, kd, lerp(scleraSpecular, specMultiplier, beta).xxx, lerp(scleraExponent, specExponent, beta) };
-                Surface s = _1371;
-                float4x4 spotVP = spotViewProjection();
+                float3 Nd = mul(normalize(lerp(N, irisN, beta.xxx)), toWorld);
+                float3 Nc = mul(N, toWorld);
+                float ks = lerp(scleraSpecular, specMultiplier, beta);
+                float expo = lerp(scleraExponent, specExponent, beta);
+                float3 param_4 = Nc;
+                float param_5 = expo;
+                float param_6 = specularAA;
+                float2 widened = antialiasedLobe(param_4, param_5, param_6);
+                ks *= widened.y;
+                expo = widened.x;
                 float3 qw = mul(q, toWorld);
-                float4x4 param_2 = spotVP;
-                float3 param_3 = pw;
-                float shadowP = spotShadow(param_2, param_3);
-                float _1387;
-                if (beta > 0.0f)
-                {
-                    float4x4 param_4 = spotVP;
-                    float3 param_5 = qw;
-                    _1387 = spotShadow(param_4, param_5);
-                }
-                else
-                {
-                    _1387 = shadowP;
-                }
-                float shadowQ = _1387;
+                float3 P = lerp(pw, qw, beta.xxx);
                 float3 Vw = -rd;
-                Surface _1415 = { mul(s.N, toWorld), mul(N, toWorld), s.kd, s.ks, s.expo };
-                Surface sw = _1415;
-                Surface param_6 = sw;
-                float3 param_7 = lerp(pw, qw, beta.xxx);
-                float3 param_8 = pw;
-                float3 param_9 = Vw;
-                float param_10 = lerp(shadowP, shadowQ, beta);
-                float param_11 = shadowP;
-                float3 color = lightSurface(param_6, param_7, param_8, param_9, param_10, param_11);
-                float F = f0 + ((1.0f - f0) * pow(1.0f - max(dot(N, V), 0.0f), 5.0f));
-                color += (envMap.Sample(sampler_envMap, reflect(rd, mul(N, toWorld))).xyz * (F * envIntensity));
+                float3 param_7 = P;
+                float4 param_8 = v_spotAxisOuter;
+                float param_9 = v_spotInner;
+                float3 param_10;
+                float3 _947 = spotRadiance(param_7, param_8, param_9, param_10);
+                float3 L = param_10;
+                float3 spotD = _947;
+                float3 Lc = L;
+                float3 spotS = spotD;
+                float3 param_11 = Nc;
+                float3 param_12 = Lc;
+                float3 param_13 = Vw;
+                float param_14 = expo;
+                float lobe = ks * blinn(param_11, param_12, param_13, param_14);
+                float3 S = pw;
+                bool3 _976 = (debugView == 7).xxx;
+                float4x4 param_15 = v_spotVP;
+                float3 param_16 = float3(_976.x ? pw.x : S.x, _976.y ? pw.y : S.y, _976.z ? pw.z : S.z);
+                float shadowD = spotShadow(param_15, param_16);
+                float shadowS = shadowD;
+                float3 param_17 = Nd;
+                float3 param_18 = L;
+                float3 color = ((kd * ambient) + (((spotD * kd) * wrapDiffuse(param_17, param_18)) * shadowD)) + ((spotS * lobe) * shadowS);
+                float3 param_19 = Nd;
+                float3 param_20 = normalize(point1Position - P);
+                float3 param_21 = Nc;
+                float3 param_22 = normalize(point1Position - pw);
+                float3 param_23 = Vw;
+                float param_24 = expo;
+                color += (point1Color * ((kd * wrapDiffuse(param_19, param_20)) + (ks * blinn(param_21, param_22, param_23, param_24)).xxx));
+                float3 param_25 = Nd;
+                float3 param_26 = normalize(point2Position - P);
+                float3 param_27 = Nc;
+                float3 param_28 = normalize(point2Position - pw);
+                float3 param_29 = Vw;
+                float param_30 = expo;
+                color += (point2Color * ((kd * wrapDiffuse(param_25, param_26)) + (ks * blinn(param_27, param_28, param_29, param_30)).xxx));
+                float g = 1.0f - max(dot(N, V), 0.0f);
+                float F = f0 + ((((1.0f - f0) * (g * g)) * (g * g)) * g);
+                color += (envMap.Sample(sampler_envMap, reflect(rd, Nc)).xyz * (F * envIntensity));
                 if (cannotLeave && (beta > 0.0f))
                 {
                     color = float3(0.0f, 0.0f, 1.0f);
@@ -2087,45 +3793,33 @@ Shader "fxlab/iris"
                                 }
                                 else
                                 {
-                                    if (debugView == 6)
+                                    if ((debugView == 6) || (debugView == 7))
                                     {
-                                        color = shadowQ.xxx;
+                                        color = shadowD.xxx;
                                     }
                                     else
                                     {
-                                        if (debugView == 7)
+                                        if (debugView == 8)
                                         {
-                                            color = shadowP.xxx;
+                                            color = float3(shadowS, shadowD, 0.0f);
                                         }
                                         else
                                         {
-                                            if (debugView == 8)
+                                            if (debugView == 9)
                                             {
-                                                color = float3(shadowP, shadowQ, 0.0f);
+                                                color = lobe.xxx;
                                             }
                                             else
                                             {
-                                                if (debugView == 9)
+                                                if (debugView == 10)
                                                 {
-                                                    float3 L = normalize(spotPosition - pw);
-                                                    float3 param_12 = mul(N, toWorld);
-                                                    float3 param_13 = L;
-                                                    float3 param_14 = Vw;
-                                                    float param_15 = s.expo;
-                                                    color = (s.ks.x * blinn(param_12, param_13, param_14, param_15)).xxx;
+                                                    color = kd;
                                                 }
                                                 else
                                                 {
-                                                    if (debugView == 10)
+                                                    if (debugView == 11)
                                                     {
-                                                        color = kd;
-                                                    }
-                                                    else
-                                                    {
-                                                        if (debugView == 11)
-                                                        {
-                                                            color = veins.xxx;
-                                                        }
+                                                        color = veins.xxx;
                                                     }
                                                 }
                                             }
@@ -2137,38 +3831,54 @@ Shader "fxlab/iris"
                     }
                 }
                 fragColor = float4(color, 1.0f);
+                float3 param_31 = color;
+                displayColor = toneMap(param_31);
             }
 
             SPIRV_Cross_Output fxlab_frag(SPIRV_Cross_Input stage_input)
             {
                 v_worldPos = stage_input.v_worldPos;
+                v_toWorld = stage_input.v_toWorld;
+                v_spotAxisOuter = stage_input.v_spotAxisOuter;
+                v_spotInner = stage_input.v_spotInner;
+                v_spotVP = stage_input.v_spotVP;
                 frag_main();
                 SPIRV_Cross_Output stage_output;
                 stage_output.fragColor = fragColor;
+                stage_output.displayColor = displayColor;
                 return stage_output;
             }
             ENDHLSL
         }
         Pass
         {
-            Name "tonemap"
-            Tags { "LightMode" = "fxlab_tonemap" }
-            Cull Off
-            ZTest Always
-            ZWrite Off
+            Name "eye"
+            Tags { "LightMode" = "fxlab_eye" }
+            Cull Back
+            ZTest Less
+            ZWrite On
             HLSLPROGRAM
             #pragma vertex fxlab_vert
             #pragma fragment fxlab_frag
             #pragma target 3.5
             #include "UnityCG.cginc"
             CBUFFER_START(UnityPerMaterial)
+                float3 irisColor;
+                float3 irisInnerColor;
+                float useIrisMap;
+                float irisMapPupil;
+                float fibreDetail;
                 float3 spotPosition;
                 float3 spotTarget;
                 float spotAngle;
+                float2 gaze;
+                float irisThreshold;
+                float limbusWidth;
                 float showFace;
                 float lidWidth;
                 float upperLid;
                 float lowerLid;
+                float lidFollow;
                 float3 ambient;
                 float wrap;
                 float3 spotColor;
@@ -2178,39 +3888,37 @@ Shader "fxlab/iris"
                 float3 point1Color;
                 float3 point2Position;
                 float3 point2Color;
+                float showLashes;
+                float lashLength;
+                float lashCurl;
                 float shadowBias;
                 float pcfScale;
+                float pcfBilinear;
                 float pcfEarlyOut;
                 int debugView;
+                float exposure;
+                int toneCurve;
                 float3 skinColor;
                 float3 lidMarginColor;
                 float skinWrap;
-                float2 gaze;
-                float irisThreshold;
-                float limbusWidth;
                 float eta;
                 float specExponent;
                 float specMultiplier;
+                float specularAA;
                 float f0;
                 float envIntensity;
-                float3 irisColor;
-                float3 irisInnerColor;
                 float3 irisRimColor;
                 float limbalDarkening;
                 float limbalWidth;
                 float pupilRadius;
                 float irisDome;
-                float fibreDetail;
-                float useIrisMap;
-                float irisMapPupil;
                 float3 scleraColor;
                 float scleraSpecular;
                 float scleraExponent;
                 float showVeins;
                 float veinAmount;
                 float3 veinColor;
-                float exposure;
-                int toneCurve;
+                float3 lashColor;
             CBUFFER_END
 
             struct fxlab_Attributes
@@ -2222,34 +3930,175 @@ Shader "fxlab/iris"
             };
             struct fxlab_Varyings
             {
-                float2 v_uv : TEXCOORD0;
+                float3 v_worldPos : TEXCOORD0;
+                float3x3 v_toWorld : TEXCOORD1;
+                float4x4 v_spotVP : TEXCOORD4;
+                float4 v_spotAxisOuter : TEXCOORD8;
+                float v_spotInner : TEXCOORD9;
                 float4 fxlab_position : SV_POSITION;
             };
-            // a full-screen pass: Graphics.Blit / Blitter draw a quad whose uv is fxlab v_uv
+            // a mesh pass: world-space varyings as fxlab/mesh.vert writes them
             fxlab_Varyings fxlab_vert(fxlab_Attributes v)
             {
                 fxlab_Varyings o;
                 float4 world = mul(unity_ObjectToWorld, float4(v.vertex.xyz, 1.0));
                 o.fxlab_position = mul(UNITY_MATRIX_VP, world);
-                o.v_uv = v.uv;
+                o.v_worldPos = world.xyz;
+                o.v_toWorld = (float3x3)0;
+                o.v_spotVP = (float4x4)0;
+                o.v_spotAxisOuter = (float4)0;
+                o.v_spotInner = (float)0;
                 return o;
             }
 
-            Texture2D<float4> hdrImage;
-            SamplerState sampler_hdrImage;
+            Texture2D<float4> shadowMap;
+            SamplerComparisonState sampler_shadowMap;
+            Texture2D<float4> irisPatternMap;
+            SamplerState sampler_irisPatternMap;
+            #define u_cameraPosition (_WorldSpaceCameraPos)
+            TextureCube<float4> envMap;
+            SamplerState sampler_envMap;
+            Texture2D<float4> irisMap;
+            SamplerState sampler_irisMap;
+            Texture2D<float4> veinMap;
+            SamplerState sampler_veinMap;
 
-            static float2 v_uv;
+            static float3 v_worldPos;
+            static float3x3 v_toWorld;
+            static float4 v_spotAxisOuter;
+            static float v_spotInner;
+            static float4x4 v_spotVP;
             static float4 fragColor;
+            static float4 displayColor;
 
             struct SPIRV_Cross_Input
             {
-                float2 v_uv : TEXCOORD0;
+                float3 v_worldPos : TEXCOORD0;
+                nointerpolation float3x3 v_toWorld : TEXCOORD1;
+                nointerpolation float4x4 v_spotVP : TEXCOORD4;
+                nointerpolation float4 v_spotAxisOuter : TEXCOORD8;
+                nointerpolation float v_spotInner : TEXCOORD9;
             };
 
             struct SPIRV_Cross_Output
             {
                 float4 fragColor : SV_Target0;
+                float4 displayColor : SV_Target1;
             };
+
+            uint2 spvTextureSize(Texture2D<float4> Tex, uint Level, out uint Param)
+            {
+                uint2 ret;
+                Tex.GetDimensions(Level, ret.x, ret.y, Param);
+                return ret;
+            }
+
+            float partSplit()
+            {
+                return (irisThreshold - max(limbusWidth, 9.9999997473787516355514526367188e-05f)) - 0.039999999105930328369140625f;
+            }
+
+            float irisRim()
+            {
+                return sqrt(max(1.0f - (irisThreshold * irisThreshold), 9.9999999747524270787835121154785e-07f));
+            }
+
+            float3 irisAlbedo(float2 q)
+            {
+                float r = length(q);
+                float band = clamp((r - pupilRadius) / max(1.0f - pupilRadius, 0.001000000047497451305389404296875f), 0.0f, 1.0f);
+                uint _576_dummy_parameter;
+                float rows = float(int2(spvTextureSize(irisPatternMap, uint(0), _576_dummy_parameter)).y);
+                float turns = (atan2(q.y, q.x) / 6.283185482025146484375f) + 0.5f;
+                float3 col = irisPatternMap.SampleLevel(sampler_irisPatternMap, float2(turns, ((band * (rows - 1.0f)) + 0.5f) / rows), 0.0f).xyz;
+                float pupilEdge = smoothstep(pupilRadius - 0.014999999664723873138427734375f, pupilRadius + 0.004999999888241291046142578125f, r);
+                return lerp(0.006000000052154064178466796875f.xxx, col, pupilEdge.xxx);
+            }
+
+            float2 antialiasedLobe(float3 N, float n, float strength)
+            {
+                float3 dx = ddx(N);
+                float3 dy = ddy(N);
+                float a2 = min((2.0f / (n + 2.0f)) + min((strength * 0.25f) * (dot(dx, dx) + dot(dy, dy)), 0.180000007152557373046875f), 1.0f);
+                float widened = max((2.0f / a2) - 2.0f, 0.0f);
+                return float2(widened, (widened + 2.0f) / (n + 2.0f));
+            }
+
+            float3 spotRadiance(float3 world, float4 axisOuter, float inner, inout float3 L)
+            {
+                L = normalize(spotPosition - world);
+                float c = dot(-L, axisOuter.xyz);
+                return (spotColor * spotIntensity) * smoothstep(axisOuter.w, inner, c);
+            }
+
+            float blinn(float3 N, float3 L, float3 V, float expo)
+            {
+                return pow(max(dot(N, normalize(L + V)), 0.0f), expo);
+            }
+
+            float spotShadow(float4x4 spotVP, float3 world)
+            {
+                float4 c = mul(float4(world, 1.0f), spotVP);
+                if (c.w <= 0.0f)
+                {
+                    return 1.0f;
+                }
+                float3 s = ((c.xyz / c.w.xxx) * 0.5f) + 0.5f.xxx;
+                uint _181_dummy_parameter;
+                float2 size = float2(int2(spvTextureSize(shadowMap, uint(0), _181_dummy_parameter)));
+                float z = s.z - shadowBias;
+                if (pcfBilinear)
+                {
+                    float2 X = s.xy * size;
+                    float2 lo = floor((X - pcfScale.xx) + 0.5f.xx) / size;
+                    float2 hi = floor((X + pcfScale.xx) + 0.5f.xx) / size;
+                    float3 _229 = float3(lo, z);
+                    float3 _240 = float3(hi.x, lo.y, z);
+                    float3 _250 = float3(lo.x, hi.y, z);
+                    float3 _259 = float3(hi, z);
+                    return 0.25f * (((shadowMap.SampleCmp(sampler_shadowMap, _229.xy, _229.z) + shadowMap.SampleCmp(sampler_shadowMap, _240.xy, _240.z)) + shadowMap.SampleCmp(sampler_shadowMap, _250.xy, _250.z)) + shadowMap.SampleCmp(sampler_shadowMap, _259.xy, _259.z));
+                }
+                float2 texel = pcfScale.xx / size;
+                if (pcfEarlyOut)
+                {
+                    float3 _286 = float3(s.xy + ((-1.5f).xx * texel), z);
+                    float3 _300 = float3(s.xy + (float2(1.5f, -1.5f) * texel), z);
+                    float3 _314 = float3(s.xy + (float2(-1.5f, 1.5f) * texel), z);
+                    float3 _328 = float3(s.xy + (1.5f.xx * texel), z);
+                    float corners = ((shadowMap.SampleCmp(sampler_shadowMap, _286.xy, _286.z) + shadowMap.SampleCmp(sampler_shadowMap, _300.xy, _300.z)) + shadowMap.SampleCmp(sampler_shadowMap, _314.xy, _314.z)) + shadowMap.SampleCmp(sampler_shadowMap, _328.xy, _328.z);
+                    if ((corners == 0.0f) || (corners == 4.0f))
+                    {
+                        return corners * 0.25f;
+                    }
+                }
+                float sum = 0.0f;
+                for (int j = 0; j < 4; j++)
+                {
+                    for (int i = 0; i < 4; i++)
+                    {
+                        float3 _378 = float3(s.xy + ((float2(float(i), float(j)) - 1.5f.xx) * texel), z);
+                        sum += shadowMap.SampleCmp(sampler_shadowMap, _378.xy, _378.z);
+                    }
+                }
+                return sum / 16.0f;
+            }
+
+            float spotShadowBilinear(float4x4 spotVP, float3 world)
+            {
+                float4 c = mul(float4(world, 1.0f), spotVP);
+                if (c.w <= 0.0f)
+                {
+                    return 1.0f;
+                }
+                float3 s = ((c.xyz / c.w.xxx) * 0.5f) + 0.5f.xxx;
+                float3 _426 = float3(s.xy, s.z - shadowBias);
+                return shadowMap.SampleCmp(sampler_shadowMap, _426.xy, _426.z);
+            }
+
+            float wrapDiffuse(float3 N, float3 L)
+            {
+                return max(0.0f, (dot(N, L) + wrap) / (1.0f + wrap));
+            }
 
             float3 aces(float3 x)
             {
@@ -2258,16 +4107,16 @@ Shader "fxlab/iris"
 
             float3 srgb(float3 c)
             {
-                return lerp(c * 12.9200000762939453125f, (pow(c, 0.4166666567325592041015625f.xxx) * 1.05499994754791259765625f) - 0.054999999701976776123046875f.xxx, step(0.003130800090730190277099609375f.xxx, c));
+                float3 t = sqrt(sqrt(c));
+                float3 hi = (((((((t * 0.065527498722076416015625f) - 0.2934830486774444580078125f.xxx) * t) + 1.082820415496826171875f.xxx) * t) + 0.21195401251316070556640625f.xxx) * t) - 0.06679920852184295654296875f.xxx;
+                return lerp(c * 12.9200000762939453125f, hi, step(0.003130800090730190277099609375f.xxx, c));
             }
 
-            void frag_main()
+            float4 toneMap(float3 hdr)
             {
-                float3 hdr = hdrImage.Sample(sampler_hdrImage, v_uv).xyz;
                 if (debugView != 0)
                 {
-                    fragColor = float4(hdr, 1.0f);
-                    return;
+                    return float4(hdr, 1.0f);
                 }
                 float3 c = max(hdr, 0.0f.xxx) * exp2(exposure);
                 if (toneCurve == 0)
@@ -2287,15 +4136,515 @@ Shader "fxlab/iris"
                     }
                 }
                 float3 param_1 = c;
-                fragColor = float4(srgb(param_1), 1.0f);
+                return float4(srgb(param_1), 1.0f);
+            }
+
+            void frag_main()
+            {
+                float3 ro = u_cameraPosition;
+                float3 rd = normalize(v_worldPos - ro);
+                float b = dot(ro, rd);
+                float disc = (b * b) - (dot(ro, ro) - 1.0f);
+                if (disc < 0.0f)
+                {
+                    discard;
+                }
+                float3x3 toWorld = v_toWorld;
+                float3x3 toEye = transpose(toWorld);
+                float3 pw = ro + (rd * ((-b) - sqrt(disc)));
+                float3 p = mul(pw, toEye);
+                float3 dir = mul(rd, toEye);
+                float3 N = normalize(p);
+                float3 V = -dir;
+                if (N.y < partSplit())
+                {
+                    discard;
+                }
+                float rim = irisRim();
+                float3 T = refract(dir, N, eta);
+                bool cannotLeave = dot(T, T) == 0.0f;
+                float dome = max(irisDome, 0.004999999888241291046142578125f);
+                float r2 = ((rim * rim) + (dome * dome)) / (2.0f * dome);
+                float3 c2 = float3(0.0f, (irisThreshold + dome) - r2, 0.0f);
+                float bb = dot(T, p - c2);
+                float cc = dot(p - c2, p - c2) - (r2 * r2);
+                float hd = (bb * bb) - cc;
+                float _789;
+                if (hd > 0.0f)
+                {
+                    _789 = (-bb) - sqrt(hd);
+                }
+                else
+                {
+                    _789 = 0.0f;
+                }
+                float t = _789;
+                if (t < 0.0f)
+                {
+                    t = (-bb) + sqrt(max(hd, 0.0f));
+                }
+                float3 q = p + (T * t);
+                float3 irisN = normalize(q - c2);
+                float delta = max(limbusWidth, 9.9999997473787516355514526367188e-05f);
+                float beta = smoothstep(irisThreshold - delta, irisThreshold + delta, N.y);
+                if (beta <= 0.0f)
+                {
+                    q = p;
+                }
+                if (beta <= 0.0f)
+                {
+                    T = 0.0f.xxx;
+                }
+                float veins = 0.0f;
+                float3 sclera = lerp(scleraColor, veinColor, veins.xxx);
+                float3 _863;
+                if (beta > 0.0f)
+                {
+                    float2 param = q.xz / rim.xx;
+                    _863 = irisAlbedo(param);
+                }
+                else
+                {
+                    _863 = 0.0f.xxx;
+                }
+                float3 iris = _863;
+                float3 kd = lerp(sclera, iris, beta.xxx);
+                float limbal = (N.y - irisThreshold) / limbalWidth;
+                kd = lerp(kd, irisRimColor, (limbalDarkening * exp((-limbal) * limbal)).xxx);
+                float3 Nd = mul(normalize(lerp(N, irisN, beta.xxx)), toWorld);
+                float3 Nc = mul(N, toWorld);
+                float ks = lerp(scleraSpecular, specMultiplier, beta);
+                float expo = lerp(scleraExponent, specExponent, beta);
+                float3 param_1 = Nc;
+                float param_2 = expo;
+                float param_3 = specularAA;
+                float2 widened = antialiasedLobe(param_1, param_2, param_3);
+                ks *= widened.y;
+                expo = widened.x;
+                float3 qw = mul(q, toWorld);
+                float3 P = lerp(pw, qw, beta.xxx);
+                float3 Vw = -rd;
+                float3 param_4 = P;
+                float4 param_5 = v_spotAxisOuter;
+                float param_6 = v_spotInner;
+                float3 param_7;
+                float3 _977 = spotRadiance(param_4, param_5, param_6, param_7);
+                float3 L = param_7;
+                float3 spotD = _977;
+                float3 param_8 = pw;
+                float4 param_9 = v_spotAxisOuter;
+                float param_10 = v_spotInner;
+                float3 param_11;
+                float3 _988 = spotRadiance(param_8, param_9, param_10, param_11);
+                float3 Lc = param_11;
+                float3 spotS = _988;
+                float3 param_12 = Nc;
+                float3 param_13 = Lc;
+                float3 param_14 = Vw;
+                float param_15 = expo;
+                float lobe = ks * blinn(param_12, param_13, param_14, param_15);
+                float3 S = lerp(pw, qw, clamp((N.y - irisThreshold) / delta, 0.0f, 1.0f).xxx);
+                bool3 _1023 = (debugView == 7).xxx;
+                float4x4 param_16 = v_spotVP;
+                float3 param_17 = float3(_1023.x ? pw.x : S.x, _1023.y ? pw.y : S.y, _1023.z ? pw.z : S.z);
+                float shadowD = spotShadow(param_16, param_17);
+                float _1032;
+                if (beta > 0.0f)
+                {
+                    float4x4 param_18 = v_spotVP;
+                    float3 param_19 = pw;
+                    _1032 = spotShadowBilinear(param_18, param_19);
+                }
+                else
+                {
+                    _1032 = shadowD;
+                }
+                float shadowS = _1032;
+                float3 param_20 = Nd;
+                float3 param_21 = L;
+                float3 color = ((kd * ambient) + (((spotD * kd) * wrapDiffuse(param_20, param_21)) * shadowD)) + ((spotS * lobe) * shadowS);
+                float3 param_22 = Nd;
+                float3 param_23 = normalize(point1Position - P);
+                float3 param_24 = Nc;
+                float3 param_25 = normalize(point1Position - pw);
+                float3 param_26 = Vw;
+                float param_27 = expo;
+                color += (point1Color * ((kd * wrapDiffuse(param_22, param_23)) + (ks * blinn(param_24, param_25, param_26, param_27)).xxx));
+                float3 param_28 = Nd;
+                float3 param_29 = normalize(point2Position - P);
+                float3 param_30 = Nc;
+                float3 param_31 = normalize(point2Position - pw);
+                float3 param_32 = Vw;
+                float param_33 = expo;
+                color += (point2Color * ((kd * wrapDiffuse(param_28, param_29)) + (ks * blinn(param_30, param_31, param_32, param_33)).xxx));
+                float g = 1.0f - max(dot(N, V), 0.0f);
+                float F = f0 + ((((1.0f - f0) * (g * g)) * (g * g)) * g);
+                color += (envMap.Sample(sampler_envMap, reflect(rd, Nc)).xyz * (F * envIntensity));
+                if (cannotLeave && (beta > 0.0f))
+                {
+                    color = float3(0.0f, 0.0f, 1.0f);
+                }
+                if (debugView == 1)
+                {
+                    color = (T * 0.5f) + 0.5f.xxx;
+                }
+                else
+                {
+                    if (debugView == 2)
+                    {
+                        color = float3(0.5f.xx + ((q.xz * 0.5f) / rim.xx), 0.0f);
+                    }
+                    else
+                    {
+                        if (debugView == 3)
+                        {
+                            color = F.xxx;
+                        }
+                        else
+                        {
+                            if (debugView == 4)
+                            {
+                                color = beta.xxx;
+                            }
+                            else
+                            {
+                                if (debugView == 5)
+                                {
+                                    color = (q * 0.5f) + 0.5f.xxx;
+                                }
+                                else
+                                {
+                                    if ((debugView == 6) || (debugView == 7))
+                                    {
+                                        color = shadowD.xxx;
+                                    }
+                                    else
+                                    {
+                                        if (debugView == 8)
+                                        {
+                                            color = float3(shadowS, shadowD, 0.0f);
+                                        }
+                                        else
+                                        {
+                                            if (debugView == 9)
+                                            {
+                                                color = lobe.xxx;
+                                            }
+                                            else
+                                            {
+                                                if (debugView == 10)
+                                                {
+                                                    color = kd;
+                                                }
+                                                else
+                                                {
+                                                    if (debugView == 11)
+                                                    {
+                                                        color = veins.xxx;
+                                                    }
+                                                }
+                                            }
+                                        }
+                                    }
+                                }
+                            }
+                        }
+                    }
+                }
+                fragColor = float4(color, 1.0f);
+                float3 param_34 = color;
+                displayColor = toneMap(param_34);
             }
 
             SPIRV_Cross_Output fxlab_frag(SPIRV_Cross_Input stage_input)
             {
-                v_uv = stage_input.v_uv;
+                v_worldPos = stage_input.v_worldPos;
+                v_toWorld = stage_input.v_toWorld;
+                v_spotAxisOuter = stage_input.v_spotAxisOuter;
+                v_spotInner = stage_input.v_spotInner;
+                v_spotVP = stage_input.v_spotVP;
                 frag_main();
                 SPIRV_Cross_Output stage_output;
                 stage_output.fragColor = fragColor;
+                stage_output.displayColor = displayColor;
+                return stage_output;
+            }
+            ENDHLSL
+        }
+        Pass
+        {
+            Name "lashes"
+            Cull Off
+            ZTest Less
+            ZWrite On
+            HLSLPROGRAM
+            #pragma vertex fxlab_vert
+            #pragma fragment fxlab_frag
+            #pragma target 3.5
+            #include "UnityCG.cginc"
+            CBUFFER_START(UnityPerMaterial)
+                float3 irisColor;
+                float3 irisInnerColor;
+                float useIrisMap;
+                float irisMapPupil;
+                float fibreDetail;
+                float3 spotPosition;
+                float3 spotTarget;
+                float spotAngle;
+                float2 gaze;
+                float irisThreshold;
+                float limbusWidth;
+                float showFace;
+                float lidWidth;
+                float upperLid;
+                float lowerLid;
+                float lidFollow;
+                float3 ambient;
+                float wrap;
+                float3 spotColor;
+                float spotIntensity;
+                float spotSoftness;
+                float3 point1Position;
+                float3 point1Color;
+                float3 point2Position;
+                float3 point2Color;
+                float showLashes;
+                float lashLength;
+                float lashCurl;
+                float shadowBias;
+                float pcfScale;
+                float pcfBilinear;
+                float pcfEarlyOut;
+                int debugView;
+                float exposure;
+                int toneCurve;
+                float3 skinColor;
+                float3 lidMarginColor;
+                float skinWrap;
+                float eta;
+                float specExponent;
+                float specMultiplier;
+                float specularAA;
+                float f0;
+                float envIntensity;
+                float3 irisRimColor;
+                float limbalDarkening;
+                float limbalWidth;
+                float pupilRadius;
+                float irisDome;
+                float3 scleraColor;
+                float scleraSpecular;
+                float scleraExponent;
+                float showVeins;
+                float veinAmount;
+                float3 veinColor;
+                float3 lashColor;
+            CBUFFER_END
+
+            struct fxlab_Attributes
+            {
+                float4 vertex : POSITION;
+                float3 normal : NORMAL;
+                float4 tangent : TANGENT;
+                float2 uv : TEXCOORD0;
+            };
+            struct fxlab_Varyings
+            {
+                float3 v_worldPos : TEXCOORD0;
+                float2 v_lash : TEXCOORD1;
+                float v_upper : TEXCOORD2;
+                float4x4 v_spotVP : TEXCOORD3;
+                float4 v_spotAxisOuter : TEXCOORD7;
+                float v_spotInner : TEXCOORD8;
+                float4 fxlab_position : SV_POSITION;
+            };
+            // a mesh pass: world-space varyings as fxlab/mesh.vert writes them
+            fxlab_Varyings fxlab_vert(fxlab_Attributes v)
+            {
+                fxlab_Varyings o;
+                float4 world = mul(unity_ObjectToWorld, float4(v.vertex.xyz, 1.0));
+                o.fxlab_position = mul(UNITY_MATRIX_VP, world);
+                o.v_worldPos = world.xyz;
+                o.v_lash = (float2)0;
+                o.v_upper = (float)0;
+                o.v_spotVP = (float4x4)0;
+                o.v_spotAxisOuter = (float4)0;
+                o.v_spotInner = (float)0;
+                return o;
+            }
+
+            Texture2D<float4> shadowMap;
+            SamplerComparisonState sampler_shadowMap;
+            #define u_cameraPosition (_WorldSpaceCameraPos)
+
+            static float2 v_lash;
+            static float v_upper;
+            static float3 v_worldPos;
+            static float4 v_spotAxisOuter;
+            static float v_spotInner;
+            static float4x4 v_spotVP;
+            static float4 fragColor;
+            static float4 displayColor;
+
+            struct SPIRV_Cross_Input
+            {
+                float3 v_worldPos : TEXCOORD0;
+                float2 v_lash : TEXCOORD1;
+                nointerpolation float v_upper : TEXCOORD2;
+                nointerpolation float4x4 v_spotVP : TEXCOORD3;
+                nointerpolation float4 v_spotAxisOuter : TEXCOORD7;
+                nointerpolation float v_spotInner : TEXCOORD8;
+            };
+
+            struct SPIRV_Cross_Output
+            {
+                float4 fragColor : SV_Target0;
+                float4 displayColor : SV_Target1;
+            };
+
+            float lashHash(float n)
+            {
+                uint x = uint(n) * 2654435761u;
+                x ^= (x >> uint(16));
+                x *= 2146121005u;
+                x ^= (x >> uint(15));
+                x *= 2221713035u;
+                x ^= (x >> uint(16));
+                return float(x >> uint(8)) / 16777216.0f;
+            }
+
+            float strand(float2 lash, float upper)
+            {
+                float count = (upper > 0.5f) ? 70.0f : 32.0f;
+                float c = lash.x * count;
+                float i = floor(c) + ((upper > 0.5f) ? 0.0f : 500.0f);
+                float param = i + 7.0f;
+                float tip = 0.64999997615814208984375f + (0.3499999940395355224609375f * lashHash(param));
+                float param_1 = i;
+                float param_2 = i + 13.0f;
+                float lean = ((lashHash(param_1) - 0.5f) * 0.4000000059604644775390625f) + ((((lashHash(param_2) - 0.5f) * 1.2000000476837158203125f) * lash.y) * lash.y);
+                float width = 0.319999992847442626953125f * (1.0f - ((0.85000002384185791015625f * lash.y) / tip));
+                float d = abs((frac(c) - 0.5f) - lean);
+                float _169;
+                if (lash.y > tip)
+                {
+                    _169 = -1.0f;
+                }
+                else
+                {
+                    _169 = width - d;
+                }
+                return _169;
+            }
+
+            float3 spotRadiance(float3 world, float4 axisOuter, float inner, inout float3 L)
+            {
+                L = normalize(spotPosition - world);
+                float c = dot(-L, axisOuter.xyz);
+                return (spotColor * spotIntensity) * smoothstep(axisOuter.w, inner, c);
+            }
+
+            float spotShadowBilinear(float4x4 spotVP, float3 world)
+            {
+                float4 c = mul(float4(world, 1.0f), spotVP);
+                if (c.w <= 0.0f)
+                {
+                    return 1.0f;
+                }
+                float3 s = ((c.xyz / c.w.xxx) * 0.5f) + 0.5f.xxx;
+                float3 _266 = float3(s.xy, s.z - shadowBias);
+                return shadowMap.SampleCmp(sampler_shadowMap, _266.xy, _266.z);
+            }
+
+            float blinn(float3 N, float3 L, float3 V, float expo)
+            {
+                return pow(max(dot(N, normalize(L + V)), 0.0f), expo);
+            }
+
+            float3 aces(float3 x)
+            {
+                return clamp((x * ((x * 2.5099999904632568359375f) + 0.02999999932944774627685546875f.xxx)) / ((x * ((x * 2.4300000667572021484375f) + 0.589999973773956298828125f.xxx)) + 0.14000000059604644775390625f.xxx), 0.0f.xxx, 1.0f.xxx);
+            }
+
+            float3 srgb(float3 c)
+            {
+                float3 t = sqrt(sqrt(c));
+                float3 hi = (((((((t * 0.065527498722076416015625f) - 0.2934830486774444580078125f.xxx) * t) + 1.082820415496826171875f.xxx) * t) + 0.21195401251316070556640625f.xxx) * t) - 0.06679920852184295654296875f.xxx;
+                return lerp(c * 12.9200000762939453125f, hi, step(0.003130800090730190277099609375f.xxx, c));
+            }
+
+            float4 toneMap(float3 hdr)
+            {
+                if (debugView != 0)
+                {
+                    return float4(hdr, 1.0f);
+                }
+                float3 c = max(hdr, 0.0f.xxx) * exp2(exposure);
+                if (toneCurve == 0)
+                {
+                    float3 param = c;
+                    c = aces(param);
+                }
+                else
+                {
+                    if (toneCurve == 1)
+                    {
+                        c /= (1.0f.xxx + c);
+                    }
+                    else
+                    {
+                        c = clamp(c, 0.0f.xxx, 1.0f.xxx);
+                    }
+                }
+                float3 param_1 = c;
+                return float4(srgb(param_1), 1.0f);
+            }
+
+            void frag_main()
+            {
+                float2 param = v_lash;
+                float param_1 = v_upper;
+                if (strand(param, param_1) < 0.0f)
+                {
+                    discard;
+                }
+                float3 V = normalize(u_cameraPosition - v_worldPos);
+                float3 param_2 = v_worldPos;
+                float4 param_3 = v_spotAxisOuter;
+                float param_4 = v_spotInner;
+                float3 param_5;
+                float3 _420 = spotRadiance(param_2, param_3, param_4, param_5);
+                float3 L = param_5;
+                float3 spot = _420;
+                float4x4 param_6 = v_spotVP;
+                float3 param_7 = v_worldPos;
+                float shadow = spotShadowBilinear(param_6, param_7);
+                float3 param_8 = V;
+                float3 param_9 = L;
+                float3 param_10 = V;
+                float param_11 = 8.0f;
+                float3 color = (lashColor * ((ambient + ((spot * 0.5f) * shadow)) + ((point1Color + point2Color) * 0.5f))) + (((spot * 0.0500000007450580596923828125f) * shadow) * blinn(param_8, param_9, param_10, param_11));
+                if (debugView != 0)
+                {
+                    color = 0.02999999932944774627685546875f.xxx;
+                }
+                fragColor = float4(color, 1.0f);
+                float3 param_12 = color;
+                displayColor = toneMap(param_12);
+            }
+
+            SPIRV_Cross_Output fxlab_frag(SPIRV_Cross_Input stage_input)
+            {
+                v_lash = stage_input.v_lash;
+                v_upper = stage_input.v_upper;
+                v_worldPos = stage_input.v_worldPos;
+                v_spotAxisOuter = stage_input.v_spotAxisOuter;
+                v_spotInner = stage_input.v_spotInner;
+                v_spotVP = stage_input.v_spotVP;
+                frag_main();
+                SPIRV_Cross_Output stage_output;
+                stage_output.fragColor = fragColor;
+                stage_output.displayColor = displayColor;
                 return stage_output;
             }
             ENDHLSL

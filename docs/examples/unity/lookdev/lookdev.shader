@@ -16,6 +16,7 @@ Shader "fxlab/lookdev"
         [PowerSlider(5.51)] specExponent ("Exponent", Range(2.0, 4000.0)) = 64.0
         specStrength ("Spec Strength", Range(0.0, 2.0)) = 0.6
         specColor ("Spec Color", Color) = (1.0, 0.95, 0.9, 1.0)
+        specularAA ("Specular antialiasing", Range(0.0, 4.0)) = 1.0  // Widens the highlight by the normal's variation within the pixel (0: off)
         [Header(Rim)]
         rimBias ("Rim Bias", Range(0.0, 1.0)) = 0.05  // Suit layer 3 falloff: bias + scale * (1 - N.V)^power
         rimScale ("Rim Scale", Range(0.0, 2.0)) = 1.0
@@ -58,6 +59,7 @@ Shader "fxlab/lookdev"
                 float specExponent;
                 float specStrength;
                 float3 specColor;
+                float specularAA;
                 float rimBias;
                 float rimScale;
                 float rimPower;
@@ -125,6 +127,15 @@ Shader "fxlab/lookdev"
                 return max(0.0f, (dot(N, L) + w) / (1.0f + w));
             }
 
+            float2 antialiasedLobe(float3 N, float n, float strength)
+            {
+                float3 dx = ddx(N);
+                float3 dy = ddy(N);
+                float a2 = min((2.0f / (n + 2.0f)) + min((strength * 0.25f) * (dot(dx, dx) + dot(dy, dy)), 0.180000007152557373046875f), 1.0f);
+                float widened = max((2.0f / a2) - 2.0f, 0.0f);
+                return float2(widened, (widened + 2.0f) / (n + 2.0f));
+            }
+
             float blinnPhong(float3 N, float3 L, float3 V, float n)
             {
                 return pow(max(dot(N, normalize(L + V)), 0.0f), n);
@@ -168,18 +179,22 @@ Shader "fxlab/lookdev"
                 float param_3 = wrap;
                 float3 diffuse = (albedo * wrapDiffuse(param_1, param_2, param_3)) * light;
                 float3 param_4 = N;
-                float3 param_5 = L;
-                float3 param_6 = V;
-                float param_7 = specExponent;
-                float3 specular = ((specColor * specStrength) * blinnPhong(param_4, param_5, param_6, param_7)) * light;
-                float3 param_8 = N;
+                float param_5 = specExponent;
+                float param_6 = specularAA;
+                float2 lobe = antialiasedLobe(param_4, param_5, param_6);
+                float3 param_7 = N;
+                float3 param_8 = L;
                 float3 param_9 = V;
-                float param_10 = rimBias;
-                float param_11 = rimScale;
-                float param_12 = rimPower;
-                float rim = rimFalloff(param_8, param_9, param_10, param_11, param_12);
-                float3 param_13 = reflect(dir, N);
-                float3 lit = lerp(diffuse + specular, (rimColor * background(param_13)) * 2.0f, rim.xxx);
+                float param_10 = lobe.x;
+                float3 specular = (((specColor * specStrength) * lobe.y) * blinnPhong(param_7, param_8, param_9, param_10)) * light;
+                float3 param_11 = N;
+                float3 param_12 = V;
+                float param_13 = rimBias;
+                float param_14 = rimScale;
+                float param_15 = rimPower;
+                float rim = rimFalloff(param_11, param_12, param_13, param_14, param_15);
+                float3 param_16 = reflect(dir, N);
+                float3 lit = lerp(diffuse + specular, (rimColor * background(param_16)) * 2.0f, rim.xxx);
                 float3 color = lit;
                 if (viewMode == 1)
                 {
@@ -242,6 +257,7 @@ Shader "fxlab/lookdev"
                 float specExponent;
                 float specStrength;
                 float3 specColor;
+                float specularAA;
                 float rimBias;
                 float rimScale;
                 float rimPower;
@@ -309,6 +325,15 @@ Shader "fxlab/lookdev"
                 return max(0.0f, (dot(N, L) + w) / (1.0f + w));
             }
 
+            float2 antialiasedLobe(float3 N, float n, float strength)
+            {
+                float3 dx = ddx(N);
+                float3 dy = ddy(N);
+                float a2 = min((2.0f / (n + 2.0f)) + min((strength * 0.25f) * (dot(dx, dx) + dot(dy, dy)), 0.180000007152557373046875f), 1.0f);
+                float widened = max((2.0f / a2) - 2.0f, 0.0f);
+                return float2(widened, (widened + 2.0f) / (n + 2.0f));
+            }
+
             float blinnPhong(float3 N, float3 L, float3 V, float n)
             {
                 return pow(max(dot(N, normalize(L + V)), 0.0f), n);
@@ -352,18 +377,22 @@ Shader "fxlab/lookdev"
                 float param_3 = wrap;
                 float3 diffuse = (albedo * wrapDiffuse(param_1, param_2, param_3)) * light;
                 float3 param_4 = N;
-                float3 param_5 = L;
-                float3 param_6 = V;
-                float param_7 = specExponent;
-                float3 specular = ((specColor * specStrength) * blinnPhong(param_4, param_5, param_6, param_7)) * light;
-                float3 param_8 = N;
+                float param_5 = specExponent;
+                float param_6 = specularAA;
+                float2 lobe = antialiasedLobe(param_4, param_5, param_6);
+                float3 param_7 = N;
+                float3 param_8 = L;
                 float3 param_9 = V;
-                float param_10 = rimBias;
-                float param_11 = rimScale;
-                float param_12 = rimPower;
-                float rim = rimFalloff(param_8, param_9, param_10, param_11, param_12);
-                float3 param_13 = reflect(dir, N);
-                float3 lit = lerp(diffuse + specular, (rimColor * background(param_13)) * 2.0f, rim.xxx);
+                float param_10 = lobe.x;
+                float3 specular = (((specColor * specStrength) * lobe.y) * blinnPhong(param_7, param_8, param_9, param_10)) * light;
+                float3 param_11 = N;
+                float3 param_12 = V;
+                float param_13 = rimBias;
+                float param_14 = rimScale;
+                float param_15 = rimPower;
+                float rim = rimFalloff(param_11, param_12, param_13, param_14, param_15);
+                float3 param_16 = reflect(dir, N);
+                float3 lit = lerp(diffuse + specular, (rimColor * background(param_16)) * 2.0f, rim.xxx);
                 float3 color = lit;
                 if (viewMode == 1)
                 {

@@ -23,6 +23,7 @@ Shader "fxlab/suit"
         backgroundLevel ("Background Level", Range(0.0, 2.0)) = 0.4  // Brightness of the cube behind the suit
         backgroundBlur ("Background Blur", Range(0.0, 7.0)) = 2.0  // Mip level of the background lookup
         [Enum(Final, 0, Layer 1, 1, Layer 2, 2, Layers 1+2, 3, Layer 3 weight, 4, Reflection, 5, Normal, 6)] viewMode ("Show", Float) = 0  // Debug views are raw linear values (no exposure, no curve)
+        specularAA ("Specular antialiasing", Range(0.0, 4.0)) = 1.0  // Widens each highlight by the normal's variation within the pixel (0: off); keeps bumpy metal from sparkling
         [Header(Layer 1)]
         colorMap ("Colour map", 2D) = "white" {}
         specAmountMap ("Specular amount map", 2D) = "white" {}
@@ -135,6 +136,7 @@ Shader "fxlab/suit"
                 float lightingAmount;
                 float lightWrap;
                 int viewMode;
+                float specularAA;
                 float toneExposure;
                 int toneOperator;
                 float toneGamma;
@@ -265,6 +267,7 @@ Shader "fxlab/suit"
                 float lightingAmount;
                 float lightWrap;
                 int viewMode;
+                float specularAA;
                 float toneExposure;
                 int toneOperator;
                 float toneGamma;
@@ -342,18 +345,27 @@ Shader "fxlab/suit"
                 return normalize(((T * (tn.x * bump)) + (B * (tn.y * bump))) + (N * tn.z));
             }
 
+            float2 antialiasedLobe(float3 N, float n, float strength)
+            {
+                float3 dx = ddx(N);
+                float3 dy = ddy(N);
+                float a2 = min((2.0f / (n + 2.0f)) + min((strength * 0.25f) * (dot(dx, dx) + dot(dy, dy)), 0.180000007152557373046875f), 1.0f);
+                float widened = max((2.0f / a2) - 2.0f, 0.0f);
+                return float2(widened, (widened + 2.0f) / (n + 2.0f));
+            }
+
             float blinnPhong(float3 N, float3 L, float3 V, float n)
             {
                 return pow(max(dot(N, normalize(L + V)), 0.0f), n);
             }
 
-            float3 layer1Light(float3 N, float3 V, float3 L, float3 C, float3 albedo, float3 sheen)
+            float3 layer1Light(float3 N, float3 V, float3 L, float3 C, float3 albedo, float3 sheen, float2 lobe)
             {
                 float3 param = N;
                 float3 param_1 = L;
                 float3 param_2 = V;
-                float param_3 = spec1Exponent;
-                return C * (((albedo * diffuseAmount) * max(dot(N, L), 0.0f)) + (sheen * blinnPhong(param, param_1, param_2, param_3)));
+                float param_3 = lobe.x;
+                return C * (((albedo * diffuseAmount) * max(dot(N, L), 0.0f)) + ((sheen * lobe.y) * blinnPhong(param, param_1, param_2, param_3)));
             }
 
             float reflectionWeight(float3 N, float3 V, float bias, float scale, float power)
@@ -400,62 +412,73 @@ Shader "fxlab/suit"
                 float _noise = specNoiseMap.Sample(sampler_specNoiseMap, uv * noiseFrequency).x;
                 float3 sheen = (specCol * (spec1Strength * amount)) * (1.0f + (noiseAmount * (_noise - 0.5f)));
                 float3 param_8 = N1;
-                float3 param_9 = V;
-                float3 param_10 = L1;
-                float3 param_11 = light1Color * light1Power;
-                float3 param_12 = albedo;
-                float3 param_13 = sheen;
-                float3 param_14 = N1;
-                float3 param_15 = V;
-                float3 param_16 = L2;
-                float3 param_17 = light2Color * light2Power;
-                float3 param_18 = albedo;
-                float3 param_19 = sheen;
-                float3 param_20 = N1;
-                float3 param_21 = V;
-                float3 param_22 = L3;
-                float3 param_23 = light3Color * light3Power;
-                float3 param_24 = albedo;
-                float3 param_25 = sheen;
-                float3 layer1 = (((ambientColor * albedo) + layer1Light(param_8, param_9, param_10, param_11, param_12, param_13)) + layer1Light(param_14, param_15, param_16, param_17, param_18, param_19)) + layer1Light(param_20, param_21, param_22, param_23, param_24, param_25);
-                float3 param_26 = N2;
-                float3 param_27 = L4;
-                float3 param_28 = V;
-                float param_29 = spec2Exponent;
-                float3 param_30 = N2;
-                float3 param_31 = L5;
-                float3 param_32 = V;
+                float param_9 = spec1Exponent;
+                float param_10 = specularAA;
+                float2 lobe1 = antialiasedLobe(param_8, param_9, param_10);
+                float3 param_11 = N1;
+                float3 param_12 = V;
+                float3 param_13 = L1;
+                float3 param_14 = light1Color * light1Power;
+                float3 param_15 = albedo;
+                float3 param_16 = sheen;
+                float2 param_17 = lobe1;
+                float3 param_18 = N1;
+                float3 param_19 = V;
+                float3 param_20 = L2;
+                float3 param_21 = light2Color * light2Power;
+                float3 param_22 = albedo;
+                float3 param_23 = sheen;
+                float2 param_24 = lobe1;
+                float3 param_25 = N1;
+                float3 param_26 = V;
+                float3 param_27 = L3;
+                float3 param_28 = light3Color * light3Power;
+                float3 param_29 = albedo;
+                float3 param_30 = sheen;
+                float2 param_31 = lobe1;
+                float3 layer1 = (((ambientColor * albedo) + layer1Light(param_11, param_12, param_13, param_14, param_15, param_16, param_17)) + layer1Light(param_18, param_19, param_20, param_21, param_22, param_23, param_24)) + layer1Light(param_25, param_26, param_27, param_28, param_29, param_30, param_31);
+                float3 param_32 = N2;
                 float param_33 = spec2Exponent;
-                float3 param_34 = N2;
-                float3 param_35 = L6;
-                float3 param_36 = V;
-                float param_37 = spec2Exponent;
-                float3 layer2 = (metalColor * spec2Strength) * ((((light4Color * light4Power) * blinnPhong(param_26, param_27, param_28, param_29)) + ((light5Color * light5Power) * blinnPhong(param_30, param_31, param_32, param_33))) + ((light6Color * light6Power) * blinnPhong(param_34, param_35, param_36, param_37)));
+                float param_34 = specularAA;
+                float2 lobe2 = antialiasedLobe(param_32, param_33, param_34);
+                float3 param_35 = N2;
+                float3 param_36 = L4;
+                float3 param_37 = V;
+                float param_38 = lobe2.x;
+                float3 param_39 = N2;
+                float3 param_40 = L5;
+                float3 param_41 = V;
+                float param_42 = lobe2.x;
+                float3 param_43 = N2;
+                float3 param_44 = L6;
+                float3 param_45 = V;
+                float param_46 = lobe2.x;
+                float3 layer2 = ((metalColor * spec2Strength) * lobe2.y) * ((((light4Color * light4Power) * blinnPhong(param_35, param_36, param_37, param_38)) + ((light5Color * light5Power) * blinnPhong(param_39, param_40, param_41, param_42))) + ((light6Color * light6Power) * blinnPhong(param_43, param_44, param_45, param_46)));
                 float ratio = layerRatio * ratioMap.Sample(sampler_ratioMap, uv).x;
                 float3 c12 = lerp(layer1, layer2, ratio.xxx);
-                float _500;
+                float _579;
                 if (falloffMode == 1)
                 {
-                    _500 = clamp(dot(N1, V), 0.0f, 1.0f);
+                    _579 = clamp(dot(N1, V), 0.0f, 1.0f);
                 }
                 else
                 {
-                    float3 param_38 = N1;
-                    float3 param_39 = V;
-                    float param_40 = reflectBias;
-                    float param_41 = reflectScale;
-                    float param_42 = reflectPower;
-                    _500 = reflectionWeight(param_38, param_39, param_40, param_41, param_42);
+                    float3 param_47 = N1;
+                    float3 param_48 = V;
+                    float param_49 = reflectBias;
+                    float param_50 = reflectScale;
+                    float param_51 = reflectPower;
+                    _579 = reflectionWeight(param_47, param_48, param_49, param_50, param_51);
                 }
-                float alpha = _500;
+                float alpha = _579;
                 float3 R = reflect(-V, N1);
                 float3 env = (envMap.SampleLevel(sampler_envMap, R, reflectBlur).xyz * envExposure) * reflectColor;
                 float mask = lerp(1.0f, reflectMaskMap.Sample(sampler_reflectMaskMap, uv).x, maskStrength);
                 float3 c123 = lerp(c12, env, (alpha * mask).xxx);
-                float3 param_43 = N1;
-                float3 param_44 = L1;
-                float param_45 = lightWrap;
-                float3 color = c123 * lerp(1.0f, wrappedDiffuse(param_43, param_44, param_45), lightingAmount);
+                float3 param_52 = N1;
+                float3 param_53 = L1;
+                float param_54 = lightWrap;
+                float3 color = c123 * lerp(1.0f, wrappedDiffuse(param_52, param_53, param_54), lightingAmount);
                 if (viewMode == 1)
                 {
                     color = layer1;
@@ -492,9 +515,9 @@ Shader "fxlab/suit"
                                     }
                                     else
                                     {
-                                        float3 param_46 = color * exposure;
-                                        float3 _630 = filmic(param_46);
-                                        color = _630;
+                                        float3 param_55 = color * exposure;
+                                        float3 _709 = filmic(param_55);
+                                        color = _709;
                                     }
                                 }
                             }
@@ -576,6 +599,7 @@ Shader "fxlab/suit"
                 float lightingAmount;
                 float lightWrap;
                 int viewMode;
+                float specularAA;
                 float toneExposure;
                 int toneOperator;
                 float toneGamma;
@@ -717,6 +741,7 @@ Shader "fxlab/suit"
                 float lightingAmount;
                 float lightWrap;
                 int viewMode;
+                float specularAA;
                 float toneExposure;
                 int toneOperator;
                 float toneGamma;
@@ -846,6 +871,7 @@ Shader "fxlab/suit"
                 float lightingAmount;
                 float lightWrap;
                 int viewMode;
+                float specularAA;
                 float toneExposure;
                 int toneOperator;
                 float toneGamma;
@@ -923,18 +949,27 @@ Shader "fxlab/suit"
                 return normalize(((T * (tn.x * bump)) + (B * (tn.y * bump))) + (N * tn.z));
             }
 
+            float2 antialiasedLobe(float3 N, float n, float strength)
+            {
+                float3 dx = ddx(N);
+                float3 dy = ddy(N);
+                float a2 = min((2.0f / (n + 2.0f)) + min((strength * 0.25f) * (dot(dx, dx) + dot(dy, dy)), 0.180000007152557373046875f), 1.0f);
+                float widened = max((2.0f / a2) - 2.0f, 0.0f);
+                return float2(widened, (widened + 2.0f) / (n + 2.0f));
+            }
+
             float blinnPhong(float3 N, float3 L, float3 V, float n)
             {
                 return pow(max(dot(N, normalize(L + V)), 0.0f), n);
             }
 
-            float3 layer1Light(float3 N, float3 V, float3 L, float3 C, float3 albedo, float3 sheen)
+            float3 layer1Light(float3 N, float3 V, float3 L, float3 C, float3 albedo, float3 sheen, float2 lobe)
             {
                 float3 param = N;
                 float3 param_1 = L;
                 float3 param_2 = V;
-                float param_3 = spec1Exponent;
-                return C * (((albedo * diffuseAmount) * max(dot(N, L), 0.0f)) + (sheen * blinnPhong(param, param_1, param_2, param_3)));
+                float param_3 = lobe.x;
+                return C * (((albedo * diffuseAmount) * max(dot(N, L), 0.0f)) + ((sheen * lobe.y) * blinnPhong(param, param_1, param_2, param_3)));
             }
 
             float reflectionWeight(float3 N, float3 V, float bias, float scale, float power)
@@ -981,62 +1016,73 @@ Shader "fxlab/suit"
                 float _noise = specNoiseMap.Sample(sampler_specNoiseMap, uv * noiseFrequency).x;
                 float3 sheen = (specCol * (spec1Strength * amount)) * (1.0f + (noiseAmount * (_noise - 0.5f)));
                 float3 param_8 = N1;
-                float3 param_9 = V;
-                float3 param_10 = L1;
-                float3 param_11 = light1Color * light1Power;
-                float3 param_12 = albedo;
-                float3 param_13 = sheen;
-                float3 param_14 = N1;
-                float3 param_15 = V;
-                float3 param_16 = L2;
-                float3 param_17 = light2Color * light2Power;
-                float3 param_18 = albedo;
-                float3 param_19 = sheen;
-                float3 param_20 = N1;
-                float3 param_21 = V;
-                float3 param_22 = L3;
-                float3 param_23 = light3Color * light3Power;
-                float3 param_24 = albedo;
-                float3 param_25 = sheen;
-                float3 layer1 = (((ambientColor * albedo) + layer1Light(param_8, param_9, param_10, param_11, param_12, param_13)) + layer1Light(param_14, param_15, param_16, param_17, param_18, param_19)) + layer1Light(param_20, param_21, param_22, param_23, param_24, param_25);
-                float3 param_26 = N2;
-                float3 param_27 = L4;
-                float3 param_28 = V;
-                float param_29 = spec2Exponent;
-                float3 param_30 = N2;
-                float3 param_31 = L5;
-                float3 param_32 = V;
+                float param_9 = spec1Exponent;
+                float param_10 = specularAA;
+                float2 lobe1 = antialiasedLobe(param_8, param_9, param_10);
+                float3 param_11 = N1;
+                float3 param_12 = V;
+                float3 param_13 = L1;
+                float3 param_14 = light1Color * light1Power;
+                float3 param_15 = albedo;
+                float3 param_16 = sheen;
+                float2 param_17 = lobe1;
+                float3 param_18 = N1;
+                float3 param_19 = V;
+                float3 param_20 = L2;
+                float3 param_21 = light2Color * light2Power;
+                float3 param_22 = albedo;
+                float3 param_23 = sheen;
+                float2 param_24 = lobe1;
+                float3 param_25 = N1;
+                float3 param_26 = V;
+                float3 param_27 = L3;
+                float3 param_28 = light3Color * light3Power;
+                float3 param_29 = albedo;
+                float3 param_30 = sheen;
+                float2 param_31 = lobe1;
+                float3 layer1 = (((ambientColor * albedo) + layer1Light(param_11, param_12, param_13, param_14, param_15, param_16, param_17)) + layer1Light(param_18, param_19, param_20, param_21, param_22, param_23, param_24)) + layer1Light(param_25, param_26, param_27, param_28, param_29, param_30, param_31);
+                float3 param_32 = N2;
                 float param_33 = spec2Exponent;
-                float3 param_34 = N2;
-                float3 param_35 = L6;
-                float3 param_36 = V;
-                float param_37 = spec2Exponent;
-                float3 layer2 = (metalColor * spec2Strength) * ((((light4Color * light4Power) * blinnPhong(param_26, param_27, param_28, param_29)) + ((light5Color * light5Power) * blinnPhong(param_30, param_31, param_32, param_33))) + ((light6Color * light6Power) * blinnPhong(param_34, param_35, param_36, param_37)));
+                float param_34 = specularAA;
+                float2 lobe2 = antialiasedLobe(param_32, param_33, param_34);
+                float3 param_35 = N2;
+                float3 param_36 = L4;
+                float3 param_37 = V;
+                float param_38 = lobe2.x;
+                float3 param_39 = N2;
+                float3 param_40 = L5;
+                float3 param_41 = V;
+                float param_42 = lobe2.x;
+                float3 param_43 = N2;
+                float3 param_44 = L6;
+                float3 param_45 = V;
+                float param_46 = lobe2.x;
+                float3 layer2 = ((metalColor * spec2Strength) * lobe2.y) * ((((light4Color * light4Power) * blinnPhong(param_35, param_36, param_37, param_38)) + ((light5Color * light5Power) * blinnPhong(param_39, param_40, param_41, param_42))) + ((light6Color * light6Power) * blinnPhong(param_43, param_44, param_45, param_46)));
                 float ratio = layerRatio * ratioMap.Sample(sampler_ratioMap, uv).x;
                 float3 c12 = lerp(layer1, layer2, ratio.xxx);
-                float _500;
+                float _579;
                 if (falloffMode == 1)
                 {
-                    _500 = clamp(dot(N1, V), 0.0f, 1.0f);
+                    _579 = clamp(dot(N1, V), 0.0f, 1.0f);
                 }
                 else
                 {
-                    float3 param_38 = N1;
-                    float3 param_39 = V;
-                    float param_40 = reflectBias;
-                    float param_41 = reflectScale;
-                    float param_42 = reflectPower;
-                    _500 = reflectionWeight(param_38, param_39, param_40, param_41, param_42);
+                    float3 param_47 = N1;
+                    float3 param_48 = V;
+                    float param_49 = reflectBias;
+                    float param_50 = reflectScale;
+                    float param_51 = reflectPower;
+                    _579 = reflectionWeight(param_47, param_48, param_49, param_50, param_51);
                 }
-                float alpha = _500;
+                float alpha = _579;
                 float3 R = reflect(-V, N1);
                 float3 env = (envMap.SampleLevel(sampler_envMap, R, reflectBlur).xyz * envExposure) * reflectColor;
                 float mask = lerp(1.0f, reflectMaskMap.Sample(sampler_reflectMaskMap, uv).x, maskStrength);
                 float3 c123 = lerp(c12, env, (alpha * mask).xxx);
-                float3 param_43 = N1;
-                float3 param_44 = L1;
-                float param_45 = lightWrap;
-                float3 color = c123 * lerp(1.0f, wrappedDiffuse(param_43, param_44, param_45), lightingAmount);
+                float3 param_52 = N1;
+                float3 param_53 = L1;
+                float param_54 = lightWrap;
+                float3 color = c123 * lerp(1.0f, wrappedDiffuse(param_52, param_53, param_54), lightingAmount);
                 if (viewMode == 1)
                 {
                     color = layer1;
@@ -1073,9 +1119,9 @@ Shader "fxlab/suit"
                                     }
                                     else
                                     {
-                                        float3 param_46 = color * exposure;
-                                        float3 _630 = filmic(param_46);
-                                        color = _630;
+                                        float3 param_55 = color * exposure;
+                                        float3 _709 = filmic(param_55);
+                                        color = _709;
                                     }
                                 }
                             }
@@ -1157,6 +1203,7 @@ Shader "fxlab/suit"
                 float lightingAmount;
                 float lightWrap;
                 int viewMode;
+                float specularAA;
                 float toneExposure;
                 int toneOperator;
                 float toneGamma;

@@ -34,10 +34,10 @@ Shader "fxlab/translucency"
         blurred ("Blurred", 2D) = "white" {}  // the same after the 11x11 blur
         // not expressible in a Unity material: blurWeights (float[11])
         [Header(Blur)]
-        blurStep ("Tap spacing (texels)", Range(0.25, 4.0)) = 1.0  // Distance between taps; 1 samples texel centres exactly
+        blurStep ("Tap spacing (texels)", Range(0.25, 4.0)) = 0.5  // Distance between taps, in texels of the half-size thickness map (0.5: one output pixel). Up to 1, both taps of a merged pair lie between the same two texel centres and the six fetches equal the eleven taps exactly; wider spacings merge pairs approximately
         [Header(Translucency)]
         thicknessMin ("Thin limit (world units)", Range(0.0, 1.0)) = 0.0  // Thickness mapped to the thin end of the ramp
-        thicknessMax ("Thick limit (world units)", Range(0.05, 2.0)) = 0.18  // Thickness mapped to the thick end of the ramp; about a limb's diameter
+        thicknessMax ("Thick limit (world units)", Range(0.05, 2.0)) = 0.28  // Thickness mapped to the thick end of the ramp; the hand's thickest part (the palm) measures 0.28
         [Enum(Skin, 0, Wax, 1, Jade, 2)] rampSet ("Ramp", Float) = 0  // Colour of the light through thin (left) to thick (right) material
         translucency ("Translucency", Range(0.0, 1.0)) = 0.95  // k_t: how much the transmitted light replaces the surface colour
         [PowerSlider(2.73)] influencePower ("Influence exponent n", Range(1.0, 32.0)) = 4.0  // pow(V.L, n): larger keeps the glow to where the light is straight behind
@@ -57,6 +57,8 @@ Shader "fxlab/translucency"
         ambientColor ("Ambient", Color) = (0.1, 0.1, 0.13, 1.0)
         fillDirection ("Fill light direction", Vector) = (0.4, 0.5, 1.0, 0)  // Towards the fill light, which lights the side facing the camera
         fillColor ("Fill light", Color) = (0.16, 0.17, 0.2, 1.0)
+        frontSheen ("Front sheen", Range(0.0, 4.0)) = 1.5  // Blinn-Phong highlight of the fill light on the camera side, added on top of the transmitted light: the front of the hand keeps its form where the glow fills it
+        [PowerSlider(3.17)] frontSheenPower ("Front sheen exponent", Range(2.0, 128.0)) = 12.0
         [Header(Output)]
         backgroundColor ("Background", Color) = (0.015, 0.014, 0.02, 1.0)
         [PowerSlider(3.31)] exposure ("Exposure", Range(0.1, 8.0)) = 1.0
@@ -104,6 +106,8 @@ Shader "fxlab/translucency"
                 float3 ambientColor;
                 float3 fillDirection;
                 float3 fillColor;
+                float frontSheen;
+                float frontSheenPower;
                 float3 backgroundColor;
                 float glowRadius;
                 float glowStrength;
@@ -221,6 +225,8 @@ Shader "fxlab/translucency"
                 float3 ambientColor;
                 float3 fillDirection;
                 float3 fillColor;
+                float frontSheen;
+                float frontSheenPower;
                 float3 backgroundColor;
                 float glowRadius;
                 float glowStrength;
@@ -340,6 +346,8 @@ Shader "fxlab/translucency"
                 float3 ambientColor;
                 float3 fillDirection;
                 float3 fillColor;
+                float frontSheen;
+                float frontSheenPower;
                 float3 backgroundColor;
                 float glowRadius;
                 float glowStrength;
@@ -474,6 +482,8 @@ Shader "fxlab/translucency"
                 float3 ambientColor;
                 float3 fillDirection;
                 float3 fillColor;
+                float frontSheen;
+                float frontSheenPower;
                 float3 backgroundColor;
                 float glowRadius;
                 float glowStrength;
@@ -606,6 +616,8 @@ Shader "fxlab/translucency"
                 float3 ambientColor;
                 float3 fillDirection;
                 float3 fillColor;
+                float frontSheen;
+                float frontSheenPower;
                 float3 backgroundColor;
                 float glowRadius;
                 float glowStrength;
@@ -719,6 +731,8 @@ Shader "fxlab/translucency"
                 float3 ambientColor;
                 float3 fillDirection;
                 float3 fillColor;
+                float frontSheen;
+                float frontSheenPower;
                 float3 backgroundColor;
                 float glowRadius;
                 float glowStrength;
@@ -734,6 +748,9 @@ Shader "fxlab/translucency"
             };
             struct fxlab_Varyings
             {
+                float4 v_fetches01 : TEXCOORD0;
+                float4 v_fetches23 : TEXCOORD1;
+                float4 v_fetches45 : TEXCOORD2;
                 float4 fxlab_position : SV_POSITION;
             };
             // a full-screen pass: Graphics.Blit / Blitter draw a quad whose uv is fxlab v_uv
@@ -742,19 +759,26 @@ Shader "fxlab/translucency"
                 fxlab_Varyings o;
                 float4 world = mul(unity_ObjectToWorld, float4(v.vertex.xyz, 1.0));
                 o.fxlab_position = mul(UNITY_MATRIX_VP, world);
+                o.v_fetches01 = (float4)0;
+                o.v_fetches23 = (float4)0;
+                o.v_fetches45 = (float4)0;
                 return o;
             }
-
-            static const float _62[11] = { 0.0221909992396831512451171875f, 0.0455889999866485595703125f, 0.079810999333858489990234375f, 0.11906500160694122314453125f, 0.15136100351810455322265625f, 0.163966000080108642578125f, 0.15136100351810455322265625f, 0.11906500160694122314453125f, 0.079810999333858489990234375f, 0.0455889999866485595703125f, 0.0221909992396831512451171875f };
 
             Texture2D<float4> source;
             SamplerState sampler_source;
 
             static float4 gl_FragCoord;
+            static float4 v_fetches01;
+            static float4 v_fetches23;
+            static float4 v_fetches45;
             static float4 fragColor;
 
             struct SPIRV_Cross_Input
             {
+                nointerpolation float4 v_fetches01 : TEXCOORD0;
+                nointerpolation float4 v_fetches23 : TEXCOORD1;
+                nointerpolation float4 v_fetches45 : TEXCOORD2;
                 float4 gl_FragCoord : SV_Position;
             };
 
@@ -770,16 +794,28 @@ Shader "fxlab/translucency"
                 return ret;
             }
 
+            float2 fetch(float2 offsetWeight, float2 size)
+            {
+                return source.Sample(sampler_source, (gl_FragCoord.xy + (float2(1.0f, 0.0f) * offsetWeight.x)) / size).xy * offsetWeight.y;
+            }
+
             void frag_main()
             {
-                uint _19_dummy_parameter;
-                float2 size = float2(int2(spvTextureSize(source, uint(0), _19_dummy_parameter)));
-                float2 sum = 0.0f.xx;
-                for (int i = 0; i < 11; i++)
-                {
-                    float2 at = gl_FragCoord.xy + (float2(1.0f, 0.0f) * (float(5 - i) * blurStep));
-                    sum += (source.Sample(sampler_source, at / size).xy * blurWeights[i]);
-                }
+                uint _50_dummy_parameter;
+                float2 size = float2(int2(spvTextureSize(source, uint(0), _50_dummy_parameter)));
+                float2 param = v_fetches01.xy;
+                float2 param_1 = size;
+                float2 param_2 = v_fetches01.zw;
+                float2 param_3 = size;
+                float2 param_4 = v_fetches23.xy;
+                float2 param_5 = size;
+                float2 param_6 = v_fetches23.zw;
+                float2 param_7 = size;
+                float2 param_8 = v_fetches45.xy;
+                float2 param_9 = size;
+                float2 param_10 = v_fetches45.zw;
+                float2 param_11 = size;
+                float2 sum = ((((fetch(param, param_1) + fetch(param_2, param_3)) + fetch(param_4, param_5)) + fetch(param_6, param_7)) + fetch(param_8, param_9)) + fetch(param_10, param_11);
                 fragColor = float4(sum, 0.0f, 0.0f);
             }
 
@@ -787,6 +823,9 @@ Shader "fxlab/translucency"
             {
                 gl_FragCoord = stage_input.gl_FragCoord;
                 gl_FragCoord.w = 1.0 / gl_FragCoord.w;
+                v_fetches01 = stage_input.v_fetches01;
+                v_fetches23 = stage_input.v_fetches23;
+                v_fetches45 = stage_input.v_fetches45;
                 frag_main();
                 SPIRV_Cross_Output stage_output;
                 stage_output.fragColor = fragColor;
@@ -833,6 +872,8 @@ Shader "fxlab/translucency"
                 float3 ambientColor;
                 float3 fillDirection;
                 float3 fillColor;
+                float frontSheen;
+                float frontSheenPower;
                 float3 backgroundColor;
                 float glowRadius;
                 float glowStrength;
@@ -848,6 +889,9 @@ Shader "fxlab/translucency"
             };
             struct fxlab_Varyings
             {
+                float4 v_fetches01 : TEXCOORD0;
+                float4 v_fetches23 : TEXCOORD1;
+                float4 v_fetches45 : TEXCOORD2;
                 float4 fxlab_position : SV_POSITION;
             };
             // a full-screen pass: Graphics.Blit / Blitter draw a quad whose uv is fxlab v_uv
@@ -856,19 +900,26 @@ Shader "fxlab/translucency"
                 fxlab_Varyings o;
                 float4 world = mul(unity_ObjectToWorld, float4(v.vertex.xyz, 1.0));
                 o.fxlab_position = mul(UNITY_MATRIX_VP, world);
+                o.v_fetches01 = (float4)0;
+                o.v_fetches23 = (float4)0;
+                o.v_fetches45 = (float4)0;
                 return o;
             }
-
-            static const float _62[11] = { 0.0221909992396831512451171875f, 0.0455889999866485595703125f, 0.079810999333858489990234375f, 0.11906500160694122314453125f, 0.15136100351810455322265625f, 0.163966000080108642578125f, 0.15136100351810455322265625f, 0.11906500160694122314453125f, 0.079810999333858489990234375f, 0.0455889999866485595703125f, 0.0221909992396831512451171875f };
 
             Texture2D<float4> source;
             SamplerState sampler_source;
 
             static float4 gl_FragCoord;
+            static float4 v_fetches01;
+            static float4 v_fetches23;
+            static float4 v_fetches45;
             static float4 fragColor;
 
             struct SPIRV_Cross_Input
             {
+                nointerpolation float4 v_fetches01 : TEXCOORD0;
+                nointerpolation float4 v_fetches23 : TEXCOORD1;
+                nointerpolation float4 v_fetches45 : TEXCOORD2;
                 float4 gl_FragCoord : SV_Position;
             };
 
@@ -884,16 +935,28 @@ Shader "fxlab/translucency"
                 return ret;
             }
 
+            float2 fetch(float2 offsetWeight, float2 size)
+            {
+                return source.Sample(sampler_source, (gl_FragCoord.xy + (float2(0.0f, 1.0f) * offsetWeight.x)) / size).xy * offsetWeight.y;
+            }
+
             void frag_main()
             {
-                uint _19_dummy_parameter;
-                float2 size = float2(int2(spvTextureSize(source, uint(0), _19_dummy_parameter)));
-                float2 sum = 0.0f.xx;
-                for (int i = 0; i < 11; i++)
-                {
-                    float2 at = gl_FragCoord.xy + (float2(0.0f, 1.0f) * (float(5 - i) * blurStep));
-                    sum += (source.Sample(sampler_source, at / size).xy * blurWeights[i]);
-                }
+                uint _50_dummy_parameter;
+                float2 size = float2(int2(spvTextureSize(source, uint(0), _50_dummy_parameter)));
+                float2 param = v_fetches01.xy;
+                float2 param_1 = size;
+                float2 param_2 = v_fetches01.zw;
+                float2 param_3 = size;
+                float2 param_4 = v_fetches23.xy;
+                float2 param_5 = size;
+                float2 param_6 = v_fetches23.zw;
+                float2 param_7 = size;
+                float2 param_8 = v_fetches45.xy;
+                float2 param_9 = size;
+                float2 param_10 = v_fetches45.zw;
+                float2 param_11 = size;
+                float2 sum = ((((fetch(param, param_1) + fetch(param_2, param_3)) + fetch(param_4, param_5)) + fetch(param_6, param_7)) + fetch(param_8, param_9)) + fetch(param_10, param_11);
                 fragColor = float4(sum, 0.0f, 0.0f);
             }
 
@@ -901,6 +964,9 @@ Shader "fxlab/translucency"
             {
                 gl_FragCoord = stage_input.gl_FragCoord;
                 gl_FragCoord.w = 1.0 / gl_FragCoord.w;
+                v_fetches01 = stage_input.v_fetches01;
+                v_fetches23 = stage_input.v_fetches23;
+                v_fetches45 = stage_input.v_fetches45;
                 frag_main();
                 SPIRV_Cross_Output stage_output;
                 stage_output.fragColor = fragColor;
@@ -947,6 +1013,8 @@ Shader "fxlab/translucency"
                 float3 ambientColor;
                 float3 fillDirection;
                 float3 fillColor;
+                float frontSheen;
+                float frontSheenPower;
                 float3 backgroundColor;
                 float glowRadius;
                 float glowStrength;
@@ -988,11 +1056,11 @@ Shader "fxlab/translucency"
             SamplerState sampler_rampSkin;
             Texture2D<float4> blurredThickness;
             SamplerState sampler_blurredThickness;
+            #define u_resolution (_ScreenParams.xy)
             Texture2D<float4> veinMap;
             SamplerState sampler_veinMap;
             #define u_view (transpose(UNITY_MATRIX_V))
             #define u_viewProjection (transpose(UNITY_MATRIX_VP))
-            #define u_resolution (_ScreenParams.xy)
 
             static float4 gl_FragCoord;
             static float3 v_normal;
@@ -1012,13 +1080,6 @@ Shader "fxlab/translucency"
             {
                 float4 fragColor : SV_Target0;
             };
-
-            uint2 spvTextureSize(Texture2D<float4> Tex, uint Level, out uint Param)
-            {
-                uint2 ret;
-                Tex.GetDimensions(Level, ret.x, ret.y, Param);
-                return ret;
-            }
 
             float saturate(float x)
             {
@@ -1117,8 +1178,7 @@ Shader "fxlab/translucency"
             {
                 float3 N = normalize(v_normal);
                 float3 P = v_worldPos;
-                uint _257_dummy_parameter;
-                float2 tb = blurredThickness.Sample(sampler_blurredThickness, gl_FragCoord.xy / float2(int2(spvTextureSize(blurredThickness, uint(0), _257_dummy_parameter)))).xy;
+                float2 tb = blurredThickness.Sample(sampler_blurredThickness, gl_FragCoord.xy / u_resolution).xy;
                 float param = tb.x;
                 float param_1 = thicknessMin;
                 float param_2 = thicknessMax;
@@ -1147,7 +1207,9 @@ Shader "fxlab/translucency"
                 float3 light = lightColor * lightIntensity;
                 float3 surface = surfaceColor * (ambientColor + (fillColor * max(dot(N, normalize(fillDirection)), 0.0f)));
                 float3 bright = ((surfaceColor * brightDiffuse) * max(dot(N, -L), 0.0f)) * light;
-                float3 colour = lerp(surface, transl * light, (translucency * infl).xxx) + bright;
+                float3 H = normalize(normalize(fillDirection) + V);
+                float3 sheen = ((fillColor * frontSheen) * pow(max(dot(N, H), 0.0f), frontSheenPower)) * step(0.0f, dot(N, V));
+                float3 colour = (lerp(surface, transl * light, (translucency * infl).xxx) + bright) + sheen;
                 if (debugView == 4)
                 {
                     colour = ramp;
@@ -1237,6 +1299,8 @@ Shader "fxlab/translucency"
                 float3 ambientColor;
                 float3 fillDirection;
                 float3 fillColor;
+                float frontSheen;
+                float frontSheenPower;
                 float3 backgroundColor;
                 float glowRadius;
                 float glowStrength;
@@ -1253,6 +1317,8 @@ Shader "fxlab/translucency"
             struct fxlab_Varyings
             {
                 float2 v_uv : TEXCOORD0;
+                float4 v_rayNear : TEXCOORD1;
+                float4 v_rayFar : TEXCOORD2;
                 float4 fxlab_position : SV_POSITION;
             };
             // a full-screen pass: Graphics.Blit / Blitter draw a quad whose uv is fxlab v_uv
@@ -1262,11 +1328,11 @@ Shader "fxlab/translucency"
                 float4 world = mul(unity_ObjectToWorld, float4(v.vertex.xyz, 1.0));
                 o.fxlab_position = mul(UNITY_MATRIX_VP, world);
                 o.v_uv = v.uv;
+                o.v_rayNear = (float4)0;
+                o.v_rayFar = (float4)0;
                 return o;
             }
 
-            #define u_resolution (_ScreenParams.xy)
-            #define u_viewProjection (transpose(UNITY_MATRIX_VP))
             Texture2D<float4> shaded;
             SamplerState sampler_shaded;
             Texture2D<float4> thicknessMap;
@@ -1274,15 +1340,21 @@ Shader "fxlab/translucency"
             Texture2D<float4> blurred;
             SamplerState sampler_blurred;
             #define u_view (transpose(UNITY_MATRIX_V))
+            #define u_viewProjection (transpose(UNITY_MATRIX_VP))
             #define u_cameraPosition (_WorldSpaceCameraPos)
+            #define u_resolution (_ScreenParams.xy)
 
             static float4 gl_FragCoord;
-            static float4 fragColor;
             static float2 v_uv;
+            static float4 fragColor;
+            static float4 v_rayNear;
+            static float4 v_rayFar;
 
             struct SPIRV_Cross_Input
             {
                 float2 v_uv : TEXCOORD0;
+                noperspective float4 v_rayNear : TEXCOORD1;
+                noperspective float4 v_rayFar : TEXCOORD2;
                 float4 gl_FragCoord : SV_Position;
             };
 
@@ -1290,53 +1362,6 @@ Shader "fxlab/translucency"
             {
                 float4 fragColor : SV_Target0;
             };
-
-            // Returns the determinant of a 2x2 matrix.
-            float spvDet2x2(float a1, float a2, float b1, float b2)
-            {
-                return a1 * b2 - b1 * a2;
-            }
-
-            // Returns the determinant of a 3x3 matrix.
-            float spvDet3x3(float a1, float a2, float a3, float b1, float b2, float b3, float c1, float c2, float c3)
-            {
-                return a1 * spvDet2x2(b2, b3, c2, c3) - b1 * spvDet2x2(a2, a3, c2, c3) + c1 * spvDet2x2(a2, a3, b2, b3);
-            }
-
-            // Returns the inverse of a matrix, by using the algorithm of calculating the classical
-            // adjoint and dividing by the determinant. The contents of the matrix are changed.
-            float4x4 spvInverse(float4x4 m)
-            {
-                float4x4 adj;	// The adjoint matrix (inverse after dividing by determinant)
-
-                // Create the transpose of the cofactors, as the classical adjoint of the matrix.
-                adj[0][0] =  spvDet3x3(m[1][1], m[1][2], m[1][3], m[2][1], m[2][2], m[2][3], m[3][1], m[3][2], m[3][3]);
-                adj[0][1] = -spvDet3x3(m[0][1], m[0][2], m[0][3], m[2][1], m[2][2], m[2][3], m[3][1], m[3][2], m[3][3]);
-                adj[0][2] =  spvDet3x3(m[0][1], m[0][2], m[0][3], m[1][1], m[1][2], m[1][3], m[3][1], m[3][2], m[3][3]);
-                adj[0][3] = -spvDet3x3(m[0][1], m[0][2], m[0][3], m[1][1], m[1][2], m[1][3], m[2][1], m[2][2], m[2][3]);
-
-                adj[1][0] = -spvDet3x3(m[1][0], m[1][2], m[1][3], m[2][0], m[2][2], m[2][3], m[3][0], m[3][2], m[3][3]);
-                adj[1][1] =  spvDet3x3(m[0][0], m[0][2], m[0][3], m[2][0], m[2][2], m[2][3], m[3][0], m[3][2], m[3][3]);
-                adj[1][2] = -spvDet3x3(m[0][0], m[0][2], m[0][3], m[1][0], m[1][2], m[1][3], m[3][0], m[3][2], m[3][3]);
-                adj[1][3] =  spvDet3x3(m[0][0], m[0][2], m[0][3], m[1][0], m[1][2], m[1][3], m[2][0], m[2][2], m[2][3]);
-
-                adj[2][0] =  spvDet3x3(m[1][0], m[1][1], m[1][3], m[2][0], m[2][1], m[2][3], m[3][0], m[3][1], m[3][3]);
-                adj[2][1] = -spvDet3x3(m[0][0], m[0][1], m[0][3], m[2][0], m[2][1], m[2][3], m[3][0], m[3][1], m[3][3]);
-                adj[2][2] =  spvDet3x3(m[0][0], m[0][1], m[0][3], m[1][0], m[1][1], m[1][3], m[3][0], m[3][1], m[3][3]);
-                adj[2][3] = -spvDet3x3(m[0][0], m[0][1], m[0][3], m[1][0], m[1][1], m[1][3], m[2][0], m[2][1], m[2][3]);
-
-                adj[3][0] = -spvDet3x3(m[1][0], m[1][1], m[1][2], m[2][0], m[2][1], m[2][2], m[3][0], m[3][1], m[3][2]);
-                adj[3][1] =  spvDet3x3(m[0][0], m[0][1], m[0][2], m[2][0], m[2][1], m[2][2], m[3][0], m[3][1], m[3][2]);
-                adj[3][2] = -spvDet3x3(m[0][0], m[0][1], m[0][2], m[1][0], m[1][1], m[1][2], m[3][0], m[3][1], m[3][2]);
-                adj[3][3] =  spvDet3x3(m[0][0], m[0][1], m[0][2], m[1][0], m[1][1], m[1][2], m[2][0], m[2][1], m[2][2]);
-
-                // Calculate the determinant as a combination of the cofactors of the first row.
-                float det = (adj[0][0] * m[0][0]) + (adj[0][1] * m[1][0]) + (adj[0][2] * m[2][0]) + (adj[0][3] * m[3][0]);
-
-                // Divide the classical adjoint matrix by the determinant.
-                // If determinant is zero, matrix is not invertable, so leave it unchanged.
-                return (det != 0.0f) ? (adj * (1.0f / det)) : m;
-            }
 
             float saturate(float x)
             {
@@ -1347,27 +1372,6 @@ Shader "fxlab/translucency"
             {
                 float param = (thickness - tMin) / max(tMax - tMin, 9.9999999747524270787835121154785e-07f);
                 return saturate(param);
-            }
-
-            float2 oracleHalfExtent()
-            {
-                float aspect = u_resolution.x / max(u_resolution.y, 1.0f);
-                return float2(max(aspect, 1.0f), max(1.0f / aspect, 1.0f)) * 1.25f;
-            }
-
-            void sceneRay(float2 ndc, inout float3 origin, out float3 dir)
-            {
-                if (oracleSphere)
-                {
-                    origin = float3(ndc * oracleHalfExtent(), 5.0f);
-                    dir = float3(0.0f, 0.0f, -1.0f);
-                    return;
-                }
-                float4x4 inv = spvInverse(u_viewProjection);
-                float4 a = mul(float4(ndc, -1.0f, 1.0f), inv);
-                float4 b = mul(float4(ndc, 1.0f, 1.0f), inv);
-                origin = a.xyz / a.w.xxx;
-                dir = normalize((b.xyz / b.w.xxx) - origin);
             }
 
             float2 rayToLight(float3 o, float3 d)
@@ -1392,30 +1396,30 @@ Shader "fxlab/translucency"
                 float4 surf = shaded.Load(int3(px, 0));
                 if (((debugView == 1) || (debugView == 2)) || (debugView == 3))
                 {
-                    float2 _235;
+                    float2 _152;
                     if (debugView == 1)
                     {
-                        _235 = thicknessMap.Load(int3(px, 0)).xy;
+                        _152 = thicknessMap.Sample(sampler_thicknessMap, v_uv).xy;
                     }
                     else
                     {
-                        _235 = blurred.Load(int3(px, 0)).xy;
+                        _152 = blurred.Sample(sampler_blurred, v_uv).xy;
                     }
-                    float2 tb = _235;
-                    float _255;
+                    float2 tb = _152;
+                    float _172;
                     if (debugView == 3)
                     {
                         float param = tb.y / boneMax;
-                        _255 = saturate(param);
+                        _172 = saturate(param);
                     }
                     else
                     {
                         float param_1 = tb.x;
                         float param_2 = thicknessMin;
                         float param_3 = thicknessMax;
-                        _255 = normalisedThickness(param_1, param_2, param_3);
+                        _172 = normalisedThickness(param_1, param_2, param_3);
                     }
-                    float v = _255;
+                    float v = _172;
                     fragColor = float4(v.xxx, 1.0f);
                     return;
                 }
@@ -1424,48 +1428,44 @@ Shader "fxlab/translucency"
                     fragColor = float4(clamp(surf.xyz, 0.0f.xxx, 1.0f.xxx), 1.0f);
                     return;
                 }
-                float2 param_4 = (v_uv * 2.0f) - 1.0f.xx;
-                float3 param_5;
-                float3 param_6;
-                sceneRay(param_4, param_5, param_6);
-                float3 o = param_5;
-                float3 d = param_6;
-                float3 param_7 = o;
-                float3 param_8 = d;
-                float2 hit = rayToLight(param_7, param_8);
+                float3 o = v_rayNear.xyz / v_rayNear.w.xxx;
+                float3 d = normalize((v_rayFar.xyz / v_rayFar.w.xxx) - o);
+                float3 param_4 = o;
+                float3 param_5 = d;
+                float2 hit = rayToLight(param_4, param_5);
                 float glow = exp(-pow(hit.x / glowRadius, 2.0f)) + (0.014999999664723873138427734375f * exp((-hit.x) / (2.0f * glowRadius)));
-                float3 _346;
+                float3 _274;
                 if (hit.y > 0.0f)
                 {
-                    _346 = (lightColor * (glowStrength * glow)) * lightIntensity;
+                    _274 = (lightColor * (glowStrength * glow)) * lightIntensity;
                 }
                 else
                 {
-                    _346 = 0.0f.xxx;
+                    _274 = 0.0f.xxx;
                 }
-                float3 light = _346;
+                float3 light = _274;
                 bool covered = surf.w > 0.0f;
-                float3 _373;
+                float3 _301;
                 if (covered)
                 {
-                    _373 = surf.xyz;
+                    _301 = surf.xyz;
                 }
                 else
                 {
-                    _373 = backgroundColor;
+                    _301 = backgroundColor;
                 }
-                float3 colour = _373;
-                bool _386 = !covered;
-                bool _395;
-                if (!_386)
+                float3 colour = _301;
+                bool _314 = !covered;
+                bool _323;
+                if (!_314)
                 {
-                    _395 = hit.y < surf.w;
+                    _323 = hit.y < surf.w;
                 }
                 else
                 {
-                    _395 = _386;
+                    _323 = _314;
                 }
-                if (_395)
+                if (_323)
                 {
                     colour += light;
                 }
@@ -1477,6 +1477,8 @@ Shader "fxlab/translucency"
                 gl_FragCoord = stage_input.gl_FragCoord;
                 gl_FragCoord.w = 1.0 / gl_FragCoord.w;
                 v_uv = stage_input.v_uv;
+                v_rayNear = stage_input.v_rayNear;
+                v_rayFar = stage_input.v_rayFar;
                 frag_main();
                 SPIRV_Cross_Output stage_output;
                 stage_output.fragColor = fragColor;
@@ -1528,6 +1530,8 @@ Shader "fxlab/translucency"
                 float3 ambientColor;
                 float3 fillDirection;
                 float3 fillColor;
+                float frontSheen;
+                float frontSheenPower;
                 float3 backgroundColor;
                 float glowRadius;
                 float glowStrength;
@@ -1645,6 +1649,8 @@ Shader "fxlab/translucency"
                 float3 ambientColor;
                 float3 fillDirection;
                 float3 fillColor;
+                float frontSheen;
+                float frontSheenPower;
                 float3 backgroundColor;
                 float glowRadius;
                 float glowStrength;
@@ -1764,6 +1770,8 @@ Shader "fxlab/translucency"
                 float3 ambientColor;
                 float3 fillDirection;
                 float3 fillColor;
+                float frontSheen;
+                float frontSheenPower;
                 float3 backgroundColor;
                 float glowRadius;
                 float glowStrength;
@@ -1898,6 +1906,8 @@ Shader "fxlab/translucency"
                 float3 ambientColor;
                 float3 fillDirection;
                 float3 fillColor;
+                float frontSheen;
+                float frontSheenPower;
                 float3 backgroundColor;
                 float glowRadius;
                 float glowStrength;
@@ -2030,6 +2040,8 @@ Shader "fxlab/translucency"
                 float3 ambientColor;
                 float3 fillDirection;
                 float3 fillColor;
+                float frontSheen;
+                float frontSheenPower;
                 float3 backgroundColor;
                 float glowRadius;
                 float glowStrength;
@@ -2143,6 +2155,8 @@ Shader "fxlab/translucency"
                 float3 ambientColor;
                 float3 fillDirection;
                 float3 fillColor;
+                float frontSheen;
+                float frontSheenPower;
                 float3 backgroundColor;
                 float glowRadius;
                 float glowStrength;
@@ -2158,6 +2172,9 @@ Shader "fxlab/translucency"
             };
             struct fxlab_Varyings
             {
+                float4 v_fetches01 : TEXCOORD0;
+                float4 v_fetches23 : TEXCOORD1;
+                float4 v_fetches45 : TEXCOORD2;
                 float4 fxlab_position : SV_POSITION;
             };
             // a full-screen pass: Graphics.Blit / Blitter draw a quad whose uv is fxlab v_uv
@@ -2166,19 +2183,26 @@ Shader "fxlab/translucency"
                 fxlab_Varyings o;
                 float4 world = mul(unity_ObjectToWorld, float4(v.vertex.xyz, 1.0));
                 o.fxlab_position = mul(UNITY_MATRIX_VP, world);
+                o.v_fetches01 = (float4)0;
+                o.v_fetches23 = (float4)0;
+                o.v_fetches45 = (float4)0;
                 return o;
             }
-
-            static const float _62[11] = { 0.0221909992396831512451171875f, 0.0455889999866485595703125f, 0.079810999333858489990234375f, 0.11906500160694122314453125f, 0.15136100351810455322265625f, 0.163966000080108642578125f, 0.15136100351810455322265625f, 0.11906500160694122314453125f, 0.079810999333858489990234375f, 0.0455889999866485595703125f, 0.0221909992396831512451171875f };
 
             Texture2D<float4> source;
             SamplerState sampler_source;
 
             static float4 gl_FragCoord;
+            static float4 v_fetches01;
+            static float4 v_fetches23;
+            static float4 v_fetches45;
             static float4 fragColor;
 
             struct SPIRV_Cross_Input
             {
+                nointerpolation float4 v_fetches01 : TEXCOORD0;
+                nointerpolation float4 v_fetches23 : TEXCOORD1;
+                nointerpolation float4 v_fetches45 : TEXCOORD2;
                 float4 gl_FragCoord : SV_Position;
             };
 
@@ -2194,16 +2218,28 @@ Shader "fxlab/translucency"
                 return ret;
             }
 
+            float2 fetch(float2 offsetWeight, float2 size)
+            {
+                return source.Sample(sampler_source, (gl_FragCoord.xy + (float2(1.0f, 0.0f) * offsetWeight.x)) / size).xy * offsetWeight.y;
+            }
+
             void frag_main()
             {
-                uint _19_dummy_parameter;
-                float2 size = float2(int2(spvTextureSize(source, uint(0), _19_dummy_parameter)));
-                float2 sum = 0.0f.xx;
-                for (int i = 0; i < 11; i++)
-                {
-                    float2 at = gl_FragCoord.xy + (float2(1.0f, 0.0f) * (float(5 - i) * blurStep));
-                    sum += (source.Sample(sampler_source, at / size).xy * blurWeights[i]);
-                }
+                uint _50_dummy_parameter;
+                float2 size = float2(int2(spvTextureSize(source, uint(0), _50_dummy_parameter)));
+                float2 param = v_fetches01.xy;
+                float2 param_1 = size;
+                float2 param_2 = v_fetches01.zw;
+                float2 param_3 = size;
+                float2 param_4 = v_fetches23.xy;
+                float2 param_5 = size;
+                float2 param_6 = v_fetches23.zw;
+                float2 param_7 = size;
+                float2 param_8 = v_fetches45.xy;
+                float2 param_9 = size;
+                float2 param_10 = v_fetches45.zw;
+                float2 param_11 = size;
+                float2 sum = ((((fetch(param, param_1) + fetch(param_2, param_3)) + fetch(param_4, param_5)) + fetch(param_6, param_7)) + fetch(param_8, param_9)) + fetch(param_10, param_11);
                 fragColor = float4(sum, 0.0f, 0.0f);
             }
 
@@ -2211,6 +2247,9 @@ Shader "fxlab/translucency"
             {
                 gl_FragCoord = stage_input.gl_FragCoord;
                 gl_FragCoord.w = 1.0 / gl_FragCoord.w;
+                v_fetches01 = stage_input.v_fetches01;
+                v_fetches23 = stage_input.v_fetches23;
+                v_fetches45 = stage_input.v_fetches45;
                 frag_main();
                 SPIRV_Cross_Output stage_output;
                 stage_output.fragColor = fragColor;
@@ -2257,6 +2296,8 @@ Shader "fxlab/translucency"
                 float3 ambientColor;
                 float3 fillDirection;
                 float3 fillColor;
+                float frontSheen;
+                float frontSheenPower;
                 float3 backgroundColor;
                 float glowRadius;
                 float glowStrength;
@@ -2272,6 +2313,9 @@ Shader "fxlab/translucency"
             };
             struct fxlab_Varyings
             {
+                float4 v_fetches01 : TEXCOORD0;
+                float4 v_fetches23 : TEXCOORD1;
+                float4 v_fetches45 : TEXCOORD2;
                 float4 fxlab_position : SV_POSITION;
             };
             // a full-screen pass: Graphics.Blit / Blitter draw a quad whose uv is fxlab v_uv
@@ -2280,19 +2324,26 @@ Shader "fxlab/translucency"
                 fxlab_Varyings o;
                 float4 world = mul(unity_ObjectToWorld, float4(v.vertex.xyz, 1.0));
                 o.fxlab_position = mul(UNITY_MATRIX_VP, world);
+                o.v_fetches01 = (float4)0;
+                o.v_fetches23 = (float4)0;
+                o.v_fetches45 = (float4)0;
                 return o;
             }
-
-            static const float _62[11] = { 0.0221909992396831512451171875f, 0.0455889999866485595703125f, 0.079810999333858489990234375f, 0.11906500160694122314453125f, 0.15136100351810455322265625f, 0.163966000080108642578125f, 0.15136100351810455322265625f, 0.11906500160694122314453125f, 0.079810999333858489990234375f, 0.0455889999866485595703125f, 0.0221909992396831512451171875f };
 
             Texture2D<float4> source;
             SamplerState sampler_source;
 
             static float4 gl_FragCoord;
+            static float4 v_fetches01;
+            static float4 v_fetches23;
+            static float4 v_fetches45;
             static float4 fragColor;
 
             struct SPIRV_Cross_Input
             {
+                nointerpolation float4 v_fetches01 : TEXCOORD0;
+                nointerpolation float4 v_fetches23 : TEXCOORD1;
+                nointerpolation float4 v_fetches45 : TEXCOORD2;
                 float4 gl_FragCoord : SV_Position;
             };
 
@@ -2308,16 +2359,28 @@ Shader "fxlab/translucency"
                 return ret;
             }
 
+            float2 fetch(float2 offsetWeight, float2 size)
+            {
+                return source.Sample(sampler_source, (gl_FragCoord.xy + (float2(0.0f, 1.0f) * offsetWeight.x)) / size).xy * offsetWeight.y;
+            }
+
             void frag_main()
             {
-                uint _19_dummy_parameter;
-                float2 size = float2(int2(spvTextureSize(source, uint(0), _19_dummy_parameter)));
-                float2 sum = 0.0f.xx;
-                for (int i = 0; i < 11; i++)
-                {
-                    float2 at = gl_FragCoord.xy + (float2(0.0f, 1.0f) * (float(5 - i) * blurStep));
-                    sum += (source.Sample(sampler_source, at / size).xy * blurWeights[i]);
-                }
+                uint _50_dummy_parameter;
+                float2 size = float2(int2(spvTextureSize(source, uint(0), _50_dummy_parameter)));
+                float2 param = v_fetches01.xy;
+                float2 param_1 = size;
+                float2 param_2 = v_fetches01.zw;
+                float2 param_3 = size;
+                float2 param_4 = v_fetches23.xy;
+                float2 param_5 = size;
+                float2 param_6 = v_fetches23.zw;
+                float2 param_7 = size;
+                float2 param_8 = v_fetches45.xy;
+                float2 param_9 = size;
+                float2 param_10 = v_fetches45.zw;
+                float2 param_11 = size;
+                float2 sum = ((((fetch(param, param_1) + fetch(param_2, param_3)) + fetch(param_4, param_5)) + fetch(param_6, param_7)) + fetch(param_8, param_9)) + fetch(param_10, param_11);
                 fragColor = float4(sum, 0.0f, 0.0f);
             }
 
@@ -2325,6 +2388,9 @@ Shader "fxlab/translucency"
             {
                 gl_FragCoord = stage_input.gl_FragCoord;
                 gl_FragCoord.w = 1.0 / gl_FragCoord.w;
+                v_fetches01 = stage_input.v_fetches01;
+                v_fetches23 = stage_input.v_fetches23;
+                v_fetches45 = stage_input.v_fetches45;
                 frag_main();
                 SPIRV_Cross_Output stage_output;
                 stage_output.fragColor = fragColor;
@@ -2370,6 +2436,8 @@ Shader "fxlab/translucency"
                 float3 ambientColor;
                 float3 fillDirection;
                 float3 fillColor;
+                float frontSheen;
+                float frontSheenPower;
                 float3 backgroundColor;
                 float glowRadius;
                 float glowStrength;
@@ -2411,11 +2479,11 @@ Shader "fxlab/translucency"
             SamplerState sampler_rampSkin;
             Texture2D<float4> blurredThickness;
             SamplerState sampler_blurredThickness;
+            #define u_resolution (_ScreenParams.xy)
             Texture2D<float4> veinMap;
             SamplerState sampler_veinMap;
             #define u_view (transpose(UNITY_MATRIX_V))
             #define u_viewProjection (transpose(UNITY_MATRIX_VP))
-            #define u_resolution (_ScreenParams.xy)
 
             static float4 gl_FragCoord;
             static float3 v_normal;
@@ -2435,13 +2503,6 @@ Shader "fxlab/translucency"
             {
                 float4 fragColor : SV_Target0;
             };
-
-            uint2 spvTextureSize(Texture2D<float4> Tex, uint Level, out uint Param)
-            {
-                uint2 ret;
-                Tex.GetDimensions(Level, ret.x, ret.y, Param);
-                return ret;
-            }
 
             float saturate(float x)
             {
@@ -2540,8 +2601,7 @@ Shader "fxlab/translucency"
             {
                 float3 N = normalize(v_normal);
                 float3 P = v_worldPos;
-                uint _257_dummy_parameter;
-                float2 tb = blurredThickness.Sample(sampler_blurredThickness, gl_FragCoord.xy / float2(int2(spvTextureSize(blurredThickness, uint(0), _257_dummy_parameter)))).xy;
+                float2 tb = blurredThickness.Sample(sampler_blurredThickness, gl_FragCoord.xy / u_resolution).xy;
                 float param = tb.x;
                 float param_1 = thicknessMin;
                 float param_2 = thicknessMax;
@@ -2570,7 +2630,9 @@ Shader "fxlab/translucency"
                 float3 light = lightColor * lightIntensity;
                 float3 surface = surfaceColor * (ambientColor + (fillColor * max(dot(N, normalize(fillDirection)), 0.0f)));
                 float3 bright = ((surfaceColor * brightDiffuse) * max(dot(N, -L), 0.0f)) * light;
-                float3 colour = lerp(surface, transl * light, (translucency * infl).xxx) + bright;
+                float3 H = normalize(normalize(fillDirection) + V);
+                float3 sheen = ((fillColor * frontSheen) * pow(max(dot(N, H), 0.0f), frontSheenPower)) * step(0.0f, dot(N, V));
+                float3 colour = (lerp(surface, transl * light, (translucency * infl).xxx) + bright) + sheen;
                 if (debugView == 4)
                 {
                     colour = ramp;
@@ -2660,6 +2722,8 @@ Shader "fxlab/translucency"
                 float3 ambientColor;
                 float3 fillDirection;
                 float3 fillColor;
+                float frontSheen;
+                float frontSheenPower;
                 float3 backgroundColor;
                 float glowRadius;
                 float glowStrength;
@@ -2676,6 +2740,8 @@ Shader "fxlab/translucency"
             struct fxlab_Varyings
             {
                 float2 v_uv : TEXCOORD0;
+                float4 v_rayNear : TEXCOORD1;
+                float4 v_rayFar : TEXCOORD2;
                 float4 fxlab_position : SV_POSITION;
             };
             // a full-screen pass: Graphics.Blit / Blitter draw a quad whose uv is fxlab v_uv
@@ -2685,11 +2751,11 @@ Shader "fxlab/translucency"
                 float4 world = mul(unity_ObjectToWorld, float4(v.vertex.xyz, 1.0));
                 o.fxlab_position = mul(UNITY_MATRIX_VP, world);
                 o.v_uv = v.uv;
+                o.v_rayNear = (float4)0;
+                o.v_rayFar = (float4)0;
                 return o;
             }
 
-            #define u_resolution (_ScreenParams.xy)
-            #define u_viewProjection (transpose(UNITY_MATRIX_VP))
             Texture2D<float4> shaded;
             SamplerState sampler_shaded;
             Texture2D<float4> thicknessMap;
@@ -2697,15 +2763,21 @@ Shader "fxlab/translucency"
             Texture2D<float4> blurred;
             SamplerState sampler_blurred;
             #define u_view (transpose(UNITY_MATRIX_V))
+            #define u_viewProjection (transpose(UNITY_MATRIX_VP))
             #define u_cameraPosition (_WorldSpaceCameraPos)
+            #define u_resolution (_ScreenParams.xy)
 
             static float4 gl_FragCoord;
-            static float4 fragColor;
             static float2 v_uv;
+            static float4 fragColor;
+            static float4 v_rayNear;
+            static float4 v_rayFar;
 
             struct SPIRV_Cross_Input
             {
                 float2 v_uv : TEXCOORD0;
+                noperspective float4 v_rayNear : TEXCOORD1;
+                noperspective float4 v_rayFar : TEXCOORD2;
                 float4 gl_FragCoord : SV_Position;
             };
 
@@ -2713,53 +2785,6 @@ Shader "fxlab/translucency"
             {
                 float4 fragColor : SV_Target0;
             };
-
-            // Returns the determinant of a 2x2 matrix.
-            float spvDet2x2(float a1, float a2, float b1, float b2)
-            {
-                return a1 * b2 - b1 * a2;
-            }
-
-            // Returns the determinant of a 3x3 matrix.
-            float spvDet3x3(float a1, float a2, float a3, float b1, float b2, float b3, float c1, float c2, float c3)
-            {
-                return a1 * spvDet2x2(b2, b3, c2, c3) - b1 * spvDet2x2(a2, a3, c2, c3) + c1 * spvDet2x2(a2, a3, b2, b3);
-            }
-
-            // Returns the inverse of a matrix, by using the algorithm of calculating the classical
-            // adjoint and dividing by the determinant. The contents of the matrix are changed.
-            float4x4 spvInverse(float4x4 m)
-            {
-                float4x4 adj;	// The adjoint matrix (inverse after dividing by determinant)
-
-                // Create the transpose of the cofactors, as the classical adjoint of the matrix.
-                adj[0][0] =  spvDet3x3(m[1][1], m[1][2], m[1][3], m[2][1], m[2][2], m[2][3], m[3][1], m[3][2], m[3][3]);
-                adj[0][1] = -spvDet3x3(m[0][1], m[0][2], m[0][3], m[2][1], m[2][2], m[2][3], m[3][1], m[3][2], m[3][3]);
-                adj[0][2] =  spvDet3x3(m[0][1], m[0][2], m[0][3], m[1][1], m[1][2], m[1][3], m[3][1], m[3][2], m[3][3]);
-                adj[0][3] = -spvDet3x3(m[0][1], m[0][2], m[0][3], m[1][1], m[1][2], m[1][3], m[2][1], m[2][2], m[2][3]);
-
-                adj[1][0] = -spvDet3x3(m[1][0], m[1][2], m[1][3], m[2][0], m[2][2], m[2][3], m[3][0], m[3][2], m[3][3]);
-                adj[1][1] =  spvDet3x3(m[0][0], m[0][2], m[0][3], m[2][0], m[2][2], m[2][3], m[3][0], m[3][2], m[3][3]);
-                adj[1][2] = -spvDet3x3(m[0][0], m[0][2], m[0][3], m[1][0], m[1][2], m[1][3], m[3][0], m[3][2], m[3][3]);
-                adj[1][3] =  spvDet3x3(m[0][0], m[0][2], m[0][3], m[1][0], m[1][2], m[1][3], m[2][0], m[2][2], m[2][3]);
-
-                adj[2][0] =  spvDet3x3(m[1][0], m[1][1], m[1][3], m[2][0], m[2][1], m[2][3], m[3][0], m[3][1], m[3][3]);
-                adj[2][1] = -spvDet3x3(m[0][0], m[0][1], m[0][3], m[2][0], m[2][1], m[2][3], m[3][0], m[3][1], m[3][3]);
-                adj[2][2] =  spvDet3x3(m[0][0], m[0][1], m[0][3], m[1][0], m[1][1], m[1][3], m[3][0], m[3][1], m[3][3]);
-                adj[2][3] = -spvDet3x3(m[0][0], m[0][1], m[0][3], m[1][0], m[1][1], m[1][3], m[2][0], m[2][1], m[2][3]);
-
-                adj[3][0] = -spvDet3x3(m[1][0], m[1][1], m[1][2], m[2][0], m[2][1], m[2][2], m[3][0], m[3][1], m[3][2]);
-                adj[3][1] =  spvDet3x3(m[0][0], m[0][1], m[0][2], m[2][0], m[2][1], m[2][2], m[3][0], m[3][1], m[3][2]);
-                adj[3][2] = -spvDet3x3(m[0][0], m[0][1], m[0][2], m[1][0], m[1][1], m[1][2], m[3][0], m[3][1], m[3][2]);
-                adj[3][3] =  spvDet3x3(m[0][0], m[0][1], m[0][2], m[1][0], m[1][1], m[1][2], m[2][0], m[2][1], m[2][2]);
-
-                // Calculate the determinant as a combination of the cofactors of the first row.
-                float det = (adj[0][0] * m[0][0]) + (adj[0][1] * m[1][0]) + (adj[0][2] * m[2][0]) + (adj[0][3] * m[3][0]);
-
-                // Divide the classical adjoint matrix by the determinant.
-                // If determinant is zero, matrix is not invertable, so leave it unchanged.
-                return (det != 0.0f) ? (adj * (1.0f / det)) : m;
-            }
 
             float saturate(float x)
             {
@@ -2770,27 +2795,6 @@ Shader "fxlab/translucency"
             {
                 float param = (thickness - tMin) / max(tMax - tMin, 9.9999999747524270787835121154785e-07f);
                 return saturate(param);
-            }
-
-            float2 oracleHalfExtent()
-            {
-                float aspect = u_resolution.x / max(u_resolution.y, 1.0f);
-                return float2(max(aspect, 1.0f), max(1.0f / aspect, 1.0f)) * 1.25f;
-            }
-
-            void sceneRay(float2 ndc, inout float3 origin, out float3 dir)
-            {
-                if (oracleSphere)
-                {
-                    origin = float3(ndc * oracleHalfExtent(), 5.0f);
-                    dir = float3(0.0f, 0.0f, -1.0f);
-                    return;
-                }
-                float4x4 inv = spvInverse(u_viewProjection);
-                float4 a = mul(float4(ndc, -1.0f, 1.0f), inv);
-                float4 b = mul(float4(ndc, 1.0f, 1.0f), inv);
-                origin = a.xyz / a.w.xxx;
-                dir = normalize((b.xyz / b.w.xxx) - origin);
             }
 
             float2 rayToLight(float3 o, float3 d)
@@ -2815,30 +2819,30 @@ Shader "fxlab/translucency"
                 float4 surf = shaded.Load(int3(px, 0));
                 if (((debugView == 1) || (debugView == 2)) || (debugView == 3))
                 {
-                    float2 _235;
+                    float2 _152;
                     if (debugView == 1)
                     {
-                        _235 = thicknessMap.Load(int3(px, 0)).xy;
+                        _152 = thicknessMap.Sample(sampler_thicknessMap, v_uv).xy;
                     }
                     else
                     {
-                        _235 = blurred.Load(int3(px, 0)).xy;
+                        _152 = blurred.Sample(sampler_blurred, v_uv).xy;
                     }
-                    float2 tb = _235;
-                    float _255;
+                    float2 tb = _152;
+                    float _172;
                     if (debugView == 3)
                     {
                         float param = tb.y / boneMax;
-                        _255 = saturate(param);
+                        _172 = saturate(param);
                     }
                     else
                     {
                         float param_1 = tb.x;
                         float param_2 = thicknessMin;
                         float param_3 = thicknessMax;
-                        _255 = normalisedThickness(param_1, param_2, param_3);
+                        _172 = normalisedThickness(param_1, param_2, param_3);
                     }
-                    float v = _255;
+                    float v = _172;
                     fragColor = float4(v.xxx, 1.0f);
                     return;
                 }
@@ -2847,48 +2851,44 @@ Shader "fxlab/translucency"
                     fragColor = float4(clamp(surf.xyz, 0.0f.xxx, 1.0f.xxx), 1.0f);
                     return;
                 }
-                float2 param_4 = (v_uv * 2.0f) - 1.0f.xx;
-                float3 param_5;
-                float3 param_6;
-                sceneRay(param_4, param_5, param_6);
-                float3 o = param_5;
-                float3 d = param_6;
-                float3 param_7 = o;
-                float3 param_8 = d;
-                float2 hit = rayToLight(param_7, param_8);
+                float3 o = v_rayNear.xyz / v_rayNear.w.xxx;
+                float3 d = normalize((v_rayFar.xyz / v_rayFar.w.xxx) - o);
+                float3 param_4 = o;
+                float3 param_5 = d;
+                float2 hit = rayToLight(param_4, param_5);
                 float glow = exp(-pow(hit.x / glowRadius, 2.0f)) + (0.014999999664723873138427734375f * exp((-hit.x) / (2.0f * glowRadius)));
-                float3 _346;
+                float3 _274;
                 if (hit.y > 0.0f)
                 {
-                    _346 = (lightColor * (glowStrength * glow)) * lightIntensity;
+                    _274 = (lightColor * (glowStrength * glow)) * lightIntensity;
                 }
                 else
                 {
-                    _346 = 0.0f.xxx;
+                    _274 = 0.0f.xxx;
                 }
-                float3 light = _346;
+                float3 light = _274;
                 bool covered = surf.w > 0.0f;
-                float3 _373;
+                float3 _301;
                 if (covered)
                 {
-                    _373 = surf.xyz;
+                    _301 = surf.xyz;
                 }
                 else
                 {
-                    _373 = backgroundColor;
+                    _301 = backgroundColor;
                 }
-                float3 colour = _373;
-                bool _386 = !covered;
-                bool _395;
-                if (!_386)
+                float3 colour = _301;
+                bool _314 = !covered;
+                bool _323;
+                if (!_314)
                 {
-                    _395 = hit.y < surf.w;
+                    _323 = hit.y < surf.w;
                 }
                 else
                 {
-                    _395 = _386;
+                    _323 = _314;
                 }
-                if (_395)
+                if (_323)
                 {
                     colour += light;
                 }
@@ -2900,6 +2900,8 @@ Shader "fxlab/translucency"
                 gl_FragCoord = stage_input.gl_FragCoord;
                 gl_FragCoord.w = 1.0 / gl_FragCoord.w;
                 v_uv = stage_input.v_uv;
+                v_rayNear = stage_input.v_rayNear;
+                v_rayFar = stage_input.v_rayFar;
                 frag_main();
                 SPIRV_Cross_Output stage_output;
                 stage_output.fragColor = fragColor;

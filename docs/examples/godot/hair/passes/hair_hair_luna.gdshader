@@ -59,6 +59,7 @@ uniform float shadowAlpha : hint_range(0.0, 1.0) = 0.12;
 group_uniforms Hair;
 uniform float hairWidth : hint_range(0.0005, 0.03) = 0.007;
 uniform float tipWidth : hint_range(0.0, 1.0) = 0.3;
+uniform float minPixels : hint_range(0.25, 4.0) = 1.0;
 uniform float hairKd : hint_range(0.0, 2.0) = 0.8;
 uniform float hairKs : hint_range(0.0, 2.0) = 0.35;
 uniform float hairShine : hint_range(1.0, 500.0) = 60.0;
@@ -79,6 +80,7 @@ varying vec3 v_worldPos;
 varying vec3 v_colour;
 varying float v_t;
 
+varying float v_alpha;
 mat3 lightBasis(vec3 towardLight)
 {
     vec3 f = normalize(towardLight);
@@ -196,7 +198,7 @@ void fragment()
         vec3 param_2 = L;
         vec3 param_3 = V;
         vec3 param_4 = base;
-        fragColor = vec4((base * ambient) + ((marschner(param_1, param_2, param_3, param_4) * light) * marschnerGain), 1.0);
+        fragColor = vec4((base * ambient) + ((marschner(param_1, param_2, param_3, param_4) * light) * marschnerGain), v_alpha);
         { ALBEDO = fragColor.rgb; return; }
     }
     vec3 param_5 = T;
@@ -206,7 +208,7 @@ void fragment()
     float param_9 = hairKs;
     float param_10 = hairShine;
     vec2 kk = kajiyaKay(param_5, param_6, param_7, param_8, param_9, param_10);
-    fragColor = vec4((base * (vec3(ambient) + (light * kk.x))) + (light * kk.y), 1.0);
+    fragColor = vec4((base * (vec3(ambient) + (light * kk.x))) + (light * kk.y), v_alpha);
     ALBEDO = fragColor.rgb;
 }
 
@@ -216,4 +218,5 @@ void vertex()
     v_worldPos = (MODEL_MATRIX * vec4(VERTEX, 1.0)).xyz;
     v_colour = vec3(0.0);
     v_t = float(0.0);
+    v_alpha = float(0.0);
 }

@@ -59,6 +59,7 @@ uniform float shadowAlpha : hint_range(0.0, 1.0) = 0.12;
 group_uniforms Hair;
 uniform float hairWidth : hint_range(0.0005, 0.03) = 0.007;
 uniform float tipWidth : hint_range(0.0, 1.0) = 0.3;
+uniform float minPixels : hint_range(0.25, 4.0) = 1.0;
 uniform float hairKd : hint_range(0.0, 2.0) = 0.8;
 uniform float hairKs : hint_range(0.0, 2.0) = 0.35;
 uniform float hairShine : hint_range(1.0, 500.0) = 60.0;

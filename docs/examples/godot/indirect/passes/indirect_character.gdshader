@@ -21,7 +21,7 @@ uniform float carriedIntensity : hint_range(0.0, 8.0) = 2.0;
 uniform float shadowAmount : hint_range(0.0, 1.0) = 1.0;
 group_uniforms Parameters;
 uniform sampler2D diffuseMap : repeat_enable, filter_linear_mipmap;  // the "main diffuse texture" (bound by the graph): tileable noise
-uniform samplerCube u_source;  // bound by the graph
+uniform samplerCube u_source;  // bound by the graph: the full-size radiance cube
 uniform samplerCube u_irradiance;  // bound by the graph: the blurred cube
 group_uniforms Room;
 uniform float textureAmount : hint_range(0.0, 1.0) = 0.35;  // How much the diffuse texture darkens

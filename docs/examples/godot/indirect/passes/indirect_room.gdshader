@@ -21,7 +21,7 @@ uniform float carriedIntensity : hint_range(0.0, 8.0) = 2.0;
 uniform float shadowAmount : hint_range(0.0, 1.0) = 1.0;
 group_uniforms Parameters;
 uniform sampler2D diffuseMap : repeat_enable, filter_linear_mipmap;  // the "main diffuse texture" (bound by the graph): tileable noise
-uniform samplerCube u_source;  // bound by the graph
+uniform samplerCube u_source;  // bound by the graph: the full-size radiance cube
 uniform samplerCube u_irradiance;  // bound by the graph: the blurred cube
 group_uniforms Room;
 uniform float textureAmount : hint_range(0.0, 1.0) = 0.35;  // How much the diffuse texture darkens
@@ -65,62 +65,17 @@ uniform vec3 specColor : source_color = vec3(0.35, 0.35, 0.35);
 uniform float specExponent : hint_range(2.0, 512.0) = 40.0;
 group_uniforms;
 
-uniform int u_meshIndex;
 uniform samplerCube u_irradiance;
 
 varying vec3 v_normal;
+flat in vec3 v_color;
 varying vec2 v_uv;
 varying vec3 v_worldPos;
 
-vec3 roomColor(vec3 N)
-{
-    if (N.y > 0.5)
-    {
-        return floorColor;
-    }
-    if (N.y < (-0.5))
-    {
-        return ceilingColor;
-    }
-    if (N.x > 0.5)
-    {
-        return wallLeftColor;
-    }
-    if (N.x < (-0.5))
-    {
-        return wallRightColor;
-    }
-    if (N.z > 0.5)
-    {
-        return wallBackColor;
-    }
-    return wallFrontColor;
-}
-
-vec3 meshColor(int mesh, vec3 N)
-{
-    if (mesh == 0)
-    {
-        vec3 param = N;
-        return roomColor(param);
-    }
-    if (mesh == 1)
-    {
-        return shelfColor;
-    }
-    if (mesh == 2)
-    {
-        return tableColor;
-    }
-    return toolboxColor;
-}
-
-vec3 surfaceAlbedo(int mesh, vec3 N, vec2 uv, float bias)
+vec3 texturedAlbedo(vec3 color, vec2 uv, float bias)
 {
     float tex = texture(diffuseMap, uv * textureTiles, bias).x;
-    int param = mesh;
-    vec3 param_1 = N;
-    return meshColor(param, param_1) * mix(1.0, tex, textureAmount);
+    return color * mix(1.0, tex, textureAmount);
 }
 
 float softShadow(samplerCube irradiance, vec3 P, vec3 lightPos)
@@ -173,38 +128,41 @@ void fragment()
 {
     vec4 fragColor = vec4(0.0);
     vec3 N = normalize(v_normal);
-    int param = u_meshIndex;
-    vec3 param_1 = N;
-    vec2 param_2 = v_uv;
-    float param_3 = 0.0;
-    vec3 albedo = surfaceAlbedo(param, param_1, param_2, param_3);
-    vec3 param_4 = v_worldPos;
-    vec3 param_5 = carriedPos;
-    float shadow = mix(1.0, softShadow(u_irradiance, param_4, param_5), shadowAmount);
-    vec3 param_6 = v_worldPos;
-    vec3 param_7 = N;
-    vec3 param_8 = carriedPos;
-    vec3 param_9 = carried();
-    vec3 param_10 = v_worldPos;
-    vec3 param_11 = N;
-    vec3 light = (roomAmbient + roomLightsDiffuse(param_6, param_7)) + (pointDiffuse(param_8, param_9, param_10, param_11) * shadow);
-    if (roomView == 1)
+    vec3 param = v_color;
+    vec2 param_1 = v_uv;
+    float param_2 = 0.0;
+    vec3 albedo = texturedAlbedo(param, param_1, param_2);
+    vec3 param_3 = v_worldPos;
+    vec3 param_4 = carriedPos;
+    float shadow = mix(1.0, softShadow(u_irradiance, param_3, param_4), shadowAmount);
+    vec3 param_5 = v_worldPos;
+    vec3 param_6 = N;
+    vec3 param_7 = carriedPos;
+    vec3 param_8 = carried();
+    vec3 param_9 = v_worldPos;
+    vec3 param_10 = N;
+    vec3 light = (roomAmbient + roomLightsDiffuse(param_5, param_6)) + (pointDiffuse(param_7, param_8, param_9, param_10) * shadow);
+    vec3 _266;
+    if (roomView == 2)
     {
-        fragColor = vec4(vec3(shadow), 1.0);
+        _266 = albedo;
     }
     else
     {
-        if (roomView == 2)
-        {
-            vec3 param_12 = albedo;
-            fragColor = toDisplay(param_12);
-        }
-        else
-        {
-            vec3 param_13 = albedo * light;
-            fragColor = toDisplay(param_13);
-        }
+        _266 = albedo * light;
     }
+    vec3 shown = _266;
+    vec4 _281;
+    if (roomView == 1)
+    {
+        _281 = vec4(vec3(shadow), 1.0);
+    }
+    else
+    {
+        vec3 param_11 = shown;
+        _281 = toDisplay(param_11);
+    }
+    fragColor = _281;
     ALBEDO = fragColor.rgb;
 }
 

@@ -123,12 +123,20 @@ vec3 meshColor(int mesh, vec3 N)
     return toolboxColor;
 }
 
-vec3 surfaceAlbedo(int mesh, vec3 N, vec2 uv, float bias)
+vec3 texturedAlbedo(vec3 color, vec2 uv, float bias)
 {
     float tex = texture(diffuseMap, uv * textureTiles, bias).x;
+    return color * mix(1.0, tex, textureAmount);
+}
+
+vec3 surfaceAlbedo(int mesh, vec3 N, vec2 uv, float bias)
+{
     int param = mesh;
     vec3 param_1 = N;
-    return meshColor(param, param_1) * mix(1.0, tex, textureAmount);
+    vec3 param_2 = meshColor(param, param_1);
+    vec2 param_3 = uv;
+    float param_4 = bias;
+    return texturedAlbedo(param_2, param_3, param_4);
 }
 
 float depthRef(vec3 L)
@@ -142,17 +150,17 @@ float depthRef(vec3 L)
 int cubeFace(vec3 d)
 {
     vec3 a = abs(d);
-    bool _272 = a.x >= a.y;
-    bool _280;
-    if (_272)
+    bool _287 = a.x >= a.y;
+    bool _295;
+    if (_287)
     {
-        _280 = a.x >= a.z;
+        _295 = a.x >= a.z;
     }
     else
     {
-        _280 = _272;
+        _295 = _287;
     }
-    if (_280)
+    if (_295)
     {
         return (d.x >= 0.0) ? 0 : 1;
     }
@@ -165,16 +173,16 @@ int cubeFace(vec3 d)
 
 int pcfCount(int pcf_1)
 {
-    int _476;
+    int _491;
     if (pcf_1 == 0)
     {
-        _476 = 1;
+        _491 = 1;
     }
     else
     {
-        _476 = (pcf_1 == 1) ? 4 : 16;
+        _491 = (pcf_1 == 1) ? 4 : 16;
     }
-    return _476;
+    return _491;
 }
 
 vec2 pcfOffset(int pcf_1, int i)
@@ -192,19 +200,19 @@ float cubeShadow(samplerCubeShadow cube, vec3 L, float ref, int pcf_1)
     vec3 param = L;
     int f = cubeFace(param);
     float ma = max(max(abs(L.x), abs(L.y)), abs(L.z));
-    bvec3 _576 = bvec3(f < 2);
-    vec3 e1 = vec3(_576.x ? vec3(0.0, 0.0, 1.0).x : vec3(1.0, 0.0, 0.0).x, _576.y ? vec3(0.0, 0.0, 1.0).y : vec3(1.0, 0.0, 0.0).y, _576.z ? vec3(0.0, 0.0, 1.0).z : vec3(1.0, 0.0, 0.0).z);
-    vec3 _581;
+    bvec3 _591 = bvec3(f < 2);
+    vec3 e1 = vec3(_591.x ? vec3(0.0, 0.0, 1.0).x : vec3(1.0, 0.0, 0.0).x, _591.y ? vec3(0.0, 0.0, 1.0).y : vec3(1.0, 0.0, 0.0).y, _591.z ? vec3(0.0, 0.0, 1.0).z : vec3(1.0, 0.0, 0.0).z);
+    vec3 _596;
     if (f < 2)
     {
-        _581 = vec3(0.0, 1.0, 0.0);
+        _596 = vec3(0.0, 1.0, 0.0);
     }
     else
     {
-        bvec3 _588 = bvec3(f < 4);
-        _581 = vec3(_588.x ? vec3(0.0, 0.0, 1.0).x : vec3(0.0, 1.0, 0.0).x, _588.y ? vec3(0.0, 0.0, 1.0).y : vec3(0.0, 1.0, 0.0).y, _588.z ? vec3(0.0, 0.0, 1.0).z : vec3(0.0, 1.0, 0.0).z);
+        bvec3 _603 = bvec3(f < 4);
+        _596 = vec3(_603.x ? vec3(0.0, 0.0, 1.0).x : vec3(0.0, 1.0, 0.0).x, _603.y ? vec3(0.0, 0.0, 1.0).y : vec3(0.0, 1.0, 0.0).y, _603.z ? vec3(0.0, 0.0, 1.0).z : vec3(0.0, 1.0, 0.0).z);
     }
-    vec3 e2 = _581;
+    vec3 e2 = _596;
     float _step = (2.0 * ma) / 1024.0;
     float lit = 0.0;
     int param_1 = pcf_1;
@@ -214,8 +222,8 @@ float cubeShadow(samplerCubeShadow cube, vec3 L, float ref, int pcf_1)
         int param_2 = pcf_1;
         int param_3 = i;
         vec2 o = pcfOffset(param_2, param_3) * _step;
-        vec4 _634 = vec4((L + (e1 * o.x)) + (e2 * o.y), ref);
-        lit += texture(cube, vec4(_634.xyz, _634.w));
+        vec4 _649 = vec4((L + (e1 * o.x)) + (e2 * o.y), ref);
+        lit += texture(cube, vec4(_649.xyz, _649.w));
     }
     return lit / float(n);
 }
@@ -281,16 +289,16 @@ vec2 virtualUV(vec3 L)
         float param_1 = atlasFactor;
         return exactAtlasUV(param, param_1);
     }
-    vec2 _663;
+    vec2 _678;
     if (indirection == 1)
     {
-        _663 = texture(u_ind32, L).xy;
+        _678 = texture(u_ind32, L).xy;
     }
     else
     {
-        _663 = texture(u_ind16, L).xy;
+        _678 = texture(u_ind16, L).xy;
     }
-    return _663;
+    return _678;
 }
 
 float atlasShadow(sampler2D atlas, vec2 uv, float ref, int pcf_1)
@@ -336,16 +344,16 @@ float shadowTerm(vec3 L)
     }
     vec3 param_1 = L;
     float hard = virtualShadow(u_atlas, param_1);
-    float _749;
+    float _764;
     if (method == 3)
     {
-        _749 = hard * soft;
+        _764 = hard * soft;
     }
     else
     {
-        _749 = hard;
+        _764 = hard;
     }
-    return _749;
+    return _764;
 }
 
 float fillShadowTerm(vec3 L)
@@ -380,20 +388,20 @@ void fragment()
 {
     vec4 fragColor = vec4(0.0);
     vec3 N = normalize(v_normal);
-    vec3 _828;
+    vec3 _843;
     if (u_meshIndex < 4)
     {
         int param = u_meshIndex;
         vec3 param_1 = N;
         vec2 param_2 = v_uv;
         float param_3 = 0.0;
-        _828 = surfaceAlbedo(param, param_1, param_2, param_3);
+        _843 = surfaceAlbedo(param, param_1, param_2, param_3);
     }
     else
     {
-        _828 = characterColor;
+        _843 = characterColor;
     }
-    vec3 albedo = _828;
+    vec3 albedo = _843;
     vec3 L = v_worldPos - lightPos;
     vec3 param_4 = L;
     float shadow = mix(1.0, shadowTerm(param_4), shadowAmount);

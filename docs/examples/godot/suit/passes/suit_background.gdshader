@@ -21,6 +21,7 @@ uniform float exposure : hint_range(0.0, 4.0) = 1.0;  // Linear gain before the 
 uniform float backgroundLevel : hint_range(0.0, 2.0) = 0.4;  // Brightness of the cube behind the suit
 uniform float backgroundBlur : hint_range(0.0, 7.0) = 2.0;  // Mip level of the background lookup
 uniform int viewMode : hint_enum("Final", "Layer 1", "Layer 2", "Layers 1+2", "Layer 3 weight", "Reflection", "Normal") = 0;  // Debug views are raw linear values (no exposure, no curve)
+uniform float specularAA : hint_range(0.0, 4.0) = 1.0;  // Widens each highlight by the normal's variation within the pixel (0: off); keeps bumpy metal from sparkling
 group_uniforms Layer_1;
 uniform sampler2D colorMap : repeat_enable, filter_linear_mipmap;
 uniform sampler2D specAmountMap : repeat_enable, filter_linear_mipmap;

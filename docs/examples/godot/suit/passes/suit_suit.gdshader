@@ -21,6 +21,7 @@ uniform float exposure : hint_range(0.0, 4.0) = 1.0;  // Linear gain before the 
 uniform float backgroundLevel : hint_range(0.0, 2.0) = 0.4;  // Brightness of the cube behind the suit
 uniform float backgroundBlur : hint_range(0.0, 7.0) = 2.0;  // Mip level of the background lookup
 uniform int viewMode : hint_enum("Final", "Layer 1", "Layer 2", "Layers 1+2", "Layer 3 weight", "Reflection", "Normal") = 0;  // Debug views are raw linear values (no exposure, no curve)
+uniform float specularAA : hint_range(0.0, 4.0) = 1.0;  // Widens each highlight by the normal's variation within the pixel (0: off); keeps bumpy metal from sparkling
 group_uniforms Layer_1;
 uniform sampler2D colorMap : repeat_enable, filter_linear_mipmap;
 uniform sampler2D specAmountMap : repeat_enable, filter_linear_mipmap;
@@ -84,18 +85,27 @@ vec3 bumpedNormal(vec3 N, vec4 tangent, vec3 tn, float bump)
     return normalize(((T * (tn.x * bump)) + (B * (tn.y * bump))) + (N * tn.z));
 }
 
+vec2 antialiasedLobe(vec3 N, float n, float strength)
+{
+    vec3 dx = dFdx(N);
+    vec3 dy = dFdy(N);
+    float a2 = min((2.0 / (n + 2.0)) + min((strength * 0.25) * (dot(dx, dx) + dot(dy, dy)), 0.180000007152557373046875), 1.0);
+    float widened = max((2.0 / a2) - 2.0, 0.0);
+    return vec2(widened, (widened + 2.0) / (n + 2.0));
+}
+
 float blinnPhong(vec3 N, vec3 L, vec3 V, float n)
 {
     return pow(max(dot(N, normalize(L + V)), 0.0), n);
 }
 
-vec3 layer1Light(vec3 N, vec3 V, vec3 L, vec3 C, vec3 albedo, vec3 sheen)
+vec3 layer1Light(vec3 N, vec3 V, vec3 L, vec3 C, vec3 albedo, vec3 sheen, vec2 lobe)
 {
     vec3 param = N;
     vec3 param_1 = L;
     vec3 param_2 = V;
-    float param_3 = spec1Exponent;
-    return C * (((albedo * diffuseAmount) * max(dot(N, L), 0.0)) + (sheen * blinnPhong(param, param_1, param_2, param_3)));
+    float param_3 = lobe.x;
+    return C * (((albedo * diffuseAmount) * max(dot(N, L), 0.0)) + ((sheen * lobe.y) * blinnPhong(param, param_1, param_2, param_3)));
 }
 
 float reflectionWeight(vec3 N, vec3 V, float bias, float scale, float power)
@@ -143,62 +153,73 @@ void fragment()
     float _noise = texture(specNoiseMap, uv * noiseFrequency).x;
     vec3 sheen = (specCol * (spec1Strength * amount)) * (1.0 + (noiseAmount * (_noise - 0.5)));
     vec3 param_8 = N1;
-    vec3 param_9 = V;
-    vec3 param_10 = L1;
-    vec3 param_11 = light1Color * light1Power;
-    vec3 param_12 = albedo;
-    vec3 param_13 = sheen;
-    vec3 param_14 = N1;
-    vec3 param_15 = V;
-    vec3 param_16 = L2;
-    vec3 param_17 = light2Color * light2Power;
-    vec3 param_18 = albedo;
-    vec3 param_19 = sheen;
-    vec3 param_20 = N1;
-    vec3 param_21 = V;
-    vec3 param_22 = L3;
-    vec3 param_23 = light3Color * light3Power;
-    vec3 param_24 = albedo;
-    vec3 param_25 = sheen;
-    vec3 layer1 = (((ambientColor * albedo) + layer1Light(param_8, param_9, param_10, param_11, param_12, param_13)) + layer1Light(param_14, param_15, param_16, param_17, param_18, param_19)) + layer1Light(param_20, param_21, param_22, param_23, param_24, param_25);
-    vec3 param_26 = N2;
-    vec3 param_27 = L4;
-    vec3 param_28 = V;
-    float param_29 = spec2Exponent;
-    vec3 param_30 = N2;
-    vec3 param_31 = L5;
-    vec3 param_32 = V;
+    float param_9 = spec1Exponent;
+    float param_10 = specularAA;
+    vec2 lobe1 = antialiasedLobe(param_8, param_9, param_10);
+    vec3 param_11 = N1;
+    vec3 param_12 = V;
+    vec3 param_13 = L1;
+    vec3 param_14 = light1Color * light1Power;
+    vec3 param_15 = albedo;
+    vec3 param_16 = sheen;
+    vec2 param_17 = lobe1;
+    vec3 param_18 = N1;
+    vec3 param_19 = V;
+    vec3 param_20 = L2;
+    vec3 param_21 = light2Color * light2Power;
+    vec3 param_22 = albedo;
+    vec3 param_23 = sheen;
+    vec2 param_24 = lobe1;
+    vec3 param_25 = N1;
+    vec3 param_26 = V;
+    vec3 param_27 = L3;
+    vec3 param_28 = light3Color * light3Power;
+    vec3 param_29 = albedo;
+    vec3 param_30 = sheen;
+    vec2 param_31 = lobe1;
+    vec3 layer1 = (((ambientColor * albedo) + layer1Light(param_11, param_12, param_13, param_14, param_15, param_16, param_17)) + layer1Light(param_18, param_19, param_20, param_21, param_22, param_23, param_24)) + layer1Light(param_25, param_26, param_27, param_28, param_29, param_30, param_31);
+    vec3 param_32 = N2;
     float param_33 = spec2Exponent;
-    vec3 param_34 = N2;
-    vec3 param_35 = L6;
-    vec3 param_36 = V;
-    float param_37 = spec2Exponent;
-    vec3 layer2 = (metalColor * spec2Strength) * ((((light4Color * light4Power) * blinnPhong(param_26, param_27, param_28, param_29)) + ((light5Color * light5Power) * blinnPhong(param_30, param_31, param_32, param_33))) + ((light6Color * light6Power) * blinnPhong(param_34, param_35, param_36, param_37)));
+    float param_34 = specularAA;
+    vec2 lobe2 = antialiasedLobe(param_32, param_33, param_34);
+    vec3 param_35 = N2;
+    vec3 param_36 = L4;
+    vec3 param_37 = V;
+    float param_38 = lobe2.x;
+    vec3 param_39 = N2;
+    vec3 param_40 = L5;
+    vec3 param_41 = V;
+    float param_42 = lobe2.x;
+    vec3 param_43 = N2;
+    vec3 param_44 = L6;
+    vec3 param_45 = V;
+    float param_46 = lobe2.x;
+    vec3 layer2 = ((metalColor * spec2Strength) * lobe2.y) * ((((light4Color * light4Power) * blinnPhong(param_35, param_36, param_37, param_38)) + ((light5Color * light5Power) * blinnPhong(param_39, param_40, param_41, param_42))) + ((light6Color * light6Power) * blinnPhong(param_43, param_44, param_45, param_46)));
     float ratio = layerRatio * texture(ratioMap, uv).x;
     vec3 c12 = mix(layer1, layer2, vec3(ratio));
-    float _500;
+    float _579;
     if (falloffMode == 1)
     {
-        _500 = clamp(dot(N1, V), 0.0, 1.0);
+        _579 = clamp(dot(N1, V), 0.0, 1.0);
     }
     else
     {
-        vec3 param_38 = N1;
-        vec3 param_39 = V;
-        float param_40 = reflectBias;
-        float param_41 = reflectScale;
-        float param_42 = reflectPower;
-        _500 = reflectionWeight(param_38, param_39, param_40, param_41, param_42);
+        vec3 param_47 = N1;
+        vec3 param_48 = V;
+        float param_49 = reflectBias;
+        float param_50 = reflectScale;
+        float param_51 = reflectPower;
+        _579 = reflectionWeight(param_47, param_48, param_49, param_50, param_51);
     }
-    float alpha = _500;
+    float alpha = _579;
     vec3 R = reflect(-V, N1);
     vec3 env = (textureLod(envMap, R, reflectBlur).xyz * envExposure) * reflectColor;
     float mask = mix(1.0, texture(reflectMaskMap, uv).x, maskStrength);
     vec3 c123 = mix(c12, env, vec3(alpha * mask));
-    vec3 param_43 = N1;
-    vec3 param_44 = L1;
-    float param_45 = lightWrap;
-    vec3 color = c123 * mix(1.0, wrappedDiffuse(param_43, param_44, param_45), lightingAmount);
+    vec3 param_52 = N1;
+    vec3 param_53 = L1;
+    float param_54 = lightWrap;
+    vec3 color = c123 * mix(1.0, wrappedDiffuse(param_52, param_53, param_54), lightingAmount);
     if (viewMode == 1)
     {
         color = layer1;
@@ -235,9 +256,9 @@ void fragment()
                         }
                         else
                         {
-                            vec3 param_46 = color * exposure;
-                            vec3 _630 = filmic(param_46);
-                            color = _630;
+                            vec3 param_55 = color * exposure;
+                            vec3 _709 = filmic(param_55);
+                            color = _709;
                         }
                     }
                 }

@@ -32,10 +32,10 @@ uniform sampler2D thicknessMap : repeat_enable, filter_linear_mipmap;  // raw th
 uniform sampler2D blurred : repeat_enable, filter_linear_mipmap;  // the same after the 11x11 blur
 group_uniforms Blur;
 uniform float blurWeights[11];  // Taps -5..5 of the separable kernel; the default is a Gaussian of sigma 2.5 px summing to 1
-uniform float blurStep : hint_range(0.25, 4.0) = 1.0;  // Distance between taps; 1 samples texel centres exactly
+uniform float blurStep : hint_range(0.25, 4.0) = 0.5;  // Distance between taps, in texels of the half-size thickness map (0.5: one output pixel). Up to 1, both taps of a merged pair lie between the same two texel centres and the six fetches equal the eleven taps exactly; wider spacings merge pairs approximately
 group_uniforms Translucency;
 uniform float thicknessMin : hint_range(0.0, 1.0) = 0.0;  // Thickness mapped to the thin end of the ramp
-uniform float thicknessMax : hint_range(0.05, 2.0) = 0.18;  // Thickness mapped to the thick end of the ramp; about a limb's diameter
+uniform float thicknessMax : hint_range(0.05, 2.0) = 0.28;  // Thickness mapped to the thick end of the ramp; the hand's thickest part (the palm) measures 0.28
 uniform int rampSet : hint_enum("Skin", "Wax", "Jade") = 0;  // Colour of the light through thin (left) to thick (right) material
 uniform float translucency : hint_range(0.0, 1.0) = 0.95;  // k_t: how much the transmitted light replaces the surface colour
 uniform float influencePower : hint_range(1.0, 32.0) = 4.0;  // pow(V.L, n): larger keeps the glow to where the light is straight behind
@@ -55,21 +55,39 @@ uniform vec3 surfaceColor : source_color = vec3(0.78, 0.55, 0.45);
 uniform vec3 ambientColor : source_color = vec3(0.1, 0.1, 0.13);
 uniform vec3 fillDirection = vec3(0.4, 0.5, 1.0);  // Towards the fill light, which lights the side facing the camera
 uniform vec3 fillColor : source_color = vec3(0.16, 0.17, 0.2);
+uniform float frontSheen : hint_range(0.0, 4.0) = 1.5;  // Blinn-Phong highlight of the fill light on the camera side, added on top of the transmitted light: the front of the hand keeps its form where the glow fills it
+uniform float frontSheenPower : hint_range(2.0, 128.0) = 12.0;
 group_uniforms Output;
 uniform vec3 backgroundColor : source_color = vec3(0.015, 0.014, 0.02);
 uniform float exposure : hint_range(0.1, 8.0) = 1.0;
 group_uniforms;
 
+flat in vec4 v_fetches01;
+flat in vec4 v_fetches23;
+flat in vec4 v_fetches45;
+
+vec2 fetch(vec2 offsetWeight, vec2 size)
+{
+    return texture(source, (FRAGCOORD.xy + (vec2(1.0, 0.0) * offsetWeight.x)) / size).xy * offsetWeight.y;
+}
+
 void fragment()
 {
     vec4 fragColor = vec4(0.0);
     vec2 size = vec2(textureSize(source, 0));
-    vec2 sum = vec2(0.0);
-    for (int i = 0; i < 11; i++)
-    {
-        vec2 at = FRAGCOORD.xy + (vec2(1.0, 0.0) * (float(5 - i) * blurStep));
-        sum += (texture(source, at / size).xy * blurWeights[i]);
-    }
+    vec2 param = v_fetches01.xy;
+    vec2 param_1 = size;
+    vec2 param_2 = v_fetches01.zw;
+    vec2 param_3 = size;
+    vec2 param_4 = v_fetches23.xy;
+    vec2 param_5 = size;
+    vec2 param_6 = v_fetches23.zw;
+    vec2 param_7 = size;
+    vec2 param_8 = v_fetches45.xy;
+    vec2 param_9 = size;
+    vec2 param_10 = v_fetches45.zw;
+    vec2 param_11 = size;
+    vec2 sum = ((((fetch(param, param_1) + fetch(param_2, param_3)) + fetch(param_4, param_5)) + fetch(param_6, param_7)) + fetch(param_8, param_9)) + fetch(param_10, param_11);
     fragColor = vec4(sum, 0.0, 0.0);
     COLOR = fragColor;
 }

@@ -32,10 +32,10 @@ uniform sampler2D thicknessMap : repeat_enable, filter_linear_mipmap;  // raw th
 uniform sampler2D blurred : repeat_enable, filter_linear_mipmap;  // the same after the 11x11 blur
 group_uniforms Blur;
 uniform float blurWeights[11];  // Taps -5..5 of the separable kernel; the default is a Gaussian of sigma 2.5 px summing to 1
-uniform float blurStep : hint_range(0.25, 4.0) = 1.0;  // Distance between taps; 1 samples texel centres exactly
+uniform float blurStep : hint_range(0.25, 4.0) = 0.5;  // Distance between taps, in texels of the half-size thickness map (0.5: one output pixel). Up to 1, both taps of a merged pair lie between the same two texel centres and the six fetches equal the eleven taps exactly; wider spacings merge pairs approximately
 group_uniforms Translucency;
 uniform float thicknessMin : hint_range(0.0, 1.0) = 0.0;  // Thickness mapped to the thin end of the ramp
-uniform float thicknessMax : hint_range(0.05, 2.0) = 0.18;  // Thickness mapped to the thick end of the ramp; about a limb's diameter
+uniform float thicknessMax : hint_range(0.05, 2.0) = 0.28;  // Thickness mapped to the thick end of the ramp; the hand's thickest part (the palm) measures 0.28
 uniform int rampSet : hint_enum("Skin", "Wax", "Jade") = 0;  // Colour of the light through thin (left) to thick (right) material
 uniform float translucency : hint_range(0.0, 1.0) = 0.95;  // k_t: how much the transmitted light replaces the surface colour
 uniform float influencePower : hint_range(1.0, 32.0) = 4.0;  // pow(V.L, n): larger keeps the glow to where the light is straight behind
@@ -55,6 +55,8 @@ uniform vec3 surfaceColor : source_color = vec3(0.78, 0.55, 0.45);
 uniform vec3 ambientColor : source_color = vec3(0.1, 0.1, 0.13);
 uniform vec3 fillDirection = vec3(0.4, 0.5, 1.0);  // Towards the fill light, which lights the side facing the camera
 uniform vec3 fillColor : source_color = vec3(0.16, 0.17, 0.2);
+uniform float frontSheen : hint_range(0.0, 4.0) = 1.5;  // Blinn-Phong highlight of the fill light on the camera side, added on top of the transmitted light: the front of the hand keeps its form where the glow fills it
+uniform float frontSheenPower : hint_range(2.0, 128.0) = 12.0;
 group_uniforms Output;
 uniform vec3 backgroundColor : source_color = vec3(0.015, 0.014, 0.02);
 uniform float exposure : hint_range(0.1, 8.0) = 1.0;

@@ -32,10 +32,10 @@ uniform sampler2D thicknessMap : repeat_enable, filter_linear_mipmap;  // raw th
 uniform sampler2D blurred : repeat_enable, filter_linear_mipmap;  // the same after the 11x11 blur
 group_uniforms Blur;
 uniform float blurWeights[11];  // Taps -5..5 of the separable kernel; the default is a Gaussian of sigma 2.5 px summing to 1
-uniform float blurStep : hint_range(0.25, 4.0) = 1.0;  // Distance between taps; 1 samples texel centres exactly
+uniform float blurStep : hint_range(0.25, 4.0) = 0.5;  // Distance between taps, in texels of the half-size thickness map (0.5: one output pixel). Up to 1, both taps of a merged pair lie between the same two texel centres and the six fetches equal the eleven taps exactly; wider spacings merge pairs approximately
 group_uniforms Translucency;
 uniform float thicknessMin : hint_range(0.0, 1.0) = 0.0;  // Thickness mapped to the thin end of the ramp
-uniform float thicknessMax : hint_range(0.05, 2.0) = 0.18;  // Thickness mapped to the thick end of the ramp; about a limb's diameter
+uniform float thicknessMax : hint_range(0.05, 2.0) = 0.28;  // Thickness mapped to the thick end of the ramp; the hand's thickest part (the palm) measures 0.28
 uniform int rampSet : hint_enum("Skin", "Wax", "Jade") = 0;  // Colour of the light through thin (left) to thick (right) material
 uniform float translucency : hint_range(0.0, 1.0) = 0.95;  // k_t: how much the transmitted light replaces the surface colour
 uniform float influencePower : hint_range(1.0, 32.0) = 4.0;  // pow(V.L, n): larger keeps the glow to where the light is straight behind
@@ -55,19 +55,23 @@ uniform vec3 surfaceColor : source_color = vec3(0.78, 0.55, 0.45);
 uniform vec3 ambientColor : source_color = vec3(0.1, 0.1, 0.13);
 uniform vec3 fillDirection = vec3(0.4, 0.5, 1.0);  // Towards the fill light, which lights the side facing the camera
 uniform vec3 fillColor : source_color = vec3(0.16, 0.17, 0.2);
+uniform float frontSheen : hint_range(0.0, 4.0) = 1.5;  // Blinn-Phong highlight of the fill light on the camera side, added on top of the transmitted light: the front of the hand keeps its form where the glow fills it
+uniform float frontSheenPower : hint_range(2.0, 128.0) = 12.0;
 group_uniforms Output;
 uniform vec3 backgroundColor : source_color = vec3(0.015, 0.014, 0.02);
 uniform float exposure : hint_range(0.1, 8.0) = 1.0;
 group_uniforms;
 
-uniform vec2 u_resolution;
-
-uniform mat4 u_viewProjection;
-
+#define u_resolution (1.0 / SCREEN_PIXEL_SIZE)
 uniform mat4 u_view;
+uniform mat4 u_viewProjection;
 uniform vec3 u_cameraPosition;
 
 varying vec2 v_uv;
+
+noperspective in vec4 v_rayNear;
+noperspective in vec4 v_rayFar;
+
 float saturate(float x)
 {
     return clamp(x, 0.0, 1.0);
@@ -77,27 +81,6 @@ float normalisedThickness(float thickness, float tMin, float tMax)
 {
     float param = (thickness - tMin) / max(tMax - tMin, 9.9999999747524270787835121154785e-07);
     return saturate(param);
-}
-
-vec2 oracleHalfExtent()
-{
-    float aspect = u_resolution.x / max(u_resolution.y, 1.0);
-    return vec2(max(aspect, 1.0), max(1.0 / aspect, 1.0)) * 1.25;
-}
-
-void sceneRay(vec2 ndc, inout vec3 origin, out vec3 dir)
-{
-    if (oracleSphere)
-    {
-        origin = vec3(ndc * oracleHalfExtent(), 5.0);
-        dir = vec3(0.0, 0.0, -1.0);
-        return;
-    }
-    mat4 inv = inverse(u_viewProjection);
-    vec4 a = inv * vec4(ndc, -1.0, 1.0);
-    vec4 b = inv * vec4(ndc, 1.0, 1.0);
-    origin = a.xyz / vec3(a.w);
-    dir = normalize((b.xyz / vec3(b.w)) - origin);
 }
 
 vec2 rayToLight(vec3 o, vec3 d)
@@ -123,30 +106,30 @@ void fragment()
     vec4 surf = texelFetch(shaded, px, 0);
     if (((debugView == 1) || (debugView == 2)) || (debugView == 3))
     {
-        vec2 _235;
+        vec2 _152;
         if (debugView == 1)
         {
-            _235 = texelFetch(thicknessMap, px, 0).xy;
+            _152 = texture(thicknessMap, v_uv).xy;
         }
         else
         {
-            _235 = texelFetch(blurred, px, 0).xy;
+            _152 = texture(blurred, v_uv).xy;
         }
-        vec2 tb = _235;
-        float _255;
+        vec2 tb = _152;
+        float _172;
         if (debugView == 3)
         {
             float param = tb.y / boneMax;
-            _255 = saturate(param);
+            _172 = saturate(param);
         }
         else
         {
             float param_1 = tb.x;
             float param_2 = thicknessMin;
             float param_3 = thicknessMax;
-            _255 = normalisedThickness(param_1, param_2, param_3);
+            _172 = normalisedThickness(param_1, param_2, param_3);
         }
-        float v = _255;
+        float v = _172;
         fragColor = vec4(vec3(v), 1.0);
         { COLOR = fragColor; return; }
     }
@@ -155,48 +138,44 @@ void fragment()
         fragColor = vec4(clamp(surf.xyz, vec3(0.0), vec3(1.0)), 1.0);
         { COLOR = fragColor; return; }
     }
-    vec2 param_4 = (v_uv * 2.0) - vec2(1.0);
-    vec3 param_5;
-    vec3 param_6;
-    sceneRay(param_4, param_5, param_6);
-    vec3 o = param_5;
-    vec3 d = param_6;
-    vec3 param_7 = o;
-    vec3 param_8 = d;
-    vec2 hit = rayToLight(param_7, param_8);
+    vec3 o = v_rayNear.xyz / vec3(v_rayNear.w);
+    vec3 d = normalize((v_rayFar.xyz / vec3(v_rayFar.w)) - o);
+    vec3 param_4 = o;
+    vec3 param_5 = d;
+    vec2 hit = rayToLight(param_4, param_5);
     float glow = exp(-pow(hit.x / glowRadius, 2.0)) + (0.014999999664723873138427734375 * exp((-hit.x) / (2.0 * glowRadius)));
-    vec3 _346;
+    vec3 _274;
     if (hit.y > 0.0)
     {
-        _346 = (lightColor * (glowStrength * glow)) * lightIntensity;
+        _274 = (lightColor * (glowStrength * glow)) * lightIntensity;
     }
     else
     {
-        _346 = vec3(0.0);
+        _274 = vec3(0.0);
     }
-    vec3 light = _346;
+    vec3 light = _274;
     bool covered = surf.w > 0.0;
-    vec3 _373;
+    vec3 _301;
     if (covered)
     {
-        _373 = surf.xyz;
+        _301 = surf.xyz;
     }
     else
     {
-        _373 = backgroundColor;
+        _301 = backgroundColor;
     }
-    vec3 colour = _373;
-    bool _386 = !covered;
-    bool _395;
-    if (!_386)
+    vec3 colour = _301;
+    bool _314 = !covered;
+    bool _323;
+    if (!_314)
     {
-        _395 = hit.y < surf.w;
+        _323 = hit.y < surf.w;
     }
     else
     {
-        _395 = _386;
+        _323 = _314;
     }
-    if (_395)
+    if (_323)
     {
         colour += light;
     }
