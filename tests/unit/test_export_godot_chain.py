@@ -133,8 +133,13 @@ def test_the_scene_wires_the_graph(exports: str, effect: str) -> None:
         by_target.setdefault(p.color_writes[0], []).append(names.index(first))
     for positions in by_target.values():
         assert positions == sorted(positions)
-    output = nodes["output"]
-    assert str(subs[_ref_id(output["texture"])]["viewport_path"].args[0]) == viewport_of[loaded.spec.output]
+    if loaded.spec.output in viewport_of:
+        output = nodes["output"]
+        assert str(subs[_ref_id(output["texture"])]["viewport_path"].args[0]) == viewport_of[loaded.spec.output]
+    else:  # every pass drawing the output was left out (e.g. several colour targets), and the export says so
+        assert "output" not in nodes
+        writers = [p.name for p in loaded.spec.passes if loaded.spec.output in p.color_writes]
+        assert writers and all(w in chain.skipped for w in writers)
     assert root in nodes
 
 
