@@ -3,7 +3,7 @@ description: Ray-traced shader ball with Blinn-Phong, wrap lighting and a tuned 
 camera:
   type: perspective
   fov: 35
-  distance: 4.2
+  distance: 8.0
   yaw: 25
   pitch: 12
 passes:
