@@ -2,7 +2,7 @@
 
     .venv/bin/python tools/make_displacement_images.py [--size 320]
 
-Writes docs/images/displacement-*.png: the presets, distance map against parallax at a
+Writes docs/images/displacement-*.png: the presets (supersampled 4x), distance map against parallax at a
 grazing angle (with a magnified crop), the debug views, and the height fields with the
 normal and colour maps made from them.
 """
@@ -13,19 +13,30 @@ import argparse
 from pathlib import Path
 
 import numpy as np
+from PIL import Image
 
 from fxlab.effects import load_effect
 from fxlab.imageio import save_png
 from fxlab.params.spec import Value
 from fxlab.presets.model import load_preset
 from fxlab.runtime.executor import Renderer
-from fxlab.runtime.render import shared_context
+from fxlab.runtime.render import render_effect, shared_context
 from fxlab.scene.textures import generate_texture
 
 REPO_ROOT = Path(__file__).resolve().parent.parent
 
 OUT = REPO_ROOT / "docs" / "images"
 PRESETS = REPO_ROOT / "presets" / "displacement"
+
+
+PNG_BUDGET = 300_000  # bytes: the repository keeps its pictures small
+
+
+def _within_budget(path: Path) -> None:
+    """A picture over the budget is stored with 256 dithered colours (the supersampled noise of a
+    textured look does not compress losslessly)."""
+    if path.stat().st_size > PNG_BUDGET:
+        Image.open(path).convert("RGB").quantize(256, dither=Image.Dither.FLOYDSTEINBERG).save(path, optimize=True)
 
 
 def _row(images: list[np.ndarray], gap: int = 4) -> np.ndarray:
@@ -52,10 +63,16 @@ def main(argv: list[str] | None = None) -> int:
         p, _ = load_preset(PRESETS / f"{name}.yaml", effect.params, "displacement")
         return dict(p.values)
 
+    def antialiased(values: dict[str, Value]) -> np.ndarray:
+        """The look as `--ss 4` shows it; the method comparisons below stay 1x to show their stepping."""
+        image = render_effect(effect, values, size=(n, n), ctx=shared_context(), ss=4).image
+        return np.asarray(image[..., :3])
+
     names = ["bricks", "rivets", "rock", "grazing", "parallax-compare", "floor-and-wall"]
-    shots = [shot(preset(p)) for p in names]
+    shots = [antialiased(preset(p)) for p in names]
     gap = np.full((4, 3 * n + 8, 3), 255, np.uint8)
     save_png(OUT / "displacement-presets.png", np.concatenate([_row(shots[3:]), gap, _row(shots[:3])], axis=0))
+    _within_budget(OUT / "displacement-presets.png")
     grazing, parallax = shot(preset("grazing")), shot(preset("parallax-compare"))
     brute = shot({**preset("grazing"), "method": 3})
     normal = shot({**preset("grazing"), "method": 2})

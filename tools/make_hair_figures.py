@@ -14,11 +14,21 @@ from fxlab.app.opening import load_values
 from fxlab.effects import load_effect
 from fxlab.imageio import load_image, to_uint8
 from fxlab.runtime.executor import Renderer
-from fxlab.runtime.render import shared_context
+from fxlab.runtime.render import render_effect, shared_context
 
 ROOT = Path(__file__).resolve().parent.parent
 OUT = ROOT / "docs" / "images"
 TILE = 192
+
+
+PNG_BUDGET = 300_000  # bytes: the repository keeps its pictures small
+
+
+def _within_budget(path: Path) -> None:
+    """A picture over the budget is stored with 256 dithered colours (the supersampled noise of a
+    textured look does not compress losslessly)."""
+    if path.stat().st_size > PNG_BUDGET:
+        Image.open(path).convert("RGB").quantize(256, dither=Image.Dither.FLOYDSTEINBERG).save(path, optimize=True)
 
 
 def _tile(gl: np.ndarray) -> Image.Image:
@@ -43,16 +53,13 @@ def main() -> None:
     shots = []
     for preset in ("default", "luna-turn", "mike", "luna-marschner"):
         values, _ = load_values(effect, preset, strict=True)
-        r = Renderer(ctx, effect, (384, 384))
-        try:
-            r.render(values)
-            shots.append(Image.fromarray(to_uint8(np.asarray(r.output_image())[::-1, :, :3] / 255.0)))
-        finally:
-            r.release()
+        image = render_effect(effect, values, size=(384, 384), ctx=ctx, ss=4).image  # antialiased, as --ss 4
+        shots.append(Image.fromarray(to_uint8(np.asarray(image)[::-1, :, :3])))
     strip = Image.new("RGB", (384 * len(shots), 384))
     for i, s in enumerate(shots):
         strip.paste(s, (i * 384, 0))
     strip.save(OUT / "hair.png")
+    _within_budget(OUT / "hair.png")
     maps = [load_image(ROOT / "effects" / "hair" / "maps" / f"luna_{m}.png", 3)
             for m in ("density", "clump", "length", "cut", "colour")]  # fmt: skip
     maps[-1] = np.clip(maps[-1] * 4, 0, 1)  # the dark hair colour, brightened to be seen
