@@ -1,5 +1,5 @@
 name: lookdev
-description: Ray-traced shader ball with Blinn-Phong, wrap lighting and a tuned Fresnel rim (single pass)
+description: Ray-traced shader ball (Blinn-Phong, wrap lighting, tuned Fresnel rim) on a stage with contact shadows, grey and chrome spheres and a colour chart (single pass)
 camera:
   type: perspective
   fov: 35

@@ -87,11 +87,8 @@ vec3 debugView(vec3 lit, vec3 N, vec3 diffuse, vec3 specular, float rim, vec3 al
     return lit;
 }
 
-void main() {
-    vec2 ndc = v_uv * 2.0 - 1.0;
-    vec4 viewDir = u_projectionInverse * vec4(ndc, 1.0, 1.0);
-    vec3 dir = normalize((u_viewInverse * vec4(viewDir.xyz / viewDir.w, 0.0)).xyz);
-    vec3 ro = u_cameraPosition;
+// The colour seen along the ray from ro in direction dir.
+vec3 shade(vec3 ro, vec3 dir) {
     vec3 L = keyDir();
     vec3 light = keyColor * keyIntensity;
     vec3 ball = vec3(0.0);
@@ -104,16 +101,12 @@ void main() {
     float t = sphereHit(ro, dir, ball, ballRadius);
     int hit = t > 0.0 ? HIT_BALL : HIT_NONE;
     if (!stage) {
-        if (hit == HIT_NONE) {
-            fragColor = vec4(background(dir), 1.0);
-            return;
-        }
+        if (hit == HIT_NONE) return background(dir);
         vec3 P = ro + t * dir;
         vec3 N = normalize(P);
         vec3 diffuse; vec3 specular; float rim; vec3 albedo;
         vec3 lit = shadeBall(P, N, dir, L, 1.0, diffuse, specular, rim, albedo);
-        fragColor = vec4(debugView(lit, N, diffuse, specular, rim, albedo), 1.0);
-        return;
+        return debugView(lit, N, diffuse, specular, rim, albedo);
     }
 
     float tg = showGrey ? sphereHit(ro, dir, grey, rg) : -1.0;
@@ -125,10 +118,7 @@ void main() {
     if (tq > 0.0 && (hit == HIT_NONE || tq < t)) { t = tq; hit = HIT_CHART; }
     float tp = dir.y < 0.0 ? (groundY - ro.y) / dir.y : -1.0;
     if (tp > 0.0 && (hit == HIT_NONE || tp < t)) { t = tp; hit = HIT_GROUND; }
-    if (hit == HIT_NONE) {
-        fragColor = vec4(background(dir), 1.0);
-        return;
-    }
+    if (hit == HIT_NONE) return background(dir);
 
     vec3 P = ro + t * dir;
     vec3 N = vec3(0.0, 1.0, 0.0);
@@ -169,5 +159,13 @@ void main() {
             lit = mix(lit, background(dir), fade);
         }
     }
-    fragColor = vec4(debugView(lit, N, diffuse, specular, rim, albedo), 1.0);
+    return debugView(lit, N, diffuse, specular, rim, albedo);
+}
+
+void main() {
+    vec2 ndc = v_uv * 2.0 - 1.0;
+    vec4 viewDir = u_projectionInverse * vec4(ndc, 1.0, 1.0);
+    vec3 dir = normalize((u_viewInverse * vec4(viewDir.xyz / viewDir.w, 0.0)).xyz);
+    vec3 color = shade(u_cameraPosition, dir);
+    fragColor = vec4(color, 1.0);
 }

@@ -98,14 +98,16 @@ def test_a_changed_texture_file_is_read_again(session: Session) -> None:
 
 def test_an_effect_yaml_edit_reloads_and_resets_the_camera(session: Session) -> None:
     yaml = session.effect.root / "effect.yaml"
+    session.model.set("stage", False)  # the plain ball on the gradient: its size is the bright pixels
     session.camera.orbit(40, 0)
     before = output(session)
-    yaml.write_text(yaml.read_text().replace("distance: 4.2", "distance: 8.0"))
+    yaml.write_text(yaml.read_text().replace("distance: 8.0", "distance: 14.0"))
     plan = poll_until(session, lambda p: p.effect)
     assert plan.reasons == ["effect.yaml changed"]
-    assert session.camera.distance == 8.0 and session.camera.yaw == 25
+    assert session.camera.distance == 14.0 and session.camera.yaw == 25
     after = output(session)
     assert (after[..., :3].max(axis=2) > 60).sum() < (before[..., :3].max(axis=2) > 60).sum() * 0.6  # smaller
+    session.model.set("stage", True)
 
 
 def test_values_survive_and_passes_can_be_switched_off(session: Session) -> None:

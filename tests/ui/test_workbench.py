@@ -163,7 +163,7 @@ def test_a_jetbrains_save_of_an_include_reloads(workbench: Workbench) -> None:
     st = client.wait_for(lambda s: s["reloads"] == reloads + 1)
     assert any("common/lighting.glsl changed (pass main)" in e["text"] for e in st["log"])
     after = client.viewport("04-after-jetbrains")
-    assert changed_fraction(before, after) > 0.1
+    assert changed_fraction(before, after) > 0.04  # the material ball: about 8% of the frame on its stage
     client.window("04-window-after-jetbrains")
 
 

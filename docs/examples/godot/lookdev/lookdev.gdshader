@@ -26,20 +26,55 @@ uniform float keyIntensity : hint_range(0.0, 4.0) = 1.2;
 uniform float wrap : hint_range(0.0, 0.6, 0.01) = 0.2;  // Wrap lighting amount
 uniform bool spin = false;
 group_uniforms Debug;
-uniform int viewMode : hint_enum("Lit", "Normals", "Diffuse", "Specular", "Rim") = 0;
+uniform int viewMode : hint_enum("Lit", "Normals", "Diffuse", "Specular", "Rim", "Albedo") = 0;
 group_uniforms Background;
 uniform vec3 backgroundTop : source_color = vec3(0.3, 0.33, 0.38);
 uniform vec3 backgroundBottom : source_color = vec3(0.08, 0.08, 0.09);
 group_uniforms Parameters;
 uniform float ballRadius = 1.0;
+group_uniforms Stage;
+uniform bool stage = true;  // Ground, contact shadows, reference spheres and chart; off = the ball on a gradient
+uniform bool showGrey = true;  // 18% grey Lambert reference
+uniform bool showChrome = true;  // Mirror reference of the lighting
+uniform bool showChart = true;  // ColorChecker classic, sRGB values made linear
+uniform vec3 groundColor : source_color = vec3(0.18, 0.18, 0.18);  // Ground albedo (linear)
+uniform vec3 ambientColor : source_color = vec3(0.3, 0.33, 0.38);  // Uniform sky light on the stage objects
+uniform float ambientIntensity : hint_range(0.0, 2.0) = 1.0;
+uniform float shadowSoftness : hint_range(0.01, 0.5) = 0.08;  // Penumbra of the key light's sphere shadows
 group_uniforms;
 
 #define u_time TIME
+const vec3 _412[24] = vec3[](vec3(0.17144000530242919921875, 0.0843800008296966552734375, 0.057810001075267791748046875), vec3(0.5394799709320068359375, 0.304989993572235107421875, 0.22323000431060791015625), vec3(0.122139997780323028564453125, 0.19461999833583831787109375, 0.33715999126434326171875), vec3(0.0953100025653839111328125, 0.14995999634265899658203125, 0.056129999458789825439453125), vec3(0.234549999237060546875, 0.21585999429225921630859375, 0.439660012722015380859375), vec3(0.13562999665737152099609375, 0.50888001918792724609375, 0.4019800126552581787109375), vec3(0.672439992427825927734375, 0.20863999426364898681640625, 0.0251899994909763336181640625), vec3(0.08021999895572662353515625, 0.104620002210140228271484375, 0.381330013275146484375), vec3(0.53328001499176025390625, 0.102240003645420074462890625, 0.12477000057697296142578125), vec3(0.11192999780178070068359375, 0.045189999043941497802734375, 0.14995999634265899658203125), vec3(0.33715999126434326171875, 0.50288999080657958984375, 0.051270000636577606201171875), vec3(0.745400011539459228515625, 0.3662500083446502685546875, 0.02731999941170215606689453125), vec3(0.039549998939037322998046875, 0.0466700010001659393310546875, 0.304989993572235107421875), vec3(0.0612500011920928955078125, 0.2961399853229522705078125, 0.066629998385906219482421875), vec3(0.4286899864673614501953125, 0.0368900001049041748046875, 0.045189999043941497802734375), vec3(0.799099981784820556640625, 0.5711200237274169921875, 0.013700000010430812835693359375), vec3(0.49693000316619873046875, 0.09306000173091888427734375, 0.3005400002002716064453125), vec3(0.00243000010959804058074951171875, 0.234549999237060546875, 0.356400012969970703125), vec3(0.896269977092742919921875, 0.896269977092742919921875, 0.88792002201080322265625), vec3(0.577579975128173828125), vec3(0.3515299856662750244140625), vec3(0.19461999833583831787109375, 0.19461999833583831787109375, 0.19120000302791595458984375), vec3(0.09083999693393707275390625), vec3(0.034340001642704010009765625));
+
 uniform mat4 u_projectionInverse;
 uniform mat4 u_viewInverse;
 uniform vec3 u_cameraPosition;
 
 varying vec2 v_uv;
+
+vec3 keyDir()
+{
+    vec3 L = normalize(keyDirection);
+    if (spin)
+    {
+        float a = u_time;
+        L = normalize(vec3((cos(a) * L.x) - (sin(a) * L.z), L.y, (sin(a) * L.x) + (cos(a) * L.z)));
+    }
+    return L;
+}
+
+float sphereHit(vec3 ro, vec3 rd, vec3 c, float r)
+{
+    vec3 oc = ro - c;
+    float b = dot(oc, rd);
+    float h = (b * b) - (dot(oc, oc) - (r * r));
+    if (h < 0.0)
+    {
+        return -1.0;
+    }
+    float t = (-b) - sqrt(h);
+    return (t > 0.0) ? t : (-1.0);
+}
 
 vec3 background(vec3 dir)
 {
@@ -61,78 +96,504 @@ float rimFalloff(vec3 N, vec3 V, float bias, float scale, float power)
     return clamp(bias + (scale * pow(1.0 - max(dot(N, V), 0.0), power)), 0.0, 1.0);
 }
 
+vec3 shadeBall(vec3 P, vec3 N, vec3 dir, vec3 L, float shadow, inout vec3 diffuse, inout vec3 specular, inout float rim, inout vec3 albedo)
+{
+    vec3 V = -dir;
+    vec2 uv = vec2((atan(N.z, N.x) / 6.283185482025146484375) + 0.5, acos(clamp(N.y, -1.0, 1.0)) / 3.1415927410125732421875);
+    albedo = mix(baseColor, baseColor * texture(albedoMap, uv * mapScale).xyz, vec3(mapAmount));
+    vec3 light = keyColor * keyIntensity;
+    vec3 param = N;
+    vec3 param_1 = L;
+    float param_2 = wrap;
+    diffuse = ((albedo * wrapDiffuse(param, param_1, param_2)) * light) * shadow;
+    vec3 param_3 = N;
+    vec3 param_4 = L;
+    vec3 param_5 = V;
+    float param_6 = specExponent;
+    specular = (((specColor * specStrength) * blinnPhong(param_3, param_4, param_5, param_6)) * light) * shadow;
+    vec3 param_7 = N;
+    vec3 param_8 = V;
+    float param_9 = rimBias;
+    float param_10 = rimScale;
+    float param_11 = rimPower;
+    rim = rimFalloff(param_7, param_8, param_9, param_10, param_11);
+    vec3 param_12 = reflect(dir, N);
+    return mix(diffuse + specular, (rimColor * background(param_12)) * 2.0, vec3(rim));
+}
+
+vec3 debugView(vec3 lit, vec3 N, vec3 diffuse, vec3 specular, float rim, vec3 albedo)
+{
+    if (viewMode == 1)
+    {
+        return (N * 0.5) + vec3(0.5);
+    }
+    if (viewMode == 2)
+    {
+        return diffuse;
+    }
+    if (viewMode == 3)
+    {
+        return specular;
+    }
+    if (viewMode == 4)
+    {
+        return vec3(rim);
+    }
+    if (viewMode == 5)
+    {
+        return albedo;
+    }
+    return lit;
+}
+
+float chartHit(vec3 ro, vec3 rd, float ground, float s, out vec2 uv)
+{
+    uv = vec2(-1.0);
+    vec3 o = (vec3(-2.7799999713897705078125, 0.0, 0.189999997615814208984375) * s) + vec3(0.0, ground, 0.0);
+    float dn = dot(rd, vec3(0.4226180016994476318359375, 0.0, 0.906307995319366455078125));
+    if (abs(dn) < 9.9999999747524270787835121154785e-07)
+    {
+        return -1.0;
+    }
+    float t = dot(o - ro, vec3(0.4226180016994476318359375, 0.0, 0.906307995319366455078125)) / dn;
+    if (t <= 0.0)
+    {
+        return -1.0;
+    }
+    vec3 p = (ro + (rd * t)) - o;
+    vec2 q = vec2(dot(p, vec3(0.906307995319366455078125, 0.0, -0.4226180016994476318359375)) / (1.39999997615814208984375 * s), p.y / (0.930000007152557373046875 * s));
+    bool _241 = q.x < 0.0;
+    bool _248;
+    if (!_241)
+    {
+        _248 = q.x > 1.0;
+    }
+    else
+    {
+        _248 = _241;
+    }
+    bool _255;
+    if (!_248)
+    {
+        _255 = q.y < 0.0;
+    }
+    else
+    {
+        _255 = _248;
+    }
+    bool _262;
+    if (!_255)
+    {
+        _262 = q.y > 1.0;
+    }
+    else
+    {
+        _262 = _255;
+    }
+    if (_262)
+    {
+        return -1.0;
+    }
+    uv = q;
+    return t;
+}
+
+vec3 chartNormal()
+{
+    return vec3(0.4226180016994476318359375, 0.0, 0.906307995319366455078125);
+}
+
+float sphereSoftShadow(vec3 p, vec3 L, vec3 c, float r, float k)
+{
+    vec3 oc = c - p;
+    float t = dot(oc, L);
+    if (t <= 0.0)
+    {
+        return 1.0;
+    }
+    float d = sqrt(max(dot(oc, oc) - (t * t), 0.0));
+    return smoothstep(r - (k * t), r + (k * t), d);
+}
+
+float sphereOcclusion(vec3 p, vec3 n, vec3 c, float r)
+{
+    vec3 d = c - p;
+    float l2 = dot(d, d);
+    return clamp(((max(dot(n, d) * inversesqrt(l2), 0.0) * r) * r) / l2, 0.0, 1.0);
+}
+
+vec3 chartAlbedo(vec2 uv)
+{
+    vec2 cells = uv * vec2(6.0, 4.0);
+    vec2 f = fract(cells);
+    bool _284 = f.x < 0.07999999821186065673828125;
+    bool _292;
+    if (!_284)
+    {
+        _292 = f.x > 0.920000016689300537109375;
+    }
+    else
+    {
+        _292 = _284;
+    }
+    bool _299;
+    if (!_292)
+    {
+        _299 = f.y < 0.07999999821186065673828125;
+    }
+    else
+    {
+        _299 = _292;
+    }
+    bool _306;
+    if (!_299)
+    {
+        _306 = f.y > 0.920000016689300537109375;
+    }
+    else
+    {
+        _306 = _299;
+    }
+    if (_306)
+    {
+        return vec3(0.0199999995529651641845703125);
+    }
+    int col = int(min(floor(cells.x), 5.0));
+    int row = 3 - int(min(floor(cells.y), 3.0));
+    return _412[(row * 6) + col];
+}
+
+vec3 shade(vec3 ro, vec3 dir)
+{
+    vec3 L = keyDir();
+    vec3 light = keyColor * keyIntensity;
+    vec3 ball = vec3(0.0);
+    vec3 grey = vec3(1.519999980926513671875, -0.64999997615814208984375, 0.180000007152557373046875) * ballRadius;
+    vec3 chrome = vec3(1.730000019073486328125, -0.64999997615814208984375, -1.13999998569488525390625) * ballRadius;
+    float rg = ballRadius * 0.3499999940395355224609375;
+    float rc = ballRadius * 0.3499999940395355224609375;
+    float groundY = -ballRadius;
+    vec3 param = ro;
+    vec3 param_1 = dir;
+    vec3 param_2 = ball;
+    float param_3 = ballRadius;
+    float t = sphereHit(param, param_1, param_2, param_3);
+    int hit = int(t > 0.0);
+    if (!stage)
+    {
+        if (hit == 0)
+        {
+            vec3 param_4 = dir;
+            return background(param_4);
+        }
+        vec3 P = ro + (dir * t);
+        vec3 N = normalize(P);
+        vec3 param_5 = P;
+        vec3 param_6 = N;
+        vec3 param_7 = dir;
+        vec3 param_8 = L;
+        float param_9 = 1.0;
+        vec3 param_10;
+        vec3 param_11;
+        float param_12;
+        vec3 param_13;
+        vec3 _809 = shadeBall(param_5, param_6, param_7, param_8, param_9, param_10, param_11, param_12, param_13);
+        vec3 diffuse = param_10;
+        vec3 specular = param_11;
+        float rim = param_12;
+        vec3 albedo = param_13;
+        vec3 lit = _809;
+        vec3 param_14 = lit;
+        vec3 param_15 = N;
+        vec3 param_16 = diffuse;
+        vec3 param_17 = specular;
+        float param_18 = rim;
+        vec3 param_19 = albedo;
+        return debugView(param_14, param_15, param_16, param_17, param_18, param_19);
+    }
+    float _831;
+    if (showGrey)
+    {
+        vec3 param_20 = ro;
+        vec3 param_21 = dir;
+        vec3 param_22 = grey;
+        float param_23 = rg;
+        _831 = sphereHit(param_20, param_21, param_22, param_23);
+    }
+    else
+    {
+        _831 = -1.0;
+    }
+    float tg = _831;
+    bool _846 = tg > 0.0;
+    bool _855;
+    if (_846)
+    {
+        _855 = (hit == 0) || (tg < t);
+    }
+    else
+    {
+        _855 = _846;
+    }
+    if (_855)
+    {
+        t = tg;
+        hit = 2;
+    }
+    float _862;
+    if (showChrome)
+    {
+        vec3 param_24 = ro;
+        vec3 param_25 = dir;
+        vec3 param_26 = chrome;
+        float param_27 = rc;
+        _862 = sphereHit(param_24, param_25, param_26, param_27);
+    }
+    else
+    {
+        _862 = -1.0;
+    }
+    float tc = _862;
+    bool _877 = tc > 0.0;
+    bool _886;
+    if (_877)
+    {
+        _886 = (hit == 0) || (tc < t);
+    }
+    else
+    {
+        _886 = _877;
+    }
+    if (_886)
+    {
+        t = tc;
+        hit = 3;
+    }
+    vec2 chartUv = vec2(-1.0);
+    float _894;
+    if (showChart)
+    {
+        vec3 param_28 = ro;
+        vec3 param_29 = dir;
+        float param_30 = groundY;
+        float param_31 = ballRadius;
+        vec2 param_32;
+        float _906 = chartHit(param_28, param_29, param_30, param_31, param_32);
+        chartUv = param_32;
+        _894 = _906;
+    }
+    else
+    {
+        _894 = -1.0;
+    }
+    float tq = _894;
+    bool _911 = tq > 0.0;
+    bool _920;
+    if (_911)
+    {
+        _920 = (hit == 0) || (tq < t);
+    }
+    else
+    {
+        _920 = _911;
+    }
+    if (_920)
+    {
+        t = tq;
+        hit = 4;
+    }
+    float _928;
+    if (dir.y < 0.0)
+    {
+        _928 = (groundY - ro.y) / dir.y;
+    }
+    else
+    {
+        _928 = -1.0;
+    }
+    float tp = _928;
+    bool _941 = tp > 0.0;
+    bool _950;
+    if (_941)
+    {
+        _950 = (hit == 0) || (tp < t);
+    }
+    else
+    {
+        _950 = _941;
+    }
+    if (_950)
+    {
+        t = tp;
+        hit = 5;
+    }
+    if (hit == 0)
+    {
+        vec3 param_33 = dir;
+        return background(param_33);
+    }
+    vec3 P_1 = ro + (dir * t);
+    vec3 N_1 = vec3(0.0, 1.0, 0.0);
+    vec3 diffuse_1 = vec3(0.0);
+    vec3 specular_1 = vec3(0.0);
+    float rim_1 = 0.0;
+    vec3 albedo_1 = vec3(0.0);
+    float shadow = 1.0;
+    float ao = 1.0;
+    if (hit == 1)
+    {
+        N_1 = normalize(P_1 - ball);
+    }
+    else
+    {
+        if (hit == 2)
+        {
+            N_1 = normalize(P_1 - grey);
+        }
+        else
+        {
+            if (hit == 3)
+            {
+                N_1 = normalize(P_1 - chrome);
+            }
+            else
+            {
+                if (hit == 4)
+                {
+                    N_1 = chartNormal();
+                }
+            }
+        }
+    }
+    vec3 Po = P_1 + (N_1 * 0.001000000047497451305389404296875);
+    if (hit != 1)
+    {
+        vec3 param_34 = Po;
+        vec3 param_35 = L;
+        vec3 param_36 = ball;
+        float param_37 = ballRadius;
+        float param_38 = shadowSoftness;
+        shadow *= sphereSoftShadow(param_34, param_35, param_36, param_37, param_38);
+        vec3 param_39 = Po;
+        vec3 param_40 = N_1;
+        vec3 param_41 = ball;
+        float param_42 = ballRadius;
+        ao *= (1.0 - sphereOcclusion(param_39, param_40, param_41, param_42));
+    }
+    if ((hit != 2) && showGrey)
+    {
+        vec3 param_43 = Po;
+        vec3 param_44 = L;
+        vec3 param_45 = grey;
+        float param_46 = rg;
+        float param_47 = shadowSoftness;
+        shadow *= sphereSoftShadow(param_43, param_44, param_45, param_46, param_47);
+        vec3 param_48 = Po;
+        vec3 param_49 = N_1;
+        vec3 param_50 = grey;
+        float param_51 = rg;
+        ao *= (1.0 - sphereOcclusion(param_48, param_49, param_50, param_51));
+    }
+    if ((hit != 3) && showChrome)
+    {
+        vec3 param_52 = Po;
+        vec3 param_53 = L;
+        vec3 param_54 = chrome;
+        float param_55 = rc;
+        float param_56 = shadowSoftness;
+        shadow *= sphereSoftShadow(param_52, param_53, param_54, param_55, param_56);
+        vec3 param_57 = Po;
+        vec3 param_58 = N_1;
+        vec3 param_59 = chrome;
+        float param_60 = rc;
+        ao *= (1.0 - sphereOcclusion(param_57, param_58, param_59, param_60));
+    }
+    vec3 ambient = (ambientColor * ambientIntensity) * ao;
+    vec3 lit_1;
+    if (hit == 1)
+    {
+        vec3 param_61 = P_1;
+        vec3 param_62 = N_1;
+        vec3 param_63 = dir;
+        vec3 param_64 = L;
+        float param_65 = shadow;
+        vec3 param_66;
+        vec3 param_67;
+        float param_68;
+        vec3 param_69;
+        vec3 _1133 = shadeBall(param_61, param_62, param_63, param_64, param_65, param_66, param_67, param_68, param_69);
+        diffuse_1 = param_66;
+        specular_1 = param_67;
+        rim_1 = param_68;
+        albedo_1 = param_69;
+        lit_1 = _1133 + (albedo_1 * ambient);
+    }
+    else
+    {
+        if (hit == 3)
+        {
+            vec3 R = reflect(dir, N_1);
+            albedo_1 = vec3(0.550000011920928955078125);
+            vec3 _1156;
+            if (R.y < 0.0)
+            {
+                _1156 = groundColor * (ambientColor * ambientIntensity);
+            }
+            else
+            {
+                vec3 param_70 = R;
+                _1156 = background(param_70);
+            }
+            vec3 Rg = _1156;
+            specular_1 = albedo_1 * (Rg + (((light * shadow) * pow(max(dot(R, L), 0.0), 2000.0)) * 20.0));
+            lit_1 = specular_1;
+        }
+        else
+        {
+            if (hit == 2)
+            {
+                albedo_1 = vec3(0.180000007152557373046875);
+            }
+            else
+            {
+                if (hit == 4)
+                {
+                    vec2 param_71 = chartUv;
+                    albedo_1 = chartAlbedo(param_71);
+                }
+                else
+                {
+                    albedo_1 = groundColor;
+                }
+            }
+            diffuse_1 = ((albedo_1 * max(dot(N_1, L), 0.0)) * light) * shadow;
+            lit_1 = diffuse_1 + (albedo_1 * ambient);
+            if (hit == 5)
+            {
+                float fade = smoothstep(6.0, 14.0, length(P_1.xz));
+                vec3 param_72 = dir;
+                lit_1 = mix(lit_1, background(param_72), vec3(fade));
+            }
+        }
+    }
+    vec3 param_73 = lit_1;
+    vec3 param_74 = N_1;
+    vec3 param_75 = diffuse_1;
+    vec3 param_76 = specular_1;
+    float param_77 = rim_1;
+    vec3 param_78 = albedo_1;
+    return debugView(param_73, param_74, param_75, param_76, param_77, param_78);
+}
+
 void fragment()
 {
     vec4 fragColor = vec4(0.0);
     vec2 ndc = (v_uv * 2.0) - vec2(1.0);
     vec4 viewDir = u_projectionInverse * vec4(ndc, 1.0, 1.0);
     vec3 dir = normalize((u_viewInverse * vec4(viewDir.xyz / vec3(viewDir.w), 0.0)).xyz);
-    vec3 ro = u_cameraPosition;
-    float b = dot(ro, dir);
-    float c = dot(ro, ro) - (ballRadius * ballRadius);
-    float disc = (b * b) - c;
-    if (disc < 0.0)
-    {
-        vec3 param = dir;
-        fragColor = vec4(background(param), 1.0);
-        { COLOR = fragColor; return; }
-    }
-    float t = (-b) - sqrt(disc);
-    vec3 P = ro + (dir * t);
-    vec3 N = normalize(P);
-    vec3 V = -dir;
-    vec3 L = normalize(keyDirection);
-    if (spin)
-    {
-        float a = u_time;
-        L = normalize(vec3((cos(a) * L.x) - (sin(a) * L.z), L.y, (sin(a) * L.x) + (cos(a) * L.z)));
-    }
-    vec2 uv = vec2((atan(N.z, N.x) / 6.283185482025146484375) + 0.5, acos(clamp(N.y, -1.0, 1.0)) / 3.1415927410125732421875);
-    vec3 albedo = mix(baseColor, baseColor * texture(albedoMap, uv * mapScale).xyz, vec3(mapAmount));
-    vec3 light = keyColor * keyIntensity;
-    vec3 param_1 = N;
-    vec3 param_2 = L;
-    float param_3 = wrap;
-    vec3 diffuse = (albedo * wrapDiffuse(param_1, param_2, param_3)) * light;
-    vec3 param_4 = N;
-    vec3 param_5 = L;
-    vec3 param_6 = V;
-    float param_7 = specExponent;
-    vec3 specular = ((specColor * specStrength) * blinnPhong(param_4, param_5, param_6, param_7)) * light;
-    vec3 param_8 = N;
-    vec3 param_9 = V;
-    float param_10 = rimBias;
-    float param_11 = rimScale;
-    float param_12 = rimPower;
-    float rim = rimFalloff(param_8, param_9, param_10, param_11, param_12);
-    vec3 param_13 = reflect(dir, N);
-    vec3 lit = mix(diffuse + specular, (rimColor * background(param_13)) * 2.0, vec3(rim));
-    vec3 color = lit;
-    if (viewMode == 1)
-    {
-        color = (N * 0.5) + vec3(0.5);
-    }
-    else
-    {
-        if (viewMode == 2)
-        {
-            color = diffuse;
-        }
-        else
-        {
-            if (viewMode == 3)
-            {
-                color = specular;
-            }
-            else
-            {
-                if (viewMode == 4)
-                {
-                    color = vec3(rim);
-                }
-            }
-        }
-    }
+    vec3 param = u_cameraPosition;
+    vec3 param_1 = dir;
+    vec3 color = shade(param, param_1);
     fragColor = vec4(color, 1.0);
     COLOR = fragColor;
 }

@@ -28,12 +28,21 @@ Shader "fxlab/lookdev"
         wrap ("Wrap", Range(0.0, 0.6)) = 0.2  // Wrap lighting amount
         [Toggle] spin ("Orbit the key light", Float) = 0
         [Header(Debug)]
-        [Enum(Lit, 0, Normals, 1, Diffuse, 2, Specular, 3, Rim, 4)] viewMode ("View", Float) = 0
+        [Enum(Lit, 0, Normals, 1, Diffuse, 2, Specular, 3, Rim, 4, Albedo, 5)] viewMode ("View", Float) = 0
         [Header(Background)]
         backgroundTop ("Background Top", Color) = (0.3, 0.33, 0.38, 1.0)
         backgroundBottom ("Background Bottom", Color) = (0.08, 0.08, 0.09, 1.0)
         [Header(Parameters)]
         [HideInInspector] ballRadius ("Ball Radius", Float) = 1.0
+        [Header(Stage)]
+        [Toggle] stage ("Stage", Float) = 1  // Ground, contact shadows, reference spheres and chart; off = the ball on a gradient
+        [Toggle] showGrey ("Grey sphere", Float) = 1  // 18% grey Lambert reference
+        [Toggle] showChrome ("Chrome sphere", Float) = 1  // Mirror reference of the lighting
+        [Toggle] showChart ("Colour chart", Float) = 1  // ColorChecker classic, sRGB values made linear
+        groundColor ("Ground Color", Color) = (0.18, 0.18, 0.18, 1.0)  // Ground albedo (linear)
+        ambientColor ("Ambient Color", Color) = (0.3, 0.33, 0.38, 1.0)  // Uniform sky light on the stage objects
+        ambientIntensity ("Ambient Intensity", Range(0.0, 2.0)) = 1.0
+        shadowSoftness ("Shadow Softness", Range(0.01, 0.5)) = 0.08  // Penumbra of the key light's sphere shadows
     }
     // URP render pipeline
     SubShader
@@ -73,12 +82,10 @@ Shader "fxlab/lookdev"
                 return o;
             }
 
+            static const float3 _412[24] = { float3(0.17144000530242919921875f, 0.0843800008296966552734375f, 0.057810001075267791748046875f), float3(0.5394799709320068359375f, 0.304989993572235107421875f, 0.22323000431060791015625f), float3(0.122139997780323028564453125f, 0.19461999833583831787109375f, 0.33715999126434326171875f), float3(0.0953100025653839111328125f, 0.14995999634265899658203125f, 0.056129999458789825439453125f), float3(0.234549999237060546875f, 0.21585999429225921630859375f, 0.439660012722015380859375f), float3(0.13562999665737152099609375f, 0.50888001918792724609375f, 0.4019800126552581787109375f), float3(0.672439992427825927734375f, 0.20863999426364898681640625f, 0.0251899994909763336181640625f), float3(0.08021999895572662353515625f, 0.104620002210140228271484375f, 0.381330013275146484375f), float3(0.53328001499176025390625f, 0.102240003645420074462890625f, 0.12477000057697296142578125f), float3(0.11192999780178070068359375f, 0.045189999043941497802734375f, 0.14995999634265899658203125f), float3(0.33715999126434326171875f, 0.50288999080657958984375f, 0.051270000636577606201171875f), float3(0.745400011539459228515625f, 0.3662500083446502685546875f, 0.02731999941170215606689453125f), float3(0.039549998939037322998046875f, 0.0466700010001659393310546875f, 0.304989993572235107421875f), float3(0.0612500011920928955078125f, 0.2961399853229522705078125f, 0.066629998385906219482421875f), float3(0.4286899864673614501953125f, 0.0368900001049041748046875f, 0.045189999043941497802734375f), float3(0.799099981784820556640625f, 0.5711200237274169921875f, 0.013700000010430812835693359375f), float3(0.49693000316619873046875f, 0.09306000173091888427734375f, 0.3005400002002716064453125f), float3(0.00243000010959804058074951171875f, 0.234549999237060546875f, 0.356400012969970703125f), float3(0.896269977092742919921875f, 0.896269977092742919921875f, 0.88792002201080322265625f), 0.577579975128173828125f.xxx, 0.3515299856662750244140625f.xxx, float3(0.19461999833583831787109375f, 0.19461999833583831787109375f, 0.19120000302791595458984375f), 0.09083999693393707275390625f.xxx, 0.034340001642704010009765625f.xxx };
+
             uniform float3 backgroundBottom = float3(0.07999999821186065673828125f, 0.07999999821186065673828125f, 0.0900000035762786865234375f);
             uniform float3 backgroundTop = float3(0.300000011920928955078125f, 0.3300000131130218505859375f, 0.37999999523162841796875f);
-            #define u_projectionInverse (transpose(unity_CameraInvProjection))
-            #define u_viewInverse (transpose(UNITY_MATRIX_I_V))
-            #define u_cameraPosition (_WorldSpaceCameraPos)
-            uniform float ballRadius = 1.0f;
             uniform float3 keyDirection = float3(-0.5f, 0.699999988079071044921875f, 0.60000002384185791015625f);
             uniform float spin = 0.0;
             #define u_time (_Time.y)
@@ -98,6 +105,18 @@ Shader "fxlab/lookdev"
             uniform float rimPower = 5.0f;
             uniform float3 rimColor = float3(0.550000011920928955078125f, 0.699999988079071044921875f, 1.0f);
             uniform int viewMode = 0;
+            uniform float ballRadius = 1.0f;
+            uniform float stage = 1.0;
+            uniform float showGrey = 1.0;
+            uniform float showChrome = 1.0;
+            uniform float showChart = 1.0;
+            uniform float shadowSoftness = 0.07999999821186065673828125f;
+            uniform float3 ambientColor = float3(0.300000011920928955078125f, 0.3300000131130218505859375f, 0.37999999523162841796875f);
+            uniform float ambientIntensity = 1.0f;
+            uniform float3 groundColor = 0.180000007152557373046875f.xxx;
+            #define u_projectionInverse (transpose(unity_CameraInvProjection))
+            #define u_viewInverse (transpose(UNITY_MATRIX_I_V))
+            #define u_cameraPosition (_WorldSpaceCameraPos)
 
             static float2 v_uv;
             static float4 fragColor;
@@ -111,6 +130,30 @@ Shader "fxlab/lookdev"
             {
                 float4 fragColor : SV_Target0;
             };
+
+            float3 keyDir()
+            {
+                float3 L = normalize(keyDirection);
+                if (spin)
+                {
+                    float a = u_time;
+                    L = normalize(float3((cos(a) * L.x) - (sin(a) * L.z), L.y, (sin(a) * L.x) + (cos(a) * L.z)));
+                }
+                return L;
+            }
+
+            float sphereHit(float3 ro, float3 rd, float3 c, float r)
+            {
+                float3 oc = ro - c;
+                float b = dot(oc, rd);
+                float h = (b * b) - (dot(oc, oc) - (r * r));
+                if (h < 0.0f)
+                {
+                    return -1.0f;
+                }
+                float t = (-b) - sqrt(h);
+                return (t > 0.0f) ? t : (-1.0f);
+            }
 
             float3 background(float3 dir)
             {
@@ -132,77 +175,503 @@ Shader "fxlab/lookdev"
                 return clamp(bias + (scale * pow(1.0f - max(dot(N, V), 0.0f), power)), 0.0f, 1.0f);
             }
 
+            float3 shadeBall(float3 P, float3 N, float3 dir, float3 L, float shadow, inout float3 diffuse, inout float3 specular, inout float rim, inout float3 albedo)
+            {
+                float3 V = -dir;
+                float2 uv = float2((atan2(N.z, N.x) / 6.283185482025146484375f) + 0.5f, acos(clamp(N.y, -1.0f, 1.0f)) / 3.1415927410125732421875f);
+                albedo = lerp(baseColor, baseColor * albedoMap.Sample(sampler_albedoMap, uv * mapScale).xyz, mapAmount.xxx);
+                float3 light = keyColor * keyIntensity;
+                float3 param = N;
+                float3 param_1 = L;
+                float param_2 = wrap;
+                diffuse = ((albedo * wrapDiffuse(param, param_1, param_2)) * light) * shadow;
+                float3 param_3 = N;
+                float3 param_4 = L;
+                float3 param_5 = V;
+                float param_6 = specExponent;
+                specular = (((specColor * specStrength) * blinnPhong(param_3, param_4, param_5, param_6)) * light) * shadow;
+                float3 param_7 = N;
+                float3 param_8 = V;
+                float param_9 = rimBias;
+                float param_10 = rimScale;
+                float param_11 = rimPower;
+                rim = rimFalloff(param_7, param_8, param_9, param_10, param_11);
+                float3 param_12 = reflect(dir, N);
+                return lerp(diffuse + specular, (rimColor * background(param_12)) * 2.0f, rim.xxx);
+            }
+
+            float3 debugView(float3 lit, float3 N, float3 diffuse, float3 specular, float rim, float3 albedo)
+            {
+                if (viewMode == 1)
+                {
+                    return (N * 0.5f) + 0.5f.xxx;
+                }
+                if (viewMode == 2)
+                {
+                    return diffuse;
+                }
+                if (viewMode == 3)
+                {
+                    return specular;
+                }
+                if (viewMode == 4)
+                {
+                    return rim.xxx;
+                }
+                if (viewMode == 5)
+                {
+                    return albedo;
+                }
+                return lit;
+            }
+
+            float chartHit(float3 ro, float3 rd, float ground, float s, out float2 uv)
+            {
+                uv = (-1.0f).xx;
+                float3 o = (float3(-2.7799999713897705078125f, 0.0f, 0.189999997615814208984375f) * s) + float3(0.0f, ground, 0.0f);
+                float dn = dot(rd, float3(0.4226180016994476318359375f, 0.0f, 0.906307995319366455078125f));
+                if (abs(dn) < 9.9999999747524270787835121154785e-07f)
+                {
+                    return -1.0f;
+                }
+                float t = dot(o - ro, float3(0.4226180016994476318359375f, 0.0f, 0.906307995319366455078125f)) / dn;
+                if (t <= 0.0f)
+                {
+                    return -1.0f;
+                }
+                float3 p = (ro + (rd * t)) - o;
+                float2 q = float2(dot(p, float3(0.906307995319366455078125f, 0.0f, -0.4226180016994476318359375f)) / (1.39999997615814208984375f * s), p.y / (0.930000007152557373046875f * s));
+                bool _241 = q.x < 0.0f;
+                bool _248;
+                if (!_241)
+                {
+                    _248 = q.x > 1.0f;
+                }
+                else
+                {
+                    _248 = _241;
+                }
+                bool _255;
+                if (!_248)
+                {
+                    _255 = q.y < 0.0f;
+                }
+                else
+                {
+                    _255 = _248;
+                }
+                bool _262;
+                if (!_255)
+                {
+                    _262 = q.y > 1.0f;
+                }
+                else
+                {
+                    _262 = _255;
+                }
+                if (_262)
+                {
+                    return -1.0f;
+                }
+                uv = q;
+                return t;
+            }
+
+            float3 chartNormal()
+            {
+                return float3(0.4226180016994476318359375f, 0.0f, 0.906307995319366455078125f);
+            }
+
+            float sphereSoftShadow(float3 p, float3 L, float3 c, float r, float k)
+            {
+                float3 oc = c - p;
+                float t = dot(oc, L);
+                if (t <= 0.0f)
+                {
+                    return 1.0f;
+                }
+                float d = sqrt(max(dot(oc, oc) - (t * t), 0.0f));
+                return smoothstep(r - (k * t), r + (k * t), d);
+            }
+
+            float sphereOcclusion(float3 p, float3 n, float3 c, float r)
+            {
+                float3 d = c - p;
+                float l2 = dot(d, d);
+                return clamp(((max(dot(n, d) * rsqrt(l2), 0.0f) * r) * r) / l2, 0.0f, 1.0f);
+            }
+
+            float3 chartAlbedo(float2 uv)
+            {
+                float2 cells = uv * float2(6.0f, 4.0f);
+                float2 f = frac(cells);
+                bool _284 = f.x < 0.07999999821186065673828125f;
+                bool _292;
+                if (!_284)
+                {
+                    _292 = f.x > 0.920000016689300537109375f;
+                }
+                else
+                {
+                    _292 = _284;
+                }
+                bool _299;
+                if (!_292)
+                {
+                    _299 = f.y < 0.07999999821186065673828125f;
+                }
+                else
+                {
+                    _299 = _292;
+                }
+                bool _306;
+                if (!_299)
+                {
+                    _306 = f.y > 0.920000016689300537109375f;
+                }
+                else
+                {
+                    _306 = _299;
+                }
+                if (_306)
+                {
+                    return 0.0199999995529651641845703125f.xxx;
+                }
+                int col = int(min(floor(cells.x), 5.0f));
+                int row = 3 - int(min(floor(cells.y), 3.0f));
+                return _412[(row * 6) + col];
+            }
+
+            float3 shade(float3 ro, float3 dir)
+            {
+                float3 L = keyDir();
+                float3 light = keyColor * keyIntensity;
+                float3 ball = 0.0f.xxx;
+                float3 grey = float3(1.519999980926513671875f, -0.64999997615814208984375f, 0.180000007152557373046875f) * ballRadius;
+                float3 chrome = float3(1.730000019073486328125f, -0.64999997615814208984375f, -1.13999998569488525390625f) * ballRadius;
+                float rg = ballRadius * 0.3499999940395355224609375f;
+                float rc = ballRadius * 0.3499999940395355224609375f;
+                float groundY = -ballRadius;
+                float3 param = ro;
+                float3 param_1 = dir;
+                float3 param_2 = ball;
+                float param_3 = ballRadius;
+                float t = sphereHit(param, param_1, param_2, param_3);
+                int hit = int(t > 0.0f);
+                if (!stage)
+                {
+                    if (hit == 0)
+                    {
+                        float3 param_4 = dir;
+                        return background(param_4);
+                    }
+                    float3 P = ro + (dir * t);
+                    float3 N = normalize(P);
+                    float3 param_5 = P;
+                    float3 param_6 = N;
+                    float3 param_7 = dir;
+                    float3 param_8 = L;
+                    float param_9 = 1.0f;
+                    float3 param_10;
+                    float3 param_11;
+                    float param_12;
+                    float3 param_13;
+                    float3 _809 = shadeBall(param_5, param_6, param_7, param_8, param_9, param_10, param_11, param_12, param_13);
+                    float3 diffuse = param_10;
+                    float3 specular = param_11;
+                    float rim = param_12;
+                    float3 albedo = param_13;
+                    float3 lit = _809;
+                    float3 param_14 = lit;
+                    float3 param_15 = N;
+                    float3 param_16 = diffuse;
+                    float3 param_17 = specular;
+                    float param_18 = rim;
+                    float3 param_19 = albedo;
+                    return debugView(param_14, param_15, param_16, param_17, param_18, param_19);
+                }
+                float _831;
+                if (showGrey)
+                {
+                    float3 param_20 = ro;
+                    float3 param_21 = dir;
+                    float3 param_22 = grey;
+                    float param_23 = rg;
+                    _831 = sphereHit(param_20, param_21, param_22, param_23);
+                }
+                else
+                {
+                    _831 = -1.0f;
+                }
+                float tg = _831;
+                bool _846 = tg > 0.0f;
+                bool _855;
+                if (_846)
+                {
+                    _855 = (hit == 0) || (tg < t);
+                }
+                else
+                {
+                    _855 = _846;
+                }
+                if (_855)
+                {
+                    t = tg;
+                    hit = 2;
+                }
+                float _862;
+                if (showChrome)
+                {
+                    float3 param_24 = ro;
+                    float3 param_25 = dir;
+                    float3 param_26 = chrome;
+                    float param_27 = rc;
+                    _862 = sphereHit(param_24, param_25, param_26, param_27);
+                }
+                else
+                {
+                    _862 = -1.0f;
+                }
+                float tc = _862;
+                bool _877 = tc > 0.0f;
+                bool _886;
+                if (_877)
+                {
+                    _886 = (hit == 0) || (tc < t);
+                }
+                else
+                {
+                    _886 = _877;
+                }
+                if (_886)
+                {
+                    t = tc;
+                    hit = 3;
+                }
+                float2 chartUv = (-1.0f).xx;
+                float _894;
+                if (showChart)
+                {
+                    float3 param_28 = ro;
+                    float3 param_29 = dir;
+                    float param_30 = groundY;
+                    float param_31 = ballRadius;
+                    float2 param_32;
+                    float _906 = chartHit(param_28, param_29, param_30, param_31, param_32);
+                    chartUv = param_32;
+                    _894 = _906;
+                }
+                else
+                {
+                    _894 = -1.0f;
+                }
+                float tq = _894;
+                bool _911 = tq > 0.0f;
+                bool _920;
+                if (_911)
+                {
+                    _920 = (hit == 0) || (tq < t);
+                }
+                else
+                {
+                    _920 = _911;
+                }
+                if (_920)
+                {
+                    t = tq;
+                    hit = 4;
+                }
+                float _928;
+                if (dir.y < 0.0f)
+                {
+                    _928 = (groundY - ro.y) / dir.y;
+                }
+                else
+                {
+                    _928 = -1.0f;
+                }
+                float tp = _928;
+                bool _941 = tp > 0.0f;
+                bool _950;
+                if (_941)
+                {
+                    _950 = (hit == 0) || (tp < t);
+                }
+                else
+                {
+                    _950 = _941;
+                }
+                if (_950)
+                {
+                    t = tp;
+                    hit = 5;
+                }
+                if (hit == 0)
+                {
+                    float3 param_33 = dir;
+                    return background(param_33);
+                }
+                float3 P_1 = ro + (dir * t);
+                float3 N_1 = float3(0.0f, 1.0f, 0.0f);
+                float3 diffuse_1 = 0.0f.xxx;
+                float3 specular_1 = 0.0f.xxx;
+                float rim_1 = 0.0f;
+                float3 albedo_1 = 0.0f.xxx;
+                float shadow = 1.0f;
+                float ao = 1.0f;
+                if (hit == 1)
+                {
+                    N_1 = normalize(P_1 - ball);
+                }
+                else
+                {
+                    if (hit == 2)
+                    {
+                        N_1 = normalize(P_1 - grey);
+                    }
+                    else
+                    {
+                        if (hit == 3)
+                        {
+                            N_1 = normalize(P_1 - chrome);
+                        }
+                        else
+                        {
+                            if (hit == 4)
+                            {
+                                N_1 = chartNormal();
+                            }
+                        }
+                    }
+                }
+                float3 Po = P_1 + (N_1 * 0.001000000047497451305389404296875f);
+                if (hit != 1)
+                {
+                    float3 param_34 = Po;
+                    float3 param_35 = L;
+                    float3 param_36 = ball;
+                    float param_37 = ballRadius;
+                    float param_38 = shadowSoftness;
+                    shadow *= sphereSoftShadow(param_34, param_35, param_36, param_37, param_38);
+                    float3 param_39 = Po;
+                    float3 param_40 = N_1;
+                    float3 param_41 = ball;
+                    float param_42 = ballRadius;
+                    ao *= (1.0f - sphereOcclusion(param_39, param_40, param_41, param_42));
+                }
+                if ((hit != 2) && showGrey)
+                {
+                    float3 param_43 = Po;
+                    float3 param_44 = L;
+                    float3 param_45 = grey;
+                    float param_46 = rg;
+                    float param_47 = shadowSoftness;
+                    shadow *= sphereSoftShadow(param_43, param_44, param_45, param_46, param_47);
+                    float3 param_48 = Po;
+                    float3 param_49 = N_1;
+                    float3 param_50 = grey;
+                    float param_51 = rg;
+                    ao *= (1.0f - sphereOcclusion(param_48, param_49, param_50, param_51));
+                }
+                if ((hit != 3) && showChrome)
+                {
+                    float3 param_52 = Po;
+                    float3 param_53 = L;
+                    float3 param_54 = chrome;
+                    float param_55 = rc;
+                    float param_56 = shadowSoftness;
+                    shadow *= sphereSoftShadow(param_52, param_53, param_54, param_55, param_56);
+                    float3 param_57 = Po;
+                    float3 param_58 = N_1;
+                    float3 param_59 = chrome;
+                    float param_60 = rc;
+                    ao *= (1.0f - sphereOcclusion(param_57, param_58, param_59, param_60));
+                }
+                float3 ambient = (ambientColor * ambientIntensity) * ao;
+                float3 lit_1;
+                if (hit == 1)
+                {
+                    float3 param_61 = P_1;
+                    float3 param_62 = N_1;
+                    float3 param_63 = dir;
+                    float3 param_64 = L;
+                    float param_65 = shadow;
+                    float3 param_66;
+                    float3 param_67;
+                    float param_68;
+                    float3 param_69;
+                    float3 _1133 = shadeBall(param_61, param_62, param_63, param_64, param_65, param_66, param_67, param_68, param_69);
+                    diffuse_1 = param_66;
+                    specular_1 = param_67;
+                    rim_1 = param_68;
+                    albedo_1 = param_69;
+                    lit_1 = _1133 + (albedo_1 * ambient);
+                }
+                else
+                {
+                    if (hit == 3)
+                    {
+                        float3 R = reflect(dir, N_1);
+                        albedo_1 = 0.550000011920928955078125f.xxx;
+                        float3 _1156;
+                        if (R.y < 0.0f)
+                        {
+                            _1156 = groundColor * (ambientColor * ambientIntensity);
+                        }
+                        else
+                        {
+                            float3 param_70 = R;
+                            _1156 = background(param_70);
+                        }
+                        float3 Rg = _1156;
+                        specular_1 = albedo_1 * (Rg + (((light * shadow) * pow(max(dot(R, L), 0.0f), 2000.0f)) * 20.0f));
+                        lit_1 = specular_1;
+                    }
+                    else
+                    {
+                        if (hit == 2)
+                        {
+                            albedo_1 = 0.180000007152557373046875f.xxx;
+                        }
+                        else
+                        {
+                            if (hit == 4)
+                            {
+                                float2 param_71 = chartUv;
+                                albedo_1 = chartAlbedo(param_71);
+                            }
+                            else
+                            {
+                                albedo_1 = groundColor;
+                            }
+                        }
+                        diffuse_1 = ((albedo_1 * max(dot(N_1, L), 0.0f)) * light) * shadow;
+                        lit_1 = diffuse_1 + (albedo_1 * ambient);
+                        if (hit == 5)
+                        {
+                            float fade = smoothstep(6.0f, 14.0f, length(P_1.xz));
+                            float3 param_72 = dir;
+                            lit_1 = lerp(lit_1, background(param_72), fade.xxx);
+                        }
+                    }
+                }
+                float3 param_73 = lit_1;
+                float3 param_74 = N_1;
+                float3 param_75 = diffuse_1;
+                float3 param_76 = specular_1;
+                float param_77 = rim_1;
+                float3 param_78 = albedo_1;
+                return debugView(param_73, param_74, param_75, param_76, param_77, param_78);
+            }
+
             void frag_main()
             {
                 float2 ndc = (v_uv * 2.0f) - 1.0f.xx;
                 float4 viewDir = mul(float4(ndc, 1.0f, 1.0f), u_projectionInverse);
                 float3 dir = normalize(mul(float4(viewDir.xyz / viewDir.w.xxx, 0.0f), u_viewInverse).xyz);
-                float3 ro = u_cameraPosition;
-                float b = dot(ro, dir);
-                float c = dot(ro, ro) - (ballRadius * ballRadius);
-                float disc = (b * b) - c;
-                if (disc < 0.0f)
-                {
-                    float3 param = dir;
-                    fragColor = float4(background(param), 1.0f);
-                    return;
-                }
-                float t = (-b) - sqrt(disc);
-                float3 P = ro + (dir * t);
-                float3 N = normalize(P);
-                float3 V = -dir;
-                float3 L = normalize(keyDirection);
-                if (spin)
-                {
-                    float a = u_time;
-                    L = normalize(float3((cos(a) * L.x) - (sin(a) * L.z), L.y, (sin(a) * L.x) + (cos(a) * L.z)));
-                }
-                float2 uv = float2((atan2(N.z, N.x) / 6.283185482025146484375f) + 0.5f, acos(clamp(N.y, -1.0f, 1.0f)) / 3.1415927410125732421875f);
-                float3 albedo = lerp(baseColor, baseColor * albedoMap.Sample(sampler_albedoMap, uv * mapScale).xyz, mapAmount.xxx);
-                float3 light = keyColor * keyIntensity;
-                float3 param_1 = N;
-                float3 param_2 = L;
-                float param_3 = wrap;
-                float3 diffuse = (albedo * wrapDiffuse(param_1, param_2, param_3)) * light;
-                float3 param_4 = N;
-                float3 param_5 = L;
-                float3 param_6 = V;
-                float param_7 = specExponent;
-                float3 specular = ((specColor * specStrength) * blinnPhong(param_4, param_5, param_6, param_7)) * light;
-                float3 param_8 = N;
-                float3 param_9 = V;
-                float param_10 = rimBias;
-                float param_11 = rimScale;
-                float param_12 = rimPower;
-                float rim = rimFalloff(param_8, param_9, param_10, param_11, param_12);
-                float3 param_13 = reflect(dir, N);
-                float3 lit = lerp(diffuse + specular, (rimColor * background(param_13)) * 2.0f, rim.xxx);
-                float3 color = lit;
-                if (viewMode == 1)
-                {
-                    color = (N * 0.5f) + 0.5f.xxx;
-                }
-                else
-                {
-                    if (viewMode == 2)
-                    {
-                        color = diffuse;
-                    }
-                    else
-                    {
-                        if (viewMode == 3)
-                        {
-                            color = specular;
-                        }
-                        else
-                        {
-                            if (viewMode == 4)
-                            {
-                                color = rim.xxx;
-                            }
-                        }
-                    }
-                }
+                float3 param = u_cameraPosition;
+                float3 param_1 = dir;
+                float3 color = shade(param, param_1);
                 fragColor = float4(color, 1.0f);
             }
 
@@ -254,12 +723,10 @@ Shader "fxlab/lookdev"
                 return o;
             }
 
+            static const float3 _412[24] = { float3(0.17144000530242919921875f, 0.0843800008296966552734375f, 0.057810001075267791748046875f), float3(0.5394799709320068359375f, 0.304989993572235107421875f, 0.22323000431060791015625f), float3(0.122139997780323028564453125f, 0.19461999833583831787109375f, 0.33715999126434326171875f), float3(0.0953100025653839111328125f, 0.14995999634265899658203125f, 0.056129999458789825439453125f), float3(0.234549999237060546875f, 0.21585999429225921630859375f, 0.439660012722015380859375f), float3(0.13562999665737152099609375f, 0.50888001918792724609375f, 0.4019800126552581787109375f), float3(0.672439992427825927734375f, 0.20863999426364898681640625f, 0.0251899994909763336181640625f), float3(0.08021999895572662353515625f, 0.104620002210140228271484375f, 0.381330013275146484375f), float3(0.53328001499176025390625f, 0.102240003645420074462890625f, 0.12477000057697296142578125f), float3(0.11192999780178070068359375f, 0.045189999043941497802734375f, 0.14995999634265899658203125f), float3(0.33715999126434326171875f, 0.50288999080657958984375f, 0.051270000636577606201171875f), float3(0.745400011539459228515625f, 0.3662500083446502685546875f, 0.02731999941170215606689453125f), float3(0.039549998939037322998046875f, 0.0466700010001659393310546875f, 0.304989993572235107421875f), float3(0.0612500011920928955078125f, 0.2961399853229522705078125f, 0.066629998385906219482421875f), float3(0.4286899864673614501953125f, 0.0368900001049041748046875f, 0.045189999043941497802734375f), float3(0.799099981784820556640625f, 0.5711200237274169921875f, 0.013700000010430812835693359375f), float3(0.49693000316619873046875f, 0.09306000173091888427734375f, 0.3005400002002716064453125f), float3(0.00243000010959804058074951171875f, 0.234549999237060546875f, 0.356400012969970703125f), float3(0.896269977092742919921875f, 0.896269977092742919921875f, 0.88792002201080322265625f), 0.577579975128173828125f.xxx, 0.3515299856662750244140625f.xxx, float3(0.19461999833583831787109375f, 0.19461999833583831787109375f, 0.19120000302791595458984375f), 0.09083999693393707275390625f.xxx, 0.034340001642704010009765625f.xxx };
+
             uniform float3 backgroundBottom = float3(0.07999999821186065673828125f, 0.07999999821186065673828125f, 0.0900000035762786865234375f);
             uniform float3 backgroundTop = float3(0.300000011920928955078125f, 0.3300000131130218505859375f, 0.37999999523162841796875f);
-            #define u_projectionInverse (transpose(unity_CameraInvProjection))
-            #define u_viewInverse (transpose(UNITY_MATRIX_I_V))
-            #define u_cameraPosition (_WorldSpaceCameraPos)
-            uniform float ballRadius = 1.0f;
             uniform float3 keyDirection = float3(-0.5f, 0.699999988079071044921875f, 0.60000002384185791015625f);
             uniform float spin = 0.0;
             #define u_time (_Time.y)
@@ -279,6 +746,18 @@ Shader "fxlab/lookdev"
             uniform float rimPower = 5.0f;
             uniform float3 rimColor = float3(0.550000011920928955078125f, 0.699999988079071044921875f, 1.0f);
             uniform int viewMode = 0;
+            uniform float ballRadius = 1.0f;
+            uniform float stage = 1.0;
+            uniform float showGrey = 1.0;
+            uniform float showChrome = 1.0;
+            uniform float showChart = 1.0;
+            uniform float shadowSoftness = 0.07999999821186065673828125f;
+            uniform float3 ambientColor = float3(0.300000011920928955078125f, 0.3300000131130218505859375f, 0.37999999523162841796875f);
+            uniform float ambientIntensity = 1.0f;
+            uniform float3 groundColor = 0.180000007152557373046875f.xxx;
+            #define u_projectionInverse (transpose(unity_CameraInvProjection))
+            #define u_viewInverse (transpose(UNITY_MATRIX_I_V))
+            #define u_cameraPosition (_WorldSpaceCameraPos)
 
             static float2 v_uv;
             static float4 fragColor;
@@ -292,6 +771,30 @@ Shader "fxlab/lookdev"
             {
                 float4 fragColor : SV_Target0;
             };
+
+            float3 keyDir()
+            {
+                float3 L = normalize(keyDirection);
+                if (spin)
+                {
+                    float a = u_time;
+                    L = normalize(float3((cos(a) * L.x) - (sin(a) * L.z), L.y, (sin(a) * L.x) + (cos(a) * L.z)));
+                }
+                return L;
+            }
+
+            float sphereHit(float3 ro, float3 rd, float3 c, float r)
+            {
+                float3 oc = ro - c;
+                float b = dot(oc, rd);
+                float h = (b * b) - (dot(oc, oc) - (r * r));
+                if (h < 0.0f)
+                {
+                    return -1.0f;
+                }
+                float t = (-b) - sqrt(h);
+                return (t > 0.0f) ? t : (-1.0f);
+            }
 
             float3 background(float3 dir)
             {
@@ -313,77 +816,503 @@ Shader "fxlab/lookdev"
                 return clamp(bias + (scale * pow(1.0f - max(dot(N, V), 0.0f), power)), 0.0f, 1.0f);
             }
 
+            float3 shadeBall(float3 P, float3 N, float3 dir, float3 L, float shadow, inout float3 diffuse, inout float3 specular, inout float rim, inout float3 albedo)
+            {
+                float3 V = -dir;
+                float2 uv = float2((atan2(N.z, N.x) / 6.283185482025146484375f) + 0.5f, acos(clamp(N.y, -1.0f, 1.0f)) / 3.1415927410125732421875f);
+                albedo = lerp(baseColor, baseColor * albedoMap.Sample(sampler_albedoMap, uv * mapScale).xyz, mapAmount.xxx);
+                float3 light = keyColor * keyIntensity;
+                float3 param = N;
+                float3 param_1 = L;
+                float param_2 = wrap;
+                diffuse = ((albedo * wrapDiffuse(param, param_1, param_2)) * light) * shadow;
+                float3 param_3 = N;
+                float3 param_4 = L;
+                float3 param_5 = V;
+                float param_6 = specExponent;
+                specular = (((specColor * specStrength) * blinnPhong(param_3, param_4, param_5, param_6)) * light) * shadow;
+                float3 param_7 = N;
+                float3 param_8 = V;
+                float param_9 = rimBias;
+                float param_10 = rimScale;
+                float param_11 = rimPower;
+                rim = rimFalloff(param_7, param_8, param_9, param_10, param_11);
+                float3 param_12 = reflect(dir, N);
+                return lerp(diffuse + specular, (rimColor * background(param_12)) * 2.0f, rim.xxx);
+            }
+
+            float3 debugView(float3 lit, float3 N, float3 diffuse, float3 specular, float rim, float3 albedo)
+            {
+                if (viewMode == 1)
+                {
+                    return (N * 0.5f) + 0.5f.xxx;
+                }
+                if (viewMode == 2)
+                {
+                    return diffuse;
+                }
+                if (viewMode == 3)
+                {
+                    return specular;
+                }
+                if (viewMode == 4)
+                {
+                    return rim.xxx;
+                }
+                if (viewMode == 5)
+                {
+                    return albedo;
+                }
+                return lit;
+            }
+
+            float chartHit(float3 ro, float3 rd, float ground, float s, out float2 uv)
+            {
+                uv = (-1.0f).xx;
+                float3 o = (float3(-2.7799999713897705078125f, 0.0f, 0.189999997615814208984375f) * s) + float3(0.0f, ground, 0.0f);
+                float dn = dot(rd, float3(0.4226180016994476318359375f, 0.0f, 0.906307995319366455078125f));
+                if (abs(dn) < 9.9999999747524270787835121154785e-07f)
+                {
+                    return -1.0f;
+                }
+                float t = dot(o - ro, float3(0.4226180016994476318359375f, 0.0f, 0.906307995319366455078125f)) / dn;
+                if (t <= 0.0f)
+                {
+                    return -1.0f;
+                }
+                float3 p = (ro + (rd * t)) - o;
+                float2 q = float2(dot(p, float3(0.906307995319366455078125f, 0.0f, -0.4226180016994476318359375f)) / (1.39999997615814208984375f * s), p.y / (0.930000007152557373046875f * s));
+                bool _241 = q.x < 0.0f;
+                bool _248;
+                if (!_241)
+                {
+                    _248 = q.x > 1.0f;
+                }
+                else
+                {
+                    _248 = _241;
+                }
+                bool _255;
+                if (!_248)
+                {
+                    _255 = q.y < 0.0f;
+                }
+                else
+                {
+                    _255 = _248;
+                }
+                bool _262;
+                if (!_255)
+                {
+                    _262 = q.y > 1.0f;
+                }
+                else
+                {
+                    _262 = _255;
+                }
+                if (_262)
+                {
+                    return -1.0f;
+                }
+                uv = q;
+                return t;
+            }
+
+            float3 chartNormal()
+            {
+                return float3(0.4226180016994476318359375f, 0.0f, 0.906307995319366455078125f);
+            }
+
+            float sphereSoftShadow(float3 p, float3 L, float3 c, float r, float k)
+            {
+                float3 oc = c - p;
+                float t = dot(oc, L);
+                if (t <= 0.0f)
+                {
+                    return 1.0f;
+                }
+                float d = sqrt(max(dot(oc, oc) - (t * t), 0.0f));
+                return smoothstep(r - (k * t), r + (k * t), d);
+            }
+
+            float sphereOcclusion(float3 p, float3 n, float3 c, float r)
+            {
+                float3 d = c - p;
+                float l2 = dot(d, d);
+                return clamp(((max(dot(n, d) * rsqrt(l2), 0.0f) * r) * r) / l2, 0.0f, 1.0f);
+            }
+
+            float3 chartAlbedo(float2 uv)
+            {
+                float2 cells = uv * float2(6.0f, 4.0f);
+                float2 f = frac(cells);
+                bool _284 = f.x < 0.07999999821186065673828125f;
+                bool _292;
+                if (!_284)
+                {
+                    _292 = f.x > 0.920000016689300537109375f;
+                }
+                else
+                {
+                    _292 = _284;
+                }
+                bool _299;
+                if (!_292)
+                {
+                    _299 = f.y < 0.07999999821186065673828125f;
+                }
+                else
+                {
+                    _299 = _292;
+                }
+                bool _306;
+                if (!_299)
+                {
+                    _306 = f.y > 0.920000016689300537109375f;
+                }
+                else
+                {
+                    _306 = _299;
+                }
+                if (_306)
+                {
+                    return 0.0199999995529651641845703125f.xxx;
+                }
+                int col = int(min(floor(cells.x), 5.0f));
+                int row = 3 - int(min(floor(cells.y), 3.0f));
+                return _412[(row * 6) + col];
+            }
+
+            float3 shade(float3 ro, float3 dir)
+            {
+                float3 L = keyDir();
+                float3 light = keyColor * keyIntensity;
+                float3 ball = 0.0f.xxx;
+                float3 grey = float3(1.519999980926513671875f, -0.64999997615814208984375f, 0.180000007152557373046875f) * ballRadius;
+                float3 chrome = float3(1.730000019073486328125f, -0.64999997615814208984375f, -1.13999998569488525390625f) * ballRadius;
+                float rg = ballRadius * 0.3499999940395355224609375f;
+                float rc = ballRadius * 0.3499999940395355224609375f;
+                float groundY = -ballRadius;
+                float3 param = ro;
+                float3 param_1 = dir;
+                float3 param_2 = ball;
+                float param_3 = ballRadius;
+                float t = sphereHit(param, param_1, param_2, param_3);
+                int hit = int(t > 0.0f);
+                if (!stage)
+                {
+                    if (hit == 0)
+                    {
+                        float3 param_4 = dir;
+                        return background(param_4);
+                    }
+                    float3 P = ro + (dir * t);
+                    float3 N = normalize(P);
+                    float3 param_5 = P;
+                    float3 param_6 = N;
+                    float3 param_7 = dir;
+                    float3 param_8 = L;
+                    float param_9 = 1.0f;
+                    float3 param_10;
+                    float3 param_11;
+                    float param_12;
+                    float3 param_13;
+                    float3 _809 = shadeBall(param_5, param_6, param_7, param_8, param_9, param_10, param_11, param_12, param_13);
+                    float3 diffuse = param_10;
+                    float3 specular = param_11;
+                    float rim = param_12;
+                    float3 albedo = param_13;
+                    float3 lit = _809;
+                    float3 param_14 = lit;
+                    float3 param_15 = N;
+                    float3 param_16 = diffuse;
+                    float3 param_17 = specular;
+                    float param_18 = rim;
+                    float3 param_19 = albedo;
+                    return debugView(param_14, param_15, param_16, param_17, param_18, param_19);
+                }
+                float _831;
+                if (showGrey)
+                {
+                    float3 param_20 = ro;
+                    float3 param_21 = dir;
+                    float3 param_22 = grey;
+                    float param_23 = rg;
+                    _831 = sphereHit(param_20, param_21, param_22, param_23);
+                }
+                else
+                {
+                    _831 = -1.0f;
+                }
+                float tg = _831;
+                bool _846 = tg > 0.0f;
+                bool _855;
+                if (_846)
+                {
+                    _855 = (hit == 0) || (tg < t);
+                }
+                else
+                {
+                    _855 = _846;
+                }
+                if (_855)
+                {
+                    t = tg;
+                    hit = 2;
+                }
+                float _862;
+                if (showChrome)
+                {
+                    float3 param_24 = ro;
+                    float3 param_25 = dir;
+                    float3 param_26 = chrome;
+                    float param_27 = rc;
+                    _862 = sphereHit(param_24, param_25, param_26, param_27);
+                }
+                else
+                {
+                    _862 = -1.0f;
+                }
+                float tc = _862;
+                bool _877 = tc > 0.0f;
+                bool _886;
+                if (_877)
+                {
+                    _886 = (hit == 0) || (tc < t);
+                }
+                else
+                {
+                    _886 = _877;
+                }
+                if (_886)
+                {
+                    t = tc;
+                    hit = 3;
+                }
+                float2 chartUv = (-1.0f).xx;
+                float _894;
+                if (showChart)
+                {
+                    float3 param_28 = ro;
+                    float3 param_29 = dir;
+                    float param_30 = groundY;
+                    float param_31 = ballRadius;
+                    float2 param_32;
+                    float _906 = chartHit(param_28, param_29, param_30, param_31, param_32);
+                    chartUv = param_32;
+                    _894 = _906;
+                }
+                else
+                {
+                    _894 = -1.0f;
+                }
+                float tq = _894;
+                bool _911 = tq > 0.0f;
+                bool _920;
+                if (_911)
+                {
+                    _920 = (hit == 0) || (tq < t);
+                }
+                else
+                {
+                    _920 = _911;
+                }
+                if (_920)
+                {
+                    t = tq;
+                    hit = 4;
+                }
+                float _928;
+                if (dir.y < 0.0f)
+                {
+                    _928 = (groundY - ro.y) / dir.y;
+                }
+                else
+                {
+                    _928 = -1.0f;
+                }
+                float tp = _928;
+                bool _941 = tp > 0.0f;
+                bool _950;
+                if (_941)
+                {
+                    _950 = (hit == 0) || (tp < t);
+                }
+                else
+                {
+                    _950 = _941;
+                }
+                if (_950)
+                {
+                    t = tp;
+                    hit = 5;
+                }
+                if (hit == 0)
+                {
+                    float3 param_33 = dir;
+                    return background(param_33);
+                }
+                float3 P_1 = ro + (dir * t);
+                float3 N_1 = float3(0.0f, 1.0f, 0.0f);
+                float3 diffuse_1 = 0.0f.xxx;
+                float3 specular_1 = 0.0f.xxx;
+                float rim_1 = 0.0f;
+                float3 albedo_1 = 0.0f.xxx;
+                float shadow = 1.0f;
+                float ao = 1.0f;
+                if (hit == 1)
+                {
+                    N_1 = normalize(P_1 - ball);
+                }
+                else
+                {
+                    if (hit == 2)
+                    {
+                        N_1 = normalize(P_1 - grey);
+                    }
+                    else
+                    {
+                        if (hit == 3)
+                        {
+                            N_1 = normalize(P_1 - chrome);
+                        }
+                        else
+                        {
+                            if (hit == 4)
+                            {
+                                N_1 = chartNormal();
+                            }
+                        }
+                    }
+                }
+                float3 Po = P_1 + (N_1 * 0.001000000047497451305389404296875f);
+                if (hit != 1)
+                {
+                    float3 param_34 = Po;
+                    float3 param_35 = L;
+                    float3 param_36 = ball;
+                    float param_37 = ballRadius;
+                    float param_38 = shadowSoftness;
+                    shadow *= sphereSoftShadow(param_34, param_35, param_36, param_37, param_38);
+                    float3 param_39 = Po;
+                    float3 param_40 = N_1;
+                    float3 param_41 = ball;
+                    float param_42 = ballRadius;
+                    ao *= (1.0f - sphereOcclusion(param_39, param_40, param_41, param_42));
+                }
+                if ((hit != 2) && showGrey)
+                {
+                    float3 param_43 = Po;
+                    float3 param_44 = L;
+                    float3 param_45 = grey;
+                    float param_46 = rg;
+                    float param_47 = shadowSoftness;
+                    shadow *= sphereSoftShadow(param_43, param_44, param_45, param_46, param_47);
+                    float3 param_48 = Po;
+                    float3 param_49 = N_1;
+                    float3 param_50 = grey;
+                    float param_51 = rg;
+                    ao *= (1.0f - sphereOcclusion(param_48, param_49, param_50, param_51));
+                }
+                if ((hit != 3) && showChrome)
+                {
+                    float3 param_52 = Po;
+                    float3 param_53 = L;
+                    float3 param_54 = chrome;
+                    float param_55 = rc;
+                    float param_56 = shadowSoftness;
+                    shadow *= sphereSoftShadow(param_52, param_53, param_54, param_55, param_56);
+                    float3 param_57 = Po;
+                    float3 param_58 = N_1;
+                    float3 param_59 = chrome;
+                    float param_60 = rc;
+                    ao *= (1.0f - sphereOcclusion(param_57, param_58, param_59, param_60));
+                }
+                float3 ambient = (ambientColor * ambientIntensity) * ao;
+                float3 lit_1;
+                if (hit == 1)
+                {
+                    float3 param_61 = P_1;
+                    float3 param_62 = N_1;
+                    float3 param_63 = dir;
+                    float3 param_64 = L;
+                    float param_65 = shadow;
+                    float3 param_66;
+                    float3 param_67;
+                    float param_68;
+                    float3 param_69;
+                    float3 _1133 = shadeBall(param_61, param_62, param_63, param_64, param_65, param_66, param_67, param_68, param_69);
+                    diffuse_1 = param_66;
+                    specular_1 = param_67;
+                    rim_1 = param_68;
+                    albedo_1 = param_69;
+                    lit_1 = _1133 + (albedo_1 * ambient);
+                }
+                else
+                {
+                    if (hit == 3)
+                    {
+                        float3 R = reflect(dir, N_1);
+                        albedo_1 = 0.550000011920928955078125f.xxx;
+                        float3 _1156;
+                        if (R.y < 0.0f)
+                        {
+                            _1156 = groundColor * (ambientColor * ambientIntensity);
+                        }
+                        else
+                        {
+                            float3 param_70 = R;
+                            _1156 = background(param_70);
+                        }
+                        float3 Rg = _1156;
+                        specular_1 = albedo_1 * (Rg + (((light * shadow) * pow(max(dot(R, L), 0.0f), 2000.0f)) * 20.0f));
+                        lit_1 = specular_1;
+                    }
+                    else
+                    {
+                        if (hit == 2)
+                        {
+                            albedo_1 = 0.180000007152557373046875f.xxx;
+                        }
+                        else
+                        {
+                            if (hit == 4)
+                            {
+                                float2 param_71 = chartUv;
+                                albedo_1 = chartAlbedo(param_71);
+                            }
+                            else
+                            {
+                                albedo_1 = groundColor;
+                            }
+                        }
+                        diffuse_1 = ((albedo_1 * max(dot(N_1, L), 0.0f)) * light) * shadow;
+                        lit_1 = diffuse_1 + (albedo_1 * ambient);
+                        if (hit == 5)
+                        {
+                            float fade = smoothstep(6.0f, 14.0f, length(P_1.xz));
+                            float3 param_72 = dir;
+                            lit_1 = lerp(lit_1, background(param_72), fade.xxx);
+                        }
+                    }
+                }
+                float3 param_73 = lit_1;
+                float3 param_74 = N_1;
+                float3 param_75 = diffuse_1;
+                float3 param_76 = specular_1;
+                float param_77 = rim_1;
+                float3 param_78 = albedo_1;
+                return debugView(param_73, param_74, param_75, param_76, param_77, param_78);
+            }
+
             void frag_main()
             {
                 float2 ndc = (v_uv * 2.0f) - 1.0f.xx;
                 float4 viewDir = mul(float4(ndc, 1.0f, 1.0f), u_projectionInverse);
                 float3 dir = normalize(mul(float4(viewDir.xyz / viewDir.w.xxx, 0.0f), u_viewInverse).xyz);
-                float3 ro = u_cameraPosition;
-                float b = dot(ro, dir);
-                float c = dot(ro, ro) - (ballRadius * ballRadius);
-                float disc = (b * b) - c;
-                if (disc < 0.0f)
-                {
-                    float3 param = dir;
-                    fragColor = float4(background(param), 1.0f);
-                    return;
-                }
-                float t = (-b) - sqrt(disc);
-                float3 P = ro + (dir * t);
-                float3 N = normalize(P);
-                float3 V = -dir;
-                float3 L = normalize(keyDirection);
-                if (spin)
-                {
-                    float a = u_time;
-                    L = normalize(float3((cos(a) * L.x) - (sin(a) * L.z), L.y, (sin(a) * L.x) + (cos(a) * L.z)));
-                }
-                float2 uv = float2((atan2(N.z, N.x) / 6.283185482025146484375f) + 0.5f, acos(clamp(N.y, -1.0f, 1.0f)) / 3.1415927410125732421875f);
-                float3 albedo = lerp(baseColor, baseColor * albedoMap.Sample(sampler_albedoMap, uv * mapScale).xyz, mapAmount.xxx);
-                float3 light = keyColor * keyIntensity;
-                float3 param_1 = N;
-                float3 param_2 = L;
-                float param_3 = wrap;
-                float3 diffuse = (albedo * wrapDiffuse(param_1, param_2, param_3)) * light;
-                float3 param_4 = N;
-                float3 param_5 = L;
-                float3 param_6 = V;
-                float param_7 = specExponent;
-                float3 specular = ((specColor * specStrength) * blinnPhong(param_4, param_5, param_6, param_7)) * light;
-                float3 param_8 = N;
-                float3 param_9 = V;
-                float param_10 = rimBias;
-                float param_11 = rimScale;
-                float param_12 = rimPower;
-                float rim = rimFalloff(param_8, param_9, param_10, param_11, param_12);
-                float3 param_13 = reflect(dir, N);
-                float3 lit = lerp(diffuse + specular, (rimColor * background(param_13)) * 2.0f, rim.xxx);
-                float3 color = lit;
-                if (viewMode == 1)
-                {
-                    color = (N * 0.5f) + 0.5f.xxx;
-                }
-                else
-                {
-                    if (viewMode == 2)
-                    {
-                        color = diffuse;
-                    }
-                    else
-                    {
-                        if (viewMode == 3)
-                        {
-                            color = specular;
-                        }
-                        else
-                        {
-                            if (viewMode == 4)
-                            {
-                                color = rim.xxx;
-                            }
-                        }
-                    }
-                }
+                float3 param = u_cameraPosition;
+                float3 param_1 = dir;
+                float3 color = shade(param, param_1);
                 fragColor = float4(color, 1.0f);
             }
 
