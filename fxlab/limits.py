@@ -68,5 +68,8 @@ ARRAY_VALUES = Limit("values", 4 * 16384 * 16384, "FXLAB_MAX_ARRAY_VALUES")
 IMAGE_PIXELS = Limit("pixels", 16384 * 16384, "FXLAB_MAX_IMAGE_PIXELS")
 """One image file; 16384 per side is fxlab's limit on any target (graph.spec.MAX_SIDE)."""
 
+HDRI_FILE_BYTES = Limit("bytes", 512_000_000, "FXLAB_MAX_HDRI_FILE_BYTES")
+"""An environment image (.hdr, .exr) read into a cube map: checked before it is decoded."""
+
 TEXT_INPUT_BYTES = Limit("bytes", 1_000_000, "FXLAB_MAX_INPUT_BYTES")
 """Other text files fxlab reads whole (a shader given to `fxlab lift`, engine files to import)."""

@@ -11,6 +11,7 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 from pathlib import Path
 
+from fxlab.app.env_override import EnvOverride, EnvOverrideError, parse_override, with_environments
 from fxlab.app.mesh_override import MeshOverrideError, with_meshes
 from fxlab.effects import Effect, load_effect
 from fxlab.params.spec import ParamSpec, Value
@@ -56,7 +57,7 @@ def open_effect(ref: str | Path, preset: str | Path | None = None, project: Proj
     if preset is not None and str(preset):
         opened.preset, opened.preset_path, opened.issues = read_preset(effect, preset, strict=strict)
         opened.values = dict(opened.preset.values)
-        opened.effect = preset_meshes(effect, opened.preset)
+        opened.effect = preset_environments(preset_meshes(effect, opened.preset), opened.preset)
     return opened
 
 
@@ -68,6 +69,25 @@ def preset_meshes(effect: Effect, preset: Preset | None) -> Effect:
         return with_meshes(effect, preset.meshes)
     except MeshOverrideError as exc:
         raise PresetError([PresetIssue(str(preset.path or preset.name), None, "meshes", str(exc))]) from None
+
+
+def preset_env_overrides(preset: Preset) -> dict[str, EnvOverride]:
+    """The preset's `environments:` as overrides; PresetError names a bad entry."""
+    try:
+        return {name: parse_override(f"environments.{name}", raw) for name, raw in preset.environments.items()}
+    except EnvOverrideError as exc:
+        raise PresetError([PresetIssue(str(preset.path or preset.name), None, "environments", str(exc))]) from None
+
+
+def preset_environments(effect: Effect, preset: Preset | None) -> Effect:
+    """The effect with the preset's HDRIs in its environment cubes (`environments:`); PresetError names a bad one."""
+    if preset is None or not preset.environments:
+        return effect
+    overrides = preset_env_overrides(preset)
+    try:
+        return with_environments(effect, overrides)
+    except EnvOverrideError as exc:
+        raise PresetError([PresetIssue(str(preset.path or preset.name), None, "environments", str(exc))]) from None
 
 
 def find_preset(effect: Effect, ref: str | Path) -> Path:

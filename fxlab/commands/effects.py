@@ -176,6 +176,20 @@ def cmd_render(args: argparse.Namespace) -> int:
         return 2
     opened = open_effect(args.effect, args.preset)
     effect, values = opened.effect, opened.values
+    if getattr(args, "env", None):
+        from fxlab.app.env_override import EnvOverrideError, parse_override, with_environments
+
+        try:
+            overrides = {}
+            for item in args.env:
+                name, sep, file = item.partition("=")
+                if not sep or not name or not file:
+                    raise EnvOverrideError(f"--env {item!r}: expected RESOURCE=FILE, e.g. --env env=sky.hdr")
+                overrides[name] = parse_override(f"--env {name}", file)
+            effect = with_environments(effect, overrides)
+        except EnvOverrideError as exc:
+            print(f"fxlab render: {exc}", file=sys.stderr)
+            return 2
     for w in opened.warnings:
         print(f"warning: {w}", file=sys.stderr)
     inputs = FrameInputs(time=args.time, frame=args.frame, camera=preset_camera(effect, opened.preset))
@@ -284,3 +298,5 @@ def register(sub: Any) -> None:
     p.add_argument("--normalize", action="store_true", help="map float data min..max to the PNG range")
     p.add_argument("--ss", type=int, choices=(1, 2, 4), default=1, metavar="N",
                    help="supersample: render at N times the size and average N x N blocks (1, 2 or 4)")
+    p.add_argument("--env", action="append", default=[], metavar="RESOURCE=FILE",
+                   help="draw the environment cube RESOURCE from an equirect .hdr or .exr file (repeatable)")

@@ -1,7 +1,7 @@
 """The few raw GL calls moderngl 5.13 lacks, through ctypes.
 
-moderngl refuses a cube (or 3D) texture as a framebuffer attachment, and has no 32-bit
-float depth textures. Both need only a handful of entry points, taken from the glvnd
+moderngl refuses a cube (or 3D) texture as a framebuffer attachment, has no 32-bit
+float depth textures and cannot write a cube's mip level. Both need only a handful of entry points, taken from the glvnd
 dispatch library so they reach whichever context is current (EGL or the window's GLX).
 """
 
@@ -10,6 +10,8 @@ from __future__ import annotations
 import ctypes
 import ctypes.util
 from functools import cache
+
+import numpy as np
 
 GL_TEXTURE_2D = 0x0DE1
 GL_TEXTURE_3D = 0x806F
@@ -53,6 +55,8 @@ class _GL:
         self.bind_texture.argtypes = [u, u]
         self.tex_image_2d = lib.glTexImage2D
         self.tex_image_2d.argtypes = [u, i, i, i, i, i, u, u, vp]
+        self.tex_sub_image_2d = lib.glTexSubImage2D
+        self.tex_sub_image_2d.argtypes = [u, i, i, i, i, i, u, u, vp]
         self.tex_parameter_i = lib.glTexParameteri
         self.tex_parameter_i.argtypes = [u, u, i]
         f = ctypes.c_float
@@ -151,6 +155,19 @@ GL_TEXTURE_WRAP_S = 0x2802
 GL_TEXTURE_WRAP_T = 0x2803
 GL_TEXTURE_WRAP_R = 0x8072
 GL_MIRRORED_REPEAT = 0x8370
+
+
+GL_RGBA = 0x1908
+
+
+def write_cube_level(glo: int, face: int, level: int, rgba: np.ndarray) -> None:
+    """Replace one face of one mip level of an allocated cube with float32 rgba [n][n][4] (moderngl has no level)."""
+    data = np.ascontiguousarray(rgba, dtype=np.float32)
+    g = gl()
+    g.bind_texture(GL_TEXTURE_CUBE_MAP, glo)
+    g.tex_sub_image_2d(GL_TEXTURE_CUBE_MAP_POSITIVE_X + face, level, 0, 0, data.shape[1], data.shape[0],
+                       GL_RGBA, GL_FLOAT, data.ctypes.data)
+    g.bind_texture(GL_TEXTURE_CUBE_MAP, 0)
 
 
 def set_mirrored_wrap(target: int, glo: int) -> None:

@@ -117,6 +117,15 @@ class GpuTexture:
             self.handle.write(arr.tobytes())
         self.build_mipmaps()
 
+    def write_cube_levels(self, levels: list[np.ndarray]) -> None:
+        """Upload a cube with its own mip chain (level m is [6][n >> m][n >> m][4] floats), not a built one."""
+        if self.kind != "cube" or not self.mipmaps or self.fmt.components != 4:
+            raise ValueError(f"texture '{self.label}': own mip levels need an rgba cube with mipmaps")
+        self.write(levels[0])  # allocates every level (build_mipmaps); the prefiltered ones replace them
+        for level, data in enumerate(levels[1:], start=1):
+            for face in range(6):
+                rawgl.write_cube_level(self.glo, face, level, np.asarray(data[face]))
+
     def release(self) -> None:
         self.handle.release()
 

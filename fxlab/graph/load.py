@@ -156,6 +156,10 @@ def _resource(r: Reader, name: str, m: LinedDict) -> s.ResourceSpec:
     args = r.mapping(m["args"], m.line_of("args"), f"{w}: 'args'") if "args" in m else None
     if args is not None and gen is None:
         r.err(m.line_of("args"), f"{w}: 'args' is only for a 'generator'")
+    if gen == "equirect" and args is not None:  # the HDRI an effect names is one of its files (fxlab.sandbox)
+        for key in s.GENERATOR_FILE_ARGS["equirect"]:
+            if isinstance(args.get(key), str):
+                r.file(args[key], args.line_of(key), f"{w}: '{key}'")
     persistent = r.bool_(m, "persistent", w, False)
     if file is not None and gen is not None:
         r.err(m.line, f"{w}: give 'file' or 'generator', not both")

@@ -42,7 +42,7 @@ MESH_GENERATORS = ("sphere", "torus", "capsule", "box", "plane", "character", "h
                    "room", "toolbox", "shelf", "table", "head", "hair_ribbons")  # fxlab.scene.primitives.GENERATORS
 # Texture generator arguments that name a file of the effect folder (fxlab.scene.hair_generators):
 # watched by live reload and copied by exports like a resource's `file`.
-GENERATOR_FILE_ARGS: dict[str, tuple[str, ...]] = {"hair_strands": ("style",)}
+GENERATOR_FILE_ARGS: dict[str, tuple[str, ...]] = {"hair_strands": ("style",), "equirect": ("file",)}
 MAX_SIDE = 16384  # pixels per side of any target
 MAX_FACTOR = 8.0  # a size number up to this is a factor of the output size
 MAX_BYTES = 2 << 30  # 2 GiB of targets in total

@@ -30,7 +30,8 @@ from ..params.values import (
 )
 
 SCHEMA_VERSION = 1
-TOP_LEVEL_KEYS = ("effect", "version", "description", "uses", "values", "snapshot", "camera", "meshes")
+TOP_LEVEL_KEYS = ("effect", "version", "description", "uses", "values", "snapshot", "camera", "meshes",
+                  "environments")
 # What of the orbit camera a preset may pin (`camera:`); the effect's camera gives the rest.
 CAMERA_NUMBERS = ("yaw", "pitch", "distance", "fov")
 CAMERA_VECTORS = {"target": 3, "extent": 4}
@@ -95,6 +96,9 @@ class Preset:
     # Mesh slots of the effect replaced by the designer's own files (`meshes: {head: scans/me.obj}`):
     # slot -> path, relative to the effect folder or absolute (fxlab.app.mesh_override applies them).
     meshes: Mapping[str, str] = field(default_factory=dict, hash=False)
+    # Environment cubes drawn from the designer's own HDRI (`environments: {env: {file: x.hdr, rotation: 90}}`):
+    # resource -> file path or {file, rotation, intensity, size} (fxlab.app.env_override checks and applies them).
+    environments: Mapping[str, object] = field(default_factory=dict, hash=False)
 
     def __post_init__(self) -> None:
         # A read-only copy: a caller's dict changing later must not change the preset.
@@ -104,6 +108,7 @@ class Preset:
         object.__setattr__(self, "included", _frozen(self.included))
         object.__setattr__(self, "camera", MappingProxyType(dict(self.camera)))
         object.__setattr__(self, "meshes", MappingProxyType(dict(self.meshes)))
+        object.__setattr__(self, "environments", MappingProxyType(dict(self.environments)))
 
     def with_values(self, changes: Mapping[str, Value]) -> Preset:
         """A copy with `changes` set on top of the current values."""
@@ -290,6 +295,28 @@ def _camera(doc: yamlio.LinedDict, out: _Collector) -> dict[str, object]:
     return camera
 
 
+def _environments(doc: yamlio.LinedDict, out: _Collector) -> dict[str, object]:
+    """`environments: {RESOURCE: FILE | {file, rotation, intensity, size}}`: HDRIs for environment cubes."""
+    raw = doc.get("environments")
+    if raw is None:
+        return {}
+    if not isinstance(raw, yamlio.LinedDict):
+        out.error(_line(doc, "environments"), "environments", "'environments' must be a mapping of cube resource "
+                                                              "to file, such as {env: {file: hdri/sky.hdr}}")
+        return {}
+    envs: dict[str, object] = {}
+    for key, value in raw.items():
+        if isinstance(value, str) and value.strip():
+            envs[str(key)] = value
+        elif isinstance(value, yamlio.LinedDict):
+            envs[str(key)] = _plain_data(value)
+        else:
+            out.error(_line(raw, key), f"environments.{key}", f"environments.{key} must be a file path or "
+                                                              f"{{file: ..., rotation: ..., intensity: ...}}, "
+                                                              f"not {_plain_data(value)!r}")
+    return envs
+
+
 def _meshes(doc: yamlio.LinedDict, out: _Collector) -> dict[str, str]:
     """`meshes: {SLOT: FILE}`: the designer's own mesh files in the effect's mesh slots."""
     raw = doc.get("meshes")
@@ -381,9 +408,11 @@ def _parse(
     snapshot = _snapshot(doc, out)
     camera = _camera(doc, out)
     meshes = _meshes(doc, out)
+    environments = _environments(doc, out)
     out.raise_if_errors()
     p = Path(path)
-    preset = Preset(effect, p.stem, values, version, description, p, snapshot, uses, included, camera, meshes)
+    preset = Preset(effect, p.stem, values, version, description, p, snapshot, uses, included, camera, meshes,
+                    environments)
     return preset, out.issues
 
 
@@ -447,6 +476,9 @@ def dump_preset(preset: Preset, params: Sequence[ParamSpec]) -> str:
     if preset.meshes:
         parts.append(yaml.dump({"meshes": dict(preset.meshes)}, Dumper=yamlio.Dumper, default_flow_style=False,
                                sort_keys=False, allow_unicode=True, width=1 << 30))
+    if preset.environments:
+        parts.append(yaml.dump({"environments": _plain_data(dict(preset.environments))}, Dumper=yamlio.Dumper,
+                               default_flow_style=None, sort_keys=False, allow_unicode=True, width=1 << 30))
     if preset.uses:
         parts.append(yaml.dump({"uses": dict(preset.uses)}, Dumper=yamlio.Dumper, default_flow_style=False,
                                sort_keys=False, allow_unicode=True, width=1 << 30))

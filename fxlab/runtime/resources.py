@@ -22,6 +22,7 @@ from fxlab.gl.textures import GpuTexture, create_texture
 from fxlab.graph.plan import Plan
 from fxlab.graph.spec import MAX_SIDE, MeshSpec, ResourceSpec
 from fxlab.runtime.generated import generated_mesh, generated_texture
+from fxlab.scene.hdri import equirect_generator
 from fxlab.scene.loaders import load_mesh
 from fxlab.scene.mesh import MeshData
 from fxlab.scene.primitives import generate
@@ -30,6 +31,7 @@ from fxlab.scene.transforms import model_matrix
 
 MAX_TARGET_SIDE = MAX_SIDE
 _FAILURES: tuple[type[Exception], ...] = (ValueError, *GL_EXCEPTIONS)
+_FILE_FAILURES: tuple[type[Exception], ...] = (OSError, *_FAILURES)
 
 
 class ResourceError(Exception):
@@ -76,6 +78,8 @@ def load_input(ctx: Any, res: ResourceSpec, root: Path) -> GpuTexture:
     """An input resource from its files or generator, uploaded once (mipmaps built if asked)."""
     fmt = get_format(res.format)
     where = f"resource '{res.name}' (effect.yaml:{res.line})"
+    if res.generator == "equirect":
+        return _load_environment(ctx, res, root, where)
     try:
         data = _input_data(res, root, fmt.components)
     except (OSError, ValueError) as exc:
@@ -97,6 +101,23 @@ def load_input(ctx: Any, res: ResourceSpec, root: Path) -> GpuTexture:
         tex = allocate(ctx, res, size)
         tex.write(data)
     except _FAILURES as exc:
+        raise ResourceError(f"{where}: {exc}") from None
+    return tex
+
+
+def _load_environment(ctx: Any, res: ResourceSpec, root: Path, where: str) -> GpuTexture:
+    """A cube from an HDRI file (fxlab.scene.hdri), its prefiltered chain uploaded as the mip levels."""
+    if not res.is_cube or res.kind != "cube" or get_format(res.format).components != 4:
+        raise ResourceError(f"{where}: generator 'equirect' makes an rgba cube; this resource is "
+                            f"{res.kind} {res.format}")
+    try:
+        chain = equirect_generator(res.args, root)
+        tex = allocate(ctx, res, (chain[0].shape[2], chain[0].shape[1]))
+        if res.mipmaps:
+            tex.write_cube_levels(chain)
+        else:
+            tex.write(chain[0])
+    except _FILE_FAILURES as exc:
         raise ResourceError(f"{where}: {exc}") from None
     return tex
 

@@ -123,9 +123,12 @@ def prefilter(cube: F64, levels: int | None = None) -> list[F64]:
         sv = src.reshape(-1, src.shape[-1])
         od = cube_texel_directions(size).reshape(-1, 3)
         out = np.empty((od.shape[0], sv.shape[1]))
+        cut = math.exp(math.log(1e-9) / e) if e > 0 else 0.0  # below it the lobe is under 1e-9 of its peak
         for start in range(0, od.shape[0], 256):
             cos = od[start:start + 256] @ sd.T
-            w = np.where(cos > 0.0, np.power(np.maximum(cos, 0.0), e), 0.0) * sw  # e = 0 (r = 1): a hemisphere
+            w = np.zeros_like(cos)
+            near = cos > cut  # narrow lobes touch few texels: the power is only taken where it counts
+            w[near] = np.power(cos[near], e) * np.broadcast_to(sw, cos.shape)[near]  # e = 0 (r = 1): a hemisphere
             w /= w.sum(axis=1, keepdims=True)
             out[start:start + 256] = w @ sv
         chain.append(out.reshape(6, size, size, -1))

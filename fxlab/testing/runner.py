@@ -55,7 +55,7 @@ def _known_errors() -> tuple[type[BaseException], ...]:
 
 def render_case(case: Case, ctx: Any = None, cache: dict[Path, Any] | None = None) -> Rendered:
     """Render one case; every failure (bad effect, preset, shader, driver crash text) becomes `error`."""
-    from fxlab.app.opening import open_effect, preset_camera, preset_meshes, read_preset
+    from fxlab.app.opening import open_effect, preset_camera, preset_environments, preset_meshes, read_preset
     from fxlab.gl.context import renderer_info
     from fxlab.runtime.frame import FrameInputs
     from fxlab.runtime.render import render_effect, shared_context
@@ -80,7 +80,7 @@ def render_case(case: Case, ctx: Any = None, cache: dict[Path, Any] | None = Non
         if case.preset_path:
             preset, _, issues = read_preset(effect, str(case.preset_path))
             values, warnings, camera = dict(preset.values), [str(i) for i in issues], preset_camera(effect, preset)
-            effect = preset_meshes(effect, preset)
+            effect = preset_environments(preset_meshes(effect, preset), preset)
         values.update(case.values)
         if case.camera:
             base = camera or OrbitCamera.from_spec(effect.spec.camera)
