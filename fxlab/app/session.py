@@ -17,9 +17,18 @@ from pathlib import Path
 from typing import Any
 
 from fxlab import imageio
+from fxlab.app.env_override import EnvOverride, EnvOverrideError, environment_cubes, with_environments
+from fxlab.app.env_override import check_override as check_env_override
 from fxlab.app.logbook import LogBook, LogEntry, parse_messages
 from fxlab.app.mesh_override import MeshOverrideError, check_override, with_meshes
-from fxlab.app.opening import OpenedEffect, effect_presets, open_effect, preset_camera, read_preset
+from fxlab.app.opening import (
+    OpenedEffect,
+    effect_presets,
+    open_effect,
+    preset_camera,
+    preset_env_overrides,
+    read_preset,
+)
 from fxlab.app.params_model import ParamModel
 from fxlab.effects import Effect, EffectError, load_effect
 from fxlab.gl.present import bind_screen
@@ -99,6 +108,8 @@ class Session:
         # slot -> file of the designer's own meshes (picked, dropped or from the preset); open_effect applied them
         self.mesh_overrides: dict[str, str] = dict(opened.preset.meshes) if opened.preset else {}
         self._meshes_pending: str | None = None  # why the effect must be rebuilt with new mesh overrides
+        # cube resource -> the designer's HDRI in it (from the preset or set_environment); open_effect applied them
+        self.env_overrides: dict[str, EnvOverride] = preset_env_overrides(opened.preset) if opened.preset else {}
         values: dict[str, Any] = dict(opened.values)
         preset_path = opened.preset_path
         for w in opened.preset_warnings:
@@ -204,7 +215,8 @@ class Session:
         try:
             effect = self.effect if same_effect else load_effect(self.effect.ref, self.project)
             effect = with_meshes(effect, self.mesh_overrides)  # the designer's meshes survive a reload
-        except (EffectError, MeshOverrideError) as exc:
+            effect = with_environments(effect, self.env_overrides)  # and so do their HDRIs
+        except (EffectError, MeshOverrideError, EnvOverrideError) as exc:
             messages = exc.messages if isinstance(exc, EffectError) else [str(exc)]
             self._fail(messages, f"reload failed ({why}); still showing the last good image")
             self._record(reasons, first_event, t0, ok=False)
@@ -262,6 +274,33 @@ class Session:
         what = f"mesh {slot} = {path}" if path else f"mesh {slot} = the effect's own"
         if not self.reload_effect([what]):
             self.mesh_overrides = before
+            return False
+        return True
+
+    def environment_slots(self) -> list[str]:
+        """The effect's input cube resources, in effect.yaml order: what an HDRI file can replace."""
+        return environment_cubes(self.effect)
+
+    def set_environment(self, resource: str, override: EnvOverride | None) -> bool:
+        """Draw cube `resource` from an HDRI file (rotation, intensity), or its own content again (None).
+
+        The effect is rebuilt; on any failure (no such cube, format, size limit, unreadable file)
+        the log says why and the last good image stays.
+        """
+        overrides = dict(self.env_overrides)
+        if override is None:
+            overrides.pop(resource, None)
+        else:
+            try:
+                check_env_override(self.effect, resource, override)
+            except EnvOverrideError as exc:
+                self.log.add("error", str(exc))
+                return False
+            overrides[resource] = override
+        before, self.env_overrides = self.env_overrides, overrides
+        what = f"environment {resource} = {override.file}" if override else f"environment {resource} = its own"
+        if not self.reload_effect([what]):
+            self.env_overrides = before
             return False
         return True
 
@@ -331,6 +370,15 @@ class Session:
             # rebuilt by the next render(), not here: a preset click comes while the UI is drawn
             self.mesh_overrides = dict(preset.meshes)
             self._meshes_pending = f"preset {preset.name} meshes"
+        try:
+            envs = preset_env_overrides(preset)
+        except PresetError as exc:
+            for issue in exc.issues:
+                self.log.add(issue.severity, str(issue))
+            envs = {}
+        if envs != self.env_overrides:
+            self.env_overrides = envs
+            self._meshes_pending = f"preset {preset.name} environments"
         dropped = self.model.apply_preset(preset.name, path, preset.values)
         self._use_preset_camera(preset)
         self.log.add("info", f"loaded preset {preset.name}")
@@ -380,7 +428,8 @@ class Session:
         base = self._preset if self._preset is not None else Preset(self.effect.name, name)
         camera = self.camera.view_state() if self.save_camera else {}
         preset = dataclasses.replace(base, name=name, effect=self.effect.name, values=self.model.values_to_save(),
-                                     path=path, camera=camera, meshes=dict(self.mesh_overrides))
+                                     path=path, camera=camera, meshes=dict(self.mesh_overrides),
+                                     environments={k: v.as_data() for k, v in self.env_overrides.items()})
         try:
             if self.watcher is not None:
                 self.watcher.note_own_write(path, dump_preset(preset, self.model.params))

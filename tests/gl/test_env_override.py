@@ -144,3 +144,42 @@ def test_the_equirect_convention_used_here_matches_the_converter() -> None:
     d = np.array([[1.0, 0.0, 0.0]])
     u, v = direction_to_equirect(d)
     assert u[0] == pytest.approx(0.75) and v[0] == pytest.approx(0.5)
+
+
+def test_the_session_swaps_hdris_with_a_preset_keeps_them_on_reload_and_saves_them(gl_ctx: Any,
+                                                                                 tmp_path: Path) -> None:
+    from fxlab.app.session import Session
+
+    root = Path(shutil.copytree(DATA, tmp_path / "envprobe"))
+    _write_exr(root / "sky.exr", _sky_with_spot(np.array([1.0, 0.0, 0.0]), w=64, radius_deg=10.0))
+    _write_exr(root / "other.exr", _sky_with_spot(np.array([-1.0, 0.0, 0.0]), w=64, radius_deg=10.0))
+    np.save(root / "dirs.npy", _probe_dirs(0))
+    (root / "presets").mkdir()
+    (root / "presets" / "other.yaml").write_text("effect: envprobe\nversion: 1\nvalues: {}\n"
+                                                 "environments: {env: {file: other.exr, size: 32}}\n")
+    session = Session(gl_ctx, root, size=(192, 32), watch=False)
+    try:
+        def brightest_face() -> int:
+            session.render(force=True)
+            assert session.renderer is not None and not session.broken
+            img = session.renderer.read("output")[..., :3].sum(-1)
+            return int(np.unravel_index(int(img.argmax()), img.shape)[1]) // 32
+
+        assert brightest_face() == 0  # +X: the effect's own sky.exr
+        assert session.switch_preset("other")
+        assert brightest_face() == 1 and session.env_overrides == {"env": EnvOverride("other.exr", size=32)}
+        assert session.reload_effect(["effect.yaml changed"])  # a live reload keeps the preset's HDRI
+        assert brightest_face() == 1
+        assert session.set_environment("env", EnvOverride("other.exr", rotation=180.0, size=32))
+        assert brightest_face() == 0  # turned half round: back at +X
+        saved = session.save_preset("turned")
+        assert saved is not None and "rotation: 180" in Path(saved).read_text()
+        assert not session.set_environment("output", EnvOverride("other.exr"))  # no cube: refused and logged
+        assert "not an environment cube" in session.log.entries[-1].text
+        assert not session.set_environment("env", EnvOverride("gone.exr"))  # unreadable: the last good build stays
+        assert session.env_overrides["env"].rotation == 180.0 and session.broken  # shown over the last good image
+        assert any("gone.exr: no such file" in str(e) for e in session.errors)
+        assert session.set_environment("env", None)
+        assert brightest_face() == 0 and session.env_overrides == {}
+    finally:
+        session.close()
