@@ -24,6 +24,7 @@ from fxlab.app.opening import OpenedEffect
 from fxlab.app.session import Session
 from fxlab.gl.present import UiDrawer, read_screen, wrap_window_context
 from fxlab.ui.backend import ImguiPlatform, open_window
+from fxlab.ui.env_slots import EnvSlots
 from fxlab.ui.hooks import Hook
 from fxlab.ui.mesh_slots import MeshSlots
 from fxlab.ui.panels import LogPanel, PassesPanel, PresetsPanel, ViewerState
@@ -73,6 +74,7 @@ class Workbench:
         self.presets = PresetsPanel(self.session)
         self.passes = PassesPanel(self.session, self.viewer)
         self.meshes = MeshSlots(self.session)
+        self.environments = EnvSlots(self.session)
         glfw.set_drop_callback(self.window, self.meshes.on_drop)  # type: ignore[arg-type]  # pyGLFW's stub lists the C signature; it hands over a list of paths
         self.logs = LogPanel(self.session)
         self.viewport = Viewport(self.session, self.drawer, self.viewer)
@@ -110,6 +112,7 @@ class Workbench:
         dt, self._last = now - self._last, now
         plan = self.session.poll()
         self.meshes.apply()
+        self.environments.apply()
         if plan is not None and plan.textures:
             self.params.forget_thumbnails()
         self.session.advance(dt)
@@ -215,6 +218,7 @@ class Workbench:
     def _passes_and_meshes(self) -> None:
         self.passes.draw()
         self.meshes.draw()
+        self.environments.draw()
 
     def _panel(self, title: str, pos: tuple[float, float], size: tuple[float, float], body: Any,
                flags: int = 0) -> None:
