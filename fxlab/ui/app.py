@@ -27,6 +27,7 @@ from fxlab.gl.present import UiDrawer, read_screen, wrap_window_context
 from fxlab.ui.backend import ImguiPlatform, open_window
 from fxlab.ui.clipboard import paste_from_clipboard
 from fxlab.ui.effect_menu import EffectMenu
+from fxlab.ui.env_slots import EnvSlots
 from fxlab.ui.hooks import Hook
 from fxlab.ui.last_resort import LastResort
 from fxlab.ui.mesh_slots import MeshSlots
@@ -92,6 +93,7 @@ class Workbench:
         self.presets = PresetsPanel(self.session, self.thumbs)
         self.passes = PassesPanel(self.session, self.viewer)
         self.meshes = MeshSlots(self.session)
+        self.environments = EnvSlots(self.session)
         self.logs = LogPanel(self.session)
         self.viewport = Viewport(self.session, self.drawer, self.viewer)
 
@@ -151,6 +153,7 @@ class Workbench:
         dt, self._last = now - self._last, now
         plan = self.session.poll()
         self.meshes.apply()
+        self.environments.apply()
         if plan is not None and plan.textures:
             self.params.forget_thumbnails()
         self.session.advance(dt)
@@ -255,6 +258,7 @@ class Workbench:
     def _passes_and_meshes(self) -> None:
         self.passes.draw()
         self.meshes.draw()
+        self.environments.draw()
 
     def _parameters(self) -> None:
         self.nav.draw(self.session.effect.name, self.session.project)
