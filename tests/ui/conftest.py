@@ -7,7 +7,6 @@ they fail instead, mirroring how tests/conftest.py treats a missing GL context.
 
 from __future__ import annotations
 
-import contextlib
 import os
 import shutil
 import subprocess
@@ -17,7 +16,7 @@ from pathlib import Path
 
 import pytest
 
-from tests.ui.kit import FXLAB, SHOTS, HookClient, copy_effect
+from tests.ui.kit import SHOTS, HookClient, copy_effect, launched_workbench
 
 
 def _missing(tool: str) -> None:
@@ -82,25 +81,5 @@ def workbench(xvfb: str, tmp_path_factory: pytest.TempPathFactory) -> Iterator[t
     SHOTS.mkdir(parents=True, exist_ok=True)
     base = tmp_path_factory.mktemp("wb")
     effect = copy_effect(base / "uitest")
-    hook = base / "hook"
-    hook.mkdir()
-    env = dict(os.environ, DISPLAY=xvfb)
-    env.pop("WAYLAND_DISPLAY", None)
-    log = open(base / "stderr.txt", "wb")  # noqa: SIM115 - closed below
-    proc = subprocess.Popen([str(FXLAB), "open", str(effect), "--size", "320x180", "--paused", "--log",
-                             "--hook", str(hook)], env=env, stdout=log, stderr=subprocess.STDOUT, cwd=base)
-    client = HookClient(hook, proc)
-    try:
-        client.wait_for(lambda s: s["rendered_frames"] >= 1 and s["rects"], timeout=60)
+    with launched_workbench(effect, base, xvfb, "320x180", "rects", "workbench-stderr.txt") as client:
         yield client, effect
-    finally:
-        if proc.poll() is None:
-            with contextlib.suppress(AssertionError):
-                client.call("quit", timeout=5)
-            try:
-                proc.wait(timeout=10)
-            except subprocess.TimeoutExpired:
-                proc.kill()
-        log.close()
-        text = (base / "stderr.txt").read_text(errors="replace")
-        (SHOTS / "workbench-stderr.txt").write_text(text)

@@ -2,13 +2,14 @@
 
 from __future__ import annotations
 
+import contextlib
 import json
 import os
 import shutil
 import subprocess
 import sys
 import time
-from collections.abc import Callable
+from collections.abc import Callable, Iterator
 from pathlib import Path
 from typing import Any
 
@@ -81,3 +82,45 @@ class HookClient:
         path = SHOTS / f"{name}.png"
         assert self.call("screenshot", what="window", path=str(path))["ok"]
         return np.asarray(Image.open(path).convert("RGB"), dtype=np.int16)
+
+
+@contextlib.contextmanager
+def launched_workbench(effect: Path, base: Path, xvfb: str, size: str, ready: str,
+                       log_name: str) -> Iterator[HookClient]:
+    """`fxlab open EFFECT --paused --hook` under Xvfb through the console script, until the block ends.
+
+    Waits for the first rendered frame and a non-empty `ready` entry of the hook state (the rects
+    of the panel the tests click); on the way out asks the window to quit, kills it if it hangs,
+    and keeps its stderr as SHOTS/log_name for a failed run.
+    """
+    hook = base / "hook"
+    hook.mkdir()
+    env = dict(os.environ, DISPLAY=xvfb)
+    env.pop("WAYLAND_DISPLAY", None)
+    log = open(base / "stderr.txt", "wb")  # noqa: SIM115 - closed below
+    proc = subprocess.Popen([str(FXLAB), "open", str(effect), "--size", size, "--paused", "--log",
+                             "--hook", str(hook)], env=env, stdout=log, stderr=subprocess.STDOUT, cwd=base)
+    client = HookClient(hook, proc)
+    try:
+        client.wait_for(lambda s: s["rendered_frames"] >= 1 and s[ready], timeout=60)
+        yield client
+    finally:
+        if proc.poll() is None:
+            with contextlib.suppress(AssertionError):
+                client.call("quit", timeout=5)
+            try:
+                proc.wait(timeout=10)
+            except subprocess.TimeoutExpired:
+                proc.kill()
+        log.close()
+        SHOTS.mkdir(parents=True, exist_ok=True)
+        (SHOTS / log_name).write_text((base / "stderr.txt").read_text(errors="replace"))
+
+
+def click_rect(xdo: Callable[..., None], st: dict[str, Any], rect: list[float]) -> None:
+    """Click the middle of a hook-state rect (window coordinates) with xdotool."""
+    wx, wy = st["window_pos"]
+    x0, y0, x1, y1 = rect
+    xdo("mousemove", str(int(wx + (x0 + x1) / 2)), str(int(wy + (y0 + y1) / 2)))
+    time.sleep(0.1)
+    xdo("click", "1")

@@ -7,14 +7,9 @@ shows where the picked file went; the saved preset must render the same headless
 
 from __future__ import annotations
 
-import contextlib
-import os
 import shutil
-import subprocess
-import time
 from collections.abc import Callable, Iterator
 from pathlib import Path
-from typing import Any
 
 import numpy as np
 import pytest
@@ -22,7 +17,7 @@ from PIL import Image
 
 from tests.gl.test_env_override import _probe_dirs, _sky_with_spot, _write_exr
 from tests.helpers import run_fxlab
-from tests.ui.kit import FXLAB, REPO, SHOTS, HookClient
+from tests.ui.kit import REPO, SHOTS, HookClient, click_rect, launched_workbench
 
 W, H = 192, 32
 Bench = tuple[HookClient, Path]
@@ -37,35 +32,9 @@ def envbench(xvfb: str, tmp_path_factory: pytest.TempPathFactory) -> Iterator[Be
     _write_exr(effect / "other.exr", _sky_with_spot(np.array([-1.0, 0.0, 0.0]), w=64, radius_deg=10.0))
     np.save(effect / "dirs.npy", _probe_dirs(0))
     (effect / "presets").mkdir()
-    hook = base / "hook"
-    hook.mkdir()
-    env = dict(os.environ, DISPLAY=xvfb)
-    env.pop("WAYLAND_DISPLAY", None)
-    log = open(base / "stderr.txt", "wb")  # noqa: SIM115 - closed below
-    proc = subprocess.Popen([str(FXLAB), "open", str(effect), "--size", f"{W}x{H}", "--paused", "--log",
-                             "--hook", str(hook)], env=env, stdout=log, stderr=subprocess.STDOUT, cwd=base)
-    client = HookClient(hook, proc)
-    try:
-        client.wait_for(lambda s: s["rendered_frames"] >= 1 and s["env_rects"], timeout=60)
+    with launched_workbench(effect, base, xvfb, f"{W}x{H}", "env_rects", "environments-stderr.txt") as client:
         yield client, effect
-    finally:
-        if proc.poll() is None:
-            with contextlib.suppress(AssertionError):
-                client.call("quit", timeout=5)
-            try:
-                proc.wait(timeout=10)
-            except subprocess.TimeoutExpired:
-                proc.kill()
-        log.close()
-        (SHOTS / "environments-stderr.txt").write_text((base / "stderr.txt").read_text(errors="replace"))
 
-
-def _click(xdo: Callable[..., None], st: dict[str, Any], rect: list[float]) -> None:
-    wx, wy = st["window_pos"]
-    x0, y0, x1, y1 = rect
-    xdo("mousemove", str(int(wx + (x0 + x1) / 2)), str(int(wy + (y0 + y1) / 2)))
-    time.sleep(0.1)
-    xdo("click", "1")
 
 
 def _brightest_face(image: np.ndarray) -> int:
@@ -78,10 +47,10 @@ def test_a_picked_hdri_fills_the_cube_and_is_saved_with_the_preset(
     client, effect = envbench
     assert _brightest_face(client.viewport("environments-01-own")) == 0  # the effect's own sky.exr: +X
     st = client.state()
-    _click(xdo, st, st["env_rects"]["env"])  # the cube's button opens the HDRI picker
+    click_rect(xdo, st, st["env_rects"]["env"])  # the cube's button opens the HDRI picker
     st = client.wait_for(lambda s: "other.exr" in s["env_picker"])
     client.window("environments-02-picker")
-    _click(xdo, st, st["env_picker"]["other.exr"])
+    click_rect(xdo, st, st["env_picker"]["other.exr"])
     client.wait_for(lambda s: s["environments"] == {"env": {"file": "other.exr"}} and not s["broken"], timeout=30)
     picked = client.viewport("environments-03-other")
     assert _brightest_face(picked) == 1  # other.exr's spot: -X

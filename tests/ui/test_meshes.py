@@ -7,14 +7,9 @@ saved afterwards must render the same image headless (`fxlab render --preset`).
 
 from __future__ import annotations
 
-import contextlib
-import os
 import shutil
-import subprocess
-import time
 from collections.abc import Callable, Iterator
 from pathlib import Path
-from typing import Any
 
 import numpy as np
 import pytest
@@ -22,7 +17,7 @@ from PIL import Image
 
 from tests.helpers import run_fxlab
 from tests.mesh_files import silhouette, write_tetra_obj, write_tetra_ply
-from tests.ui.kit import FXLAB, REPO, SHOTS, HookClient
+from tests.ui.kit import REPO, SHOTS, HookClient, click_rect, launched_workbench
 
 N = 128
 Bench = tuple[HookClient, Path]
@@ -34,35 +29,9 @@ def meshbench(xvfb: str, tmp_path_factory: pytest.TempPathFactory) -> Iterator[B
     base = tmp_path_factory.mktemp("meshes")
     effect = Path(shutil.copytree(REPO / "tests" / "gl" / "data" / "meshslot", base / "meshslot"))
     (effect / "presets").mkdir()
-    hook = base / "hook"
-    hook.mkdir()
-    env = dict(os.environ, DISPLAY=xvfb)
-    env.pop("WAYLAND_DISPLAY", None)
-    log = open(base / "stderr.txt", "wb")  # noqa: SIM115 - closed below
-    proc = subprocess.Popen([str(FXLAB), "open", str(effect), "--size", f"{N}x{N}", "--paused", "--log",
-                             "--hook", str(hook)], env=env, stdout=log, stderr=subprocess.STDOUT, cwd=base)
-    client = HookClient(hook, proc)
-    try:
-        client.wait_for(lambda s: s["rendered_frames"] >= 1 and s["mesh_rects"], timeout=60)
+    with launched_workbench(effect, base, xvfb, f"{N}x{N}", "mesh_rects", "meshes-stderr.txt") as client:
         yield client, effect
-    finally:
-        if proc.poll() is None:
-            with contextlib.suppress(AssertionError):
-                client.call("quit", timeout=5)
-            try:
-                proc.wait(timeout=10)
-            except subprocess.TimeoutExpired:
-                proc.kill()
-        log.close()
-        (SHOTS / "meshes-stderr.txt").write_text((base / "stderr.txt").read_text(errors="replace"))
 
-
-def _click(xdo: Callable[..., None], st: dict[str, Any], rect: list[float]) -> None:
-    wx, wy = st["window_pos"]
-    x0, y0, x1, y1 = rect
-    xdo("mousemove", str(int(wx + (x0 + x1) / 2)), str(int(wy + (y0 + y1) / 2)))
-    time.sleep(0.1)
-    xdo("click", "1")
 
 
 def _covered(image: np.ndarray) -> np.ndarray:
@@ -77,10 +46,10 @@ def test_a_picked_obj_and_a_dropped_ply_are_drawn_and_saved_with_the_preset(
     before = _covered(client.viewport("meshes-01-own"))
     assert (before != want).sum() > 0.15 * N * N  # the effect's own sphere
     st = client.state()
-    _click(xdo, st, st["mesh_rects"]["model"])  # the slot's button opens the mesh picker
+    click_rect(xdo, st, st["mesh_rects"]["model"])  # the slot's button opens the mesh picker
     st = client.wait_for(lambda s: "tetra.obj" in s["mesh_picker"])
     client.window("meshes-02-picker")
-    _click(xdo, st, st["mesh_picker"]["tetra.obj"])
+    click_rect(xdo, st, st["mesh_picker"]["tetra.obj"])
     client.wait_for(lambda s: s["meshes"] == {"model": "tetra.obj"} and not s["broken"], timeout=30)
     picked = _covered(client.viewport("meshes-03-obj"))
     assert (picked != want).sum() <= N // 4  # the tetrahedron's silhouette, to a few edge pixels
