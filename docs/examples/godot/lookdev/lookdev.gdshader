@@ -45,7 +45,7 @@ uniform float shadowSoftness : hint_range(0.01, 0.5) = 0.08;  // Penumbra of the
 group_uniforms;
 
 #define u_time TIME
-const vec3 _412[24] = vec3[](vec3(0.17144000530242919921875, 0.0843800008296966552734375, 0.057810001075267791748046875), vec3(0.5394799709320068359375, 0.304989993572235107421875, 0.22323000431060791015625), vec3(0.122139997780323028564453125, 0.19461999833583831787109375, 0.33715999126434326171875), vec3(0.0953100025653839111328125, 0.14995999634265899658203125, 0.056129999458789825439453125), vec3(0.234549999237060546875, 0.21585999429225921630859375, 0.439660012722015380859375), vec3(0.13562999665737152099609375, 0.50888001918792724609375, 0.4019800126552581787109375), vec3(0.672439992427825927734375, 0.20863999426364898681640625, 0.0251899994909763336181640625), vec3(0.08021999895572662353515625, 0.104620002210140228271484375, 0.381330013275146484375), vec3(0.53328001499176025390625, 0.102240003645420074462890625, 0.12477000057697296142578125), vec3(0.11192999780178070068359375, 0.045189999043941497802734375, 0.14995999634265899658203125), vec3(0.33715999126434326171875, 0.50288999080657958984375, 0.051270000636577606201171875), vec3(0.745400011539459228515625, 0.3662500083446502685546875, 0.02731999941170215606689453125), vec3(0.039549998939037322998046875, 0.0466700010001659393310546875, 0.304989993572235107421875), vec3(0.0612500011920928955078125, 0.2961399853229522705078125, 0.066629998385906219482421875), vec3(0.4286899864673614501953125, 0.0368900001049041748046875, 0.045189999043941497802734375), vec3(0.799099981784820556640625, 0.5711200237274169921875, 0.013700000010430812835693359375), vec3(0.49693000316619873046875, 0.09306000173091888427734375, 0.3005400002002716064453125), vec3(0.00243000010959804058074951171875, 0.234549999237060546875, 0.356400012969970703125), vec3(0.896269977092742919921875, 0.896269977092742919921875, 0.88792002201080322265625), vec3(0.577579975128173828125), vec3(0.3515299856662750244140625), vec3(0.19461999833583831787109375, 0.19461999833583831787109375, 0.19120000302791595458984375), vec3(0.09083999693393707275390625), vec3(0.034340001642704010009765625));
+const vec3 _458[24] = vec3[](vec3(0.17144000530242919921875, 0.0843800008296966552734375, 0.057810001075267791748046875), vec3(0.5394799709320068359375, 0.304989993572235107421875, 0.22323000431060791015625), vec3(0.122139997780323028564453125, 0.19461999833583831787109375, 0.33715999126434326171875), vec3(0.0953100025653839111328125, 0.14995999634265899658203125, 0.056129999458789825439453125), vec3(0.234549999237060546875, 0.21585999429225921630859375, 0.439660012722015380859375), vec3(0.13562999665737152099609375, 0.50888001918792724609375, 0.4019800126552581787109375), vec3(0.672439992427825927734375, 0.20863999426364898681640625, 0.0251899994909763336181640625), vec3(0.08021999895572662353515625, 0.104620002210140228271484375, 0.381330013275146484375), vec3(0.53328001499176025390625, 0.102240003645420074462890625, 0.12477000057697296142578125), vec3(0.11192999780178070068359375, 0.045189999043941497802734375, 0.14995999634265899658203125), vec3(0.33715999126434326171875, 0.50288999080657958984375, 0.051270000636577606201171875), vec3(0.745400011539459228515625, 0.3662500083446502685546875, 0.02731999941170215606689453125), vec3(0.039549998939037322998046875, 0.0466700010001659393310546875, 0.304989993572235107421875), vec3(0.0612500011920928955078125, 0.2961399853229522705078125, 0.066629998385906219482421875), vec3(0.4286899864673614501953125, 0.0368900001049041748046875, 0.045189999043941497802734375), vec3(0.799099981784820556640625, 0.5711200237274169921875, 0.013700000010430812835693359375), vec3(0.49693000316619873046875, 0.09306000173091888427734375, 0.3005400002002716064453125), vec3(0.00243000010959804058074951171875, 0.234549999237060546875, 0.356400012969970703125), vec3(0.896269977092742919921875, 0.896269977092742919921875, 0.88792002201080322265625), vec3(0.577579975128173828125), vec3(0.3515299856662750244140625), vec3(0.19461999833583831787109375, 0.19461999833583831787109375, 0.19120000302791595458984375), vec3(0.09083999693393707275390625), vec3(0.034340001642704010009765625));
 
 uniform mat4 u_projectionInverse;
 uniform mat4 u_viewInverse;
@@ -117,18 +117,22 @@ vec3 shadeBall(vec3 P, vec3 N, vec3 dir, vec3 L, float shadow, inout vec3 diffus
     float param_2 = wrap;
     diffuse = ((albedo * wrapDiffuse(param, param_1, param_2)) * light) * shadow;
     vec3 param_3 = N;
-    vec3 param_4 = L;
-    vec3 param_5 = V;
-    float param_6 = specExponent;
-    specular = (((specColor * specStrength) * blinnPhong(param_3, param_4, param_5, param_6)) * light) * shadow;
-    vec3 param_7 = N;
+    float param_4 = specExponent;
+    float param_5 = specularAA;
+    vec2 lobe = antialiasedLobe(param_3, param_4, param_5);
+    vec3 param_6 = N;
+    vec3 param_7 = L;
     vec3 param_8 = V;
-    float param_9 = rimBias;
-    float param_10 = rimScale;
-    float param_11 = rimPower;
-    rim = rimFalloff(param_7, param_8, param_9, param_10, param_11);
-    vec3 param_12 = reflect(dir, N);
-    return mix(diffuse + specular, (rimColor * background(param_12)) * 2.0, vec3(rim));
+    float param_9 = lobe.x;
+    specular = ((((specColor * specStrength) * lobe.y) * blinnPhong(param_6, param_7, param_8, param_9)) * light) * shadow;
+    vec3 param_10 = N;
+    vec3 param_11 = V;
+    float param_12 = rimBias;
+    float param_13 = rimScale;
+    float param_14 = rimPower;
+    rim = rimFalloff(param_10, param_11, param_12, param_13, param_14);
+    vec3 param_15 = reflect(dir, N);
+    return mix(diffuse + specular, (rimColor * background(param_15)) * 2.0, vec3(rim));
 }
 
 vec3 debugView(vec3 lit, vec3 N, vec3 diffuse, vec3 specular, float rim, vec3 albedo)
@@ -172,35 +176,35 @@ float chartHit(vec3 ro, vec3 rd, float ground, float s, out vec2 uv)
     }
     vec3 p = (ro + (rd * t)) - o;
     vec2 q = vec2(dot(p, vec3(0.906307995319366455078125, 0.0, -0.4226180016994476318359375)) / (1.39999997615814208984375 * s), p.y / (0.930000007152557373046875 * s));
-    bool _241 = q.x < 0.0;
-    bool _248;
-    if (!_241)
+    bool _287 = q.x < 0.0;
+    bool _294;
+    if (!_287)
     {
-        _248 = q.x > 1.0;
+        _294 = q.x > 1.0;
     }
     else
     {
-        _248 = _241;
+        _294 = _287;
     }
-    bool _255;
-    if (!_248)
+    bool _301;
+    if (!_294)
     {
-        _255 = q.y < 0.0;
+        _301 = q.y < 0.0;
     }
     else
     {
-        _255 = _248;
+        _301 = _294;
     }
-    bool _262;
-    if (!_255)
+    bool _308;
+    if (!_301)
     {
-        _262 = q.y > 1.0;
+        _308 = q.y > 1.0;
     }
     else
     {
-        _262 = _255;
+        _308 = _301;
     }
-    if (_262)
+    if (_308)
     {
         return -1.0;
     }
@@ -236,41 +240,41 @@ vec3 chartAlbedo(vec2 uv)
 {
     vec2 cells = uv * vec2(6.0, 4.0);
     vec2 f = fract(cells);
-    bool _284 = f.x < 0.07999999821186065673828125;
-    bool _292;
-    if (!_284)
+    bool _330 = f.x < 0.07999999821186065673828125;
+    bool _338;
+    if (!_330)
     {
-        _292 = f.x > 0.920000016689300537109375;
+        _338 = f.x > 0.920000016689300537109375;
     }
     else
     {
-        _292 = _284;
+        _338 = _330;
     }
-    bool _299;
-    if (!_292)
+    bool _345;
+    if (!_338)
     {
-        _299 = f.y < 0.07999999821186065673828125;
+        _345 = f.y < 0.07999999821186065673828125;
     }
     else
     {
-        _299 = _292;
+        _345 = _338;
     }
-    bool _306;
-    if (!_299)
+    bool _352;
+    if (!_345)
     {
-        _306 = f.y > 0.920000016689300537109375;
+        _352 = f.y > 0.920000016689300537109375;
     }
     else
     {
-        _306 = _299;
+        _352 = _345;
     }
-    if (_306)
+    if (_352)
     {
         return vec3(0.0199999995529651641845703125);
     }
     int col = int(min(floor(cells.x), 5.0));
     int row = 3 - int(min(floor(cells.y), 3.0));
-    return _412[(row * 6) + col];
+    return _458[(row * 6) + col];
 }
 
 vec3 shade(vec3 ro, vec3 dir)
@@ -307,12 +311,12 @@ vec3 shade(vec3 ro, vec3 dir)
         vec3 param_11;
         float param_12;
         vec3 param_13;
-        vec3 _809 = shadeBall(param_5, param_6, param_7, param_8, param_9, param_10, param_11, param_12, param_13);
+        vec3 _866 = shadeBall(param_5, param_6, param_7, param_8, param_9, param_10, param_11, param_12, param_13);
         vec3 diffuse = param_10;
         vec3 specular = param_11;
         float rim = param_12;
         vec3 albedo = param_13;
-        vec3 lit = _809;
+        vec3 lit = _866;
         vec3 param_14 = lit;
         vec3 param_15 = N;
         vec3 param_16 = diffuse;
@@ -321,66 +325,66 @@ vec3 shade(vec3 ro, vec3 dir)
         vec3 param_19 = albedo;
         return debugView(param_14, param_15, param_16, param_17, param_18, param_19);
     }
-    float _831;
+    float _888;
     if (showGrey)
     {
         vec3 param_20 = ro;
         vec3 param_21 = dir;
         vec3 param_22 = grey;
         float param_23 = rg;
-        _831 = sphereHit(param_20, param_21, param_22, param_23);
+        _888 = sphereHit(param_20, param_21, param_22, param_23);
     }
     else
     {
-        _831 = -1.0;
+        _888 = -1.0;
     }
-    float tg = _831;
-    bool _846 = tg > 0.0;
-    bool _855;
-    if (_846)
+    float tg = _888;
+    bool _903 = tg > 0.0;
+    bool _912;
+    if (_903)
     {
-        _855 = (hit == 0) || (tg < t);
+        _912 = (hit == 0) || (tg < t);
     }
     else
     {
-        _855 = _846;
+        _912 = _903;
     }
-    if (_855)
+    if (_912)
     {
         t = tg;
         hit = 2;
     }
-    float _862;
+    float _919;
     if (showChrome)
     {
         vec3 param_24 = ro;
         vec3 param_25 = dir;
         vec3 param_26 = chrome;
         float param_27 = rc;
-        _862 = sphereHit(param_24, param_25, param_26, param_27);
+        _919 = sphereHit(param_24, param_25, param_26, param_27);
     }
     else
     {
-        _862 = -1.0;
+        _919 = -1.0;
     }
-    float tc = _862;
-    bool _877 = tc > 0.0;
-    bool _886;
-    if (_877)
+    float tc = _919;
+    bool _934 = tc > 0.0;
+    bool _943;
+    if (_934)
     {
-        _886 = (hit == 0) || (tc < t);
+        _943 = (hit == 0) || (tc < t);
     }
     else
     {
-        _886 = _877;
+        _943 = _934;
     }
-    if (_886)
+    if (_943)
     {
         t = tc;
         hit = 3;
     }
     vec2 chartUv = vec2(-1.0);
-    float _894;
+    float _951;
     if (showChart)
     {
         vec3 param_28 = ro;
@@ -388,51 +392,51 @@ vec3 shade(vec3 ro, vec3 dir)
         float param_30 = groundY;
         float param_31 = ballRadius;
         vec2 param_32;
-        float _906 = chartHit(param_28, param_29, param_30, param_31, param_32);
+        float _963 = chartHit(param_28, param_29, param_30, param_31, param_32);
         chartUv = param_32;
-        _894 = _906;
+        _951 = _963;
     }
     else
     {
-        _894 = -1.0;
+        _951 = -1.0;
     }
-    float tq = _894;
-    bool _911 = tq > 0.0;
-    bool _920;
-    if (_911)
+    float tq = _951;
+    bool _968 = tq > 0.0;
+    bool _977;
+    if (_968)
     {
-        _920 = (hit == 0) || (tq < t);
+        _977 = (hit == 0) || (tq < t);
     }
     else
     {
-        _920 = _911;
+        _977 = _968;
     }
-    if (_920)
+    if (_977)
     {
         t = tq;
         hit = 4;
     }
-    float _928;
+    float _985;
     if (dir.y < 0.0)
     {
-        _928 = (groundY - ro.y) / dir.y;
+        _985 = (groundY - ro.y) / dir.y;
     }
     else
     {
-        _928 = -1.0;
+        _985 = -1.0;
     }
-    float tp = _928;
-    bool _941 = tp > 0.0;
-    bool _950;
-    if (_941)
+    float tp = _985;
+    bool _998 = tp > 0.0;
+    bool _1007;
+    if (_998)
     {
-        _950 = (hit == 0) || (tp < t);
+        _1007 = (hit == 0) || (tp < t);
     }
     else
     {
-        _950 = _941;
+        _1007 = _998;
     }
-    if (_950)
+    if (_1007)
     {
         t = tp;
         hit = 5;
@@ -531,12 +535,12 @@ vec3 shade(vec3 ro, vec3 dir)
         vec3 param_67;
         float param_68;
         vec3 param_69;
-        vec3 _1133 = shadeBall(param_61, param_62, param_63, param_64, param_65, param_66, param_67, param_68, param_69);
+        vec3 _1190 = shadeBall(param_61, param_62, param_63, param_64, param_65, param_66, param_67, param_68, param_69);
         diffuse_1 = param_66;
         specular_1 = param_67;
         rim_1 = param_68;
         albedo_1 = param_69;
-        lit_1 = _1133 + (albedo_1 * ambient);
+        lit_1 = _1190 + (albedo_1 * ambient);
     }
     else
     {
@@ -544,17 +548,17 @@ vec3 shade(vec3 ro, vec3 dir)
         {
             vec3 R = reflect(dir, N_1);
             albedo_1 = vec3(0.550000011920928955078125);
-            vec3 _1156;
+            vec3 _1213;
             if (R.y < 0.0)
             {
-                _1156 = groundColor * (ambientColor * ambientIntensity);
+                _1213 = groundColor * (ambientColor * ambientIntensity);
             }
             else
             {
                 vec3 param_70 = R;
-                _1156 = background(param_70);
+                _1213 = background(param_70);
             }
-            vec3 Rg = _1156;
+            vec3 Rg = _1213;
             specular_1 = albedo_1 * (Rg + (((light * shadow) * pow(max(dot(R, L), 0.0), 2000.0)) * 20.0));
             lit_1 = specular_1;
         }
@@ -601,82 +605,9 @@ void fragment()
     vec2 ndc = (v_uv * 2.0) - vec2(1.0);
     vec4 viewDir = u_projectionInverse * vec4(ndc, 1.0, 1.0);
     vec3 dir = normalize((u_viewInverse * vec4(viewDir.xyz / vec3(viewDir.w), 0.0)).xyz);
-<<<<<<< HEAD
-    vec3 ro = u_cameraPosition;
-    float b = dot(ro, dir);
-    float c = dot(ro, ro) - (ballRadius * ballRadius);
-    float disc = (b * b) - c;
-    if (disc < 0.0)
-    {
-        vec3 param = dir;
-        fragColor = vec4(background(param), 1.0);
-        { COLOR = fragColor; return; }
-    }
-    float t = (-b) - sqrt(disc);
-    vec3 P = ro + (dir * t);
-    vec3 N = normalize(P);
-    vec3 V = -dir;
-    vec3 L = normalize(keyDirection);
-    if (spin)
-    {
-        float a = u_time;
-        L = normalize(vec3((cos(a) * L.x) - (sin(a) * L.z), L.y, (sin(a) * L.x) + (cos(a) * L.z)));
-    }
-    vec2 uv = vec2((atan(N.z, N.x) / 6.283185482025146484375) + 0.5, acos(clamp(N.y, -1.0, 1.0)) / 3.1415927410125732421875);
-    vec3 albedo = mix(baseColor, baseColor * texture(albedoMap, uv * mapScale).xyz, vec3(mapAmount));
-    vec3 light = keyColor * keyIntensity;
-    vec3 param_1 = N;
-    vec3 param_2 = L;
-    float param_3 = wrap;
-    vec3 diffuse = (albedo * wrapDiffuse(param_1, param_2, param_3)) * light;
-    vec3 param_4 = N;
-    float param_5 = specExponent;
-    float param_6 = specularAA;
-    vec2 lobe = antialiasedLobe(param_4, param_5, param_6);
-    vec3 param_7 = N;
-    vec3 param_8 = L;
-    vec3 param_9 = V;
-    float param_10 = lobe.x;
-    vec3 specular = (((specColor * specStrength) * lobe.y) * blinnPhong(param_7, param_8, param_9, param_10)) * light;
-    vec3 param_11 = N;
-    vec3 param_12 = V;
-    float param_13 = rimBias;
-    float param_14 = rimScale;
-    float param_15 = rimPower;
-    float rim = rimFalloff(param_11, param_12, param_13, param_14, param_15);
-    vec3 param_16 = reflect(dir, N);
-    vec3 lit = mix(diffuse + specular, (rimColor * background(param_16)) * 2.0, vec3(rim));
-    vec3 color = lit;
-    if (viewMode == 1)
-    {
-        color = (N * 0.5) + vec3(0.5);
-    }
-    else
-    {
-        if (viewMode == 2)
-        {
-            color = diffuse;
-        }
-        else
-        {
-            if (viewMode == 3)
-            {
-                color = specular;
-            }
-            else
-            {
-                if (viewMode == 4)
-                {
-                    color = vec3(rim);
-                }
-            }
-        }
-    }
-=======
     vec3 param = u_cameraPosition;
     vec3 param_1 = dir;
     vec3 color = shade(param, param_1);
->>>>>>> stage
     fragColor = vec4(color, 1.0);
     COLOR = fragColor;
 }

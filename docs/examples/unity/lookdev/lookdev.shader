@@ -82,6 +82,14 @@ Shader "fxlab/lookdev"
                 float3 backgroundTop;
                 float3 backgroundBottom;
                 float ballRadius;
+                float stage;
+                float showGrey;
+                float showChrome;
+                float showChart;
+                float3 groundColor;
+                float3 ambientColor;
+                float ambientIntensity;
+                float shadowSoftness;
             CBUFFER_END
 
             struct fxlab_Attributes
@@ -106,49 +114,14 @@ Shader "fxlab/lookdev"
                 return o;
             }
 
-<<<<<<< HEAD
-            #define u_projectionInverse (transpose(unity_CameraInvProjection))
-            #define u_viewInverse (transpose(UNITY_MATRIX_I_V))
-            #define u_cameraPosition (_WorldSpaceCameraPos)
-=======
-            static const float3 _412[24] = { float3(0.17144000530242919921875f, 0.0843800008296966552734375f, 0.057810001075267791748046875f), float3(0.5394799709320068359375f, 0.304989993572235107421875f, 0.22323000431060791015625f), float3(0.122139997780323028564453125f, 0.19461999833583831787109375f, 0.33715999126434326171875f), float3(0.0953100025653839111328125f, 0.14995999634265899658203125f, 0.056129999458789825439453125f), float3(0.234549999237060546875f, 0.21585999429225921630859375f, 0.439660012722015380859375f), float3(0.13562999665737152099609375f, 0.50888001918792724609375f, 0.4019800126552581787109375f), float3(0.672439992427825927734375f, 0.20863999426364898681640625f, 0.0251899994909763336181640625f), float3(0.08021999895572662353515625f, 0.104620002210140228271484375f, 0.381330013275146484375f), float3(0.53328001499176025390625f, 0.102240003645420074462890625f, 0.12477000057697296142578125f), float3(0.11192999780178070068359375f, 0.045189999043941497802734375f, 0.14995999634265899658203125f), float3(0.33715999126434326171875f, 0.50288999080657958984375f, 0.051270000636577606201171875f), float3(0.745400011539459228515625f, 0.3662500083446502685546875f, 0.02731999941170215606689453125f), float3(0.039549998939037322998046875f, 0.0466700010001659393310546875f, 0.304989993572235107421875f), float3(0.0612500011920928955078125f, 0.2961399853229522705078125f, 0.066629998385906219482421875f), float3(0.4286899864673614501953125f, 0.0368900001049041748046875f, 0.045189999043941497802734375f), float3(0.799099981784820556640625f, 0.5711200237274169921875f, 0.013700000010430812835693359375f), float3(0.49693000316619873046875f, 0.09306000173091888427734375f, 0.3005400002002716064453125f), float3(0.00243000010959804058074951171875f, 0.234549999237060546875f, 0.356400012969970703125f), float3(0.896269977092742919921875f, 0.896269977092742919921875f, 0.88792002201080322265625f), 0.577579975128173828125f.xxx, 0.3515299856662750244140625f.xxx, float3(0.19461999833583831787109375f, 0.19461999833583831787109375f, 0.19120000302791595458984375f), 0.09083999693393707275390625f.xxx, 0.034340001642704010009765625f.xxx };
+            static const float3 _458[24] = { float3(0.17144000530242919921875f, 0.0843800008296966552734375f, 0.057810001075267791748046875f), float3(0.5394799709320068359375f, 0.304989993572235107421875f, 0.22323000431060791015625f), float3(0.122139997780323028564453125f, 0.19461999833583831787109375f, 0.33715999126434326171875f), float3(0.0953100025653839111328125f, 0.14995999634265899658203125f, 0.056129999458789825439453125f), float3(0.234549999237060546875f, 0.21585999429225921630859375f, 0.439660012722015380859375f), float3(0.13562999665737152099609375f, 0.50888001918792724609375f, 0.4019800126552581787109375f), float3(0.672439992427825927734375f, 0.20863999426364898681640625f, 0.0251899994909763336181640625f), float3(0.08021999895572662353515625f, 0.104620002210140228271484375f, 0.381330013275146484375f), float3(0.53328001499176025390625f, 0.102240003645420074462890625f, 0.12477000057697296142578125f), float3(0.11192999780178070068359375f, 0.045189999043941497802734375f, 0.14995999634265899658203125f), float3(0.33715999126434326171875f, 0.50288999080657958984375f, 0.051270000636577606201171875f), float3(0.745400011539459228515625f, 0.3662500083446502685546875f, 0.02731999941170215606689453125f), float3(0.039549998939037322998046875f, 0.0466700010001659393310546875f, 0.304989993572235107421875f), float3(0.0612500011920928955078125f, 0.2961399853229522705078125f, 0.066629998385906219482421875f), float3(0.4286899864673614501953125f, 0.0368900001049041748046875f, 0.045189999043941497802734375f), float3(0.799099981784820556640625f, 0.5711200237274169921875f, 0.013700000010430812835693359375f), float3(0.49693000316619873046875f, 0.09306000173091888427734375f, 0.3005400002002716064453125f), float3(0.00243000010959804058074951171875f, 0.234549999237060546875f, 0.356400012969970703125f), float3(0.896269977092742919921875f, 0.896269977092742919921875f, 0.88792002201080322265625f), 0.577579975128173828125f.xxx, 0.3515299856662750244140625f.xxx, float3(0.19461999833583831787109375f, 0.19461999833583831787109375f, 0.19120000302791595458984375f), 0.09083999693393707275390625f.xxx, 0.034340001642704010009765625f.xxx };
 
-            uniform float3 backgroundBottom = float3(0.07999999821186065673828125f, 0.07999999821186065673828125f, 0.0900000035762786865234375f);
-            uniform float3 backgroundTop = float3(0.300000011920928955078125f, 0.3300000131130218505859375f, 0.37999999523162841796875f);
-            uniform float3 keyDirection = float3(-0.5f, 0.699999988079071044921875f, 0.60000002384185791015625f);
-            uniform float spin = 0.0;
->>>>>>> stage
             #define u_time (_Time.y)
             Texture2D<float4> albedoMap;
             SamplerState sampler_albedoMap;
-<<<<<<< HEAD
-=======
-            uniform float mapScale = 4.0f;
-            uniform float mapAmount = 0.3499999940395355224609375f;
-            uniform float3 keyColor = float3(1.0f, 0.959999978542327880859375f, 0.89999997615814208984375f);
-            uniform float keyIntensity = 1.2000000476837158203125f;
-            uniform float wrap = 0.20000000298023223876953125f;
-            uniform float3 specColor = float3(1.0f, 0.949999988079071044921875f, 0.89999997615814208984375f);
-            uniform float specStrength = 0.60000002384185791015625f;
-            uniform float specExponent = 64.0f;
-            uniform float rimBias = 0.0500000007450580596923828125f;
-            uniform float rimScale = 1.0f;
-            uniform float rimPower = 5.0f;
-            uniform float3 rimColor = float3(0.550000011920928955078125f, 0.699999988079071044921875f, 1.0f);
-            uniform int viewMode = 0;
-            uniform float ballRadius = 1.0f;
-            uniform float stage = 1.0;
-            uniform float showGrey = 1.0;
-            uniform float showChrome = 1.0;
-            uniform float showChart = 1.0;
-            uniform float shadowSoftness = 0.07999999821186065673828125f;
-            uniform float3 ambientColor = float3(0.300000011920928955078125f, 0.3300000131130218505859375f, 0.37999999523162841796875f);
-            uniform float ambientIntensity = 1.0f;
-            uniform float3 groundColor = 0.180000007152557373046875f.xxx;
             #define u_projectionInverse (transpose(unity_CameraInvProjection))
             #define u_viewInverse (transpose(UNITY_MATRIX_I_V))
             #define u_cameraPosition (_WorldSpaceCameraPos)
->>>>>>> stage
 
             static float2 v_uv;
             static float4 fragColor;
@@ -227,18 +200,22 @@ Shader "fxlab/lookdev"
                 float param_2 = wrap;
                 diffuse = ((albedo * wrapDiffuse(param, param_1, param_2)) * light) * shadow;
                 float3 param_3 = N;
-                float3 param_4 = L;
-                float3 param_5 = V;
-                float param_6 = specExponent;
-                specular = (((specColor * specStrength) * blinnPhong(param_3, param_4, param_5, param_6)) * light) * shadow;
-                float3 param_7 = N;
+                float param_4 = specExponent;
+                float param_5 = specularAA;
+                float2 lobe = antialiasedLobe(param_3, param_4, param_5);
+                float3 param_6 = N;
+                float3 param_7 = L;
                 float3 param_8 = V;
-                float param_9 = rimBias;
-                float param_10 = rimScale;
-                float param_11 = rimPower;
-                rim = rimFalloff(param_7, param_8, param_9, param_10, param_11);
-                float3 param_12 = reflect(dir, N);
-                return lerp(diffuse + specular, (rimColor * background(param_12)) * 2.0f, rim.xxx);
+                float param_9 = lobe.x;
+                specular = ((((specColor * specStrength) * lobe.y) * blinnPhong(param_6, param_7, param_8, param_9)) * light) * shadow;
+                float3 param_10 = N;
+                float3 param_11 = V;
+                float param_12 = rimBias;
+                float param_13 = rimScale;
+                float param_14 = rimPower;
+                rim = rimFalloff(param_10, param_11, param_12, param_13, param_14);
+                float3 param_15 = reflect(dir, N);
+                return lerp(diffuse + specular, (rimColor * background(param_15)) * 2.0f, rim.xxx);
             }
 
             float3 debugView(float3 lit, float3 N, float3 diffuse, float3 specular, float rim, float3 albedo)
@@ -282,35 +259,35 @@ Shader "fxlab/lookdev"
                 }
                 float3 p = (ro + (rd * t)) - o;
                 float2 q = float2(dot(p, float3(0.906307995319366455078125f, 0.0f, -0.4226180016994476318359375f)) / (1.39999997615814208984375f * s), p.y / (0.930000007152557373046875f * s));
-                bool _241 = q.x < 0.0f;
-                bool _248;
-                if (!_241)
+                bool _287 = q.x < 0.0f;
+                bool _294;
+                if (!_287)
                 {
-                    _248 = q.x > 1.0f;
+                    _294 = q.x > 1.0f;
                 }
                 else
                 {
-                    _248 = _241;
+                    _294 = _287;
                 }
-                bool _255;
-                if (!_248)
+                bool _301;
+                if (!_294)
                 {
-                    _255 = q.y < 0.0f;
+                    _301 = q.y < 0.0f;
                 }
                 else
                 {
-                    _255 = _248;
+                    _301 = _294;
                 }
-                bool _262;
-                if (!_255)
+                bool _308;
+                if (!_301)
                 {
-                    _262 = q.y > 1.0f;
+                    _308 = q.y > 1.0f;
                 }
                 else
                 {
-                    _262 = _255;
+                    _308 = _301;
                 }
-                if (_262)
+                if (_308)
                 {
                     return -1.0f;
                 }
@@ -346,41 +323,41 @@ Shader "fxlab/lookdev"
             {
                 float2 cells = uv * float2(6.0f, 4.0f);
                 float2 f = frac(cells);
-                bool _284 = f.x < 0.07999999821186065673828125f;
-                bool _292;
-                if (!_284)
+                bool _330 = f.x < 0.07999999821186065673828125f;
+                bool _338;
+                if (!_330)
                 {
-                    _292 = f.x > 0.920000016689300537109375f;
+                    _338 = f.x > 0.920000016689300537109375f;
                 }
                 else
                 {
-                    _292 = _284;
+                    _338 = _330;
                 }
-                bool _299;
-                if (!_292)
+                bool _345;
+                if (!_338)
                 {
-                    _299 = f.y < 0.07999999821186065673828125f;
+                    _345 = f.y < 0.07999999821186065673828125f;
                 }
                 else
                 {
-                    _299 = _292;
+                    _345 = _338;
                 }
-                bool _306;
-                if (!_299)
+                bool _352;
+                if (!_345)
                 {
-                    _306 = f.y > 0.920000016689300537109375f;
+                    _352 = f.y > 0.920000016689300537109375f;
                 }
                 else
                 {
-                    _306 = _299;
+                    _352 = _345;
                 }
-                if (_306)
+                if (_352)
                 {
                     return 0.0199999995529651641845703125f.xxx;
                 }
                 int col = int(min(floor(cells.x), 5.0f));
                 int row = 3 - int(min(floor(cells.y), 3.0f));
-                return _412[(row * 6) + col];
+                return _458[(row * 6) + col];
             }
 
             float3 shade(float3 ro, float3 dir)
@@ -417,12 +394,12 @@ Shader "fxlab/lookdev"
                     float3 param_11;
                     float param_12;
                     float3 param_13;
-                    float3 _809 = shadeBall(param_5, param_6, param_7, param_8, param_9, param_10, param_11, param_12, param_13);
+                    float3 _866 = shadeBall(param_5, param_6, param_7, param_8, param_9, param_10, param_11, param_12, param_13);
                     float3 diffuse = param_10;
                     float3 specular = param_11;
                     float rim = param_12;
                     float3 albedo = param_13;
-                    float3 lit = _809;
+                    float3 lit = _866;
                     float3 param_14 = lit;
                     float3 param_15 = N;
                     float3 param_16 = diffuse;
@@ -431,66 +408,66 @@ Shader "fxlab/lookdev"
                     float3 param_19 = albedo;
                     return debugView(param_14, param_15, param_16, param_17, param_18, param_19);
                 }
-                float _831;
+                float _888;
                 if (showGrey)
                 {
                     float3 param_20 = ro;
                     float3 param_21 = dir;
                     float3 param_22 = grey;
                     float param_23 = rg;
-                    _831 = sphereHit(param_20, param_21, param_22, param_23);
+                    _888 = sphereHit(param_20, param_21, param_22, param_23);
                 }
                 else
                 {
-                    _831 = -1.0f;
+                    _888 = -1.0f;
                 }
-                float tg = _831;
-                bool _846 = tg > 0.0f;
-                bool _855;
-                if (_846)
+                float tg = _888;
+                bool _903 = tg > 0.0f;
+                bool _912;
+                if (_903)
                 {
-                    _855 = (hit == 0) || (tg < t);
+                    _912 = (hit == 0) || (tg < t);
                 }
                 else
                 {
-                    _855 = _846;
+                    _912 = _903;
                 }
-                if (_855)
+                if (_912)
                 {
                     t = tg;
                     hit = 2;
                 }
-                float _862;
+                float _919;
                 if (showChrome)
                 {
                     float3 param_24 = ro;
                     float3 param_25 = dir;
                     float3 param_26 = chrome;
                     float param_27 = rc;
-                    _862 = sphereHit(param_24, param_25, param_26, param_27);
+                    _919 = sphereHit(param_24, param_25, param_26, param_27);
                 }
                 else
                 {
-                    _862 = -1.0f;
+                    _919 = -1.0f;
                 }
-                float tc = _862;
-                bool _877 = tc > 0.0f;
-                bool _886;
-                if (_877)
+                float tc = _919;
+                bool _934 = tc > 0.0f;
+                bool _943;
+                if (_934)
                 {
-                    _886 = (hit == 0) || (tc < t);
+                    _943 = (hit == 0) || (tc < t);
                 }
                 else
                 {
-                    _886 = _877;
+                    _943 = _934;
                 }
-                if (_886)
+                if (_943)
                 {
                     t = tc;
                     hit = 3;
                 }
                 float2 chartUv = (-1.0f).xx;
-                float _894;
+                float _951;
                 if (showChart)
                 {
                     float3 param_28 = ro;
@@ -498,51 +475,51 @@ Shader "fxlab/lookdev"
                     float param_30 = groundY;
                     float param_31 = ballRadius;
                     float2 param_32;
-                    float _906 = chartHit(param_28, param_29, param_30, param_31, param_32);
+                    float _963 = chartHit(param_28, param_29, param_30, param_31, param_32);
                     chartUv = param_32;
-                    _894 = _906;
+                    _951 = _963;
                 }
                 else
                 {
-                    _894 = -1.0f;
+                    _951 = -1.0f;
                 }
-                float tq = _894;
-                bool _911 = tq > 0.0f;
-                bool _920;
-                if (_911)
+                float tq = _951;
+                bool _968 = tq > 0.0f;
+                bool _977;
+                if (_968)
                 {
-                    _920 = (hit == 0) || (tq < t);
+                    _977 = (hit == 0) || (tq < t);
                 }
                 else
                 {
-                    _920 = _911;
+                    _977 = _968;
                 }
-                if (_920)
+                if (_977)
                 {
                     t = tq;
                     hit = 4;
                 }
-                float _928;
+                float _985;
                 if (dir.y < 0.0f)
                 {
-                    _928 = (groundY - ro.y) / dir.y;
+                    _985 = (groundY - ro.y) / dir.y;
                 }
                 else
                 {
-                    _928 = -1.0f;
+                    _985 = -1.0f;
                 }
-                float tp = _928;
-                bool _941 = tp > 0.0f;
-                bool _950;
-                if (_941)
+                float tp = _985;
+                bool _998 = tp > 0.0f;
+                bool _1007;
+                if (_998)
                 {
-                    _950 = (hit == 0) || (tp < t);
+                    _1007 = (hit == 0) || (tp < t);
                 }
                 else
                 {
-                    _950 = _941;
+                    _1007 = _998;
                 }
-                if (_950)
+                if (_1007)
                 {
                     t = tp;
                     hit = 5;
@@ -641,12 +618,12 @@ Shader "fxlab/lookdev"
                     float3 param_67;
                     float param_68;
                     float3 param_69;
-                    float3 _1133 = shadeBall(param_61, param_62, param_63, param_64, param_65, param_66, param_67, param_68, param_69);
+                    float3 _1190 = shadeBall(param_61, param_62, param_63, param_64, param_65, param_66, param_67, param_68, param_69);
                     diffuse_1 = param_66;
                     specular_1 = param_67;
                     rim_1 = param_68;
                     albedo_1 = param_69;
-                    lit_1 = _1133 + (albedo_1 * ambient);
+                    lit_1 = _1190 + (albedo_1 * ambient);
                 }
                 else
                 {
@@ -654,17 +631,17 @@ Shader "fxlab/lookdev"
                     {
                         float3 R = reflect(dir, N_1);
                         albedo_1 = 0.550000011920928955078125f.xxx;
-                        float3 _1156;
+                        float3 _1213;
                         if (R.y < 0.0f)
                         {
-                            _1156 = groundColor * (ambientColor * ambientIntensity);
+                            _1213 = groundColor * (ambientColor * ambientIntensity);
                         }
                         else
                         {
                             float3 param_70 = R;
-                            _1156 = background(param_70);
+                            _1213 = background(param_70);
                         }
-                        float3 Rg = _1156;
+                        float3 Rg = _1213;
                         specular_1 = albedo_1 * (Rg + (((light * shadow) * pow(max(dot(R, L), 0.0f), 2000.0f)) * 20.0f));
                         lit_1 = specular_1;
                     }
@@ -710,82 +687,9 @@ Shader "fxlab/lookdev"
                 float2 ndc = (v_uv * 2.0f) - 1.0f.xx;
                 float4 viewDir = mul(float4(ndc, 1.0f, 1.0f), u_projectionInverse);
                 float3 dir = normalize(mul(float4(viewDir.xyz / viewDir.w.xxx, 0.0f), u_viewInverse).xyz);
-<<<<<<< HEAD
-                float3 ro = u_cameraPosition;
-                float b = dot(ro, dir);
-                float c = dot(ro, ro) - (ballRadius * ballRadius);
-                float disc = (b * b) - c;
-                if (disc < 0.0f)
-                {
-                    float3 param = dir;
-                    fragColor = float4(background(param), 1.0f);
-                    return;
-                }
-                float t = (-b) - sqrt(disc);
-                float3 P = ro + (dir * t);
-                float3 N = normalize(P);
-                float3 V = -dir;
-                float3 L = normalize(keyDirection);
-                if (spin)
-                {
-                    float a = u_time;
-                    L = normalize(float3((cos(a) * L.x) - (sin(a) * L.z), L.y, (sin(a) * L.x) + (cos(a) * L.z)));
-                }
-                float2 uv = float2((atan2(N.z, N.x) / 6.283185482025146484375f) + 0.5f, acos(clamp(N.y, -1.0f, 1.0f)) / 3.1415927410125732421875f);
-                float3 albedo = lerp(baseColor, baseColor * albedoMap.Sample(sampler_albedoMap, uv * mapScale).xyz, mapAmount.xxx);
-                float3 light = keyColor * keyIntensity;
-                float3 param_1 = N;
-                float3 param_2 = L;
-                float param_3 = wrap;
-                float3 diffuse = (albedo * wrapDiffuse(param_1, param_2, param_3)) * light;
-                float3 param_4 = N;
-                float param_5 = specExponent;
-                float param_6 = specularAA;
-                float2 lobe = antialiasedLobe(param_4, param_5, param_6);
-                float3 param_7 = N;
-                float3 param_8 = L;
-                float3 param_9 = V;
-                float param_10 = lobe.x;
-                float3 specular = (((specColor * specStrength) * lobe.y) * blinnPhong(param_7, param_8, param_9, param_10)) * light;
-                float3 param_11 = N;
-                float3 param_12 = V;
-                float param_13 = rimBias;
-                float param_14 = rimScale;
-                float param_15 = rimPower;
-                float rim = rimFalloff(param_11, param_12, param_13, param_14, param_15);
-                float3 param_16 = reflect(dir, N);
-                float3 lit = lerp(diffuse + specular, (rimColor * background(param_16)) * 2.0f, rim.xxx);
-                float3 color = lit;
-                if (viewMode == 1)
-                {
-                    color = (N * 0.5f) + 0.5f.xxx;
-                }
-                else
-                {
-                    if (viewMode == 2)
-                    {
-                        color = diffuse;
-                    }
-                    else
-                    {
-                        if (viewMode == 3)
-                        {
-                            color = specular;
-                        }
-                        else
-                        {
-                            if (viewMode == 4)
-                            {
-                                color = rim.xxx;
-                            }
-                        }
-                    }
-                }
-=======
                 float3 param = u_cameraPosition;
                 float3 param_1 = dir;
                 float3 color = shade(param, param_1);
->>>>>>> stage
                 fragColor = float4(color, 1.0f);
             }
 
@@ -836,6 +740,14 @@ Shader "fxlab/lookdev"
                 float3 backgroundTop;
                 float3 backgroundBottom;
                 float ballRadius;
+                float stage;
+                float showGrey;
+                float showChrome;
+                float showChart;
+                float3 groundColor;
+                float3 ambientColor;
+                float ambientIntensity;
+                float shadowSoftness;
             CBUFFER_END
 
             struct fxlab_Attributes
@@ -860,49 +772,14 @@ Shader "fxlab/lookdev"
                 return o;
             }
 
-<<<<<<< HEAD
-            #define u_projectionInverse (transpose(unity_CameraInvProjection))
-            #define u_viewInverse (transpose(UNITY_MATRIX_I_V))
-            #define u_cameraPosition (_WorldSpaceCameraPos)
-=======
-            static const float3 _412[24] = { float3(0.17144000530242919921875f, 0.0843800008296966552734375f, 0.057810001075267791748046875f), float3(0.5394799709320068359375f, 0.304989993572235107421875f, 0.22323000431060791015625f), float3(0.122139997780323028564453125f, 0.19461999833583831787109375f, 0.33715999126434326171875f), float3(0.0953100025653839111328125f, 0.14995999634265899658203125f, 0.056129999458789825439453125f), float3(0.234549999237060546875f, 0.21585999429225921630859375f, 0.439660012722015380859375f), float3(0.13562999665737152099609375f, 0.50888001918792724609375f, 0.4019800126552581787109375f), float3(0.672439992427825927734375f, 0.20863999426364898681640625f, 0.0251899994909763336181640625f), float3(0.08021999895572662353515625f, 0.104620002210140228271484375f, 0.381330013275146484375f), float3(0.53328001499176025390625f, 0.102240003645420074462890625f, 0.12477000057697296142578125f), float3(0.11192999780178070068359375f, 0.045189999043941497802734375f, 0.14995999634265899658203125f), float3(0.33715999126434326171875f, 0.50288999080657958984375f, 0.051270000636577606201171875f), float3(0.745400011539459228515625f, 0.3662500083446502685546875f, 0.02731999941170215606689453125f), float3(0.039549998939037322998046875f, 0.0466700010001659393310546875f, 0.304989993572235107421875f), float3(0.0612500011920928955078125f, 0.2961399853229522705078125f, 0.066629998385906219482421875f), float3(0.4286899864673614501953125f, 0.0368900001049041748046875f, 0.045189999043941497802734375f), float3(0.799099981784820556640625f, 0.5711200237274169921875f, 0.013700000010430812835693359375f), float3(0.49693000316619873046875f, 0.09306000173091888427734375f, 0.3005400002002716064453125f), float3(0.00243000010959804058074951171875f, 0.234549999237060546875f, 0.356400012969970703125f), float3(0.896269977092742919921875f, 0.896269977092742919921875f, 0.88792002201080322265625f), 0.577579975128173828125f.xxx, 0.3515299856662750244140625f.xxx, float3(0.19461999833583831787109375f, 0.19461999833583831787109375f, 0.19120000302791595458984375f), 0.09083999693393707275390625f.xxx, 0.034340001642704010009765625f.xxx };
+            static const float3 _458[24] = { float3(0.17144000530242919921875f, 0.0843800008296966552734375f, 0.057810001075267791748046875f), float3(0.5394799709320068359375f, 0.304989993572235107421875f, 0.22323000431060791015625f), float3(0.122139997780323028564453125f, 0.19461999833583831787109375f, 0.33715999126434326171875f), float3(0.0953100025653839111328125f, 0.14995999634265899658203125f, 0.056129999458789825439453125f), float3(0.234549999237060546875f, 0.21585999429225921630859375f, 0.439660012722015380859375f), float3(0.13562999665737152099609375f, 0.50888001918792724609375f, 0.4019800126552581787109375f), float3(0.672439992427825927734375f, 0.20863999426364898681640625f, 0.0251899994909763336181640625f), float3(0.08021999895572662353515625f, 0.104620002210140228271484375f, 0.381330013275146484375f), float3(0.53328001499176025390625f, 0.102240003645420074462890625f, 0.12477000057697296142578125f), float3(0.11192999780178070068359375f, 0.045189999043941497802734375f, 0.14995999634265899658203125f), float3(0.33715999126434326171875f, 0.50288999080657958984375f, 0.051270000636577606201171875f), float3(0.745400011539459228515625f, 0.3662500083446502685546875f, 0.02731999941170215606689453125f), float3(0.039549998939037322998046875f, 0.0466700010001659393310546875f, 0.304989993572235107421875f), float3(0.0612500011920928955078125f, 0.2961399853229522705078125f, 0.066629998385906219482421875f), float3(0.4286899864673614501953125f, 0.0368900001049041748046875f, 0.045189999043941497802734375f), float3(0.799099981784820556640625f, 0.5711200237274169921875f, 0.013700000010430812835693359375f), float3(0.49693000316619873046875f, 0.09306000173091888427734375f, 0.3005400002002716064453125f), float3(0.00243000010959804058074951171875f, 0.234549999237060546875f, 0.356400012969970703125f), float3(0.896269977092742919921875f, 0.896269977092742919921875f, 0.88792002201080322265625f), 0.577579975128173828125f.xxx, 0.3515299856662750244140625f.xxx, float3(0.19461999833583831787109375f, 0.19461999833583831787109375f, 0.19120000302791595458984375f), 0.09083999693393707275390625f.xxx, 0.034340001642704010009765625f.xxx };
 
-            uniform float3 backgroundBottom = float3(0.07999999821186065673828125f, 0.07999999821186065673828125f, 0.0900000035762786865234375f);
-            uniform float3 backgroundTop = float3(0.300000011920928955078125f, 0.3300000131130218505859375f, 0.37999999523162841796875f);
-            uniform float3 keyDirection = float3(-0.5f, 0.699999988079071044921875f, 0.60000002384185791015625f);
-            uniform float spin = 0.0;
->>>>>>> stage
             #define u_time (_Time.y)
             Texture2D<float4> albedoMap;
             SamplerState sampler_albedoMap;
-<<<<<<< HEAD
-=======
-            uniform float mapScale = 4.0f;
-            uniform float mapAmount = 0.3499999940395355224609375f;
-            uniform float3 keyColor = float3(1.0f, 0.959999978542327880859375f, 0.89999997615814208984375f);
-            uniform float keyIntensity = 1.2000000476837158203125f;
-            uniform float wrap = 0.20000000298023223876953125f;
-            uniform float3 specColor = float3(1.0f, 0.949999988079071044921875f, 0.89999997615814208984375f);
-            uniform float specStrength = 0.60000002384185791015625f;
-            uniform float specExponent = 64.0f;
-            uniform float rimBias = 0.0500000007450580596923828125f;
-            uniform float rimScale = 1.0f;
-            uniform float rimPower = 5.0f;
-            uniform float3 rimColor = float3(0.550000011920928955078125f, 0.699999988079071044921875f, 1.0f);
-            uniform int viewMode = 0;
-            uniform float ballRadius = 1.0f;
-            uniform float stage = 1.0;
-            uniform float showGrey = 1.0;
-            uniform float showChrome = 1.0;
-            uniform float showChart = 1.0;
-            uniform float shadowSoftness = 0.07999999821186065673828125f;
-            uniform float3 ambientColor = float3(0.300000011920928955078125f, 0.3300000131130218505859375f, 0.37999999523162841796875f);
-            uniform float ambientIntensity = 1.0f;
-            uniform float3 groundColor = 0.180000007152557373046875f.xxx;
             #define u_projectionInverse (transpose(unity_CameraInvProjection))
             #define u_viewInverse (transpose(UNITY_MATRIX_I_V))
             #define u_cameraPosition (_WorldSpaceCameraPos)
->>>>>>> stage
 
             static float2 v_uv;
             static float4 fragColor;
@@ -981,18 +858,22 @@ Shader "fxlab/lookdev"
                 float param_2 = wrap;
                 diffuse = ((albedo * wrapDiffuse(param, param_1, param_2)) * light) * shadow;
                 float3 param_3 = N;
-                float3 param_4 = L;
-                float3 param_5 = V;
-                float param_6 = specExponent;
-                specular = (((specColor * specStrength) * blinnPhong(param_3, param_4, param_5, param_6)) * light) * shadow;
-                float3 param_7 = N;
+                float param_4 = specExponent;
+                float param_5 = specularAA;
+                float2 lobe = antialiasedLobe(param_3, param_4, param_5);
+                float3 param_6 = N;
+                float3 param_7 = L;
                 float3 param_8 = V;
-                float param_9 = rimBias;
-                float param_10 = rimScale;
-                float param_11 = rimPower;
-                rim = rimFalloff(param_7, param_8, param_9, param_10, param_11);
-                float3 param_12 = reflect(dir, N);
-                return lerp(diffuse + specular, (rimColor * background(param_12)) * 2.0f, rim.xxx);
+                float param_9 = lobe.x;
+                specular = ((((specColor * specStrength) * lobe.y) * blinnPhong(param_6, param_7, param_8, param_9)) * light) * shadow;
+                float3 param_10 = N;
+                float3 param_11 = V;
+                float param_12 = rimBias;
+                float param_13 = rimScale;
+                float param_14 = rimPower;
+                rim = rimFalloff(param_10, param_11, param_12, param_13, param_14);
+                float3 param_15 = reflect(dir, N);
+                return lerp(diffuse + specular, (rimColor * background(param_15)) * 2.0f, rim.xxx);
             }
 
             float3 debugView(float3 lit, float3 N, float3 diffuse, float3 specular, float rim, float3 albedo)
@@ -1036,35 +917,35 @@ Shader "fxlab/lookdev"
                 }
                 float3 p = (ro + (rd * t)) - o;
                 float2 q = float2(dot(p, float3(0.906307995319366455078125f, 0.0f, -0.4226180016994476318359375f)) / (1.39999997615814208984375f * s), p.y / (0.930000007152557373046875f * s));
-                bool _241 = q.x < 0.0f;
-                bool _248;
-                if (!_241)
+                bool _287 = q.x < 0.0f;
+                bool _294;
+                if (!_287)
                 {
-                    _248 = q.x > 1.0f;
+                    _294 = q.x > 1.0f;
                 }
                 else
                 {
-                    _248 = _241;
+                    _294 = _287;
                 }
-                bool _255;
-                if (!_248)
+                bool _301;
+                if (!_294)
                 {
-                    _255 = q.y < 0.0f;
+                    _301 = q.y < 0.0f;
                 }
                 else
                 {
-                    _255 = _248;
+                    _301 = _294;
                 }
-                bool _262;
-                if (!_255)
+                bool _308;
+                if (!_301)
                 {
-                    _262 = q.y > 1.0f;
+                    _308 = q.y > 1.0f;
                 }
                 else
                 {
-                    _262 = _255;
+                    _308 = _301;
                 }
-                if (_262)
+                if (_308)
                 {
                     return -1.0f;
                 }
@@ -1100,41 +981,41 @@ Shader "fxlab/lookdev"
             {
                 float2 cells = uv * float2(6.0f, 4.0f);
                 float2 f = frac(cells);
-                bool _284 = f.x < 0.07999999821186065673828125f;
-                bool _292;
-                if (!_284)
+                bool _330 = f.x < 0.07999999821186065673828125f;
+                bool _338;
+                if (!_330)
                 {
-                    _292 = f.x > 0.920000016689300537109375f;
+                    _338 = f.x > 0.920000016689300537109375f;
                 }
                 else
                 {
-                    _292 = _284;
+                    _338 = _330;
                 }
-                bool _299;
-                if (!_292)
+                bool _345;
+                if (!_338)
                 {
-                    _299 = f.y < 0.07999999821186065673828125f;
+                    _345 = f.y < 0.07999999821186065673828125f;
                 }
                 else
                 {
-                    _299 = _292;
+                    _345 = _338;
                 }
-                bool _306;
-                if (!_299)
+                bool _352;
+                if (!_345)
                 {
-                    _306 = f.y > 0.920000016689300537109375f;
+                    _352 = f.y > 0.920000016689300537109375f;
                 }
                 else
                 {
-                    _306 = _299;
+                    _352 = _345;
                 }
-                if (_306)
+                if (_352)
                 {
                     return 0.0199999995529651641845703125f.xxx;
                 }
                 int col = int(min(floor(cells.x), 5.0f));
                 int row = 3 - int(min(floor(cells.y), 3.0f));
-                return _412[(row * 6) + col];
+                return _458[(row * 6) + col];
             }
 
             float3 shade(float3 ro, float3 dir)
@@ -1171,12 +1052,12 @@ Shader "fxlab/lookdev"
                     float3 param_11;
                     float param_12;
                     float3 param_13;
-                    float3 _809 = shadeBall(param_5, param_6, param_7, param_8, param_9, param_10, param_11, param_12, param_13);
+                    float3 _866 = shadeBall(param_5, param_6, param_7, param_8, param_9, param_10, param_11, param_12, param_13);
                     float3 diffuse = param_10;
                     float3 specular = param_11;
                     float rim = param_12;
                     float3 albedo = param_13;
-                    float3 lit = _809;
+                    float3 lit = _866;
                     float3 param_14 = lit;
                     float3 param_15 = N;
                     float3 param_16 = diffuse;
@@ -1185,66 +1066,66 @@ Shader "fxlab/lookdev"
                     float3 param_19 = albedo;
                     return debugView(param_14, param_15, param_16, param_17, param_18, param_19);
                 }
-                float _831;
+                float _888;
                 if (showGrey)
                 {
                     float3 param_20 = ro;
                     float3 param_21 = dir;
                     float3 param_22 = grey;
                     float param_23 = rg;
-                    _831 = sphereHit(param_20, param_21, param_22, param_23);
+                    _888 = sphereHit(param_20, param_21, param_22, param_23);
                 }
                 else
                 {
-                    _831 = -1.0f;
+                    _888 = -1.0f;
                 }
-                float tg = _831;
-                bool _846 = tg > 0.0f;
-                bool _855;
-                if (_846)
+                float tg = _888;
+                bool _903 = tg > 0.0f;
+                bool _912;
+                if (_903)
                 {
-                    _855 = (hit == 0) || (tg < t);
+                    _912 = (hit == 0) || (tg < t);
                 }
                 else
                 {
-                    _855 = _846;
+                    _912 = _903;
                 }
-                if (_855)
+                if (_912)
                 {
                     t = tg;
                     hit = 2;
                 }
-                float _862;
+                float _919;
                 if (showChrome)
                 {
                     float3 param_24 = ro;
                     float3 param_25 = dir;
                     float3 param_26 = chrome;
                     float param_27 = rc;
-                    _862 = sphereHit(param_24, param_25, param_26, param_27);
+                    _919 = sphereHit(param_24, param_25, param_26, param_27);
                 }
                 else
                 {
-                    _862 = -1.0f;
+                    _919 = -1.0f;
                 }
-                float tc = _862;
-                bool _877 = tc > 0.0f;
-                bool _886;
-                if (_877)
+                float tc = _919;
+                bool _934 = tc > 0.0f;
+                bool _943;
+                if (_934)
                 {
-                    _886 = (hit == 0) || (tc < t);
+                    _943 = (hit == 0) || (tc < t);
                 }
                 else
                 {
-                    _886 = _877;
+                    _943 = _934;
                 }
-                if (_886)
+                if (_943)
                 {
                     t = tc;
                     hit = 3;
                 }
                 float2 chartUv = (-1.0f).xx;
-                float _894;
+                float _951;
                 if (showChart)
                 {
                     float3 param_28 = ro;
@@ -1252,51 +1133,51 @@ Shader "fxlab/lookdev"
                     float param_30 = groundY;
                     float param_31 = ballRadius;
                     float2 param_32;
-                    float _906 = chartHit(param_28, param_29, param_30, param_31, param_32);
+                    float _963 = chartHit(param_28, param_29, param_30, param_31, param_32);
                     chartUv = param_32;
-                    _894 = _906;
+                    _951 = _963;
                 }
                 else
                 {
-                    _894 = -1.0f;
+                    _951 = -1.0f;
                 }
-                float tq = _894;
-                bool _911 = tq > 0.0f;
-                bool _920;
-                if (_911)
+                float tq = _951;
+                bool _968 = tq > 0.0f;
+                bool _977;
+                if (_968)
                 {
-                    _920 = (hit == 0) || (tq < t);
+                    _977 = (hit == 0) || (tq < t);
                 }
                 else
                 {
-                    _920 = _911;
+                    _977 = _968;
                 }
-                if (_920)
+                if (_977)
                 {
                     t = tq;
                     hit = 4;
                 }
-                float _928;
+                float _985;
                 if (dir.y < 0.0f)
                 {
-                    _928 = (groundY - ro.y) / dir.y;
+                    _985 = (groundY - ro.y) / dir.y;
                 }
                 else
                 {
-                    _928 = -1.0f;
+                    _985 = -1.0f;
                 }
-                float tp = _928;
-                bool _941 = tp > 0.0f;
-                bool _950;
-                if (_941)
+                float tp = _985;
+                bool _998 = tp > 0.0f;
+                bool _1007;
+                if (_998)
                 {
-                    _950 = (hit == 0) || (tp < t);
+                    _1007 = (hit == 0) || (tp < t);
                 }
                 else
                 {
-                    _950 = _941;
+                    _1007 = _998;
                 }
-                if (_950)
+                if (_1007)
                 {
                     t = tp;
                     hit = 5;
@@ -1395,12 +1276,12 @@ Shader "fxlab/lookdev"
                     float3 param_67;
                     float param_68;
                     float3 param_69;
-                    float3 _1133 = shadeBall(param_61, param_62, param_63, param_64, param_65, param_66, param_67, param_68, param_69);
+                    float3 _1190 = shadeBall(param_61, param_62, param_63, param_64, param_65, param_66, param_67, param_68, param_69);
                     diffuse_1 = param_66;
                     specular_1 = param_67;
                     rim_1 = param_68;
                     albedo_1 = param_69;
-                    lit_1 = _1133 + (albedo_1 * ambient);
+                    lit_1 = _1190 + (albedo_1 * ambient);
                 }
                 else
                 {
@@ -1408,17 +1289,17 @@ Shader "fxlab/lookdev"
                     {
                         float3 R = reflect(dir, N_1);
                         albedo_1 = 0.550000011920928955078125f.xxx;
-                        float3 _1156;
+                        float3 _1213;
                         if (R.y < 0.0f)
                         {
-                            _1156 = groundColor * (ambientColor * ambientIntensity);
+                            _1213 = groundColor * (ambientColor * ambientIntensity);
                         }
                         else
                         {
                             float3 param_70 = R;
-                            _1156 = background(param_70);
+                            _1213 = background(param_70);
                         }
-                        float3 Rg = _1156;
+                        float3 Rg = _1213;
                         specular_1 = albedo_1 * (Rg + (((light * shadow) * pow(max(dot(R, L), 0.0f), 2000.0f)) * 20.0f));
                         lit_1 = specular_1;
                     }
@@ -1464,82 +1345,9 @@ Shader "fxlab/lookdev"
                 float2 ndc = (v_uv * 2.0f) - 1.0f.xx;
                 float4 viewDir = mul(float4(ndc, 1.0f, 1.0f), u_projectionInverse);
                 float3 dir = normalize(mul(float4(viewDir.xyz / viewDir.w.xxx, 0.0f), u_viewInverse).xyz);
-<<<<<<< HEAD
-                float3 ro = u_cameraPosition;
-                float b = dot(ro, dir);
-                float c = dot(ro, ro) - (ballRadius * ballRadius);
-                float disc = (b * b) - c;
-                if (disc < 0.0f)
-                {
-                    float3 param = dir;
-                    fragColor = float4(background(param), 1.0f);
-                    return;
-                }
-                float t = (-b) - sqrt(disc);
-                float3 P = ro + (dir * t);
-                float3 N = normalize(P);
-                float3 V = -dir;
-                float3 L = normalize(keyDirection);
-                if (spin)
-                {
-                    float a = u_time;
-                    L = normalize(float3((cos(a) * L.x) - (sin(a) * L.z), L.y, (sin(a) * L.x) + (cos(a) * L.z)));
-                }
-                float2 uv = float2((atan2(N.z, N.x) / 6.283185482025146484375f) + 0.5f, acos(clamp(N.y, -1.0f, 1.0f)) / 3.1415927410125732421875f);
-                float3 albedo = lerp(baseColor, baseColor * albedoMap.Sample(sampler_albedoMap, uv * mapScale).xyz, mapAmount.xxx);
-                float3 light = keyColor * keyIntensity;
-                float3 param_1 = N;
-                float3 param_2 = L;
-                float param_3 = wrap;
-                float3 diffuse = (albedo * wrapDiffuse(param_1, param_2, param_3)) * light;
-                float3 param_4 = N;
-                float param_5 = specExponent;
-                float param_6 = specularAA;
-                float2 lobe = antialiasedLobe(param_4, param_5, param_6);
-                float3 param_7 = N;
-                float3 param_8 = L;
-                float3 param_9 = V;
-                float param_10 = lobe.x;
-                float3 specular = (((specColor * specStrength) * lobe.y) * blinnPhong(param_7, param_8, param_9, param_10)) * light;
-                float3 param_11 = N;
-                float3 param_12 = V;
-                float param_13 = rimBias;
-                float param_14 = rimScale;
-                float param_15 = rimPower;
-                float rim = rimFalloff(param_11, param_12, param_13, param_14, param_15);
-                float3 param_16 = reflect(dir, N);
-                float3 lit = lerp(diffuse + specular, (rimColor * background(param_16)) * 2.0f, rim.xxx);
-                float3 color = lit;
-                if (viewMode == 1)
-                {
-                    color = (N * 0.5f) + 0.5f.xxx;
-                }
-                else
-                {
-                    if (viewMode == 2)
-                    {
-                        color = diffuse;
-                    }
-                    else
-                    {
-                        if (viewMode == 3)
-                        {
-                            color = specular;
-                        }
-                        else
-                        {
-                            if (viewMode == 4)
-                            {
-                                color = rim.xxx;
-                            }
-                        }
-                    }
-                }
-=======
                 float3 param = u_cameraPosition;
                 float3 param_1 = dir;
                 float3 color = shade(param, param_1);
->>>>>>> stage
                 fragColor = float4(color, 1.0f);
             }
 
