@@ -143,13 +143,14 @@ def uniform_line(spec: ParamSpec, value: Value = None) -> str:
 
 
 def gdshader(job: ExportJob, result: ExportResult | None = None, pass_name: str | None = None,
-             blend: str | None = None) -> str:
+             blend: str | None = None, location: int | None = None) -> str:
     """The .gdshader: the parameters' uniform block, then the shown pass's code (godot_shader), or
-    `pass_name`'s for the graph scene (godot_chain)."""
+    `pass_name`'s for the graph scene (godot_chain), writing its output at `location` if given."""
     report = result if result is not None else ExportResult()
     params = {p.name for p in job.params()}
     try:
-        code: GodotCode | None = godot_code(job, lambda name: "" if name in params else None, pass_name, blend)
+        code: GodotCode | None = godot_code(job, lambda name: "" if name in params else None, pass_name, blend,
+                                                location)
     except ValueError as exc:
         code = None
         report.unsupported.append(f"{exc}; the shader has no fragment()")

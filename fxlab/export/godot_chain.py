@@ -11,10 +11,14 @@ to a file is the exported texture. Godot renders a SubViewport's children before
 SubViewports are nested in reverse graph order: the first target written is the deepest.
 A TextureRect at the root shows the output target.
 
-What a SubViewport chain cannot hold is reported by name and left out: passes with several colour
-targets (a SubViewport has one), cube, 3D and array targets, depth targets read as textures (a
-SubViewport's depth is not a texture), depth-only passes, and a target written again after a later
-target was written from it. Sizes relative to the output are resolved for BASE_SIZE.
+A pass with several colour targets (MRT) is drawn as an engine port would: once per target, in each
+target's SubViewport, with a shader variant that writes the fragment output at that target's
+location to COLOR/ALBEDO and drops the others (`passes/EFFECT_<pass>_<target>.gdshader`).
+
+What a SubViewport chain cannot hold is reported by name and left out: cube, 3D and array
+targets, depth targets read as textures (a SubViewport's depth is not a texture), depth-only
+passes, and a target drawn again after a later target read it (or by a pass that reads a later
+target). Sizes relative to the output are resolved for BASE_SIZE.
 """
 
 from __future__ import annotations
@@ -28,7 +32,7 @@ from fxlab.atomic import atomic_write_text
 from fxlab.export.common import ExportJob, ExportResult, asset_target, slot_file
 from fxlab.graph.compile import compile_plan
 from fxlab.graph.plan import PlannedPass
-from fxlab.graph.spec import condition_holds
+from fxlab.graph.spec import PassSpec, condition_holds
 from fxlab.scene.camera import OrbitCamera
 
 BASE_SIZE = (1280, 720)
@@ -39,12 +43,38 @@ BLEND_MODES = {("one", "one", "add"): "blend_add", ("src_alpha", "one_minus_src_
 
 
 @dataclass
+class ChainPass:
+    """A pass as one SubViewport draws it: a pass with several colour targets is one ChainPass per
+    target, each drawing the fragment output at that target's location (`location`; None: a pass with
+    one target, drawing its lowest output) with a shader variant of its own."""
+
+    planned: PlannedPass
+    location: int | None = None
+
+    @property
+    def spec(self) -> PassSpec:
+        return self.planned.spec
+
+    @property
+    def name(self) -> str:
+        return self.planned.spec.name
+
+    @property
+    def stem(self) -> str:
+        """The pass's name in file names and resource ids, with the target of a variant."""
+        base = self.name.replace(".", "_")
+        if self.location is None:
+            return base
+        return f"{base}_{self.spec.color_writes[self.location].replace('.', '_')}"
+
+
+@dataclass
 class ChainTarget:
     """One SubViewport: a colour target and the passes that draw into it, in graph order."""
 
     name: str
     size: tuple[int, int]
-    passes: list[PlannedPass] = field(default_factory=list)
+    passes: list[ChainPass] = field(default_factory=list)
 
 
 @dataclass
@@ -58,13 +88,30 @@ class Chain:
         return next((t for t in self.targets if t.name == resource), None)
 
 
+def _redrawn(chain: Chain, target: str, spec: PassSpec) -> str | None:
+    """Why `spec` cannot draw into `target` again once later targets were drawn (None: it can).
+    The chain renders each target's passes at once, before the later targets: a pass may join an
+    earlier target if it reads none of the later ones and none of their passes read that target."""
+    names = [t.name for t in chain.targets]
+    if target not in names or names[-1] == target:
+        return None
+    later = chain.targets[names.index(target) + 1 :]
+    read = {res for _, res in spec.reads}
+    once = "a SubViewport chain draws each target once"
+    if any(t.name in read for t in later):
+        return f"it draws into '{target}' again after reading a later target; {once}"
+    if any(target in {res for _, res in q.spec.reads} for t in later for q in t.passes):
+        return f"it draws into '{target}' again after a later target read it; {once}"
+    return None
+
+
 def plan_chain(job: ExportJob) -> Chain:
-    """Which passes go into which SubViewport, in graph order (enabled_by folded with the job's values)."""
+    """Which passes go into which SubViewport, in graph order (enabled_by folded with the job's values);
+    a pass with several colour targets goes into each of their SubViewports."""
     effect = job.effect
     plan = compile_plan(effect.spec, effect.shader_interfaces(), effect.bool_params())
     chain = Chain()
     geometry = {p.name for p in effect.spec.passes if "geometry" in effect.sources[p.name].stages()}
-    order: list[str] = []
     for planned in plan.passes:
         p = planned.spec
         if not condition_holds(p.enabled_by, job.values):
@@ -75,29 +122,27 @@ def plan_chain(job: ExportJob) -> Chain:
         elif p.draw.instances > 1:
             why = (f"an instanced draw ({p.draw.instances} instances placed by its own vertex shader, "
                    "gl_InstanceID); not carried to a MultiMesh")  # fmt: skip
-        elif len(p.color_writes) != 1:
-            why = ("no colour target (a depth-only pass)" if not p.color_writes
-                   else f"{len(p.color_writes)} colour targets; a SubViewport has one")  # fmt: skip
-        else:
-            res = plan.resources[p.color_writes[0]]
-            if res.kind not in TARGET_KINDS:
-                why = f"a {res.kind} target; a SubViewport is one 2D image"
+        elif not p.color_writes:
+            why = "no colour target (a depth-only pass)"
+        for target in p.color_writes:
+            res = plan.resources[target]
+            if why is None and res.kind not in TARGET_KINDS:
+                why = f"a {res.kind} target ('{target}'); a SubViewport is one 2D image"
         if why is None and p.blend is not None and (p.blend.src, p.blend.dst, p.blend.op) not in BLEND_MODES:
             why = f"blend {p.blend.src}/{p.blend.dst}/{p.blend.op}, which Godot's render modes do not have"
-        target = p.color_writes[0] if p.color_writes else ""
-        if why is None and target in order and order[-1] != target:
-            why = f"it draws into '{target}' again after later targets; a SubViewport chain draws each target once"
+        for target in p.color_writes:
+            why = why or _redrawn(chain, target, p)
         if why is not None:
             chain.skipped[p.name] = why
             continue
-        existing = chain.writer_of(target)
-        if existing is None:
-            res = plan.resources[target]
-            w, h = res.size.resolve(BASE_SIZE)[:2]
-            existing = ChainTarget(target, (w, h))
-            chain.targets.append(existing)
-            order.append(target)
-        existing.passes.append(planned)
+        several = len(p.color_writes) > 1
+        for location, target in enumerate(p.color_writes):
+            existing = chain.writer_of(target)
+            if existing is None:
+                w, h = plan.resources[target].size.resolve(BASE_SIZE)[:2]
+                existing = ChainTarget(target, (w, h))
+                chain.targets.append(existing)
+            existing.passes.append(ChainPass(planned, location if several else None))
     return chain
 
 
@@ -153,20 +198,21 @@ def write_chain(job: ExportJob, out_dir: Path, result: ExportResult) -> Path:
     nesting = list(reversed(chain.targets))  # the output's SubViewport outermost, the first target deepest
     node_path = {t.name: "/".join(f"target_{n.name}" for n in nesting[: i + 1]) for i, t in enumerate(nesting)}
     for target in chain.targets:
-        for planned in target.passes:
-            p = planned.spec
+        for cp in target.passes:
+            p = cp.spec
             blend = None
             if p.blend is not None:
                 blend = BLEND_MODES[(p.blend.src, p.blend.dst, p.blend.op)]
-            shader_rel = f"passes/{job.effect.name}_{p.name.replace('.', '_')}.gdshader"
-            atomic_write_text(out_dir / shader_rel, gdshader(job, None, p.name, blend), make_parents=True)
+            shader_rel = f"passes/{job.effect.name}_{cp.stem}.gdshader"
+            text = gdshader(job, None, p.name, blend, cp.location)
+            atomic_write_text(out_dir / shader_rel, text, make_parents=True)
             result.files.append(out_dir / shader_rel)
     # materials and the viewport textures they read
     materials: dict[str, str] = {}
     for target in chain.targets:
-        for planned in target.passes:
-            p = planned.spec
-            shader_rel = f"passes/{job.effect.name}_{p.name.replace('.', '_')}.gdshader"
+        for cp in target.passes:
+            p = cp.spec
+            shader_rel = f"passes/{job.effect.name}_{cp.stem}.gdshader"
             sid = scene.ext_resource("Shader", f"res://{folder}/{shader_rel}")
             lines = ["resource_local_to_scene = true", f'shader = ExtResource("{sid}")']
             bound = dict(p.reads)
@@ -182,7 +228,7 @@ def write_chain(job: ExportJob, out_dir: Path, result: ExportResult) -> Path:
                 if uniform not in specs:
                     value = _sampler(job, scene, chain, node_path, uniform, bound, folder, result, p.name)
                     lines.append(f"shader_parameter/{uniform} = {value}")
-            materials[p.name] = scene.sub_resource("ShaderMaterial", f"mat_{p.name.replace('.', '_')}", lines)
+            materials[cp.stem] = scene.sub_resource("ShaderMaterial", f"mat_{cp.stem}", lines)
     root = f"{job.effect.name}_graph"
     scene.node(root, "Control", None, ["anchors_preset = 15", "anchor_right = 1.0", "anchor_bottom = 1.0",
                                        "grow_horizontal = 2", "grow_vertical = 2"])  # fmt: skip
@@ -247,10 +293,10 @@ def _target_nodes(job: ExportJob, scene: _Scene, target: ChainTarget, parent: st
         scene.node("camera", "Camera3D", parent, [f"transform = {_camera_transform(job)}", f"fov = {fov}",
                                                    f'environment = SubResource("{env}")',
                                                    "current = true"])  # fmt: skip
-    for i, planned in enumerate(target.passes):
-        p = planned.spec
+    for i, cp in enumerate(target.passes):
+        p = cp.spec
         node = p.name.replace(".", "_")
-        mat = materials[p.name]
+        mat = materials[cp.stem]
         if p.draw.kind == "meshes":
             for m in p.draw.meshes:
                 scene.node(f"{node}_{m}", "MeshInstance3D", parent,
@@ -265,4 +311,4 @@ def _target_nodes(job: ExportJob, scene: _Scene, target: ChainTarget, parent: st
                     f'material = SubResource("{mat}")'])  # fmt: skip
 
 
-__all__ = ["BASE_SIZE", "Chain", "ChainTarget", "plan_chain", "write_chain"]
+__all__ = ["BASE_SIZE", "Chain", "ChainPass", "ChainTarget", "plan_chain", "write_chain"]

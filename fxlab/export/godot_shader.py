@@ -75,10 +75,12 @@ def _body_span(text: str, name: str) -> tuple[int, int] | None:
 
 
 def godot_code(job: ExportJob, uniform_line: Callable[[str], str | None], pass_name: str | None = None,
-               blend: str | None = None) -> GodotCode:
+               blend: str | None = None, location: int | None = None) -> GodotCode:
     """The Godot code of the effect's shown pass (or of `pass_name`, for a pass of the graph scene);
     `uniform_line(name)` gives a parameter's Godot declaration (None: not a parameter, or one Godot
-    cannot declare); `blend` is a render_mode blend (`blend_add`) for a pass drawn over others."""
+    cannot declare); `blend` is a render_mode blend (`blend_add`) for a pass drawn over others.
+    `location` picks the fragment output written to COLOR/ALBEDO (the variant of a pass with several
+    colour targets that draws one of them; the others are dropped); None: the lowest location."""
     # a geometry stage has no Godot equivalent; an instanced draw's copies are placed by fxlab's own
     # vertex shader, which Godot's vertex() (and a MultiMesh's per-instance transforms) do not replace
     passes = [p for p in job.effect.spec.passes
@@ -141,14 +143,21 @@ def godot_code(job: ExportJob, uniform_line: Callable[[str], str | None], pass_n
     glsl = _OUT.sub("", glsl)
     if not outputs:
         raise ValueError(f"{where}: the fragment stage writes no output")
-    if len(outputs) > 1:
-        out.unsupported.append(f"{where} writes {len(outputs)} targets; Godot shows the first")
-    first = min(outputs, key=lambda o: int(o[0] or 0))
+    if location is not None:
+        picked = [o for o in outputs if int(o[0] or 0) == location]
+        if not picked:
+            raise ValueError(f"{where}: the fragment stage has no output at location {location}")
+        first = picked[0]
+    else:
+        if len(outputs) > 1:
+            out.unsupported.append(f"{where} writes {len(outputs)} targets; Godot shows the first")
+        first = min(outputs, key=lambda o: int(o[0] or 0))
     write = OUTPUT[kind].format(first[2])
     span = _body_span(glsl, "main")
     assert span is not None
     body = glsl[span[0] + 1 : span[1]].replace("return;", f"{{ {write}; return; }}")
-    decl = f"    {first[1]} {first[2]} = {first[1]}(0.0);"
+    # every output becomes a local of fragment(); the dropped ones are written and never read
+    decl = "\n".join(f"    {t} {name} = {t}(0.0);" for _, t, name in sorted(outputs, key=lambda o: int(o[0] or 0)))
     glsl = glsl[: span[0]] + "{\n" + decl + body + f"    {write};\n" + glsl[span[1] :]
     glsl = re.sub(r"^void\s+main\s*\(\s*\)", "void fragment()", glsl, flags=re.M)
     writes = []

@@ -189,6 +189,7 @@ vec4 toneMap(vec3 hdr)
 void fragment()
 {
     vec4 fragColor = vec4(0.0);
+    vec4 displayColor = vec4(0.0);
     vec2 param = v_lash;
     float param_1 = v_upper;
     if (strand(param, param_1) < 0.0)
