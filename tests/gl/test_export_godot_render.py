@@ -171,3 +171,47 @@ def test_spatial_shader_renders_the_live_effect(tmp_path: Path, gl_ctx: Any) -> 
     assert "shader_type spatial;" in gd and "render_mode unshaded, cull_back;" in gd
     assert "#define u_cameraPosition CAMERA_POSITION_WORLD" in gd
     assert "{ ALBEDO = fragColor.rgb; return; }" in gd, "an early return still writes the colour"
+
+
+@pytest.mark.parametrize("order", [("lin", "output"), ("output", "lin")])
+def test_each_target_variant_of_a_two_target_pass_renders_its_output(tmp_path: Path, gl_ctx: Any,
+                                                                      order: tuple[str, str]) -> None:  # fmt: skip
+    """The graph scene's variant for the output target, compiled alone (the pass writing only the
+    output), renders what the live two-target pass draws there: its location-1 output when the
+    output is the second target, its location-0 one when it is the first."""
+    from fxlab.export.common import ExportResult
+    from fxlab.export.godot_chain import write_chain
+
+    frag = """
+        #version 330 core
+        in vec2 v_uv;
+        uniform float gain = 0.8;  // @range(0, 1)
+        layout(location = 0) out vec4 linColor;
+        layout(location = 1) out vec4 shown;
+        void main() {
+            linColor = vec4(v_uv.x * gain, 0.2, v_uv.y, 1.0);
+            shown = vec4(0.1, v_uv.y * gain, 1.0 - v_uv.x, 1.0);
+        }
+        """
+    yaml = """
+        name: mrt
+        resources:
+          lin: {kind: 2d, format: rgba8}
+        passes:
+          - name: both
+            fragment: both.frag
+            writes: {color: [%s]}
+        """
+    folder = write_effect(tmp_path / "mrt", {"effect.yaml": yaml % ", ".join(order), "both.frag": frag})
+    effect = load_effect(folder)
+    job = prepare(effect, {}, "defaults")
+    write_chain(job, tmp_path / "godot", ExportResult())
+    variant = (tmp_path / "godot" / "passes" / "mrt_both_output.gdshader").read_text(encoding="utf-8")
+    _structure(variant)
+    expected = "shown" if order[1] == "output" else "linColor"
+    assert f"COLOR = {expected};" in variant
+    copy = write_effect(tmp_path / "copy", {"effect.yaml": yaml % "output", "both.frag": "x"})
+    (copy / "both.frag").write_text(as_glsl(variant), encoding="utf-8")
+    live = render_effect(effect, dict(job.values), SIZE, ctx=gl_ctx).image
+    godot = render_effect(load_effect(copy), dict(job.values), SIZE, ctx=gl_ctx).image
+    _same(live, godot)
