@@ -22,6 +22,8 @@ command -v glslangValidator >/dev/null 2>&1 || need_debs+=(glslang-tools)
 command -v spirv-cross >/dev/null 2>&1 || need_debs+=(spirv-cross)
 # Mono's C# compiler: the tests compile the generated Unity render-pass scripts (docs/export.md)
 command -v mcs >/dev/null 2>&1 || need_debs+=(mono-mcs)
+# ... and Mono's runtime, which runs them against the Unity API declarations to record their passes
+command -v mono >/dev/null 2>&1 || need_debs+=(mono-runtime)
 # node and npm: the tests run the Khronos glTF validator (npm gltf-validator) on glTF exports
 command -v node >/dev/null 2>&1 || need_debs+=(nodejs)
 command -v npm >/dev/null 2>&1 || need_debs+=(npm)

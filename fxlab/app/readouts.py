@@ -42,14 +42,20 @@ def count_above(data: np.ndarray, ro: ReadoutSpec) -> int | None:
 
 def evaluate(spec: EffectSpec, values: Mapping[str, object],
              read: Callable[[str], np.ndarray | None]) -> list[Readout]:  # fmt: skip
-    """Every readout whose `enabled_by` holds; `read(resource)` returns its texels, or None when it cannot."""
+    """Every readout whose `enabled_by` holds; `read(resource)` returns its texels, or None when it cannot.
+
+    Each resource is read back once, however many readouts count in it (a read-back stalls the GPU).
+    """
     out: list[Readout] = []
+    texels: dict[str, np.ndarray | None] = {}
     for ro in spec.readouts:
         if not condition_holds(ro.enabled_by, values):
             continue
         value: int | float | str | None = None
         if ro.resource is not None:
-            data = read(ro.resource)
+            if ro.resource not in texels:
+                texels[ro.resource] = read(ro.resource)
+            data = texels[ro.resource]
             value = None if data is None else count_above(data, ro)
         elif ro.mesh is not None and ro.arg is not None:
             mesh = spec.meshes.get(ro.mesh)

@@ -78,3 +78,17 @@ def test_a_readout_naming_what_is_not_there_is_a_graph_error(tmp_path: Path, ent
 def test_a_malformed_readout_names_its_line(tmp_path: Path, entry: str, words: str) -> None:
     diags = load_errors(tmp_path, EFFECT + f"  {entry}\n")
     assert diags and diags[0].line == 12 and words in diags[0].message, diags
+
+
+def test_a_resource_is_read_back_once_for_all_its_readouts(tmp_path: Path) -> None:
+    spec = load_effect_spec(write_effect(tmp_path, EFFECT))
+    reads: list[str] = []
+    texels = np.zeros((64, 13, 4), np.float32)
+    texels[:40, 0, 3] = 1.0  # 40 strands shown, 64 computed
+
+    def read(name: str) -> np.ndarray:
+        reads.append(name)
+        return texels
+
+    got = {r.label: r.value for r in evaluate(spec, {"beard": False}, read)}
+    assert got["shown"] == 40 and got["computed"] == 64 and reads == ["points"]
