@@ -560,6 +560,10 @@ class Session:
         return (self.model.revision, cam, clock, self.size, frozenset(self.disabled), self._generation,
                 self.compare.key(self.model))
 
+    def image_key(self) -> tuple[Any, ...]:
+        """Everything the rendered image depends on, as one comparable value (fxlab.app.settled compares it)."""
+        return self._key()
+
     def needs_render(self) -> bool:
         """Something that affects the image changed since the last render (or its failure)."""
         return self.renderer is not None and (self._key() != self._last_key or bool(self._thumbs_wanted))

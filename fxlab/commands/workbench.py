@@ -37,6 +37,9 @@ def register(subparsers: Any) -> None:
                    help="bring back the unsaved values (and view) kept when the last session crashed or was stopped")
     p.add_argument("--discard-recovery", action="store_true",
                    help="remove the unsaved values kept from the last session, then open as usual")
+    p.add_argument("--settle", metavar="SECONDS",
+                   help="once the image has stood still this long, an optimised render process draws it again "
+                        "(default 1, or FXLAB_SETTLE_S; 0 or off: the window draws every frame itself)")
     p.add_argument("--hook", type=Path, help=argparse.SUPPRESS)  # test/benchmark control channel
     p.set_defaults(func=cmd_open)
 
@@ -59,10 +62,16 @@ def cmd_open(args: argparse.Namespace) -> int:
         raise CliError(str(exc)) from None
     if args.recover and args.discard_recovery:
         raise CliError("--recover and --discard-recovery exclude each other")
+    from fxlab.app.settled import SettleError, resolve_delay
+
+    try:
+        settle = resolve_delay("env" if args.settle is None else args.settle)
+    except SettleError as exc:
+        raise CliError(f"--settle: {exc}") from None
     hook = args.hook or (Path(os.environ["FXLAB_UI_HOOK"]) if os.environ.get("FXLAB_UI_HOOK") else None)
     return run_workbench(
         args.effect, args.preset, render_size=args.size, window_size=args.window, paused=args.paused,
-        hook_dir=hook, echo_log=args.log, ss=args.ss, quit_after=args.quit_after,
+        hook_dir=hook, echo_log=args.log, ss=args.ss, settle=settle, quit_after=args.quit_after,
         screenshot_after=args.screenshot_after, screenshot_path=args.screenshot_path,
         recover=args.recover, discard_recovery=args.discard_recovery,
     )

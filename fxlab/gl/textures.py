@@ -117,6 +117,23 @@ class GpuTexture:
             self.handle.write(arr.tobytes())
         self.build_mipmaps()
 
+    def raw_size(self) -> int:
+        """Bytes of a 2d texture's level 0 as read_raw gives them."""
+        return self.size[0] * self.size[1] * self.fmt.bytes_per_texel
+
+    def read_raw(self) -> bytes:
+        """A 2d texture's level 0 as GL stores it (no conversion): what write_raw puts back bit for bit."""
+        if self.kind not in ("2d", "depth"):
+            raise ValueError(f"texture '{self.label}': raw texels only for 2d textures, not {self.kind}")
+        return bytes(self.handle.read())
+
+    def write_raw(self, data: bytes) -> None:
+        """Replace a 2d texture's level 0 with bytes read_raw gave (of a texture of the same size and format)."""
+        if self.kind != "2d" or len(data) != self.raw_size():
+            raise ValueError(f"texture '{self.label}': {len(data)} raw bytes for a {self.kind} of {self.raw_size()}")
+        self.handle.write(data)
+        self.build_mipmaps()
+
     def write_cube_levels(self, levels: list[np.ndarray]) -> None:
         """Upload a cube with its own mip chain (level m is [6][n >> m][n >> m][4] floats), not a built one."""
         if self.kind != "cube" or not self.mipmaps or self.fmt.components != 4:

@@ -23,6 +23,7 @@ from imgui_bundle import imgui
 
 from fxlab.app.opening import OpenedEffect
 from fxlab.app.session import Session
+from fxlab.app.settled import SettledFrames, resolve_delay
 from fxlab.gl.present import UiDrawer, read_screen, wrap_window_context
 from fxlab.ui.backend import ImguiPlatform, open_window
 from fxlab.ui.clipboard import paste_from_clipboard
@@ -57,6 +58,7 @@ class Workbench:
         hook_dir: Path | None = None,
         echo_log: bool = False,
         ss: int = 1,
+        settle: float | str | None = "env",
     ) -> None:
         self.window = open_window("fxlab", window_size)
         self.ctx = wrap_window_context()
@@ -84,6 +86,10 @@ class Workbench:
         self._idle = 0
         self.ref = str(effect if not isinstance(effect, OpenedEffect) else self.session.effect.name)
         self.recovered: Path | None = None  # a recovery file applied at start (fxlab.app.recovery)
+        # a still image is drawn again by an optimised process (fxlab.app.settled); "env": FXLAB_SETTLE_S
+        self.settled = SettledFrames(resolve_delay(settle), lambda level, text: self.session.log.add(level, text),
+                                     glfw.post_empty_event)
+        self.settled.start()
 
     def _panels(self) -> None:
         glfw.set_window_title(self.window, f"fxlab - {self.session.effect.name}")
@@ -118,6 +124,7 @@ class Workbench:
         self.thumbs.release()
         self.params.forget_thumbnails()
         self.session = new
+        self.settled.forget()
         self._panels()
         self.nav.opened(str(new.effect.root))
         return True
@@ -148,7 +155,8 @@ class Workbench:
         if busy:
             glfw.poll_events()
         else:
-            glfw.wait_events_timeout(IDLE_WAIT_S)
+            hint = self.settled.wait_hint(time.monotonic())  # wake when the image has stood still long enough
+            glfw.wait_events_timeout(IDLE_WAIT_S if hint is None else min(IDLE_WAIT_S, max(hint, 0.01)))
         now = time.monotonic()
         dt, self._last = now - self._last, now
         plan = self.session.poll()
@@ -159,6 +167,9 @@ class Workbench:
         self.session.advance(dt)
         t0 = time.perf_counter()
         rendered = self.session.render()
+        self.settled.step(self.session, self.viewer.resource is None)
+        self.viewport.tag = f"optimised {self.settled.stats.last_render_ms:.0f} ms" if self.settled.showing(
+            self.session) else ""
         if self.hook is not None:  # after the render: a reported state is what the output shows
             self.hook.poll()
         self.platform.new_frame()
@@ -275,6 +286,7 @@ class Workbench:
     # -- shutdown -------------------------------------------------------------------------------
 
     def close(self) -> None:
+        self.settled.close()
         self.session.close()
         self.viewport.release()
         self.thumbs.release()

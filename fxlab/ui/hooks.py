@@ -10,6 +10,7 @@ answers with `reply-<id>.json`. `state` reports what a test needs to aim real mo
 from __future__ import annotations
 
 import dataclasses
+import hashlib
 import json
 import os
 from pathlib import Path
@@ -141,6 +142,11 @@ class Hook:
             if op == "mesh_target":  # the Meshes section's radio button
                 app.meshes.target = str(cmd["slot"])
                 return {"ok": True}
+            if op == "settle":  # the optimised process on or off; off shows the window's own frame again
+                app.settled.delay = float(cmd.get("delay", 1.0)) if cmd.get("value", True) else None
+                if app.settled.delay is None:
+                    s.render(force=True)
+                return {"ok": True}
             if op == "pause":
                 s.playing = not cmd.get("value", True)
                 return {"ok": True}
@@ -153,6 +159,14 @@ class Hook:
         except (KeyError, TypeError, ValueError, ParamValueError) as exc:
             return {"ok": False, "error": f"{type(exc).__name__}: {exc}"}
         return {"ok": False, "error": f"unknown op {op!r}"}
+
+    def _output_digest(self) -> str | None:
+        """sha256 of the output texture's bytes: what the viewport shows (the settled frame or the window's own)."""
+        r = self.app.session.renderer
+        out = None if r is None else r.textures.get(r.plan.effect.output)
+        if out is None or out.kind != "2d":
+            return None
+        return hashlib.sha256(out.read_raw()).hexdigest()
 
     def state(self) -> dict[str, Any]:
         app, s = self.app, self.app.session
@@ -217,6 +231,7 @@ class Hook:
             "want_text_input": bool(imgui.get_io().want_text_input),
             "passes": [p.spec.name for p in s.renderer.plan.passes] if s.renderer else [],
             "readouts": dict(app.passes.readouts_drawn),  # label -> the text the passes panel drew
+            "settled": {**app.settled.report(s), "output_digest": self._output_digest()},
             "viewer": {"resource": app.viewer.resource, "channel": app.viewer.settings.channel,
                        "slice": app.viewer.settings.slice, "lo": app.viewer.settings.lo,
                        "hi": app.viewer.settings.hi},

@@ -74,6 +74,7 @@ class Viewport:
         self.scopes = ScopesView(session.ctx, drawer)
         self._plain = PreviewSettings()  # an 8-bit output seen one channel at a time
         self.shown: Any = None  # the texture on screen (the output itself or a preview of it)
+        self.tag = ""  # shown after the frame time: "optimised ..." while the settled process's frame is on screen
 
     def draw(self) -> None:
         s = self.session
@@ -117,6 +118,8 @@ class Viewport:
             info += f" (ss {s.ss}x)"
         if self.viewer.resource:
             info += f"   viewing {self.viewer.resource}"
+        if self.tag:
+            info += f"   {self.tag}"
         dl.add_rect_filled((x0, y0), (x0 + 9 + 7.2 * len(info), y0 + 20), imgui.get_color_u32((0, 0, 0, 0.55)))
         dl.add_text((x0 + 5, y0 + 3), imgui.get_color_u32((1, 1, 1, 0.95)), info)
         if self.probe is not None:

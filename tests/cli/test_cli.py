@@ -179,3 +179,11 @@ def test_open_with_an_unknown_preset_fails_before_any_window(tmp_path: Path) -> 
     assert res.returncode == 2
     _no_traceback(res.stderr)
     assert "porcelian" in res.stderr and "porcelain" in res.stderr and "display" not in res.stderr.lower()
+
+
+@pytest.mark.parametrize(("flag", "env"), [(["--settle", "soon"], {}), ([], {"FXLAB_SETTLE_S": "-2"})])
+def test_open_with_a_bad_settle_delay_says_so_before_any_window(flag: list[str], env: dict[str, str]) -> None:
+    res = run_fxlab("open", "lookdev", *flag, env={"DISPLAY": ":987", **env})
+    assert res.returncode == 2
+    _no_traceback(res.stderr)
+    assert "settle delay" in res.stderr and "display" not in res.stderr.lower()

@@ -18,6 +18,10 @@ import pytest
 
 from tests.ui.kit import SHOTS, HookClient, copy_effect, launched_workbench
 
+# The windows of these tests draw every frame themselves: each optimised render process costs
+# a second start-up and build on a 2-core machine. tests/ui/test_settled_window.py turns it on.
+os.environ.setdefault("FXLAB_SETTLE_S", "off")
+
 
 def _missing(tool: str) -> None:
     message = f"{tool} is not installed (Debian: apt-get install {'xvfb' if tool == 'Xvfb' else tool}; " \

@@ -86,16 +86,17 @@ class HookClient:
 
 @contextlib.contextmanager
 def launched_workbench(effect: Path, base: Path, xvfb: str, size: str, ready: str,
-                       log_name: str) -> Iterator[HookClient]:
+                       log_name: str, env: dict[str, str] | None = None) -> Iterator[HookClient]:
     """`fxlab open EFFECT --paused --hook` under Xvfb through the console script, until the block ends.
 
     Waits for the first rendered frame and a non-empty `ready` entry of the hook state (the rects
     of the panel the tests click); on the way out asks the window to quit, kills it if it hangs,
-    and keeps its stderr as SHOTS/log_name for a failed run.
+    and keeps its stderr as SHOTS/log_name for a failed run. `env` adds to the environment (e.g.
+    FXLAB_SETTLE_S, which tests/ui/conftest.py sets to off for the other tests' windows).
     """
     hook = base / "hook"
     hook.mkdir()
-    env = dict(os.environ, DISPLAY=xvfb)
+    env = dict(os.environ, DISPLAY=xvfb, **(env or {}))
     env.pop("WAYLAND_DISPLAY", None)
     log = open(base / "stderr.txt", "wb")  # noqa: SIM115 - closed below
     proc = subprocess.Popen([str(FXLAB), "open", str(effect), "--size", size, "--paused", "--log",
