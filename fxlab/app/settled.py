@@ -301,6 +301,7 @@ class SettledStats:
     last_render_ms: float = 0.0
     last_build_ms: float = 0.0
     builds: int = 0  # answers for which the process built its Renderer anew
+    last_upload_ms: float = 0.0  # copy out of the block and upload into the window's output texture
     settled_at: float | None = None  # when the shown state became due (monotonic)
     shown_at: float | None = None  # when its frame was uploaded
     rss_kb: int = 0
@@ -421,6 +422,20 @@ class SettledFrames:
                                         name="fxlab-settled-reader")
         self._reader.start()
         return True
+
+    def wait_started(self, timeout: float) -> bool:
+        """Block until the process has said hello (benchmarks; the window never waits for it)."""
+        deadline = time.monotonic() + timeout
+        while self.hello is None and self.proc is not None and time.monotonic() < deadline:
+            try:
+                item = self._replies.get(timeout=0.05)
+            except queue.Empty:
+                continue
+            if isinstance(item, Hello):
+                self.hello, self._hello_at = item, time.monotonic()
+            elif item is None:
+                self._stop("the render process exited while starting")
+        return self.hello is not None
 
     def _read(self, conn: Connection, into: queue.Queue[Hello | Reply | None]) -> None:
         """The reader thread: the only reader of the reply pipe; wakes the window on each answer."""
@@ -595,10 +610,12 @@ class SettledFrames:
         out = r.textures[r.plan.effect.output]
         if out.raw_size() != nbytes:
             return False
+        t0 = time.perf_counter()
         buf = self.block.buf
         assert buf is not None
         data = bytes(buf[:nbytes])
         out.write_raw(data)
+        self.stats.last_upload_ms = (time.perf_counter() - t0) * 1000.0
         self._shown = (key, session.rendered_frames)
         self.stats.shown += 1
         self.stats.shown_at = now
