@@ -69,6 +69,10 @@ def bench_effect(name: str, size: tuple[int, int], rounds: int, sf: Any, ctx: An
         first = wait_shown(s, sf, 600.0)  # the due state: the process builds, then renders
         first_cpu = cpu_s(pid) - c0
         first_build = sf.stats.last_build_ms
+        t = time.perf_counter()
+        while not sf.stats.steady and time.perf_counter() - t < 600:  # after a build it draws the frame again
+            sf.step(s)
+            time.sleep(0.005)
         identical = sf.stats.digest
         own_ms: list[float] = []
         own_cpu: list[float] = []

@@ -157,6 +157,14 @@ class Reply:
 
 
 @dataclass(frozen=True)
+class Timing:
+    """After a build, the same frame once more: its time without the first draw's JIT compile."""
+
+    ident: int
+    render_ms: float
+
+
+@dataclass(frozen=True)
 class Hello:
     pid: int
     perf: str | None  # GALLIVM_PERF as the process's driver read it
@@ -224,6 +232,13 @@ class _Child:
         return Reply(req.ident, req.key, True, nbytes=len(data), built=built, build_ms=(t1 - t0) * 1000.0,
                      render_ms=(t2 - t1) * 1000.0, rss_kb=_rss_kb())
 
+    def again(self, req: Request) -> Timing:
+        """Render the state just answered again (nothing written): the optimised frame's steady time."""
+        t0 = time.perf_counter()
+        self.renderer.render(req.values, req.inputs, skip=req.skip)
+        self.renderer.textures[self.renderer.plan.effect.output].read_raw()
+        return Timing(req.ident, (time.perf_counter() - t0) * 1000.0)
+
     def close(self) -> None:
         if self.renderer is not None:
             self.renderer.release()
@@ -234,6 +249,8 @@ class _Child:
 def child_main(requests: Connection, replies: Connection, perf: str | None) -> None:
     """The optimised process: answer requests until the window closes its pipe."""
     signal.signal(signal.SIGINT, signal.SIG_IGN)  # Ctrl+C in the terminal is the window's to handle
+    with contextlib.suppress(OSError):
+        os.nice(10)  # an extra: when both want the CPU (an edit while it builds), the window's frame goes first
     if perf is None:
         os.environ.pop("GALLIVM_PERF", None)
     else:
@@ -257,6 +274,9 @@ def child_main(requests: Connection, replies: Connection, perf: str | None) -> N
                 text = "; ".join(messages) if messages else f"{type(exc).__name__}: {exc}"
                 reply = Reply(req.ident, req.key, False, error=text.splitlines()[0] if text else "failed")
             replies.send(reply)
+            if reply.ok and reply.built:
+                with contextlib.suppress(Exception):  # only a figure for the tag; a failure here is not news
+                    replies.send(child.again(req))
     finally:
         child.close()
 
@@ -299,6 +319,7 @@ class SettledStats:
     requests: int = 0
     shown: int = 0  # frames uploaded from the process
     last_render_ms: float = 0.0
+    steady: bool = False  # last_render_ms is a frame without the JIT compile (not the first after a build)
     last_build_ms: float = 0.0
     builds: int = 0  # answers for which the process built its Renderer anew
     last_upload_ms: float = 0.0  # copy out of the block and upload into the window's output texture
@@ -324,7 +345,7 @@ class SettledFrames:
         self.proc: BaseProcess | None = None
         self.hello: Hello | None = None
         self._send: Connection | None = None
-        self._replies: queue.Queue[Hello | Reply | None] = queue.Queue()
+        self._replies: queue.Queue[Hello | Reply | Timing | None] = queue.Queue()
         self._reader: threading.Thread | None = None
         self._started_at = 0.0
         self._hello_at = 0.0
@@ -377,9 +398,16 @@ class SettledFrames:
                 "window_perf": os.environ.get("GALLIVM_PERF"), "alive": self.alive(),
                 "shown_key": None if self._shown is None else repr(self._shown[0]),
                 "key": repr(session.image_key()), "requests": s.requests, "shown": s.shown,
-                "render_ms": s.last_render_ms, "build_ms": s.last_build_ms, "builds": s.builds, "rss_kb": s.rss_kb,
+                "render_ms": s.last_render_ms, "steady": s.steady, "build_ms": s.last_build_ms, "builds": s.builds,
+                "rss_kb": s.rss_kb,
                 "digest": s.digest, "starts": s.starts, "settled_at": s.settled_at, "shown_at": s.shown_at,
                 "log": list(s.log)}
+
+    def tag(self, session: Session) -> str:
+        """What the viewport shows after the frame time: 'optimised' and the process's frame time once known."""
+        if not self.showing(session):
+            return ""
+        return f"optimised {self.stats.last_render_ms:.0f} ms" if self.stats.steady else "optimised"
 
     def alive(self) -> bool:
         return self.proc is not None and self.proc.is_alive()
@@ -437,7 +465,7 @@ class SettledFrames:
                 self._stop("the render process exited while starting")
         return self.hello is not None
 
-    def _read(self, conn: Connection, into: queue.Queue[Hello | Reply | None]) -> None:
+    def _read(self, conn: Connection, into: queue.Queue[Hello | Reply | Timing | None]) -> None:
         """The reader thread: the only reader of the reply pipe; wakes the window on each answer."""
         while True:
             try:
@@ -547,6 +575,10 @@ class SettledFrames:
             if isinstance(item, Hello):
                 self.hello, self._hello_at = item, now
                 continue
+            if isinstance(item, Timing):
+                if item.ident == self._ident:
+                    self.stats.last_render_ms, self.stats.steady = item.render_ms, True
+                continue
             pending, self.pending = self.pending, None
             if pending is None or item.ident != pending.request.ident:
                 continue
@@ -558,6 +590,7 @@ class SettledFrames:
                                       f"({item.error}); the window draws its own frames")
                 continue
             self.stats.last_render_ms, self.stats.last_build_ms = item.render_ms, item.build_ms
+            self.stats.steady = not item.built
             self.stats.builds += int(item.built)
             self._ready = (item.key, item.nbytes)
             if item.key == session.image_key() and settle_blocker(session, True) is None:

@@ -168,8 +168,7 @@ class Workbench:
         t0 = time.perf_counter()
         rendered = self.session.render()
         self.settled.step(self.session, self.viewer.resource is None)
-        self.viewport.tag = f"optimised {self.settled.stats.last_render_ms:.0f} ms" if self.settled.showing(
-            self.session) else ""
+        self.viewport.tag = self.settled.tag(self.session)
         if self.hook is not None:  # after the render: a reported state is what the output shows
             self.hook.poll()
         self.platform.new_frame()

@@ -62,6 +62,11 @@ def test_the_process_draws_the_state_byte_for_byte_and_gives_way_to_any_change(s
         assert sf.status(s) == "optimised" and sf.showing(s)
         assert sf.hello is not None and sf.hello.pid != os.getpid() and "nopt" not in (sf.hello.perf or "")
         assert sf.stats.builds == 1 and sf.stats.rss_kb > 0
+        deadline = time.monotonic() + 60
+        while not sf.stats.steady and time.monotonic() < deadline:  # after a build: the frame again, timed
+            sf.step(s)
+            time.sleep(0.02)
+        assert sf.tag(s) == f"optimised {sf.stats.last_render_ms:.0f} ms" and output(s) == own
         first = sf.stats.requests
 
         s.model.set("keyIntensity", 0.4)  # any change: the window's own frame at once
