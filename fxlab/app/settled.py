@@ -352,6 +352,7 @@ class SettledFrames:
         self.block: SharedMemory | None = None
         self.pending: Pending | None = None
         self._ident = 0
+        self._epoch = 0  # counts effect switches (forget)
         self._asked: tuple[Any, ...] | None = None  # the key last sent (not asked again)
         self._failed: set[tuple[int, str]] = set()  # (generation, fingerprint) the process could not build
         self._ready: tuple[tuple[Any, ...], int] | None = None  # (key, nbytes) the block holds
@@ -378,7 +379,7 @@ class SettledFrames:
 
     def showing(self, session: Session) -> bool:
         """The frame on screen is the optimised process's render of the current state."""
-        return self._shown is not None and self._shown == (session.image_key(), session.rendered_frames)
+        return self._shown is not None and self._shown == (self.key(session), session.rendered_frames)
 
     def status(self, session: Session) -> str:
         if self.delay is None:
@@ -397,11 +398,15 @@ class SettledFrames:
                 "perf": self.hello.perf if self.hello else None,
                 "window_perf": os.environ.get("GALLIVM_PERF"), "alive": self.alive(),
                 "shown_key": None if self._shown is None else repr(self._shown[0]),
-                "key": repr(session.image_key()), "requests": s.requests, "shown": s.shown,
+                "key": repr(self.key(session)), "requests": s.requests, "shown": s.shown,
                 "render_ms": s.last_render_ms, "steady": s.steady, "build_ms": s.last_build_ms, "builds": s.builds,
                 "rss_kb": s.rss_kb,
                 "digest": s.digest, "starts": s.starts, "settled_at": s.settled_at, "shown_at": s.shown_at,
                 "log": list(s.log)}
+
+    def key(self, session: Session) -> tuple[Any, ...]:
+        """The session's image key, and which session: after an effect switch an equal key is another image."""
+        return (self._epoch, str(session.effect.ref), *session.image_key())
 
     def tag(self, session: Session) -> str:
         """What the viewport shows after the frame time: 'optimised' and the process's frame time once known."""
@@ -537,7 +542,7 @@ class SettledFrames:
     def _step(self, session: Session, showing_output: bool, now: float) -> bool:
         uploaded = self._answers(session, now)
         blocker = settle_blocker(session, showing_output)
-        key = None if blocker is not None else session.image_key()
+        key = None if blocker is not None else self.key(session)
         self.clock.observe(key, now)
         if key is None:
             return uploaded
@@ -579,9 +584,10 @@ class SettledFrames:
                 if item.ident == self._ident:
                     self.stats.last_render_ms, self.stats.steady = item.render_ms, True
                 continue
-            pending, self.pending = self.pending, None
+            pending = self.pending
             if pending is None or item.ident != pending.request.ident:
-                continue
+                continue  # the answer to a request of the effect before a switch
+            self.pending = None
             self.stats.rss_kb = item.rss_kb or self.stats.rss_kb
             if not item.ok:
                 req = pending.request
@@ -593,7 +599,7 @@ class SettledFrames:
             self.stats.steady = not item.built
             self.stats.builds += int(item.built)
             self._ready = (item.key, item.nbytes)
-            if item.key == session.image_key() and settle_blocker(session, True) is None:
+            if item.key == self.key(session) and settle_blocker(session, True) is None:
                 uploaded = self._upload(session, item.key, item.nbytes, now) or uploaded
         return uploaded
 
@@ -658,6 +664,8 @@ class SettledFrames:
     def forget(self) -> None:
         """The window switched effects: nothing shown or asked belongs to the new one."""
         self._shown = self._ready = self._asked = None
+        self.pending = None  # its answer belongs to the effect before (a later one waits behind it in the pipe)
+        self._epoch += 1
         self.clock = Clock(self.delay or 0.0)
 
     def close(self) -> None:

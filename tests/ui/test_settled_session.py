@@ -6,6 +6,7 @@ workbench does; a small render size keeps them cheap.
 
 from __future__ import annotations
 
+import hashlib
 import os
 import signal
 import time
@@ -140,3 +141,35 @@ def test_a_failed_build_a_crash_and_a_hang_each_leave_the_window_its_frames(sess
         assert not sf.alive() and sf.status(s) == "window"
     finally:
         sf.close()
+
+
+def test_after_an_effect_switch_only_the_new_effect_s_frames_are_shown(gl_ctx: Any, tmp_path: Path) -> None:
+    a = Session(gl_ctx, copy_effect(tmp_path / "a", "fxa"), size=(128, 72), watch=False)
+    fx_b = copy_effect(tmp_path / "b", "fxb")
+    frag = fx_b / "lookdev.frag"
+    frag.write_text(frag.read_text().replace("uniform float keyIntensity = 1.2;", "uniform float keyIntensity = 2.5;"))
+    b = Session(gl_ctx, fx_b, size=(128, 72), watch=False)
+    sf = SettledFrames(0.01, lambda _level, _text: None)
+    try:
+        for s in (a, b):
+            s.playing = False
+        assert a.render()
+        a_bytes = output(a)
+        assert b.render()
+        b_bytes = output(b)
+        assert a_bytes != b_bytes
+        assert a.image_key() == b.image_key()  # the sessions' own keys are equal: only the effect tells them apart
+        assert sf.start() and sf.wait_started(60)
+        sf.step(a)
+        time.sleep(0.02)
+        sf.step(a)  # a's state goes out (it stood still for the delay) ...
+        assert sf.pending is not None
+        sf.forget()  # ... and the window switches to b before the answer comes
+        settle(b, sf)
+        assert output(b) == b_bytes
+        assert sf.stats.digest == hashlib.sha256(b_bytes).hexdigest()  # the process drew b, not a
+        assert sf.stats.builds == 1  # a's answer (a build too) was left unread
+    finally:
+        sf.close()
+        a.close()
+        b.close()
