@@ -83,7 +83,7 @@ class Hook:
         op = cmd.get("op")
         try:
             if op == "state":
-                return {"ok": True, **self.state()}
+                return {"ok": True, **self.state(digest=bool(cmd.get("digest")))}
             if op == "set":
                 name, value = cmd["name"], cmd["value"]
                 spec = s.model.spec(name)
@@ -168,7 +168,8 @@ class Hook:
             return None
         return hashlib.sha256(out.read_raw()).hexdigest()
 
-    def state(self) -> dict[str, Any]:
+    def state(self, digest: bool = False) -> dict[str, Any]:
+        """What tests check; `digest` adds the sha256 of the output's bytes (a read-back) to `settled`."""
         app, s = self.app, self.app.session
         scopes = app.viewport.scopes
         rec = s.last_reload
@@ -231,7 +232,7 @@ class Hook:
             "want_text_input": bool(imgui.get_io().want_text_input),
             "passes": [p.spec.name for p in s.renderer.plan.passes] if s.renderer else [],
             "readouts": dict(app.passes.readouts_drawn),  # label -> the text the passes panel drew
-            "settled": {**app.settled.report(s), "output_digest": self._output_digest()},
+            "settled": {**app.settled.report(s), "output_digest": self._output_digest() if digest else None},
             "viewer": {"resource": app.viewer.resource, "channel": app.viewer.settings.channel,
                        "slice": app.viewer.settings.slice, "lo": app.viewer.settings.lo,
                        "hi": app.viewer.settings.hi},

@@ -33,7 +33,8 @@ def test_the_settled_frame_is_the_optimised_process_and_the_same_bytes(xvfb: str
         assert c.call("set", name="keyIntensity", value=1.9)["ok"]  # the edit's first frame: the window's own
         st = c.state()
         assert st["settled"]["status"] != "optimised" and st["settled"]["shown_key"] != st["settled"]["key"]
-        st = c.wait_for(optimised, timeout=60)
+        c.wait_for(optimised, timeout=60)
+        st = c.call("state", digest=True)
         s = st["settled"]
         assert s["window_perf"] == "nopt" and "nopt" not in (s["perf"] or "")  # two processes, two settings
         assert s["pid"] != c.proc.pid and s["alive"]
@@ -42,7 +43,8 @@ def test_the_settled_frame_is_the_optimised_process_and_the_same_bytes(xvfb: str
 
         frames = st["rendered_frames"]
         assert c.call("settle", value=False)["ok"]  # off: the window draws its own frame of the same state
-        own = c.wait_for(lambda t: t["settled"]["status"] == "off" and t["rendered_frames"] > frames)
+        c.wait_for(lambda t: t["settled"]["status"] == "off" and t["rendered_frames"] > frames)
+        own = c.call("state", digest=True)
         assert own["settled"]["output_digest"] == s["digest"]  # nopt and optimised: the same bytes
         assert np.array_equal(c.viewport("settled-own"), shot)
 
