@@ -181,9 +181,9 @@ def test_open_with_an_unknown_preset_fails_before_any_window(tmp_path: Path) -> 
     assert "porcelian" in res.stderr and "porcelain" in res.stderr and "display" not in res.stderr.lower()
 
 
-@pytest.mark.parametrize(("flag", "env"), [(["--settle", "soon"], {}), ([], {"FXLAB_SETTLE_S": "-2"})])
-def test_open_with_a_bad_settle_delay_says_so_before_any_window(flag: list[str], env: dict[str, str]) -> None:
-    res = run_fxlab("open", "lookdev", *flag, env={"DISPLAY": ":987", **env})
+def test_open_with_a_bad_settle_delay_says_so_before_any_window() -> None:
+    # FXLAB_SETTLE_S goes through the same parser (tests/unit/test_settled.py)
+    res = run_fxlab("open", "lookdev", "--settle", "soon", env={"DISPLAY": ":987"})
     assert res.returncode == 2
     _no_traceback(res.stderr)
     assert "settle delay" in res.stderr and "display" not in res.stderr.lower()

@@ -107,10 +107,10 @@ def test_a_failed_build_a_crash_and_a_hang_each_leave_the_window_its_frames(sess
         assert len(logged) == 1 and "could not draw this build" in logged[0], logged
         assert sf.status(s) == "window"
         s.model.set("keyIntensity", 1.1)
-        for _ in range(5):  # not asked again for this build
+        for _ in range(4):  # not asked again for this build (the delay is 0.05 s)
             s.render()
             sf.step(s)
-            time.sleep(0.1)
+            time.sleep(0.06)
         assert sf.stats.requests == 1
         frag.write_text(good)
         assert s.reload_effect(["lookdev.frag"])  # what the watcher does on the save: a new build
