@@ -357,6 +357,7 @@ class SettledFrames:
         self._failed: set[tuple[int, str]] = set()  # (generation, fingerprint) the process could not build
         self._ready: tuple[tuple[Any, ...], int] | None = None  # (key, nbytes) the block holds
         self._shown: tuple[tuple[Any, ...], int] | None = None  # (key, session.rendered_frames) on screen
+        self._fp: tuple[tuple[int, int], str] | None = None  # ((generation, id(effect)), fingerprint)
         self.given_up = False
 
     # -- status -----------------------------------------------------------------------------
@@ -635,9 +636,9 @@ class SettledFrames:
         self.stats.settled_at = self.clock.since + self.clock.delay
 
     def _fingerprint(self, session: Session) -> str:
-        cached = getattr(self, "_fp", None)
+        cached = self._fp
         if cached is not None and cached[0] == (session.generation, id(session.effect)):
-            return str(cached[1])
+            return cached[1]
         fp = effect_fingerprint(session.effect)
         self._fp = ((session.generation, id(session.effect)), fp)
         return fp
