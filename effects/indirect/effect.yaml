@@ -10,13 +10,20 @@ camera:
   near: 0.05
   far: 40
 
-# The order [room, shelf, table, toolbox] matters: materials.glsl picks colours by u_meshIndex.
+# materials.glsl numbers the meshes [room, shelf, table, toolbox]; the radiance and room passes
+# draw them furniture first, [shelf, table, toolbox, room] (radiance.frag and room.vert map the
+# index), so that the walls hidden behind the furniture fail the depth test before they are shaded.
 meshes:
   room: {generator: room, size: [5, 3, 5]}
   shelf: {generator: shelf, width: 1.2, height: 1.8, depth: 0.35, translate: [-1.2, 0, -2.3]}
   table: {generator: table, size: [1.2, 0.75, 0.7], translate: [1.5, 0, -1.1]}
   toolbox: {generator: toolbox, size: [0.75, 0.55, 0.4], translate: [0.62, 0, -0.22], rotate: [0, 80, 0]}
   character: {generator: character, height: 1.8, detail: 20}
+  # The same figure, coarser, for its shadow in the cube: its chords depart from the curves by
+  # 1.2 cm at most (about a texel of the 96x96 cube at the carried light's distance), and the
+  # shadow is box-reduced and blurred by 30 degrees after it. A third of the triangles (2544 of
+  # 7280), drawn six times.
+  shadowCaster: {generator: character, height: 1.8, detail: 12}
   lamp: {generator: sphere, radius: 1, segments: [12, 8]}
 
 resources:
@@ -36,7 +43,7 @@ passes:
   - name: radiance
     vertex: fxlab/mesh.vert
     fragment: radiance.frag
-    draw: {meshes: [room, shelf, table, toolbox]}
+    draw: {meshes: [shelf, table, toolbox, room]}
     reads: {diffuseMap: diffuseTex}
     writes: {color: [env], depth: envDepth}
     clear: {color: [0, 0, 0, 1], depth: 1.0}
@@ -47,7 +54,7 @@ passes:
   - name: shadow
     vertex: fxlab/mesh.vert
     fragment: shadow.frag
-    draw: {meshes: [character]}
+    draw: {meshes: [shadowCaster]}
     writes: [env]
     color_mask: [false, false, false, true]
     cube_origin_param: carriedPos
@@ -77,7 +84,7 @@ passes:
   - name: room
     vertex: room.vert
     fragment: room.frag
-    draw: {meshes: [room, shelf, table, toolbox]}
+    draw: {meshes: [shelf, table, toolbox, room]}
     reads: {diffuseMap: diffuseTex, u_irradiance: irradiance}
     writes: {color: [output], depth: depth}
     clear: {color: [0, 0, 0, 1], depth: 1.0}

@@ -1,6 +1,8 @@
 // fxlab/mesh.vert plus the material colour, picked once per vertex: it depends only on the mesh
 // and, for the room box, on which wall (its flat normal), and llvmpipe would otherwise run every
-// branch of meshColor for every pixel.
+// branch of meshColor for every pixel. The radiance and room passes draw [shelf, table, toolbox,
+// room]: the furniture first, so the walls behind it fail the depth test before they are shaded;
+// materials.glsl numbers the meshes [room, shelf, table, toolbox], hence the rotation below.
 #define MATERIAL_COLOURS_ONLY
 #include "materials.glsl"
 
@@ -23,6 +25,6 @@ void main() {
     v_worldPos = world.xyz;
     v_normal = normalize(u_normalMatrix * a_normal);
     v_uv = a_uv;
-    v_color = meshColor(u_meshIndex, v_normal);
+    v_color = meshColor(u_meshIndex == 3 ? 0 : u_meshIndex + 1, v_normal);
     gl_Position = u_viewProjection * world;
 }

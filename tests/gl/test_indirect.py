@@ -164,6 +164,27 @@ def test_reduced_cube_is_the_box_average_of_the_radiance_cube(gl_ctx: Any) -> No
     assert np.abs(small - box).max() < 2e-3 * max(1.0, float(np.abs(box).max()))  # rgba16f rounding
 
 
+def test_the_coarse_shadow_caster_stands_in_for_the_figure(gl_ctx: Any, tmp_path: Path) -> None:
+    """The shadow cube draws `shadowCaster`, the figure at detail 12, not the detailed one: after
+    the reduction and the blurs its shadow alpha is within 0.02 of the detailed figure's (0.011
+    measured), the radiance is untouched, and the shadow is there (alpha 0.33 at its darkest)."""
+    import shutil
+
+    root = Path(__file__).resolve().parents[2] / "effects" / "indirect"
+    yaml = (root / "effect.yaml").read_text(encoding="utf-8")
+    assert "draw: {meshes: [shadowCaster]}" in yaml
+    folder = tmp_path / "indirect"
+    shutil.copytree(root, folder)
+    detailed_yaml = yaml.replace("draw: {meshes: [shadowCaster]}", "draw: {meshes: [character]}")
+    (folder / "effect.yaml").write_text(detailed_yaml, encoding="utf-8")
+    detailed = _run(gl_ctx, load_effect(folder), {}, ["irradiance"])["irradiance"]
+    shipped = _run(gl_ctx, _effect("indirect"), {}, ["irradiance"])["irradiance"]
+    assert np.abs(shipped[..., :3] - detailed[..., :3]).max() == 0.0
+    alpha = np.abs(shipped[..., 3] - detailed[..., 3]).max()
+    assert alpha < 0.02, alpha
+    assert shipped[..., 3].min() < 0.5 and detailed[..., 3].min() < 0.5
+
+
 def test_merged_taps_blur_as_the_one_fetch_per_tap_reference(gl_ctx: Any) -> None:
     """effects/indirect's blurs with tap pairs merged against the same kernel fetched tap by
     tap, on the room's radiance reduced to 24x24 as in the effect: within 3% of the range after

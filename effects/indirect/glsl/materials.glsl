@@ -1,5 +1,5 @@
-// Diffuse colours of the room and its furniture. Both the radiance cube and the camera view
-// draw the meshes [room, shelf, table, toolbox] in this order, so u_meshIndex picks the material.
+// Diffuse colours of the room and its furniture, numbered [room, shelf, table, toolbox]: meshColor's
+// index. A pass drawing them in another order maps its u_meshIndex (indirect's radiance.frag and room.vert).
 #ifndef INDIRECT_MATERIALS_GLSL
 #define INDIRECT_MATERIALS_GLSL
 

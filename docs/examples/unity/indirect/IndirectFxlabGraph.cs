@@ -17,6 +17,7 @@ public sealed class IndirectFxlabGraph : MonoBehaviour
     [Tooltip("The renderer drawn for fxlab mesh 'character'")] public Renderer mesh_character;
     [Tooltip("The renderer drawn for fxlab mesh 'lamp'")] public Renderer mesh_lamp;
     [Tooltip("The renderer drawn for fxlab mesh 'room'")] public Renderer mesh_room;
+    [Tooltip("The renderer drawn for fxlab mesh 'shadowCaster'")] public Renderer mesh_shadowCaster;
     [Tooltip("The renderer drawn for fxlab mesh 'shelf'")] public Renderer mesh_shelf;
     [Tooltip("The renderer drawn for fxlab mesh 'table'")] public Renderer mesh_table;
     [Tooltip("The renderer drawn for fxlab mesh 'toolbox'")] public Renderer mesh_toolbox;
@@ -47,15 +48,15 @@ public sealed class IndirectFxlabGraph : MonoBehaviour
     {
         if (material == null) return;
         Allocate(camera.pixelWidth, camera.pixelHeight);
-        // pass 'radiance' (meshes room, shelf, table, toolbox) -> env, envDepth
+        // pass 'radiance' (meshes shelf, table, toolbox, room) -> env, envDepth
         passMaterials[0].CopyPropertiesFromMaterial(material);
         if (input_diffuseTex != null) passMaterials[0].SetTexture("diffuseMap", input_diffuseTex);
         Targets(cmd, new RenderTexture[] { env }, envDepth);
-        RunPass(cmd, camera, passMaterials[0], 0, new RenderTexture[] { env }, envDepth, true, new Color(0.0f, 0.0f, 0.0f, 1.0f), true, 1.0f, new int[] { 0, 1, 2, 3, 4, 5 }, (Vector3)material.GetVector("cubeCentre"), 0.02f, 100.0f, -1, null, camera.projectionMatrix, 1, new Renderer[] { mesh_room, mesh_shelf, mesh_table, mesh_toolbox }, 1);
-        // pass 'shadow' (meshes character) -> env
+        RunPass(cmd, camera, passMaterials[0], 0, new RenderTexture[] { env }, envDepth, true, new Color(0.0f, 0.0f, 0.0f, 1.0f), true, 1.0f, new int[] { 0, 1, 2, 3, 4, 5 }, (Vector3)material.GetVector("cubeCentre"), 0.02f, 100.0f, -1, null, camera.projectionMatrix, 1, new Renderer[] { mesh_shelf, mesh_table, mesh_toolbox, mesh_room }, 1);
+        // pass 'shadow' (meshes shadowCaster) -> env
         passMaterials[1].CopyPropertiesFromMaterial(material);
         Targets(cmd, new RenderTexture[] { env }, null);
-        RunPass(cmd, camera, passMaterials[1], 1, new RenderTexture[] { env }, null, false, new Color(0.0f, 0.0f, 0.0f, 0.0f), false, 1.0f, new int[] { 0, 1, 2, 3, 4, 5 }, (Vector3)material.GetVector("carriedPos"), 0.01f, 100.0f, -1, null, camera.projectionMatrix, 1, new Renderer[] { mesh_character }, 1);
+        RunPass(cmd, camera, passMaterials[1], 1, new RenderTexture[] { env }, null, false, new Color(0.0f, 0.0f, 0.0f, 0.0f), false, 1.0f, new int[] { 0, 1, 2, 3, 4, 5 }, (Vector3)material.GetVector("carriedPos"), 0.01f, 100.0f, -1, null, camera.projectionMatrix, 1, new Renderer[] { mesh_shadowCaster }, 1);
         // pass 'downsample' (full screen) -> envSmall
         passMaterials[2].CopyPropertiesFromMaterial(material);
         passMaterials[2].SetTexture("u_source", env);
@@ -76,12 +77,12 @@ public sealed class IndirectFxlabGraph : MonoBehaviour
         passMaterials[5].SetTexture("u_source", blurY);
         Targets(cmd, new RenderTexture[] { irradiance }, null);
         RunPass(cmd, camera, passMaterials[5], 5, new RenderTexture[] { irradiance }, null, true, new Color(0.0f, 0.0f, 0.0f, 0.0f), false, 1.0f, new int[] { 0, 1, 2, 3, 4, 5 }, Vector3.zero, 0.05f, 100.0f, -1, null, camera.projectionMatrix, 1, null, 1);
-        // pass 'room' (meshes room, shelf, table, toolbox) -> output, depth
+        // pass 'room' (meshes shelf, table, toolbox, room) -> output, depth
         passMaterials[6].CopyPropertiesFromMaterial(material);
         if (input_diffuseTex != null) passMaterials[6].SetTexture("diffuseMap", input_diffuseTex);
         passMaterials[6].SetTexture("u_irradiance", irradiance);
         Targets(cmd, new RenderTexture[] { output }, depth);
-        RunPass(cmd, camera, passMaterials[6], 6, new RenderTexture[] { output }, depth, true, new Color(0.0f, 0.0f, 0.0f, 1.0f), true, 1.0f, NoFaces, Vector3.zero, 0.05f, 100.0f, -1, null, camera.projectionMatrix, 1, new Renderer[] { mesh_room, mesh_shelf, mesh_table, mesh_toolbox }, 1);
+        RunPass(cmd, camera, passMaterials[6], 6, new RenderTexture[] { output }, depth, true, new Color(0.0f, 0.0f, 0.0f, 1.0f), true, 1.0f, NoFaces, Vector3.zero, 0.05f, 100.0f, -1, null, camera.projectionMatrix, 1, new Renderer[] { mesh_shelf, mesh_table, mesh_toolbox, mesh_room }, 1);
         // pass 'character' (meshes character) -> output, depth
         passMaterials[7].CopyPropertiesFromMaterial(material);
         passMaterials[7].SetTexture("u_irradiance", irradiance);

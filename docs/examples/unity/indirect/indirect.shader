@@ -269,7 +269,16 @@ Shader "fxlab/indirect"
             void frag_main()
             {
                 float3 N = normalize(v_normal);
-                int param = u_meshIndex;
+                int _296;
+                if (u_meshIndex == 3)
+                {
+                    _296 = 0;
+                }
+                else
+                {
+                    _296 = u_meshIndex + 1;
+                }
+                int param = _296;
                 float3 param_1 = N;
                 float2 param_2 = v_uv;
                 float param_3 = mipBias;
@@ -2084,7 +2093,16 @@ Shader "fxlab/indirect"
             void frag_main()
             {
                 float3 N = normalize(v_normal);
-                int param = u_meshIndex;
+                int _296;
+                if (u_meshIndex == 3)
+                {
+                    _296 = 0;
+                }
+                else
+                {
+                    _296 = u_meshIndex + 1;
+                }
+                int param = _296;
                 float3 param_1 = N;
                 float2 param_2 = v_uv;
                 float param_3 = mipBias;

@@ -24,7 +24,7 @@ passes:
   - name: radiance
     vertex: fxlab/mesh.vert
     fragment: ../../../../effects/indirect/radiance.frag
-    draw: {meshes: [room, shelf, table, toolbox]}
+    draw: {meshes: [shelf, table, toolbox, room]}   # furniture first, as effects/indirect
     reads: {diffuseMap: diffuseTex}
     writes: {color: [env], depth: envDepth}
     clear: {color: [0, 0, 0, 1], depth: 1.0}
