@@ -36,17 +36,6 @@ vec2 rayToLight(vec3 o, vec3 d) {
 void main() {
     ivec2 px = ivec2(gl_FragCoord.xy);
     vec4 surf = texelFetch(shaded, px, 0);
-    if (debugView == VIEW_THICKNESS || debugView == VIEW_BLURRED || debugView == VIEW_BONES) {
-        // the maps are half the output size: read them filtered at this pixel's place
-        vec2 tb = debugView == VIEW_THICKNESS ? texture(thicknessMap, v_uv).rg : texture(blurred, v_uv).rg;
-        float v = debugView == VIEW_BONES ? saturate(tb.g / boneMax) : normalisedThickness(tb.r, thicknessMin, thicknessMax);
-        fragColor = vec4(vec3(v), 1.0);  // what the ramp and the bone term see
-        return;
-    }
-    if (debugView != VIEW_FINAL) {
-        fragColor = vec4(clamp(surf.rgb, 0.0, 1.0), 1.0);
-        return;
-    }
     vec3 o = v_rayNear.xyz / v_rayNear.w;
     vec3 d = normalize(v_rayFar.xyz / v_rayFar.w - o);
     vec2 hit = rayToLight(o, d);
@@ -55,5 +44,18 @@ void main() {
     bool covered = surf.a > 0.0;
     vec3 colour = covered ? surf.rgb : backgroundColor;
     if (!covered || hit.y < surf.a) colour += light;  // the light's glow unless the surface hides it
-    fragColor = vec4(1.0 - exp(-colour * exposure), 1.0);  // colours are authored as display values
+    vec3 shown = 1.0 - exp(-colour * exposure);  // colours are authored as display values
+    // Debug views, chosen at the end without branching: llvmpipe runs every side of a branch for
+    // every pixel, and early returns cost it more than the few selects below.
+    // The maps are half the output size: read them filtered at this pixel's place. Both fetches
+    // run in every view, so one whose map is not shown reads a fixed texel, which stays cached.
+    bool rawView = debugView == VIEW_THICKNESS;
+    bool blurView = debugView == VIEW_BLURRED || debugView == VIEW_BONES;
+    bool mapView = rawView || blurView;
+    vec2 raw = texture(thicknessMap, rawView ? v_uv : vec2(0.5)).rg;
+    vec2 blur = texture(blurred, blurView ? v_uv : vec2(0.5)).rg;
+    vec2 tb = rawView ? raw : blur;
+    float v = debugView == VIEW_BONES ? saturate(tb.g / boneMax) : normalisedThickness(tb.r, thicknessMin, thicknessMax);
+    shown = mapView ? vec3(v) : (debugView != VIEW_FINAL ? clamp(surf.rgb, 0.0, 1.0) : shown);
+    fragColor = vec4(shown, 1.0);
 }

@@ -1345,10 +1345,10 @@ Shader "fxlab/translucency"
             #define u_resolution (_ScreenParams.xy)
 
             static float4 gl_FragCoord;
-            static float2 v_uv;
-            static float4 fragColor;
             static float4 v_rayNear;
             static float4 v_rayFar;
+            static float2 v_uv;
+            static float4 fragColor;
 
             struct SPIRV_Cross_Input
             {
@@ -1362,17 +1362,6 @@ Shader "fxlab/translucency"
             {
                 float4 fragColor : SV_Target0;
             };
-
-            float saturate(float x)
-            {
-                return clamp(x, 0.0f, 1.0f);
-            }
-
-            float normalisedThickness(float thickness, float tMin, float tMax)
-            {
-                float param = (thickness - tMin) / max(tMax - tMin, 9.9999999747524270787835121154785e-07f);
-                return saturate(param);
-            }
 
             float2 rayToLight(float3 o, float3 d)
             {
@@ -1390,95 +1379,115 @@ Shader "fxlab/translucency"
                 return float2(length(w_1 - (d * s_1)), s_1);
             }
 
+            float saturate(float x)
+            {
+                return clamp(x, 0.0f, 1.0f);
+            }
+
+            float normalisedThickness(float thickness, float tMin, float tMax)
+            {
+                float param = (thickness - tMin) / max(tMax - tMin, 9.9999999747524270787835121154785e-07f);
+                return saturate(param);
+            }
+
             void frag_main()
             {
                 int2 px = int2(gl_FragCoord.xy);
                 float4 surf = shaded.Load(int3(px, 0));
-                if (((debugView == 1) || (debugView == 2)) || (debugView == 3))
-                {
-                    float2 _152;
-                    if (debugView == 1)
-                    {
-                        _152 = thicknessMap.Sample(sampler_thicknessMap, v_uv).xy;
-                    }
-                    else
-                    {
-                        _152 = blurred.Sample(sampler_blurred, v_uv).xy;
-                    }
-                    float2 tb = _152;
-                    float _172;
-                    if (debugView == 3)
-                    {
-                        float param = tb.y / boneMax;
-                        _172 = saturate(param);
-                    }
-                    else
-                    {
-                        float param_1 = tb.x;
-                        float param_2 = thicknessMin;
-                        float param_3 = thicknessMax;
-                        _172 = normalisedThickness(param_1, param_2, param_3);
-                    }
-                    float v = _172;
-                    fragColor = float4(v.xxx, 1.0f);
-                    return;
-                }
-                if (debugView != 0)
-                {
-                    fragColor = float4(clamp(surf.xyz, 0.0f.xxx, 1.0f.xxx), 1.0f);
-                    return;
-                }
                 float3 o = v_rayNear.xyz / v_rayNear.w.xxx;
                 float3 d = normalize((v_rayFar.xyz / v_rayFar.w.xxx) - o);
-                float3 param_4 = o;
-                float3 param_5 = d;
-                float2 hit = rayToLight(param_4, param_5);
+                float3 param = o;
+                float3 param_1 = d;
+                float2 hit = rayToLight(param, param_1);
                 float glow = exp(-pow(hit.x / glowRadius, 2.0f)) + (0.014999999664723873138427734375f * exp((-hit.x) / (2.0f * glowRadius)));
-                float3 _274;
+                float3 _189;
                 if (hit.y > 0.0f)
                 {
-                    _274 = (lightColor * (glowStrength * glow)) * lightIntensity;
+                    _189 = (lightColor * (glowStrength * glow)) * lightIntensity;
                 }
                 else
                 {
-                    _274 = 0.0f.xxx;
+                    _189 = 0.0f.xxx;
                 }
-                float3 light = _274;
+                float3 light = _189;
                 bool covered = surf.w > 0.0f;
-                float3 _301;
+                float3 _216;
                 if (covered)
                 {
-                    _301 = surf.xyz;
+                    _216 = surf.xyz;
                 }
                 else
                 {
-                    _301 = backgroundColor;
+                    _216 = backgroundColor;
                 }
-                float3 colour = _301;
-                bool _314 = !covered;
-                bool _323;
-                if (!_314)
+                float3 colour = _216;
+                bool _229 = !covered;
+                bool _238;
+                if (!_229)
                 {
-                    _323 = hit.y < surf.w;
+                    _238 = hit.y < surf.w;
                 }
                 else
                 {
-                    _323 = _314;
+                    _238 = _229;
                 }
-                if (_323)
+                if (_238)
                 {
                     colour += light;
                 }
-                fragColor = float4(1.0f.xxx - exp((-colour) * exposure), 1.0f);
+                float3 shown = 1.0f.xxx - exp((-colour) * exposure);
+                bool rawView = debugView == 1;
+                bool blurView = (debugView == 2) || (debugView == 3);
+                bool mapView = rawView || blurView;
+                bool2 _280 = rawView.xx;
+                float2 raw = thicknessMap.Sample(sampler_thicknessMap, float2(_280.x ? v_uv.x : 0.5f.xx.x, _280.y ? v_uv.y : 0.5f.xx.y)).xy;
+                bool2 _289 = blurView.xx;
+                float2 blur = blurred.Sample(sampler_blurred, float2(_289.x ? v_uv.x : 0.5f.xx.x, _289.y ? v_uv.y : 0.5f.xx.y)).xy;
+                bool2 _297 = rawView.xx;
+                float2 tb = float2(_297.x ? raw.x : blur.x, _297.y ? raw.y : blur.y);
+                float _302;
+                if (debugView == 3)
+                {
+                    float param_2 = tb.y / boneMax;
+                    _302 = saturate(param_2);
+                }
+                else
+                {
+                    float param_3 = tb.x;
+                    float param_4 = thicknessMin;
+                    float param_5 = thicknessMax;
+                    _302 = normalisedThickness(param_3, param_4, param_5);
+                }
+                float v = _302;
+                float3 _327;
+                if (mapView)
+                {
+                    _327 = v.xxx;
+                }
+                else
+                {
+                    float3 _335;
+                    if (debugView != 0)
+                    {
+                        _335 = clamp(surf.xyz, 0.0f.xxx, 1.0f.xxx);
+                    }
+                    else
+                    {
+                        _335 = shown;
+                    }
+                    _327 = _335;
+                }
+                shown = _327;
+                fragColor = float4(shown, 1.0f);
             }
 
             SPIRV_Cross_Output fxlab_frag(SPIRV_Cross_Input stage_input)
             {
                 gl_FragCoord = stage_input.gl_FragCoord;
                 gl_FragCoord.w = 1.0 / gl_FragCoord.w;
-                v_uv = stage_input.v_uv;
                 v_rayNear = stage_input.v_rayNear;
                 v_rayFar = stage_input.v_rayFar;
+                v_uv = stage_input.v_uv;
                 frag_main();
                 SPIRV_Cross_Output stage_output;
                 stage_output.fragColor = fragColor;
@@ -2768,10 +2777,10 @@ Shader "fxlab/translucency"
             #define u_resolution (_ScreenParams.xy)
 
             static float4 gl_FragCoord;
-            static float2 v_uv;
-            static float4 fragColor;
             static float4 v_rayNear;
             static float4 v_rayFar;
+            static float2 v_uv;
+            static float4 fragColor;
 
             struct SPIRV_Cross_Input
             {
@@ -2785,17 +2794,6 @@ Shader "fxlab/translucency"
             {
                 float4 fragColor : SV_Target0;
             };
-
-            float saturate(float x)
-            {
-                return clamp(x, 0.0f, 1.0f);
-            }
-
-            float normalisedThickness(float thickness, float tMin, float tMax)
-            {
-                float param = (thickness - tMin) / max(tMax - tMin, 9.9999999747524270787835121154785e-07f);
-                return saturate(param);
-            }
 
             float2 rayToLight(float3 o, float3 d)
             {
@@ -2813,95 +2811,115 @@ Shader "fxlab/translucency"
                 return float2(length(w_1 - (d * s_1)), s_1);
             }
 
+            float saturate(float x)
+            {
+                return clamp(x, 0.0f, 1.0f);
+            }
+
+            float normalisedThickness(float thickness, float tMin, float tMax)
+            {
+                float param = (thickness - tMin) / max(tMax - tMin, 9.9999999747524270787835121154785e-07f);
+                return saturate(param);
+            }
+
             void frag_main()
             {
                 int2 px = int2(gl_FragCoord.xy);
                 float4 surf = shaded.Load(int3(px, 0));
-                if (((debugView == 1) || (debugView == 2)) || (debugView == 3))
-                {
-                    float2 _152;
-                    if (debugView == 1)
-                    {
-                        _152 = thicknessMap.Sample(sampler_thicknessMap, v_uv).xy;
-                    }
-                    else
-                    {
-                        _152 = blurred.Sample(sampler_blurred, v_uv).xy;
-                    }
-                    float2 tb = _152;
-                    float _172;
-                    if (debugView == 3)
-                    {
-                        float param = tb.y / boneMax;
-                        _172 = saturate(param);
-                    }
-                    else
-                    {
-                        float param_1 = tb.x;
-                        float param_2 = thicknessMin;
-                        float param_3 = thicknessMax;
-                        _172 = normalisedThickness(param_1, param_2, param_3);
-                    }
-                    float v = _172;
-                    fragColor = float4(v.xxx, 1.0f);
-                    return;
-                }
-                if (debugView != 0)
-                {
-                    fragColor = float4(clamp(surf.xyz, 0.0f.xxx, 1.0f.xxx), 1.0f);
-                    return;
-                }
                 float3 o = v_rayNear.xyz / v_rayNear.w.xxx;
                 float3 d = normalize((v_rayFar.xyz / v_rayFar.w.xxx) - o);
-                float3 param_4 = o;
-                float3 param_5 = d;
-                float2 hit = rayToLight(param_4, param_5);
+                float3 param = o;
+                float3 param_1 = d;
+                float2 hit = rayToLight(param, param_1);
                 float glow = exp(-pow(hit.x / glowRadius, 2.0f)) + (0.014999999664723873138427734375f * exp((-hit.x) / (2.0f * glowRadius)));
-                float3 _274;
+                float3 _189;
                 if (hit.y > 0.0f)
                 {
-                    _274 = (lightColor * (glowStrength * glow)) * lightIntensity;
+                    _189 = (lightColor * (glowStrength * glow)) * lightIntensity;
                 }
                 else
                 {
-                    _274 = 0.0f.xxx;
+                    _189 = 0.0f.xxx;
                 }
-                float3 light = _274;
+                float3 light = _189;
                 bool covered = surf.w > 0.0f;
-                float3 _301;
+                float3 _216;
                 if (covered)
                 {
-                    _301 = surf.xyz;
+                    _216 = surf.xyz;
                 }
                 else
                 {
-                    _301 = backgroundColor;
+                    _216 = backgroundColor;
                 }
-                float3 colour = _301;
-                bool _314 = !covered;
-                bool _323;
-                if (!_314)
+                float3 colour = _216;
+                bool _229 = !covered;
+                bool _238;
+                if (!_229)
                 {
-                    _323 = hit.y < surf.w;
+                    _238 = hit.y < surf.w;
                 }
                 else
                 {
-                    _323 = _314;
+                    _238 = _229;
                 }
-                if (_323)
+                if (_238)
                 {
                     colour += light;
                 }
-                fragColor = float4(1.0f.xxx - exp((-colour) * exposure), 1.0f);
+                float3 shown = 1.0f.xxx - exp((-colour) * exposure);
+                bool rawView = debugView == 1;
+                bool blurView = (debugView == 2) || (debugView == 3);
+                bool mapView = rawView || blurView;
+                bool2 _280 = rawView.xx;
+                float2 raw = thicknessMap.Sample(sampler_thicknessMap, float2(_280.x ? v_uv.x : 0.5f.xx.x, _280.y ? v_uv.y : 0.5f.xx.y)).xy;
+                bool2 _289 = blurView.xx;
+                float2 blur = blurred.Sample(sampler_blurred, float2(_289.x ? v_uv.x : 0.5f.xx.x, _289.y ? v_uv.y : 0.5f.xx.y)).xy;
+                bool2 _297 = rawView.xx;
+                float2 tb = float2(_297.x ? raw.x : blur.x, _297.y ? raw.y : blur.y);
+                float _302;
+                if (debugView == 3)
+                {
+                    float param_2 = tb.y / boneMax;
+                    _302 = saturate(param_2);
+                }
+                else
+                {
+                    float param_3 = tb.x;
+                    float param_4 = thicknessMin;
+                    float param_5 = thicknessMax;
+                    _302 = normalisedThickness(param_3, param_4, param_5);
+                }
+                float v = _302;
+                float3 _327;
+                if (mapView)
+                {
+                    _327 = v.xxx;
+                }
+                else
+                {
+                    float3 _335;
+                    if (debugView != 0)
+                    {
+                        _335 = clamp(surf.xyz, 0.0f.xxx, 1.0f.xxx);
+                    }
+                    else
+                    {
+                        _335 = shown;
+                    }
+                    _327 = _335;
+                }
+                shown = _327;
+                fragColor = float4(shown, 1.0f);
             }
 
             SPIRV_Cross_Output fxlab_frag(SPIRV_Cross_Input stage_input)
             {
                 gl_FragCoord = stage_input.gl_FragCoord;
                 gl_FragCoord.w = 1.0 / gl_FragCoord.w;
-                v_uv = stage_input.v_uv;
                 v_rayNear = stage_input.v_rayNear;
                 v_rayFar = stage_input.v_rayFar;
+                v_uv = stage_input.v_uv;
                 frag_main();
                 SPIRV_Cross_Output stage_output;
                 stage_output.fragColor = fragColor;

@@ -67,21 +67,9 @@ uniform mat4 u_view;
 uniform mat4 u_viewProjection;
 uniform vec3 u_cameraPosition;
 
-varying vec2 v_uv;
-
 noperspective in vec4 v_rayNear;
 noperspective in vec4 v_rayFar;
-
-float saturate(float x)
-{
-    return clamp(x, 0.0, 1.0);
-}
-
-float normalisedThickness(float thickness, float tMin, float tMax)
-{
-    float param = (thickness - tMin) / max(tMax - tMin, 9.9999999747524270787835121154785e-07);
-    return saturate(param);
-}
+varying vec2 v_uv;
 
 vec2 rayToLight(vec3 o, vec3 d)
 {
@@ -99,87 +87,107 @@ vec2 rayToLight(vec3 o, vec3 d)
     return vec2(length(w_1 - (d * s_1)), s_1);
 }
 
+float saturate(float x)
+{
+    return clamp(x, 0.0, 1.0);
+}
+
+float normalisedThickness(float thickness, float tMin, float tMax)
+{
+    float param = (thickness - tMin) / max(tMax - tMin, 9.9999999747524270787835121154785e-07);
+    return saturate(param);
+}
+
 void fragment()
 {
     vec4 fragColor = vec4(0.0);
     ivec2 px = ivec2(FRAGCOORD.xy);
     vec4 surf = texelFetch(shaded, px, 0);
-    if (((debugView == 1) || (debugView == 2)) || (debugView == 3))
-    {
-        vec2 _152;
-        if (debugView == 1)
-        {
-            _152 = texture(thicknessMap, v_uv).xy;
-        }
-        else
-        {
-            _152 = texture(blurred, v_uv).xy;
-        }
-        vec2 tb = _152;
-        float _172;
-        if (debugView == 3)
-        {
-            float param = tb.y / boneMax;
-            _172 = saturate(param);
-        }
-        else
-        {
-            float param_1 = tb.x;
-            float param_2 = thicknessMin;
-            float param_3 = thicknessMax;
-            _172 = normalisedThickness(param_1, param_2, param_3);
-        }
-        float v = _172;
-        fragColor = vec4(vec3(v), 1.0);
-        { COLOR = fragColor; return; }
-    }
-    if (debugView != 0)
-    {
-        fragColor = vec4(clamp(surf.xyz, vec3(0.0), vec3(1.0)), 1.0);
-        { COLOR = fragColor; return; }
-    }
     vec3 o = v_rayNear.xyz / vec3(v_rayNear.w);
     vec3 d = normalize((v_rayFar.xyz / vec3(v_rayFar.w)) - o);
-    vec3 param_4 = o;
-    vec3 param_5 = d;
-    vec2 hit = rayToLight(param_4, param_5);
+    vec3 param = o;
+    vec3 param_1 = d;
+    vec2 hit = rayToLight(param, param_1);
     float glow = exp(-pow(hit.x / glowRadius, 2.0)) + (0.014999999664723873138427734375 * exp((-hit.x) / (2.0 * glowRadius)));
-    vec3 _274;
+    vec3 _189;
     if (hit.y > 0.0)
     {
-        _274 = (lightColor * (glowStrength * glow)) * lightIntensity;
+        _189 = (lightColor * (glowStrength * glow)) * lightIntensity;
     }
     else
     {
-        _274 = vec3(0.0);
+        _189 = vec3(0.0);
     }
-    vec3 light = _274;
+    vec3 light = _189;
     bool covered = surf.w > 0.0;
-    vec3 _301;
+    vec3 _216;
     if (covered)
     {
-        _301 = surf.xyz;
+        _216 = surf.xyz;
     }
     else
     {
-        _301 = backgroundColor;
+        _216 = backgroundColor;
     }
-    vec3 colour = _301;
-    bool _314 = !covered;
-    bool _323;
-    if (!_314)
+    vec3 colour = _216;
+    bool _229 = !covered;
+    bool _238;
+    if (!_229)
     {
-        _323 = hit.y < surf.w;
+        _238 = hit.y < surf.w;
     }
     else
     {
-        _323 = _314;
+        _238 = _229;
     }
-    if (_323)
+    if (_238)
     {
         colour += light;
     }
-    fragColor = vec4(vec3(1.0) - exp((-colour) * exposure), 1.0);
+    vec3 shown = vec3(1.0) - exp((-colour) * exposure);
+    bool rawView = debugView == 1;
+    bool blurView = (debugView == 2) || (debugView == 3);
+    bool mapView = rawView || blurView;
+    bvec2 _280 = bvec2(rawView);
+    vec2 raw = texture(thicknessMap, vec2(_280.x ? v_uv.x : vec2(0.5).x, _280.y ? v_uv.y : vec2(0.5).y)).xy;
+    bvec2 _289 = bvec2(blurView);
+    vec2 blur = texture(blurred, vec2(_289.x ? v_uv.x : vec2(0.5).x, _289.y ? v_uv.y : vec2(0.5).y)).xy;
+    bvec2 _297 = bvec2(rawView);
+    vec2 tb = vec2(_297.x ? raw.x : blur.x, _297.y ? raw.y : blur.y);
+    float _302;
+    if (debugView == 3)
+    {
+        float param_2 = tb.y / boneMax;
+        _302 = saturate(param_2);
+    }
+    else
+    {
+        float param_3 = tb.x;
+        float param_4 = thicknessMin;
+        float param_5 = thicknessMax;
+        _302 = normalisedThickness(param_3, param_4, param_5);
+    }
+    float v = _302;
+    vec3 _327;
+    if (mapView)
+    {
+        _327 = vec3(v);
+    }
+    else
+    {
+        vec3 _335;
+        if (debugView != 0)
+        {
+            _335 = clamp(surf.xyz, vec3(0.0), vec3(1.0));
+        }
+        else
+        {
+            _335 = shown;
+        }
+        _327 = _335;
+    }
+    shown = _327;
+    fragColor = vec4(shown, 1.0);
     COLOR = fragColor;
 }
 
