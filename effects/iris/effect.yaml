@@ -20,6 +20,10 @@ resources:
   # the procedural iris, baked each frame by the iris_pattern pass: angle (repeating) x band; the size is
   # IRIS_PATTERN_SIZE in glsl/iris.glsl
   irisPattern: {kind: 2d, format: rgba16f, size: [768, 96], wrap: repeat}
+  # the iris part's spot shadows, baked each frame by the shadow_bake pass on an eye-space (x, z) grid
+  # (shadow_bake.frag): the 4x4 PCF at the iris point q and at the cornea point p, the 2x2 at p;
+  # the size is SHADOW_BAKE_SIZE in glsl/shadowbake.glsl
+  shadowBake: {kind: 2d, format: rgba16f, size: 256}
   veinTex: {kind: 2d, format: r8, generator: veins, args: {size: 256, frequency: 4, width: 0.05, branches: 0.7}, wrap: repeat, mipmaps: true}
   env:
     kind: cube
@@ -67,6 +71,12 @@ passes:
     writes: {depth: shadowMap}
     cull: none
     polygon_offset: [1.5, 2.0]
+  # the traced points' 4x4 PCF, once a frame on a grid (a sixteenth of the pixels the iris covers
+  # full screen), instead of once a pixel
+  - name: shadow_bake
+    fragment: shadow_bake.frag
+    reads: {shadowMap: shadowMap}
+    writes: [shadowBake]
   # 2. the skin and lids around the eye, first so the eye's hidden fragments fail the depth test; the face and
   #    the eye write HDR and, tone mapped as they draw, the display image (no full-screen pass re-reads hdr)
   - name: face
@@ -84,15 +94,15 @@ passes:
     fragment: eye.frag
     defines: {EYE_PART: 1}
     draw: {meshes: [eyeball]}
-    reads: {shadowMap: shadowMap, envMap: env, veinMap: veinTex, irisPatternMap: irisPattern}
+    reads: {shadowMap: shadowMap, envMap: env, veinMap: veinTex, irisPatternMap: irisPattern, shadowBakeMap: shadowBake}
     writes: {color: [hdr, output], depth: depth}
     cull: back
   - name: eye
     vertex: eye.vert
     fragment: eye.frag
-    defines: {EYE_PART: 2}
+    defines: {EYE_PART: 2, SHADOW_BAKE: 1, ENV_LOD: 1}
     draw: {meshes: [eyeball]}
-    reads: {shadowMap: shadowMap, envMap: env, veinMap: veinTex, irisPatternMap: irisPattern}
+    reads: {shadowMap: shadowMap, envMap: env, veinMap: veinTex, irisPatternMap: irisPattern, shadowBakeMap: shadowBake}
     writes: {color: [hdr, output], depth: depth}
     cull: back
   # 4. the lashes, in front of lids and eye

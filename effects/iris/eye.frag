@@ -9,9 +9,19 @@
 #include "glsl/shadow.glsl"
 #include "glsl/tonemap.glsl"
 #include "glsl/iris.glsl"
+#include "glsl/shadowbake.glsl"
 
 #ifndef EYE_PART
 #define EYE_PART 0  // 0: the whole ball; 1: the sclera part; 2: the iris part (see eye.vert)
+#endif
+#ifndef SHADOW_BAKE
+#define SHADOW_BAKE 0  // 1 (the iris part only): spot shadows from the shadow_bake pass's grid
+#endif
+#ifndef ENV_LOD
+#define ENV_LOD 0  // 1: the reflection's mip level from the vertices (eye.vert), not per pixel
+#endif
+#if SHADOW_BAKE && EYE_PART != 2
+#error "SHADOW_BAKE needs EYE_PART 2: the bake holds the iris part's points only"
 #endif
 
 in vec3 v_worldPos;
@@ -19,6 +29,9 @@ flat in mat3 v_toWorld;  // the gaze basis, eye space to world (eye.vert: unifor
 flat in mat4 v_spotVP;
 flat in vec4 v_spotAxisOuter;
 flat in float v_spotInner;
+#if ENV_LOD
+in float v_envLod;
+#endif
 layout(location = 0) out vec4 fragColor;     // HDR
 layout(location = 1) out vec4 displayColor;  // tone mapped (glsl/tonemap.glsl)
 
@@ -38,7 +51,6 @@ uniform vec3 irisRimColor = vec3(0.01, 0.015, 0.025);    // @color @group("Iris"
 uniform float limbalDarkening = 0.8;  // @range(0, 1) @group("Iris") @tip("Strength of the soft dark ring at the limbus")
 uniform float limbalWidth = 0.035;    // @range(0.005, 0.1) @group("Iris") @tip("Width of the limbal ring, in units of dot(p, gaze)")
 uniform float pupilRadius = 0.32;  // @range(0.1, 0.7) @group("Iris") @label("Pupil radius (dilation)") @tip("In units of the iris radius")
-uniform float irisDome = 0.06;     // @range(0, 0.1) @group("Iris") @tip("How far the iris bulges towards the cornea")
 
 uniform vec3 scleraColor = vec3(0.62, 0.56, 0.52);  // @color @group("Sclera")
 uniform float scleraSpecular = 1.5;    // @range(0, 6) @group("Sclera") @tip("The wet sclera's highlight strength")
@@ -48,6 +60,7 @@ uniform float veinAmount = 0.6;  // @range(0, 1) @group("Sclera")
 uniform vec3 veinColor = vec3(0.7, 0.12, 0.1);  // @color @group("Sclera")
 uniform sampler2D veinMap;
 uniform sampler2D irisPatternMap;  // baked by the iris_pattern pass (glsl/iris.glsl)
+uniform sampler2D shadowBakeMap;   // baked by the shadow_bake pass (shadow_bake.frag), read with SHADOW_BAKE 1
 
 const float TAU = 6.28318531;
 const float PI = 3.14159265;
@@ -130,9 +143,9 @@ void main() {
     // r2^2 = rim^2 + (threshold - yc)^2.
     vec3 T = refract(dir, N, eta);
     bool cannotLeave = dot(T, T) == 0.0;  // total internal reflection: impossible for eta < 1
-    float dome = max(irisDome, 0.005);  // keeps r2^2 within float precision
-    float r2 = (rim * rim + dome * dome) / (2.0 * dome);
-    vec3 c2 = vec3(0.0, irisThreshold + dome - r2, 0.0);
+    vec2 sphere = irisSphere();
+    float r2 = sphere.y;
+    vec3 c2 = vec3(0.0, sphere.x, 0.0);
     float bb = dot(T, p - c2);
     float cc = dot(p - c2, p - c2) - r2 * r2;
     float hd = bb * bb - cc;
@@ -185,6 +198,15 @@ void main() {
     // across the inner half of the limbus only: outside the cap the view ray enters the sclera, and
     // the iris sphere's hit there lies deep in the ball, in the eyeball's own shadow. The cornea's
     // highlight, at p, takes one bilinear fetch there (2x2) inside the limbus.
+#if SHADOW_BAKE
+    // The iris part, baked (shadow_bake.frag): the same PCF, at the grid points around q and p,
+    // one bilinear fetch each; across the inner half of the limbus the two values blend.
+    float bakeR = shadowBakeRadius();
+    float bakeQ = texture(shadowBakeMap, shadowBakeUv(q, bakeR)).r;
+    vec2 bakeP = texture(shadowBakeMap, shadowBakeUv(p, bakeR)).gb;
+    float shadowD = debugView == 7 ? bakeP.x : mix(bakeP.x, bakeQ, clamp((N.y - irisThreshold) / delta, 0.0, 1.0));
+    float shadowS = beta > 0.0 ? bakeP.y : shadowD;
+#else
 #if EYE_PART == 1
     vec3 S = pw;
 #else
@@ -196,6 +218,7 @@ void main() {
 #else
     float shadowS = beta > 0.0 ? spotShadowBilinear(v_spotVP, pw) : shadowD;
 #endif
+#endif
 
     vec3 color = kd * ambient + spotD * kd * wrapDiffuse(Nd, L) * shadowD + spotS * lobe * shadowS;
     color += point1Color * (kd * wrapDiffuse(Nd, normalize(point1Position - P))
@@ -205,7 +228,11 @@ void main() {
 
     float g = 1.0 - max(dot(N, V), 0.0);
     float F = f0 + (1.0 - f0) * (g * g) * (g * g) * g;
+#if ENV_LOD
+    color += F * envIntensity * textureLod(envMap, reflect(rd, Nc), v_envLod).rgb;  // mip level per vertex (eye.vert)
+#else
     color += F * envIntensity * texture(envMap, reflect(rd, Nc)).rgb;
+#endif
     if (cannotLeave && beta > 0.0) color = vec3(0.0, 0.0, 1.0);  // the talk's "light cannot leave" colour
 
     if (debugView == 1) color = T * 0.5 + 0.5;

@@ -47,7 +47,11 @@ OCC_CENTRE = _EDGE_POINT - 2.0 * OCC_Z * np.sign(np.dot(OCC_Z, [0.0, 1.0, 0.0]))
 SHADOW_VALUES: dict[str, Value] = {"spotPosition": tuple(SPOT), "spotTarget": (0.0, 0.0, 0.0), "spotAngle": SPOT_ANGLE}
 
 
-def _probe(folder: Path, fov: float = 30.0, distance: float = 4.6, filter_: str = "linear") -> Effect:
+def _probe(folder: Path, fov: float = 30.0, distance: float = 4.6, filter_: str = "linear", parts: bool = False,
+           bake_filter: str = "linear") -> Effect:  # fmt: skip
+    """The eye in one pass (EYE_PART 0, every term per pixel), or, with `parts`, as shipped: the
+    sclera and iris parts, the iris part's shadows from the shadow_bake pass's grid, sampled with
+    `bake_filter`."""
     rel = os.path.relpath(IRIS, folder)
     t = ", ".join(f"{v:.9f}" for v in OCC_CENTRE)
     yaml = f"""
@@ -64,6 +68,7 @@ resources:
   veinTex: {{kind: 2d, format: r8, generator: veins, args: {{size: 64}}, wrap: repeat, mipmaps: true}}
   env: {{kind: cube, format: rgba16f, generator: env_studio, args: {{size: 16}}}}
   irisPattern: {{kind: 2d, format: rgba16f, size: [768, 96], wrap: repeat}}
+  shadowBake: {{kind: 2d, format: rgba16f, size: 256, filter: {bake_filter}}}
 passes:
   - name: iris_pattern
     fragment: {rel}/iris_pattern.frag
@@ -75,15 +80,27 @@ passes:
     draw: {{meshes: [occluder]}}
     writes: {{depth: shadowMap}}
     cull: none
-  - name: eye
+  - name: shadow_bake
+    fragment: {rel}/shadow_bake.frag
+    reads: {{shadowMap: shadowMap}}
+    writes: [shadowBake]
+"""
+    reads = ("{shadowMap: shadowMap, envMap: env, veinMap: veinTex, irisPatternMap: irisPattern, "
+             "shadowBakeMap: shadowBake}")  # fmt: skip
+    eyes = [("sclera", "{EYE_PART: 1}"), ("eye", "{EYE_PART: 2, SHADOW_BAKE: 1, ENV_LOD: 1}")] if parts else [
+        ("eye", "{EYE_PART: 0}")]  # fmt: skip
+    for n, (name, defines) in enumerate(eyes):
+        yaml += f"""  - name: {name}
     vertex: {rel}/eye.vert
     fragment: {rel}/eye.frag
+    defines: {defines}
     draw: {{meshes: [eyeball]}}
-    reads: {{shadowMap: shadowMap, envMap: env, veinMap: veinTex, irisPatternMap: irisPattern}}
+    reads: {reads}
     writes: {{color: [out], depth: depth}}
-    clear: {{color: [0, 0, 0, 0], depth: 1.0}}
     cull: back
 """
+        if n == 0:
+            yaml += "    clear: {color: [0, 0, 0, 0], depth: 1.0}\n"
     return load_effect(write_effect(folder, {"effect.yaml": yaml}))
 
 
@@ -284,6 +301,61 @@ def test_the_shadow_edge_lies_where_q_not_p_predicts(probe: Effect, gl_ctx: Any)
     assert np.abs(from_q[disagree] - (dq[disagree] < 0)).max() <= 0.001
 
 
+def test_the_baked_shadows_are_the_sixteen_comparisons(tmp_path: Path, gl_ctx: Any) -> None:
+    """As shipped, the iris part's PCF is computed once a frame on the shadow_bake pass's grid: the
+    bake holds the same 16 comparisons (k/16 with a NEAREST map, the 4 LINEAR fetches equal to the
+    16 taps), and the eye, sampling it NEAREST, shows those values at q on the straight edge."""
+    nearest = _probe(tmp_path / "nearest", filter_="nearest", parts=True, bake_filter="nearest")
+
+    def bake(effect: Effect, **values: Value) -> np.ndarray:
+        img = render_effect(effect, {**SHADOW_VALUES, **values}, (SIZE, SIZE), capture_pass="shadow_bake:shadowBake",
+                            ctx=gl_ctx).image  # fmt: skip
+        return np.asarray(img[..., 0], dtype=np.float64)  # r: the 4x4 PCF at q
+
+    taps = bake(nearest, pcfBilinear=False)
+    k = taps * 16
+    assert np.abs(k - np.rint(k)).max() <= 1e-6
+    partial = (k > 0.5) & (k < 15.5)
+    assert partial.sum() >= 100 and len(np.unique(np.rint(k[partial]))) >= 10  # the edge crosses the grid
+    linear = _probe(tmp_path / "linear", parts=True, bake_filter="nearest")
+    assert np.array_equal(bake(linear), taps)  # 4 LINEAR corner fetches: those 16 NEAREST comparisons
+
+    shadow = _view(nearest, gl_ctx, "Shadow from q", pcfBilinear=False, **SHADOW_VALUES)[..., 0]
+    want = trace(nearest)
+    iris = want["hit"] & (want["n"][..., 1] > 0.815)
+    k = shadow[iris] * 16
+    assert np.abs(k - np.rint(k)).max() <= 1e-6
+    steps = (k > 0.5) & (k < 15.5)
+    assert steps.sum() >= 10 and len(np.unique(np.rint(k[steps]))) >= 5
+    assert (k < 0.5).sum() > 50 and (k > 15.5).sum() > 50
+
+
+def test_the_baked_shadow_edge_lies_where_q_not_p_predicts(tmp_path: Path, gl_ctx: Any) -> None:
+    """The shipped (baked, LINEAR) shadows keep the edge where q predicts, and the shadow from p
+    where p does; the bake's bilinear step adds at most one grid texel (about a shadow-map texel)."""
+    probe = _probe(tmp_path / "baked", parts=True)
+    from_q = _view(probe, gl_ctx, "Shadow from q", **SHADOW_VALUES)[..., 0]
+    from_p = _view(probe, gl_ctx, "Shadow from p", **SHADOW_VALUES)[..., 0]
+    want = trace(probe)
+    iris = want["hit"] & (want["n"][..., 1] > 0.815)
+    dq, _ = _occluder_distance(want["q_world"])
+    dp, _ = _occluder_distance(want["world"])
+    margin = 4.5  # PCF reaches 2 texels plus the bilinear one, the bias, and the grid's texel
+    lit_q, dark_q = iris & (dq < -margin), iris & (dq > margin)
+    assert lit_q.sum() > 50 and dark_q.sum() > 50
+    assert from_q[lit_q].min() >= 0.999 and from_q[dark_q].max() <= 0.001
+    lit_p, dark_p = iris & (dp < -margin), iris & (dp > margin)
+    assert from_p[lit_p].min() >= 0.999 and from_p[dark_p].max() <= 0.001
+    disagree = (lit_q & dark_p) | (dark_q & lit_p)
+    assert disagree.sum() > 30
+    assert np.abs(from_q[disagree] - (dq[disagree] < 0)).max() <= 0.001
+    # and it is the per-pixel PCF, resampled: a staircase of sixteenths (one row of four comparisons
+    # flips per texel crossed), so within a step of four sixteenths, and close on average
+    direct = _view(_probe(tmp_path / "direct"), gl_ctx, "Shadow from q", **SHADOW_VALUES)[..., 0]
+    err = np.abs(from_q - direct)[iris]
+    assert err.max() <= 4 / 16 + 1e-3 and err.mean() <= 0.01
+
+
 def test_iris_pattern_has_no_seam_at_angle_zero(probe: Effect, gl_ctx: Any) -> None:
     """Straight on, the pattern's angle wraps on the horizontal line left of the pupil. Coarse
     fibres make neighbouring rows nearly equal everywhere, so a seam would stand out there."""
@@ -318,22 +390,45 @@ def test_hdr_highlight_survives_to_the_tone_map(gl_ctx: Any) -> None:
     assert np.abs(out - srgb).max() <= 1.5 / 255
 
 
-@pytest.mark.parametrize("gaze", [(0.0, 0.0), (55.0, -20.0)])
-def test_the_two_part_eye_equals_the_whole_ball(tmp_path: Path, gl_ctx: Any, gaze: tuple[float, float]) -> None:
-    """The shipped eye draws the ball in two parts split at the limbus (sclera: no refraction,
-    iris: no veins), each rasterizing only its part; the image is the one-pass eye's, every pixel
-    covered, also with the gaze turned far (the limbus near the silhouette)."""
+def _whole_ball(folder: Path) -> Effect:
+    """The shipped eye with the ball in one pass (EYE_PART 0): every term per pixel, no bake."""
     import shutil
 
-    whole = tmp_path / "iris"
-    shutil.copytree(IRIS, whole)
-    text = (whole / "effect.yaml").read_text()
-    sclera = text.index("  - name: sclera\n")
-    text = text[:sclera] + text[text.index("  - name: eye\n"):]
-    (whole / "effect.yaml").write_text(text.replace("defines: {EYE_PART: 2}", "defines: {EYE_PART: 0}"))
-    values: dict[str, Value] = {"gaze": gaze, "showFace": False}
+    shutil.copytree(IRIS, folder)
+    text = (folder / "effect.yaml").read_text()
+    text = text[: text.index("  - name: sclera\n")] + text[text.index("  - name: eye\n") :]
+    parts = "defines: {EYE_PART: 2, SHADOW_BAKE: 1, ENV_LOD: 1}"
+    assert parts in text
+    (folder / "effect.yaml").write_text(text.replace(parts, "defines: {EYE_PART: 0}"))
+    return load_effect(folder)
+
+
+@pytest.mark.parametrize(("gaze", "distance"), [((0.0, 0.0), 4.6), ((55.0, -20.0), 4.6), ((20.0, 10.0), 2.4)])
+def test_the_parts_draw_the_whole_ball(tmp_path: Path, gl_ctx: Any, gaze: tuple[float, float],
+                                       distance: float) -> None:  # fmt: skip
+    """The shipped eye draws the ball in two parts split at the limbus (sclera: no refraction; iris:
+    no veins, shadows baked), each rasterizing only its part: the traced hit is the one-pass eye's
+    at every pixel (none missing, also with the gaze turned far, the limbus near the silhouette,
+    and full screen), and so is the image, but for the baked shadows' interpolation and the
+    reflection's per-vertex mip level (its silhouette pixels)."""
+    import dataclasses
+
+    def framed(effect: Effect) -> Effect:  # 2.4: the benchmark's full-screen eye
+        camera = dataclasses.replace(effect.spec.camera, distance=distance)
+        effect.spec = dataclasses.replace(effect.spec, camera=camera)
+        return effect
+
+    whole = framed(_whole_ball(tmp_path / "iris"))
     size = (160, 128)
-    parts = render_effect(load_effect(IRIS), values, size, capture_pass="eye:hdr", ctx=gl_ctx).image[..., :3]
-    one = render_effect(load_effect(whole), values, size, capture_pass="eye:hdr", ctx=gl_ctx).image[..., :3]
-    assert (one.max(-1) > 0).mean() > 0.3
-    assert np.abs(parts.astype(np.float64) - one).max() <= 1e-3 * max(1.0, float(one.max()))
+
+    def hdr(effect: Effect, view: int) -> np.ndarray:
+        values: dict[str, Value] = {"gaze": gaze, "showFace": False, "debugView": view}
+        img = render_effect(effect, values, size, capture_pass="eye:hdr", ctx=gl_ctx).image[..., :3]
+        return np.asarray(img, dtype=np.float64)
+
+    parts_q, one_q = hdr(framed(load_effect(IRIS)), 5), hdr(whole, 5)
+    assert (one_q.max(-1) > 0).mean() > 0.3
+    assert np.abs(parts_q - one_q).max() <= 1e-6
+    parts, one = hdr(framed(load_effect(IRIS)), 0), hdr(whole, 0)
+    err = np.abs(parts - one).max(-1) / one.max()
+    assert err.mean() <= 2e-4 and np.quantile(err, 0.99) <= 1e-3

@@ -135,6 +135,7 @@ resources:
   veinTex: {{kind: 2d, format: r8, generator: veins, args: {{size: 64}}, wrap: repeat, mipmaps: true}}
   env: {{kind: cube, format: rgba16f, generator: env_studio, args: {{size: 16}}}}
   irisPattern: {{kind: 2d, format: rgba16f, size: [768, 96], wrap: repeat}}
+  shadowBake: {{kind: 2d, format: rgba16f, size: 256}}
 passes:
   - name: iris_pattern
     fragment: {rel}/iris_pattern.frag
@@ -147,6 +148,10 @@ passes:
     writes: {{depth: shadowMap}}
     cull: none
     polygon_offset: [1.5, 2.0]
+  - name: shadow_bake
+    fragment: {rel}/shadow_bake.frag
+    reads: {{shadowMap: shadowMap}}
+    writes: [shadowBake]
   - name: receiver
     vertex: receiver.vert
     fragment: receiver.frag
@@ -159,7 +164,8 @@ passes:
     vertex: {rel}/eye.vert
     fragment: {rel}/eye.frag
     draw: {{meshes: [eyeball]}}
-    reads: {{shadowMap: shadowMap, envMap: env, veinMap: veinTex, irisPatternMap: irisPattern}}
+    reads: {{shadowMap: shadowMap, envMap: env, veinMap: veinTex, irisPatternMap: irisPattern,
+             shadowBakeMap: shadowBake}}
     writes: {{color: [out], depth: depth}}
     cull: back
 """

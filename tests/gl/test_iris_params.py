@@ -23,7 +23,8 @@ pytestmark = pytest.mark.gl
 NEEDS: dict[str, dict[str, Value]] = {"irisMapPupil": {"useIrisMap": True}, "scleraSpecular": {"gaze": (45.0, 0.0)},
                                       "scleraExponent": {"gaze": (45.0, 0.0)},
                                       "lidFollow": {"gaze": (0.0, -20.0)}}  # fmt: skip
-GRAPH_BOUND = {"shadowMap", "envMap", "veinMap", "irisPatternMap"}  # samplers the graph binds, not sliders
+# samplers the graph binds, not sliders
+GRAPH_BOUND = {"shadowMap", "envMap", "veinMap", "irisPatternMap", "shadowBakeMap"}
 # A speed switch whose result equals the exact path's (tests/gl/test_iris.py checks that instead).
 SAME_IMAGE = {"pcfEarlyOut"}
 

@@ -18,6 +18,22 @@ float partSplit() {
     return irisThreshold - max(limbusWidth, 1e-4) - 0.04;
 }
 
+// The iris sphere (a cap through the limbus ring whose apex sits irisDome above it): its centre
+// height and radius, and its point above (x, z).
+uniform float irisDome = 0.06;     // @range(0, 0.1) @group("Iris") @tip("How far the iris bulges towards the cornea")
+
+vec2 irisSphere() {
+    float rim2 = max(1.0 - irisThreshold * irisThreshold, 1e-6);
+    float dome = max(irisDome, 0.005);  // keeps r2^2 within float precision
+    float r2 = (rim2 + dome * dome) / (2.0 * dome);
+    return vec2(irisThreshold + dome - r2, r2);
+}
+
+vec3 irisSpherePoint(vec2 xz) {
+    vec2 s = irisSphere();
+    return vec3(xz.x, s.x + sqrt(max(s.y * s.y - dot(xz, xz), 0.0)), xz.y);
+}
+
 // Columns map eye space (gaze = +Y) to world space; default gaze looks at +Z (the camera).
 // The sines and cosines are snapped to 2^-20 and the rest is plain arithmetic (the basis is
 // orthonormal by construction, no normalize): a compiler folding the uniforms (baked exports) and
