@@ -11,7 +11,9 @@ and defaults. Every pass runs, the 1024x1024 shadow map included; per-pass figur
 `fxlab bench`'s. On a machine shared with other work, wall times swing with the load, so each
 figure is the median over `--rounds` rounds that take the effects in turn (compare effects
 side by side in one run), and the CPU time of the process per frame (all of the software
-rasterizer's threads) is given too: it counts the work, whatever else runs.
+rasterizer's threads) is given too: it counts the work, whatever else runs. Per pass, the wall
+time and the process CPU time between the glFinish fences around it. `LP_NUM_THREADS=1` (one
+rasterizer thread) makes the CPU figures steadier still on a loaded machine.
 
 "floor" is a full-screen pass over the same eyeball mesh doing only the sphere intersection and
 one environment-cube fetch, written to the same two targets (RGBA16F + RGBA8): what any eye costs
@@ -140,6 +142,7 @@ def main() -> int:
             cases.append((tmp, "floor", None, {}))
             _floor_effect(Path(tmp))
         passes: dict[tuple[str, str], dict[str, list[float]]] = {}
+        pass_cpu: dict[tuple[str, str], dict[str, list[float]]] = {}
         frame_ms: dict[tuple[str, str], list[float]] = {}
         cpu: dict[tuple[str, str], list[float]] = {}
         for _ in range(args.rounds):
@@ -149,6 +152,7 @@ def main() -> int:
                                       args.warmup)  # fmt: skip
                 for p in report.passes:
                     passes.setdefault(key, {}).setdefault(p.name, []).append(p.gpu_ms)
+                    pass_cpu.setdefault(key, {}).setdefault(p.name, []).append(p.process_ms)
                 frame_ms.setdefault(key, []).append(report.frame_ms)
                 cpu.setdefault(key, []).append(_cpu_ms(ctx, _framed(load_effect(ref), distance), values, (w, h),
                                                        args.frames))  # fmt: skip
@@ -158,15 +162,17 @@ def main() -> int:
         frame = statistics.median(frame_ms[key])
         results.append({"effect": "floor" if framing == "floor" else ref, "framing": framing,
                         "passes_ms": {n: statistics.median(v) for n, v in passes[key].items()},
+                        "passes_cpu_ms": {n: statistics.median(v) for n, v in pass_cpu[key].items()},
                         "frame_ms": frame, "fps": 1000.0 / frame if frame > 0 else 0.0,
                         "cpu_ms_per_frame": statistics.median(cpu[key])})  # fmt: skip
     if args.json:
         print(json.dumps({"size": [w, h], "rounds": args.rounds, "frames": args.frames, "talk_fps": TALK,
                           "runs": results}, indent=2))  # fmt: skip
         return 0
-    print(f"{w}x{h}, median of {args.rounds} rounds x {args.frames} frames; per pass: wall ms (glFinish around it)")
+    print(f"{w}x{h}, median of {args.rounds} rounds x {args.frames} frames; per pass: wall ms / CPU ms "
+          "(glFinish around it)")  # fmt: skip
     for r in results:
-        per_pass = ", ".join(f"{n} {ms:.1f}" for n, ms in r["passes_ms"].items())
+        per_pass = ", ".join(f"{n} {ms:.1f}/{r['passes_cpu_ms'][n]:.1f}" for n, ms in r["passes_ms"].items())
         print(f"{r['effect']} [{r['framing']}]: frame {r['frame_ms']:.1f} ms = {r['fps']:.2f} fps, "
               f"CPU {r['cpu_ms_per_frame']:.1f} ms/frame; {per_pass}")  # fmt: skip
     talk = ", ".join(f"{fps:g} fps on a {gpu}" for gpu, fps in TALK.items())

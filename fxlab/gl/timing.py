@@ -21,6 +21,8 @@ class PassTiming:
     gpu_ms: float
     cpu_ms: float
     method: str  # "timer-query" or "finish"
+    process_ms: float = 0.0  # "finish": CPU time of the whole process between the fences (a software
+    # renderer's threads do the pass's work there, so this counts it whatever else runs); else 0
 
 
 class PassTimer:
@@ -34,11 +36,13 @@ class PassTimer:
         self._query: Any = ctx.query(time=True) if method == "timer-query" else None
         self._open = False
         self._cpu0 = 0.0
+        self._process0 = 0.0
 
     def begin(self) -> None:
         if self.method == "finish":
             self.ctx.finish()
         self._cpu0 = time.perf_counter()
+        self._process0 = time.process_time()
         if self._query is not None:
             self._query.__enter__()
             self._open = True
@@ -53,6 +57,7 @@ class PassTimer:
         else:
             self.ctx.finish()
             gpu_ms = (time.perf_counter() - self._cpu0) * 1000.0
+            return PassTiming(name, gpu_ms, cpu_ms, self.method, (time.process_time() - self._process0) * 1000.0)
         return PassTiming(name, gpu_ms, cpu_ms, self.method)
 
     def cancel(self) -> None:

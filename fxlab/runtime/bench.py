@@ -37,6 +37,7 @@ class PassFigures:
     cpu_ms: float  # median: Python + driver submission, before the GPU finishes
     cpu_ms_mean: float
     method: str
+    process_ms: float = 0.0  # median process CPU time between the fences ("finish" only, else 0)
 
 
 @dataclass
@@ -65,21 +66,22 @@ def bench_effect(ctx: Any, effect: Effect, values: Mapping[str, Value] | None, s
     method = default_timing(ctx) if method == "auto" else method
     report = BenchReport(effect.name, size, frames, warmup, method, METHOD_NOTES[method],
                          renderer_info(ctx).as_dict())  # fmt: skip
-    timings: dict[str, list[tuple[float, float]]] = {}
+    timings: dict[str, list[tuple[float, float, float]]] = {}
     profiled = Renderer(ctx, effect, size, timing=method)
     try:
         for n in range(warmup + frames):
             result = profiled.render(values, FrameInputs(frame=n, time=n / 60.0))
             if n >= warmup:
                 for t in result.timings:
-                    timings.setdefault(t.name, []).append((t.gpu_ms, t.cpu_ms))
+                    timings.setdefault(t.name, []).append((t.gpu_ms, t.cpu_ms, t.process_ms))
         report.skipped = list(result.skipped)
     finally:
         profiled.release()
     for name, rows in timings.items():
         gpu, cpu = [r[0] for r in rows], [r[1] for r in rows]
         report.passes.append(PassFigures(name, statistics.median(gpu), statistics.fmean(gpu),
-                                         statistics.median(cpu), statistics.fmean(cpu), method))  # fmt: skip
+                                         statistics.median(cpu), statistics.fmean(cpu), method,
+                                         statistics.median(r[2] for r in rows)))  # fmt: skip
     plain = Renderer(ctx, effect, size)
     try:
         walls: list[float] = []

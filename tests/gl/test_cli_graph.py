@@ -129,6 +129,7 @@ def test_bench_prints_per_pass_figures_and_the_method() -> None:
     for p in report["passes"]:
         assert p["gpu_ms"] > 0 and p["cpu_ms"] > 0 and p["method"] == "finish"
         assert p["gpu_ms"] >= p["cpu_ms"]  # finish-fenced: the pass's wall time contains its submission
+        assert p["process_ms"] > 0  # and the process's CPU time between the fences (the rasterizer's threads)
     assert report["fps"] == pytest.approx(1000.0 / report["frame_ms"])
     out = fxlab("bench", str(DATA / "thickness_blur"), "--size", "32x32", "--frames", "2")
     assert out.returncode == 0, out.stderr
