@@ -17,13 +17,13 @@ resources:
   shadowMap: {kind: depth, format: depth24, size: 1024, compare: less_equal, filter: linear}
   depth: {kind: depth, format: depth24}
   hdr: {kind: 2d, format: rgba16f}
-  # the procedural iris, baked each frame by the iris_pattern pass: angle (repeating) x band; the size is
-  # IRIS_PATTERN_SIZE in glsl/iris.glsl
-  irisPattern: {kind: 2d, format: rgba16f, size: [768, 96], wrap: repeat}
-  # the iris part's spot shadows, baked each frame by the shadow_bake pass on an eye-space (x, z) grid
-  # (shadow_bake.frag): the 4x4 PCF at the iris point q and at the cornea point p, the 2x2 at p;
+  # the iris (procedural or the photograph) and its spot shadow, baked each frame by the iris_pattern pass
+  # over the iris plane (the limbus ring's square); the size is IRIS_PATTERN_SIZE in glsl/iris.glsl
+  irisPattern: {kind: 2d, format: rgba16f, size: 320}
+  # the cornea's spot shadows for the iris part, baked each frame by the shadow_bake pass on an
+  # eye-space (x, z) grid (shadow_bake.frag): the 4x4 PCF at the cornea point p and the 2x2 at p;
   # the size is SHADOW_BAKE_SIZE in glsl/shadowbake.glsl
-  shadowBake: {kind: 2d, format: rgba16f, size: 256}
+  shadowBake: {kind: 2d, format: rg16f, size: 256}
   veinTex: {kind: 2d, format: r8, generator: veins, args: {size: 256, frequency: 4, width: 0.05, branches: 0.7}, wrap: repeat, mipmaps: true}
   env:
     kind: cube
@@ -40,10 +40,6 @@ resources:
         - {direction: [-4.0, 0.8, 3.0], size: [30, 40], intensity: 1.2, color: [0.85, 0.92, 1.0]} # fill
         - {direction: [0.0, 0.3, -1.0], size: [80, 12], intensity: 1.5}                         # behind
 passes:
-  # 0. the iris (pattern or photo) into its polar texture (768x96: a fifteenth of the pixels the iris covers full screen)
-  - name: iris_pattern
-    fragment: iris_pattern.frag
-    writes: [irisPattern]
   # 1. spot-light shadow map of the face (the eyeball itself is traced, not rasterised, here)
   - name: shadow
     vertex: shadow.vert
@@ -71,7 +67,13 @@ passes:
     writes: {depth: shadowMap}
     cull: none
     polygon_offset: [1.5, 2.0]
-  # the traced points' 4x4 PCF, once a frame on a grid (a sixteenth of the pixels the iris covers
+  # the iris (pattern or photo) and the traced q's 4x4 PCF into the iris texture over the iris plane
+  # (320x320: a tenth of the pixels the iris covers full screen), once a frame
+  - name: iris_pattern
+    fragment: iris_pattern.frag
+    reads: {shadowMap: shadowMap}
+    writes: [irisPattern]
+  # the cornea points' 4x4 PCF, once a frame on a grid (a sixteenth of the pixels the iris covers
   # full screen), instead of once a pixel
   - name: shadow_bake
     fragment: shadow_bake.frag

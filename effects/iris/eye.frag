@@ -50,7 +50,6 @@ uniform float envIntensity = 1.0;     // @range(0, 4) @group("Cornea") @label("R
 uniform vec3 irisRimColor = vec3(0.01, 0.015, 0.025);    // @color @group("Iris") @label("Limbal ring colour")
 uniform float limbalDarkening = 0.8;  // @range(0, 1) @group("Iris") @tip("Strength of the soft dark ring at the limbus")
 uniform float limbalWidth = 0.035;    // @range(0.005, 0.1) @group("Iris") @tip("Width of the limbal ring, in units of dot(p, gaze)")
-uniform float pupilRadius = 0.32;  // @range(0.1, 0.7) @group("Iris") @label("Pupil radius (dilation)") @tip("In units of the iris radius")
 
 uniform vec3 scleraColor = vec3(0.62, 0.56, 0.52);  // @color @group("Sclera")
 uniform float scleraSpecular = 1.5;    // @range(0, 6) @group("Sclera") @tip("The wet sclera's highlight strength")
@@ -70,17 +69,13 @@ float irisRim() {
     return sqrt(max(1.0 - irisThreshold * irisThreshold, 1e-6));
 }
 
-// The iris at iris-plane point q (in units where the limbus ring has radius 1): the baked pattern
-// (procedural or the photograph) at its angle and band between pupil and limbus, so dilation
-// stretches it.
-vec3 irisAlbedo(vec2 q) {
-    float r = length(q);
-    float band = clamp((r - pupilRadius) / max(1.0 - pupilRadius, 1e-3), 0.0, 1.0);
-    float rows = float(textureSize(irisPatternMap, 0).y);
-    float turns = atan(q.y, q.x) / TAU + 0.5;  // repeats: no seam at angle 0 = 2pi
-    vec3 col = textureLod(irisPatternMap, vec2(turns, (band * (rows - 1.0) + 0.5) / rows), 0.0).rgb;
-    float pupilEdge = smoothstep(pupilRadius - 0.015, pupilRadius + 0.005, r);
-    return mix(vec3(0.006), col, pupilEdge);
+// The iris at iris-plane point q (in units where the limbus ring has radius 1): the baked iris
+// (procedural or the photograph, dilated by the bake) and its spot shadow at the traced q
+// (iris_pattern.frag), one fetch; the pupil's edge, sharp, per pixel.
+vec4 irisAt(vec2 q) {
+    vec4 baked = textureLod(irisPatternMap, q * 0.5 + 0.5, 0.0);
+    float pupilEdge = smoothstep(pupilRadius - 0.015, pupilRadius + 0.005, length(q));
+    return vec4(mix(vec3(0.006), baked.rgb, pupilEdge), baked.a);
 }
 
 // Sclera vessels: the tiling vein texture wrapped around the gaze axis (u: azimuth, v: polar angle),
@@ -167,7 +162,8 @@ void main() {
     if (showVeins) veins = veinAmount * scleraVeins(N, dFdx(N), dFdy(N));
 #endif
     vec3 sclera = mix(scleraColor, veinColor, veins);
-    vec3 iris = beta > 0.0 ? irisAlbedo(q.xz / rim) : vec3(0.0);
+    vec4 irisQ = irisAt(q.xz / rim);  // a: the 4x4 PCF at q, baked
+    vec3 iris = beta > 0.0 ? irisQ.rgb : vec3(0.0);
     vec3 kd = mix(sclera, iris, beta);
     float limbal = (N.y - irisThreshold) / limbalWidth;  // a soft ring centred on the limbus, both sides
     kd = mix(kd, irisRimColor, limbalDarkening * exp(-limbal * limbal));
@@ -199,11 +195,11 @@ void main() {
     // the iris sphere's hit there lies deep in the ball, in the eyeball's own shadow. The cornea's
     // highlight, at p, takes one bilinear fetch there (2x2) inside the limbus.
 #if SHADOW_BAKE
-    // The iris part, baked (shadow_bake.frag): the same PCF, at the grid points around q and p,
-    // one bilinear fetch each; across the inner half of the limbus the two values blend.
-    float bakeR = shadowBakeRadius();
-    float bakeQ = texture(shadowBakeMap, shadowBakeUv(q, bakeR)).r;
-    vec2 bakeP = texture(shadowBakeMap, shadowBakeUv(p, bakeR)).gb;
+    // The iris part, baked: the same PCF, at the grid points around q (with the iris, read above)
+    // and p (shadow_bake.frag), one bilinear fetch each; across the inner half of the limbus the
+    // two values blend.
+    float bakeQ = irisQ.a;
+    vec2 bakeP = texture(shadowBakeMap, shadowBakeUv(p, shadowBakeRadius())).rg;
     float shadowD = debugView == 7 ? bakeP.x : mix(bakeP.x, bakeQ, clamp((N.y - irisThreshold) / delta, 0.0, 1.0));
     float shadowS = beta > 0.0 ? bakeP.y : shadowD;
 #else

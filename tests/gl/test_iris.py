@@ -50,8 +50,8 @@ SHADOW_VALUES: dict[str, Value] = {"spotPosition": tuple(SPOT), "spotTarget": (0
 def _probe(folder: Path, fov: float = 30.0, distance: float = 4.6, filter_: str = "linear", parts: bool = False,
            bake_filter: str = "linear") -> Effect:  # fmt: skip
     """The eye in one pass (EYE_PART 0, every term per pixel), or, with `parts`, as shipped: the
-    sclera and iris parts, the iris part's shadows from the shadow_bake pass's grid, sampled with
-    `bake_filter`."""
+    sclera and iris parts, the iris part's shadows from the grids baked with the iris (q) and by the
+    shadow_bake pass (p), sampled with `bake_filter`."""
     rel = os.path.relpath(IRIS, folder)
     t = ", ".join(f"{v:.9f}" for v in OCC_CENTRE)
     yaml = f"""
@@ -67,12 +67,9 @@ resources:
   shadowMap: {{kind: depth, size: 1024, compare: less_equal, filter: {filter_}}}
   veinTex: {{kind: 2d, format: r8, generator: veins, args: {{size: 64}}, wrap: repeat, mipmaps: true}}
   env: {{kind: cube, format: rgba16f, generator: env_studio, args: {{size: 16}}}}
-  irisPattern: {{kind: 2d, format: rgba16f, size: [768, 96], wrap: repeat}}
-  shadowBake: {{kind: 2d, format: rgba16f, size: 256, filter: {bake_filter}}}
+  irisPattern: {{kind: 2d, format: rgba16f, size: 320, filter: {bake_filter}}}
+  shadowBake: {{kind: 2d, format: rg16f, size: 256, filter: {bake_filter}}}
 passes:
-  - name: iris_pattern
-    fragment: {rel}/iris_pattern.frag
-    writes: [irisPattern]
   - name: shadow
     vertex: {rel}/shadow.vert
     fragment: {rel}/shadow.frag
@@ -80,6 +77,10 @@ passes:
     draw: {{meshes: [occluder]}}
     writes: {{depth: shadowMap}}
     cull: none
+  - name: iris_pattern
+    fragment: {rel}/iris_pattern.frag
+    reads: {{shadowMap: shadowMap}}
+    writes: [irisPattern]
   - name: shadow_bake
     fragment: {rel}/shadow_bake.frag
     reads: {{shadowMap: shadowMap}}
@@ -302,15 +303,15 @@ def test_the_shadow_edge_lies_where_q_not_p_predicts(probe: Effect, gl_ctx: Any)
 
 
 def test_the_baked_shadows_are_the_sixteen_comparisons(tmp_path: Path, gl_ctx: Any) -> None:
-    """As shipped, the iris part's PCF is computed once a frame on the shadow_bake pass's grid: the
+    """As shipped, the iris part's PCF at q is computed once a frame on the iris texture's grid: the
     bake holds the same 16 comparisons (k/16 with a NEAREST map, the 4 LINEAR fetches equal to the
     16 taps), and the eye, sampling it NEAREST, shows those values at q on the straight edge."""
     nearest = _probe(tmp_path / "nearest", filter_="nearest", parts=True, bake_filter="nearest")
 
     def bake(effect: Effect, **values: Value) -> np.ndarray:
-        img = render_effect(effect, {**SHADOW_VALUES, **values}, (SIZE, SIZE), capture_pass="shadow_bake:shadowBake",
+        img = render_effect(effect, {**SHADOW_VALUES, **values}, (SIZE, SIZE), capture_pass="iris_pattern:irisPattern",
                             ctx=gl_ctx).image  # fmt: skip
-        return np.asarray(img[..., 0], dtype=np.float64)  # r: the 4x4 PCF at q
+        return np.asarray(img[..., 3], dtype=np.float64)  # a: the 4x4 PCF at q
 
     taps = bake(nearest, pcfBilinear=False)
     k = taps * 16

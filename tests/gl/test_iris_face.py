@@ -134,12 +134,9 @@ resources:
   shadowMap: {{kind: depth, size: 1024, compare: less_equal, filter: linear}}
   veinTex: {{kind: 2d, format: r8, generator: veins, args: {{size: 64}}, wrap: repeat, mipmaps: true}}
   env: {{kind: cube, format: rgba16f, generator: env_studio, args: {{size: 16}}}}
-  irisPattern: {{kind: 2d, format: rgba16f, size: [768, 96], wrap: repeat}}
-  shadowBake: {{kind: 2d, format: rgba16f, size: 256}}
+  irisPattern: {{kind: 2d, format: rgba16f, size: 320}}
+  shadowBake: {{kind: 2d, format: rg16f, size: 256}}
 passes:
-  - name: iris_pattern
-    fragment: {rel}/iris_pattern.frag
-    writes: [irisPattern]
   - name: shadow_ball
     vertex: {rel}/shadow.vert
     fragment: {rel}/shadow.frag
@@ -148,6 +145,10 @@ passes:
     writes: {{depth: shadowMap}}
     cull: none
     polygon_offset: [1.5, 2.0]
+  - name: iris_pattern
+    fragment: {rel}/iris_pattern.frag
+    reads: {{shadowMap: shadowMap}}
+    writes: [irisPattern]
   - name: shadow_bake
     fragment: {rel}/shadow_bake.frag
     reads: {{shadowMap: shadowMap}}

@@ -1,6 +1,6 @@
 // The iris' colour as a function of angle and of the band between pupil and limbus: the
 // procedural pattern (fibres periodic in angle, a collarette, crypts) or a photograph. The
-// `iris_pattern` pass bakes it once a frame into a small polar texture (angle x band) that the eye
+// `iris_pattern` pass bakes it once a frame into a small texture over the iris plane that the eye
 // samples with one fetch, instead of 32 hashed lattice points (or a photo lookup) per pixel.
 #ifndef IRIS_PATTERN_GLSL
 #define IRIS_PATTERN_GLSL
@@ -12,7 +12,9 @@ uniform sampler2D irisMap;         // @texture("textures/iris.png") @group("Iris
 uniform float irisMapPupil = 0.3;  // @range(0.05, 0.7) @group("Iris") @tip("Pupil radius in the texture, as a fraction of its iris")
 uniform float fibreDetail = 48.0;  // @range(8, 128) @step(1) @group("Iris") @tip("Fibres around the iris (whole number: the pattern is periodic)")
 
-const vec2 IRIS_PATTERN_SIZE = vec2(768.0, 96.0);  // the irisPattern resource (effect.yaml)
+uniform float pupilRadius = 0.32;  // @range(0.1, 0.7) @group("Iris") @label("Pupil radius (dilation)") @tip("In units of the iris radius")
+
+const vec2 IRIS_PATTERN_SIZE = vec2(320.0, 320.0);  // the irisPattern resource (effect.yaml)
 
 uint hashu(uint x) {
     x ^= x >> 16; x *= 0x7feb352du; x ^= x >> 15; x *= 0x846ca68bu; x ^= x >> 16;

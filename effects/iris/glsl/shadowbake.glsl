@@ -1,6 +1,6 @@
-// The grid of the texture-space shadows (shadow_bake.frag): eye-space (x, z) over the square of
-// half-width R, the radius of the ring where the eye's iris part begins (gaze.glsl's partSplit()),
-// texel centres at (i + 0.5) / size. The iris part's p and q never leave it.
+// The grid of the cornea's texture-space shadows (shadow_bake.frag): eye-space (x, z) over the
+// square of half-width R, the radius of the ring where the eye's iris part begins (gaze.glsl's
+// partSplit()), texel centres at (i + 0.5) / size. The iris part's p never leaves it.
 #ifndef IRIS_SHADOWBAKE_GLSL
 #define IRIS_SHADOWBAKE_GLSL
 #include "gaze.glsl"
