@@ -7,18 +7,6 @@ Shader "fxlab/iris"
 {
     Properties
     {
-        [Header(Iris)]
-        irisColor ("Iris colour (outer)", Color) = (0.09, 0.14, 0.2, 1.0)
-        irisInnerColor ("Iris colour (around the pupil)", Color) = (0.15, 0.16, 0.16, 1.0)
-        [Toggle] useIrisMap ("Use Iris Map", Float) = 0  // Use the iris texture (a photograph) instead of the procedural pattern
-        irisMap ("Iris Map", 2D) = "white" {}
-        irisMapPupil ("Iris Map Pupil", Range(0.05, 0.7)) = 0.3  // Pupil radius in the texture, as a fraction of its iris
-        fibreDetail ("Fibre Detail", Range(8.0, 128.0)) = 48.0  // Fibres around the iris (whole number: the pattern is periodic)
-        irisRimColor ("Limbal ring colour", Color) = (0.01, 0.015, 0.025, 1.0)
-        limbalDarkening ("Limbal Darkening", Range(0.0, 1.0)) = 0.8  // Strength of the soft dark ring at the limbus
-        limbalWidth ("Limbal Width", Range(0.005, 0.1)) = 0.035  // Width of the limbal ring, in units of dot(p, gaze)
-        pupilRadius ("Pupil radius (dilation)", Range(0.1, 0.7)) = 0.32  // In units of the iris radius
-        irisDome ("Iris Dome", Range(0.0, 0.1)) = 0.06  // How far the iris bulges towards the cornea
         [Header(Spot light)]
         spotPosition ("Spot Position", Vector) = (2.0, 3.2, 4.4, 0)
         spotTarget ("Spot Target", Vector) = (0.0, 0.0, 0.0, 0)  // Where the spot aims
@@ -37,6 +25,18 @@ Shader "fxlab/iris"
         specularAA ("Specular antialiasing", Range(0.0, 4.0)) = 1.0  // Widens the pin-point highlight by the normal's variation within the pixel (0: off), so it does not flicker
         f0 ("Fresnel F0", Range(0.02, 0.06)) = 0.025
         envIntensity ("Reflection intensity", Range(0.0, 4.0)) = 1.0
+        [Header(Iris)]
+        irisDome ("Iris Dome", Range(0.0, 0.1)) = 0.06  // How far the iris bulges towards the cornea
+        irisColor ("Iris colour (outer)", Color) = (0.09, 0.14, 0.2, 1.0)
+        irisInnerColor ("Iris colour (around the pupil)", Color) = (0.15, 0.16, 0.16, 1.0)
+        [Toggle] useIrisMap ("Use Iris Map", Float) = 0  // Use the iris texture (a photograph) instead of the procedural pattern
+        irisMap ("Iris Map", 2D) = "white" {}
+        irisMapPupil ("Iris Map Pupil", Range(0.05, 0.7)) = 0.3  // Pupil radius in the texture, as a fraction of its iris
+        fibreDetail ("Fibre Detail", Range(8.0, 128.0)) = 48.0  // Fibres around the iris (whole number: the pattern is periodic)
+        pupilRadius ("Pupil radius (dilation)", Range(0.1, 0.7)) = 0.32  // In units of the iris radius
+        irisRimColor ("Limbal ring colour", Color) = (0.01, 0.015, 0.025, 1.0)
+        limbalDarkening ("Limbal Darkening", Range(0.0, 1.0)) = 0.8  // Strength of the soft dark ring at the limbus
+        limbalWidth ("Limbal Width", Range(0.005, 0.1)) = 0.035  // Width of the limbal ring, in units of dot(p, gaze)
         [Header(Face)]
         [Toggle] showFace ("Show Face", Float) = 1  // Eyelids and skin around the eye (off: the bare eyeball)
         lidWidth ("Lid Width", Range(0.6, 1.0)) = 0.92  // Half-width of the eye opening
@@ -63,6 +63,7 @@ Shader "fxlab/iris"
         envMap ("Env Map", Cube) = "" {}
         veinMap ("Vein Map", 2D) = "white" {}
         irisPatternMap ("Iris Pattern Map", 2D) = "white" {}  // baked by the iris_pattern pass (glsl/iris.glsl)
+        shadowBakeMap ("Shadow Bake Map", 2D) = "white" {}  // baked by the shadow_bake pass (shadow_bake.frag), read with SHADOW_BAKE 1
         [Header(Shadows)]
         shadowBias ("Shadow Bias", Range(0.0005, 0.005)) = 0.0015  // Subtracted from the depth compared
         pcfScale ("PCF tap spacing (texels)", Range(0.5, 3.0)) = 1.0
@@ -87,221 +88,6 @@ Shader "fxlab/iris"
         Tags { "RenderPipeline" = "UniversalPipeline" "RenderType" = "Opaque" "Queue" = "Geometry" }
         Pass
         {
-            Name "iris_pattern"
-            Tags { "LightMode" = "fxlab_iris_pattern" }
-            Cull Off
-            ZTest Always
-            ZWrite Off
-            HLSLPROGRAM
-            #pragma vertex fxlab_vert
-            #pragma fragment fxlab_frag
-            #pragma target 3.5
-            #include "Packages/com.unity.render-pipelines.universal/ShaderLibrary/Core.hlsl"
-            CBUFFER_START(UnityPerMaterial)
-                float3 irisColor;
-                float3 irisInnerColor;
-                float useIrisMap;
-                float irisMapPupil;
-                float fibreDetail;
-                float3 spotPosition;
-                float3 spotTarget;
-                float spotAngle;
-                float2 gaze;
-                float irisThreshold;
-                float limbusWidth;
-                float showFace;
-                float lidWidth;
-                float upperLid;
-                float lowerLid;
-                float lidFollow;
-                float3 ambient;
-                float wrap;
-                float3 spotColor;
-                float spotIntensity;
-                float spotSoftness;
-                float3 point1Position;
-                float3 point1Color;
-                float3 point2Position;
-                float3 point2Color;
-                float showLashes;
-                float lashLength;
-                float lashCurl;
-                float shadowBias;
-                float pcfScale;
-                float pcfBilinear;
-                float pcfEarlyOut;
-                int debugView;
-                float exposure;
-                int toneCurve;
-                float3 skinColor;
-                float3 lidMarginColor;
-                float skinWrap;
-                float eta;
-                float specExponent;
-                float specMultiplier;
-                float specularAA;
-                float f0;
-                float envIntensity;
-                float3 irisRimColor;
-                float limbalDarkening;
-                float limbalWidth;
-                float pupilRadius;
-                float irisDome;
-                float3 scleraColor;
-                float scleraSpecular;
-                float scleraExponent;
-                float showVeins;
-                float veinAmount;
-                float3 veinColor;
-                float3 lashColor;
-            CBUFFER_END
-
-            struct fxlab_Attributes
-            {
-                float4 vertex : POSITION;
-                float3 normal : NORMAL;
-                float4 tangent : TANGENT;
-                float2 uv : TEXCOORD0;
-            };
-            struct fxlab_Varyings
-            {
-                float4 fxlab_position : SV_POSITION;
-            };
-            // a full-screen pass: Graphics.Blit / Blitter draw a quad whose uv is fxlab v_uv
-            fxlab_Varyings fxlab_vert(fxlab_Attributes v)
-            {
-                fxlab_Varyings o;
-                float4 world = mul(unity_ObjectToWorld, float4(v.vertex.xyz, 1.0));
-                o.fxlab_position = mul(UNITY_MATRIX_VP, world);
-                return o;
-            }
-
-            Texture2D<float4> irisMap;
-            SamplerState sampler_irisMap;
-
-            static float4 gl_FragCoord;
-            static float4 fragColor;
-
-            struct SPIRV_Cross_Input
-            {
-                float4 gl_FragCoord : SV_Position;
-            };
-
-            struct SPIRV_Cross_Output
-            {
-                float4 fragColor : SV_Target0;
-            };
-
-            float3 irisPhoto(float a, float band)
-            {
-                float rt = irisMapPupil + (band * (1.0f - irisMapPupil));
-                float2 dir = float2(cos(6.283185482025146484375f * a), sin(6.283185482025146484375f * a));
-                return pow(irisMap.Sample(sampler_irisMap, 0.5f.xx + (dir * (0.5f * rt))).xyz, 2.2000000476837158203125f.xxx);
-            }
-
-            uint hashu(inout uint x)
-            {
-                x ^= (x >> uint(16));
-                x *= 2146121005u;
-                x ^= (x >> uint(15));
-                x *= 2221713035u;
-                x ^= (x >> uint(16));
-                return x;
-            }
-
-            float lattice(int x, int y)
-            {
-                uint param = uint(y + 4096);
-                uint _69 = hashu(param);
-                uint param_1 = uint(x + 4096) + _69;
-                uint _72 = hashu(param_1);
-                return float(_72) / 4294967296.0f;
-            }
-
-            float periodicNoise(float2 p, int period)
-            {
-                float2 i = floor(p);
-                float2 f = frac(p);
-                float2 u = (f * f) * (3.0f.xx - (f * 2.0f));
-                float per = float(period);
-                int x0 = int(i.x - (per * floor(i.x / per)));
-                int _118;
-                if ((x0 + 1) == period)
-                {
-                    _118 = 0;
-                }
-                else
-                {
-                    _118 = x0 + 1;
-                }
-                int x1 = _118;
-                int y0 = int(i.y);
-                int param = x0;
-                int param_1 = y0;
-                int param_2 = x1;
-                int param_3 = y0;
-                int param_4 = x0;
-                int param_5 = y0 + 1;
-                int param_6 = x1;
-                int param_7 = y0 + 1;
-                return lerp(lerp(lattice(param, param_1), lattice(param_2, param_3), u.x), lerp(lattice(param_4, param_5), lattice(param_6, param_7), u.x), u.y);
-            }
-
-            float3 irisPattern(float a, float band)
-            {
-                int n = max(int(fibreDetail + 0.5f), 1);
-                float2 param = float2(a * float(n), band * 6.0f);
-                int param_1 = n;
-                float2 param_2 = float2((a * float(2 * n)) + 17.0f, band * 14.0f);
-                int param_3 = 2 * n;
-                float fibres = (periodicNoise(param, param_1) * 0.60000002384185791015625f) + (periodicNoise(param_2, param_3) * 0.4000000059604644775390625f);
-                float2 param_4 = float2(a * 9.0f, 3.0f);
-                int param_5 = 9;
-                float collar = 0.2800000011920928955078125f + (0.0500000007450580596923828125f * periodicNoise(param_4, param_5));
-                float2 param_6 = float2(a * 20.0f, (band * 4.0f) + 5.0f);
-                int param_7 = 20;
-                float crypts = (smoothstep(0.62000000476837158203125f, 0.85000002384185791015625f, periodicNoise(param_6, param_7)) * smoothstep(collar, collar + 0.100000001490116119384765625f, band)) * smoothstep(0.949999988079071044921875f, 0.60000002384185791015625f, band);
-                float3 col = lerp(irisInnerColor, irisColor, smoothstep(collar - 0.0500000007450580596923828125f, collar + 0.07999999821186065673828125f, band).xxx);
-                col *= (0.550000011920928955078125f + (0.89999997615814208984375f * fibres));
-                col *= (1.0f - (0.449999988079071044921875f * crypts));
-                float ring = (band - collar) / 0.039999999105930328369140625f;
-                return col + ((irisInnerColor * 0.119999997317790985107421875f) * exp((-ring) * ring));
-            }
-
-            void frag_main()
-            {
-                float2 size = float2(768.0f, 96.0f);
-                float a = (gl_FragCoord.x / size.x) - 0.5f;
-                float band = (gl_FragCoord.y - 0.5f) / (size.y - 1.0f);
-                float3 _370;
-                if (useIrisMap)
-                {
-                    float param = a;
-                    float param_1 = band;
-                    _370 = irisPhoto(param, param_1);
-                }
-                else
-                {
-                    float param_2 = a;
-                    float param_3 = band;
-                    _370 = irisPattern(param_2, param_3);
-                }
-                fragColor = float4(_370, 1.0f);
-            }
-
-            SPIRV_Cross_Output fxlab_frag(SPIRV_Cross_Input stage_input)
-            {
-                gl_FragCoord = stage_input.gl_FragCoord;
-                gl_FragCoord.w = 1.0 / gl_FragCoord.w;
-                frag_main();
-                SPIRV_Cross_Output stage_output;
-                stage_output.fragColor = fragColor;
-                return stage_output;
-            }
-            ENDHLSL
-        }
-        Pass
-        {
             Name "shadow"
             Tags { "LightMode" = "fxlab_shadow" }
             Cull Off
@@ -314,17 +100,13 @@ Shader "fxlab/iris"
             #pragma target 3.5
             #include "Packages/com.unity.render-pipelines.universal/ShaderLibrary/Core.hlsl"
             CBUFFER_START(UnityPerMaterial)
-                float3 irisColor;
-                float3 irisInnerColor;
-                float useIrisMap;
-                float irisMapPupil;
-                float fibreDetail;
                 float3 spotPosition;
                 float3 spotTarget;
                 float spotAngle;
                 float2 gaze;
                 float irisThreshold;
                 float limbusWidth;
+                float irisDome;
                 float showFace;
                 float lidWidth;
                 float upperLid;
@@ -342,6 +124,12 @@ Shader "fxlab/iris"
                 float showLashes;
                 float lashLength;
                 float lashCurl;
+                float3 irisColor;
+                float3 irisInnerColor;
+                float useIrisMap;
+                float irisMapPupil;
+                float fibreDetail;
+                float pupilRadius;
                 float shadowBias;
                 float pcfScale;
                 float pcfBilinear;
@@ -361,8 +149,6 @@ Shader "fxlab/iris"
                 float3 irisRimColor;
                 float limbalDarkening;
                 float limbalWidth;
-                float pupilRadius;
-                float irisDome;
                 float3 scleraColor;
                 float scleraSpecular;
                 float scleraExponent;
@@ -460,17 +246,13 @@ Shader "fxlab/iris"
             #pragma target 3.5
             #include "Packages/com.unity.render-pipelines.universal/ShaderLibrary/Core.hlsl"
             CBUFFER_START(UnityPerMaterial)
-                float3 irisColor;
-                float3 irisInnerColor;
-                float useIrisMap;
-                float irisMapPupil;
-                float fibreDetail;
                 float3 spotPosition;
                 float3 spotTarget;
                 float spotAngle;
                 float2 gaze;
                 float irisThreshold;
                 float limbusWidth;
+                float irisDome;
                 float showFace;
                 float lidWidth;
                 float upperLid;
@@ -488,6 +270,12 @@ Shader "fxlab/iris"
                 float showLashes;
                 float lashLength;
                 float lashCurl;
+                float3 irisColor;
+                float3 irisInnerColor;
+                float useIrisMap;
+                float irisMapPupil;
+                float fibreDetail;
+                float pupilRadius;
                 float shadowBias;
                 float pcfScale;
                 float pcfBilinear;
@@ -507,8 +295,6 @@ Shader "fxlab/iris"
                 float3 irisRimColor;
                 float limbalDarkening;
                 float limbalWidth;
-                float pupilRadius;
-                float irisDome;
                 float3 scleraColor;
                 float scleraSpecular;
                 float scleraExponent;
@@ -618,17 +404,13 @@ Shader "fxlab/iris"
             #pragma target 3.5
             #include "Packages/com.unity.render-pipelines.universal/ShaderLibrary/Core.hlsl"
             CBUFFER_START(UnityPerMaterial)
-                float3 irisColor;
-                float3 irisInnerColor;
-                float useIrisMap;
-                float irisMapPupil;
-                float fibreDetail;
                 float3 spotPosition;
                 float3 spotTarget;
                 float spotAngle;
                 float2 gaze;
                 float irisThreshold;
                 float limbusWidth;
+                float irisDome;
                 float showFace;
                 float lidWidth;
                 float upperLid;
@@ -646,6 +428,12 @@ Shader "fxlab/iris"
                 float showLashes;
                 float lashLength;
                 float lashCurl;
+                float3 irisColor;
+                float3 irisInnerColor;
+                float useIrisMap;
+                float irisMapPupil;
+                float fibreDetail;
+                float pupilRadius;
                 float shadowBias;
                 float pcfScale;
                 float pcfBilinear;
@@ -665,8 +453,6 @@ Shader "fxlab/iris"
                 float3 irisRimColor;
                 float limbalDarkening;
                 float limbalWidth;
-                float pupilRadius;
-                float irisDome;
                 float3 scleraColor;
                 float scleraSpecular;
                 float scleraExponent;
@@ -728,28 +514,24 @@ Shader "fxlab/iris"
         }
         Pass
         {
-            Name "face"
-            Tags { "LightMode" = "fxlab_face" }
+            Name "iris_pattern"
+            Tags { "LightMode" = "fxlab_iris_pattern" }
             Cull Off
-            ZTest Less
-            ZWrite On
+            ZTest Always
+            ZWrite Off
             HLSLPROGRAM
             #pragma vertex fxlab_vert
             #pragma fragment fxlab_frag
             #pragma target 3.5
             #include "Packages/com.unity.render-pipelines.universal/ShaderLibrary/Core.hlsl"
             CBUFFER_START(UnityPerMaterial)
-                float3 irisColor;
-                float3 irisInnerColor;
-                float useIrisMap;
-                float irisMapPupil;
-                float fibreDetail;
                 float3 spotPosition;
                 float3 spotTarget;
                 float spotAngle;
                 float2 gaze;
                 float irisThreshold;
                 float limbusWidth;
+                float irisDome;
                 float showFace;
                 float lidWidth;
                 float upperLid;
@@ -767,6 +549,12 @@ Shader "fxlab/iris"
                 float showLashes;
                 float lashLength;
                 float lashCurl;
+                float3 irisColor;
+                float3 irisInnerColor;
+                float useIrisMap;
+                float irisMapPupil;
+                float fibreDetail;
+                float pupilRadius;
                 float shadowBias;
                 float pcfScale;
                 float pcfBilinear;
@@ -786,8 +574,560 @@ Shader "fxlab/iris"
                 float3 irisRimColor;
                 float limbalDarkening;
                 float limbalWidth;
-                float pupilRadius;
+                float3 scleraColor;
+                float scleraSpecular;
+                float scleraExponent;
+                float showVeins;
+                float veinAmount;
+                float3 veinColor;
+                float3 lashColor;
+            CBUFFER_END
+
+            struct fxlab_Attributes
+            {
+                float4 vertex : POSITION;
+                float3 normal : NORMAL;
+                float4 tangent : TANGENT;
+                float2 uv : TEXCOORD0;
+            };
+            struct fxlab_Varyings
+            {
+                float4 fxlab_position : SV_POSITION;
+            };
+            // a full-screen pass: Graphics.Blit / Blitter draw a quad whose uv is fxlab v_uv
+            fxlab_Varyings fxlab_vert(fxlab_Attributes v)
+            {
+                fxlab_Varyings o;
+                float4 world = mul(unity_ObjectToWorld, float4(v.vertex.xyz, 1.0));
+                o.fxlab_position = mul(UNITY_MATRIX_VP, world);
+                return o;
+            }
+
+            Texture2D<float4> irisMap;
+            SamplerState sampler_irisMap;
+            Texture2D<float4> shadowMap;
+            SamplerComparisonState sampler_shadowMap;
+
+            static float4 gl_FragCoord;
+            static float4 fragColor;
+
+            struct SPIRV_Cross_Input
+            {
+                float4 gl_FragCoord : SV_Position;
+            };
+
+            struct SPIRV_Cross_Output
+            {
+                float4 fragColor : SV_Target0;
+            };
+
+            uint2 spvTextureSize(Texture2D<float4> Tex, uint Level, out uint Param)
+            {
+                uint2 ret;
+                Tex.GetDimensions(Level, ret.x, ret.y, Param);
+                return ret;
+            }
+
+            float3 irisPhoto(float a, float band)
+            {
+                float rt = irisMapPupil + (band * (1.0f - irisMapPupil));
+                float2 dir = float2(cos(6.283185482025146484375f * a), sin(6.283185482025146484375f * a));
+                return pow(irisMap.Sample(sampler_irisMap, 0.5f.xx + (dir * (0.5f * rt))).xyz, 2.2000000476837158203125f.xxx);
+            }
+
+            uint hashu(inout uint x)
+            {
+                x ^= (x >> uint(16));
+                x *= 2146121005u;
+                x ^= (x >> uint(15));
+                x *= 2221713035u;
+                x ^= (x >> uint(16));
+                return x;
+            }
+
+            float lattice(int x, int y)
+            {
+                uint param = uint(y + 4096);
+                uint _225 = hashu(param);
+                uint param_1 = uint(x + 4096) + _225;
+                uint _228 = hashu(param_1);
+                return float(_228) / 4294967296.0f;
+            }
+
+            float periodicNoise(float2 p, int period)
+            {
+                float2 i = floor(p);
+                float2 f = frac(p);
+                float2 u = (f * f) * (3.0f.xx - (f * 2.0f));
+                float per = float(period);
+                int x0 = int(i.x - (per * floor(i.x / per)));
+                int _272;
+                if ((x0 + 1) == period)
+                {
+                    _272 = 0;
+                }
+                else
+                {
+                    _272 = x0 + 1;
+                }
+                int x1 = _272;
+                int y0 = int(i.y);
+                int param = x0;
+                int param_1 = y0;
+                int param_2 = x1;
+                int param_3 = y0;
+                int param_4 = x0;
+                int param_5 = y0 + 1;
+                int param_6 = x1;
+                int param_7 = y0 + 1;
+                return lerp(lerp(lattice(param, param_1), lattice(param_2, param_3), u.x), lerp(lattice(param_4, param_5), lattice(param_6, param_7), u.x), u.y);
+            }
+
+            float3 irisPattern(float a, float band)
+            {
+                int n = max(int(fibreDetail + 0.5f), 1);
+                float2 param = float2(a * float(n), band * 6.0f);
+                int param_1 = n;
+                float2 param_2 = float2((a * float(2 * n)) + 17.0f, band * 14.0f);
+                int param_3 = 2 * n;
+                float fibres = (periodicNoise(param, param_1) * 0.60000002384185791015625f) + (periodicNoise(param_2, param_3) * 0.4000000059604644775390625f);
+                float2 param_4 = float2(a * 9.0f, 3.0f);
+                int param_5 = 9;
+                float collar = 0.2800000011920928955078125f + (0.0500000007450580596923828125f * periodicNoise(param_4, param_5));
+                float2 param_6 = float2(a * 20.0f, (band * 4.0f) + 5.0f);
+                int param_7 = 20;
+                float crypts = (smoothstep(0.62000000476837158203125f, 0.85000002384185791015625f, periodicNoise(param_6, param_7)) * smoothstep(collar, collar + 0.100000001490116119384765625f, band)) * smoothstep(0.949999988079071044921875f, 0.60000002384185791015625f, band);
+                float3 col = lerp(irisInnerColor, irisColor, smoothstep(collar - 0.0500000007450580596923828125f, collar + 0.07999999821186065673828125f, band).xxx);
+                col *= (0.550000011920928955078125f + (0.89999997615814208984375f * fibres));
+                col *= (1.0f - (0.449999988079071044921875f * crypts));
+                float ring = (band - collar) / 0.039999999105930328369140625f;
+                return col + ((irisInnerColor * 0.119999997317790985107421875f) * exp((-ring) * ring));
+            }
+
+            float3x3 gazeBasis()
+            {
+                float4 sc = float4(sin(radians(gaze)), cos(radians(gaze)));
+                sc = floor((sc * 1048576.0f) + 0.5f.xxxx) / 1048576.0f.xxxx;
+                float3 fwd = float3(sc.x * sc.w, sc.y, sc.z * sc.w);
+                float3 right = float3(sc.z, 0.0f, -sc.x);
+                float3 up = cross(fwd, right);
+                return float3x3(float3(right), float3(fwd), float3(-up));
+            }
+
+            float2 irisSphere()
+            {
+                float rim2 = max(1.0f - (irisThreshold * irisThreshold), 9.9999999747524270787835121154785e-07f);
+                float dome = max(irisDome, 0.004999999888241291046142578125f);
+                float r2 = (rim2 + (dome * dome)) / (2.0f * dome);
+                return float2((irisThreshold + dome) - r2, r2);
+            }
+
+            float3 irisSpherePoint(float2 xz)
+            {
+                float2 s = irisSphere();
+                return float3(xz.x, s.x + sqrt(max((s.y * s.y) - dot(xz, xz), 0.0f)), xz.y);
+            }
+
+            float4x4 spotViewProjection()
+            {
+                float3 f = normalize(spotTarget - spotPosition);
+                bool3 _510 = (abs(f.y) > 0.9900000095367431640625f).xxx;
+                float3 up = float3(_510.x ? float3(0.0f, 0.0f, 1.0f).x : float3(0.0f, 1.0f, 0.0f).x, _510.y ? float3(0.0f, 0.0f, 1.0f).y : float3(0.0f, 1.0f, 0.0f).y, _510.z ? float3(0.0f, 0.0f, 1.0f).z : float3(0.0f, 1.0f, 0.0f).z);
+                float3 s = normalize(cross(f, up));
+                float3 u = cross(s, f);
+                float4x4 view = float4x4(float4(float4(s.x, u.x, -f.x, 0.0f)), float4(float4(s.y, u.y, -f.y, 0.0f)), float4(float4(s.z, u.z, -f.z, 0.0f)), float4(float4(-dot(s, spotPosition), -dot(u, spotPosition), dot(f, spotPosition), 1.0f)));
+                float t = 1.0f / tan(radians(min(spotAngle * 1.10000002384185791015625f, 80.0f)));
+                float n = 1.0f;
+                float fa = 20.0f;
+                float4x4 proj = float4x4(float4(float4(t, 0.0f, 0.0f, 0.0f)), float4(float4(0.0f, t, 0.0f, 0.0f)), float4(float4(0.0f, 0.0f, (fa + n) / (n - fa), -1.0f)), float4(float4(0.0f, 0.0f, ((2.0f * fa) * n) / (n - fa), 0.0f)));
+                return mul(view, proj);
+            }
+
+            float spotShadow(float4x4 spotVP, float3 world)
+            {
+                float4 c = mul(float4(world, 1.0f), spotVP);
+                if (c.w <= 0.0f)
+                {
+                    return 1.0f;
+                }
+                float3 s = ((c.xyz / c.w.xxx) * 0.5f) + 0.5f.xxx;
+                uint _673_dummy_parameter;
+                float2 size = float2(int2(spvTextureSize(shadowMap, uint(0), _673_dummy_parameter)));
+                float z = s.z - shadowBias;
+                if (pcfBilinear)
+                {
+                    float2 X = s.xy * size;
+                    float2 lo = floor((X - pcfScale.xx) + 0.5f.xx) / size;
+                    float2 hi = floor((X + pcfScale.xx) + 0.5f.xx) / size;
+                    float3 _720 = float3(lo, z);
+                    float3 _729 = float3(hi.x, lo.y, z);
+                    float3 _739 = float3(lo.x, hi.y, z);
+                    float3 _748 = float3(hi, z);
+                    return 0.25f * (((shadowMap.SampleCmp(sampler_shadowMap, _720.xy, _720.z) + shadowMap.SampleCmp(sampler_shadowMap, _729.xy, _729.z)) + shadowMap.SampleCmp(sampler_shadowMap, _739.xy, _739.z)) + shadowMap.SampleCmp(sampler_shadowMap, _748.xy, _748.z));
+                }
+                float2 texel = pcfScale.xx / size;
+                if (pcfEarlyOut)
+                {
+                    float3 _775 = float3(s.xy + ((-1.5f).xx * texel), z);
+                    float3 _789 = float3(s.xy + (float2(1.5f, -1.5f) * texel), z);
+                    float3 _803 = float3(s.xy + (float2(-1.5f, 1.5f) * texel), z);
+                    float3 _817 = float3(s.xy + (1.5f.xx * texel), z);
+                    float corners = ((shadowMap.SampleCmp(sampler_shadowMap, _775.xy, _775.z) + shadowMap.SampleCmp(sampler_shadowMap, _789.xy, _789.z)) + shadowMap.SampleCmp(sampler_shadowMap, _803.xy, _803.z)) + shadowMap.SampleCmp(sampler_shadowMap, _817.xy, _817.z);
+                    if ((corners == 0.0f) || (corners == 4.0f))
+                    {
+                        return corners * 0.25f;
+                    }
+                }
+                float sum = 0.0f;
+                for (int j = 0; j < 4; j++)
+                {
+                    for (int i = 0; i < 4; i++)
+                    {
+                        float3 _865 = float3(s.xy + ((float2(float(i), float(j)) - 1.5f.xx) * texel), z);
+                        sum += shadowMap.SampleCmp(sampler_shadowMap, _865.xy, _865.z);
+                    }
+                }
+                return sum / 16.0f;
+            }
+
+            void frag_main()
+            {
+                float2 q = ((gl_FragCoord.xy / 320.0f.xx) * 2.0f) - 1.0f.xx;
+                float a = atan2(q.y, q.x) / 6.283185482025146484375f;
+                float band = clamp((length(q) - pupilRadius) / max(1.0f - pupilRadius, 0.001000000047497451305389404296875f), 0.0f, 1.0f);
+                float3 _914;
+                if (useIrisMap)
+                {
+                    float param = a;
+                    float param_1 = band;
+                    _914 = irisPhoto(param, param_1);
+                }
+                else
+                {
+                    float param_2 = a;
+                    float param_3 = band;
+                    _914 = irisPattern(param_2, param_3);
+                }
+                float3 iris = _914;
+                float rim = sqrt(max(1.0f - (irisThreshold * irisThreshold), 9.9999999747524270787835121154785e-07f));
+                float2 param_4 = q * rim;
+                float3 qw = mul(irisSpherePoint(param_4), gazeBasis());
+                float4x4 param_5 = spotViewProjection();
+                float3 param_6 = qw;
+                fragColor = float4(iris, spotShadow(param_5, param_6));
+            }
+
+            SPIRV_Cross_Output fxlab_frag(SPIRV_Cross_Input stage_input)
+            {
+                gl_FragCoord = stage_input.gl_FragCoord;
+                gl_FragCoord.w = 1.0 / gl_FragCoord.w;
+                frag_main();
+                SPIRV_Cross_Output stage_output;
+                stage_output.fragColor = fragColor;
+                return stage_output;
+            }
+            ENDHLSL
+        }
+        Pass
+        {
+            Name "shadow_bake"
+            Tags { "LightMode" = "fxlab_shadow_bake" }
+            Cull Off
+            ZTest Always
+            ZWrite Off
+            HLSLPROGRAM
+            #pragma vertex fxlab_vert
+            #pragma fragment fxlab_frag
+            #pragma target 3.5
+            #include "Packages/com.unity.render-pipelines.universal/ShaderLibrary/Core.hlsl"
+            CBUFFER_START(UnityPerMaterial)
+                float3 spotPosition;
+                float3 spotTarget;
+                float spotAngle;
+                float2 gaze;
+                float irisThreshold;
+                float limbusWidth;
                 float irisDome;
+                float showFace;
+                float lidWidth;
+                float upperLid;
+                float lowerLid;
+                float lidFollow;
+                float3 ambient;
+                float wrap;
+                float3 spotColor;
+                float spotIntensity;
+                float spotSoftness;
+                float3 point1Position;
+                float3 point1Color;
+                float3 point2Position;
+                float3 point2Color;
+                float showLashes;
+                float lashLength;
+                float lashCurl;
+                float3 irisColor;
+                float3 irisInnerColor;
+                float useIrisMap;
+                float irisMapPupil;
+                float fibreDetail;
+                float pupilRadius;
+                float shadowBias;
+                float pcfScale;
+                float pcfBilinear;
+                float pcfEarlyOut;
+                int debugView;
+                float exposure;
+                int toneCurve;
+                float3 skinColor;
+                float3 lidMarginColor;
+                float skinWrap;
+                float eta;
+                float specExponent;
+                float specMultiplier;
+                float specularAA;
+                float f0;
+                float envIntensity;
+                float3 irisRimColor;
+                float limbalDarkening;
+                float limbalWidth;
+                float3 scleraColor;
+                float scleraSpecular;
+                float scleraExponent;
+                float showVeins;
+                float veinAmount;
+                float3 veinColor;
+                float3 lashColor;
+            CBUFFER_END
+
+            struct fxlab_Attributes
+            {
+                float4 vertex : POSITION;
+                float3 normal : NORMAL;
+                float4 tangent : TANGENT;
+                float2 uv : TEXCOORD0;
+            };
+            struct fxlab_Varyings
+            {
+                float4 fxlab_position : SV_POSITION;
+            };
+            // a full-screen pass: Graphics.Blit / Blitter draw a quad whose uv is fxlab v_uv
+            fxlab_Varyings fxlab_vert(fxlab_Attributes v)
+            {
+                fxlab_Varyings o;
+                float4 world = mul(unity_ObjectToWorld, float4(v.vertex.xyz, 1.0));
+                o.fxlab_position = mul(UNITY_MATRIX_VP, world);
+                return o;
+            }
+
+            Texture2D<float4> shadowMap;
+            SamplerComparisonState sampler_shadowMap;
+
+            static float4 gl_FragCoord;
+            static float4 fragColor;
+
+            struct SPIRV_Cross_Input
+            {
+                float4 gl_FragCoord : SV_Position;
+            };
+
+            struct SPIRV_Cross_Output
+            {
+                float4 fragColor : SV_Target0;
+            };
+
+            uint2 spvTextureSize(Texture2D<float4> Tex, uint Level, out uint Param)
+            {
+                uint2 ret;
+                Tex.GetDimensions(Level, ret.x, ret.y, Param);
+                return ret;
+            }
+
+            float partSplit()
+            {
+                return (irisThreshold - max(limbusWidth, 9.9999997473787516355514526367188e-05f)) - 0.039999999105930328369140625f;
+            }
+
+            float shadowBakeRadius()
+            {
+                float s = partSplit();
+                return sqrt(max(1.0f - (s * s), 9.9999999747524270787835121154785e-07f));
+            }
+
+            float2 shadowBakePoint(float2 fragCoord)
+            {
+                return (((fragCoord / 256.0f.xx) * 2.0f) - 1.0f.xx) * shadowBakeRadius();
+            }
+
+            float4x4 spotViewProjection()
+            {
+                float3 f = normalize(spotTarget - spotPosition);
+                bool3 _153 = (abs(f.y) > 0.9900000095367431640625f).xxx;
+                float3 up = float3(_153.x ? float3(0.0f, 0.0f, 1.0f).x : float3(0.0f, 1.0f, 0.0f).x, _153.y ? float3(0.0f, 0.0f, 1.0f).y : float3(0.0f, 1.0f, 0.0f).y, _153.z ? float3(0.0f, 0.0f, 1.0f).z : float3(0.0f, 1.0f, 0.0f).z);
+                float3 s = normalize(cross(f, up));
+                float3 u = cross(s, f);
+                float4x4 view = float4x4(float4(float4(s.x, u.x, -f.x, 0.0f)), float4(float4(s.y, u.y, -f.y, 0.0f)), float4(float4(s.z, u.z, -f.z, 0.0f)), float4(float4(-dot(s, spotPosition), -dot(u, spotPosition), dot(f, spotPosition), 1.0f)));
+                float t = 1.0f / tan(radians(min(spotAngle * 1.10000002384185791015625f, 80.0f)));
+                float n = 1.0f;
+                float fa = 20.0f;
+                float4x4 proj = float4x4(float4(float4(t, 0.0f, 0.0f, 0.0f)), float4(float4(0.0f, t, 0.0f, 0.0f)), float4(float4(0.0f, 0.0f, (fa + n) / (n - fa), -1.0f)), float4(float4(0.0f, 0.0f, ((2.0f * fa) * n) / (n - fa), 0.0f)));
+                return mul(view, proj);
+            }
+
+            float3x3 gazeBasis()
+            {
+                float4 sc = float4(sin(radians(gaze)), cos(radians(gaze)));
+                sc = floor((sc * 1048576.0f) + 0.5f.xxxx) / 1048576.0f.xxxx;
+                float3 fwd = float3(sc.x * sc.w, sc.y, sc.z * sc.w);
+                float3 right = float3(sc.z, 0.0f, -sc.x);
+                float3 up = cross(fwd, right);
+                return float3x3(float3(right), float3(fwd), float3(-up));
+            }
+
+            float spotShadow(float4x4 spotVP, float3 world)
+            {
+                float4 c = mul(float4(world, 1.0f), spotVP);
+                if (c.w <= 0.0f)
+                {
+                    return 1.0f;
+                }
+                float3 s = ((c.xyz / c.w.xxx) * 0.5f) + 0.5f.xxx;
+                uint _319_dummy_parameter;
+                float2 size = float2(int2(spvTextureSize(shadowMap, uint(0), _319_dummy_parameter)));
+                float z = s.z - shadowBias;
+                if (pcfBilinear)
+                {
+                    float2 X = s.xy * size;
+                    float2 lo = floor((X - pcfScale.xx) + 0.5f.xx) / size;
+                    float2 hi = floor((X + pcfScale.xx) + 0.5f.xx) / size;
+                    float3 _366 = float3(lo, z);
+                    float3 _375 = float3(hi.x, lo.y, z);
+                    float3 _385 = float3(lo.x, hi.y, z);
+                    float3 _394 = float3(hi, z);
+                    return 0.25f * (((shadowMap.SampleCmp(sampler_shadowMap, _366.xy, _366.z) + shadowMap.SampleCmp(sampler_shadowMap, _375.xy, _375.z)) + shadowMap.SampleCmp(sampler_shadowMap, _385.xy, _385.z)) + shadowMap.SampleCmp(sampler_shadowMap, _394.xy, _394.z));
+                }
+                float2 texel = pcfScale.xx / size;
+                if (pcfEarlyOut)
+                {
+                    float3 _421 = float3(s.xy + ((-1.5f).xx * texel), z);
+                    float3 _435 = float3(s.xy + (float2(1.5f, -1.5f) * texel), z);
+                    float3 _449 = float3(s.xy + (float2(-1.5f, 1.5f) * texel), z);
+                    float3 _463 = float3(s.xy + (1.5f.xx * texel), z);
+                    float corners = ((shadowMap.SampleCmp(sampler_shadowMap, _421.xy, _421.z) + shadowMap.SampleCmp(sampler_shadowMap, _435.xy, _435.z)) + shadowMap.SampleCmp(sampler_shadowMap, _449.xy, _449.z)) + shadowMap.SampleCmp(sampler_shadowMap, _463.xy, _463.z);
+                    if ((corners == 0.0f) || (corners == 4.0f))
+                    {
+                        return corners * 0.25f;
+                    }
+                }
+                float sum = 0.0f;
+                for (int j = 0; j < 4; j++)
+                {
+                    for (int i = 0; i < 4; i++)
+                    {
+                        float3 _513 = float3(s.xy + ((float2(float(i), float(j)) - 1.5f.xx) * texel), z);
+                        sum += shadowMap.SampleCmp(sampler_shadowMap, _513.xy, _513.z);
+                    }
+                }
+                return sum / 16.0f;
+            }
+
+            float spotShadowBilinear(float4x4 spotVP, float3 world)
+            {
+                float4 c = mul(float4(world, 1.0f), spotVP);
+                if (c.w <= 0.0f)
+                {
+                    return 1.0f;
+                }
+                float3 s = ((c.xyz / c.w.xxx) * 0.5f) + 0.5f.xxx;
+                float3 _561 = float3(s.xy, s.z - shadowBias);
+                return shadowMap.SampleCmp(sampler_shadowMap, _561.xy, _561.z);
+            }
+
+            void frag_main()
+            {
+                float2 param = gl_FragCoord.xy;
+                float2 xz = shadowBakePoint(param);
+                float4x4 spotVP = spotViewProjection();
+                float3 pw = mul(float3(xz.x, sqrt(max(1.0f - dot(xz, xz), 0.0f)), xz.y), gazeBasis());
+                float4x4 param_1 = spotVP;
+                float3 param_2 = pw;
+                float4x4 param_3 = spotVP;
+                float3 param_4 = pw;
+                fragColor = float4(spotShadow(param_1, param_2), spotShadowBilinear(param_3, param_4), 0.0f, 1.0f);
+            }
+
+            SPIRV_Cross_Output fxlab_frag(SPIRV_Cross_Input stage_input)
+            {
+                gl_FragCoord = stage_input.gl_FragCoord;
+                gl_FragCoord.w = 1.0 / gl_FragCoord.w;
+                frag_main();
+                SPIRV_Cross_Output stage_output;
+                stage_output.fragColor = fragColor;
+                return stage_output;
+            }
+            ENDHLSL
+        }
+        Pass
+        {
+            Name "face"
+            Tags { "LightMode" = "fxlab_face" }
+            Cull Off
+            ZTest Less
+            ZWrite On
+            HLSLPROGRAM
+            #pragma vertex fxlab_vert
+            #pragma fragment fxlab_frag
+            #pragma target 3.5
+            #include "Packages/com.unity.render-pipelines.universal/ShaderLibrary/Core.hlsl"
+            CBUFFER_START(UnityPerMaterial)
+                float3 spotPosition;
+                float3 spotTarget;
+                float spotAngle;
+                float2 gaze;
+                float irisThreshold;
+                float limbusWidth;
+                float irisDome;
+                float showFace;
+                float lidWidth;
+                float upperLid;
+                float lowerLid;
+                float lidFollow;
+                float3 ambient;
+                float wrap;
+                float3 spotColor;
+                float spotIntensity;
+                float spotSoftness;
+                float3 point1Position;
+                float3 point1Color;
+                float3 point2Position;
+                float3 point2Color;
+                float showLashes;
+                float lashLength;
+                float lashCurl;
+                float3 irisColor;
+                float3 irisInnerColor;
+                float useIrisMap;
+                float irisMapPupil;
+                float fibreDetail;
+                float pupilRadius;
+                float shadowBias;
+                float pcfScale;
+                float pcfBilinear;
+                float pcfEarlyOut;
+                int debugView;
+                float exposure;
+                int toneCurve;
+                float3 skinColor;
+                float3 lidMarginColor;
+                float skinWrap;
+                float eta;
+                float specExponent;
+                float specMultiplier;
+                float specularAA;
+                float f0;
+                float envIntensity;
+                float3 irisRimColor;
+                float limbalDarkening;
+                float limbalWidth;
                 float3 scleraColor;
                 float scleraSpecular;
                 float scleraExponent;
@@ -1095,17 +1435,13 @@ Shader "fxlab/iris"
             #pragma target 3.5
             #include "Packages/com.unity.render-pipelines.universal/ShaderLibrary/Core.hlsl"
             CBUFFER_START(UnityPerMaterial)
-                float3 irisColor;
-                float3 irisInnerColor;
-                float useIrisMap;
-                float irisMapPupil;
-                float fibreDetail;
                 float3 spotPosition;
                 float3 spotTarget;
                 float spotAngle;
                 float2 gaze;
                 float irisThreshold;
                 float limbusWidth;
+                float irisDome;
                 float showFace;
                 float lidWidth;
                 float upperLid;
@@ -1123,6 +1459,12 @@ Shader "fxlab/iris"
                 float showLashes;
                 float lashLength;
                 float lashCurl;
+                float3 irisColor;
+                float3 irisInnerColor;
+                float useIrisMap;
+                float irisMapPupil;
+                float fibreDetail;
+                float pupilRadius;
                 float shadowBias;
                 float pcfScale;
                 float pcfBilinear;
@@ -1142,8 +1484,6 @@ Shader "fxlab/iris"
                 float3 irisRimColor;
                 float limbalDarkening;
                 float limbalWidth;
-                float pupilRadius;
-                float irisDome;
                 float3 scleraColor;
                 float scleraSpecular;
                 float scleraExponent;
@@ -1194,6 +1534,8 @@ Shader "fxlab/iris"
             SamplerState sampler_envMap;
             Texture2D<float4> irisMap;
             SamplerState sampler_irisMap;
+            Texture2D<float4> shadowBakeMap;
+            SamplerState sampler_shadowBakeMap;
 
             static float3 v_worldPos;
             static float3x3 v_toWorld;
@@ -1247,16 +1589,11 @@ Shader "fxlab/iris"
                 return v * smoothstep(top, top - 0.180000007152557373046875f, n.y);
             }
 
-            float3 irisAlbedo(float2 q)
+            float4 irisAt(float2 q)
             {
-                float r = length(q);
-                float band = clamp((r - pupilRadius) / max(1.0f - pupilRadius, 0.001000000047497451305389404296875f), 0.0f, 1.0f);
-                uint _540_dummy_parameter;
-                float rows = float(int2(spvTextureSize(irisPatternMap, uint(0), _540_dummy_parameter)).y);
-                float turns = (atan2(q.y, q.x) / 6.283185482025146484375f) + 0.5f;
-                float3 col = irisPatternMap.SampleLevel(sampler_irisPatternMap, float2(turns, ((band * (rows - 1.0f)) + 0.5f) / rows), 0.0f).xyz;
-                float pupilEdge = smoothstep(pupilRadius - 0.014999999664723873138427734375f, pupilRadius + 0.004999999888241291046142578125f, r);
-                return lerp(0.006000000052154064178466796875f.xxx, col, pupilEdge.xxx);
+                float4 baked = irisPatternMap.SampleLevel(sampler_irisPatternMap, (q * 0.5f) + 0.5f.xx, 0.0f);
+                float pupilEdge = smoothstep(pupilRadius - 0.014999999664723873138427734375f, pupilRadius + 0.004999999888241291046142578125f, length(q));
+                return float4(lerp(0.006000000052154064178466796875f.xxx, baked.xyz, pupilEdge.xxx), baked.w);
             }
 
             float2 antialiasedLobe(float3 N, float n, float strength)
@@ -1407,17 +1744,18 @@ Shader "fxlab/iris"
                     veins = veinAmount * scleraVeins(param, param_1, param_2);
                 }
                 float3 sclera = lerp(scleraColor, veinColor, veins.xxx);
-                float3 _833;
+                float2 param_3 = q.xz / rim.xx;
+                float4 irisQ = irisAt(param_3);
+                float3 _816;
                 if (beta > 0.0f)
                 {
-                    float2 param_3 = q.xz / rim.xx;
-                    _833 = irisAlbedo(param_3);
+                    _816 = irisQ.xyz;
                 }
                 else
                 {
-                    _833 = 0.0f.xxx;
+                    _816 = 0.0f.xxx;
                 }
-                float3 iris = _833;
+                float3 iris = _816;
                 float3 kd = lerp(sclera, iris, beta.xxx);
                 float limbal = (N.y - irisThreshold) / limbalWidth;
                 kd = lerp(kd, irisRimColor, (limbalDarkening * exp((-limbal) * limbal)).xxx);
@@ -1438,9 +1776,9 @@ Shader "fxlab/iris"
                 float4 param_8 = v_spotAxisOuter;
                 float param_9 = v_spotInner;
                 float3 param_10;
-                float3 _947 = spotRadiance(param_7, param_8, param_9, param_10);
+                float3 _925 = spotRadiance(param_7, param_8, param_9, param_10);
                 float3 L = param_10;
-                float3 spotD = _947;
+                float3 spotD = _925;
                 float3 Lc = L;
                 float3 spotS = spotD;
                 float3 param_11 = Nc;
@@ -1449,9 +1787,9 @@ Shader "fxlab/iris"
                 float param_14 = expo;
                 float lobe = ks * blinn(param_11, param_12, param_13, param_14);
                 float3 S = pw;
-                bool3 _976 = (debugView == 7).xxx;
+                bool3 _954 = (debugView == 7).xxx;
                 float4x4 param_15 = v_spotVP;
-                float3 param_16 = float3(_976.x ? pw.x : S.x, _976.y ? pw.y : S.y, _976.z ? pw.z : S.z);
+                float3 param_16 = float3(_954.x ? pw.x : S.x, _954.y ? pw.y : S.y, _954.z ? pw.z : S.z);
                 float shadowD = spotShadow(param_15, param_16);
                 float shadowS = shadowD;
                 float3 param_17 = Nd;
@@ -1578,17 +1916,13 @@ Shader "fxlab/iris"
             #pragma target 3.5
             #include "Packages/com.unity.render-pipelines.universal/ShaderLibrary/Core.hlsl"
             CBUFFER_START(UnityPerMaterial)
-                float3 irisColor;
-                float3 irisInnerColor;
-                float useIrisMap;
-                float irisMapPupil;
-                float fibreDetail;
                 float3 spotPosition;
                 float3 spotTarget;
                 float spotAngle;
                 float2 gaze;
                 float irisThreshold;
                 float limbusWidth;
+                float irisDome;
                 float showFace;
                 float lidWidth;
                 float upperLid;
@@ -1606,6 +1940,12 @@ Shader "fxlab/iris"
                 float showLashes;
                 float lashLength;
                 float lashCurl;
+                float3 irisColor;
+                float3 irisInnerColor;
+                float useIrisMap;
+                float irisMapPupil;
+                float fibreDetail;
+                float pupilRadius;
                 float shadowBias;
                 float pcfScale;
                 float pcfBilinear;
@@ -1625,8 +1965,6 @@ Shader "fxlab/iris"
                 float3 irisRimColor;
                 float limbalDarkening;
                 float limbalWidth;
-                float pupilRadius;
-                float irisDome;
                 float3 scleraColor;
                 float scleraSpecular;
                 float scleraExponent;
@@ -1650,6 +1988,7 @@ Shader "fxlab/iris"
                 float4x4 v_spotVP : TEXCOORD4;
                 float4 v_spotAxisOuter : TEXCOORD8;
                 float v_spotInner : TEXCOORD9;
+                float v_envLod : TEXCOORD10;
                 float4 fxlab_position : SV_POSITION;
             };
             // a mesh pass: world-space varyings as fxlab/mesh.vert writes them
@@ -1663,16 +2002,19 @@ Shader "fxlab/iris"
                 o.v_spotVP = (float4x4)0;
                 o.v_spotAxisOuter = (float4)0;
                 o.v_spotInner = (float)0;
+                o.v_envLod = (float)0;
                 return o;
             }
 
-            Texture2D<float4> shadowMap;
-            SamplerComparisonState sampler_shadowMap;
             Texture2D<float4> irisPatternMap;
             SamplerState sampler_irisPatternMap;
             #define u_cameraPosition (_WorldSpaceCameraPos)
+            Texture2D<float4> shadowBakeMap;
+            SamplerState sampler_shadowBakeMap;
             TextureCube<float4> envMap;
             SamplerState sampler_envMap;
+            Texture2D<float4> shadowMap;
+            SamplerComparisonState sampler_shadowMap;
             Texture2D<float4> irisMap;
             SamplerState sampler_irisMap;
             Texture2D<float4> veinMap;
@@ -1682,9 +2024,10 @@ Shader "fxlab/iris"
             static float3x3 v_toWorld;
             static float4 v_spotAxisOuter;
             static float v_spotInner;
-            static float4x4 v_spotVP;
+            static float v_envLod;
             static float4 fragColor;
             static float4 displayColor;
+            static float4x4 v_spotVP;
 
             struct SPIRV_Cross_Input
             {
@@ -1693,6 +2036,7 @@ Shader "fxlab/iris"
                 nointerpolation float4x4 v_spotVP : TEXCOORD4;
                 nointerpolation float4 v_spotAxisOuter : TEXCOORD8;
                 nointerpolation float v_spotInner : TEXCOORD9;
+                float v_envLod : TEXCOORD10;
             };
 
             struct SPIRV_Cross_Output
@@ -1700,13 +2044,6 @@ Shader "fxlab/iris"
                 float4 fragColor : SV_Target0;
                 float4 displayColor : SV_Target1;
             };
-
-            uint2 spvTextureSize(Texture2D<float4> Tex, uint Level, out uint Param)
-            {
-                uint2 ret;
-                Tex.GetDimensions(Level, ret.x, ret.y, Param);
-                return ret;
-            }
 
             float partSplit()
             {
@@ -1718,16 +2055,19 @@ Shader "fxlab/iris"
                 return sqrt(max(1.0f - (irisThreshold * irisThreshold), 9.9999999747524270787835121154785e-07f));
             }
 
-            float3 irisAlbedo(float2 q)
+            float2 irisSphere()
             {
-                float r = length(q);
-                float band = clamp((r - pupilRadius) / max(1.0f - pupilRadius, 0.001000000047497451305389404296875f), 0.0f, 1.0f);
-                uint _576_dummy_parameter;
-                float rows = float(int2(spvTextureSize(irisPatternMap, uint(0), _576_dummy_parameter)).y);
-                float turns = (atan2(q.y, q.x) / 6.283185482025146484375f) + 0.5f;
-                float3 col = irisPatternMap.SampleLevel(sampler_irisPatternMap, float2(turns, ((band * (rows - 1.0f)) + 0.5f) / rows), 0.0f).xyz;
-                float pupilEdge = smoothstep(pupilRadius - 0.014999999664723873138427734375f, pupilRadius + 0.004999999888241291046142578125f, r);
-                return lerp(0.006000000052154064178466796875f.xxx, col, pupilEdge.xxx);
+                float rim2 = max(1.0f - (irisThreshold * irisThreshold), 9.9999999747524270787835121154785e-07f);
+                float dome = max(irisDome, 0.004999999888241291046142578125f);
+                float r2 = (rim2 + (dome * dome)) / (2.0f * dome);
+                return float2((irisThreshold + dome) - r2, r2);
+            }
+
+            float4 irisAt(float2 q)
+            {
+                float4 baked = irisPatternMap.SampleLevel(sampler_irisPatternMap, (q * 0.5f) + 0.5f.xx, 0.0f);
+                float pupilEdge = smoothstep(pupilRadius - 0.014999999664723873138427734375f, pupilRadius + 0.004999999888241291046142578125f, length(q));
+                return float4(lerp(0.006000000052154064178466796875f.xxx, baked.xyz, pupilEdge.xxx), baked.w);
             }
 
             float2 antialiasedLobe(float3 N, float n, float strength)
@@ -1751,63 +2091,15 @@ Shader "fxlab/iris"
                 return pow(max(dot(N, normalize(L + V)), 0.0f), expo);
             }
 
-            float spotShadow(float4x4 spotVP, float3 world)
+            float shadowBakeRadius()
             {
-                float4 c = mul(float4(world, 1.0f), spotVP);
-                if (c.w <= 0.0f)
-                {
-                    return 1.0f;
-                }
-                float3 s = ((c.xyz / c.w.xxx) * 0.5f) + 0.5f.xxx;
-                uint _181_dummy_parameter;
-                float2 size = float2(int2(spvTextureSize(shadowMap, uint(0), _181_dummy_parameter)));
-                float z = s.z - shadowBias;
-                if (pcfBilinear)
-                {
-                    float2 X = s.xy * size;
-                    float2 lo = floor((X - pcfScale.xx) + 0.5f.xx) / size;
-                    float2 hi = floor((X + pcfScale.xx) + 0.5f.xx) / size;
-                    float3 _229 = float3(lo, z);
-                    float3 _240 = float3(hi.x, lo.y, z);
-                    float3 _250 = float3(lo.x, hi.y, z);
-                    float3 _259 = float3(hi, z);
-                    return 0.25f * (((shadowMap.SampleCmp(sampler_shadowMap, _229.xy, _229.z) + shadowMap.SampleCmp(sampler_shadowMap, _240.xy, _240.z)) + shadowMap.SampleCmp(sampler_shadowMap, _250.xy, _250.z)) + shadowMap.SampleCmp(sampler_shadowMap, _259.xy, _259.z));
-                }
-                float2 texel = pcfScale.xx / size;
-                if (pcfEarlyOut)
-                {
-                    float3 _286 = float3(s.xy + ((-1.5f).xx * texel), z);
-                    float3 _300 = float3(s.xy + (float2(1.5f, -1.5f) * texel), z);
-                    float3 _314 = float3(s.xy + (float2(-1.5f, 1.5f) * texel), z);
-                    float3 _328 = float3(s.xy + (1.5f.xx * texel), z);
-                    float corners = ((shadowMap.SampleCmp(sampler_shadowMap, _286.xy, _286.z) + shadowMap.SampleCmp(sampler_shadowMap, _300.xy, _300.z)) + shadowMap.SampleCmp(sampler_shadowMap, _314.xy, _314.z)) + shadowMap.SampleCmp(sampler_shadowMap, _328.xy, _328.z);
-                    if ((corners == 0.0f) || (corners == 4.0f))
-                    {
-                        return corners * 0.25f;
-                    }
-                }
-                float sum = 0.0f;
-                for (int j = 0; j < 4; j++)
-                {
-                    for (int i = 0; i < 4; i++)
-                    {
-                        float3 _378 = float3(s.xy + ((float2(float(i), float(j)) - 1.5f.xx) * texel), z);
-                        sum += shadowMap.SampleCmp(sampler_shadowMap, _378.xy, _378.z);
-                    }
-                }
-                return sum / 16.0f;
+                float s = partSplit();
+                return sqrt(max(1.0f - (s * s), 9.9999999747524270787835121154785e-07f));
             }
 
-            float spotShadowBilinear(float4x4 spotVP, float3 world)
+            float2 shadowBakeUv(float3 _point, float radius)
             {
-                float4 c = mul(float4(world, 1.0f), spotVP);
-                if (c.w <= 0.0f)
-                {
-                    return 1.0f;
-                }
-                float3 s = ((c.xyz / c.w.xxx) * 0.5f) + 0.5f.xxx;
-                float3 _426 = float3(s.xy, s.z - shadowBias);
-                return shadowMap.SampleCmp(sampler_shadowMap, _426.xy, _426.z);
+                return (_point.xz * (0.5f / radius)) + 0.5f.xx;
             }
 
             float wrapDiffuse(float3 N, float3 L)
@@ -1878,22 +2170,22 @@ Shader "fxlab/iris"
                 float rim = irisRim();
                 float3 T = refract(dir, N, eta);
                 bool cannotLeave = dot(T, T) == 0.0f;
-                float dome = max(irisDome, 0.004999999888241291046142578125f);
-                float r2 = ((rim * rim) + (dome * dome)) / (2.0f * dome);
-                float3 c2 = float3(0.0f, (irisThreshold + dome) - r2, 0.0f);
+                float2 sphere = irisSphere();
+                float r2 = sphere.y;
+                float3 c2 = float3(0.0f, sphere.x, 0.0f);
                 float bb = dot(T, p - c2);
                 float cc = dot(p - c2, p - c2) - (r2 * r2);
                 float hd = (bb * bb) - cc;
-                float _789;
+                float _518;
                 if (hd > 0.0f)
                 {
-                    _789 = (-bb) - sqrt(hd);
+                    _518 = (-bb) - sqrt(hd);
                 }
                 else
                 {
-                    _789 = 0.0f;
+                    _518 = 0.0f;
                 }
-                float t = _789;
+                float t = _518;
                 if (t < 0.0f)
                 {
                     t = (-bb) + sqrt(max(hd, 0.0f));
@@ -1912,17 +2204,18 @@ Shader "fxlab/iris"
                 }
                 float veins = 0.0f;
                 float3 sclera = lerp(scleraColor, veinColor, veins.xxx);
-                float3 _863;
+                float2 param = q.xz / rim.xx;
+                float4 irisQ = irisAt(param);
+                float3 _600;
                 if (beta > 0.0f)
                 {
-                    float2 param = q.xz / rim.xx;
-                    _863 = irisAlbedo(param);
+                    _600 = irisQ.xyz;
                 }
                 else
                 {
-                    _863 = 0.0f.xxx;
+                    _600 = 0.0f.xxx;
                 }
-                float3 iris = _863;
+                float3 iris = _600;
                 float3 kd = lerp(sclera, iris, beta.xxx);
                 float limbal = (N.y - irisThreshold) / limbalWidth;
                 kd = lerp(kd, irisRimColor, (limbalDarkening * exp((-limbal) * limbal)).xxx);
@@ -1943,58 +2236,65 @@ Shader "fxlab/iris"
                 float4 param_5 = v_spotAxisOuter;
                 float param_6 = v_spotInner;
                 float3 param_7;
-                float3 _977 = spotRadiance(param_4, param_5, param_6, param_7);
+                float3 _710 = spotRadiance(param_4, param_5, param_6, param_7);
                 float3 L = param_7;
-                float3 spotD = _977;
+                float3 spotD = _710;
                 float3 param_8 = pw;
                 float4 param_9 = v_spotAxisOuter;
                 float param_10 = v_spotInner;
                 float3 param_11;
-                float3 _988 = spotRadiance(param_8, param_9, param_10, param_11);
+                float3 _721 = spotRadiance(param_8, param_9, param_10, param_11);
                 float3 Lc = param_11;
-                float3 spotS = _988;
+                float3 spotS = _721;
                 float3 param_12 = Nc;
                 float3 param_13 = Lc;
                 float3 param_14 = Vw;
                 float param_15 = expo;
                 float lobe = ks * blinn(param_12, param_13, param_14, param_15);
-                float3 S = lerp(pw, qw, clamp((N.y - irisThreshold) / delta, 0.0f, 1.0f).xxx);
-                bool3 _1023 = (debugView == 7).xxx;
-                float4x4 param_16 = v_spotVP;
-                float3 param_17 = float3(_1023.x ? pw.x : S.x, _1023.y ? pw.y : S.y, _1023.z ? pw.z : S.z);
-                float shadowD = spotShadow(param_16, param_17);
-                float _1032;
-                if (beta > 0.0f)
+                float bakeQ = irisQ.w;
+                float3 param_16 = p;
+                float param_17 = shadowBakeRadius();
+                float2 bakeP = shadowBakeMap.Sample(sampler_shadowBakeMap, shadowBakeUv(param_16, param_17)).xy;
+                float _752;
+                if (debugView == 7)
                 {
-                    float4x4 param_18 = v_spotVP;
-                    float3 param_19 = pw;
-                    _1032 = spotShadowBilinear(param_18, param_19);
+                    _752 = bakeP.x;
                 }
                 else
                 {
-                    _1032 = shadowD;
+                    _752 = lerp(bakeP.x, bakeQ, clamp((N.y - irisThreshold) / delta, 0.0f, 1.0f));
                 }
-                float shadowS = _1032;
+                float shadowD = _752;
+                float _773;
+                if (beta > 0.0f)
+                {
+                    _773 = bakeP.y;
+                }
+                else
+                {
+                    _773 = shadowD;
+                }
+                float shadowS = _773;
+                float3 param_18 = Nd;
+                float3 param_19 = L;
+                float3 color = ((kd * ambient) + (((spotD * kd) * wrapDiffuse(param_18, param_19)) * shadowD)) + ((spotS * lobe) * shadowS);
                 float3 param_20 = Nd;
-                float3 param_21 = L;
-                float3 color = ((kd * ambient) + (((spotD * kd) * wrapDiffuse(param_20, param_21)) * shadowD)) + ((spotS * lobe) * shadowS);
-                float3 param_22 = Nd;
-                float3 param_23 = normalize(point1Position - P);
-                float3 param_24 = Nc;
-                float3 param_25 = normalize(point1Position - pw);
-                float3 param_26 = Vw;
-                float param_27 = expo;
-                color += (point1Color * ((kd * wrapDiffuse(param_22, param_23)) + (ks * blinn(param_24, param_25, param_26, param_27)).xxx));
-                float3 param_28 = Nd;
-                float3 param_29 = normalize(point2Position - P);
-                float3 param_30 = Nc;
-                float3 param_31 = normalize(point2Position - pw);
-                float3 param_32 = Vw;
-                float param_33 = expo;
-                color += (point2Color * ((kd * wrapDiffuse(param_28, param_29)) + (ks * blinn(param_30, param_31, param_32, param_33)).xxx));
+                float3 param_21 = normalize(point1Position - P);
+                float3 param_22 = Nc;
+                float3 param_23 = normalize(point1Position - pw);
+                float3 param_24 = Vw;
+                float param_25 = expo;
+                color += (point1Color * ((kd * wrapDiffuse(param_20, param_21)) + (ks * blinn(param_22, param_23, param_24, param_25)).xxx));
+                float3 param_26 = Nd;
+                float3 param_27 = normalize(point2Position - P);
+                float3 param_28 = Nc;
+                float3 param_29 = normalize(point2Position - pw);
+                float3 param_30 = Vw;
+                float param_31 = expo;
+                color += (point2Color * ((kd * wrapDiffuse(param_26, param_27)) + (ks * blinn(param_28, param_29, param_30, param_31)).xxx));
                 float g = 1.0f - max(dot(N, V), 0.0f);
                 float F = f0 + ((((1.0f - f0) * (g * g)) * (g * g)) * g);
-                color += (envMap.Sample(sampler_envMap, reflect(rd, Nc)).xyz * (F * envIntensity));
+                color += (envMap.SampleLevel(sampler_envMap, reflect(rd, Nc), v_envLod).xyz * (F * envIntensity));
                 if (cannotLeave && (beta > 0.0f))
                 {
                     color = float3(0.0f, 0.0f, 1.0f);
@@ -2067,8 +2367,8 @@ Shader "fxlab/iris"
                     }
                 }
                 fragColor = float4(color, 1.0f);
-                float3 param_34 = color;
-                displayColor = toneMap(param_34);
+                float3 param_32 = color;
+                displayColor = toneMap(param_32);
             }
 
             SPIRV_Cross_Output fxlab_frag(SPIRV_Cross_Input stage_input)
@@ -2077,6 +2377,7 @@ Shader "fxlab/iris"
                 v_toWorld = stage_input.v_toWorld;
                 v_spotAxisOuter = stage_input.v_spotAxisOuter;
                 v_spotInner = stage_input.v_spotInner;
+                v_envLod = stage_input.v_envLod;
                 v_spotVP = stage_input.v_spotVP;
                 frag_main();
                 SPIRV_Cross_Output stage_output;
@@ -2099,17 +2400,13 @@ Shader "fxlab/iris"
             #pragma target 3.5
             #include "Packages/com.unity.render-pipelines.universal/ShaderLibrary/Core.hlsl"
             CBUFFER_START(UnityPerMaterial)
-                float3 irisColor;
-                float3 irisInnerColor;
-                float useIrisMap;
-                float irisMapPupil;
-                float fibreDetail;
                 float3 spotPosition;
                 float3 spotTarget;
                 float spotAngle;
                 float2 gaze;
                 float irisThreshold;
                 float limbusWidth;
+                float irisDome;
                 float showFace;
                 float lidWidth;
                 float upperLid;
@@ -2127,6 +2424,12 @@ Shader "fxlab/iris"
                 float showLashes;
                 float lashLength;
                 float lashCurl;
+                float3 irisColor;
+                float3 irisInnerColor;
+                float useIrisMap;
+                float irisMapPupil;
+                float fibreDetail;
+                float pupilRadius;
                 float shadowBias;
                 float pcfScale;
                 float pcfBilinear;
@@ -2146,8 +2449,6 @@ Shader "fxlab/iris"
                 float3 irisRimColor;
                 float limbalDarkening;
                 float limbalWidth;
-                float pupilRadius;
-                float irisDome;
                 float3 scleraColor;
                 float scleraSpecular;
                 float scleraExponent;
@@ -2372,221 +2673,6 @@ Shader "fxlab/iris"
         Tags { "RenderType" = "Opaque" "Queue" = "Geometry" }
         Pass
         {
-            Name "iris_pattern"
-            Tags { "LightMode" = "fxlab_iris_pattern" }
-            Cull Off
-            ZTest Always
-            ZWrite Off
-            HLSLPROGRAM
-            #pragma vertex fxlab_vert
-            #pragma fragment fxlab_frag
-            #pragma target 3.5
-            #include "UnityCG.cginc"
-            CBUFFER_START(UnityPerMaterial)
-                float3 irisColor;
-                float3 irisInnerColor;
-                float useIrisMap;
-                float irisMapPupil;
-                float fibreDetail;
-                float3 spotPosition;
-                float3 spotTarget;
-                float spotAngle;
-                float2 gaze;
-                float irisThreshold;
-                float limbusWidth;
-                float showFace;
-                float lidWidth;
-                float upperLid;
-                float lowerLid;
-                float lidFollow;
-                float3 ambient;
-                float wrap;
-                float3 spotColor;
-                float spotIntensity;
-                float spotSoftness;
-                float3 point1Position;
-                float3 point1Color;
-                float3 point2Position;
-                float3 point2Color;
-                float showLashes;
-                float lashLength;
-                float lashCurl;
-                float shadowBias;
-                float pcfScale;
-                float pcfBilinear;
-                float pcfEarlyOut;
-                int debugView;
-                float exposure;
-                int toneCurve;
-                float3 skinColor;
-                float3 lidMarginColor;
-                float skinWrap;
-                float eta;
-                float specExponent;
-                float specMultiplier;
-                float specularAA;
-                float f0;
-                float envIntensity;
-                float3 irisRimColor;
-                float limbalDarkening;
-                float limbalWidth;
-                float pupilRadius;
-                float irisDome;
-                float3 scleraColor;
-                float scleraSpecular;
-                float scleraExponent;
-                float showVeins;
-                float veinAmount;
-                float3 veinColor;
-                float3 lashColor;
-            CBUFFER_END
-
-            struct fxlab_Attributes
-            {
-                float4 vertex : POSITION;
-                float3 normal : NORMAL;
-                float4 tangent : TANGENT;
-                float2 uv : TEXCOORD0;
-            };
-            struct fxlab_Varyings
-            {
-                float4 fxlab_position : SV_POSITION;
-            };
-            // a full-screen pass: Graphics.Blit / Blitter draw a quad whose uv is fxlab v_uv
-            fxlab_Varyings fxlab_vert(fxlab_Attributes v)
-            {
-                fxlab_Varyings o;
-                float4 world = mul(unity_ObjectToWorld, float4(v.vertex.xyz, 1.0));
-                o.fxlab_position = mul(UNITY_MATRIX_VP, world);
-                return o;
-            }
-
-            Texture2D<float4> irisMap;
-            SamplerState sampler_irisMap;
-
-            static float4 gl_FragCoord;
-            static float4 fragColor;
-
-            struct SPIRV_Cross_Input
-            {
-                float4 gl_FragCoord : SV_Position;
-            };
-
-            struct SPIRV_Cross_Output
-            {
-                float4 fragColor : SV_Target0;
-            };
-
-            float3 irisPhoto(float a, float band)
-            {
-                float rt = irisMapPupil + (band * (1.0f - irisMapPupil));
-                float2 dir = float2(cos(6.283185482025146484375f * a), sin(6.283185482025146484375f * a));
-                return pow(irisMap.Sample(sampler_irisMap, 0.5f.xx + (dir * (0.5f * rt))).xyz, 2.2000000476837158203125f.xxx);
-            }
-
-            uint hashu(inout uint x)
-            {
-                x ^= (x >> uint(16));
-                x *= 2146121005u;
-                x ^= (x >> uint(15));
-                x *= 2221713035u;
-                x ^= (x >> uint(16));
-                return x;
-            }
-
-            float lattice(int x, int y)
-            {
-                uint param = uint(y + 4096);
-                uint _69 = hashu(param);
-                uint param_1 = uint(x + 4096) + _69;
-                uint _72 = hashu(param_1);
-                return float(_72) / 4294967296.0f;
-            }
-
-            float periodicNoise(float2 p, int period)
-            {
-                float2 i = floor(p);
-                float2 f = frac(p);
-                float2 u = (f * f) * (3.0f.xx - (f * 2.0f));
-                float per = float(period);
-                int x0 = int(i.x - (per * floor(i.x / per)));
-                int _118;
-                if ((x0 + 1) == period)
-                {
-                    _118 = 0;
-                }
-                else
-                {
-                    _118 = x0 + 1;
-                }
-                int x1 = _118;
-                int y0 = int(i.y);
-                int param = x0;
-                int param_1 = y0;
-                int param_2 = x1;
-                int param_3 = y0;
-                int param_4 = x0;
-                int param_5 = y0 + 1;
-                int param_6 = x1;
-                int param_7 = y0 + 1;
-                return lerp(lerp(lattice(param, param_1), lattice(param_2, param_3), u.x), lerp(lattice(param_4, param_5), lattice(param_6, param_7), u.x), u.y);
-            }
-
-            float3 irisPattern(float a, float band)
-            {
-                int n = max(int(fibreDetail + 0.5f), 1);
-                float2 param = float2(a * float(n), band * 6.0f);
-                int param_1 = n;
-                float2 param_2 = float2((a * float(2 * n)) + 17.0f, band * 14.0f);
-                int param_3 = 2 * n;
-                float fibres = (periodicNoise(param, param_1) * 0.60000002384185791015625f) + (periodicNoise(param_2, param_3) * 0.4000000059604644775390625f);
-                float2 param_4 = float2(a * 9.0f, 3.0f);
-                int param_5 = 9;
-                float collar = 0.2800000011920928955078125f + (0.0500000007450580596923828125f * periodicNoise(param_4, param_5));
-                float2 param_6 = float2(a * 20.0f, (band * 4.0f) + 5.0f);
-                int param_7 = 20;
-                float crypts = (smoothstep(0.62000000476837158203125f, 0.85000002384185791015625f, periodicNoise(param_6, param_7)) * smoothstep(collar, collar + 0.100000001490116119384765625f, band)) * smoothstep(0.949999988079071044921875f, 0.60000002384185791015625f, band);
-                float3 col = lerp(irisInnerColor, irisColor, smoothstep(collar - 0.0500000007450580596923828125f, collar + 0.07999999821186065673828125f, band).xxx);
-                col *= (0.550000011920928955078125f + (0.89999997615814208984375f * fibres));
-                col *= (1.0f - (0.449999988079071044921875f * crypts));
-                float ring = (band - collar) / 0.039999999105930328369140625f;
-                return col + ((irisInnerColor * 0.119999997317790985107421875f) * exp((-ring) * ring));
-            }
-
-            void frag_main()
-            {
-                float2 size = float2(768.0f, 96.0f);
-                float a = (gl_FragCoord.x / size.x) - 0.5f;
-                float band = (gl_FragCoord.y - 0.5f) / (size.y - 1.0f);
-                float3 _370;
-                if (useIrisMap)
-                {
-                    float param = a;
-                    float param_1 = band;
-                    _370 = irisPhoto(param, param_1);
-                }
-                else
-                {
-                    float param_2 = a;
-                    float param_3 = band;
-                    _370 = irisPattern(param_2, param_3);
-                }
-                fragColor = float4(_370, 1.0f);
-            }
-
-            SPIRV_Cross_Output fxlab_frag(SPIRV_Cross_Input stage_input)
-            {
-                gl_FragCoord = stage_input.gl_FragCoord;
-                gl_FragCoord.w = 1.0 / gl_FragCoord.w;
-                frag_main();
-                SPIRV_Cross_Output stage_output;
-                stage_output.fragColor = fragColor;
-                return stage_output;
-            }
-            ENDHLSL
-        }
-        Pass
-        {
             Name "shadow"
             Tags { "LightMode" = "fxlab_shadow" }
             Cull Off
@@ -2599,17 +2685,13 @@ Shader "fxlab/iris"
             #pragma target 3.5
             #include "UnityCG.cginc"
             CBUFFER_START(UnityPerMaterial)
-                float3 irisColor;
-                float3 irisInnerColor;
-                float useIrisMap;
-                float irisMapPupil;
-                float fibreDetail;
                 float3 spotPosition;
                 float3 spotTarget;
                 float spotAngle;
                 float2 gaze;
                 float irisThreshold;
                 float limbusWidth;
+                float irisDome;
                 float showFace;
                 float lidWidth;
                 float upperLid;
@@ -2627,6 +2709,12 @@ Shader "fxlab/iris"
                 float showLashes;
                 float lashLength;
                 float lashCurl;
+                float3 irisColor;
+                float3 irisInnerColor;
+                float useIrisMap;
+                float irisMapPupil;
+                float fibreDetail;
+                float pupilRadius;
                 float shadowBias;
                 float pcfScale;
                 float pcfBilinear;
@@ -2646,8 +2734,6 @@ Shader "fxlab/iris"
                 float3 irisRimColor;
                 float limbalDarkening;
                 float limbalWidth;
-                float pupilRadius;
-                float irisDome;
                 float3 scleraColor;
                 float scleraSpecular;
                 float scleraExponent;
@@ -2745,17 +2831,13 @@ Shader "fxlab/iris"
             #pragma target 3.5
             #include "UnityCG.cginc"
             CBUFFER_START(UnityPerMaterial)
-                float3 irisColor;
-                float3 irisInnerColor;
-                float useIrisMap;
-                float irisMapPupil;
-                float fibreDetail;
                 float3 spotPosition;
                 float3 spotTarget;
                 float spotAngle;
                 float2 gaze;
                 float irisThreshold;
                 float limbusWidth;
+                float irisDome;
                 float showFace;
                 float lidWidth;
                 float upperLid;
@@ -2773,6 +2855,12 @@ Shader "fxlab/iris"
                 float showLashes;
                 float lashLength;
                 float lashCurl;
+                float3 irisColor;
+                float3 irisInnerColor;
+                float useIrisMap;
+                float irisMapPupil;
+                float fibreDetail;
+                float pupilRadius;
                 float shadowBias;
                 float pcfScale;
                 float pcfBilinear;
@@ -2792,8 +2880,6 @@ Shader "fxlab/iris"
                 float3 irisRimColor;
                 float limbalDarkening;
                 float limbalWidth;
-                float pupilRadius;
-                float irisDome;
                 float3 scleraColor;
                 float scleraSpecular;
                 float scleraExponent;
@@ -2903,17 +2989,13 @@ Shader "fxlab/iris"
             #pragma target 3.5
             #include "UnityCG.cginc"
             CBUFFER_START(UnityPerMaterial)
-                float3 irisColor;
-                float3 irisInnerColor;
-                float useIrisMap;
-                float irisMapPupil;
-                float fibreDetail;
                 float3 spotPosition;
                 float3 spotTarget;
                 float spotAngle;
                 float2 gaze;
                 float irisThreshold;
                 float limbusWidth;
+                float irisDome;
                 float showFace;
                 float lidWidth;
                 float upperLid;
@@ -2931,6 +3013,12 @@ Shader "fxlab/iris"
                 float showLashes;
                 float lashLength;
                 float lashCurl;
+                float3 irisColor;
+                float3 irisInnerColor;
+                float useIrisMap;
+                float irisMapPupil;
+                float fibreDetail;
+                float pupilRadius;
                 float shadowBias;
                 float pcfScale;
                 float pcfBilinear;
@@ -2950,8 +3038,6 @@ Shader "fxlab/iris"
                 float3 irisRimColor;
                 float limbalDarkening;
                 float limbalWidth;
-                float pupilRadius;
-                float irisDome;
                 float3 scleraColor;
                 float scleraSpecular;
                 float scleraExponent;
@@ -3013,28 +3099,24 @@ Shader "fxlab/iris"
         }
         Pass
         {
-            Name "face"
-            Tags { "LightMode" = "fxlab_face" }
+            Name "iris_pattern"
+            Tags { "LightMode" = "fxlab_iris_pattern" }
             Cull Off
-            ZTest Less
-            ZWrite On
+            ZTest Always
+            ZWrite Off
             HLSLPROGRAM
             #pragma vertex fxlab_vert
             #pragma fragment fxlab_frag
             #pragma target 3.5
             #include "UnityCG.cginc"
             CBUFFER_START(UnityPerMaterial)
-                float3 irisColor;
-                float3 irisInnerColor;
-                float useIrisMap;
-                float irisMapPupil;
-                float fibreDetail;
                 float3 spotPosition;
                 float3 spotTarget;
                 float spotAngle;
                 float2 gaze;
                 float irisThreshold;
                 float limbusWidth;
+                float irisDome;
                 float showFace;
                 float lidWidth;
                 float upperLid;
@@ -3052,6 +3134,12 @@ Shader "fxlab/iris"
                 float showLashes;
                 float lashLength;
                 float lashCurl;
+                float3 irisColor;
+                float3 irisInnerColor;
+                float useIrisMap;
+                float irisMapPupil;
+                float fibreDetail;
+                float pupilRadius;
                 float shadowBias;
                 float pcfScale;
                 float pcfBilinear;
@@ -3071,8 +3159,560 @@ Shader "fxlab/iris"
                 float3 irisRimColor;
                 float limbalDarkening;
                 float limbalWidth;
-                float pupilRadius;
+                float3 scleraColor;
+                float scleraSpecular;
+                float scleraExponent;
+                float showVeins;
+                float veinAmount;
+                float3 veinColor;
+                float3 lashColor;
+            CBUFFER_END
+
+            struct fxlab_Attributes
+            {
+                float4 vertex : POSITION;
+                float3 normal : NORMAL;
+                float4 tangent : TANGENT;
+                float2 uv : TEXCOORD0;
+            };
+            struct fxlab_Varyings
+            {
+                float4 fxlab_position : SV_POSITION;
+            };
+            // a full-screen pass: Graphics.Blit / Blitter draw a quad whose uv is fxlab v_uv
+            fxlab_Varyings fxlab_vert(fxlab_Attributes v)
+            {
+                fxlab_Varyings o;
+                float4 world = mul(unity_ObjectToWorld, float4(v.vertex.xyz, 1.0));
+                o.fxlab_position = mul(UNITY_MATRIX_VP, world);
+                return o;
+            }
+
+            Texture2D<float4> irisMap;
+            SamplerState sampler_irisMap;
+            Texture2D<float4> shadowMap;
+            SamplerComparisonState sampler_shadowMap;
+
+            static float4 gl_FragCoord;
+            static float4 fragColor;
+
+            struct SPIRV_Cross_Input
+            {
+                float4 gl_FragCoord : SV_Position;
+            };
+
+            struct SPIRV_Cross_Output
+            {
+                float4 fragColor : SV_Target0;
+            };
+
+            uint2 spvTextureSize(Texture2D<float4> Tex, uint Level, out uint Param)
+            {
+                uint2 ret;
+                Tex.GetDimensions(Level, ret.x, ret.y, Param);
+                return ret;
+            }
+
+            float3 irisPhoto(float a, float band)
+            {
+                float rt = irisMapPupil + (band * (1.0f - irisMapPupil));
+                float2 dir = float2(cos(6.283185482025146484375f * a), sin(6.283185482025146484375f * a));
+                return pow(irisMap.Sample(sampler_irisMap, 0.5f.xx + (dir * (0.5f * rt))).xyz, 2.2000000476837158203125f.xxx);
+            }
+
+            uint hashu(inout uint x)
+            {
+                x ^= (x >> uint(16));
+                x *= 2146121005u;
+                x ^= (x >> uint(15));
+                x *= 2221713035u;
+                x ^= (x >> uint(16));
+                return x;
+            }
+
+            float lattice(int x, int y)
+            {
+                uint param = uint(y + 4096);
+                uint _225 = hashu(param);
+                uint param_1 = uint(x + 4096) + _225;
+                uint _228 = hashu(param_1);
+                return float(_228) / 4294967296.0f;
+            }
+
+            float periodicNoise(float2 p, int period)
+            {
+                float2 i = floor(p);
+                float2 f = frac(p);
+                float2 u = (f * f) * (3.0f.xx - (f * 2.0f));
+                float per = float(period);
+                int x0 = int(i.x - (per * floor(i.x / per)));
+                int _272;
+                if ((x0 + 1) == period)
+                {
+                    _272 = 0;
+                }
+                else
+                {
+                    _272 = x0 + 1;
+                }
+                int x1 = _272;
+                int y0 = int(i.y);
+                int param = x0;
+                int param_1 = y0;
+                int param_2 = x1;
+                int param_3 = y0;
+                int param_4 = x0;
+                int param_5 = y0 + 1;
+                int param_6 = x1;
+                int param_7 = y0 + 1;
+                return lerp(lerp(lattice(param, param_1), lattice(param_2, param_3), u.x), lerp(lattice(param_4, param_5), lattice(param_6, param_7), u.x), u.y);
+            }
+
+            float3 irisPattern(float a, float band)
+            {
+                int n = max(int(fibreDetail + 0.5f), 1);
+                float2 param = float2(a * float(n), band * 6.0f);
+                int param_1 = n;
+                float2 param_2 = float2((a * float(2 * n)) + 17.0f, band * 14.0f);
+                int param_3 = 2 * n;
+                float fibres = (periodicNoise(param, param_1) * 0.60000002384185791015625f) + (periodicNoise(param_2, param_3) * 0.4000000059604644775390625f);
+                float2 param_4 = float2(a * 9.0f, 3.0f);
+                int param_5 = 9;
+                float collar = 0.2800000011920928955078125f + (0.0500000007450580596923828125f * periodicNoise(param_4, param_5));
+                float2 param_6 = float2(a * 20.0f, (band * 4.0f) + 5.0f);
+                int param_7 = 20;
+                float crypts = (smoothstep(0.62000000476837158203125f, 0.85000002384185791015625f, periodicNoise(param_6, param_7)) * smoothstep(collar, collar + 0.100000001490116119384765625f, band)) * smoothstep(0.949999988079071044921875f, 0.60000002384185791015625f, band);
+                float3 col = lerp(irisInnerColor, irisColor, smoothstep(collar - 0.0500000007450580596923828125f, collar + 0.07999999821186065673828125f, band).xxx);
+                col *= (0.550000011920928955078125f + (0.89999997615814208984375f * fibres));
+                col *= (1.0f - (0.449999988079071044921875f * crypts));
+                float ring = (band - collar) / 0.039999999105930328369140625f;
+                return col + ((irisInnerColor * 0.119999997317790985107421875f) * exp((-ring) * ring));
+            }
+
+            float3x3 gazeBasis()
+            {
+                float4 sc = float4(sin(radians(gaze)), cos(radians(gaze)));
+                sc = floor((sc * 1048576.0f) + 0.5f.xxxx) / 1048576.0f.xxxx;
+                float3 fwd = float3(sc.x * sc.w, sc.y, sc.z * sc.w);
+                float3 right = float3(sc.z, 0.0f, -sc.x);
+                float3 up = cross(fwd, right);
+                return float3x3(float3(right), float3(fwd), float3(-up));
+            }
+
+            float2 irisSphere()
+            {
+                float rim2 = max(1.0f - (irisThreshold * irisThreshold), 9.9999999747524270787835121154785e-07f);
+                float dome = max(irisDome, 0.004999999888241291046142578125f);
+                float r2 = (rim2 + (dome * dome)) / (2.0f * dome);
+                return float2((irisThreshold + dome) - r2, r2);
+            }
+
+            float3 irisSpherePoint(float2 xz)
+            {
+                float2 s = irisSphere();
+                return float3(xz.x, s.x + sqrt(max((s.y * s.y) - dot(xz, xz), 0.0f)), xz.y);
+            }
+
+            float4x4 spotViewProjection()
+            {
+                float3 f = normalize(spotTarget - spotPosition);
+                bool3 _510 = (abs(f.y) > 0.9900000095367431640625f).xxx;
+                float3 up = float3(_510.x ? float3(0.0f, 0.0f, 1.0f).x : float3(0.0f, 1.0f, 0.0f).x, _510.y ? float3(0.0f, 0.0f, 1.0f).y : float3(0.0f, 1.0f, 0.0f).y, _510.z ? float3(0.0f, 0.0f, 1.0f).z : float3(0.0f, 1.0f, 0.0f).z);
+                float3 s = normalize(cross(f, up));
+                float3 u = cross(s, f);
+                float4x4 view = float4x4(float4(float4(s.x, u.x, -f.x, 0.0f)), float4(float4(s.y, u.y, -f.y, 0.0f)), float4(float4(s.z, u.z, -f.z, 0.0f)), float4(float4(-dot(s, spotPosition), -dot(u, spotPosition), dot(f, spotPosition), 1.0f)));
+                float t = 1.0f / tan(radians(min(spotAngle * 1.10000002384185791015625f, 80.0f)));
+                float n = 1.0f;
+                float fa = 20.0f;
+                float4x4 proj = float4x4(float4(float4(t, 0.0f, 0.0f, 0.0f)), float4(float4(0.0f, t, 0.0f, 0.0f)), float4(float4(0.0f, 0.0f, (fa + n) / (n - fa), -1.0f)), float4(float4(0.0f, 0.0f, ((2.0f * fa) * n) / (n - fa), 0.0f)));
+                return mul(view, proj);
+            }
+
+            float spotShadow(float4x4 spotVP, float3 world)
+            {
+                float4 c = mul(float4(world, 1.0f), spotVP);
+                if (c.w <= 0.0f)
+                {
+                    return 1.0f;
+                }
+                float3 s = ((c.xyz / c.w.xxx) * 0.5f) + 0.5f.xxx;
+                uint _673_dummy_parameter;
+                float2 size = float2(int2(spvTextureSize(shadowMap, uint(0), _673_dummy_parameter)));
+                float z = s.z - shadowBias;
+                if (pcfBilinear)
+                {
+                    float2 X = s.xy * size;
+                    float2 lo = floor((X - pcfScale.xx) + 0.5f.xx) / size;
+                    float2 hi = floor((X + pcfScale.xx) + 0.5f.xx) / size;
+                    float3 _720 = float3(lo, z);
+                    float3 _729 = float3(hi.x, lo.y, z);
+                    float3 _739 = float3(lo.x, hi.y, z);
+                    float3 _748 = float3(hi, z);
+                    return 0.25f * (((shadowMap.SampleCmp(sampler_shadowMap, _720.xy, _720.z) + shadowMap.SampleCmp(sampler_shadowMap, _729.xy, _729.z)) + shadowMap.SampleCmp(sampler_shadowMap, _739.xy, _739.z)) + shadowMap.SampleCmp(sampler_shadowMap, _748.xy, _748.z));
+                }
+                float2 texel = pcfScale.xx / size;
+                if (pcfEarlyOut)
+                {
+                    float3 _775 = float3(s.xy + ((-1.5f).xx * texel), z);
+                    float3 _789 = float3(s.xy + (float2(1.5f, -1.5f) * texel), z);
+                    float3 _803 = float3(s.xy + (float2(-1.5f, 1.5f) * texel), z);
+                    float3 _817 = float3(s.xy + (1.5f.xx * texel), z);
+                    float corners = ((shadowMap.SampleCmp(sampler_shadowMap, _775.xy, _775.z) + shadowMap.SampleCmp(sampler_shadowMap, _789.xy, _789.z)) + shadowMap.SampleCmp(sampler_shadowMap, _803.xy, _803.z)) + shadowMap.SampleCmp(sampler_shadowMap, _817.xy, _817.z);
+                    if ((corners == 0.0f) || (corners == 4.0f))
+                    {
+                        return corners * 0.25f;
+                    }
+                }
+                float sum = 0.0f;
+                for (int j = 0; j < 4; j++)
+                {
+                    for (int i = 0; i < 4; i++)
+                    {
+                        float3 _865 = float3(s.xy + ((float2(float(i), float(j)) - 1.5f.xx) * texel), z);
+                        sum += shadowMap.SampleCmp(sampler_shadowMap, _865.xy, _865.z);
+                    }
+                }
+                return sum / 16.0f;
+            }
+
+            void frag_main()
+            {
+                float2 q = ((gl_FragCoord.xy / 320.0f.xx) * 2.0f) - 1.0f.xx;
+                float a = atan2(q.y, q.x) / 6.283185482025146484375f;
+                float band = clamp((length(q) - pupilRadius) / max(1.0f - pupilRadius, 0.001000000047497451305389404296875f), 0.0f, 1.0f);
+                float3 _914;
+                if (useIrisMap)
+                {
+                    float param = a;
+                    float param_1 = band;
+                    _914 = irisPhoto(param, param_1);
+                }
+                else
+                {
+                    float param_2 = a;
+                    float param_3 = band;
+                    _914 = irisPattern(param_2, param_3);
+                }
+                float3 iris = _914;
+                float rim = sqrt(max(1.0f - (irisThreshold * irisThreshold), 9.9999999747524270787835121154785e-07f));
+                float2 param_4 = q * rim;
+                float3 qw = mul(irisSpherePoint(param_4), gazeBasis());
+                float4x4 param_5 = spotViewProjection();
+                float3 param_6 = qw;
+                fragColor = float4(iris, spotShadow(param_5, param_6));
+            }
+
+            SPIRV_Cross_Output fxlab_frag(SPIRV_Cross_Input stage_input)
+            {
+                gl_FragCoord = stage_input.gl_FragCoord;
+                gl_FragCoord.w = 1.0 / gl_FragCoord.w;
+                frag_main();
+                SPIRV_Cross_Output stage_output;
+                stage_output.fragColor = fragColor;
+                return stage_output;
+            }
+            ENDHLSL
+        }
+        Pass
+        {
+            Name "shadow_bake"
+            Tags { "LightMode" = "fxlab_shadow_bake" }
+            Cull Off
+            ZTest Always
+            ZWrite Off
+            HLSLPROGRAM
+            #pragma vertex fxlab_vert
+            #pragma fragment fxlab_frag
+            #pragma target 3.5
+            #include "UnityCG.cginc"
+            CBUFFER_START(UnityPerMaterial)
+                float3 spotPosition;
+                float3 spotTarget;
+                float spotAngle;
+                float2 gaze;
+                float irisThreshold;
+                float limbusWidth;
                 float irisDome;
+                float showFace;
+                float lidWidth;
+                float upperLid;
+                float lowerLid;
+                float lidFollow;
+                float3 ambient;
+                float wrap;
+                float3 spotColor;
+                float spotIntensity;
+                float spotSoftness;
+                float3 point1Position;
+                float3 point1Color;
+                float3 point2Position;
+                float3 point2Color;
+                float showLashes;
+                float lashLength;
+                float lashCurl;
+                float3 irisColor;
+                float3 irisInnerColor;
+                float useIrisMap;
+                float irisMapPupil;
+                float fibreDetail;
+                float pupilRadius;
+                float shadowBias;
+                float pcfScale;
+                float pcfBilinear;
+                float pcfEarlyOut;
+                int debugView;
+                float exposure;
+                int toneCurve;
+                float3 skinColor;
+                float3 lidMarginColor;
+                float skinWrap;
+                float eta;
+                float specExponent;
+                float specMultiplier;
+                float specularAA;
+                float f0;
+                float envIntensity;
+                float3 irisRimColor;
+                float limbalDarkening;
+                float limbalWidth;
+                float3 scleraColor;
+                float scleraSpecular;
+                float scleraExponent;
+                float showVeins;
+                float veinAmount;
+                float3 veinColor;
+                float3 lashColor;
+            CBUFFER_END
+
+            struct fxlab_Attributes
+            {
+                float4 vertex : POSITION;
+                float3 normal : NORMAL;
+                float4 tangent : TANGENT;
+                float2 uv : TEXCOORD0;
+            };
+            struct fxlab_Varyings
+            {
+                float4 fxlab_position : SV_POSITION;
+            };
+            // a full-screen pass: Graphics.Blit / Blitter draw a quad whose uv is fxlab v_uv
+            fxlab_Varyings fxlab_vert(fxlab_Attributes v)
+            {
+                fxlab_Varyings o;
+                float4 world = mul(unity_ObjectToWorld, float4(v.vertex.xyz, 1.0));
+                o.fxlab_position = mul(UNITY_MATRIX_VP, world);
+                return o;
+            }
+
+            Texture2D<float4> shadowMap;
+            SamplerComparisonState sampler_shadowMap;
+
+            static float4 gl_FragCoord;
+            static float4 fragColor;
+
+            struct SPIRV_Cross_Input
+            {
+                float4 gl_FragCoord : SV_Position;
+            };
+
+            struct SPIRV_Cross_Output
+            {
+                float4 fragColor : SV_Target0;
+            };
+
+            uint2 spvTextureSize(Texture2D<float4> Tex, uint Level, out uint Param)
+            {
+                uint2 ret;
+                Tex.GetDimensions(Level, ret.x, ret.y, Param);
+                return ret;
+            }
+
+            float partSplit()
+            {
+                return (irisThreshold - max(limbusWidth, 9.9999997473787516355514526367188e-05f)) - 0.039999999105930328369140625f;
+            }
+
+            float shadowBakeRadius()
+            {
+                float s = partSplit();
+                return sqrt(max(1.0f - (s * s), 9.9999999747524270787835121154785e-07f));
+            }
+
+            float2 shadowBakePoint(float2 fragCoord)
+            {
+                return (((fragCoord / 256.0f.xx) * 2.0f) - 1.0f.xx) * shadowBakeRadius();
+            }
+
+            float4x4 spotViewProjection()
+            {
+                float3 f = normalize(spotTarget - spotPosition);
+                bool3 _153 = (abs(f.y) > 0.9900000095367431640625f).xxx;
+                float3 up = float3(_153.x ? float3(0.0f, 0.0f, 1.0f).x : float3(0.0f, 1.0f, 0.0f).x, _153.y ? float3(0.0f, 0.0f, 1.0f).y : float3(0.0f, 1.0f, 0.0f).y, _153.z ? float3(0.0f, 0.0f, 1.0f).z : float3(0.0f, 1.0f, 0.0f).z);
+                float3 s = normalize(cross(f, up));
+                float3 u = cross(s, f);
+                float4x4 view = float4x4(float4(float4(s.x, u.x, -f.x, 0.0f)), float4(float4(s.y, u.y, -f.y, 0.0f)), float4(float4(s.z, u.z, -f.z, 0.0f)), float4(float4(-dot(s, spotPosition), -dot(u, spotPosition), dot(f, spotPosition), 1.0f)));
+                float t = 1.0f / tan(radians(min(spotAngle * 1.10000002384185791015625f, 80.0f)));
+                float n = 1.0f;
+                float fa = 20.0f;
+                float4x4 proj = float4x4(float4(float4(t, 0.0f, 0.0f, 0.0f)), float4(float4(0.0f, t, 0.0f, 0.0f)), float4(float4(0.0f, 0.0f, (fa + n) / (n - fa), -1.0f)), float4(float4(0.0f, 0.0f, ((2.0f * fa) * n) / (n - fa), 0.0f)));
+                return mul(view, proj);
+            }
+
+            float3x3 gazeBasis()
+            {
+                float4 sc = float4(sin(radians(gaze)), cos(radians(gaze)));
+                sc = floor((sc * 1048576.0f) + 0.5f.xxxx) / 1048576.0f.xxxx;
+                float3 fwd = float3(sc.x * sc.w, sc.y, sc.z * sc.w);
+                float3 right = float3(sc.z, 0.0f, -sc.x);
+                float3 up = cross(fwd, right);
+                return float3x3(float3(right), float3(fwd), float3(-up));
+            }
+
+            float spotShadow(float4x4 spotVP, float3 world)
+            {
+                float4 c = mul(float4(world, 1.0f), spotVP);
+                if (c.w <= 0.0f)
+                {
+                    return 1.0f;
+                }
+                float3 s = ((c.xyz / c.w.xxx) * 0.5f) + 0.5f.xxx;
+                uint _319_dummy_parameter;
+                float2 size = float2(int2(spvTextureSize(shadowMap, uint(0), _319_dummy_parameter)));
+                float z = s.z - shadowBias;
+                if (pcfBilinear)
+                {
+                    float2 X = s.xy * size;
+                    float2 lo = floor((X - pcfScale.xx) + 0.5f.xx) / size;
+                    float2 hi = floor((X + pcfScale.xx) + 0.5f.xx) / size;
+                    float3 _366 = float3(lo, z);
+                    float3 _375 = float3(hi.x, lo.y, z);
+                    float3 _385 = float3(lo.x, hi.y, z);
+                    float3 _394 = float3(hi, z);
+                    return 0.25f * (((shadowMap.SampleCmp(sampler_shadowMap, _366.xy, _366.z) + shadowMap.SampleCmp(sampler_shadowMap, _375.xy, _375.z)) + shadowMap.SampleCmp(sampler_shadowMap, _385.xy, _385.z)) + shadowMap.SampleCmp(sampler_shadowMap, _394.xy, _394.z));
+                }
+                float2 texel = pcfScale.xx / size;
+                if (pcfEarlyOut)
+                {
+                    float3 _421 = float3(s.xy + ((-1.5f).xx * texel), z);
+                    float3 _435 = float3(s.xy + (float2(1.5f, -1.5f) * texel), z);
+                    float3 _449 = float3(s.xy + (float2(-1.5f, 1.5f) * texel), z);
+                    float3 _463 = float3(s.xy + (1.5f.xx * texel), z);
+                    float corners = ((shadowMap.SampleCmp(sampler_shadowMap, _421.xy, _421.z) + shadowMap.SampleCmp(sampler_shadowMap, _435.xy, _435.z)) + shadowMap.SampleCmp(sampler_shadowMap, _449.xy, _449.z)) + shadowMap.SampleCmp(sampler_shadowMap, _463.xy, _463.z);
+                    if ((corners == 0.0f) || (corners == 4.0f))
+                    {
+                        return corners * 0.25f;
+                    }
+                }
+                float sum = 0.0f;
+                for (int j = 0; j < 4; j++)
+                {
+                    for (int i = 0; i < 4; i++)
+                    {
+                        float3 _513 = float3(s.xy + ((float2(float(i), float(j)) - 1.5f.xx) * texel), z);
+                        sum += shadowMap.SampleCmp(sampler_shadowMap, _513.xy, _513.z);
+                    }
+                }
+                return sum / 16.0f;
+            }
+
+            float spotShadowBilinear(float4x4 spotVP, float3 world)
+            {
+                float4 c = mul(float4(world, 1.0f), spotVP);
+                if (c.w <= 0.0f)
+                {
+                    return 1.0f;
+                }
+                float3 s = ((c.xyz / c.w.xxx) * 0.5f) + 0.5f.xxx;
+                float3 _561 = float3(s.xy, s.z - shadowBias);
+                return shadowMap.SampleCmp(sampler_shadowMap, _561.xy, _561.z);
+            }
+
+            void frag_main()
+            {
+                float2 param = gl_FragCoord.xy;
+                float2 xz = shadowBakePoint(param);
+                float4x4 spotVP = spotViewProjection();
+                float3 pw = mul(float3(xz.x, sqrt(max(1.0f - dot(xz, xz), 0.0f)), xz.y), gazeBasis());
+                float4x4 param_1 = spotVP;
+                float3 param_2 = pw;
+                float4x4 param_3 = spotVP;
+                float3 param_4 = pw;
+                fragColor = float4(spotShadow(param_1, param_2), spotShadowBilinear(param_3, param_4), 0.0f, 1.0f);
+            }
+
+            SPIRV_Cross_Output fxlab_frag(SPIRV_Cross_Input stage_input)
+            {
+                gl_FragCoord = stage_input.gl_FragCoord;
+                gl_FragCoord.w = 1.0 / gl_FragCoord.w;
+                frag_main();
+                SPIRV_Cross_Output stage_output;
+                stage_output.fragColor = fragColor;
+                return stage_output;
+            }
+            ENDHLSL
+        }
+        Pass
+        {
+            Name "face"
+            Tags { "LightMode" = "fxlab_face" }
+            Cull Off
+            ZTest Less
+            ZWrite On
+            HLSLPROGRAM
+            #pragma vertex fxlab_vert
+            #pragma fragment fxlab_frag
+            #pragma target 3.5
+            #include "UnityCG.cginc"
+            CBUFFER_START(UnityPerMaterial)
+                float3 spotPosition;
+                float3 spotTarget;
+                float spotAngle;
+                float2 gaze;
+                float irisThreshold;
+                float limbusWidth;
+                float irisDome;
+                float showFace;
+                float lidWidth;
+                float upperLid;
+                float lowerLid;
+                float lidFollow;
+                float3 ambient;
+                float wrap;
+                float3 spotColor;
+                float spotIntensity;
+                float spotSoftness;
+                float3 point1Position;
+                float3 point1Color;
+                float3 point2Position;
+                float3 point2Color;
+                float showLashes;
+                float lashLength;
+                float lashCurl;
+                float3 irisColor;
+                float3 irisInnerColor;
+                float useIrisMap;
+                float irisMapPupil;
+                float fibreDetail;
+                float pupilRadius;
+                float shadowBias;
+                float pcfScale;
+                float pcfBilinear;
+                float pcfEarlyOut;
+                int debugView;
+                float exposure;
+                int toneCurve;
+                float3 skinColor;
+                float3 lidMarginColor;
+                float skinWrap;
+                float eta;
+                float specExponent;
+                float specMultiplier;
+                float specularAA;
+                float f0;
+                float envIntensity;
+                float3 irisRimColor;
+                float limbalDarkening;
+                float limbalWidth;
                 float3 scleraColor;
                 float scleraSpecular;
                 float scleraExponent;
@@ -3380,17 +4020,13 @@ Shader "fxlab/iris"
             #pragma target 3.5
             #include "UnityCG.cginc"
             CBUFFER_START(UnityPerMaterial)
-                float3 irisColor;
-                float3 irisInnerColor;
-                float useIrisMap;
-                float irisMapPupil;
-                float fibreDetail;
                 float3 spotPosition;
                 float3 spotTarget;
                 float spotAngle;
                 float2 gaze;
                 float irisThreshold;
                 float limbusWidth;
+                float irisDome;
                 float showFace;
                 float lidWidth;
                 float upperLid;
@@ -3408,6 +4044,12 @@ Shader "fxlab/iris"
                 float showLashes;
                 float lashLength;
                 float lashCurl;
+                float3 irisColor;
+                float3 irisInnerColor;
+                float useIrisMap;
+                float irisMapPupil;
+                float fibreDetail;
+                float pupilRadius;
                 float shadowBias;
                 float pcfScale;
                 float pcfBilinear;
@@ -3427,8 +4069,6 @@ Shader "fxlab/iris"
                 float3 irisRimColor;
                 float limbalDarkening;
                 float limbalWidth;
-                float pupilRadius;
-                float irisDome;
                 float3 scleraColor;
                 float scleraSpecular;
                 float scleraExponent;
@@ -3479,6 +4119,8 @@ Shader "fxlab/iris"
             SamplerState sampler_envMap;
             Texture2D<float4> irisMap;
             SamplerState sampler_irisMap;
+            Texture2D<float4> shadowBakeMap;
+            SamplerState sampler_shadowBakeMap;
 
             static float3 v_worldPos;
             static float3x3 v_toWorld;
@@ -3532,16 +4174,11 @@ Shader "fxlab/iris"
                 return v * smoothstep(top, top - 0.180000007152557373046875f, n.y);
             }
 
-            float3 irisAlbedo(float2 q)
+            float4 irisAt(float2 q)
             {
-                float r = length(q);
-                float band = clamp((r - pupilRadius) / max(1.0f - pupilRadius, 0.001000000047497451305389404296875f), 0.0f, 1.0f);
-                uint _540_dummy_parameter;
-                float rows = float(int2(spvTextureSize(irisPatternMap, uint(0), _540_dummy_parameter)).y);
-                float turns = (atan2(q.y, q.x) / 6.283185482025146484375f) + 0.5f;
-                float3 col = irisPatternMap.SampleLevel(sampler_irisPatternMap, float2(turns, ((band * (rows - 1.0f)) + 0.5f) / rows), 0.0f).xyz;
-                float pupilEdge = smoothstep(pupilRadius - 0.014999999664723873138427734375f, pupilRadius + 0.004999999888241291046142578125f, r);
-                return lerp(0.006000000052154064178466796875f.xxx, col, pupilEdge.xxx);
+                float4 baked = irisPatternMap.SampleLevel(sampler_irisPatternMap, (q * 0.5f) + 0.5f.xx, 0.0f);
+                float pupilEdge = smoothstep(pupilRadius - 0.014999999664723873138427734375f, pupilRadius + 0.004999999888241291046142578125f, length(q));
+                return float4(lerp(0.006000000052154064178466796875f.xxx, baked.xyz, pupilEdge.xxx), baked.w);
             }
 
             float2 antialiasedLobe(float3 N, float n, float strength)
@@ -3692,17 +4329,18 @@ Shader "fxlab/iris"
                     veins = veinAmount * scleraVeins(param, param_1, param_2);
                 }
                 float3 sclera = lerp(scleraColor, veinColor, veins.xxx);
-                float3 _833;
+                float2 param_3 = q.xz / rim.xx;
+                float4 irisQ = irisAt(param_3);
+                float3 _816;
                 if (beta > 0.0f)
                 {
-                    float2 param_3 = q.xz / rim.xx;
-                    _833 = irisAlbedo(param_3);
+                    _816 = irisQ.xyz;
                 }
                 else
                 {
-                    _833 = 0.0f.xxx;
+                    _816 = 0.0f.xxx;
                 }
-                float3 iris = _833;
+                float3 iris = _816;
                 float3 kd = lerp(sclera, iris, beta.xxx);
                 float limbal = (N.y - irisThreshold) / limbalWidth;
                 kd = lerp(kd, irisRimColor, (limbalDarkening * exp((-limbal) * limbal)).xxx);
@@ -3723,9 +4361,9 @@ Shader "fxlab/iris"
                 float4 param_8 = v_spotAxisOuter;
                 float param_9 = v_spotInner;
                 float3 param_10;
-                float3 _947 = spotRadiance(param_7, param_8, param_9, param_10);
+                float3 _925 = spotRadiance(param_7, param_8, param_9, param_10);
                 float3 L = param_10;
-                float3 spotD = _947;
+                float3 spotD = _925;
                 float3 Lc = L;
                 float3 spotS = spotD;
                 float3 param_11 = Nc;
@@ -3734,9 +4372,9 @@ Shader "fxlab/iris"
                 float param_14 = expo;
                 float lobe = ks * blinn(param_11, param_12, param_13, param_14);
                 float3 S = pw;
-                bool3 _976 = (debugView == 7).xxx;
+                bool3 _954 = (debugView == 7).xxx;
                 float4x4 param_15 = v_spotVP;
-                float3 param_16 = float3(_976.x ? pw.x : S.x, _976.y ? pw.y : S.y, _976.z ? pw.z : S.z);
+                float3 param_16 = float3(_954.x ? pw.x : S.x, _954.y ? pw.y : S.y, _954.z ? pw.z : S.z);
                 float shadowD = spotShadow(param_15, param_16);
                 float shadowS = shadowD;
                 float3 param_17 = Nd;
@@ -3863,17 +4501,13 @@ Shader "fxlab/iris"
             #pragma target 3.5
             #include "UnityCG.cginc"
             CBUFFER_START(UnityPerMaterial)
-                float3 irisColor;
-                float3 irisInnerColor;
-                float useIrisMap;
-                float irisMapPupil;
-                float fibreDetail;
                 float3 spotPosition;
                 float3 spotTarget;
                 float spotAngle;
                 float2 gaze;
                 float irisThreshold;
                 float limbusWidth;
+                float irisDome;
                 float showFace;
                 float lidWidth;
                 float upperLid;
@@ -3891,6 +4525,12 @@ Shader "fxlab/iris"
                 float showLashes;
                 float lashLength;
                 float lashCurl;
+                float3 irisColor;
+                float3 irisInnerColor;
+                float useIrisMap;
+                float irisMapPupil;
+                float fibreDetail;
+                float pupilRadius;
                 float shadowBias;
                 float pcfScale;
                 float pcfBilinear;
@@ -3910,8 +4550,6 @@ Shader "fxlab/iris"
                 float3 irisRimColor;
                 float limbalDarkening;
                 float limbalWidth;
-                float pupilRadius;
-                float irisDome;
                 float3 scleraColor;
                 float scleraSpecular;
                 float scleraExponent;
@@ -3935,6 +4573,7 @@ Shader "fxlab/iris"
                 float4x4 v_spotVP : TEXCOORD4;
                 float4 v_spotAxisOuter : TEXCOORD8;
                 float v_spotInner : TEXCOORD9;
+                float v_envLod : TEXCOORD10;
                 float4 fxlab_position : SV_POSITION;
             };
             // a mesh pass: world-space varyings as fxlab/mesh.vert writes them
@@ -3948,16 +4587,19 @@ Shader "fxlab/iris"
                 o.v_spotVP = (float4x4)0;
                 o.v_spotAxisOuter = (float4)0;
                 o.v_spotInner = (float)0;
+                o.v_envLod = (float)0;
                 return o;
             }
 
-            Texture2D<float4> shadowMap;
-            SamplerComparisonState sampler_shadowMap;
             Texture2D<float4> irisPatternMap;
             SamplerState sampler_irisPatternMap;
             #define u_cameraPosition (_WorldSpaceCameraPos)
+            Texture2D<float4> shadowBakeMap;
+            SamplerState sampler_shadowBakeMap;
             TextureCube<float4> envMap;
             SamplerState sampler_envMap;
+            Texture2D<float4> shadowMap;
+            SamplerComparisonState sampler_shadowMap;
             Texture2D<float4> irisMap;
             SamplerState sampler_irisMap;
             Texture2D<float4> veinMap;
@@ -3967,9 +4609,10 @@ Shader "fxlab/iris"
             static float3x3 v_toWorld;
             static float4 v_spotAxisOuter;
             static float v_spotInner;
-            static float4x4 v_spotVP;
+            static float v_envLod;
             static float4 fragColor;
             static float4 displayColor;
+            static float4x4 v_spotVP;
 
             struct SPIRV_Cross_Input
             {
@@ -3978,6 +4621,7 @@ Shader "fxlab/iris"
                 nointerpolation float4x4 v_spotVP : TEXCOORD4;
                 nointerpolation float4 v_spotAxisOuter : TEXCOORD8;
                 nointerpolation float v_spotInner : TEXCOORD9;
+                float v_envLod : TEXCOORD10;
             };
 
             struct SPIRV_Cross_Output
@@ -3985,13 +4629,6 @@ Shader "fxlab/iris"
                 float4 fragColor : SV_Target0;
                 float4 displayColor : SV_Target1;
             };
-
-            uint2 spvTextureSize(Texture2D<float4> Tex, uint Level, out uint Param)
-            {
-                uint2 ret;
-                Tex.GetDimensions(Level, ret.x, ret.y, Param);
-                return ret;
-            }
 
             float partSplit()
             {
@@ -4003,16 +4640,19 @@ Shader "fxlab/iris"
                 return sqrt(max(1.0f - (irisThreshold * irisThreshold), 9.9999999747524270787835121154785e-07f));
             }
 
-            float3 irisAlbedo(float2 q)
+            float2 irisSphere()
             {
-                float r = length(q);
-                float band = clamp((r - pupilRadius) / max(1.0f - pupilRadius, 0.001000000047497451305389404296875f), 0.0f, 1.0f);
-                uint _576_dummy_parameter;
-                float rows = float(int2(spvTextureSize(irisPatternMap, uint(0), _576_dummy_parameter)).y);
-                float turns = (atan2(q.y, q.x) / 6.283185482025146484375f) + 0.5f;
-                float3 col = irisPatternMap.SampleLevel(sampler_irisPatternMap, float2(turns, ((band * (rows - 1.0f)) + 0.5f) / rows), 0.0f).xyz;
-                float pupilEdge = smoothstep(pupilRadius - 0.014999999664723873138427734375f, pupilRadius + 0.004999999888241291046142578125f, r);
-                return lerp(0.006000000052154064178466796875f.xxx, col, pupilEdge.xxx);
+                float rim2 = max(1.0f - (irisThreshold * irisThreshold), 9.9999999747524270787835121154785e-07f);
+                float dome = max(irisDome, 0.004999999888241291046142578125f);
+                float r2 = (rim2 + (dome * dome)) / (2.0f * dome);
+                return float2((irisThreshold + dome) - r2, r2);
+            }
+
+            float4 irisAt(float2 q)
+            {
+                float4 baked = irisPatternMap.SampleLevel(sampler_irisPatternMap, (q * 0.5f) + 0.5f.xx, 0.0f);
+                float pupilEdge = smoothstep(pupilRadius - 0.014999999664723873138427734375f, pupilRadius + 0.004999999888241291046142578125f, length(q));
+                return float4(lerp(0.006000000052154064178466796875f.xxx, baked.xyz, pupilEdge.xxx), baked.w);
             }
 
             float2 antialiasedLobe(float3 N, float n, float strength)
@@ -4036,63 +4676,15 @@ Shader "fxlab/iris"
                 return pow(max(dot(N, normalize(L + V)), 0.0f), expo);
             }
 
-            float spotShadow(float4x4 spotVP, float3 world)
+            float shadowBakeRadius()
             {
-                float4 c = mul(float4(world, 1.0f), spotVP);
-                if (c.w <= 0.0f)
-                {
-                    return 1.0f;
-                }
-                float3 s = ((c.xyz / c.w.xxx) * 0.5f) + 0.5f.xxx;
-                uint _181_dummy_parameter;
-                float2 size = float2(int2(spvTextureSize(shadowMap, uint(0), _181_dummy_parameter)));
-                float z = s.z - shadowBias;
-                if (pcfBilinear)
-                {
-                    float2 X = s.xy * size;
-                    float2 lo = floor((X - pcfScale.xx) + 0.5f.xx) / size;
-                    float2 hi = floor((X + pcfScale.xx) + 0.5f.xx) / size;
-                    float3 _229 = float3(lo, z);
-                    float3 _240 = float3(hi.x, lo.y, z);
-                    float3 _250 = float3(lo.x, hi.y, z);
-                    float3 _259 = float3(hi, z);
-                    return 0.25f * (((shadowMap.SampleCmp(sampler_shadowMap, _229.xy, _229.z) + shadowMap.SampleCmp(sampler_shadowMap, _240.xy, _240.z)) + shadowMap.SampleCmp(sampler_shadowMap, _250.xy, _250.z)) + shadowMap.SampleCmp(sampler_shadowMap, _259.xy, _259.z));
-                }
-                float2 texel = pcfScale.xx / size;
-                if (pcfEarlyOut)
-                {
-                    float3 _286 = float3(s.xy + ((-1.5f).xx * texel), z);
-                    float3 _300 = float3(s.xy + (float2(1.5f, -1.5f) * texel), z);
-                    float3 _314 = float3(s.xy + (float2(-1.5f, 1.5f) * texel), z);
-                    float3 _328 = float3(s.xy + (1.5f.xx * texel), z);
-                    float corners = ((shadowMap.SampleCmp(sampler_shadowMap, _286.xy, _286.z) + shadowMap.SampleCmp(sampler_shadowMap, _300.xy, _300.z)) + shadowMap.SampleCmp(sampler_shadowMap, _314.xy, _314.z)) + shadowMap.SampleCmp(sampler_shadowMap, _328.xy, _328.z);
-                    if ((corners == 0.0f) || (corners == 4.0f))
-                    {
-                        return corners * 0.25f;
-                    }
-                }
-                float sum = 0.0f;
-                for (int j = 0; j < 4; j++)
-                {
-                    for (int i = 0; i < 4; i++)
-                    {
-                        float3 _378 = float3(s.xy + ((float2(float(i), float(j)) - 1.5f.xx) * texel), z);
-                        sum += shadowMap.SampleCmp(sampler_shadowMap, _378.xy, _378.z);
-                    }
-                }
-                return sum / 16.0f;
+                float s = partSplit();
+                return sqrt(max(1.0f - (s * s), 9.9999999747524270787835121154785e-07f));
             }
 
-            float spotShadowBilinear(float4x4 spotVP, float3 world)
+            float2 shadowBakeUv(float3 _point, float radius)
             {
-                float4 c = mul(float4(world, 1.0f), spotVP);
-                if (c.w <= 0.0f)
-                {
-                    return 1.0f;
-                }
-                float3 s = ((c.xyz / c.w.xxx) * 0.5f) + 0.5f.xxx;
-                float3 _426 = float3(s.xy, s.z - shadowBias);
-                return shadowMap.SampleCmp(sampler_shadowMap, _426.xy, _426.z);
+                return (_point.xz * (0.5f / radius)) + 0.5f.xx;
             }
 
             float wrapDiffuse(float3 N, float3 L)
@@ -4163,22 +4755,22 @@ Shader "fxlab/iris"
                 float rim = irisRim();
                 float3 T = refract(dir, N, eta);
                 bool cannotLeave = dot(T, T) == 0.0f;
-                float dome = max(irisDome, 0.004999999888241291046142578125f);
-                float r2 = ((rim * rim) + (dome * dome)) / (2.0f * dome);
-                float3 c2 = float3(0.0f, (irisThreshold + dome) - r2, 0.0f);
+                float2 sphere = irisSphere();
+                float r2 = sphere.y;
+                float3 c2 = float3(0.0f, sphere.x, 0.0f);
                 float bb = dot(T, p - c2);
                 float cc = dot(p - c2, p - c2) - (r2 * r2);
                 float hd = (bb * bb) - cc;
-                float _789;
+                float _518;
                 if (hd > 0.0f)
                 {
-                    _789 = (-bb) - sqrt(hd);
+                    _518 = (-bb) - sqrt(hd);
                 }
                 else
                 {
-                    _789 = 0.0f;
+                    _518 = 0.0f;
                 }
-                float t = _789;
+                float t = _518;
                 if (t < 0.0f)
                 {
                     t = (-bb) + sqrt(max(hd, 0.0f));
@@ -4197,17 +4789,18 @@ Shader "fxlab/iris"
                 }
                 float veins = 0.0f;
                 float3 sclera = lerp(scleraColor, veinColor, veins.xxx);
-                float3 _863;
+                float2 param = q.xz / rim.xx;
+                float4 irisQ = irisAt(param);
+                float3 _600;
                 if (beta > 0.0f)
                 {
-                    float2 param = q.xz / rim.xx;
-                    _863 = irisAlbedo(param);
+                    _600 = irisQ.xyz;
                 }
                 else
                 {
-                    _863 = 0.0f.xxx;
+                    _600 = 0.0f.xxx;
                 }
-                float3 iris = _863;
+                float3 iris = _600;
                 float3 kd = lerp(sclera, iris, beta.xxx);
                 float limbal = (N.y - irisThreshold) / limbalWidth;
                 kd = lerp(kd, irisRimColor, (limbalDarkening * exp((-limbal) * limbal)).xxx);
@@ -4228,58 +4821,65 @@ Shader "fxlab/iris"
                 float4 param_5 = v_spotAxisOuter;
                 float param_6 = v_spotInner;
                 float3 param_7;
-                float3 _977 = spotRadiance(param_4, param_5, param_6, param_7);
+                float3 _710 = spotRadiance(param_4, param_5, param_6, param_7);
                 float3 L = param_7;
-                float3 spotD = _977;
+                float3 spotD = _710;
                 float3 param_8 = pw;
                 float4 param_9 = v_spotAxisOuter;
                 float param_10 = v_spotInner;
                 float3 param_11;
-                float3 _988 = spotRadiance(param_8, param_9, param_10, param_11);
+                float3 _721 = spotRadiance(param_8, param_9, param_10, param_11);
                 float3 Lc = param_11;
-                float3 spotS = _988;
+                float3 spotS = _721;
                 float3 param_12 = Nc;
                 float3 param_13 = Lc;
                 float3 param_14 = Vw;
                 float param_15 = expo;
                 float lobe = ks * blinn(param_12, param_13, param_14, param_15);
-                float3 S = lerp(pw, qw, clamp((N.y - irisThreshold) / delta, 0.0f, 1.0f).xxx);
-                bool3 _1023 = (debugView == 7).xxx;
-                float4x4 param_16 = v_spotVP;
-                float3 param_17 = float3(_1023.x ? pw.x : S.x, _1023.y ? pw.y : S.y, _1023.z ? pw.z : S.z);
-                float shadowD = spotShadow(param_16, param_17);
-                float _1032;
-                if (beta > 0.0f)
+                float bakeQ = irisQ.w;
+                float3 param_16 = p;
+                float param_17 = shadowBakeRadius();
+                float2 bakeP = shadowBakeMap.Sample(sampler_shadowBakeMap, shadowBakeUv(param_16, param_17)).xy;
+                float _752;
+                if (debugView == 7)
                 {
-                    float4x4 param_18 = v_spotVP;
-                    float3 param_19 = pw;
-                    _1032 = spotShadowBilinear(param_18, param_19);
+                    _752 = bakeP.x;
                 }
                 else
                 {
-                    _1032 = shadowD;
+                    _752 = lerp(bakeP.x, bakeQ, clamp((N.y - irisThreshold) / delta, 0.0f, 1.0f));
                 }
-                float shadowS = _1032;
+                float shadowD = _752;
+                float _773;
+                if (beta > 0.0f)
+                {
+                    _773 = bakeP.y;
+                }
+                else
+                {
+                    _773 = shadowD;
+                }
+                float shadowS = _773;
+                float3 param_18 = Nd;
+                float3 param_19 = L;
+                float3 color = ((kd * ambient) + (((spotD * kd) * wrapDiffuse(param_18, param_19)) * shadowD)) + ((spotS * lobe) * shadowS);
                 float3 param_20 = Nd;
-                float3 param_21 = L;
-                float3 color = ((kd * ambient) + (((spotD * kd) * wrapDiffuse(param_20, param_21)) * shadowD)) + ((spotS * lobe) * shadowS);
-                float3 param_22 = Nd;
-                float3 param_23 = normalize(point1Position - P);
-                float3 param_24 = Nc;
-                float3 param_25 = normalize(point1Position - pw);
-                float3 param_26 = Vw;
-                float param_27 = expo;
-                color += (point1Color * ((kd * wrapDiffuse(param_22, param_23)) + (ks * blinn(param_24, param_25, param_26, param_27)).xxx));
-                float3 param_28 = Nd;
-                float3 param_29 = normalize(point2Position - P);
-                float3 param_30 = Nc;
-                float3 param_31 = normalize(point2Position - pw);
-                float3 param_32 = Vw;
-                float param_33 = expo;
-                color += (point2Color * ((kd * wrapDiffuse(param_28, param_29)) + (ks * blinn(param_30, param_31, param_32, param_33)).xxx));
+                float3 param_21 = normalize(point1Position - P);
+                float3 param_22 = Nc;
+                float3 param_23 = normalize(point1Position - pw);
+                float3 param_24 = Vw;
+                float param_25 = expo;
+                color += (point1Color * ((kd * wrapDiffuse(param_20, param_21)) + (ks * blinn(param_22, param_23, param_24, param_25)).xxx));
+                float3 param_26 = Nd;
+                float3 param_27 = normalize(point2Position - P);
+                float3 param_28 = Nc;
+                float3 param_29 = normalize(point2Position - pw);
+                float3 param_30 = Vw;
+                float param_31 = expo;
+                color += (point2Color * ((kd * wrapDiffuse(param_26, param_27)) + (ks * blinn(param_28, param_29, param_30, param_31)).xxx));
                 float g = 1.0f - max(dot(N, V), 0.0f);
                 float F = f0 + ((((1.0f - f0) * (g * g)) * (g * g)) * g);
-                color += (envMap.Sample(sampler_envMap, reflect(rd, Nc)).xyz * (F * envIntensity));
+                color += (envMap.SampleLevel(sampler_envMap, reflect(rd, Nc), v_envLod).xyz * (F * envIntensity));
                 if (cannotLeave && (beta > 0.0f))
                 {
                     color = float3(0.0f, 0.0f, 1.0f);
@@ -4352,8 +4952,8 @@ Shader "fxlab/iris"
                     }
                 }
                 fragColor = float4(color, 1.0f);
-                float3 param_34 = color;
-                displayColor = toneMap(param_34);
+                float3 param_32 = color;
+                displayColor = toneMap(param_32);
             }
 
             SPIRV_Cross_Output fxlab_frag(SPIRV_Cross_Input stage_input)
@@ -4362,6 +4962,7 @@ Shader "fxlab/iris"
                 v_toWorld = stage_input.v_toWorld;
                 v_spotAxisOuter = stage_input.v_spotAxisOuter;
                 v_spotInner = stage_input.v_spotInner;
+                v_envLod = stage_input.v_envLod;
                 v_spotVP = stage_input.v_spotVP;
                 frag_main();
                 SPIRV_Cross_Output stage_output;
@@ -4383,17 +4984,13 @@ Shader "fxlab/iris"
             #pragma target 3.5
             #include "UnityCG.cginc"
             CBUFFER_START(UnityPerMaterial)
-                float3 irisColor;
-                float3 irisInnerColor;
-                float useIrisMap;
-                float irisMapPupil;
-                float fibreDetail;
                 float3 spotPosition;
                 float3 spotTarget;
                 float spotAngle;
                 float2 gaze;
                 float irisThreshold;
                 float limbusWidth;
+                float irisDome;
                 float showFace;
                 float lidWidth;
                 float upperLid;
@@ -4411,6 +5008,12 @@ Shader "fxlab/iris"
                 float showLashes;
                 float lashLength;
                 float lashCurl;
+                float3 irisColor;
+                float3 irisInnerColor;
+                float useIrisMap;
+                float irisMapPupil;
+                float fibreDetail;
+                float pupilRadius;
                 float shadowBias;
                 float pcfScale;
                 float pcfBilinear;
@@ -4430,8 +5033,6 @@ Shader "fxlab/iris"
                 float3 irisRimColor;
                 float limbalDarkening;
                 float limbalWidth;
-                float pupilRadius;
-                float irisDome;
                 float3 scleraColor;
                 float scleraSpecular;
                 float scleraExponent;

@@ -5,18 +5,6 @@
 shader_type spatial;
 render_mode unshaded, cull_back;
 
-group_uniforms Iris;
-uniform vec3 irisColor : source_color = vec3(0.09, 0.14, 0.2);
-uniform vec3 irisInnerColor : source_color = vec3(0.15, 0.16, 0.16);
-uniform bool useIrisMap = false;  // Use the iris texture (a photograph) instead of the procedural pattern
-uniform sampler2D irisMap : repeat_enable, filter_linear_mipmap;
-uniform float irisMapPupil : hint_range(0.05, 0.7) = 0.3;  // Pupil radius in the texture, as a fraction of its iris
-uniform float fibreDetail : hint_range(8.0, 128.0, 1.0) = 48.0;  // Fibres around the iris (whole number: the pattern is periodic)
-uniform vec3 irisRimColor : source_color = vec3(0.01, 0.015, 0.025);
-uniform float limbalDarkening : hint_range(0.0, 1.0) = 0.8;  // Strength of the soft dark ring at the limbus
-uniform float limbalWidth : hint_range(0.005, 0.1) = 0.035;  // Width of the limbal ring, in units of dot(p, gaze)
-uniform float pupilRadius : hint_range(0.1, 0.7) = 0.32;  // In units of the iris radius
-uniform float irisDome : hint_range(0.0, 0.1) = 0.06;  // How far the iris bulges towards the cornea
 group_uniforms Spot_light;
 uniform vec3 spotPosition = vec3(2.0, 3.2, 4.4);
 uniform vec3 spotTarget = vec3(0.0, 0.0, 0.0);  // Where the spot aims
@@ -35,6 +23,18 @@ uniform float specMultiplier : hint_range(1.0, 10.0) = 6.0;
 uniform float specularAA : hint_range(0.0, 4.0) = 1.0;  // Widens the pin-point highlight by the normal's variation within the pixel (0: off), so it does not flicker
 uniform float f0 : hint_range(0.02, 0.06) = 0.025;
 uniform float envIntensity : hint_range(0.0, 4.0) = 1.0;
+group_uniforms Iris;
+uniform float irisDome : hint_range(0.0, 0.1) = 0.06;  // How far the iris bulges towards the cornea
+uniform vec3 irisColor : source_color = vec3(0.09, 0.14, 0.2);
+uniform vec3 irisInnerColor : source_color = vec3(0.15, 0.16, 0.16);
+uniform bool useIrisMap = false;  // Use the iris texture (a photograph) instead of the procedural pattern
+uniform sampler2D irisMap : repeat_enable, filter_linear_mipmap;
+uniform float irisMapPupil : hint_range(0.05, 0.7) = 0.3;  // Pupil radius in the texture, as a fraction of its iris
+uniform float fibreDetail : hint_range(8.0, 128.0, 1.0) = 48.0;  // Fibres around the iris (whole number: the pattern is periodic)
+uniform float pupilRadius : hint_range(0.1, 0.7) = 0.32;  // In units of the iris radius
+uniform vec3 irisRimColor : source_color = vec3(0.01, 0.015, 0.025);
+uniform float limbalDarkening : hint_range(0.0, 1.0) = 0.8;  // Strength of the soft dark ring at the limbus
+uniform float limbalWidth : hint_range(0.005, 0.1) = 0.035;  // Width of the limbal ring, in units of dot(p, gaze)
 group_uniforms Face;
 uniform bool showFace = true;  // Eyelids and skin around the eye (off: the bare eyeball)
 uniform float lidWidth : hint_range(0.6, 1.0) = 0.92;  // Half-width of the eye opening
@@ -61,6 +61,7 @@ group_uniforms Parameters;
 uniform samplerCube envMap;
 uniform sampler2D veinMap : repeat_enable, filter_linear_mipmap;
 uniform sampler2D irisPatternMap : repeat_enable, filter_linear_mipmap;  // baked by the iris_pattern pass (glsl/iris.glsl)
+uniform sampler2D shadowBakeMap : repeat_enable, filter_linear_mipmap;  // baked by the shadow_bake pass (shadow_bake.frag), read with SHADOW_BAKE 1
 group_uniforms Shadows;
 uniform float shadowBias : hint_range(0.0005, 0.005, 0.0001) = 0.0015;  // Subtracted from the depth compared
 uniform float pcfScale : hint_range(0.5, 3.0) = 1.0;
@@ -85,6 +86,8 @@ varying vec3 v_worldPos;
 flat in mat3 v_toWorld;
 flat in vec4 v_spotAxisOuter;
 flat in float v_spotInner;
+varying float v_envLod;
+
 flat in mat4 v_spotVP;
 
 float partSplit()
@@ -97,15 +100,19 @@ float irisRim()
     return sqrt(max(1.0 - (irisThreshold * irisThreshold), 9.9999999747524270787835121154785e-07));
 }
 
-vec3 irisAlbedo(vec2 q)
+vec2 irisSphere()
 {
-    float r = length(q);
-    float band = clamp((r - pupilRadius) / max(1.0 - pupilRadius, 0.001000000047497451305389404296875), 0.0, 1.0);
-    float rows = float(textureSize(irisPatternMap, 0).y);
-    float turns = (atan(q.y, q.x) / 6.283185482025146484375) + 0.5;
-    vec3 col = textureLod(irisPatternMap, vec2(turns, ((band * (rows - 1.0)) + 0.5) / rows), 0.0).xyz;
-    float pupilEdge = smoothstep(pupilRadius - 0.014999999664723873138427734375, pupilRadius + 0.004999999888241291046142578125, r);
-    return mix(vec3(0.006000000052154064178466796875), col, vec3(pupilEdge));
+    float rim2 = max(1.0 - (irisThreshold * irisThreshold), 9.9999999747524270787835121154785e-07);
+    float dome = max(irisDome, 0.004999999888241291046142578125);
+    float r2 = (rim2 + (dome * dome)) / (2.0 * dome);
+    return vec2((irisThreshold + dome) - r2, r2);
+}
+
+vec4 irisAt(vec2 q)
+{
+    vec4 baked = textureLod(irisPatternMap, (q * 0.5) + vec2(0.5), 0.0);
+    float pupilEdge = smoothstep(pupilRadius - 0.014999999664723873138427734375, pupilRadius + 0.004999999888241291046142578125, length(q));
+    return vec4(mix(vec3(0.006000000052154064178466796875), baked.xyz, vec3(pupilEdge)), baked.w);
 }
 
 vec2 antialiasedLobe(vec3 N, float n, float strength)
@@ -129,62 +136,15 @@ float blinn(vec3 N, vec3 L, vec3 V, float expo)
     return pow(max(dot(N, normalize(L + V)), 0.0), expo);
 }
 
-float spotShadow(mat4 spotVP, vec3 world)
+float shadowBakeRadius()
 {
-    vec4 c = spotVP * vec4(world, 1.0);
-    if (c.w <= 0.0)
-    {
-        return 1.0;
-    }
-    vec3 s = ((c.xyz / vec3(c.w)) * 0.5) + vec3(0.5);
-    vec2 size = vec2(textureSize(shadowMap, 0));
-    float z = s.z - shadowBias;
-    if (pcfBilinear)
-    {
-        vec2 X = s.xy * size;
-        vec2 lo = floor((X - vec2(pcfScale)) + vec2(0.5)) / size;
-        vec2 hi = floor((X + vec2(pcfScale)) + vec2(0.5)) / size;
-        vec3 _229 = vec3(lo, z);
-        vec3 _240 = vec3(hi.x, lo.y, z);
-        vec3 _250 = vec3(lo.x, hi.y, z);
-        vec3 _259 = vec3(hi, z);
-        return 0.25 * (((texture(shadowMap, vec3(_229.xy, _229.z)) + texture(shadowMap, vec3(_240.xy, _240.z))) + texture(shadowMap, vec3(_250.xy, _250.z))) + texture(shadowMap, vec3(_259.xy, _259.z)));
-    }
-    vec2 texel = vec2(pcfScale) / size;
-    if (pcfEarlyOut)
-    {
-        vec3 _286 = vec3(s.xy + (vec2(-1.5) * texel), z);
-        vec3 _300 = vec3(s.xy + (vec2(1.5, -1.5) * texel), z);
-        vec3 _314 = vec3(s.xy + (vec2(-1.5, 1.5) * texel), z);
-        vec3 _328 = vec3(s.xy + (vec2(1.5) * texel), z);
-        float corners = ((texture(shadowMap, vec3(_286.xy, _286.z)) + texture(shadowMap, vec3(_300.xy, _300.z))) + texture(shadowMap, vec3(_314.xy, _314.z))) + texture(shadowMap, vec3(_328.xy, _328.z));
-        if ((corners == 0.0) || (corners == 4.0))
-        {
-            return corners * 0.25;
-        }
-    }
-    float sum = 0.0;
-    for (int j = 0; j < 4; j++)
-    {
-        for (int i = 0; i < 4; i++)
-        {
-            vec3 _378 = vec3(s.xy + ((vec2(float(i), float(j)) - vec2(1.5)) * texel), z);
-            sum += texture(shadowMap, vec3(_378.xy, _378.z));
-        }
-    }
-    return sum / 16.0;
+    float s = partSplit();
+    return sqrt(max(1.0 - (s * s), 9.9999999747524270787835121154785e-07));
 }
 
-float spotShadowBilinear(mat4 spotVP, vec3 world)
+vec2 shadowBakeUv(vec3 point, float radius)
 {
-    vec4 c = spotVP * vec4(world, 1.0);
-    if (c.w <= 0.0)
-    {
-        return 1.0;
-    }
-    vec3 s = ((c.xyz / vec3(c.w)) * 0.5) + vec3(0.5);
-    vec3 _426 = vec3(s.xy, s.z - shadowBias);
-    return texture(shadowMap, vec3(_426.xy, _426.z));
+    return (point.xz * (0.5 / radius)) + vec2(0.5);
 }
 
 float wrapDiffuse(vec3 N, vec3 L)
@@ -257,22 +217,22 @@ void fragment()
     float rim = irisRim();
     vec3 T = refract(dir, N, eta);
     bool cannotLeave = dot(T, T) == 0.0;
-    float dome = max(irisDome, 0.004999999888241291046142578125);
-    float r2 = ((rim * rim) + (dome * dome)) / (2.0 * dome);
-    vec3 c2 = vec3(0.0, (irisThreshold + dome) - r2, 0.0);
+    vec2 sphere = irisSphere();
+    float r2 = sphere.y;
+    vec3 c2 = vec3(0.0, sphere.x, 0.0);
     float bb = dot(T, p - c2);
     float cc = dot(p - c2, p - c2) - (r2 * r2);
     float hd = (bb * bb) - cc;
-    float _789;
+    float _518;
     if (hd > 0.0)
     {
-        _789 = (-bb) - sqrt(hd);
+        _518 = (-bb) - sqrt(hd);
     }
     else
     {
-        _789 = 0.0;
+        _518 = 0.0;
     }
-    float t = _789;
+    float t = _518;
     if (t < 0.0)
     {
         t = (-bb) + sqrt(max(hd, 0.0));
@@ -291,17 +251,18 @@ void fragment()
     }
     float veins = 0.0;
     vec3 sclera = mix(scleraColor, veinColor, vec3(veins));
-    vec3 _863;
+    vec2 param = q.xz / vec2(rim);
+    vec4 irisQ = irisAt(param);
+    vec3 _600;
     if (beta > 0.0)
     {
-        vec2 param = q.xz / vec2(rim);
-        _863 = irisAlbedo(param);
+        _600 = irisQ.xyz;
     }
     else
     {
-        _863 = vec3(0.0);
+        _600 = vec3(0.0);
     }
-    vec3 iris = _863;
+    vec3 iris = _600;
     vec3 kd = mix(sclera, iris, vec3(beta));
     float limbal = (N.y - irisThreshold) / limbalWidth;
     kd = mix(kd, irisRimColor, vec3(limbalDarkening * exp((-limbal) * limbal)));
@@ -322,58 +283,65 @@ void fragment()
     vec4 param_5 = v_spotAxisOuter;
     float param_6 = v_spotInner;
     vec3 param_7;
-    vec3 _977 = spotRadiance(param_4, param_5, param_6, param_7);
+    vec3 _710 = spotRadiance(param_4, param_5, param_6, param_7);
     vec3 L = param_7;
-    vec3 spotD = _977;
+    vec3 spotD = _710;
     vec3 param_8 = pw;
     vec4 param_9 = v_spotAxisOuter;
     float param_10 = v_spotInner;
     vec3 param_11;
-    vec3 _988 = spotRadiance(param_8, param_9, param_10, param_11);
+    vec3 _721 = spotRadiance(param_8, param_9, param_10, param_11);
     vec3 Lc = param_11;
-    vec3 spotS = _988;
+    vec3 spotS = _721;
     vec3 param_12 = Nc;
     vec3 param_13 = Lc;
     vec3 param_14 = Vw;
     float param_15 = expo;
     float lobe = ks * blinn(param_12, param_13, param_14, param_15);
-    vec3 S = mix(pw, qw, vec3(clamp((N.y - irisThreshold) / delta, 0.0, 1.0)));
-    bvec3 _1023 = bvec3(debugView == 7);
-    mat4 param_16 = v_spotVP;
-    vec3 param_17 = vec3(_1023.x ? pw.x : S.x, _1023.y ? pw.y : S.y, _1023.z ? pw.z : S.z);
-    float shadowD = spotShadow(param_16, param_17);
-    float _1032;
-    if (beta > 0.0)
+    float bakeQ = irisQ.w;
+    vec3 param_16 = p;
+    float param_17 = shadowBakeRadius();
+    vec2 bakeP = texture(shadowBakeMap, shadowBakeUv(param_16, param_17)).xy;
+    float _752;
+    if (debugView == 7)
     {
-        mat4 param_18 = v_spotVP;
-        vec3 param_19 = pw;
-        _1032 = spotShadowBilinear(param_18, param_19);
+        _752 = bakeP.x;
     }
     else
     {
-        _1032 = shadowD;
+        _752 = mix(bakeP.x, bakeQ, clamp((N.y - irisThreshold) / delta, 0.0, 1.0));
     }
-    float shadowS = _1032;
+    float shadowD = _752;
+    float _773;
+    if (beta > 0.0)
+    {
+        _773 = bakeP.y;
+    }
+    else
+    {
+        _773 = shadowD;
+    }
+    float shadowS = _773;
+    vec3 param_18 = Nd;
+    vec3 param_19 = L;
+    vec3 color = ((kd * ambient) + (((spotD * kd) * wrapDiffuse(param_18, param_19)) * shadowD)) + ((spotS * lobe) * shadowS);
     vec3 param_20 = Nd;
-    vec3 param_21 = L;
-    vec3 color = ((kd * ambient) + (((spotD * kd) * wrapDiffuse(param_20, param_21)) * shadowD)) + ((spotS * lobe) * shadowS);
-    vec3 param_22 = Nd;
-    vec3 param_23 = normalize(point1Position - P);
-    vec3 param_24 = Nc;
-    vec3 param_25 = normalize(point1Position - pw);
-    vec3 param_26 = Vw;
-    float param_27 = expo;
-    color += (point1Color * ((kd * wrapDiffuse(param_22, param_23)) + vec3(ks * blinn(param_24, param_25, param_26, param_27))));
-    vec3 param_28 = Nd;
-    vec3 param_29 = normalize(point2Position - P);
-    vec3 param_30 = Nc;
-    vec3 param_31 = normalize(point2Position - pw);
-    vec3 param_32 = Vw;
-    float param_33 = expo;
-    color += (point2Color * ((kd * wrapDiffuse(param_28, param_29)) + vec3(ks * blinn(param_30, param_31, param_32, param_33))));
+    vec3 param_21 = normalize(point1Position - P);
+    vec3 param_22 = Nc;
+    vec3 param_23 = normalize(point1Position - pw);
+    vec3 param_24 = Vw;
+    float param_25 = expo;
+    color += (point1Color * ((kd * wrapDiffuse(param_20, param_21)) + vec3(ks * blinn(param_22, param_23, param_24, param_25))));
+    vec3 param_26 = Nd;
+    vec3 param_27 = normalize(point2Position - P);
+    vec3 param_28 = Nc;
+    vec3 param_29 = normalize(point2Position - pw);
+    vec3 param_30 = Vw;
+    float param_31 = expo;
+    color += (point2Color * ((kd * wrapDiffuse(param_26, param_27)) + vec3(ks * blinn(param_28, param_29, param_30, param_31))));
     float g = 1.0 - max(dot(N, V), 0.0);
     float F = f0 + ((((1.0 - f0) * (g * g)) * (g * g)) * g);
-    color += (texture(envMap, reflect(rd, Nc)).xyz * (F * envIntensity));
+    color += (textureLod(envMap, reflect(rd, Nc), v_envLod).xyz * (F * envIntensity));
     if (cannotLeave && (beta > 0.0))
     {
         color = vec3(0.0, 0.0, 1.0);
@@ -446,12 +414,13 @@ void fragment()
         }
     }
     fragColor = vec4(color, 1.0);
-    vec3 param_34 = color;
-    displayColor = toneMap(param_34);
+    vec3 param_32 = color;
+    displayColor = toneMap(param_32);
     ALBEDO = fragColor.rgb;
 }
 
 void vertex()
 {
     v_worldPos = (MODEL_MATRIX * vec4(VERTEX, 1.0)).xyz;
+    v_envLod = float(0.0);
 }

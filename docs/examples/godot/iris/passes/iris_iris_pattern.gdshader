@@ -5,18 +5,6 @@
 shader_type canvas_item;
 render_mode unshaded;
 
-group_uniforms Iris;
-uniform vec3 irisColor : source_color = vec3(0.09, 0.14, 0.2);
-uniform vec3 irisInnerColor : source_color = vec3(0.15, 0.16, 0.16);
-uniform bool useIrisMap = false;  // Use the iris texture (a photograph) instead of the procedural pattern
-uniform sampler2D irisMap : repeat_enable, filter_linear_mipmap;
-uniform float irisMapPupil : hint_range(0.05, 0.7) = 0.3;  // Pupil radius in the texture, as a fraction of its iris
-uniform float fibreDetail : hint_range(8.0, 128.0, 1.0) = 48.0;  // Fibres around the iris (whole number: the pattern is periodic)
-uniform vec3 irisRimColor : source_color = vec3(0.01, 0.015, 0.025);
-uniform float limbalDarkening : hint_range(0.0, 1.0) = 0.8;  // Strength of the soft dark ring at the limbus
-uniform float limbalWidth : hint_range(0.005, 0.1) = 0.035;  // Width of the limbal ring, in units of dot(p, gaze)
-uniform float pupilRadius : hint_range(0.1, 0.7) = 0.32;  // In units of the iris radius
-uniform float irisDome : hint_range(0.0, 0.1) = 0.06;  // How far the iris bulges towards the cornea
 group_uniforms Spot_light;
 uniform vec3 spotPosition = vec3(2.0, 3.2, 4.4);
 uniform vec3 spotTarget = vec3(0.0, 0.0, 0.0);  // Where the spot aims
@@ -35,6 +23,18 @@ uniform float specMultiplier : hint_range(1.0, 10.0) = 6.0;
 uniform float specularAA : hint_range(0.0, 4.0) = 1.0;  // Widens the pin-point highlight by the normal's variation within the pixel (0: off), so it does not flicker
 uniform float f0 : hint_range(0.02, 0.06) = 0.025;
 uniform float envIntensity : hint_range(0.0, 4.0) = 1.0;
+group_uniforms Iris;
+uniform float irisDome : hint_range(0.0, 0.1) = 0.06;  // How far the iris bulges towards the cornea
+uniform vec3 irisColor : source_color = vec3(0.09, 0.14, 0.2);
+uniform vec3 irisInnerColor : source_color = vec3(0.15, 0.16, 0.16);
+uniform bool useIrisMap = false;  // Use the iris texture (a photograph) instead of the procedural pattern
+uniform sampler2D irisMap : repeat_enable, filter_linear_mipmap;
+uniform float irisMapPupil : hint_range(0.05, 0.7) = 0.3;  // Pupil radius in the texture, as a fraction of its iris
+uniform float fibreDetail : hint_range(8.0, 128.0, 1.0) = 48.0;  // Fibres around the iris (whole number: the pattern is periodic)
+uniform float pupilRadius : hint_range(0.1, 0.7) = 0.32;  // In units of the iris radius
+uniform vec3 irisRimColor : source_color = vec3(0.01, 0.015, 0.025);
+uniform float limbalDarkening : hint_range(0.0, 1.0) = 0.8;  // Strength of the soft dark ring at the limbus
+uniform float limbalWidth : hint_range(0.005, 0.1) = 0.035;  // Width of the limbal ring, in units of dot(p, gaze)
 group_uniforms Face;
 uniform bool showFace = true;  // Eyelids and skin around the eye (off: the bare eyeball)
 uniform float lidWidth : hint_range(0.6, 1.0) = 0.92;  // Half-width of the eye opening
@@ -61,6 +61,7 @@ group_uniforms Parameters;
 uniform samplerCube envMap;
 uniform sampler2D veinMap : repeat_enable, filter_linear_mipmap;
 uniform sampler2D irisPatternMap : repeat_enable, filter_linear_mipmap;  // baked by the iris_pattern pass (glsl/iris.glsl)
+uniform sampler2D shadowBakeMap : repeat_enable, filter_linear_mipmap;  // baked by the shadow_bake pass (shadow_bake.frag), read with SHADOW_BAKE 1
 group_uniforms Shadows;
 uniform float shadowBias : hint_range(0.0005, 0.005, 0.0001) = 0.0015;  // Subtracted from the depth compared
 uniform float pcfScale : hint_range(0.5, 3.0) = 1.0;
@@ -100,10 +101,10 @@ uint hashu(inout uint x)
 float lattice(int x, int y)
 {
     uint param = uint(y + 4096);
-    uint _69 = hashu(param);
-    uint param_1 = uint(x + 4096) + _69;
-    uint _72 = hashu(param_1);
-    return float(_72) / 4294967296.0;
+    uint _225 = hashu(param);
+    uint param_1 = uint(x + 4096) + _225;
+    uint _228 = hashu(param_1);
+    return float(_228) / 4294967296.0;
 }
 
 float periodicNoise(vec2 p, int period)
@@ -113,16 +114,16 @@ float periodicNoise(vec2 p, int period)
     vec2 u = (f * f) * (vec2(3.0) - (f * 2.0));
     float per = float(period);
     int x0 = int(i.x - (per * floor(i.x / per)));
-    int _118;
+    int _272;
     if ((x0 + 1) == period)
     {
-        _118 = 0;
+        _272 = 0;
     }
     else
     {
-        _118 = x0 + 1;
+        _272 = x0 + 1;
     }
-    int x1 = _118;
+    int x1 = _272;
     int y0 = int(i.y);
     int param = x0;
     int param_1 = y0;
@@ -156,26 +157,117 @@ vec3 irisPattern(float a, float band)
     return col + ((irisInnerColor * 0.119999997317790985107421875) * exp((-ring) * ring));
 }
 
+mat3 gazeBasis()
+{
+    vec4 sc = vec4(sin(radians(gaze)), cos(radians(gaze)));
+    sc = floor((sc * 1048576.0) + vec4(0.5)) / vec4(1048576.0);
+    vec3 fwd = vec3(sc.x * sc.w, sc.y, sc.z * sc.w);
+    vec3 right = vec3(sc.z, 0.0, -sc.x);
+    vec3 up = cross(fwd, right);
+    return mat3(vec3(right), vec3(fwd), vec3(-up));
+}
+
+vec2 irisSphere()
+{
+    float rim2 = max(1.0 - (irisThreshold * irisThreshold), 9.9999999747524270787835121154785e-07);
+    float dome = max(irisDome, 0.004999999888241291046142578125);
+    float r2 = (rim2 + (dome * dome)) / (2.0 * dome);
+    return vec2((irisThreshold + dome) - r2, r2);
+}
+
+vec3 irisSpherePoint(vec2 xz)
+{
+    vec2 s = irisSphere();
+    return vec3(xz.x, s.x + sqrt(max((s.y * s.y) - dot(xz, xz), 0.0)), xz.y);
+}
+
+mat4 spotViewProjection()
+{
+    vec3 f = normalize(spotTarget - spotPosition);
+    bvec3 _510 = bvec3(abs(f.y) > 0.9900000095367431640625);
+    vec3 up = vec3(_510.x ? vec3(0.0, 0.0, 1.0).x : vec3(0.0, 1.0, 0.0).x, _510.y ? vec3(0.0, 0.0, 1.0).y : vec3(0.0, 1.0, 0.0).y, _510.z ? vec3(0.0, 0.0, 1.0).z : vec3(0.0, 1.0, 0.0).z);
+    vec3 s = normalize(cross(f, up));
+    vec3 u = cross(s, f);
+    mat4 view = mat4(vec4(vec4(s.x, u.x, -f.x, 0.0)), vec4(vec4(s.y, u.y, -f.y, 0.0)), vec4(vec4(s.z, u.z, -f.z, 0.0)), vec4(vec4(-dot(s, spotPosition), -dot(u, spotPosition), dot(f, spotPosition), 1.0)));
+    float t = 1.0 / tan(radians(min(spotAngle * 1.10000002384185791015625, 80.0)));
+    float n = 1.0;
+    float fa = 20.0;
+    mat4 proj = mat4(vec4(vec4(t, 0.0, 0.0, 0.0)), vec4(vec4(0.0, t, 0.0, 0.0)), vec4(vec4(0.0, 0.0, (fa + n) / (n - fa), -1.0)), vec4(vec4(0.0, 0.0, ((2.0 * fa) * n) / (n - fa), 0.0)));
+    return proj * view;
+}
+
+float spotShadow(mat4 spotVP, vec3 world)
+{
+    vec4 c = spotVP * vec4(world, 1.0);
+    if (c.w <= 0.0)
+    {
+        return 1.0;
+    }
+    vec3 s = ((c.xyz / vec3(c.w)) * 0.5) + vec3(0.5);
+    vec2 size = vec2(textureSize(shadowMap, 0));
+    float z = s.z - shadowBias;
+    if (pcfBilinear)
+    {
+        vec2 X = s.xy * size;
+        vec2 lo = floor((X - vec2(pcfScale)) + vec2(0.5)) / size;
+        vec2 hi = floor((X + vec2(pcfScale)) + vec2(0.5)) / size;
+        vec3 _720 = vec3(lo, z);
+        vec3 _729 = vec3(hi.x, lo.y, z);
+        vec3 _739 = vec3(lo.x, hi.y, z);
+        vec3 _748 = vec3(hi, z);
+        return 0.25 * (((texture(shadowMap, vec3(_720.xy, _720.z)) + texture(shadowMap, vec3(_729.xy, _729.z))) + texture(shadowMap, vec3(_739.xy, _739.z))) + texture(shadowMap, vec3(_748.xy, _748.z)));
+    }
+    vec2 texel = vec2(pcfScale) / size;
+    if (pcfEarlyOut)
+    {
+        vec3 _775 = vec3(s.xy + (vec2(-1.5) * texel), z);
+        vec3 _789 = vec3(s.xy + (vec2(1.5, -1.5) * texel), z);
+        vec3 _803 = vec3(s.xy + (vec2(-1.5, 1.5) * texel), z);
+        vec3 _817 = vec3(s.xy + (vec2(1.5) * texel), z);
+        float corners = ((texture(shadowMap, vec3(_775.xy, _775.z)) + texture(shadowMap, vec3(_789.xy, _789.z))) + texture(shadowMap, vec3(_803.xy, _803.z))) + texture(shadowMap, vec3(_817.xy, _817.z));
+        if ((corners == 0.0) || (corners == 4.0))
+        {
+            return corners * 0.25;
+        }
+    }
+    float sum = 0.0;
+    for (int j = 0; j < 4; j++)
+    {
+        for (int i = 0; i < 4; i++)
+        {
+            vec3 _865 = vec3(s.xy + ((vec2(float(i), float(j)) - vec2(1.5)) * texel), z);
+            sum += texture(shadowMap, vec3(_865.xy, _865.z));
+        }
+    }
+    return sum / 16.0;
+}
+
 void fragment()
 {
     vec4 fragColor = vec4(0.0);
-    vec2 size = vec2(768.0, 96.0);
-    float a = (FRAGCOORD.x / size.x) - 0.5;
-    float band = (FRAGCOORD.y - 0.5) / (size.y - 1.0);
-    vec3 _370;
+    vec2 q = ((FRAGCOORD.xy / vec2(320.0)) * 2.0) - vec2(1.0);
+    float a = atan(q.y, q.x) / 6.283185482025146484375;
+    float band = clamp((length(q) - pupilRadius) / max(1.0 - pupilRadius, 0.001000000047497451305389404296875), 0.0, 1.0);
+    vec3 _914;
     if (useIrisMap)
     {
         float param = a;
         float param_1 = band;
-        _370 = irisPhoto(param, param_1);
+        _914 = irisPhoto(param, param_1);
     }
     else
     {
         float param_2 = a;
         float param_3 = band;
-        _370 = irisPattern(param_2, param_3);
+        _914 = irisPattern(param_2, param_3);
     }
-    fragColor = vec4(_370, 1.0);
+    vec3 iris = _914;
+    float rim = sqrt(max(1.0 - (irisThreshold * irisThreshold), 9.9999999747524270787835121154785e-07));
+    vec2 param_4 = q * rim;
+    vec3 qw = gazeBasis() * irisSpherePoint(param_4);
+    mat4 param_5 = spotViewProjection();
+    vec3 param_6 = qw;
+    fragColor = vec4(iris, spotShadow(param_5, param_6));
     COLOR = fragColor;
 }
 

@@ -5,18 +5,6 @@
 shader_type spatial;
 render_mode unshaded, cull_disabled;
 
-group_uniforms Iris;
-uniform vec3 irisColor : source_color = vec3(0.09, 0.14, 0.2);
-uniform vec3 irisInnerColor : source_color = vec3(0.15, 0.16, 0.16);
-uniform bool useIrisMap = false;  // Use the iris texture (a photograph) instead of the procedural pattern
-uniform sampler2D irisMap : repeat_enable, filter_linear_mipmap;
-uniform float irisMapPupil : hint_range(0.05, 0.7) = 0.3;  // Pupil radius in the texture, as a fraction of its iris
-uniform float fibreDetail : hint_range(8.0, 128.0, 1.0) = 48.0;  // Fibres around the iris (whole number: the pattern is periodic)
-uniform vec3 irisRimColor : source_color = vec3(0.01, 0.015, 0.025);
-uniform float limbalDarkening : hint_range(0.0, 1.0) = 0.8;  // Strength of the soft dark ring at the limbus
-uniform float limbalWidth : hint_range(0.005, 0.1) = 0.035;  // Width of the limbal ring, in units of dot(p, gaze)
-uniform float pupilRadius : hint_range(0.1, 0.7) = 0.32;  // In units of the iris radius
-uniform float irisDome : hint_range(0.0, 0.1) = 0.06;  // How far the iris bulges towards the cornea
 group_uniforms Spot_light;
 uniform vec3 spotPosition = vec3(2.0, 3.2, 4.4);
 uniform vec3 spotTarget = vec3(0.0, 0.0, 0.0);  // Where the spot aims
@@ -35,6 +23,18 @@ uniform float specMultiplier : hint_range(1.0, 10.0) = 6.0;
 uniform float specularAA : hint_range(0.0, 4.0) = 1.0;  // Widens the pin-point highlight by the normal's variation within the pixel (0: off), so it does not flicker
 uniform float f0 : hint_range(0.02, 0.06) = 0.025;
 uniform float envIntensity : hint_range(0.0, 4.0) = 1.0;
+group_uniforms Iris;
+uniform float irisDome : hint_range(0.0, 0.1) = 0.06;  // How far the iris bulges towards the cornea
+uniform vec3 irisColor : source_color = vec3(0.09, 0.14, 0.2);
+uniform vec3 irisInnerColor : source_color = vec3(0.15, 0.16, 0.16);
+uniform bool useIrisMap = false;  // Use the iris texture (a photograph) instead of the procedural pattern
+uniform sampler2D irisMap : repeat_enable, filter_linear_mipmap;
+uniform float irisMapPupil : hint_range(0.05, 0.7) = 0.3;  // Pupil radius in the texture, as a fraction of its iris
+uniform float fibreDetail : hint_range(8.0, 128.0, 1.0) = 48.0;  // Fibres around the iris (whole number: the pattern is periodic)
+uniform float pupilRadius : hint_range(0.1, 0.7) = 0.32;  // In units of the iris radius
+uniform vec3 irisRimColor : source_color = vec3(0.01, 0.015, 0.025);
+uniform float limbalDarkening : hint_range(0.0, 1.0) = 0.8;  // Strength of the soft dark ring at the limbus
+uniform float limbalWidth : hint_range(0.005, 0.1) = 0.035;  // Width of the limbal ring, in units of dot(p, gaze)
 group_uniforms Face;
 uniform bool showFace = true;  // Eyelids and skin around the eye (off: the bare eyeball)
 uniform float lidWidth : hint_range(0.6, 1.0) = 0.92;  // Half-width of the eye opening
@@ -61,6 +61,7 @@ group_uniforms Parameters;
 uniform samplerCube envMap;
 uniform sampler2D veinMap : repeat_enable, filter_linear_mipmap;
 uniform sampler2D irisPatternMap : repeat_enable, filter_linear_mipmap;  // baked by the iris_pattern pass (glsl/iris.glsl)
+uniform sampler2D shadowBakeMap : repeat_enable, filter_linear_mipmap;  // baked by the shadow_bake pass (shadow_bake.frag), read with SHADOW_BAKE 1
 group_uniforms Shadows;
 uniform float shadowBias : hint_range(0.0005, 0.005, 0.0001) = 0.0015;  // Subtracted from the depth compared
 uniform float pcfScale : hint_range(0.5, 3.0) = 1.0;

@@ -5,18 +5,6 @@
 shader_type spatial;
 render_mode unshaded, cull_back;
 
-group_uniforms Iris;
-uniform vec3 irisColor : source_color = vec3(0.09, 0.14, 0.2);
-uniform vec3 irisInnerColor : source_color = vec3(0.15, 0.16, 0.16);
-uniform bool useIrisMap = false;  // Use the iris texture (a photograph) instead of the procedural pattern
-uniform sampler2D irisMap : repeat_enable, filter_linear_mipmap;
-uniform float irisMapPupil : hint_range(0.05, 0.7) = 0.3;  // Pupil radius in the texture, as a fraction of its iris
-uniform float fibreDetail : hint_range(8.0, 128.0, 1.0) = 48.0;  // Fibres around the iris (whole number: the pattern is periodic)
-uniform vec3 irisRimColor : source_color = vec3(0.01, 0.015, 0.025);
-uniform float limbalDarkening : hint_range(0.0, 1.0) = 0.8;  // Strength of the soft dark ring at the limbus
-uniform float limbalWidth : hint_range(0.005, 0.1) = 0.035;  // Width of the limbal ring, in units of dot(p, gaze)
-uniform float pupilRadius : hint_range(0.1, 0.7) = 0.32;  // In units of the iris radius
-uniform float irisDome : hint_range(0.0, 0.1) = 0.06;  // How far the iris bulges towards the cornea
 group_uniforms Spot_light;
 uniform vec3 spotPosition = vec3(2.0, 3.2, 4.4);
 uniform vec3 spotTarget = vec3(0.0, 0.0, 0.0);  // Where the spot aims
@@ -35,6 +23,18 @@ uniform float specMultiplier : hint_range(1.0, 10.0) = 6.0;
 uniform float specularAA : hint_range(0.0, 4.0) = 1.0;  // Widens the pin-point highlight by the normal's variation within the pixel (0: off), so it does not flicker
 uniform float f0 : hint_range(0.02, 0.06) = 0.025;
 uniform float envIntensity : hint_range(0.0, 4.0) = 1.0;
+group_uniforms Iris;
+uniform float irisDome : hint_range(0.0, 0.1) = 0.06;  // How far the iris bulges towards the cornea
+uniform vec3 irisColor : source_color = vec3(0.09, 0.14, 0.2);
+uniform vec3 irisInnerColor : source_color = vec3(0.15, 0.16, 0.16);
+uniform bool useIrisMap = false;  // Use the iris texture (a photograph) instead of the procedural pattern
+uniform sampler2D irisMap : repeat_enable, filter_linear_mipmap;
+uniform float irisMapPupil : hint_range(0.05, 0.7) = 0.3;  // Pupil radius in the texture, as a fraction of its iris
+uniform float fibreDetail : hint_range(8.0, 128.0, 1.0) = 48.0;  // Fibres around the iris (whole number: the pattern is periodic)
+uniform float pupilRadius : hint_range(0.1, 0.7) = 0.32;  // In units of the iris radius
+uniform vec3 irisRimColor : source_color = vec3(0.01, 0.015, 0.025);
+uniform float limbalDarkening : hint_range(0.0, 1.0) = 0.8;  // Strength of the soft dark ring at the limbus
+uniform float limbalWidth : hint_range(0.005, 0.1) = 0.035;  // Width of the limbal ring, in units of dot(p, gaze)
 group_uniforms Face;
 uniform bool showFace = true;  // Eyelids and skin around the eye (off: the bare eyeball)
 uniform float lidWidth : hint_range(0.6, 1.0) = 0.92;  // Half-width of the eye opening
@@ -61,6 +61,7 @@ group_uniforms Parameters;
 uniform samplerCube envMap;
 uniform sampler2D veinMap : repeat_enable, filter_linear_mipmap;
 uniform sampler2D irisPatternMap : repeat_enable, filter_linear_mipmap;  // baked by the iris_pattern pass (glsl/iris.glsl)
+uniform sampler2D shadowBakeMap : repeat_enable, filter_linear_mipmap;  // baked by the shadow_bake pass (shadow_bake.frag), read with SHADOW_BAKE 1
 group_uniforms Shadows;
 uniform float shadowBias : hint_range(0.0005, 0.005, 0.0001) = 0.0015;  // Subtracted from the depth compared
 uniform float pcfScale : hint_range(0.5, 3.0) = 1.0;
@@ -109,15 +110,11 @@ float scleraVeins(vec3 n, vec3 dndx, vec3 dndy)
     return v * smoothstep(top, top - 0.180000007152557373046875, n.y);
 }
 
-vec3 irisAlbedo(vec2 q)
+vec4 irisAt(vec2 q)
 {
-    float r = length(q);
-    float band = clamp((r - pupilRadius) / max(1.0 - pupilRadius, 0.001000000047497451305389404296875), 0.0, 1.0);
-    float rows = float(textureSize(irisPatternMap, 0).y);
-    float turns = (atan(q.y, q.x) / 6.283185482025146484375) + 0.5;
-    vec3 col = textureLod(irisPatternMap, vec2(turns, ((band * (rows - 1.0)) + 0.5) / rows), 0.0).xyz;
-    float pupilEdge = smoothstep(pupilRadius - 0.014999999664723873138427734375, pupilRadius + 0.004999999888241291046142578125, r);
-    return mix(vec3(0.006000000052154064178466796875), col, vec3(pupilEdge));
+    vec4 baked = textureLod(irisPatternMap, (q * 0.5) + vec2(0.5), 0.0);
+    float pupilEdge = smoothstep(pupilRadius - 0.014999999664723873138427734375, pupilRadius + 0.004999999888241291046142578125, length(q));
+    return vec4(mix(vec3(0.006000000052154064178466796875), baked.xyz, vec3(pupilEdge)), baked.w);
 }
 
 vec2 antialiasedLobe(vec3 N, float n, float strength)
@@ -269,17 +266,18 @@ void fragment()
         veins = veinAmount * scleraVeins(param, param_1, param_2);
     }
     vec3 sclera = mix(scleraColor, veinColor, vec3(veins));
-    vec3 _833;
+    vec2 param_3 = q.xz / vec2(rim);
+    vec4 irisQ = irisAt(param_3);
+    vec3 _816;
     if (beta > 0.0)
     {
-        vec2 param_3 = q.xz / vec2(rim);
-        _833 = irisAlbedo(param_3);
+        _816 = irisQ.xyz;
     }
     else
     {
-        _833 = vec3(0.0);
+        _816 = vec3(0.0);
     }
-    vec3 iris = _833;
+    vec3 iris = _816;
     vec3 kd = mix(sclera, iris, vec3(beta));
     float limbal = (N.y - irisThreshold) / limbalWidth;
     kd = mix(kd, irisRimColor, vec3(limbalDarkening * exp((-limbal) * limbal)));
@@ -300,9 +298,9 @@ void fragment()
     vec4 param_8 = v_spotAxisOuter;
     float param_9 = v_spotInner;
     vec3 param_10;
-    vec3 _947 = spotRadiance(param_7, param_8, param_9, param_10);
+    vec3 _925 = spotRadiance(param_7, param_8, param_9, param_10);
     vec3 L = param_10;
-    vec3 spotD = _947;
+    vec3 spotD = _925;
     vec3 Lc = L;
     vec3 spotS = spotD;
     vec3 param_11 = Nc;
@@ -311,9 +309,9 @@ void fragment()
     float param_14 = expo;
     float lobe = ks * blinn(param_11, param_12, param_13, param_14);
     vec3 S = pw;
-    bvec3 _976 = bvec3(debugView == 7);
+    bvec3 _954 = bvec3(debugView == 7);
     mat4 param_15 = v_spotVP;
-    vec3 param_16 = vec3(_976.x ? pw.x : S.x, _976.y ? pw.y : S.y, _976.z ? pw.z : S.z);
+    vec3 param_16 = vec3(_954.x ? pw.x : S.x, _954.y ? pw.y : S.y, _954.z ? pw.z : S.z);
     float shadowD = spotShadow(param_15, param_16);
     float shadowS = shadowD;
     vec3 param_17 = Nd;
