@@ -17,9 +17,13 @@ resources:
   shadowMap: {kind: depth, format: depth24, size: 1024, compare: less_equal, filter: linear}
   depth: {kind: depth, format: depth24}
   hdr: {kind: 2d, format: rgba16f}
-  # the procedural iris, baked each frame by the iris_pattern pass: angle (repeating) x band; the size is
-  # IRIS_PATTERN_SIZE in glsl/iris.glsl
-  irisPattern: {kind: 2d, format: rgba16f, size: [768, 96], wrap: repeat}
+  # the iris (procedural or the photograph) and its spot shadow, baked each frame by the iris_pattern pass
+  # over the iris plane (the limbus ring's square); the size is IRIS_PATTERN_SIZE in glsl/iris.glsl
+  irisPattern: {kind: 2d, format: rgba16f, size: 320}
+  # the cornea's spot shadows for the iris part, baked each frame by the shadow_bake pass on an
+  # eye-space (x, z) grid (shadow_bake.frag): the 4x4 PCF at the cornea point p and the 2x2 at p;
+  # the size is SHADOW_BAKE_SIZE in glsl/shadowbake.glsl
+  shadowBake: {kind: 2d, format: rg16f, size: 256}
   veinTex: {kind: 2d, format: r8, generator: veins, args: {size: 256, frequency: 4, width: 0.05, branches: 0.7}, wrap: repeat, mipmaps: true}
   env:
     kind: cube
@@ -36,10 +40,6 @@ resources:
         - {direction: [-4.0, 0.8, 3.0], size: [30, 40], intensity: 1.2, color: [0.85, 0.92, 1.0]} # fill
         - {direction: [0.0, 0.3, -1.0], size: [80, 12], intensity: 1.5}                         # behind
 passes:
-  # 0. the iris (pattern or photo) into its polar texture (768x96: a fifteenth of the pixels the iris covers full screen)
-  - name: iris_pattern
-    fragment: iris_pattern.frag
-    writes: [irisPattern]
   # 1. spot-light shadow map of the face (the eyeball itself is traced, not rasterised, here)
   - name: shadow
     vertex: shadow.vert
@@ -67,6 +67,18 @@ passes:
     writes: {depth: shadowMap}
     cull: none
     polygon_offset: [1.5, 2.0]
+  # the iris (pattern or photo) and the traced q's 4x4 PCF into the iris texture over the iris plane
+  # (320x320: a tenth of the pixels the iris covers full screen), once a frame
+  - name: iris_pattern
+    fragment: iris_pattern.frag
+    reads: {shadowMap: shadowMap}
+    writes: [irisPattern]
+  # the cornea points' 4x4 PCF, once a frame on a grid (a sixteenth of the pixels the iris covers
+  # full screen), instead of once a pixel
+  - name: shadow_bake
+    fragment: shadow_bake.frag
+    reads: {shadowMap: shadowMap}
+    writes: [shadowBake]
   # 2. the skin and lids around the eye, first so the eye's hidden fragments fail the depth test; the face and
   #    the eye write HDR and, tone mapped as they draw, the display image (no full-screen pass re-reads hdr)
   - name: face
@@ -84,15 +96,15 @@ passes:
     fragment: eye.frag
     defines: {EYE_PART: 1}
     draw: {meshes: [eyeball]}
-    reads: {shadowMap: shadowMap, envMap: env, veinMap: veinTex, irisPatternMap: irisPattern}
+    reads: {shadowMap: shadowMap, envMap: env, veinMap: veinTex, irisPatternMap: irisPattern, shadowBakeMap: shadowBake}
     writes: {color: [hdr, output], depth: depth}
     cull: back
   - name: eye
     vertex: eye.vert
     fragment: eye.frag
-    defines: {EYE_PART: 2}
+    defines: {EYE_PART: 2, SHADOW_BAKE: 1, ENV_LOD: 1}
     draw: {meshes: [eyeball]}
-    reads: {shadowMap: shadowMap, envMap: env, veinMap: veinTex, irisPatternMap: irisPattern}
+    reads: {shadowMap: shadowMap, envMap: env, veinMap: veinTex, irisPatternMap: irisPattern, shadowBakeMap: shadowBake}
     writes: {color: [hdr, output], depth: depth}
     cull: back
   # 4. the lashes, in front of lids and eye
