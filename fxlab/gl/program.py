@@ -87,6 +87,9 @@ class Program:
     attributes: frozenset[str] = frozenset()
     _written: dict[str, bytes] = field(default_factory=dict, repr=False)
     _objects: dict[str, Any] = field(default_factory=dict, repr=False)
+    # Uploads so far: a replayed frame (fxlab.runtime.replay) skips uniforms it wrote last frame,
+    # which is right only while nobody else (another Renderer lent the program) wrote since.
+    writes: int = 0
 
     def active_uniforms(self) -> frozenset[str]:
         return frozenset(self.uniforms)
@@ -114,6 +117,7 @@ class Program:
             else:
                 u.write(data)
             self._written[name] = data
+            self.writes += 1
         # remember only what cannot change behind our back: scalars, tuples, read-only arrays
         frozen = isinstance(value, tuple | int | float | bool) or (
             isinstance(value, np.ndarray) and not value.flags.writeable)

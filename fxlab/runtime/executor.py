@@ -4,7 +4,8 @@ The renderer draws into textures it owns; the CLI reads them back, the workbench
 them. Everything an effect needs (plan, programs, meshes, textures) is built as one unit and
 adopted only when all of it succeeded, so a broken edit keeps the last good image on screen
 (`reload`). Every failure, GL's included, ends as a RenderError that names the pass,
-resource or file:line at fault.
+resource or file:line at fault. A frame whose structure is the one of a frame before is
+replayed from that frame's recording (fxlab.runtime.replay) instead of being derived again.
 """
 
 from __future__ import annotations
@@ -27,13 +28,14 @@ from fxlab.gl.timing import PassTimer, PassTiming
 from fxlab.graph.compile import compile_plan
 from fxlab.graph.errors import GraphError
 from fxlab.graph.plan import Plan
-from fxlab.graph.spec import condition_holds
+from fxlab.graph.spec import condition_holds, condition_param
 from fxlab.params.spec import ParamSpec, Value
 from fxlab.runtime import TIMING_METHODS, audio
 from fxlab.runtime.frame import FrameInputs
 from fxlab.runtime.introspect import without_initializers
-from fxlab.runtime.passes import FrameEnv, PassRunner
+from fxlab.runtime.passes import FrameEnv, PassRunner, camera_state
 from fxlab.runtime.programs import ProgramPool
+from fxlab.runtime.replay import MAX_RECORDINGS, Changes, Frame, Keys, Recorder, Recording
 from fxlab.runtime.resources import ResourceError, ResourceSet, SceneMesh, build_mesh
 from fxlab.sandbox import outside_message
 from fxlab.scene.camera import OrbitCamera
@@ -73,8 +75,11 @@ class _Build:
     meshes: dict[str, SceneMesh] = field(default_factory=dict)
     resources: ResourceSet | None = None
     runners: list[PassRunner] = field(default_factory=list)
+    keys: Keys | None = None  # None: this build is never replayed (an @audio texture is written every frame)
+    recordings: dict[tuple[Any, ...], Recording] = field(default_factory=dict)  # by Keys.key
 
     def release(self, keep_programs: bool = False) -> None:
+        self.recordings.clear()
         for r in self.runners:
             r.release()
         if self.resources is not None:
@@ -95,8 +100,10 @@ class Renderer:
 
     def __init__(self, ctx: Any, effect: Effect, output_size: tuple[int, int], *,
                  keep: Collection[str] = (), timing: str | None = None,
-                 pool: ProgramPool | None = None) -> None:  # fmt: skip
-        """`pool` lends programs kept from earlier Renderers (fxlab.runtime.programs); they stay the pool's."""
+                 pool: ProgramPool | None = None, replay: bool = True) -> None:  # fmt: skip
+        """`pool` lends programs kept from earlier Renderers (fxlab.runtime.programs); they stay the pool's.
+
+        `replay` False derives every frame through the executor (the reference the replay is tested against)."""
         if timing == "auto":
             timing = default_timing(ctx)
         if timing is not None and timing not in TIMING_METHODS:
@@ -107,7 +114,9 @@ class Renderer:
         self.keep = tuple(keep)
         self.output_size = output_size
         self.timing = timing
+        self.replay = replay
         self.warnings: list[str] = []
+        self._changes = Changes()
         self.camera = OrbitCamera.from_spec(effect.spec.camera)
         self._file_textures: dict[str, GpuTexture] = {}
         self._sounds: dict[str, audio.Sound | None] = {}  # @audio slots: decoded once per bound file
@@ -148,6 +157,7 @@ class Renderer:
                                                 geometry.text if geometry else None))  # fmt: skip
                 except _FAILURES as exc:
                     raise RenderError([f"pass '{name}' ({_where(effect, planned.spec.line)}): {exc}"]) from None
+            b.keys = _replay_keys(effect, b)
         except BaseException:
             b.release(keep_programs=programs is not None or self.pool is not None)
             raise
@@ -289,8 +299,22 @@ class Renderer:
         vals: dict[str, Value] = dict(defaults)
         if values:
             vals.update({k: v for k, v in values.items() if k in defaults})
-        env = FrameEnv(self.resources, vals, inputs, inputs.camera or self.camera, self.output_size,
-                       self._file_texture, self._cameras)  # fmt: skip
+        camera = inputs.camera or self.camera
+        changed = self._changes.update(vals, inputs, camera_state(camera))
+        b = self._b
+        recorder, key = None, None
+        if self.replay and not capture and b.keys is not None:
+            key = b.keys.key(vals, skip)
+            recording = b.recordings.get(key)
+            if recording is not None and not self._check_each_pass and self._timer is None:
+                replayed = self._play(recording, vals, inputs, changed, camera)
+                if replayed is not None:
+                    return replayed
+                return self.render(values, inputs, capture, skip)  # derived, naming the pass at fault
+            if recording is None:
+                recorder = Recorder()
+        env = FrameEnv(self.resources, vals, inputs, camera, self.output_size, self._file_texture, self._cameras,
+                       recorder)  # fmt: skip
         result = FrameResult()
         # glGetError costs Mesa more than a small pass: after a clean first frame the flag is read
         # once per frame, and a frame that raised it is run again checking after every pass, so
@@ -324,7 +348,31 @@ class Renderer:
             self._check_each_pass = True
             return self.render(values, inputs, capture, skip)  # again, naming the pass this time
         self._check_each_pass = False
+        if recorder is not None and key is not None:
+            if len(b.recordings) >= MAX_RECORDINGS:
+                b.recordings.clear()
+            b.recordings[key] = recorder.finish(result.skipped)
         return result
+
+    def _play(self, recording: Recording, vals: dict[str, Value], inputs: FrameInputs, changed: set[str],
+              camera: OrbitCamera) -> FrameResult | None:  # fmt: skip
+        """Replay a recorded frame; None when it failed (the caller derives the frame again to name the pass)."""
+
+        def env() -> FrameEnv:
+            return FrameEnv(self.resources, vals, inputs, camera, self.output_size, self._file_texture,
+                            self._cameras)  # fmt: skip
+
+        try:
+            recording.play(Frame(vals, inputs, changed, env))
+            failed = pending_error(self.ctx) is not None
+        except _PASS_FAILURES:
+            failed = True
+        if failed:
+            self._b.recordings.clear()
+            self._check_each_pass = True
+            self._changes = Changes()  # the next frame writes every uniform
+            return None
+        return FrameResult(skipped=list(recording.skipped))
 
     def _capture(self, runner: PassRunner, result: FrameResult) -> None:
         spec = runner.planned.spec
@@ -414,6 +462,24 @@ class Renderer:
             tex = _placeholder(self.ctx, p.type)
         self._file_textures[key] = tex
         return tex
+
+
+def _replay_keys(effect: Effect, b: _Build) -> Keys | None:
+    """What a recording of this build depends on besides uniforms; None when it cannot be replayed."""
+    assert b.resources is not None
+    params = {p.name: p for p in effect.params}
+    if any(p.audio for r in b.runners for p in r.samplers):
+        return None  # its texture follows the frame's time: written by the executor every frame
+    names: set[str] = {p.name for r in b.runners for p in r.samplers}  # the texture files they pick
+    conditions = [r.planned.spec.enabled_by for r in b.runners]
+    conditions += [effect.spec.meshes[m.name].enabled_by for r in b.runners for m in r.meshes]
+    names.update(condition_param(c) for c in conditions if c)
+    for r in b.runners:
+        spec = r.planned.spec
+        names.update(spec.polygon_offset_params or ())
+        if spec.seamless_param is not None:
+            names.add(spec.seamless_param)
+    return Keys(sorted(n for n in names if n in params), sorted(b.plan.pingpong), b.resources)
 
 
 def _placeholder(ctx: Any, sampler_type: str) -> GpuTexture:

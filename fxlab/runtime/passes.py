@@ -2,7 +2,9 @@
 
 A `PassRunner` is built once per pass and program, so that a frame does no more Python work
 than it must: which built-ins and parameters the program uses, its vertex arrays and its
-state are decided here, not on every draw.
+state are decided here, not on every draw. While a frame is recorded (`FrameEnv.recorder`),
+every call of a pass that reaches GL is also handed to the recorder (fxlab.runtime.replay),
+so that the next frames can make the same calls without deciding them again.
 """
 
 from __future__ import annotations
@@ -11,6 +13,7 @@ import copy
 import re
 from collections.abc import Callable, Mapping
 from dataclasses import dataclass, field, replace
+from functools import partial
 from typing import Any
 
 import numpy as np
@@ -24,6 +27,7 @@ from fxlab.graph.plan import PlannedPass
 from fxlab.graph.spec import condition_holds
 from fxlab.params.spec import ParamSpec, Value
 from fxlab.runtime.frame import MODEL_BUILTINS, DrawContext, FrameInputs, camera_context, cube_context
+from fxlab.runtime.replay import Recorder
 from fxlab.runtime.resources import ResourceSet, SceneMesh
 from fxlab.scene.camera import OrbitCamera
 from fxlab.shaders.builtins import BUILTIN_NAMES
@@ -42,6 +46,7 @@ class FrameEnv:
     output_size: tuple[int, int]
     file_texture: Callable[[ParamSpec, Value], GpuTexture]
     cameras: dict[tuple[Any, ...], DrawContext] = field(default_factory=dict)  # kept across frames
+    recorder: Recorder | None = None  # set while this frame is recorded for replay
 
     def camera_context(self, size: tuple[int, int], planes: tuple[float, float] | None = None) -> DrawContext:
         """The camera seen through a target of `size`, recomputed only when the camera moved.
@@ -52,8 +57,7 @@ class FrameEnv:
         """
         c = self.camera
         near, far = planes if planes is not None else (c.near, c.far)
-        key = (c.type, c.fov, c.extent, near, far, c.target, c.distance, c.yaw, c.pitch, c.up, size,
-               self.output_size)  # fmt: skip
+        key = (*camera_state(c, near, far), size, self.output_size)
         base = self.cameras.get(key)
         if base is None:
             if len(self.cameras) > 64:
@@ -63,6 +67,19 @@ class FrameEnv:
                 c.near, c.far = near, far
             base = self.cameras[key] = camera_context(c, self.output_size, size)
         return copy.copy(base)  # a shallow copy: dataclasses.replace costs ten times more
+
+
+def camera_state(c: OrbitCamera, near: float | None = None, far: float | None = None) -> tuple[Any, ...]:
+    """Everything the camera's matrices follow (with near and far replaced when given)."""
+    return (c.type, c.fov, c.extent, c.near if near is None else near, c.far if far is None else far, c.target,
+            c.distance, c.yaw, c.pitch, c.up)  # fmt: skip
+
+
+def _do(rec: Recorder | None, fn: Callable[..., object], *args: Any, **kwargs: Any) -> None:
+    """Call `fn`; while the frame is recorded, keep the call for the frames that replay it."""
+    fn(*args, **kwargs)
+    if rec is not None:
+        rec.call(fn, *args, **kwargs)
 
 
 def pass_state(planned: PlannedPass) -> PassState:
@@ -117,6 +134,9 @@ class PassRunner:
         self._pingpong = frozenset(planned.pingpong)
         self._writes = spec.writes
         self._values = [(p.name, p.default) for p in self.params]
+        # parameters the draw contexts follow: a replayed frame derives them again when one changed
+        self.context_params = tuple(n for n in (spec.cube_origin_param, spec.camera_near, spec.camera_far)
+                                    if isinstance(n, str))  # fmt: skip
         self._per_face = planned.target_kind == "cube" and not self.layered
         self._indices: list[int | None] = list(planned.faces) if self._per_face else [spec.layer]
         self._uses_builtins = bool(builtins)
@@ -136,6 +156,11 @@ class PassRunner:
     def name(self) -> str:
         return self.planned.spec.name
 
+    @property
+    def param_defaults(self) -> list[tuple[str, Value]]:
+        """(name, default) of the parameter uniforms the program reads."""
+        return self._values
+
     def release(self) -> None:
         for vao in self.vaos:
             vao.release()
@@ -145,11 +170,11 @@ class PassRunner:
 
     def skip(self, env: FrameEnv) -> None:
         """A disabled pass contributes nothing: targets it would start are cleared, later ones untouched."""
-        res = env.resources
+        res, rec = env.resources, env.recorder
         for name in self.planned.first_writer_of:
             if not res.plan.resources[name].persistent:
-                res.fill_resource(name, res.plan.resources[name].initial_clear)
-                res.written(name)
+                _do(rec, res.fill_resource, name, res.plan.resources[name].initial_clear)
+                _do(rec, res.written, name)
 
     def run(self, env: FrameEnv) -> None:
         spec = self.planned.spec
@@ -161,47 +186,63 @@ class PassRunner:
         if seamless:
             self._run(env)
             return
-        set_seamless_cube(self.ctx, False)  # context state: only for this pass's draws
+        _do(env.recorder, set_seamless_cube, self.ctx, False)  # context state: only for this pass's draws
         try:
             self._run(env)
         finally:
-            set_seamless_cube(self.ctx, True)
+            _do(env.recorder, set_seamless_cube, self.ctx, True)
 
     def _run(self, env: FrameEnv) -> None:
         spec = self.planned.spec
-        res = env.resources
+        res, rec = env.resources, env.recorder
         pingpong = self._pingpong
         values, program = env.values, self.program
         for name, default in self._values:
             program.set(name, values.get(name, default))
+        if rec is not None:
+            rec.begin_pass(self)
+            rec.params(self._values)
         for iteration in range(max(1, spec.repeat)):
             for name in self._carry:
                 if not self._fully_cleared(name, iteration, pingpong):
-                    res.refresh_spare(name)
+                    _do(rec, res.refresh_spare, name)
             colors = [res.write_texture(r, r in pingpong) for r in spec.color_writes]
             depth = res.write_texture(spec.depth_write, spec.depth_write in pingpong) if spec.depth_write else None
-            self._default_clear(res, colors, depth, iteration, pingpong)
+            self._default_clear(res, colors, depth, iteration, pingpong, rec)
             lead = colors[0] if colors else depth
             assert lead is not None
-            base = self._context(env, (lead.width, lead.height), iteration) if self._uses_builtins else None
+            size = (lead.width, lead.height)
+            base = self._context(env, size, iteration) if self._uses_builtins else None
             self._bind(env, res)
             for index in self._indices:
                 target = (res.multisample_target(list(spec.color_writes), spec.depth_write) if self._msaa
                           else res.target(colors, depth, index))  # fmt: skip
-                self._explicit_clear(target, iteration, pingpong)
-                target.use(spec.viewport)
-                apply_state(self.ctx, target.fbo, self.state, target.colors, bound=True)
+                self._explicit_clear(target, iteration, pingpong, rec)
+                _do(rec, target.use, spec.viewport)
+                _do(rec, apply_state, self.ctx, target.fbo, self.state, target.colors, bound=True)
                 face = base.for_face(index) if base is not None and self._per_face and index is not None else base
-                self._draw(face, env)
+                self._draw(face, env, (size, iteration, index))
             if self._msaa:
                 for name in spec.writes:
-                    res.resolve(name)
+                    _do(rec, res.resolve, name)
             for tex in colors:
-                tex.build_mipmaps()
+                if tex.mipmaps:
+                    _do(rec, tex.build_mipmaps)
             for name in pingpong:
-                res.swap(name)
+                _do(rec, res.swap, name)
         for name in self._writes:
-            res.written(name)
+            _do(rec, res.written, name)
+
+    def draw_context(self, size: tuple[int, int], iteration: int, index: int | None, mesh: int | None,
+                     env: FrameEnv) -> DrawContext:  # fmt: skip
+        """The built-ins of one draw as `_run` derives them: a replayed frame asks again when the camera moved."""
+        dc = self._context(env, size, iteration)
+        if self._per_face and index is not None:
+            dc = dc.for_face(index)
+        if mesh is not None:
+            dc.model = self.meshes[mesh].model
+            dc.mesh_index = mesh
+        return dc
 
     def _context(self, env: FrameEnv, size: tuple[int, int], iteration: int) -> DrawContext:
         spec = self.planned.spec
@@ -254,7 +295,7 @@ class PassRunner:
         return (clear.depth if name == self.planned.spec.depth_write else clear.color) is not None
 
     def _default_clear(self, res: ResourceSet, colors: list[GpuTexture], depth: GpuTexture | None,
-                       iteration: int, pingpong: frozenset[str]) -> None:  # fmt: skip
+                       iteration: int, pingpong: frozenset[str], rec: Recorder | None) -> None:  # fmt: skip
         """The first-writer rule clears the whole texture (every face, layer and pixel), whatever the viewport."""
         spec = self.planned.spec
         if spec.clear is not None:
@@ -264,16 +305,16 @@ class PassRunner:
         for name, tex in zip(spec.color_writes, colors, strict=True):
             if name in chosen and clear.color is not None:
                 if self._msaa:
-                    res.fill_resource(name, clear.color)
+                    _do(rec, res.fill_resource, name, clear.color)
                 else:
-                    res.fill(tex, clear.color)
+                    _do(rec, res.fill, tex, clear.color)
         if depth is not None and spec.depth_write in chosen and clear.depth is not None:
             if self._msaa and spec.depth_write is not None:
-                res.fill_resource(spec.depth_write, (clear.depth,))
+                _do(rec, res.fill_resource, spec.depth_write, (clear.depth,))
             else:
-                res.fill(depth, (clear.depth,))
+                _do(rec, res.fill, depth, (clear.depth,))
 
-    def _explicit_clear(self, target: Any, iteration: int, pingpong: frozenset[str]) -> None:
+    def _explicit_clear(self, target: Any, iteration: int, pingpong: frozenset[str], rec: Recorder | None) -> None:
         """A `clear:` written on the pass covers its viewport on the face or layer it draws."""
         spec = self.planned.spec
         if spec.clear is None:
@@ -283,27 +324,35 @@ class PassRunner:
         colors = {i: clear.color for i, r in enumerate(spec.color_writes) if r in chosen and clear.color is not None}
         depth = clear.depth if spec.depth_write in chosen else None
         if colors or depth is not None:
-            clear_attachments(target, colors, depth, spec.viewport)
+            _do(rec, clear_attachments, target, colors, depth, spec.viewport)
 
     def _bind(self, env: FrameEnv, res: ResourceSet) -> None:
-        unit = 0
+        rec = env.recorder
+        units: list[tuple[str, int]] = []
         for uniform, name in self.reads:
-            res.textures[name].use(unit)  # for ping-pong: the previous iteration's result
-            self.program.set(uniform, unit)
-            unit += 1
+            _do(rec, res.textures[name].use, len(units))  # for ping-pong: the previous iteration's result
+            units.append((uniform, len(units)))
         for p in self.samplers:
-            env.file_texture(p, env.values.get(p.name, p.default)).use(unit)
-            self.program.set(p.name, unit)
-            unit += 1
+            _do(rec, env.file_texture(p, env.values.get(p.name, p.default)).use, len(units))
+            units.append((p.name, len(units)))
+        for uniform, unit in units:
+            self.program.set(uniform, unit)
+        if rec is not None:
+            rec.constants(units)
 
-    def _draw(self, dc: DrawContext | None, env: FrameEnv) -> None:
-        """Set the built-ins (none when the program declares none: `dc` is None) and draw."""
-        program, inputs = self.program, env.inputs
+    def _draw(self, dc: DrawContext | None, env: FrameEnv, slot: tuple[tuple[int, int], int, int | None]) -> None:
+        """Set the built-ins (none when the program declares none: `dc` is None) and draw.
+
+        `slot` (target size, iteration, face or layer) says how to derive `dc` again in a replay."""
+        program, inputs, rec = self.program, env.inputs, env.recorder
         if dc is not None:
             for name, value in dc.values(inputs, self.pass_builtins).items():
                 program.set(name, value[:2] if name == "u_mouse" and self._mouse_xy else value)
+            if rec is not None and self.pass_builtins:
+                rec.builtins(self.pass_builtins, copy.copy(dc), partial(self.draw_context, *slot, None),
+                             self._mouse_xy, per_mesh=False)  # fmt: skip
         if not self.meshes:
-            self.vaos[0].render(vertices=3)
+            _do(rec, self.vaos[0].render, vertices=3)
             return
         meshes = env.resources.plan.effect.meshes
         for index, (mesh, vao) in enumerate(zip(self.meshes, self.vaos, strict=True)):
@@ -314,4 +363,7 @@ class PassRunner:
                 dc.mesh_index = index
                 for name, value in dc.values(inputs, self.model_builtins).items():
                     program.set(name, value)
-            vao.render(instances=self.instances)
+                if rec is not None:
+                    rec.builtins(self.model_builtins, copy.copy(dc), partial(self.draw_context, *slot, index),
+                                 False, per_mesh=True)  # fmt: skip
+            _do(rec, vao.render, instances=self.instances)

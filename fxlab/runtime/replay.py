@@ -1,0 +1,251 @@
+"""A frame recorded once and replayed: every pass's GL calls without deriving them again.
+
+At small sizes a frame is almost only Python: for each pass the executor decides anew which
+targets the first-writer rule clears, which texture of a ping-pong pair it draws into, which
+framebuffer, state and textures to bind, although none of it changes while the effect, its size
+and its switches stay as they are. So a frame the executor runs is recorded as it runs
+(`Recorder`): each call that reaches GL is kept, bound to its arguments, in order. The next
+frames with the same structure call that list again (`Recording.play`). Uniforms are the one
+part derived again, and only where an input changed since the previous frame (`changes`):
+a parameter's value, time, frame, mouse, the camera.
+
+A recording holds for one key (`Keys.key`): the build it belongs to (it is kept in the
+executor's build, so a rebuild, resize or reload drops it), the passes skipped, the parameter
+values that pick passes, meshes, textures or fixed-function state, and the texture each
+ping-pong resource holds when the frame starts (an odd number of swaps per frame alternates
+between two recordings). Calls that read state when they run (the spare copy of a ping-pong
+pair, the swap, the pooled-texture owner, write-mask checks) are kept as calls, not as what
+they did, so the replay does what the executor would.
+"""
+
+from __future__ import annotations
+
+import operator
+from collections.abc import Callable, Collection, Mapping, Sequence
+from dataclasses import dataclass
+from functools import partial
+from typing import TYPE_CHECKING, Any
+
+from fxlab.gl.program import Program
+from fxlab.params.spec import Value
+from fxlab.runtime.frame import DrawContext, FrameInputs
+
+if TYPE_CHECKING:
+    from fxlab.runtime.passes import FrameEnv, PassRunner
+    from fxlab.runtime.resources import ResourceSet
+
+CAMERA = "fxlab:camera"  # in `changes`: the camera moved (every draw context is derived again)
+TIME_BUILTINS = frozenset(("u_time", "u_timeDelta", "u_frame", "u_mouse"))  # follow FrameInputs
+_ALWAYS = "u_date"  # the clock: written on every frame that uses it
+_PLAIN = (bool, int, float, str, tuple, type(None))  # values compared by ==; anything else counts as changed
+MAX_RECORDINGS = 8  # per build: switch settings and ping-pong parities seen; more start over
+
+
+@dataclass
+class Frame:
+    """What a replay's uniform writes read: this frame's values and inputs, and what changed since the last frame."""
+
+    values: Mapping[str, Value]
+    inputs: FrameInputs
+    changed: Collection[str]  # parameter names, time built-ins and CAMERA
+    env: Callable[[], FrameEnv]  # the executor's FrameEnv, made only when a draw context is derived again
+
+
+@dataclass(frozen=True)
+class _Last:
+    values: dict[str, Value]
+    inputs: tuple[float, float, int, tuple[float, ...]]
+    camera: tuple[Any, ...]
+
+
+class Changes:
+    """What differs from the previous frame of one Renderer, whichever way that frame was rendered."""
+
+    def __init__(self) -> None:
+        self._last: _Last | None = None
+
+    def update(self, values: dict[str, Value], inputs: FrameInputs, camera: tuple[Any, ...]) -> set[str]:
+        """The changed names (all parameters on the first frame); remembers this frame for the next."""
+        now = (float(inputs.time), float(inputs.time_delta), int(inputs.frame), tuple(inputs.mouse))
+        last, self._last = self._last, _Last(values, now, camera)
+        if last is None:
+            return {*values, *TIME_BUILTINS, CAMERA}
+        before = last.values
+        try:
+            changed = {k for k, v in values.items() if type(v) not in _PLAIN or k not in before or before[k] != v}
+        except ValueError:  # a tuple holding arrays: == is ambiguous
+            changed = set(values)
+        if now != last.inputs:
+            for name, a, b in zip(("u_time", "u_timeDelta", "u_frame", "u_mouse"), now, last.inputs, strict=True):
+                if a != b:
+                    changed.add(name)
+        if camera != last.camera:
+            changed.add(CAMERA)
+        return changed
+
+
+class Keys:
+    """The structure key of a frame: what, when it differs, needs another recording."""
+
+    def __init__(self, params: Sequence[str], pingpong: Sequence[str], resources: ResourceSet) -> None:
+        """`params`: parameters whose values pick passes, meshes, textures or state; `pingpong`: their resources."""
+        self._get = operator.itemgetter(*params) if params else None
+        self._pingpong = tuple(pingpong)
+        self._textures = resources.textures
+
+    def key(self, values: Mapping[str, Value], skip: Collection[str]) -> tuple[Any, ...]:
+        textures = self._textures
+        return (
+            self._get(values) if self._get is not None else None,
+            frozenset(skip) if skip else None,
+            tuple(id(textures[n]) for n in self._pingpong) if self._pingpong else None,
+        )
+
+
+class RecordedPass:
+    """A pass of a recording: which of its uniform writes are due in the frame being replayed."""
+
+    def __init__(self, recording: Recording, runner: PassRunner) -> None:
+        self.recording = recording
+        self.program: Program = runner.program
+        self.params = frozenset(name for name, _ in runner.param_defaults)
+        builtins = runner.pass_builtins
+        self.builtin_deps = builtins & TIME_BUILTINS
+        self.always = _ALWAYS in builtins
+        self.context_deps = frozenset((CAMERA, *runner.context_params))
+        self.generation = -1  # program.writes after the last replay; any other count: someone else wrote
+        self.params_due = self.constants_due = self.builtins_due = self.remake = True
+        self.slots: dict[bool, list[BuiltinWrites]] = {False: [], True: []}  # by "per mesh"
+
+    def begin(self) -> None:
+        """First op of the pass: decide what is due (another Renderer lent the same program counts as a change)."""
+        changed = self.recording.frame.changed
+        foreign = self.program.writes != self.generation
+        self.constants_due = foreign
+        self.params_due = foreign or not self.params.isdisjoint(changed)
+        self.remake = not self.context_deps.isdisjoint(changed)
+        self.builtins_due = foreign or self.remake or self.always or not self.builtin_deps.isdisjoint(changed)
+
+
+class ParamWrites:
+    """The parameter uniforms of a pass, written when one of them changed."""
+
+    def __init__(self, owner: RecordedPass, defaults: Sequence[tuple[str, Value]]) -> None:
+        self.owner = owner
+        self.defaults = tuple(defaults)
+
+    def __call__(self) -> None:
+        owner = self.owner
+        if owner.params_due:
+            values, program = owner.recording.frame.values, owner.program
+            for name, default in self.defaults:
+                program.set(name, values.get(name, default))
+
+
+class ConstantWrites:
+    """Uniforms that never change in a build (sampler units): written when someone else wrote the program."""
+
+    def __init__(self, owner: RecordedPass, pairs: Sequence[tuple[str, int]]) -> None:
+        self.owner = owner
+        self.pairs = tuple(pairs)
+
+    def __call__(self) -> None:
+        if self.owner.constants_due:
+            program = self.owner.program
+            for name, value in self.pairs:
+                program.set(name, value)
+
+
+class BuiltinWrites:
+    """The built-ins of one draw: written when an input they follow changed, or at every draw when
+    several draws of the pass write them with different values (cube faces, meshes, iterations)."""
+
+    def __init__(self, owner: RecordedPass, names: frozenset[str], dc: DrawContext,
+                 remake: Callable[[FrameEnv], DrawContext], mouse_xy: bool) -> None:  # fmt: skip
+        self.owner = owner
+        self.names = names
+        self.dc = dc
+        self.remake = remake
+        self.mouse_xy = mouse_xy
+        self.alternating = False  # set by Recorder.finish
+
+    def __call__(self) -> None:
+        owner = self.owner
+        if owner.remake:
+            self.dc = self.remake(owner.recording.frame.env())
+        if owner.builtins_due or self.alternating:
+            program = owner.program
+            for name, value in self.dc.values(owner.recording.frame.inputs, self.names).items():
+                program.set(name, value[:2] if name == "u_mouse" and self.mouse_xy else value)
+
+
+class Recording:
+    """One recorded frame: its calls in order, the passes it skipped."""
+
+    def __init__(self) -> None:
+        self.ops: list[Callable[[], object]] = []
+        self.passes: list[RecordedPass] = []
+        self.skipped: list[str] = []
+        self._frame: Frame | None = None
+
+    @property
+    def frame(self) -> Frame:
+        assert self._frame is not None, "ops read the frame only while it plays"
+        return self._frame
+
+    def play(self, frame: Frame) -> None:
+        """Run the frame again: the same GL calls, the uniforms whose inputs changed."""
+        self._frame = frame
+        try:
+            for op in self.ops:
+                op()
+            for p in self.passes:
+                p.generation = p.program.writes
+        finally:
+            self._frame = None
+
+
+class Recorder:
+    """Collects the calls of the frame the executor is running (PassRunner reports them)."""
+
+    def __init__(self) -> None:
+        self.recording = Recording()
+        self._pass: RecordedPass | None = None
+
+    def call(self, fn: Callable[..., object], *args: Any, **kwargs: Any) -> None:
+        """A call that reaches GL, to make again in the same order."""
+        self.recording.ops.append(partial(fn, *args, **kwargs) if args or kwargs else fn)
+
+    def begin_pass(self, runner: PassRunner) -> RecordedPass:
+        p = self._pass = RecordedPass(self.recording, runner)
+        self.recording.passes.append(p)
+        self.recording.ops.append(p.begin)
+        return p
+
+    def params(self, defaults: Sequence[tuple[str, Value]]) -> None:
+        if defaults:
+            self.recording.ops.append(ParamWrites(self._current(), defaults))
+
+    def constants(self, pairs: Sequence[tuple[str, int]]) -> None:
+        if pairs:
+            self.recording.ops.append(ConstantWrites(self._current(), pairs))
+
+    def builtins(self, names: frozenset[str], dc: DrawContext, remake: Callable[[FrameEnv], DrawContext],
+                 mouse_xy: bool, per_mesh: bool) -> None:  # fmt: skip
+        owner = self._current()
+        slot = BuiltinWrites(owner, names, dc, remake, mouse_xy)
+        owner.slots[per_mesh].append(slot)
+        self.recording.ops.append(slot)
+
+    def _current(self) -> RecordedPass:
+        assert self._pass is not None, "uniforms are recorded inside a pass"
+        return self._pass
+
+    def finish(self, skipped: Sequence[str]) -> Recording:
+        """The recording, once the frame ran without an error."""
+        for p in self.recording.passes:
+            for slots in p.slots.values():
+                for slot in slots:
+                    slot.alternating = len(slots) > 1
+        self.recording.skipped = list(skipped)
+        return self.recording
