@@ -11,6 +11,7 @@ import numpy as np
 from fxlab.gl import rawgl
 from fxlab.gl.multisample import set_alpha_to_coverage
 from fxlab.gl.program import Program
+from fxlab.gl.targets import RenderTarget
 
 # Interleaved layout of fxlab.scene.mesh.MeshData.interleaved(): name, float count.
 MESH_ATTRIBUTES = (("a_position", 3), ("a_normal", 3), ("a_uv", 2), ("a_tangent", 4))
@@ -131,46 +132,67 @@ def check_state(state: PassState) -> None:
         raise ValueError(f"unknown cull mode '{state.cull}'")
 
 
-def apply_state(ctx: moderngl.Context, fbo: Any, state: PassState, color_attachments: int = 1,
-                bound: bool = False) -> None:  # fmt: skip
-    """Set blend, depth, cull, polygon offset and write masks for `fbo`, and bind it.
+class TargetState:
+    """A pass's framebuffer, viewport and fixed-function state, prepared once and applied by calling it.
 
-    `bound`: the caller has just bound `fbo` (moderngl's use()), so it is bound again only when
-    a write mask changed: each use() is six GL calls, and Mesa revalidates after each.
+    Everything a pass sets before it draws, with GL's names looked up at construction: a pass
+    calls it on every draw, and a replayed frame (fxlab.runtime.replay) calls nothing else to
+    bind. What other code may have changed in between (enables, blending, depth function, cull
+    face) is set every time; the polygon offset and the write masks, which moderngl keeps and
+    which make Mesa revalidate when set, only when they differ.
     """
-    flags = 0
-    if state.blend is not None:
-        flags |= moderngl.BLEND
-        src, dst, op, src_a, dst_a, op_a = state.blend
-        ctx.blend_func = (_FACTORS[src], _FACTORS[dst], _FACTORS[src_a], _FACTORS[dst_a])  # type: ignore[assignment]
-        ctx.blend_equation = (_OPS[op], _OPS[op_a])
-        if _CONSTANT_FACTORS.intersection((src, dst, src_a, dst_a)):
-            rawgl.blend_color(state.blend_constant)
-    if state.depth_test:
-        flags |= moderngl.DEPTH_TEST
-        ctx.depth_func = _DEPTH_FUNCS[state.depth_func]
-    if state.cull != "none":
-        flags |= moderngl.CULL_FACE
-        ctx.cull_face = state.cull
-    ctx.enable_only(flags)
-    set_alpha_to_coverage(ctx, state.alpha_to_coverage)
-    # Each redundant set makes Mesa revalidate state at the next draw: set only what changed
-    # (moderngl keeps the polygon offset and each framebuffer's masks, so the getters are cheap).
-    offset = state.polygon_offset or (0.0, 0.0)
-    if tuple(ctx.polygon_offset) != offset:
-        ctx.polygon_offset = offset
-    changed = False
-    if fbo.depth_mask != state.depth_write:
-        fbo.depth_mask = state.depth_write
-        changed = True
-    if color_attachments == 1:
-        if tuple(fbo.color_mask) != state.color_mask:
-            fbo.color_mask = state.color_mask
-            changed = True
-    elif color_attachments > 1:  # moderngl wants one mask per attachment
-        masks = tuple(state.color_mask for _ in range(color_attachments))
-        if tuple(fbo.color_mask) != masks:
-            fbo.color_mask = masks
-            changed = True
-    if changed or not bound:
-        fbo.use()  # moderngl 5.13 sends write masks to GL only when a framebuffer is bound, not when set
+
+    def __init__(self, ctx: moderngl.Context, target: RenderTarget, viewport: tuple[int, int, int, int] | None,
+                 state: PassState) -> None:  # fmt: skip
+        self.ctx = ctx
+        self.target, self.state = target, state
+        self.fbo = target.fbo
+        self.viewport = viewport or (0, 0, target.size[0], target.size[1])
+        flags = 0
+        self.blend: tuple[tuple[int, int, int, int], tuple[int, int]] | None = None
+        self.blend_constant: tuple[float, float, float, float] | None = None
+        if state.blend is not None:
+            flags |= moderngl.BLEND
+            src, dst, op, src_a, dst_a, op_a = state.blend
+            self.blend = ((_FACTORS[src], _FACTORS[dst], _FACTORS[src_a], _FACTORS[dst_a]), (_OPS[op], _OPS[op_a]))
+            if _CONSTANT_FACTORS.intersection((src, dst, src_a, dst_a)):
+                self.blend_constant = state.blend_constant
+        self.depth_func = _DEPTH_FUNCS[state.depth_func] if state.depth_test else None
+        if state.depth_test:
+            flags |= moderngl.DEPTH_TEST
+        self.cull = state.cull if state.cull != "none" else None
+        if self.cull is not None:
+            flags |= moderngl.CULL_FACE
+        self.flags = flags
+        self.alpha_to_coverage = state.alpha_to_coverage
+        self.offset = state.polygon_offset or (0.0, 0.0)
+        self.depth_mask = state.depth_write
+        # moderngl wants one colour mask per attachment when there are several
+        n = target.colors
+        self.color_mask: Any = state.color_mask if n == 1 else tuple(state.color_mask for _ in range(n)) if n else None
+
+    def __call__(self) -> None:
+        """Bind the framebuffer with the viewport, then set the state (binding again only if a write mask changed).
+
+        Each use() is six GL calls, and Mesa revalidates after each.
+        """
+        ctx, fbo = self.ctx, self.fbo
+        if fbo.viewport != self.viewport:
+            fbo.viewport = self.viewport
+        fbo.use()
+        if self.blend is not None:
+            ctx.blend_func, ctx.blend_equation = self.blend  # type: ignore[assignment]
+            if self.blend_constant is not None:
+                rawgl.blend_color(self.blend_constant)
+        if self.depth_func is not None:
+            ctx.depth_func = self.depth_func
+        if self.cull is not None:
+            ctx.cull_face = self.cull
+        ctx.enable_only(self.flags)
+        set_alpha_to_coverage(ctx, self.alpha_to_coverage)
+        if tuple(ctx.polygon_offset) != self.offset:
+            ctx.polygon_offset = self.offset
+        target, color = self.target, self.color_mask
+        if target.depth_mask != self.depth_mask or (color is not None and target.color_mask != color):
+            target.set_masks(color, self.depth_mask)
+            fbo.use()  # moderngl 5.13 sends write masks to GL only when a framebuffer is bound, not when set

@@ -24,6 +24,22 @@ class RenderTarget:
     raw_id: int | None = None  # set when fxlab built the FBO itself
     colors: int = 1  # number of colour attachments (write masks are per attachment)
     has_depth: bool = False
+    # The write masks as last set, kept here because only fxlab sets them on its framebuffers:
+    # asking moderngl costs a Python call each, and a small pass asks four times.
+    color_mask: Any = None
+    depth_mask: bool = True
+
+    def __post_init__(self) -> None:
+        self.color_mask = tuple(self.fbo.color_mask)
+        self.depth_mask = bool(self.fbo.depth_mask)
+
+    def set_masks(self, color: Any, depth: bool) -> None:
+        """Write masks for the next use() (moderngl sends them to GL when the framebuffer is bound)."""
+        if self.colors > 0:
+            self.fbo.color_mask = color
+            self.color_mask = color
+        self.fbo.depth_mask = depth
+        self.depth_mask = depth
 
     def use(self, viewport: tuple[int, int, int, int] | None = None) -> None:
         """Bind the framebuffer with `viewport` (default: all of it); use() applies the stored viewport."""
@@ -89,23 +105,55 @@ def _widen_masks(target: RenderTarget, depth: bool) -> tuple[Any, bool] | None:
     Masks are touched only when a pass left them narrowed: every mask change makes Mesa
     revalidate its state on the next clear, which cost more than the clear itself.
     """
-    fbo = target.fbo
-    fbo.use()
+    target.fbo.use()
     full = _FULL if target.colors == 1 else tuple(_FULL for _ in range(target.colors))
-    masks = (fbo.color_mask, fbo.depth_mask)
+    masks = (target.color_mask, target.depth_mask)
     if not ((target.colors > 0 and masks[0] != full) or (depth and not masks[1])):
         return None
-    if target.colors > 0:
-        fbo.color_mask = full
-    fbo.depth_mask = True
+    target.set_masks(full, True)
     return masks
 
 
 def _restore_masks(target: RenderTarget, masks: tuple[Any, bool] | None) -> None:
     if masks is not None:
-        if target.colors > 0:
-            target.fbo.color_mask = masks[0]
-        target.fbo.depth_mask = masks[1]
+        target.set_masks(masks[0], masks[1])
+
+
+class Clear:
+    """A clear of chosen attachments, prepared once and made by calling it (see `clear_attachments`).
+
+    Which GL call clears what is decided here: a pass clears the same way every frame, and a
+    replayed frame (fxlab.runtime.replay) only calls it.
+    """
+
+    def __init__(self, target: RenderTarget, colors: dict[int, tuple[float, float, float, float]],
+                 depth: float | None, viewport: tuple[int, int, int, int] | None = None) -> None:  # fmt: skip
+        self.target = target
+        self.colors = dict(colors)
+        self.depth = depth
+        self.viewport = viewport
+        values = set(colors.values())
+        self.whole = len(colors) == target.colors and len(values) <= 1 and (depth is None or target.has_depth)
+        self.rgba = next(iter(values)) if values else None
+
+    def __call__(self) -> None:
+        target, depth, viewport = self.target, self.depth, self.viewport
+        masks = _widen_masks(target, depth is not None)
+        if viewport is not None:
+            target.fbo.scissor = viewport
+        try:
+            if self.whole:
+                rawgl.clear_all(self.rgba, depth)  # one glClear does it all
+            else:
+                for index, rgba in self.colors.items():
+                    rawgl.clear_color_attachment(index, rgba)
+                if depth is not None:
+                    rawgl.clear_depth_attachment(depth)
+        finally:
+            if viewport is not None:
+                target.fbo.scissor = None
+            if masks is not None:
+                _restore_masks(target, masks)
 
 
 def clear_attachments(
@@ -115,23 +163,7 @@ def clear_attachments(
     viewport: tuple[int, int, int, int] | None = None,
 ) -> None:
     """Clear chosen attachments only, inside the viewport, whatever the pass's write masks are."""
-    fbo = target.fbo
-    masks = _widen_masks(target, depth is not None)
-    if viewport is not None:
-        fbo.scissor = viewport
-    try:
-        values = set(colors.values())
-        if len(colors) == target.colors and len(values) <= 1 and (depth is None or target.has_depth):
-            rawgl.clear_all(next(iter(values)) if values else None, depth)  # one glClear does it all
-        else:
-            for index, rgba in colors.items():
-                rawgl.clear_color_attachment(index, rgba)
-            if depth is not None:
-                rawgl.clear_depth_attachment(depth)
-    finally:
-        if viewport is not None:
-            fbo.scissor = None
-        _restore_masks(target, masks)
+    Clear(target, colors, depth, viewport)()
 
 
 def copy_target(src: RenderTarget, dst: RenderTarget) -> None:

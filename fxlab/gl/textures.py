@@ -6,7 +6,9 @@ face). Image files are flipped at the file boundary (fxlab.imageio), never here.
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass, field
+from functools import partial
 from typing import Any
 
 import moderngl
@@ -75,6 +77,10 @@ class GpuTexture:
 
     def use(self, unit: int) -> None:
         self.handle.use(location=unit)
+
+    def binder(self, unit: int) -> Callable[[], None]:
+        """`use(unit)` as a call to make later (a replayed frame binds its textures with these)."""
+        return partial(self.handle.use, location=unit)
 
     def build_mipmaps(self) -> None:
         if self.mipmaps and not self.fmt.depth:

@@ -19,9 +19,9 @@ from typing import Any
 import numpy as np
 
 from fxlab.gl.context import set_seamless_cube
-from fxlab.gl.draw import PassState, apply_state, check_state, fullscreen_vertex_array, mesh_vertex_array
+from fxlab.gl.draw import PassState, TargetState, check_state, fullscreen_vertex_array, mesh_vertex_array
 from fxlab.gl.program import Program
-from fxlab.gl.targets import clear_attachments
+from fxlab.gl.targets import Clear
 from fxlab.gl.textures import GpuTexture
 from fxlab.graph.plan import PlannedPass
 from fxlab.graph.spec import condition_holds
@@ -82,6 +82,13 @@ def _do(rec: Recorder | None, fn: Callable[..., object], *args: Any, **kwargs: A
         rec.call(fn, *args, **kwargs)
 
 
+def _prepared(rec: Recorder | None, op: Callable[[], object]) -> None:
+    """Make a prepared call (a clear, a bind); while the frame is recorded, keep it."""
+    op()
+    if rec is not None:
+        rec.call(op)
+
+
 def pass_state(planned: PlannedPass) -> PassState:
     """The fixed-function state of a pass, as GL needs it.
 
@@ -130,6 +137,7 @@ class PassRunner:
         self.samplers = [p for n, p in params.items() if n in active and p.glsl.is_sampler and n not in bound]
         self.reads = [(u, r) for u, r in spec.reads if u in active]
         self._cube: tuple[tuple[Any, ...], DrawContext] | None = None
+        self._bindings: dict[tuple[int, int], TargetState] = {}  # (id(target), id(state)) -> its bind
         # decided once, not per frame: a frame of small passes is mostly this Python
         self._pingpong = frozenset(planned.pingpong)
         self._writes = spec.writes
@@ -201,7 +209,6 @@ class PassRunner:
             program.set(name, values.get(name, default))
         if rec is not None:
             rec.begin_pass(self)
-            rec.params(self._values)
         for iteration in range(max(1, spec.repeat)):
             for name in self._carry:
                 if not self._fully_cleared(name, iteration, pingpong):
@@ -218,8 +225,7 @@ class PassRunner:
                 target = (res.multisample_target(list(spec.color_writes), spec.depth_write) if self._msaa
                           else res.target(colors, depth, index))  # fmt: skip
                 self._explicit_clear(target, iteration, pingpong, rec)
-                _do(rec, target.use, spec.viewport)
-                _do(rec, apply_state, self.ctx, target.fbo, self.state, target.colors, bound=True)
+                _prepared(rec, self._binding(target))
                 face = base.for_face(index) if base is not None and self._per_face and index is not None else base
                 self._draw(face, env, (size, iteration, index))
             if self._msaa:
@@ -230,8 +236,20 @@ class PassRunner:
                     _do(rec, tex.build_mipmaps)
             for name in pingpong:
                 _do(rec, res.swap, name)
+        pooled = res.plan.pool_slots
         for name in self._writes:
-            _do(rec, res.written, name)
+            if name in pooled:  # for the others, written() has nothing to note
+                _do(rec, res.written, name)
+
+    def _binding(self, target: Any) -> TargetState:
+        """The prepared bind of `target` with this pass's viewport and state (a new state: a new bind)."""
+        key = (id(target), id(self.state))  # both kept alive by the bind: ids are not reused meanwhile
+        bind = self._bindings.get(key)
+        if bind is None:
+            if len(self._bindings) > 64:
+                self._bindings.clear()
+            bind = self._bindings[key] = TargetState(self.ctx, target, self.planned.spec.viewport, self.state)
+        return bind
 
     def draw_context(self, size: tuple[int, int], iteration: int, index: int | None, mesh: int | None,
                      env: FrameEnv) -> DrawContext:  # fmt: skip
@@ -307,12 +325,12 @@ class PassRunner:
                 if self._msaa:
                     _do(rec, res.fill_resource, name, clear.color)
                 else:
-                    _do(rec, res.fill, tex, clear.color)
+                    _prepared(rec, res.filler(tex, clear.color))
         if depth is not None and spec.depth_write in chosen and clear.depth is not None:
             if self._msaa and spec.depth_write is not None:
                 _do(rec, res.fill_resource, spec.depth_write, (clear.depth,))
             else:
-                _do(rec, res.fill, depth, (clear.depth,))
+                _prepared(rec, res.filler(depth, (clear.depth,)))
 
     def _explicit_clear(self, target: Any, iteration: int, pingpong: frozenset[str], rec: Recorder | None) -> None:
         """A `clear:` written on the pass covers its viewport on the face or layer it draws."""
@@ -324,16 +342,16 @@ class PassRunner:
         colors = {i: clear.color for i, r in enumerate(spec.color_writes) if r in chosen and clear.color is not None}
         depth = clear.depth if spec.depth_write in chosen else None
         if colors or depth is not None:
-            _do(rec, clear_attachments, target, colors, depth, spec.viewport)
+            _prepared(rec, Clear(target, colors, depth, spec.viewport))
 
     def _bind(self, env: FrameEnv, res: ResourceSet) -> None:
         rec = env.recorder
         units: list[tuple[str, int]] = []
         for uniform, name in self.reads:
-            _do(rec, res.textures[name].use, len(units))  # for ping-pong: the previous iteration's result
+            _prepared(rec, res.textures[name].binder(len(units)))  # for ping-pong: the previous iteration's result
             units.append((uniform, len(units)))
         for p in self.samplers:
-            _do(rec, env.file_texture(p, env.values.get(p.name, p.default)).use, len(units))
+            _prepared(rec, env.file_texture(p, env.values.get(p.name, p.default)).binder(len(units)))
             units.append((p.name, len(units)))
         for uniform, unit in units:
             self.program.set(uniform, unit)

@@ -103,57 +103,46 @@ class Keys:
 
 
 class RecordedPass:
-    """A pass of a recording: which of its uniform writes are due in the frame being replayed."""
+    """A pass of a recording: its parameter and sampler uniforms, and which built-ins are due this frame."""
 
     def __init__(self, recording: Recording, runner: PassRunner) -> None:
         self.recording = recording
         self.program: Program = runner.program
-        self.params = frozenset(name for name, _ in runner.param_defaults)
+        self.defaults = tuple(runner.param_defaults)
+        self.params = frozenset(name for name, _ in self.defaults)
+        self.constants: tuple[tuple[str, int], ...] = ()  # sampler units: the same in every frame of a build
         builtins = runner.pass_builtins
         self.builtin_deps = builtins & TIME_BUILTINS
         self.always = _ALWAYS in builtins
         self.context_deps = frozenset((CAMERA, *runner.context_params))
         self.generation = -1  # program.writes after the last replay; any other count: someone else wrote
-        self.params_due = self.constants_due = self.builtins_due = self.remake = True
+        self.builtins_due = self.remake = True
         self.slots: dict[bool, list[BuiltinWrites]] = {False: [], True: []}  # by "per mesh"
+        self.op = self.begin  # the first op of the pass in the recording
+
+    @property
+    def empty(self) -> bool:
+        """No uniforms: its first op has nothing to do."""
+        return not (self.defaults or self.constants or self.slots[False] or self.slots[True])
 
     def begin(self) -> None:
-        """First op of the pass: decide what is due (another Renderer lent the same program counts as a change)."""
-        changed = self.recording.frame.changed
-        foreign = self.program.writes != self.generation
-        self.constants_due = foreign
-        self.params_due = foreign or not self.params.isdisjoint(changed)
-        self.remake = not self.context_deps.isdisjoint(changed)
-        self.builtins_due = foreign or self.remake or self.always or not self.builtin_deps.isdisjoint(changed)
+        """First op of the pass: write the parameters that changed and decide which built-ins are due.
 
-
-class ParamWrites:
-    """The parameter uniforms of a pass, written when one of them changed."""
-
-    def __init__(self, owner: RecordedPass, defaults: Sequence[tuple[str, Value]]) -> None:
-        self.owner = owner
-        self.defaults = tuple(defaults)
-
-    def __call__(self) -> None:
-        owner = self.owner
-        if owner.params_due:
-            values, program = owner.recording.frame.values, owner.program
+        A count of uploads other than the one this replay left means another Renderer lent the
+        same program wrote it: then everything is written again.
+        """
+        frame, program = self.recording.frame, self.program
+        changed = frame.changed
+        foreign = program.writes != self.generation
+        if foreign or not self.params.isdisjoint(changed):
+            values = frame.values
             for name, default in self.defaults:
                 program.set(name, values.get(name, default))
-
-
-class ConstantWrites:
-    """Uniforms that never change in a build (sampler units): written when someone else wrote the program."""
-
-    def __init__(self, owner: RecordedPass, pairs: Sequence[tuple[str, int]]) -> None:
-        self.owner = owner
-        self.pairs = tuple(pairs)
-
-    def __call__(self) -> None:
-        if self.owner.constants_due:
-            program = self.owner.program
-            for name, value in self.pairs:
-                program.set(name, value)
+        if foreign:
+            for name, unit in self.constants:
+                program.set(name, unit)
+        self.remake = not self.context_deps.isdisjoint(changed)
+        self.builtins_due = foreign or self.remake or self.always or not self.builtin_deps.isdisjoint(changed)
 
 
 class BuiltinWrites:
@@ -179,6 +168,13 @@ class BuiltinWrites:
                 program.set(name, value[:2] if name == "u_mouse" and self.mouse_xy else value)
 
 
+def _no_env() -> FrameEnv:
+    raise RuntimeError("a recording reads its frame only while it plays")
+
+
+_IDLE = Frame({}, FrameInputs(), frozenset(), _no_env)
+
+
 class Recording:
     """One recorded frame: its calls in order, the passes it skipped."""
 
@@ -186,23 +182,18 @@ class Recording:
         self.ops: list[Callable[[], object]] = []
         self.passes: list[RecordedPass] = []
         self.skipped: list[str] = []
-        self._frame: Frame | None = None
-
-    @property
-    def frame(self) -> Frame:
-        assert self._frame is not None, "ops read the frame only while it plays"
-        return self._frame
+        self.frame = _IDLE  # the frame being played, read by the uniform writes
 
     def play(self, frame: Frame) -> None:
         """Run the frame again: the same GL calls, the uniforms whose inputs changed."""
-        self._frame = frame
+        self.frame = frame
         try:
             for op in self.ops:
                 op()
             for p in self.passes:
                 p.generation = p.program.writes
         finally:
-            self._frame = None
+            self.frame = _IDLE
 
 
 class Recorder:
@@ -219,16 +210,12 @@ class Recorder:
     def begin_pass(self, runner: PassRunner) -> RecordedPass:
         p = self._pass = RecordedPass(self.recording, runner)
         self.recording.passes.append(p)
-        self.recording.ops.append(p.begin)
+        self.recording.ops.append(p.op)
         return p
 
-    def params(self, defaults: Sequence[tuple[str, Value]]) -> None:
-        if defaults:
-            self.recording.ops.append(ParamWrites(self._current(), defaults))
-
     def constants(self, pairs: Sequence[tuple[str, int]]) -> None:
-        if pairs:
-            self.recording.ops.append(ConstantWrites(self._current(), pairs))
+        """The sampler units of the pass (the same at every iteration)."""
+        self._current().constants = tuple(pairs)
 
     def builtins(self, names: frozenset[str], dc: DrawContext, remake: Callable[[FrameEnv], DrawContext],
                  mouse_xy: bool, per_mesh: bool) -> None:  # fmt: skip
@@ -243,9 +230,13 @@ class Recorder:
 
     def finish(self, skipped: Sequence[str]) -> Recording:
         """The recording, once the frame ran without an error."""
-        for p in self.recording.passes:
+        rec = self.recording
+        for p in rec.passes:
             for slots in p.slots.values():
                 for slot in slots:
                     slot.alternating = len(slots) > 1
-        self.recording.skipped = list(skipped)
-        return self.recording
+        idle = {id(p.op) for p in rec.passes if p.empty}
+        rec.ops = [op for op in rec.ops if id(op) not in idle]
+        rec.passes = [p for p in rec.passes if not p.empty]
+        rec.skipped = list(skipped)
+        return rec

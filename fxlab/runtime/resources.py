@@ -20,7 +20,7 @@ from fxlab import imageio, limits
 from fxlab.gl.context import GL_EXCEPTIONS
 from fxlab.gl.formats import get_format
 from fxlab.gl.multisample import MultisampleBuffer, create_multisample, multisample_target, resolve
-from fxlab.gl.targets import RenderTarget, clear_attachments, copy_target, create_target
+from fxlab.gl.targets import Clear, RenderTarget, clear_attachments, copy_target, create_target
 from fxlab.gl.textures import GpuTexture, create_texture
 from fxlab.graph.plan import Plan
 from fxlab.graph.spec import MAX_SIDE, MeshSpec, ResourceSpec
@@ -384,11 +384,14 @@ class ResourceSet:
 
     def fill(self, tex: GpuTexture, value: tuple[float, ...]) -> None:
         """Set every texel of every face/layer: colour textures to an RGBA value, depth to value[0]."""
+        self.filler(tex, value)()
+
+    def filler(self, tex: GpuTexture, value: tuple[float, ...]) -> Clear:
+        """`fill` prepared as a call to make (a pass fills the same texture every frame)."""
         if tex.fmt.depth:
-            clear_attachments(self.target([], tex, None), {}, float(value[0]))
-        else:
-            rgba = tuple(value) if len(value) == 4 else (float(value[0]),) * 4
-            clear_attachments(self.target([tex], None, None), {0: rgba}, None)  # type: ignore[dict-item]
+            return Clear(self.target([], tex, None), {}, float(value[0]))
+        rgba = tuple(value) if len(value) == 4 else (float(value[0]),) * 4
+        return Clear(self.target([tex], None, None), {0: rgba}, None)  # type: ignore[dict-item]
 
     # -- per-frame bookkeeping ------------------------------------------------------------
 
