@@ -9,7 +9,7 @@ import moderngl
 import numpy as np
 
 from fxlab.gl import rawgl
-from fxlab.gl.multisample import set_alpha_to_coverage
+from fxlab.gl.multisample import ALPHA_TO_COVERAGE, set_alpha_to_coverage
 from fxlab.gl.program import Program
 from fxlab.gl.targets import RenderTarget
 
@@ -143,8 +143,12 @@ class TargetState:
     """
 
     def __init__(self, ctx: moderngl.Context, target: RenderTarget, viewport: tuple[int, int, int, int] | None,
-                 state: PassState) -> None:  # fmt: skip
+                 state: PassState, clear: tuple[Any, float | None] | None = None) -> None:  # fmt: skip
+        """`clear` (colour, depth): glClear the bound target once the state is set (its write masks must be full)."""
         self.ctx = ctx
+        # moderngl's clear is glClear with the framebuffer's (here: full) masks, and costs half of two ctypes calls
+        self.clear = None if clear is None else ((*(clear[0] or (0.0, 0.0, 0.0, 0.0)),), clear[1])
+        self._key = id(ctx)
         self.target, self.state = target, state
         self.fbo = target.fbo
         self.viewport = viewport or (0, 0, target.size[0], target.size[1])
@@ -176,9 +180,9 @@ class TargetState:
 
         Each use() is six GL calls, and Mesa revalidates after each.
         """
-        ctx, fbo = self.ctx, self.fbo
-        if fbo.viewport != self.viewport:
-            fbo.viewport = self.viewport
+        ctx, fbo, target = self.ctx, self.fbo, self.target
+        if target.viewport != self.viewport:
+            fbo.viewport = target.viewport = self.viewport
         fbo.use()
         if self.blend is not None:
             ctx.blend_func, ctx.blend_equation = self.blend  # type: ignore[assignment]
@@ -189,10 +193,14 @@ class TargetState:
         if self.cull is not None:
             ctx.cull_face = self.cull
         ctx.enable_only(self.flags)
-        set_alpha_to_coverage(ctx, self.alpha_to_coverage)
+        if ALPHA_TO_COVERAGE.get(self._key, False) != self.alpha_to_coverage:
+            set_alpha_to_coverage(ctx, self.alpha_to_coverage)
         if tuple(ctx.polygon_offset) != self.offset:
             ctx.polygon_offset = self.offset
-        target, color = self.target, self.color_mask
+        color = self.color_mask
         if target.depth_mask != self.depth_mask or (color is not None and target.color_mask != color):
             target.set_masks(color, self.depth_mask)
             fbo.use()  # moderngl 5.13 sends write masks to GL only when a framebuffer is bound, not when set
+        if self.clear is not None:
+            rgba, depth = self.clear
+            fbo.clear(*rgba, depth=1.0 if depth is None else depth)

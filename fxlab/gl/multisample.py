@@ -82,9 +82,9 @@ def resolve(src: RenderTarget, dst: RenderTarget) -> None:
 def set_alpha_to_coverage(ctx: moderngl.Context, on: bool) -> None:
     """GL_SAMPLE_ALPHA_TO_COVERAGE (moderngl has no flag for it); set only when it changes."""
     key = id(ctx)
-    if _ALPHA_TO_COVERAGE.get(key, False) != on:
+    if ALPHA_TO_COVERAGE.get(key, False) != on:
         rawgl.set_capability(rawgl.GL_SAMPLE_ALPHA_TO_COVERAGE, on)
-        _ALPHA_TO_COVERAGE[key] = on
+        ALPHA_TO_COVERAGE[key] = on
 
 
-_ALPHA_TO_COVERAGE: dict[int, bool] = {}
+ALPHA_TO_COVERAGE: dict[int, bool] = {}  # id(context) -> whether it is on (read by TargetState, too)

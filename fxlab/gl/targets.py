@@ -24,14 +24,16 @@ class RenderTarget:
     raw_id: int | None = None  # set when fxlab built the FBO itself
     colors: int = 1  # number of colour attachments (write masks are per attachment)
     has_depth: bool = False
-    # The write masks as last set, kept here because only fxlab sets them on its framebuffers:
-    # asking moderngl costs a Python call each, and a small pass asks four times.
+    # The write masks and viewport as last set, kept here because only fxlab sets them on its
+    # framebuffers: asking moderngl costs a Python call each, and a small pass asks several times.
     color_mask: Any = None
     depth_mask: bool = True
+    viewport: tuple[int, int, int, int] = (0, 0, 0, 0)
 
     def __post_init__(self) -> None:
         self.color_mask = tuple(self.fbo.color_mask)
         self.depth_mask = bool(self.fbo.depth_mask)
+        self.viewport = tuple(self.fbo.viewport)
 
     def set_masks(self, color: Any, depth: bool) -> None:
         """Write masks for the next use() (moderngl sends them to GL when the framebuffer is bound)."""
@@ -44,8 +46,8 @@ class RenderTarget:
     def use(self, viewport: tuple[int, int, int, int] | None = None) -> None:
         """Bind the framebuffer with `viewport` (default: all of it); use() applies the stored viewport."""
         wanted = viewport or (0, 0, self.size[0], self.size[1])
-        if self.fbo.viewport != wanted:
-            self.fbo.viewport = wanted
+        if self.viewport != wanted:
+            self.fbo.viewport = self.viewport = wanted
         self.fbo.use()
 
     def release(self) -> None:

@@ -137,7 +137,7 @@ class PassRunner:
         self.samplers = [p for n, p in params.items() if n in active and p.glsl.is_sampler and n not in bound]
         self.reads = [(u, r) for u, r in spec.reads if u in active]
         self._cube: tuple[tuple[Any, ...], DrawContext] | None = None
-        self._bindings: dict[tuple[int, int], TargetState] = {}  # (id(target), id(state)) -> its bind
+        self._bindings: dict[tuple[Any, ...], TargetState] = {}  # (id(target), id(state), clear) -> its bind
         # decided once, not per frame: a frame of small passes is mostly this Python
         self._pingpong = frozenset(planned.pingpong)
         self._writes = spec.writes
@@ -215,7 +215,9 @@ class PassRunner:
                     _do(rec, res.refresh_spare, name)
             colors = [res.write_texture(r, r in pingpong) for r in spec.color_writes]
             depth = res.write_texture(spec.depth_write, spec.depth_write in pingpong) if spec.depth_write else None
-            self._default_clear(res, colors, depth, iteration, pingpong, rec)
+            clear = self._clear_with_bind(colors, depth, iteration, pingpong)
+            if clear is None:
+                self._default_clear(res, colors, depth, iteration, pingpong, rec)
             lead = colors[0] if colors else depth
             assert lead is not None
             size = (lead.width, lead.height)
@@ -225,7 +227,7 @@ class PassRunner:
                 target = (res.multisample_target(list(spec.color_writes), spec.depth_write) if self._msaa
                           else res.target(colors, depth, index))  # fmt: skip
                 self._explicit_clear(target, iteration, pingpong, rec)
-                _prepared(rec, self._binding(target))
+                _prepared(rec, self._binding(target, clear))
                 face = base.for_face(index) if base is not None and self._per_face and index is not None else base
                 self._draw(face, env, (size, iteration, index))
             if self._msaa:
@@ -239,17 +241,42 @@ class PassRunner:
         pooled = res.plan.pool_slots
         for name in self._writes:
             if name in pooled:  # for the others, written() has nothing to note
-                _do(rec, res.written, name)
+                res.written(name)
+                if rec is not None:
+                    rec.written(res, name)
 
-    def _binding(self, target: Any) -> TargetState:
+    def _binding(self, target: Any, clear: tuple[Any, float | None] | None) -> TargetState:
         """The prepared bind of `target` with this pass's viewport and state (a new state: a new bind)."""
-        key = (id(target), id(self.state))  # both kept alive by the bind: ids are not reused meanwhile
+        key = (id(target), id(self.state), clear)  # target and state kept alive by the bind: ids not reused
         bind = self._bindings.get(key)
         if bind is None:
             if len(self._bindings) > 64:
                 self._bindings.clear()
-            bind = self._bindings[key] = TargetState(self.ctx, target, self.planned.spec.viewport, self.state)
+            bind = TargetState(self.ctx, target, self.planned.spec.viewport, self.state, clear)
+            self._bindings[key] = bind
         return bind
+
+    def _clear_with_bind(self, colors: list[GpuTexture], depth: GpuTexture | None, iteration: int,
+                         pingpong: frozenset[str]) -> tuple[Any, float | None] | None:  # fmt: skip
+        """The first-writer clear as one glClear right after the bind, when that is the same as clearing first.
+
+        It is when the pass draws one whole 2d target (no cube faces, layers or MSAA), clears every
+        texture of it and writes with full masks: then one glClear on the bound framebuffer clears
+        exactly what the separate clears would have, and saves binding each texture's own. Returns
+        (colour, depth) to clear, or None for the clears of `_default_clear`.
+        """
+        spec = self.planned.spec
+        whole_2d = all(t.attach_kind == "2d" for t in [*colors, *([depth] if depth is not None else [])])
+        if spec.clear is not None or self._msaa or self._indices != [None] or not all(spec.color_mask) or not whole_2d:
+            return None
+        clear, chosen = self.planned.clear, self._chosen(iteration, pingpong)
+        if colors and (clear.color is None or not all(r in chosen for r in spec.color_writes)):
+            return None
+        if depth is not None and (clear.depth is None or spec.depth_write not in chosen or not spec.depth.write):
+            return None
+        if not colors and depth is None:
+            return None
+        return (clear.color if colors else None, clear.depth if depth is not None else None)
 
     def draw_context(self, size: tuple[int, int], iteration: int, index: int | None, mesh: int | None,
                      env: FrameEnv) -> DrawContext:  # fmt: skip

@@ -38,6 +38,7 @@ CAMERA = "fxlab:camera"  # in `changes`: the camera moved (every draw context is
 TIME_BUILTINS = frozenset(("u_time", "u_timeDelta", "u_frame", "u_mouse"))  # follow FrameInputs
 _ALWAYS = "u_date"  # the clock: written on every frame that uses it
 _PLAIN = (bool, int, float, str, tuple, type(None))  # values compared by ==; anything else counts as changed
+_PLAIN_TYPES = frozenset(_PLAIN)
 MAX_RECORDINGS = 8  # per build: switch settings and ping-pong parities seen; more start over
 
 
@@ -51,35 +52,35 @@ class Frame:
     env: Callable[[], FrameEnv]  # the executor's FrameEnv, made only when a draw context is derived again
 
 
-@dataclass(frozen=True)
-class _Last:
-    values: dict[str, Value]
-    inputs: tuple[float, float, int, tuple[float, ...]]
-    camera: tuple[Any, ...]
+_Inputs = tuple[float, float, int, tuple[float, ...]]
 
 
 class Changes:
     """What differs from the previous frame of one Renderer, whichever way that frame was rendered."""
 
     def __init__(self) -> None:
-        self._last: _Last | None = None
+        self._last: tuple[dict[str, Value], _Inputs, tuple[Any, ...]] | None = None
 
     def update(self, values: dict[str, Value], inputs: FrameInputs, camera: tuple[Any, ...]) -> set[str]:
         """The changed names (all parameters on the first frame); remembers this frame for the next."""
         now = (float(inputs.time), float(inputs.time_delta), int(inputs.frame), tuple(inputs.mouse))
-        last, self._last = self._last, _Last(values, now, camera)
+        last, self._last = self._last, (values, now, camera)
         if last is None:
             return {*values, *TIME_BUILTINS, CAMERA}
-        before = last.values
+        before, then, seen = last
+        changed: set[str] = set()
         try:
-            changed = {k for k, v in values.items() if type(v) not in _PLAIN or k not in before or before[k] != v}
-        except ValueError:  # a tuple holding arrays: == is ambiguous
+            if values != before:
+                changed = {k for k, v in values.items() if type(v) not in _PLAIN or k not in before or before[k] != v}
+            elif not _PLAIN_TYPES.issuperset(map(type, values.values())):  # a list or array may have changed in place
+                changed = {k for k, v in values.items() if type(v) not in _PLAIN}
+        except ValueError:  # arrays: == is ambiguous
             changed = set(values)
-        if now != last.inputs:
-            for name, a, b in zip(("u_time", "u_timeDelta", "u_frame", "u_mouse"), now, last.inputs, strict=True):
+        if now != then:
+            for name, a, b in zip(("u_time", "u_timeDelta", "u_frame", "u_mouse"), now, then, strict=True):
                 if a != b:
                     changed.add(name)
-        if camera != last.camera:
+        if camera != seen:
             changed.add(CAMERA)
         return changed
 
@@ -202,6 +203,8 @@ class Recorder:
     def __init__(self) -> None:
         self.recording = Recording()
         self._pass: RecordedPass | None = None
+        self._written: list[str] = []  # pooled resources written, in order
+        self._resources: ResourceSet | None = None
 
     def call(self, fn: Callable[..., object], *args: Any, **kwargs: Any) -> None:
         """A call that reaches GL, to make again in the same order."""
@@ -212,6 +215,11 @@ class Recorder:
         self.recording.passes.append(p)
         self.recording.ops.append(p.op)
         return p
+
+    def written(self, resources: ResourceSet, name: str) -> None:
+        """A pooled resource was written: noted for all of them at once at the end of the replay."""
+        self._resources = resources
+        self._written.append(name)
 
     def constants(self, pairs: Sequence[tuple[str, int]]) -> None:
         """The sampler units of the pass (the same at every iteration)."""
@@ -237,6 +245,8 @@ class Recorder:
                     slot.alternating = len(slots) > 1
         idle = {id(p.op) for p in rec.passes if p.empty}
         rec.ops = [op for op in rec.ops if id(op) not in idle]
+        if self._resources is not None:
+            rec.ops.append(partial(self._resources.note_owners, self._resources.owners(self._written)))
         rec.passes = [p for p in rec.passes if not p.empty]
         rec.skipped = list(skipped)
         return rec

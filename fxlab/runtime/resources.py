@@ -421,6 +421,14 @@ class ResourceSet:
         if name in self._pooled:
             self._owner[id(self.textures[name])] = name
 
+    def owners(self, names: list[str]) -> dict[int, str]:
+        """What `written` notes for these pooled resources, in order (pooled textures never ping-pong)."""
+        return {id(self.textures[n]): n for n in names if n in self._pooled}
+
+    def note_owners(self, owners: dict[int, str]) -> None:
+        """`written` for a frame's pooled resources at once (a replayed frame; nothing reads them before its end)."""
+        self._owner.update(owners)
+
     def readable(self, name: str) -> GpuTexture:
         """The texture of `name` after a frame; refused when a pooled texture now holds another resource."""
         tex = self.textures[name]
