@@ -132,6 +132,9 @@ def check_state(state: PassState) -> None:
         raise ValueError(f"unknown cull mode '{state.cull}'")
 
 
+POLYGON_OFFSET: dict[int, tuple[float, float]] = {}  # id(context) -> the offset TargetState set last (only it sets one)
+
+
 class TargetState:
     """A pass's framebuffer, viewport and fixed-function state, prepared once and applied by calling it.
 
@@ -195,8 +198,8 @@ class TargetState:
         ctx.enable_only(self.flags)
         if ALPHA_TO_COVERAGE.get(self._key, False) != self.alpha_to_coverage:
             set_alpha_to_coverage(ctx, self.alpha_to_coverage)
-        if tuple(ctx.polygon_offset) != self.offset:
-            ctx.polygon_offset = self.offset
+        if POLYGON_OFFSET.get(self._key) != self.offset:
+            ctx.polygon_offset = POLYGON_OFFSET[self._key] = self.offset
         color = self.color_mask
         if target.depth_mask != self.depth_mask or (color is not None and target.color_mask != color):
             target.set_masks(color, self.depth_mask)

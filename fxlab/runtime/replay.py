@@ -119,6 +119,7 @@ class RecordedPass:
         self.generation = -1  # program.writes after the last replay; any other count: someone else wrote
         self.builtins_due = self.remake = True
         self.slots: dict[bool, list[BuiltinWrites]] = {False: [], True: []}  # by "per mesh"
+        self.single: list[BuiltinWrites] = []  # slots alone of their kind: written by begin, not as ops
         self.op = self.begin  # the first op of the pass in the recording
 
     @property
@@ -144,6 +145,9 @@ class RecordedPass:
                 program.set(name, unit)
         self.remake = not self.context_deps.isdisjoint(changed)
         self.builtins_due = foreign or self.remake or self.always or not self.builtin_deps.isdisjoint(changed)
+        if self.builtins_due:
+            for slot in self.single:
+                slot()
 
 
 class BuiltinWrites:
@@ -243,8 +247,10 @@ class Recorder:
             for slots in p.slots.values():
                 for slot in slots:
                     slot.alternating = len(slots) > 1
-        idle = {id(p.op) for p in rec.passes if p.empty}
-        rec.ops = [op for op in rec.ops if id(op) not in idle]
+                if len(slots) == 1:  # the same values at every draw of the pass: set once, at its start
+                    p.single += slots
+        moved = {id(p.op) for p in rec.passes if p.empty} | {id(s) for p in rec.passes for s in p.single}
+        rec.ops = [op for op in rec.ops if id(op) not in moved]
         if self._resources is not None:
             rec.ops.append(partial(self._resources.note_owners, self._resources.owners(self._written)))
         rec.passes = [p for p in rec.passes if not p.empty]
