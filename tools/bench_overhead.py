@@ -1,6 +1,6 @@
 """Executor overhead: the same four passes through fxlab's Renderer and as hand-written moderngl code.
 
-    .venv/bin/python tools/bench_overhead.py [--size 512x512] [--frames 40] [--json]
+    .venv/bin/python tools/bench_overhead.py [--size 512x512] [--frames 40] [--json] [--calls]
 
 The effect (a thickness pass over a UV sphere with additive blending into r16f, an 11-tap blur
 in two r32f passes, a composite into rgba8) is written to a temporary folder and rendered by
@@ -13,13 +13,18 @@ fxlab's time over the hand-written time next to it (the ratio of the medians is 
 the CPU figures are the time until each path's frame function returns (submission, before the
 GPU finishes). The two images are compared, so the paths are known to do the same work.
 
+`--calls` counts instead of timing: the function calls (Python and C, as cProfile sees them)
+per frame of each path at 16x16, a figure that does not move with the machine's load.
+
 This script is the one place outside fxlab/gl that uses moderngl directly: that is its point.
 """
 
 from __future__ import annotations
 
 import argparse
+import cProfile
 import json
+import pstats
 import statistics
 import sys
 import tempfile
@@ -169,7 +174,7 @@ class HandWritten:
             obj.release()
 
 
-def measure(size: tuple[int, int], frames: int, warmup: int = 3) -> dict[str, Any]:
+def _setup(size: tuple[int, int]) -> tuple[Any, Renderer, HandWritten, dict[str, Any]]:
     ctx = shared_context()
     folder = Path(tempfile.mkdtemp(prefix="fxlab-overhead-"))
     (folder / "effect.yaml").write_text(EFFECT)
@@ -179,8 +184,35 @@ def measure(size: tuple[int, int], frames: int, warmup: int = 3) -> dict[str, An
     weights = np.exp(-(k**2) / (2 * 2.5**2))
     weights /= weights.sum()
     values = {"weights": tuple(weights.tolist())}
-    fx = Renderer(ctx, load_effect(folder), size)
-    hand = HandWritten(ctx, size, weights)
+    return ctx, Renderer(ctx, load_effect(folder), size), HandWritten(ctx, size, weights), values
+
+
+def count_calls(size: tuple[int, int] = (16, 16), frames: int = 50, warmup: int = 5) -> dict[str, float]:
+    """Function calls per frame of each path (cProfile's count, Python and C), after `warmup` frames."""
+    ctx, fx, hand, values = _setup(size)
+    paths = {"fxlab": lambda n: fx.render(values, FrameInputs(frame=n)), "hand": lambda n: hand.frame()}
+    try:
+        for n in range(warmup):
+            for run in paths.values():
+                run(n)
+        counts = {}
+        for name, run in paths.items():
+            profile = cProfile.Profile()
+            profile.enable()
+            for n in range(warmup, warmup + frames):
+                run(n)
+            profile.disable()
+            total = sum(row[1] for row in pstats.Stats(profile).stats.values())  # type: ignore[attr-defined]
+            counts[name] = total / frames - 1  # less the lambda
+        return counts
+    finally:
+        ctx.finish()
+        fx.release()
+        hand.release()
+
+
+def measure(size: tuple[int, int], frames: int, warmup: int = 3) -> dict[str, Any]:
+    ctx, fx, hand, values = _setup(size)
     times: dict[str, list[float]] = {"fxlab": [], "hand": [], "fxlab_cpu": [], "hand_cpu": []}
     try:
 
@@ -229,7 +261,13 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--size", default="512x512", help="WxH (default 512x512)")
     ap.add_argument("--frames", type=int, default=40)
     ap.add_argument("--json", action="store_true")
+    ap.add_argument("--calls", action="store_true", help="count function calls per frame at 16x16 instead of timing")
     args = ap.parse_args(argv)
+    if args.calls:
+        counts = count_calls()
+        print(json.dumps(counts) if args.json else
+              f"calls per frame at 16x16: fxlab {counts['fxlab']:.0f}, hand-written {counts['hand']:.0f}")
+        return 0
     w, _, h = args.size.partition("x")
     r = measure((int(w), int(h or w)), max(1, args.frames))
     fixed = measure((16, 16), max(1, args.frames))  # almost no pixels: what is left is per-frame CPU cost

@@ -147,3 +147,12 @@ def test_overhead_tool_runs_both_paths_and_prints_the_ratio() -> None:
     assert report["ratio_of_medians"] == pytest.approx(report["fxlab_ms"] / report["hand_ms"])
     assert report["overhead_percent"] == pytest.approx((report["ratio"] - 1) * 100)
     assert report["fxlab_ms"] > 0 and report["hand_ms"] > 0
+
+
+def test_overhead_tool_counts_calls_and_steady_frames_replay() -> None:
+    """Deterministic counts: a replayed frame makes a few calls per pass, not the executor's ~70 of a derived one."""
+    command = [sys.executable, str(REPO / "tools" / "bench_overhead.py"), "--calls", "--json"]
+    out = subprocess.run(command, capture_output=True, text=True, timeout=120, cwd=REPO)
+    assert out.returncode == 0, out.stderr
+    counts = json.loads(out.stdout)
+    assert 0 < counts["hand"] < counts["fxlab"] < 3 * counts["hand"]  # derived every frame: 286 against 38
