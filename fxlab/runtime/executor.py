@@ -305,13 +305,13 @@ class Renderer:
         recorder, key = None, None
         if self.replay and not capture and b.keys is not None:
             key = b.keys.key(vals, skip)
-            recording = b.recordings.get(key)
+            recording = b.recordings.get(key) if key is not None else None
             if recording is not None and not self._check_each_pass and self._timer is None:
                 replayed = self._play(recording, vals, inputs, changed, camera)
                 if replayed is not None:
                     return replayed
                 return self.render(values, inputs, capture, skip)  # derived, naming the pass at fault
-            if recording is None:
+            if recording is None and key is not None:
                 recorder = Recorder()
         env = FrameEnv(self.resources, vals, inputs, camera, self.output_size, self._file_texture, self._cameras,
                        recorder)  # fmt: skip

@@ -94,13 +94,19 @@ class Keys:
         self._pingpong = tuple(pingpong)
         self._textures = resources.textures
 
-    def key(self, values: Mapping[str, Value], skip: Collection[str]) -> tuple[Any, ...]:
+    def key(self, values: Mapping[str, Value], skip: Collection[str]) -> tuple[Any, ...] | None:
+        """None when a value cannot be a key (a list where a bool belongs): that frame is not replayed."""
         textures = self._textures
-        return (
+        key = (
             self._get(values) if self._get is not None else None,
             frozenset(skip) if skip else None,
             tuple(id(textures[n]) for n in self._pingpong) if self._pingpong else None,
         )
+        try:
+            hash(key)
+        except TypeError:
+            return None
+        return key
 
 
 class RecordedPass:

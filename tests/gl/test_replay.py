@@ -212,6 +212,8 @@ def test_replay_sees_structural_changes(gl_ctx: Any, tmp_path: Path) -> None:
         for r in (replayed, derived):
             r.resize((48, 40))
         assert same({}).shape[:2] == (40, 48)
+        same({"trails": [True]})  # a list is no key: derived, not replayed
+        same({"trails": [True]})
         before = same({})
         (root / "show.frag").write_text(FILES["show.frag"].replace("* tint", "* tint.bgr"))
         for r in (replayed, derived):
