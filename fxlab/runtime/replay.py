@@ -6,16 +6,18 @@ framebuffer, state and textures to bind, although none of it changes while the e
 and its switches stay as they are. So a frame the executor runs is recorded as it runs
 (`Recorder`): each call that reaches GL is kept, bound to its arguments, in order. The next
 frames with the same structure call that list again (`Recording.play`). Uniforms are the one
-part derived again, and only where an input changed since the previous frame (`changes`):
-a parameter's value, time, frame, mouse, the camera.
+part derived again, and only where an input changed since the previous frame (`Changes`):
+a parameter's value, time, frame, mouse, the camera. A program another Renderer wrote in the
+meantime (one lent by a ProgramPool) has all its uniforms written again (`Program.writes`).
 
 A recording holds for one key (`Keys.key`): the build it belongs to (it is kept in the
 executor's build, so a rebuild, resize or reload drops it), the passes skipped, the parameter
 values that pick passes, meshes, textures or fixed-function state, and the texture each
 ping-pong resource holds when the frame starts (an odd number of swaps per frame alternates
 between two recordings). Calls that read state when they run (the spare copy of a ping-pong
-pair, the swap, the pooled-texture owner, write-mask checks) are kept as calls, not as what
-they did, so the replay does what the executor would.
+pair, the swap, MSAA resolves, write-mask checks) are kept as calls, not as what they did, so
+the replay does what the executor would; the pooled-texture owners a frame notes are noted
+once at its end (nothing reads them before).
 """
 
 from __future__ import annotations
