@@ -34,7 +34,8 @@ from fxlab.runtime.frame import FrameInputs
 from fxlab.runtime.introspect import without_initializers
 from fxlab.runtime.passes import FrameEnv, PassRunner
 from fxlab.runtime.programs import ProgramPool
-from fxlab.runtime.resources import ResourceError, ResourceSet, SceneMesh, build_mesh
+from fxlab.runtime.resources import ResourceError, ResourceSet, SceneMesh, build_mesh, mesh_key
+from fxlab.runtime.texture_pool import TexturePool
 from fxlab.sandbox import outside_message
 from fxlab.scene.camera import OrbitCamera
 
@@ -70,7 +71,11 @@ class _Build:
 
     plan: Plan
     programs: dict[str, Program] = field(default_factory=dict)
+    program_keys: dict[str, tuple[Any, ...]] = field(default_factory=dict)  # the sources each was linked from
+    borrowed_programs: set[str] = field(default_factory=set)  # programs still owned by the build they came from
     meshes: dict[str, SceneMesh] = field(default_factory=dict)
+    mesh_keys: dict[str, tuple[Any, ...]] = field(default_factory=dict)  # what each mesh was built from
+    borrowed_meshes: set[str] = field(default_factory=set)  # meshes still owned by the build they came from
     resources: ResourceSet | None = None
     runners: list[PassRunner] = field(default_factory=list)
 
@@ -79,11 +84,13 @@ class _Build:
             r.release()
         if self.resources is not None:
             self.resources.release()
-        for m in self.meshes.values():
-            m.geometry.release()
+        for name, m in self.meshes.items():
+            if name not in self.borrowed_meshes:
+                m.geometry.release()
         if not keep_programs:
-            for p in self.programs.values():
-                p.release()
+            for name, p in self.programs.items():
+                if name not in self.borrowed_programs:
+                    p.release()
 
 
 def _where(effect: Effect, line: int) -> str:
@@ -95,8 +102,9 @@ class Renderer:
 
     def __init__(self, ctx: Any, effect: Effect, output_size: tuple[int, int], *,
                  keep: Collection[str] = (), timing: str | None = None,
-                 pool: ProgramPool | None = None) -> None:  # fmt: skip
-        """`pool` lends programs kept from earlier Renderers (fxlab.runtime.programs); they stay the pool's."""
+                 pool: ProgramPool | None = None, textures: TexturePool | None = None) -> None:  # fmt: skip
+        """`pool` lends programs kept from earlier Renderers (fxlab.runtime.programs) and `textures`
+        input textures (fxlab.runtime.texture_pool); they stay the pools'."""
         if timing == "auto":
             timing = default_timing(ctx)
         if timing is not None and timing not in TIMING_METHODS:
@@ -104,6 +112,7 @@ class Renderer:
         self.ctx = ctx
         self.effect = effect
         self.pool = pool
+        self.texture_pool = textures
         self.keep = tuple(keep)
         self.output_size = output_size
         self.timing = timing
@@ -126,15 +135,20 @@ class Renderer:
                reuse: ResourceSet | None = None) -> _Build:  # fmt: skip
         """Build plan, programs, meshes and textures; on any failure release what was made and raise.
 
-        `reuse` is the current build's resources: unchanged input textures are borrowed from it
-        (the caller adopts them once it swaps builds)."""
+        `reuse` is the current build's resources: unchanged input textures, render targets,
+        meshes and programs are borrowed from the current build (the caller adopts them once it
+        swaps builds)."""
         b = _Build(_plan(effect, self.keep) if programs is None else self.plan)
+        lender = None if reuse is None else self._b
         try:
-            b.programs = programs if programs is not None else self._programs(effect, b.plan)
-            b.meshes = self._meshes(effect, b.plan, size)
+            if programs is not None:
+                b.programs = programs
+            else:
+                self._programs(b, effect, lender)
+            self._meshes(b, effect, size, lender)
             try:
                 b.plan.check_size(size)  # refuse oversized or empty targets before allocating any
-                b.resources = ResourceSet(self.ctx, b.plan, effect.root, size, reuse=reuse)
+                b.resources = ResourceSet(self.ctx, b.plan, effect.root, size, reuse=reuse, pool=self.texture_pool)
             except GraphError as exc:
                 raise RenderError([str(d) for d in exc.diagnostics]) from None
             except ResourceError as exc:
@@ -153,53 +167,65 @@ class Renderer:
             raise
         return b
 
-    def _programs(self, effect: Effect, plan: Plan) -> dict[str, Program]:
+    def _programs(self, b: _Build, effect: Effect, reuse: _Build | None) -> None:
+        """Link every pass's program into `b`, or take it from the pool, or borrow it from `reuse`
+        (the running build) when the pass's sources are unchanged.
+
+        An edit changes one stage; the other passes keep their programs, and with them the
+        machine code llvmpipe compiled for them at their first draws. A Renderer writes every
+        parameter uniform each frame and binds every sampler, so a kept program draws as a new one.
+        """
         errors: list[str] = []
-        programs: dict[str, Program] = {}
+        programs = b.programs
         params = frozenset(p.name for p in effect.params)
-        for planned in plan.passes:
+        for planned in b.plan.passes:
             name = planned.spec.name
             # Parameters' initializers go (every frame writes their values): Mesa keeps a uniform that
             # has one in the linked program even when nothing reads it, so the programs' active
             # uniforms are then the true set, and the workbench needs no second compile to find it.
             src = without_initializers(effect.sources[name], params)
+            key = (name, src.vertex.text, src.fragment.text, src.geometry.text if src.geometry else None)
+            own = (*key, *(s.files if s else None for s in (src.vertex, src.fragment, src.geometry)))
             try:
                 build = functools.partial(build_program, self.ctx, src.vertex, src.fragment, src.geometry)
-                if self.pool is None:
-                    programs[name] = build()
-                else:
-                    key = (name, src.vertex.text, src.fragment.text, src.geometry.text if src.geometry else None)
+                if self.pool is not None:
                     programs[name] = self.pool.get(key, build)
+                elif reuse is not None and name in reuse.programs and reuse.program_keys.get(name) == own:
+                    programs[name] = reuse.programs[name]
+                    b.borrowed_programs.add(name)
+                else:
+                    programs[name] = build()
+                b.program_keys[name] = own
             except ShaderBuildError as exc:
                 errors.append(f"pass '{name}': shader build failed:\n{exc}")
         if errors:
-            if self.pool is None:
-                for p in programs.values():
-                    p.release()
-            raise RenderError(errors)
-        return programs
+            raise RenderError(errors)  # the caller releases what was built
 
     def active_uniforms(self) -> frozenset[str]:
         """Uniforms some built program reads (passes the plan culled are not built)."""
         return frozenset().union(*(p.active_uniforms() for p in self.programs.values()))
 
-    def _meshes(self, effect: Effect, plan: Plan, size: tuple[int, int]) -> dict[str, SceneMesh]:
-        meshes: dict[str, SceneMesh] = {}
-        needed = {m for p in plan.passes for m in p.spec.draw.meshes}
-        try:
-            for name in sorted(needed):
-                spec = effect.spec.meshes[name]
-                try:
-                    data, model = build_mesh(spec, effect.root, (self.camera, size))
-                except Exception as exc:  # scene and loader errors carry their own message
-                    raise RenderError([f"mesh '{name}' ({_where(effect, spec.line)}): {exc}"]) from None
-                geo: Geometry = upload_geometry(self.ctx, data.interleaved(), data.indices)
-                meshes[name] = SceneMesh(name, data, model, geo)
-        except BaseException:
-            for m in meshes.values():
-                m.geometry.release()
-            raise
-        return meshes
+    def _meshes(self, b: _Build, effect: Effect, size: tuple[int, int], reuse: _Build | None) -> None:
+        """Build (or borrow from `reuse`, the running build) every mesh the plan draws, into `b`.
+
+        A mesh whose `mesh_key` is unchanged is borrowed: a shader edit does not touch meshes,
+        and the suit's are 54k triangles whose level of detail, generation and upload cost tens
+        of milliseconds per rebuild. `b` takes them over when the builds are swapped.
+        """
+        needed = {m for p in b.plan.passes for m in p.spec.draw.meshes}
+        for name in sorted(needed):
+            spec = effect.spec.meshes[name]
+            key = b.mesh_keys[name] = mesh_key(spec, effect.root, (self.camera, size))
+            if reuse is not None and name in reuse.meshes and reuse.mesh_keys.get(name) == key:
+                b.meshes[name] = reuse.meshes[name]
+                b.borrowed_meshes.add(name)
+                continue
+            try:
+                data, model = build_mesh(spec, effect.root, (self.camera, size))
+            except Exception as exc:  # scene and loader errors carry their own message
+                raise RenderError([f"mesh '{name}' ({_where(effect, spec.line)}): {exc}"]) from None
+            geo: Geometry = upload_geometry(self.ctx, data.interleaved(), data.indices)
+            b.meshes[name] = SceneMesh(name, data, model, geo)
 
     @property
     def plan(self) -> Plan:
@@ -256,6 +282,12 @@ class Renderer:
         """Make `new` the current build: it takes the input textures it borrowed, the rest of the old one goes."""
         if new.resources is not None:
             new.resources.adopt_inputs()
+        for name in new.borrowed_meshes:  # the new build owns them now
+            del self._b.meshes[name]
+        new.borrowed_meshes.clear()
+        for name in new.borrowed_programs:
+            del self._b.programs[name]
+        new.borrowed_programs.clear()
         self._b.release(keep_programs=keep_programs)
         self._b = new
 

@@ -16,6 +16,7 @@ from fxlab.runtime.executor import FrameResult, Renderer
 from fxlab.runtime.frame import FrameInputs
 from fxlab.runtime.programs import ProgramPool
 from fxlab.runtime.supersample import downsample, supersampled_size
+from fxlab.runtime.texture_pool import TexturePool
 
 _CONTEXT: Any = None
 
@@ -46,16 +47,18 @@ def render_effect(
     ctx: Any = None,
     ss: int = 1,
     pool: ProgramPool | None = None,
+    textures: TexturePool | None = None,
 ) -> RenderOutcome:
     """Render `frames` frames (persistent resources need more than one) and return the last image.
 
     `ss` 2 or 4 renders at that many times the size and averages the blocks (supersampling).
-    `pool` lends programs kept from earlier renders on the same context (fxlab.runtime.programs).
+    `pool` lends programs kept from earlier renders on the same context (fxlab.runtime.programs),
+    `textures` input textures (fxlab.runtime.texture_pool).
     """
     eff = effect if isinstance(effect, Effect) else load_effect(effect)
     ctx = ctx or shared_context()
     keep = (capture_pass.partition(":")[0],) if capture_pass else ()  # "pass", "pass:resource" or "resource"
-    renderer = Renderer(ctx, eff, supersampled_size(size, ss), keep=keep, pool=pool)
+    renderer = Renderer(ctx, eff, supersampled_size(size, ss), keep=keep, pool=pool, textures=textures)
     try:
         inputs = inputs or FrameInputs()
         result = FrameResult()

@@ -8,9 +8,10 @@ reused by another is refused instead of returning the other's pixels.
 
 from __future__ import annotations
 
+import functools
 import hashlib
 from collections.abc import Mapping
-from dataclasses import dataclass, replace
+from dataclasses import astuple, dataclass, replace
 from pathlib import Path
 from typing import Any
 
@@ -26,6 +27,7 @@ from fxlab.graph.plan import Plan
 from fxlab.graph.spec import MAX_SIDE, MeshSpec, ResourceSpec
 from fxlab.runtime.generated import generated_mesh, generated_texture
 from fxlab.runtime.lod import lod_args
+from fxlab.runtime.texture_pool import TexturePool
 from fxlab.scene.hdri import equirect_generator
 from fxlab.scene.loaders import load_mesh
 from fxlab.scene.mesh import MeshData
@@ -224,6 +226,29 @@ def input_key(res: ResourceSpec, root: Path) -> tuple[Any, ...]:
     return (replace(res, line=0), str(root), tuple(stamps))
 
 
+_MULTI_FILE_MESHES = (".obj", ".gltf")
+_MESH_SIDE_FILES = (".mtl", ".bin")
+
+
+def mesh_key(spec: MeshSpec, root: Path, view: tuple[Any, tuple[int, int]]) -> tuple[Any, ...]:
+    """What `build_mesh` makes a mesh of: its spec (not where it is written), the file it reads as it
+    is now and, for a mesh with a level of detail, the camera and output size that choose it.
+
+    A rebuild whose mesh has the same key keeps the one already uploaded; an edited mesh file
+    has a new modification time or size, so it is read again.
+    """
+    stamps: list[tuple[str, int, int]] = []
+    _file_stamps(spec.file or (), root, stamps)
+    if spec.file and Path(spec.file).suffix.lower() in _MULTI_FILE_MESHES:
+        try:  # the files beside it that the loader may read too: OBJ's materials, glTF's buffers
+            beside = (root / spec.file).parent.iterdir()
+            _file_stamps(sorted(str(f) for f in beside if f.suffix.lower() in _MESH_SIDE_FILES), root, stamps)
+        except OSError:
+            stamps.append(("(folder unreadable)", 0, 0))
+    camera = astuple(view[0]) if spec.lod_error is not None else None
+    return (replace(spec, line=0), str(root), tuple(stamps), camera, view[1] if camera is not None else None)
+
+
 @dataclass(eq=False)
 class SceneMesh:
     name: str
@@ -256,10 +281,12 @@ class ResourceSet:
     """Every texture and framebuffer of a plan at one output size."""
 
     def __init__(self, ctx: Any, plan: Plan, root: Path, output_size: tuple[int, int],
-                 reuse: ResourceSet | None = None) -> None:  # fmt: skip
+                 reuse: ResourceSet | None = None, pool: TexturePool | None = None) -> None:  # fmt: skip
         """`reuse`: the set this one replaces; its input textures whose `input_key` is unchanged are
-        borrowed instead of loaded again, and become this set's with `adopt_inputs` (until then, a
-        failed build or `release` leaves them to `reuse`)."""
+        borrowed instead of loaded again, and so are its render targets allocated for the same
+        resources, formats and sizes (`target_key`); they become this set's with `adopt_inputs`
+        (until then, a failed build or `release` leaves them to `reuse`). `pool` lends input
+        textures kept from earlier sets (fxlab.runtime.texture_pool); they stay the pool's."""
         self.ctx = ctx
         self.plan = plan
         self.output_size = output_size
@@ -268,7 +295,12 @@ class ResourceSet:
         self.inputs: dict[str, GpuTexture] = {}
         self.multisample: dict[str, MultisampleBuffer] = {}  # MSAA renderbuffers of resources with `samples`
         self.input_keys: dict[str, tuple[Any, ...]] = {}
+        self.target_keys: dict[str, tuple[Any, ...]] = {}  # render target -> what its texture was made for
         self._borrowed: dict[str, ResourceSet] = {}  # inputs still owned by the set they came from
+        self.pool = pool
+        self.pooled_inputs: set[str] = set()  # inputs the pool owns
+        self._borrowed_targets: set[str] = set()  # render targets still owned by the set they came from
+        self._lender: ResourceSet | None = None
         self._targets: dict[tuple[Any, ...], RenderTarget] = {}
         self._owner: dict[int, str] = {}  # id(shared texture) -> the pooled resource it holds now
         self._pooled = frozenset(plan.pool_slots)
@@ -287,6 +319,16 @@ class ResourceSet:
                     del lender.inputs[other]
                     lender.textures.pop(other, None)
         self._borrowed.clear()
+        owner = self._lender
+        if owner is not None:  # every name the lender holds them under (pooled resources share a texture)
+            lent = self._borrowed_targets
+            taken = {id(t) for n in lent for t in (self.textures[n], self.spares.get(n)) if t is not None}
+            buffers = {id(self.multisample[n]) for n in lent if n in self.multisample}
+            for table, ids in ((owner.textures, taken), (owner.spares, taken), (owner.multisample, buffers)):
+                for other in [k for k, v in table.items() if id(v) in ids]:
+                    del table[other]
+        self._borrowed_targets.clear()
+        self._lender = None
 
     def _allocate(self, root: Path, reuse: ResourceSet | None) -> None:
         errors: list[str] = []
@@ -294,6 +336,7 @@ class ResourceSet:
         msaa_slots: dict[int, MultisampleBuffer] = {}
         pingpong = self.plan.pingpong
         kept = [] if reuse is None else [(k, n) for n, k in reuse.input_keys.items()]  # specs hold dicts: no hash
+        written = {x for p in self.plan.passes for x in p.spec.writes}  # never pooled: a pass changes them
         for name, res in self.plan.resources.items():
             try:
                 if res.is_input:
@@ -302,7 +345,14 @@ class ResourceSet:
                     if reuse is not None and lent is not None:
                         kept.remove((key, lent))
                         self.inputs[name] = self.textures[name] = reuse.inputs[lent]
-                        self._borrowed[name] = reuse
+                        if lent in reuse.pooled_inputs:
+                            self.pooled_inputs.add(name)
+                        else:
+                            self._borrowed[name] = reuse
+                    elif self.pool is not None and name not in written:
+                        self.inputs[name] = self.textures[name] = self.pool.get(
+                            key, str(root), functools.partial(load_input, self.ctx, res, root))
+                        self.pooled_inputs.add(name)
                     else:
                         self.inputs[name] = self.textures[name] = load_input(self.ctx, res, root)
                     continue
@@ -313,6 +363,17 @@ class ResourceSet:
                         self.multisample[name] = msaa_slots[slot]
                     continue
                 size = texture_size(res, self.output_size)
+                key = self.target_keys[name] = self._target_key(name, slot, size)
+                if reuse is not None and reuse.target_keys.get(name) == key and self._borrow_target(reuse, name):
+                    if slot is not None:
+                        slots[slot] = self.textures[name]
+                        if name in self.multisample:
+                            msaa_slots[slot] = self.multisample[name]
+                    if res.persistent:  # a rebuild starts persistent state afresh, as a new texture would
+                        for t in (self.textures[name], self.spares.get(name)):
+                            if t is not None:
+                                self.fill(t, res.initial_clear)
+                    continue
                 if res.multisampled:
                     where = f"resource '{name}' (effect.yaml:{res.line_of('samples')})"
                     try:
@@ -337,6 +398,33 @@ class ResourceSet:
                 errors.append(f"resource '{name}' (effect.yaml:{res.line}): {exc}")
         if errors:
             raise ResourceError(errors)
+
+    def _target_key(self, name: str, slot: int | None, size: tuple[int, ...]) -> tuple[Any, ...]:
+        """What the texture(s) of render target `name` are made for: its spec (not where it is
+        written), size, ping-pong pair and, for a pooled one, every resource sharing its slot."""
+        res = self.plan.resources[name]
+        members: tuple[Any, ...] = ()
+        if slot is not None:  # a shared texture is right only for the same sharers
+            members = tuple((n, replace(self.plan.resources[n], line=0)) for n, s in self.plan.pool_slots.items()
+                            if s == slot)  # fmt: skip
+        return (replace(res, line=0), size, name in self.plan.pingpong, members)
+
+    def _borrow_target(self, lender: ResourceSet, name: str) -> bool:
+        """Take render target `name` (texture, spare, MSAA buffer) from `lender`, which keeps owning it until
+        `adopt_inputs`; False when `lender` no longer has it whole."""
+        if self._lender is not None and self._lender is not lender:
+            return False
+        tex = lender.textures.get(name)
+        if tex is None or (name in lender.plan.pingpong and name not in lender.spares):
+            return False
+        self.textures[name] = tex
+        if name in lender.spares:
+            self.spares[name] = lender.spares[name]
+        if name in lender.multisample:
+            self.multisample[name] = lender.multisample[name]
+        self._borrowed_targets.add(name)
+        self._lender = lender
+        return True
 
     # -- framebuffers ---------------------------------------------------------------------
 
@@ -432,14 +520,21 @@ class ResourceSet:
         for t in self._targets.values():
             t.release()
         self._targets.clear()
-        seen: set[int] = {id(self.inputs[name]) for name in self._borrowed}  # still the lender's
+        seen: set[int] = {id(self.inputs[name]) for name in (*self._borrowed, *self.pooled_inputs)}  # not ours
+        lent = self._borrowed_targets
+        seen |= {id(t) for n in lent for t in (self.textures.get(n), self.spares.get(n)) if t is not None}
+        kept_buffers = {id(self.multisample[n]) for n in lent if n in self.multisample}
         self._borrowed.clear()
+        self.pooled_inputs = set()
+        self._borrowed_targets = set()
+        self._lender = None
         for tex in [*self.textures.values(), *self.spares.values(), *self.inputs.values()]:
             if id(tex) not in seen:
                 seen.add(id(tex))
                 tex.release()
         for buf in {id(b): b for b in self.multisample.values()}.values():
-            buf.release()
+            if id(buf) not in kept_buffers:
+                buf.release()
         self.textures.clear()
         self.spares.clear()
         self.inputs.clear()

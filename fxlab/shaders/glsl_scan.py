@@ -25,7 +25,6 @@ from __future__ import annotations
 import bisect
 import re
 from collections.abc import Sequence
-from dataclasses import dataclass
 from typing import Literal, NamedTuple
 
 from fxlab.params.spec import SourceLocation
@@ -75,6 +74,7 @@ def _master(number: str, operators: str | None) -> re.Pattern[str]:
 
 
 _STRICT = _master(_NUMBER, _OPERATORS)
+_SCAN_KIND = {"num": "num", "id": "id"}  # Scan's kind of a code token by its group; every other is "p"
 _FORGIVING = _master(_FORGIVING_NUMBER, None)
 _KIND: dict[str, TokenKind] = {"nl": "nl", "ws": "ws", "lc": "comment", "bc": "comment", "open": "comment",
                                "num": "num", "id": "id", "op": "op", "ch": "op", "hash": "op"}
@@ -163,17 +163,17 @@ def tokenize(text: str, *, forgiving: bool = False, directives: bool = True) -> 
     return tokens
 
 
-@dataclass(frozen=True)
-class Tok:
+class Tok(NamedTuple):
+    """A code token of `Scan` (a tuple: thousands are made per stage, and a frozen dataclass costs 3x)."""
+
     text: str
     kind: str  # "id", "num" or "p" (punctuation)
     line: int  # physical line, 0-based
     pos: int  # offset in the text
-    index: int = 0  # position in the token list
+    order: int = 0  # position in the token list (`index` is a tuple method)
 
 
-@dataclass(frozen=True)
-class Comment:
+class Comment(NamedTuple):
     text: str  # without the // or /* */ markers
     line: int
     pos: int
@@ -209,30 +209,51 @@ class Scan:
         return SourceLocation(path, line + physical - self._line_starts[k])
 
     def _run(self, text: str) -> None:
+        """`tokenize(text, forgiving=True)` read in the same loop (no Token for every blank: this scan
+        runs on every edited stage of a reload)."""
         line = 0  # physical line, 0-based
-        for kind, value, pos, _, unterminated in tokenize(text, forgiving=True):
-            if kind == "nl":
+        pos, n = 0, len(text)
+        line_start = True  # as in tokenize: only blanks since the last newline, so '#' starts a directive
+        match = _FORGIVING.match
+        tokens, comments, code_lines, doc_lines = self.tokens, self.comments, self.code_lines, self.doc_lines
+        while pos < n:
+            m = match(text, pos)
+            assert m is not None  # the last alternative matches any character
+            group = m.lastgroup or "ch"
+            end = m.end()
+            if group == "nl":
                 line += 1
-            elif kind == "ws":
+                line_start = True
+            elif group == "ws":
                 pass
-            elif kind == "directive":
-                line = self._directive(value, line)
-            elif kind == "comment" and value.startswith("//"):
+            elif group == "hash" and line_start:
+                end = directive_end(text, pos)
+                line = self._directive(text[pos:end], line)
+                line_start = False
+            elif group == "lc":
+                value = m.group()
                 body = value[2:].rstrip("\r")
                 doc = value.startswith("///") and not value.startswith("////")
                 comment = Comment(body, line, pos, doc)
-                self.comments.append(comment)
-                if doc and line not in self.code_lines:
-                    self.doc_lines[line] = comment
-            elif kind == "comment":
+                comments.append(comment)
+                if doc and line not in code_lines:
+                    doc_lines[line] = comment
+            elif group == "bc" or group == "open":
+                value = m.group()
+                unterminated = group == "open"
                 if unterminated:
                     self.warnings.append(ParseWarning(self.locate(line), "unterminated /* comment"))
-                self.comments.append(Comment(value[2:] if unterminated else value[2:-2], line, pos, False))
-                line += value.count("\n")
+                comments.append(Comment(value[2:] if unterminated else value[2:-2], line, pos, False))
+                newlines = value.count("\n")
+                if newlines:
+                    line += newlines
+                    line_start = False
             else:
-                self.tokens.append(Tok(value, "p" if kind == "op" else kind, line, pos, len(self.tokens)))
-                self.code_lines.add(line)
-                self.doc_lines.pop(line, None)
+                tokens.append(Tok(m.group(), _SCAN_KIND.get(group, "p"), line, pos, len(tokens)))
+                code_lines.add(line)
+                doc_lines.pop(line, None)
+                line_start = False
+            pos = end
 
     def _directive(self, raw: str, line: int) -> int:
         """One preprocessor line (with `\\` continuations) starting on `line`: note #line and #define."""

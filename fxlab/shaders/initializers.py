@@ -12,16 +12,49 @@ import functools
 import re
 from collections.abc import Collection
 
-from fxlab.shaders.glsl_scan import tokenize
+from fxlab.shaders.glsl_scan import directive_end
 
 _UNIFORM = re.compile(r"\buniform\b")
 _DECLARATOR = re.compile(r"(\w+)\s*(?:\[[^\]]*\]\s*)?$")
+_NOT_NEWLINE = re.compile(r"[^\n]")
+
+
+# The tokenizer's rules (fxlab.shaders.glsl_scan.tokenize) reduced to what blanking needs: code
+# runs are skipped whole instead of token by token.
+_BLANK_SCAN = re.compile(r"(?P<nl>\n)|(?P<ws>[ \t\r\f\v]+)|(?P<c>//[^\n]*|/\*.*?\*/|/\*.*)|(?P<hash>\#)"
+                         r"|(?P<code>[^\n \t\r\f\v/#]+|/)", re.DOTALL)
 
 
 def _blank_comments(text: str) -> str:
-    """Comments and preprocessor lines as spaces (newlines kept), so offsets match `text`."""
-    return "".join(re.sub(r"[^\n]", " ", t.text) if t.kind in ("comment", "directive") else t.text
-                   for t in tokenize(text))
+    """Comments and preprocessor lines as spaces (newlines kept), so offsets match `text`.
+
+    The same split as `tokenize` (a `#` after nothing but blanks on its line starts a directive,
+    a comment that spans lines ends the line start), without a token per word."""
+    out: list[str] = []
+    pos = done = 0
+    n = len(text)
+    line_start = True
+    match = _BLANK_SCAN.match
+    while pos < n:
+        m = match(text, pos)
+        assert m is not None  # `/` and every other character are code
+        group, end = m.lastgroup, m.end()
+        if group == "nl":
+            line_start = True
+        elif group == "c" or (group == "hash" and line_start):
+            if group == "hash":
+                end = directive_end(text, pos)
+                line_start = False
+            elif "\n" in m.group():
+                line_start = False
+            out.append(text[done:pos])
+            out.append(_NOT_NEWLINE.sub(" ", text[pos:end]))
+            done = end
+        elif group != "ws":
+            line_start = False
+        pos = end
+    out.append(text[done:])
+    return "".join(out)
 
 
 def strip_uniform_initializers(text: str, names: Collection[str] | None = None) -> str:

@@ -29,6 +29,7 @@ from __future__ import annotations
 
 import os
 import re
+from collections import OrderedDict
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
 from math import isfinite
@@ -241,6 +242,10 @@ class _Expander:
         self.stack: list[Path] = []
         self.items: list[_Item] = []
         self.notes: list[tuple[SourceLocation, str]] = []
+        # what the result was made of, for `_Kept`: every file probed in a search and what was there,
+        # every file read (as named, as resolved, its text)
+        self.probes: list[tuple[Path, bool]] = []
+        self.read: list[tuple[Path, Path, str]] = []
 
     def register(self, resolved: Path | None, display: str, text: str) -> _File:
         lines = _lex(text)
@@ -264,6 +269,7 @@ class _Expander:
                 size = path.stat().st_size
                 limits.SHADER_BYTES.check(display, size)
                 text = path.read_text(encoding="utf-8")
+                self.read.append((path, resolved, text))
         except limits.LimitError as exc:
             raise ShaderSourceError(str(exc), where) from None
         except (OSError, UnicodeDecodeError) as exc:
@@ -279,7 +285,9 @@ class _Expander:
         result: tuple[Path | None, list[Path]] = (None, searched)
         for folder in searched:
             candidate = folder / name
-            if candidate.is_file() or candidate.resolve() in self.virtual:
+            is_file = candidate.is_file()
+            self.probes.append((candidate, is_file))
+            if is_file or candidate.resolve() in self.virtual:
                 result = (candidate, searched)
                 break
         self._found[key] = result
@@ -457,10 +465,74 @@ def expand(
     With `allowed`, every include must resolve (symlinks followed) inside one of those folders.
     """
     path = Path(path)
+    key = _kept_key(path, include_paths, defines, default_version, allowed)
+    kept = _KEPT.get(key) if key is not None else None
+    if key is not None and kept is not None and kept.still_true():
+        _KEPT.move_to_end(key)
+        return kept.source
     expander = _Expander(include_paths, allowed)
     display = os.path.normpath(path)
     resolved, root = expander.load(path, display, None)
-    return _assemble(root, resolved, expander, path.parent, defines, default_version)
+    source = _assemble(root, resolved, expander, path.parent, defines, default_version)
+    if key is not None:
+        folders = None if allowed is None else tuple(zip(map(Path, allowed), expander.allowed or [], strict=True))
+        _KEPT[key] = _Kept(source, tuple(expander.probes), tuple(expander.read), folders)
+        while len(_KEPT) > _KEPT_MAX:
+            _KEPT.popitem(last=False)
+    return source
+
+
+@dataclass(frozen=True)
+class _Kept:
+    """An expansion and everything it was made of: the texts of the files it read and the searches.
+
+    It is handed out again only when all of that still holds, checked by reading every file
+    again and comparing its text (a time stamp can miss two writes within one clock tick) and
+    repeating every search: an edited include, a new file that now shadows one on the include
+    path, a symlink pointed elsewhere all expand afresh. The check costs a read per file; the
+    expansion it saves (lexing every line of every include, splicing, numbering) costs tens
+    of times more, and a reload expands every stage of every pass.
+    """
+
+    source: ExpandedSource
+    probes: tuple[tuple[Path, bool], ...]
+    read: tuple[tuple[Path, Path, str], ...]
+    allowed: tuple[tuple[Path, Path], ...] | None  # the sandbox's folders, as named and as they resolved
+
+    def still_true(self) -> bool:
+        try:
+            if self.allowed is not None and any(named.resolve() != was for named, was in self.allowed):
+                return False
+            if any(candidate.is_file() != was for candidate, was in self.probes):
+                return False
+            for path, resolved, text in self.read:
+                if path.resolve() != resolved or path.read_text(encoding="utf-8") != text:
+                    return False
+        except (OSError, UnicodeDecodeError, ValueError):
+            return False  # expanding again reports it
+        return True
+
+
+_KEPT: OrderedDict[tuple[object, ...], _Kept] = OrderedDict()
+_KEPT_MAX = 256  # stages; a few MB of text at most
+
+
+def _kept_key(path: Path, include_paths: Sequence[Path], defines: Mapping[str, object], default_version: str,
+              allowed: Sequence[Path] | None) -> tuple[object, ...] | None:  # fmt: skip
+    """What else an expansion depends on: its arguments and the limits in force (None: not kept)."""
+    try:
+        define_items = tuple((k, format_define(k, v)) for k, v in defines.items())
+    except (TypeError, ValueError):
+        return None  # an unsupported define value: expanding reports it
+    bounds = tuple(lim.value for lim in (limits.SHADER_BYTES, limits.EXPANDED_SHADER_BYTES,
+                                         limits.INCLUDES, limits.INCLUDE_DEPTH))  # fmt: skip
+    return (str(path), os.getcwd(), tuple(map(str, include_paths)), define_items, default_version,
+            None if allowed is None else tuple(map(str, allowed)), bounds)  # fmt: skip
+
+
+def forget_expansions() -> None:
+    """Drop every kept expansion (tests that count file reads)."""
+    _KEPT.clear()
 
 
 def expand_text(

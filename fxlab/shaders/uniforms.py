@@ -271,7 +271,7 @@ class _Parser:
         scan = self.scan
         start = toks[0] if toks else end
         chosen: list[Comment] = []
-        prev = scan.tokens[start.index - 1] if start.index > 0 else None
+        prev = scan.tokens[start.order - 1] if start.order > 0 else None
         if prev is None or prev.line != start.line:
             above: list[Comment] = []
             ln = start.line - 1
@@ -279,7 +279,7 @@ class _Parser:
                 above.append(scan.doc_lines[ln])
                 ln -= 1
             chosen.extend(reversed(above))
-        nxt = scan.tokens[end.index + 1] if end.index + 1 < len(scan.tokens) else None
+        nxt = scan.tokens[end.order + 1] if end.order + 1 < len(scan.tokens) else None
         lo = bisect.bisect_left(scan.comment_pos, start.pos)
         hi = bisect.bisect_left(scan.comment_pos, nxt.pos if nxt is not None else math.inf)
         for c in scan.comments[lo:hi]:

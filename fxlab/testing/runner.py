@@ -16,7 +16,7 @@ import math
 import multiprocessing
 import time
 import traceback
-from collections.abc import Callable, Sequence
+from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass, field
 from multiprocessing.connection import Connection
 from multiprocessing.connection import wait as connection_wait
@@ -53,11 +53,13 @@ def _known_errors() -> tuple[type[BaseException], ...]:
     return (EffectError, GLUnavailable, GraphError, PresetError, RenderError, YamlError, SnapshotSettingsError)
 
 
-def render_case(case: Case, ctx: Any = None, cache: dict[Path, Any] | None = None, pool: Any = None) -> Rendered:
+def render_case(case: Case, ctx: Any = None, cache: dict[Path, Any] | None = None, pool: Any = None,
+                textures: Any = None) -> Rendered:  # fmt: skip
     """Render one case; every failure (bad effect, preset, shader, driver crash text) becomes `error`.
 
-    `cache` keeps loaded effects by folder and `pool` (a fxlab.runtime.programs.ProgramPool on
-    `ctx`) linked programs, for the next cases of the same effect.
+    `cache` keeps loaded effects by folder, `pool` (a fxlab.runtime.programs.ProgramPool on
+    `ctx`) linked programs and `textures` (a fxlab.runtime.texture_pool.TexturePool on `ctx`)
+    input textures, for the next cases of the same effect.
     """
     from fxlab.app.opening import open_effect, preset_camera, preset_environments, preset_meshes, read_preset
     from fxlab.gl.context import renderer_info
@@ -74,6 +76,8 @@ def render_case(case: Case, ctx: Any = None, cache: dict[Path, Any] | None = Non
         ctx = ctx or shared_context()
         if pool is not None and pool.ctx is not ctx:
             pool = None  # programs belong to the context that linked them
+        if textures is not None and textures.ctx is not ctx:
+            textures = None  # and textures to the one that made them
         out.renderer = renderer_info(ctx).as_dict()
         effect = cache.get(case.effect_root) if cache is not None else None
         if effect is None:
@@ -92,7 +96,8 @@ def render_case(case: Case, ctx: Any = None, cache: dict[Path, Any] | None = Non
             base = camera or OrbitCamera.from_spec(effect.spec.camera)
             camera = dataclasses.replace(base, **dict(case.camera))  # type: ignore[arg-type]
         inputs = FrameInputs(time=case.time, frame=0, camera=camera)
-        outcome = render_effect(effect, values, case.size, inputs, frames=case.frames, ctx=ctx, ss=case.ss, pool=pool)
+        outcome = render_effect(effect, values, case.size, inputs, frames=case.frames, ctx=ctx, ss=case.ss, pool=pool,
+                                textures=textures)
         out.image = as_rgba8(outcome.image)
         out.warnings = list(dict.fromkeys(warnings + outcome.warnings))
     except _known_errors() as exc:
@@ -103,15 +108,24 @@ def render_case(case: Case, ctx: Any = None, cache: dict[Path, Any] | None = Non
     return out
 
 
-def _pool() -> Any:
-    """A program pool on this process's shared context, or None without GL (each case then says why)."""
+def _pools() -> tuple[Any, Any]:
+    """A program pool and a texture pool on this process's shared context, or Nones without GL (each
+    case then says why)."""
     from fxlab.runtime.programs import ProgramPool
     from fxlab.runtime.render import shared_context
+    from fxlab.runtime.texture_pool import TexturePool
 
     try:
-        return ProgramPool(shared_context())
+        ctx = shared_context()
     except _known_errors():
-        return None
+        return None, None
+    return ProgramPool(ctx), TexturePool(ctx)
+
+
+def _release(pools: tuple[Any, Any]) -> None:
+    for p in pools:
+        if p is not None:
+            p.release()
 
 
 Progress = Callable[[int, Case, Rendered], None]
@@ -121,32 +135,61 @@ DEFAULT_TIMEOUT = 120.0  # seconds per case for `fxlab snapshot`: llvmpipe has n
 
 def render_cases(cases: Sequence[Case], jobs: int = 1, on_done: Progress | None = None,
                  on_start: Callable[[int, Case], None] | None = None,
-                 timeout: float | None = None) -> list[Rendered]:
+                 timeout: float | None = None, effects: Mapping[Path, Any] | None = None,
+                 workers: Workers | None = None) -> list[Rendered]:  # fmt: skip
     """Render every case; results are in the order of `cases`.
 
     With `jobs > 1` or a `timeout` (seconds per case) cases render in `jobs` spawned worker
     processes; a case that runs past the timeout (an endless loop in a shader hangs a software
     rasterizer for good) or whose worker dies fails alone, and its worker is replaced. Without
-    either, cases render in this process. `on_start` is called as each case begins, `on_done`
-    as each ends.
+    either, cases render in this process, which starts from `effects` (the effects already
+    loaded, by folder, as `fxlab.app.opening.open_effect` gave them) instead of loading each
+    again. `on_start` is called as each case begins, `on_done` as each ends. `workers` are
+    processes started earlier (`start_workers`, so that they start while the cases are
+    collected); this call stops them.
     """
     if (jobs <= 1 or len(cases) <= 1) and not timeout:
-        cache: dict[Path, Any] = {}
-        pool = _pool()
+        if workers is not None:
+            workers.stop()
+        cache: dict[Path, Any] = dict(effects or {})
+        pools = _pools()
         results = []
         try:
             for i, case in enumerate(cases):
                 if on_start:
                     on_start(i, case)
-                r = render_case(case, cache=cache, pool=pool)
+                r = render_case(case, cache=cache, pool=pools[0], textures=pools[1])
                 results.append(r)
                 if on_done:
                     on_done(i, case, r)
         finally:
-            if pool is not None:
-                pool.release()
+            _release(pools)
         return results
-    return _render_in_workers(cases, max(1, jobs), timeout or None, on_done, on_start)
+    return _render_in_workers(cases, max(1, jobs), timeout or None, on_done, on_start, workers)
+
+
+def uses_workers(jobs: int, timeout: float | None) -> bool:
+    """Whether `render_cases` renders in worker processes (given more than one case)."""
+    return jobs > 1 or bool(timeout)
+
+
+class Workers:
+    """Worker processes started ahead of `render_cases`: their interpreter start, imports and GL
+    context (about a second each) overlap with whatever the caller does meanwhile."""
+
+    def __init__(self, jobs: int) -> None:
+        self.context = multiprocessing.get_context("spawn")  # a GL context cannot cross a fork
+        self.started = [_Worker.start(self.context) for _ in range(max(1, jobs))]
+
+    def stop(self) -> None:
+        for w in self.started:
+            w.stop(kill=not w.process.is_alive())
+        self.started = []
+
+
+def start_workers(jobs: int) -> Workers:
+    """`jobs` worker processes for a later `render_cases(..., workers=...)`."""
+    return Workers(jobs)
 
 
 _READY = "ready"  # a worker's first message: imports done and GL context made
@@ -165,7 +208,7 @@ def _worker_main(conn: Connection) -> None:
     with contextlib.suppress(OSError):
         conn.send(_READY)
     cache: dict[Path, Any] = {}
-    pool = _pool()
+    pool, textures = _pools()
     while True:
         try:
             case = conn.recv()
@@ -173,7 +216,7 @@ def _worker_main(conn: Connection) -> None:
             return
         if case is None:
             return
-        r = render_case(case, cache=cache, pool=pool)
+        r = render_case(case, cache=cache, pool=pool, textures=textures)
         try:
             conn.send(r)
         except Exception as exc:  # an unpicklable result: this case fails, the worker goes on
@@ -225,11 +268,17 @@ def _next_case(queue: list[int], cases: Sequence[Case], warm: set[Path], elsewhe
 
 
 def _render_in_workers(cases: Sequence[Case], jobs: int, timeout: float | None, on_done: Progress | None,
-                       on_start: Callable[[int, Case], None] | None) -> list[Rendered]:
-    context = multiprocessing.get_context("spawn")  # a GL context cannot cross a fork
+                       on_start: Callable[[int, Case], None] | None, early: Workers | None) -> list[Rendered]:
+    context = early.context if early is not None else multiprocessing.get_context("spawn")  # no fork: GL
     found: list[Rendered | None] = [None] * len(cases)
     queue = list(range(len(cases)))[::-1]
-    workers = [_Worker.start(context) for _ in range(min(jobs, len(cases)))]
+    count = min(jobs, len(cases))
+    workers = early.started[:count] if early is not None else []
+    if early is not None:
+        for spare in early.started[count:]:
+            spare.stop()
+        early.started = []
+    workers += [_Worker.start(context) for _ in range(count - len(workers))]
 
     def finish(i: int, r: Rendered) -> None:
         found[i] = r

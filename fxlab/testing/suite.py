@@ -20,7 +20,7 @@ from fxlab.testing.compare import Tolerance, difference
 from fxlab.testing.golden import REPORTED, Outcome, bless, golden_path, judge
 from fxlab.testing.manifest import Blessing, Manifest
 from fxlab.testing.report import Report
-from fxlab.testing.runner import Progress, Rendered, render_cases
+from fxlab.testing.runner import Progress, Rendered, render_cases, start_workers, uses_workers
 from fxlab.testing.settings import DEFAULT_SIZE, Case, effect_cases
 
 STATUSES = ("passed", "failed", "new", "advisory", "updated")
@@ -59,8 +59,11 @@ class SuiteResult:
         return found
 
 
-def collect_cases(refs: Sequence[str], default_size: tuple[int, int] = DEFAULT_SIZE) -> tuple[list[Case], set[str]]:
+def collect_cases(refs: Sequence[str], default_size: tuple[int, int] = DEFAULT_SIZE,
+                  effects: dict[Path, Any] | None = None) -> tuple[list[Case], set[str]]:  # fmt: skip
     """Cases of the named effects (the project's own when none are named) and the effects that loaded.
+
+    `effects` receives each loaded effect by its folder, so a renderer in this process need not load it again.
 
     An unknown effect name raises EffectError (a usage mistake); an effect that exists but
     does not load becomes one failing case carrying the loader's messages.
@@ -79,6 +82,8 @@ def collect_cases(refs: Sequence[str], default_size: tuple[int, int] = DEFAULT_S
             cases.append(Case(folder.name, folder, None, None, "(effect)", default_size, problem=str(exc)))
             continue
         loaded.add(effect.name)
+        if effects is not None:
+            effects[effect.ref] = effect
         cases += effect_cases(effect, default_size)
     return cases, loaded
 
@@ -127,23 +132,30 @@ def run_suite(
     from fxlab.runtime.render import shared_context
 
     golden_dir = Path(golden_dir or default_golden_dir())
-    cases, loaded = collect_cases(refs, default_size)
-    manifest = Manifest(golden_dir)
-    manifest.accept_renderer = manifest.accept_renderer or accept_renderer
-    cases = [replace(c, ss=ss if ss is not None else manifest.ss_for(c.key)) for c in cases]
-    current = Blessing.from_info(renderer_info(shared_context()).as_dict())  # GLUnavailable surfaces here
-    forced = ""
-    if update:
-        allowed, why = manifest.may_bless(current)
-        if not allowed and not force:
-            raise SnapshotRefused(f"refusing to update goldens: {why}. Bless them on the reference "
-                                  "rasterizer, or pass --force to bless on this one")
-        forced = "" if allowed else why
+    workers = start_workers(jobs) if engine is None and uses_workers(jobs, timeout) else None
+    try:  # the workers start while the cases are collected
+        effects: dict[Path, Any] = {}
+        cases, loaded = collect_cases(refs, default_size, effects)
+        manifest = Manifest(golden_dir)
+        manifest.accept_renderer = manifest.accept_renderer or accept_renderer
+        cases = [replace(c, ss=ss if ss is not None else manifest.ss_for(c.key)) for c in cases]
+        current = Blessing.from_info(renderer_info(shared_context()).as_dict())  # GLUnavailable surfaces here
+        forced = ""
+        if update:
+            allowed, why = manifest.may_bless(current)
+            if not allowed and not force:
+                raise SnapshotRefused(f"refusing to update goldens: {why}. Bless them on the reference "
+                                      "rasterizer, or pass --force to bless on this one")
+            forced = "" if allowed else why
 
-    if engine is not None:
-        rendered = engine(cases, on_done)
-    else:
-        rendered = render_cases(cases, jobs, on_done, on_start=on_start, timeout=timeout)
+        if engine is not None:
+            rendered = engine(cases, on_done)
+        else:
+            rendered = render_cases(cases, jobs, on_done, on_start=on_start, timeout=timeout, effects=effects,
+                                    workers=workers)
+    finally:
+        if workers is not None:
+            workers.stop()  # those render_cases did not take (a refused update, an error)
     outcomes = []
     for case, r in zip(cases, rendered, strict=True):
         details = {"effect": case.effect, "preset": case.preset, "case": case.name, "time": case.time,
