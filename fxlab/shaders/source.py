@@ -27,6 +27,7 @@ preprocessor may skip that branch; an unconditional missing include raises Shade
 
 from __future__ import annotations
 
+import functools
 import os
 import re
 from collections import OrderedDict
@@ -132,7 +133,10 @@ class _Line:
     argument: str
 
 
-def _lex(text: str) -> list[_Line]:
+@functools.lru_cache(maxsize=256)
+def _lex(text: str) -> tuple[_Line, ...]:
+    """The lines of a file, each with its comments blanked and its directive split off; kept for
+    recent texts (a reload expands the edited stage again, and only one of its files changed)."""
     raws = _split_lines(text)
     codes = blank_comments("\n".join(raws)).split("\n") if raws else []  # comments blanked by the one GLSL scanner
     lines: list[_Line] = []
@@ -143,7 +147,7 @@ def _lex(text: str) -> list[_Line]:
             lines.append(_Line(raw, code, match.group(1), match.group(2)))
         else:
             lines.append(_Line(raw, code, "", ""))
-    return lines
+    return tuple(lines)
 
 
 def _guard_span(lines: Sequence[_Line]) -> tuple[int, int] | None:
@@ -216,7 +220,7 @@ class _Item:
 class _File:
     number: int
     display: str
-    lines: list[_Line]
+    lines: tuple[_Line, ...]
     guarded: bool
     once: bool
 
@@ -230,6 +234,7 @@ class _Expander:
         self.allowed = None if allowed is None else [Path(p).resolve() for p in allowed]
         self.virtual = {Path(p).resolve(): t for p, t in (virtual or {}).items()}  # files served from memory
         self.size = 0  # bytes emitted so far
+        self.max_size = limits.EXPANDED_SHADER_BYTES.value  # read once: the environment lookup costs per line
         self.includes = 0  # include directives expanded so far
         self._found: dict[tuple[str, Path], tuple[Path | None, list[Path]]] = {}
         self._resolved: dict[Path, Path] = {}
@@ -325,7 +330,7 @@ class _Expander:
             elif "include" in text and d != "include" and _COMMENTED_INCLUDE_RE.search(text):
                 text = line.code  # a commented-out '#include': moderngl's own resolver would still act on it
             self.size += len(text) + 1
-            if self.size > limits.EXPANDED_SHADER_BYTES.value:
+            if self.size > self.max_size:
                 message = limits.EXPANDED_SHADER_BYTES.message("the expanded shader", self.size)
                 raise ShaderSourceError(message + " (is a file included many times without a guard?)", here)
             self.items.append(_Item(text, (info.number, number), sync_next))
