@@ -181,9 +181,37 @@ class Workers:
         self.context = multiprocessing.get_context("spawn")  # a GL context cannot cross a fork
         self.started = [_Worker.start(self.context) for _ in range(max(1, jobs))]
 
+    def collect(self, refs: Sequence[str], size: tuple[int, int]) -> tuple[list[Case], set[str]] | None:
+        """The cases of `refs` (as `fxlab.testing.suite.collect_cases` gives them), collected by the
+        first worker, which keeps the effects it loaded for the cases it renders: each effect is
+        loaded once instead of once here and once there. None when the worker could not (the
+        caller collects them itself, and meets any error itself)."""
+        if not self.started:
+            return None
+        w = self.started[0]
+        try:
+            w.conn.send(("collect", list(refs), size))
+            deadline = time.monotonic() + STARTUP_LIMIT
+            while True:
+                left = deadline - time.monotonic()
+                if left <= 0 or not connection_wait([w.conn], left):
+                    raise TimeoutError
+                answer = w.conn.recv()
+                if answer != _READY:
+                    break
+                w.started = True
+                deadline = time.monotonic() + STARTUP_LIMIT
+        except (OSError, EOFError, TimeoutError):
+            w.stop(kill=True)
+            self.started[0] = _Worker.start(self.context)
+            return None
+        if isinstance(answer, tuple) and len(answer) == 3 and answer[0] == "collected":
+            return answer[1], answer[2]
+        return None
+
     def stop(self) -> None:
-        for w in self.started:
-            w.stop(kill=not w.process.is_alive())
+        for w in self.started:  # one still starting has only imported: nothing to finish
+            w.stop(kill=not w.started or not w.process.is_alive())
         self.started = []
 
 
@@ -216,11 +244,29 @@ def _worker_main(conn: Connection) -> None:
             return
         if case is None:
             return
+        if isinstance(case, tuple):  # ("collect", refs, size): the parent's cases, collected here
+            with contextlib.suppress(OSError):
+                conn.send(_collected(case[1], case[2], cache))
+            continue
         r = render_case(case, cache=cache, pool=pool, textures=textures)
         try:
             conn.send(r)
         except Exception as exc:  # an unpicklable result: this case fails, the worker goes on
             conn.send(Rendered(case.key, error=f"{type(exc).__name__}: {exc}", seconds=r.seconds))
+
+
+def _collected(refs: Sequence[str], size: tuple[int, int], cache: dict[Path, Any]) -> tuple[Any, ...]:
+    """("collected", cases, loaded effect names) for `Workers.collect`, keeping the loaded effects in
+    `cache` for the renders; ("failed",) on any error, which the parent then meets itself."""
+    from fxlab.testing.suite import collect_cases
+
+    try:
+        effects: dict[Path, Any] = {}
+        cases, loaded = collect_cases(refs, size, effects)
+    except Exception:  # noqa: BLE001 - the parent collects again and reports it as usual
+        return ("failed",)
+    cache.update(effects)
+    return ("collected", cases, loaded)
 
 
 @dataclass

@@ -133,9 +133,10 @@ def run_suite(
 
     golden_dir = Path(golden_dir or default_golden_dir())
     workers = start_workers(jobs) if engine is None and uses_workers(jobs, timeout) else None
-    try:  # the workers start while the cases are collected
-        effects: dict[Path, Any] = {}
-        cases, loaded = collect_cases(refs, default_size, effects)
+    try:
+        effects: dict[Path, Any] = {}  # loaded here, for a render in this process
+        found = workers.collect(refs, default_size) if workers is not None else None  # loaded there
+        cases, loaded = found if found is not None else collect_cases(refs, default_size, effects)
         manifest = Manifest(golden_dir)
         manifest.accept_renderer = manifest.accept_renderer or accept_renderer
         cases = [replace(c, ss=ss if ss is not None else manifest.ss_for(c.key)) for c in cases]
