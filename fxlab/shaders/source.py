@@ -531,7 +531,11 @@ def _kept_key(path: Path, include_paths: Sequence[Path], defines: Mapping[str, o
         return None  # an unsupported define value: expanding reports it
     bounds = tuple(lim.value for lim in (limits.SHADER_BYTES, limits.EXPANDED_SHADER_BYTES,
                                          limits.INCLUDES, limits.INCLUDE_DEPTH))  # fmt: skip
-    return (str(path), os.getcwd(), tuple(map(str, include_paths)), define_items, default_version,
+    try:
+        cwd = os.getcwd()  # relative paths resolve against it
+    except OSError:
+        return None  # a removed working folder: expand afresh, which reports what it cannot read
+    return (str(path), cwd, tuple(map(str, include_paths)), define_items, default_version,
             None if allowed is None else tuple(map(str, allowed)), bounds)  # fmt: skip
 
 
