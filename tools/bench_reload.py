@@ -89,6 +89,9 @@ def main() -> int:
     args = ap.parse_args()
     if args.no_shader_cache:
         os.environ["MESA_SHADER_CACHE_DISABLE"] = "true"
+    # the edits come faster than the settle delay; a settled-frame process building in the
+    # background would only compete with the reloads being timed
+    os.environ.setdefault("FXLAB_SETTLE_S", "off")
     w, _, h = args.size.partition("x")
     xvfb = start_xvfb()
     from fxlab.effects import resolve_effect
