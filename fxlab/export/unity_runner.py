@@ -12,7 +12,9 @@ textures bound. fxlab writes that script rather than documenting it:
   fxlab's face matrices, an array layer, a viewport), the clears fxlab's plan resolves, the
   pass's own copy of the material with its `reads` bound, `enabled_by` from the material's
   toggle, `repeat`, then a full-screen quad or `DrawRenderer` per mesh with the Pass index (an
-  instanced pass: one `DrawMeshInstanced` of N copies per mesh, placed by its Pass's vertex stage).
+  instanced pass: one `DrawMeshInstanced` of N copies per mesh, placed by its Pass's vertex stage);
+  a pass whose shaders read u_meshIndex gets it before each mesh's draw (`SetGlobalInt`, as the
+  cube passes get u_face), the mesh's place in its draw list as fxlab's renderer sets it.
   The last step copies the graph's output to the camera target. In the Built-in pipeline the
   component adds its command buffer to the camera (CameraEvent.BeforeImageEffects).
 - `<Effect>FxlabFeature.cs` (needs URP, Unity 2021.3-2022.3 `Execute` API): a
@@ -167,7 +169,8 @@ class _Writer:
                    f"{str(clear_color).lower()}, {_colour(clear.color or (0.0, 0.0, 0.0, 0.0))}, "
                    f"{str(clear_depth).lower()}, {_float(clear.depth if clear.depth is not None else 1.0)}, "
                    f"{face_list}, {origin}, {_float(p.cube_near)}, {_float(p.cube_far)}, {layer}, {viewport}, "
-                   f"{proj}, {repeat}, {self.renderers(p.draw.meshes)}, {p.draw.instances});")  # fmt: skip
+                   f"{proj}, {repeat}, {self.renderers(p.draw.meshes)}, {p.draw.instances}, "
+                   f"{str(reads_mesh_index(self.job, p.name)).lower()});")  # fmt: skip
         if cond is not None:
             out.append("        }")
 
@@ -175,6 +178,11 @@ class _Writer:
         if not meshes:
             return "null"
         return "new Renderer[] { " + ", ".join(f"mesh_{ident(m)}" for m in meshes) + " }"
+
+
+def reads_mesh_index(job: ExportJob, pass_name: str) -> bool:
+    """Whether a pass's shaders declare u_meshIndex, which the script then sets before each mesh draw."""
+    return any(d.name == "u_meshIndex" for d in job.effect.uniforms.get(pass_name, []))
 
 
 def graph_script(job: ExportJob, pass_names: list[str]) -> tuple[str, str, list[str]]:
@@ -338,7 +346,8 @@ def graph_script(job: ExportJob, pass_names: list[str]) -> tuple[str, str, list[
         "    void RunPass(CommandBuffer cmd, Camera camera, Material mat, int pass, RenderTexture[] colors,",
         "                 RenderTexture depth, bool clearColor, Color color, bool clearDepth, float depthValue,",
         "                 int[] faces, Vector3 origin, float cubeNear, float cubeFar, int layer, Rect? viewport,",
-        "                 Matrix4x4 cameraProjection, int repeat, Renderer[] renderers, int instances)",
+        "                 Matrix4x4 cameraProjection, int repeat, Renderer[] renderers, int instances,",
+        "                 bool meshIndex)",
         "    {",
         "        int count = faces.Length > 0 ? faces.Length : 1;",
         "        for (int i = 0; i < count; i++)",
@@ -371,8 +380,9 @@ def graph_script(job: ExportJob, pass_names: list[str]) -> tuple[str, str, list[
         "                    cmd.DrawMesh(quad, gpu.inverse, mat, 0, pass);",
         "                }",
         "                else if (instances > 1)",
-        "                    foreach (var renderer in renderers)",
+        "                    for (int m = 0; m < renderers.Length; m++)",
         "                    {",
+        "                        var renderer = renderers[m];",
         "                        // one instanced draw per mesh: the Pass's vertex stage places copy",
         "                        // SV_InstanceID itself (fxlab's gl_InstanceID)",
         "                        var filter = renderer != null ? renderer.GetComponent<MeshFilter>() : null;",
@@ -380,11 +390,18 @@ def graph_script(job: ExportJob, pass_names: list[str]) -> tuple[str, str, list[
         "                        mat.enableInstancing = true;",
         "                        var matrices = new Matrix4x4[instances];",
         "                        for (int k = 0; k < instances; k++) matrices[k] = renderer.localToWorldMatrix;",
+        "                        if (meshIndex) cmd.SetGlobalInt(\"u_meshIndex\", m);",
         "                        cmd.DrawMeshInstanced(filter.sharedMesh, 0, mat, pass, matrices, instances);",
         "                    }",
         "                else",
-        "                    foreach (var renderer in renderers)",
-        "                        if (renderer != null) cmd.DrawRenderer(renderer, mat, 0, pass);",
+        "                    for (int m = 0; m < renderers.Length; m++)",
+        "                    {",
+        "                        if (renderers[m] == null) continue;",
+        "                        // fxlab's u_meshIndex: the mesh's place in draw.meshes (a missing one keeps its",
+        "                        // place), set between the draws as the command buffer runs them",
+        "                        if (meshIndex) cmd.SetGlobalInt(\"u_meshIndex\", m);",
+        "                        cmd.DrawRenderer(renderers[m], mat, 0, pass);",
+        "                    }",
         "            }",
         "        }",
         "    }",
@@ -466,4 +483,4 @@ def _urp_feature(effect: str, cls: str) -> str:
     ])  # fmt: skip
 
 
-__all__ = ["class_name", "feature_name", "graph_script", "ident"]
+__all__ = ["class_name", "feature_name", "graph_script", "ident", "reads_mesh_index"]

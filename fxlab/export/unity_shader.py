@@ -7,8 +7,10 @@ is fxlab's own code through glslang and SPIRV-Cross (fxlab.export.crosscompile),
 are the parameter names and the material's properties feed them. The vertex stage is written
 here: it provides the varyings fxlab's built-in vertex shaders give (`v_uv` for a full-screen
 pass; `v_worldPos`, `v_normal`, `v_tangent`, `v_uv` for a mesh pass) from Unity's mesh data and
-matrices; an instanced pass (`draw: {instances: N}`) keeps its own vertex shader, cross-compiled
-too, since it places the copies by gl_InstanceID (SV_InstanceID). fxlab built-in uniforms that
+matrices. A pass keeps its own vertex shader, cross-compiled too, where the generated stage would
+not do: an instanced pass (`draw: {instances: N}`), which places the copies by gl_InstanceID
+(SV_InstanceID), and a pass whose fragment stage reads a varying other than those (indirect's
+`room`: a flat material colour its vertex shader picks by u_meshIndex). fxlab built-in uniforms that
 Unity has (time, camera, matrices) are defined from Unity's; the others stay uniforms for a script
 to set, and are reported.
 
@@ -78,6 +80,7 @@ _ENTRY = re.compile(r"^(SPIRV_Cross_Output|void) main\(", re.M)
 _UNIFORM = re.compile(r"^uniform\s+(\w+)\s+(\w+)\s*(=[^;]*)?;", re.M)
 _STATIC = re.compile(r"^static\s+(?:const\s+)?\w+\s+(\w+)", re.M)
 _FUNCTION = re.compile(r"^\w+\s+(\w+)\s*\(", re.M)
+_SHARED_GLOBAL = re.compile(r"#define |uniform |(?:Texture\w*(?:<[^>]*>)?|SamplerState|SamplerComparisonState)\s+\w+;$")
 ATTRIBUTES = {"a_position": "POSITION", "a_normal": "NORMAL", "a_tangent": "TANGENT", "a_uv": "TEXCOORD0"}
 _DECL = re.compile(r"^uniform\s+((?:row_major\s+|column_major\s+)?\w+)\s+(\w+)\s*(\[\d+\])?\s*(?:=[^;]*)?;"
                    r"[ \t]*\n?", re.M)  # fmt: skip
@@ -122,15 +125,13 @@ def _fragment(hlsl: str, where: str, out: UnityPasses) -> tuple[str, list[tuple[
     return hlsl, inputs
 
 
-def _own_vertex(hlsl: str, inputs: list[tuple[str, str, str]], fragment: str, where: str,
-                out: UnityPasses) -> str:  # fmt: skip
+def _cross_compiled_vertex(hlsl: str, inputs: list[tuple[str, str, str]], where: str, out: UnityPasses) -> str:
     """The pass's own vertex shader, cross-compiled, as the Pass's `fxlab_vert`: its globals, functions
     and structs renamed apart from the fragment stage's (one HLSLPROGRAM holds both), mesh attributes
     on Unity's semantics, varyings on the semantics the fragment stage reads them by. gl_InstanceID
     arrives as SV_InstanceID (OpenGL SPIR-V's InstanceId, which counts from 0 in every draw)."""
     hlsl = _ENTRY.sub(lambda m: f"{m.group(1)} fxlab_vert(", hlsl, count=1)
     hlsl = _unity_uniforms(hlsl, where, out)
-    hlsl = "\n".join(ln for ln in hlsl.splitlines() if not (ln.startswith("#define ") and ln in fragment))
     read = {name: sem for _t, name, sem in inputs}
     spare = iter(range(max((int(m) for m in re.findall(r"TEXCOORD(\d+)", " ".join(read.values()))), default=-1) + 1,
                        64))  # fmt: skip
@@ -155,8 +156,8 @@ def _own_vertex(hlsl: str, inputs: list[tuple[str, str, str]], fragment: str, wh
             body = member(found.group(1), attributes)
             hlsl = hlsl[: found.start(1)] + body + hlsl[found.end(1) :]
     written = set(_MEMBER.findall(hlsl.split("struct SPIRV_Cross_Output", 1)[-1].split("};", 1)[0]))
-    for _t, name, _s in inputs:
-        if name not in {n for _k, n, _x in written}:
+    for _t, name, sem in inputs:
+        if not sem.upper().startswith("SV_") and name not in {n for _k, n, _x in written}:
             out.unsupported.append(f"{where}: its vertex shader writes no '{name}', which the fragment stage reads")
     renames = {"SPIRV_Cross_Input": "fxlab_Attributes", "SPIRV_Cross_Output": "fxlab_Varyings"}
     renames.update({n: f"fxlab_vs_{n}" for n in _STATIC.findall(hlsl)})
@@ -167,15 +168,36 @@ def _own_vertex(hlsl: str, inputs: list[tuple[str, str, str]], fragment: str, wh
     return f"// {where}'s own vertex shader, cross-compiled\n{hlsl.strip()}"
 
 
+def _declared_once(fragment: str, vertex: str) -> str:
+    """The fragment stage without the global lines the vertex stage before it in the HLSLPROGRAM already
+    has: a built-in's #define, a loose uniform, a texture or sampler both stages declare."""
+    before = set(vertex.splitlines())
+    return "\n".join(ln for ln in fragment.splitlines() if not (ln in before and _SHARED_GLOBAL.match(ln)))
+
+
+def _needs_own_vertex(p: PassSpec, inputs: list[tuple[str, str, str]]) -> bool:
+    """Whether the Pass takes the pass's own vertex shader (cross-compiled) rather than the generated
+    stage: an instanced pass's copies are placed by it, and a varying the generated stage does not
+    write (not in VARYINGS) comes only from it. Otherwise the generated stage is Unity's own
+    transforms and mesh data, so a pass with fxlab/mesh.vert-like code keeps it."""
+    if p.draw.instances > 1:
+        return True
+    if p.vertex is None or p.vertex in BUILTIN_VERTEX or p.draw.kind != "meshes":
+        return False
+    return any(name not in VARYINGS for _t, name, sem in inputs if not sem.upper().startswith("SV_"))
+
+
 def _vertex(inputs: list[tuple[str, str, str]], fullscreen: bool, where: str, out: UnityPasses) -> str:
-    fields = [f"    {t} {n} : {s};" for t, n, s in inputs if s.upper() != "SV_POSITION"]
+    # system values (gl_FragCoord, gl_FrontFacing) come from the rasteriser, not the vertex stage
+    fields = [f"    {t} {n} : {s};" for t, n, s in inputs if not s.upper().startswith("SV_")]
     writes = []
     for _t, name, sem in inputs:
-        if sem.upper() == "SV_POSITION":
+        if sem.upper().startswith("SV_"):
             continue
         if name not in VARYINGS:
-            out.unsupported.append(f"{where}: varying '{name}' comes from its own vertex shader; Unity's vertex "
-                                   "stage writes 0 to it")  # fmt: skip
+            why = ", which a full-screen Pass does not take (drawn as Unity's quad)" if fullscreen else ""
+            out.unsupported.append(f"{where}: varying '{name}' comes from its own vertex shader{why}; Unity's "
+                                   "vertex stage writes 0 to it")  # fmt: skip
             writes.append(f"    o.{name} = ({_t})0;")
             continue
         writes.append(f"    o.{name} = {VARYINGS[name]};")
@@ -291,17 +313,18 @@ def unity_passes(job: ExportJob) -> UnityPasses:
             out.unsupported.append(f"{where}: a geometry shader (SPIRV-Cross writes no HLSL geometry stage); "
                                    "no Unity pass")  # fmt: skip
             continue
-        own = p.draw.instances > 1  # the copies are placed by the pass's vertex shader: it must come along
+        hlsl, inputs = _fragment(cross_compile(stages["fragment"].text, "fragment", where).hlsl, where, out)
+        own = _needs_own_vertex(p, inputs)
         if p.vertex is not None and p.vertex not in BUILTIN_VERTEX and not own:
             out.notes.append(f"{where}: its vertex shader '{p.vertex}' is not translated; Unity's vertex stage "
                              "provides fxlab/mesh.vert's varyings")  # fmt: skip
-        hlsl, inputs = _fragment(cross_compile(stages["fragment"].text, "fragment", where).hlsl, where, out)
         if own:
             if p.draw.instances > UNITY_MAX_INSTANCES:
                 out.unsupported.append(f"{where}: {p.draw.instances} instances; Unity draws at most "
                                        f"{UNITY_MAX_INSTANCES} in one DrawMeshInstanced call")  # fmt: skip
             compiled = cross_compile(stages["vertex"].text, "vertex", where).hlsl
-            vertex = _own_vertex(compiled, inputs, hlsl, where, out)
+            vertex = _cross_compiled_vertex(compiled, inputs, where, out)
+            hlsl = _declared_once(hlsl, vertex)
         else:
             vertex = _vertex(inputs, p.draw.kind != "meshes", where, out)
         programs.append((p, f"{vertex}\n\n{hlsl.strip()}"))

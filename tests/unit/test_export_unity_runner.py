@@ -2,7 +2,8 @@
 compiler (mcs) against declarations of the Unity API written from Unity's scripting reference
 (tests/unity/UnityStubs.cs), and, run on those declarations (which log each call), allocates the
 targets effect.yaml declares and records the graph's passes in fxlab's execution order with each
-pass's reads bound, its targets, clears and cube faces, and its Pass index in the shader."""
+pass's reads bound, its targets, clears and cube faces, its Pass index in the shader, and u_meshIndex
+set before each mesh draw of a pass that reads it."""
 
 from __future__ import annotations
 
@@ -124,8 +125,10 @@ def expected_recording(effect: Effect, toggles: dict[str, bool]) -> list[str]:
                 index = names.index(p.name)
                 if p.draw.kind == "meshes":
                     n = p.draw.instances
-                    out += [f"draw mesh_{m} {mat} pass={index}" + (f" instances={n}" if n > 1 else "")
-                            for m in p.draw.meshes]
+                    indexed = any(d.name == "u_meshIndex" for d in effect.uniforms.get(p.name, []))
+                    for i, m in enumerate(p.draw.meshes):
+                        out += [f"global u_meshIndex {i}"] if indexed else []
+                        out.append(f"draw mesh_{m} {mat} pass={index}" + (f" instances={n}" if n > 1 else ""))
                 else:
                     out.append(f"draw quad {mat} pass={index}")
     out.append(f"blit fxlab {plan.output} CameraTarget")
@@ -196,6 +199,19 @@ def test_the_instanced_lamps_pass_is_one_draw_mesh_instanced_of_three(driver: Pa
     assert not [line for line in log if line.startswith("warning ")]
     index = unity_pass_names(effect).index("lamps")
     assert [ln for ln in log if "material/lamps" in ln] == [f"draw mesh_lamp material/lamps pass={index} instances=3"]
+
+
+def test_each_mesh_of_indirects_room_and_radiance_passes_is_drawn_with_its_own_mesh_index(driver: Path) -> None:
+    """radiance.frag and room.vert pick each mesh's material by u_meshIndex: the script sets the mesh's
+    place in draw.meshes right before its draw (in every cube face of radiance), and no other pass's."""
+    log = _calls(run_graph(driver, "indirect"))
+    for name, faces in (("room", 1), ("radiance", 6)):
+        drawn = [(prev, ln.split()[1]) for prev, ln in zip(log, log[1:], strict=False)
+                 if ln.startswith("draw ") and f" material/{name} " in ln]  # fmt: skip
+        meshes = shipped_effect("indirect").spec.pass_named(name).draw.meshes
+        assert drawn == [(f"global u_meshIndex {i}", f"mesh_{m}") for i, m in enumerate(meshes)] * faces
+    character = [i for i, ln in enumerate(log) if " material/character " in ln]
+    assert character and not log[character[0] - 1].startswith("global u_meshIndex")
 
 
 def test_a_geometry_pass_gets_no_unity_pass_and_the_script_skips_it_with_a_warning(tmp_path: Path) -> None:

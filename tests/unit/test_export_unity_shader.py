@@ -144,3 +144,58 @@ def test_export_says_which_package_is_missing(tmp_path: Path, fmt: str) -> None:
     assert "glslang-tools" in done.stderr and "spirv-cross" in done.stderr and "tools/setup.sh" in done.stderr
     assert "Traceback" not in done.stderr
     assert not out.exists(), "nothing is written"
+
+
+def _vertex_effect(tmp_path: Path, extra: str) -> Path:
+    """A one-pass mesh effect with its own vertex shader writing fxlab/mesh.vert's varyings (`extra`:
+    more out declarations and writes) and a fragment stage that reads what it declares."""
+    from tests.helpers import write_effect
+
+    out, write = extra.split("|") if extra else ("", "")
+    vert = ("#version 330\nin vec3 a_position;\nin vec3 a_normal;\nuniform mat4 u_model;\n"
+            "uniform mat4 u_viewProjection;\nuniform int u_meshIndex;\nout vec3 v_normal;\n" + out +
+            "void main() {\n    vec4 w = u_model * vec4(a_position, 1.0);\n    v_normal = a_normal;\n" + write +
+            "    gl_Position = u_viewProjection * w;\n}\n")  # fmt: skip
+    ins = "".join(ln.replace("out ", "in ") + "\n" for ln in out.splitlines())
+    reads = " + ".join(["v_normal.x", *(ln.split()[-1].rstrip(";") + ".x" for ln in out.splitlines())])
+    frag = (f"#version 330\nin vec3 v_normal;\n{ins}uniform int u_meshIndex;\nout vec4 c;\n"
+            f"void main() {{ c = vec4({reads} + float(u_meshIndex)); }}\n")
+    return write_effect(tmp_path / "own", {
+        "effect.yaml": """
+            name: own
+            meshes: {a: {generator: sphere}, b: {generator: sphere}}
+            passes:
+              - name: main
+                vertex: v.vert
+                fragment: f.frag
+                draw: {meshes: [a, b]}
+            """,
+        "v.vert": vert, "f.frag": frag})  # fmt: skip
+
+
+def test_a_mesh_pass_keeps_its_vertex_shader_where_the_fragment_reads_a_varying_of_its_own(tmp_path: Path) -> None:
+    from fxlab.effects import load_effect
+    from fxlab.export.common import prepare
+    from fxlab.export.unity_shader import unity_passes
+
+    effect = load_effect(_vertex_effect(tmp_path, "flat out vec3 v_color;\n|    v_color = vec3(u_meshIndex);\n"))
+    out = unity_passes(prepare(effect, {}))
+    assert out.unsupported == []
+    assert not [n for n in out.notes if "not translated" in n]
+    body = programs(out.text)[0]
+    assert "pass 'main''s own vertex shader, cross-compiled" in body
+    assert re.search(r"nointerpolation float3 v_color : TEXCOORD\d+;", body)
+    assert body.count("uniform int u_meshIndex;") == 1, "a uniform both stages declare is declared once"
+    assert hlsl_to_spirv(body, "vertex", "own", "fxlab_vert")[:4] == b"\x03\x02\x23\x07"
+    assert hlsl_to_spirv(body, "fragment", "own", "fxlab_frag")[:4] == b"\x03\x02\x23\x07"
+
+
+def test_a_mesh_pass_whose_varyings_unity_writes_keeps_the_generated_vertex_stage(tmp_path: Path) -> None:
+    from fxlab.effects import load_effect
+    from fxlab.export.common import prepare
+    from fxlab.export.unity_shader import unity_passes
+
+    out = unity_passes(prepare(load_effect(_vertex_effect(tmp_path, "")), {}))
+    assert out.unsupported == []
+    assert [n for n in out.notes if "'v.vert' is not translated" in n]
+    assert "own vertex shader" not in out.text and "fxlab_vert(fxlab_Attributes v)" in out.text
