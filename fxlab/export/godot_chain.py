@@ -4,8 +4,10 @@ Each colour target the graph writes becomes a SubViewport (`target_<name>`, UPDA
 its writer passes in graph order: a full-screen pass is a ColorRect with the pass's canvas_item
 shader (`passes/EFFECT_<pass>.gdshader`), a mesh pass a MeshInstance3D per mesh (mesh left for the
 user to assign) with the pass's spatial shader as material_override, seen by a Camera3D placed as
-fxlab's camera. Full-screen passes drawn before the meshes sit on a CanvasLayer behind the 3D
-(the camera's Environment shows the canvas as background), those after on a layer in front. A
+fxlab's camera; where that shader reads u_meshIndex, each MeshInstance3D gets its own copy of the
+material holding the mesh's place in draw.meshes, as fxlab's renderer sets it per draw.
+Full-screen passes drawn before the meshes sit on a CanvasLayer behind the 3D (the camera's
+Environment shows the canvas as background), those after on a layer in front. A
 sampler the graph binds to a target is a ViewportTexture of that target's SubViewport; one bound
 to a file is the exported texture. Godot renders a SubViewport's children before it, so the
 SubViewports are nested in reverse graph order: the first target written is the deepest.
@@ -23,6 +25,7 @@ target). Sizes relative to the output are resolved for BASE_SIZE.
 
 from __future__ import annotations
 
+import re
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -36,6 +39,7 @@ from fxlab.graph.spec import PassSpec, condition_holds
 from fxlab.scene.camera import OrbitCamera
 
 BASE_SIZE = (1280, 720)
+_MESH_INDEX = re.compile(r"^uniform\s+int\s+u_meshIndex\s*;", re.M)
 TARGET_KINDS = ("2d",)
 BLEND_MODES = {("one", "one", "add"): "blend_add", ("src_alpha", "one_minus_src_alpha", "add"): "blend_mix",
                ("one", "one", "subtract"): "blend_sub",
@@ -197,6 +201,7 @@ def write_chain(job: ExportJob, out_dir: Path, result: ExportResult) -> Path:
         result.unsupported.append(f"pass '{name}' is left out of the Godot graph scene: {why}")
     nesting = list(reversed(chain.targets))  # the output's SubViewport outermost, the first target deepest
     node_path = {t.name: "/".join(f"target_{n.name}" for n in nesting[: i + 1]) for i, t in enumerate(nesting)}
+    indexed: set[str] = set()  # the passes whose Godot shader reads u_meshIndex: one material per mesh
     for target in chain.targets:
         for cp in target.passes:
             p = cp.spec
@@ -205,6 +210,8 @@ def write_chain(job: ExportJob, out_dir: Path, result: ExportResult) -> Path:
                 blend = BLEND_MODES[(p.blend.src, p.blend.dst, p.blend.op)]
             shader_rel = f"passes/{job.effect.name}_{cp.stem}.gdshader"
             text = gdshader(job, None, p.name, blend, cp.location)
+            if p.draw.kind == "meshes" and _MESH_INDEX.search(text):
+                indexed.add(cp.stem)
             atomic_write_text(out_dir / shader_rel, text, make_parents=True)
             result.files.append(out_dir / shader_rel)
     # materials and the viewport textures they read
@@ -228,7 +235,12 @@ def write_chain(job: ExportJob, out_dir: Path, result: ExportResult) -> Path:
                 if uniform not in specs:
                     value = _sampler(job, scene, chain, node_path, uniform, bound, folder, result, p.name)
                     lines.append(f"shader_parameter/{uniform} = {value}")
-            materials[cp.stem] = scene.sub_resource("ShaderMaterial", f"mat_{cp.stem}", lines)
+            if cp.stem not in indexed:
+                materials[cp.stem] = scene.sub_resource("ShaderMaterial", f"mat_{cp.stem}", lines)
+                continue
+            for i, m in enumerate(p.draw.meshes):  # fxlab's u_meshIndex: the mesh's place in draw.meshes
+                materials[f"{cp.stem}/{m}"] = scene.sub_resource(
+                    "ShaderMaterial", f"mat_{cp.stem}_{m}", [*lines, f"shader_parameter/u_meshIndex = {i}"])
     root = f"{job.effect.name}_graph"
     scene.node(root, "Control", None, ["anchors_preset = 15", "anchor_right = 1.0", "anchor_bottom = 1.0",
                                        "grow_horizontal = 2", "grow_vertical = 2"])  # fmt: skip
@@ -296,11 +308,12 @@ def _target_nodes(job: ExportJob, scene: _Scene, target: ChainTarget, parent: st
     for i, cp in enumerate(target.passes):
         p = cp.spec
         node = p.name.replace(".", "_")
-        mat = materials[cp.stem]
+        mat = materials.get(cp.stem, "")
         if p.draw.kind == "meshes":
             for m in p.draw.meshes:
+                own = materials.get(f"{cp.stem}/{m}", mat)
                 scene.node(f"{node}_{m}", "MeshInstance3D", parent,
-                           [f'material_override = SubResource("{mat}")'])  # fmt: skip
+                           [f'material_override = SubResource("{own}")'])  # fmt: skip
             continue
         behind = has_meshes and first_mesh is not None and i < first_mesh
         layer = f"{node}_layer"

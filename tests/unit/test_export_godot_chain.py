@@ -117,6 +117,7 @@ def _check_pass(path: Path, effect: str, loaded: Any, plan: Any, p: Any, locatio
     """One chained pass (or one target's variant of a pass with several) is wired as the graph says."""
     here = viewport_of[target]
     node_name = p.name.replace(".", "_")
+    drawn: list[Any] = []
     if p.draw.kind == "meshes":
         drawn = [nodes[f"{here}/{node_name}_{m}"] for m in p.draw.meshes]
         assert all(n.header["type"] == "MeshInstance3D" for n in drawn)
@@ -135,6 +136,13 @@ def _check_pass(path: Path, effect: str, loaded: Any, plan: Any, p: Any, locatio
     text = (path.parent / shader_rel).read_text()
     spatial = p.draw.kind == "meshes"
     assert f"shader_type {'spatial' if spatial else 'canvas_item'};" in text
+    if spatial:  # fxlab sets u_meshIndex per mesh draw: each MeshInstance3D's material holds its own
+        materials = [subs[_ref_id(n["material_override"])] for n in drawn]
+        if re.search(r"^uniform int u_meshIndex;", text, re.M):
+            assert [m["shader_parameter/u_meshIndex"] for m in materials] == list(range(len(drawn)))
+            assert {_ref_id(m["shader"]) for m in materials} == {_ref_id(mat["shader"])}
+        else:
+            assert all(m is mat for m in materials)
     assert "void fragment()" in text
     if several:  # the variant writes the output at its target's location, and only that one
         written = set(re.findall(r"\b(?:ALBEDO|COLOR) = (\w+)", text))
@@ -188,6 +196,16 @@ def test_a_pass_with_two_targets_is_two_godot_passes_each_writing_its_own_output
     assert "layout(location" not in variants["hdr"] + variants["output"]  # the outputs are locals of fragment()
     output = subs[_ref_id(nodes["output"]["texture"])]
     assert str(output["viewport_path"].args[0]) == "target_output"
+
+
+def test_each_mesh_of_a_pass_reading_u_mesh_index_gets_its_index(exports: str) -> None:
+    path, _ = _exported("omnishadow", exports)  # scene.frag picks each mesh's material by u_meshIndex
+    nodes, subs, _ = _scene(path)
+    meshes = shipped_effect("omnishadow").spec.pass_named("scene").draw.meshes
+    drawn = {k.rsplit("/", 1)[-1]: n for k, n in nodes.items() if k.rsplit("/", 1)[-1].startswith("scene_")}
+    indices = [subs[_ref_id(drawn[f"scene_{m}"]["material_override"])]["shader_parameter/u_meshIndex"]
+               for m in meshes]  # fmt: skip
+    assert indices == list(range(len(meshes))) and len(meshes) > 1
 
 
 def test_passes_a_subviewport_cannot_hold_are_reported(exports: str) -> None:
