@@ -51,45 +51,45 @@ public sealed class FocusFxlabGraph : MonoBehaviour
         // pass 'dof.far' (meshes floor, m1, m2, m3, m4, m5) -> dof.far, dof.farDepth
         passMaterials[1].CopyPropertiesFromMaterial(material);
         Targets(cmd, new RenderTexture[] { dof_far }, dof_farDepth);
-        RunPass(cmd, camera, passMaterials[1], 1, new RenderTexture[] { dof_far }, dof_farDepth, true, new Color(0.34f, 0.4f, 0.5f, 1.0f), true, 1.0f, NoFaces, Vector3.zero, 0.05f, 100.0f, -1, null, Matrix4x4.Perspective(camera.fieldOfView, camera.aspect, material.GetFloat("zSplit"), camera.farClipPlane), 1, new Renderer[] { mesh_floor, mesh_m1, mesh_m2, mesh_m3, mesh_m4, mesh_m5 }, 1);
+        RunPass(cmd, camera, passMaterials[1], 1, new RenderTexture[] { dof_far }, dof_farDepth, true, new Color(0.34f, 0.4f, 0.5f, 1.0f), true, 1.0f, NoFaces, Vector3.zero, 0.05f, 100.0f, -1, null, Matrix4x4.Perspective(camera.fieldOfView, camera.aspect, material.GetFloat("zSplit"), camera.farClipPlane), 1, new Renderer[] { mesh_floor, mesh_m1, mesh_m2, mesh_m3, mesh_m4, mesh_m5 }, 1, true);
         // pass 'dof.far_blur' (full screen) -> dof.farBlur
         passMaterials[2].CopyPropertiesFromMaterial(material);
         passMaterials[2].SetTexture("u_far", dof_far);
         passMaterials[2].SetTexture("u_farDepth", dof_farDepth);
         Targets(cmd, new RenderTexture[] { dof_farBlur }, null);
-        RunPass(cmd, camera, passMaterials[2], 2, new RenderTexture[] { dof_farBlur }, null, true, new Color(0.0f, 0.0f, 0.0f, 0.0f), false, 1.0f, NoFaces, Vector3.zero, 0.05f, 100.0f, -1, null, camera.projectionMatrix, 1, null, 1);
+        RunPass(cmd, camera, passMaterials[2], 2, new RenderTexture[] { dof_farBlur }, null, true, new Color(0.0f, 0.0f, 0.0f, 0.0f), false, 1.0f, NoFaces, Vector3.zero, 0.05f, 100.0f, -1, null, camera.projectionMatrix, 1, null, 1, false);
         // pass 'dof.near_far' (full screen) -> dof.near, dof.nearDepth
         passMaterials[3].CopyPropertiesFromMaterial(material);
         passMaterials[3].SetTexture("u_farBlur", dof_farBlur);
         Targets(cmd, new RenderTexture[] { dof_near }, dof_nearDepth);
-        RunPass(cmd, camera, passMaterials[3], 3, new RenderTexture[] { dof_near }, dof_nearDepth, false, new Color(0.0f, 0.0f, 0.0f, 0.0f), true, 1.0f, NoFaces, Vector3.zero, 0.05f, 100.0f, -1, null, camera.projectionMatrix, 1, null, 1);
+        RunPass(cmd, camera, passMaterials[3], 3, new RenderTexture[] { dof_near }, dof_nearDepth, false, new Color(0.0f, 0.0f, 0.0f, 0.0f), true, 1.0f, NoFaces, Vector3.zero, 0.05f, 100.0f, -1, null, camera.projectionMatrix, 1, null, 1, false);
         // pass 'dof.near' (meshes floor, m1, m2, m3, m4, m5) -> dof.near, dof.nearDepth
         if (!(material.GetFloat("threeLayer") != 0f))
         {
             passMaterials[4].CopyPropertiesFromMaterial(material);
             Targets(cmd, new RenderTexture[] { dof_near }, dof_nearDepth);
-            RunPass(cmd, camera, passMaterials[4], 4, new RenderTexture[] { dof_near }, dof_nearDepth, false, new Color(0.0f, 0.0f, 0.0f, 0.0f), false, 1.0f, NoFaces, Vector3.zero, 0.05f, 100.0f, -1, null, Matrix4x4.Perspective(camera.fieldOfView, camera.aspect, camera.nearClipPlane, material.GetFloat("zSplit")), 1, new Renderer[] { mesh_floor, mesh_m1, mesh_m2, mesh_m3, mesh_m4, mesh_m5 }, 1);
+            RunPass(cmd, camera, passMaterials[4], 4, new RenderTexture[] { dof_near }, dof_nearDepth, false, new Color(0.0f, 0.0f, 0.0f, 0.0f), false, 1.0f, NoFaces, Vector3.zero, 0.05f, 100.0f, -1, null, Matrix4x4.Perspective(camera.fieldOfView, camera.aspect, camera.nearClipPlane, material.GetFloat("zSplit")), 1, new Renderer[] { mesh_floor, mesh_m1, mesh_m2, mesh_m3, mesh_m4, mesh_m5 }, 1, true);
         }
         // pass 'dof.near_3' (meshes floor, m1, m2, m3, m4, m5) -> dof.near, dof.nearDepth
         if (material.GetFloat("threeLayer") != 0f)
         {
             passMaterials[5].CopyPropertiesFromMaterial(material);
             Targets(cmd, new RenderTexture[] { dof_near }, dof_nearDepth);
-            RunPass(cmd, camera, passMaterials[5], 5, new RenderTexture[] { dof_near }, dof_nearDepth, false, new Color(0.0f, 0.0f, 0.0f, 0.0f), false, 1.0f, NoFaces, Vector3.zero, 0.05f, 100.0f, -1, null, Matrix4x4.Perspective(camera.fieldOfView, camera.aspect, material.GetFloat("frontSplit"), material.GetFloat("zSplit")), 1, new Renderer[] { mesh_floor, mesh_m1, mesh_m2, mesh_m3, mesh_m4, mesh_m5 }, 1);
+            RunPass(cmd, camera, passMaterials[5], 5, new RenderTexture[] { dof_near }, dof_nearDepth, false, new Color(0.0f, 0.0f, 0.0f, 0.0f), false, 1.0f, NoFaces, Vector3.zero, 0.05f, 100.0f, -1, null, Matrix4x4.Perspective(camera.fieldOfView, camera.aspect, material.GetFloat("frontSplit"), material.GetFloat("zSplit")), 1, new Renderer[] { mesh_floor, mesh_m1, mesh_m2, mesh_m3, mesh_m4, mesh_m5 }, 1, true);
         }
         // pass 'dof.near_seam' (meshes floor, m1, m2, m3, m4, m5) -> dof.near, dof.nearDepth
         if (material.GetFloat("seamLessEqual") != 0f)
         {
             passMaterials[6].CopyPropertiesFromMaterial(material);
             Targets(cmd, new RenderTexture[] { dof_near }, dof_nearDepth);
-            RunPass(cmd, camera, passMaterials[6], 6, new RenderTexture[] { dof_near }, dof_nearDepth, false, new Color(0.0f, 0.0f, 0.0f, 0.0f), false, 1.0f, NoFaces, Vector3.zero, 0.05f, 100.0f, -1, null, Matrix4x4.Perspective(camera.fieldOfView, camera.aspect, camera.nearClipPlane, material.GetFloat("zSplit")), 1, new Renderer[] { mesh_floor, mesh_m1, mesh_m2, mesh_m3, mesh_m4, mesh_m5 }, 1);
+            RunPass(cmd, camera, passMaterials[6], 6, new RenderTexture[] { dof_near }, dof_nearDepth, false, new Color(0.0f, 0.0f, 0.0f, 0.0f), false, 1.0f, NoFaces, Vector3.zero, 0.05f, 100.0f, -1, null, Matrix4x4.Perspective(camera.fieldOfView, camera.aspect, camera.nearClipPlane, material.GetFloat("zSplit")), 1, new Renderer[] { mesh_floor, mesh_m1, mesh_m2, mesh_m3, mesh_m4, mesh_m5 }, 1, true);
         }
         // pass 'dof.front' (meshes floor, m1, m2, m3, m4, m5) -> dof.front, dof.frontDepth
         if (material.GetFloat("threeLayer") != 0f)
         {
             passMaterials[7].CopyPropertiesFromMaterial(material);
             Targets(cmd, new RenderTexture[] { dof_front }, dof_frontDepth);
-            RunPass(cmd, camera, passMaterials[7], 7, new RenderTexture[] { dof_front }, dof_frontDepth, true, new Color(0.0f, 0.0f, 0.0f, 0.0f), true, 1.0f, NoFaces, Vector3.zero, 0.05f, 100.0f, -1, null, Matrix4x4.Perspective(camera.fieldOfView, camera.aspect, camera.nearClipPlane, material.GetFloat("frontSplit")), 1, new Renderer[] { mesh_floor, mesh_m1, mesh_m2, mesh_m3, mesh_m4, mesh_m5 }, 1);
+            RunPass(cmd, camera, passMaterials[7], 7, new RenderTexture[] { dof_front }, dof_frontDepth, true, new Color(0.0f, 0.0f, 0.0f, 0.0f), true, 1.0f, NoFaces, Vector3.zero, 0.05f, 100.0f, -1, null, Matrix4x4.Perspective(camera.fieldOfView, camera.aspect, camera.nearClipPlane, material.GetFloat("frontSplit")), 1, new Renderer[] { mesh_floor, mesh_m1, mesh_m2, mesh_m3, mesh_m4, mesh_m5 }, 1, true);
         }
         // pass 'dof.front_blur' (full screen) -> dof.frontBlur
         if (material.GetFloat("threeLayer") != 0f)
@@ -98,7 +98,7 @@ public sealed class FocusFxlabGraph : MonoBehaviour
             passMaterials[8].SetTexture("u_front", dof_front);
             passMaterials[8].SetTexture("u_frontDepth", dof_frontDepth);
             Targets(cmd, new RenderTexture[] { dof_frontBlur }, null);
-            RunPass(cmd, camera, passMaterials[8], 8, new RenderTexture[] { dof_frontBlur }, null, true, new Color(0.0f, 0.0f, 0.0f, 0.0f), false, 1.0f, NoFaces, Vector3.zero, 0.05f, 100.0f, -1, null, camera.projectionMatrix, 1, null, 1);
+            RunPass(cmd, camera, passMaterials[8], 8, new RenderTexture[] { dof_frontBlur }, null, true, new Color(0.0f, 0.0f, 0.0f, 0.0f), false, 1.0f, NoFaces, Vector3.zero, 0.05f, 100.0f, -1, null, camera.projectionMatrix, 1, null, 1, false);
         }
         // pass 'dof.near_blur' (full screen) -> lit
         passMaterials[9].CopyPropertiesFromMaterial(material);
@@ -106,12 +106,12 @@ public sealed class FocusFxlabGraph : MonoBehaviour
         passMaterials[9].SetTexture("u_nearDepth", dof_nearDepth);
         passMaterials[9].SetTexture("u_frontBlur", dof_frontBlur);
         Targets(cmd, new RenderTexture[] { lit }, null);
-        RunPass(cmd, camera, passMaterials[9], 9, new RenderTexture[] { lit }, null, true, new Color(0.0f, 0.0f, 0.0f, 0.0f), false, 1.0f, NoFaces, Vector3.zero, 0.05f, 100.0f, -1, null, camera.projectionMatrix, 1, null, 1);
+        RunPass(cmd, camera, passMaterials[9], 9, new RenderTexture[] { lit }, null, true, new Color(0.0f, 0.0f, 0.0f, 0.0f), false, 1.0f, NoFaces, Vector3.zero, 0.05f, 100.0f, -1, null, camera.projectionMatrix, 1, null, 1, false);
         // pass 'tone.tonemap' (full screen) -> output
         passMaterials[10].CopyPropertiesFromMaterial(material);
         passMaterials[10].SetTexture("u_hdr", lit);
         Targets(cmd, new RenderTexture[] { output }, null);
-        RunPass(cmd, camera, passMaterials[10], 10, new RenderTexture[] { output }, null, true, new Color(0.0f, 0.0f, 0.0f, 0.0f), false, 1.0f, NoFaces, Vector3.zero, 0.05f, 100.0f, -1, null, camera.projectionMatrix, 1, null, 1);
+        RunPass(cmd, camera, passMaterials[10], 10, new RenderTexture[] { output }, null, true, new Color(0.0f, 0.0f, 0.0f, 0.0f), false, 1.0f, NoFaces, Vector3.zero, 0.05f, 100.0f, -1, null, camera.projectionMatrix, 1, null, 1, false);
         cmd.Blit(output, target);
         cmd.SetViewProjectionMatrices(camera.worldToCameraMatrix, camera.projectionMatrix);
     }
@@ -213,7 +213,8 @@ public sealed class FocusFxlabGraph : MonoBehaviour
     void RunPass(CommandBuffer cmd, Camera camera, Material mat, int pass, RenderTexture[] colors,
                  RenderTexture depth, bool clearColor, Color color, bool clearDepth, float depthValue,
                  int[] faces, Vector3 origin, float cubeNear, float cubeFar, int layer, Rect? viewport,
-                 Matrix4x4 cameraProjection, int repeat, Renderer[] renderers, int instances)
+                 Matrix4x4 cameraProjection, int repeat, Renderer[] renderers, int instances,
+                 bool meshIndex)
     {
         int count = faces.Length > 0 ? faces.Length : 1;
         for (int i = 0; i < count; i++)
@@ -246,8 +247,9 @@ public sealed class FocusFxlabGraph : MonoBehaviour
                     cmd.DrawMesh(quad, gpu.inverse, mat, 0, pass);
                 }
                 else if (instances > 1)
-                    foreach (var renderer in renderers)
+                    for (int m = 0; m < renderers.Length; m++)
                     {
+                        var renderer = renderers[m];
                         // one instanced draw per mesh: the Pass's vertex stage places copy
                         // SV_InstanceID itself (fxlab's gl_InstanceID)
                         var filter = renderer != null ? renderer.GetComponent<MeshFilter>() : null;
@@ -255,11 +257,18 @@ public sealed class FocusFxlabGraph : MonoBehaviour
                         mat.enableInstancing = true;
                         var matrices = new Matrix4x4[instances];
                         for (int k = 0; k < instances; k++) matrices[k] = renderer.localToWorldMatrix;
+                        if (meshIndex) cmd.SetGlobalInt("u_meshIndex", m);
                         cmd.DrawMeshInstanced(filter.sharedMesh, 0, mat, pass, matrices, instances);
                     }
                 else
-                    foreach (var renderer in renderers)
-                        if (renderer != null) cmd.DrawRenderer(renderer, mat, 0, pass);
+                    for (int m = 0; m < renderers.Length; m++)
+                    {
+                        if (renderers[m] == null) continue;
+                        // fxlab's u_meshIndex: the mesh's place in draw.meshes (a missing one keeps its
+                        // place), set between the draws as the command buffer runs them
+                        if (meshIndex) cmd.SetGlobalInt("u_meshIndex", m);
+                        cmd.DrawRenderer(renderers[m], mat, 0, pass);
+                    }
             }
         }
     }

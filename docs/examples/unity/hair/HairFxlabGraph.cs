@@ -65,7 +65,7 @@ public sealed class HairFxlabGraph : MonoBehaviour
         passMaterials[0].CopyPropertiesFromMaterial(material);
         if (input_rig != null) passMaterials[0].SetTexture("rig", input_rig);
         Targets(cmd, new RenderTexture[] { skinPos, skinNrm, skinTan }, null);
-        RunPass(cmd, camera, passMaterials[0], 0, new RenderTexture[] { skinPos, skinNrm, skinTan }, null, true, new Color(0.0f, 0.0f, 0.0f, 0.0f), false, 1.0f, NoFaces, Vector3.zero, 0.05f, 100.0f, -1, null, camera.projectionMatrix, 1, null, 1);
+        RunPass(cmd, camera, passMaterials[0], 0, new RenderTexture[] { skinPos, skinNrm, skinTan }, null, true, new Color(0.0f, 0.0f, 0.0f, 0.0f), false, 1.0f, NoFaces, Vector3.zero, 0.05f, 100.0f, -1, null, camera.projectionMatrix, 1, null, 1, false);
         // pass 'strands_luna' (full screen) -> lunaPoints
         if (!(material.GetFloat("beard") != 0f))
         {
@@ -79,7 +79,7 @@ public sealed class HairFxlabGraph : MonoBehaviour
             if (input_lunaCut != null) passMaterials[1].SetTexture("cutMap", input_lunaCut);
             if (input_lunaLength != null) passMaterials[1].SetTexture("lengthMap", input_lunaLength);
             Targets(cmd, new RenderTexture[] { lunaPoints }, null);
-            RunPass(cmd, camera, passMaterials[1], 1, new RenderTexture[] { lunaPoints }, null, true, new Color(0.0f, 0.0f, 0.0f, 0.0f), false, 1.0f, NoFaces, Vector3.zero, 0.05f, 100.0f, -1, null, camera.projectionMatrix, 1, null, 1);
+            RunPass(cmd, camera, passMaterials[1], 1, new RenderTexture[] { lunaPoints }, null, true, new Color(0.0f, 0.0f, 0.0f, 0.0f), false, 1.0f, NoFaces, Vector3.zero, 0.05f, 100.0f, -1, null, camera.projectionMatrix, 1, null, 1, false);
         }
         // pass 'strands_mike' (full screen) -> mikePoints
         if (material.GetFloat("beard") != 0f)
@@ -94,7 +94,7 @@ public sealed class HairFxlabGraph : MonoBehaviour
             if (input_mikeCut != null) passMaterials[2].SetTexture("cutMap", input_mikeCut);
             if (input_mikeLength != null) passMaterials[2].SetTexture("lengthMap", input_mikeLength);
             Targets(cmd, new RenderTexture[] { mikePoints }, null);
-            RunPass(cmd, camera, passMaterials[2], 2, new RenderTexture[] { mikePoints }, null, true, new Color(0.0f, 0.0f, 0.0f, 0.0f), false, 1.0f, NoFaces, Vector3.zero, 0.05f, 100.0f, -1, null, camera.projectionMatrix, 1, null, 1);
+            RunPass(cmd, camera, passMaterials[2], 2, new RenderTexture[] { mikePoints }, null, true, new Color(0.0f, 0.0f, 0.0f, 0.0f), false, 1.0f, NoFaces, Vector3.zero, 0.05f, 100.0f, -1, null, camera.projectionMatrix, 1, null, 1, false);
         }
         // pass 'shadow_luna' (meshes lunaRibbons) -> osm0, osm1, osm2, osm3
         if (!(material.GetFloat("beard") != 0f))
@@ -104,7 +104,7 @@ public sealed class HairFxlabGraph : MonoBehaviour
             if (input_lunaStrands != null) passMaterials[3].SetTexture("strandData", input_lunaStrands);
             if (input_lunaColour != null) passMaterials[3].SetTexture("colourMap", input_lunaColour);
             Targets(cmd, new RenderTexture[] { osm0, osm1, osm2, osm3 }, null);
-            RunPass(cmd, camera, passMaterials[3], 3, new RenderTexture[] { osm0, osm1, osm2, osm3 }, null, true, new Color(0.0f, 0.0f, 0.0f, 0.0f), false, 1.0f, NoFaces, Vector3.zero, 0.05f, 100.0f, -1, null, camera.projectionMatrix, 1, new Renderer[] { mesh_lunaRibbons }, 1);
+            RunPass(cmd, camera, passMaterials[3], 3, new RenderTexture[] { osm0, osm1, osm2, osm3 }, null, true, new Color(0.0f, 0.0f, 0.0f, 0.0f), false, 1.0f, NoFaces, Vector3.zero, 0.05f, 100.0f, -1, null, camera.projectionMatrix, 1, new Renderer[] { mesh_lunaRibbons }, 1, false);
         }
         // pass 'shadow_mike' (meshes mikeRibbons) -> osm0, osm1, osm2, osm3
         if (material.GetFloat("beard") != 0f)
@@ -114,7 +114,7 @@ public sealed class HairFxlabGraph : MonoBehaviour
             if (input_mikeStrands != null) passMaterials[4].SetTexture("strandData", input_mikeStrands);
             if (input_mikeColour != null) passMaterials[4].SetTexture("colourMap", input_mikeColour);
             Targets(cmd, new RenderTexture[] { osm0, osm1, osm2, osm3 }, null);
-            RunPass(cmd, camera, passMaterials[4], 4, new RenderTexture[] { osm0, osm1, osm2, osm3 }, null, true, new Color(0.0f, 0.0f, 0.0f, 0.0f), false, 1.0f, NoFaces, Vector3.zero, 0.05f, 100.0f, -1, null, camera.projectionMatrix, 1, new Renderer[] { mesh_mikeRibbons }, 1);
+            RunPass(cmd, camera, passMaterials[4], 4, new RenderTexture[] { osm0, osm1, osm2, osm3 }, null, true, new Color(0.0f, 0.0f, 0.0f, 0.0f), false, 1.0f, NoFaces, Vector3.zero, 0.05f, 100.0f, -1, null, camera.projectionMatrix, 1, new Renderer[] { mesh_mikeRibbons }, 1, false);
         }
         // pass 'head' (meshes head) -> output, depth
         passMaterials[5].CopyPropertiesFromMaterial(material);
@@ -129,7 +129,7 @@ public sealed class HairFxlabGraph : MonoBehaviour
         passMaterials[5].SetTexture("osm2", osm2);
         passMaterials[5].SetTexture("osm3", osm3);
         Targets(cmd, new RenderTexture[] { output }, depth);
-        RunPass(cmd, camera, passMaterials[5], 5, new RenderTexture[] { output }, depth, true, new Color(0.11f, 0.12f, 0.14f, 1.0f), true, 1.0f, NoFaces, Vector3.zero, 0.05f, 100.0f, -1, null, camera.projectionMatrix, 1, new Renderer[] { mesh_head }, 1);
+        RunPass(cmd, camera, passMaterials[5], 5, new RenderTexture[] { output }, depth, true, new Color(0.11f, 0.12f, 0.14f, 1.0f), true, 1.0f, NoFaces, Vector3.zero, 0.05f, 100.0f, -1, null, camera.projectionMatrix, 1, new Renderer[] { mesh_head }, 1, false);
         // pass 'hair_luna' (meshes lunaRibbons) -> output, depth
         if (!(material.GetFloat("beard") != 0f))
         {
@@ -144,7 +144,7 @@ public sealed class HairFxlabGraph : MonoBehaviour
             if (input_mTable != null) passMaterials[6].SetTexture("mTable", input_mTable);
             if (input_nTable != null) passMaterials[6].SetTexture("nTable", input_nTable);
             Targets(cmd, new RenderTexture[] { output }, depth);
-            RunPass(cmd, camera, passMaterials[6], 6, new RenderTexture[] { output }, depth, false, new Color(0.0f, 0.0f, 0.0f, 0.0f), false, 1.0f, NoFaces, Vector3.zero, 0.05f, 100.0f, -1, null, camera.projectionMatrix, 1, new Renderer[] { mesh_lunaRibbons }, 1);
+            RunPass(cmd, camera, passMaterials[6], 6, new RenderTexture[] { output }, depth, false, new Color(0.0f, 0.0f, 0.0f, 0.0f), false, 1.0f, NoFaces, Vector3.zero, 0.05f, 100.0f, -1, null, camera.projectionMatrix, 1, new Renderer[] { mesh_lunaRibbons }, 1, false);
         }
         // pass 'hair_mike' (meshes mikeRibbons) -> output, depth
         if (material.GetFloat("beard") != 0f)
@@ -160,7 +160,7 @@ public sealed class HairFxlabGraph : MonoBehaviour
             if (input_mTable != null) passMaterials[7].SetTexture("mTable", input_mTable);
             if (input_nTable != null) passMaterials[7].SetTexture("nTable", input_nTable);
             Targets(cmd, new RenderTexture[] { output }, depth);
-            RunPass(cmd, camera, passMaterials[7], 7, new RenderTexture[] { output }, depth, false, new Color(0.0f, 0.0f, 0.0f, 0.0f), false, 1.0f, NoFaces, Vector3.zero, 0.05f, 100.0f, -1, null, camera.projectionMatrix, 1, new Renderer[] { mesh_mikeRibbons }, 1);
+            RunPass(cmd, camera, passMaterials[7], 7, new RenderTexture[] { output }, depth, false, new Color(0.0f, 0.0f, 0.0f, 0.0f), false, 1.0f, NoFaces, Vector3.zero, 0.05f, 100.0f, -1, null, camera.projectionMatrix, 1, new Renderer[] { mesh_mikeRibbons }, 1, false);
         }
         cmd.Blit(output, target);
         cmd.SetViewProjectionMatrices(camera.worldToCameraMatrix, camera.projectionMatrix);
@@ -264,7 +264,8 @@ public sealed class HairFxlabGraph : MonoBehaviour
     void RunPass(CommandBuffer cmd, Camera camera, Material mat, int pass, RenderTexture[] colors,
                  RenderTexture depth, bool clearColor, Color color, bool clearDepth, float depthValue,
                  int[] faces, Vector3 origin, float cubeNear, float cubeFar, int layer, Rect? viewport,
-                 Matrix4x4 cameraProjection, int repeat, Renderer[] renderers, int instances)
+                 Matrix4x4 cameraProjection, int repeat, Renderer[] renderers, int instances,
+                 bool meshIndex)
     {
         int count = faces.Length > 0 ? faces.Length : 1;
         for (int i = 0; i < count; i++)
@@ -297,8 +298,9 @@ public sealed class HairFxlabGraph : MonoBehaviour
                     cmd.DrawMesh(quad, gpu.inverse, mat, 0, pass);
                 }
                 else if (instances > 1)
-                    foreach (var renderer in renderers)
+                    for (int m = 0; m < renderers.Length; m++)
                     {
+                        var renderer = renderers[m];
                         // one instanced draw per mesh: the Pass's vertex stage places copy
                         // SV_InstanceID itself (fxlab's gl_InstanceID)
                         var filter = renderer != null ? renderer.GetComponent<MeshFilter>() : null;
@@ -306,11 +308,18 @@ public sealed class HairFxlabGraph : MonoBehaviour
                         mat.enableInstancing = true;
                         var matrices = new Matrix4x4[instances];
                         for (int k = 0; k < instances; k++) matrices[k] = renderer.localToWorldMatrix;
+                        if (meshIndex) cmd.SetGlobalInt("u_meshIndex", m);
                         cmd.DrawMeshInstanced(filter.sharedMesh, 0, mat, pass, matrices, instances);
                     }
                 else
-                    foreach (var renderer in renderers)
-                        if (renderer != null) cmd.DrawRenderer(renderer, mat, 0, pass);
+                    for (int m = 0; m < renderers.Length; m++)
+                    {
+                        if (renderers[m] == null) continue;
+                        // fxlab's u_meshIndex: the mesh's place in draw.meshes (a missing one keeps its
+                        // place), set between the draws as the command buffer runs them
+                        if (meshIndex) cmd.SetGlobalInt("u_meshIndex", m);
+                        cmd.DrawRenderer(renderers[m], mat, 0, pass);
+                    }
             }
         }
     }

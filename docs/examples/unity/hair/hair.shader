@@ -865,26 +865,126 @@ Shader "fxlab/hair"
                 float marschnerGain;
             CBUFFER_END
 
+            // pass 'shadow_luna''s own vertex shader, cross-compiled
+            Texture2D<float4> strands;
+            SamplerState sampler_strands;
+            #define u_resolution (_ScreenParams.xy)
+            Texture2D<float4> colourMap;
+            SamplerState sampler_colourMap;
+            Texture2D<float4> strandData;
+            SamplerState sampler_strandData;
+            #define u_viewProjection (transpose(UNITY_MATRIX_VP))
+            #define u_cameraPosition (_WorldSpaceCameraPos)
+            #define u_projection (transpose(UNITY_MATRIX_P))
+
+            static float4 fxlab_vs_gl_Position;
+            static float3 fxlab_vs_a_position;
+            static float3 fxlab_vs_v_tangent;
+            static float3 fxlab_vs_v_worldPos;
+            static float3 fxlab_vs_v_colour;
+            static float fxlab_vs_v_t;
+            static float fxlab_vs_v_lightDepth;
+            static float fxlab_vs_v_alpha;
+
             struct fxlab_Attributes
             {
-                float4 vertex : POSITION;
-                float3 normal : NORMAL;
-                float4 tangent : TANGENT;
-                float2 uv : TEXCOORD0;
+                float3 a_position : POSITION;
             };
+
             struct fxlab_Varyings
             {
+                float3 v_tangent : TEXCOORD1;
+                float3 v_worldPos : TEXCOORD2;
+                float3 v_colour : TEXCOORD3;
+                float v_t : TEXCOORD4;
                 float v_lightDepth : TEXCOORD0;
-                float4 fxlab_position : SV_POSITION;
+                float v_alpha : TEXCOORD5;
+                float4 gl_Position : SV_Position;
             };
-            // a mesh pass: world-space varyings as fxlab/mesh.vert writes them
-            fxlab_Varyings fxlab_vert(fxlab_Attributes v)
+
+            uint2 fxlab_vs_spvTextureSize(Texture2D<float4> Tex, uint Level, out uint Param)
             {
-                fxlab_Varyings o;
-                float4 world = mul(unity_ObjectToWorld, float4(v.vertex.xyz, 1.0));
-                o.fxlab_position = mul(UNITY_MATRIX_VP, world);
-                o.v_lightDepth = (float)0;
-                return o;
+                uint2 ret;
+                Tex.GetDimensions(Level, ret.x, ret.y, Param);
+                return ret;
+            }
+
+            float3x3 fxlab_vs_lightBasis(float3 towardLight)
+            {
+                float3 f = normalize(towardLight);
+                bool3 _37 = (abs(f.y) > 0.9900000095367431640625f).xxx;
+                float3 up = float3(_37.x ? float3(1.0f, 0.0f, 0.0f).x : float3(0.0f, 1.0f, 0.0f).x, _37.y ? float3(1.0f, 0.0f, 0.0f).y : float3(0.0f, 1.0f, 0.0f).y, _37.z ? float3(1.0f, 0.0f, 0.0f).z : float3(0.0f, 1.0f, 0.0f).z);
+                float3 r = normalize(cross(up, f));
+                return float3x3(float3(r), float3(cross(f, r)), float3(f));
+            }
+
+            float3 fxlab_vs_lightSpace(float3 world, float3 towardLight)
+            {
+                float3 param = towardLight;
+                float3x3 b = fxlab_vs_lightBasis(param);
+                float3 l = mul(world, transpose(b));
+                return float3(l.xy / shadowExtent.xx, (shadowRange - l.z) / (2.0f * shadowRange));
+            }
+
+            void fxlab_vs_vert_main()
+            {
+                uint _109_dummy_parameter;
+                int2 size = int2(fxlab_vs_spvTextureSize(strands, uint(0), _109_dummy_parameter));
+                int h = int(fxlab_vs_a_position.x + 0.5f);
+                int i = int(fxlab_vs_a_position.y + 0.5f);
+                float4 _133;
+                if (h < size.y)
+                {
+                    _133 = strands.Load(int3(int2(i, h), 0));
+                }
+                else
+                {
+                    _133 = 0.0f.xxxx;
+                }
+                float4 s = _133;
+                if (s.w < 0.5f)
+                {
+                    fxlab_vs_gl_Position = float4(2.0f, 2.0f, 2.0f, 1.0f);
+                    fxlab_vs_v_tangent = float3(1.0f, 0.0f, 0.0f);
+                    fxlab_vs_v_worldPos = 0.0f.xxx;
+                    fxlab_vs_v_colour = 0.0f.xxx;
+                    fxlab_vs_v_t = 0.0f;
+                    fxlab_vs_v_lightDepth = 0.0f;
+                    fxlab_vs_v_alpha = 0.0f;
+                    return;
+                }
+                float3 prev = strands.Load(int3(int2(max((i - 1), 0), h), 0)).xyz;
+                float3 next = strands.Load(int3(int2(min((i + 1), (size.x - 1)), h), 0)).xyz;
+                float3 T = normalize((next - prev) + 1.0000000116860974230803549289703e-07f.xxx);
+                float t = float(i) / float(size.x - 1);
+                float3 toEye = normalize(lightDir);
+                float width = (2.0f * shadowExtent) / u_resolution.x;
+                fxlab_vs_v_alpha = 1.0f;
+                float3 side = normalize(cross(T, toEye) + 1.0000000116860974230803549289703e-07f.xxx);
+                fxlab_vs_v_worldPos = s.xyz + (side * ((fxlab_vs_a_position.z - 0.5f) * width));
+                fxlab_vs_v_tangent = T;
+                fxlab_vs_v_colour = colourMap.SampleLevel(sampler_colourMap, strandData.Load(int3(int2(2, h), 0)).xy, 0.0f).xyz;
+                fxlab_vs_v_t = t;
+                float3 param = fxlab_vs_v_worldPos;
+                float3 param_1 = lightDir;
+                float3 l = fxlab_vs_lightSpace(param, param_1);
+                fxlab_vs_v_lightDepth = l.z;
+                fxlab_vs_gl_Position = float4(l.xy, (2.0f * l.z) - 1.0f, 1.0f);
+            }
+
+            fxlab_Varyings fxlab_vert(fxlab_Attributes stage_input)
+            {
+                fxlab_vs_a_position = stage_input.a_position;
+                fxlab_vs_vert_main();
+                fxlab_Varyings stage_output;
+                stage_output.gl_Position = fxlab_vs_gl_Position;
+                stage_output.v_tangent = fxlab_vs_v_tangent;
+                stage_output.v_worldPos = fxlab_vs_v_worldPos;
+                stage_output.v_colour = fxlab_vs_v_colour;
+                stage_output.v_t = fxlab_vs_v_t;
+                stage_output.v_lightDepth = fxlab_vs_v_lightDepth;
+                stage_output.v_alpha = fxlab_vs_v_alpha;
+                return stage_output;
             }
 
 
@@ -997,26 +1097,126 @@ Shader "fxlab/hair"
                 float marschnerGain;
             CBUFFER_END
 
+            // pass 'shadow_mike''s own vertex shader, cross-compiled
+            Texture2D<float4> strands;
+            SamplerState sampler_strands;
+            #define u_resolution (_ScreenParams.xy)
+            Texture2D<float4> colourMap;
+            SamplerState sampler_colourMap;
+            Texture2D<float4> strandData;
+            SamplerState sampler_strandData;
+            #define u_viewProjection (transpose(UNITY_MATRIX_VP))
+            #define u_cameraPosition (_WorldSpaceCameraPos)
+            #define u_projection (transpose(UNITY_MATRIX_P))
+
+            static float4 fxlab_vs_gl_Position;
+            static float3 fxlab_vs_a_position;
+            static float3 fxlab_vs_v_tangent;
+            static float3 fxlab_vs_v_worldPos;
+            static float3 fxlab_vs_v_colour;
+            static float fxlab_vs_v_t;
+            static float fxlab_vs_v_lightDepth;
+            static float fxlab_vs_v_alpha;
+
             struct fxlab_Attributes
             {
-                float4 vertex : POSITION;
-                float3 normal : NORMAL;
-                float4 tangent : TANGENT;
-                float2 uv : TEXCOORD0;
+                float3 a_position : POSITION;
             };
+
             struct fxlab_Varyings
             {
+                float3 v_tangent : TEXCOORD1;
+                float3 v_worldPos : TEXCOORD2;
+                float3 v_colour : TEXCOORD3;
+                float v_t : TEXCOORD4;
                 float v_lightDepth : TEXCOORD0;
-                float4 fxlab_position : SV_POSITION;
+                float v_alpha : TEXCOORD5;
+                float4 gl_Position : SV_Position;
             };
-            // a mesh pass: world-space varyings as fxlab/mesh.vert writes them
-            fxlab_Varyings fxlab_vert(fxlab_Attributes v)
+
+            uint2 fxlab_vs_spvTextureSize(Texture2D<float4> Tex, uint Level, out uint Param)
             {
-                fxlab_Varyings o;
-                float4 world = mul(unity_ObjectToWorld, float4(v.vertex.xyz, 1.0));
-                o.fxlab_position = mul(UNITY_MATRIX_VP, world);
-                o.v_lightDepth = (float)0;
-                return o;
+                uint2 ret;
+                Tex.GetDimensions(Level, ret.x, ret.y, Param);
+                return ret;
+            }
+
+            float3x3 fxlab_vs_lightBasis(float3 towardLight)
+            {
+                float3 f = normalize(towardLight);
+                bool3 _37 = (abs(f.y) > 0.9900000095367431640625f).xxx;
+                float3 up = float3(_37.x ? float3(1.0f, 0.0f, 0.0f).x : float3(0.0f, 1.0f, 0.0f).x, _37.y ? float3(1.0f, 0.0f, 0.0f).y : float3(0.0f, 1.0f, 0.0f).y, _37.z ? float3(1.0f, 0.0f, 0.0f).z : float3(0.0f, 1.0f, 0.0f).z);
+                float3 r = normalize(cross(up, f));
+                return float3x3(float3(r), float3(cross(f, r)), float3(f));
+            }
+
+            float3 fxlab_vs_lightSpace(float3 world, float3 towardLight)
+            {
+                float3 param = towardLight;
+                float3x3 b = fxlab_vs_lightBasis(param);
+                float3 l = mul(world, transpose(b));
+                return float3(l.xy / shadowExtent.xx, (shadowRange - l.z) / (2.0f * shadowRange));
+            }
+
+            void fxlab_vs_vert_main()
+            {
+                uint _109_dummy_parameter;
+                int2 size = int2(fxlab_vs_spvTextureSize(strands, uint(0), _109_dummy_parameter));
+                int h = int(fxlab_vs_a_position.x + 0.5f);
+                int i = int(fxlab_vs_a_position.y + 0.5f);
+                float4 _133;
+                if (h < size.y)
+                {
+                    _133 = strands.Load(int3(int2(i, h), 0));
+                }
+                else
+                {
+                    _133 = 0.0f.xxxx;
+                }
+                float4 s = _133;
+                if (s.w < 0.5f)
+                {
+                    fxlab_vs_gl_Position = float4(2.0f, 2.0f, 2.0f, 1.0f);
+                    fxlab_vs_v_tangent = float3(1.0f, 0.0f, 0.0f);
+                    fxlab_vs_v_worldPos = 0.0f.xxx;
+                    fxlab_vs_v_colour = 0.0f.xxx;
+                    fxlab_vs_v_t = 0.0f;
+                    fxlab_vs_v_lightDepth = 0.0f;
+                    fxlab_vs_v_alpha = 0.0f;
+                    return;
+                }
+                float3 prev = strands.Load(int3(int2(max((i - 1), 0), h), 0)).xyz;
+                float3 next = strands.Load(int3(int2(min((i + 1), (size.x - 1)), h), 0)).xyz;
+                float3 T = normalize((next - prev) + 1.0000000116860974230803549289703e-07f.xxx);
+                float t = float(i) / float(size.x - 1);
+                float3 toEye = normalize(lightDir);
+                float width = (2.0f * shadowExtent) / u_resolution.x;
+                fxlab_vs_v_alpha = 1.0f;
+                float3 side = normalize(cross(T, toEye) + 1.0000000116860974230803549289703e-07f.xxx);
+                fxlab_vs_v_worldPos = s.xyz + (side * ((fxlab_vs_a_position.z - 0.5f) * width));
+                fxlab_vs_v_tangent = T;
+                fxlab_vs_v_colour = colourMap.SampleLevel(sampler_colourMap, strandData.Load(int3(int2(2, h), 0)).xy, 0.0f).xyz;
+                fxlab_vs_v_t = t;
+                float3 param = fxlab_vs_v_worldPos;
+                float3 param_1 = lightDir;
+                float3 l = fxlab_vs_lightSpace(param, param_1);
+                fxlab_vs_v_lightDepth = l.z;
+                fxlab_vs_gl_Position = float4(l.xy, (2.0f * l.z) - 1.0f, 1.0f);
+            }
+
+            fxlab_Varyings fxlab_vert(fxlab_Attributes stage_input)
+            {
+                fxlab_vs_a_position = stage_input.a_position;
+                fxlab_vs_vert_main();
+                fxlab_Varyings stage_output;
+                stage_output.gl_Position = fxlab_vs_gl_Position;
+                stage_output.v_tangent = fxlab_vs_v_tangent;
+                stage_output.v_worldPos = fxlab_vs_v_worldPos;
+                stage_output.v_colour = fxlab_vs_v_colour;
+                stage_output.v_t = fxlab_vs_v_t;
+                stage_output.v_lightDepth = fxlab_vs_v_lightDepth;
+                stage_output.v_alpha = fxlab_vs_v_alpha;
+                return stage_output;
             }
 
 
@@ -1361,34 +1561,128 @@ Shader "fxlab/hair"
                 float marschnerGain;
             CBUFFER_END
 
+            // pass 'hair_luna''s own vertex shader, cross-compiled
+            Texture2D<float4> strands;
+            SamplerState sampler_strands;
+            #define u_cameraPosition (_WorldSpaceCameraPos)
+            #define u_viewProjection (transpose(UNITY_MATRIX_VP))
+            #define u_resolution (_ScreenParams.xy)
+            #define u_projection (transpose(UNITY_MATRIX_P))
+            Texture2D<float4> colourMap;
+            SamplerState sampler_colourMap;
+            Texture2D<float4> strandData;
+            SamplerState sampler_strandData;
+
+            static float4 fxlab_vs_gl_Position;
+            static float3 fxlab_vs_a_position;
+            static float3 fxlab_vs_v_tangent;
+            static float3 fxlab_vs_v_worldPos;
+            static float3 fxlab_vs_v_colour;
+            static float fxlab_vs_v_t;
+            static float fxlab_vs_v_lightDepth;
+            static float fxlab_vs_v_alpha;
+
             struct fxlab_Attributes
             {
-                float4 vertex : POSITION;
-                float3 normal : NORMAL;
-                float4 tangent : TANGENT;
-                float2 uv : TEXCOORD0;
+                float3 a_position : POSITION;
             };
+
             struct fxlab_Varyings
             {
                 float3 v_tangent : TEXCOORD0;
                 float3 v_worldPos : TEXCOORD1;
                 float3 v_colour : TEXCOORD2;
                 float v_t : TEXCOORD3;
+                float v_lightDepth : TEXCOORD5;
                 float v_alpha : TEXCOORD4;
-                float4 fxlab_position : SV_POSITION;
+                float4 gl_Position : SV_Position;
             };
-            // a mesh pass: world-space varyings as fxlab/mesh.vert writes them
-            fxlab_Varyings fxlab_vert(fxlab_Attributes v)
+
+            uint2 fxlab_vs_spvTextureSize(Texture2D<float4> Tex, uint Level, out uint Param)
             {
-                fxlab_Varyings o;
-                float4 world = mul(unity_ObjectToWorld, float4(v.vertex.xyz, 1.0));
-                o.fxlab_position = mul(UNITY_MATRIX_VP, world);
-                o.v_tangent = float4(normalize(mul((float3x3)unity_ObjectToWorld, v.tangent.xyz)), v.tangent.w);
-                o.v_worldPos = world.xyz;
-                o.v_colour = (float3)0;
-                o.v_t = (float)0;
-                o.v_alpha = (float)0;
-                return o;
+                uint2 ret;
+                Tex.GetDimensions(Level, ret.x, ret.y, Param);
+                return ret;
+            }
+
+            float3x3 fxlab_vs_lightBasis(float3 towardLight)
+            {
+                float3 f = normalize(towardLight);
+                bool3 _37 = (abs(f.y) > 0.9900000095367431640625f).xxx;
+                float3 up = float3(_37.x ? float3(1.0f, 0.0f, 0.0f).x : float3(0.0f, 1.0f, 0.0f).x, _37.y ? float3(1.0f, 0.0f, 0.0f).y : float3(0.0f, 1.0f, 0.0f).y, _37.z ? float3(1.0f, 0.0f, 0.0f).z : float3(0.0f, 1.0f, 0.0f).z);
+                float3 r = normalize(cross(up, f));
+                return float3x3(float3(r), float3(cross(f, r)), float3(f));
+            }
+
+            float3 fxlab_vs_lightSpace(float3 world, float3 towardLight)
+            {
+                float3 param = towardLight;
+                float3x3 b = fxlab_vs_lightBasis(param);
+                float3 l = mul(world, transpose(b));
+                return float3(l.xy / shadowExtent.xx, (shadowRange - l.z) / (2.0f * shadowRange));
+            }
+
+            void fxlab_vs_vert_main()
+            {
+                uint _109_dummy_parameter;
+                int2 size = int2(fxlab_vs_spvTextureSize(strands, uint(0), _109_dummy_parameter));
+                int h = int(fxlab_vs_a_position.x + 0.5f);
+                int i = int(fxlab_vs_a_position.y + 0.5f);
+                float4 _133;
+                if (h < size.y)
+                {
+                    _133 = strands.Load(int3(int2(i, h), 0));
+                }
+                else
+                {
+                    _133 = 0.0f.xxxx;
+                }
+                float4 s = _133;
+                if (s.w < 0.5f)
+                {
+                    fxlab_vs_gl_Position = float4(2.0f, 2.0f, 2.0f, 1.0f);
+                    fxlab_vs_v_tangent = float3(1.0f, 0.0f, 0.0f);
+                    fxlab_vs_v_worldPos = 0.0f.xxx;
+                    fxlab_vs_v_colour = 0.0f.xxx;
+                    fxlab_vs_v_t = 0.0f;
+                    fxlab_vs_v_lightDepth = 0.0f;
+                    fxlab_vs_v_alpha = 0.0f;
+                    return;
+                }
+                float3 prev = strands.Load(int3(int2(max((i - 1), 0), h), 0)).xyz;
+                float3 next = strands.Load(int3(int2(min((i + 1), (size.x - 1)), h), 0)).xyz;
+                float3 T = normalize((next - prev) + 1.0000000116860974230803549289703e-07f.xxx);
+                float t = float(i) / float(size.x - 1);
+                float3 toEye = normalize(u_cameraPosition - s.xyz);
+                float strand = hairWidth * lerp(1.0f, tipWidth, t);
+                float perPixel = (2.0f * max(mul(float4(s.xyz, 1.0f), u_viewProjection).w, 9.9999997473787516355514526367188e-05f)) / (u_resolution.y * u_projection[1].y);
+                float width = max(strand, minPixels * perPixel);
+                fxlab_vs_v_alpha = strand / width;
+                float3 side = normalize(cross(T, toEye) + 1.0000000116860974230803549289703e-07f.xxx);
+                fxlab_vs_v_worldPos = s.xyz + (side * ((fxlab_vs_a_position.z - 0.5f) * width));
+                fxlab_vs_v_tangent = T;
+                fxlab_vs_v_colour = colourMap.SampleLevel(sampler_colourMap, strandData.Load(int3(int2(2, h), 0)).xy, 0.0f).xyz;
+                fxlab_vs_v_t = t;
+                float3 param = fxlab_vs_v_worldPos;
+                float3 param_1 = lightDir;
+                float3 l = fxlab_vs_lightSpace(param, param_1);
+                fxlab_vs_v_lightDepth = l.z;
+                fxlab_vs_gl_Position = mul(float4(fxlab_vs_v_worldPos, 1.0f), u_viewProjection);
+            }
+
+            fxlab_Varyings fxlab_vert(fxlab_Attributes stage_input)
+            {
+                fxlab_vs_a_position = stage_input.a_position;
+                fxlab_vs_vert_main();
+                fxlab_Varyings stage_output;
+                stage_output.gl_Position = fxlab_vs_gl_Position;
+                stage_output.v_tangent = fxlab_vs_v_tangent;
+                stage_output.v_worldPos = fxlab_vs_v_worldPos;
+                stage_output.v_colour = fxlab_vs_v_colour;
+                stage_output.v_t = fxlab_vs_v_t;
+                stage_output.v_lightDepth = fxlab_vs_v_lightDepth;
+                stage_output.v_alpha = fxlab_vs_v_alpha;
+                return stage_output;
             }
 
             Texture2D<float4> mTable;
@@ -1403,7 +1697,6 @@ Shader "fxlab/hair"
             SamplerState sampler_osm2;
             Texture2D<float4> osm3;
             SamplerState sampler_osm3;
-            #define u_cameraPosition (_WorldSpaceCameraPos)
 
             static float3 v_tangent;
             static float3 v_worldPos;
@@ -1622,34 +1915,128 @@ Shader "fxlab/hair"
                 float marschnerGain;
             CBUFFER_END
 
+            // pass 'hair_mike''s own vertex shader, cross-compiled
+            Texture2D<float4> strands;
+            SamplerState sampler_strands;
+            #define u_cameraPosition (_WorldSpaceCameraPos)
+            #define u_viewProjection (transpose(UNITY_MATRIX_VP))
+            #define u_resolution (_ScreenParams.xy)
+            #define u_projection (transpose(UNITY_MATRIX_P))
+            Texture2D<float4> colourMap;
+            SamplerState sampler_colourMap;
+            Texture2D<float4> strandData;
+            SamplerState sampler_strandData;
+
+            static float4 fxlab_vs_gl_Position;
+            static float3 fxlab_vs_a_position;
+            static float3 fxlab_vs_v_tangent;
+            static float3 fxlab_vs_v_worldPos;
+            static float3 fxlab_vs_v_colour;
+            static float fxlab_vs_v_t;
+            static float fxlab_vs_v_lightDepth;
+            static float fxlab_vs_v_alpha;
+
             struct fxlab_Attributes
             {
-                float4 vertex : POSITION;
-                float3 normal : NORMAL;
-                float4 tangent : TANGENT;
-                float2 uv : TEXCOORD0;
+                float3 a_position : POSITION;
             };
+
             struct fxlab_Varyings
             {
                 float3 v_tangent : TEXCOORD0;
                 float3 v_worldPos : TEXCOORD1;
                 float3 v_colour : TEXCOORD2;
                 float v_t : TEXCOORD3;
+                float v_lightDepth : TEXCOORD5;
                 float v_alpha : TEXCOORD4;
-                float4 fxlab_position : SV_POSITION;
+                float4 gl_Position : SV_Position;
             };
-            // a mesh pass: world-space varyings as fxlab/mesh.vert writes them
-            fxlab_Varyings fxlab_vert(fxlab_Attributes v)
+
+            uint2 fxlab_vs_spvTextureSize(Texture2D<float4> Tex, uint Level, out uint Param)
             {
-                fxlab_Varyings o;
-                float4 world = mul(unity_ObjectToWorld, float4(v.vertex.xyz, 1.0));
-                o.fxlab_position = mul(UNITY_MATRIX_VP, world);
-                o.v_tangent = float4(normalize(mul((float3x3)unity_ObjectToWorld, v.tangent.xyz)), v.tangent.w);
-                o.v_worldPos = world.xyz;
-                o.v_colour = (float3)0;
-                o.v_t = (float)0;
-                o.v_alpha = (float)0;
-                return o;
+                uint2 ret;
+                Tex.GetDimensions(Level, ret.x, ret.y, Param);
+                return ret;
+            }
+
+            float3x3 fxlab_vs_lightBasis(float3 towardLight)
+            {
+                float3 f = normalize(towardLight);
+                bool3 _37 = (abs(f.y) > 0.9900000095367431640625f).xxx;
+                float3 up = float3(_37.x ? float3(1.0f, 0.0f, 0.0f).x : float3(0.0f, 1.0f, 0.0f).x, _37.y ? float3(1.0f, 0.0f, 0.0f).y : float3(0.0f, 1.0f, 0.0f).y, _37.z ? float3(1.0f, 0.0f, 0.0f).z : float3(0.0f, 1.0f, 0.0f).z);
+                float3 r = normalize(cross(up, f));
+                return float3x3(float3(r), float3(cross(f, r)), float3(f));
+            }
+
+            float3 fxlab_vs_lightSpace(float3 world, float3 towardLight)
+            {
+                float3 param = towardLight;
+                float3x3 b = fxlab_vs_lightBasis(param);
+                float3 l = mul(world, transpose(b));
+                return float3(l.xy / shadowExtent.xx, (shadowRange - l.z) / (2.0f * shadowRange));
+            }
+
+            void fxlab_vs_vert_main()
+            {
+                uint _109_dummy_parameter;
+                int2 size = int2(fxlab_vs_spvTextureSize(strands, uint(0), _109_dummy_parameter));
+                int h = int(fxlab_vs_a_position.x + 0.5f);
+                int i = int(fxlab_vs_a_position.y + 0.5f);
+                float4 _133;
+                if (h < size.y)
+                {
+                    _133 = strands.Load(int3(int2(i, h), 0));
+                }
+                else
+                {
+                    _133 = 0.0f.xxxx;
+                }
+                float4 s = _133;
+                if (s.w < 0.5f)
+                {
+                    fxlab_vs_gl_Position = float4(2.0f, 2.0f, 2.0f, 1.0f);
+                    fxlab_vs_v_tangent = float3(1.0f, 0.0f, 0.0f);
+                    fxlab_vs_v_worldPos = 0.0f.xxx;
+                    fxlab_vs_v_colour = 0.0f.xxx;
+                    fxlab_vs_v_t = 0.0f;
+                    fxlab_vs_v_lightDepth = 0.0f;
+                    fxlab_vs_v_alpha = 0.0f;
+                    return;
+                }
+                float3 prev = strands.Load(int3(int2(max((i - 1), 0), h), 0)).xyz;
+                float3 next = strands.Load(int3(int2(min((i + 1), (size.x - 1)), h), 0)).xyz;
+                float3 T = normalize((next - prev) + 1.0000000116860974230803549289703e-07f.xxx);
+                float t = float(i) / float(size.x - 1);
+                float3 toEye = normalize(u_cameraPosition - s.xyz);
+                float strand = hairWidth * lerp(1.0f, tipWidth, t);
+                float perPixel = (2.0f * max(mul(float4(s.xyz, 1.0f), u_viewProjection).w, 9.9999997473787516355514526367188e-05f)) / (u_resolution.y * u_projection[1].y);
+                float width = max(strand, minPixels * perPixel);
+                fxlab_vs_v_alpha = strand / width;
+                float3 side = normalize(cross(T, toEye) + 1.0000000116860974230803549289703e-07f.xxx);
+                fxlab_vs_v_worldPos = s.xyz + (side * ((fxlab_vs_a_position.z - 0.5f) * width));
+                fxlab_vs_v_tangent = T;
+                fxlab_vs_v_colour = colourMap.SampleLevel(sampler_colourMap, strandData.Load(int3(int2(2, h), 0)).xy, 0.0f).xyz;
+                fxlab_vs_v_t = t;
+                float3 param = fxlab_vs_v_worldPos;
+                float3 param_1 = lightDir;
+                float3 l = fxlab_vs_lightSpace(param, param_1);
+                fxlab_vs_v_lightDepth = l.z;
+                fxlab_vs_gl_Position = mul(float4(fxlab_vs_v_worldPos, 1.0f), u_viewProjection);
+            }
+
+            fxlab_Varyings fxlab_vert(fxlab_Attributes stage_input)
+            {
+                fxlab_vs_a_position = stage_input.a_position;
+                fxlab_vs_vert_main();
+                fxlab_Varyings stage_output;
+                stage_output.gl_Position = fxlab_vs_gl_Position;
+                stage_output.v_tangent = fxlab_vs_v_tangent;
+                stage_output.v_worldPos = fxlab_vs_v_worldPos;
+                stage_output.v_colour = fxlab_vs_v_colour;
+                stage_output.v_t = fxlab_vs_v_t;
+                stage_output.v_lightDepth = fxlab_vs_v_lightDepth;
+                stage_output.v_alpha = fxlab_vs_v_alpha;
+                return stage_output;
             }
 
             Texture2D<float4> mTable;
@@ -1664,7 +2051,6 @@ Shader "fxlab/hair"
             SamplerState sampler_osm2;
             Texture2D<float4> osm3;
             SamplerState sampler_osm3;
-            #define u_cameraPosition (_WorldSpaceCameraPos)
 
             static float3 v_tangent;
             static float3 v_worldPos;
@@ -2621,26 +3007,126 @@ Shader "fxlab/hair"
                 float marschnerGain;
             CBUFFER_END
 
+            // pass 'shadow_luna''s own vertex shader, cross-compiled
+            Texture2D<float4> strands;
+            SamplerState sampler_strands;
+            #define u_resolution (_ScreenParams.xy)
+            Texture2D<float4> colourMap;
+            SamplerState sampler_colourMap;
+            Texture2D<float4> strandData;
+            SamplerState sampler_strandData;
+            #define u_viewProjection (transpose(UNITY_MATRIX_VP))
+            #define u_cameraPosition (_WorldSpaceCameraPos)
+            #define u_projection (transpose(UNITY_MATRIX_P))
+
+            static float4 fxlab_vs_gl_Position;
+            static float3 fxlab_vs_a_position;
+            static float3 fxlab_vs_v_tangent;
+            static float3 fxlab_vs_v_worldPos;
+            static float3 fxlab_vs_v_colour;
+            static float fxlab_vs_v_t;
+            static float fxlab_vs_v_lightDepth;
+            static float fxlab_vs_v_alpha;
+
             struct fxlab_Attributes
             {
-                float4 vertex : POSITION;
-                float3 normal : NORMAL;
-                float4 tangent : TANGENT;
-                float2 uv : TEXCOORD0;
+                float3 a_position : POSITION;
             };
+
             struct fxlab_Varyings
             {
+                float3 v_tangent : TEXCOORD1;
+                float3 v_worldPos : TEXCOORD2;
+                float3 v_colour : TEXCOORD3;
+                float v_t : TEXCOORD4;
                 float v_lightDepth : TEXCOORD0;
-                float4 fxlab_position : SV_POSITION;
+                float v_alpha : TEXCOORD5;
+                float4 gl_Position : SV_Position;
             };
-            // a mesh pass: world-space varyings as fxlab/mesh.vert writes them
-            fxlab_Varyings fxlab_vert(fxlab_Attributes v)
+
+            uint2 fxlab_vs_spvTextureSize(Texture2D<float4> Tex, uint Level, out uint Param)
             {
-                fxlab_Varyings o;
-                float4 world = mul(unity_ObjectToWorld, float4(v.vertex.xyz, 1.0));
-                o.fxlab_position = mul(UNITY_MATRIX_VP, world);
-                o.v_lightDepth = (float)0;
-                return o;
+                uint2 ret;
+                Tex.GetDimensions(Level, ret.x, ret.y, Param);
+                return ret;
+            }
+
+            float3x3 fxlab_vs_lightBasis(float3 towardLight)
+            {
+                float3 f = normalize(towardLight);
+                bool3 _37 = (abs(f.y) > 0.9900000095367431640625f).xxx;
+                float3 up = float3(_37.x ? float3(1.0f, 0.0f, 0.0f).x : float3(0.0f, 1.0f, 0.0f).x, _37.y ? float3(1.0f, 0.0f, 0.0f).y : float3(0.0f, 1.0f, 0.0f).y, _37.z ? float3(1.0f, 0.0f, 0.0f).z : float3(0.0f, 1.0f, 0.0f).z);
+                float3 r = normalize(cross(up, f));
+                return float3x3(float3(r), float3(cross(f, r)), float3(f));
+            }
+
+            float3 fxlab_vs_lightSpace(float3 world, float3 towardLight)
+            {
+                float3 param = towardLight;
+                float3x3 b = fxlab_vs_lightBasis(param);
+                float3 l = mul(world, transpose(b));
+                return float3(l.xy / shadowExtent.xx, (shadowRange - l.z) / (2.0f * shadowRange));
+            }
+
+            void fxlab_vs_vert_main()
+            {
+                uint _109_dummy_parameter;
+                int2 size = int2(fxlab_vs_spvTextureSize(strands, uint(0), _109_dummy_parameter));
+                int h = int(fxlab_vs_a_position.x + 0.5f);
+                int i = int(fxlab_vs_a_position.y + 0.5f);
+                float4 _133;
+                if (h < size.y)
+                {
+                    _133 = strands.Load(int3(int2(i, h), 0));
+                }
+                else
+                {
+                    _133 = 0.0f.xxxx;
+                }
+                float4 s = _133;
+                if (s.w < 0.5f)
+                {
+                    fxlab_vs_gl_Position = float4(2.0f, 2.0f, 2.0f, 1.0f);
+                    fxlab_vs_v_tangent = float3(1.0f, 0.0f, 0.0f);
+                    fxlab_vs_v_worldPos = 0.0f.xxx;
+                    fxlab_vs_v_colour = 0.0f.xxx;
+                    fxlab_vs_v_t = 0.0f;
+                    fxlab_vs_v_lightDepth = 0.0f;
+                    fxlab_vs_v_alpha = 0.0f;
+                    return;
+                }
+                float3 prev = strands.Load(int3(int2(max((i - 1), 0), h), 0)).xyz;
+                float3 next = strands.Load(int3(int2(min((i + 1), (size.x - 1)), h), 0)).xyz;
+                float3 T = normalize((next - prev) + 1.0000000116860974230803549289703e-07f.xxx);
+                float t = float(i) / float(size.x - 1);
+                float3 toEye = normalize(lightDir);
+                float width = (2.0f * shadowExtent) / u_resolution.x;
+                fxlab_vs_v_alpha = 1.0f;
+                float3 side = normalize(cross(T, toEye) + 1.0000000116860974230803549289703e-07f.xxx);
+                fxlab_vs_v_worldPos = s.xyz + (side * ((fxlab_vs_a_position.z - 0.5f) * width));
+                fxlab_vs_v_tangent = T;
+                fxlab_vs_v_colour = colourMap.SampleLevel(sampler_colourMap, strandData.Load(int3(int2(2, h), 0)).xy, 0.0f).xyz;
+                fxlab_vs_v_t = t;
+                float3 param = fxlab_vs_v_worldPos;
+                float3 param_1 = lightDir;
+                float3 l = fxlab_vs_lightSpace(param, param_1);
+                fxlab_vs_v_lightDepth = l.z;
+                fxlab_vs_gl_Position = float4(l.xy, (2.0f * l.z) - 1.0f, 1.0f);
+            }
+
+            fxlab_Varyings fxlab_vert(fxlab_Attributes stage_input)
+            {
+                fxlab_vs_a_position = stage_input.a_position;
+                fxlab_vs_vert_main();
+                fxlab_Varyings stage_output;
+                stage_output.gl_Position = fxlab_vs_gl_Position;
+                stage_output.v_tangent = fxlab_vs_v_tangent;
+                stage_output.v_worldPos = fxlab_vs_v_worldPos;
+                stage_output.v_colour = fxlab_vs_v_colour;
+                stage_output.v_t = fxlab_vs_v_t;
+                stage_output.v_lightDepth = fxlab_vs_v_lightDepth;
+                stage_output.v_alpha = fxlab_vs_v_alpha;
+                return stage_output;
             }
 
 
@@ -2753,26 +3239,126 @@ Shader "fxlab/hair"
                 float marschnerGain;
             CBUFFER_END
 
+            // pass 'shadow_mike''s own vertex shader, cross-compiled
+            Texture2D<float4> strands;
+            SamplerState sampler_strands;
+            #define u_resolution (_ScreenParams.xy)
+            Texture2D<float4> colourMap;
+            SamplerState sampler_colourMap;
+            Texture2D<float4> strandData;
+            SamplerState sampler_strandData;
+            #define u_viewProjection (transpose(UNITY_MATRIX_VP))
+            #define u_cameraPosition (_WorldSpaceCameraPos)
+            #define u_projection (transpose(UNITY_MATRIX_P))
+
+            static float4 fxlab_vs_gl_Position;
+            static float3 fxlab_vs_a_position;
+            static float3 fxlab_vs_v_tangent;
+            static float3 fxlab_vs_v_worldPos;
+            static float3 fxlab_vs_v_colour;
+            static float fxlab_vs_v_t;
+            static float fxlab_vs_v_lightDepth;
+            static float fxlab_vs_v_alpha;
+
             struct fxlab_Attributes
             {
-                float4 vertex : POSITION;
-                float3 normal : NORMAL;
-                float4 tangent : TANGENT;
-                float2 uv : TEXCOORD0;
+                float3 a_position : POSITION;
             };
+
             struct fxlab_Varyings
             {
+                float3 v_tangent : TEXCOORD1;
+                float3 v_worldPos : TEXCOORD2;
+                float3 v_colour : TEXCOORD3;
+                float v_t : TEXCOORD4;
                 float v_lightDepth : TEXCOORD0;
-                float4 fxlab_position : SV_POSITION;
+                float v_alpha : TEXCOORD5;
+                float4 gl_Position : SV_Position;
             };
-            // a mesh pass: world-space varyings as fxlab/mesh.vert writes them
-            fxlab_Varyings fxlab_vert(fxlab_Attributes v)
+
+            uint2 fxlab_vs_spvTextureSize(Texture2D<float4> Tex, uint Level, out uint Param)
             {
-                fxlab_Varyings o;
-                float4 world = mul(unity_ObjectToWorld, float4(v.vertex.xyz, 1.0));
-                o.fxlab_position = mul(UNITY_MATRIX_VP, world);
-                o.v_lightDepth = (float)0;
-                return o;
+                uint2 ret;
+                Tex.GetDimensions(Level, ret.x, ret.y, Param);
+                return ret;
+            }
+
+            float3x3 fxlab_vs_lightBasis(float3 towardLight)
+            {
+                float3 f = normalize(towardLight);
+                bool3 _37 = (abs(f.y) > 0.9900000095367431640625f).xxx;
+                float3 up = float3(_37.x ? float3(1.0f, 0.0f, 0.0f).x : float3(0.0f, 1.0f, 0.0f).x, _37.y ? float3(1.0f, 0.0f, 0.0f).y : float3(0.0f, 1.0f, 0.0f).y, _37.z ? float3(1.0f, 0.0f, 0.0f).z : float3(0.0f, 1.0f, 0.0f).z);
+                float3 r = normalize(cross(up, f));
+                return float3x3(float3(r), float3(cross(f, r)), float3(f));
+            }
+
+            float3 fxlab_vs_lightSpace(float3 world, float3 towardLight)
+            {
+                float3 param = towardLight;
+                float3x3 b = fxlab_vs_lightBasis(param);
+                float3 l = mul(world, transpose(b));
+                return float3(l.xy / shadowExtent.xx, (shadowRange - l.z) / (2.0f * shadowRange));
+            }
+
+            void fxlab_vs_vert_main()
+            {
+                uint _109_dummy_parameter;
+                int2 size = int2(fxlab_vs_spvTextureSize(strands, uint(0), _109_dummy_parameter));
+                int h = int(fxlab_vs_a_position.x + 0.5f);
+                int i = int(fxlab_vs_a_position.y + 0.5f);
+                float4 _133;
+                if (h < size.y)
+                {
+                    _133 = strands.Load(int3(int2(i, h), 0));
+                }
+                else
+                {
+                    _133 = 0.0f.xxxx;
+                }
+                float4 s = _133;
+                if (s.w < 0.5f)
+                {
+                    fxlab_vs_gl_Position = float4(2.0f, 2.0f, 2.0f, 1.0f);
+                    fxlab_vs_v_tangent = float3(1.0f, 0.0f, 0.0f);
+                    fxlab_vs_v_worldPos = 0.0f.xxx;
+                    fxlab_vs_v_colour = 0.0f.xxx;
+                    fxlab_vs_v_t = 0.0f;
+                    fxlab_vs_v_lightDepth = 0.0f;
+                    fxlab_vs_v_alpha = 0.0f;
+                    return;
+                }
+                float3 prev = strands.Load(int3(int2(max((i - 1), 0), h), 0)).xyz;
+                float3 next = strands.Load(int3(int2(min((i + 1), (size.x - 1)), h), 0)).xyz;
+                float3 T = normalize((next - prev) + 1.0000000116860974230803549289703e-07f.xxx);
+                float t = float(i) / float(size.x - 1);
+                float3 toEye = normalize(lightDir);
+                float width = (2.0f * shadowExtent) / u_resolution.x;
+                fxlab_vs_v_alpha = 1.0f;
+                float3 side = normalize(cross(T, toEye) + 1.0000000116860974230803549289703e-07f.xxx);
+                fxlab_vs_v_worldPos = s.xyz + (side * ((fxlab_vs_a_position.z - 0.5f) * width));
+                fxlab_vs_v_tangent = T;
+                fxlab_vs_v_colour = colourMap.SampleLevel(sampler_colourMap, strandData.Load(int3(int2(2, h), 0)).xy, 0.0f).xyz;
+                fxlab_vs_v_t = t;
+                float3 param = fxlab_vs_v_worldPos;
+                float3 param_1 = lightDir;
+                float3 l = fxlab_vs_lightSpace(param, param_1);
+                fxlab_vs_v_lightDepth = l.z;
+                fxlab_vs_gl_Position = float4(l.xy, (2.0f * l.z) - 1.0f, 1.0f);
+            }
+
+            fxlab_Varyings fxlab_vert(fxlab_Attributes stage_input)
+            {
+                fxlab_vs_a_position = stage_input.a_position;
+                fxlab_vs_vert_main();
+                fxlab_Varyings stage_output;
+                stage_output.gl_Position = fxlab_vs_gl_Position;
+                stage_output.v_tangent = fxlab_vs_v_tangent;
+                stage_output.v_worldPos = fxlab_vs_v_worldPos;
+                stage_output.v_colour = fxlab_vs_v_colour;
+                stage_output.v_t = fxlab_vs_v_t;
+                stage_output.v_lightDepth = fxlab_vs_v_lightDepth;
+                stage_output.v_alpha = fxlab_vs_v_alpha;
+                return stage_output;
             }
 
 
@@ -3117,34 +3703,128 @@ Shader "fxlab/hair"
                 float marschnerGain;
             CBUFFER_END
 
+            // pass 'hair_luna''s own vertex shader, cross-compiled
+            Texture2D<float4> strands;
+            SamplerState sampler_strands;
+            #define u_cameraPosition (_WorldSpaceCameraPos)
+            #define u_viewProjection (transpose(UNITY_MATRIX_VP))
+            #define u_resolution (_ScreenParams.xy)
+            #define u_projection (transpose(UNITY_MATRIX_P))
+            Texture2D<float4> colourMap;
+            SamplerState sampler_colourMap;
+            Texture2D<float4> strandData;
+            SamplerState sampler_strandData;
+
+            static float4 fxlab_vs_gl_Position;
+            static float3 fxlab_vs_a_position;
+            static float3 fxlab_vs_v_tangent;
+            static float3 fxlab_vs_v_worldPos;
+            static float3 fxlab_vs_v_colour;
+            static float fxlab_vs_v_t;
+            static float fxlab_vs_v_lightDepth;
+            static float fxlab_vs_v_alpha;
+
             struct fxlab_Attributes
             {
-                float4 vertex : POSITION;
-                float3 normal : NORMAL;
-                float4 tangent : TANGENT;
-                float2 uv : TEXCOORD0;
+                float3 a_position : POSITION;
             };
+
             struct fxlab_Varyings
             {
                 float3 v_tangent : TEXCOORD0;
                 float3 v_worldPos : TEXCOORD1;
                 float3 v_colour : TEXCOORD2;
                 float v_t : TEXCOORD3;
+                float v_lightDepth : TEXCOORD5;
                 float v_alpha : TEXCOORD4;
-                float4 fxlab_position : SV_POSITION;
+                float4 gl_Position : SV_Position;
             };
-            // a mesh pass: world-space varyings as fxlab/mesh.vert writes them
-            fxlab_Varyings fxlab_vert(fxlab_Attributes v)
+
+            uint2 fxlab_vs_spvTextureSize(Texture2D<float4> Tex, uint Level, out uint Param)
             {
-                fxlab_Varyings o;
-                float4 world = mul(unity_ObjectToWorld, float4(v.vertex.xyz, 1.0));
-                o.fxlab_position = mul(UNITY_MATRIX_VP, world);
-                o.v_tangent = float4(normalize(mul((float3x3)unity_ObjectToWorld, v.tangent.xyz)), v.tangent.w);
-                o.v_worldPos = world.xyz;
-                o.v_colour = (float3)0;
-                o.v_t = (float)0;
-                o.v_alpha = (float)0;
-                return o;
+                uint2 ret;
+                Tex.GetDimensions(Level, ret.x, ret.y, Param);
+                return ret;
+            }
+
+            float3x3 fxlab_vs_lightBasis(float3 towardLight)
+            {
+                float3 f = normalize(towardLight);
+                bool3 _37 = (abs(f.y) > 0.9900000095367431640625f).xxx;
+                float3 up = float3(_37.x ? float3(1.0f, 0.0f, 0.0f).x : float3(0.0f, 1.0f, 0.0f).x, _37.y ? float3(1.0f, 0.0f, 0.0f).y : float3(0.0f, 1.0f, 0.0f).y, _37.z ? float3(1.0f, 0.0f, 0.0f).z : float3(0.0f, 1.0f, 0.0f).z);
+                float3 r = normalize(cross(up, f));
+                return float3x3(float3(r), float3(cross(f, r)), float3(f));
+            }
+
+            float3 fxlab_vs_lightSpace(float3 world, float3 towardLight)
+            {
+                float3 param = towardLight;
+                float3x3 b = fxlab_vs_lightBasis(param);
+                float3 l = mul(world, transpose(b));
+                return float3(l.xy / shadowExtent.xx, (shadowRange - l.z) / (2.0f * shadowRange));
+            }
+
+            void fxlab_vs_vert_main()
+            {
+                uint _109_dummy_parameter;
+                int2 size = int2(fxlab_vs_spvTextureSize(strands, uint(0), _109_dummy_parameter));
+                int h = int(fxlab_vs_a_position.x + 0.5f);
+                int i = int(fxlab_vs_a_position.y + 0.5f);
+                float4 _133;
+                if (h < size.y)
+                {
+                    _133 = strands.Load(int3(int2(i, h), 0));
+                }
+                else
+                {
+                    _133 = 0.0f.xxxx;
+                }
+                float4 s = _133;
+                if (s.w < 0.5f)
+                {
+                    fxlab_vs_gl_Position = float4(2.0f, 2.0f, 2.0f, 1.0f);
+                    fxlab_vs_v_tangent = float3(1.0f, 0.0f, 0.0f);
+                    fxlab_vs_v_worldPos = 0.0f.xxx;
+                    fxlab_vs_v_colour = 0.0f.xxx;
+                    fxlab_vs_v_t = 0.0f;
+                    fxlab_vs_v_lightDepth = 0.0f;
+                    fxlab_vs_v_alpha = 0.0f;
+                    return;
+                }
+                float3 prev = strands.Load(int3(int2(max((i - 1), 0), h), 0)).xyz;
+                float3 next = strands.Load(int3(int2(min((i + 1), (size.x - 1)), h), 0)).xyz;
+                float3 T = normalize((next - prev) + 1.0000000116860974230803549289703e-07f.xxx);
+                float t = float(i) / float(size.x - 1);
+                float3 toEye = normalize(u_cameraPosition - s.xyz);
+                float strand = hairWidth * lerp(1.0f, tipWidth, t);
+                float perPixel = (2.0f * max(mul(float4(s.xyz, 1.0f), u_viewProjection).w, 9.9999997473787516355514526367188e-05f)) / (u_resolution.y * u_projection[1].y);
+                float width = max(strand, minPixels * perPixel);
+                fxlab_vs_v_alpha = strand / width;
+                float3 side = normalize(cross(T, toEye) + 1.0000000116860974230803549289703e-07f.xxx);
+                fxlab_vs_v_worldPos = s.xyz + (side * ((fxlab_vs_a_position.z - 0.5f) * width));
+                fxlab_vs_v_tangent = T;
+                fxlab_vs_v_colour = colourMap.SampleLevel(sampler_colourMap, strandData.Load(int3(int2(2, h), 0)).xy, 0.0f).xyz;
+                fxlab_vs_v_t = t;
+                float3 param = fxlab_vs_v_worldPos;
+                float3 param_1 = lightDir;
+                float3 l = fxlab_vs_lightSpace(param, param_1);
+                fxlab_vs_v_lightDepth = l.z;
+                fxlab_vs_gl_Position = mul(float4(fxlab_vs_v_worldPos, 1.0f), u_viewProjection);
+            }
+
+            fxlab_Varyings fxlab_vert(fxlab_Attributes stage_input)
+            {
+                fxlab_vs_a_position = stage_input.a_position;
+                fxlab_vs_vert_main();
+                fxlab_Varyings stage_output;
+                stage_output.gl_Position = fxlab_vs_gl_Position;
+                stage_output.v_tangent = fxlab_vs_v_tangent;
+                stage_output.v_worldPos = fxlab_vs_v_worldPos;
+                stage_output.v_colour = fxlab_vs_v_colour;
+                stage_output.v_t = fxlab_vs_v_t;
+                stage_output.v_lightDepth = fxlab_vs_v_lightDepth;
+                stage_output.v_alpha = fxlab_vs_v_alpha;
+                return stage_output;
             }
 
             Texture2D<float4> mTable;
@@ -3159,7 +3839,6 @@ Shader "fxlab/hair"
             SamplerState sampler_osm2;
             Texture2D<float4> osm3;
             SamplerState sampler_osm3;
-            #define u_cameraPosition (_WorldSpaceCameraPos)
 
             static float3 v_tangent;
             static float3 v_worldPos;
@@ -3377,34 +4056,128 @@ Shader "fxlab/hair"
                 float marschnerGain;
             CBUFFER_END
 
+            // pass 'hair_mike''s own vertex shader, cross-compiled
+            Texture2D<float4> strands;
+            SamplerState sampler_strands;
+            #define u_cameraPosition (_WorldSpaceCameraPos)
+            #define u_viewProjection (transpose(UNITY_MATRIX_VP))
+            #define u_resolution (_ScreenParams.xy)
+            #define u_projection (transpose(UNITY_MATRIX_P))
+            Texture2D<float4> colourMap;
+            SamplerState sampler_colourMap;
+            Texture2D<float4> strandData;
+            SamplerState sampler_strandData;
+
+            static float4 fxlab_vs_gl_Position;
+            static float3 fxlab_vs_a_position;
+            static float3 fxlab_vs_v_tangent;
+            static float3 fxlab_vs_v_worldPos;
+            static float3 fxlab_vs_v_colour;
+            static float fxlab_vs_v_t;
+            static float fxlab_vs_v_lightDepth;
+            static float fxlab_vs_v_alpha;
+
             struct fxlab_Attributes
             {
-                float4 vertex : POSITION;
-                float3 normal : NORMAL;
-                float4 tangent : TANGENT;
-                float2 uv : TEXCOORD0;
+                float3 a_position : POSITION;
             };
+
             struct fxlab_Varyings
             {
                 float3 v_tangent : TEXCOORD0;
                 float3 v_worldPos : TEXCOORD1;
                 float3 v_colour : TEXCOORD2;
                 float v_t : TEXCOORD3;
+                float v_lightDepth : TEXCOORD5;
                 float v_alpha : TEXCOORD4;
-                float4 fxlab_position : SV_POSITION;
+                float4 gl_Position : SV_Position;
             };
-            // a mesh pass: world-space varyings as fxlab/mesh.vert writes them
-            fxlab_Varyings fxlab_vert(fxlab_Attributes v)
+
+            uint2 fxlab_vs_spvTextureSize(Texture2D<float4> Tex, uint Level, out uint Param)
             {
-                fxlab_Varyings o;
-                float4 world = mul(unity_ObjectToWorld, float4(v.vertex.xyz, 1.0));
-                o.fxlab_position = mul(UNITY_MATRIX_VP, world);
-                o.v_tangent = float4(normalize(mul((float3x3)unity_ObjectToWorld, v.tangent.xyz)), v.tangent.w);
-                o.v_worldPos = world.xyz;
-                o.v_colour = (float3)0;
-                o.v_t = (float)0;
-                o.v_alpha = (float)0;
-                return o;
+                uint2 ret;
+                Tex.GetDimensions(Level, ret.x, ret.y, Param);
+                return ret;
+            }
+
+            float3x3 fxlab_vs_lightBasis(float3 towardLight)
+            {
+                float3 f = normalize(towardLight);
+                bool3 _37 = (abs(f.y) > 0.9900000095367431640625f).xxx;
+                float3 up = float3(_37.x ? float3(1.0f, 0.0f, 0.0f).x : float3(0.0f, 1.0f, 0.0f).x, _37.y ? float3(1.0f, 0.0f, 0.0f).y : float3(0.0f, 1.0f, 0.0f).y, _37.z ? float3(1.0f, 0.0f, 0.0f).z : float3(0.0f, 1.0f, 0.0f).z);
+                float3 r = normalize(cross(up, f));
+                return float3x3(float3(r), float3(cross(f, r)), float3(f));
+            }
+
+            float3 fxlab_vs_lightSpace(float3 world, float3 towardLight)
+            {
+                float3 param = towardLight;
+                float3x3 b = fxlab_vs_lightBasis(param);
+                float3 l = mul(world, transpose(b));
+                return float3(l.xy / shadowExtent.xx, (shadowRange - l.z) / (2.0f * shadowRange));
+            }
+
+            void fxlab_vs_vert_main()
+            {
+                uint _109_dummy_parameter;
+                int2 size = int2(fxlab_vs_spvTextureSize(strands, uint(0), _109_dummy_parameter));
+                int h = int(fxlab_vs_a_position.x + 0.5f);
+                int i = int(fxlab_vs_a_position.y + 0.5f);
+                float4 _133;
+                if (h < size.y)
+                {
+                    _133 = strands.Load(int3(int2(i, h), 0));
+                }
+                else
+                {
+                    _133 = 0.0f.xxxx;
+                }
+                float4 s = _133;
+                if (s.w < 0.5f)
+                {
+                    fxlab_vs_gl_Position = float4(2.0f, 2.0f, 2.0f, 1.0f);
+                    fxlab_vs_v_tangent = float3(1.0f, 0.0f, 0.0f);
+                    fxlab_vs_v_worldPos = 0.0f.xxx;
+                    fxlab_vs_v_colour = 0.0f.xxx;
+                    fxlab_vs_v_t = 0.0f;
+                    fxlab_vs_v_lightDepth = 0.0f;
+                    fxlab_vs_v_alpha = 0.0f;
+                    return;
+                }
+                float3 prev = strands.Load(int3(int2(max((i - 1), 0), h), 0)).xyz;
+                float3 next = strands.Load(int3(int2(min((i + 1), (size.x - 1)), h), 0)).xyz;
+                float3 T = normalize((next - prev) + 1.0000000116860974230803549289703e-07f.xxx);
+                float t = float(i) / float(size.x - 1);
+                float3 toEye = normalize(u_cameraPosition - s.xyz);
+                float strand = hairWidth * lerp(1.0f, tipWidth, t);
+                float perPixel = (2.0f * max(mul(float4(s.xyz, 1.0f), u_viewProjection).w, 9.9999997473787516355514526367188e-05f)) / (u_resolution.y * u_projection[1].y);
+                float width = max(strand, minPixels * perPixel);
+                fxlab_vs_v_alpha = strand / width;
+                float3 side = normalize(cross(T, toEye) + 1.0000000116860974230803549289703e-07f.xxx);
+                fxlab_vs_v_worldPos = s.xyz + (side * ((fxlab_vs_a_position.z - 0.5f) * width));
+                fxlab_vs_v_tangent = T;
+                fxlab_vs_v_colour = colourMap.SampleLevel(sampler_colourMap, strandData.Load(int3(int2(2, h), 0)).xy, 0.0f).xyz;
+                fxlab_vs_v_t = t;
+                float3 param = fxlab_vs_v_worldPos;
+                float3 param_1 = lightDir;
+                float3 l = fxlab_vs_lightSpace(param, param_1);
+                fxlab_vs_v_lightDepth = l.z;
+                fxlab_vs_gl_Position = mul(float4(fxlab_vs_v_worldPos, 1.0f), u_viewProjection);
+            }
+
+            fxlab_Varyings fxlab_vert(fxlab_Attributes stage_input)
+            {
+                fxlab_vs_a_position = stage_input.a_position;
+                fxlab_vs_vert_main();
+                fxlab_Varyings stage_output;
+                stage_output.gl_Position = fxlab_vs_gl_Position;
+                stage_output.v_tangent = fxlab_vs_v_tangent;
+                stage_output.v_worldPos = fxlab_vs_v_worldPos;
+                stage_output.v_colour = fxlab_vs_v_colour;
+                stage_output.v_t = fxlab_vs_v_t;
+                stage_output.v_lightDepth = fxlab_vs_v_lightDepth;
+                stage_output.v_alpha = fxlab_vs_v_alpha;
+                return stage_output;
             }
 
             Texture2D<float4> mTable;
@@ -3419,7 +4192,6 @@ Shader "fxlab/hair"
             SamplerState sampler_osm2;
             Texture2D<float4> osm3;
             SamplerState sampler_osm3;
-            #define u_cameraPosition (_WorldSpaceCameraPos)
 
             static float3 v_tangent;
             static float3 v_worldPos;

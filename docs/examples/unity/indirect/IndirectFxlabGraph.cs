@@ -52,46 +52,46 @@ public sealed class IndirectFxlabGraph : MonoBehaviour
         passMaterials[0].CopyPropertiesFromMaterial(material);
         if (input_diffuseTex != null) passMaterials[0].SetTexture("diffuseMap", input_diffuseTex);
         Targets(cmd, new RenderTexture[] { env }, envDepth);
-        RunPass(cmd, camera, passMaterials[0], 0, new RenderTexture[] { env }, envDepth, true, new Color(0.0f, 0.0f, 0.0f, 1.0f), true, 1.0f, new int[] { 0, 1, 2, 3, 4, 5 }, (Vector3)material.GetVector("cubeCentre"), 0.02f, 100.0f, -1, null, camera.projectionMatrix, 1, new Renderer[] { mesh_shelf, mesh_table, mesh_toolbox, mesh_room }, 1);
+        RunPass(cmd, camera, passMaterials[0], 0, new RenderTexture[] { env }, envDepth, true, new Color(0.0f, 0.0f, 0.0f, 1.0f), true, 1.0f, new int[] { 0, 1, 2, 3, 4, 5 }, (Vector3)material.GetVector("cubeCentre"), 0.02f, 100.0f, -1, null, camera.projectionMatrix, 1, new Renderer[] { mesh_shelf, mesh_table, mesh_toolbox, mesh_room }, 1, true);
         // pass 'shadow' (meshes shadowCaster) -> env
         passMaterials[1].CopyPropertiesFromMaterial(material);
         Targets(cmd, new RenderTexture[] { env }, null);
-        RunPass(cmd, camera, passMaterials[1], 1, new RenderTexture[] { env }, null, false, new Color(0.0f, 0.0f, 0.0f, 0.0f), false, 1.0f, new int[] { 0, 1, 2, 3, 4, 5 }, (Vector3)material.GetVector("carriedPos"), 0.01f, 100.0f, -1, null, camera.projectionMatrix, 1, new Renderer[] { mesh_shadowCaster }, 1);
+        RunPass(cmd, camera, passMaterials[1], 1, new RenderTexture[] { env }, null, false, new Color(0.0f, 0.0f, 0.0f, 0.0f), false, 1.0f, new int[] { 0, 1, 2, 3, 4, 5 }, (Vector3)material.GetVector("carriedPos"), 0.01f, 100.0f, -1, null, camera.projectionMatrix, 1, new Renderer[] { mesh_shadowCaster }, 1, false);
         // pass 'downsample' (full screen) -> envSmall
         passMaterials[2].CopyPropertiesFromMaterial(material);
         passMaterials[2].SetTexture("u_source", env);
         Targets(cmd, new RenderTexture[] { envSmall }, null);
-        RunPass(cmd, camera, passMaterials[2], 2, new RenderTexture[] { envSmall }, null, true, new Color(0.0f, 0.0f, 0.0f, 0.0f), false, 1.0f, new int[] { 0, 1, 2, 3, 4, 5 }, Vector3.zero, 0.05f, 100.0f, -1, null, camera.projectionMatrix, 1, null, 1);
+        RunPass(cmd, camera, passMaterials[2], 2, new RenderTexture[] { envSmall }, null, true, new Color(0.0f, 0.0f, 0.0f, 0.0f), false, 1.0f, new int[] { 0, 1, 2, 3, 4, 5 }, Vector3.zero, 0.05f, 100.0f, -1, null, camera.projectionMatrix, 1, null, 1, false);
         // pass 'blur_x' (full screen) -> blurX
         passMaterials[3].CopyPropertiesFromMaterial(material);
         passMaterials[3].SetTexture("u_source", envSmall);
         Targets(cmd, new RenderTexture[] { blurX }, null);
-        RunPass(cmd, camera, passMaterials[3], 3, new RenderTexture[] { blurX }, null, true, new Color(0.0f, 0.0f, 0.0f, 0.0f), false, 1.0f, new int[] { 0, 1, 2, 3, 4, 5 }, Vector3.zero, 0.05f, 100.0f, -1, null, camera.projectionMatrix, 1, null, 1);
+        RunPass(cmd, camera, passMaterials[3], 3, new RenderTexture[] { blurX }, null, true, new Color(0.0f, 0.0f, 0.0f, 0.0f), false, 1.0f, new int[] { 0, 1, 2, 3, 4, 5 }, Vector3.zero, 0.05f, 100.0f, -1, null, camera.projectionMatrix, 1, null, 1, false);
         // pass 'blur_y' (full screen) -> blurY
         passMaterials[4].CopyPropertiesFromMaterial(material);
         passMaterials[4].SetTexture("u_source", blurX);
         Targets(cmd, new RenderTexture[] { blurY }, null);
-        RunPass(cmd, camera, passMaterials[4], 4, new RenderTexture[] { blurY }, null, true, new Color(0.0f, 0.0f, 0.0f, 0.0f), false, 1.0f, new int[] { 0, 1, 2, 3, 4, 5 }, Vector3.zero, 0.05f, 100.0f, -1, null, camera.projectionMatrix, 1, null, 1);
+        RunPass(cmd, camera, passMaterials[4], 4, new RenderTexture[] { blurY }, null, true, new Color(0.0f, 0.0f, 0.0f, 0.0f), false, 1.0f, new int[] { 0, 1, 2, 3, 4, 5 }, Vector3.zero, 0.05f, 100.0f, -1, null, camera.projectionMatrix, 1, null, 1, false);
         // pass 'irradiance' (full screen) -> irradiance
         passMaterials[5].CopyPropertiesFromMaterial(material);
         passMaterials[5].SetTexture("u_source", blurY);
         Targets(cmd, new RenderTexture[] { irradiance }, null);
-        RunPass(cmd, camera, passMaterials[5], 5, new RenderTexture[] { irradiance }, null, true, new Color(0.0f, 0.0f, 0.0f, 0.0f), false, 1.0f, new int[] { 0, 1, 2, 3, 4, 5 }, Vector3.zero, 0.05f, 100.0f, -1, null, camera.projectionMatrix, 1, null, 1);
+        RunPass(cmd, camera, passMaterials[5], 5, new RenderTexture[] { irradiance }, null, true, new Color(0.0f, 0.0f, 0.0f, 0.0f), false, 1.0f, new int[] { 0, 1, 2, 3, 4, 5 }, Vector3.zero, 0.05f, 100.0f, -1, null, camera.projectionMatrix, 1, null, 1, false);
         // pass 'room' (meshes shelf, table, toolbox, room) -> output, depth
         passMaterials[6].CopyPropertiesFromMaterial(material);
         if (input_diffuseTex != null) passMaterials[6].SetTexture("diffuseMap", input_diffuseTex);
         passMaterials[6].SetTexture("u_irradiance", irradiance);
         Targets(cmd, new RenderTexture[] { output }, depth);
-        RunPass(cmd, camera, passMaterials[6], 6, new RenderTexture[] { output }, depth, true, new Color(0.0f, 0.0f, 0.0f, 1.0f), true, 1.0f, NoFaces, Vector3.zero, 0.05f, 100.0f, -1, null, camera.projectionMatrix, 1, new Renderer[] { mesh_shelf, mesh_table, mesh_toolbox, mesh_room }, 1);
+        RunPass(cmd, camera, passMaterials[6], 6, new RenderTexture[] { output }, depth, true, new Color(0.0f, 0.0f, 0.0f, 1.0f), true, 1.0f, NoFaces, Vector3.zero, 0.05f, 100.0f, -1, null, camera.projectionMatrix, 1, new Renderer[] { mesh_shelf, mesh_table, mesh_toolbox, mesh_room }, 1, true);
         // pass 'character' (meshes character) -> output, depth
         passMaterials[7].CopyPropertiesFromMaterial(material);
         passMaterials[7].SetTexture("u_irradiance", irradiance);
         Targets(cmd, new RenderTexture[] { output }, depth);
-        RunPass(cmd, camera, passMaterials[7], 7, new RenderTexture[] { output }, depth, false, new Color(0.0f, 0.0f, 0.0f, 0.0f), false, 1.0f, NoFaces, Vector3.zero, 0.05f, 100.0f, -1, null, camera.projectionMatrix, 1, new Renderer[] { mesh_character }, 1);
+        RunPass(cmd, camera, passMaterials[7], 7, new RenderTexture[] { output }, depth, false, new Color(0.0f, 0.0f, 0.0f, 0.0f), false, 1.0f, NoFaces, Vector3.zero, 0.05f, 100.0f, -1, null, camera.projectionMatrix, 1, new Renderer[] { mesh_character }, 1, false);
         // pass 'lamps' (meshes lamp, 3 instances each) -> output, depth
         passMaterials[8].CopyPropertiesFromMaterial(material);
         Targets(cmd, new RenderTexture[] { output }, depth);
-        RunPass(cmd, camera, passMaterials[8], 8, new RenderTexture[] { output }, depth, false, new Color(0.0f, 0.0f, 0.0f, 0.0f), false, 1.0f, NoFaces, Vector3.zero, 0.05f, 100.0f, -1, null, camera.projectionMatrix, 1, new Renderer[] { mesh_lamp }, 3);
+        RunPass(cmd, camera, passMaterials[8], 8, new RenderTexture[] { output }, depth, false, new Color(0.0f, 0.0f, 0.0f, 0.0f), false, 1.0f, NoFaces, Vector3.zero, 0.05f, 100.0f, -1, null, camera.projectionMatrix, 1, new Renderer[] { mesh_lamp }, 3, false);
         cmd.Blit(output, target);
         cmd.SetViewProjectionMatrices(camera.worldToCameraMatrix, camera.projectionMatrix);
     }
@@ -191,7 +191,8 @@ public sealed class IndirectFxlabGraph : MonoBehaviour
     void RunPass(CommandBuffer cmd, Camera camera, Material mat, int pass, RenderTexture[] colors,
                  RenderTexture depth, bool clearColor, Color color, bool clearDepth, float depthValue,
                  int[] faces, Vector3 origin, float cubeNear, float cubeFar, int layer, Rect? viewport,
-                 Matrix4x4 cameraProjection, int repeat, Renderer[] renderers, int instances)
+                 Matrix4x4 cameraProjection, int repeat, Renderer[] renderers, int instances,
+                 bool meshIndex)
     {
         int count = faces.Length > 0 ? faces.Length : 1;
         for (int i = 0; i < count; i++)
@@ -224,8 +225,9 @@ public sealed class IndirectFxlabGraph : MonoBehaviour
                     cmd.DrawMesh(quad, gpu.inverse, mat, 0, pass);
                 }
                 else if (instances > 1)
-                    foreach (var renderer in renderers)
+                    for (int m = 0; m < renderers.Length; m++)
                     {
+                        var renderer = renderers[m];
                         // one instanced draw per mesh: the Pass's vertex stage places copy
                         // SV_InstanceID itself (fxlab's gl_InstanceID)
                         var filter = renderer != null ? renderer.GetComponent<MeshFilter>() : null;
@@ -233,11 +235,18 @@ public sealed class IndirectFxlabGraph : MonoBehaviour
                         mat.enableInstancing = true;
                         var matrices = new Matrix4x4[instances];
                         for (int k = 0; k < instances; k++) matrices[k] = renderer.localToWorldMatrix;
+                        if (meshIndex) cmd.SetGlobalInt("u_meshIndex", m);
                         cmd.DrawMeshInstanced(filter.sharedMesh, 0, mat, pass, matrices, instances);
                     }
                 else
-                    foreach (var renderer in renderers)
-                        if (renderer != null) cmd.DrawRenderer(renderer, mat, 0, pass);
+                    for (int m = 0; m < renderers.Length; m++)
+                    {
+                        if (renderers[m] == null) continue;
+                        // fxlab's u_meshIndex: the mesh's place in draw.meshes (a missing one keeps its
+                        // place), set between the draws as the command buffer runs them
+                        if (meshIndex) cmd.SetGlobalInt("u_meshIndex", m);
+                        cmd.DrawRenderer(renderers[m], mat, 0, pass);
+                    }
             }
         }
     }

@@ -1305,36 +1305,118 @@ Shader "fxlab/indirect"
                 float lampRadius;
             CBUFFER_END
 
+            // pass 'room''s own vertex shader, cross-compiled
+            #define u_model (transpose(unity_ObjectToWorld))
+            #define u_normalMatrix (((float3x3)unity_WorldToObject))
+            uniform int u_meshIndex;
+            #define u_viewProjection (transpose(UNITY_MATRIX_VP))
+            Texture2D<float4> diffuseMap;
+            SamplerState sampler_diffuseMap;
+
+            static float4 fxlab_vs_gl_Position;
+            static float3 fxlab_vs_a_position;
+            static float3 fxlab_vs_v_worldPos;
+            static float3 fxlab_vs_v_normal;
+            static float3 fxlab_vs_a_normal;
+            static float2 fxlab_vs_v_uv;
+            static float2 fxlab_vs_a_uv;
+            static float3 fxlab_vs_v_color;
+
             struct fxlab_Attributes
             {
-                float4 vertex : POSITION;
-                float3 normal : NORMAL;
-                float4 tangent : TANGENT;
-                float2 uv : TEXCOORD0;
+                float3 a_position : POSITION;
+                float3 a_normal : NORMAL;
+                float2 a_uv : TEXCOORD0;
             };
+
             struct fxlab_Varyings
             {
                 float3 v_worldPos : TEXCOORD0;
                 float3 v_normal : TEXCOORD1;
                 float2 v_uv : TEXCOORD2;
-                float3 v_color : TEXCOORD3;
-                float4 fxlab_position : SV_POSITION;
+                nointerpolation float3 v_color : TEXCOORD3;
+                float4 gl_Position : SV_Position;
             };
-            // a mesh pass: world-space varyings as fxlab/mesh.vert writes them
-            fxlab_Varyings fxlab_vert(fxlab_Attributes v)
+
+            float3 fxlab_vs_roomColor(float3 N)
             {
-                fxlab_Varyings o;
-                float4 world = mul(unity_ObjectToWorld, float4(v.vertex.xyz, 1.0));
-                o.fxlab_position = mul(UNITY_MATRIX_VP, world);
-                o.v_worldPos = world.xyz;
-                o.v_normal = normalize(mul(v.normal, (float3x3)unity_WorldToObject));
-                o.v_uv = v.uv;
-                o.v_color = (float3)0;
-                return o;
+                if (N.y > 0.5f)
+                {
+                    return floorColor;
+                }
+                if (N.y < (-0.5f))
+                {
+                    return ceilingColor;
+                }
+                if (N.x > 0.5f)
+                {
+                    return wallLeftColor;
+                }
+                if (N.x < (-0.5f))
+                {
+                    return wallRightColor;
+                }
+                if (N.z > 0.5f)
+                {
+                    return wallBackColor;
+                }
+                return wallFrontColor;
             }
 
-            Texture2D<float4> diffuseMap;
-            SamplerState sampler_diffuseMap;
+            float3 fxlab_vs_meshColor(int mesh, float3 N)
+            {
+                if (mesh == 0)
+                {
+                    float3 param = N;
+                    return fxlab_vs_roomColor(param);
+                }
+                if (mesh == 1)
+                {
+                    return shelfColor;
+                }
+                if (mesh == 2)
+                {
+                    return tableColor;
+                }
+                return toolboxColor;
+            }
+
+            void fxlab_vs_vert_main()
+            {
+                float4 world = mul(float4(fxlab_vs_a_position, 1.0f), u_model);
+                fxlab_vs_v_worldPos = world.xyz;
+                fxlab_vs_v_normal = normalize(mul(fxlab_vs_a_normal, u_normalMatrix));
+                fxlab_vs_v_uv = fxlab_vs_a_uv;
+                int _169;
+                if (u_meshIndex == 3)
+                {
+                    _169 = 0;
+                }
+                else
+                {
+                    _169 = u_meshIndex + 1;
+                }
+                int param = _169;
+                float3 param_1 = fxlab_vs_v_normal;
+                fxlab_vs_v_color = fxlab_vs_meshColor(param, param_1);
+                fxlab_vs_gl_Position = mul(world, u_viewProjection);
+            }
+
+            fxlab_Varyings fxlab_vert(fxlab_Attributes stage_input)
+            {
+                fxlab_vs_a_position = stage_input.a_position;
+                fxlab_vs_a_normal = stage_input.a_normal;
+                fxlab_vs_a_uv = stage_input.a_uv;
+                fxlab_vs_vert_main();
+                fxlab_Varyings stage_output;
+                stage_output.gl_Position = fxlab_vs_gl_Position;
+                stage_output.v_worldPos = fxlab_vs_v_worldPos;
+                stage_output.v_normal = fxlab_vs_v_normal;
+                stage_output.v_uv = fxlab_vs_v_uv;
+                stage_output.v_color = fxlab_vs_v_color;
+                return stage_output;
+            }
+
             TextureCube<float4> u_irradiance;
             SamplerState sampler_u_irradiance;
 
@@ -3129,36 +3211,118 @@ Shader "fxlab/indirect"
                 float lampRadius;
             CBUFFER_END
 
+            // pass 'room''s own vertex shader, cross-compiled
+            #define u_model (transpose(unity_ObjectToWorld))
+            #define u_normalMatrix (((float3x3)unity_WorldToObject))
+            uniform int u_meshIndex;
+            #define u_viewProjection (transpose(UNITY_MATRIX_VP))
+            Texture2D<float4> diffuseMap;
+            SamplerState sampler_diffuseMap;
+
+            static float4 fxlab_vs_gl_Position;
+            static float3 fxlab_vs_a_position;
+            static float3 fxlab_vs_v_worldPos;
+            static float3 fxlab_vs_v_normal;
+            static float3 fxlab_vs_a_normal;
+            static float2 fxlab_vs_v_uv;
+            static float2 fxlab_vs_a_uv;
+            static float3 fxlab_vs_v_color;
+
             struct fxlab_Attributes
             {
-                float4 vertex : POSITION;
-                float3 normal : NORMAL;
-                float4 tangent : TANGENT;
-                float2 uv : TEXCOORD0;
+                float3 a_position : POSITION;
+                float3 a_normal : NORMAL;
+                float2 a_uv : TEXCOORD0;
             };
+
             struct fxlab_Varyings
             {
                 float3 v_worldPos : TEXCOORD0;
                 float3 v_normal : TEXCOORD1;
                 float2 v_uv : TEXCOORD2;
-                float3 v_color : TEXCOORD3;
-                float4 fxlab_position : SV_POSITION;
+                nointerpolation float3 v_color : TEXCOORD3;
+                float4 gl_Position : SV_Position;
             };
-            // a mesh pass: world-space varyings as fxlab/mesh.vert writes them
-            fxlab_Varyings fxlab_vert(fxlab_Attributes v)
+
+            float3 fxlab_vs_roomColor(float3 N)
             {
-                fxlab_Varyings o;
-                float4 world = mul(unity_ObjectToWorld, float4(v.vertex.xyz, 1.0));
-                o.fxlab_position = mul(UNITY_MATRIX_VP, world);
-                o.v_worldPos = world.xyz;
-                o.v_normal = normalize(mul(v.normal, (float3x3)unity_WorldToObject));
-                o.v_uv = v.uv;
-                o.v_color = (float3)0;
-                return o;
+                if (N.y > 0.5f)
+                {
+                    return floorColor;
+                }
+                if (N.y < (-0.5f))
+                {
+                    return ceilingColor;
+                }
+                if (N.x > 0.5f)
+                {
+                    return wallLeftColor;
+                }
+                if (N.x < (-0.5f))
+                {
+                    return wallRightColor;
+                }
+                if (N.z > 0.5f)
+                {
+                    return wallBackColor;
+                }
+                return wallFrontColor;
             }
 
-            Texture2D<float4> diffuseMap;
-            SamplerState sampler_diffuseMap;
+            float3 fxlab_vs_meshColor(int mesh, float3 N)
+            {
+                if (mesh == 0)
+                {
+                    float3 param = N;
+                    return fxlab_vs_roomColor(param);
+                }
+                if (mesh == 1)
+                {
+                    return shelfColor;
+                }
+                if (mesh == 2)
+                {
+                    return tableColor;
+                }
+                return toolboxColor;
+            }
+
+            void fxlab_vs_vert_main()
+            {
+                float4 world = mul(float4(fxlab_vs_a_position, 1.0f), u_model);
+                fxlab_vs_v_worldPos = world.xyz;
+                fxlab_vs_v_normal = normalize(mul(fxlab_vs_a_normal, u_normalMatrix));
+                fxlab_vs_v_uv = fxlab_vs_a_uv;
+                int _169;
+                if (u_meshIndex == 3)
+                {
+                    _169 = 0;
+                }
+                else
+                {
+                    _169 = u_meshIndex + 1;
+                }
+                int param = _169;
+                float3 param_1 = fxlab_vs_v_normal;
+                fxlab_vs_v_color = fxlab_vs_meshColor(param, param_1);
+                fxlab_vs_gl_Position = mul(world, u_viewProjection);
+            }
+
+            fxlab_Varyings fxlab_vert(fxlab_Attributes stage_input)
+            {
+                fxlab_vs_a_position = stage_input.a_position;
+                fxlab_vs_a_normal = stage_input.a_normal;
+                fxlab_vs_a_uv = stage_input.a_uv;
+                fxlab_vs_vert_main();
+                fxlab_Varyings stage_output;
+                stage_output.gl_Position = fxlab_vs_gl_Position;
+                stage_output.v_worldPos = fxlab_vs_v_worldPos;
+                stage_output.v_normal = fxlab_vs_v_normal;
+                stage_output.v_uv = fxlab_vs_v_uv;
+                stage_output.v_color = fxlab_vs_v_color;
+                return stage_output;
+            }
+
             TextureCube<float4> u_irradiance;
             SamplerState sampler_u_irradiance;
 

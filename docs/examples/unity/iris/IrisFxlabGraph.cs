@@ -45,24 +45,24 @@ public sealed class IrisFxlabGraph : MonoBehaviour
         // pass 'iris_pattern' (full screen) -> irisPattern
         passMaterials[0].CopyPropertiesFromMaterial(material);
         Targets(cmd, new RenderTexture[] { irisPattern }, null);
-        RunPass(cmd, camera, passMaterials[0], 0, new RenderTexture[] { irisPattern }, null, true, new Color(0.0f, 0.0f, 0.0f, 0.0f), false, 1.0f, NoFaces, Vector3.zero, 0.05f, 100.0f, -1, null, camera.projectionMatrix, 1, null, 1);
+        RunPass(cmd, camera, passMaterials[0], 0, new RenderTexture[] { irisPattern }, null, true, new Color(0.0f, 0.0f, 0.0f, 0.0f), false, 1.0f, NoFaces, Vector3.zero, 0.05f, 100.0f, -1, null, camera.projectionMatrix, 1, null, 1, false);
         // pass 'shadow' (meshes face) -> shadowMap
         passMaterials[1].CopyPropertiesFromMaterial(material);
         Targets(cmd, new RenderTexture[] {  }, shadowMap);
-        RunPass(cmd, camera, passMaterials[1], 1, new RenderTexture[] {  }, shadowMap, false, new Color(0.0f, 0.0f, 0.0f, 0.0f), true, 1.0f, NoFaces, Vector3.zero, 0.05f, 100.0f, -1, null, camera.projectionMatrix, 1, new Renderer[] { mesh_face }, 1);
+        RunPass(cmd, camera, passMaterials[1], 1, new RenderTexture[] {  }, shadowMap, false, new Color(0.0f, 0.0f, 0.0f, 0.0f), true, 1.0f, NoFaces, Vector3.zero, 0.05f, 100.0f, -1, null, camera.projectionMatrix, 1, new Renderer[] { mesh_face }, 1, false);
         // pass 'shadow_lashes' (meshes lashes) -> shadowMap
         passMaterials[2].CopyPropertiesFromMaterial(material);
         Targets(cmd, new RenderTexture[] {  }, shadowMap);
-        RunPass(cmd, camera, passMaterials[2], 2, new RenderTexture[] {  }, shadowMap, false, new Color(0.0f, 0.0f, 0.0f, 0.0f), false, 1.0f, NoFaces, Vector3.zero, 0.05f, 100.0f, -1, null, camera.projectionMatrix, 1, new Renderer[] { mesh_lashes }, 1);
+        RunPass(cmd, camera, passMaterials[2], 2, new RenderTexture[] {  }, shadowMap, false, new Color(0.0f, 0.0f, 0.0f, 0.0f), false, 1.0f, NoFaces, Vector3.zero, 0.05f, 100.0f, -1, null, camera.projectionMatrix, 1, new Renderer[] { mesh_lashes }, 1, false);
         // pass 'shadow_ball' (meshes eyeball) -> shadowMap
         passMaterials[3].CopyPropertiesFromMaterial(material);
         Targets(cmd, new RenderTexture[] {  }, shadowMap);
-        RunPass(cmd, camera, passMaterials[3], 3, new RenderTexture[] {  }, shadowMap, false, new Color(0.0f, 0.0f, 0.0f, 0.0f), false, 1.0f, NoFaces, Vector3.zero, 0.05f, 100.0f, -1, null, camera.projectionMatrix, 1, new Renderer[] { mesh_eyeball }, 1);
+        RunPass(cmd, camera, passMaterials[3], 3, new RenderTexture[] {  }, shadowMap, false, new Color(0.0f, 0.0f, 0.0f, 0.0f), false, 1.0f, NoFaces, Vector3.zero, 0.05f, 100.0f, -1, null, camera.projectionMatrix, 1, new Renderer[] { mesh_eyeball }, 1, false);
         // pass 'face' (meshes face) -> hdr, output, depth
         passMaterials[4].CopyPropertiesFromMaterial(material);
         passMaterials[4].SetTexture("shadowMap", shadowMap);
         Targets(cmd, new RenderTexture[] { hdr, output }, depth);
-        RunPass(cmd, camera, passMaterials[4], 4, new RenderTexture[] { hdr, output }, depth, true, new Color(0.0f, 0.0f, 0.0f, 1.0f), true, 1.0f, NoFaces, Vector3.zero, 0.05f, 100.0f, -1, null, camera.projectionMatrix, 1, new Renderer[] { mesh_face }, 1);
+        RunPass(cmd, camera, passMaterials[4], 4, new RenderTexture[] { hdr, output }, depth, true, new Color(0.0f, 0.0f, 0.0f, 1.0f), true, 1.0f, NoFaces, Vector3.zero, 0.05f, 100.0f, -1, null, camera.projectionMatrix, 1, new Renderer[] { mesh_face }, 1, false);
         // pass 'sclera' (meshes eyeball) -> hdr, output, depth
         passMaterials[5].CopyPropertiesFromMaterial(material);
         passMaterials[5].SetTexture("shadowMap", shadowMap);
@@ -70,7 +70,7 @@ public sealed class IrisFxlabGraph : MonoBehaviour
         if (input_veinTex != null) passMaterials[5].SetTexture("veinMap", input_veinTex);
         passMaterials[5].SetTexture("irisPatternMap", irisPattern);
         Targets(cmd, new RenderTexture[] { hdr, output }, depth);
-        RunPass(cmd, camera, passMaterials[5], 5, new RenderTexture[] { hdr, output }, depth, false, new Color(0.0f, 0.0f, 0.0f, 0.0f), false, 1.0f, NoFaces, Vector3.zero, 0.05f, 100.0f, -1, null, camera.projectionMatrix, 1, new Renderer[] { mesh_eyeball }, 1);
+        RunPass(cmd, camera, passMaterials[5], 5, new RenderTexture[] { hdr, output }, depth, false, new Color(0.0f, 0.0f, 0.0f, 0.0f), false, 1.0f, NoFaces, Vector3.zero, 0.05f, 100.0f, -1, null, camera.projectionMatrix, 1, new Renderer[] { mesh_eyeball }, 1, false);
         // pass 'eye' (meshes eyeball) -> hdr, output, depth
         passMaterials[6].CopyPropertiesFromMaterial(material);
         passMaterials[6].SetTexture("shadowMap", shadowMap);
@@ -78,12 +78,12 @@ public sealed class IrisFxlabGraph : MonoBehaviour
         if (input_veinTex != null) passMaterials[6].SetTexture("veinMap", input_veinTex);
         passMaterials[6].SetTexture("irisPatternMap", irisPattern);
         Targets(cmd, new RenderTexture[] { hdr, output }, depth);
-        RunPass(cmd, camera, passMaterials[6], 6, new RenderTexture[] { hdr, output }, depth, false, new Color(0.0f, 0.0f, 0.0f, 0.0f), false, 1.0f, NoFaces, Vector3.zero, 0.05f, 100.0f, -1, null, camera.projectionMatrix, 1, new Renderer[] { mesh_eyeball }, 1);
+        RunPass(cmd, camera, passMaterials[6], 6, new RenderTexture[] { hdr, output }, depth, false, new Color(0.0f, 0.0f, 0.0f, 0.0f), false, 1.0f, NoFaces, Vector3.zero, 0.05f, 100.0f, -1, null, camera.projectionMatrix, 1, new Renderer[] { mesh_eyeball }, 1, false);
         // pass 'lashes' (meshes lashes) -> hdr, output, depth
         passMaterials[7].CopyPropertiesFromMaterial(material);
         passMaterials[7].SetTexture("shadowMap", shadowMap);
         Targets(cmd, new RenderTexture[] { hdr, output }, depth);
-        RunPass(cmd, camera, passMaterials[7], 7, new RenderTexture[] { hdr, output }, depth, false, new Color(0.0f, 0.0f, 0.0f, 0.0f), false, 1.0f, NoFaces, Vector3.zero, 0.05f, 100.0f, -1, null, camera.projectionMatrix, 1, new Renderer[] { mesh_lashes }, 1);
+        RunPass(cmd, camera, passMaterials[7], 7, new RenderTexture[] { hdr, output }, depth, false, new Color(0.0f, 0.0f, 0.0f, 0.0f), false, 1.0f, NoFaces, Vector3.zero, 0.05f, 100.0f, -1, null, camera.projectionMatrix, 1, new Renderer[] { mesh_lashes }, 1, false);
         cmd.Blit(output, target);
         cmd.SetViewProjectionMatrices(camera.worldToCameraMatrix, camera.projectionMatrix);
     }
@@ -180,7 +180,8 @@ public sealed class IrisFxlabGraph : MonoBehaviour
     void RunPass(CommandBuffer cmd, Camera camera, Material mat, int pass, RenderTexture[] colors,
                  RenderTexture depth, bool clearColor, Color color, bool clearDepth, float depthValue,
                  int[] faces, Vector3 origin, float cubeNear, float cubeFar, int layer, Rect? viewport,
-                 Matrix4x4 cameraProjection, int repeat, Renderer[] renderers, int instances)
+                 Matrix4x4 cameraProjection, int repeat, Renderer[] renderers, int instances,
+                 bool meshIndex)
     {
         int count = faces.Length > 0 ? faces.Length : 1;
         for (int i = 0; i < count; i++)
@@ -213,8 +214,9 @@ public sealed class IrisFxlabGraph : MonoBehaviour
                     cmd.DrawMesh(quad, gpu.inverse, mat, 0, pass);
                 }
                 else if (instances > 1)
-                    foreach (var renderer in renderers)
+                    for (int m = 0; m < renderers.Length; m++)
                     {
+                        var renderer = renderers[m];
                         // one instanced draw per mesh: the Pass's vertex stage places copy
                         // SV_InstanceID itself (fxlab's gl_InstanceID)
                         var filter = renderer != null ? renderer.GetComponent<MeshFilter>() : null;
@@ -222,11 +224,18 @@ public sealed class IrisFxlabGraph : MonoBehaviour
                         mat.enableInstancing = true;
                         var matrices = new Matrix4x4[instances];
                         for (int k = 0; k < instances; k++) matrices[k] = renderer.localToWorldMatrix;
+                        if (meshIndex) cmd.SetGlobalInt("u_meshIndex", m);
                         cmd.DrawMeshInstanced(filter.sharedMesh, 0, mat, pass, matrices, instances);
                     }
                 else
-                    foreach (var renderer in renderers)
-                        if (renderer != null) cmd.DrawRenderer(renderer, mat, 0, pass);
+                    for (int m = 0; m < renderers.Length; m++)
+                    {
+                        if (renderers[m] == null) continue;
+                        // fxlab's u_meshIndex: the mesh's place in draw.meshes (a missing one keeps its
+                        // place), set between the draws as the command buffer runs them
+                        if (meshIndex) cmd.SetGlobalInt("u_meshIndex", m);
+                        cmd.DrawRenderer(renderers[m], mat, 0, pass);
+                    }
             }
         }
     }

@@ -372,30 +372,103 @@ Shader "fxlab/iris"
                 float3 lashColor;
             CBUFFER_END
 
+            // pass 'shadow''s own vertex shader, cross-compiled
+            #define u_model (transpose(unity_ObjectToWorld))
+
+            static float4 fxlab_vs_gl_Position;
+            static float3 fxlab_vs_v_eyeDir;
+            static float3 fxlab_vs_a_position;
+            static float3 fxlab_vs_v_worldPos;
+
             struct fxlab_Attributes
             {
-                float4 vertex : POSITION;
-                float3 normal : NORMAL;
-                float4 tangent : TANGENT;
-                float2 uv : TEXCOORD0;
+                float3 a_position : POSITION;
             };
+
             struct fxlab_Varyings
             {
                 float3 v_worldPos : TEXCOORD0;
                 float3 v_eyeDir : TEXCOORD1;
-                float4 fxlab_position : SV_POSITION;
+                float4 gl_Position : SV_Position;
             };
-            // a mesh pass: world-space varyings as fxlab/mesh.vert writes them
-            fxlab_Varyings fxlab_vert(fxlab_Attributes v)
+
+            float3 fxlab_vs_faceHeightGrad(float2 xy)
             {
-                fxlab_Varyings o;
-                float4 world = mul(unity_ObjectToWorld, float4(v.vertex.xyz, 1.0));
-                o.fxlab_position = mul(UNITY_MATRIX_VP, world);
-                o.v_worldPos = world.xyz;
-                o.v_eyeDir = (float3)0;
-                return o;
+                float s2 = 1.14489996433258056640625f - dot(xy, xy);
+                float shell = sqrt(max(s2, 0.0f));
+                float2 _202;
+                if (s2 > 9.9999999747524270787835121154785e-07f)
+                {
+                    _202 = (-xy) / shell.xx;
+                }
+                else
+                {
+                    _202 = 0.0f.xx;
+                }
+                float2 dShell = _202;
+                float dy = xy.y - 1.25f;
+                float brow = (0.1599999964237213134765625f * exp(((-dy) * dy) / 0.119999997317790985107421875f)) * exp(((-xy.x) * xy.x) / 2.5f);
+                float x2 = xy.x * xy.x;
+                float base = (0.5f + brow) - ((0.039999999105930328369140625f * x2) / (1.0f + x2));
+                float2 dBase = float2((brow * (((-2.0f) * xy.x) / 2.5f)) - ((0.07999999821186065673828125f * xy.x) / ((1.0f + x2) * (1.0f + x2))), brow * (((-2.0f) * dy) / 0.119999997317790985107421875f));
+                float k = 0.25f;
+                float hr = 0.5f + ((0.5f * (shell - base)) / k);
+                float h = clamp(hr, 0.0f, 1.0f);
+                float2 _299;
+                if ((hr > 0.0f) && (hr < 1.0f))
+                {
+                    _299 = (dShell - dBase) * (0.5f / k);
+                }
+                else
+                {
+                    _299 = 0.0f.xx;
+                }
+                float2 dh = _299;
+                float z = lerp(base, shell, h) + (((k * h) * (1.0f - h)) * 0.5f);
+                float2 dz = (lerp(dBase, dShell, h.xx) + (dh * (shell - base))) + (dh * ((0.5f * k) * (1.0f - (2.0f * h))));
+                return float3(z, dz);
             }
 
+            float fxlab_vs_faceHeight(float2 xy)
+            {
+                float2 param = xy;
+                return fxlab_vs_faceHeightGrad(param).x;
+            }
+
+            float4x4 fxlab_vs_spotViewProjection()
+            {
+                float3 f = normalize(spotTarget - spotPosition);
+                bool3 _52 = (abs(f.y) > 0.9900000095367431640625f).xxx;
+                float3 up = float3(_52.x ? float3(0.0f, 0.0f, 1.0f).x : float3(0.0f, 1.0f, 0.0f).x, _52.y ? float3(0.0f, 0.0f, 1.0f).y : float3(0.0f, 1.0f, 0.0f).y, _52.z ? float3(0.0f, 0.0f, 1.0f).z : float3(0.0f, 1.0f, 0.0f).z);
+                float3 s = normalize(cross(f, up));
+                float3 u = cross(s, f);
+                float4x4 view = float4x4(float4(float4(s.x, u.x, -f.x, 0.0f)), float4(float4(s.y, u.y, -f.y, 0.0f)), float4(float4(s.z, u.z, -f.z, 0.0f)), float4(float4(-dot(s, spotPosition), -dot(u, spotPosition), dot(f, spotPosition), 1.0f)));
+                float t = 1.0f / tan(radians(min(spotAngle * 1.10000002384185791015625f, 80.0f)));
+                float n = 1.0f;
+                float fa = 20.0f;
+                float4x4 proj = float4x4(float4(float4(t, 0.0f, 0.0f, 0.0f)), float4(float4(0.0f, t, 0.0f, 0.0f)), float4(float4(0.0f, 0.0f, (fa + n) / (n - fa), -1.0f)), float4(float4(0.0f, 0.0f, ((2.0f * fa) * n) / (n - fa), 0.0f)));
+                return mul(view, proj);
+            }
+
+            void fxlab_vs_vert_main()
+            {
+                fxlab_vs_v_eyeDir = 0.0f.xxx;
+                float2 xy = float2(fxlab_vs_a_position.x, -fxlab_vs_a_position.z);
+                float2 param = xy;
+                fxlab_vs_v_worldPos = float3(xy, fxlab_vs_faceHeight(param));
+                fxlab_vs_gl_Position = mul(float4(fxlab_vs_v_worldPos, 1.0f), fxlab_vs_spotViewProjection());
+            }
+
+            fxlab_Varyings fxlab_vert(fxlab_Attributes stage_input)
+            {
+                fxlab_vs_a_position = stage_input.a_position;
+                fxlab_vs_vert_main();
+                fxlab_Varyings stage_output;
+                stage_output.gl_Position = fxlab_vs_gl_Position;
+                stage_output.v_eyeDir = fxlab_vs_v_eyeDir;
+                stage_output.v_worldPos = fxlab_vs_v_worldPos;
+                return stage_output;
+            }
 
             static float3 v_worldPos;
             static float3 v_eyeDir;
@@ -518,28 +591,180 @@ Shader "fxlab/iris"
                 float3 lashColor;
             CBUFFER_END
 
+            // pass 'shadow_lashes''s own vertex shader, cross-compiled
+            #define u_viewProjection (transpose(UNITY_MATRIX_VP))
+
+            static float4 fxlab_vs_gl_Position;
+            static float3 fxlab_vs_a_position;
+            static float3 fxlab_vs_v_worldPos;
+            static float2 fxlab_vs_v_lash;
+            static float fxlab_vs_v_upper;
+            static float4x4 fxlab_vs_v_spotVP;
+            static float4 fxlab_vs_v_spotAxisOuter;
+            static float fxlab_vs_v_spotInner;
+
             struct fxlab_Attributes
             {
-                float4 vertex : POSITION;
-                float3 normal : NORMAL;
-                float4 tangent : TANGENT;
-                float2 uv : TEXCOORD0;
+                float3 a_position : POSITION;
             };
+
             struct fxlab_Varyings
             {
+                float3 v_worldPos : TEXCOORD2;
                 float2 v_lash : TEXCOORD0;
-                float v_upper : TEXCOORD1;
-                float4 fxlab_position : SV_POSITION;
+                nointerpolation float v_upper : TEXCOORD1;
+                nointerpolation float4x4 v_spotVP : TEXCOORD3;
+                nointerpolation float4 v_spotAxisOuter : TEXCOORD4;
+                nointerpolation float v_spotInner : TEXCOORD5;
+                float4 gl_Position : SV_Position;
             };
-            // a mesh pass: world-space varyings as fxlab/mesh.vert writes them
-            fxlab_Varyings fxlab_vert(fxlab_Attributes v)
+
+            float2 fxlab_vs_lidHeights()
             {
-                fxlab_Varyings o;
-                float4 world = mul(unity_ObjectToWorld, float4(v.vertex.xyz, 1.0));
-                o.fxlab_position = mul(UNITY_MATRIX_VP, world);
-                o.v_lash = (float2)0;
-                o.v_upper = (float)0;
-                return o;
+                float s = sin(radians(gaze.y));
+                float up = upperLid + ((lidFollow * s) * ((s < 0.0f) ? 1.0f : 0.5f));
+                float low = lowerLid - ((lidFollow * s) * ((s < 0.0f) ? 0.3499999940395355224609375f : 0.1500000059604644775390625f));
+                return clamp(floor((float2(up, low) * 4096.0f) + 0.5f.xx) / 4096.0f.xx, 0.0500000007450580596923828125f.xx, 0.949999988079071044921875f.xx);
+            }
+
+            float2 fxlab_vs_lidEdges(float x, float2 lids)
+            {
+                float u = x * (1.0f / lidWidth);
+                float s = clamp(1.0f - (u * u), 0.0f, 1.0f);
+                return float2((lids.x + (0.0500000007450580596923828125f * x)) * pow(s, 0.85000002384185791015625f), (-lids.y) * pow(s, 1.2000000476837158203125f));
+            }
+
+            float3 fxlab_vs_faceHeightGrad(float2 xy)
+            {
+                float s2 = 1.14489996433258056640625f - dot(xy, xy);
+                float shell = sqrt(max(s2, 0.0f));
+                float2 _57;
+                if (s2 > 9.9999999747524270787835121154785e-07f)
+                {
+                    _57 = (-xy) / shell.xx;
+                }
+                else
+                {
+                    _57 = 0.0f.xx;
+                }
+                float2 dShell = _57;
+                float dy = xy.y - 1.25f;
+                float brow = (0.1599999964237213134765625f * exp(((-dy) * dy) / 0.119999997317790985107421875f)) * exp(((-xy.x) * xy.x) / 2.5f);
+                float x2 = xy.x * xy.x;
+                float base = (0.5f + brow) - ((0.039999999105930328369140625f * x2) / (1.0f + x2));
+                float2 dBase = float2((brow * (((-2.0f) * xy.x) / 2.5f)) - ((0.07999999821186065673828125f * xy.x) / ((1.0f + x2) * (1.0f + x2))), brow * (((-2.0f) * dy) / 0.119999997317790985107421875f));
+                float k = 0.25f;
+                float hr = 0.5f + ((0.5f * (shell - base)) / k);
+                float h = clamp(hr, 0.0f, 1.0f);
+                float2 _158;
+                if ((hr > 0.0f) && (hr < 1.0f))
+                {
+                    _158 = (dShell - dBase) * (0.5f / k);
+                }
+                else
+                {
+                    _158 = 0.0f.xx;
+                }
+                float2 dh = _158;
+                float z = lerp(base, shell, h) + (((k * h) * (1.0f - h)) * 0.5f);
+                float2 dz = (lerp(dBase, dShell, h.xx) + (dh * (shell - base))) + (dh * ((0.5f * k) * (1.0f - (2.0f * h))));
+                return float3(z, dz);
+            }
+
+            float3 fxlab_vs_faceNormal(float2 xy)
+            {
+                float2 param = xy;
+                float3 g = fxlab_vs_faceHeightGrad(param);
+                return normalize(float3(-g.y, -g.z, 1.0f));
+            }
+
+            float fxlab_vs_faceHeight(float2 xy)
+            {
+                float2 param = xy;
+                return fxlab_vs_faceHeightGrad(param).x;
+            }
+
+            float4x4 fxlab_vs_spotViewProjection()
+            {
+                float3 f = normalize(spotTarget - spotPosition);
+                bool3 _338 = (abs(f.y) > 0.9900000095367431640625f).xxx;
+                float3 up = float3(_338.x ? float3(0.0f, 0.0f, 1.0f).x : float3(0.0f, 1.0f, 0.0f).x, _338.y ? float3(0.0f, 0.0f, 1.0f).y : float3(0.0f, 1.0f, 0.0f).y, _338.z ? float3(0.0f, 0.0f, 1.0f).z : float3(0.0f, 1.0f, 0.0f).z);
+                float3 s = normalize(cross(f, up));
+                float3 u = cross(s, f);
+                float4x4 view = float4x4(float4(float4(s.x, u.x, -f.x, 0.0f)), float4(float4(s.y, u.y, -f.y, 0.0f)), float4(float4(s.z, u.z, -f.z, 0.0f)), float4(float4(-dot(s, spotPosition), -dot(u, spotPosition), dot(f, spotPosition), 1.0f)));
+                float t = 1.0f / tan(radians(min(spotAngle * 1.10000002384185791015625f, 80.0f)));
+                float n = 1.0f;
+                float fa = 20.0f;
+                float4x4 proj = float4x4(float4(float4(t, 0.0f, 0.0f, 0.0f)), float4(float4(0.0f, t, 0.0f, 0.0f)), float4(float4(0.0f, 0.0f, (fa + n) / (n - fa), -1.0f)), float4(float4(0.0f, 0.0f, ((2.0f * fa) * n) / (n - fa), 0.0f)));
+                return mul(view, proj);
+            }
+
+            float4 fxlab_vs_spotAxisOuter()
+            {
+                return float4(normalize(spotTarget - spotPosition), cos(radians(spotAngle)));
+            }
+
+            float fxlab_vs_spotInner()
+            {
+                return cos(radians(spotAngle * (1.0f - spotSoftness))) + 9.9999997473787516355514526367188e-06f;
+            }
+
+            void fxlab_vs_vert_main()
+            {
+                float u = fxlab_vs_a_position.x + 0.5f;
+                float v = fxlab_vs_a_position.z + 0.5f;
+                float upper = float(u <= 0.5f);
+                float _514;
+                if (upper > 0.5f)
+                {
+                    _514 = 2.0f * u;
+                }
+                else
+                {
+                    _514 = 2.0f - (2.0f * u);
+                }
+                float k = _514;
+                float x = (((2.0f * k) - 1.0f) * lidWidth) * 0.959999978542327880859375f;
+                float param = x;
+                float2 param_1 = fxlab_vs_lidHeights();
+                float2 e = fxlab_vs_lidEdges(param, param_1);
+                float _542;
+                if (upper > 0.5f)
+                {
+                    _542 = e.x;
+                }
+                else
+                {
+                    _542 = e.y;
+                }
+                float2 root = float2(x, _542);
+                float3 away = float3(0.0f, (upper > 0.5f) ? 1.0f : (-1.0f), 0.0f);
+                float len = ((lashLength * ((upper > 0.5f) ? 1.0f : 0.4000000059604644775390625f)) * pow(sin(3.1415927410125732421875f * k), 0.60000002384185791015625f)) * float(showLashes);
+                float2 param_2 = root;
+                float3 n = fxlab_vs_faceNormal(param_2);
+                float2 param_3 = root;
+                fxlab_vs_v_worldPos = float3(root, fxlab_vs_faceHeight(param_3)) + (((normalize(n + (away * 0.4000000059604644775390625f)) * v) + (away * ((lashCurl * v) * v))) * len);
+                fxlab_vs_v_lash = float2(k, v);
+                fxlab_vs_v_upper = upper;
+                fxlab_vs_v_spotVP = fxlab_vs_spotViewProjection();
+                fxlab_vs_v_spotAxisOuter = fxlab_vs_spotAxisOuter();
+                fxlab_vs_v_spotInner = fxlab_vs_spotInner();
+                fxlab_vs_gl_Position = mul(float4(fxlab_vs_v_worldPos, 1.0f), fxlab_vs_v_spotVP);
+            }
+
+            fxlab_Varyings fxlab_vert(fxlab_Attributes stage_input)
+            {
+                fxlab_vs_a_position = stage_input.a_position;
+                fxlab_vs_vert_main();
+                fxlab_Varyings stage_output;
+                stage_output.gl_Position = fxlab_vs_gl_Position;
+                stage_output.v_worldPos = fxlab_vs_v_worldPos;
+                stage_output.v_lash = fxlab_vs_v_lash;
+                stage_output.v_upper = fxlab_vs_v_upper;
+                stage_output.v_spotVP = fxlab_vs_v_spotVP;
+                stage_output.v_spotAxisOuter = fxlab_vs_v_spotAxisOuter;
+                stage_output.v_spotInner = fxlab_vs_v_spotInner;
+                return stage_output;
             }
 
             static float2 v_lash;
@@ -676,30 +901,69 @@ Shader "fxlab/iris"
                 float3 lashColor;
             CBUFFER_END
 
+            // pass 'shadow_ball''s own vertex shader, cross-compiled
+            #define u_model (transpose(unity_ObjectToWorld))
+
+            static float4 fxlab_vs_gl_Position;
+            static float3 fxlab_vs_v_eyeDir;
+            static float3 fxlab_vs_a_position;
+            static float3 fxlab_vs_v_worldPos;
+
             struct fxlab_Attributes
             {
-                float4 vertex : POSITION;
-                float3 normal : NORMAL;
-                float4 tangent : TANGENT;
-                float2 uv : TEXCOORD0;
+                float3 a_position : POSITION;
             };
+
             struct fxlab_Varyings
             {
                 float3 v_worldPos : TEXCOORD0;
                 float3 v_eyeDir : TEXCOORD1;
-                float4 fxlab_position : SV_POSITION;
+                float4 gl_Position : SV_Position;
             };
-            // a mesh pass: world-space varyings as fxlab/mesh.vert writes them
-            fxlab_Varyings fxlab_vert(fxlab_Attributes v)
+
+            float3x3 fxlab_vs_gazeBasis()
             {
-                fxlab_Varyings o;
-                float4 world = mul(unity_ObjectToWorld, float4(v.vertex.xyz, 1.0));
-                o.fxlab_position = mul(UNITY_MATRIX_VP, world);
-                o.v_worldPos = world.xyz;
-                o.v_eyeDir = (float3)0;
-                return o;
+                float4 sc = float4(sin(radians(gaze)), cos(radians(gaze)));
+                sc = floor((sc * 1048576.0f) + 0.5f.xxxx) / 1048576.0f.xxxx;
+                float3 fwd = float3(sc.x * sc.w, sc.y, sc.z * sc.w);
+                float3 right = float3(sc.z, 0.0f, -sc.x);
+                float3 up = cross(fwd, right);
+                return float3x3(float3(right), float3(fwd), float3(-up));
             }
 
+            float4x4 fxlab_vs_spotViewProjection()
+            {
+                float3 f = normalize(spotTarget - spotPosition);
+                bool3 _46 = (abs(f.y) > 0.9900000095367431640625f).xxx;
+                float3 up = float3(_46.x ? float3(0.0f, 0.0f, 1.0f).x : float3(0.0f, 1.0f, 0.0f).x, _46.y ? float3(0.0f, 0.0f, 1.0f).y : float3(0.0f, 1.0f, 0.0f).y, _46.z ? float3(0.0f, 0.0f, 1.0f).z : float3(0.0f, 1.0f, 0.0f).z);
+                float3 s = normalize(cross(f, up));
+                float3 u = cross(s, f);
+                float4x4 view = float4x4(float4(float4(s.x, u.x, -f.x, 0.0f)), float4(float4(s.y, u.y, -f.y, 0.0f)), float4(float4(s.z, u.z, -f.z, 0.0f)), float4(float4(-dot(s, spotPosition), -dot(u, spotPosition), dot(f, spotPosition), 1.0f)));
+                float t = 1.0f / tan(radians(min(spotAngle * 1.10000002384185791015625f, 80.0f)));
+                float n = 1.0f;
+                float fa = 20.0f;
+                float4x4 proj = float4x4(float4(float4(t, 0.0f, 0.0f, 0.0f)), float4(float4(0.0f, t, 0.0f, 0.0f)), float4(float4(0.0f, 0.0f, (fa + n) / (n - fa), -1.0f)), float4(float4(0.0f, 0.0f, ((2.0f * fa) * n) / (n - fa), 0.0f)));
+                return mul(view, proj);
+            }
+
+            void fxlab_vs_vert_main()
+            {
+                fxlab_vs_v_eyeDir = 0.0f.xxx;
+                fxlab_vs_v_eyeDir = normalize(fxlab_vs_a_position);
+                fxlab_vs_v_worldPos = mul(fxlab_vs_v_eyeDir * 0.98500001430511474609375f, fxlab_vs_gazeBasis());
+                fxlab_vs_gl_Position = mul(float4(fxlab_vs_v_worldPos, 1.0f), fxlab_vs_spotViewProjection());
+            }
+
+            fxlab_Varyings fxlab_vert(fxlab_Attributes stage_input)
+            {
+                fxlab_vs_a_position = stage_input.a_position;
+                fxlab_vs_vert_main();
+                fxlab_Varyings stage_output;
+                stage_output.gl_Position = fxlab_vs_gl_Position;
+                stage_output.v_eyeDir = fxlab_vs_v_eyeDir;
+                stage_output.v_worldPos = fxlab_vs_v_worldPos;
+                return stage_output;
+            }
 
             static float3 v_eyeDir;
             static float3 v_worldPos;
@@ -797,32 +1061,120 @@ Shader "fxlab/iris"
                 float3 lashColor;
             CBUFFER_END
 
+            // pass 'face''s own vertex shader, cross-compiled
+            #define u_viewProjection (transpose(UNITY_MATRIX_VP))
+
+            static float4 fxlab_vs_gl_Position;
+            static float3 fxlab_vs_a_position;
+            static float3 fxlab_vs_v_worldPos;
+            static float4x4 fxlab_vs_v_spotVP;
+            static float4 fxlab_vs_v_spotAxisOuter;
+            static float fxlab_vs_v_spotInner;
+
             struct fxlab_Attributes
             {
-                float4 vertex : POSITION;
-                float3 normal : NORMAL;
-                float4 tangent : TANGENT;
-                float2 uv : TEXCOORD0;
+                float3 a_position : POSITION;
             };
+
             struct fxlab_Varyings
             {
                 float3 v_worldPos : TEXCOORD0;
-                float4x4 v_spotVP : TEXCOORD1;
-                float4 v_spotAxisOuter : TEXCOORD5;
-                float v_spotInner : TEXCOORD6;
-                float4 fxlab_position : SV_POSITION;
+                nointerpolation float4x4 v_spotVP : TEXCOORD1;
+                nointerpolation float4 v_spotAxisOuter : TEXCOORD5;
+                nointerpolation float v_spotInner : TEXCOORD6;
+                float4 gl_Position : SV_Position;
             };
-            // a mesh pass: world-space varyings as fxlab/mesh.vert writes them
-            fxlab_Varyings fxlab_vert(fxlab_Attributes v)
+
+            float3 fxlab_vs_faceHeightGrad(float2 xy)
             {
-                fxlab_Varyings o;
-                float4 world = mul(unity_ObjectToWorld, float4(v.vertex.xyz, 1.0));
-                o.fxlab_position = mul(UNITY_MATRIX_VP, world);
-                o.v_worldPos = world.xyz;
-                o.v_spotVP = (float4x4)0;
-                o.v_spotAxisOuter = (float4)0;
-                o.v_spotInner = (float)0;
-                return o;
+                float s2 = 1.14489996433258056640625f - dot(xy, xy);
+                float shell = sqrt(max(s2, 0.0f));
+                float2 _46;
+                if (s2 > 9.9999999747524270787835121154785e-07f)
+                {
+                    _46 = (-xy) / shell.xx;
+                }
+                else
+                {
+                    _46 = 0.0f.xx;
+                }
+                float2 dShell = _46;
+                float dy = xy.y - 1.25f;
+                float brow = (0.1599999964237213134765625f * exp(((-dy) * dy) / 0.119999997317790985107421875f)) * exp(((-xy.x) * xy.x) / 2.5f);
+                float x2 = xy.x * xy.x;
+                float base = (0.5f + brow) - ((0.039999999105930328369140625f * x2) / (1.0f + x2));
+                float2 dBase = float2((brow * (((-2.0f) * xy.x) / 2.5f)) - ((0.07999999821186065673828125f * xy.x) / ((1.0f + x2) * (1.0f + x2))), brow * (((-2.0f) * dy) / 0.119999997317790985107421875f));
+                float k = 0.25f;
+                float hr = 0.5f + ((0.5f * (shell - base)) / k);
+                float h = clamp(hr, 0.0f, 1.0f);
+                float2 _147;
+                if ((hr > 0.0f) && (hr < 1.0f))
+                {
+                    _147 = (dShell - dBase) * (0.5f / k);
+                }
+                else
+                {
+                    _147 = 0.0f.xx;
+                }
+                float2 dh = _147;
+                float z = lerp(base, shell, h) + (((k * h) * (1.0f - h)) * 0.5f);
+                float2 dz = (lerp(dBase, dShell, h.xx) + (dh * (shell - base))) + (dh * ((0.5f * k) * (1.0f - (2.0f * h))));
+                return float3(z, dz);
+            }
+
+            float fxlab_vs_faceHeight(float2 xy)
+            {
+                float2 param = xy;
+                return fxlab_vs_faceHeightGrad(param).x;
+            }
+
+            float4x4 fxlab_vs_spotViewProjection()
+            {
+                float3 f = normalize(spotTarget - spotPosition);
+                bool3 _228 = (abs(f.y) > 0.9900000095367431640625f).xxx;
+                float3 up = float3(_228.x ? float3(0.0f, 0.0f, 1.0f).x : float3(0.0f, 1.0f, 0.0f).x, _228.y ? float3(0.0f, 0.0f, 1.0f).y : float3(0.0f, 1.0f, 0.0f).y, _228.z ? float3(0.0f, 0.0f, 1.0f).z : float3(0.0f, 1.0f, 0.0f).z);
+                float3 s = normalize(cross(f, up));
+                float3 u = cross(s, f);
+                float4x4 view = float4x4(float4(float4(s.x, u.x, -f.x, 0.0f)), float4(float4(s.y, u.y, -f.y, 0.0f)), float4(float4(s.z, u.z, -f.z, 0.0f)), float4(float4(-dot(s, spotPosition), -dot(u, spotPosition), dot(f, spotPosition), 1.0f)));
+                float t = 1.0f / tan(radians(min(spotAngle * 1.10000002384185791015625f, 80.0f)));
+                float n = 1.0f;
+                float fa = 20.0f;
+                float4x4 proj = float4x4(float4(float4(t, 0.0f, 0.0f, 0.0f)), float4(float4(0.0f, t, 0.0f, 0.0f)), float4(float4(0.0f, 0.0f, (fa + n) / (n - fa), -1.0f)), float4(float4(0.0f, 0.0f, ((2.0f * fa) * n) / (n - fa), 0.0f)));
+                return mul(view, proj);
+            }
+
+            float4 fxlab_vs_spotAxisOuter()
+            {
+                return float4(normalize(spotTarget - spotPosition), cos(radians(spotAngle)));
+            }
+
+            float fxlab_vs_spotInner()
+            {
+                return cos(radians(spotAngle * (1.0f - spotSoftness))) + 9.9999997473787516355514526367188e-06f;
+            }
+
+            void fxlab_vs_vert_main()
+            {
+                float2 xy = float2(fxlab_vs_a_position.x, -fxlab_vs_a_position.z);
+                float2 param = xy;
+                fxlab_vs_v_worldPos = float3(xy, fxlab_vs_faceHeight(param));
+                fxlab_vs_v_spotVP = fxlab_vs_spotViewProjection();
+                fxlab_vs_v_spotAxisOuter = fxlab_vs_spotAxisOuter();
+                fxlab_vs_v_spotInner = fxlab_vs_spotInner();
+                fxlab_vs_gl_Position = mul(float4(fxlab_vs_v_worldPos, 1.0f), u_viewProjection);
+            }
+
+            fxlab_Varyings fxlab_vert(fxlab_Attributes stage_input)
+            {
+                fxlab_vs_a_position = stage_input.a_position;
+                fxlab_vs_vert_main();
+                fxlab_Varyings stage_output;
+                stage_output.gl_Position = fxlab_vs_gl_Position;
+                stage_output.v_worldPos = fxlab_vs_v_worldPos;
+                stage_output.v_spotVP = fxlab_vs_v_spotVP;
+                stage_output.v_spotAxisOuter = fxlab_vs_v_spotAxisOuter;
+                stage_output.v_spotInner = fxlab_vs_v_spotInner;
+                return stage_output;
             }
 
             Texture2D<float4> shadowMap;
@@ -1153,34 +1505,115 @@ Shader "fxlab/iris"
                 float3 lashColor;
             CBUFFER_END
 
+            // pass 'sclera''s own vertex shader, cross-compiled
+            #define u_model (transpose(unity_ObjectToWorld))
+            #define u_viewProjection (transpose(UNITY_MATRIX_VP))
+
+            static float4 fxlab_vs_gl_Position;
+            static float2 fxlab_vs_a_uv;
+            static float3 fxlab_vs_a_position;
+            static float3x3 fxlab_vs_v_toWorld;
+            static float3 fxlab_vs_v_worldPos;
+            static float4x4 fxlab_vs_v_spotVP;
+            static float4 fxlab_vs_v_spotAxisOuter;
+            static float fxlab_vs_v_spotInner;
+
             struct fxlab_Attributes
             {
-                float4 vertex : POSITION;
-                float3 normal : NORMAL;
-                float4 tangent : TANGENT;
-                float2 uv : TEXCOORD0;
+                float3 a_position : POSITION;
+                float2 a_uv : TEXCOORD0;
             };
+
             struct fxlab_Varyings
             {
                 float3 v_worldPos : TEXCOORD0;
-                float3x3 v_toWorld : TEXCOORD1;
-                float4x4 v_spotVP : TEXCOORD4;
-                float4 v_spotAxisOuter : TEXCOORD8;
-                float v_spotInner : TEXCOORD9;
-                float4 fxlab_position : SV_POSITION;
+                nointerpolation float3x3 v_toWorld : TEXCOORD1;
+                nointerpolation float4x4 v_spotVP : TEXCOORD4;
+                nointerpolation float4 v_spotAxisOuter : TEXCOORD8;
+                nointerpolation float v_spotInner : TEXCOORD9;
+                float4 gl_Position : SV_Position;
             };
-            // a mesh pass: world-space varyings as fxlab/mesh.vert writes them
-            fxlab_Varyings fxlab_vert(fxlab_Attributes v)
+
+            float fxlab_vs_partSplit()
             {
-                fxlab_Varyings o;
-                float4 world = mul(unity_ObjectToWorld, float4(v.vertex.xyz, 1.0));
-                o.fxlab_position = mul(UNITY_MATRIX_VP, world);
-                o.v_worldPos = world.xyz;
-                o.v_toWorld = (float3x3)0;
-                o.v_spotVP = (float4x4)0;
-                o.v_spotAxisOuter = (float4)0;
-                o.v_spotInner = (float)0;
-                return o;
+                return (irisThreshold - max(limbusWidth, 9.9999997473787516355514526367188e-05f)) - 0.039999999105930328369140625f;
+            }
+
+            float3 fxlab_vs_pressed(float3 pos, float latitude)
+            {
+                float r = length(pos);
+                float phi = 6.283185482025146484375f * fxlab_vs_a_uv.x;
+                float ring = sqrt(max(1.0f - (latitude * latitude), 0.0f));
+                return float3(ring * cos(phi), latitude, (-ring) * sin(phi)) * r;
+            }
+
+            float3x3 fxlab_vs_gazeBasis()
+            {
+                float4 sc = float4(sin(radians(gaze)), cos(radians(gaze)));
+                sc = floor((sc * 1048576.0f) + 0.5f.xxxx) / 1048576.0f.xxxx;
+                float3 fwd = float3(sc.x * sc.w, sc.y, sc.z * sc.w);
+                float3 right = float3(sc.z, 0.0f, -sc.x);
+                float3 up = cross(fwd, right);
+                return float3x3(float3(right), float3(fwd), float3(-up));
+            }
+
+            float4x4 fxlab_vs_spotViewProjection()
+            {
+                float3 f = normalize(spotTarget - spotPosition);
+                bool3 _146 = (abs(f.y) > 0.9900000095367431640625f).xxx;
+                float3 up = float3(_146.x ? float3(0.0f, 0.0f, 1.0f).x : float3(0.0f, 1.0f, 0.0f).x, _146.y ? float3(0.0f, 0.0f, 1.0f).y : float3(0.0f, 1.0f, 0.0f).y, _146.z ? float3(0.0f, 0.0f, 1.0f).z : float3(0.0f, 1.0f, 0.0f).z);
+                float3 s = normalize(cross(f, up));
+                float3 u = cross(s, f);
+                float4x4 view = float4x4(float4(float4(s.x, u.x, -f.x, 0.0f)), float4(float4(s.y, u.y, -f.y, 0.0f)), float4(float4(s.z, u.z, -f.z, 0.0f)), float4(float4(-dot(s, spotPosition), -dot(u, spotPosition), dot(f, spotPosition), 1.0f)));
+                float t = 1.0f / tan(radians(min(spotAngle * 1.10000002384185791015625f, 80.0f)));
+                float n = 1.0f;
+                float fa = 20.0f;
+                float4x4 proj = float4x4(float4(float4(t, 0.0f, 0.0f, 0.0f)), float4(float4(0.0f, t, 0.0f, 0.0f)), float4(float4(0.0f, 0.0f, (fa + n) / (n - fa), -1.0f)), float4(float4(0.0f, 0.0f, ((2.0f * fa) * n) / (n - fa), 0.0f)));
+                return mul(view, proj);
+            }
+
+            float4 fxlab_vs_spotAxisOuter()
+            {
+                return float4(normalize(spotTarget - spotPosition), cos(radians(spotAngle)));
+            }
+
+            float fxlab_vs_spotInner()
+            {
+                return cos(radians(spotAngle * (1.0f - spotSoftness))) + 9.9999997473787516355514526367188e-06f;
+            }
+
+            void fxlab_vs_vert_main()
+            {
+                float3 pos = fxlab_vs_a_position;
+                float cut = fxlab_vs_partSplit() + 0.02999999932944774627685546875f;
+                if (pos.y > (cut * length(pos)))
+                {
+                    float3 param = pos;
+                    float param_1 = cut;
+                    pos = fxlab_vs_pressed(param, param_1);
+                }
+                fxlab_vs_v_toWorld = fxlab_vs_gazeBasis();
+                float4 world = mul(float4(mul(pos, fxlab_vs_v_toWorld), 1.0f), u_model);
+                fxlab_vs_v_worldPos = world.xyz;
+                fxlab_vs_v_spotVP = fxlab_vs_spotViewProjection();
+                fxlab_vs_v_spotAxisOuter = fxlab_vs_spotAxisOuter();
+                fxlab_vs_v_spotInner = fxlab_vs_spotInner();
+                fxlab_vs_gl_Position = mul(world, u_viewProjection);
+            }
+
+            fxlab_Varyings fxlab_vert(fxlab_Attributes stage_input)
+            {
+                fxlab_vs_a_uv = stage_input.a_uv;
+                fxlab_vs_a_position = stage_input.a_position;
+                fxlab_vs_vert_main();
+                fxlab_Varyings stage_output;
+                stage_output.gl_Position = fxlab_vs_gl_Position;
+                stage_output.v_toWorld = fxlab_vs_v_toWorld;
+                stage_output.v_worldPos = fxlab_vs_v_worldPos;
+                stage_output.v_spotVP = fxlab_vs_v_spotVP;
+                stage_output.v_spotAxisOuter = fxlab_vs_v_spotAxisOuter;
+                stage_output.v_spotInner = fxlab_vs_v_spotInner;
+                return stage_output;
             }
 
             Texture2D<float4> shadowMap;
@@ -1636,34 +2069,115 @@ Shader "fxlab/iris"
                 float3 lashColor;
             CBUFFER_END
 
+            // pass 'eye''s own vertex shader, cross-compiled
+            #define u_model (transpose(unity_ObjectToWorld))
+            #define u_viewProjection (transpose(UNITY_MATRIX_VP))
+
+            static float4 fxlab_vs_gl_Position;
+            static float2 fxlab_vs_a_uv;
+            static float3 fxlab_vs_a_position;
+            static float3x3 fxlab_vs_v_toWorld;
+            static float3 fxlab_vs_v_worldPos;
+            static float4x4 fxlab_vs_v_spotVP;
+            static float4 fxlab_vs_v_spotAxisOuter;
+            static float fxlab_vs_v_spotInner;
+
             struct fxlab_Attributes
             {
-                float4 vertex : POSITION;
-                float3 normal : NORMAL;
-                float4 tangent : TANGENT;
-                float2 uv : TEXCOORD0;
+                float3 a_position : POSITION;
+                float2 a_uv : TEXCOORD0;
             };
+
             struct fxlab_Varyings
             {
                 float3 v_worldPos : TEXCOORD0;
-                float3x3 v_toWorld : TEXCOORD1;
-                float4x4 v_spotVP : TEXCOORD4;
-                float4 v_spotAxisOuter : TEXCOORD8;
-                float v_spotInner : TEXCOORD9;
-                float4 fxlab_position : SV_POSITION;
+                nointerpolation float3x3 v_toWorld : TEXCOORD1;
+                nointerpolation float4x4 v_spotVP : TEXCOORD4;
+                nointerpolation float4 v_spotAxisOuter : TEXCOORD8;
+                nointerpolation float v_spotInner : TEXCOORD9;
+                float4 gl_Position : SV_Position;
             };
-            // a mesh pass: world-space varyings as fxlab/mesh.vert writes them
-            fxlab_Varyings fxlab_vert(fxlab_Attributes v)
+
+            float fxlab_vs_partSplit()
             {
-                fxlab_Varyings o;
-                float4 world = mul(unity_ObjectToWorld, float4(v.vertex.xyz, 1.0));
-                o.fxlab_position = mul(UNITY_MATRIX_VP, world);
-                o.v_worldPos = world.xyz;
-                o.v_toWorld = (float3x3)0;
-                o.v_spotVP = (float4x4)0;
-                o.v_spotAxisOuter = (float4)0;
-                o.v_spotInner = (float)0;
-                return o;
+                return (irisThreshold - max(limbusWidth, 9.9999997473787516355514526367188e-05f)) - 0.039999999105930328369140625f;
+            }
+
+            float3 fxlab_vs_pressed(float3 pos, float latitude)
+            {
+                float r = length(pos);
+                float phi = 6.283185482025146484375f * fxlab_vs_a_uv.x;
+                float ring = sqrt(max(1.0f - (latitude * latitude), 0.0f));
+                return float3(ring * cos(phi), latitude, (-ring) * sin(phi)) * r;
+            }
+
+            float3x3 fxlab_vs_gazeBasis()
+            {
+                float4 sc = float4(sin(radians(gaze)), cos(radians(gaze)));
+                sc = floor((sc * 1048576.0f) + 0.5f.xxxx) / 1048576.0f.xxxx;
+                float3 fwd = float3(sc.x * sc.w, sc.y, sc.z * sc.w);
+                float3 right = float3(sc.z, 0.0f, -sc.x);
+                float3 up = cross(fwd, right);
+                return float3x3(float3(right), float3(fwd), float3(-up));
+            }
+
+            float4x4 fxlab_vs_spotViewProjection()
+            {
+                float3 f = normalize(spotTarget - spotPosition);
+                bool3 _146 = (abs(f.y) > 0.9900000095367431640625f).xxx;
+                float3 up = float3(_146.x ? float3(0.0f, 0.0f, 1.0f).x : float3(0.0f, 1.0f, 0.0f).x, _146.y ? float3(0.0f, 0.0f, 1.0f).y : float3(0.0f, 1.0f, 0.0f).y, _146.z ? float3(0.0f, 0.0f, 1.0f).z : float3(0.0f, 1.0f, 0.0f).z);
+                float3 s = normalize(cross(f, up));
+                float3 u = cross(s, f);
+                float4x4 view = float4x4(float4(float4(s.x, u.x, -f.x, 0.0f)), float4(float4(s.y, u.y, -f.y, 0.0f)), float4(float4(s.z, u.z, -f.z, 0.0f)), float4(float4(-dot(s, spotPosition), -dot(u, spotPosition), dot(f, spotPosition), 1.0f)));
+                float t = 1.0f / tan(radians(min(spotAngle * 1.10000002384185791015625f, 80.0f)));
+                float n = 1.0f;
+                float fa = 20.0f;
+                float4x4 proj = float4x4(float4(float4(t, 0.0f, 0.0f, 0.0f)), float4(float4(0.0f, t, 0.0f, 0.0f)), float4(float4(0.0f, 0.0f, (fa + n) / (n - fa), -1.0f)), float4(float4(0.0f, 0.0f, ((2.0f * fa) * n) / (n - fa), 0.0f)));
+                return mul(view, proj);
+            }
+
+            float4 fxlab_vs_spotAxisOuter()
+            {
+                return float4(normalize(spotTarget - spotPosition), cos(radians(spotAngle)));
+            }
+
+            float fxlab_vs_spotInner()
+            {
+                return cos(radians(spotAngle * (1.0f - spotSoftness))) + 9.9999997473787516355514526367188e-06f;
+            }
+
+            void fxlab_vs_vert_main()
+            {
+                float3 pos = fxlab_vs_a_position;
+                float cut = fxlab_vs_partSplit() - 0.02999999932944774627685546875f;
+                if (pos.y < (cut * length(pos)))
+                {
+                    float3 param = pos;
+                    float param_1 = cut;
+                    pos = fxlab_vs_pressed(param, param_1);
+                }
+                fxlab_vs_v_toWorld = fxlab_vs_gazeBasis();
+                float4 world = mul(float4(mul(pos, fxlab_vs_v_toWorld), 1.0f), u_model);
+                fxlab_vs_v_worldPos = world.xyz;
+                fxlab_vs_v_spotVP = fxlab_vs_spotViewProjection();
+                fxlab_vs_v_spotAxisOuter = fxlab_vs_spotAxisOuter();
+                fxlab_vs_v_spotInner = fxlab_vs_spotInner();
+                fxlab_vs_gl_Position = mul(world, u_viewProjection);
+            }
+
+            fxlab_Varyings fxlab_vert(fxlab_Attributes stage_input)
+            {
+                fxlab_vs_a_uv = stage_input.a_uv;
+                fxlab_vs_a_position = stage_input.a_position;
+                fxlab_vs_vert_main();
+                fxlab_Varyings stage_output;
+                stage_output.gl_Position = fxlab_vs_gl_Position;
+                stage_output.v_toWorld = fxlab_vs_v_toWorld;
+                stage_output.v_worldPos = fxlab_vs_v_worldPos;
+                stage_output.v_spotVP = fxlab_vs_v_spotVP;
+                stage_output.v_spotAxisOuter = fxlab_vs_v_spotAxisOuter;
+                stage_output.v_spotInner = fxlab_vs_v_spotInner;
+                return stage_output;
             }
 
             Texture2D<float4> shadowMap;
@@ -2157,36 +2671,180 @@ Shader "fxlab/iris"
                 float3 lashColor;
             CBUFFER_END
 
+            // pass 'lashes''s own vertex shader, cross-compiled
+            #define u_viewProjection (transpose(UNITY_MATRIX_VP))
+
+            static float4 fxlab_vs_gl_Position;
+            static float3 fxlab_vs_a_position;
+            static float3 fxlab_vs_v_worldPos;
+            static float2 fxlab_vs_v_lash;
+            static float fxlab_vs_v_upper;
+            static float4x4 fxlab_vs_v_spotVP;
+            static float4 fxlab_vs_v_spotAxisOuter;
+            static float fxlab_vs_v_spotInner;
+
             struct fxlab_Attributes
             {
-                float4 vertex : POSITION;
-                float3 normal : NORMAL;
-                float4 tangent : TANGENT;
-                float2 uv : TEXCOORD0;
+                float3 a_position : POSITION;
             };
+
             struct fxlab_Varyings
             {
                 float3 v_worldPos : TEXCOORD0;
                 float2 v_lash : TEXCOORD1;
-                float v_upper : TEXCOORD2;
-                float4x4 v_spotVP : TEXCOORD3;
-                float4 v_spotAxisOuter : TEXCOORD7;
-                float v_spotInner : TEXCOORD8;
-                float4 fxlab_position : SV_POSITION;
+                nointerpolation float v_upper : TEXCOORD2;
+                nointerpolation float4x4 v_spotVP : TEXCOORD3;
+                nointerpolation float4 v_spotAxisOuter : TEXCOORD7;
+                nointerpolation float v_spotInner : TEXCOORD8;
+                float4 gl_Position : SV_Position;
             };
-            // a mesh pass: world-space varyings as fxlab/mesh.vert writes them
-            fxlab_Varyings fxlab_vert(fxlab_Attributes v)
+
+            float2 fxlab_vs_lidHeights()
             {
-                fxlab_Varyings o;
-                float4 world = mul(unity_ObjectToWorld, float4(v.vertex.xyz, 1.0));
-                o.fxlab_position = mul(UNITY_MATRIX_VP, world);
-                o.v_worldPos = world.xyz;
-                o.v_lash = (float2)0;
-                o.v_upper = (float)0;
-                o.v_spotVP = (float4x4)0;
-                o.v_spotAxisOuter = (float4)0;
-                o.v_spotInner = (float)0;
-                return o;
+                float s = sin(radians(gaze.y));
+                float up = upperLid + ((lidFollow * s) * ((s < 0.0f) ? 1.0f : 0.5f));
+                float low = lowerLid - ((lidFollow * s) * ((s < 0.0f) ? 0.3499999940395355224609375f : 0.1500000059604644775390625f));
+                return clamp(floor((float2(up, low) * 4096.0f) + 0.5f.xx) / 4096.0f.xx, 0.0500000007450580596923828125f.xx, 0.949999988079071044921875f.xx);
+            }
+
+            float2 fxlab_vs_lidEdges(float x, float2 lids)
+            {
+                float u = x * (1.0f / lidWidth);
+                float s = clamp(1.0f - (u * u), 0.0f, 1.0f);
+                return float2((lids.x + (0.0500000007450580596923828125f * x)) * pow(s, 0.85000002384185791015625f), (-lids.y) * pow(s, 1.2000000476837158203125f));
+            }
+
+            float3 fxlab_vs_faceHeightGrad(float2 xy)
+            {
+                float s2 = 1.14489996433258056640625f - dot(xy, xy);
+                float shell = sqrt(max(s2, 0.0f));
+                float2 _57;
+                if (s2 > 9.9999999747524270787835121154785e-07f)
+                {
+                    _57 = (-xy) / shell.xx;
+                }
+                else
+                {
+                    _57 = 0.0f.xx;
+                }
+                float2 dShell = _57;
+                float dy = xy.y - 1.25f;
+                float brow = (0.1599999964237213134765625f * exp(((-dy) * dy) / 0.119999997317790985107421875f)) * exp(((-xy.x) * xy.x) / 2.5f);
+                float x2 = xy.x * xy.x;
+                float base = (0.5f + brow) - ((0.039999999105930328369140625f * x2) / (1.0f + x2));
+                float2 dBase = float2((brow * (((-2.0f) * xy.x) / 2.5f)) - ((0.07999999821186065673828125f * xy.x) / ((1.0f + x2) * (1.0f + x2))), brow * (((-2.0f) * dy) / 0.119999997317790985107421875f));
+                float k = 0.25f;
+                float hr = 0.5f + ((0.5f * (shell - base)) / k);
+                float h = clamp(hr, 0.0f, 1.0f);
+                float2 _158;
+                if ((hr > 0.0f) && (hr < 1.0f))
+                {
+                    _158 = (dShell - dBase) * (0.5f / k);
+                }
+                else
+                {
+                    _158 = 0.0f.xx;
+                }
+                float2 dh = _158;
+                float z = lerp(base, shell, h) + (((k * h) * (1.0f - h)) * 0.5f);
+                float2 dz = (lerp(dBase, dShell, h.xx) + (dh * (shell - base))) + (dh * ((0.5f * k) * (1.0f - (2.0f * h))));
+                return float3(z, dz);
+            }
+
+            float3 fxlab_vs_faceNormal(float2 xy)
+            {
+                float2 param = xy;
+                float3 g = fxlab_vs_faceHeightGrad(param);
+                return normalize(float3(-g.y, -g.z, 1.0f));
+            }
+
+            float fxlab_vs_faceHeight(float2 xy)
+            {
+                float2 param = xy;
+                return fxlab_vs_faceHeightGrad(param).x;
+            }
+
+            float4x4 fxlab_vs_spotViewProjection()
+            {
+                float3 f = normalize(spotTarget - spotPosition);
+                bool3 _338 = (abs(f.y) > 0.9900000095367431640625f).xxx;
+                float3 up = float3(_338.x ? float3(0.0f, 0.0f, 1.0f).x : float3(0.0f, 1.0f, 0.0f).x, _338.y ? float3(0.0f, 0.0f, 1.0f).y : float3(0.0f, 1.0f, 0.0f).y, _338.z ? float3(0.0f, 0.0f, 1.0f).z : float3(0.0f, 1.0f, 0.0f).z);
+                float3 s = normalize(cross(f, up));
+                float3 u = cross(s, f);
+                float4x4 view = float4x4(float4(float4(s.x, u.x, -f.x, 0.0f)), float4(float4(s.y, u.y, -f.y, 0.0f)), float4(float4(s.z, u.z, -f.z, 0.0f)), float4(float4(-dot(s, spotPosition), -dot(u, spotPosition), dot(f, spotPosition), 1.0f)));
+                float t = 1.0f / tan(radians(min(spotAngle * 1.10000002384185791015625f, 80.0f)));
+                float n = 1.0f;
+                float fa = 20.0f;
+                float4x4 proj = float4x4(float4(float4(t, 0.0f, 0.0f, 0.0f)), float4(float4(0.0f, t, 0.0f, 0.0f)), float4(float4(0.0f, 0.0f, (fa + n) / (n - fa), -1.0f)), float4(float4(0.0f, 0.0f, ((2.0f * fa) * n) / (n - fa), 0.0f)));
+                return mul(view, proj);
+            }
+
+            float4 fxlab_vs_spotAxisOuter()
+            {
+                return float4(normalize(spotTarget - spotPosition), cos(radians(spotAngle)));
+            }
+
+            float fxlab_vs_spotInner()
+            {
+                return cos(radians(spotAngle * (1.0f - spotSoftness))) + 9.9999997473787516355514526367188e-06f;
+            }
+
+            void fxlab_vs_vert_main()
+            {
+                float u = fxlab_vs_a_position.x + 0.5f;
+                float v = fxlab_vs_a_position.z + 0.5f;
+                float upper = float(u <= 0.5f);
+                float _514;
+                if (upper > 0.5f)
+                {
+                    _514 = 2.0f * u;
+                }
+                else
+                {
+                    _514 = 2.0f - (2.0f * u);
+                }
+                float k = _514;
+                float x = (((2.0f * k) - 1.0f) * lidWidth) * 0.959999978542327880859375f;
+                float param = x;
+                float2 param_1 = fxlab_vs_lidHeights();
+                float2 e = fxlab_vs_lidEdges(param, param_1);
+                float _542;
+                if (upper > 0.5f)
+                {
+                    _542 = e.x;
+                }
+                else
+                {
+                    _542 = e.y;
+                }
+                float2 root = float2(x, _542);
+                float3 away = float3(0.0f, (upper > 0.5f) ? 1.0f : (-1.0f), 0.0f);
+                float len = ((lashLength * ((upper > 0.5f) ? 1.0f : 0.4000000059604644775390625f)) * pow(sin(3.1415927410125732421875f * k), 0.60000002384185791015625f)) * float(showLashes);
+                float2 param_2 = root;
+                float3 n = fxlab_vs_faceNormal(param_2);
+                float2 param_3 = root;
+                fxlab_vs_v_worldPos = float3(root, fxlab_vs_faceHeight(param_3)) + (((normalize(n + (away * 0.4000000059604644775390625f)) * v) + (away * ((lashCurl * v) * v))) * len);
+                fxlab_vs_v_lash = float2(k, v);
+                fxlab_vs_v_upper = upper;
+                fxlab_vs_v_spotVP = fxlab_vs_spotViewProjection();
+                fxlab_vs_v_spotAxisOuter = fxlab_vs_spotAxisOuter();
+                fxlab_vs_v_spotInner = fxlab_vs_spotInner();
+                fxlab_vs_gl_Position = mul(float4(fxlab_vs_v_worldPos, 1.0f), u_viewProjection);
+            }
+
+            fxlab_Varyings fxlab_vert(fxlab_Attributes stage_input)
+            {
+                fxlab_vs_a_position = stage_input.a_position;
+                fxlab_vs_vert_main();
+                fxlab_Varyings stage_output;
+                stage_output.gl_Position = fxlab_vs_gl_Position;
+                stage_output.v_worldPos = fxlab_vs_v_worldPos;
+                stage_output.v_lash = fxlab_vs_v_lash;
+                stage_output.v_upper = fxlab_vs_v_upper;
+                stage_output.v_spotVP = fxlab_vs_v_spotVP;
+                stage_output.v_spotAxisOuter = fxlab_vs_v_spotAxisOuter;
+                stage_output.v_spotInner = fxlab_vs_v_spotInner;
+                return stage_output;
             }
 
             Texture2D<float4> shadowMap;
@@ -2657,30 +3315,103 @@ Shader "fxlab/iris"
                 float3 lashColor;
             CBUFFER_END
 
+            // pass 'shadow''s own vertex shader, cross-compiled
+            #define u_model (transpose(unity_ObjectToWorld))
+
+            static float4 fxlab_vs_gl_Position;
+            static float3 fxlab_vs_v_eyeDir;
+            static float3 fxlab_vs_a_position;
+            static float3 fxlab_vs_v_worldPos;
+
             struct fxlab_Attributes
             {
-                float4 vertex : POSITION;
-                float3 normal : NORMAL;
-                float4 tangent : TANGENT;
-                float2 uv : TEXCOORD0;
+                float3 a_position : POSITION;
             };
+
             struct fxlab_Varyings
             {
                 float3 v_worldPos : TEXCOORD0;
                 float3 v_eyeDir : TEXCOORD1;
-                float4 fxlab_position : SV_POSITION;
+                float4 gl_Position : SV_Position;
             };
-            // a mesh pass: world-space varyings as fxlab/mesh.vert writes them
-            fxlab_Varyings fxlab_vert(fxlab_Attributes v)
+
+            float3 fxlab_vs_faceHeightGrad(float2 xy)
             {
-                fxlab_Varyings o;
-                float4 world = mul(unity_ObjectToWorld, float4(v.vertex.xyz, 1.0));
-                o.fxlab_position = mul(UNITY_MATRIX_VP, world);
-                o.v_worldPos = world.xyz;
-                o.v_eyeDir = (float3)0;
-                return o;
+                float s2 = 1.14489996433258056640625f - dot(xy, xy);
+                float shell = sqrt(max(s2, 0.0f));
+                float2 _202;
+                if (s2 > 9.9999999747524270787835121154785e-07f)
+                {
+                    _202 = (-xy) / shell.xx;
+                }
+                else
+                {
+                    _202 = 0.0f.xx;
+                }
+                float2 dShell = _202;
+                float dy = xy.y - 1.25f;
+                float brow = (0.1599999964237213134765625f * exp(((-dy) * dy) / 0.119999997317790985107421875f)) * exp(((-xy.x) * xy.x) / 2.5f);
+                float x2 = xy.x * xy.x;
+                float base = (0.5f + brow) - ((0.039999999105930328369140625f * x2) / (1.0f + x2));
+                float2 dBase = float2((brow * (((-2.0f) * xy.x) / 2.5f)) - ((0.07999999821186065673828125f * xy.x) / ((1.0f + x2) * (1.0f + x2))), brow * (((-2.0f) * dy) / 0.119999997317790985107421875f));
+                float k = 0.25f;
+                float hr = 0.5f + ((0.5f * (shell - base)) / k);
+                float h = clamp(hr, 0.0f, 1.0f);
+                float2 _299;
+                if ((hr > 0.0f) && (hr < 1.0f))
+                {
+                    _299 = (dShell - dBase) * (0.5f / k);
+                }
+                else
+                {
+                    _299 = 0.0f.xx;
+                }
+                float2 dh = _299;
+                float z = lerp(base, shell, h) + (((k * h) * (1.0f - h)) * 0.5f);
+                float2 dz = (lerp(dBase, dShell, h.xx) + (dh * (shell - base))) + (dh * ((0.5f * k) * (1.0f - (2.0f * h))));
+                return float3(z, dz);
             }
 
+            float fxlab_vs_faceHeight(float2 xy)
+            {
+                float2 param = xy;
+                return fxlab_vs_faceHeightGrad(param).x;
+            }
+
+            float4x4 fxlab_vs_spotViewProjection()
+            {
+                float3 f = normalize(spotTarget - spotPosition);
+                bool3 _52 = (abs(f.y) > 0.9900000095367431640625f).xxx;
+                float3 up = float3(_52.x ? float3(0.0f, 0.0f, 1.0f).x : float3(0.0f, 1.0f, 0.0f).x, _52.y ? float3(0.0f, 0.0f, 1.0f).y : float3(0.0f, 1.0f, 0.0f).y, _52.z ? float3(0.0f, 0.0f, 1.0f).z : float3(0.0f, 1.0f, 0.0f).z);
+                float3 s = normalize(cross(f, up));
+                float3 u = cross(s, f);
+                float4x4 view = float4x4(float4(float4(s.x, u.x, -f.x, 0.0f)), float4(float4(s.y, u.y, -f.y, 0.0f)), float4(float4(s.z, u.z, -f.z, 0.0f)), float4(float4(-dot(s, spotPosition), -dot(u, spotPosition), dot(f, spotPosition), 1.0f)));
+                float t = 1.0f / tan(radians(min(spotAngle * 1.10000002384185791015625f, 80.0f)));
+                float n = 1.0f;
+                float fa = 20.0f;
+                float4x4 proj = float4x4(float4(float4(t, 0.0f, 0.0f, 0.0f)), float4(float4(0.0f, t, 0.0f, 0.0f)), float4(float4(0.0f, 0.0f, (fa + n) / (n - fa), -1.0f)), float4(float4(0.0f, 0.0f, ((2.0f * fa) * n) / (n - fa), 0.0f)));
+                return mul(view, proj);
+            }
+
+            void fxlab_vs_vert_main()
+            {
+                fxlab_vs_v_eyeDir = 0.0f.xxx;
+                float2 xy = float2(fxlab_vs_a_position.x, -fxlab_vs_a_position.z);
+                float2 param = xy;
+                fxlab_vs_v_worldPos = float3(xy, fxlab_vs_faceHeight(param));
+                fxlab_vs_gl_Position = mul(float4(fxlab_vs_v_worldPos, 1.0f), fxlab_vs_spotViewProjection());
+            }
+
+            fxlab_Varyings fxlab_vert(fxlab_Attributes stage_input)
+            {
+                fxlab_vs_a_position = stage_input.a_position;
+                fxlab_vs_vert_main();
+                fxlab_Varyings stage_output;
+                stage_output.gl_Position = fxlab_vs_gl_Position;
+                stage_output.v_eyeDir = fxlab_vs_v_eyeDir;
+                stage_output.v_worldPos = fxlab_vs_v_worldPos;
+                return stage_output;
+            }
 
             static float3 v_worldPos;
             static float3 v_eyeDir;
@@ -2803,28 +3534,180 @@ Shader "fxlab/iris"
                 float3 lashColor;
             CBUFFER_END
 
+            // pass 'shadow_lashes''s own vertex shader, cross-compiled
+            #define u_viewProjection (transpose(UNITY_MATRIX_VP))
+
+            static float4 fxlab_vs_gl_Position;
+            static float3 fxlab_vs_a_position;
+            static float3 fxlab_vs_v_worldPos;
+            static float2 fxlab_vs_v_lash;
+            static float fxlab_vs_v_upper;
+            static float4x4 fxlab_vs_v_spotVP;
+            static float4 fxlab_vs_v_spotAxisOuter;
+            static float fxlab_vs_v_spotInner;
+
             struct fxlab_Attributes
             {
-                float4 vertex : POSITION;
-                float3 normal : NORMAL;
-                float4 tangent : TANGENT;
-                float2 uv : TEXCOORD0;
+                float3 a_position : POSITION;
             };
+
             struct fxlab_Varyings
             {
+                float3 v_worldPos : TEXCOORD2;
                 float2 v_lash : TEXCOORD0;
-                float v_upper : TEXCOORD1;
-                float4 fxlab_position : SV_POSITION;
+                nointerpolation float v_upper : TEXCOORD1;
+                nointerpolation float4x4 v_spotVP : TEXCOORD3;
+                nointerpolation float4 v_spotAxisOuter : TEXCOORD4;
+                nointerpolation float v_spotInner : TEXCOORD5;
+                float4 gl_Position : SV_Position;
             };
-            // a mesh pass: world-space varyings as fxlab/mesh.vert writes them
-            fxlab_Varyings fxlab_vert(fxlab_Attributes v)
+
+            float2 fxlab_vs_lidHeights()
             {
-                fxlab_Varyings o;
-                float4 world = mul(unity_ObjectToWorld, float4(v.vertex.xyz, 1.0));
-                o.fxlab_position = mul(UNITY_MATRIX_VP, world);
-                o.v_lash = (float2)0;
-                o.v_upper = (float)0;
-                return o;
+                float s = sin(radians(gaze.y));
+                float up = upperLid + ((lidFollow * s) * ((s < 0.0f) ? 1.0f : 0.5f));
+                float low = lowerLid - ((lidFollow * s) * ((s < 0.0f) ? 0.3499999940395355224609375f : 0.1500000059604644775390625f));
+                return clamp(floor((float2(up, low) * 4096.0f) + 0.5f.xx) / 4096.0f.xx, 0.0500000007450580596923828125f.xx, 0.949999988079071044921875f.xx);
+            }
+
+            float2 fxlab_vs_lidEdges(float x, float2 lids)
+            {
+                float u = x * (1.0f / lidWidth);
+                float s = clamp(1.0f - (u * u), 0.0f, 1.0f);
+                return float2((lids.x + (0.0500000007450580596923828125f * x)) * pow(s, 0.85000002384185791015625f), (-lids.y) * pow(s, 1.2000000476837158203125f));
+            }
+
+            float3 fxlab_vs_faceHeightGrad(float2 xy)
+            {
+                float s2 = 1.14489996433258056640625f - dot(xy, xy);
+                float shell = sqrt(max(s2, 0.0f));
+                float2 _57;
+                if (s2 > 9.9999999747524270787835121154785e-07f)
+                {
+                    _57 = (-xy) / shell.xx;
+                }
+                else
+                {
+                    _57 = 0.0f.xx;
+                }
+                float2 dShell = _57;
+                float dy = xy.y - 1.25f;
+                float brow = (0.1599999964237213134765625f * exp(((-dy) * dy) / 0.119999997317790985107421875f)) * exp(((-xy.x) * xy.x) / 2.5f);
+                float x2 = xy.x * xy.x;
+                float base = (0.5f + brow) - ((0.039999999105930328369140625f * x2) / (1.0f + x2));
+                float2 dBase = float2((brow * (((-2.0f) * xy.x) / 2.5f)) - ((0.07999999821186065673828125f * xy.x) / ((1.0f + x2) * (1.0f + x2))), brow * (((-2.0f) * dy) / 0.119999997317790985107421875f));
+                float k = 0.25f;
+                float hr = 0.5f + ((0.5f * (shell - base)) / k);
+                float h = clamp(hr, 0.0f, 1.0f);
+                float2 _158;
+                if ((hr > 0.0f) && (hr < 1.0f))
+                {
+                    _158 = (dShell - dBase) * (0.5f / k);
+                }
+                else
+                {
+                    _158 = 0.0f.xx;
+                }
+                float2 dh = _158;
+                float z = lerp(base, shell, h) + (((k * h) * (1.0f - h)) * 0.5f);
+                float2 dz = (lerp(dBase, dShell, h.xx) + (dh * (shell - base))) + (dh * ((0.5f * k) * (1.0f - (2.0f * h))));
+                return float3(z, dz);
+            }
+
+            float3 fxlab_vs_faceNormal(float2 xy)
+            {
+                float2 param = xy;
+                float3 g = fxlab_vs_faceHeightGrad(param);
+                return normalize(float3(-g.y, -g.z, 1.0f));
+            }
+
+            float fxlab_vs_faceHeight(float2 xy)
+            {
+                float2 param = xy;
+                return fxlab_vs_faceHeightGrad(param).x;
+            }
+
+            float4x4 fxlab_vs_spotViewProjection()
+            {
+                float3 f = normalize(spotTarget - spotPosition);
+                bool3 _338 = (abs(f.y) > 0.9900000095367431640625f).xxx;
+                float3 up = float3(_338.x ? float3(0.0f, 0.0f, 1.0f).x : float3(0.0f, 1.0f, 0.0f).x, _338.y ? float3(0.0f, 0.0f, 1.0f).y : float3(0.0f, 1.0f, 0.0f).y, _338.z ? float3(0.0f, 0.0f, 1.0f).z : float3(0.0f, 1.0f, 0.0f).z);
+                float3 s = normalize(cross(f, up));
+                float3 u = cross(s, f);
+                float4x4 view = float4x4(float4(float4(s.x, u.x, -f.x, 0.0f)), float4(float4(s.y, u.y, -f.y, 0.0f)), float4(float4(s.z, u.z, -f.z, 0.0f)), float4(float4(-dot(s, spotPosition), -dot(u, spotPosition), dot(f, spotPosition), 1.0f)));
+                float t = 1.0f / tan(radians(min(spotAngle * 1.10000002384185791015625f, 80.0f)));
+                float n = 1.0f;
+                float fa = 20.0f;
+                float4x4 proj = float4x4(float4(float4(t, 0.0f, 0.0f, 0.0f)), float4(float4(0.0f, t, 0.0f, 0.0f)), float4(float4(0.0f, 0.0f, (fa + n) / (n - fa), -1.0f)), float4(float4(0.0f, 0.0f, ((2.0f * fa) * n) / (n - fa), 0.0f)));
+                return mul(view, proj);
+            }
+
+            float4 fxlab_vs_spotAxisOuter()
+            {
+                return float4(normalize(spotTarget - spotPosition), cos(radians(spotAngle)));
+            }
+
+            float fxlab_vs_spotInner()
+            {
+                return cos(radians(spotAngle * (1.0f - spotSoftness))) + 9.9999997473787516355514526367188e-06f;
+            }
+
+            void fxlab_vs_vert_main()
+            {
+                float u = fxlab_vs_a_position.x + 0.5f;
+                float v = fxlab_vs_a_position.z + 0.5f;
+                float upper = float(u <= 0.5f);
+                float _514;
+                if (upper > 0.5f)
+                {
+                    _514 = 2.0f * u;
+                }
+                else
+                {
+                    _514 = 2.0f - (2.0f * u);
+                }
+                float k = _514;
+                float x = (((2.0f * k) - 1.0f) * lidWidth) * 0.959999978542327880859375f;
+                float param = x;
+                float2 param_1 = fxlab_vs_lidHeights();
+                float2 e = fxlab_vs_lidEdges(param, param_1);
+                float _542;
+                if (upper > 0.5f)
+                {
+                    _542 = e.x;
+                }
+                else
+                {
+                    _542 = e.y;
+                }
+                float2 root = float2(x, _542);
+                float3 away = float3(0.0f, (upper > 0.5f) ? 1.0f : (-1.0f), 0.0f);
+                float len = ((lashLength * ((upper > 0.5f) ? 1.0f : 0.4000000059604644775390625f)) * pow(sin(3.1415927410125732421875f * k), 0.60000002384185791015625f)) * float(showLashes);
+                float2 param_2 = root;
+                float3 n = fxlab_vs_faceNormal(param_2);
+                float2 param_3 = root;
+                fxlab_vs_v_worldPos = float3(root, fxlab_vs_faceHeight(param_3)) + (((normalize(n + (away * 0.4000000059604644775390625f)) * v) + (away * ((lashCurl * v) * v))) * len);
+                fxlab_vs_v_lash = float2(k, v);
+                fxlab_vs_v_upper = upper;
+                fxlab_vs_v_spotVP = fxlab_vs_spotViewProjection();
+                fxlab_vs_v_spotAxisOuter = fxlab_vs_spotAxisOuter();
+                fxlab_vs_v_spotInner = fxlab_vs_spotInner();
+                fxlab_vs_gl_Position = mul(float4(fxlab_vs_v_worldPos, 1.0f), fxlab_vs_v_spotVP);
+            }
+
+            fxlab_Varyings fxlab_vert(fxlab_Attributes stage_input)
+            {
+                fxlab_vs_a_position = stage_input.a_position;
+                fxlab_vs_vert_main();
+                fxlab_Varyings stage_output;
+                stage_output.gl_Position = fxlab_vs_gl_Position;
+                stage_output.v_worldPos = fxlab_vs_v_worldPos;
+                stage_output.v_lash = fxlab_vs_v_lash;
+                stage_output.v_upper = fxlab_vs_v_upper;
+                stage_output.v_spotVP = fxlab_vs_v_spotVP;
+                stage_output.v_spotAxisOuter = fxlab_vs_v_spotAxisOuter;
+                stage_output.v_spotInner = fxlab_vs_v_spotInner;
+                return stage_output;
             }
 
             static float2 v_lash;
@@ -2961,30 +3844,69 @@ Shader "fxlab/iris"
                 float3 lashColor;
             CBUFFER_END
 
+            // pass 'shadow_ball''s own vertex shader, cross-compiled
+            #define u_model (transpose(unity_ObjectToWorld))
+
+            static float4 fxlab_vs_gl_Position;
+            static float3 fxlab_vs_v_eyeDir;
+            static float3 fxlab_vs_a_position;
+            static float3 fxlab_vs_v_worldPos;
+
             struct fxlab_Attributes
             {
-                float4 vertex : POSITION;
-                float3 normal : NORMAL;
-                float4 tangent : TANGENT;
-                float2 uv : TEXCOORD0;
+                float3 a_position : POSITION;
             };
+
             struct fxlab_Varyings
             {
                 float3 v_worldPos : TEXCOORD0;
                 float3 v_eyeDir : TEXCOORD1;
-                float4 fxlab_position : SV_POSITION;
+                float4 gl_Position : SV_Position;
             };
-            // a mesh pass: world-space varyings as fxlab/mesh.vert writes them
-            fxlab_Varyings fxlab_vert(fxlab_Attributes v)
+
+            float3x3 fxlab_vs_gazeBasis()
             {
-                fxlab_Varyings o;
-                float4 world = mul(unity_ObjectToWorld, float4(v.vertex.xyz, 1.0));
-                o.fxlab_position = mul(UNITY_MATRIX_VP, world);
-                o.v_worldPos = world.xyz;
-                o.v_eyeDir = (float3)0;
-                return o;
+                float4 sc = float4(sin(radians(gaze)), cos(radians(gaze)));
+                sc = floor((sc * 1048576.0f) + 0.5f.xxxx) / 1048576.0f.xxxx;
+                float3 fwd = float3(sc.x * sc.w, sc.y, sc.z * sc.w);
+                float3 right = float3(sc.z, 0.0f, -sc.x);
+                float3 up = cross(fwd, right);
+                return float3x3(float3(right), float3(fwd), float3(-up));
             }
 
+            float4x4 fxlab_vs_spotViewProjection()
+            {
+                float3 f = normalize(spotTarget - spotPosition);
+                bool3 _46 = (abs(f.y) > 0.9900000095367431640625f).xxx;
+                float3 up = float3(_46.x ? float3(0.0f, 0.0f, 1.0f).x : float3(0.0f, 1.0f, 0.0f).x, _46.y ? float3(0.0f, 0.0f, 1.0f).y : float3(0.0f, 1.0f, 0.0f).y, _46.z ? float3(0.0f, 0.0f, 1.0f).z : float3(0.0f, 1.0f, 0.0f).z);
+                float3 s = normalize(cross(f, up));
+                float3 u = cross(s, f);
+                float4x4 view = float4x4(float4(float4(s.x, u.x, -f.x, 0.0f)), float4(float4(s.y, u.y, -f.y, 0.0f)), float4(float4(s.z, u.z, -f.z, 0.0f)), float4(float4(-dot(s, spotPosition), -dot(u, spotPosition), dot(f, spotPosition), 1.0f)));
+                float t = 1.0f / tan(radians(min(spotAngle * 1.10000002384185791015625f, 80.0f)));
+                float n = 1.0f;
+                float fa = 20.0f;
+                float4x4 proj = float4x4(float4(float4(t, 0.0f, 0.0f, 0.0f)), float4(float4(0.0f, t, 0.0f, 0.0f)), float4(float4(0.0f, 0.0f, (fa + n) / (n - fa), -1.0f)), float4(float4(0.0f, 0.0f, ((2.0f * fa) * n) / (n - fa), 0.0f)));
+                return mul(view, proj);
+            }
+
+            void fxlab_vs_vert_main()
+            {
+                fxlab_vs_v_eyeDir = 0.0f.xxx;
+                fxlab_vs_v_eyeDir = normalize(fxlab_vs_a_position);
+                fxlab_vs_v_worldPos = mul(fxlab_vs_v_eyeDir * 0.98500001430511474609375f, fxlab_vs_gazeBasis());
+                fxlab_vs_gl_Position = mul(float4(fxlab_vs_v_worldPos, 1.0f), fxlab_vs_spotViewProjection());
+            }
+
+            fxlab_Varyings fxlab_vert(fxlab_Attributes stage_input)
+            {
+                fxlab_vs_a_position = stage_input.a_position;
+                fxlab_vs_vert_main();
+                fxlab_Varyings stage_output;
+                stage_output.gl_Position = fxlab_vs_gl_Position;
+                stage_output.v_eyeDir = fxlab_vs_v_eyeDir;
+                stage_output.v_worldPos = fxlab_vs_v_worldPos;
+                return stage_output;
+            }
 
             static float3 v_eyeDir;
             static float3 v_worldPos;
@@ -3082,32 +4004,120 @@ Shader "fxlab/iris"
                 float3 lashColor;
             CBUFFER_END
 
+            // pass 'face''s own vertex shader, cross-compiled
+            #define u_viewProjection (transpose(UNITY_MATRIX_VP))
+
+            static float4 fxlab_vs_gl_Position;
+            static float3 fxlab_vs_a_position;
+            static float3 fxlab_vs_v_worldPos;
+            static float4x4 fxlab_vs_v_spotVP;
+            static float4 fxlab_vs_v_spotAxisOuter;
+            static float fxlab_vs_v_spotInner;
+
             struct fxlab_Attributes
             {
-                float4 vertex : POSITION;
-                float3 normal : NORMAL;
-                float4 tangent : TANGENT;
-                float2 uv : TEXCOORD0;
+                float3 a_position : POSITION;
             };
+
             struct fxlab_Varyings
             {
                 float3 v_worldPos : TEXCOORD0;
-                float4x4 v_spotVP : TEXCOORD1;
-                float4 v_spotAxisOuter : TEXCOORD5;
-                float v_spotInner : TEXCOORD6;
-                float4 fxlab_position : SV_POSITION;
+                nointerpolation float4x4 v_spotVP : TEXCOORD1;
+                nointerpolation float4 v_spotAxisOuter : TEXCOORD5;
+                nointerpolation float v_spotInner : TEXCOORD6;
+                float4 gl_Position : SV_Position;
             };
-            // a mesh pass: world-space varyings as fxlab/mesh.vert writes them
-            fxlab_Varyings fxlab_vert(fxlab_Attributes v)
+
+            float3 fxlab_vs_faceHeightGrad(float2 xy)
             {
-                fxlab_Varyings o;
-                float4 world = mul(unity_ObjectToWorld, float4(v.vertex.xyz, 1.0));
-                o.fxlab_position = mul(UNITY_MATRIX_VP, world);
-                o.v_worldPos = world.xyz;
-                o.v_spotVP = (float4x4)0;
-                o.v_spotAxisOuter = (float4)0;
-                o.v_spotInner = (float)0;
-                return o;
+                float s2 = 1.14489996433258056640625f - dot(xy, xy);
+                float shell = sqrt(max(s2, 0.0f));
+                float2 _46;
+                if (s2 > 9.9999999747524270787835121154785e-07f)
+                {
+                    _46 = (-xy) / shell.xx;
+                }
+                else
+                {
+                    _46 = 0.0f.xx;
+                }
+                float2 dShell = _46;
+                float dy = xy.y - 1.25f;
+                float brow = (0.1599999964237213134765625f * exp(((-dy) * dy) / 0.119999997317790985107421875f)) * exp(((-xy.x) * xy.x) / 2.5f);
+                float x2 = xy.x * xy.x;
+                float base = (0.5f + brow) - ((0.039999999105930328369140625f * x2) / (1.0f + x2));
+                float2 dBase = float2((brow * (((-2.0f) * xy.x) / 2.5f)) - ((0.07999999821186065673828125f * xy.x) / ((1.0f + x2) * (1.0f + x2))), brow * (((-2.0f) * dy) / 0.119999997317790985107421875f));
+                float k = 0.25f;
+                float hr = 0.5f + ((0.5f * (shell - base)) / k);
+                float h = clamp(hr, 0.0f, 1.0f);
+                float2 _147;
+                if ((hr > 0.0f) && (hr < 1.0f))
+                {
+                    _147 = (dShell - dBase) * (0.5f / k);
+                }
+                else
+                {
+                    _147 = 0.0f.xx;
+                }
+                float2 dh = _147;
+                float z = lerp(base, shell, h) + (((k * h) * (1.0f - h)) * 0.5f);
+                float2 dz = (lerp(dBase, dShell, h.xx) + (dh * (shell - base))) + (dh * ((0.5f * k) * (1.0f - (2.0f * h))));
+                return float3(z, dz);
+            }
+
+            float fxlab_vs_faceHeight(float2 xy)
+            {
+                float2 param = xy;
+                return fxlab_vs_faceHeightGrad(param).x;
+            }
+
+            float4x4 fxlab_vs_spotViewProjection()
+            {
+                float3 f = normalize(spotTarget - spotPosition);
+                bool3 _228 = (abs(f.y) > 0.9900000095367431640625f).xxx;
+                float3 up = float3(_228.x ? float3(0.0f, 0.0f, 1.0f).x : float3(0.0f, 1.0f, 0.0f).x, _228.y ? float3(0.0f, 0.0f, 1.0f).y : float3(0.0f, 1.0f, 0.0f).y, _228.z ? float3(0.0f, 0.0f, 1.0f).z : float3(0.0f, 1.0f, 0.0f).z);
+                float3 s = normalize(cross(f, up));
+                float3 u = cross(s, f);
+                float4x4 view = float4x4(float4(float4(s.x, u.x, -f.x, 0.0f)), float4(float4(s.y, u.y, -f.y, 0.0f)), float4(float4(s.z, u.z, -f.z, 0.0f)), float4(float4(-dot(s, spotPosition), -dot(u, spotPosition), dot(f, spotPosition), 1.0f)));
+                float t = 1.0f / tan(radians(min(spotAngle * 1.10000002384185791015625f, 80.0f)));
+                float n = 1.0f;
+                float fa = 20.0f;
+                float4x4 proj = float4x4(float4(float4(t, 0.0f, 0.0f, 0.0f)), float4(float4(0.0f, t, 0.0f, 0.0f)), float4(float4(0.0f, 0.0f, (fa + n) / (n - fa), -1.0f)), float4(float4(0.0f, 0.0f, ((2.0f * fa) * n) / (n - fa), 0.0f)));
+                return mul(view, proj);
+            }
+
+            float4 fxlab_vs_spotAxisOuter()
+            {
+                return float4(normalize(spotTarget - spotPosition), cos(radians(spotAngle)));
+            }
+
+            float fxlab_vs_spotInner()
+            {
+                return cos(radians(spotAngle * (1.0f - spotSoftness))) + 9.9999997473787516355514526367188e-06f;
+            }
+
+            void fxlab_vs_vert_main()
+            {
+                float2 xy = float2(fxlab_vs_a_position.x, -fxlab_vs_a_position.z);
+                float2 param = xy;
+                fxlab_vs_v_worldPos = float3(xy, fxlab_vs_faceHeight(param));
+                fxlab_vs_v_spotVP = fxlab_vs_spotViewProjection();
+                fxlab_vs_v_spotAxisOuter = fxlab_vs_spotAxisOuter();
+                fxlab_vs_v_spotInner = fxlab_vs_spotInner();
+                fxlab_vs_gl_Position = mul(float4(fxlab_vs_v_worldPos, 1.0f), u_viewProjection);
+            }
+
+            fxlab_Varyings fxlab_vert(fxlab_Attributes stage_input)
+            {
+                fxlab_vs_a_position = stage_input.a_position;
+                fxlab_vs_vert_main();
+                fxlab_Varyings stage_output;
+                stage_output.gl_Position = fxlab_vs_gl_Position;
+                stage_output.v_worldPos = fxlab_vs_v_worldPos;
+                stage_output.v_spotVP = fxlab_vs_v_spotVP;
+                stage_output.v_spotAxisOuter = fxlab_vs_v_spotAxisOuter;
+                stage_output.v_spotInner = fxlab_vs_v_spotInner;
+                return stage_output;
             }
 
             Texture2D<float4> shadowMap;
@@ -3438,34 +4448,115 @@ Shader "fxlab/iris"
                 float3 lashColor;
             CBUFFER_END
 
+            // pass 'sclera''s own vertex shader, cross-compiled
+            #define u_model (transpose(unity_ObjectToWorld))
+            #define u_viewProjection (transpose(UNITY_MATRIX_VP))
+
+            static float4 fxlab_vs_gl_Position;
+            static float2 fxlab_vs_a_uv;
+            static float3 fxlab_vs_a_position;
+            static float3x3 fxlab_vs_v_toWorld;
+            static float3 fxlab_vs_v_worldPos;
+            static float4x4 fxlab_vs_v_spotVP;
+            static float4 fxlab_vs_v_spotAxisOuter;
+            static float fxlab_vs_v_spotInner;
+
             struct fxlab_Attributes
             {
-                float4 vertex : POSITION;
-                float3 normal : NORMAL;
-                float4 tangent : TANGENT;
-                float2 uv : TEXCOORD0;
+                float3 a_position : POSITION;
+                float2 a_uv : TEXCOORD0;
             };
+
             struct fxlab_Varyings
             {
                 float3 v_worldPos : TEXCOORD0;
-                float3x3 v_toWorld : TEXCOORD1;
-                float4x4 v_spotVP : TEXCOORD4;
-                float4 v_spotAxisOuter : TEXCOORD8;
-                float v_spotInner : TEXCOORD9;
-                float4 fxlab_position : SV_POSITION;
+                nointerpolation float3x3 v_toWorld : TEXCOORD1;
+                nointerpolation float4x4 v_spotVP : TEXCOORD4;
+                nointerpolation float4 v_spotAxisOuter : TEXCOORD8;
+                nointerpolation float v_spotInner : TEXCOORD9;
+                float4 gl_Position : SV_Position;
             };
-            // a mesh pass: world-space varyings as fxlab/mesh.vert writes them
-            fxlab_Varyings fxlab_vert(fxlab_Attributes v)
+
+            float fxlab_vs_partSplit()
             {
-                fxlab_Varyings o;
-                float4 world = mul(unity_ObjectToWorld, float4(v.vertex.xyz, 1.0));
-                o.fxlab_position = mul(UNITY_MATRIX_VP, world);
-                o.v_worldPos = world.xyz;
-                o.v_toWorld = (float3x3)0;
-                o.v_spotVP = (float4x4)0;
-                o.v_spotAxisOuter = (float4)0;
-                o.v_spotInner = (float)0;
-                return o;
+                return (irisThreshold - max(limbusWidth, 9.9999997473787516355514526367188e-05f)) - 0.039999999105930328369140625f;
+            }
+
+            float3 fxlab_vs_pressed(float3 pos, float latitude)
+            {
+                float r = length(pos);
+                float phi = 6.283185482025146484375f * fxlab_vs_a_uv.x;
+                float ring = sqrt(max(1.0f - (latitude * latitude), 0.0f));
+                return float3(ring * cos(phi), latitude, (-ring) * sin(phi)) * r;
+            }
+
+            float3x3 fxlab_vs_gazeBasis()
+            {
+                float4 sc = float4(sin(radians(gaze)), cos(radians(gaze)));
+                sc = floor((sc * 1048576.0f) + 0.5f.xxxx) / 1048576.0f.xxxx;
+                float3 fwd = float3(sc.x * sc.w, sc.y, sc.z * sc.w);
+                float3 right = float3(sc.z, 0.0f, -sc.x);
+                float3 up = cross(fwd, right);
+                return float3x3(float3(right), float3(fwd), float3(-up));
+            }
+
+            float4x4 fxlab_vs_spotViewProjection()
+            {
+                float3 f = normalize(spotTarget - spotPosition);
+                bool3 _146 = (abs(f.y) > 0.9900000095367431640625f).xxx;
+                float3 up = float3(_146.x ? float3(0.0f, 0.0f, 1.0f).x : float3(0.0f, 1.0f, 0.0f).x, _146.y ? float3(0.0f, 0.0f, 1.0f).y : float3(0.0f, 1.0f, 0.0f).y, _146.z ? float3(0.0f, 0.0f, 1.0f).z : float3(0.0f, 1.0f, 0.0f).z);
+                float3 s = normalize(cross(f, up));
+                float3 u = cross(s, f);
+                float4x4 view = float4x4(float4(float4(s.x, u.x, -f.x, 0.0f)), float4(float4(s.y, u.y, -f.y, 0.0f)), float4(float4(s.z, u.z, -f.z, 0.0f)), float4(float4(-dot(s, spotPosition), -dot(u, spotPosition), dot(f, spotPosition), 1.0f)));
+                float t = 1.0f / tan(radians(min(spotAngle * 1.10000002384185791015625f, 80.0f)));
+                float n = 1.0f;
+                float fa = 20.0f;
+                float4x4 proj = float4x4(float4(float4(t, 0.0f, 0.0f, 0.0f)), float4(float4(0.0f, t, 0.0f, 0.0f)), float4(float4(0.0f, 0.0f, (fa + n) / (n - fa), -1.0f)), float4(float4(0.0f, 0.0f, ((2.0f * fa) * n) / (n - fa), 0.0f)));
+                return mul(view, proj);
+            }
+
+            float4 fxlab_vs_spotAxisOuter()
+            {
+                return float4(normalize(spotTarget - spotPosition), cos(radians(spotAngle)));
+            }
+
+            float fxlab_vs_spotInner()
+            {
+                return cos(radians(spotAngle * (1.0f - spotSoftness))) + 9.9999997473787516355514526367188e-06f;
+            }
+
+            void fxlab_vs_vert_main()
+            {
+                float3 pos = fxlab_vs_a_position;
+                float cut = fxlab_vs_partSplit() + 0.02999999932944774627685546875f;
+                if (pos.y > (cut * length(pos)))
+                {
+                    float3 param = pos;
+                    float param_1 = cut;
+                    pos = fxlab_vs_pressed(param, param_1);
+                }
+                fxlab_vs_v_toWorld = fxlab_vs_gazeBasis();
+                float4 world = mul(float4(mul(pos, fxlab_vs_v_toWorld), 1.0f), u_model);
+                fxlab_vs_v_worldPos = world.xyz;
+                fxlab_vs_v_spotVP = fxlab_vs_spotViewProjection();
+                fxlab_vs_v_spotAxisOuter = fxlab_vs_spotAxisOuter();
+                fxlab_vs_v_spotInner = fxlab_vs_spotInner();
+                fxlab_vs_gl_Position = mul(world, u_viewProjection);
+            }
+
+            fxlab_Varyings fxlab_vert(fxlab_Attributes stage_input)
+            {
+                fxlab_vs_a_uv = stage_input.a_uv;
+                fxlab_vs_a_position = stage_input.a_position;
+                fxlab_vs_vert_main();
+                fxlab_Varyings stage_output;
+                stage_output.gl_Position = fxlab_vs_gl_Position;
+                stage_output.v_toWorld = fxlab_vs_v_toWorld;
+                stage_output.v_worldPos = fxlab_vs_v_worldPos;
+                stage_output.v_spotVP = fxlab_vs_v_spotVP;
+                stage_output.v_spotAxisOuter = fxlab_vs_v_spotAxisOuter;
+                stage_output.v_spotInner = fxlab_vs_v_spotInner;
+                return stage_output;
             }
 
             Texture2D<float4> shadowMap;
@@ -3921,34 +5012,115 @@ Shader "fxlab/iris"
                 float3 lashColor;
             CBUFFER_END
 
+            // pass 'eye''s own vertex shader, cross-compiled
+            #define u_model (transpose(unity_ObjectToWorld))
+            #define u_viewProjection (transpose(UNITY_MATRIX_VP))
+
+            static float4 fxlab_vs_gl_Position;
+            static float2 fxlab_vs_a_uv;
+            static float3 fxlab_vs_a_position;
+            static float3x3 fxlab_vs_v_toWorld;
+            static float3 fxlab_vs_v_worldPos;
+            static float4x4 fxlab_vs_v_spotVP;
+            static float4 fxlab_vs_v_spotAxisOuter;
+            static float fxlab_vs_v_spotInner;
+
             struct fxlab_Attributes
             {
-                float4 vertex : POSITION;
-                float3 normal : NORMAL;
-                float4 tangent : TANGENT;
-                float2 uv : TEXCOORD0;
+                float3 a_position : POSITION;
+                float2 a_uv : TEXCOORD0;
             };
+
             struct fxlab_Varyings
             {
                 float3 v_worldPos : TEXCOORD0;
-                float3x3 v_toWorld : TEXCOORD1;
-                float4x4 v_spotVP : TEXCOORD4;
-                float4 v_spotAxisOuter : TEXCOORD8;
-                float v_spotInner : TEXCOORD9;
-                float4 fxlab_position : SV_POSITION;
+                nointerpolation float3x3 v_toWorld : TEXCOORD1;
+                nointerpolation float4x4 v_spotVP : TEXCOORD4;
+                nointerpolation float4 v_spotAxisOuter : TEXCOORD8;
+                nointerpolation float v_spotInner : TEXCOORD9;
+                float4 gl_Position : SV_Position;
             };
-            // a mesh pass: world-space varyings as fxlab/mesh.vert writes them
-            fxlab_Varyings fxlab_vert(fxlab_Attributes v)
+
+            float fxlab_vs_partSplit()
             {
-                fxlab_Varyings o;
-                float4 world = mul(unity_ObjectToWorld, float4(v.vertex.xyz, 1.0));
-                o.fxlab_position = mul(UNITY_MATRIX_VP, world);
-                o.v_worldPos = world.xyz;
-                o.v_toWorld = (float3x3)0;
-                o.v_spotVP = (float4x4)0;
-                o.v_spotAxisOuter = (float4)0;
-                o.v_spotInner = (float)0;
-                return o;
+                return (irisThreshold - max(limbusWidth, 9.9999997473787516355514526367188e-05f)) - 0.039999999105930328369140625f;
+            }
+
+            float3 fxlab_vs_pressed(float3 pos, float latitude)
+            {
+                float r = length(pos);
+                float phi = 6.283185482025146484375f * fxlab_vs_a_uv.x;
+                float ring = sqrt(max(1.0f - (latitude * latitude), 0.0f));
+                return float3(ring * cos(phi), latitude, (-ring) * sin(phi)) * r;
+            }
+
+            float3x3 fxlab_vs_gazeBasis()
+            {
+                float4 sc = float4(sin(radians(gaze)), cos(radians(gaze)));
+                sc = floor((sc * 1048576.0f) + 0.5f.xxxx) / 1048576.0f.xxxx;
+                float3 fwd = float3(sc.x * sc.w, sc.y, sc.z * sc.w);
+                float3 right = float3(sc.z, 0.0f, -sc.x);
+                float3 up = cross(fwd, right);
+                return float3x3(float3(right), float3(fwd), float3(-up));
+            }
+
+            float4x4 fxlab_vs_spotViewProjection()
+            {
+                float3 f = normalize(spotTarget - spotPosition);
+                bool3 _146 = (abs(f.y) > 0.9900000095367431640625f).xxx;
+                float3 up = float3(_146.x ? float3(0.0f, 0.0f, 1.0f).x : float3(0.0f, 1.0f, 0.0f).x, _146.y ? float3(0.0f, 0.0f, 1.0f).y : float3(0.0f, 1.0f, 0.0f).y, _146.z ? float3(0.0f, 0.0f, 1.0f).z : float3(0.0f, 1.0f, 0.0f).z);
+                float3 s = normalize(cross(f, up));
+                float3 u = cross(s, f);
+                float4x4 view = float4x4(float4(float4(s.x, u.x, -f.x, 0.0f)), float4(float4(s.y, u.y, -f.y, 0.0f)), float4(float4(s.z, u.z, -f.z, 0.0f)), float4(float4(-dot(s, spotPosition), -dot(u, spotPosition), dot(f, spotPosition), 1.0f)));
+                float t = 1.0f / tan(radians(min(spotAngle * 1.10000002384185791015625f, 80.0f)));
+                float n = 1.0f;
+                float fa = 20.0f;
+                float4x4 proj = float4x4(float4(float4(t, 0.0f, 0.0f, 0.0f)), float4(float4(0.0f, t, 0.0f, 0.0f)), float4(float4(0.0f, 0.0f, (fa + n) / (n - fa), -1.0f)), float4(float4(0.0f, 0.0f, ((2.0f * fa) * n) / (n - fa), 0.0f)));
+                return mul(view, proj);
+            }
+
+            float4 fxlab_vs_spotAxisOuter()
+            {
+                return float4(normalize(spotTarget - spotPosition), cos(radians(spotAngle)));
+            }
+
+            float fxlab_vs_spotInner()
+            {
+                return cos(radians(spotAngle * (1.0f - spotSoftness))) + 9.9999997473787516355514526367188e-06f;
+            }
+
+            void fxlab_vs_vert_main()
+            {
+                float3 pos = fxlab_vs_a_position;
+                float cut = fxlab_vs_partSplit() - 0.02999999932944774627685546875f;
+                if (pos.y < (cut * length(pos)))
+                {
+                    float3 param = pos;
+                    float param_1 = cut;
+                    pos = fxlab_vs_pressed(param, param_1);
+                }
+                fxlab_vs_v_toWorld = fxlab_vs_gazeBasis();
+                float4 world = mul(float4(mul(pos, fxlab_vs_v_toWorld), 1.0f), u_model);
+                fxlab_vs_v_worldPos = world.xyz;
+                fxlab_vs_v_spotVP = fxlab_vs_spotViewProjection();
+                fxlab_vs_v_spotAxisOuter = fxlab_vs_spotAxisOuter();
+                fxlab_vs_v_spotInner = fxlab_vs_spotInner();
+                fxlab_vs_gl_Position = mul(world, u_viewProjection);
+            }
+
+            fxlab_Varyings fxlab_vert(fxlab_Attributes stage_input)
+            {
+                fxlab_vs_a_uv = stage_input.a_uv;
+                fxlab_vs_a_position = stage_input.a_position;
+                fxlab_vs_vert_main();
+                fxlab_Varyings stage_output;
+                stage_output.gl_Position = fxlab_vs_gl_Position;
+                stage_output.v_toWorld = fxlab_vs_v_toWorld;
+                stage_output.v_worldPos = fxlab_vs_v_worldPos;
+                stage_output.v_spotVP = fxlab_vs_v_spotVP;
+                stage_output.v_spotAxisOuter = fxlab_vs_v_spotAxisOuter;
+                stage_output.v_spotInner = fxlab_vs_v_spotInner;
+                return stage_output;
             }
 
             Texture2D<float4> shadowMap;
@@ -4441,36 +5613,180 @@ Shader "fxlab/iris"
                 float3 lashColor;
             CBUFFER_END
 
+            // pass 'lashes''s own vertex shader, cross-compiled
+            #define u_viewProjection (transpose(UNITY_MATRIX_VP))
+
+            static float4 fxlab_vs_gl_Position;
+            static float3 fxlab_vs_a_position;
+            static float3 fxlab_vs_v_worldPos;
+            static float2 fxlab_vs_v_lash;
+            static float fxlab_vs_v_upper;
+            static float4x4 fxlab_vs_v_spotVP;
+            static float4 fxlab_vs_v_spotAxisOuter;
+            static float fxlab_vs_v_spotInner;
+
             struct fxlab_Attributes
             {
-                float4 vertex : POSITION;
-                float3 normal : NORMAL;
-                float4 tangent : TANGENT;
-                float2 uv : TEXCOORD0;
+                float3 a_position : POSITION;
             };
+
             struct fxlab_Varyings
             {
                 float3 v_worldPos : TEXCOORD0;
                 float2 v_lash : TEXCOORD1;
-                float v_upper : TEXCOORD2;
-                float4x4 v_spotVP : TEXCOORD3;
-                float4 v_spotAxisOuter : TEXCOORD7;
-                float v_spotInner : TEXCOORD8;
-                float4 fxlab_position : SV_POSITION;
+                nointerpolation float v_upper : TEXCOORD2;
+                nointerpolation float4x4 v_spotVP : TEXCOORD3;
+                nointerpolation float4 v_spotAxisOuter : TEXCOORD7;
+                nointerpolation float v_spotInner : TEXCOORD8;
+                float4 gl_Position : SV_Position;
             };
-            // a mesh pass: world-space varyings as fxlab/mesh.vert writes them
-            fxlab_Varyings fxlab_vert(fxlab_Attributes v)
+
+            float2 fxlab_vs_lidHeights()
             {
-                fxlab_Varyings o;
-                float4 world = mul(unity_ObjectToWorld, float4(v.vertex.xyz, 1.0));
-                o.fxlab_position = mul(UNITY_MATRIX_VP, world);
-                o.v_worldPos = world.xyz;
-                o.v_lash = (float2)0;
-                o.v_upper = (float)0;
-                o.v_spotVP = (float4x4)0;
-                o.v_spotAxisOuter = (float4)0;
-                o.v_spotInner = (float)0;
-                return o;
+                float s = sin(radians(gaze.y));
+                float up = upperLid + ((lidFollow * s) * ((s < 0.0f) ? 1.0f : 0.5f));
+                float low = lowerLid - ((lidFollow * s) * ((s < 0.0f) ? 0.3499999940395355224609375f : 0.1500000059604644775390625f));
+                return clamp(floor((float2(up, low) * 4096.0f) + 0.5f.xx) / 4096.0f.xx, 0.0500000007450580596923828125f.xx, 0.949999988079071044921875f.xx);
+            }
+
+            float2 fxlab_vs_lidEdges(float x, float2 lids)
+            {
+                float u = x * (1.0f / lidWidth);
+                float s = clamp(1.0f - (u * u), 0.0f, 1.0f);
+                return float2((lids.x + (0.0500000007450580596923828125f * x)) * pow(s, 0.85000002384185791015625f), (-lids.y) * pow(s, 1.2000000476837158203125f));
+            }
+
+            float3 fxlab_vs_faceHeightGrad(float2 xy)
+            {
+                float s2 = 1.14489996433258056640625f - dot(xy, xy);
+                float shell = sqrt(max(s2, 0.0f));
+                float2 _57;
+                if (s2 > 9.9999999747524270787835121154785e-07f)
+                {
+                    _57 = (-xy) / shell.xx;
+                }
+                else
+                {
+                    _57 = 0.0f.xx;
+                }
+                float2 dShell = _57;
+                float dy = xy.y - 1.25f;
+                float brow = (0.1599999964237213134765625f * exp(((-dy) * dy) / 0.119999997317790985107421875f)) * exp(((-xy.x) * xy.x) / 2.5f);
+                float x2 = xy.x * xy.x;
+                float base = (0.5f + brow) - ((0.039999999105930328369140625f * x2) / (1.0f + x2));
+                float2 dBase = float2((brow * (((-2.0f) * xy.x) / 2.5f)) - ((0.07999999821186065673828125f * xy.x) / ((1.0f + x2) * (1.0f + x2))), brow * (((-2.0f) * dy) / 0.119999997317790985107421875f));
+                float k = 0.25f;
+                float hr = 0.5f + ((0.5f * (shell - base)) / k);
+                float h = clamp(hr, 0.0f, 1.0f);
+                float2 _158;
+                if ((hr > 0.0f) && (hr < 1.0f))
+                {
+                    _158 = (dShell - dBase) * (0.5f / k);
+                }
+                else
+                {
+                    _158 = 0.0f.xx;
+                }
+                float2 dh = _158;
+                float z = lerp(base, shell, h) + (((k * h) * (1.0f - h)) * 0.5f);
+                float2 dz = (lerp(dBase, dShell, h.xx) + (dh * (shell - base))) + (dh * ((0.5f * k) * (1.0f - (2.0f * h))));
+                return float3(z, dz);
+            }
+
+            float3 fxlab_vs_faceNormal(float2 xy)
+            {
+                float2 param = xy;
+                float3 g = fxlab_vs_faceHeightGrad(param);
+                return normalize(float3(-g.y, -g.z, 1.0f));
+            }
+
+            float fxlab_vs_faceHeight(float2 xy)
+            {
+                float2 param = xy;
+                return fxlab_vs_faceHeightGrad(param).x;
+            }
+
+            float4x4 fxlab_vs_spotViewProjection()
+            {
+                float3 f = normalize(spotTarget - spotPosition);
+                bool3 _338 = (abs(f.y) > 0.9900000095367431640625f).xxx;
+                float3 up = float3(_338.x ? float3(0.0f, 0.0f, 1.0f).x : float3(0.0f, 1.0f, 0.0f).x, _338.y ? float3(0.0f, 0.0f, 1.0f).y : float3(0.0f, 1.0f, 0.0f).y, _338.z ? float3(0.0f, 0.0f, 1.0f).z : float3(0.0f, 1.0f, 0.0f).z);
+                float3 s = normalize(cross(f, up));
+                float3 u = cross(s, f);
+                float4x4 view = float4x4(float4(float4(s.x, u.x, -f.x, 0.0f)), float4(float4(s.y, u.y, -f.y, 0.0f)), float4(float4(s.z, u.z, -f.z, 0.0f)), float4(float4(-dot(s, spotPosition), -dot(u, spotPosition), dot(f, spotPosition), 1.0f)));
+                float t = 1.0f / tan(radians(min(spotAngle * 1.10000002384185791015625f, 80.0f)));
+                float n = 1.0f;
+                float fa = 20.0f;
+                float4x4 proj = float4x4(float4(float4(t, 0.0f, 0.0f, 0.0f)), float4(float4(0.0f, t, 0.0f, 0.0f)), float4(float4(0.0f, 0.0f, (fa + n) / (n - fa), -1.0f)), float4(float4(0.0f, 0.0f, ((2.0f * fa) * n) / (n - fa), 0.0f)));
+                return mul(view, proj);
+            }
+
+            float4 fxlab_vs_spotAxisOuter()
+            {
+                return float4(normalize(spotTarget - spotPosition), cos(radians(spotAngle)));
+            }
+
+            float fxlab_vs_spotInner()
+            {
+                return cos(radians(spotAngle * (1.0f - spotSoftness))) + 9.9999997473787516355514526367188e-06f;
+            }
+
+            void fxlab_vs_vert_main()
+            {
+                float u = fxlab_vs_a_position.x + 0.5f;
+                float v = fxlab_vs_a_position.z + 0.5f;
+                float upper = float(u <= 0.5f);
+                float _514;
+                if (upper > 0.5f)
+                {
+                    _514 = 2.0f * u;
+                }
+                else
+                {
+                    _514 = 2.0f - (2.0f * u);
+                }
+                float k = _514;
+                float x = (((2.0f * k) - 1.0f) * lidWidth) * 0.959999978542327880859375f;
+                float param = x;
+                float2 param_1 = fxlab_vs_lidHeights();
+                float2 e = fxlab_vs_lidEdges(param, param_1);
+                float _542;
+                if (upper > 0.5f)
+                {
+                    _542 = e.x;
+                }
+                else
+                {
+                    _542 = e.y;
+                }
+                float2 root = float2(x, _542);
+                float3 away = float3(0.0f, (upper > 0.5f) ? 1.0f : (-1.0f), 0.0f);
+                float len = ((lashLength * ((upper > 0.5f) ? 1.0f : 0.4000000059604644775390625f)) * pow(sin(3.1415927410125732421875f * k), 0.60000002384185791015625f)) * float(showLashes);
+                float2 param_2 = root;
+                float3 n = fxlab_vs_faceNormal(param_2);
+                float2 param_3 = root;
+                fxlab_vs_v_worldPos = float3(root, fxlab_vs_faceHeight(param_3)) + (((normalize(n + (away * 0.4000000059604644775390625f)) * v) + (away * ((lashCurl * v) * v))) * len);
+                fxlab_vs_v_lash = float2(k, v);
+                fxlab_vs_v_upper = upper;
+                fxlab_vs_v_spotVP = fxlab_vs_spotViewProjection();
+                fxlab_vs_v_spotAxisOuter = fxlab_vs_spotAxisOuter();
+                fxlab_vs_v_spotInner = fxlab_vs_spotInner();
+                fxlab_vs_gl_Position = mul(float4(fxlab_vs_v_worldPos, 1.0f), u_viewProjection);
+            }
+
+            fxlab_Varyings fxlab_vert(fxlab_Attributes stage_input)
+            {
+                fxlab_vs_a_position = stage_input.a_position;
+                fxlab_vs_vert_main();
+                fxlab_Varyings stage_output;
+                stage_output.gl_Position = fxlab_vs_gl_Position;
+                stage_output.v_worldPos = fxlab_vs_v_worldPos;
+                stage_output.v_lash = fxlab_vs_v_lash;
+                stage_output.v_upper = fxlab_vs_v_upper;
+                stage_output.v_spotVP = fxlab_vs_v_spotVP;
+                stage_output.v_spotAxisOuter = fxlab_vs_v_spotAxisOuter;
+                stage_output.v_spotInner = fxlab_vs_v_spotInner;
+                return stage_output;
             }
 
             Texture2D<float4> shadowMap;

@@ -54,82 +54,82 @@ public sealed class OmnishadowFxlabGraph : MonoBehaviour
         // pass 'atlas_px' (meshes room, shelf, table, toolbox, character) -> atlas
         passMaterials[0].CopyPropertiesFromMaterial(material);
         Targets(cmd, new RenderTexture[] {  }, atlas);
-        RunPass(cmd, camera, passMaterials[0], 0, new RenderTexture[] {  }, atlas, false, new Color(0.0f, 0.0f, 0.0f, 0.0f), true, 1.0f, NoFaces, Vector3.zero, 0.05f, 100.0f, -1, new Rect(0, 0, 1024, 1024), camera.projectionMatrix, 1, new Renderer[] { mesh_room, mesh_shelf, mesh_table, mesh_toolbox, mesh_character }, 1);
+        RunPass(cmd, camera, passMaterials[0], 0, new RenderTexture[] {  }, atlas, false, new Color(0.0f, 0.0f, 0.0f, 0.0f), true, 1.0f, NoFaces, Vector3.zero, 0.05f, 100.0f, -1, new Rect(0, 0, 1024, 1024), camera.projectionMatrix, 1, new Renderer[] { mesh_room, mesh_shelf, mesh_table, mesh_toolbox, mesh_character }, 1, false);
         // pass 'atlas_nx' (meshes room, shelf, table, toolbox, character) -> atlas
         passMaterials[1].CopyPropertiesFromMaterial(material);
         Targets(cmd, new RenderTexture[] {  }, atlas);
-        RunPass(cmd, camera, passMaterials[1], 1, new RenderTexture[] {  }, atlas, false, new Color(0.0f, 0.0f, 0.0f, 0.0f), false, 1.0f, NoFaces, Vector3.zero, 0.05f, 100.0f, -1, new Rect(1024, 0, 1024, 1024), camera.projectionMatrix, 1, new Renderer[] { mesh_room, mesh_shelf, mesh_table, mesh_toolbox, mesh_character }, 1);
+        RunPass(cmd, camera, passMaterials[1], 1, new RenderTexture[] {  }, atlas, false, new Color(0.0f, 0.0f, 0.0f, 0.0f), false, 1.0f, NoFaces, Vector3.zero, 0.05f, 100.0f, -1, new Rect(1024, 0, 1024, 1024), camera.projectionMatrix, 1, new Renderer[] { mesh_room, mesh_shelf, mesh_table, mesh_toolbox, mesh_character }, 1, false);
         // pass 'atlas_py' (meshes room, shelf, table, toolbox, character) -> atlas
         passMaterials[2].CopyPropertiesFromMaterial(material);
         Targets(cmd, new RenderTexture[] {  }, atlas);
-        RunPass(cmd, camera, passMaterials[2], 2, new RenderTexture[] {  }, atlas, false, new Color(0.0f, 0.0f, 0.0f, 0.0f), false, 1.0f, NoFaces, Vector3.zero, 0.05f, 100.0f, -1, new Rect(2048, 0, 1024, 1024), camera.projectionMatrix, 1, new Renderer[] { mesh_room, mesh_shelf, mesh_table, mesh_toolbox, mesh_character }, 1);
+        RunPass(cmd, camera, passMaterials[2], 2, new RenderTexture[] {  }, atlas, false, new Color(0.0f, 0.0f, 0.0f, 0.0f), false, 1.0f, NoFaces, Vector3.zero, 0.05f, 100.0f, -1, new Rect(2048, 0, 1024, 1024), camera.projectionMatrix, 1, new Renderer[] { mesh_room, mesh_shelf, mesh_table, mesh_toolbox, mesh_character }, 1, false);
         // pass 'atlas_ny' (meshes room, shelf, table, toolbox, character) -> atlas
         passMaterials[3].CopyPropertiesFromMaterial(material);
         Targets(cmd, new RenderTexture[] {  }, atlas);
-        RunPass(cmd, camera, passMaterials[3], 3, new RenderTexture[] {  }, atlas, false, new Color(0.0f, 0.0f, 0.0f, 0.0f), false, 1.0f, NoFaces, Vector3.zero, 0.05f, 100.0f, -1, new Rect(0, 1024, 1024, 1024), camera.projectionMatrix, 1, new Renderer[] { mesh_room, mesh_shelf, mesh_table, mesh_toolbox, mesh_character }, 1);
+        RunPass(cmd, camera, passMaterials[3], 3, new RenderTexture[] {  }, atlas, false, new Color(0.0f, 0.0f, 0.0f, 0.0f), false, 1.0f, NoFaces, Vector3.zero, 0.05f, 100.0f, -1, new Rect(0, 1024, 1024, 1024), camera.projectionMatrix, 1, new Renderer[] { mesh_room, mesh_shelf, mesh_table, mesh_toolbox, mesh_character }, 1, false);
         // pass 'atlas_pz' (meshes room, shelf, table, toolbox, character) -> atlas
         passMaterials[4].CopyPropertiesFromMaterial(material);
         Targets(cmd, new RenderTexture[] {  }, atlas);
-        RunPass(cmd, camera, passMaterials[4], 4, new RenderTexture[] {  }, atlas, false, new Color(0.0f, 0.0f, 0.0f, 0.0f), false, 1.0f, NoFaces, Vector3.zero, 0.05f, 100.0f, -1, new Rect(1024, 1024, 1024, 1024), camera.projectionMatrix, 1, new Renderer[] { mesh_room, mesh_shelf, mesh_table, mesh_toolbox, mesh_character }, 1);
+        RunPass(cmd, camera, passMaterials[4], 4, new RenderTexture[] {  }, atlas, false, new Color(0.0f, 0.0f, 0.0f, 0.0f), false, 1.0f, NoFaces, Vector3.zero, 0.05f, 100.0f, -1, new Rect(1024, 1024, 1024, 1024), camera.projectionMatrix, 1, new Renderer[] { mesh_room, mesh_shelf, mesh_table, mesh_toolbox, mesh_character }, 1, false);
         // pass 'atlas_nz' (meshes room, shelf, table, toolbox, character) -> atlas
         passMaterials[5].CopyPropertiesFromMaterial(material);
         Targets(cmd, new RenderTexture[] {  }, atlas);
-        RunPass(cmd, camera, passMaterials[5], 5, new RenderTexture[] {  }, atlas, false, new Color(0.0f, 0.0f, 0.0f, 0.0f), false, 1.0f, NoFaces, Vector3.zero, 0.05f, 100.0f, -1, new Rect(2048, 1024, 1024, 1024), camera.projectionMatrix, 1, new Renderer[] { mesh_room, mesh_shelf, mesh_table, mesh_toolbox, mesh_character }, 1);
+        RunPass(cmd, camera, passMaterials[5], 5, new RenderTexture[] {  }, atlas, false, new Color(0.0f, 0.0f, 0.0f, 0.0f), false, 1.0f, NoFaces, Vector3.zero, 0.05f, 100.0f, -1, new Rect(2048, 1024, 1024, 1024), camera.projectionMatrix, 1, new Renderer[] { mesh_room, mesh_shelf, mesh_table, mesh_toolbox, mesh_character }, 1, false);
         // pass 'indirection' (full screen) -> ind32, ind16
         passMaterials[6].CopyPropertiesFromMaterial(material);
         Targets(cmd, new RenderTexture[] { ind32, ind16 }, null);
-        RunPass(cmd, camera, passMaterials[6], 6, new RenderTexture[] { ind32, ind16 }, null, true, new Color(0.0f, 0.0f, 0.0f, 0.0f), false, 1.0f, new int[] { 0, 1, 2, 3, 4, 5 }, Vector3.zero, 0.05f, 100.0f, -1, null, camera.projectionMatrix, 1, null, 1);
+        RunPass(cmd, camera, passMaterials[6], 6, new RenderTexture[] { ind32, ind16 }, null, true, new Color(0.0f, 0.0f, 0.0f, 0.0f), false, 1.0f, new int[] { 0, 1, 2, 3, 4, 5 }, Vector3.zero, 0.05f, 100.0f, -1, null, camera.projectionMatrix, 1, null, 1, false);
         // pass 'real_cube' (meshes room, shelf, table, toolbox, character) -> lightCube
         passMaterials[7].CopyPropertiesFromMaterial(material);
         Targets(cmd, new RenderTexture[] {  }, lightCube);
-        RunPass(cmd, camera, passMaterials[7], 7, new RenderTexture[] {  }, lightCube, false, new Color(0.0f, 0.0f, 0.0f, 0.0f), true, 1.0f, new int[] { 0, 1, 2, 3, 4, 5 }, (Vector3)material.GetVector("lightPos"), 0.05f, 20.0f, -1, null, camera.projectionMatrix, 1, new Renderer[] { mesh_room, mesh_shelf, mesh_table, mesh_toolbox, mesh_character }, 1);
+        RunPass(cmd, camera, passMaterials[7], 7, new RenderTexture[] {  }, lightCube, false, new Color(0.0f, 0.0f, 0.0f, 0.0f), true, 1.0f, new int[] { 0, 1, 2, 3, 4, 5 }, (Vector3)material.GetVector("lightPos"), 0.05f, 20.0f, -1, null, camera.projectionMatrix, 1, new Renderer[] { mesh_room, mesh_shelf, mesh_table, mesh_toolbox, mesh_character }, 1, false);
         // pass 'fill_px' (meshes room, shelf, table, toolbox, character) -> fillAtlas
         passMaterials[8].CopyPropertiesFromMaterial(material);
         Targets(cmd, new RenderTexture[] {  }, fillAtlas);
-        RunPass(cmd, camera, passMaterials[8], 8, new RenderTexture[] {  }, fillAtlas, false, new Color(0.0f, 0.0f, 0.0f, 0.0f), true, 1.0f, NoFaces, Vector3.zero, 0.05f, 100.0f, -1, new Rect(0, 0, 1024, 1024), camera.projectionMatrix, 1, new Renderer[] { mesh_room, mesh_shelf, mesh_table, mesh_toolbox, mesh_character }, 1);
+        RunPass(cmd, camera, passMaterials[8], 8, new RenderTexture[] {  }, fillAtlas, false, new Color(0.0f, 0.0f, 0.0f, 0.0f), true, 1.0f, NoFaces, Vector3.zero, 0.05f, 100.0f, -1, new Rect(0, 0, 1024, 1024), camera.projectionMatrix, 1, new Renderer[] { mesh_room, mesh_shelf, mesh_table, mesh_toolbox, mesh_character }, 1, false);
         // pass 'fill_nx' (meshes room, shelf, table, toolbox, character) -> fillAtlas
         passMaterials[9].CopyPropertiesFromMaterial(material);
         Targets(cmd, new RenderTexture[] {  }, fillAtlas);
-        RunPass(cmd, camera, passMaterials[9], 9, new RenderTexture[] {  }, fillAtlas, false, new Color(0.0f, 0.0f, 0.0f, 0.0f), false, 1.0f, NoFaces, Vector3.zero, 0.05f, 100.0f, -1, new Rect(1024, 0, 1024, 1024), camera.projectionMatrix, 1, new Renderer[] { mesh_room, mesh_shelf, mesh_table, mesh_toolbox, mesh_character }, 1);
+        RunPass(cmd, camera, passMaterials[9], 9, new RenderTexture[] {  }, fillAtlas, false, new Color(0.0f, 0.0f, 0.0f, 0.0f), false, 1.0f, NoFaces, Vector3.zero, 0.05f, 100.0f, -1, new Rect(1024, 0, 1024, 1024), camera.projectionMatrix, 1, new Renderer[] { mesh_room, mesh_shelf, mesh_table, mesh_toolbox, mesh_character }, 1, false);
         // pass 'fill_py' (meshes room, shelf, table, toolbox, character) -> fillAtlas
         passMaterials[10].CopyPropertiesFromMaterial(material);
         Targets(cmd, new RenderTexture[] {  }, fillAtlas);
-        RunPass(cmd, camera, passMaterials[10], 10, new RenderTexture[] {  }, fillAtlas, false, new Color(0.0f, 0.0f, 0.0f, 0.0f), false, 1.0f, NoFaces, Vector3.zero, 0.05f, 100.0f, -1, new Rect(2048, 0, 1024, 1024), camera.projectionMatrix, 1, new Renderer[] { mesh_room, mesh_shelf, mesh_table, mesh_toolbox, mesh_character }, 1);
+        RunPass(cmd, camera, passMaterials[10], 10, new RenderTexture[] {  }, fillAtlas, false, new Color(0.0f, 0.0f, 0.0f, 0.0f), false, 1.0f, NoFaces, Vector3.zero, 0.05f, 100.0f, -1, new Rect(2048, 0, 1024, 1024), camera.projectionMatrix, 1, new Renderer[] { mesh_room, mesh_shelf, mesh_table, mesh_toolbox, mesh_character }, 1, false);
         // pass 'fill_ny' (meshes room, shelf, table, toolbox, character) -> fillAtlas
         passMaterials[11].CopyPropertiesFromMaterial(material);
         Targets(cmd, new RenderTexture[] {  }, fillAtlas);
-        RunPass(cmd, camera, passMaterials[11], 11, new RenderTexture[] {  }, fillAtlas, false, new Color(0.0f, 0.0f, 0.0f, 0.0f), false, 1.0f, NoFaces, Vector3.zero, 0.05f, 100.0f, -1, new Rect(0, 1024, 1024, 1024), camera.projectionMatrix, 1, new Renderer[] { mesh_room, mesh_shelf, mesh_table, mesh_toolbox, mesh_character }, 1);
+        RunPass(cmd, camera, passMaterials[11], 11, new RenderTexture[] {  }, fillAtlas, false, new Color(0.0f, 0.0f, 0.0f, 0.0f), false, 1.0f, NoFaces, Vector3.zero, 0.05f, 100.0f, -1, new Rect(0, 1024, 1024, 1024), camera.projectionMatrix, 1, new Renderer[] { mesh_room, mesh_shelf, mesh_table, mesh_toolbox, mesh_character }, 1, false);
         // pass 'fill_pz' (meshes room, shelf, table, toolbox, character) -> fillAtlas
         passMaterials[12].CopyPropertiesFromMaterial(material);
         Targets(cmd, new RenderTexture[] {  }, fillAtlas);
-        RunPass(cmd, camera, passMaterials[12], 12, new RenderTexture[] {  }, fillAtlas, false, new Color(0.0f, 0.0f, 0.0f, 0.0f), false, 1.0f, NoFaces, Vector3.zero, 0.05f, 100.0f, -1, new Rect(1024, 1024, 1024, 1024), camera.projectionMatrix, 1, new Renderer[] { mesh_room, mesh_shelf, mesh_table, mesh_toolbox, mesh_character }, 1);
+        RunPass(cmd, camera, passMaterials[12], 12, new RenderTexture[] {  }, fillAtlas, false, new Color(0.0f, 0.0f, 0.0f, 0.0f), false, 1.0f, NoFaces, Vector3.zero, 0.05f, 100.0f, -1, new Rect(1024, 1024, 1024, 1024), camera.projectionMatrix, 1, new Renderer[] { mesh_room, mesh_shelf, mesh_table, mesh_toolbox, mesh_character }, 1, false);
         // pass 'fill_nz' (meshes room, shelf, table, toolbox, character) -> fillAtlas
         passMaterials[13].CopyPropertiesFromMaterial(material);
         Targets(cmd, new RenderTexture[] {  }, fillAtlas);
-        RunPass(cmd, camera, passMaterials[13], 13, new RenderTexture[] {  }, fillAtlas, false, new Color(0.0f, 0.0f, 0.0f, 0.0f), false, 1.0f, NoFaces, Vector3.zero, 0.05f, 100.0f, -1, new Rect(2048, 1024, 1024, 1024), camera.projectionMatrix, 1, new Renderer[] { mesh_room, mesh_shelf, mesh_table, mesh_toolbox, mesh_character }, 1);
+        RunPass(cmd, camera, passMaterials[13], 13, new RenderTexture[] {  }, fillAtlas, false, new Color(0.0f, 0.0f, 0.0f, 0.0f), false, 1.0f, NoFaces, Vector3.zero, 0.05f, 100.0f, -1, new Rect(2048, 1024, 1024, 1024), camera.projectionMatrix, 1, new Renderer[] { mesh_room, mesh_shelf, mesh_table, mesh_toolbox, mesh_character }, 1, false);
         // pass 'fill_cube' (meshes room, shelf, table, toolbox, character) -> fillCube
         passMaterials[14].CopyPropertiesFromMaterial(material);
         Targets(cmd, new RenderTexture[] {  }, fillCube);
-        RunPass(cmd, camera, passMaterials[14], 14, new RenderTexture[] {  }, fillCube, false, new Color(0.0f, 0.0f, 0.0f, 0.0f), true, 1.0f, new int[] { 0, 1, 2, 3, 4, 5 }, (Vector3)material.GetVector("fillPos"), 0.05f, 20.0f, -1, null, camera.projectionMatrix, 1, new Renderer[] { mesh_room, mesh_shelf, mesh_table, mesh_toolbox, mesh_character }, 1);
+        RunPass(cmd, camera, passMaterials[14], 14, new RenderTexture[] {  }, fillCube, false, new Color(0.0f, 0.0f, 0.0f, 0.0f), true, 1.0f, new int[] { 0, 1, 2, 3, 4, 5 }, (Vector3)material.GetVector("fillPos"), 0.05f, 20.0f, -1, null, camera.projectionMatrix, 1, new Renderer[] { mesh_room, mesh_shelf, mesh_table, mesh_toolbox, mesh_character }, 1, false);
         // pass 'soft' (meshes character) -> softMask
         passMaterials[15].CopyPropertiesFromMaterial(material);
         Targets(cmd, new RenderTexture[] { softMask }, null);
-        RunPass(cmd, camera, passMaterials[15], 15, new RenderTexture[] { softMask }, null, true, new Color(1.0f, 1.0f, 1.0f, 1.0f), false, 1.0f, new int[] { 0, 1, 2, 3, 4, 5 }, (Vector3)material.GetVector("lightPos"), 0.01f, 100.0f, -1, null, camera.projectionMatrix, 1, new Renderer[] { mesh_character }, 1);
+        RunPass(cmd, camera, passMaterials[15], 15, new RenderTexture[] { softMask }, null, true, new Color(1.0f, 1.0f, 1.0f, 1.0f), false, 1.0f, new int[] { 0, 1, 2, 3, 4, 5 }, (Vector3)material.GetVector("lightPos"), 0.01f, 100.0f, -1, null, camera.projectionMatrix, 1, new Renderer[] { mesh_character }, 1, false);
         // pass 'soft_x' (full screen) -> softX
         passMaterials[16].CopyPropertiesFromMaterial(material);
         passMaterials[16].SetTexture("u_source", softMask);
         Targets(cmd, new RenderTexture[] { softX }, null);
-        RunPass(cmd, camera, passMaterials[16], 16, new RenderTexture[] { softX }, null, true, new Color(0.0f, 0.0f, 0.0f, 0.0f), false, 1.0f, new int[] { 0, 1, 2, 3, 4, 5 }, Vector3.zero, 0.05f, 100.0f, -1, null, camera.projectionMatrix, 1, null, 1);
+        RunPass(cmd, camera, passMaterials[16], 16, new RenderTexture[] { softX }, null, true, new Color(0.0f, 0.0f, 0.0f, 0.0f), false, 1.0f, new int[] { 0, 1, 2, 3, 4, 5 }, Vector3.zero, 0.05f, 100.0f, -1, null, camera.projectionMatrix, 1, null, 1, false);
         // pass 'soft_y' (full screen) -> softY
         passMaterials[17].CopyPropertiesFromMaterial(material);
         passMaterials[17].SetTexture("u_source", softX);
         Targets(cmd, new RenderTexture[] { softY }, null);
-        RunPass(cmd, camera, passMaterials[17], 17, new RenderTexture[] { softY }, null, true, new Color(0.0f, 0.0f, 0.0f, 0.0f), false, 1.0f, new int[] { 0, 1, 2, 3, 4, 5 }, Vector3.zero, 0.05f, 100.0f, -1, null, camera.projectionMatrix, 1, null, 1);
+        RunPass(cmd, camera, passMaterials[17], 17, new RenderTexture[] { softY }, null, true, new Color(0.0f, 0.0f, 0.0f, 0.0f), false, 1.0f, new int[] { 0, 1, 2, 3, 4, 5 }, Vector3.zero, 0.05f, 100.0f, -1, null, camera.projectionMatrix, 1, null, 1, false);
         // pass 'soft_z' (full screen) -> softBlur
         passMaterials[18].CopyPropertiesFromMaterial(material);
         passMaterials[18].SetTexture("u_source", softY);
         Targets(cmd, new RenderTexture[] { softBlur }, null);
-        RunPass(cmd, camera, passMaterials[18], 18, new RenderTexture[] { softBlur }, null, true, new Color(0.0f, 0.0f, 0.0f, 0.0f), false, 1.0f, new int[] { 0, 1, 2, 3, 4, 5 }, Vector3.zero, 0.05f, 100.0f, -1, null, camera.projectionMatrix, 1, null, 1);
+        RunPass(cmd, camera, passMaterials[18], 18, new RenderTexture[] { softBlur }, null, true, new Color(0.0f, 0.0f, 0.0f, 0.0f), false, 1.0f, new int[] { 0, 1, 2, 3, 4, 5 }, Vector3.zero, 0.05f, 100.0f, -1, null, camera.projectionMatrix, 1, null, 1, false);
         // pass 'scene' (meshes room, shelf, table, toolbox, character) -> output, depth
         passMaterials[19].CopyPropertiesFromMaterial(material);
         if (input_diffuseTex != null) passMaterials[19].SetTexture("diffuseMap", input_diffuseTex);
@@ -141,21 +141,21 @@ public sealed class OmnishadowFxlabGraph : MonoBehaviour
         passMaterials[19].SetTexture("u_fillAtlas", fillAtlas);
         passMaterials[19].SetTexture("u_fillCube", fillCube);
         Targets(cmd, new RenderTexture[] { output }, depth);
-        RunPass(cmd, camera, passMaterials[19], 19, new RenderTexture[] { output }, depth, true, new Color(0.0f, 0.0f, 0.0f, 1.0f), true, 1.0f, NoFaces, Vector3.zero, 0.05f, 100.0f, -1, null, camera.projectionMatrix, 1, new Renderer[] { mesh_room, mesh_shelf, mesh_table, mesh_toolbox, mesh_character }, 1);
+        RunPass(cmd, camera, passMaterials[19], 19, new RenderTexture[] { output }, depth, true, new Color(0.0f, 0.0f, 0.0f, 1.0f), true, 1.0f, NoFaces, Vector3.zero, 0.05f, 100.0f, -1, null, camera.projectionMatrix, 1, new Renderer[] { mesh_room, mesh_shelf, mesh_table, mesh_toolbox, mesh_character }, 1, true);
         // pass 'lamp' (meshes lamp) -> output, depth
         passMaterials[20].CopyPropertiesFromMaterial(material);
         Targets(cmd, new RenderTexture[] { output }, depth);
-        RunPass(cmd, camera, passMaterials[20], 20, new RenderTexture[] { output }, depth, false, new Color(0.0f, 0.0f, 0.0f, 0.0f), false, 1.0f, NoFaces, Vector3.zero, 0.05f, 100.0f, -1, null, camera.projectionMatrix, 1, new Renderer[] { mesh_lamp }, 1);
+        RunPass(cmd, camera, passMaterials[20], 20, new RenderTexture[] { output }, depth, false, new Color(0.0f, 0.0f, 0.0f, 0.0f), false, 1.0f, NoFaces, Vector3.zero, 0.05f, 100.0f, -1, null, camera.projectionMatrix, 1, new Renderer[] { mesh_lamp }, 1, false);
         // pass 'lamp_fill' (meshes lamp) -> output, depth
         passMaterials[21].CopyPropertiesFromMaterial(material);
         Targets(cmd, new RenderTexture[] { output }, depth);
-        RunPass(cmd, camera, passMaterials[21], 21, new RenderTexture[] { output }, depth, false, new Color(0.0f, 0.0f, 0.0f, 0.0f), false, 1.0f, NoFaces, Vector3.zero, 0.05f, 100.0f, -1, null, camera.projectionMatrix, 1, new Renderer[] { mesh_lamp }, 1);
+        RunPass(cmd, camera, passMaterials[21], 21, new RenderTexture[] { output }, depth, false, new Color(0.0f, 0.0f, 0.0f, 0.0f), false, 1.0f, NoFaces, Vector3.zero, 0.05f, 100.0f, -1, null, camera.projectionMatrix, 1, new Renderer[] { mesh_lamp }, 1, false);
         // pass 'maps' (full screen) -> output
         passMaterials[22].CopyPropertiesFromMaterial(material);
         passMaterials[22].SetTexture("u_atlas", atlas);
         passMaterials[22].SetTexture("u_ind32", ind32);
         Targets(cmd, new RenderTexture[] { output }, null);
-        RunPass(cmd, camera, passMaterials[22], 22, new RenderTexture[] { output }, null, false, new Color(0.0f, 0.0f, 0.0f, 0.0f), false, 1.0f, NoFaces, Vector3.zero, 0.05f, 100.0f, -1, null, camera.projectionMatrix, 1, null, 1);
+        RunPass(cmd, camera, passMaterials[22], 22, new RenderTexture[] { output }, null, false, new Color(0.0f, 0.0f, 0.0f, 0.0f), false, 1.0f, NoFaces, Vector3.zero, 0.05f, 100.0f, -1, null, camera.projectionMatrix, 1, null, 1, false);
         cmd.Blit(output, target);
         cmd.SetViewProjectionMatrices(camera.worldToCameraMatrix, camera.projectionMatrix);
     }
@@ -259,7 +259,8 @@ public sealed class OmnishadowFxlabGraph : MonoBehaviour
     void RunPass(CommandBuffer cmd, Camera camera, Material mat, int pass, RenderTexture[] colors,
                  RenderTexture depth, bool clearColor, Color color, bool clearDepth, float depthValue,
                  int[] faces, Vector3 origin, float cubeNear, float cubeFar, int layer, Rect? viewport,
-                 Matrix4x4 cameraProjection, int repeat, Renderer[] renderers, int instances)
+                 Matrix4x4 cameraProjection, int repeat, Renderer[] renderers, int instances,
+                 bool meshIndex)
     {
         int count = faces.Length > 0 ? faces.Length : 1;
         for (int i = 0; i < count; i++)
@@ -292,8 +293,9 @@ public sealed class OmnishadowFxlabGraph : MonoBehaviour
                     cmd.DrawMesh(quad, gpu.inverse, mat, 0, pass);
                 }
                 else if (instances > 1)
-                    foreach (var renderer in renderers)
+                    for (int m = 0; m < renderers.Length; m++)
                     {
+                        var renderer = renderers[m];
                         // one instanced draw per mesh: the Pass's vertex stage places copy
                         // SV_InstanceID itself (fxlab's gl_InstanceID)
                         var filter = renderer != null ? renderer.GetComponent<MeshFilter>() : null;
@@ -301,11 +303,18 @@ public sealed class OmnishadowFxlabGraph : MonoBehaviour
                         mat.enableInstancing = true;
                         var matrices = new Matrix4x4[instances];
                         for (int k = 0; k < instances; k++) matrices[k] = renderer.localToWorldMatrix;
+                        if (meshIndex) cmd.SetGlobalInt("u_meshIndex", m);
                         cmd.DrawMeshInstanced(filter.sharedMesh, 0, mat, pass, matrices, instances);
                     }
                 else
-                    foreach (var renderer in renderers)
-                        if (renderer != null) cmd.DrawRenderer(renderer, mat, 0, pass);
+                    for (int m = 0; m < renderers.Length; m++)
+                    {
+                        if (renderers[m] == null) continue;
+                        // fxlab's u_meshIndex: the mesh's place in draw.meshes (a missing one keeps its
+                        // place), set between the draws as the command buffer runs them
+                        if (meshIndex) cmd.SetGlobalInt("u_meshIndex", m);
+                        cmd.DrawRenderer(renderers[m], mat, 0, pass);
+                    }
             }
         }
     }

@@ -50,7 +50,7 @@ public sealed class SuitFxlabGraph : MonoBehaviour
         passMaterials[0].CopyPropertiesFromMaterial(material);
         if (input_env != null) passMaterials[0].SetTexture("envMap", input_env);
         Targets(cmd, new RenderTexture[] { hdr }, null);
-        RunPass(cmd, camera, passMaterials[0], 0, new RenderTexture[] { hdr }, null, true, new Color(0.0f, 0.0f, 0.0f, 0.0f), false, 1.0f, NoFaces, Vector3.zero, 0.05f, 100.0f, -1, null, camera.projectionMatrix, 1, null, 1);
+        RunPass(cmd, camera, passMaterials[0], 0, new RenderTexture[] { hdr }, null, true, new Color(0.0f, 0.0f, 0.0f, 0.0f), false, 1.0f, NoFaces, Vector3.zero, 0.05f, 100.0f, -1, null, camera.projectionMatrix, 1, null, 1, false);
         // pass 'suit' (meshes hero, ball, ring) -> hdr, depth
         passMaterials[1].CopyPropertiesFromMaterial(material);
         if (input_colorMap != null) passMaterials[1].SetTexture("colorMap", input_colorMap);
@@ -62,12 +62,12 @@ public sealed class SuitFxlabGraph : MonoBehaviour
         if (input_reflectMaskMap != null) passMaterials[1].SetTexture("reflectMaskMap", input_reflectMaskMap);
         if (input_env != null) passMaterials[1].SetTexture("envMap", input_env);
         Targets(cmd, new RenderTexture[] { hdr }, depth);
-        RunPass(cmd, camera, passMaterials[1], 1, new RenderTexture[] { hdr }, depth, false, new Color(0.0f, 0.0f, 0.0f, 0.0f), true, 1.0f, NoFaces, Vector3.zero, 0.05f, 100.0f, -1, null, camera.projectionMatrix, 1, new Renderer[] { mesh_hero, mesh_ball, mesh_ring }, 1);
+        RunPass(cmd, camera, passMaterials[1], 1, new RenderTexture[] { hdr }, depth, false, new Color(0.0f, 0.0f, 0.0f, 0.0f), true, 1.0f, NoFaces, Vector3.zero, 0.05f, 100.0f, -1, null, camera.projectionMatrix, 1, new Renderer[] { mesh_hero, mesh_ball, mesh_ring }, 1, false);
         // pass 'tone.tonemap' (full screen) -> output
         passMaterials[2].CopyPropertiesFromMaterial(material);
         passMaterials[2].SetTexture("u_hdr", hdr);
         Targets(cmd, new RenderTexture[] { output }, null);
-        RunPass(cmd, camera, passMaterials[2], 2, new RenderTexture[] { output }, null, true, new Color(0.0f, 0.0f, 0.0f, 0.0f), false, 1.0f, NoFaces, Vector3.zero, 0.05f, 100.0f, -1, null, camera.projectionMatrix, 1, null, 1);
+        RunPass(cmd, camera, passMaterials[2], 2, new RenderTexture[] { output }, null, true, new Color(0.0f, 0.0f, 0.0f, 0.0f), false, 1.0f, NoFaces, Vector3.zero, 0.05f, 100.0f, -1, null, camera.projectionMatrix, 1, null, 1, false);
         cmd.Blit(output, target);
         cmd.SetViewProjectionMatrices(camera.worldToCameraMatrix, camera.projectionMatrix);
     }
@@ -162,7 +162,8 @@ public sealed class SuitFxlabGraph : MonoBehaviour
     void RunPass(CommandBuffer cmd, Camera camera, Material mat, int pass, RenderTexture[] colors,
                  RenderTexture depth, bool clearColor, Color color, bool clearDepth, float depthValue,
                  int[] faces, Vector3 origin, float cubeNear, float cubeFar, int layer, Rect? viewport,
-                 Matrix4x4 cameraProjection, int repeat, Renderer[] renderers, int instances)
+                 Matrix4x4 cameraProjection, int repeat, Renderer[] renderers, int instances,
+                 bool meshIndex)
     {
         int count = faces.Length > 0 ? faces.Length : 1;
         for (int i = 0; i < count; i++)
@@ -195,8 +196,9 @@ public sealed class SuitFxlabGraph : MonoBehaviour
                     cmd.DrawMesh(quad, gpu.inverse, mat, 0, pass);
                 }
                 else if (instances > 1)
-                    foreach (var renderer in renderers)
+                    for (int m = 0; m < renderers.Length; m++)
                     {
+                        var renderer = renderers[m];
                         // one instanced draw per mesh: the Pass's vertex stage places copy
                         // SV_InstanceID itself (fxlab's gl_InstanceID)
                         var filter = renderer != null ? renderer.GetComponent<MeshFilter>() : null;
@@ -204,11 +206,18 @@ public sealed class SuitFxlabGraph : MonoBehaviour
                         mat.enableInstancing = true;
                         var matrices = new Matrix4x4[instances];
                         for (int k = 0; k < instances; k++) matrices[k] = renderer.localToWorldMatrix;
+                        if (meshIndex) cmd.SetGlobalInt("u_meshIndex", m);
                         cmd.DrawMeshInstanced(filter.sharedMesh, 0, mat, pass, matrices, instances);
                     }
                 else
-                    foreach (var renderer in renderers)
-                        if (renderer != null) cmd.DrawRenderer(renderer, mat, 0, pass);
+                    for (int m = 0; m < renderers.Length; m++)
+                    {
+                        if (renderers[m] == null) continue;
+                        // fxlab's u_meshIndex: the mesh's place in draw.meshes (a missing one keeps its
+                        // place), set between the draws as the command buffer runs them
+                        if (meshIndex) cmd.SetGlobalInt("u_meshIndex", m);
+                        cmd.DrawRenderer(renderers[m], mat, 0, pass);
+                    }
             }
         }
     }

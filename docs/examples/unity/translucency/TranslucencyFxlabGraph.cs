@@ -54,43 +54,43 @@ public sealed class TranslucencyFxlabGraph : MonoBehaviour
         {
             passMaterials[0].CopyPropertiesFromMaterial(material);
             Targets(cmd, new RenderTexture[] { frontLayer }, layerDepth);
-            RunPass(cmd, camera, passMaterials[0], 0, new RenderTexture[] { frontLayer }, layerDepth, true, new Color(0.0f, 0.0f, 0.0f, 0.0f), true, 1.0f, NoFaces, Vector3.zero, 0.05f, 100.0f, -1, null, camera.projectionMatrix, 1, new Renderer[] { mesh_hand, mesh_ball }, 1);
+            RunPass(cmd, camera, passMaterials[0], 0, new RenderTexture[] { frontLayer }, layerDepth, true, new Color(0.0f, 0.0f, 0.0f, 0.0f), true, 1.0f, NoFaces, Vector3.zero, 0.05f, 100.0f, -1, null, camera.projectionMatrix, 1, new Renderer[] { mesh_hand, mesh_ball }, 1, false);
         }
         // pass 'back_a' (meshes hand, ball) -> backLayer, layerDepth
         if (!(material.GetFloat("allLayers") != 0f))
         {
             passMaterials[1].CopyPropertiesFromMaterial(material);
             Targets(cmd, new RenderTexture[] { backLayer }, layerDepth);
-            RunPass(cmd, camera, passMaterials[1], 1, new RenderTexture[] { backLayer }, layerDepth, true, new Color(0.0f, 0.0f, 0.0f, 0.0f), true, 0.0f, NoFaces, Vector3.zero, 0.05f, 100.0f, -1, null, camera.projectionMatrix, 1, new Renderer[] { mesh_hand, mesh_ball }, 1);
+            RunPass(cmd, camera, passMaterials[1], 1, new RenderTexture[] { backLayer }, layerDepth, true, new Color(0.0f, 0.0f, 0.0f, 0.0f), true, 0.0f, NoFaces, Vector3.zero, 0.05f, 100.0f, -1, null, camera.projectionMatrix, 1, new Renderer[] { mesh_hand, mesh_ball }, 1, false);
         }
         // pass 'layers_b' (meshes hand, ball) -> layerSums
         if (material.GetFloat("allLayers") != 0f)
         {
             passMaterials[2].CopyPropertiesFromMaterial(material);
             Targets(cmd, new RenderTexture[] { layerSums }, null);
-            RunPass(cmd, camera, passMaterials[2], 2, new RenderTexture[] { layerSums }, null, true, new Color(0.0f, 0.0f, 0.0f, 0.0f), false, 1.0f, NoFaces, Vector3.zero, 0.05f, 100.0f, -1, null, camera.projectionMatrix, 1, new Renderer[] { mesh_hand, mesh_ball }, 1);
+            RunPass(cmd, camera, passMaterials[2], 2, new RenderTexture[] { layerSums }, null, true, new Color(0.0f, 0.0f, 0.0f, 0.0f), false, 1.0f, NoFaces, Vector3.zero, 0.05f, 100.0f, -1, null, camera.projectionMatrix, 1, new Renderer[] { mesh_hand, mesh_ball }, 1, false);
         }
         // pass 'bones' (meshes bones) -> layerSums
         passMaterials[3].CopyPropertiesFromMaterial(material);
         Targets(cmd, new RenderTexture[] { layerSums }, null);
-        RunPass(cmd, camera, passMaterials[3], 3, new RenderTexture[] { layerSums }, null, false, new Color(0.0f, 0.0f, 0.0f, 0.0f), false, 1.0f, NoFaces, Vector3.zero, 0.05f, 100.0f, -1, null, camera.projectionMatrix, 1, new Renderer[] { mesh_bones }, 1);
+        RunPass(cmd, camera, passMaterials[3], 3, new RenderTexture[] { layerSums }, null, false, new Color(0.0f, 0.0f, 0.0f, 0.0f), false, 1.0f, NoFaces, Vector3.zero, 0.05f, 100.0f, -1, null, camera.projectionMatrix, 1, new Renderer[] { mesh_bones }, 1, false);
         // pass 'thickness' (full screen) -> thick
         passMaterials[4].CopyPropertiesFromMaterial(material);
         passMaterials[4].SetTexture("frontLayer", frontLayer);
         passMaterials[4].SetTexture("backLayer", backLayer);
         passMaterials[4].SetTexture("layerSums", layerSums);
         Targets(cmd, new RenderTexture[] { thick }, null);
-        RunPass(cmd, camera, passMaterials[4], 4, new RenderTexture[] { thick }, null, true, new Color(0.0f, 0.0f, 0.0f, 0.0f), false, 1.0f, NoFaces, Vector3.zero, 0.05f, 100.0f, -1, null, camera.projectionMatrix, 1, null, 1);
+        RunPass(cmd, camera, passMaterials[4], 4, new RenderTexture[] { thick }, null, true, new Color(0.0f, 0.0f, 0.0f, 0.0f), false, 1.0f, NoFaces, Vector3.zero, 0.05f, 100.0f, -1, null, camera.projectionMatrix, 1, null, 1, false);
         // pass 'blur_x' (full screen) -> blurX
         passMaterials[5].CopyPropertiesFromMaterial(material);
         passMaterials[5].SetTexture("source", thick);
         Targets(cmd, new RenderTexture[] { blurX }, null);
-        RunPass(cmd, camera, passMaterials[5], 5, new RenderTexture[] { blurX }, null, true, new Color(0.0f, 0.0f, 0.0f, 0.0f), false, 1.0f, NoFaces, Vector3.zero, 0.05f, 100.0f, -1, null, camera.projectionMatrix, 1, null, 1);
+        RunPass(cmd, camera, passMaterials[5], 5, new RenderTexture[] { blurX }, null, true, new Color(0.0f, 0.0f, 0.0f, 0.0f), false, 1.0f, NoFaces, Vector3.zero, 0.05f, 100.0f, -1, null, camera.projectionMatrix, 1, null, 1, false);
         // pass 'blur_y' (full screen) -> blurred
         passMaterials[6].CopyPropertiesFromMaterial(material);
         passMaterials[6].SetTexture("source", blurX);
         Targets(cmd, new RenderTexture[] { blurred }, null);
-        RunPass(cmd, camera, passMaterials[6], 6, new RenderTexture[] { blurred }, null, true, new Color(0.0f, 0.0f, 0.0f, 0.0f), false, 1.0f, NoFaces, Vector3.zero, 0.05f, 100.0f, -1, null, camera.projectionMatrix, 1, null, 1);
+        RunPass(cmd, camera, passMaterials[6], 6, new RenderTexture[] { blurred }, null, true, new Color(0.0f, 0.0f, 0.0f, 0.0f), false, 1.0f, NoFaces, Vector3.zero, 0.05f, 100.0f, -1, null, camera.projectionMatrix, 1, null, 1, false);
         // pass 'shade' (meshes hand, ball) -> shaded, sceneDepth
         passMaterials[7].CopyPropertiesFromMaterial(material);
         passMaterials[7].SetTexture("blurredThickness", blurred);
@@ -99,14 +99,14 @@ public sealed class TranslucencyFxlabGraph : MonoBehaviour
         if (input_rampJade != null) passMaterials[7].SetTexture("rampJade", input_rampJade);
         if (input_veins != null) passMaterials[7].SetTexture("veinMap", input_veins);
         Targets(cmd, new RenderTexture[] { shaded }, sceneDepth);
-        RunPass(cmd, camera, passMaterials[7], 7, new RenderTexture[] { shaded }, sceneDepth, true, new Color(0.0f, 0.0f, 0.0f, 0.0f), true, 1.0f, NoFaces, Vector3.zero, 0.05f, 100.0f, -1, null, camera.projectionMatrix, 1, new Renderer[] { mesh_hand, mesh_ball }, 1);
+        RunPass(cmd, camera, passMaterials[7], 7, new RenderTexture[] { shaded }, sceneDepth, true, new Color(0.0f, 0.0f, 0.0f, 0.0f), true, 1.0f, NoFaces, Vector3.zero, 0.05f, 100.0f, -1, null, camera.projectionMatrix, 1, new Renderer[] { mesh_hand, mesh_ball }, 1, false);
         // pass 'composite' (full screen) -> output
         passMaterials[8].CopyPropertiesFromMaterial(material);
         passMaterials[8].SetTexture("shaded", shaded);
         passMaterials[8].SetTexture("thicknessMap", thick);
         passMaterials[8].SetTexture("blurred", blurred);
         Targets(cmd, new RenderTexture[] { output }, null);
-        RunPass(cmd, camera, passMaterials[8], 8, new RenderTexture[] { output }, null, true, new Color(0.0f, 0.0f, 0.0f, 0.0f), false, 1.0f, NoFaces, Vector3.zero, 0.05f, 100.0f, -1, null, camera.projectionMatrix, 1, null, 1);
+        RunPass(cmd, camera, passMaterials[8], 8, new RenderTexture[] { output }, null, true, new Color(0.0f, 0.0f, 0.0f, 0.0f), false, 1.0f, NoFaces, Vector3.zero, 0.05f, 100.0f, -1, null, camera.projectionMatrix, 1, null, 1, false);
         cmd.Blit(output, target);
         cmd.SetViewProjectionMatrices(camera.worldToCameraMatrix, camera.projectionMatrix);
     }
@@ -208,7 +208,8 @@ public sealed class TranslucencyFxlabGraph : MonoBehaviour
     void RunPass(CommandBuffer cmd, Camera camera, Material mat, int pass, RenderTexture[] colors,
                  RenderTexture depth, bool clearColor, Color color, bool clearDepth, float depthValue,
                  int[] faces, Vector3 origin, float cubeNear, float cubeFar, int layer, Rect? viewport,
-                 Matrix4x4 cameraProjection, int repeat, Renderer[] renderers, int instances)
+                 Matrix4x4 cameraProjection, int repeat, Renderer[] renderers, int instances,
+                 bool meshIndex)
     {
         int count = faces.Length > 0 ? faces.Length : 1;
         for (int i = 0; i < count; i++)
@@ -241,8 +242,9 @@ public sealed class TranslucencyFxlabGraph : MonoBehaviour
                     cmd.DrawMesh(quad, gpu.inverse, mat, 0, pass);
                 }
                 else if (instances > 1)
-                    foreach (var renderer in renderers)
+                    for (int m = 0; m < renderers.Length; m++)
                     {
+                        var renderer = renderers[m];
                         // one instanced draw per mesh: the Pass's vertex stage places copy
                         // SV_InstanceID itself (fxlab's gl_InstanceID)
                         var filter = renderer != null ? renderer.GetComponent<MeshFilter>() : null;
@@ -250,11 +252,18 @@ public sealed class TranslucencyFxlabGraph : MonoBehaviour
                         mat.enableInstancing = true;
                         var matrices = new Matrix4x4[instances];
                         for (int k = 0; k < instances; k++) matrices[k] = renderer.localToWorldMatrix;
+                        if (meshIndex) cmd.SetGlobalInt("u_meshIndex", m);
                         cmd.DrawMeshInstanced(filter.sharedMesh, 0, mat, pass, matrices, instances);
                     }
                 else
-                    foreach (var renderer in renderers)
-                        if (renderer != null) cmd.DrawRenderer(renderer, mat, 0, pass);
+                    for (int m = 0; m < renderers.Length; m++)
+                    {
+                        if (renderers[m] == null) continue;
+                        // fxlab's u_meshIndex: the mesh's place in draw.meshes (a missing one keeps its
+                        // place), set between the draws as the command buffer runs them
+                        if (meshIndex) cmd.SetGlobalInt("u_meshIndex", m);
+                        cmd.DrawRenderer(renderers[m], mat, 0, pass);
+                    }
             }
         }
     }

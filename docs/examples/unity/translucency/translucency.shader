@@ -364,7 +364,6 @@ Shader "fxlab/translucency"
             struct fxlab_Varyings
             {
                 float3 v_worldPos : TEXCOORD0;
-                bool gl_FrontFacing : SV_IsFrontFace;
                 float4 fxlab_position : SV_POSITION;
             };
             // a mesh pass: world-space varyings as fxlab/mesh.vert writes them
@@ -374,7 +373,6 @@ Shader "fxlab/translucency"
                 float4 world = mul(unity_ObjectToWorld, float4(v.vertex.xyz, 1.0));
                 o.fxlab_position = mul(UNITY_MATRIX_VP, world);
                 o.v_worldPos = world.xyz;
-                o.gl_FrontFacing = (bool)0;
                 return o;
             }
 
@@ -500,7 +498,6 @@ Shader "fxlab/translucency"
             struct fxlab_Varyings
             {
                 float3 v_worldPos : TEXCOORD0;
-                bool gl_FrontFacing : SV_IsFrontFace;
                 float4 fxlab_position : SV_POSITION;
             };
             // a mesh pass: world-space varyings as fxlab/mesh.vert writes them
@@ -510,7 +507,6 @@ Shader "fxlab/translucency"
                 float4 world = mul(unity_ObjectToWorld, float4(v.vertex.xyz, 1.0));
                 o.fxlab_position = mul(UNITY_MATRIX_VP, world);
                 o.v_worldPos = world.xyz;
-                o.gl_FrontFacing = (bool)0;
                 return o;
             }
 
@@ -1797,7 +1793,6 @@ Shader "fxlab/translucency"
             struct fxlab_Varyings
             {
                 float3 v_worldPos : TEXCOORD0;
-                bool gl_FrontFacing : SV_IsFrontFace;
                 float4 fxlab_position : SV_POSITION;
             };
             // a mesh pass: world-space varyings as fxlab/mesh.vert writes them
@@ -1807,7 +1802,6 @@ Shader "fxlab/translucency"
                 float4 world = mul(unity_ObjectToWorld, float4(v.vertex.xyz, 1.0));
                 o.fxlab_position = mul(UNITY_MATRIX_VP, world);
                 o.v_worldPos = world.xyz;
-                o.gl_FrontFacing = (bool)0;
                 return o;
             }
 
@@ -1933,7 +1927,6 @@ Shader "fxlab/translucency"
             struct fxlab_Varyings
             {
                 float3 v_worldPos : TEXCOORD0;
-                bool gl_FrontFacing : SV_IsFrontFace;
                 float4 fxlab_position : SV_POSITION;
             };
             // a mesh pass: world-space varyings as fxlab/mesh.vert writes them
@@ -1943,7 +1936,6 @@ Shader "fxlab/translucency"
                 float4 world = mul(unity_ObjectToWorld, float4(v.vertex.xyz, 1.0));
                 o.fxlab_position = mul(UNITY_MATRIX_VP, world);
                 o.v_worldPos = world.xyz;
-                o.gl_FrontFacing = (bool)0;
                 return o;
             }
 
