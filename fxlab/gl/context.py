@@ -8,7 +8,9 @@ from __future__ import annotations
 
 import os
 import re
+from collections.abc import Callable
 from dataclasses import dataclass
+from functools import partial
 from typing import Any
 
 import moderngl
@@ -34,10 +36,22 @@ class GLError(RuntimeError):
 GL_EXCEPTIONS: tuple[type[Exception], ...] = (moderngl.Error, GLError)
 
 
+NO_ERROR = "GL_NO_ERROR"  # what `error_flag`'s reader returns while the flag is clear
+
+
+def error_flag(ctx: moderngl.Context) -> Callable[[], str]:
+    """A reader of the GL error flag (glGetError; reading clears it) that is one C call, no Python
+    frame: a replayed frame of small passes is mostly Python, and reads it once."""
+    return partial(getattr, ctx.mglo, "error")
+
+
 def pending_error(ctx: moderngl.Context) -> str | None:
-    """The GL error flag (glGetError), or None when it is clear. Reading it clears it."""
-    err = str(ctx.error)
-    return None if err == "GL_NO_ERROR" else err
+    """The GL error flag (glGetError), or None when it is clear. Reading it clears it.
+
+    Read once per frame: moderngl's own object answers with one Python call less than `ctx.error`.
+    """
+    err = ctx.mglo.error
+    return None if err == "GL_NO_ERROR" else str(err)
 
 
 @dataclass(frozen=True)

@@ -2,7 +2,9 @@
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass
+from functools import partial
 from typing import Any
 
 import moderngl
@@ -54,6 +56,14 @@ def mesh_vertex_array(ctx: moderngl.Context, program: Program, geo: Geometry) ->
     if geo.ibo is not None:
         return ctx.vertex_array(program.handle, content, index_buffer=geo.ibo, index_element_size=4)
     return ctx.vertex_array(program.handle, content)
+
+
+def draw_call(vao: Any, *, vertices: int = -1, instances: int = -1) -> Callable[[], None]:
+    """`vao.render(vertices=..., instances=...)` as a prepared call: moderngl's render is a Python
+    wrapper around its C object, and a replayed frame of small passes is mostly such wrappers."""
+    if vao.scope is None:
+        return partial(vao.mglo.render, vao.mode, vertices, 0, instances)
+    return partial(vao.render, vertices=vertices, instances=instances)
 
 
 def fullscreen_vertex_array(ctx: moderngl.Context, program: Program) -> Any:
@@ -133,6 +143,14 @@ def check_state(state: PassState) -> None:
 
 
 POLYGON_OFFSET: dict[int, tuple[float, float]] = {}  # id(context) -> the offset TargetState set last (only it sets one)
+FRAME_STATE: dict[int, tuple[Any, ...]] = {}  # id(context) -> the fixed-function state a bind set last this frame
+
+
+def frame_start(ctx: moderngl.Context) -> None:
+    """Forget what the binds of the last frame set: code outside fxlab (the window's UI, another
+    library) may have changed blending, enables or the depth function since, so the first bind of
+    a frame sets all of it."""
+    FRAME_STATE.pop(id(ctx), None)
 
 
 class TargetState:
@@ -140,9 +158,11 @@ class TargetState:
 
     Everything a pass sets before it draws, with GL's names looked up at construction: a pass
     calls it on every draw, and a replayed frame (fxlab.runtime.replay) calls nothing else to
-    bind. What other code may have changed in between (enables, blending, depth function, cull
-    face) is set every time; the polygon offset and the write masks, which moderngl keeps and
-    which make Mesa revalidate when set, only when they differ.
+    bind. Within a frame (from `frame_start`) only fxlab's binds touch GL state, so a bind whose
+    enables, blending, depth function, cull face, alpha-to-coverage and polygon offset are the
+    ones the bind before it set leaves them; the first bind of a frame sets them all, whatever
+    other code did between frames. The polygon offset and the write masks, which moderngl keeps
+    and which make Mesa revalidate when set, are set only when they differ from what fxlab set.
     """
 
     def __init__(self, ctx: moderngl.Context, target: RenderTarget, viewport: tuple[int, int, int, int] | None,
@@ -154,6 +174,11 @@ class TargetState:
         self._key = id(ctx)
         self.target, self.state = target, state
         self.fbo = target.fbo
+        self._use = self.fbo.mglo.use  # Framebuffer.use less its Python wrapper (which notes ctx.fbo: done here)
+        self._clear: Callable[[], None] | None = None  # the same for Framebuffer.clear, arguments bound
+        if self.clear is not None:
+            rgba, depth = self.clear
+            self._clear = partial(self.fbo.mglo.clear, *rgba, 1.0 if depth is None else depth, None)
         self.viewport = viewport or (0, 0, target.size[0], target.size[1])
         flags = 0
         self.blend: tuple[tuple[int, int, int, int], tuple[int, int]] | None = None
@@ -177,16 +202,31 @@ class TargetState:
         # moderngl wants one colour mask per attachment when there are several
         n = target.colors
         self.color_mask: Any = state.color_mask if n == 1 else tuple(state.color_mask for _ in range(n)) if n else None
+        # what FRAME_STATE compares: all the fixed-function state this bind sets
+        self.fixed = (flags, self.blend, self.blend_constant, self.depth_func, self.cull, self.alpha_to_coverage,
+                      self.offset)  # fmt: skip
 
     def __call__(self) -> None:
         """Bind the framebuffer with the viewport, then set the state (binding again only if a write mask changed).
 
         Each use() is six GL calls, and Mesa revalidates after each.
         """
-        ctx, fbo, target = self.ctx, self.fbo, self.target
+        fbo, target = self.fbo, self.target
         if target.viewport != self.viewport:
             fbo.viewport = target.viewport = self.viewport
-        fbo.use()
+        self.ctx.fbo = fbo
+        self._use()
+        if FRAME_STATE.get(self._key) != self.fixed:
+            self._set_fixed()
+        color = self.color_mask
+        if target.depth_mask != self.depth_mask or (color is not None and target.color_mask != color):
+            target.set_masks(color, self.depth_mask)
+            fbo.use()  # moderngl 5.13 sends write masks to GL only when a framebuffer is bound, not when set
+        if self._clear is not None:
+            self._clear()
+
+    def _set_fixed(self) -> None:
+        ctx = self.ctx
         if self.blend is not None:
             ctx.blend_func, ctx.blend_equation = self.blend  # type: ignore[assignment]
             if self.blend_constant is not None:
@@ -200,10 +240,4 @@ class TargetState:
             set_alpha_to_coverage(ctx, self.alpha_to_coverage)
         if POLYGON_OFFSET.get(self._key) != self.offset:
             ctx.polygon_offset = POLYGON_OFFSET[self._key] = self.offset
-        color = self.color_mask
-        if target.depth_mask != self.depth_mask or (color is not None and target.color_mask != color):
-            target.set_masks(color, self.depth_mask)
-            fbo.use()  # moderngl 5.13 sends write masks to GL only when a framebuffer is bound, not when set
-        if self.clear is not None:
-            rgba, depth = self.clear
-            fbo.clear(*rgba, depth=1.0 if depth is None else depth)
+        FRAME_STATE[self._key] = self.fixed

@@ -80,7 +80,7 @@ class GpuTexture:
 
     def binder(self, unit: int) -> Callable[[], None]:
         """`use(unit)` as a call to make later (a replayed frame binds its textures with these)."""
-        return partial(self.handle.use, location=unit)
+        return partial(self.handle.mglo.use, unit)  # the texture's use(), less moderngl's Python wrapper
 
     def build_mipmaps(self) -> None:
         if self.mipmaps and not self.fmt.depth:

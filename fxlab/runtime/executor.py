@@ -20,8 +20,8 @@ import numpy as np
 from fxlab import imageio
 from fxlab.effects import Effect
 from fxlab.gl import context as glcontext
-from fxlab.gl.context import GL_EXCEPTIONS, pending_error
-from fxlab.gl.draw import Geometry, upload_geometry
+from fxlab.gl.context import GL_EXCEPTIONS, NO_ERROR, error_flag, pending_error
+from fxlab.gl.draw import FRAME_STATE, Geometry, upload_geometry
 from fxlab.gl.program import Program, ShaderBuildError, UniformError, build_program
 from fxlab.gl.textures import GpuTexture, create_texture
 from fxlab.gl.timing import PassTimer, PassTiming
@@ -33,7 +33,7 @@ from fxlab.params.spec import ParamSpec, Value
 from fxlab.runtime import TIMING_METHODS, audio
 from fxlab.runtime.frame import FrameInputs
 from fxlab.runtime.introspect import without_initializers
-from fxlab.runtime.passes import FrameEnv, PassRunner, camera_state
+from fxlab.runtime.passes import CAMERA_STATE, FrameEnv, PassRunner
 from fxlab.runtime.programs import ProgramPool
 from fxlab.runtime.replay import MAX_RECORDINGS, Changes, Frame, Keys, Recorder, Recording
 from fxlab.runtime.resources import ResourceError, ResourceSet, SceneMesh, build_mesh, mesh_key
@@ -127,6 +127,8 @@ class Renderer:
         self.replay = replay
         self.warnings: list[str] = []
         self._changes = Changes()
+        self._gl_error = error_flag(ctx)
+        self._frame_start = functools.partial(FRAME_STATE.pop, id(ctx), None)  # draw.frame_start, one C call
         self.camera = OrbitCamera.from_spec(effect.spec.camera)
         self._file_textures: dict[str, GpuTexture] = {}
         self._sounds: dict[str, audio.Sound | None] = {}  # @audio slots: decoded once per bound file
@@ -325,15 +327,20 @@ class Renderer:
         `skip` names passes to leave out of this frame, as if their `enabled_by` were off.
         """
         inputs = inputs or FrameInputs()
+        self._frame_start()  # GL state set by others since the last frame is set again by the first bind
         self._frame_time = float(inputs.time)
         if self._defaults[0] is not self.effect:  # per effect, not per frame: the frame of small passes is Python
             self._defaults = (self.effect, {p.name: p.default for p in self.effect.params})
         defaults = self._defaults[1]
-        vals: dict[str, Value] = dict(defaults)
-        if values:
-            vals.update({k: v for k, v in values.items() if k in defaults})
+        vals: dict[str, Value]
+        if not values:
+            vals = dict(defaults)
+        elif defaults.keys() >= values.keys():  # the common case, merged in one step
+            vals = {**defaults, **values}
+        else:
+            vals = {**defaults, **{k: v for k, v in values.items() if k in defaults}}
         camera = inputs.camera or self.camera
-        changed = self._changes.update(vals, inputs, camera_state(camera))
+        changed = self._changes.update(vals, inputs, CAMERA_STATE(camera))
         b = self._b
         recorder, key = None, None
         if self.replay and not capture and b.keys is not None:
@@ -390,14 +397,9 @@ class Renderer:
     def _play(self, recording: Recording, vals: dict[str, Value], inputs: FrameInputs, changed: set[str],
               camera: OrbitCamera) -> FrameResult | None:  # fmt: skip
         """Replay a recorded frame; None when it failed (the caller derives the frame again to name the pass)."""
-
-        def env() -> FrameEnv:
-            return FrameEnv(self.resources, vals, inputs, camera, self.output_size, self._file_texture,
-                            self._cameras)  # fmt: skip
-
         try:
-            recording.play(Frame(vals, inputs, changed, env))
-            failed = pending_error(self.ctx) is not None
+            recording.play(Frame(vals, inputs, changed, functools.partial(self._replay_env, vals, inputs, camera)))
+            failed = self._gl_error() != NO_ERROR
         except _PASS_FAILURES:
             failed = True
         if failed:
@@ -405,7 +407,11 @@ class Renderer:
             self._check_each_pass = True
             self._changes = Changes()  # the next frame writes every uniform
             return None
-        return FrameResult(skipped=list(recording.skipped))
+        return FrameResult([], {}, list(recording.skipped))
+
+    def _replay_env(self, vals: dict[str, Value], inputs: FrameInputs, camera: OrbitCamera) -> FrameEnv:
+        """The executor's FrameEnv for a replayed frame (made only when a draw context is derived again)."""
+        return FrameEnv(self.resources, vals, inputs, camera, self.output_size, self._file_texture, self._cameras)
 
     def _capture(self, runner: PassRunner, result: FrameResult) -> None:
         spec = runner.planned.spec

@@ -10,6 +10,7 @@ so that the next frames can make the same calls without deciding them again.
 from __future__ import annotations
 
 import copy
+import operator
 import re
 from collections.abc import Callable, Mapping
 from dataclasses import dataclass, field, replace
@@ -19,7 +20,7 @@ from typing import Any
 import numpy as np
 
 from fxlab.gl.context import set_seamless_cube
-from fxlab.gl.draw import PassState, TargetState, check_state, fullscreen_vertex_array, mesh_vertex_array
+from fxlab.gl.draw import PassState, TargetState, check_state, draw_call, fullscreen_vertex_array, mesh_vertex_array
 from fxlab.gl.program import Program
 from fxlab.gl.targets import Clear
 from fxlab.gl.textures import GpuTexture
@@ -69,8 +70,15 @@ class FrameEnv:
         return copy.copy(base)  # a shallow copy: dataclasses.replace costs ten times more
 
 
+# camera_state(c) as one C call, for what runs before every frame
+_CAMERA_FIELDS = ("type", "fov", "extent", "near", "far", "target", "distance", "yaw", "pitch", "up")
+CAMERA_STATE: Callable[[OrbitCamera], tuple[Any, ...]] = operator.attrgetter(*_CAMERA_FIELDS)
+
+
 def camera_state(c: OrbitCamera, near: float | None = None, far: float | None = None) -> tuple[Any, ...]:
     """Everything the camera's matrices follow (with near and far replaced when given)."""
+    if near is None and far is None:
+        return CAMERA_STATE(c)
     return (c.type, c.fov, c.extent, c.near if near is None else near, c.far if far is None else far, c.target,
             c.distance, c.yaw, c.pitch, c.up)  # fmt: skip
 
@@ -397,7 +405,7 @@ class PassRunner:
                 rec.builtins(self.pass_builtins, copy.copy(dc), partial(self.draw_context, *slot, None),
                              self._mouse_xy, per_mesh=False)  # fmt: skip
         if not self.meshes:
-            _do(rec, self.vaos[0].render, vertices=3)
+            _prepared(rec, draw_call(self.vaos[0], vertices=3))
             return
         meshes = env.resources.plan.effect.meshes
         for index, (mesh, vao) in enumerate(zip(self.meshes, self.vaos, strict=True)):
@@ -411,4 +419,4 @@ class PassRunner:
                 if rec is not None:
                     rec.builtins(self.model_builtins, copy.copy(dc), partial(self.draw_context, *slot, index),
                                  False, per_mesh=True)  # fmt: skip
-            _do(rec, vao.render, instances=self.instances)
+            _prepared(rec, draw_call(vao, instances=self.instances))

@@ -64,8 +64,15 @@ class Changes:
         self._last: tuple[dict[str, Value], _Inputs, tuple[Any, ...]] | None = None
 
     def update(self, values: dict[str, Value], inputs: FrameInputs, camera: tuple[Any, ...]) -> set[str]:
-        """The changed names (all parameters on the first frame); remembers this frame for the next."""
-        now = (float(inputs.time), float(inputs.time_delta), int(inputs.frame), tuple(inputs.mouse))
+        """The changed names (all parameters on the first frame); remembers this frame for the next.
+
+        Run before every frame, replayed or not, so it is kept to a few comparisons: at small sizes
+        its Python is a visible part of the frame.
+        """
+        mouse: tuple[float, ...] = inputs.mouse
+        if type(mouse) is not tuple:  # a list could change in place under the copy kept for the next frame
+            mouse = tuple(mouse)
+        now = (inputs.time, inputs.time_delta, inputs.frame, mouse)
         last, self._last = self._last, (values, now, camera)
         if last is None:
             return {*values, *TIME_BUILTINS, CAMERA}
@@ -79,9 +86,14 @@ class Changes:
         except ValueError:  # arrays: == is ambiguous
             changed = set(values)
         if now != then:
-            for name, a, b in zip(("u_time", "u_timeDelta", "u_frame", "u_mouse"), now, then, strict=True):
-                if a != b:
-                    changed.add(name)
+            if now[0] != then[0]:
+                changed.add("u_time")
+            if now[1] != then[1]:
+                changed.add("u_timeDelta")
+            if now[2] != then[2]:
+                changed.add("u_frame")
+            if now[3] != then[3]:
+                changed.add("u_mouse")
         if camera != seen:
             changed.add(CAMERA)
         return changed
@@ -95,9 +107,12 @@ class Keys:
         self._get = operator.itemgetter(*params) if params else None
         self._pingpong = tuple(pingpong)
         self._textures = resources.textures
+        self._fixed = (None, None, None) if not params and not pingpong else None  # the one key of such a build
 
     def key(self, values: Mapping[str, Value], skip: Collection[str]) -> tuple[Any, ...] | None:
         """None when a value cannot be a key (a list where a bool belongs): that frame is not replayed."""
+        if self._fixed is not None and not skip:
+            return self._fixed
         textures = self._textures
         key = (
             self._get(values) if self._get is not None else None,
@@ -124,6 +139,8 @@ class RecordedPass:
         self.builtin_deps = builtins & TIME_BUILTINS
         self.always = _ALWAYS in builtins
         self.context_deps = frozenset((CAMERA, *runner.context_params))
+        # when none of these changed (and no one else wrote the program), begin has nothing to write
+        self.quiet = self.params | self.builtin_deps | self.context_deps
         self.generation = -1  # program.writes after the last replay; any other count: someone else wrote
         self.builtins_due = self.remake = True
         self.slots: dict[bool, list[BuiltinWrites]] = {False: [], True: []}  # by "per mesh"
@@ -144,6 +161,9 @@ class RecordedPass:
         frame, program = self.recording.frame, self.program
         changed = frame.changed
         foreign = program.writes != self.generation
+        if not (foreign or self.always) and self.quiet.isdisjoint(changed):  # the common frame: nothing to write
+            self.remake = self.builtins_due = False
+            return
         if foreign or not self.params.isdisjoint(changed):
             values = frame.values
             for name, default in self.defaults:

@@ -250,3 +250,69 @@ def test_replay_rewrites_what_another_renderer_wrote_into_a_shared_program(gl_ct
         for r in (*shared, *alone):
             r.release()
         pool.release()
+
+
+# Passes that differ from the pass before them only in blending (enables the same), and whose last
+# pass sets what the first one sets: acc = ((0 + 0.25 + 0.5) * 0.5) + 0.125 = 0.5, output = 0 + acc.
+STACKED = """
+name: stacked
+resources:
+  acc: {format: rgba16f}
+passes:
+  - {name: first, fragment: quarter.frag, writes: [acc], blend: add}
+  - {name: more, fragment: half.frag, writes: [acc], blend: add}
+  - {name: scale, fragment: half.frag, writes: [acc], blend: {src: dst_color, dst: zero}}
+  - {name: last, fragment: eighth.frag, writes: [acc], blend: add}
+  - {name: show, fragment: copy.frag, reads: {u_src: acc}, writes: [output], blend: add}
+"""
+STACKED_FILES = {
+    **{f"{n}.frag": f"out vec4 fragColor;\nvoid main() {{ fragColor = vec4({v}); }}\n"
+       for n, v in (("quarter", 0.25), ("half", 0.5), ("eighth", 0.125))},  # fmt: skip
+    "copy.frag": FILES["copy.frag"],
+}
+
+
+def _stacked(gl_ctx: Any, tmp_path: Path) -> tuple[Renderer, Renderer]:
+    effect = load_effect(write_effect(tmp_path / "stacked", STACKED, STACKED_FILES))
+    return Renderer(gl_ctx, effect, (16, 16)), Renderer(gl_ctx, effect, (16, 16), replay=False)
+
+
+def _stacked_frame(renderers: tuple[Renderer, Renderer]) -> None:
+    for r in renderers:
+        r.render()
+        assert np.all(r.read("acc") == 0.5), "a pass drew with fixed-function state it did not set"
+    assert renderers[0].output_image().tobytes() == renderers[1].output_image().tobytes()
+
+
+def test_a_pass_sets_the_blending_that_differs_from_the_pass_before_it(gl_ctx: Any, tmp_path: Path) -> None:
+    """Binds leave the fixed-function state the bind before them in the same frame set; one whose
+    blend function differs (with the same enables) must still set it, replayed or derived."""
+    renderers = _stacked(gl_ctx, tmp_path)
+    try:
+        for _ in range(3):  # checked, then recorded and replayed
+            _stacked_frame(renderers)
+        assert renderers[0]._b.recordings
+    finally:
+        for r in renderers:
+            r.release()
+
+
+def test_gl_state_changed_between_frames_by_other_code_is_set_again(gl_ctx: Any, tmp_path: Path) -> None:
+    """Code outside fxlab (the window's UI) may change GL state between frames: the first bind of a
+    frame sets all of it, although its state is the one the last bind of the frame before left."""
+    renderers = _stacked(gl_ctx, tmp_path)
+    try:
+        for n in range(4):
+            _stacked_frame(renderers)
+            # what a UI drawing over the image between frames could leave: culling that drops the
+            # fullscreen triangle, a blend function that draws nothing, a depth test
+            gl_ctx.enable_only(gl_ctx.BLEND | gl_ctx.CULL_FACE | gl_ctx.DEPTH_TEST)
+            gl_ctx.cull_face = "front" if n % 2 else "back"
+            gl_ctx.blend_func = gl_ctx.ZERO, gl_ctx.ZERO
+            gl_ctx.depth_func = "0"
+        _stacked_frame(renderers)
+        assert renderers[0]._b.recordings
+    finally:
+        gl_ctx.enable_only(gl_ctx.NOTHING)
+        for r in renderers:
+            r.release()
