@@ -280,7 +280,7 @@ class Recorder:
         moved = {id(p.op) for p in rec.passes if p.empty} | {id(s) for p in rec.passes for s in p.single}
         rec.ops = [op for op in rec.ops if id(op) not in moved]
         if self._resources is not None:
-            rec.ops.append(partial(self._resources.note_owners, self._resources.owners(self._written)))
+            rec.ops.append(self._resources.owners_noter(self._resources.owners(self._written)))
         rec.passes = [p for p in rec.passes if not p.empty]
         rec.skipped = list(skipped)
         return rec

@@ -10,7 +10,7 @@ from __future__ import annotations
 
 import functools
 import hashlib
-from collections.abc import Mapping
+from collections.abc import Callable, Mapping
 from dataclasses import astuple, dataclass, replace
 from pathlib import Path
 from typing import Any
@@ -513,9 +513,10 @@ class ResourceSet:
         """What `written` notes for these pooled resources, in order (pooled textures never ping-pong)."""
         return {id(self.textures[n]): n for n in names if n in self._pooled}
 
-    def note_owners(self, owners: dict[int, str]) -> None:
-        """`written` for a frame's pooled resources at once (a replayed frame; nothing reads them before its end)."""
-        self._owner.update(owners)
+    def owners_noter(self, owners: dict[int, str]) -> Callable[[], None]:
+        """`written` for a frame's pooled resources at once, as a prepared call with no Python frame
+        (the last op of a replayed frame; nothing reads the owners before its end)."""
+        return functools.partial(self._owner.update, owners)
 
     def readable(self, name: str) -> GpuTexture:
         """The texture of `name` after a frame; refused when a pooled texture now holds another resource."""
