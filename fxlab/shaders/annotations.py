@@ -10,6 +10,7 @@ docs/annotations.md.
 from __future__ import annotations
 
 import difflib
+import functools
 import re
 from collections.abc import Callable
 from dataclasses import dataclass, field
@@ -266,12 +267,15 @@ def _clean_prose(text: str) -> str:
     return " ".join(" ".join(lines).split())
 
 
+@functools.lru_cache(maxsize=4096)
 def parse_annotations(comment: str, location: SourceLocation) -> AnnotationParse:
     """Read the annotations of one comment (text without its `//` or `/* */` markers).
 
     Never raises: unknown names and malformed arguments produce warnings at `location`
     and the annotation is dropped (a flag annotation given arguments is kept). What is
-    left once the annotations are cut out is returned as `text`.
+    left once the annotations are cut out is returned as `text`. A pure function of its
+    arguments with an immutable result, so results are kept: a reload re-reads every comment
+    of the edited stage and most are unchanged.
     """
     annotations: list[Annotation] = []
     warnings: list[ParseWarning] = []

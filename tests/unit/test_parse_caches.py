@@ -50,3 +50,36 @@ def test_stripping_depends_on_the_set_of_names_not_their_order() -> None:
     only_a = "uniform float a;\nuniform float b = 2.0;\nuniform float c = 3.0;\n"
     assert strip_uniform_initializers(text, ["a"]) == only_a
     assert strip_uniform_initializers(text) == "uniform float a;\nuniform float b;\nuniform float c;\n"
+
+
+def _shape(value: object) -> object:
+    """Value, type and every line a document remembers, for comparing two parses exactly."""
+    if isinstance(value, yamlio.LinedDict):
+        return ("map", value.line, dict(value.key_lines), {k: _shape(v) for k, v in value.items()})
+    if isinstance(value, yamlio.LinedList):
+        return ("seq", value.line, list(value.item_lines), [_shape(v) for v in value])
+    return (type(value).__name__, value)
+
+
+def test_every_shipped_document_comes_back_from_the_cache_as_parsed() -> None:
+    from pathlib import Path
+
+    root = Path(__file__).resolve().parents[2]
+    docs = [p for d in ("effects", "chains", "presets") for p in sorted((root / d).glob("**/*.yaml"))]
+    assert len(docs) > 20
+    for path in docs:
+        text = path.read_text()
+        fresh = yamlio._loads(text, str(path))  # no cache involved
+        yamlio.loads(text, str(path))
+        assert _shape(yamlio.loads(text, str(path))) == _shape(fresh), path
+
+
+def test_line_records_of_a_kept_document_are_copies() -> None:
+    text = "a: x\nb: [1, {c: 2}]\nd: 2024-01-02\n"
+    first = yamlio.loads(text, "odd.yaml")
+    first.key_lines["b"] = 99
+    first["b"].item_lines[0] = 99
+    first["b"][1]["c"] = 3
+    second = yamlio.loads(text, "odd.yaml")
+    assert second.line_of("b") == 2 and second["b"].line_of(0) == 2
+    assert second["b"][1]["c"] == 2 and str(second["d"]) == "2024-01-02"
