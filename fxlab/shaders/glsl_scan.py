@@ -23,6 +23,7 @@ where `directive_end` says, for both.
 from __future__ import annotations
 
 import bisect
+import itertools
 import re
 from collections.abc import Sequence
 from typing import Literal, NamedTuple
@@ -31,7 +32,7 @@ from fxlab.params.spec import SourceLocation
 from fxlab.shaders.annotations import ParseWarning
 
 __all__ = [
-    "LINE_STRIDE_MIN", "Comment", "Scan", "Tok", "Token", "TokenKind", "blank_comments", "directive_end", "lex",
+    "LINE_STRIDE_MIN", "Comment", "Mark", "Scan", "Tok", "Token", "TokenKind", "blank_comments", "directive_end", "lex",
     "tokenize",
 ]
 
@@ -180,6 +181,19 @@ class Comment(NamedTuple):
     doc: bool  # a `///` line comment
 
 
+class Mark(NamedTuple):
+    """What a `Scan` held right after a newline outside comments and directives (list lengths)."""
+
+    pos: int  # offset after the newline
+    line: int  # the physical line that starts there
+    legacy: bool
+    tokens: int
+    comments: int
+    defines: int
+    warnings: int
+    line_starts: int
+
+
 LINE_STRIDE_MIN = 100_000
 """Smallest stride of the `#line S * stride + n S` encoding written by fxlab.shaders.source."""
 
@@ -187,7 +201,15 @@ LINE_STRIDE_MIN = 100_000
 class Scan:
     """Tokens, comments and directives of a text, plus the physical-line to file mapping."""
 
-    def __init__(self, text: str, files: Sequence[str], line_stride: int | None) -> None:
+    def __init__(
+        self, text: str, files: Sequence[str], line_stride: int | None, *, resume: tuple[Scan, Mark] | None = None
+    ) -> None:
+        """Scan `text`; with `resume=(scan, mark)`, take `scan`'s state at `mark` and scan on from there.
+
+        The caller guarantees that `text` starts with the text `scan` read up to `mark.pos`
+        (the offset after a newline outside comments and directives): every token before such
+        a newline is decided by the characters before it, so the state there is the same.
+        """
         self.files = files
         self.line_stride = line_stride
         self.legacy = False  # '#version' below 330 (desktop): the line after '#line N' is N + 1
@@ -197,9 +219,23 @@ class Scan:
         self.doc_lines: dict[int, Comment] = {}
         self.defines: dict[str, list[Tok]] = {}
         self.warnings: list[ParseWarning] = []
+        self.marks: list[Mark] = []  # the state after each newline, for a later scan to resume from
         self._line_starts: list[int] = [0]  # physical lines where a #line mapping starts
         self._line_map: list[tuple[int, int]] = [(1, 0)]  # (line number, source) at that start
-        self._run(text)
+        pos = line = 0
+        if resume is not None:
+            old, mark = resume
+            pos, line, self.legacy = mark.pos, mark.line, mark.legacy
+            self.tokens = old.tokens[: mark.tokens]
+            self.comments = old.comments[: mark.comments]
+            self.code_lines = {ln for ln in old.code_lines if ln < line}
+            self.doc_lines = {ln: c for ln, c in old.doc_lines.items() if ln < line}
+            self.defines = dict(itertools.islice(old.defines.items(), mark.defines))
+            self.warnings = old.warnings[: mark.warnings]
+            self.marks = old.marks[: bisect.bisect_right(old.marks, mark.pos, key=lambda m: m.pos)]
+            self._line_starts = old._line_starts[: mark.line_starts]
+            self._line_map = old._line_map[: mark.line_starts]
+        self._run(text, pos, line)
         self.comment_pos = [c.pos for c in self.comments]
 
     def locate(self, physical: int) -> SourceLocation:
@@ -208,14 +244,14 @@ class Scan:
         path = self.files[source] if 0 <= source < len(self.files) else f"<source {source}>"
         return SourceLocation(path, line + physical - self._line_starts[k])
 
-    def _run(self, text: str) -> None:
+    def _run(self, text: str, pos: int, line: int) -> None:
         """`tokenize(text, forgiving=True)` read in the same loop (no Token for every blank: this scan
-        runs on every edited stage of a reload)."""
-        line = 0  # physical line, 0-based
-        pos, n = 0, len(text)
+        runs on every edited stage of a reload), from `pos` on physical (0-based) `line`."""
+        n = len(text)
         line_start = True  # as in tokenize: only blanks since the last newline, so '#' starts a directive
         match = _FORGIVING.match
         tokens, comments, code_lines, doc_lines = self.tokens, self.comments, self.code_lines, self.doc_lines
+        marks, defines, warnings, line_starts = self.marks, self.defines, self.warnings, self._line_starts
         while pos < n:
             m = match(text, pos)
             assert m is not None  # the last alternative matches any character
@@ -224,6 +260,8 @@ class Scan:
             if group == "nl":
                 line += 1
                 line_start = True
+                marks.append(Mark(end, line, self.legacy, len(tokens), len(comments), len(defines),
+                                  len(warnings), len(line_starts)))  # fmt: skip
             elif group == "ws":
                 pass
             elif group == "hash" and line_start:

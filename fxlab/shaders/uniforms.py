@@ -16,9 +16,13 @@ from __future__ import annotations
 
 import bisect
 import functools
+import itertools
 import math
+import threading
+from collections import OrderedDict
 from collections.abc import Sequence
 from dataclasses import dataclass
+from typing import NamedTuple
 
 from fxlab import limits
 from fxlab.params.spec import GLSL_TYPES, GlslType, SourceLocation, Value
@@ -27,7 +31,7 @@ from fxlab.shaders.const_eval import Scope
 from fxlab.shaders.const_values import NotConst, as_size, construct, to_value
 from fxlab.shaders.const_values import Scalar as Scalar  # re-exported: it lived here before the split
 from fxlab.shaders.glsl_scan import LINE_STRIDE_MIN as LINE_STRIDE_MIN  # re-exported, likewise
-from fxlab.shaders.glsl_scan import Comment, Scan, Tok
+from fxlab.shaders.glsl_scan import Comment, Mark, Scan, Tok
 
 __all__ = ["Annotation", "ParseWarning", "UniformDecl", "parse_uniforms"]
 
@@ -98,12 +102,65 @@ def _qualifiers(tokens: Sequence[Tok]) -> tuple[set[str], int]:
     return found, i
 
 
+class _Step(NamedTuple):
+    """The parser's state after a `;` statement or a closed `{}` block: the next token and how
+    much had been found. Nothing before it depends on a token after it."""
+
+    token: int
+    decls: int
+    consts: int
+    warnings: int  # the parser's own, after the scan's
+
+
+def _common_prefix(a: str, b: str) -> int:
+    """Length of the longest common prefix (slices compared in C, halving the range)."""
+    lo, hi = 0, min(len(a), len(b))
+    while lo < hi:
+        mid = (lo + hi + 1) // 2
+        if a[lo:mid] == b[lo:mid]:
+            lo = mid
+        else:
+            hi = mid - 1
+    return lo
+
+
 class _Parser:
-    def __init__(self, text: str, files: Sequence[str], line_stride: int | None) -> None:
-        self.scan = Scan(text, files, line_stride)
+    """One parse. Given the parse of an earlier text, it scans and parses on from the last
+    statement the two texts share: the result is the same as a whole parse (a reload's edit
+    changes one part of a stage; what comes before it is read once)."""
+
+    def __init__(
+        self, text: str, files: Sequence[str], line_stride: int | None, prior: _Parser | None = None
+    ) -> None:
+        self.text = text
+        self.steps: list[_Step] = []
+        self.start = 0
+        self.decls: dict[str, UniformDecl] = {}
+        self.scan: Scan
+        step: _Step | None = None
+        by_tokens: dict[int, Mark] = {}
+        if prior is not None:
+            shared = _common_prefix(prior.text, text)
+            marks = prior.scan.marks
+            k = bisect.bisect_right(marks, shared, key=lambda m: m.pos) - 1  # last mark inside it
+            by_tokens = {m.tokens: m for m in marks[: k + 1]}
+            step = next((st for st in reversed(prior.steps) if st.token in by_tokens), None)
+        if prior is None or step is None:
+            self.scan = Scan(text, files, line_stride)
+        else:
+            self.scan = Scan(text, files, line_stride, resume=(prior.scan, by_tokens[step.token]))
+            if self.scan.defines != prior.scan.defines:  # initializers use every #define of the text
+                step = None
+        self.scan_warnings = len(self.scan.warnings)
         self.warnings = self.scan.warnings
         self.scope = Scope(self.scan.defines)
-        self.decls: dict[str, UniformDecl] = {}
+        if prior is not None and step is not None:
+            self.start = step.token
+            self.decls = dict(itertools.islice(prior.decls.items(), step.decls))
+            self.scope.consts = dict(itertools.islice(prior.scope.consts.items(), step.consts))
+            first = prior.scan_warnings
+            self.warnings.extend(prior.warnings[first : first + step.warnings])
+        self.steps = [st for st in prior.steps if st.token <= self.start] if step is not None and prior else []
 
     def warn(self, tok: Tok, message: str) -> None:
         self.warnings.append(ParseWarning(self.scan.locate(tok.line), message))
@@ -111,7 +168,9 @@ class _Parser:
     def run(self) -> list[UniformDecl]:
         toks = self.scan.tokens
         cur: list[Tok] = []
-        i = 0
+        i = self.start
+        steps, decls, consts, warnings = self.steps, self.decls, self.scope.consts, self.warnings
+        base = self.scan_warnings
         while i < len(toks):
             t = toks[i]
             if t.text == "{":
@@ -129,12 +188,16 @@ class _Parser:
                         if depth == 0:
                             break
                     i += 1
+                closed = i < len(toks)  # else the block ran to the end: no step, a later '}' ends it
                 i += 1
                 if block:  # the instance name and ';' of the block
                     while i < len(toks) and toks[i].text not in (";", "{", "}"):
                         i += 1
+                    closed = closed and i < len(toks) and toks[i].text == ";"  # else read one token on
                     if i < len(toks) and toks[i].text == ";":
                         i += 1
+                if closed:
+                    steps.append(_Step(i, len(decls), len(consts), len(warnings) - base))
                 cur = []
                 continue
             if t.text == "}":
@@ -142,6 +205,7 @@ class _Parser:
             elif t.text == ";":
                 self.statement(cur, t)
                 cur = []
+                steps.append(_Step(i + 1, len(decls), len(consts), len(warnings) - base))
             else:
                 cur.append(t)
             i += 1
@@ -318,20 +382,37 @@ def parse_uniforms(
     stride is found by itself unless given. Never raises on bad input: problems come back as
     warnings. Built-in uniforms are returned too; the parameter builder drops them.
 
-    The result is a pure function of the arguments and is kept for the texts seen last: a
-    reload re-reads every pass, but an edit changes one of them.
+    The result is a pure function of the arguments (and the array-size limit) and is kept for
+    the texts seen last: a reload re-reads every pass, but an edit changes one of them. A text
+    that starts like one parsed recently is read on from the last statement they share.
     """
-    decls, warnings = _parse_uniforms(text, tuple(files), line_stride)
+    decls, warnings = _parse_uniforms(text, tuple(files), line_stride, limits.UNIFORM_ARRAY_ELEMENTS.value)
     return list(decls), list(warnings)
+
+
+_RECENT: OrderedDict[tuple[tuple[str, ...], int | None, int], list[_Parser]] = OrderedDict()
+_RECENT_KEYS, _RECENT_PER_KEY = 32, 2  # (files, stride, limit) seen last; parses kept for each
+_RECENT_LOCK = threading.Lock()
 
 
 @functools.lru_cache(maxsize=128)
 def _parse_uniforms(
-    text: str, files: tuple[str, ...], line_stride: int | None
+    text: str, files: tuple[str, ...], line_stride: int | None, array_limit: int
 ) -> tuple[tuple[UniformDecl, ...], tuple[ParseWarning, ...]]:
-    parser = _Parser(text, files, line_stride)
+    key = (files, line_stride, array_limit)
+    with _RECENT_LOCK:
+        kept = list(_RECENT.get(key, ()))
+    prior = max(kept, key=lambda p: _common_prefix(p.text, text), default=None)
+    parser = _Parser(text, files, line_stride, prior)
     try:
         decls = parser.run()
+        with _RECENT_LOCK:
+            same = _RECENT.setdefault(key, [])
+            same.append(parser)
+            del same[:-_RECENT_PER_KEY]
+            _RECENT.move_to_end(key)
+            while len(_RECENT) > _RECENT_KEYS:
+                _RECENT.popitem(last=False)
     except RecursionError:  # absurdly nested input; keep what was read
         parser.warnings.append(
             ParseWarning(
