@@ -32,7 +32,8 @@ from fxlab.params.spec import SourceLocation
 from fxlab.shaders.annotations import ParseWarning
 
 __all__ = [
-    "LINE_STRIDE_MIN", "Comment", "Mark", "Scan", "Tok", "Token", "TokenKind", "blank_comments", "directive_end", "lex",
+    "LINE_STRIDE_MIN", "Comment", "Mark", "Scan", "Tok", "Token", "TokenKind", "blank_comments", "common_prefix",
+    "directive_end", "lex",
     "tokenize",
 ]
 
@@ -338,6 +339,19 @@ class Scan:
         if m is None or m.group(2) or m.group(1) in self.defines:
             return  # function-like, or already defined in an earlier #if branch: first wins
         self.defines[m.group(1)] = lex(m.group(3))
+
+
+def common_prefix(a: str, b: str) -> int:
+    """Length of the longest common prefix of two texts (slices compared in C, halving the range):
+    how much of an edited stage a scan kept from before can stand for."""
+    lo, hi = 0, min(len(a), len(b))
+    while lo < hi:
+        mid = (lo + hi + 1) // 2
+        if a[lo:mid] == b[lo:mid]:
+            lo = mid
+        else:
+            hi = mid - 1
+    return lo
 
 
 def lex(text: str) -> list[Tok]:

@@ -8,11 +8,13 @@ the line structure (and so every error location) stays exactly as it was.
 
 from __future__ import annotations
 
+import bisect
 import functools
 import re
+import threading
 from collections.abc import Collection
 
-from fxlab.shaders.glsl_scan import directive_end
+from fxlab.shaders.glsl_scan import common_prefix, directive_end
 
 _UNIFORM = re.compile(r"\buniform\b")
 _DECLARATOR = re.compile(r"(\w+)\s*(?:\[[^\]]*\]\s*)?$")
@@ -25,13 +27,30 @@ _BLANK_SCAN = re.compile(r"(?P<nl>\n)|(?P<ws>[ \t\r\f\v]+)|(?P<c>//[^\n]*|/\*.*?
                          r"|(?P<code>[^\n \t\r\f\v/#]+|/)", re.DOTALL)
 
 
+_BLANKED: list[tuple[str, str, list[int]]] = []  # (text, blanked, offsets after its newlines): the last two
+_BLANKED_LOCK = threading.Lock()
+
+
 def _blank_comments(text: str) -> str:
     """Comments and preprocessor lines as spaces (newlines kept), so offsets match `text`.
 
     The same split as `tokenize` (a `#` after nothing but blanks on its line starts a directive,
-    a comment that spans lines ends the line start), without a token per word."""
+    a comment that spans lines ends the line start), without a token per word. What comes before
+    a newline outside comments and directives is decided by the text before it, so a text that
+    starts like one blanked recently takes that part of its result and blanks on from there."""
+    with _BLANKED_LOCK:
+        kept = list(_BLANKED)
     out: list[str] = []
+    newlines: list[int] = []
     pos = done = 0
+    best = max(kept, key=lambda k: common_prefix(k[0], text), default=None)
+    if best is not None:
+        old_text, old_blank, old_newlines = best
+        k = bisect.bisect_right(old_newlines, common_prefix(old_text, text)) - 1
+        if k >= 0:
+            pos = done = old_newlines[k]
+            out.append(old_blank[:pos])
+            newlines = old_newlines[: k + 1]
     n = len(text)
     line_start = True
     match = _BLANK_SCAN.match
@@ -41,6 +60,7 @@ def _blank_comments(text: str) -> str:
         group, end = m.lastgroup, m.end()
         if group == "nl":
             line_start = True
+            newlines.append(end)
         elif group == "c" or (group == "hash" and line_start):
             if group == "hash":
                 end = directive_end(text, pos)
@@ -54,7 +74,11 @@ def _blank_comments(text: str) -> str:
             line_start = False
         pos = end
     out.append(text[done:])
-    return "".join(out)
+    blanked = "".join(out)
+    with _BLANKED_LOCK:
+        _BLANKED.append((text, blanked, newlines))
+        del _BLANKED[:-2]
+    return blanked
 
 
 def strip_uniform_initializers(text: str, names: Collection[str] | None = None) -> str:

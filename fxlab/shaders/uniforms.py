@@ -31,7 +31,7 @@ from fxlab.shaders.const_eval import Scope
 from fxlab.shaders.const_values import NotConst, as_size, construct, to_value
 from fxlab.shaders.const_values import Scalar as Scalar  # re-exported: it lived here before the split
 from fxlab.shaders.glsl_scan import LINE_STRIDE_MIN as LINE_STRIDE_MIN  # re-exported, likewise
-from fxlab.shaders.glsl_scan import Comment, Mark, Scan, Tok
+from fxlab.shaders.glsl_scan import Comment, Mark, Scan, Tok, common_prefix
 
 __all__ = ["Annotation", "ParseWarning", "UniformDecl", "parse_uniforms"]
 
@@ -112,18 +112,6 @@ class _Step(NamedTuple):
     warnings: int  # the parser's own, after the scan's
 
 
-def _common_prefix(a: str, b: str) -> int:
-    """Length of the longest common prefix (slices compared in C, halving the range)."""
-    lo, hi = 0, min(len(a), len(b))
-    while lo < hi:
-        mid = (lo + hi + 1) // 2
-        if a[lo:mid] == b[lo:mid]:
-            lo = mid
-        else:
-            hi = mid - 1
-    return lo
-
-
 class _Parser:
     """One parse. Given the parse of an earlier text, it scans and parses on from the last
     statement the two texts share: the result is the same as a whole parse (a reload's edit
@@ -140,7 +128,7 @@ class _Parser:
         step: _Step | None = None
         by_tokens: dict[int, Mark] = {}
         if prior is not None:
-            shared = _common_prefix(prior.text, text)
+            shared = common_prefix(prior.text, text)
             marks = prior.scan.marks
             k = bisect.bisect_right(marks, shared, key=lambda m: m.pos) - 1  # last mark inside it
             by_tokens = {m.tokens: m for m in marks[: k + 1]}
@@ -402,7 +390,7 @@ def _parse_uniforms(
     key = (files, line_stride, array_limit)
     with _RECENT_LOCK:
         kept = list(_RECENT.get(key, ()))
-    prior = max(kept, key=lambda p: _common_prefix(p.text, text), default=None)
+    prior = max(kept, key=lambda p: common_prefix(p.text, text), default=None)
     parser = _Parser(text, files, line_stride, prior)
     try:
         decls = parser.run()

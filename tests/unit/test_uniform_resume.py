@@ -1,5 +1,5 @@
-"""The uniform parser reads an edited text on from the last statement it shares with a text
-parsed before (fxlab.shaders.uniforms): the result must be exactly that of a whole parse."""
+"""The uniform parser and the initializer stripper's blanker read an edited text on from what it
+shares with a text read before: the result must be exactly that of reading it whole."""
 
 from __future__ import annotations
 
@@ -9,6 +9,8 @@ from pathlib import Path
 import pytest
 
 from fxlab.shaders import uniforms
+from fxlab.shaders.glsl_scan import common_prefix, tokenize
+from fxlab.shaders.initializers import _blank_comments
 from fxlab.shaders.source import expand
 from fxlab.shaders.uniforms import _Parser, parse_uniforms
 
@@ -87,3 +89,18 @@ def test_the_array_limit_in_force_is_part_of_what_is_kept(monkeypatch: pytest.Mo
     monkeypatch.setenv("FXLAB_MAX_UNIFORM_ARRAY", "8")
     assert [d.name for d in parse_uniforms(text)[0]] == ["g"]
     assert [d.name for d in parse_uniforms(text + "uniform float h;\n")[0]] == ["g", "h"]
+
+
+def test_blanking_an_edited_text_on_from_a_kept_one_follows_the_tokenizer() -> None:
+    rnd = random.Random(9)
+    for base in _bases()[::2]:
+        text = base
+        for _ in range(3):
+            text = _edit(text, rnd)
+            expected = "".join("".join(" " if ch != "\n" else ch for ch in t.text)
+                               if t.kind in ("comment", "directive") else t.text for t in tokenize(text))  # fmt: skip
+            assert _blank_comments(text) == expected, repr(text[:200])
+
+
+def test_common_prefix() -> None:
+    assert [common_prefix(a, b) for a, b in [("", "x"), ("abc", "abd"), ("abc", "abc"), ("ab", "abc")]] == [0, 2, 3, 2]
