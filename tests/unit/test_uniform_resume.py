@@ -104,3 +104,26 @@ def test_blanking_an_edited_text_on_from_a_kept_one_follows_the_tokenizer() -> N
 
 def test_common_prefix() -> None:
     assert [common_prefix(a, b) for a, b in [("", "x"), ("abc", "abd"), ("abc", "abc"), ("ab", "abc")]] == [0, 2, 3, 2]
+
+
+def test_an_effect_reloaded_after_edits_before_and_after_the_shared_part(tmp_path: Path) -> None:
+    """Through load_effect, as a reload does: each load must show what a fresh parse shows."""
+    from fxlab.effects import load_effect
+
+    (tmp_path / "effect.yaml").write_text("name: resumed\npasses:\n  - {name: main, fragment: main.frag}\n")
+    lib = tmp_path / "lib.glsl"
+    main = tmp_path / "main.frag"
+    lib.write_text("uniform float gain = 1.0; // @range(0, 2)\n")
+    body = '#include "lib.glsl"\nout vec4 fragColor;\nvoid main() { fragColor = vec4(gain); }\n'
+    main.write_text(body)
+
+    def seen() -> list[tuple[str, object]]:
+        return [(d.name, d.default) for d in load_effect(tmp_path).uniforms["main"]]
+
+    assert seen() == [("gain", 1.0)]
+    main.write_text(body + "uniform float late = 0.5;\n")  # read on from the end of main()
+    assert seen() == [("gain", 1.0), ("late", 0.5)]
+    lib.write_text("uniform float gain = 1.5; // @range(0, 2)\n")  # same size, inside the shared part
+    assert seen() == [("gain", 1.5), ("late", 0.5)]
+    main.write_text(body + "uniform float late = K;\n#define K 0.25\n")  # a #define after its use
+    assert seen() == [("gain", 1.5), ("late", 0.25)]
