@@ -21,7 +21,7 @@ from fxlab.peer.common import GeneratedPass, PeerFormatError
 from fxlab.peer.detect import detect
 from fxlab.peer.translate import translate
 from fxlab.project import Project, current_project
-from fxlab.shaders.source import ExpandedSource, ShaderSourceError, expand, expand_text
+from fxlab.shaders.source import ExpandedSource, ShaderSourceError, expand, expand_text, files_read_once
 from fxlab.shaders.uniforms import ParseWarning, UniformDecl, parse_uniforms
 
 PACKAGE_DIR = Path(__file__).resolve().parent
@@ -256,6 +256,7 @@ def _subgraph_params(spec: EffectSpec, params: list[ParamSpec],
     return out, errors
 
 
+@files_read_once()  # its passes' stages share includes: each file is checked once per load
 def load_effect(ref: str | Path, project: Project | None = None) -> Effect:
     """Load spec, expand every pass's shaders and build the merged parameter list.
 

@@ -27,11 +27,13 @@ preprocessor may skip that branch; an unconditional missing include raises Shade
 
 from __future__ import annotations
 
+import contextlib
+import contextvars
 import functools
 import os
 import re
 from collections import OrderedDict
-from collections.abc import Mapping, Sequence
+from collections.abc import Iterator, Mapping, Sequence
 from dataclasses import dataclass, field
 from math import isfinite
 from pathlib import Path
@@ -45,6 +47,7 @@ __all__ = [
     "DEFAULT_LINE_STRIDE",
     "ExpandedSource",
     "ShaderSourceError",
+    "files_read_once",
     "expand",
     "expand_text",
     "format_define",
@@ -505,17 +508,61 @@ class _Kept:
     allowed: tuple[tuple[Path, Path], ...] | None  # the sandbox's folders, as named and as they resolved
 
     def still_true(self) -> bool:
+        once = _ONCE.get()
+        look: _Look = once if once is not None else _Look()
         try:
-            if self.allowed is not None and any(named.resolve() != was for named, was in self.allowed):
+            if self.allowed is not None and any(look.resolve(named) != was for named, was in self.allowed):
                 return False
-            if any(candidate.is_file() != was for candidate, was in self.probes):
+            if any(look.is_file(candidate) != was for candidate, was in self.probes):
                 return False
             for path, resolved, text in self.read:
-                if path.resolve() != resolved or path.read_text(encoding="utf-8") != text:
+                if look.resolve(path) != resolved or look.text(path) != text:
                     return False
         except (OSError, UnicodeDecodeError, ValueError):
             return False  # expanding again reports it
         return True
+
+
+class _Look:
+    """The file system as the checks of kept expansions see it; inside `files_read_once`, each
+    path is resolved, probed and read once (the stages of an effect share their includes)."""
+
+    def __init__(self, keep: bool = False) -> None:
+        self.keep = keep
+        self.resolved: dict[Path, Path] = {}
+        self.files: dict[Path, bool] = {}
+        self.texts: dict[Path, str] = {}
+
+    def resolve(self, path: Path) -> Path:
+        if path not in self.resolved or not self.keep:
+            self.resolved[path] = path.resolve()
+        return self.resolved[path]
+
+    def is_file(self, path: Path) -> bool:
+        if path not in self.files or not self.keep:
+            self.files[path] = path.is_file()
+        return self.files[path]
+
+    def text(self, path: Path) -> str:
+        if path not in self.texts or not self.keep:
+            self.texts[path] = path.read_text(encoding="utf-8")
+        return self.texts[path]
+
+
+_ONCE: contextvars.ContextVar[_Look | None] = contextvars.ContextVar("fxlab_files_read_once", default=None)
+
+
+@contextlib.contextmanager
+def files_read_once() -> Iterator[None]:
+    """Check kept expansions against one look at each file for the whole block: loading an
+    effect expands every stage of every pass, and they share includes and vertex shaders. The
+    block then sees each file as it was at its first look (a file written during it is seen
+    by the next load, which the watcher starts)."""
+    token = _ONCE.set(_Look(keep=True))
+    try:
+        yield
+    finally:
+        _ONCE.reset(token)
 
 
 _KEPT: OrderedDict[tuple[object, ...], _Kept] = OrderedDict()

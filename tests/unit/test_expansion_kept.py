@@ -11,7 +11,7 @@ import pytest
 
 from fxlab.shaders.glsl_scan import Scan, tokenize
 from fxlab.shaders.initializers import _blank_comments
-from fxlab.shaders.source import ShaderSourceError, expand
+from fxlab.shaders.source import ShaderSourceError, expand, files_read_once
 
 MAIN = '#version 330 core\n#include "tint.glsl"\nout vec4 c;\nvoid main() { c = vec4(tint(), 1.0); }\n'
 TINT = "vec3 tint() { return vec3(0.9, 0.2, 0.1); }\n"
@@ -78,6 +78,22 @@ def test_an_include_limit_lowered_since_applies(tmp_path: Path, monkeypatch: pyt
     monkeypatch.setenv("FXLAB_MAX_SHADER_BYTES", "10")
     with pytest.raises(ShaderSourceError, match="FXLAB_MAX_SHADER_BYTES"):
         expand(main, [lib])
+
+
+def test_one_load_checks_each_file_once_and_the_next_load_looks_again(tmp_path: Path) -> None:
+    main, tint, lib = _setup(tmp_path)
+    other = main.parent / "other.frag"
+    other.write_text(MAIN.replace("out vec4 c;", "out vec4 c; // other"))
+    first, second = expand(main, [lib]), expand(other, [lib])
+    with files_read_once():  # as load_effect runs: every stage of every pass, sharing tint.glsl
+        assert expand(main, [lib]) is first
+        tint.write_text(TINT.replace("0.9", "0.3"))  # written while the load runs
+        assert expand(other, [lib]) is second  # this load saw tint.glsl as it was when it looked
+    assert "0.3, 0.2, 0.1" in expand(main, [lib]).text  # the next load (the watcher's) looks again
+    assert "0.3, 0.2, 0.1" in expand(other, [lib]).text
+    with files_read_once():
+        tint.write_text(TINT)
+        assert "0.9, 0.2, 0.1" in expand(main, [lib]).text  # a first look inside the block is fresh
 
 
 def _texts() -> list[str]:
