@@ -8,6 +8,7 @@ it never adds or removes them. The rules are documented in docs/annotations.md.
 
 from __future__ import annotations
 
+import functools
 import re
 from collections.abc import Collection, Sequence
 from dataclasses import replace
@@ -260,8 +261,30 @@ def build_params(
     the first declaration wins (a different type is reported).
 
     Problems (misplaced annotations, defaults outside their range) are appended to
-    `warnings` when given; they never raise.
+    `warnings` when given; they never raise. The result is a pure function of the declarations
+    and is kept for those seen last: a reload builds every pass again, an edit changes one.
     """
+    # which entries are the same object (one seen twice is built twice, an equal copy is not)
+    first: dict[int, int] = {}
+    same = tuple(first.setdefault(id(d), i) for i, d in enumerate(decls))
+    try:
+        specs, found = _build_kept(tuple(decls), same, pass_name)
+    except TypeError:  # an unhashable annotation argument: build without keeping
+        specs, found = _build(decls, pass_name)
+    if warnings is not None:
+        warnings.extend(found)
+    return list(specs)
+
+
+@functools.lru_cache(maxsize=256)
+def _build_kept(
+    decls: tuple[UniformDecl, ...], same: tuple[int, ...], pass_name: str
+) -> tuple[tuple[ParamSpec, ...], tuple[ParseWarning, ...]]:
+    return _build(decls, pass_name)
+
+
+def _build(decls: Sequence[UniformDecl], pass_name: str) -> tuple[tuple[ParamSpec, ...], tuple[ParseWarning, ...]]:
+    warnings: list[ParseWarning] = []
     builder = _Builder(warnings, pass_name)
     out: list[ParamSpec] = []
     seen: dict[str, UniformDecl] = {}
@@ -281,7 +304,7 @@ def build_params(
         spec = builder.build(decl)
         if spec is not None:
             out.append(spec)
-    return out
+    return tuple(out), tuple(warnings)
 
 
 def merge_params(

@@ -83,3 +83,19 @@ def test_line_records_of_a_kept_document_are_copies() -> None:
     second = yamlio.loads(text, "odd.yaml")
     assert second.line_of("b") == 2 and second["b"].line_of(0) == 2
     assert second["b"][1]["c"] == 2 and str(second["d"]) == "2024-01-02"
+
+
+def test_kept_parameters_come_with_their_warnings_every_time_and_as_a_fresh_list() -> None:
+    from fxlab.params.build import _build, build_params
+    from fxlab.shaders.annotations import ParseWarning
+
+    text = "uniform float gain = 9.0; // @range(0, 1)\nuniform vec3 tint;\nuniform float gain;\n"
+    decls, _ = parse_uniforms(text)
+    for _ in range(2):
+        warnings: list[ParseWarning] = []
+        params = build_params(decls, warnings, pass_name="p")
+        assert [p.name for p in params] == ["gain", "tint"]
+        assert warnings and "gain" in str(warnings[0])  # the default outside its range, again
+        params.clear()
+    twice = [decls[0], decls[0]]  # the same object twice is built twice, as without keeping
+    assert [p.name for p in build_params(twice)] == [p.name for p in _build(twice, "")[0]] == ["gain", "gain"]
