@@ -83,8 +83,12 @@ def effect_dependencies(
     roles: dict[Path, set[Role]] = {}
     passes: dict[Path, set[str]] = {}
 
+    normed: dict[Path, Path] = {}  # the stages share includes: resolve each path once per map
+
     def add(path: Path, role: Role) -> Path:
-        p = _norm(path)
+        p = normed.get(path)
+        if p is None:
+            p = normed[path] = _norm(path)
         roles.setdefault(p, set()).add(role)
         return p
 
