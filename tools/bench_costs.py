@@ -46,7 +46,7 @@ from fxlab.runtime.render import shared_context  # noqa: E402
 
 EFFECTS = ("indirect", "translucency", "suit")
 CUBE_PASSES = ("radiance", "shadow", "downsample", "blur_x", "blur_y", "irradiance")
-CLOCKS = {"wall": time, "cpu": types.SimpleNamespace(perf_counter=time.process_time)}
+CLOCKS = {"wall": time, "cpu": types.SimpleNamespace(perf_counter=time.process_time, process_time=time.process_time)}
 
 _VS = ("#version 330 core\nvoid main() { vec2 p = vec2((gl_VertexID << 1) & 2, gl_VertexID & 2);"
        " gl_Position = vec4(p * 2.0 - 1.0, 0.0, 1.0); }")
