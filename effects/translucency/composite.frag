@@ -39,7 +39,8 @@ void main() {
     vec3 o = v_rayNear.xyz / v_rayNear.w;
     vec3 d = normalize(v_rayFar.xyz / v_rayFar.w - o);
     vec2 hit = rayToLight(o, d);
-    float glow = exp(-pow(hit.x / glowRadius, 2.0)) + 0.015 * exp(-hit.x / (2.0 * glowRadius));
+    float r = hit.x / glowRadius;  // squared by a product: pow(r, 2.0) costs llvmpipe a log and an exp
+    float glow = exp(-r * r) + 0.015 * exp(-0.5 * r);
     vec3 light = hit.y > 0.0 ? glowStrength * glow * lightColor * lightIntensity : vec3(0.0);
     bool covered = surf.a > 0.0;
     vec3 colour = covered ? surf.rgb : backgroundColor;
