@@ -1395,39 +1395,40 @@ Shader "fxlab/translucency"
                 float3 param = o;
                 float3 param_1 = d;
                 float2 hit = rayToLight(param, param_1);
-                float glow = exp(-pow(hit.x / glowRadius, 2.0f)) + (0.014999999664723873138427734375f * exp((-hit.x) / (2.0f * glowRadius)));
-                float3 _189;
+                float r = hit.x / glowRadius;
+                float glow = exp((-r) * r) + (0.014999999664723873138427734375f * exp((-0.5f) * r));
+                float3 _188;
                 if (hit.y > 0.0f)
                 {
-                    _189 = (lightColor * (glowStrength * glow)) * lightIntensity;
+                    _188 = (lightColor * (glowStrength * glow)) * lightIntensity;
                 }
                 else
                 {
-                    _189 = 0.0f.xxx;
+                    _188 = 0.0f.xxx;
                 }
-                float3 light = _189;
+                float3 light = _188;
                 bool covered = surf.w > 0.0f;
-                float3 _216;
+                float3 _215;
                 if (covered)
                 {
-                    _216 = surf.xyz;
+                    _215 = surf.xyz;
                 }
                 else
                 {
-                    _216 = backgroundColor;
+                    _215 = backgroundColor;
                 }
-                float3 colour = _216;
-                bool _229 = !covered;
-                bool _238;
-                if (!_229)
+                float3 colour = _215;
+                bool _228 = !covered;
+                bool _237;
+                if (!_228)
                 {
-                    _238 = hit.y < surf.w;
+                    _237 = hit.y < surf.w;
                 }
                 else
                 {
-                    _238 = _229;
+                    _237 = _228;
                 }
-                if (_238)
+                if (_237)
                 {
                     colour += light;
                 }
@@ -1435,45 +1436,45 @@ Shader "fxlab/translucency"
                 bool rawView = debugView == 1;
                 bool blurView = (debugView == 2) || (debugView == 3);
                 bool mapView = rawView || blurView;
-                bool2 _280 = rawView.xx;
-                float2 raw = thicknessMap.Sample(sampler_thicknessMap, float2(_280.x ? v_uv.x : 0.5f.xx.x, _280.y ? v_uv.y : 0.5f.xx.y)).xy;
-                bool2 _289 = blurView.xx;
-                float2 blur = blurred.Sample(sampler_blurred, float2(_289.x ? v_uv.x : 0.5f.xx.x, _289.y ? v_uv.y : 0.5f.xx.y)).xy;
-                bool2 _297 = rawView.xx;
-                float2 tb = float2(_297.x ? raw.x : blur.x, _297.y ? raw.y : blur.y);
-                float _302;
+                bool2 _279 = rawView.xx;
+                float2 raw = thicknessMap.SampleLevel(sampler_thicknessMap, float2(_279.x ? v_uv.x : 0.5f.xx.x, _279.y ? v_uv.y : 0.5f.xx.y), 0.0f).xy;
+                bool2 _288 = blurView.xx;
+                float2 blur = blurred.SampleLevel(sampler_blurred, float2(_288.x ? v_uv.x : 0.5f.xx.x, _288.y ? v_uv.y : 0.5f.xx.y), 0.0f).xy;
+                bool2 _296 = rawView.xx;
+                float2 tb = float2(_296.x ? raw.x : blur.x, _296.y ? raw.y : blur.y);
+                float _301;
                 if (debugView == 3)
                 {
                     float param_2 = tb.y / boneMax;
-                    _302 = saturate(param_2);
+                    _301 = saturate(param_2);
                 }
                 else
                 {
                     float param_3 = tb.x;
                     float param_4 = thicknessMin;
                     float param_5 = thicknessMax;
-                    _302 = normalisedThickness(param_3, param_4, param_5);
+                    _301 = normalisedThickness(param_3, param_4, param_5);
                 }
-                float v = _302;
-                float3 _327;
+                float v = _301;
+                float3 _326;
                 if (mapView)
                 {
-                    _327 = v.xxx;
+                    _326 = v.xxx;
                 }
                 else
                 {
-                    float3 _335;
+                    float3 _334;
                     if (debugView != 0)
                     {
-                        _335 = clamp(surf.xyz, 0.0f.xxx, 1.0f.xxx);
+                        _334 = clamp(surf.xyz, 0.0f.xxx, 1.0f.xxx);
                     }
                     else
                     {
-                        _335 = shown;
+                        _334 = shown;
                     }
-                    _327 = _335;
+                    _326 = _334;
                 }
-                shown = _327;
+                shown = _326;
                 fragColor = float4(shown, 1.0f);
             }
 
@@ -2823,39 +2824,40 @@ Shader "fxlab/translucency"
                 float3 param = o;
                 float3 param_1 = d;
                 float2 hit = rayToLight(param, param_1);
-                float glow = exp(-pow(hit.x / glowRadius, 2.0f)) + (0.014999999664723873138427734375f * exp((-hit.x) / (2.0f * glowRadius)));
-                float3 _189;
+                float r = hit.x / glowRadius;
+                float glow = exp((-r) * r) + (0.014999999664723873138427734375f * exp((-0.5f) * r));
+                float3 _188;
                 if (hit.y > 0.0f)
                 {
-                    _189 = (lightColor * (glowStrength * glow)) * lightIntensity;
+                    _188 = (lightColor * (glowStrength * glow)) * lightIntensity;
                 }
                 else
                 {
-                    _189 = 0.0f.xxx;
+                    _188 = 0.0f.xxx;
                 }
-                float3 light = _189;
+                float3 light = _188;
                 bool covered = surf.w > 0.0f;
-                float3 _216;
+                float3 _215;
                 if (covered)
                 {
-                    _216 = surf.xyz;
+                    _215 = surf.xyz;
                 }
                 else
                 {
-                    _216 = backgroundColor;
+                    _215 = backgroundColor;
                 }
-                float3 colour = _216;
-                bool _229 = !covered;
-                bool _238;
-                if (!_229)
+                float3 colour = _215;
+                bool _228 = !covered;
+                bool _237;
+                if (!_228)
                 {
-                    _238 = hit.y < surf.w;
+                    _237 = hit.y < surf.w;
                 }
                 else
                 {
-                    _238 = _229;
+                    _237 = _228;
                 }
-                if (_238)
+                if (_237)
                 {
                     colour += light;
                 }
@@ -2863,45 +2865,45 @@ Shader "fxlab/translucency"
                 bool rawView = debugView == 1;
                 bool blurView = (debugView == 2) || (debugView == 3);
                 bool mapView = rawView || blurView;
-                bool2 _280 = rawView.xx;
-                float2 raw = thicknessMap.Sample(sampler_thicknessMap, float2(_280.x ? v_uv.x : 0.5f.xx.x, _280.y ? v_uv.y : 0.5f.xx.y)).xy;
-                bool2 _289 = blurView.xx;
-                float2 blur = blurred.Sample(sampler_blurred, float2(_289.x ? v_uv.x : 0.5f.xx.x, _289.y ? v_uv.y : 0.5f.xx.y)).xy;
-                bool2 _297 = rawView.xx;
-                float2 tb = float2(_297.x ? raw.x : blur.x, _297.y ? raw.y : blur.y);
-                float _302;
+                bool2 _279 = rawView.xx;
+                float2 raw = thicknessMap.SampleLevel(sampler_thicknessMap, float2(_279.x ? v_uv.x : 0.5f.xx.x, _279.y ? v_uv.y : 0.5f.xx.y), 0.0f).xy;
+                bool2 _288 = blurView.xx;
+                float2 blur = blurred.SampleLevel(sampler_blurred, float2(_288.x ? v_uv.x : 0.5f.xx.x, _288.y ? v_uv.y : 0.5f.xx.y), 0.0f).xy;
+                bool2 _296 = rawView.xx;
+                float2 tb = float2(_296.x ? raw.x : blur.x, _296.y ? raw.y : blur.y);
+                float _301;
                 if (debugView == 3)
                 {
                     float param_2 = tb.y / boneMax;
-                    _302 = saturate(param_2);
+                    _301 = saturate(param_2);
                 }
                 else
                 {
                     float param_3 = tb.x;
                     float param_4 = thicknessMin;
                     float param_5 = thicknessMax;
-                    _302 = normalisedThickness(param_3, param_4, param_5);
+                    _301 = normalisedThickness(param_3, param_4, param_5);
                 }
-                float v = _302;
-                float3 _327;
+                float v = _301;
+                float3 _326;
                 if (mapView)
                 {
-                    _327 = v.xxx;
+                    _326 = v.xxx;
                 }
                 else
                 {
-                    float3 _335;
+                    float3 _334;
                     if (debugView != 0)
                     {
-                        _335 = clamp(surf.xyz, 0.0f.xxx, 1.0f.xxx);
+                        _334 = clamp(surf.xyz, 0.0f.xxx, 1.0f.xxx);
                     }
                     else
                     {
-                        _335 = shown;
+                        _334 = shown;
                     }
-                    _327 = _335;
+                    _326 = _334;
                 }
-                shown = _327;
+                shown = _326;
                 fragColor = float4(shown, 1.0f);
             }
 

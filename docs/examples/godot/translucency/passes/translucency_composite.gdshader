@@ -108,39 +108,40 @@ void fragment()
     vec3 param = o;
     vec3 param_1 = d;
     vec2 hit = rayToLight(param, param_1);
-    float glow = exp(-pow(hit.x / glowRadius, 2.0)) + (0.014999999664723873138427734375 * exp((-hit.x) / (2.0 * glowRadius)));
-    vec3 _189;
+    float r = hit.x / glowRadius;
+    float glow = exp((-r) * r) + (0.014999999664723873138427734375 * exp((-0.5) * r));
+    vec3 _188;
     if (hit.y > 0.0)
     {
-        _189 = (lightColor * (glowStrength * glow)) * lightIntensity;
+        _188 = (lightColor * (glowStrength * glow)) * lightIntensity;
     }
     else
     {
-        _189 = vec3(0.0);
+        _188 = vec3(0.0);
     }
-    vec3 light = _189;
+    vec3 light = _188;
     bool covered = surf.w > 0.0;
-    vec3 _216;
+    vec3 _215;
     if (covered)
     {
-        _216 = surf.xyz;
+        _215 = surf.xyz;
     }
     else
     {
-        _216 = backgroundColor;
+        _215 = backgroundColor;
     }
-    vec3 colour = _216;
-    bool _229 = !covered;
-    bool _238;
-    if (!_229)
+    vec3 colour = _215;
+    bool _228 = !covered;
+    bool _237;
+    if (!_228)
     {
-        _238 = hit.y < surf.w;
+        _237 = hit.y < surf.w;
     }
     else
     {
-        _238 = _229;
+        _237 = _228;
     }
-    if (_238)
+    if (_237)
     {
         colour += light;
     }
@@ -148,45 +149,45 @@ void fragment()
     bool rawView = debugView == 1;
     bool blurView = (debugView == 2) || (debugView == 3);
     bool mapView = rawView || blurView;
-    bvec2 _280 = bvec2(rawView);
-    vec2 raw = texture(thicknessMap, vec2(_280.x ? v_uv.x : vec2(0.5).x, _280.y ? v_uv.y : vec2(0.5).y)).xy;
-    bvec2 _289 = bvec2(blurView);
-    vec2 blur = texture(blurred, vec2(_289.x ? v_uv.x : vec2(0.5).x, _289.y ? v_uv.y : vec2(0.5).y)).xy;
-    bvec2 _297 = bvec2(rawView);
-    vec2 tb = vec2(_297.x ? raw.x : blur.x, _297.y ? raw.y : blur.y);
-    float _302;
+    bvec2 _279 = bvec2(rawView);
+    vec2 raw = textureLod(thicknessMap, vec2(_279.x ? v_uv.x : vec2(0.5).x, _279.y ? v_uv.y : vec2(0.5).y), 0.0).xy;
+    bvec2 _288 = bvec2(blurView);
+    vec2 blur = textureLod(blurred, vec2(_288.x ? v_uv.x : vec2(0.5).x, _288.y ? v_uv.y : vec2(0.5).y), 0.0).xy;
+    bvec2 _296 = bvec2(rawView);
+    vec2 tb = vec2(_296.x ? raw.x : blur.x, _296.y ? raw.y : blur.y);
+    float _301;
     if (debugView == 3)
     {
         float param_2 = tb.y / boneMax;
-        _302 = saturate(param_2);
+        _301 = saturate(param_2);
     }
     else
     {
         float param_3 = tb.x;
         float param_4 = thicknessMin;
         float param_5 = thicknessMax;
-        _302 = normalisedThickness(param_3, param_4, param_5);
+        _301 = normalisedThickness(param_3, param_4, param_5);
     }
-    float v = _302;
-    vec3 _327;
+    float v = _301;
+    vec3 _326;
     if (mapView)
     {
-        _327 = vec3(v);
+        _326 = vec3(v);
     }
     else
     {
-        vec3 _335;
+        vec3 _334;
         if (debugView != 0)
         {
-            _335 = clamp(surf.xyz, vec3(0.0), vec3(1.0));
+            _334 = clamp(surf.xyz, vec3(0.0), vec3(1.0));
         }
         else
         {
-            _335 = shown;
+            _334 = shown;
         }
-        _327 = _335;
+        _326 = _334;
     }
-    shown = _327;
+    shown = _326;
     fragColor = vec4(shown, 1.0);
     COLOR = fragColor;
 }
