@@ -39,7 +39,8 @@ void main() {
     vec3 o = v_rayNear.xyz / v_rayNear.w;
     vec3 d = normalize(v_rayFar.xyz / v_rayFar.w - o);
     vec2 hit = rayToLight(o, d);
-    float glow = exp(-pow(hit.x / glowRadius, 2.0)) + 0.015 * exp(-hit.x / (2.0 * glowRadius));
+    float r = hit.x / glowRadius;  // squared by a product: pow(r, 2.0) costs llvmpipe a log and an exp
+    float glow = exp(-r * r) + 0.015 * exp(-0.5 * r);
     vec3 light = hit.y > 0.0 ? glowStrength * glow * lightColor * lightIntensity : vec3(0.0);
     bool covered = surf.a > 0.0;
     vec3 colour = covered ? surf.rgb : backgroundColor;
@@ -49,11 +50,13 @@ void main() {
     // every pixel, and early returns cost it more than the few selects below.
     // The maps are half the output size: read them filtered at this pixel's place. Both fetches
     // run in every view, so one whose map is not shown reads a fixed texel, which stays cached.
+    // At an explicit level 0 (the maps have no mipmaps, so the same texels): llvmpipe then skips
+    // the level-of-detail work of an implicit-derivative fetch, about 2.5 ms a 720p frame.
     bool rawView = debugView == VIEW_THICKNESS;
     bool blurView = debugView == VIEW_BLURRED || debugView == VIEW_BONES;
     bool mapView = rawView || blurView;
-    vec2 raw = texture(thicknessMap, rawView ? v_uv : vec2(0.5)).rg;
-    vec2 blur = texture(blurred, blurView ? v_uv : vec2(0.5)).rg;
+    vec2 raw = textureLod(thicknessMap, rawView ? v_uv : vec2(0.5), 0.0).rg;
+    vec2 blur = textureLod(blurred, blurView ? v_uv : vec2(0.5), 0.0).rg;
     vec2 tb = rawView ? raw : blur;
     float v = debugView == VIEW_BONES ? saturate(tb.g / boneMax) : normalisedThickness(tb.r, thicknessMin, thicknessMax);
     shown = mapView ? vec3(v) : (debugView != VIEW_FINAL ? clamp(surf.rgb, 0.0, 1.0) : shown);
