@@ -183,14 +183,53 @@ class Workers:
 
     def collect(self, refs: Sequence[str], size: tuple[int, int]) -> tuple[list[Case], set[str]] | None:
         """The cases of `refs` (as `fxlab.testing.suite.collect_cases` gives them), collected by the
-        first worker, which keeps the effects it loaded for the cases it renders: each effect is
-        loaded once instead of once here and once there. None when the worker could not (the
-        caller collects them itself, and meets any error itself)."""
+        workers, which keep the effects they loaded for the cases they render: each effect is
+        loaded once instead of once here and once there. With several workers the effect folders
+        are dealt out among them (`deal`), so the collection runs in parallel instead of keeping
+        all but the first worker idle. None when a worker could not (the caller collects them
+        itself, and meets any error itself)."""
         if not self.started:
             return None
-        w = self.started[0]
+        folders = _folders(refs) if len(self.started) > 1 else None
+        if folders is None or len(folders) < 2:
+            answer = self._ask(0, ("collect", list(refs), size))
+            if isinstance(answer, tuple) and len(answer) == 3 and answer[0] == "collected":
+                return answer[1], answer[2]
+            return None
+        shares = deal(len(folders), len(self.started))
+        for n, share in enumerate(shares):  # every worker starts collecting before any answer is read
+            if share and not self._send(n, ("collect-each", [str(folders[i]) for i in share], size)):
+                return None
+        groups: list[list[Case]] = [[] for _ in folders]
+        loaded: set[str] = set()
+        failed = False
+        for n, share in enumerate(shares):
+            if not share:
+                continue
+            answer = self._answer(n)
+            if isinstance(answer, tuple) and len(answer) == 3 and answer[0] == "collected-each" \
+                    and len(answer[1]) == len(share):  # fmt: skip
+                for i, found in zip(share, answer[1], strict=True):
+                    groups[i] = found
+                loaded |= answer[2]
+            else:
+                failed = True  # read the others' answers all the same, so their pipes stay in step
+        if failed:
+            return None
+        return [c for group in groups for c in group], loaded
+
+    def _send(self, n: int, message: Any) -> bool:
         try:
-            w.conn.send(("collect", list(refs), size))
+            self.started[n].conn.send(message)
+        except (OSError, ValueError):
+            self._replace(n)
+            return False
+        return True
+
+    def _answer(self, n: int) -> Any:
+        """Worker `n`'s next answer past its _READY, or None (and a fresh worker) when it dies or stalls."""
+        w = self.started[n]
+        try:
             deadline = time.monotonic() + STARTUP_LIMIT
             while True:
                 left = deadline - time.monotonic()
@@ -198,16 +237,19 @@ class Workers:
                     raise TimeoutError
                 answer = w.conn.recv()
                 if answer != _READY:
-                    break
+                    return answer
                 w.started = True
                 deadline = time.monotonic() + STARTUP_LIMIT
         except (OSError, EOFError, TimeoutError):
-            w.stop(kill=True)
-            self.started[0] = _Worker.start(self.context)
+            self._replace(n)
             return None
-        if isinstance(answer, tuple) and len(answer) == 3 and answer[0] == "collected":
-            return answer[1], answer[2]
-        return None
+
+    def _ask(self, n: int, message: Any) -> Any:
+        return self._answer(n) if self._send(n, message) else None
+
+    def _replace(self, n: int) -> None:
+        self.started[n].stop(kill=True)
+        self.started[n] = _Worker.start(self.context)
 
     def stop(self) -> None:
         for w in self.started:  # one still starting has only imported: nothing to finish
@@ -218,6 +260,26 @@ class Workers:
 def start_workers(jobs: int) -> Workers:
     """`jobs` worker processes for a later `render_cases(..., workers=...)`."""
     return Workers(jobs)
+
+
+def deal(count: int, hands: int) -> list[list[int]]:
+    """Indices 0..count-1 dealt round-robin into `hands` lists (effect folders to collecting workers):
+    neighbours in the suite's order land on different workers, and no worker gets more than one
+    folder more than another."""
+    return [list(range(h, count, hands)) for h in range(max(1, hands))]
+
+
+def _folders(refs: Sequence[str]) -> list[Path] | None:
+    """The distinct effect folders `collect_cases` would open for `refs`, in its order; None when
+    one does not resolve (the one collecting worker then fails and the caller reports it)."""
+    from fxlab.effects import EffectError, resolve_effect
+    from fxlab.project import current_project
+
+    try:
+        found = [resolve_effect(r) for r in refs] if refs else list(current_project().own_effects().values())
+    except (EffectError, OSError, ValueError):
+        return None
+    return list(dict.fromkeys(found))
 
 
 _READY = "ready"  # a worker's first message: imports done and GL context made
@@ -244,9 +306,9 @@ def _worker_main(conn: Connection) -> None:
             return
         if case is None:
             return
-        if isinstance(case, tuple):  # ("collect", refs, size): the parent's cases, collected here
+        if isinstance(case, tuple):  # ("collect" or "collect-each", refs, size): the parent's cases, collected here
             with contextlib.suppress(OSError):
-                conn.send(_collected(case[1], case[2], cache))
+                conn.send(_collected(case[1], case[2], cache, each=case[0] == "collect-each"))
             continue
         r = render_case(case, cache=cache, pool=pool, textures=textures)
         try:
@@ -255,18 +317,28 @@ def _worker_main(conn: Connection) -> None:
             conn.send(Rendered(case.key, error=f"{type(exc).__name__}: {exc}", seconds=r.seconds))
 
 
-def _collected(refs: Sequence[str], size: tuple[int, int], cache: dict[Path, Any]) -> tuple[Any, ...]:
+def _collected(refs: Sequence[str], size: tuple[int, int], cache: dict[Path, Any],
+               each: bool = False) -> tuple[Any, ...]:  # fmt: skip
     """("collected", cases, loaded effect names) for `Workers.collect`, keeping the loaded effects in
-    `cache` for the renders; ("failed",) on any error, which the parent then meets itself."""
+    `cache` for the renders; with `each`, ("collected-each", the cases of each ref, names), so the
+    parent can put the shares of several workers back in the suite's order; ("failed",) on any
+    error, which the parent then meets itself."""
     from fxlab.testing.suite import collect_cases
 
     try:
         effects: dict[Path, Any] = {}
-        cases, loaded = collect_cases(refs, size, effects)
+        if each:
+            groups, loaded = [], set()
+            for ref in refs:
+                cases, names = collect_cases([ref], size, effects)
+                groups.append(cases)
+                loaded |= names
+        else:
+            cases, loaded = collect_cases(refs, size, effects)
     except Exception:  # noqa: BLE001 - the parent collects again and reports it as usual
         return ("failed",)
     cache.update(effects)
-    return ("collected", cases, loaded)
+    return ("collected-each", groups, loaded) if each else ("collected", cases, loaded)
 
 
 @dataclass
