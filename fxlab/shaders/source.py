@@ -40,7 +40,7 @@ from pathlib import Path
 
 from fxlab import limits
 from fxlab.params.spec import SourceLocation
-from fxlab.sandbox import outside_message, paths_resolved_once, resolved
+from fxlab.sandbox import outside_message
 from fxlab.shaders.glsl_scan import blank_comments
 
 __all__ = [
@@ -515,8 +515,8 @@ class _Kept:
                 return False
             if any(look.is_file(candidate) != was for candidate, was in self.probes):
                 return False
-            for path, was_at, text in self.read:
-                if look.resolve(path) != was_at or look.text(path) != text:
+            for path, resolved, text in self.read:
+                if look.resolve(path) != resolved or look.text(path) != text:
                     return False
         except (OSError, UnicodeDecodeError, ValueError):
             return False  # expanding again reports it
@@ -535,7 +535,7 @@ class _Look:
 
     def resolve(self, path: Path) -> Path:
         if path not in self.resolved or not self.keep:
-            self.resolved[path] = resolved(path)  # once per block inside files_read_once
+            self.resolved[path] = path.resolve()
         return self.resolved[path]
 
     def is_file(self, path: Path) -> bool:
@@ -560,8 +560,7 @@ def files_read_once() -> Iterator[None]:
     by the next load, which the watcher starts)."""
     token = _ONCE.set(_Look(keep=True))
     try:
-        with paths_resolved_once():  # and each path resolved once (the sandbox checks too)
-            yield
+        yield
     finally:
         _ONCE.reset(token)
 
