@@ -84,6 +84,16 @@ class HookClient:
         return np.asarray(Image.open(path).convert("RGB"), dtype=np.int16)
 
 
+
+def quit_workbench(client: HookClient, proc: subprocess.Popen[bytes]) -> None:
+    """Ask a workbench launched for a test to quit through its hook; kill it if it hangs."""
+    with contextlib.suppress(AssertionError):
+        client.call("quit", timeout=5)
+    try:
+        proc.wait(timeout=10)
+    except subprocess.TimeoutExpired:
+        proc.kill()
+
 @contextlib.contextmanager
 def launched_workbench(effect: Path, base: Path, xvfb: str, size: str, ready: str,
                        log_name: str, env: dict[str, str] | None = None) -> Iterator[HookClient]:
@@ -107,12 +117,7 @@ def launched_workbench(effect: Path, base: Path, xvfb: str, size: str, ready: st
         yield client
     finally:
         if proc.poll() is None:
-            with contextlib.suppress(AssertionError):
-                client.call("quit", timeout=5)
-            try:
-                proc.wait(timeout=10)
-            except subprocess.TimeoutExpired:
-                proc.kill()
+            quit_workbench(client, proc)
         log.close()
         SHOTS.mkdir(parents=True, exist_ok=True)
         (SHOTS / log_name).write_text((base / "stderr.txt").read_text(errors="replace"))

@@ -17,7 +17,7 @@ from typing import Any
 import numpy as np
 import pytest
 
-from tests.ui.kit import FXLAB, HookClient
+from tests.ui.kit import FXLAB, HookClient, quit_workbench
 
 pytestmark = pytest.mark.ui
 
@@ -138,12 +138,7 @@ def opened(xvfb: str, tmp_path: Path, *args: str) -> Iterator[HookClient]:
         try:
             yield client
         finally:
-            with contextlib.suppress(AssertionError):
-                client.call("quit", timeout=5)
-            try:
-                proc.wait(timeout=10)
-            except subprocess.TimeoutExpired:
-                proc.kill()
+            quit_workbench(client, proc)
 
 
 def test_the_suit_opens_on_layer_1_with_the_graph_wiring_in_the_passes_panel(xvfb: str, tmp_path: Path) -> None:

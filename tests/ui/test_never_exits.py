@@ -4,7 +4,6 @@ window still up and the unsaved edits still in it."""
 
 from __future__ import annotations
 
-import contextlib
 import os
 import subprocess
 from collections.abc import Iterator
@@ -12,7 +11,7 @@ from pathlib import Path
 
 import pytest
 
-from tests.ui.kit import FXLAB, HookClient, copy_effect
+from tests.ui.kit import FXLAB, HookClient, copy_effect, quit_workbench
 
 pytestmark = pytest.mark.ui
 
@@ -36,12 +35,7 @@ class Bench:
 
     def stop(self) -> None:
         if self.proc.poll() is None:
-            with contextlib.suppress(AssertionError):
-                self.client.call("quit", timeout=5)
-            try:
-                self.proc.wait(timeout=10)
-            except subprocess.TimeoutExpired:
-                self.proc.kill()
+            quit_workbench(self.client, self.proc)
 
 
 @pytest.fixture

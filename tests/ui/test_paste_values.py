@@ -19,7 +19,7 @@ import numpy as np
 import pytest
 from PIL import Image
 
-from tests.ui.kit import FXLAB, HookClient, copy_effect
+from tests.ui.kit import FXLAB, HookClient, copy_effect, quit_workbench
 
 pytestmark = pytest.mark.ui
 
@@ -100,10 +100,5 @@ def test_a_sweep_cell_pasted_into_the_workbench_shows_that_cell(tmp_path: Path, 
                                                for e in s["log"]))  # fmt: skip
         assert st["values"]["rimPower"] == 2.25 and proc.poll() is None
     finally:
-        with contextlib.suppress(AssertionError):
-            client.call("quit", timeout=5)
-        try:
-            proc.wait(timeout=10)
-        except subprocess.TimeoutExpired:
-            proc.kill()
+        quit_workbench(client, proc)
     assert "Traceback" not in (tmp_path / "stderr.txt").read_text()

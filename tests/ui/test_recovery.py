@@ -5,7 +5,6 @@ after that or `--discard-recovery` removes the file."""
 
 from __future__ import annotations
 
-import contextlib
 import os
 import signal
 import subprocess
@@ -14,7 +13,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from tests.ui.kit import FXLAB, HookClient, copy_effect
+from tests.ui.kit import FXLAB, HookClient, copy_effect, quit_workbench
 
 pytestmark = pytest.mark.ui
 
@@ -38,12 +37,7 @@ class Bench:
 
     def stop(self) -> int:
         if self.proc.poll() is None:
-            with contextlib.suppress(AssertionError):
-                self.client.call("quit", timeout=5)
-            try:
-                self.proc.wait(timeout=10)
-            except subprocess.TimeoutExpired:
-                self.proc.kill()
+            quit_workbench(self.client, self.proc)
         return self.proc.wait()
 
 
